@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(OFS VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Orbital Flight Simulator: fly a rocket by programming its on-board computer")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(OFS_BUILD_TESTS "Build the Qt Test suites" ON)
+option(OFS_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(OFS_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
+option(OFS_VM_ONLY "Build only vm/, its tests and ofs-cli's VM commands (sanitizer job)" OFF)
+option(OFS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+
+if(OFS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(OFS_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Where the shipped programs and resources live, for tests and the default search path.
+set(OFS_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(vm)
+if(NOT OFS_VM_ONLY)
+  add_subdirectory(engine)
+endif()
+add_subdirectory(app)
+
+if(OFS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(OFS_BUILD_BENCHMARKS AND NOT OFS_SANITIZE)
+  add_subdirectory(bench)
+endif()
+if(OFS_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
+
+include(GNUInstallDirs)
+install(DIRECTORY programs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ofs/programs FILES_MATCHING PATTERN "*.asm")
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})

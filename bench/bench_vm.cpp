@@ -1,0 +1,54 @@
+// Interpreter speed. The target: the loop below for 10^8 iterations at least as fast as
+// lua5.4 runs `local s,i,n=0,0,100000000 while i<n do s=s+i i=i+1 end` (scripts/bench_vm.sh
+// times both side by side).
+#include "vm/machine.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace {
+
+using ofs::vm::Machine;
+
+// set r2, 1 / set r3, N / loop: add r0,r1 / add r1,r2 / cmp r1,r3 / jc loop / halt
+std::vector<std::uint8_t> countingLoop(std::uint32_t iterations) {
+    std::vector<std::uint8_t> code = {0x03, 2, 1, 0, 0, 0, 0x03, 3};
+    for (int i = 0; i < 4; ++i)
+        code.push_back(static_cast<std::uint8_t>(iterations >> (8 * i)));
+    const std::uint8_t loop = static_cast<std::uint8_t>(code.size());
+    code.insert(code.end(), {0x0B, 0, 1, 0x0B, 1, 2, 0x1A, 1, 3, 0x1E, loop, 0, 0, 0, 0x24});
+    return code;
+}
+
+void BM_CountingLoop(benchmark::State& state) {
+    const auto iterations = static_cast<std::uint32_t>(state.range(0));
+    const auto image = countingLoop(iterations);
+    Machine machine;
+    std::uint64_t instructions = 0;
+    for (auto _ : state) {
+        machine.load(image);
+        const auto result = machine.run(~std::uint64_t{0});
+        instructions += result.executed;
+        benchmark::DoNotOptimize(machine.registers().r[0]);
+    }
+    state.counters["instr/s"] =
+        benchmark::Counter(static_cast<double>(instructions), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_CountingLoop)->Arg(100'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// The engine's pattern: many short slices (400 instructions = one 4 ms tick at 100 kHz).
+void BM_TickSlices(benchmark::State& state) {
+    const auto image = countingLoop(2'000'000'000u);
+    Machine machine;
+    machine.load(image);
+    for (auto _ : state)
+        benchmark::DoNotOptimize(machine.run(400));
+    state.SetItemsProcessed(state.iterations() * 400);
+}
+BENCHMARK(BM_TickSlices);
+
+} // namespace
+
+BENCHMARK_MAIN();

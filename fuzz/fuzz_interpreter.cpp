@@ -1,0 +1,39 @@
+// Arbitrary bytes as a program image, run for a bounded number of instructions: every outcome
+// must be a clean stop (budget, halt, fault), never a crash or undefined behaviour. Breakpoints,
+// watchpoints and snapshots are exercised on the way.
+#include "vm/machine.h"
+
+#include <cstdint>
+#include <cstdlib>
+#include <span>
+
+namespace {
+class FlakyBus : public ofs::vm::CommandSink {
+public:
+    bool offer(std::uint32_t code, double) override { return (++calls + code) % 3 != 0; }
+    unsigned calls = 0;
+};
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    ofs::vm::Machine machine;
+    FlakyBus bus;
+    machine.setCommandSink(&bus);
+    machine.load(std::span(data, size));
+    if (size > 2) {
+        machine.setBreakpoint(data[0] * 7u % 64);
+        machine.addWatchpoint({data[1] * 100u, data[1] * 100u + 8});
+    }
+    std::uint64_t total = 0;
+    for (int slice = 0; slice < 50 && machine.state() == ofs::vm::MachineState::Ready; ++slice) {
+        const auto result = machine.run(400);
+        total += result.executed;
+        if (result.executed > 400) std::abort();
+    }
+    if (total != machine.instructionCount()) std::abort();
+    const auto snapshot = machine.snapshot();
+    ofs::vm::Machine copy;
+    copy.restore(snapshot);
+    if (!(copy.registers() == machine.registers())) std::abort();
+    return 0;
+}

@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds, and runs OFS. Until the IDE lands, and wherever there is no
+# display, it flies the demo headless and prints the summary.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/build.sh >&2
+BUILD_DIR=${OFS_BUILD_DIR:-build}
+CLI="$BUILD_DIR/app/ofs-cli"
+if [[ -x $BUILD_DIR/app/ofs && -n ${DISPLAY:-}${WAYLAND_DISPLAY:-} ]]; then
+  exec "$BUILD_DIR/app/ofs" programs/orbital.asm "$@"
+fi
+if "$CLI" run --help >/dev/null 2>&1 && [[ -f programs/orbital.asm ]]; then
+  exec "$CLI" run programs/orbital.asm "$@"
+fi
+echo "== ofs-cli exec programs/hello_world.asm --dump 256:12" >&2
+exec "$CLI" exec programs/hello_world.asm --dump 256:12 "$@"

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# The test command: install what is missing, build, run the whole suite through CTest.
+# GUI and OpenGL tests run under xvfb-run (they are registered that way in CMake).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/build.sh
+BUILD_DIR=${OFS_BUILD_DIR:-build}
+ctest --test-dir "$BUILD_DIR" --output-on-failure --parallel "$(nproc)"

@@ -1,0 +1,478 @@
+// The flight computer's semantics (SPEC §2.1, §2.2, §2.4), one behaviour per test.
+#include "vm/assembler.h"
+#include "vm/fault_report.h"
+#include "vm/isa.h"
+#include "vm/machine.h"
+
+#include <QTest>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+using namespace ofs::vm;
+
+namespace {
+
+Program assembleOrFail(const char* source) {
+    Program program = assemble(source);
+    for (const auto& d : program.diagnostics)
+        if (d.severity == Diagnostic::Severity::Error)
+            qWarning("%s", formatDiagnostic("test.asm", d).c_str());
+    return program;
+}
+
+// Assembles and runs `source` until it stops (at most `budget` instructions).
+struct Run {
+    Program program;
+    Machine machine;
+    RunResult result;
+    explicit Run(const char* source, std::uint64_t budget = 1'000'000) {
+        program = assembleOrFail(source);
+        machine.load(program.image);
+        result = machine.run(budget);
+    }
+    std::uint32_t r(int i) const { return machine.registers().r[i]; }
+    double f(int i) const { return machine.registers().f[i]; }
+    bool zf() const { return machine.registers().zf; }
+    bool cf() const { return machine.registers().cf; }
+};
+
+class RecordingBus : public CommandSink {
+public:
+    bool offer(std::uint32_t code, double value) override {
+        if (full) return false;
+        codes.push_back(code);
+        values.push_back(value);
+        return true;
+    }
+    bool full = false;
+    std::vector<std::uint32_t> codes;
+    std::vector<double> values;
+};
+
+} // namespace
+
+class TestMachine : public QObject {
+    Q_OBJECT
+private slots:
+    void resetStateIsAllZero() {
+        Machine m;
+        QCOMPARE(m.registers(), Registers{});
+        QCOMPARE(m.state(), MachineState::Ready);
+        for (auto b : m.memory())
+            QCOMPARE(b, std::uint8_t{0});
+        QCOMPARE(m.memory().size(), std::size_t{65536});
+    }
+    void tableSizesMatchSpec() {
+        // Bytes after the opcode, SPEC §2.2.
+        QCOMPARE(instructionByMnemonic("mov")->operandBytes(), 2);
+        QCOMPARE(instructionByMnemonic("set")->operandBytes(), 5);
+        QCOMPARE(instructionByMnemonic("fset")->operandBytes(), 9);
+        QCOMPARE(instructionByMnemonic("vnot")->operandBytes(), 1);
+        QCOMPARE(instructionByMnemonic("jz")->operandBytes(), 4);
+        QCOMPARE(instructionByMnemonic("jmpr")->operandBytes(), 1);
+        QCOMPARE(instructionByMnemonic("halt")->operandBytes(), 0);
+        QCOMPARE(instructionByMnemonic("cmd")->operandBytes(), 2);
+        QCOMPARE(int(instructionByMnemonic("cmd")->opcode), 0x25);
+        QCOMPARE(instructionByOpcode(0x02), nullptr);
+    }
+    void movCopiesRegister() {
+        Run t("set r2, 77\nmov r1, r2\nhalt");
+        QCOMPARE(t.r(1), 77u);
+    }
+    void fmovCopiesFloatRegister() {
+        Run t("fset f2, 2.5\nfmov f1, f2\nhalt");
+        QCOMPARE(t.f(1), 2.5);
+    }
+    void setNegativeIsTwosComplement() {
+        Run t("set r0, -1\nset r1, 0x7fffffff\nhalt");
+        QCOMPARE(t.r(0), 0xFFFFFFFFu);
+        QCOMPARE(t.r(1), 0x7FFFFFFFu);
+    }
+    void setLabelGivesItsAddress() {
+        Run t("set r0, data\nhalt\ndata: dw 5");
+        QCOMPARE(t.r(0), 7u); // set is 6 bytes, halt 1
+    }
+    void fsetLoadsDouble() {
+        Run t("fset f3, -1.25e3\nhalt");
+        QCOMPARE(t.f(3), -1250.0);
+    }
+    void ldReadsLittleEndianWord() {
+        Run t("set r0, w\nld r1, r0\nhalt\nw: dw 0x11223344");
+        QCOMPARE(t.r(1), 0x11223344u);
+        QCOMPARE(t.machine.memory()[t.r(0)], std::uint8_t{0x44});
+    }
+    void fldReadsDouble() {
+        Run t("set r0, d\nfld f1, r0\nhalt\nd: dd 6.02e23");
+        QCOMPARE(t.f(1), 6.02e23);
+    }
+    void bldZeroExtendsByte() {
+        Run t("set r0, b\nset r1, -1\nbld r1, r0\nhalt\nb: dw 0xF0");
+        QCOMPARE(t.r(1), 0xF0u);
+    }
+    void stWritesWord() {
+        Run t("set r0, 300\nset r1, 0xA1B2C3D4\nst r0, r1\nhalt");
+        QCOMPARE(t.machine.readWord(300), 0xA1B2C3D4u);
+    }
+    void fstWritesDouble() {
+        Run t("set r0, 400\nfset f1, 3.5\nfst r0, f1\nhalt");
+        QCOMPARE(t.machine.readDouble(400), 3.5);
+    }
+    void bstWritesLowByte() {
+        Run t("set r0, 500\nset r1, 0x1234\nbst r0, r1\nhalt");
+        QCOMPARE(t.machine.memory()[500], std::uint8_t{0x34});
+        QCOMPARE(t.machine.memory()[501], std::uint8_t{0});
+    }
+    void addWrapsModulo2To32() {
+        Run t("set r0, -1\nset r1, 2\nadd r0, r1\nhalt");
+        QCOMPARE(t.r(0), 1u);
+    }
+    void subWrapsAtZeroMinusOne() {
+        Run t("set r0, 0\nset r1, 1\nsub r0, r1\nhalt");
+        QCOMPARE(t.r(0), 0xFFFFFFFFu);
+    }
+    void mulWraps() {
+        Run t("set r0, 0x10000\nset r1, 0x10001\nmul r0, r1\nhalt");
+        QCOMPARE(t.r(0), 0x10000u);
+    }
+    void divIsUnsigned() {
+        Run t("set r0, -2\nset r1, 2\ndiv r0, r1\nhalt");
+        QCOMPARE(t.r(0), 0x7FFFFFFFu);
+    }
+    void modIsUnsigned() {
+        Run t("set r0, -1\nset r1, 10\nmod r0, r1\nhalt");
+        QCOMPARE(t.r(0), 0xFFFFFFFFu % 10u);
+    }
+    void floatArithmetic() {
+        Run t("fset f0, 1.5\nfset f1, 2\nfadd f0, f1\nfset f2, 10\nfsub f2, f1\n"
+              "fset f3, 3\nfmul f3, f1\nfset f4, 1\nfdiv f4, f1\nhalt");
+        QCOMPARE(t.f(0), 3.5);
+        QCOMPARE(t.f(2), 8.0);
+        QCOMPARE(t.f(3), 6.0);
+        QCOMPARE(t.f(4), 0.5);
+    }
+    void fdivByZeroGivesInfinityNotFault() {
+        Run t("fset f0, 1\nfset f1, 0\nfdiv f0, f1\nhalt");
+        QCOMPARE(t.result.reason, StopReason::Halted);
+        QVERIFY(std::isinf(t.f(0)) && t.f(0) > 0);
+    }
+    void bitwiseOperations() {
+        Run t("set r0, 0xF0\nset r1, 0x3C\nmov r2, r0\nvor r2, r1\nmov r3, r0\nvand r3, r1\n"
+              "mov r4, r0\nvxor r4, r1\nmov r5, r0\nvnot r5\nhalt");
+        QCOMPARE(t.r(2), 0xFCu);
+        QCOMPARE(t.r(3), 0x30u);
+        QCOMPARE(t.r(4), 0xCCu);
+        QCOMPARE(t.r(5), 0xFFFFFF0Fu);
+    }
+    void shiftsAreLogicalModulo32() {
+        Run t("set r0, -1\nset r1, 36\nvshr r0, r1\nset r2, 1\nset r3, 33\nvshl r2, r3\nhalt");
+        QCOMPARE(t.r(0), 0x0FFFFFFFu); // 36 mod 32 = 4, zeros shifted in
+        QCOMPARE(t.r(2), 2u);
+    }
+    void cmpEqualSetsZeroFlag() {
+        Run t("set r0, 5\nset r1, 5\ncmp r0, r1\nhalt");
+        QVERIFY(t.zf());
+        QVERIFY(!t.cf());
+    }
+    void cmpLessSetsCarryFlag() {
+        Run t("set r0, 4\nset r1, 5\ncmp r0, r1\nhalt");
+        QVERIFY(!t.zf());
+        QVERIFY(t.cf());
+    }
+    void cmpIsSigned() {
+        Run t("set r0, -1\nset r1, 1\ncmp r0, r1\nhalt");
+        QVERIFY(t.cf()); // -1 < 1 although 0xFFFFFFFF > 1 unsigned
+    }
+    void cmpGreaterClearsBothFlags() {
+        Run t("set r0, 9\nset r1, -9\ncmp r0, r1\nhalt");
+        QVERIFY(!t.zf());
+        QVERIFY(!t.cf());
+    }
+    void fcmpOrdersDoubles() {
+        Run t("fset f0, -0.5\nfset f1, 0.25\nfcmp f0, f1\nhalt");
+        QVERIFY(t.cf());
+        QVERIFY(!t.zf());
+    }
+    void fcmpWithNanClearsBothFlags() {
+        Run t("fset f0, 0\nfdiv f0, f0\nfset f1, 1\ncmp r0, r1\nfcmp f0, f1\nhalt");
+        QVERIFY(std::isnan(t.f(0)));
+        QVERIFY(!t.zf());
+        QVERIFY(!t.cf());
+    }
+    void conditionalJumpsFollowFlags_data() {
+        QTest::addColumn<QString>("jump");
+        QTest::addColumn<int>("a");
+        QTest::addColumn<int>("b");
+        QTest::addColumn<bool>("taken");
+        const struct {
+            const char* j;
+            int a, b;
+            bool taken;
+        } cases[] = {
+            {"jz", 3, 3, true},  {"jz", 3, 4, false}, {"jnz", 3, 4, true},  {"jnz", 3, 3, false},
+            {"jc", -2, 1, true}, {"jc", 1, 1, false}, {"jnc", 1, 1, true},  {"jnc", 0, 1, false},
+            {"jbe", 1, 1, true}, {"jbe", 0, 1, true}, {"jbe", 2, 1, false}, {"ja", 2, 1, true},
+            {"ja", 1, 1, false}, {"ja", 0, 1, false},
+        };
+        for (const auto& c : cases)
+            QTest::addRow("%s %d,%d", c.j, c.a, c.b) << c.j << c.a << c.b << c.taken;
+    }
+    void conditionalJumpsFollowFlags() {
+        QFETCH(QString, jump);
+        QFETCH(int, a);
+        QFETCH(int, b);
+        QFETCH(bool, taken);
+        const QByteArray src =
+            QStringLiteral("set r0, %1\nset r1, %2\ncmp r0, r1\n%3 yes\nset r5, 1\n"
+                           "halt\nyes: set r5, 2\nhalt")
+                .arg(a)
+                .arg(b)
+                .arg(jump)
+                .toUtf8();
+        Run t(src.constData());
+        QCOMPARE(t.r(5), taken ? 2u : 1u);
+    }
+    void conditionalJumpsAfterFcmp() {
+        Run t("fset f0, 2\nfset f1, 1\nfcmp f0, f1\nja yes\nhalt\nyes: set r5, 9\nhalt");
+        QCOMPARE(t.r(5), 9u);
+    }
+    void jaIsNotTheSeedsCarryTest() {
+        // The seed's ja tested CF; ours is "greater than": equal values must not jump.
+        Run t(
+            "set r0, 7\nset r1, 7\ncmp r0, r1\nja wrong\nset r5, 1\nhalt\nwrong: set r5, 2\nhalt");
+        QCOMPARE(t.r(5), 1u);
+    }
+    void jmpAndJmpr() {
+        Run t("jmp over\nhalt\nover: set r1, target\njmpr r1\nset r2, 1\nhalt\ntarget: set r2, "
+              "5\nhalt");
+        QCOMPARE(t.r(2), 5u);
+    }
+    void haltStaysOnHaltAndCounts() {
+        Run t("set r0, 1\nhalt\nset r0, 2");
+        QCOMPARE(t.result.reason, StopReason::Halted);
+        QCOMPARE(t.result.executed, std::uint64_t{2});
+        QCOMPARE(t.machine.registers().pc, 6u);
+        QCOMPARE(t.r(0), 1u);
+        QCOMPARE(t.machine.run(10).reason, StopReason::Halted);
+        QCOMPARE(t.machine.instructionCount(), std::uint64_t{2});
+    }
+    void cmdGoesToTheSink() {
+        Program p = assembleOrFail("set r1, CMD_THRUST\nfset f0, 0.25\ncmd r1, f0\nhalt");
+        Machine m;
+        RecordingBus bus;
+        m.setCommandSink(&bus);
+        m.load(p.image);
+        QCOMPARE(m.run(100).reason, StopReason::Halted);
+        QCOMPARE(bus.codes, std::vector<std::uint32_t>{1});
+        QCOMPARE(bus.values, std::vector<double>{0.25});
+    }
+    void fullBusStallsWithoutLoss() {
+        Program p = assembleOrFail("set r1, 7\nfset f0, 1\ncmd r1, f0\nhalt");
+        Machine m;
+        RecordingBus bus;
+        bus.full = true;
+        m.setCommandSink(&bus);
+        m.load(p.image);
+        const RunResult stalled = m.run(100);
+        QCOMPARE(stalled.reason, StopReason::CommandBusFull);
+        QCOMPARE(stalled.executed, std::uint64_t{2});
+        QCOMPARE(m.registers().pc, 15u); // still on the cmd
+        QCOMPARE(m.run(100).reason, StopReason::CommandBusFull);
+        bus.full = false;
+        QCOMPARE(m.run(100).reason, StopReason::Halted);
+        QCOMPARE(bus.codes.size(), std::size_t{1});
+    }
+    void budgetStopsExactly() {
+        Run t("loop: add r0, r1\njmp loop", 1001);
+        QCOMPARE(t.result.reason, StopReason::Budget);
+        QCOMPARE(t.result.executed, std::uint64_t{1001});
+        QCOMPARE(t.machine.instructionCount(), std::uint64_t{1001});
+    }
+    void fusedCompareAndJumpCountsTwoInstructions() {
+        // cmp+jc run as one dispatch but count and step as two instructions.
+        Program p = assembleOrFail("set r3, 10\nloop: add r1, r2\ncmp r1, r3\njc loop\nhalt");
+        Machine a, b;
+        a.load(p.image);
+        b.load(p.image);
+        a.run(1'000'000);
+        std::uint64_t steps = 0;
+        while (b.step().reason == StopReason::Budget)
+            ++steps;
+        QCOMPARE(b.registers(), a.registers());
+        QCOMPARE(b.instructionCount(), a.instructionCount());
+        QCOMPARE(steps + 1, a.instructionCount());
+    }
+    void slicedRunsEqualOneRun() {
+        Program p = assembleOrFail("set r2, 3\nset r3, 100000\nloop: add r0, r2\nadd r1, r2\n"
+                                   "cmp r1, r3\njc loop\nhalt");
+        Machine whole, sliced;
+        whole.load(p.image);
+        sliced.load(p.image);
+        whole.run(10'000'000);
+        while (sliced.run(7).reason == StopReason::Budget) {
+        }
+        QCOMPARE(sliced.registers(), whole.registers());
+        QCOMPARE(sliced.instructionCount(), whole.instructionCount());
+    }
+    void breakpointStopsBeforeInstruction() {
+        Program p = assembleOrFail("set r0, 1\ntarget: set r0, 2\nhalt");
+        Machine m;
+        m.load(p.image);
+        m.setBreakpoint(6);
+        RunResult r = m.run(100);
+        QCOMPARE(r.reason, StopReason::Breakpoint);
+        QCOMPARE(m.registers().pc, 6u);
+        QCOMPARE(m.registers().r[0], 1u);
+        r = m.run(100); // continue steps over it
+        QCOMPARE(r.reason, StopReason::Halted);
+        QCOMPARE(m.registers().r[0], 2u);
+    }
+    void breakpointOnFusedJumpStillHits() {
+        Program p = assembleOrFail("set r3, 5\nloop: add r1, r2\ncmp r1, r3\njc loop\nhalt");
+        Machine m;
+        m.load(p.image);
+        m.run(6); // decodes and fuses cmp+jc
+        const std::uint32_t jcAddress = *p.addressOfLine(4);
+        m.setBreakpoint(jcAddress);
+        QCOMPARE(m.run(100).reason, StopReason::Breakpoint);
+        QCOMPARE(m.registers().pc, jcAddress);
+        m.setBreakpoint(jcAddress, false);
+        QCOMPARE(m.run(1000).reason, StopReason::Halted);
+    }
+    void watchpointStopsAfterStore() {
+        Program p = assembleOrFail("set r0, 1000\nset r1, 5\nst r0, r1\nset r2, 1\nhalt");
+        Machine m;
+        m.load(p.image);
+        m.addWatchpoint({1002, 1003});
+        const RunResult r = m.run(100);
+        QCOMPARE(r.reason, StopReason::Watchpoint);
+        QCOMPARE(r.watchAddress, 1000u);
+        QCOMPARE(m.readWord(1000), 5u);
+        QCOMPARE(m.registers().r[2], 0u);
+        QCOMPARE(m.run(100).reason, StopReason::Halted);
+    }
+    void selfModifyingCodeIsSeen() {
+        // The loop's first instruction runs once as `set r5, 1`, is then rewritten to
+        // `set r5, 9` by the program, and must run as such on the second pass.
+        Program q = assembleOrFail("loop: set r5, 1\nset r0, 2\nset r2, 9\nbst r0, r2\n"
+                                   "add r6, r7\nset r7, 1\ncmp r6, r7\njc loop\nhalt");
+        Machine m;
+        m.load(q.image);
+        m.run(1000);
+        QCOMPARE(m.registers().r[5], 9u);
+    }
+    void telemetryIsReadableByTheProgram() {
+        Program p = assembleOrFail("set r0, TM_ALTITUDE\nfld f0, r0\nhalt");
+        Machine m;
+        m.load(p.image);
+        m.writeTelemetryDouble(static_cast<std::uint32_t>(TelemetryAddress::TM_ALTITUDE), 123.5);
+        m.run(10);
+        QCOMPARE(m.registers().f[0], 123.5);
+    }
+    void snapshotRestoreIsExact() {
+        Program p = assembleOrFail("loop: add r0, r1\nset r1, 3\nfset f1, 0.1\nfadd f0, f1\n"
+                                   "set r2, 600\nst r2, r0\njmp loop");
+        Machine m;
+        m.load(p.image);
+        m.run(500);
+        const MachineSnapshot s = m.snapshot();
+        m.run(777);
+        const Registers later = m.registers();
+        const auto laterCount = m.instructionCount();
+        m.restore(s);
+        QCOMPARE(m.registers(), s.registers);
+        m.run(777);
+        QCOMPARE(m.registers(), later);
+        QCOMPARE(m.instructionCount(), laterCount);
+        Machine copy(m);
+        QCOMPARE(copy.registers(), m.registers());
+        QVERIFY(std::equal(copy.memory().begin(), copy.memory().end(), m.memory().begin()));
+    }
+
+    // Faults: kind, PC, the source line, the offending value.
+    void faultMemoryOutOfRange() {
+        Run t("set r0, 65533\nld r1, r0\nhalt");
+        QCOMPARE(t.result.reason, StopReason::Fault);
+        QCOMPARE(t.machine.fault().kind, FaultKind::MemoryOutOfRange);
+        QCOMPARE(t.machine.fault().pc, 6u);
+        QCOMPARE(t.machine.fault().value, 65533u);
+        QCOMPARE(locateFault(t.machine.fault(), &t.program).line, 2);
+        QCOMPARE(t.machine.instructionCount(), std::uint64_t{1});
+    }
+    void faultLastByteIsInRangeForByteLoad() {
+        Run t("set r0, 65535\nbld r1, r0\nhalt");
+        QCOMPARE(t.result.reason, StopReason::Halted);
+    }
+    void faultStoreIntoTelemetry() {
+        Run t("set r0, TM_ALTITUDE\nfset f0, 1\nfst r0, f0\nhalt");
+        QCOMPARE(t.machine.fault().kind, FaultKind::TelemetryWrite);
+        QCOMPARE(t.machine.fault().value, 65440u);
+        QCOMPARE(locateFault(t.machine.fault(), &t.program).line, 3);
+        QCOMPARE(t.machine.state(), MachineState::Faulted);
+    }
+    void faultStoreStraddlingTelemetryBase() {
+        Run t("set r0, 65230\nst r0, r0\nhalt");
+        QCOMPARE(t.machine.fault().kind, FaultKind::TelemetryWrite);
+    }
+    void faultDivisionByZero() {
+        Run t("set r0, 5\ndiv r0, r1\nhalt");
+        QCOMPARE(t.machine.fault().kind, FaultKind::DivisionByZero);
+        QCOMPARE(t.machine.fault().value, 5u);
+        QCOMPARE(locateFault(t.machine.fault(), &t.program).line, 2);
+        Run m("set r0, 5\nmod r0, r1\nhalt");
+        QCOMPARE(m.machine.fault().kind, FaultKind::DivisionByZero);
+    }
+    void faultUnknownOpcodeWhenRunningIntoData() {
+        Run t("set r0, 1\ndw 0xFF");
+        QCOMPARE(t.machine.fault().kind, FaultKind::UnknownOpcode);
+        QCOMPARE(t.machine.fault().pc, 6u);
+        QCOMPARE(t.machine.fault().value, 0xFFu);
+        QCOMPARE(locateFault(t.machine.fault(), &t.program).line, 2);
+    }
+    void faultBadRegisterByte() {
+        const std::uint8_t image[] = {0x00, 0x01, 0x10}; // mov r1, <16>
+        Machine m;
+        m.load(image);
+        QCOMPARE(m.run(10).reason, StopReason::Fault);
+        QCOMPARE(m.fault().kind, FaultKind::BadRegister);
+        QCOMPARE(m.fault().value, 16u);
+    }
+    void faultPcOutOfRangeByJump() {
+        Run t("set r0, 70000\njmpr r0");
+        QCOMPARE(t.machine.fault().kind, FaultKind::PcOutOfRange);
+        QCOMPARE(t.machine.fault().value, 70000u);
+        QCOMPARE(t.machine.fault().pc, 6u);
+        Run j("jmp 65536");
+        QCOMPARE(j.machine.fault().kind, FaultKind::PcOutOfRange);
+    }
+    void faultPcOutOfRangeWhenInstructionCrossesEnd() {
+        std::vector<std::uint8_t> image(65536, 0);
+        image[65534] = 0x03; // set needs 6 bytes; only 2 remain
+        Machine m;
+        m.load(image);
+        m.setRegisters([] {
+            Registers r;
+            r.pc = 65534;
+            return r;
+        }());
+        QCOMPARE(m.run(10).reason, StopReason::Fault);
+        QCOMPARE(m.fault().kind, FaultKind::PcOutOfRange);
+    }
+    void faultReportNamesLineAndText() {
+        Run t("set r0, 5\n  div r0, r1   ; boom\nhalt");
+        const std::string report = formatFault("prog.asm", t.machine.fault(), &t.program);
+        QVERIFY2(report.find("prog.asm:2:") == 0, report.c_str());
+        QVERIFY(report.find("division-by-zero") != std::string::npos);
+        QVERIFY(report.find("0x0006") != std::string::npos);
+        QVERIFY(report.find("div r0, r1") != std::string::npos);
+    }
+    void faultNeverEscapesAfterwards() {
+        Run t("div r0, r1");
+        QCOMPARE(t.machine.run(100).reason, StopReason::Fault);
+        QCOMPARE(t.machine.run(100).executed, std::uint64_t{0});
+    }
+};
+
+QTEST_GUILESS_MAIN(TestMachine)
+#include "test_machine.moc"

@@ -1,0 +1,11 @@
+# The flight computer: standard C++ only (SPEC §1). No Qt, Bullet or GLM here.
+add_library(ofs_vm STATIC
+  isa.cpp
+  memory_map.cpp
+  machine.cpp
+  fault_report.cpp
+  assembler.cpp
+  disassembler.cpp
+)
+target_include_directories(ofs_vm PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(ofs_vm PUBLIC cxx_std_20)

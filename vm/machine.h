@@ -1,0 +1,152 @@
+// The flight computer: registers, 64 KiB of memory and the interpreter (SPEC §2.1, §2.2, §2.4).
+//
+// The machine knows nothing of rockets. The engine connects its command bus through a
+// CommandSink and writes telemetry through writeTelemetryDouble(); the debugger drives it with
+// run()/step(), breakpoints and watchpoints, and saves it with snapshot()/restore().
+#pragma once
+
+#include "vm/memory_map.h"
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace ofs::vm {
+
+enum class FaultKind : std::uint8_t {
+    None,
+    MemoryOutOfRange, // address + size > 65,536
+    TelemetryWrite,   // store into the read-only telemetry block
+    DivisionByZero,   // integer div or mod by zero
+    UnknownOpcode,    // e.g. PC ran into data
+    BadRegister,      // an operand byte that names no register (> 15)
+    PcOutOfRange,     // the instruction does not fit before the end of memory
+};
+
+std::string_view faultKindName(FaultKind kind); // stable identifiers: "memory-out-of-range", …
+
+struct Fault {
+    FaultKind kind = FaultKind::None;
+    std::uint32_t pc = 0;    // address of the faulting instruction
+    std::uint32_t value = 0; // the offending value: address, opcode byte, register byte
+    [[nodiscard]] std::string message() const; // without source information
+};
+
+enum class MachineState : std::uint8_t { Ready, Halted, Faulted };
+
+enum class StopReason : std::uint8_t {
+    Budget,        // ran the requested number of instructions
+    Halted,        // executed halt (or was already halted)
+    Fault,         // see Machine::fault()
+    Breakpoint,    // PC reached a breakpoint (the instruction there has not run)
+    Watchpoint,    // a store touched a watched range (the store has run)
+    CommandBusFull // a cmd found the bus full; PC stays on the cmd, nothing executed
+};
+
+std::string_view stopReasonName(StopReason reason);
+
+struct RunResult {
+    StopReason reason = StopReason::Budget;
+    std::uint64_t executed = 0;     // instructions executed by this call
+    std::uint32_t watchAddress = 0; // first written address, for StopReason::Watchpoint
+};
+
+// Receives each `cmd`. Returns false when the bus is full: the VM stalls on the cmd and retries
+// it on the next run() (back-pressure, no loss).
+class CommandSink {
+public:
+    virtual ~CommandSink() = default;
+    virtual bool offer(std::uint32_t code, double value) = 0;
+};
+
+struct Registers {
+    std::array<std::uint32_t, 16> r{};
+    std::array<double, 16> f{};
+    bool zf = false;
+    bool cf = false;
+    std::uint32_t pc = 0;
+    bool operator==(const Registers&) const = default;
+};
+
+// The whole architectural state, for time travel and forks.
+struct MachineSnapshot {
+    Registers registers;
+    MachineState state = MachineState::Ready;
+    Fault fault;
+    std::uint64_t instructionCount = 0;
+    std::vector<std::uint8_t> memory; // kMemorySize bytes
+};
+
+struct WatchRange {
+    std::uint32_t begin = 0; // first byte
+    std::uint32_t end = 0;   // one past the last byte
+};
+
+class Machine {
+public:
+    Machine();
+    ~Machine();
+    Machine(const Machine& other);
+    Machine& operator=(const Machine& other);
+
+    // Reset registers, flags, memory and counters to zero, then copy `image` to address 0.
+    void load(std::span<const std::uint8_t> image);
+    void reset();
+
+    // Run at most `budget` instructions. A breakpoint at the PC where the call starts is
+    // stepped over (so continue works); any other breakpoint stops before its instruction.
+    RunResult run(std::uint64_t budget);
+    RunResult step() { return run(1); }
+
+    void setCommandSink(CommandSink* sink) { sink_ = sink; }
+
+    // Breakpoints by address; watchpoints on written byte ranges.
+    void setBreakpoint(std::uint32_t address, bool enabled = true);
+    [[nodiscard]] bool hasBreakpoint(std::uint32_t address) const;
+    void clearBreakpoints();
+    void addWatchpoint(WatchRange range);
+    void clearWatchpoints();
+
+    // State access. Setters invalidate what they must; the interpreter sees them at once.
+    [[nodiscard]] const Registers& registers() const { return regs_; }
+    void setRegisters(const Registers& regs) { regs_ = regs; }
+    [[nodiscard]] MachineState state() const { return state_; }
+    [[nodiscard]] const Fault& fault() const { return fault_; }
+    [[nodiscard]] std::uint64_t instructionCount() const { return instructionCount_; }
+    [[nodiscard]] std::span<const std::uint8_t> memory() const { return memory_; }
+    // Host-side writes: not subject to the telemetry read-only rule (the bus uses them).
+    void writeBytes(std::uint32_t address, std::span<const std::uint8_t> bytes);
+    void writeTelemetryDouble(std::uint32_t address, double value);
+    [[nodiscard]] double readDouble(std::uint32_t address) const;
+    [[nodiscard]] std::uint32_t readWord(std::uint32_t address) const;
+
+    [[nodiscard]] MachineSnapshot snapshot() const;
+    void restore(const MachineSnapshot& snapshot);
+
+private:
+    struct Decoded;
+    RunResult execute(std::uint64_t budget);
+    bool decodeAt(std::uint32_t pc);
+    std::uint8_t fusedOpcode(std::uint32_t pc, Decoded& d) const;
+    void invalidate(std::uint32_t address, std::uint32_t size);
+    void invalidateAll();
+    bool watched(std::uint32_t address, std::uint32_t size) const;
+
+    Registers regs_;
+    MachineState state_ = MachineState::Ready;
+    Fault fault_;
+    std::uint64_t instructionCount_ = 0;
+    std::array<std::uint8_t, kMemorySize> memory_{};
+    // Decode cache: one entry per address, filled lazily, invalidated by stores (self-modifying
+    // code keeps working) so the hot loop never decodes the same instruction twice.
+    std::unique_ptr<Decoded[]> decoded_;
+    std::vector<std::uint64_t> breakpoints_; // bitmap, kMemorySize bits
+    std::vector<WatchRange> watchpoints_;
+    CommandSink* sink_ = nullptr;
+    bool telemetryDecoded_ = false; // code was decoded inside the telemetry block
+};
+
+} // namespace ofs::vm

@@ -1,0 +1,84 @@
+// The flight computer's memory map and the names the assembly language predefines for it:
+// telemetry addresses (SPEC §3.1) and command codes (SPEC §3.2). The engine's bus writes the
+// telemetry block through these constants; the assembler, the IDE and docs/isa.md read the tables.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+namespace ofs::vm {
+
+inline constexpr std::uint32_t kMemorySize = 65536;
+inline constexpr std::uint32_t kTelemetryBase = 65232; // first byte of the read-only block
+inline constexpr std::uint32_t kTelemetryEnd = kMemorySize;
+
+// X(NAME, address, unit, description)
+#define OFS_TELEMETRY_TABLE(X)                                                                     \
+    X(TM_TIMESTAMP, 65432, "ms", "simulated milliseconds since the start")                         \
+    X(TM_ALTITUDE, 65440, "km", "altitude above the planet's mean surface")                        \
+    X(TM_THRUST, 65448, "MN", "current thrust magnitude")                                          \
+    X(TM_MASS, 65456, "t", "total mass")                                                           \
+    X(TM_POS_X, 65464, "km", "position X, planet-centred inertial frame")                          \
+    X(TM_POS_Y, 65472, "km", "position Y (towards the north pole)")                                \
+    X(TM_POS_Z, 65480, "km", "position Z")                                                         \
+    X(TM_VEL_X, 65488, "km/s", "velocity X, same frame")                                           \
+    X(TM_VEL_Y, 65496, "km/s", "velocity Y")                                                       \
+    X(TM_VEL_Z, 65504, "km/s", "velocity Z")                                                       \
+    X(TM_ROT_X, 65512, "deg", "accumulated rotation commanded about X")                            \
+    X(TM_ROT_Y, 65520, "deg", "accumulated rotation commanded about Y")                            \
+    X(TM_ROT_Z, 65528, "deg", "accumulated rotation commanded about Z")                            \
+    X(TM_SPEED, 65424, "km/s", "speed")                                                            \
+    X(TM_VSPEED, 65416, "km/s", "radial speed, positive = climbing")                               \
+    X(TM_APOGEE, 65408, "km", "apoapsis altitude of the osculating orbit (1e9 when unbound)")      \
+    X(TM_PERIGEE, 65400, "km", "periapsis altitude of the osculating orbit")                       \
+    X(TM_ECC, 65392, "", "eccentricity")                                                           \
+    X(TM_INCL, 65384, "deg", "inclination")                                                        \
+    X(TM_SMA, 65376, "km", "semi-major axis (negative when hyperbolic)")                           \
+    X(TM_PERIOD, 65368, "s", "orbital period (0 when unbound)")                                    \
+    X(TM_PROPELLANT, 65360, "t", "propellant mass")                                                \
+    X(TM_QBAR, 65352, "kPa", "dynamic pressure")                                                   \
+    X(TM_DIR_X, 65344, "", "thrust axis unit vector X")                                            \
+    X(TM_DIR_Y, 65336, "", "thrust axis unit vector Y")                                            \
+    X(TM_DIR_Z, 65328, "", "thrust axis unit vector Z")                                            \
+    X(TM_MACH, 65320, "", "Mach number")                                                           \
+    X(TM_ACCEL, 65312, "m/s^2", "magnitude of non-gravitational acceleration")
+
+enum class TelemetryAddress : std::uint32_t {
+#define OFS_TM_ENUM(name, address, unit, desc) name = address,
+    OFS_TELEMETRY_TABLE(OFS_TM_ENUM)
+#undef OFS_TM_ENUM
+};
+
+// X(NAME, code, description)
+#define OFS_COMMAND_TABLE(X)                                                                       \
+    X(CMD_THRUST, 1, "set thrust magnitude to V MN, clamped to [0, maximum]; 0 shuts down")        \
+    X(CMD_ROT_X, 2, "rotate the rocket about the inertial X axis by V degrees")                    \
+    X(CMD_ROT_Y, 3, "rotate the rocket about the inertial Y axis by V degrees")                    \
+    X(CMD_ROT_Z, 4, "rotate the rocket about the inertial Z axis by V degrees")                    \
+    X(CMD_GYRO_X, 5, "gyroscope: rotate about X by V degrees (same as CMD_ROT_X)")                 \
+    X(CMD_GYRO_Y, 6, "gyroscope: rotate about Y by V degrees (same as CMD_ROT_Y)")                 \
+    X(CMD_GYRO_Z, 7, "gyroscope: rotate about Z by V degrees (same as CMD_ROT_Z)")
+
+enum class CommandCode : std::uint32_t {
+#define OFS_CMD_ENUM(name, code, desc) name = code,
+    OFS_COMMAND_TABLE(OFS_CMD_ENUM)
+#undef OFS_CMD_ENUM
+};
+
+struct PredefinedName {
+    enum class Kind { Telemetry, Command };
+    Kind kind;
+    std::string_view name;
+    std::uint32_t value;   // address for telemetry, code for commands
+    std::string_view unit; // telemetry only
+    std::string_view description;
+};
+
+// Every predefined name, telemetry first (in address order as listed above), then commands.
+std::span<const PredefinedName> predefinedNames();
+const PredefinedName* findPredefinedName(std::string_view name);
+// The telemetry entry whose 8-byte slot contains `address`, or nullptr.
+const PredefinedName* telemetryAt(std::uint32_t address);
+
+} // namespace ofs::vm
