@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 
 // The interpreter uses GCC/Clang labels-as-values (computed goto), a documented extension.
 #pragma GCC diagnostic ignored "-Wpedantic"
@@ -314,6 +315,8 @@ RunResult Machine::run(std::uint64_t budget) {
     if (state_ == MachineState::Halted) return {StopReason::Halted, 0};
     if (state_ == MachineState::Faulted) return {StopReason::Fault, 0};
     if (budget == 0) return {StopReason::Budget, 0};
+    // The hot loop counts down in a signed register; 2^63 instructions is centuries anyway.
+    budget = std::min<std::uint64_t>(budget, std::numeric_limits<std::int64_t>::max());
     RunResult result = execute(budget);
     instructionCount_ += result.executed;
     return result;
@@ -332,7 +335,8 @@ RunResult Machine::execute(const std::uint64_t budget) {
     std::uint8_t* const mem = memory_.data();
     Decoded* const code = decoded_.get();
     const std::uint32_t startPc = pc;
-    std::uint64_t remaining = budget;
+    // Signed, so one decrement-and-branch per instruction does the budget check.
+    std::int64_t remaining = static_cast<std::int64_t>(budget);
     const Decoded* ins = nullptr;
     RunResult result;
 
@@ -351,8 +355,7 @@ RunResult Machine::execute(const std::uint64_t budget) {
 
 #define OFS_DISPATCH()                                                                             \
     do {                                                                                           \
-        if (remaining == 0) goto stop_budget;                                                      \
-        --remaining;                                                                               \
+        if (--remaining < 0) goto stop_budget;                                                     \
         ins = &code[pc];                                                                           \
         goto* kTargets[ins->op];                                                                   \
     } while (0)
@@ -567,7 +570,7 @@ op_undecoded:
     OFS_DISPATCH();
 op_break:
     // The breakpoint where this run started is stepped over, so Continue makes progress.
-    if (pc == startPc && remaining + 1 == budget) goto* kTargets[ins->realOp];
+    if (pc == startPc && static_cast<std::uint64_t>(remaining) + 1 == budget) goto* kTargets[ins->realOp];
     ++remaining;
     result.reason = StopReason::Breakpoint;
     goto stop;
@@ -575,9 +578,10 @@ op_invalid:
     OFS_FAULT(FaultKind::UnknownOpcode, mem[pc]);
 
 stop_budget:
+    remaining = 0; // the failed check decremented past zero
     result.reason = StopReason::Budget;
 stop:
-    result.executed = budget - remaining;
+    result.executed = budget - static_cast<std::uint64_t>(remaining);
     std::copy(r, r + 16, regs_.r.begin());
     std::copy(f, f + 16, regs_.f.begin());
     regs_.zf = zf;
