@@ -5,6 +5,7 @@ add_library(ofs_vm STATIC
   machine.cpp
   fault_report.cpp
   assembler.cpp
+  assembler_text.cpp
   disassembler.cpp
 )
 target_include_directories(ofs_vm PUBLIC ${PROJECT_SOURCE_DIR})

@@ -116,7 +116,7 @@ inline constexpr InstructionInfo kInstructions[] = {
 #undef OFS_OPCODE_INFO
 };
 
-inline constexpr int kMaxInstructionSize = 9;
+inline constexpr int kMaxInstructionSize = 10; // fset: opcode, register, 8-byte double
 
 // All instructions, in opcode order.
 std::span<const InstructionInfo> instructions();

@@ -164,7 +164,7 @@ void Machine::invalidateAll() {
 }
 
 // An instruction is at most kMaxInstructionSize bytes, so a write to [address, address+size)
-// can change the decoding of instructions starting up to 8 bytes earlier.
+// can change the decoding of instructions starting up to kMaxInstructionSize - 1 bytes earlier.
 void Machine::invalidate(std::uint32_t address, std::uint32_t size) {
     const std::uint32_t first =
         address >= kMaxInstructionSize - 1 ? address - (kMaxInstructionSize - 1) : 0;
@@ -283,7 +283,7 @@ bool Machine::decodeAt(std::uint32_t pc) {
             break;
         }
     }
-    d.op = hasBreakpoint(pc) ? kBreak : fusedOpcode(pc, d);
+    d.op = hasBreakpoint(pc) ? kBreak : fusedOpcode(d);
     decoded_[pc] = d;
     if (d.next > kTelemetryBase) telemetryDecoded_ = true;
     return true;
@@ -292,7 +292,7 @@ bool Machine::decodeAt(std::uint32_t pc) {
 // For a cmp/fcmp followed by a conditional jump that has no breakpoint of its own, the fused
 // dispatch value, with the jump's target in d.imm; otherwise the plain opcode. A store into
 // the jump's bytes invalidates this entry too (they lie within kMaxInstructionSize of pc).
-std::uint8_t Machine::fusedOpcode(std::uint32_t pc, Decoded& d) const {
+std::uint8_t Machine::fusedOpcode(Decoded& d) const {
     const std::uint8_t opcode = d.realOp;
     if (opcode != static_cast<std::uint8_t>(Opcode::Cmp) &&
         opcode != static_cast<std::uint8_t>(Opcode::Fcmp))
@@ -570,7 +570,8 @@ op_undecoded:
     OFS_DISPATCH();
 op_break:
     // The breakpoint where this run started is stepped over, so Continue makes progress.
-    if (pc == startPc && static_cast<std::uint64_t>(remaining) + 1 == budget) goto* kTargets[ins->realOp];
+    if (pc == startPc && static_cast<std::uint64_t>(remaining) + 1 == budget)
+        goto* kTargets[ins->realOp];
     ++remaining;
     result.reason = StopReason::Breakpoint;
     goto stop;

@@ -277,7 +277,7 @@ private slots:
         const RunResult stalled = m.run(100);
         QCOMPARE(stalled.reason, StopReason::CommandBusFull);
         QCOMPARE(stalled.executed, std::uint64_t{2});
-        QCOMPARE(m.registers().pc, 15u); // still on the cmd
+        QCOMPARE(m.registers().pc, 16u); // still on the cmd (set is 6 bytes, fset 10)
         QCOMPARE(m.run(100).reason, StopReason::CommandBusFull);
         bus.full = false;
         QCOMPARE(m.run(100).reason, StopReason::Halted);
@@ -291,7 +291,8 @@ private slots:
     }
     void fusedCompareAndJumpCountsTwoInstructions() {
         // cmp+jc run as one dispatch but count and step as two instructions.
-        Program p = assembleOrFail("set r3, 10\nloop: add r1, r2\ncmp r1, r3\njc loop\nhalt");
+        Program p =
+            assembleOrFail("set r2, 1\nset r3, 10\nloop: add r1, r2\ncmp r1, r3\njc loop\nhalt");
         Machine a, b;
         a.load(p.image);
         b.load(p.image);
@@ -329,11 +330,12 @@ private slots:
         QCOMPARE(m.registers().r[0], 2u);
     }
     void breakpointOnFusedJumpStillHits() {
-        Program p = assembleOrFail("set r3, 5\nloop: add r1, r2\ncmp r1, r3\njc loop\nhalt");
+        Program p =
+            assembleOrFail("set r2, 1\nset r3, 5\nloop: add r1, r2\ncmp r1, r3\njc loop\nhalt");
         Machine m;
         m.load(p.image);
-        m.run(6); // decodes and fuses cmp+jc
-        const std::uint32_t jcAddress = *p.addressOfLine(4);
+        m.run(7); // decodes and fuses cmp+jc
+        const std::uint32_t jcAddress = *p.addressOfLine(5);
         m.setBreakpoint(jcAddress);
         QCOMPARE(m.run(100).reason, StopReason::Breakpoint);
         QCOMPARE(m.registers().pc, jcAddress);
@@ -361,6 +363,16 @@ private slots:
         m.load(q.image);
         m.run(1000);
         QCOMPARE(m.registers().r[5], 9u);
+    }
+    void storeIntoLastByteOfDecodedFsetIsSeen() {
+        // fset is the longest instruction (10 bytes); its last byte is the double's top byte.
+        // 1.0 = 0x3FF0000000000000; writing 0x40 there gives 0x40F0000000000000 = 65536.0.
+        Program q = assembleOrFail("loop: fset f0, 1.0\nset r0, 9\nset r1, 0x40\nbst r0, r1\n"
+                                   "add r6, r7\nset r7, 1\ncmp r6, r7\njc loop\nhalt");
+        Machine m;
+        m.load(q.image);
+        m.run(1000);
+        QCOMPARE(m.registers().f[0], 65536.0);
     }
     void telemetryIsReadableByTheProgram() {
         Program p = assembleOrFail("set r0, TM_ALTITUDE\nfld f0, r0\nhalt");
