@@ -1,0 +1,130 @@
+// Engine speed (SPEC §4.3, issue targets):
+//  - one full tick (telemetry, a 400-instruction VM slice at 100 kHz, bus, Bullet substep,
+//    recorder) against one bare Bullet substep for the same body: target <= 2x;
+//  - orbital.asm headless, simulated seconds per wall second: target >= 2,000x (an hour < 2 s).
+// Memory is measured on the real CLI: /usr/bin/time -v ofs-cli run programs/orbital.asm
+// --t-max 10800 (see engine/README.md).
+//
+// The bare substep uses Bullet directly: it is the baseline the engine's tick is compared with.
+#include "engine/flight.h"
+#include "engine/physics_world.h"
+#include "engine/scenario.h"
+#include "engine/simulation.h"
+#include "vm/assembler.h"
+
+#include <benchmark/benchmark.h>
+#include <btBulletDynamicsCommon.h>
+
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+namespace {
+
+using namespace ofs;
+
+std::filesystem::path presetDir() {
+    return std::filesystem::path(OFS_SOURCE_DIR) / "resources" / "scenarios";
+}
+
+std::shared_ptr<const vm::Program> assembleFile(const char* relative) {
+    std::ifstream in(std::filesystem::path(OFS_SOURCE_DIR) / relative);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return std::make_shared<vm::Program>(vm::assemble(text.str()));
+}
+
+// One body in a btDiscreteDynamicsWorld, a force applied in the pre-tick callback, one 4 ms
+// substep a call: what Bullet itself costs.
+void BM_BareBulletSubstep(benchmark::State& state) {
+    btDefaultCollisionConfiguration configuration;
+    btCollisionDispatcher dispatcher(&configuration);
+    btDbvtBroadphase broadphase;
+    btSequentialImpulseConstraintSolver solver;
+    btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &configuration);
+    world.setGravity(btVector3(0, 0, 0));
+    btCylinderShape shape(btVector3(0.6, 6.0, 0.6));
+    btRigidBody::btRigidBodyConstructionInfo info(1e4, nullptr, &shape,
+                                                  btVector3(1.2e5, 1.8e3, 1.2e5));
+    btRigidBody body(info);
+    body.setDamping(0, 0);
+    body.setActivationState(DISABLE_DEACTIVATION);
+    world.addRigidBody(&body);
+    body.getWorldTransform().setOrigin(btVector3(6771e3, 0, 0));
+    body.setLinearVelocity(btVector3(0, 0, -7672.6));
+    struct Callback {
+        static void preTick(btDynamicsWorld* w, btScalar) {
+            auto* b = static_cast<btRigidBody*>(w->getWorldUserInfo());
+            w->clearForces();
+            const btVector3 r = b->getWorldTransform().getOrigin();
+            b->applyCentralForce(r * (-3.986004418e14 * 1e4 / (r.length2() * r.length())));
+        }
+    };
+    world.setInternalTickCallback(&Callback::preTick, &body, true);
+    for (auto _ : state)
+        world.stepSimulation(0.004, 1, 0.004);
+    benchmark::DoNotOptimize(body.getWorldTransform().getOrigin().x());
+    world.removeRigidBody(&body);
+}
+BENCHMARK(BM_BareBulletSubstep);
+
+// The engine's wrapper around the same substep (state handed in and read back each step).
+void BM_PhysicsWorldStep(benchmark::State& state) {
+    PhysicsWorld world(0.6, 12.0);
+    BodyState body;
+    body.position_m = {6771e3, 0, 0};
+    body.velocity_mps = {0, 0, -7672.6};
+    for (auto _ : state) {
+        const glm::dvec3 r = body.position_m;
+        const glm::dvec3 force = r * (-3.986004418e14 * 1e4 / (glm::dot(r, r) * glm::length(r)));
+        body = world.step(body, force, 1e4, {1.2e5, 1.8e3, 1.2e5}, 0.004);
+    }
+    benchmark::DoNotOptimize(body.position_m.x);
+}
+BENCHMARK(BM_PhysicsWorldStep);
+
+// A full tick in flight through the air: telemetry written, a VM slice of 400 instructions
+// (a polling loop), the bus, the substep, events, the recorder every 25th tick.
+void BM_FullTick(benchmark::State& state) {
+    const auto program = std::make_shared<vm::Program>(vm::assemble(R"(
+        set r0, TM_ALTITUDE
+        fset f1, 1.0e9
+loop:   fld f0, r0
+        fcmp f0, f1
+        jc loop
+        halt
+)"));
+    Simulation sim(loadPreset("leo-400", presetDir()), program);
+    for (auto _ : state)
+        sim.tick();
+    state.counters["instructions/tick"] = static_cast<double>(sim.machine().instructionCount()) /
+                                          static_cast<double>(sim.tickCount());
+}
+BENCHMARK(BM_FullTick);
+
+// orbital.asm headless to its impact, as `ofs-cli run` flies it: simulated s per wall s.
+void BM_OrbitalFlight(benchmark::State& state) {
+    const auto program = assembleFile("programs/orbital.asm");
+    const Scenario scenario = loadPreset("earth", presetDir());
+    double simulated = 0.0;
+    for (auto _ : state) {
+        Simulation sim(scenario, program);
+        FlightOptions options;
+        options.tMax_s = static_cast<double>(state.range(0));
+        fly(sim, options);
+        simulated += sim.time_s();
+    }
+    state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+    state.counters["simulated_s"] = simulated / static_cast<double>(state.iterations());
+}
+// The first hour (the VM busy guiding the ascent for 234 s of it), then the whole flight.
+BENCHMARK(BM_OrbitalFlight)->Arg(3600)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_OrbitalFlight)
+    ->Arg(30000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
+
+} // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,32 @@
+# The flight engine: physics, the ODDMA bus, the simulation loop, scenarios (SPEC §1, §3-§6).
+# Uses vm/, Bullet (double precision), GLM and nlohmann_json; never Qt.
+find_package(PkgConfig REQUIRED)
+# Bullet's own CMake config for float64 is broken on Debian 12 (SPEC §4.3); pkg-config is not.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(glm REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+add_library(ofs_engine STATIC
+  atmosphere.cpp
+  bus.cpp
+  events.cpp
+  flight.cpp
+  flight_model.cpp
+  flight_report.cpp
+  forces.cpp
+  orbit.cpp
+  physics_world.cpp
+  prediction.cpp
+  recorder.cpp
+  resources.cpp
+  rocket.cpp
+  scenario.cpp
+  simulation.cpp
+)
+target_include_directories(ofs_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(ofs_engine PUBLIC cxx_std_20)
+target_link_libraries(ofs_engine PUBLIC ofs_vm PkgConfig::BULLET glm::glm nlohmann_json::nlohmann_json)
+# The last place resources.cpp looks for scenarios: the source tree (a build that is not installed).
+target_compile_definitions(ofs_engine PRIVATE OFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ofs/resources)

@@ -1,0 +1,134 @@
+#include "engine/bus.h"
+
+#include "engine/units.h"
+#include "vm/memory_map.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace ofs {
+
+namespace {
+
+using vm::CommandCode;
+using vm::TelemetryAddress;
+
+std::string formatValue(double value) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%f", value);
+    return text;
+}
+
+const char* axisName(int axis) {
+    return axis == 0 ? "X" : axis == 1 ? "Y" : "Z";
+}
+
+glm::dvec3 unitAxis(int axis) {
+    glm::dvec3 a(0.0);
+    a[axis] = 1.0;
+    return a;
+}
+
+void put(vm::Machine& machine, TelemetryAddress address, double value) {
+    machine.writeTelemetryDouble(static_cast<std::uint32_t>(address), value);
+}
+
+} // namespace
+
+std::string formatLogTime(double time_s) {
+    char text[48];
+    std::snprintf(text, sizeof text, "%.3fs", time_s);
+    return text;
+}
+
+bool Bus::offer(std::uint32_t code, double value) {
+    if (count_ == kQueueCapacity) return false;
+    queue_[(head_ + count_) % kQueueCapacity] = Command{code, value};
+    ++count_;
+    return true;
+}
+
+std::optional<Command> Bus::take() {
+    if (count_ == 0) return std::nullopt;
+    const Command command = queue_[head_];
+    head_ = (head_ + 1) % kQueueCapacity;
+    --count_;
+    return command;
+}
+
+void Bus::deliver(const Command& command, double time_s, RocketState& rocket, double maxThrust_N,
+                  bool canBurn) {
+    std::string text = formatLogTime(time_s) + ": ";
+    const double v = command.value;
+    const auto code = command.code;
+    if (code == static_cast<std::uint32_t>(CommandCode::CMD_THRUST)) {
+        text += "change of the thrust magnitude: " + formatValue(v);
+        if (std::isnan(v)) {
+            text += " (rejected: not a number)";
+        } else if (v > 0.0 && !canBurn) {
+            text += " (rejected: no propellant left)";
+            rocket.thrust_N = 0.0;
+        } else {
+            const double max_MN = maxThrust_N / kNewtonsPerMN;
+            double applied_MN = v;
+            if (v < 0.0) applied_MN = 0.0;
+            if (v > max_MN) applied_MN = max_MN;
+            if (applied_MN != v) text += " (clamped to " + formatValue(applied_MN) + ")";
+            rocket.thrust_N = applied_MN * kNewtonsPerMN;
+        }
+    } else if (code >= static_cast<std::uint32_t>(CommandCode::CMD_ROT_X) &&
+               code <= static_cast<std::uint32_t>(CommandCode::CMD_GYRO_Z)) {
+        const bool gyro = code >= static_cast<std::uint32_t>(CommandCode::CMD_GYRO_X);
+        const int axis =
+            static_cast<int>(code - static_cast<std::uint32_t>(gyro ? CommandCode::CMD_GYRO_X
+                                                                    : CommandCode::CMD_ROT_X));
+        text += gyro ? "gyroscope rotation about the " : "rotation of the thrust vector about the ";
+        text += axisName(axis);
+        text += " axis: " + formatValue(v);
+        if (!std::isfinite(v)) {
+            text += " (rejected: not a finite angle)";
+        } else {
+            rotateAboutInertialAxis(rocket, unitAxis(axis), v);
+            rocket.commandedRotation_deg[axis] += v;
+        }
+    } else {
+        text += "unknown command " + std::to_string(code);
+    }
+    log_.push_back(CommandLogEntry{time_s, code, v, std::move(text)});
+}
+
+void Bus::writeTelemetry(vm::Machine& machine, const Readout& r) {
+    const auto km = [](double metres) { return metres / kMetresPerKm; };
+    put(machine, TelemetryAddress::TM_TIMESTAMP, std::round(r.time_s * 1000.0));
+    put(machine, TelemetryAddress::TM_ALTITUDE, km(r.altitude_m));
+    put(machine, TelemetryAddress::TM_THRUST, r.thrust_N / kNewtonsPerMN);
+    put(machine, TelemetryAddress::TM_MASS, r.mass_kg / kKgPerTonne);
+    put(machine, TelemetryAddress::TM_POS_X, km(r.position_m.x));
+    put(machine, TelemetryAddress::TM_POS_Y, km(r.position_m.y));
+    put(machine, TelemetryAddress::TM_POS_Z, km(r.position_m.z));
+    put(machine, TelemetryAddress::TM_VEL_X, km(r.velocity_mps.x));
+    put(machine, TelemetryAddress::TM_VEL_Y, km(r.velocity_mps.y));
+    put(machine, TelemetryAddress::TM_VEL_Z, km(r.velocity_mps.z));
+    put(machine, TelemetryAddress::TM_ROT_X, r.commandedRotation_deg.x);
+    put(machine, TelemetryAddress::TM_ROT_Y, r.commandedRotation_deg.y);
+    put(machine, TelemetryAddress::TM_ROT_Z, r.commandedRotation_deg.z);
+    put(machine, TelemetryAddress::TM_SPEED, km(r.speed_mps));
+    put(machine, TelemetryAddress::TM_VSPEED, km(r.verticalSpeed_mps));
+    put(machine, TelemetryAddress::TM_APOGEE,
+        std::isfinite(r.apoapsisAltitude_m) ? km(r.apoapsisAltitude_m) : kUnboundApoapsis_km);
+    put(machine, TelemetryAddress::TM_PERIGEE, km(r.periapsisAltitude_m));
+    put(machine, TelemetryAddress::TM_ECC, r.eccentricity);
+    put(machine, TelemetryAddress::TM_INCL, toDegrees(r.inclination_rad));
+    put(machine, TelemetryAddress::TM_SMA, km(r.semiMajorAxis_m));
+    put(machine, TelemetryAddress::TM_PERIOD, r.period_s);
+    put(machine, TelemetryAddress::TM_PROPELLANT, r.propellant_kg / kKgPerTonne);
+    put(machine, TelemetryAddress::TM_QBAR, r.dynamicPressure_Pa / kPascalsPerKPa);
+    put(machine, TelemetryAddress::TM_DIR_X, r.thrustAxis.x);
+    put(machine, TelemetryAddress::TM_DIR_Y, r.thrustAxis.y);
+    put(machine, TelemetryAddress::TM_DIR_Z, r.thrustAxis.z);
+    put(machine, TelemetryAddress::TM_MACH, r.mach);
+    put(machine, TelemetryAddress::TM_ACCEL, r.nonGravitationalAccel_mps2);
+}
+
+} // namespace ofs

@@ -1,0 +1,64 @@
+// ODDMA, the bus between the flight computer and the rocket (SPEC §3).
+//
+// Down the bus: each tick, the telemetry block is written into the VM's memory before its
+// slice. Up the bus: `cmd` offers a command to a queue of 64; a full queue refuses it and the
+// VM stalls on the cmd until there is room (back-pressure, nothing lost). The simulation
+// delivers at most one command per tick, and every delivered command is logged in the seed's
+// wording, with what was clamped or rejected.
+#pragma once
+
+#include "engine/readout.h"
+#include "engine/rocket.h"
+#include "vm/machine.h"
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ofs {
+
+struct Command {
+    std::uint32_t code = 0;
+    double value = 0.0;
+};
+
+struct CommandLogEntry {
+    double time_s = 0.0;
+    std::uint32_t code = 0;
+    double value = 0.0;
+    std::string text; // "121.167s: change of the thrust magnitude: 0.001000"
+};
+
+class Bus final : public vm::CommandSink {
+public:
+    static constexpr std::size_t kQueueCapacity = 64;
+
+    // The VM's side: false when the queue is full.
+    bool offer(std::uint32_t code, double value) override;
+
+    // The oldest queued command, if any (the simulation takes one per tick).
+    std::optional<Command> take();
+    [[nodiscard]] std::size_t queued() const { return count_; }
+
+    // Carry out `command` on the rocket and log it. `maxThrust_N` bounds CMD_THRUST;
+    // `canBurn` is false once the tank is dry (a thrust command is then rejected).
+    void deliver(const Command& command, double time_s, RocketState& rocket, double maxThrust_N,
+                 bool canBurn);
+    [[nodiscard]] const std::vector<CommandLogEntry>& log() const { return log_; }
+
+    // Writes the seed block and our extensions (SPEC §3.1) in their units.
+    static void writeTelemetry(vm::Machine& machine, const Readout& readout);
+
+private:
+    std::array<Command, kQueueCapacity> queue_{};
+    std::size_t head_ = 0;
+    std::size_t count_ = 0;
+    std::vector<CommandLogEntry> log_;
+};
+
+// "121.167s" — the seed's timestamp of a log line.
+std::string formatLogTime(double time_s);
+
+} // namespace ofs

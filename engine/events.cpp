@@ -1,0 +1,29 @@
+#include "engine/events.h"
+
+namespace ofs {
+
+std::string_view eventKindName(EventKind kind) {
+    switch (kind) {
+    case EventKind::Ignition:
+        return "ignition";
+    case EventKind::LiftOff:
+        return "lift-off";
+    case EventKind::EngineCutOff:
+        return "engine-cut-off";
+    case EventKind::PropellantExhausted:
+        return "propellant-exhausted";
+    case EventKind::Apogee:
+        return "apogee";
+    case EventKind::Perigee:
+        return "perigee";
+    case EventKind::Impact:
+        return "impact";
+    case EventKind::VmHalt:
+        return "vm-halt";
+    case EventKind::VmFault:
+        return "vm-fault";
+    }
+    return "unknown";
+}
+
+} // namespace ofs

@@ -1,0 +1,30 @@
+// What happens during a flight, in the order it happens (SPEC §5 step 5).
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace ofs {
+
+enum class EventKind {
+    Ignition,            // the engine lights (thrust from 0 to more than 0)
+    LiftOff,             // thrust exceeded weight; the pad lets go
+    EngineCutOff,        // the program commanded the thrust to 0
+    PropellantExhausted, // the tank ran dry; the engine stops
+    Apogee,              // the radial speed turned from climbing to falling
+    Perigee,             // … and from falling to climbing
+    Impact,              // altitude reached 0 after lift-off: the flight ends
+    VmHalt,              // the program executed halt; the rocket flies on
+    VmFault,             // the program faulted; the rocket flies on without it
+};
+
+// Stable identifiers for JSON and CSV: "ignition", "lift-off", "engine-cut-off", …
+std::string_view eventKindName(EventKind kind);
+
+struct Event {
+    double time_s = 0.0;
+    EventKind kind = EventKind::Ignition;
+    std::string text; // for people: "apogee at 1234.567 km"
+};
+
+} // namespace ofs

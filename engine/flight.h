@@ -1,0 +1,37 @@
+// A headless flight from start to its end: what `ofs-cli run` and the program tests fly.
+#pragma once
+
+#include "engine/simulation.h"
+
+#include <string_view>
+
+namespace ofs {
+
+enum class StopAt {
+    Impact, // default: impact, a VM fault, or the time limit
+    Halt,   // also when the program halts
+    TMax,   // only impact or the time limit: fly on after a halt or a fault
+};
+
+enum class Outcome { Impact, TMax, Halt, Fault };
+std::string_view outcomeName(Outcome outcome); // "impact", "t-max", "halt", "fault"
+
+struct FlightOptions {
+    StopAt until = StopAt::Impact;
+    double tMax_s = 3600.0;
+    double sampleHz = 0.0; // FlightObserver::sample calls a second; 0 for none
+};
+
+class FlightObserver {
+public:
+    virtual ~FlightObserver() = default;
+    // At the sample rate from t = 0, and once more at the end.
+    virtual void sample(const Readout& /*readout*/) {}
+    // Every 10 simulated seconds, for a progress display.
+    virtual void progress(const Simulation& /*simulation*/) {}
+};
+
+Outcome fly(Simulation& simulation, const FlightOptions& options,
+            FlightObserver* observer = nullptr);
+
+} // namespace ofs

@@ -1,0 +1,43 @@
+// The force laws, each a small pure function of the state (SI units), so each is unit-tested
+// on its own. FlightModel (flight_model.h) picks the laws a scenario names and sums them; the
+// physics world's pre-tick callback applies the sum.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+namespace ofs {
+
+// --- gravity: accelerations (m/s²), pointing at the planet's centre ---
+
+// Newton: -mu r / |r|³.
+glm::dvec3 inverseSquareGravity(const glm::dvec3& position_m, double mu_m3ps2);
+// The seed paper's: a constant magnitude toward the centre, whatever the distance.
+glm::dvec3 constantGravity(const glm::dvec3& position_m, double gravity_mps2);
+
+// --- aerodynamics: forces (N), against the velocity ---
+
+// Cd(Mach) of a slender rocket (SPEC §4.1), linear between the table's points.
+double dragCoefficient(double mach);
+// D = ½ ρ v² Cd A, opposite to the velocity.
+glm::dvec3 aerodynamicDrag(const glm::dvec3& velocity_mps, double density_kgpm3, double cd,
+                           double area_m2);
+// The seed paper's law, in its units: F = 1.1 |v| / (1.2 h) MN (v km/s, h km), a further 1/h
+// above 20 km, nothing above 98 km. The law is singular at the ground, where the seed's rocket
+// never was with speed; h is taken as at least kClassicDragMinAltitude_km.
+inline constexpr double kClassicDragMinAltitude_km = 1.0;
+double classicDragMagnitude_MN(double speed_kmps, double altitude_km);
+glm::dvec3 classicDrag(const glm::dvec3& velocity_mps, double altitude_m);
+
+// Dynamic pressure q = ½ ρ v².
+double dynamicPressure(double density_kgpm3, double speed_mps);
+
+// --- propulsion ---
+
+// Thrust along the rocket's axis (a unit vector).
+glm::dvec3 thrustForce(const glm::dvec3& thrustAxis, double thrust_N);
+// Isp linear in ambient pressure between vacuum (p = 0) and sea level (p = 101,325 Pa).
+double specificImpulse(double ispVacuum_s, double ispSeaLevel_s, double pressure_Pa);
+// ṁ = F / (Isp g0).
+double massFlowRate(double thrust_N, double isp_s);
+
+} // namespace ofs

@@ -1,0 +1,40 @@
+// The rocket's rigid body in Bullet (SPEC §4.3). The only file that includes Bullet headers.
+//
+// Bullet integrates semi-implicit Euler: v += (F/m) h, then x += v h. The world holds no state
+// that outlives a step: every step is handed the body's full state, so a copy of a simulation
+// rebuilds a fresh world and continues bit for bit.
+#pragma once
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+#include <memory>
+
+namespace ofs {
+
+struct BodyState {
+    glm::dvec3 position_m{0.0};
+    glm::dvec3 velocity_mps{0.0}; // Bullet's own: half a step behind the position
+    glm::dquat orientation{1.0, 0.0, 0.0, 0.0};
+};
+
+class PhysicsWorld {
+public:
+    PhysicsWorld(double radius_m, double length_m);
+    ~PhysicsWorld();
+    // A copy is a fresh world for the same body shape: nothing else persists between steps.
+    PhysicsWorld(const PhysicsWorld& other);
+    PhysicsWorld& operator=(const PhysicsWorld& other);
+    PhysicsWorld(PhysicsWorld&&) noexcept;
+    PhysicsWorld& operator=(PhysicsWorld&&) noexcept;
+
+    // One fixed substep of `step_s`: the body starts at `start`, with mass and principal
+    // inertia as given, and `force_N` applied at its centre of mass by the pre-tick callback.
+    BodyState step(const BodyState& start, const glm::dvec3& force_N, double mass_kg,
+                   const glm::dvec3& inertia_kgm2, double step_s);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+} // namespace ofs

@@ -1,0 +1,46 @@
+// Predictions for the IDE to draw (SPEC §6), from cheapest to truest:
+//  - the conic: the two-body orbit through the current state (exact, instant);
+//  - the run-out: the engine off, gravity and drag integrated to the impact point;
+//  - the ghost run: the whole simulation forked, program included, and flown ahead.
+#pragma once
+
+#include "engine/orbit.h"
+#include "engine/simulation.h"
+
+#include <optional>
+#include <vector>
+
+namespace ofs {
+
+std::vector<glm::dvec3> predictConic(const Simulation& simulation, int count = 256);
+
+struct PathPoint {
+    double time_s = 0.0;
+    glm::dvec3 position_m{0.0};
+};
+
+struct RunOut {
+    std::vector<PathPoint> path; // every `sampleInterval_s`, and the last point
+    std::optional<Impact> impact;
+    StateVector final;
+};
+
+// Coast with the engine off from `state` (mass `mass_kg`, at `time_s`) for at most
+// `maxSeconds`, stopping at impact. Fourth-order Runge-Kutta, finer steps in the air.
+RunOut predictRunOut(const FlightModel& model, const StateVector& state, double mass_kg,
+                     double time_s, double maxSeconds, double sampleInterval_s = 10.0);
+RunOut predictRunOut(const Simulation& simulation, double maxSeconds,
+                     double sampleInterval_s = 10.0);
+
+struct GhostRun {
+    std::vector<Readout> samples; // at 10 Hz, from the fork's start to its end
+    std::vector<Event> events;    // what the program and the rocket will do
+    std::optional<Impact> impact;
+    double endTime_s = 0.0;
+};
+
+// Forks `simulation` and flies the fork `seconds` ahead (or to its impact); the original is
+// untouched. The fork is exactly the flight the original will fly, given no outside input.
+GhostRun ghostRun(const Simulation& simulation, double seconds);
+
+} // namespace ofs

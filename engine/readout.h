@@ -1,0 +1,33 @@
+// Everything the rocket's instruments show at one instant, in SI. The bus turns it into the
+// telemetry block (seed units), the recorder keeps it at 10 Hz, the CSV prints it.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+namespace ofs {
+
+struct Readout {
+    double time_s = 0.0;
+    glm::dvec3 position_m{0.0};
+    glm::dvec3 velocity_mps{0.0};
+    glm::dvec3 thrustAxis{0.0, 1.0, 0.0};
+    glm::dvec3 commandedRotation_deg{0.0};
+    double altitude_m = 0.0;
+    double speed_mps = 0.0;
+    double verticalSpeed_mps = 0.0; // radial, positive = climbing
+    double mass_kg = 0.0;
+    double propellant_kg = 0.0;
+    double thrust_N = 0.0;
+    double apoapsisAltitude_m = 0.0; // infinite when unbound
+    double periapsisAltitude_m = 0.0;
+    double eccentricity = 0.0;
+    double inclination_rad = 0.0;
+    double semiMajorAxis_m = 0.0;
+    double period_s = 0.0;
+    double dynamicPressure_Pa = 0.0;
+    double mach = 0.0;
+    double nonGravitationalAccel_mps2 =
+        0.0; // thrust and drag over mass: what an accelerometer reads
+};
+
+} // namespace ofs

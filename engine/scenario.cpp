@@ -1,0 +1,406 @@
+#include "engine/scenario.h"
+
+#include "engine/units.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <vector>
+
+namespace ofs {
+
+namespace {
+
+using json = nlohmann::json;
+
+constexpr int kMaxPresetDepth = 8;
+
+// Levenshtein distance, for "did you mean" hints on misspelt fields.
+std::size_t editDistance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j)
+        row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t above = row[j];
+            row[j] =
+                std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+// Applies one JSON document's fields onto a Scenario, naming the file and field in each error.
+class Overrides {
+public:
+    explicit Overrides(std::string source) : source_(std::move(source)) {}
+
+    [[noreturn]] void fail(const std::string& field, const std::string& message) const {
+        throw ScenarioError(source_ + ": " + (field.empty() ? "" : field + ": ") + message);
+    }
+    [[noreturn]] void expected(const std::string& field, const std::string& form,
+                               const json& got) const {
+        fail(field, "expected " + form + ", got " + got.dump());
+    }
+
+    // Every key of `object` must be one of `known`.
+    void checkKeys(const json& object, const std::string& prefix,
+                   std::initializer_list<std::string_view> known) const {
+        for (const auto& [key, value] : object.items()) {
+            if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+            std::string_view nearest;
+            std::size_t best = 4; // only close misspellings earn a hint
+            for (std::string_view k : known) {
+                const std::size_t d = editDistance(key, k);
+                if (d < best) best = d, nearest = k;
+            }
+            std::string message = "unknown field";
+            if (!nearest.empty())
+                message += " (did you mean \"" + std::string(nearest) + "\"?)";
+            else {
+                message += "; known fields:";
+                for (std::string_view k : known)
+                    message += " " + std::string(k);
+            }
+            fail(prefix + key, message);
+        }
+    }
+
+    const json* section(const json& doc, const char* key) const {
+        const auto it = doc.find(key);
+        if (it == doc.end()) return nullptr;
+        if (!it->is_object()) expected(key, "an object", *it);
+        return &*it;
+    }
+
+    void text(const json& object, const std::string& prefix, const char* key,
+              std::string& out) const {
+        const auto it = object.find(key);
+        if (it == object.end()) return;
+        if (!it->is_string()) expected(prefix + key, "a string", *it);
+        out = it->get<std::string>();
+    }
+
+    enum class Range { Positive, NonNegative, Any };
+    void number(const json& object, const std::string& prefix, const char* key, double& out,
+                Range range, double scale = 1.0) const {
+        const auto it = object.find(key);
+        if (it == object.end()) return;
+        const json& v = *it;
+        const char* form = range == Range::Positive      ? "a positive number"
+                           : range == Range::NonNegative ? "a number >= 0"
+                                                         : "a number";
+        if (!v.is_number()) expected(prefix + key, form, v);
+        const double x = v.get<double>();
+        if (!std::isfinite(x) || (range == Range::Positive && !(x > 0.0)) ||
+            (range == Range::NonNegative && !(x >= 0.0)))
+            expected(prefix + key, form, v);
+        out = x * scale;
+    }
+
+    void numberIn(const json& object, const std::string& prefix, const char* key, double& out,
+                  double low, double high) const {
+        const auto it = object.find(key);
+        if (it == object.end()) return;
+        const json& v = *it;
+        std::ostringstream form;
+        form << "a number from " << low << " to " << high;
+        if (!v.is_number() || !(v.get<double>() >= low && v.get<double>() <= high))
+            expected(prefix + key, form.str(), v);
+        out = v.get<double>();
+    }
+
+    template <typename Enum>
+    void choice(const json& object, const std::string& prefix, const char* key, Enum& out,
+                std::initializer_list<std::pair<std::string_view, Enum>> options) const {
+        const auto it = object.find(key);
+        if (it == object.end()) return;
+        std::string form = "one of";
+        for (const auto& option : options)
+            form += " \"" + std::string(option.first) + "\"";
+        if (!it->is_string()) expected(prefix + key, form, *it);
+        const std::string value = it->get<std::string>();
+        for (const auto& option : options)
+            if (option.first == value) {
+                out = option.second;
+                return;
+            }
+        expected(prefix + key, form, *it);
+    }
+
+    bool vector3(const json& object, const std::string& prefix, const char* key, glm::dvec3& out,
+                 double scale) const {
+        const auto it = object.find(key);
+        if (it == object.end()) return false;
+        const json& v = *it;
+        const char* form = "an array of three numbers [x, y, z]";
+        if (!v.is_array() || v.size() != 3) expected(prefix + key, form, v);
+        for (int i = 0; i < 3; ++i) {
+            if (!v[i].is_number() || !std::isfinite(v[i].get<double>()))
+                expected(prefix + key, form, v);
+            out[i] = v[i].get<double>() * scale;
+        }
+        return true;
+    }
+
+    void apply(const json& doc, Scenario& s) const {
+        checkKeys(doc, "",
+                  {"preset", "name", "description", "planet", "atmosphere", "rocket", "launch_site",
+                   "initial_state", "vm", "t_max_s"});
+        text(doc, "", "name", s.name);
+        text(doc, "", "description", s.description);
+        if (const json* planet = section(doc, "planet")) {
+            const std::string p = "planet.";
+            checkKeys(*planet, p,
+                      {"name", "radius_km", "gravity", "mu_m3ps2", "surface_gravity_mps2"});
+            text(*planet, p, "name", s.planet.name);
+            number(*planet, p, "radius_km", s.planet.radius_m, Range::Positive, kMetresPerKm);
+            choice(*planet, p, "gravity", s.planet.gravity,
+                   {{"inverse-square", GravityModel::InverseSquare},
+                    {"constant", GravityModel::Constant}});
+            number(*planet, p, "mu_m3ps2", s.planet.mu_m3ps2, Range::Positive);
+            number(*planet, p, "surface_gravity_mps2", s.planet.surfaceGravity_mps2,
+                   Range::Positive);
+        }
+        choice(doc, "", "atmosphere", s.atmosphere,
+               {{"ussa76", AtmosphereModel::Ussa76},
+                {"classic", AtmosphereModel::Classic},
+                {"none", AtmosphereModel::None}});
+        if (const json* rocket = section(doc, "rocket")) {
+            const std::string p = "rocket.";
+            RocketSpec& r = s.rocket;
+            checkKeys(*rocket, p,
+                      {"name", "dry_mass_t", "propellant_t", "max_thrust_mn", "engine",
+                       "isp_vacuum_s", "isp_sea_level_s", "mass_flow_kgps", "min_flow_thrust_mn",
+                       "diameter_m", "length_m"});
+            text(*rocket, p, "name", r.name);
+            number(*rocket, p, "dry_mass_t", r.dryMass_kg, Range::Positive, kKgPerTonne);
+            number(*rocket, p, "propellant_t", r.propellant_kg, Range::NonNegative, kKgPerTonne);
+            number(*rocket, p, "max_thrust_mn", r.maxThrust_N, Range::Positive, kNewtonsPerMN);
+            choice(*rocket, p, "engine", r.engine,
+                   {{"isp", EngineModel::SpecificImpulse},
+                    {"constant-flow", EngineModel::ConstantFlow}});
+            number(*rocket, p, "isp_vacuum_s", r.ispVacuum_s, Range::Positive);
+            number(*rocket, p, "isp_sea_level_s", r.ispSeaLevel_s, Range::Positive);
+            number(*rocket, p, "mass_flow_kgps", r.massFlow_kgps, Range::NonNegative);
+            number(*rocket, p, "min_flow_thrust_mn", r.minFlowThrust_N, Range::NonNegative,
+                   kNewtonsPerMN);
+            number(*rocket, p, "diameter_m", r.diameter_m, Range::Positive);
+            number(*rocket, p, "length_m", r.length_m, Range::Positive);
+        }
+        if (const json* site = section(doc, "launch_site")) {
+            const std::string p = "launch_site.";
+            checkKeys(*site, p, {"lat_deg", "lon_deg"});
+            numberIn(*site, p, "lat_deg", s.launchSite.latitude_deg, -90.0, 90.0);
+            numberIn(*site, p, "lon_deg", s.launchSite.longitude_deg, -180.0, 360.0);
+        }
+        if (const auto it = doc.find("initial_state"); it != doc.end()) {
+            if (it->is_null()) {
+                s.initialState.reset(); // back to the launch pad
+            } else {
+                if (!it->is_object())
+                    expected(
+                        "initial_state",
+                        "an object {\"position_km\": [x,y,z], \"velocity_kmps\": [x,y,z]} or null",
+                        *it);
+                const std::string p = "initial_state.";
+                checkKeys(*it, p, {"position_km", "velocity_kmps", "thrust_axis"});
+                const bool fresh = !s.initialState.has_value();
+                InitialState state = s.initialState.value_or(InitialState{});
+                const bool hasPosition =
+                    vector3(*it, p, "position_km", state.position_m, kMetresPerKm);
+                const bool hasVelocity =
+                    vector3(*it, p, "velocity_kmps", state.velocity_mps, kMetresPerKm);
+                if (fresh && !hasPosition)
+                    fail(p + "position_km",
+                         "missing (an initial state needs a position and a velocity)");
+                if (fresh && !hasVelocity)
+                    fail(p + "velocity_kmps",
+                         "missing (an initial state needs a position and a velocity)");
+                glm::dvec3 axis(0.0);
+                if (vector3(*it, p, "thrust_axis", axis, 1.0)) {
+                    if (glm::length(axis) == 0.0)
+                        expected(p + "thrust_axis", "a non-zero vector", (*it)["thrust_axis"]);
+                    state.thrustAxis = glm::normalize(axis);
+                }
+                s.initialState = state;
+            }
+        }
+        if (const json* vmSection = section(doc, "vm")) {
+            checkKeys(*vmSection, "vm.", {"clock_hz"});
+            if (const auto it = vmSection->find("clock_hz"); it != vmSection->end()) {
+                const std::string form = "an integer from 1000 to 100000000";
+                if (!it->is_number_integer() &&
+                    !(it->is_number_float() && std::floor(it->get<double>()) == it->get<double>()))
+                    expected("vm.clock_hz", form, *it);
+                const double hz = it->get<double>();
+                if (hz < static_cast<double>(kMinClock_Hz) ||
+                    hz > static_cast<double>(kMaxClock_Hz))
+                    expected("vm.clock_hz", form, *it);
+                s.clock_Hz = static_cast<std::uint64_t>(hz);
+            }
+        }
+        number(doc, "", "t_max_s", s.tMax_s, Range::Positive);
+    }
+
+    // Checks that need the fields of every layer together.
+    void checkWhole(const Scenario& s) const {
+        if (s.initialState && glm::length(s.initialState->position_m) <= s.planet.radius_m) {
+            const glm::dvec3 p = s.initialState->position_m / kMetresPerKm;
+            fail("initial_state.position_km", "expected a point above the surface (farther than " +
+                                                  std::to_string(s.planet.radius_m / kMetresPerKm) +
+                                                  " km from the centre), got " +
+                                                  json::array({p.x, p.y, p.z}).dump());
+        }
+        if (s.rocket.ispSeaLevel_s > s.rocket.ispVacuum_s)
+            fail("rocket.isp_sea_level_s",
+                 "expected at most isp_vacuum_s (" + std::to_string(s.rocket.ispVacuum_s) + ")");
+    }
+
+private:
+    std::string source_;
+};
+
+json parseDocument(std::string_view text, const std::string& source) {
+    json doc;
+    try {
+        doc = json::parse(text.begin(), text.end());
+    } catch (const json::parse_error& e) {
+        std::string message = e.what();
+        // "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
+        if (const auto at = message.find("] "); at != std::string::npos)
+            message = message.substr(at + 2);
+        throw ScenarioError(source + ": invalid JSON: " + message);
+    }
+    if (!doc.is_object())
+        throw ScenarioError(source + ": expected a JSON object at the top level, got " +
+                            doc.dump());
+    return doc;
+}
+
+std::string readText(const std::filesystem::path& file, const std::string& source) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw ScenarioError(source + ": cannot read the file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+std::string availablePresets(const std::filesystem::path& dir) {
+    std::vector<std::string> names;
+    std::error_code error;
+    for (const auto& entry : std::filesystem::directory_iterator(dir, error))
+        if (entry.path().extension() == ".json") names.push_back(entry.path().stem().string());
+    std::sort(names.begin(), names.end());
+    std::string list;
+    for (const auto& name : names)
+        list += (list.empty() ? "" : ", ") + name;
+    return list.empty() ? "none found in " + dir.string() : list;
+}
+
+Scenario resolve(const json& doc, const std::string& source, const std::filesystem::path& presetDir,
+                 bool isPreset, int depth);
+
+Scenario presetNamed(const std::string& name, const std::string& requester,
+                     const std::filesystem::path& presetDir, int depth) {
+    if (depth > kMaxPresetDepth)
+        throw ScenarioError(requester + ": presets nest too deeply (a cycle?)");
+    const std::filesystem::path file = presetDir / (name + ".json");
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(file, error)) {
+        if (name == "earth") return Scenario{}; // the built-in defaults are the earth preset
+        throw ScenarioError(requester + ": no preset named " + json(name).dump() +
+                            " (available: " + availablePresets(presetDir) + ")");
+    }
+    const std::string source = file.filename().string();
+    return resolve(parseDocument(readText(file, source), source), source, presetDir, true,
+                   depth + 1);
+}
+
+Scenario resolve(const json& doc, const std::string& source, const std::filesystem::path& presetDir,
+                 bool isPreset, int depth) {
+    const Overrides overrides(source);
+    Scenario base;
+    const auto preset = doc.find("preset");
+    if (preset != doc.end()) {
+        if (!preset->is_string())
+            overrides.expected("preset", "a preset name such as \"earth\"", *preset);
+        base = presetNamed(preset->get<std::string>(), source + ": preset", presetDir, depth);
+    } else if (!isPreset) {
+        base = presetNamed("earth", source + ": preset", presetDir, depth);
+    }
+    overrides.apply(doc, base);
+    overrides.checkWhole(base);
+    return base;
+}
+
+} // namespace
+
+double PlanetSpec::orbitMu() const {
+    if (gravity == GravityModel::Constant) return surfaceGravity_mps2 * radius_m * radius_m;
+    return mu_m3ps2;
+}
+
+Scenario parseScenario(std::string_view jsonText, std::string_view sourceName,
+                       const std::filesystem::path& presetDir) {
+    const std::string source(sourceName);
+    return resolve(parseDocument(jsonText, source), source, presetDir, false, 0);
+}
+
+Scenario loadScenarioFile(const std::filesystem::path& file,
+                          const std::filesystem::path& presetDir) {
+    const std::string source = file.string();
+    return parseScenario(readText(file, source), source, presetDir);
+}
+
+Scenario loadPreset(std::string_view name, const std::filesystem::path& presetDir) {
+    return presetNamed(std::string(name), "scenario", presetDir, 0);
+}
+
+Scenario loadScenario(std::string_view nameOrFile, const std::filesystem::path& presetDir) {
+    const bool isFile =
+        nameOrFile.find('/') != std::string_view::npos ||
+        (nameOrFile.size() > 5 && nameOrFile.substr(nameOrFile.size() - 5) == ".json");
+    if (isFile) return loadScenarioFile(std::filesystem::path(nameOrFile), presetDir);
+    return loadPreset(nameOrFile, presetDir);
+}
+
+glm::dvec3 surfacePoint(double radius_m, double latitude_deg, double longitude_deg) {
+    const double lat = toRadians(latitude_deg);
+    const double lon = toRadians(longitude_deg);
+    return radius_m *
+           glm::dvec3(std::cos(lat) * std::cos(lon), std::sin(lat), -std::cos(lat) * std::sin(lon));
+}
+
+LatLon latLonOf(const glm::dvec3& p) {
+    const double r = glm::length(p);
+    return {toDegrees(std::asin(std::clamp(p.y / r, -1.0, 1.0))), toDegrees(std::atan2(-p.z, p.x))};
+}
+
+std::string_view gravityModelName(GravityModel model) {
+    return model == GravityModel::Constant ? "constant" : "inverse-square";
+}
+
+std::string_view atmosphereModelName(AtmosphereModel model) {
+    switch (model) {
+    case AtmosphereModel::Ussa76:
+        return "ussa76";
+    case AtmosphereModel::Classic:
+        return "classic";
+    case AtmosphereModel::None:
+        return "none";
+    }
+    return "?";
+}
+
+std::string_view engineModelName(EngineModel model) {
+    return model == EngineModel::ConstantFlow ? "constant-flow" : "isp";
+}
+
+} // namespace ofs

@@ -1,0 +1,87 @@
+// Scenarios (SPEC §4.5): the planet, its atmosphere, the rocket, the launch site or an initial
+// orbit, the VM clock and the time limit. Read from JSON: a file starts from a preset
+// (resources/scenarios/NAME.json; "earth" when it names none) and overrides only the fields it
+// names. Every error names the file, the field and the form expected.
+#pragma once
+
+#include "engine/rocket.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace ofs {
+
+enum class GravityModel { InverseSquare, Constant };
+enum class AtmosphereModel { Ussa76, Classic, None };
+
+struct PlanetSpec {
+    std::string name = "earth";
+    double radius_m = 6371.0e3;
+    GravityModel gravity = GravityModel::InverseSquare;
+    double mu_m3ps2 = 3.986004418e14;
+    double surfaceGravity_mps2 = 9.81; // GravityModel::Constant only
+    // The μ of the osculating orbit: with constant gravity, the one that gives the same pull at
+    // the surface (the orbit readouts stay meaningful near the ground).
+    [[nodiscard]] double orbitMu() const;
+};
+
+struct LaunchSite {
+    double latitude_deg = 30.0;
+    double longitude_deg = 30.0;
+};
+
+// A flight that starts in the air: true position and velocity at t = 0.
+struct InitialState {
+    glm::dvec3 position_m{0.0};
+    glm::dvec3 velocity_mps{0.0};
+    std::optional<glm::dvec3> thrustAxis; // unit vector; along the velocity when absent
+};
+
+inline constexpr std::uint64_t kMinClock_Hz = 1000;
+inline constexpr std::uint64_t kMaxClock_Hz = 100000000;
+
+struct Scenario {
+    std::string name = "earth";
+    std::string description;
+    PlanetSpec planet;
+    AtmosphereModel atmosphere = AtmosphereModel::Ussa76;
+    RocketSpec rocket;
+    LaunchSite launchSite;
+    std::optional<InitialState> initialState;
+    std::uint64_t clock_Hz = 100000;
+    double tMax_s = 3600.0;
+};
+
+class ScenarioError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// `sourceName` prefixes every error message ("scenario.json: rocket.dry_mass_t: …").
+// Presets named by "preset" are read from `presetDir`. Throws ScenarioError.
+Scenario parseScenario(std::string_view jsonText, std::string_view sourceName,
+                       const std::filesystem::path& presetDir);
+Scenario loadScenarioFile(const std::filesystem::path& file,
+                          const std::filesystem::path& presetDir);
+Scenario loadPreset(std::string_view name, const std::filesystem::path& presetDir);
+// --scenario NAME|FILE: a value ending in .json or containing a '/' is a file, else a preset.
+Scenario loadScenario(std::string_view nameOrFile, const std::filesystem::path& presetDir);
+
+// Point of the planet's surface at a latitude and longitude (the +Y axis is the north pole,
+// longitude 0 on +X, east toward -Z so that eastward is a prograde rotation about +Y).
+glm::dvec3 surfacePoint(double radius_m, double latitude_deg, double longitude_deg);
+struct LatLon {
+    double latitude_deg;
+    double longitude_deg;
+};
+LatLon latLonOf(const glm::dvec3& position_m);
+
+std::string_view gravityModelName(GravityModel model);
+std::string_view atmosphereModelName(AtmosphereModel model);
+std::string_view engineModelName(EngineModel model);
+
+} // namespace ofs

@@ -1,0 +1,322 @@
+#include "engine/simulation.h"
+
+#include <cmath>
+#include <cstdio>
+#include <glm/geometric.hpp>
+#include <limits>
+
+namespace ofs {
+
+namespace {
+
+std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0) {
+    char text[160];
+    std::snprintf(text, sizeof text, pattern, a, b, c);
+    return text;
+}
+
+std::string placeText(double latitude_deg, double longitude_deg) {
+    char text[80];
+    std::snprintf(text, sizeof text, "%.3f°%c %.3f°%c", std::abs(latitude_deg),
+                  latitude_deg < 0 ? 'S' : 'N', std::abs(longitude_deg),
+                  longitude_deg < 0 ? 'W' : 'E');
+    return text;
+}
+
+std::shared_ptr<const vm::Program> programFromImage(std::span<const std::uint8_t> image) {
+    auto program = std::make_shared<vm::Program>();
+    program->image.assign(image.begin(), image.end());
+    return program;
+}
+
+} // namespace
+
+namespace detail {
+
+FlightCore::FlightCore(const Scenario& scenario, std::shared_ptr<const vm::Program> program)
+    : scenario_(scenario), model_(scenario), program_(std::move(program)),
+      physics_(0.5 * scenario.rocket.diameter_m, scenario.rocket.length_m) {}
+
+} // namespace detail
+
+Simulation::Simulation(const Scenario& scenario, std::shared_ptr<const vm::Program> program)
+    : FlightCore(scenario, std::move(program)) {
+    start();
+}
+
+Simulation::Simulation(const Scenario& scenario, std::span<const std::uint8_t> image)
+    : FlightCore(scenario, programFromImage(image)) {
+    start();
+}
+
+Simulation::Simulation(const Simulation& other, const Recorder& history)
+    : FlightCore(other), recorder_(history) {
+    rebind();
+}
+
+Simulation Simulation::fork() const {
+    return Simulation(*this, Recorder{});
+}
+
+void Simulation::start() {
+    machine_.load(program_->image);
+    rebind();
+    rocket_.propellant_kg = scenario_.rocket.propellant_kg;
+    if (scenario_.initialState) {
+        const InitialState& initial = *scenario_.initialState;
+        rocket_.position_m = initial.position_m;
+        rocket_.velocity_mps = initial.velocity_mps;
+        glm::dvec3 axis = initial.thrustAxis.value_or(initial.velocity_mps);
+        if (glm::length(axis) == 0.0) axis = initial.position_m;
+        rocket_.orientation = orientationPointing(axis);
+        rocket_.onPad = false;
+    } else {
+        const LaunchSite& site = scenario_.launchSite;
+        rocket_.position_m =
+            surfacePoint(scenario_.planet.radius_m, site.latitude_deg, site.longitude_deg);
+        rocket_.velocity_mps = glm::dvec3(0.0);
+        rocket_.orientation = orientationPointing(rocket_.position_m); // straight up
+        rocket_.onPad = true;
+    }
+    padUp_ = glm::normalize(rocket_.position_m);
+    gravityHere_ = model_.gravity(rocket_.position_m);
+    lastAltitude_m_ = model_.altitude(rocket_.position_m);
+    maxAltitude_m_ = lastAltitude_m_;
+    lastRadialSpeed_ = glm::dot(padUp_, rocket_.velocity_mps);
+}
+
+TickStatus Simulation::tick() {
+    return advance(std::numeric_limits<std::uint64_t>::max());
+}
+
+TickStatus Simulation::stepInstruction() {
+    return advance(1);
+}
+
+std::uint64_t Simulation::run(std::uint64_t ticks) {
+    std::uint64_t done = 0;
+    while (done < ticks) {
+        const TickStatus status = tick();
+        if (status != TickStatus::Done) break;
+        ++done;
+    }
+    return done;
+}
+
+// SPEC §5: (1) the bus writes telemetry, (2) the VM runs its slice, (3) the bus delivers at most
+// one command, (4) Bullet advances one substep, (5) events are recorded.
+TickStatus Simulation::advance(std::uint64_t maxInstructions) {
+    if (finished_) return TickStatus::Finished;
+    if (!sliceOpen_) writeTelemetry();
+    if (!runVmSlice(maxInstructions)) return TickStatus::MidTick;
+    deliverCommand();
+    advancePhysics();
+    ++tick_;
+    recordEvents();
+    return finished_ ? TickStatus::Finished : TickStatus::Done;
+}
+
+void Simulation::writeTelemetry() {
+    surroundings_ = model_.surroundings(rocket_.position_m, rocket_.velocity_mps);
+    const Readout readout = makeReadout(surroundings_);
+    Bus::writeTelemetry(machine_, readout);
+    if (Recorder::isSampleTick(tick_)) recorder_.record(readout);
+}
+
+bool Simulation::runVmSlice(std::uint64_t maxInstructions) {
+    if (!sliceOpen_) {
+        const std::uint64_t cycles = scenario_.clock_Hz + clockRemainder_;
+        sliceLeft_ = cycles / kTicksPerSecond;
+        clockRemainder_ = cycles % kTicksPerSecond;
+        sliceOpen_ = true;
+    }
+    rebind();
+    std::uint64_t allowed = maxInstructions;
+    while (sliceLeft_ > 0 && machine_.state() == vm::MachineState::Ready) {
+        if (allowed == 0) return false; // single-stepping: the slice goes on at the next step
+        const vm::RunResult result = machine_.run(std::min(sliceLeft_, allowed));
+        sliceLeft_ -= result.executed;
+        allowed -= result.executed;
+        if (result.reason == vm::StopReason::Breakpoint ||
+            result.reason == vm::StopReason::Watchpoint)
+            return false;
+        // A full bus stalls the VM on its cmd for the rest of the slice: the queue drains by
+        // one command per tick.
+        if (result.reason == vm::StopReason::CommandBusFull) break;
+    }
+    sliceOpen_ = false;
+    sliceLeft_ = 0;
+    return true;
+}
+
+void Simulation::deliverCommand() {
+    const std::optional<Command> command = bus_.take();
+    if (!command) return;
+    const double before = rocket_.thrust_N;
+    bus_.deliver(*command, time_s(), rocket_, scenario_.rocket.maxThrust_N,
+                 rocket_.propellant_kg > 0.0);
+    if (before == 0.0 && rocket_.thrust_N > 0.0) notes_.ignition = true;
+    if (before > 0.0 && rocket_.thrust_N == 0.0) notes_.cutOff = true;
+}
+
+void Simulation::advancePhysics() {
+    constexpr double h = kTickSeconds;
+    const RocketSpec& spec = scenario_.rocket;
+
+    // The engine over this step: if the tank runs dry inside it, burn what is left and count
+    // the thrust as its average over the step.
+    double thrust = rocket_.thrust_N;
+    double burn = model_.massFlow(thrust, surroundings_.air.pressure_Pa) * h;
+    const bool ranDry = thrust > 0.0 && burn > 0.0 && burn >= rocket_.propellant_kg;
+    if (ranDry) {
+        thrust *= rocket_.propellant_kg / burn;
+        burn = rocket_.propellant_kg;
+    }
+    // The mid-step mass makes the burn's Δv exact to second order (SPEC §4.3).
+    const double midMass = spec.dryMass_kg + rocket_.propellant_kg - 0.5 * burn;
+    const glm::dvec3 thrustVector = rocket_.thrustAxis() * thrust;
+
+    bool held = false;
+    if (rocket_.onPad) {
+        // The pad pushes back until the thrust's upward part exceeds the weight.
+        held = glm::dot(thrustVector, padUp_) <= midMass * glm::length(gravityHere_);
+        if (!held) {
+            rocket_.onPad = false;
+            notes_.liftOff = true;
+        }
+    }
+    if (!held) {
+        const glm::dvec3 nonGravity = (thrustVector + surroundings_.drag_N) / midMass;
+        const glm::dvec3 accel = gravityHere_ + nonGravity;
+        // Bullet's velocity lags its position by half a step: hand it v - (h/2)a, read back
+        // v + (h/2)a with the gravity at the new position (velocity Verlet), SPEC §4.3.
+        BodyState start;
+        start.position_m = rocket_.position_m;
+        start.velocity_mps = rocket_.velocity_mps - (0.5 * h) * accel;
+        start.orientation = rocket_.orientation;
+        const BodyState end =
+            physics_.step(start, accel * midMass, midMass, spec.inertia(midMass), h);
+        gravityHere_ = model_.gravity(end.position_m);
+        rocket_.position_m = end.position_m;
+        rocket_.velocity_mps = end.velocity_mps + (0.5 * h) * (gravityHere_ + nonGravity);
+    }
+    rocket_.propellant_kg -= burn;
+    if (ranDry) {
+        rocket_.propellant_kg = 0.0;
+        rocket_.thrust_N = 0.0;
+        notes_.ranDry = true;
+    }
+}
+
+void Simulation::recordEvents() {
+    const double tickStart = ticksToSeconds(tick_ - 1);
+    const double now = time_s();
+    const double altitude = model_.altitude(rocket_.position_m);
+
+    const vm::MachineState vmState = machine_.state();
+    if (vmState != lastVmState_) {
+        if (vmState == vm::MachineState::Halted) {
+            addEvent(EventKind::VmHalt, tickStart,
+                     "program halted after " + std::to_string(machine_.instructionCount()) +
+                         " instructions; the rocket flies on");
+        } else if (vmState == vm::MachineState::Faulted) {
+            std::string text = "program fault: " + machine_.fault().message();
+            const std::string line = program_->sourceLineText(machine_.fault().pc);
+            if (!line.empty()) text += " (" + line + ")";
+            addEvent(EventKind::VmFault, tickStart, std::move(text));
+        }
+        lastVmState_ = vmState;
+    }
+    if (notes_.ignition)
+        addEvent(EventKind::Ignition, tickStart,
+                 format("engine ignition: thrust %.3f MN", rocket_.thrust_N / kNewtonsPerMN));
+    if (notes_.cutOff)
+        addEvent(EventKind::EngineCutOff, tickStart,
+                 format("engine cut-off at %.3f km, %.3f t of propellant left",
+                        lastAltitude_m_ / kMetresPerKm, rocket_.propellant_kg / kKgPerTonne));
+    if (notes_.liftOff)
+        addEvent(
+            EventKind::LiftOff, tickStart,
+            format("lift-off: thrust %.3f MN, weight %.3f MN", rocket_.thrust_N / kNewtonsPerMN,
+                   mass_kg() * glm::length(model_.gravity(rocket_.position_m)) / kNewtonsPerMN));
+    if (notes_.ranDry)
+        addEvent(
+            EventKind::PropellantExhausted, now,
+            format("propellant exhausted at %.3f km; the engine stops", altitude / kMetresPerKm));
+    notes_ = {};
+
+    if (rocket_.onPad) return;
+    maxAltitude_m_ = std::max(maxAltitude_m_, altitude);
+    const double radialSpeed =
+        glm::dot(rocket_.position_m, rocket_.velocity_mps) / glm::length(rocket_.position_m);
+    if (lastRadialSpeed_ > 0.0 && radialSpeed <= 0.0)
+        addEvent(EventKind::Apogee, now, format("apogee at %.3f km", altitude / kMetresPerKm));
+    if (lastRadialSpeed_ < 0.0 && radialSpeed >= 0.0 && altitude > 0.0)
+        addEvent(EventKind::Perigee, now, format("perigee at %.3f km", altitude / kMetresPerKm));
+    lastRadialSpeed_ = radialSpeed;
+
+    if (altitude <= 0.0) {
+        // The surface was crossed inside this step: place the impact where, linearly.
+        const double fraction =
+            lastAltitude_m_ > altitude ? lastAltitude_m_ / (lastAltitude_m_ - altitude) : 1.0;
+        const glm::dvec3 where =
+            rocket_.position_m - (1.0 - fraction) * kTickSeconds * rocket_.velocity_mps;
+        const LatLon place = latLonOf(where);
+        Impact impact;
+        impact.time_s = tickStart + fraction * kTickSeconds;
+        impact.speed_mps = glm::length(rocket_.velocity_mps);
+        impact.latitude_deg = place.latitude_deg;
+        impact.longitude_deg = place.longitude_deg;
+        impact_ = impact;
+        finished_ = true;
+        addEvent(EventKind::Impact, impact.time_s,
+                 format("impact at %.3f km/s, ", impact.speed_mps / kMetresPerKm) +
+                     placeText(impact.latitude_deg, impact.longitude_deg));
+        recorder_.record(readout());
+    }
+    lastAltitude_m_ = altitude;
+}
+
+void Simulation::addEvent(EventKind kind, double time_s, std::string text) {
+    recorder_.addEvent(Event{time_s, kind, std::move(text)});
+}
+
+OrbitalElements Simulation::elements() const {
+    return osculatingElements(rocket_.position_m, rocket_.velocity_mps, model_.orbitMu(),
+                              scenario_.planet.radius_m);
+}
+
+Readout Simulation::readout() const {
+    return makeReadout(model_.surroundings(rocket_.position_m, rocket_.velocity_mps));
+}
+
+Readout Simulation::makeReadout(const Surroundings& air) const {
+    Readout r;
+    r.time_s = time_s();
+    r.position_m = rocket_.position_m;
+    r.velocity_mps = rocket_.velocity_mps;
+    r.thrustAxis = rocket_.thrustAxis();
+    r.commandedRotation_deg = rocket_.commandedRotation_deg;
+    r.altitude_m = air.altitude_m;
+    r.speed_mps = air.speed_mps;
+    r.verticalSpeed_mps =
+        glm::dot(rocket_.position_m, rocket_.velocity_mps) / glm::length(rocket_.position_m);
+    r.mass_kg = mass_kg();
+    r.propellant_kg = rocket_.propellant_kg;
+    r.thrust_N = rocket_.thrust_N;
+    const OrbitalElements orbit = shapeElements(rocket_.position_m, rocket_.velocity_mps,
+                                                model_.orbitMu(), scenario_.planet.radius_m);
+    r.apoapsisAltitude_m = orbit.apoapsisAltitude_m;
+    r.periapsisAltitude_m = orbit.periapsisAltitude_m;
+    r.eccentricity = orbit.eccentricity;
+    r.inclination_rad = orbit.inclination_rad;
+    r.semiMajorAxis_m = orbit.semiMajorAxis_m;
+    r.period_s = orbit.period_s;
+    r.dynamicPressure_Pa = air.dynamicPressure_Pa;
+    r.mach = air.mach;
+    r.nonGravitationalAccel_mps2 =
+        glm::length(r.thrustAxis * rocket_.thrust_N + air.drag_N) / r.mass_kg;
+    return r;
+}
+
+} // namespace ofs

@@ -1,0 +1,143 @@
+// The simulation loop (SPEC §5): the flight computer, the bus and the rocket advance together
+// in 4 ms ticks. A Simulation is a value: copy it and the copy flies on, program included, bit
+// for bit as the original would (the ghost run of prediction.h does exactly that).
+#pragma once
+
+#include "engine/bus.h"
+#include "engine/events.h"
+#include "engine/flight_model.h"
+#include "engine/orbit.h"
+#include "engine/physics_world.h"
+#include "engine/readout.h"
+#include "engine/recorder.h"
+#include "engine/rocket.h"
+#include "engine/scenario.h"
+#include "engine/units.h"
+#include "vm/assembler.h"
+#include "vm/machine.h"
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+
+namespace ofs {
+
+struct Impact {
+    double time_s = 0.0;
+    double speed_mps = 0.0;
+    double latitude_deg = 0.0;
+    double longitude_deg = 0.0;
+};
+
+enum class TickStatus {
+    Done,     // the tick ran to its end
+    MidTick,  // the VM stopped inside its slice (breakpoint, watchpoint, single step); the next
+              // tick() or stepInstruction() resumes it
+    Finished, // the flight is over (impact): nothing more happens
+};
+
+namespace detail {
+
+// Everything a flight is, except its recorded history (see Simulation::fork).
+struct FlightCore {
+    Scenario scenario_;
+    FlightModel model_;
+    std::shared_ptr<const vm::Program> program_;
+    vm::Machine machine_;
+    Bus bus_;
+    RocketState rocket_;
+    PhysicsWorld physics_;
+
+    std::uint64_t tick_ = 0;
+    std::uint64_t clockRemainder_ = 0; // clock/250 remainders carried: the long-run rate is exact
+    std::uint64_t sliceLeft_ = 0;      // instructions left in this tick's VM slice
+    bool sliceOpen_ = false;           // steps 1 and 2 began, the VM stopped mid-slice
+    Surroundings surroundings_;        // at the start of this tick, for steps 1 and 4
+    glm::dvec3 gravityHere_{0.0};      // at the current position, for the velocity hand-over
+    glm::dvec3 padUp_{0.0, 1.0, 0.0};
+    double lastRadialSpeed_ = 0.0;
+    double lastAltitude_m_ = 0.0;
+    double maxAltitude_m_ = 0.0;
+    vm::MachineState lastVmState_ = vm::MachineState::Ready;
+    bool finished_ = false;
+    std::optional<Impact> impact_;
+
+    // What steps 2 to 4 saw, for step 5 to record.
+    struct TickNotes {
+        bool ignition = false;
+        bool cutOff = false;
+        bool liftOff = false;
+        bool ranDry = false;
+    } notes_;
+
+    FlightCore(const Scenario& scenario, std::shared_ptr<const vm::Program> program);
+};
+
+} // namespace detail
+
+class Simulation : private detail::FlightCore {
+public:
+    // The program's source map lets fault events name the source line.
+    Simulation(const Scenario& scenario, std::shared_ptr<const vm::Program> program);
+    // A bare image (no source map).
+    Simulation(const Scenario& scenario, std::span<const std::uint8_t> image);
+
+    // One tick (SPEC §5), or the rest of one the VM paused in.
+    TickStatus tick();
+    // The debugger's single step: one instruction of the VM's slice; when the slice is spent
+    // (or the VM is not running) the tick's remaining steps follow.
+    TickStatus stepInstruction();
+    // Time warp: up to `ticks` ticks, fewer if the flight ends or the VM pauses. Returns how
+    // many completed. Any split of the same ticks gives the same flight, bit for bit.
+    std::uint64_t run(std::uint64_t ticks);
+
+    // A copy without the recorded history: for ghost runs and look-ahead.
+    [[nodiscard]] Simulation fork() const;
+
+    [[nodiscard]] std::uint64_t tickCount() const { return tick_; }
+    [[nodiscard]] double time_s() const { return ticksToSeconds(tick_); }
+    [[nodiscard]] bool finished() const { return finished_; }
+    [[nodiscard]] bool midTick() const { return sliceOpen_; }
+    [[nodiscard]] const std::optional<Impact>& impact() const { return impact_; }
+
+    // The instruments now: what the next tick writes to the bus.
+    [[nodiscard]] Readout readout() const;
+    // The osculating orbit now, with the true anomaly and the times to the apsides.
+    [[nodiscard]] OrbitalElements elements() const;
+    [[nodiscard]] const RocketState& rocket() const { return rocket_; }
+    [[nodiscard]] double mass_kg() const { return totalMass(scenario_.rocket, rocket_); }
+    [[nodiscard]] double maxAltitude_m() const { return maxAltitude_m_; }
+    [[nodiscard]] const Scenario& scenario() const { return scenario_; }
+    [[nodiscard]] const FlightModel& model() const { return model_; }
+    [[nodiscard]] const vm::Machine& machine() const { return machine_; }
+    // For the debugger's breakpoints and watchpoints.
+    vm::Machine& machine() {
+        rebind();
+        return machine_;
+    }
+    [[nodiscard]] const vm::Program* program() const { return program_.get(); }
+    [[nodiscard]] const Bus& bus() const { return bus_; }
+    [[nodiscard]] const Recorder& recorder() const { return recorder_; }
+
+private:
+    Simulation(const Simulation& other, const Recorder& history);
+    // Copies share nothing, so the VM must post its commands to its own copy of the bus.
+    void rebind() { machine_.setCommandSink(&bus_); }
+    void start();
+    TickStatus advance(std::uint64_t maxInstructions);
+
+    // The five steps of a tick.
+    void writeTelemetry();                          // (1)
+    bool runVmSlice(std::uint64_t maxInstructions); // (2) false: stopped mid-slice
+    void deliverCommand();                          // (3)
+    void advancePhysics();                          // (4)
+    void recordEvents();                            // (5)
+
+    void addEvent(EventKind kind, double time_s, std::string text);
+    [[nodiscard]] Readout makeReadout(const Surroundings& air) const;
+
+    Recorder recorder_;
+};
+
+} // namespace ofs

@@ -1,0 +1,18 @@
+# The flight engine's suites: one per engine file they specify (test_bus.cpp <-> bus.cpp, …),
+# plus SPEC §4.4's accuracy targets and the shipped programs. CTest names start with
+# test_engine_ so that `ctest -R engine` runs exactly these.
+foreach(name
+    atmosphere
+    forces
+    rocket
+    physics_world
+    bus
+    orbit
+    scenario
+    simulation
+    prediction
+    flight_report
+    accuracy
+    programs)
+  ofs_add_qtest(test_engine_${name} SOURCES test_${name}.cpp LIBS ofs_engine)
+endforeach()

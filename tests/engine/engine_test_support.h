@@ -1,0 +1,56 @@
+// Shared helpers of the engine suites: presets from the source tree, programs assembled or the
+// test fails loudly.
+#pragma once
+
+#include "engine/scenario.h"
+#include "engine/simulation.h"
+#include "vm/assembler.h"
+
+#include <QtGlobal>
+
+#include <cstring>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+namespace ofs::test {
+
+inline std::filesystem::path presetDir() {
+    return std::filesystem::path(OFS_SOURCE_DIR) / "resources" / "scenarios";
+}
+
+inline Scenario preset(const char* name) {
+    return loadPreset(name, presetDir());
+}
+
+inline std::string readSourceFile(const std::string& relative) {
+    std::ifstream in(std::filesystem::path(OFS_SOURCE_DIR) / relative, std::ios::binary);
+    if (!in) qFatal("cannot read %s", relative.c_str());
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+inline std::shared_ptr<const vm::Program> assembleOrDie(const std::string& source,
+                                                        const char* name = "test.asm") {
+    auto program = std::make_shared<vm::Program>(vm::assemble(source));
+    if (!program->ok()) {
+        for (const auto& d : program->diagnostics)
+            qWarning("%s", vm::formatDiagnostic(name, d).c_str());
+        qFatal("%s does not assemble", name);
+    }
+    return program;
+}
+
+// A program that does nothing: the rocket flies as the scenario starts it.
+inline std::shared_ptr<const vm::Program> haltProgram() {
+    return assembleOrDie("halt\n");
+}
+
+// Bit-for-bit equality of doubles (NaN equal to itself), for determinism checks.
+inline bool sameBits(double a, double b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
+
+} // namespace ofs::test

@@ -1,0 +1,127 @@
+// The shipped flight programs (programs/*.asm), each flown headless as `ofs-cli run` flies it
+// and judged from its run summary, as a teacher's grading script would.
+#include "engine/flight.h"
+#include "engine/flight_report.h"
+#include "engine_test_support.h"
+
+#include <QTest>
+
+#include <cmath>
+
+using namespace ofs;
+using nlohmann::json;
+
+namespace {
+
+struct Flown {
+    json summary;
+    std::vector<Readout> samples;
+};
+
+Flown flyProgram(const char* file, const char* scenario, double tMax_s) {
+    const auto program = test::assembleOrDie(test::readSourceFile(file), file);
+    Simulation sim(test::preset(scenario), program);
+    FlightOptions options;
+    options.tMax_s = tMax_s;
+    const Outcome outcome = fly(sim, options);
+    return {summaryJson(sim, {file, scenario, outcome}), sim.recorder().samples()};
+}
+
+std::vector<const json*> eventsOf(const json& summary, const char* kind) {
+    std::vector<const json*> found;
+    for (const json& e : summary["events"])
+        if (e["kind"] == kind) found.push_back(&e);
+    return found;
+}
+
+// The altitude (km) the recorder saw at `t_s`, to a tenth of a second.
+double altitudeAt(const std::vector<Readout>& samples, double t_s) {
+    return samples.at(static_cast<std::size_t>(std::floor(t_s * 10.0))).altitude_m / 1000.0;
+}
+
+std::string outcome(const json& summary) {
+    return summary["outcome"].get<std::string>();
+}
+
+// "apogee at 1000.524 km" -> 1000.524
+double kmInText(const json& event) {
+    const std::string text = event["text"].get<std::string>();
+    return std::stod(text.substr(text.find(" at ") + 4));
+}
+
+} // namespace
+
+class TestPrograms : public QObject {
+    Q_OBJECT
+private slots:
+    void ballisticLiftsOffTiltsCutsOffAndFallsBack() {
+        const Flown f = flyProgram("programs/ballistic.asm", "earth", 3600.0);
+        const json& s = f.summary;
+        QCOMPARE(QString::fromStdString(outcome(s)), QString("impact"));
+        QCOMPARE(eventsOf(s, "lift-off").at(0)->at("t_s").get<double>(), 1.0);
+        // The tilt: one rotation command, given at 1.5 km.
+        const json& tilt = s["commands"].at(1);
+        QCOMPARE(tilt["code"].get<int>(), 2);
+        QVERIFY(std::abs(altitudeAt(f.samples, tilt["t_s"].get<double>()) - 1.5) < 0.1);
+        // Engine off and halt once above 100 km; the climb goes on well beyond.
+        const json& cutOff = *eventsOf(s, "engine-cut-off").at(0);
+        QVERIFY(kmInText(cutOff) >= 100.0 && kmInText(cutOff) < 101.0);
+        QCOMPARE(QString::fromStdString(s["vm"]["state"].get<std::string>()), QString("halted"));
+        QVERIFY(s["max_altitude_km"].get<double>() > 100.0);
+        QVERIFY(!s["impact"].is_null());
+        QVERIFY(s["impact"]["t_s"].get<double>() >
+                eventsOf(s, "apogee").at(0)->at("t_s").get<double>());
+    }
+
+    void orbitalDecaysPassAfterPassUntilItComesDown() {
+        const Flown f = flyProgram("programs/orbital.asm", "earth", 30000.0);
+        const json& s = f.summary;
+        QCOMPARE(QString::fromStdString(outcome(s)), QString("impact"));
+        const auto apogees = eventsOf(s, "apogee");
+        const auto perigees = eventsOf(s, "perigee");
+        QVERIFY(apogees.size() >= 3);
+        QVERIFY(perigees.size() >= 2);
+        QVERIFY(kmInText(*apogees[0]) > 900.0); // highly eccentric: about 1000 x 78 km
+        for (std::size_t i = 1; i < apogees.size(); ++i)
+            QVERIFY(kmInText(*apogees[i]) < kmInText(*apogees[i - 1]));
+        for (std::size_t i = 1; i < perigees.size(); ++i)
+            QVERIFY(kmInText(*perigees[i]) < kmInText(*perigees[i - 1]));
+        for (const json* p : perigees)
+            QVERIFY(kmInText(*p) < 100.0); // in the upper atmosphere
+        QCOMPARE(QString::fromStdString(s["vm"]["state"].get<std::string>()), QString("halted"));
+    }
+
+    void deorbitReachesOrbitTurnsRoundBrakesAndReenters() {
+        const Flown f = flyProgram("programs/deorbit.asm", "earth", 8000.0);
+        const json& s = f.summary;
+        QCOMPARE(QString::fromStdString(outcome(s)), QString("impact"));
+        // Three burns: the ascent, the circularisation at a 250 km apoapsis, the brake.
+        QCOMPARE(eventsOf(s, "ignition").size(), std::size_t{3});
+        QVERIFY(std::abs(kmInText(*eventsOf(s, "apogee").at(0)) - 250.0) < 5.0);
+        int gyro = 0;
+        for (const json& c : s["commands"])
+            gyro += c["code"].get<int>() >= 5 && c["code"].get<int>() <= 7;
+        QVERIFY(gyro > 18); // the turn round, 10° a step
+        const double halt = eventsOf(s, "vm-halt").at(0)->at("t_s").get<double>();
+        QVERIFY(halt > 1800.0); // after ten minutes in orbit
+        QVERIFY(s["impact"]["t_s"].get<double>() > halt);
+        QVERIFY(s["propellant_t"].get<double>() > 0.0);
+    }
+
+    void leoReachesAStableOrbit() {
+        const Flown f = flyProgram("programs/leo.asm", "earth", 7000.0);
+        const json& s = f.summary;
+        QCOMPARE(QString::fromStdString(outcome(s)), QString("t-max")); // still up, an orbit later
+        QCOMPARE(QString::fromStdString(s["vm"]["state"].get<std::string>()), QString("halted"));
+        QVERIFY2(s["perigee_km"].get<double>() > 180.0, s.dump().substr(0, 400).c_str());
+        QVERIFY(s["eccentricity"].get<double>() < 0.02);
+        QVERIFY(s["apogee_km"].get<double>() < 300.0);
+        QVERIFY(s["impact"].is_null());
+        qInfo("leo: %.1f x %.1f km, e %.5f, %.3f t of propellant left",
+              s["apogee_km"].get<double>(), s["perigee_km"].get<double>(),
+              s["eccentricity"].get<double>(), s["propellant_t"].get<double>());
+    }
+};
+
+QTEST_GUILESS_MAIN(TestPrograms)
+#include "test_programs.moc"

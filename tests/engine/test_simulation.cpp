@@ -1,0 +1,360 @@
+// The simulation loop (SPEC §5, §4.1, §3.2): the tick's five steps, the pad, the clock, the
+// events, the recorder and determinism.
+#include "engine/simulation.h"
+#include "engine_test_support.h"
+#include "vm/memory_map.h"
+
+#include <QTest>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+
+using namespace ofs;
+using test::assembleOrDie;
+using test::preset;
+using test::sameBits;
+
+namespace {
+
+// Lights the engine at 1 s with `thrust` MN, then loops forever.
+std::string igniteAt1s(const char* thrust) {
+    return std::string(R"(
+        set r0, TM_TIMESTAMP
+        fset f1, 1000.0
+wait:   fld f0, r0
+        fcmp f0, f1
+        jc wait
+        set r2, CMD_THRUST
+        fset f2, )") +
+           thrust + R"(
+        cmd r2, f2
+spin:   jmp spin
+)";
+}
+
+bool hasEvent(const Simulation& sim, EventKind kind) {
+    for (const Event& e : sim.recorder().events())
+        if (e.kind == kind) return true;
+    return false;
+}
+
+const Event* findEvent(const Simulation& sim, EventKind kind) {
+    for (const Event& e : sim.recorder().events())
+        if (e.kind == kind) return &e;
+    return nullptr;
+}
+
+// Readout is all doubles, without padding: equal bytes are equal bits.
+bool sameReadout(const Readout& a, const Readout& b) {
+    return std::memcmp(&a, &b, sizeof(Readout)) == 0;
+}
+
+} // namespace
+
+class TestSimulation : public QObject {
+    Q_OBJECT
+private slots:
+    void theRocketRestsOnThePadWithoutDrifting() {
+        Simulation sim(preset("earth"), test::haltProgram());
+        const double start = sim.readout().altitude_m;
+        sim.run(60 * 250);
+        QVERIFY(std::abs(sim.readout().altitude_m - start) < 1e-3);
+        QCOMPARE(glm::length(sim.rocket().velocity_mps), 0.0);
+        QVERIFY(!hasEvent(sim, EventKind::LiftOff));
+    }
+
+    void thrustBelowTheWeightLeavesItOnThePad() {
+        // 0.05 MN against a weight of about 0.098 MN.
+        Simulation sim(preset("earth"), assembleOrDie(igniteAt1s("0.05")));
+        const double start = sim.readout().altitude_m;
+        sim.run(60 * 250);
+        QVERIFY(std::abs(sim.readout().altitude_m - start) < 1e-3);
+        QVERIFY(hasEvent(sim, EventKind::Ignition));
+        QVERIFY(!hasEvent(sim, EventKind::LiftOff));
+        QVERIFY(sim.rocket().propellant_kg < 9000.0); // the engine burns all the same
+    }
+
+    void itLiftsOffWhenTheThrustExceedsTheWeight() {
+        Simulation sim(preset("earth"), assembleOrDie(igniteAt1s("0.3")));
+        sim.run(5 * 250);
+        const Event* liftOff = findEvent(sim, EventKind::LiftOff);
+        QVERIFY(liftOff);
+        QCOMPARE(liftOff->time_s, 1.0);
+        QVERIFY(sim.readout().altitude_m > 100.0);
+        QVERIFY(sim.readout().verticalSpeed_mps > 0.0);
+    }
+
+    void theRocketStandsOnItsPadPointingUp() {
+        Simulation sim(preset("earth"), test::haltProgram());
+        const glm::dvec3 up = glm::normalize(sim.rocket().position_m);
+        QVERIFY(glm::length(sim.rocket().thrustAxis() - up) < 1e-12);
+        QVERIFY(std::abs(sim.readout().altitude_m) < 1e-6);
+    }
+
+    void eachTickRunsClockOver250Instructions() {
+        Simulation sim(preset("earth"), assembleOrDie("loop: jmp loop\n"));
+        sim.tick();
+        QCOMPARE(sim.machine().instructionCount(), std::uint64_t{400});
+        sim.run(249);
+        QCOMPARE(sim.machine().instructionCount(), std::uint64_t{100000});
+    }
+
+    void theClockRemainderIsCarried() {
+        Scenario s = preset("earth");
+        s.clock_Hz = 1001; // 4.004 instructions a tick
+        Simulation sim(s, assembleOrDie("loop: jmp loop\n"));
+        sim.run(250);
+        QCOMPARE(sim.machine().instructionCount(), std::uint64_t{1001});
+        sim.run(2500);
+        QCOMPARE(sim.machine().instructionCount(), std::uint64_t{11011});
+    }
+
+    void telemetryIsWrittenBeforeTheVmsSlice() {
+        // The program copies the timestamp it sees into f-registers, one per tick.
+        Scenario s = preset("earth");
+        s.clock_Hz = 500; // 2 instructions per tick
+        Simulation sim(s, assembleOrDie(R"(
+            set r0, TM_TIMESTAMP
+            fld f0, r0
+            fld f1, r0
+            nop: jmp nop
+        )"));
+        sim.tick();
+        QCOMPARE(sim.machine().registers().f[0], 0.0);
+        sim.tick();
+        QCOMPARE(sim.machine().registers().f[1], 4.0); // ms: written before the second slice
+    }
+
+    void theBusDeliversOneCommandPerTick() {
+        Simulation sim(preset("earth"), assembleOrDie(R"(
+            set r1, 2
+            fset f1, 1.0
+            cmd r1, f1
+            cmd r1, f1
+            cmd r1, f1
+            halt
+        )"));
+        sim.tick();
+        QCOMPARE(sim.bus().log().size(), std::size_t{1});
+        QCOMPARE(sim.bus().queued(), std::size_t{2});
+        sim.run(2);
+        QCOMPARE(sim.bus().log().size(), std::size_t{3});
+        QCOMPARE(sim.bus().log()[2].time_s, 0.008);
+        QCOMPARE(sim.rocket().commandedRotation_deg.x, 3.0);
+    }
+
+    void aFullBusStallsTheVmAndLosesNothing() {
+        // 100 commands as fast as the VM can: the queue fills at 64, the VM waits, all arrive.
+        Simulation sim(preset("earth"), assembleOrDie(R"(
+            set r1, CMD_ROT_Z
+            fset f1, 1.0
+            set r2, 100
+            set r3, 1
+            set r4, 0
+loop:       cmd r1, f1
+            sub r2, r3
+            cmp r2, r4
+            jnz loop
+            halt
+        )"));
+        sim.tick();
+        QCOMPARE(sim.bus().queued(), std::size_t{64 - 1});
+        QVERIFY(sim.machine().state() == vm::MachineState::Ready); // stalled, not faulted
+        sim.run(200);
+        QCOMPARE(sim.bus().log().size(), std::size_t{100});
+        QCOMPARE(sim.rocket().commandedRotation_deg.z, 100.0);
+        QVERIFY(sim.machine().state() == vm::MachineState::Halted);
+    }
+
+    void rotationCommandsTurnTheThrustAxisInTelemetry() {
+        Simulation sim(preset("earth"), assembleOrDie(R"(
+            set r1, CMD_GYRO_Y
+            fset f1, 90.0
+            cmd r1, f1
+            halt
+        )"));
+        const glm::dvec3 before = sim.rocket().thrustAxis();
+        sim.run(2);
+        const glm::dvec3 after = sim.rocket().thrustAxis();
+        // About +Y by 90°: (x, y, z) -> (z, y, -x).
+        QVERIFY(glm::length(after - glm::dvec3(before.z, before.y, -before.x)) < 1e-12);
+        QCOMPARE(
+            sim.machine().readDouble(static_cast<std::uint32_t>(vm::TelemetryAddress::TM_ROT_Y)),
+            90.0);
+        QCOMPARE(
+            sim.machine().readDouble(static_cast<std::uint32_t>(vm::TelemetryAddress::TM_DIR_X)),
+            after.x);
+    }
+
+    void theEngineStopsWhenThePropellantRunsOut() {
+        Scenario s = preset("earth");
+        s.rocket.propellant_kg = 500.0;
+        Simulation sim(s, assembleOrDie(igniteAt1s("0.5")));
+        sim.run(60 * 250);
+        QVERIFY(hasEvent(sim, EventKind::PropellantExhausted));
+        QCOMPARE(sim.rocket().propellant_kg, 0.0);
+        QCOMPARE(sim.rocket().thrust_N, 0.0);
+        QCOMPARE(sim.mass_kg(), 1000.0);
+    }
+
+    void anImpactEndsTheFlight() {
+        Scenario s = preset("earth");
+        s.rocket.propellant_kg = 500.0;
+        Simulation sim(s, assembleOrDie(igniteAt1s("0.5")));
+        sim.run(3600 * 250);
+        QVERIFY(sim.finished());
+        QVERIFY(sim.impact().has_value());
+        QVERIFY(sim.impact()->speed_mps > 10.0);
+        QVERIFY(std::abs(sim.impact()->latitude_deg - 30.0) < 0.1);
+        QCOMPARE(sim.tick(), TickStatus::Finished);
+        const std::uint64_t ticks = sim.tickCount();
+        sim.run(100);
+        QCOMPARE(sim.tickCount(), ticks);
+        QCOMPARE(sim.recorder().events().back().kind, EventKind::Impact);
+    }
+
+    void aFlightRecordsItsEventsInOrder() {
+        Scenario s = preset("earth");
+        s.rocket.propellant_kg = 1500.0;
+        Simulation sim(s, assembleOrDie(std::string(R"(
+            set r0, TM_ALTITUDE
+            set r2, CMD_THRUST
+            fset f2, 0.3
+            cmd r2, f2
+            fset f1, 5.0
+climb:      fld f0, r0
+            fcmp f0, f1
+            jc climb
+            fset f2, 0.0
+            cmd r2, f2
+            halt
+        )")));
+        sim.run(3600 * 250);
+        std::vector<EventKind> kinds;
+        for (const Event& e : sim.recorder().events())
+            kinds.push_back(e.kind);
+        const std::vector<EventKind> expected{EventKind::Ignition, EventKind::LiftOff,
+                                              EventKind::VmHalt,   EventKind::EngineCutOff,
+                                              EventKind::Apogee,   EventKind::Impact};
+        QVERIFY(kinds == expected);
+    }
+
+    void aVmFaultIsAnEventAndTheRocketFliesOn() {
+        Simulation sim(preset("earth"), assembleOrDie(R"(
+            set r0, 1
+            set r1, 0
+            div r0, r1
+        )"));
+        sim.run(10);
+        const Event* fault = findEvent(sim, EventKind::VmFault);
+        QVERIFY(fault);
+        QVERIFY2(fault->text.find("line 4") != std::string::npos, fault->text.c_str());
+        QVERIFY(!sim.finished());
+        QCOMPARE(sim.tickCount(), std::uint64_t{10});
+    }
+
+    void theRecorderKeepsTenSamplesASecond() {
+        Simulation sim(preset("earth"), test::haltProgram());
+        sim.run(250 * 3);
+        QCOMPARE(sim.recorder().samples().size(), std::size_t{30});
+        QCOMPARE(sim.recorder().samples()[10].time_s, 1.0);
+    }
+
+    void theSameProgramAndScenarioGiveBitIdenticalTelemetry() {
+        const auto program = assembleOrDie(test::readSourceFile("programs/ballistic.asm"));
+        Simulation a(preset("earth"), program);
+        Simulation b(preset("earth"), program);
+        a.run(300 * 250);
+        b.run(300 * 250);
+        QCOMPARE(a.recorder().samples().size(), b.recorder().samples().size());
+        for (std::size_t i = 0; i < a.recorder().samples().size(); ++i)
+            QVERIFY(sameReadout(a.recorder().samples()[i], b.recorder().samples()[i]));
+        QVERIFY(std::memcmp(a.machine().memory().data(), b.machine().memory().data(), 65536) == 0);
+    }
+
+    void oneTickAtATimeAndTenThousandAtOnceAgreeBitForBit() {
+        const auto program = assembleOrDie(test::readSourceFile("programs/ballistic.asm"));
+        Simulation single(preset("earth"), program);
+        Simulation warped(preset("earth"), program);
+        for (int i = 0; i < 50000; ++i)
+            single.tick();
+        for (int i = 0; i < 5; ++i)
+            warped.run(10000);
+        QCOMPARE(single.tickCount(), warped.tickCount());
+        const Readout a = single.readout();
+        const Readout b = warped.readout();
+        QVERIFY(std::memcmp(&a, &b, sizeof a) == 0);
+        QVERIFY(single.machine().registers() == warped.machine().registers());
+    }
+
+    void aCopyFliesOnExactlyAsTheOriginal() {
+        const auto program = assembleOrDie(test::readSourceFile("programs/ballistic.asm"));
+        Simulation original(preset("earth"), program);
+        original.run(20 * 250);
+        Simulation copy = original;
+        original.run(40 * 250);
+        copy.run(40 * 250);
+        const Readout a = original.readout();
+        const Readout b = copy.readout();
+        QVERIFY(std::memcmp(&a, &b, sizeof a) == 0);
+        QCOMPARE(copy.bus().log().size(), original.bus().log().size());
+    }
+
+    void aForkLeavesTheHistoryBehind() {
+        Simulation sim(preset("earth"), test::haltProgram());
+        sim.run(250);
+        const Simulation fork = sim.fork();
+        QVERIFY(fork.recorder().samples().empty());
+        QCOMPARE(fork.tickCount(), sim.tickCount());
+        QVERIFY(!sim.recorder().samples().empty());
+    }
+
+    void stepInstructionWalksThroughOneSlice() {
+        Simulation sim(preset("earth"), assembleOrDie("loop: jmp loop\n"));
+        QCOMPARE(sim.stepInstruction(), TickStatus::MidTick);
+        QCOMPARE(sim.machine().instructionCount(), std::uint64_t{1});
+        QCOMPARE(sim.tickCount(), std::uint64_t{0});
+        for (int i = 1; i < 399; ++i)
+            sim.stepInstruction();
+        QCOMPARE(sim.stepInstruction(), TickStatus::Done); // the 400th ends the tick
+        QCOMPARE(sim.tickCount(), std::uint64_t{1});
+        sim.tick();
+        QCOMPARE(sim.machine().instructionCount(), std::uint64_t{800});
+    }
+
+    void aBreakpointPausesTheTickAndTickResumesIt() {
+        const auto program = assembleOrDie(R"(
+            set r0, 0
+            set r1, 1
+loop:       add r0, r1
+            jmp loop
+        )");
+        Simulation sim(preset("earth"), program);
+        sim.machine().setBreakpoint(*program->addressOfLine(4));
+        QCOMPARE(sim.tick(), TickStatus::MidTick);
+        QVERIFY(sim.midTick());
+        QCOMPARE(sim.machine().instructionCount(), std::uint64_t{2});
+        sim.machine().clearBreakpoints();
+        QCOMPARE(sim.tick(), TickStatus::Done);
+        QCOMPARE(sim.machine().instructionCount(), std::uint64_t{400});
+    }
+
+    void theElementsAreThoseOfTheCurrentState() {
+        Simulation sim(preset("leo-400"), test::haltProgram());
+        const OrbitalElements e = sim.elements();
+        QVERIFY(std::abs(e.semiMajorAxis_m - 6771e3) < 10.0);
+        QVERIFY(std::abs(e.period_s - 5544.9) < 0.1);
+        QVERIFY(e.timeToApoapsis_s >= 0.0 && e.timeToApoapsis_s < e.period_s);
+    }
+
+    void aScenarioMayStartInOrbit() {
+        Simulation sim(preset("leo-400"), test::haltProgram());
+        QVERIFY(!sim.rocket().onPad);
+        sim.run(1000 * 250);
+        QVERIFY(!sim.finished());
+        QVERIFY(std::abs(sim.readout().altitude_m - 400e3) < 100.0);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestSimulation)
+#include "test_simulation.moc"
