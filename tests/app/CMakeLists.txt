@@ -2,3 +2,9 @@
 ofs_add_qtest(test_cli SOURCES test_cli.cpp)
 target_compile_definitions(test_cli PRIVATE OFS_CLI_PATH="$<TARGET_FILE:ofs-cli>")
 add_dependencies(test_cli ofs-cli)
+
+if(NOT OFS_VM_ONLY)
+  ofs_add_qtest(test_cli_run SOURCES test_cli_run.cpp)
+  target_compile_definitions(test_cli_run PRIVATE OFS_CLI_PATH="$<TARGET_FILE:ofs-cli>")
+  add_dependencies(test_cli_run ofs-cli)
+endif()
