@@ -16,10 +16,14 @@ public:
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    ofs::vm::Machine machine;
+    // Reused across inputs (load() resets everything), so the fuzzer spends its time running.
+    static ofs::vm::Machine machine;
+    static ofs::vm::Machine copy;
     FlakyBus bus;
     machine.setCommandSink(&bus);
     machine.load(std::span(data, size));
+    machine.clearBreakpoints();
+    machine.clearWatchpoints();
     if (size > 2) {
         machine.setBreakpoint(data[0] * 7u % 64);
         machine.addWatchpoint({data[1] * 100u, data[1] * 100u + 8});
@@ -32,7 +36,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     if (total != machine.instructionCount()) std::abort();
     const auto snapshot = machine.snapshot();
-    ofs::vm::Machine copy;
     copy.restore(snapshot);
     if (!(copy.registers() == machine.registers())) std::abort();
     return 0;

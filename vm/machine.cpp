@@ -3,6 +3,7 @@
 #include "vm/isa.h"
 
 #include <algorithm>
+#include <bit>
 #include <cstdio>
 #include <cstring>
 #include <limits>
@@ -52,6 +53,11 @@ struct Machine::Decoded {
         double fimm = 0.0;
     };
 };
+
+bool Registers::operator==(const Registers& other) const {
+    return r == other.r && std::memcmp(f.data(), other.f.data(), sizeof f) == 0 && zf == other.zf &&
+           cf == other.cf && pc == other.pc;
+}
 
 std::string_view faultKindName(FaultKind kind) {
     switch (kind) {
@@ -209,8 +215,11 @@ bool Machine::hasBreakpoint(std::uint32_t address) const {
 }
 
 void Machine::clearBreakpoints() {
-    for (std::uint32_t a = 0; a < kMemorySize; ++a)
-        if (hasBreakpoint(a)) setBreakpoint(a, false);
+    for (std::uint32_t word = 0; word < breakpoints_.size(); ++word)
+        while (breakpoints_[word] != 0) {
+            const auto bit = static_cast<std::uint32_t>(std::countr_zero(breakpoints_[word]));
+            setBreakpoint(word * 64 + bit, false);
+        }
 }
 
 void Machine::addWatchpoint(WatchRange range) {

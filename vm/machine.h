@@ -68,7 +68,8 @@ struct Registers {
     bool zf = false;
     bool cf = false;
     std::uint32_t pc = 0;
-    bool operator==(const Registers&) const = default;
+    // Bit for bit, so a NaN equals itself: what determinism and snapshots mean by "equal".
+    bool operator==(const Registers& other) const;
 };
 
 // The whole architectural state, for time travel and forks.

@@ -382,6 +382,14 @@ private slots:
         m.run(10);
         QCOMPARE(m.registers().f[0], 123.5);
     }
+    void registersCompareBitForBitSoNanEqualsItself() {
+        Registers a;
+        a.f[3] = std::numeric_limits<double>::quiet_NaN();
+        Registers b = a;
+        QVERIFY(a == b);
+        b.f[3] = -std::numeric_limits<double>::quiet_NaN();
+        QVERIFY(!(a == b));
+    }
     void snapshotRestoreIsExact() {
         Program p = assembleOrFail("loop: add r0, r1\nset r1, 3\nfset f1, 0.1\nfadd f0, f1\n"
                                    "set r2, 600\nst r2, r0\njmp loop");
