@@ -84,7 +84,8 @@ void BM_PhysicsWorldStep(benchmark::State& state) {
 BENCHMARK(BM_PhysicsWorldStep);
 
 // A full tick in flight through the air: telemetry written, a VM slice of 400 instructions
-// (a polling loop), the bus, the substep, events, the recorder every 25th tick.
+// (a polling loop, which the VM counts rather than runs), the bus, the substep, events, the
+// recorder every 25th tick.
 void BM_FullTick(benchmark::State& state) {
     const auto program = std::make_shared<vm::Program>(vm::assemble(R"(
         set r0, TM_ALTITUDE
@@ -101,6 +102,26 @@ loop:   fld f0, r0
                                           static_cast<double>(sim.tickCount());
 }
 BENCHMARK(BM_FullTick);
+
+// The same tick with a VM that computes all 400 instructions (no polling loop the interpreter
+// can count instead of run): the worst case for the tick's cost.
+void BM_FullTickComputingVm(benchmark::State& state) {
+    const auto program = std::make_shared<vm::Program>(vm::assemble(R"(
+        set r0, TM_ALTITUDE
+        fset f2, 1.000001
+loop:   fld f0, r0
+        fmul f0, f2
+        fadd f3, f0
+        fsub f3, f2
+        jmp loop
+)"));
+    Simulation sim(loadPreset("leo-400", presetDir()), program);
+    for (auto _ : state)
+        sim.tick();
+    state.counters["instructions/tick"] = static_cast<double>(sim.machine().instructionCount()) /
+                                          static_cast<double>(sim.tickCount());
+}
+BENCHMARK(BM_FullTickComputingVm);
 
 // orbital.asm headless to its impact, as `ofs-cli run` flies it: simulated s per wall s.
 void BM_OrbitalFlight(benchmark::State& state) {

@@ -23,6 +23,16 @@ constexpr std::uint8_t kBreak = 0x27;     // a breakpoint sits here; the real op
 constexpr std::uint8_t kFusedCmp = 0x28;
 constexpr std::uint8_t kFusedFcmp = kFusedCmp + 6;
 constexpr std::uint8_t kJumpSize = 5; // opcode + 4-byte address
+// A polling loop `L: fld fA, rB / fcmp fX, fY / jcc L`, the way flight programs wait on
+// telemetry. Within one slice nothing can change what it reads (no store, no cmd in the loop;
+// the bus writes between slices), so once an iteration has jumped back every further one is
+// identical: the VM counts them instead of running them. Same state, same instruction count.
+constexpr std::uint8_t kPoll = kFusedFcmp + 6;
+constexpr std::uint32_t kFldSize = 3, kFcmpSize = 3;
+constexpr std::uint32_t kPollSize = kFldSize + kFcmpSize + kJumpSize;
+// The longest byte run one cache entry depends on: a store there must invalidate it.
+constexpr std::uint32_t kMaxDecodedSpan = kPollSize;
+static_assert(kMaxDecodedSpan >= static_cast<std::uint32_t>(ofs::vm::kMaxInstructionSize));
 
 // Decode cache entries cover every address plus one past the end, which stays undecoded so
 // that falling off the end of memory is reported as a fault by decodeAt().
@@ -169,11 +179,11 @@ void Machine::invalidateAll() {
     telemetryDecoded_ = false;
 }
 
-// An instruction is at most kMaxInstructionSize bytes, so a write to [address, address+size)
-// can change the decoding of instructions starting up to kMaxInstructionSize - 1 bytes earlier.
+// A cache entry depends on at most kMaxDecodedSpan bytes from its address, so a write to
+// [address, address+size) can change entries starting up to kMaxDecodedSpan - 1 bytes earlier.
 void Machine::invalidate(std::uint32_t address, std::uint32_t size) {
     const std::uint32_t first =
-        address >= kMaxInstructionSize - 1 ? address - (kMaxInstructionSize - 1) : 0;
+        address >= kMaxDecodedSpan - 1 ? address - (kMaxDecodedSpan - 1) : 0;
     const std::uint32_t last = std::min(address + size, kMemorySize);
     for (std::uint32_t i = first; i < last; ++i)
         decoded_[i].op = kUndecoded;
@@ -292,7 +302,7 @@ bool Machine::decodeAt(std::uint32_t pc) {
             break;
         }
     }
-    d.op = hasBreakpoint(pc) ? kBreak : fusedOpcode(d);
+    d.op = hasBreakpoint(pc) ? kBreak : fusedOpcode(pc, d);
     decoded_[pc] = d;
     if (d.next > kTelemetryBase) telemetryDecoded_ = true;
     return true;
@@ -301,8 +311,9 @@ bool Machine::decodeAt(std::uint32_t pc) {
 // For a cmp/fcmp followed by a conditional jump that has no breakpoint of its own, the fused
 // dispatch value, with the jump's target in d.imm; otherwise the plain opcode. A store into
 // the jump's bytes invalidates this entry too (they lie within kMaxInstructionSize of pc).
-std::uint8_t Machine::fusedOpcode(Decoded& d) const {
+std::uint8_t Machine::fusedOpcode(std::uint32_t pc, Decoded& d) const {
     const std::uint8_t opcode = d.realOp;
+    if (opcode == static_cast<std::uint8_t>(Opcode::Fld)) return pollOpcode(pc, d);
     if (opcode != static_cast<std::uint8_t>(Opcode::Cmp) &&
         opcode != static_cast<std::uint8_t>(Opcode::Fcmp))
         return opcode;
@@ -318,6 +329,26 @@ std::uint8_t Machine::fusedOpcode(Decoded& d) const {
     const std::uint8_t base =
         opcode == static_cast<std::uint8_t>(Opcode::Cmp) ? kFusedCmp : kFusedFcmp;
     return static_cast<std::uint8_t>(base + (jump - static_cast<std::uint8_t>(Opcode::Jz)));
+}
+
+// For `pc: fld / fcmp / jcc pc` with no breakpoint inside, kPoll with fcmp's registers and the
+// jump kind packed in d.imm; otherwise plain fld.
+std::uint8_t Machine::pollOpcode(std::uint32_t pc, Decoded& d) const {
+    const std::uint8_t fld = static_cast<std::uint8_t>(Opcode::Fld);
+    const std::uint32_t cmpPc = pc + kFldSize, jumpPc = cmpPc + kFcmpSize;
+    if (pc + kPollSize > kMemorySize || hasBreakpoint(cmpPc) || hasBreakpoint(jumpPc)) return fld;
+    const std::uint8_t* m = memory_.data();
+    if (m[cmpPc] != static_cast<std::uint8_t>(Opcode::Fcmp) || m[cmpPc + 1] > 15 ||
+        m[cmpPc + 2] > 15)
+        return fld;
+    const std::uint8_t jump = m[jumpPc];
+    if (jump < static_cast<std::uint8_t>(Opcode::Jz) ||
+        jump > static_cast<std::uint8_t>(Opcode::Ja) || loadWord(m + jumpPc + 1) != pc)
+        return fld;
+    d.imm = static_cast<std::uint32_t>(m[cmpPc + 1]) |
+            static_cast<std::uint32_t>(m[cmpPc + 2]) << 8 |
+            static_cast<std::uint32_t>(jump - static_cast<std::uint8_t>(Opcode::Jz)) << 16;
+    return kPoll;
 }
 
 RunResult Machine::run(std::uint64_t budget) {
@@ -359,8 +390,8 @@ RunResult Machine::execute(const std::uint64_t budget) {
         &&op_jz,    &&op_jnz,   &&op_jc,      &&op_jnc,       &&op_jbe,   &&op_ja,    &&op_jmp,
         &&op_jmpr,  &&op_halt,  &&op_cmd,     &&op_undecoded, &&op_break, &&cmp_jz,   &&cmp_jnz,
         &&cmp_jc,   &&cmp_jnc,  &&cmp_jbe,    &&cmp_ja,       &&fcmp_jz,  &&fcmp_jnz, &&fcmp_jc,
-        &&fcmp_jnc, &&fcmp_jbe, &&fcmp_ja};
-    static_assert(sizeof(kTargets) / sizeof(kTargets[0]) == kFusedFcmp + 6);
+        &&fcmp_jnc, &&fcmp_jbe, &&fcmp_ja,    &&op_poll};
+    static_assert(sizeof(kTargets) / sizeof(kTargets[0]) == kPoll + 1);
 
 #define OFS_DISPATCH()                                                                             \
     do {                                                                                           \
@@ -538,6 +569,45 @@ op_fcmp : {
     OFS_FUSED(fcmp_ja, op_fcmp, double, f, !zf && !cf)
 #undef OFS_FUSED
 
+op_poll : {
+    // One real iteration (fld, fcmp, jump) needs 3 budget units; with less run plain fld.
+    if (remaining < 2) goto op_fld;
+    OFS_LOAD_CHECK(8);
+    remaining -= 2;
+    f[ins->a] = loadDouble(mem + address);
+    const double a = f[ins->imm & 0xFF];
+    const double b = f[(ins->imm >> 8) & 0xFF];
+    zf = a == b;
+    cf = a < b;
+    bool taken = false;
+    switch (ins->imm >> 16) {
+    case 0:
+        taken = zf;
+        break;
+    case 1:
+        taken = !zf;
+        break;
+    case 2:
+        taken = cf;
+        break;
+    case 3:
+        taken = !cf;
+        break;
+    case 4:
+        taken = zf || cf;
+        break;
+    case 5:
+        taken = !zf && !cf;
+        break;
+    }
+    if (!taken) {
+        pc += kPollSize;
+        OFS_DISPATCH();
+    }
+    // Back at pc with the same state: the whole iterations left in the budget change nothing.
+    remaining -= (remaining / 3) * 3;
+    OFS_DISPATCH();
+}
 op_jz:
     OFS_JUMP_IF(zf);
 op_jnz:

@@ -131,7 +131,8 @@ private:
     struct Decoded;
     RunResult execute(std::uint64_t budget);
     bool decodeAt(std::uint32_t pc);
-    std::uint8_t fusedOpcode(Decoded& d) const;
+    std::uint8_t fusedOpcode(std::uint32_t pc, Decoded& d) const;
+    std::uint8_t pollOpcode(std::uint32_t pc, Decoded& d) const;
     void invalidate(std::uint32_t address, std::uint32_t size);
     void invalidateAll();
     bool watched(std::uint32_t address, std::uint32_t size) const;

@@ -304,6 +304,55 @@ private slots:
         QCOMPARE(b.instructionCount(), a.instructionCount());
         QCOMPARE(steps + 1, a.instructionCount());
     }
+    void pollingLoopCountsEveryIterationExactly() {
+        // `wait: fld / fcmp / jc wait` is skipped ahead, not run; the result must be the same
+        // as stepping every single instruction, whatever the budget.
+        Program p = assembleOrFail("set r0, TM_ALTITUDE\nfset f1, 100\n"
+                                   "wait: fld f0, r0\nfcmp f0, f1\njc wait\nset r5, 1\nhalt");
+        const auto altitude = static_cast<std::uint32_t>(TelemetryAddress::TM_ALTITUDE);
+        for (std::uint64_t budget : {1, 2, 3, 4, 5, 399, 400, 401, 1000}) {
+            Machine fast, slow;
+            fast.load(p.image);
+            slow.load(p.image);
+            fast.run(budget);
+            for (std::uint64_t i = 0; i < budget; ++i)
+                slow.step();
+            QCOMPARE(fast.registers(), slow.registers());
+            QCOMPARE(fast.instructionCount(), slow.instructionCount());
+            // Then the telemetry changes between slices and the loop exits in both.
+            fast.writeTelemetryDouble(altitude, 150.0);
+            slow.writeTelemetryDouble(altitude, 150.0);
+            QCOMPARE(fast.run(100).reason, StopReason::Halted);
+            while (slow.step().reason == StopReason::Budget) {
+            }
+            QCOMPARE(fast.registers(), slow.registers());
+            QCOMPARE(fast.instructionCount(), slow.instructionCount());
+            QCOMPARE(fast.registers().r[5], 1u);
+        }
+    }
+    void breakpointInsidePollingLoopHits() {
+        Program p = assembleOrFail("set r0, 1000\nwait: fld f0, r0\nfcmp f0, f1\njnz wait\nhalt");
+        Machine m;
+        m.load(p.image);
+        m.run(100); // decoded as a polling loop (f0 = f1 = 0: jnz not taken, halts)
+        m.load(p.image);
+        m.setBreakpoint(*p.addressOfLine(3));
+        QCOMPARE(m.run(100).reason, StopReason::Breakpoint);
+        QCOMPARE(m.registers().pc, *p.addressOfLine(3));
+    }
+    void storeIntoPollingLoopJumpIsSeen() {
+        // The loop's jc is rewritten to jnc (0x1E -> 0x1F) by the program after it ran once.
+        Program p = assembleOrFail("set r0, 2000\nfset f1, 5\nset r2, 0\n"
+                                   "wait: fld f0, r0\nfcmp f0, f1\njc wait\nhalt");
+        Machine m;
+        m.load(p.image);
+        m.run(50);
+        QCOMPARE(m.instructionCount(), std::uint64_t{50});
+        const std::uint32_t jc = *p.addressOfLine(6);
+        const std::uint8_t jnc = 0x1F;
+        m.writeBytes(jc, std::span(&jnc, 1));
+        QCOMPARE(m.run(100).reason, StopReason::Halted);
+    }
     void slicedRunsEqualOneRun() {
         Program p = assembleOrFail("set r2, 3\nset r3, 100000\nloop: add r0, r2\nadd r1, r2\n"
                                    "cmp r1, r3\njc loop\nhalt");
