@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs OFS. Until the IDE lands, and wherever there is no
-# display, it flies the demo headless and prints the summary.
+# Installs what is missing, builds, and runs OFS: the IDE with the orbital demo where there is a
+# display; elsewhere it flies the same demo headless to its re-entry and prints the summary.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh >&2
@@ -10,7 +10,7 @@ if [[ -x $BUILD_DIR/app/ofs && -n ${DISPLAY:-}${WAYLAND_DISPLAY:-} ]]; then
   exec "$BUILD_DIR/app/ofs" programs/orbital.asm "$@"
 fi
 if "$CLI" run --help >/dev/null 2>&1 && [[ -f programs/orbital.asm ]]; then
-  exec "$CLI" run programs/orbital.asm "$@"
+  exec "$CLI" run programs/orbital.asm --t-max 20000 "$@"
 fi
 echo "== ofs-cli exec programs/hello_world.asm --dump 256:12" >&2
 exec "$CLI" exec programs/hello_world.asm --dump 256:12 "$@"
