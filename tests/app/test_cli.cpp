@@ -6,44 +6,13 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-namespace {
-
-struct Result {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
-
-Result cli(const QStringList& args) {
-    QProcess p;
-    p.setWorkingDirectory(OFS_SOURCE_DIR);
-    p.start(OFS_CLI_PATH, args);
-    if (!p.waitForFinished(60'000)) qFatal("ofs-cli did not finish");
-    return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
-}
-
-QString writeTemp(QTemporaryDir& dir, const QString& name, const QByteArray& text) {
-    const QString path = dir.filePath(name);
-    QFile f(path);
-    if (!f.open(QIODevice::WriteOnly)) qFatal("cannot write temp file");
-    f.write(text);
-    return path;
-}
-
-QJsonObject parseJson(const QByteArray& text) {
-    QJsonParseError error;
-    const auto doc = QJsonDocument::fromJson(text, &error);
-    if (error.error != QJsonParseError::NoError) qWarning("bad JSON: %s", text.constData());
-    return doc.object();
-}
-
-} // namespace
+#include "cli_test_support.h"
 
 class TestCli : public QObject {
     Q_OBJECT
 private slots:
     void helloWorldShowsGreetingAt256() {
-        const Result r =
+        const CliResult r =
             cli({"exec", "programs/hello_world.asm", "--dump", "256:12", "--json", "-"});
         QCOMPARE(r.exitCode, 0);
         const QJsonObject j = parseJson(r.out);
@@ -59,7 +28,7 @@ private slots:
                                        "set r1, 0xFFFFFFFF\nfset f0, 1\nfset f1, 0\nfdiv f0, f1\n"
                                        "fset f2, -1\nfdiv f2, f1\nfset f3, 0\nfdiv f3, f1\n"
                                        "set r2, CMD_THRUST\ncmd r2, f0\nhalt\n");
-        const Result r = cli({"exec", path, "--json", "-"});
+        const CliResult r = cli({"exec", path, "--json", "-"});
         QCOMPARE(r.exitCode, 0);
         const QJsonObject j = parseJson(r.out);
         for (const char* key :
@@ -77,7 +46,7 @@ private slots:
     void execBudgetIsStateBudgetExitZero() {
         QTemporaryDir dir;
         const QString path = writeTemp(dir, "loop.asm", "loop: jmp loop\n");
-        const Result r = cli({"exec", path, "--max-instructions", "1000", "--json", "-"});
+        const CliResult r = cli({"exec", path, "--max-instructions", "1000", "--json", "-"});
         QCOMPARE(r.exitCode, 0);
         const QJsonObject j = parseJson(r.out);
         QCOMPARE(j["state"].toString(), "budget");
@@ -87,7 +56,7 @@ private slots:
         QTemporaryDir dir;
         const QString path =
             writeTemp(dir, "fault.asm", "set r0, 1\n; comment\ndiv r0, r1\nhalt\n");
-        const Result r = cli({"exec", path, "--json", "-"});
+        const CliResult r = cli({"exec", path, "--json", "-"});
         QCOMPARE(r.exitCode, 2);
         const QJsonObject j = parseJson(r.out);
         QCOMPARE(j["state"].toString(), "fault");
@@ -99,7 +68,7 @@ private slots:
         QVERIFY2(r.err.contains("fault.asm:3:1: error: VM fault"), r.err.constData());
     }
     void asmErrorsUseFileLineColumnAndExitOne() {
-        const Result r = cli({"asm", "tests/data/seed_listing_5_3.asm", "-o", "/dev/null"});
+        const CliResult r = cli({"asm", "tests/data/seed_listing_5_3.asm", "-o", "/dev/null"});
         QCOMPARE(r.exitCode, 1);
         QVERIFY2(r.err.contains("tests/data/seed_listing_5_3.asm:"), r.err.constData());
         QVERIFY2(r.err.contains("error:"), r.err.constData());
@@ -109,7 +78,7 @@ private slots:
         QTemporaryDir dir;
         const QString bin = dir.filePath("hello.bin");
         QCOMPARE(cli({"asm", "programs/hello_world.asm", "-o", bin}).exitCode, 0);
-        const Result d = cli({"disasm", bin});
+        const CliResult d = cli({"disasm", bin});
         QCOMPARE(d.exitCode, 0);
         const QString again = writeTemp(dir, "again.asm", d.out);
         const QString bin2 = dir.filePath("again.bin");
@@ -117,17 +86,18 @@ private slots:
         QFile a(bin), b(bin2);
         QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
         QCOMPARE(b.readAll(), a.readAll());
-        const Result e = cli({"exec", bin, "--dump", "256:11", "--json", "-"});
+        const CliResult e = cli({"exec", bin, "--dump", "256:11", "--json", "-"});
         QCOMPARE(parseJson(e.out)["memory"].toObject()["text"].toString(), "Hello world");
     }
     void asmListingShowsAddressesAndSource() {
-        const Result r = cli({"asm", "programs/hello_world.asm", "-o", "/dev/null", "--listing"});
+        const CliResult r =
+            cli({"asm", "programs/hello_world.asm", "-o", "/dev/null", "--listing"});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(r.out.contains("0000"));
         QVERIFY(r.out.contains("halt"));
     }
     void missingFileIsExitFour() {
-        const Result r = cli({"exec", "no/such/file.asm"});
+        const CliResult r = cli({"exec", "no/such/file.asm"});
         QCOMPARE(r.exitCode, 4);
         QVERIFY(r.err.contains("cannot read no/such/file.asm"));
     }
@@ -140,14 +110,14 @@ private slots:
     }
     void everySubcommandHasHelp() {
         for (const char* command : {"asm", "disasm", "exec"}) {
-            const Result r = cli({command, "--help"});
+            const CliResult r = cli({command, "--help"});
             QCOMPARE(r.exitCode, 0);
             QVERIFY2(r.out.startsWith("usage: ofs-cli"), command);
         }
         QCOMPARE(cli({"--help"}).exitCode, 0);
     }
     void humanOutputShowsRegistersAndDump() {
-        const Result r = cli({"exec", "programs/hello_world.asm", "--dump", "256:12"});
+        const CliResult r = cli({"exec", "programs/hello_world.asm", "--dump", "256:12"});
         QCOMPARE(r.exitCode, 0);
         QVERIFY2(r.out.contains("state: halted"), r.out.constData());
         QVERIFY(r.out.contains("r0 "));

@@ -7,43 +7,15 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-namespace {
-
-struct Result {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
-
-Result cli(const QStringList& args) {
-    QProcess p;
-    p.setWorkingDirectory(OFS_SOURCE_DIR);
-    p.start(OFS_CLI_PATH, args);
-    if (!p.waitForFinished(120'000)) qFatal("ofs-cli did not finish");
-    return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
-}
-
-QString writeTemp(QTemporaryDir& dir, const QString& name, const QByteArray& text) {
-    const QString path = dir.filePath(name);
-    QFile f(path);
-    if (!f.open(QIODevice::WriteOnly)) qFatal("cannot write temp file");
-    f.write(text);
-    return path;
-}
-
-QJsonObject json(const QByteArray& text) {
-    return QJsonDocument::fromJson(text).object();
-}
-
-} // namespace
+#include "cli_test_support.h"
 
 class TestCliRun : public QObject {
     Q_OBJECT
 private slots:
     void ballisticSummaryHasEveryKey() {
-        const Result r = cli({"run", "programs/ballistic.asm", "--json", "-"});
+        const CliResult r = cli({"run", "programs/ballistic.asm", "--json", "-"});
         QCOMPARE(r.exitCode, 0);
-        const QJsonObject j = json(r.out);
+        const QJsonObject j = parseJson(r.out);
         for (const char* key :
              {"outcome", "t_end_s", "vm", "max_altitude_km", "apogee_km", "perigee_km",
               "eccentricity", "inclination_deg", "period_s", "speed_kmps", "mass_t", "propellant_t",
@@ -64,25 +36,26 @@ private slots:
             QVERIFY2(first.contains(key), key);
     }
     void untilHaltEndsAtTheHalt() {
-        const Result r = cli({"run", "programs/ballistic.asm", "--until", "halt", "--json", "-"});
+        const CliResult r =
+            cli({"run", "programs/ballistic.asm", "--until", "halt", "--json", "-"});
         QCOMPARE(r.exitCode, 0);
-        const QJsonObject j = json(r.out);
+        const QJsonObject j = parseJson(r.out);
         QCOMPARE(j["outcome"].toString(), "halt");
         QVERIFY(j["t_end_s"].toDouble() < 120.0);
         QVERIFY(j["impact"].isNull());
     }
     void tMaxEndsTheFlight() {
-        const Result r = cli({"run", "programs/ballistic.asm", "--t-max", "30", "--json", "-"});
+        const CliResult r = cli({"run", "programs/ballistic.asm", "--t-max", "30", "--json", "-"});
         QCOMPARE(r.exitCode, 0);
-        const QJsonObject j = json(r.out);
+        const QJsonObject j = parseJson(r.out);
         QCOMPARE(j["outcome"].toString(), "t-max");
         QCOMPARE(j["t_end_s"].toDouble(), 30.0);
     }
     void csvHasTheSpecColumnsAndFinalRow() {
         QTemporaryDir dir;
         const QString csv = dir.filePath("t.csv");
-        const Result r = cli({"run", "programs/ballistic.asm", "--t-max", "10.05", "--csv", csv,
-                              "--sample-hz", "2", "--json", "-"});
+        const CliResult r = cli({"run", "programs/ballistic.asm", "--t-max", "10.05", "--csv", csv,
+                                 "--sample-hz", "2", "--json", "-"});
         QCOMPARE(r.exitCode, 0);
         QFile f(csv);
         QVERIFY(f.open(QIODevice::ReadOnly));
@@ -122,16 +95,16 @@ private slots:
     void vmFaultExitsTwo() {
         QTemporaryDir dir;
         const QString path = writeTemp(dir, "f.asm", "set r0, TM_ALTITUDE\nfst r0, f0\nhalt\n");
-        const Result r = cli({"run", path, "--json", "-"});
+        const CliResult r = cli({"run", path, "--json", "-"});
         QCOMPARE(r.exitCode, 2);
-        const QJsonObject j = json(r.out);
+        const QJsonObject j = parseJson(r.out);
         QCOMPARE(j["outcome"].toString(), "fault");
         const QJsonObject fault = j["vm"].toObject()["fault"].toObject();
         QCOMPARE(fault["kind"].toString(), "telemetry-write");
         QCOMPARE(fault["line"].toInt(), 2);
     }
     void assemblyErrorsExitOne() {
-        const Result r = cli({"run", "tests/data/seed_listing_5_3.asm"});
+        const CliResult r = cli({"run", "tests/data/seed_listing_5_3.asm"});
         QCOMPARE(r.exitCode, 1);
         QVERIFY(r.err.contains("did you mean 'vxor'?"));
     }
@@ -139,7 +112,7 @@ private slots:
         QTemporaryDir dir;
         const QString path =
             writeTemp(dir, "s.json", R"({"preset": "earth", "rocket": {"dry_mass_t": "abc"}})");
-        const Result r = cli({"run", "programs/ballistic.asm", "--scenario", path});
+        const CliResult r = cli({"run", "programs/ballistic.asm", "--scenario", path});
         QCOMPARE(r.exitCode, 5);
         QVERIFY2(r.err.contains("rocket.dry_mass_t"), r.err.constData());
         QCOMPARE(cli({"run", "programs/ballistic.asm", "--scenario", "nosuch"}).exitCode, 5);
@@ -148,10 +121,10 @@ private slots:
         QTemporaryDir dir;
         const QString path =
             writeTemp(dir, "s.json", R"({"preset": "leo-400", "vm": {"clock_hz": 1000000}})");
-        const Result r = cli(
+        const CliResult r = cli(
             {"run", "programs/ballistic.asm", "--scenario", path, "--t-max", "2", "--json", "-"});
         QCOMPARE(r.exitCode, 0);
-        const QJsonObject j = json(r.out);
+        const QJsonObject j = parseJson(r.out);
         QVERIFY(j["max_altitude_km"].toDouble() > 390.0); // still the preset's orbit
         QVERIFY(j["vm"].toObject()["instructions"].toDouble() > 1'000'000);
     }
@@ -161,15 +134,15 @@ private slots:
         QCOMPARE(cli({"run", "programs/ballistic.asm", "--clock", "5"}).exitCode, 3);
     }
     void helpDescribesTheCommand() {
-        const Result r = cli({"run", "--help"});
+        const CliResult r = cli({"run", "--help"});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(r.out.startsWith("usage: ofs-cli run"));
     }
     void progressNeverGoesIntoPipes() {
-        const Result r = cli({"run", "programs/orbital.asm", "--t-max", "3600", "--json", "-"});
+        const CliResult r = cli({"run", "programs/orbital.asm", "--t-max", "3600", "--json", "-"});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(!r.err.contains('\r'));
-        QVERIFY(json(r.out).contains("outcome"));
+        QVERIFY(parseJson(r.out).contains("outcome"));
     }
 };
 
