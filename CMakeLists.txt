@@ -28,12 +28,15 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+include(GNUInstallDirs)
+
 # Where the shipped programs and resources live, for tests and the default search path.
 set(OFS_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(vm)
 if(NOT OFS_VM_ONLY)
   add_subdirectory(engine)
+  add_subdirectory(ide)
 endif()
 add_subdirectory(app)
 
@@ -48,6 +51,5 @@ if(OFS_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
 
-include(GNUInstallDirs)
 install(DIRECTORY programs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ofs/programs FILES_MATCHING PATTERN "*.asm")
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})

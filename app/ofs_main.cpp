@@ -1,0 +1,185 @@
+// `ofs [FILE.asm]` opens the IDE; `ofs --screenshot FILE.png [--run-for SECONDS] [PROGRAM.asm]`
+// renders the window after that much simulated time and exits (SPEC §10).
+#include "ide/code_editor.h"
+#include "ide/debug_session.h"
+#include "ide/editor_tabs.h"
+#include "ide/main_window.h"
+#include "ide/plots_dock.h"
+#include "ide/sim_backend.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QTimer>
+
+#include <cstdio>
+#include <string_view>
+
+using namespace ofs::ide;
+
+namespace {
+
+// Lets queued snapshots arrive and the views repaint.
+void settle(int ms) {
+    QElapsedTimer t;
+    t.start();
+    while (t.elapsed() < ms)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
+}
+
+int screenshot(MainWindow& window, const QString& png, double runFor_s, CodeEditor* editor) {
+    settle(200);
+    if (editor) {
+        DebugSession* session = window.session();
+        const bool started =
+            runFor_s > 0 ? session->runUntil(editor, runFor_s) : session->start(editor);
+        QElapsedTimer wall;
+        wall.start();
+        // Wait for the run to end (time reached, flight over, a breakpoint): at most 5 minutes.
+        while (started && wall.elapsed() < 300000) {
+            settle(50);
+            const SimSnapshot& s = session->latest();
+            if (s.runState != RunState::Running && s.runState != RunState::NoProgram &&
+                (runFor_s <= 0 || s.ticks > 0 || s.runState == RunState::Finished))
+                break;
+        }
+        window.plotsDock()->refresh();
+    }
+    settle(300);
+    if (!window.grab().save(png)) {
+        std::fprintf(stderr, "ofs: cannot write %s\n", qPrintable(png));
+        return 4;
+    }
+    return 0;
+}
+
+// The command line, shared by the GUI start and the display-less --help/--version.
+struct Cli {
+    QCommandLineParser parser;
+    QCommandLineOption shot{QStringLiteral("screenshot"),
+                            QStringLiteral("Render the window to FILE.png and exit."),
+                            QStringLiteral("FILE.png")};
+    QCommandLineOption runFor{QStringLiteral("run-for"),
+                              QStringLiteral("With --screenshot: fly the program this long first."),
+                              QStringLiteral("SECONDS"), QStringLiteral("0")};
+    QCommandLineOption theme{QStringLiteral("theme"), QStringLiteral("light or dark."),
+                             QStringLiteral("THEME")};
+    QCommandLineOption size{QStringLiteral("size"),
+                            QStringLiteral("With --screenshot: window size (default 1280x800)."),
+                            QStringLiteral("WxH"), QStringLiteral("1280x800")};
+    QCommandLineOption vmOnly{QStringLiteral("vm-only"),
+                              QStringLiteral("Run the flight computer alone, without the rocket.")};
+    QCommandLineOption raise{
+        QStringLiteral("raise"),
+        QStringLiteral("With --screenshot: bring these docks to the front (e.g. memory,commands)."),
+        QStringLiteral("DOCKS")};
+    QCommandLineOption plots{
+        QStringLiteral("plots"),
+        QStringLiteral(
+            "With --screenshot: the plotted series, one or two of altitude, speed, mass, "
+            "thrust, qbar, accel (e.g. altitude,thrust)."),
+        QStringLiteral("SERIES")};
+
+    Cli() {
+        parser.setApplicationDescription(QStringLiteral("OFS — Orbital Flight Simulator: the IDE"));
+        parser.addHelpOption();
+        parser.addVersionOption();
+        parser.addPositionalArgument(QStringLiteral("file"),
+                                     QStringLiteral("Assembly program(s) to open."),
+                                     QStringLiteral("[FILE.asm...]"));
+        parser.addOptions({shot, runFor, theme, size, vmOnly, raise, plots});
+    }
+};
+
+void nameApplication() {
+    QCoreApplication::setOrganizationName(QStringLiteral("OFS"));
+    QCoreApplication::setApplicationName(QStringLiteral("ofs"));
+    QCoreApplication::setApplicationVersion(QStringLiteral("0.1.0"));
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    // --help and --version must work without a display, so they get no QApplication.
+    for (int i = 1; i < argc; ++i) {
+        const std::string_view arg(argv[i]);
+        if (arg == "-h" || arg == "--help" || arg == "--help-all" || arg == "-v" ||
+            arg == "--version") {
+            QCoreApplication core(argc, argv);
+            nameApplication();
+            Cli cli;
+            cli.parser.process(core); // prints and exits
+            return 0;
+        }
+    }
+    QApplication app(argc, argv);
+    nameApplication();
+    Cli cli;
+    QCommandLineParser& parser = cli.parser;
+    parser.process(app);
+
+    const bool screenshotMode = parser.isSet(cli.shot);
+    MainWindow::Options options;
+    options.theme = themeFromName(parser.value(cli.theme));
+    // A screenshot shows the default layout and leaves the user's settings alone.
+    options.restoreLayout = !screenshotMode;
+    options.saveLayout = !screenshotMode;
+    options.crashRecovery = !screenshotMode;
+    if (parser.isSet(cli.vmOnly)) options.backend = [] { return makeVmBackend(); };
+    MainWindow window(options);
+    if (parser.isSet(cli.theme)) window.setTheme(themeFromName(parser.value(cli.theme)));
+
+    CodeEditor* first = nullptr;
+    for (const QString& path : parser.positionalArguments()) {
+        CodeEditor* e = window.openFile(path);
+        if (!e) {
+            std::fprintf(stderr, "ofs: cannot open %s\n", qPrintable(path));
+            if (screenshotMode) return 4;
+        }
+        if (!first) first = e;
+    }
+    if (!first && screenshotMode) window.editors()->newFile();
+
+    if (screenshotMode) {
+        const QStringList wh = parser.value(cli.size).split(QLatin1Char('x'));
+        const int w = wh.value(0).toInt(), h = wh.value(1).toInt();
+        window.resize(w > 0 ? w : 1280, h > 0 ? h : 800);
+        window.show();
+        bool ok = false;
+        const double seconds = parser.value(cli.runFor).toDouble(&ok);
+        if (!ok || seconds < 0) {
+            std::fprintf(stderr, "ofs: --run-for needs a number of seconds\n");
+            return 3;
+        }
+        for (const QString& name :
+             parser.value(cli.raise).split(QLatin1Char(','), Qt::SkipEmptyParts))
+            for (QDockWidget* dock : window.docks())
+                if (dock->objectName().startsWith(name.trimmed(), Qt::CaseInsensitive)) {
+                    dock->show();
+                    dock->raise();
+                }
+        const QStringList series =
+            parser.value(cli.plots).split(QLatin1Char(','), Qt::SkipEmptyParts);
+        const QStringList names{QStringLiteral("altitude"), QStringLiteral("speed"),
+                                QStringLiteral("mass"),     QStringLiteral("thrust"),
+                                QStringLiteral("qbar"),     QStringLiteral("accel")};
+        for (int i = 0; i < series.size() && i < 2; ++i) {
+            const int s = static_cast<int>(names.indexOf(series[i].trimmed().toLower()));
+            if (s < 0) {
+                std::fprintf(stderr, "ofs: unknown series %s\n", qPrintable(series[i]));
+                return 3;
+            }
+            if (i == 0)
+                window.plotsDock()->setSeries(static_cast<FlightHistory::Series>(s));
+            else
+                window.plotsDock()->setSecondSeries(static_cast<FlightHistory::Series>(s));
+        }
+        return screenshot(window, parser.value(cli.shot), seconds, first);
+    }
+    window.show();
+    window.offerRecovery();
+    if (window.editors()->count() == 0) window.editors()->newFile();
+    return app.exec();
+}

@@ -1,0 +1,106 @@
+// One assembly source file in a QScintilla editor: highlighting, live assembly with squiggles and
+// margin markers, hover help, completion, breakpoints and the debugger's current-line marks.
+//
+// The editor owns the latest assembly of its own text (program()); the debugger reads line <->
+// address mappings from it. It does not run anything itself.
+#pragma once
+
+#include "ide/theme.h"
+#include "vm/assembler.h"
+
+#include <Qsci/qsciscintilla.h>
+
+#include <QHash>
+#include <QTimer>
+
+namespace ofs::ide {
+
+class AsmLexer;
+
+class CodeEditor : public QsciScintilla {
+    Q_OBJECT
+public:
+    enum MarginIndex { NumbersMargin = 0, MarkersMargin = 1, ProblemsMargin = 2 };
+    enum MarkerId {
+        BreakpointMarker = 0,
+        ExecutionArrowMarker = 1,
+        ExecutionLineMarker = 2, // line tint
+        ErrorMarker = 3,
+        WarningMarker = 4,
+        FaultLineMarker = 5, // line tint
+        ConditionalBreakpointMarker = 6,
+    };
+    enum IndicatorId { ErrorIndicator = 8, WarningIndicator = 9 };
+    static constexpr int kAssembleDelayMs = 300; // long enough not to flicker while typing
+
+    explicit CodeEditor(QWidget* parent = nullptr);
+
+    QString filePath() const { return filePath_; }
+    void setFilePath(const QString& path);
+    // The file's name, or the untitled name given by whoever created the editor.
+    QString displayName() const;
+    void setUntitledName(const QString& name) { untitledName_ = name; }
+
+    void setTheme(Theme theme);
+    AsmLexer* asmLexer() const { return lexer_; }
+
+    // The latest assembly of the text. After an edit it is up to kAssembleDelayMs old;
+    // assembleNow() brings it up to date at once.
+    const vm::Program& program() const { return program_; }
+    void assembleNow();
+    bool assemblyPending() const { return assembleTimer_.isActive(); }
+
+    // Breakpoints and debugger marks use 1-based line numbers, as the assembler does.
+    void toggleBreakpoint(int line);
+    void setBreakpoint(int line, bool enabled);
+    bool hasBreakpoint(int line) const;
+    QList<int> breakpointLines() const;
+    void clearBreakpoints();
+    // A condition ("altitude > 100"; see breakpoint_condition.h) on the breakpoint at `line`,
+    // which is set if it was not. An empty condition makes it unconditional.
+    void setBreakpointCondition(int line, const QString& condition);
+    QString breakpointCondition(int line) const;
+
+    void setExecutionLine(int line); // 0 removes the arrow and the tint
+    int executionLine() const { return executionLine_; }
+    void setFaultLine(int line, const QString& message); // 0 removes the mark
+    int faultLine() const { return faultLine_; }
+
+    // What a hover at `position` (a byte offset) shows; empty when there is nothing to say.
+    QString hoverTextAt(int position) const;
+    // Mnemonics, registers, directives, predefined names and the program's own symbols that
+    // start with `prefix` (case-insensitive), sorted.
+    QStringList completionsFor(const QString& prefix) const;
+    // Show the completion list for the word before the cursor (Ctrl+Space).
+    void showCompletions();
+
+    // Byte position of a 1-based line and column, clamped to the line.
+    int positionAt(int line, int column) const;
+
+signals:
+    void assembled(); // program() has changed
+    void breakpointsChanged();
+
+private:
+    void runAssembler();
+    void applyDiagnostics();
+    void onMarginClicked(int margin, int line, Qt::KeyboardModifiers modifiers);
+    void editConditionAt(int line);
+    static constexpr unsigned kBreakpointMask =
+        (1u << BreakpointMarker) | (1u << ConditionalBreakpointMarker);
+    void onCharAdded(int ch);
+    void onDwellStart(int position, int x, int y);
+    QString wordBeforeCursor() const;
+
+    AsmLexer* lexer_ = nullptr;
+    Theme theme_ = Theme::Light;
+    QString filePath_;
+    QString untitledName_;
+    QTimer assembleTimer_;
+    vm::Program program_;
+    int executionLine_ = 0;
+    int faultLine_ = 0;
+    QHash<int, QString> conditions_; // by conditional-breakpoint marker handle
+};
+
+} // namespace ofs::ide

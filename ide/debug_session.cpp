@@ -1,0 +1,256 @@
+#include "ide/debug_session.h"
+
+#include "ide/code_editor.h"
+#include "ide/flight_history.h"
+#include "ide/log_model.h"
+#include "ide/manual_flight.h"
+#include "ide/memory_model.h"
+#include "ide/registers_model.h"
+#include "ide/sim_controller.h"
+#include "ide/telemetry_block_model.h"
+#include "ide/telemetry_model.h"
+#include "vm/fault_report.h"
+
+#include <algorithm>
+
+namespace ofs::ide {
+
+DebugSession::DebugSession(SimController* sim, QObject* parent)
+    : QObject(parent), sim_(sim), registers_(new RegistersModel(this)),
+      memory_(new MemoryModel(this)), telemetryBlock_(new TelemetryBlockModel(this)),
+      telemetry_(new TelemetryModel(this)), commands_(new LogModel(this)),
+      events_(new LogModel(this)), history_(new FlightHistory(this)) {
+    connect(sim_, &SimController::snapshot, this, &DebugSession::onSnapshot);
+}
+
+const SimSnapshot& DebugSession::latest() const {
+    return sim_->latest();
+}
+
+std::optional<std::uint32_t> DebugSession::addressForLine(const vm::Program& program, int line) {
+    if (const auto exact = program.addressOfLine(line)) return exact;
+    const vm::SourceSpan* best = nullptr;
+    for (const vm::SourceSpan& span : program.spans)
+        if (span.isCode && span.line > line && (!best || span.line < best->line)) best = &span;
+    return best ? std::optional<std::uint32_t>(best->address) : std::nullopt;
+}
+
+int DebugSession::lineForAddress(const vm::Program& program, std::uint32_t address) {
+    const vm::SourceSpan* span = program.spanAt(address);
+    return span ? span->line : 0;
+}
+
+QList<quint32> DebugSession::breakpointAddresses() const {
+    QList<quint32> addresses;
+    if (!editor_ || !program_) return addresses;
+    for (int line : editor_->breakpointLines())
+        if (const auto a = addressForLine(*program_, line); a && !addresses.contains(*a))
+            addresses << *a;
+    return addresses;
+}
+
+bool DebugSession::start(CodeEditor* editor) {
+    if (!editor) return false;
+    editor->assembleNow();
+    if (!editor->program().ok()) {
+        emit message(tr("%1 has %2 assembly errors: fix them to run it (see Problems)")
+                         .arg(editor->displayName())
+                         .arg(editor->program().errorCount()));
+        emit assemblyFailed(editor);
+        return false;
+    }
+    if (editor_ && editor_ != editor) {
+        editor_->setExecutionLine(0);
+        editor_->setFaultLine(0, {});
+    }
+    editor_ = editor;
+    editor_->setFaultLine(0, {});
+    faultShown_ = false;
+    program_ = std::make_shared<const vm::Program>(editor->program());
+    loadedAfterSerial_ = sim_->latest().serial;
+    memory_->setProgram(*program_);
+    sim_->setBreakpointConditions(breakpointConditions());
+    sim_->load(program_, breakpointAddresses());
+    emit message(tr("Loaded %1: %2 bytes").arg(editor->displayName()).arg(program_->image.size()));
+    return true;
+}
+
+bool DebugSession::ensureStarted(CodeEditor* editor) {
+    RunState state = sim_->latest().runState;
+    // Until the worker answers our load, the latest snapshot is from before it.
+    if (program_ && sim_->latest().serial <= loadedAfterSerial_) state = RunState::Stopped;
+    // A new session when nothing runs this editor's program, or when it sits at t = 0 and the
+    // text has changed since (nothing would be lost by taking the new one).
+    const bool sameEditor = editor_ == editor && program_;
+    if (sameEditor && state != RunState::NoProgram && state != RunState::Finished) {
+        if (state == RunState::Stopped && editor->program().image != program_->image &&
+            editor->program().ok())
+            return start(editor);
+        return true;
+    }
+    return start(editor);
+}
+
+void DebugSession::setManual(bool manual) {
+    if (manual == manual_) return;
+    manual_ = manual;
+    if (manual_) {
+        startManual();
+        emit message(tr("Manual flight: F5 launches, the keys fly (see the key map)"));
+    } else if (editor_) {
+        start(editor_);
+    } else {
+        program_.reset();
+        sim_->stop();
+    }
+}
+
+void DebugSession::startManual() {
+    if (editor_) {
+        editor_->setExecutionLine(0);
+        editor_->setFaultLine(0, {});
+    }
+    editor_ = nullptr;
+    faultShown_ = false;
+    program_ = std::make_shared<const vm::Program>(vm::assemble(manualPilotSource()));
+    loadedAfterSerial_ = sim_->latest().serial;
+    memory_->setProgram(*program_);
+    sim_->setBreakpointConditions({});
+    sim_->load(program_, {});
+}
+
+void DebugSession::manualCommand(std::uint32_t code, double value) {
+    if (manual_) sim_->manualCommand(code, value);
+}
+
+void DebugSession::run(CodeEditor* editor) {
+    if (manual_) {
+        if (sim_->latest().runState == RunState::Finished) startManual();
+        sim_->run();
+        return;
+    }
+    if (!ensureStarted(editor)) return;
+    sim_->run();
+}
+
+void DebugSession::pause() {
+    sim_->pause();
+}
+
+void DebugSession::stop() {
+    if (!program_) return;
+    if (manual_) {
+        sim_->stop();
+        return;
+    }
+    // Stop also picks up edits: the next run starts from the program as it now reads.
+    if (editor_ && editor_->program().ok() && editor_->program().image != program_->image) {
+        start(editor_);
+        return;
+    }
+    sim_->stop();
+}
+
+void DebugSession::stepInstruction(CodeEditor* editor) {
+    if (!manual_ && !ensureStarted(editor)) return;
+    sim_->stepInstruction();
+}
+
+void DebugSession::stepTick(CodeEditor* editor) {
+    if (!manual_ && !ensureStarted(editor)) return;
+    sim_->stepTick();
+}
+
+void DebugSession::runToLine(CodeEditor* editor, int line) {
+    if (!ensureStarted(editor)) return;
+    const auto address = addressForLine(*program_, line);
+    if (!address) {
+        emit message(tr("No code at or after line %1").arg(line));
+        return;
+    }
+    sim_->runTo(*address);
+}
+
+void DebugSession::setWarp(double warp) {
+    sim_->setWarp(warp);
+}
+
+bool DebugSession::runUntil(CodeEditor* editor, double t_s) {
+    if (!ensureStarted(editor)) return false;
+    sim_->runUntil(t_s);
+    return true;
+}
+
+void DebugSession::addWatchpoint(std::uint32_t address, std::uint32_t size) {
+    watchpoints_.append({address, std::min<std::uint32_t>(address + size, vm::kMemorySize)});
+    sim_->setWatchpoints(watchpoints_);
+    emit message(tr("Watching %1 byte(s) at 0x%2: the run stops after the program writes there")
+                     .arg(size)
+                     .arg(address, 4, 16, QLatin1Char('0')));
+}
+
+void DebugSession::clearWatchpoints() {
+    watchpoints_.clear();
+    sim_->setWatchpoints(watchpoints_);
+}
+
+void DebugSession::syncBreakpoints() {
+    if (!program_) return;
+    sim_->setBreakpointConditions(breakpointConditions());
+    sim_->setBreakpoints(breakpointAddresses());
+}
+
+QHash<quint32, BreakpointCondition> DebugSession::breakpointConditions() const {
+    QHash<quint32, BreakpointCondition> conditions;
+    if (!editor_ || !program_) return conditions;
+    for (int line : editor_->breakpointLines()) {
+        const QString text = editor_->breakpointCondition(line);
+        if (text.isEmpty()) continue;
+        const auto address = addressForLine(*program_, line);
+        if (const auto c = parseBreakpointCondition(text); c && address)
+            conditions.insert(*address, *c);
+    }
+    return conditions;
+}
+
+void DebugSession::onSnapshot(const SimSnapshot& s) {
+    const bool fresh = s.runState == RunState::Stopped && s.ticks == 0 && s.instructions == 0;
+    if (fresh) {
+        commands_->clear();
+        events_->clear();
+        history_->clear();
+        faultShown_ = false;
+        if (editor_) editor_->setFaultLine(0, {});
+    }
+    registers_->setRegisters(s.registers, !fresh);
+    memory_->setMemory(s.memory, s.registers.pc, !fresh);
+    telemetryBlock_->setMemory(s.memory);
+    telemetry_->setSnapshot(s);
+    commands_->append(s.newCommands);
+    events_->append(s.newEvents);
+    history_->append(s.newSamples);
+
+    if (editor_ && program_) {
+        const bool showArrow =
+            s.runState != RunState::Running && s.vmState == vm::MachineState::Ready;
+        editor_->setExecutionLine(showArrow ? lineForAddress(*program_, s.registers.pc) : 0);
+        if (s.vmState == vm::MachineState::Faulted && !faultShown_) {
+            faultShown_ = true;
+            const std::string name = editor_->displayName().toStdString();
+            const QString report =
+                QString::fromStdString(vm::formatFault(name, s.fault, program_.get()));
+            const vm::FaultLocation where = vm::locateFault(s.fault, program_.get());
+            editor_->setFaultLine(where.line, QString::fromStdString(s.fault.message()));
+            emit faulted(report);
+            emit message(report.section(QLatin1Char('\n'), 0, 0));
+        }
+    }
+    if (s.stopReason == StopReason::Breakpoint && program_)
+        emit message(tr("Breakpoint at line %1").arg(lineForAddress(*program_, s.registers.pc)));
+    if (s.stopReason == StopReason::Watchpoint && program_)
+        emit message(tr("Watchpoint: a watched byte was written; next is line %1")
+                         .arg(lineForAddress(*program_, s.registers.pc)));
+    emit snapshotApplied(s);
+}
+
+} // namespace ofs::ide

@@ -1,0 +1,79 @@
+#include "ide/flight_history.h"
+
+namespace ofs::ide {
+
+FlightHistory::FlightHistory(QObject* parent) : QObject(parent) {}
+
+void FlightHistory::append(const std::vector<FlightSample>& samples) {
+    if (samples.empty()) return;
+    for (const FlightSample& s : samples) {
+        time_ << s.t_s;
+        values_[Altitude] << s.altitude_km;
+        values_[Speed] << s.speed_kmps;
+        values_[Mass] << s.mass_t;
+        values_[Thrust] << s.thrust_mn;
+        values_[Qbar] << s.qbar_kpa;
+        values_[Accel] << s.accel_mps2;
+    }
+    emit appended(static_cast<int>(samples.size()));
+}
+
+void FlightHistory::clear() {
+    time_.clear();
+    for (auto& v : values_)
+        v.clear();
+    emit cleared();
+}
+
+QString FlightHistory::seriesName(Series series) {
+    switch (series) {
+    case Altitude:
+        return tr("Altitude");
+    case Speed:
+        return tr("Speed");
+    case Mass:
+        return tr("Mass");
+    case Thrust:
+        return tr("Thrust");
+    case Qbar:
+        return tr("Dynamic pressure");
+    case Accel:
+        return tr("Acceleration");
+    default:
+        return {};
+    }
+}
+
+QString FlightHistory::seriesUnit(Series series) {
+    switch (series) {
+    case Altitude:
+        return QStringLiteral("km");
+    case Speed:
+        return QStringLiteral("km/s");
+    case Mass:
+        return QStringLiteral("t");
+    case Thrust:
+        return QStringLiteral("MN");
+    case Qbar:
+        return QStringLiteral("kPa");
+    case Accel:
+        return QStringLiteral("m/s²");
+    default:
+        return {};
+    }
+}
+
+QString FlightHistory::toCsv() const {
+    // Column names as ofs-cli's CSV (SPEC §7), so the two exports read the same way.
+    QString csv =
+        QStringLiteral("t_s,altitude_km,speed_kmps,mass_t,thrust_mn,qbar_kpa,accel_mps2\n");
+    for (qsizetype i = 0; i < time_.size(); ++i) {
+        csv += QString::number(time_[i], 'g', 17);
+        for (const auto& v : values_)
+            csv += QLatin1Char(',') + QString::number(v[i], 'g', 17);
+        csv += QLatin1Char('\n');
+    }
+    return csv;
+}
+
+} // namespace ofs::ide

@@ -1,0 +1,13 @@
+// The debugger's toolbar icons, drawn in colours that read on light and dark toolbars alike
+// (the style's standard media icons are black and vanish on a dark theme).
+#pragma once
+
+#include <QIcon>
+
+namespace ofs::ide {
+
+enum class DebugIcon { Run, Pause, Stop, StepInstruction, StepTick };
+
+QIcon debugIcon(DebugIcon kind);
+
+} // namespace ofs::ide

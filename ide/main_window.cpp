@@ -1,0 +1,576 @@
+#include "ide/main_window.h"
+
+#include "ide/manual_flight.h"
+#include "vm/memory_map.h"
+
+#include "ide/code_editor.h"
+#include "ide/commands_dock.h"
+#include "ide/debug_session.h"
+#include "ide/editor_tabs.h"
+#include "ide/icons.h"
+#include "ide/memory_dock.h"
+#include "ide/memory_model.h"
+#include "ide/placeholder_view.h"
+#include "ide/plots_dock.h"
+#include "ide/problems_dock.h"
+#include "ide/problems_model.h"
+#include "ide/programs_dock.h"
+#include "ide/programs_model.h"
+#include "ide/recovery_store.h"
+#include "ide/registers_dock.h"
+#include "ide/registers_model.h"
+#include "ide/sim_backend.h"
+#include "ide/sim_controller.h"
+#include "ide/telemetry_dock.h"
+
+#ifdef OFS_IDE_HAVE_ENGINE
+#include "engine/resources.h"
+#endif
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QKeyEvent>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QStatusBar>
+#include <QStyle>
+#include <QToolBar>
+
+#include <utility>
+
+namespace ofs::ide {
+
+namespace {
+
+const QString kGeometryKey = QStringLiteral("mainWindow/geometry");
+const QString kStateKey = QStringLiteral("mainWindow/state");
+const QString kThemeKey = QStringLiteral("ui/theme");
+
+SimWorker::BackendFactory defaultBackend() {
+#ifdef OFS_IDE_HAVE_ENGINE
+    return [] { return makeFlightBackend(); };
+#else
+    return [] { return makeVmBackend(); };
+#endif
+}
+
+struct WarpChoice {
+    const char* label;
+    double factor;
+};
+constexpr WarpChoice kWarps[] = {{"×1/4", 0.25}, {"×1/2", 0.5}, {"×1", 1},
+                                 {"×2", 2},      {"×4", 4},     {"×10", 10},
+                                 {"×16", 16},    {"×100", 100}, {"×1000", 1000}};
+
+QString formatTime(double t_s) {
+    const int total = static_cast<int>(t_s);
+    return QStringLiteral("T+%1:%2:%3")
+        .arg(total / 3600, 2, 10, QLatin1Char('0'))
+        .arg(total / 60 % 60, 2, 10, QLatin1Char('0'))
+        .arg(t_s - total / 60 * 60, 6, 'f', 3, QLatin1Char('0'));
+}
+
+} // namespace
+
+MainWindow::MainWindow(Options options) : options_(std::move(options)) {
+    setObjectName(QStringLiteral("mainWindow"));
+    setWindowTitle(tr("OFS — Orbital Flight Simulator"));
+    setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
+    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+
+    sim_ = new SimController(options_.backend ? options_.backend : defaultBackend(), this);
+    session_ = new DebugSession(sim_, this);
+    problemsModel_ = new ProblemsModel(this);
+
+    setCentralWidget(new PlaceholderView(this));
+    createDocks();
+    createActions();
+    createMenus();
+    createStatusBar();
+
+    connect(editors_, &EditorTabs::currentEditorChanged, this, [this](CodeEditor* e) {
+        updateProblems(e);
+        updateActions();
+    });
+    connect(editors_, &EditorTabs::editorAssembled, this, [this](CodeEditor* e) {
+        if (e == editors_->currentEditor()) updateProblems(e);
+    });
+    connect(editors_, &EditorTabs::editorBreakpointsChanged, this, [this](CodeEditor* e) {
+        if (e == session_->editor()) session_->syncBreakpoints();
+    });
+    connect(editors_, &EditorTabs::recentFilesChanged, this, &MainWindow::updateRecentMenu);
+    connect(editors_, &EditorTabs::fileError, this,
+            [this](const QString& m) { statusBar()->showMessage(m, 8000); });
+    connect(problemsDock_, &ProblemsDock::problemActivated, this, [this](int line, int column) {
+        if (CodeEditor* e = editors_->currentEditor()) {
+            e->setCursorPosition(std::max(0, line - 1), std::max(0, column - 1));
+            e->ensureLineVisible(std::max(0, line - 1));
+            editorDock_->raise();
+            e->setFocus();
+        }
+    });
+    connect(session_, &DebugSession::message, this,
+            [this](const QString& m) { statusBar()->showMessage(m, 8000); });
+    connect(session_, &DebugSession::assemblyFailed, this, [this] {
+        problemsDock_->show();
+        problemsDock_->raise();
+    });
+    connect(session_, &DebugSession::snapshotApplied, this, &MainWindow::onSnapshot);
+    connect(memoryDock_, &MemoryDock::watchRequested, session_, &DebugSession::addWatchpoint);
+    connect(memoryDock_, &MemoryDock::clearWatchesRequested, session_,
+            &DebugSession::clearWatchpoints);
+
+    // What a crash left behind is read before this session starts writing its own.
+    if (options_.crashRecovery) {
+        recovery_ = std::make_unique<RecoveryStore>(options_.recoveryDir);
+        pendingRecovery_ = recovery_->entries();
+        editors_->setRecoveryStore(recovery_.get());
+    }
+
+    defaultState_ = saveState(kLayoutVersion);
+    QSettings settings;
+    if (options_.restoreLayout) {
+        restoreGeometry(settings.value(kGeometryKey).toByteArray());
+        layoutRestored_ = restoreState(settings.value(kStateKey).toByteArray(), kLayoutVersion);
+    }
+    setTheme(options_.restoreLayout && settings.contains(kThemeKey)
+                 ? themeFromName(settings.value(kThemeKey).toString())
+                 : options_.theme);
+    updateRecentMenu();
+    updateActions();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createDocks() {
+    editors_ = new EditorTabs;
+    editorDock_ = new QDockWidget(tr("Editor"), this);
+    editorDock_->setObjectName(QStringLiteral("editorDock"));
+    editorDock_->setWidget(editors_);
+    problemsDock_ = new ProblemsDock(problemsModel_, this);
+    registersDock_ = new RegistersDock(session_->registers(), this);
+    memoryDock_ = new MemoryDock(session_->memory(), session_->telemetryBlock(), this);
+    telemetryDock_ = new TelemetryDock(session_->telemetry(), this);
+    plotsDock_ = new PlotsDock(session_->history(), this);
+    commandsDock_ = new CommandsDock(session_->commands(), session_->events(), this);
+    programsModel_ = new ProgramsModel(this);
+    programsDock_ = new ProgramsDock(programsModel_, this);
+    connect(programsDock_, &ProgramsDock::programActivated, this,
+            [this](const QString& path) { openFile(path); });
+
+    // Code on the left, the machine on the right, the flight below the (future) 3D view.
+    addDockWidget(Qt::LeftDockWidgetArea, editorDock_);
+    addDockWidget(Qt::LeftDockWidgetArea, programsDock_);
+    tabifyDockWidget(editorDock_, programsDock_);
+    editorDock_->raise();
+    addDockWidget(Qt::RightDockWidgetArea, registersDock_);
+    addDockWidget(Qt::RightDockWidgetArea, telemetryDock_);
+    tabifyDockWidget(telemetryDock_, memoryDock_);
+    addDockWidget(Qt::BottomDockWidgetArea, plotsDock_);
+    tabifyDockWidget(plotsDock_, commandsDock_);
+    tabifyDockWidget(commandsDock_, problemsDock_);
+    plotsDock_->raise();
+    telemetryDock_->raise();
+}
+
+void MainWindow::applyDefaultDockSizes() {
+    // Proportions rather than pixels, so 1280x800 and 1920x1080 both read well.
+    const int w = width(), h = height();
+    resizeDocks({editorDock_, registersDock_}, {w * 33 / 100, w * 32 / 100}, Qt::Horizontal);
+    resizeDocks({registersDock_, telemetryDock_}, {h / 2, h / 2}, Qt::Vertical);
+    resizeDocks({plotsDock_}, {h * 33 / 100}, Qt::Vertical);
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+    QMainWindow::showEvent(event);
+    if (!shownOnce_) {
+        shownOnce_ = true;
+        if (!layoutRestored_) applyDefaultDockSizes();
+    }
+}
+
+QList<QDockWidget*> MainWindow::docks() const {
+    return {editorDock_,    problemsDock_, registersDock_, memoryDock_,
+            telemetryDock_, plotsDock_,    commandsDock_,  programsDock_};
+}
+
+void MainWindow::createActions() {
+    QStyle* s = style();
+    newAction_ = new QAction(s->standardIcon(QStyle::SP_FileIcon), tr("&New"), this);
+    newAction_->setShortcut(QKeySequence::New);
+    connect(newAction_, &QAction::triggered, this, [this] { editors_->newFile(); });
+    openAction_ = new QAction(s->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open…"), this);
+    openAction_->setShortcut(QKeySequence::Open);
+    connect(openAction_, &QAction::triggered, this, &MainWindow::openWithDialog);
+    saveAction_ = new QAction(s->standardIcon(QStyle::SP_DialogSaveButton), tr("&Save"), this);
+    saveAction_->setShortcut(QKeySequence::Save);
+    connect(saveAction_, &QAction::triggered, this,
+            [this] { editors_->save(editors_->currentEditor()); });
+    saveAsAction_ = new QAction(tr("Save &As…"), this);
+    saveAsAction_->setShortcut(QKeySequence::SaveAs);
+    connect(saveAsAction_, &QAction::triggered, this,
+            [this] { editors_->saveAs(editors_->currentEditor()); });
+    reloadAction_ = new QAction(tr("&Reload from Disk"), this);
+    connect(reloadAction_, &QAction::triggered, this, [this] {
+        CodeEditor* e = editors_->currentEditor();
+        if (!e) return;
+        // Reloading drops unsaved changes: the same question as a change made outside.
+        if (e->isModified() &&
+            QMessageBox::question(
+                this, tr("Reload"), tr("Drop the unsaved changes to %1?").arg(e->displayName()),
+                QMessageBox::Yes | QMessageBox::No, QMessageBox::No) != QMessageBox::Yes)
+            return;
+        editors_->reload(e);
+    });
+    closeAction_ = new QAction(tr("&Close"), this);
+    closeAction_->setShortcut(QKeySequence::Close);
+    connect(closeAction_, &QAction::triggered, this,
+            [this] { editors_->closeEditor(editors_->currentEditor()); });
+
+    runAction_ = new QAction(debugIcon(DebugIcon::Run), tr("&Run / Continue"), this);
+    runAction_->setShortcut(Qt::Key_F5);
+    runAction_->setToolTip(tr("Run or continue the program and the flight (F5)"));
+    connect(runAction_, &QAction::triggered, this,
+            [this] { session_->run(editors_->currentEditor()); });
+    pauseAction_ = new QAction(debugIcon(DebugIcon::Pause), tr("&Pause"), this);
+    pauseAction_->setToolTip(tr("Pause the program and the flight together"));
+    connect(pauseAction_, &QAction::triggered, this, [this] { session_->pause(); });
+    stopAction_ = new QAction(debugIcon(DebugIcon::Stop), tr("&Stop / Reset"), this);
+    stopAction_->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F5));
+    stopAction_->setToolTip(tr("Stop and go back to the launch pad (Shift+F5)"));
+    connect(stopAction_, &QAction::triggered, this, [this] { session_->stop(); });
+    stepInstructionAction_ =
+        new QAction(debugIcon(DebugIcon::StepInstruction), tr("Step &Instruction"), this);
+    stepInstructionAction_->setShortcut(Qt::Key_F11);
+    stepInstructionAction_->setToolTip(tr("Execute one instruction (F11)"));
+    connect(stepInstructionAction_, &QAction::triggered, this,
+            [this] { session_->stepInstruction(editors_->currentEditor()); });
+    stepTickAction_ = new QAction(debugIcon(DebugIcon::StepTick), tr("Step &Tick"), this);
+    stepTickAction_->setShortcut(Qt::Key_F10);
+    stepTickAction_->setToolTip(tr("Run to the end of the current 4 ms tick (F10)"));
+    connect(stepTickAction_, &QAction::triggered, this,
+            [this] { session_->stepTick(editors_->currentEditor()); });
+    runToCursorAction_ = new QAction(tr("Run to &Cursor"), this);
+    runToCursorAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_F10));
+    connect(runToCursorAction_, &QAction::triggered, this, [this] {
+        if (CodeEditor* e = editors_->currentEditor()) {
+            int line = 0, index = 0;
+            e->getCursorPosition(&line, &index);
+            session_->runToLine(e, line + 1);
+        }
+    });
+    manualFlightAction_ = new QAction(tr("&Manual Flight"), this);
+    manualFlightAction_->setCheckable(true);
+    manualFlightAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_M));
+    manualFlightAction_->setToolTip(
+        tr("Fly with the keyboard instead of a program (switch before launch)"));
+    connect(manualFlightAction_, &QAction::toggled, this, &MainWindow::setManualFlight);
+    toggleBreakpointAction_ = new QAction(tr("Toggle &Breakpoint"), this);
+    toggleBreakpointAction_->setShortcut(Qt::Key_F9);
+    connect(toggleBreakpointAction_, &QAction::triggered, this,
+            &MainWindow::toggleBreakpointAtCursor);
+
+    auto* themes = new QActionGroup(this);
+    lightThemeAction_ = new QAction(tr("&Light"), themes);
+    darkThemeAction_ = new QAction(tr("&Dark"), themes);
+    for (QAction* a : {lightThemeAction_, darkThemeAction_})
+        a->setCheckable(true);
+    connect(lightThemeAction_, &QAction::triggered, this, [this] { setTheme(Theme::Light); });
+    connect(darkThemeAction_, &QAction::triggered, this, [this] { setTheme(Theme::Dark); });
+
+    warpBox_ = new QComboBox;
+    warpBox_->setToolTip(
+        tr("Time warp: how fast simulated time runs (the flight is the same at every warp)"));
+    for (const WarpChoice& w : kWarps)
+        warpBox_->addItem(QString::fromUtf8(w.label), w.factor);
+    warpBox_->setCurrentIndex(2);
+    connect(warpBox_, &QComboBox::currentIndexChanged, this,
+            [this](int i) { session_->setWarp(warpBox_->itemData(i).toDouble()); });
+}
+
+void MainWindow::createMenus() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(newAction_);
+    file->addAction(openAction_);
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    file->addSeparator();
+    file->addAction(saveAction_);
+    file->addAction(saveAsAction_);
+    file->addAction(reloadAction_);
+    file->addAction(closeAction_);
+    file->addSeparator();
+    QAction* quit = file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+    quit->setMenuRole(QAction::QuitRole);
+
+    QMenu* debug = menuBar()->addMenu(tr("&Debug"));
+    debug->addAction(runAction_);
+    debug->addAction(pauseAction_);
+    debug->addAction(stopAction_);
+    debug->addSeparator();
+    debug->addAction(stepInstructionAction_);
+    debug->addAction(stepTickAction_);
+    debug->addAction(runToCursorAction_);
+    debug->addSeparator();
+    debug->addAction(toggleBreakpointAction_);
+    debug->addSeparator();
+    debug->addAction(manualFlightAction_);
+
+    viewMenu_ = menuBar()->addMenu(tr("&View"));
+    for (QDockWidget* d : docks())
+        viewMenu_->addAction(d->toggleViewAction());
+    viewMenu_->addSeparator();
+    QMenu* theme = viewMenu_->addMenu(tr("&Theme"));
+    theme->addAction(lightThemeAction_);
+    theme->addAction(darkThemeAction_);
+    viewMenu_->addAction(tr("&Reset Layout"), this, &MainWindow::resetLayout);
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About OFS"), this, [this] {
+        QMessageBox::about(
+            this, tr("About OFS"),
+            tr("<b>OFS — Orbital Flight Simulator</b><p>Fly a rocket by programming its on-board "
+               "computer in assembly.</p>"));
+    });
+
+    QToolBar* files = addToolBar(tr("File"));
+    files->setObjectName(QStringLiteral("fileToolBar"));
+    files->addAction(newAction_);
+    files->addAction(openAction_);
+    files->addAction(saveAction_);
+    QToolBar* sim = addToolBar(tr("Simulation"));
+    sim->setObjectName(QStringLiteral("simulationToolBar"));
+    sim->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    sim->addAction(runAction_);
+    sim->addAction(pauseAction_);
+    sim->addAction(stopAction_);
+    sim->addSeparator();
+    sim->addAction(stepInstructionAction_);
+    sim->addAction(stepTickAction_);
+    sim->addSeparator();
+    sim->addWidget(new QLabel(tr(" Warp ")));
+    sim->addWidget(warpBox_);
+#ifdef OFS_IDE_HAVE_ENGINE
+    if (!options_.backend) {
+        // The scenario presets shipped in resources/scenarios, and the VM without a rocket.
+        scenarioBox_ = new QComboBox;
+        scenarioBox_->setToolTip(
+            tr("Scenario: planet, rocket and launch site (Stop/Reset keeps the program)"));
+        const QDir dir(QString::fromStdString(ofs::scenariosDir().string()));
+        for (const QFileInfo& f :
+             dir.entryInfoList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
+            scenarioBox_->addItem(f.completeBaseName(), f.completeBaseName());
+        if (scenarioBox_->findData(QStringLiteral("earth")) < 0)
+            scenarioBox_->insertItem(0, QStringLiteral("earth"), QStringLiteral("earth"));
+        scenarioBox_->addItem(tr("VM only (no rocket)"), QString());
+        scenarioBox_->setCurrentIndex(scenarioBox_->findData(QStringLiteral("earth")));
+        connect(scenarioBox_, &QComboBox::currentIndexChanged, this, [this](int i) {
+            const QString name = scenarioBox_->itemData(i).toString();
+            if (name.isEmpty())
+                sim_->setBackendFactory([] { return makeVmBackend(); });
+            else
+                sim_->setBackendFactory([name] { return makeFlightBackend(name); });
+            statusBar()->showMessage(tr("Scenario: %1").arg(scenarioBox_->itemText(i)), 5000);
+        });
+        sim->addSeparator();
+        sim->addWidget(new QLabel(tr(" Scenario ")));
+        sim->addWidget(scenarioBox_);
+    }
+#endif
+}
+
+void MainWindow::createStatusBar() {
+    timeLabel_ = new QLabel;
+    warpLabel_ = new QLabel;
+    vmLabel_ = new QLabel;
+    instructionsLabel_ = new QLabel;
+    backendLabel_ = new QLabel;
+    for (QLabel* l : {backendLabel_, timeLabel_, warpLabel_, vmLabel_, instructionsLabel_}) {
+        l->setContentsMargins(6, 0, 6, 0);
+        statusBar()->addPermanentWidget(l);
+    }
+    timeLabel_->setFont(monospaceFont(9));
+    onSnapshot(SimSnapshot{});
+    statusBar()->showMessage(
+        tr("Open a program (Ctrl+O) or pick one from File ▸ Open Recent; F5 runs it."));
+}
+
+QString MainWindow::statusText() const {
+    return QStringList{backendLabel_->text(), timeLabel_->text(), warpLabel_->text(),
+                       vmLabel_->text(), instructionsLabel_->text()}
+        .join(QStringLiteral(" | "));
+}
+
+void MainWindow::onSnapshot(const SimSnapshot& s) {
+    // Where the program stopped is what the user wants to see next.
+    if (s.stopReason == StopReason::Breakpoint || s.stopReason == StopReason::Step ||
+        s.stopReason == StopReason::Cursor || s.stopReason == StopReason::Watchpoint)
+        if (session_->editor()) editorDock_->raise();
+    timeLabel_->setText(formatTime(s.t_s));
+    warpLabel_->setText(s.warp < 1 ? QStringLiteral("warp ×1/%1").arg(1 / s.warp)
+                                   : QStringLiteral("warp ×%1").arg(s.warp));
+    QString vm = tr("VM %1, %2").arg(vmStateName(s.vmState), runStateName(s.runState));
+    vmLabel_->setText(vm);
+    instructionsLabel_->setText(tr("%L1 instructions").arg(s.instructions));
+    backendLabel_->setText(s.backendName.isEmpty() ? QString()
+                                                   : tr("scenario: %1").arg(s.backendName));
+    if (s.runState != RunState::Running) memoryDock_->setPc(s.registers.pc);
+    memoryDock_->setProgram(session_->program());
+    updateActions();
+}
+
+void MainWindow::updateActions() {
+    const RunState state = sim_ ? sim_->latest().runState : RunState::NoProgram;
+    const bool haveEditor = editors_ && editors_->currentEditor();
+    runAction_->setEnabled(haveEditor && state != RunState::Running);
+    pauseAction_->setEnabled(state == RunState::Running);
+    stopAction_->setEnabled(state != RunState::NoProgram);
+    stepInstructionAction_->setEnabled(haveEditor && state != RunState::Running);
+    stepTickAction_->setEnabled(haveEditor && state != RunState::Running);
+    runToCursorAction_->setEnabled(haveEditor && state != RunState::Running);
+    saveAction_->setEnabled(haveEditor);
+    saveAsAction_->setEnabled(haveEditor);
+    closeAction_->setEnabled(haveEditor);
+    reloadAction_->setEnabled(haveEditor && !editors_->currentEditor()->filePath().isEmpty());
+    toggleBreakpointAction_->setEnabled(haveEditor);
+}
+
+void MainWindow::updateProblems(CodeEditor* editor) {
+    if (!editor) {
+        problemsModel_->setDiagnostics({}, {});
+        return;
+    }
+    problemsModel_->setDiagnostics(editor->displayName(), editor->program().diagnostics);
+}
+
+void MainWindow::updateRecentMenu() {
+    recentMenu_->clear();
+    const QStringList files = editors_->recentFiles();
+    for (const QString& f : files)
+        recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] { openFile(f); })
+            ->setToolTip(f);
+    recentMenu_->setEnabled(!files.isEmpty());
+}
+
+CodeEditor* MainWindow::openFile(const QString& path) {
+    CodeEditor* e = editors_->openFile(path);
+    if (e) statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
+    return e;
+}
+
+void MainWindow::openWithDialog() {
+    QString dir;
+#ifdef OFS_IDE_PROGRAMS_DIR
+    dir = QStringLiteral(OFS_IDE_PROGRAMS_DIR);
+#endif
+    const QStringList paths = QFileDialog::getOpenFileNames(
+        this, tr("Open program"), dir, tr("Assembly programs (*.asm);;All files (*)"));
+    for (const QString& p : paths)
+        openFile(p);
+}
+
+void MainWindow::setManualFlight(bool on) {
+    session_->setManual(on);
+    if (auto* placeholder = qobject_cast<PlaceholderView*>(centralWidget()))
+        placeholder->setNote(on ? manualKeyMapText() : QString());
+    if (on)
+        qApp->installEventFilter(this);
+    else
+        qApp->removeEventFilter(this);
+    if (manualFlightAction_->isChecked() != on) manualFlightAction_->setChecked(on);
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+    // While flying by hand, the flight keys belong to the rocket wherever the focus is in
+    // this window (the editor would otherwise type them).
+    if (event->type() == QEvent::KeyPress && session_->isManual()) {
+        auto* key = static_cast<QKeyEvent*>(event);
+        auto* widget = qobject_cast<QWidget*>(watched);
+        if (widget && widget->window() == this && !(key->modifiers() & Qt::AltModifier) &&
+            (key->key() == Qt::Key_Shift || key->key() == Qt::Key_Control ||
+             !(key->modifiers() & Qt::ControlModifier))) {
+            const SimSnapshot& s = session_->latest();
+            const double thrust = readMemoryDouble(
+                s.memory, static_cast<std::uint32_t>(vm::TelemetryAddress::TM_THRUST));
+            if (const auto c =
+                    manualCommandForKey(key->key(), key->modifiers(), thrust, s.maxThrust_MN)) {
+                session_->manualCommand(c->code, c->value);
+                return true;
+            }
+        }
+    }
+    return QMainWindow::eventFilter(watched, event);
+}
+
+void MainWindow::toggleBreakpointAtCursor() {
+    CodeEditor* e = editors_->currentEditor();
+    if (!e) return;
+    int line = 0, index = 0;
+    e->getCursorPosition(&line, &index);
+    e->toggleBreakpoint(line + 1);
+}
+
+void MainWindow::setTheme(Theme theme) {
+    theme_ = theme;
+    applyApplicationTheme(theme);
+    editors_->setTheme(theme);
+    session_->registers()->setTheme(theme);
+    session_->memory()->setTheme(theme);
+    memoryDock_->setTheme(theme);
+    plotsDock_->setTheme(theme);
+    (theme == Theme::Dark ? darkThemeAction_ : lightThemeAction_)->setChecked(true);
+    if (options_.saveLayout) QSettings().setValue(kThemeKey, themeName(theme));
+}
+
+void MainWindow::resetLayout() {
+    restoreState(defaultState_, kLayoutVersion);
+    for (QDockWidget* d : docks())
+        d->show();
+    plotsDock_->raise();
+    telemetryDock_->raise();
+    editorDock_->raise();
+    applyDefaultDockSizes();
+}
+
+int MainWindow::offerRecovery(const RecoveryPrompt& prompt) {
+    const QList<RecoveryStore::Entry> entries = std::exchange(pendingRecovery_, {});
+    if (entries.isEmpty() || !recovery_) return 0;
+    const bool accept =
+        prompt ? prompt(static_cast<int>(entries.size()))
+               : QMessageBox::question(
+                     this, tr("Recover unsaved edits?"),
+                     tr("OFS did not close properly last time. Reopen the %n unsaved "
+                        "file(s) it kept?",
+                        nullptr, static_cast<int>(entries.size())),
+                     QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) == QMessageBox::Yes;
+    if (accept) editors_->recover(entries);
+    // Recovered buffers get new ids (and are saved again on the next tick); the old files go.
+    for (const RecoveryStore::Entry& e : entries)
+        recovery_->remove(e.id);
+    if (accept) editors_->saveRecoveryNow();
+    return accept ? static_cast<int>(entries.size()) : 0;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!editors_->closeAll()) {
+        event->ignore();
+        return;
+    }
+    // A clean exit: nothing to recover next time.
+    if (recovery_) recovery_->clear();
+    if (options_.saveLayout) {
+        QSettings settings;
+        settings.setValue(kGeometryKey, saveGeometry());
+        settings.setValue(kStateKey, saveState(kLayoutVersion));
+    }
+    event->accept();
+}
+
+} // namespace ofs::ide

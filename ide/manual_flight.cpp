@@ -1,0 +1,72 @@
+#include "ide/manual_flight.h"
+
+#include "vm/memory_map.h"
+
+#include <QObject>
+
+#include <algorithm>
+
+namespace ofs::ide {
+
+namespace {
+constexpr std::uint32_t code(vm::CommandCode c) {
+    return static_cast<std::uint32_t>(c);
+}
+} // namespace
+
+std::optional<ManualCommand> manualCommandForKey(int key, Qt::KeyboardModifiers, double thrust_MN,
+                                                 double maxThrust_MN) {
+    using vm::CommandCode;
+    const auto thrust = [&](double v) {
+        return ManualCommand{code(CommandCode::CMD_THRUST), std::clamp(v, 0.0, maxThrust_MN)};
+    };
+    switch (key) {
+    case Qt::Key_Shift:
+        return thrust(thrust_MN + kThrottleStep_MN);
+    case Qt::Key_Control:
+        return thrust(thrust_MN - kThrottleStep_MN);
+    case Qt::Key_Z:
+        return thrust(maxThrust_MN);
+    case Qt::Key_X:
+        return thrust(0.0);
+    case Qt::Key_W:
+        return ManualCommand{code(CommandCode::CMD_ROT_X), -kRotationStep_deg};
+    case Qt::Key_S:
+        return ManualCommand{code(CommandCode::CMD_ROT_X), kRotationStep_deg};
+    case Qt::Key_A:
+        return ManualCommand{code(CommandCode::CMD_ROT_Y), kRotationStep_deg};
+    case Qt::Key_D:
+        return ManualCommand{code(CommandCode::CMD_ROT_Y), -kRotationStep_deg};
+    case Qt::Key_Q:
+        return ManualCommand{code(CommandCode::CMD_ROT_Z), kRotationStep_deg};
+    case Qt::Key_E:
+        return ManualCommand{code(CommandCode::CMD_ROT_Z), -kRotationStep_deg};
+    default:
+        return std::nullopt;
+    }
+}
+
+QString manualKeyMapText() {
+    return QObject::tr(
+               "Manual flight — Shift / Ctrl: throttle up / down   Z: full thrust   X: cut engine\n"
+               "W / S: pitch about X   A / D: about Y   Q / E: about Z   (%1° a press)")
+        .arg(kRotationStep_deg);
+}
+
+const char* manualPilotSource() {
+    return "; manual pilot: relays the IDE's keyboard commands to the command bus\n"
+           "        set r0, 0x8000      ; mailbox flag: 1 = a command waits\n"
+           "        set r1, 0x8004      ; command code\n"
+           "        set r2, 0x8008      ; command value\n"
+           "        set r5, 0\n"
+           "wait:   ld r3, r0\n"
+           "        cmp r3, r5\n"
+           "        jz wait\n"
+           "        ld r4, r1\n"
+           "        fld f0, r2\n"
+           "        cmd r4, f0\n"
+           "        st r0, r5           ; taken\n"
+           "        jmp wait\n";
+}
+
+} // namespace ofs::ide

@@ -1,0 +1,59 @@
+// The Plots dock: a series of the flight against time (QCustomPlot), optionally a second one
+// stacked below on the same time axis, with zoom and pan, fit, and export to PNG and CSV.
+// Replots are coalesced to 10 Hz however often samples come; QCustomPlot's adaptive sampling
+// keeps tens of thousands of points cheap to draw.
+#pragma once
+
+#include "ide/flight_history.h"
+#include "ide/theme.h"
+
+#include <QDockWidget>
+#include <QTimer>
+
+class QCPAxisRect;
+class QCPGraph;
+class QCustomPlot;
+class QComboBox;
+
+namespace ofs::ide {
+
+class PlotsDock : public QDockWidget {
+    Q_OBJECT
+public:
+    static constexpr auto kNoSeries = FlightHistory::SeriesCount;
+
+    explicit PlotsDock(FlightHistory* history, QWidget* parent = nullptr);
+
+    void setSeries(FlightHistory::Series series);
+    FlightHistory::Series series() const { return series_; }
+    // A second series below the first, sharing its time axis; kNoSeries removes it.
+    void setSecondSeries(FlightHistory::Series series);
+    FlightHistory::Series secondSeries() const { return second_; }
+    QCPGraph* secondGraph() const { return secondGraph_; }
+
+    void setTheme(Theme theme);
+    bool exportPng(const QString& path);
+    bool exportCsv(const QString& path);
+    QCustomPlot* plot() const { return plot_; }
+    // Rebuild the graphs from the history now (normally at most 10 times a second).
+    void refresh();
+
+private:
+    void scheduleRefresh();
+    void styleAxes(QCPAxisRect* rect);
+    static void fitGraph(QCPGraph* graph, bool hasData);
+
+    FlightHistory* history_;
+    FlightHistory::Series series_ = FlightHistory::Altitude;
+    FlightHistory::Series second_ = kNoSeries;
+    QCustomPlot* plot_;
+    QComboBox* seriesBox_;
+    QComboBox* secondBox_;
+    QCPAxisRect* secondRect_ = nullptr;
+    QCPGraph* secondGraph_ = nullptr;
+    QTimer refreshTimer_;
+    Theme theme_ = Theme::Light;
+    bool followLatest_ = true; // autoscale until the user zooms or pans
+};
+
+} // namespace ofs::ide

@@ -1,0 +1,30 @@
+// The Problems dock: the current file's diagnostics; activating one jumps to its line.
+#pragma once
+
+#include <QDockWidget>
+
+class QTableView;
+class QLabel;
+
+namespace ofs::ide {
+
+class ProblemsModel;
+
+class ProblemsDock : public QDockWidget {
+    Q_OBJECT
+public:
+    explicit ProblemsDock(ProblemsModel* model, QWidget* parent = nullptr);
+    QTableView* view() const { return view_; }
+
+signals:
+    void problemActivated(int line, int column);
+
+private:
+    void updateTitle();
+    void configureColumns();
+
+    ProblemsModel* model_;
+    QTableView* view_;
+};
+
+} // namespace ofs::ide

@@ -1,0 +1,55 @@
+// The seam between the IDE's simulation thread and what it simulates: the whole flight
+// (engine/'s Simulation) or the flight computer alone (no rocket; telemetry reads zero except
+// the clock). Both advance in 4 ms ticks and can stop inside a tick's VM slice.
+#pragma once
+
+#include "ide/sim_snapshot.h"
+#include "vm/assembler.h"
+#include "vm/machine.h"
+
+#include <memory>
+#include <vector>
+
+namespace ofs::ide {
+
+enum class TickResult {
+    Done,     // the tick ran to its end
+    MidTick,  // the VM stopped inside its slice (breakpoint, watchpoint, single step)
+    Finished, // nothing more will happen
+};
+
+class SimBackend {
+public:
+    virtual ~SimBackend() = default;
+
+    virtual QString name() const = 0;
+    virtual bool hasRocket() const = 0;
+
+    // Resets everything and loads the program's image; the VM starts at PC 0, t = 0.
+    virtual void load(std::shared_ptr<const vm::Program> program) = 0;
+    // One tick, or the rest of the tick the VM stopped in.
+    virtual TickResult tick() = 0;
+    // One VM instruction; the rest of the tick follows when the slice is spent.
+    virtual TickResult stepInstruction() = 0;
+
+    virtual vm::Machine& machine() = 0;
+    virtual double time_s() const = 0;
+    virtual std::uint64_t tickCount() const = 0;
+    virtual bool midTick() const = 0;
+    virtual double deltaVLeft_kmps() const { return std::nan(""); }
+    virtual double maxThrust_MN() const { return 0.5; }
+
+    // What was produced since the previous call.
+    virtual void takeOutput(std::vector<FlightSample>& samples, std::vector<LogLine>& commands,
+                            std::vector<LogLine>& events) = 0;
+};
+
+// The flight computer alone, at `clock_Hz` instructions per simulated second.
+std::unique_ptr<SimBackend> makeVmBackend(std::uint64_t clock_Hz = 100000);
+
+#ifdef OFS_IDE_HAVE_ENGINE
+// The whole flight in the named scenario preset ("earth" by default).
+std::unique_ptr<SimBackend> makeFlightBackend(const QString& scenario = QStringLiteral("earth"));
+#endif
+
+} // namespace ofs::ide

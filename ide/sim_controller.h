@@ -1,0 +1,52 @@
+// The UI thread's handle on the simulation thread: it owns the QThread and the SimWorker,
+// forwards commands to it as queued calls and hands out the latest snapshot. Nothing here
+// blocks on the simulation.
+#pragma once
+
+#include "ide/sim_snapshot.h"
+#include "ide/sim_worker.h"
+
+#include <QObject>
+#include <QThread>
+
+namespace ofs::ide {
+
+class SimController : public QObject {
+    Q_OBJECT
+public:
+    explicit SimController(SimWorker::BackendFactory factory, QObject* parent = nullptr);
+    ~SimController() override;
+
+    void load(std::shared_ptr<const vm::Program> program, const QList<quint32>& breakpoints);
+    void run();
+    void pause();
+    void stepInstruction();
+    void stepTick();
+    void stop();
+    void setWarp(double warp);
+    void setBreakpoints(const QList<quint32>& addresses);
+    void setBreakpointConditions(const QHash<quint32, BreakpointCondition>& conditions);
+    void setWatchpoints(const QList<vm::WatchRange>& ranges);
+    void manualCommand(std::uint32_t code, double value);
+    void runUntil(double t_s);
+    void runTo(std::uint32_t address);
+    void setBackendFactory(SimWorker::BackendFactory factory);
+
+    const SimSnapshot& latest() const { return latest_; }
+    bool hasProgram() const { return latest_.runState != RunState::NoProgram; }
+
+signals:
+    void snapshot(const ofs::ide::SimSnapshot& snapshot);
+
+private:
+    template <typename F>
+    void post(F&& f) {
+        QMetaObject::invokeMethod(worker_, std::forward<F>(f), Qt::QueuedConnection);
+    }
+
+    QThread thread_;
+    SimWorker* worker_;
+    SimSnapshot latest_;
+};
+
+} // namespace ofs::ide

@@ -1,0 +1,85 @@
+// What the simulation thread publishes to the UI at display rate, and what the UI may read.
+// A snapshot is a value: the UI never touches the simulation itself (SPEC §1, threading).
+#pragma once
+
+#include "vm/machine.h"
+
+#include <QByteArray>
+#include <QMetaType>
+#include <QString>
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace ofs::ide {
+
+// One recorder sample, in the units the plots and the telemetry show (the seed's).
+struct FlightSample {
+    double t_s = 0;
+    double altitude_km = 0;
+    double speed_kmps = 0;
+    double mass_t = 0;
+    double thrust_mn = 0;
+    double qbar_kpa = 0;
+    double accel_mps2 = 0;
+};
+
+struct LogLine {
+    double t_s = 0;
+    QString text;
+};
+
+enum class RunState {
+    NoProgram, // nothing loaded yet
+    Stopped,   // loaded, at t = 0
+    Running,
+    Paused,
+    Finished, // the flight is over (impact, or a VM-only run whose program stopped)
+};
+
+enum class StopReason {
+    None,
+    Paused,     // the user asked
+    Breakpoint, // the VM is about to execute a breakpoint's instruction
+    Watchpoint,
+    Step, // a single step ended
+    TimeReached,
+    Cursor, // run to cursor arrived
+    FlightOver,
+};
+
+QString runStateName(RunState state);
+QString vmStateName(vm::MachineState state);
+
+struct SimSnapshot {
+    std::uint64_t serial = 0; // increases with every snapshot
+    RunState runState = RunState::NoProgram;
+    StopReason stopReason = StopReason::None;
+    bool hasRocket = false; // false: the VM alone, telemetry reads zero
+    QString backendName;
+
+    vm::Registers registers;
+    vm::MachineState vmState = vm::MachineState::Ready;
+    vm::Fault fault;
+    std::uint64_t instructions = 0;
+    QByteArray memory; // all kMemorySize bytes
+
+    double t_s = 0;
+    std::uint64_t ticks = 0;
+    double warp = 1;
+    double deltaVLeft_kmps = std::nan("");
+    double maxThrust_MN = 0.5;
+
+    // Produced since the previous snapshot.
+    std::vector<FlightSample> newSamples;
+    std::vector<LogLine> newCommands;
+    std::vector<LogLine> newEvents;
+};
+
+// A double of the telemetry block as the program reads it (little-endian in memory).
+double readMemoryDouble(const QByteArray& memory, std::uint32_t address);
+
+} // namespace ofs::ide
+
+Q_DECLARE_METATYPE(ofs::ide::SimSnapshot)

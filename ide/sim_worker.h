@@ -1,0 +1,92 @@
+// The simulation thread's object: it owns the backend (VM, bus and rocket), runs ticks in
+// lockstep at the chosen warp, and publishes a SimSnapshot at display rate. Every public slot
+// is meant to be called through a queued connection from the UI thread (see SimController).
+#pragma once
+
+#include "ide/breakpoint_condition.h"
+#include "ide/manual_flight.h"
+#include "ide/sim_backend.h"
+#include "ide/sim_snapshot.h"
+
+#include <QElapsedTimer>
+#include <QHash>
+#include <QObject>
+#include <QTimer>
+
+#include <deque>
+#include <functional>
+#include <memory>
+#include <optional>
+
+namespace ofs::ide {
+
+class SimWorker : public QObject {
+    Q_OBJECT
+public:
+    using BackendFactory = std::function<std::unique_ptr<SimBackend>()>;
+    static constexpr int kFrameMs = 16;       // ~60 snapshots a second while running
+    static constexpr int kFrameBudgetMs = 12; // wall time a frame may spend simulating
+    static constexpr double kTick_s = 0.004;
+
+    explicit SimWorker(BackendFactory factory, QObject* parent = nullptr);
+    ~SimWorker() override;
+
+    void load(std::shared_ptr<const vm::Program> program, const QList<quint32>& breakpoints);
+    void run();
+    void pause();
+    void stepInstruction();
+    void stepTick();
+    void stop(); // back to t = 0 with the same program
+    void setWarp(double warp);
+    void setBreakpoints(const QList<quint32>& addresses);
+    // A breakpoint at an address with a condition stops only when the condition holds.
+    void setBreakpointConditions(const QHash<quint32, BreakpointCondition>& conditions);
+    // Stop after a store that touches one of these byte ranges.
+    void setWatchpoints(const QList<vm::WatchRange>& ranges);
+    // Manual flight: queued for the relay program (manual_flight.h), one a tick.
+    void manualCommand(std::uint32_t code, double value);
+    // Runs unpaced (as fast as the host allows) until simulated time `t_s`, then pauses.
+    void runUntil(double t_s);
+    // Runs until the VM reaches `address` (or anything else stops it): Run to Cursor.
+    void runTo(std::uint32_t address);
+    void publishNow() { publish(StopReason::None); }
+    // Another scenario (or the VM alone): the loaded program starts over in it.
+    void setBackendFactory(BackendFactory factory);
+
+signals:
+    void snapshotReady(const ofs::ide::SimSnapshot& snapshot);
+
+private:
+    void frame();
+    // One tick, or the rest of one; false when the run must stop (the reason is in stop_).
+    bool advanceOneTick();
+    void stopRunning(RunState state, StopReason reason);
+    void publish(StopReason reason);
+    void rememberStop();
+    void postManualCommand(); // into the relay's mailbox, when it has taken the last one
+    void clearCursorTarget();
+    StopReason reasonAtPc() const;
+    // At a breakpoint: does it stop here (its condition holds, or it has none)?
+    bool breakpointStops(std::uint32_t pc) const;
+
+    BackendFactory factory_;
+    std::unique_ptr<SimBackend> backend_;
+    std::shared_ptr<const vm::Program> program_;
+    QList<quint32> breakpoints_;
+    QTimer frameTimer_;
+    QElapsedTimer frameClock_;
+    RunState state_ = RunState::NoProgram;
+    StopReason stop_ = StopReason::None;
+    double warp_ = 1.0;
+    double ticksOwed_ = 0.0;
+    std::optional<double> until_s_;
+    // The PC the VM is stopped at: resuming steps over a breakpoint there, a fresh run does not.
+    std::optional<std::uint32_t> stoppedAt_;
+    std::optional<std::uint32_t> cursorTarget_; // a one-shot breakpoint for runTo()
+    QHash<quint32, BreakpointCondition> conditions_;
+    QList<vm::WatchRange> watchpoints_;
+    std::deque<ManualCommand> manualQueue_;
+    std::uint64_t serial_ = 0;
+};
+
+} // namespace ofs::ide

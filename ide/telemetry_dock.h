@@ -1,0 +1,22 @@
+// The Telemetry dock: a table view of TelemetryModel.
+#pragma once
+
+#include <QDockWidget>
+
+class QTableView;
+
+namespace ofs::ide {
+
+class TelemetryModel;
+
+class TelemetryDock : public QDockWidget {
+    Q_OBJECT
+public:
+    explicit TelemetryDock(TelemetryModel* model, QWidget* parent = nullptr);
+    QTableView* view() const { return view_; }
+
+private:
+    QTableView* view_;
+};
+
+} // namespace ofs::ide

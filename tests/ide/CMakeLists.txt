@@ -1,0 +1,12 @@
+# The IDE's tests: widget tests run on the offscreen platform (SPEC §10).
+set(OFS_IDE_TEST_ARGS -platform offscreen)
+ofs_add_qtest(test_asm_lexer SOURCES test_asm_lexer.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
+ofs_add_qtest(test_code_editor SOURCES test_code_editor.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
+ofs_add_qtest(test_editor_files SOURCES test_editor_files.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
+ofs_add_qtest(test_debugger SOURCES test_debugger.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
+ofs_add_qtest(test_sim_worker SOURCES test_sim_worker.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
+ofs_add_qtest(test_ide_models SOURCES test_ide_models.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
+ofs_add_qtest(test_main_window SOURCES test_main_window.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
+if(TARGET ofs_engine)
+  ofs_add_qtest(test_flight_ide SOURCES test_flight_ide.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
+endif()

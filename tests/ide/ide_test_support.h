@@ -1,0 +1,30 @@
+// Shared by the IDE's tests: settings kept out of the user's, and a window that debugs the VM
+// alone (fast, deterministic, no engine needed).
+#pragma once
+
+#include "ide/main_window.h"
+#include "ide/sim_backend.h"
+
+#include <QCoreApplication>
+#include <QSettings>
+#include <QStandardPaths>
+
+namespace ofs::ide::test {
+
+inline void isolateSettings() {
+    QStandardPaths::setTestModeEnabled(true);
+    QCoreApplication::setOrganizationName(QStringLiteral("OFS-tests"));
+    QCoreApplication::setApplicationName(QStringLiteral("ofs-tests"));
+    QSettings().clear();
+}
+
+inline MainWindow::Options vmWindowOptions(std::uint64_t clock_Hz = 100000) {
+    MainWindow::Options options;
+    options.restoreLayout = false;
+    options.saveLayout = false;
+    options.crashRecovery = false;
+    options.backend = [clock_Hz] { return makeVmBackend(clock_Hz); };
+    return options;
+}
+
+} // namespace ofs::ide::test

@@ -1,0 +1,102 @@
+// The IDE flying the real rocket (engine/): plots, telemetry and responsiveness at high warp.
+#include "ide/code_editor.h"
+#include "ide/debug_session.h"
+#include "ide/editor_tabs.h"
+#include "ide/flight_history.h"
+#include "ide/log_model.h"
+#include "ide/main_window.h"
+#include "ide/memory_dock.h"
+#include "ide/plots_dock.h"
+#include "ide/sim_controller.h"
+#include "ide/telemetry_block_model.h"
+#include "ide/telemetry_model.h"
+#include "ide_test_support.h"
+
+#include <QComboBox>
+#include <QtTest>
+#include <qcustomplot.h>
+
+using namespace ofs::ide;
+
+class TestFlightIde : public QObject {
+    Q_OBJECT
+
+    static MainWindow::Options flightOptions() {
+        auto options = test::vmWindowOptions();
+        options.backend = [] { return makeFlightBackend(); };
+        return options;
+    }
+
+private slots:
+    void initTestCase() { test::isolateSettings(); }
+
+    void plotsAndTelemetryFollowTheFlight() {
+        MainWindow w(flightOptions());
+        w.resize(1280, 800);
+        w.show();
+        CodeEditor* e = w.openFile(QStringLiteral(OFS_SOURCE_DIR "/programs/ballistic.asm"));
+        QVERIFY(e);
+        QVERIFY(w.session()->runUntil(e, 20.0));
+        QTRY_VERIFY_WITH_TIMEOUT(w.session()->latest().stopReason == StopReason::TimeReached,
+                                 20000);
+        FlightHistory* history = w.session()->history();
+        QVERIFY2(history->size() >= 190, qPrintable(QString::number(history->size()))); // 10 Hz
+        w.plotsDock()->refresh();
+        QCOMPARE(w.plotsDock()->plot()->graph(0)->dataCount(), history->size());
+        w.plotsDock()->setSecondSeries(FlightHistory::Thrust);
+        QVERIFY(w.plotsDock()->secondGraph());
+        QCOMPARE(w.plotsDock()->secondGraph()->dataCount(), history->size());
+        w.plotsDock()->setSecondSeries(PlotsDock::kNoSeries);
+        QVERIFY(!w.plotsDock()->secondGraph());
+        QVERIFY(history->values(FlightHistory::Altitude).last() > 0.5);
+        // The memory dock shows what the engine wrote, in the program's units.
+        TelemetryBlockModel* block = w.session()->telemetryBlock();
+        QVERIFY(block->value(block->rowOf(QStringLiteral("TM_ALTITUDE"))) > 0.5);
+        QVERIFY(block->value(block->rowOf(QStringLiteral("TM_THRUST"))) > 0.29);
+        QCOMPARE(w.session()->telemetry()->valueText(TelemetryModel::ThrustRow),
+                 QStringLiteral("0.3000"));
+        QVERIFY(w.session()->commands()->rowCount() >= 1);
+        QTemporaryDir dir;
+        QVERIFY(w.plotsDock()->exportCsv(dir.filePath(QStringLiteral("f.csv"))));
+        QVERIFY(w.plotsDock()->exportPng(dir.filePath(QStringLiteral("f.png"))));
+        QVERIFY(QFileInfo(dir.filePath(QStringLiteral("f.png"))).size() > 1000);
+    }
+
+    void scenarioChoiceRestartsTheProgramInThatScenario() {
+        auto options = test::vmWindowOptions();
+        options.backend = {}; // the default: the flight, with the scenario box
+        MainWindow w(options);
+        QVERIFY(w.scenarioBox());
+        CodeEditor* e = w.editors()->newFile();
+        e->setText(QStringLiteral("        halt\n"));
+        QVERIFY(w.session()->start(e));
+        QTRY_COMPARE(w.session()->latest().backendName, QStringLiteral("earth"));
+        const int leo = w.scenarioBox()->findData(QStringLiteral("leo-400"));
+        QVERIFY(leo >= 0);
+        w.scenarioBox()->setCurrentIndex(leo);
+        QTRY_COMPARE(w.session()->latest().backendName, QStringLiteral("leo-400"));
+        const int vmOnly = w.scenarioBox()->findData(QString());
+        w.scenarioBox()->setCurrentIndex(vmOnly);
+        QTRY_VERIFY(!w.session()->latest().hasRocket);
+    }
+
+    void pauseAnswersQuicklyAtWarp1000WithATightLoop() {
+        MainWindow w(flightOptions());
+        CodeEditor* e = w.editors()->newFile();
+        e->setText(QStringLiteral("loop:   jmp loop\n"));
+        w.session()->setWarp(1000);
+        w.session()->run(e);
+        QTRY_COMPARE(w.session()->latest().runState, RunState::Running);
+        QTest::qWait(300);
+        QElapsedTimer t;
+        t.start();
+        w.session()->pause();
+        QTRY_COMPARE_WITH_TIMEOUT(w.session()->latest().runState, RunState::Paused, 2000);
+        // SPEC: input handled within 50 ms; a frame simulates at most 12 ms, offscreen CI adds
+        // slack.
+        QVERIFY2(t.elapsed() < 150, qPrintable(QString::number(t.elapsed())));
+    }
+};
+
+QTEST_MAIN(TestFlightIde)
+#include "test_flight_ide.moc"

@@ -1,0 +1,128 @@
+// The window's frame: the placeholder, the docks and their restoration, the layout setting.
+#include "ide/code_editor.h"
+#include "ide/editor_tabs.h"
+#include "ide/main_window.h"
+#include "ide/placeholder_view.h"
+#include "ide/programs_dock.h"
+#include "ide/programs_model.h"
+#include "ide_test_support.h"
+
+#include <QAction>
+#include <QDockWidget>
+#include <QLabel>
+#include <QMenu>
+#include <QSettings>
+#include <QTreeView>
+#include <QtTest>
+
+using namespace ofs::ide;
+
+class TestMainWindow : public QObject {
+    Q_OBJECT
+private slots:
+    void init() { test::isolateSettings(); }
+
+    void centralAreaSaysThe3DViewIsComing() {
+        MainWindow w(test::vmWindowOptions());
+        auto* placeholder = qobject_cast<PlaceholderView*>(w.centralWidget());
+        QVERIFY(placeholder);
+        bool found = false;
+        for (QLabel* l : placeholder->findChildren<QLabel*>())
+            found |= l->text() == QStringLiteral("3D view — coming in the 3D view issue");
+        QVERIFY(found);
+    }
+
+    void viewMenuListsEveryDock() {
+        MainWindow w(test::vmWindowOptions());
+        const QList<QAction*> actions = w.viewMenu()->actions();
+        for (QDockWidget* d : w.docks()) {
+            QVERIFY2(!d->objectName().isEmpty(),
+                     qPrintable(d->windowTitle())); // saveState needs it
+            QVERIFY2(actions.contains(d->toggleViewAction()), qPrintable(d->windowTitle()));
+        }
+        QCOMPARE(w.docks().size(), 8);
+    }
+
+    void closedDockComesBackFromTheViewMenu() {
+        MainWindow w(test::vmWindowOptions());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QDockWidget* dock = w.docks().at(2);
+        dock->close();
+        QVERIFY(!dock->isVisible());
+        dock->toggleViewAction()->trigger();
+        QVERIFY(dock->isVisible());
+    }
+
+    void layoutIsSavedAndRestored() {
+        auto options = test::vmWindowOptions();
+        options.saveLayout = true;
+        options.restoreLayout = true;
+        QString closedName;
+        {
+            MainWindow w(options);
+            w.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&w));
+            QDockWidget* dock = w.docks().at(3);
+            closedName = dock->objectName();
+            dock->close();
+            w.close();
+        }
+        QVERIFY(QSettings().contains(QStringLiteral("mainWindow/state")));
+        MainWindow again(options);
+        again.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&again));
+        for (QDockWidget* d : again.docks())
+            if (d->objectName() == closedName) QVERIFY(!d->isVisible());
+    }
+
+    void programsDockLoadsAShippedProgramOnActivation() {
+        MainWindow w(test::vmWindowOptions());
+        ProgramsModel* model = w.programs();
+        const QString path = model->pathOf(QStringLiteral("ballistic.asm"));
+        QVERIFY2(!path.isEmpty(), qPrintable(ProgramsModel::shippedDir()));
+        QModelIndex found;
+        for (int g = 0; g < model->rowCount() && !found.isValid(); ++g)
+            for (int r = 0; r < model->rowCount(model->index(g, 0)); ++r)
+                if (model->index(r, 0, model->index(g, 0)).data().toString() ==
+                    QStringLiteral("ballistic.asm"))
+                    found = model->index(r, 0, model->index(g, 0));
+        QVERIFY(found.isValid());
+        emit w.programsDock()->view()->activated(found);
+        QVERIFY(w.editors()->currentEditor());
+        QCOMPARE(w.editors()->currentEditor()->filePath(), path);
+        QVERIFY(w.editors()->currentEditor()->program().ok());
+    }
+
+    void programDescriptionIsItsHeaderComment() {
+        const QString d =
+            ProgramsModel::describe(QStringLiteral(OFS_SOURCE_DIR "/programs/ballistic.asm"));
+        QVERIFY2(d.contains(QLatin1String("sounding-rocket")), qPrintable(d));
+    }
+
+    void closingTheWindowAsksAboutUnsavedChangesAndCancelKeepsItOpen() {
+        MainWindow w(test::vmWindowOptions());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        int asked = 0;
+        w.editors()->setUnsavedPrompt([&](CodeEditor*) {
+            ++asked;
+            return UnsavedChoice::Cancel;
+        });
+        w.editors()->newFile()->setText(QStringLiteral("halt\n"));
+        QVERIFY(!w.close());
+        QCOMPARE(asked, 1);
+        QVERIFY(w.isVisible());
+    }
+
+    void statusBarShowsTimeWarpAndVmState() {
+        MainWindow w(test::vmWindowOptions());
+        const QString status = w.statusText();
+        QVERIFY2(status.contains(QLatin1String("T+00:00:00.000")), qPrintable(status));
+        QVERIFY2(status.contains(QStringLiteral("warp ×1")), qPrintable(status));
+        QVERIFY2(status.contains(QLatin1String("instructions")), qPrintable(status));
+    }
+};
+
+QTEST_MAIN(TestMainWindow)
+#include "test_main_window.moc"
