@@ -53,3 +53,7 @@ endif()
 
 install(DIRECTORY programs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ofs/programs FILES_MATCHING PATTERN "*.asm")
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# The desktop's menu entry, icon and the .asm file type, so OFS shows up and opens programs.
+install(FILES resources/desktop/ofs.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES resources/desktop/ofs.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+install(FILES resources/desktop/ofs-asm.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages)
