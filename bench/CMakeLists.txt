@@ -9,3 +9,8 @@ if(NOT OFS_VM_ONLY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_engine.cpp)
   target_link_libraries(bench_engine PRIVATE ofs_engine benchmark::benchmark)
   target_compile_definitions(bench_engine PRIVATE OFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+if(NOT OFS_VM_ONLY AND TARGET ofs_ide)
+  add_executable(bench_ide bench_ide.cpp)
+  target_link_libraries(bench_ide PRIVATE ofs_ide benchmark::benchmark)
+endif()
