@@ -23,6 +23,9 @@ std::string placeText(double latitude_deg, double longitude_deg) {
     return text;
 }
 
+// stepInstruction()'s budget: a debugger's step rather than a tick, wherever the two differ.
+constexpr std::uint64_t kSingleStep = 1;
+
 std::shared_ptr<const vm::Program> programFromImage(std::span<const std::uint8_t> image) {
     auto program = std::make_shared<vm::Program>();
     program->image.assign(image.begin(), image.end());
@@ -83,6 +86,18 @@ void Simulation::start() {
     lastAltitude_m_ = model_.altitude(rocket_.position_m);
     maxAltitude_m_ = lastAltitude_m_;
     lastRadialSpeed_ = glm::dot(padUp_, rocket_.velocity_mps);
+    // The instruments read true from t = 0, not only from the first tick's step (1): a debugger
+    // looking at the memory before launch, or a program stepped into its first slice, sees the
+    // pad. Not recorded: the first tick's step (1) writes and keeps the same readout. A copy or
+    // a fork carries the block in the VM's memory, so it needs nothing more.
+    Bus::writeTelemetry(machine_, readout());
+}
+
+bool Simulation::offerCommand(std::uint32_t code, double value) {
+    if (finished_ || sliceOpen_) return false;
+    if (!bus_.offer(code, value)) return false;
+    hostInputs_.push_back(HostInput{tick_, code, value});
+    return true;
 }
 
 TickStatus Simulation::tick() {
@@ -90,7 +105,7 @@ TickStatus Simulation::tick() {
 }
 
 TickStatus Simulation::stepInstruction() {
-    return advance(1);
+    return advance(kSingleStep);
 }
 
 std::uint64_t Simulation::run(std::uint64_t ticks) {
@@ -108,7 +123,12 @@ std::uint64_t Simulation::run(std::uint64_t ticks) {
 TickStatus Simulation::advance(std::uint64_t maxInstructions) {
     if (finished_) return TickStatus::Finished;
     if (!sliceOpen_) writeTelemetry();
-    if (!runVmSlice(maxInstructions)) return TickStatus::MidTick;
+    const bool sliceDone = runVmSlice(maxInstructions);
+    // The host now sees the VM stopped at this PC (a pause inside the slice, or the end of a
+    // single step): resuming from here runs the instruction under a breakpoint instead of
+    // stopping on it again.
+    if (!sliceDone || maxInstructions == kSingleStep) resumeFrom_ = machine_.registers().pc;
+    if (!sliceDone) return TickStatus::MidTick;
     deliverCommand();
     advancePhysics();
     ++tick_;
@@ -131,22 +151,37 @@ bool Simulation::runVmSlice(std::uint64_t maxInstructions) {
         sliceOpen_ = true;
     }
     rebind();
+    // A single step always executes its instruction; a tick honours a breakpoint under the PC.
+    if (maxInstructions != kSingleStep && breakpointAhead()) {
+        lastStop_ = vm::RunResult{vm::StopReason::Breakpoint, 0, 0};
+        return false;
+    }
     std::uint64_t allowed = maxInstructions;
-    while (sliceLeft_ > 0 && machine_.state() == vm::MachineState::Ready) {
+    while (sliceLeft_ > 0) {
         if (allowed == 0) return false; // single-stepping: the slice goes on at the next step
-        const vm::RunResult result = machine_.run(std::min(sliceLeft_, allowed));
-        sliceLeft_ -= result.executed;
-        allowed -= result.executed;
-        if (result.reason == vm::StopReason::Breakpoint ||
-            result.reason == vm::StopReason::Watchpoint)
+        lastStop_ = machine_.run(std::min(sliceLeft_, allowed));
+        sliceLeft_ -= lastStop_.executed;
+        allowed -= lastStop_.executed;
+        if (lastStop_.executed > 0) resumeFrom_.reset();
+        if (lastStop_.reason == vm::StopReason::Breakpoint ||
+            lastStop_.reason == vm::StopReason::Watchpoint)
             return false;
-        // A full bus stalls the VM on its cmd for the rest of the slice: the queue drains by
-        // one command per tick.
-        if (result.reason == vm::StopReason::CommandBusFull) break;
+        // Halted or faulted, the VM is done; a full bus stalls it on its cmd for the rest of the
+        // slice (the queue drains by one command per tick).
+        if (lastStop_.reason != vm::StopReason::Budget) break;
     }
     sliceOpen_ = false;
     sliceLeft_ = 0;
     return true;
+}
+
+// Machine::run steps over a breakpoint at the PC it starts from (that is how a resumed stop
+// makes progress), so a breakpoint that a slice begins on would be passed unseen: the tick
+// stops on it first, unless the host already saw the VM stopped right there.
+bool Simulation::breakpointAhead() const {
+    const std::uint32_t pc = machine_.registers().pc;
+    return sliceLeft_ > 0 && machine_.state() == vm::MachineState::Ready &&
+           machine_.hasBreakpoint(pc) && resumeFrom_ != pc;
 }
 
 void Simulation::deliverCommand() {

@@ -20,6 +20,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <vector>
 
 namespace ofs {
 
@@ -35,6 +36,14 @@ enum class TickStatus {
     MidTick,  // the VM stopped inside its slice (breakpoint, watchpoint, single step); the next
               // tick() or stepInstruction() resumes it
     Finished, // the flight is over (impact): nothing more happens
+};
+
+// A command the host (manual flight) put on the bus, and the tick before which it was offered:
+// with the program and the scenario, these are what a flight is a function of (SPEC §1).
+struct HostInput {
+    std::uint64_t tick = 0; // tickCount() when offered: it joins the queue before that tick's slice
+    std::uint32_t code = 0;
+    double value = 0.0;
 };
 
 namespace detail {
@@ -60,6 +69,9 @@ struct FlightCore {
     double lastAltitude_m_ = 0.0;
     double maxAltitude_m_ = 0.0;
     vm::MachineState lastVmState_ = vm::MachineState::Ready;
+    vm::RunResult lastStop_;                  // why the VM last stopped running in a tick
+    std::optional<std::uint32_t> resumeFrom_; // a stop the host saw here: the VM runs on over it
+    std::vector<HostInput> hostInputs_;
     bool finished_ = false;
     std::optional<Impact> impact_;
 
@@ -92,7 +104,23 @@ public:
     // many completed. Any split of the same ticks gives the same flight, bit for bit.
     std::uint64_t run(std::uint64_t ticks);
 
-    // A copy without the recorded history: for ghost runs and look-ahead.
+    // The host's side of the bus (manual flight): queues a command behind those already
+    // queued, delivered one per tick and logged exactly like the program's (SPEC §3.2). False
+    // when the queue is full, when the VM is stopped inside a tick (an input is placed by its
+    // tick alone, so it must land between ticks for a replay to put it back in the same place)
+    // or when the flight is over.
+    bool offerCommand(std::uint32_t code, double value);
+    // Every accepted host command, with its tick: offering the same ones at the same ticks
+    // flies the same flight, bit for bit.
+    [[nodiscard]] const std::vector<HostInput>& hostInputs() const { return hostInputs_; }
+
+    // Why the VM last stopped running inside a tick: after a MidTick, Breakpoint or Watchpoint
+    // (with its address) or Budget (a single step); otherwise how the slice ended (Budget,
+    // CommandBusFull, Halted, Fault).
+    [[nodiscard]] const vm::RunResult& lastStop() const { return lastStop_; }
+
+    // A copy without the recorded history (the host inputs stay, being part of what the flight
+    // is): for ghost runs and look-ahead.
     [[nodiscard]] Simulation fork() const;
 
     [[nodiscard]] std::uint64_t tickCount() const { return tick_; }
@@ -133,6 +161,8 @@ private:
     void deliverCommand();                          // (3)
     void advancePhysics();                          // (4)
     void recordEvents();                            // (5)
+
+    [[nodiscard]] bool breakpointAhead() const;
 
     void addEvent(EventKind kind, double time_s, std::string text);
     [[nodiscard]] Readout makeReadout(const Surroundings& air) const;

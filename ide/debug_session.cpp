@@ -112,7 +112,7 @@ void DebugSession::startManual() {
     }
     editor_ = nullptr;
     faultShown_ = false;
-    program_ = std::make_shared<const vm::Program>(vm::assemble(manualPilotSource()));
+    program_ = std::make_shared<const vm::Program>(vm::assemble(manualIdleSource()));
     loadedAfterSerial_ = sim_->latest().serial;
     memory_->setProgram(*program_);
     sim_->setBreakpointConditions({});
@@ -248,7 +248,8 @@ void DebugSession::onSnapshot(const SimSnapshot& s) {
     if (s.stopReason == StopReason::Breakpoint && program_)
         emit message(tr("Breakpoint at line %1").arg(lineForAddress(*program_, s.registers.pc)));
     if (s.stopReason == StopReason::Watchpoint && program_)
-        emit message(tr("Watchpoint: a watched byte was written; next is line %1")
+        emit message(tr("Watchpoint: the program wrote 0x%1; next is line %2")
+                         .arg(s.watchAddress, 4, 16, QLatin1Char('0'))
                          .arg(lineForAddress(*program_, s.registers.pc)));
     emit snapshotApplied(s);
 }

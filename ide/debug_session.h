@@ -59,7 +59,7 @@ public:
     bool runUntil(CodeEditor* editor, double t_s); // false: the program has errors
     void syncBreakpoints();
 
-    // Manual flight: the relay program flies, the keyboard's commands go through it.
+    // Manual flight: the keyboard flies instead of a program; its commands go onto the bus.
     void setManual(bool manual);
     bool isManual() const { return manual_; }
     void manualCommand(std::uint32_t code, double value);

@@ -45,12 +45,13 @@ public:
     void load(std::shared_ptr<const vm::Program> program) override {
         sim_.emplace(scenario_, std::move(program));
         samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
-        // Show the instruments on the pad before the first tick. The first tick writes the
-        // whole block again before the VM runs, so the flight is unchanged.
-        Bus::writeTelemetry(sim_->machine(), sim_->readout());
     }
     TickResult tick() override { return toResult(sim_->tick()); }
     TickResult stepInstruction() override { return toResult(sim_->stepInstruction()); }
+    bool offerCommand(std::uint32_t code, double value) override {
+        return sim_ && sim_->offerCommand(code, value);
+    }
+    vm::RunResult lastStop() const override { return sim_ ? sim_->lastStop() : vm::RunResult{}; }
 
     vm::Machine& machine() override { return sim_->machine(); }
     double time_s() const override { return sim_ ? sim_->time_s() : 0.0; }

@@ -53,20 +53,9 @@ QString manualKeyMapText() {
         .arg(kRotationStep_deg);
 }
 
-const char* manualPilotSource() {
-    return "; manual pilot: relays the IDE's keyboard commands to the command bus\n"
-           "        set r0, 0x8000      ; mailbox flag: 1 = a command waits\n"
-           "        set r1, 0x8004      ; command code\n"
-           "        set r2, 0x8008      ; command value\n"
-           "        set r5, 0\n"
-           "wait:   ld r3, r0\n"
-           "        cmp r3, r5\n"
-           "        jz wait\n"
-           "        ld r4, r1\n"
-           "        fld f0, r2\n"
-           "        cmd r4, f0\n"
-           "        st r0, r5           ; taken\n"
-           "        jmp wait\n";
+const char* manualIdleSource() {
+    return "; manual flight: the keyboard's commands go straight to the command bus\n"
+           "idle:   jmp idle\n";
 }
 
 } // namespace ofs::ide

@@ -1,8 +1,8 @@
 // Manual flight (SPEC §8): the keyboard flies the rocket instead of a program, as the seed's
-// later version allowed. The keys do not touch the rocket directly: the IDE loads a small
-// relay program and hands it each input through a mailbox in free memory, and the relay puts
-// it on the command bus with `cmd`. So manual inputs take the same path as a program's
-// commands, one per tick, logged in the Commands dock, and the flight stays deterministic.
+// later version allowed. The keys do not touch the rocket directly: each becomes a host
+// command that the simulation queues on the same command bus as a program's `cmd`
+// (Simulation::offerCommand), so it is delivered one per tick, logged in the Commands dock,
+// and kept with its tick so that the flight stays a function of its inputs (SPEC §1).
 #pragma once
 
 #include <QString>
@@ -18,9 +18,6 @@ struct ManualCommand {
     double value = 0.0;
 };
 
-inline constexpr std::uint32_t kManualMailboxFlag = 0x8000;  // word: 1 = a command waits
-inline constexpr std::uint32_t kManualMailboxCode = 0x8004;  // word
-inline constexpr std::uint32_t kManualMailboxValue = 0x8008; // double
 inline constexpr double kThrottleStep_MN = 0.05;
 inline constexpr double kRotationStep_deg = 2.0;
 
@@ -29,7 +26,8 @@ std::optional<ManualCommand> manualCommandForKey(int key, Qt::KeyboardModifiers 
                                                  double thrust_MN, double maxThrust_MN);
 // The key map as shown on screen.
 QString manualKeyMapText();
-// The relay program's source.
-const char* manualPilotSource();
+// What the flight computer runs meanwhile: an idle loop, so that the VM neither drives the
+// rocket nor stops (a halted VM would end a VM-only run).
+const char* manualIdleSource();
 
 } // namespace ofs::ide

@@ -25,12 +25,23 @@ public:
     virtual QString name() const = 0;
     virtual bool hasRocket() const = 0;
 
-    // Resets everything and loads the program's image; the VM starts at PC 0, t = 0.
+    // Resets everything and loads the program's image; the VM starts at PC 0, t = 0, and the
+    // telemetry block already reads the start.
     virtual void load(std::shared_ptr<const vm::Program> program) = 0;
-    // One tick, or the rest of the tick the VM stopped in.
+    // One tick, or the rest of the tick the VM stopped in. A breakpoint stops the VM before its
+    // instruction, also when it is a slice's first, except where the VM was last seen stopped.
     virtual TickResult tick() = 0;
     // One VM instruction; the rest of the tick follows when the slice is spent.
     virtual TickResult stepInstruction() = 0;
+
+    // The host's side of the command bus (manual flight): queued behind the commands already
+    // there, delivered one per tick and logged like the program's. False when the queue is full,
+    // when the VM is stopped inside a tick (inputs land between ticks) or when it is over: offer
+    // it again before a later tick.
+    virtual bool offerCommand(std::uint32_t code, double value) = 0;
+    // Why the VM last stopped inside a tick: after MidTick, a breakpoint, a watchpoint (with the
+    // address written) or a single step's budget.
+    virtual vm::RunResult lastStop() const = 0;
 
     virtual vm::Machine& machine() = 0;
     virtual double time_s() const = 0;

@@ -56,7 +56,8 @@ struct SimSnapshot {
     std::uint64_t serial = 0; // increases with every snapshot
     RunState runState = RunState::NoProgram;
     StopReason stopReason = StopReason::None;
-    bool hasRocket = false; // false: the VM alone, telemetry reads zero
+    std::uint32_t watchAddress = 0; // StopReason::Watchpoint: the first byte the program wrote
+    bool hasRocket = false;         // false: the VM alone, telemetry reads zero
     QString backendName;
 
     vm::Registers registers;

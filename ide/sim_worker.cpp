@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstring>
-#include <span>
 
 namespace ofs::ide {
 
@@ -60,7 +59,6 @@ void SimWorker::load(std::shared_ptr<const vm::Program> program,
     setBreakpoints(breakpoints);
     setWatchpoints(watchpoints_);
     state_ = RunState::Stopped;
-    stoppedAt_.reset();
     until_s_.reset();
     ticksOwed_ = 0;
     publish(StopReason::None);
@@ -116,10 +114,9 @@ void SimWorker::stop() {
 void SimWorker::stepInstruction() {
     if (!backend_ || state_ == RunState::Finished) return;
     frameTimer_.stop();
-    postManualCommand();
+    offerManualCommands();
     const TickResult result = backend_->stepInstruction();
     state_ = result == TickResult::Finished ? RunState::Finished : RunState::Paused;
-    rememberStop();
     publish(StopReason::Step);
 }
 
@@ -127,16 +124,10 @@ void SimWorker::stepTick() {
     if (!backend_ || state_ == RunState::Finished) return;
     frameTimer_.stop();
     // Stepping a tick from a breakpoint runs its instruction; another breakpoint still stops.
-    StopReason reason = StopReason::Step;
-    postManualCommand();
+    offerManualCommands();
     const TickResult result = backend_->tick();
-    if (result == TickResult::MidTick)
-        reason = backend_->machine().hasBreakpoint(backend_->machine().registers().pc)
-                     ? StopReason::Breakpoint
-                     : StopReason::Watchpoint;
     state_ = result == TickResult::Finished ? RunState::Finished : RunState::Paused;
-    rememberStop();
-    publish(reason);
+    publish(result == TickResult::MidTick ? midTickReason() : StopReason::Step);
 }
 
 bool SimWorker::breakpointStops(std::uint32_t pc) const {
@@ -156,22 +147,15 @@ void SimWorker::setWatchpoints(const QList<vm::WatchRange>& ranges) {
 
 void SimWorker::manualCommand(std::uint32_t code, double value) {
     manualQueue_.push_back({code, value});
-    postManualCommand();
+    offerManualCommands();
 }
 
-void SimWorker::postManualCommand() {
-    if (!backend_ || manualQueue_.empty() || backend_->midTick()) return;
-    vm::Machine& m = backend_->machine();
-    if (m.readWord(kManualMailboxFlag) != 0) return; // the relay has not taken the last one
-    const ManualCommand c = manualQueue_.front();
-    manualQueue_.pop_front();
-    const std::uint32_t one = 1;
-    const auto bytes = [](const auto& v) {
-        return std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(&v), sizeof v);
-    };
-    m.writeBytes(kManualMailboxCode, bytes(c.code));
-    m.writeBytes(kManualMailboxValue, bytes(c.value));
-    m.writeBytes(kManualMailboxFlag, bytes(one)); // last: the relay reads the flag first
+void SimWorker::offerManualCommands() {
+    // The backend takes host commands only between ticks and while its bus has room; the rest
+    // wait here, in order, for a later tick (nothing typed is lost).
+    while (backend_ && !manualQueue_.empty() &&
+           backend_->offerCommand(manualQueue_.front().code, manualQueue_.front().value))
+        manualQueue_.pop_front();
 }
 
 void SimWorker::setBreakpointConditions(const QHash<quint32, BreakpointCondition>& conditions) {
@@ -179,27 +163,16 @@ void SimWorker::setBreakpointConditions(const QHash<quint32, BreakpointCondition
 }
 
 bool SimWorker::advanceOneTick() {
-    vm::Machine& m = backend_->machine();
-    const std::uint32_t pc = m.registers().pc;
-    // Machine::run steps over a breakpoint at the PC it starts from (that is how Continue
-    // makes progress), so a breakpoint that a slice boundary lands on is checked here.
-    if (!backend_->midTick() && m.state() == vm::MachineState::Ready && m.hasBreakpoint(pc) &&
-        stoppedAt_ != pc) {
-        if (breakpointStops(pc)) {
-            stopRunning(RunState::Paused, reasonAtPc());
-            return false;
-        }
-        stoppedAt_ = pc; // its condition is false: run on over it
-    }
-    postManualCommand();
+    offerManualCommands();
     TickResult result = backend_->tick();
-    // A conditional breakpoint whose condition is false resumes inside the same tick.
-    while (result == TickResult::MidTick && m.hasBreakpoint(m.registers().pc) &&
-           !breakpointStops(m.registers().pc))
+    // A conditional breakpoint whose condition is false resumes inside the same tick (the
+    // backend runs on over the breakpoint it just stopped at).
+    while (result == TickResult::MidTick &&
+           backend_->lastStop().reason == vm::StopReason::Breakpoint &&
+           !breakpointStops(backend_->machine().registers().pc))
         result = backend_->tick();
-    stoppedAt_.reset();
     if (result == TickResult::MidTick) {
-        stopRunning(RunState::Paused, reasonAtPc());
+        stopRunning(RunState::Paused, midTickReason());
         return false;
     }
     if (result == TickResult::Finished) {
@@ -249,15 +222,21 @@ void SimWorker::stopRunning(RunState state, StopReason reason) {
     state_ = state;
     until_s_.reset();
     clearCursorTarget();
-    rememberStop();
     publish(reason);
 }
 
-StopReason SimWorker::reasonAtPc() const {
-    const vm::Machine& m = backend_->machine();
-    const std::uint32_t pc = m.registers().pc;
-    if (cursorTarget_ == pc) return StopReason::Cursor;
-    return m.hasBreakpoint(pc) ? StopReason::Breakpoint : StopReason::Watchpoint;
+StopReason SimWorker::midTickReason() const {
+    // What stopped the VM, not what the PC's line has: a watched store can end just before a
+    // breakpoint's instruction.
+    switch (backend_->lastStop().reason) {
+    case vm::StopReason::Watchpoint:
+        return StopReason::Watchpoint;
+    case vm::StopReason::Breakpoint:
+        return cursorTarget_ == backend_->machine().registers().pc ? StopReason::Cursor
+                                                                   : StopReason::Breakpoint;
+    default:
+        return StopReason::Step;
+    }
 }
 
 void SimWorker::clearCursorTarget() {
@@ -273,10 +252,6 @@ void SimWorker::runTo(std::uint32_t address) {
     cursorTarget_ = address;
     backend_->machine().setBreakpoint(address);
     run();
-}
-
-void SimWorker::rememberStop() {
-    stoppedAt_ = backend_->machine().registers().pc;
 }
 
 void SimWorker::publish(StopReason reason) {
@@ -301,6 +276,7 @@ void SimWorker::publish(StopReason reason) {
         s.ticks = backend_->tickCount();
         s.deltaVLeft_kmps = backend_->deltaVLeft_kmps();
         s.maxThrust_MN = backend_->maxThrust_MN();
+        if (reason == StopReason::Watchpoint) s.watchAddress = backend_->lastStop().watchAddress;
         backend_->takeOutput(s.newSamples, s.newCommands, s.newEvents);
     }
     emit snapshotReady(s);

@@ -43,7 +43,8 @@ public:
     void setBreakpointConditions(const QHash<quint32, BreakpointCondition>& conditions);
     // Stop after a store that touches one of these byte ranges.
     void setWatchpoints(const QList<vm::WatchRange>& ranges);
-    // Manual flight: queued for the relay program (manual_flight.h), one a tick.
+    // Manual flight: onto the backend's command bus at the next tick boundary (one delivered a
+    // tick, logged like the program's); kept here, in order, while the bus is full.
     void manualCommand(std::uint32_t code, double value);
     // Runs unpaced (as fast as the host allows) until simulated time `t_s`, then pauses.
     void runUntil(double t_s);
@@ -62,10 +63,10 @@ private:
     bool advanceOneTick();
     void stopRunning(RunState state, StopReason reason);
     void publish(StopReason reason);
-    void rememberStop();
-    void postManualCommand(); // into the relay's mailbox, when it has taken the last one
+    void offerManualCommands();
     void clearCursorTarget();
-    StopReason reasonAtPc() const;
+    // Why a tick stopped inside its slice, from the backend's last VM stop.
+    StopReason midTickReason() const;
     // At a breakpoint: does it stop here (its condition holds, or it has none)?
     bool breakpointStops(std::uint32_t pc) const;
 
@@ -80,8 +81,6 @@ private:
     double warp_ = 1.0;
     double ticksOwed_ = 0.0;
     std::optional<double> until_s_;
-    // The PC the VM is stopped at: resuming steps over a breakpoint there, a fresh run does not.
-    std::optional<std::uint32_t> stoppedAt_;
     std::optional<std::uint32_t> cursorTarget_; // a one-shot breakpoint for runTo()
     QHash<quint32, BreakpointCondition> conditions_;
     QList<vm::WatchRange> watchpoints_;

@@ -6,6 +6,7 @@
 #include "vm/memory_map.h"
 
 #include <deque>
+#include <optional>
 
 namespace ofs::ide {
 
@@ -51,6 +52,8 @@ public:
         remainder_ = 0;
         sliceLeft_ = 0;
         sliceOpen_ = false;
+        lastStop_ = {};
+        resumeFrom_.reset();
         commands_.clear();
         events_.clear();
         lastState_ = vm::MachineState::Ready;
@@ -58,6 +61,11 @@ public:
 
     TickResult tick() override { return advance(UINT64_MAX); }
     TickResult stepInstruction() override { return advance(1); }
+    bool offerCommand(std::uint32_t code, double value) override {
+        if (sliceOpen_ || !program_) return false;
+        return bus_.offer(code, value);
+    }
+    vm::RunResult lastStop() const override { return lastStop_; }
 
     vm::Machine& machine() override { return machine_; }
     double time_s() const override { return static_cast<double>(tick_) / kTicksPerSecond; }
@@ -83,19 +91,11 @@ private:
             remainder_ = cycles % kTicksPerSecond;
             sliceOpen_ = true;
         }
-        std::uint64_t allowed = maxInstructions;
-        while (sliceLeft_ > 0 && machine_.state() == vm::MachineState::Ready) {
-            if (allowed == 0) return TickResult::MidTick;
-            const vm::RunResult r = machine_.run(std::min(sliceLeft_, allowed));
-            sliceLeft_ -= r.executed;
-            allowed -= r.executed;
-            if (r.reason == vm::StopReason::Breakpoint || r.reason == vm::StopReason::Watchpoint)
-                return TickResult::MidTick;
-            if (r.reason == vm::StopReason::CommandBusFull) break;
-        }
-        if (sliceLeft_ > 0 && allowed == 0 && machine_.state() == vm::MachineState::Ready &&
-            maxInstructions != UINT64_MAX)
-            return TickResult::MidTick;
+        const bool sliceDone = runSlice(maxInstructions);
+        // As engine/'s Simulation: where the host saw the VM stop, resuming runs on over a
+        // breakpoint instead of stopping on it again.
+        if (!sliceDone || maxInstructions == 1) resumeFrom_ = machine_.registers().pc;
+        if (!sliceDone) return TickResult::MidTick;
         sliceOpen_ = false;
         sliceLeft_ = 0;
         const double now = time_s();
@@ -124,6 +124,31 @@ private:
                    : TickResult::Finished;
     }
 
+    // The VM's part of the tick, as engine/'s Simulation::runVmSlice: false when it stopped
+    // inside the slice. Machine::run steps over a breakpoint at the PC it starts from, so one
+    // that a slice begins on is honoured here (a single step always executes its instruction).
+    bool runSlice(std::uint64_t maxInstructions) {
+        const std::uint32_t pc = machine_.registers().pc;
+        if (maxInstructions != 1 && sliceLeft_ > 0 && machine_.state() == vm::MachineState::Ready &&
+            machine_.hasBreakpoint(pc) && resumeFrom_ != pc) {
+            lastStop_ = vm::RunResult{vm::StopReason::Breakpoint, 0, 0};
+            return false;
+        }
+        std::uint64_t allowed = maxInstructions;
+        while (sliceLeft_ > 0) {
+            if (allowed == 0) return false;
+            lastStop_ = machine_.run(std::min(sliceLeft_, allowed));
+            sliceLeft_ -= lastStop_.executed;
+            allowed -= lastStop_.executed;
+            if (lastStop_.executed > 0) resumeFrom_.reset();
+            if (lastStop_.reason == vm::StopReason::Breakpoint ||
+                lastStop_.reason == vm::StopReason::Watchpoint)
+                return false;
+            if (lastStop_.reason != vm::StopReason::Budget) break; // halted, faulted, bus full
+        }
+        return true;
+    }
+
     std::uint64_t clock_Hz_;
     std::shared_ptr<const vm::Program> program_;
     vm::Machine machine_;
@@ -133,6 +158,8 @@ private:
     std::uint64_t sliceLeft_ = 0;
     bool sliceOpen_ = false;
     vm::MachineState lastState_ = vm::MachineState::Ready;
+    vm::RunResult lastStop_;
+    std::optional<std::uint32_t> resumeFrom_;
     std::vector<LogLine> commands_;
     std::vector<LogLine> events_;
 };

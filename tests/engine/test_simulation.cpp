@@ -49,6 +49,42 @@ bool sameReadout(const Readout& a, const Readout& b) {
     return std::memcmp(&a, &b, sizeof(Readout)) == 0;
 }
 
+constexpr std::uint32_t kThrust = static_cast<std::uint32_t>(vm::CommandCode::CMD_THRUST);
+constexpr std::uint32_t kRotX = static_cast<std::uint32_t>(vm::CommandCode::CMD_ROT_X);
+constexpr std::uint32_t kRotZ = static_cast<std::uint32_t>(vm::CommandCode::CMD_ROT_Z);
+
+// Four one-instruction lines then halt; at 500 Hz (two instructions a tick) the third line,
+// `set r2, 3`, is the first instruction of the second tick's slice.
+constexpr const char* kFourSets = R"(
+    set r0, 1
+    set r1, 2
+    set r2, 3
+    set r3, 4
+    halt
+)";
+
+Scenario twoInstructionsATick() {
+    Scenario s = preset("earth");
+    s.clock_Hz = 500;
+    return s;
+}
+
+std::vector<std::uint8_t> telemetryBlock(const Simulation& sim) {
+    const auto memory = sim.machine().memory();
+    return {memory.begin() + vm::kTelemetryBase, memory.end()};
+}
+
+// A manual flight: full thrust at once, then a pitch and a roll while climbing.
+void flyByHand(Simulation& sim) {
+    QVERIFY(sim.offerCommand(kThrust, 0.5));
+    sim.run(250);
+    QVERIFY(sim.offerCommand(kRotX, -2.0));
+    sim.run(125);
+    QVERIFY(sim.offerCommand(kRotZ, 3.0));
+    QVERIFY(sim.offerCommand(kRotX, -1.5));
+    sim.run(2000);
+}
+
 } // namespace
 
 class TestSimulation : public QObject {
@@ -337,6 +373,219 @@ loop:       add r0, r1
         sim.machine().clearBreakpoints();
         QCOMPARE(sim.tick(), TickStatus::Done);
         QCOMPARE(sim.machine().instructionCount(), std::uint64_t{400});
+    }
+
+    void aHostCommandIsDeliveredAndLoggedLikeTheProgramsCommands() {
+        Simulation sim(preset("earth"), test::haltProgram());
+        QVERIFY(sim.offerCommand(kThrust, 0.3));
+        QCOMPARE(sim.bus().queued(), std::size_t{1});
+        sim.tick();
+        QCOMPARE(sim.bus().log().size(), std::size_t{1});
+        QCOMPARE(sim.bus().log()[0].text,
+                 std::string("0.000s: change of the thrust magnitude: 0.300000"));
+        QCOMPARE(sim.rocket().thrust_N, 0.3 * kNewtonsPerMN);
+        QVERIFY(hasEvent(sim, EventKind::Ignition));
+    }
+
+    void hostCommandsAreDeliveredOnePerTickInOrder() {
+        Simulation sim(preset("earth"), test::haltProgram());
+        QVERIFY(sim.offerCommand(kRotX, 1.0));
+        QVERIFY(sim.offerCommand(kRotZ, 2.0));
+        QVERIFY(sim.offerCommand(kThrust, 0.1));
+        sim.tick();
+        QCOMPARE(sim.bus().log().size(), std::size_t{1});
+        sim.run(2);
+        const auto& log = sim.bus().log();
+        QCOMPARE(log.size(), std::size_t{3});
+        QCOMPARE(log[0].code, kRotX);
+        QCOMPARE(log[1].code, kRotZ);
+        QCOMPARE(log[2].code, kThrust);
+        QCOMPARE(log[1].time_s, 0.004);
+        QCOMPARE(log[2].time_s, 0.008);
+    }
+
+    void aHostCommandQueuesAheadOfTheNextSlicesCommands() {
+        // The program puts a roll on the bus in its first slice; the host's pitch, offered
+        // before that tick, is already queued, so it goes first.
+        Simulation sim(preset("earth"), assembleOrDie(R"(
+            set r1, CMD_ROT_Z
+            fset f1, 1.0
+            cmd r1, f1
+            halt
+        )"));
+        QVERIFY(sim.offerCommand(kRotX, 1.0));
+        sim.run(2);
+        QCOMPARE(sim.bus().log().size(), std::size_t{2});
+        QCOMPARE(sim.bus().log()[0].code, kRotX);
+        QCOMPARE(sim.bus().log()[1].code, kRotZ);
+    }
+
+    void offerCommandRefusesWhenTheQueueIsFull() {
+        Simulation sim(preset("earth"), test::haltProgram());
+        for (std::size_t i = 0; i < Bus::kQueueCapacity; ++i)
+            QVERIFY(sim.offerCommand(kRotX, 1.0));
+        QVERIFY(!sim.offerCommand(kRotX, 1.0));
+        QCOMPARE(sim.hostInputs().size(), Bus::kQueueCapacity); // the refused one is not kept
+        sim.tick();
+        QVERIFY(sim.offerCommand(kRotX, 1.0)); // one delivered, one place free
+    }
+
+    void offerCommandRefusesWhileTheVmIsStoppedInsideATick() {
+        Simulation sim(preset("earth"), assembleOrDie(kFourSets));
+        sim.machine().setBreakpoint(0);
+        QCOMPARE(sim.tick(), TickStatus::MidTick);
+        QVERIFY(!sim.offerCommand(kThrust, 0.3));
+        QVERIFY(sim.hostInputs().empty());
+        QCOMPARE(sim.tick(), TickStatus::Done);
+        QVERIFY(sim.offerCommand(kThrust, 0.3));
+    }
+
+    void hostInputsKeepTheTickAtWhichEachWasOffered() {
+        Simulation sim(preset("earth"), test::haltProgram());
+        QVERIFY(sim.offerCommand(kThrust, 0.5));
+        sim.run(10);
+        QVERIFY(sim.offerCommand(kRotX, -2.0));
+        const auto& inputs = sim.hostInputs();
+        QCOMPARE(inputs.size(), std::size_t{2});
+        QCOMPARE(inputs[0].tick, std::uint64_t{0});
+        QCOMPARE(inputs[0].code, kThrust);
+        QCOMPARE(inputs[0].value, 0.5);
+        QCOMPARE(inputs[1].tick, std::uint64_t{10});
+        QCOMPARE(inputs[1].code, kRotX);
+        QCOMPARE(inputs[1].value, -2.0);
+    }
+
+    void theSameHostInputsAtTheSameTicksGiveBitIdenticalTelemetry() {
+        Simulation flown(preset("earth"), test::haltProgram());
+        flyByHand(flown);
+        // A replay: the recorded inputs offered again at their ticks.
+        Simulation replay(preset("earth"), test::haltProgram());
+        for (const HostInput& input : flown.hostInputs()) {
+            replay.run(input.tick - replay.tickCount());
+            QVERIFY(replay.offerCommand(input.code, input.value));
+        }
+        replay.run(flown.tickCount() - replay.tickCount());
+        QVERIFY(flown.readout().altitude_m > 1000.0); // it did fly
+        QCOMPARE(replay.recorder().samples().size(), flown.recorder().samples().size());
+        for (std::size_t i = 0; i < flown.recorder().samples().size(); ++i)
+            QVERIFY(sameReadout(replay.recorder().samples()[i], flown.recorder().samples()[i]));
+        QVERIFY(telemetryBlock(replay) == telemetryBlock(flown));
+        QCOMPARE(replay.bus().log().size(), flown.bus().log().size());
+    }
+
+    void aBreakpointOnTheFirstInstructionOfASliceStopsTheTick() {
+        const auto program = assembleOrDie(kFourSets);
+        Simulation sim(twoInstructionsATick(), program);
+        sim.machine().setBreakpoint(*program->addressOfLine(4)); // set r2, 3
+        QCOMPARE(sim.tick(), TickStatus::Done);
+        QCOMPARE(sim.tick(), TickStatus::MidTick);
+        QCOMPARE(sim.machine().registers().pc, *program->addressOfLine(4));
+        QCOMPARE(sim.machine().instructionCount(), std::uint64_t{2});
+        QCOMPARE(sim.machine().registers().r[2], 0u);
+    }
+
+    void aBreakpointOnTheVeryFirstInstructionStopsTheFirstTick() {
+        Simulation sim(preset("earth"), assembleOrDie("loop: jmp loop\n"));
+        sim.machine().setBreakpoint(0);
+        QCOMPARE(sim.tick(), TickStatus::MidTick);
+        QCOMPARE(sim.machine().instructionCount(), std::uint64_t{0});
+    }
+
+    void resumingFromABreakpointOnTheFirstInstructionMakesProgress() {
+        const auto program = assembleOrDie(kFourSets);
+        Simulation sim(twoInstructionsATick(), program);
+        sim.machine().setBreakpoint(*program->addressOfLine(4));
+        sim.tick();
+        QCOMPARE(sim.tick(), TickStatus::MidTick);
+        QCOMPARE(sim.tick(), TickStatus::Done); // the breakpoint is still set
+        QCOMPARE(sim.machine().instructionCount(), std::uint64_t{4});
+        QCOMPARE(sim.machine().registers().r[2], 3u);
+        QCOMPARE(sim.machine().registers().r[3], 4u);
+    }
+
+    void aBreakpointStopsEachTimeTheVmComesBackToIt() {
+        Scenario s = preset("earth");
+        s.clock_Hz = 250; // one instruction a tick: every instruction starts a slice
+        Simulation sim(s, assembleOrDie("loop: jmp loop\n"));
+        sim.machine().setBreakpoint(0);
+        QCOMPARE(sim.tick(), TickStatus::MidTick);
+        QCOMPARE(sim.tick(), TickStatus::Done);
+        QCOMPARE(sim.machine().instructionCount(), std::uint64_t{1});
+        QCOMPARE(sim.tick(), TickStatus::MidTick); // back at the loop's head: stops again
+        QCOMPARE(sim.machine().instructionCount(), std::uint64_t{1});
+    }
+
+    void aTickAfterASingleStepRunsOnOverTheBreakpointItReached() {
+        const auto program = assembleOrDie(kFourSets);
+        Simulation sim(twoInstructionsATick(), program);
+        sim.machine().setBreakpoint(*program->addressOfLine(4));
+        sim.stepInstruction();
+        QCOMPARE(sim.stepInstruction(), TickStatus::Done); // the slice is spent on the breakpoint
+        QCOMPARE(sim.tick(), TickStatus::Done);            // the step was the stop
+        QCOMPARE(sim.machine().registers().r[2], 3u);
+    }
+
+    void aSingleStepExecutesTheInstructionUnderABreakpoint() {
+        Simulation sim(preset("earth"), assembleOrDie(kFourSets));
+        sim.machine().setBreakpoint(0);
+        QCOMPARE(sim.stepInstruction(), TickStatus::MidTick);
+        QCOMPARE(sim.machine().instructionCount(), std::uint64_t{1});
+        QCOMPARE(sim.machine().registers().r[0], 1u);
+    }
+
+    void theTelemetryBlockReadsTheStartingStateBeforeTheFirstTick() {
+        Simulation sim(preset("leo-400"), assembleOrDie("loop: jmp loop\n"));
+        const auto at = [&](vm::TelemetryAddress a) {
+            return sim.machine().readDouble(static_cast<std::uint32_t>(a));
+        };
+        QVERIFY(std::abs(at(vm::TelemetryAddress::TM_ALTITUDE) - 400.0) < 0.1);
+        QCOMPARE(at(vm::TelemetryAddress::TM_MASS), sim.mass_kg() / kKgPerTonne);
+        QVERIFY(at(vm::TelemetryAddress::TM_SPEED) > 7.0);
+        // The very block the first tick writes before its slice.
+        const std::vector<std::uint8_t> before = telemetryBlock(sim);
+        sim.machine().setBreakpoint(0);
+        QCOMPARE(sim.tick(), TickStatus::MidTick); // step (1) done, nothing executed
+        QVERIFY(telemetryBlock(sim) == before);
+    }
+
+    void theTelemetryAtTheStartIsNotARecordedSample() {
+        Simulation sim(preset("earth"), test::haltProgram());
+        QVERIFY(sim.recorder().samples().empty());
+        sim.tick();
+        QCOMPARE(sim.recorder().samples().size(), std::size_t{1});
+    }
+
+    void lastStopSaysABreakpointStoppedTheTick() {
+        const auto program = assembleOrDie(kFourSets);
+        Simulation sim(preset("earth"), program);
+        sim.machine().setBreakpoint(*program->addressOfLine(3));
+        QCOMPARE(sim.tick(), TickStatus::MidTick);
+        QCOMPARE(sim.lastStop().reason, vm::StopReason::Breakpoint);
+    }
+
+    void lastStopSaysAWatchpointStoppedTheTickAndWhere() {
+        const auto program = assembleOrDie(R"(
+            set r0, 258
+            set r1, 7
+            st r0, r1
+            set r2, 1
+            halt
+        )");
+        Simulation sim(preset("earth"), program);
+        sim.machine().addWatchpoint({256, 264});
+        // A breakpoint on the next line too: the reason is what stopped the VM, not the PC's line.
+        sim.machine().setBreakpoint(*program->addressOfLine(5));
+        QCOMPARE(sim.tick(), TickStatus::MidTick);
+        QCOMPARE(sim.lastStop().reason, vm::StopReason::Watchpoint);
+        QCOMPARE(sim.lastStop().watchAddress, 258u);
+        QCOMPARE(sim.machine().registers().pc, *program->addressOfLine(5));
+    }
+
+    void lastStopOfASingleStepIsItsBudget() {
+        Simulation sim(preset("earth"), assembleOrDie("loop: jmp loop\n"));
+        QCOMPARE(sim.stepInstruction(), TickStatus::MidTick);
+        QCOMPARE(sim.lastStop().reason, vm::StopReason::Budget);
+        QCOMPARE(sim.lastStop().executed, std::uint64_t{1});
     }
 
     void theElementsAreThoseOfTheCurrentState() {

@@ -136,7 +136,7 @@ private slots:
         QCOMPARE(manualCommandForKey(Qt::Key_A, {}, 0, 0.5)->code, 3u);
         QCOMPARE(manualCommandForKey(Qt::Key_E, {}, 0, 0.5)->code, 4u);
         QVERIFY(!manualCommandForKey(Qt::Key_P, {}, 0, 0.5));
-        QVERIFY(ofs::vm::assemble(manualPilotSource()).ok());
+        QVERIFY(ofs::vm::assemble(manualIdleSource()).ok());
     }
 
     void addressBoxAcceptsNumbersLabelsAndTelemetryNames() {

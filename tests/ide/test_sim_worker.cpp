@@ -109,11 +109,11 @@ private slots:
         QVERIFY(commands[1].t_s > commands[0].t_s);
     }
 
-    void manualCommandsReachTheBusThroughTheRelayOnePerTick() {
+    void manualCommandsReachTheBusOnePerTick() {
         SimWorker worker([] { return makeVmBackend(); });
         Recorder rec;
         rec.attach(&worker);
-        worker.load(assembled(manualPilotSource()), {});
+        worker.load(assembled(manualIdleSource()), {});
         worker.manualCommand(1, 0.25);
         worker.manualCommand(2, -2.0);
         worker.runUntil(0.1);
@@ -127,6 +127,58 @@ private slots:
         QVERIFY2(commands[0].text.contains(QLatin1String("0.250000")),
                  qPrintable(commands[0].text));
         QVERIFY(commands[1].text.contains(QLatin1String("CMD_ROT_X")));
+        QCOMPARE(commands[1].t_s, commands[0].t_s + 0.004);
+    }
+
+    void manualCommandsBeyondAFullBusWaitTheirTurn() {
+        SimWorker worker([] { return makeVmBackend(); });
+        Recorder rec;
+        rec.attach(&worker);
+        worker.load(assembled(manualIdleSource()), {});
+        for (int i = 0; i < 70; ++i) // the bus holds 64
+            worker.manualCommand(2, i);
+        worker.runUntil(0.5);
+        QTRY_VERIFY(!rec.snapshots.empty() && rec.last().stopReason == StopReason::TimeReached);
+        std::vector<LogLine> commands;
+        for (const auto& s : rec.snapshots)
+            commands.insert(commands.end(), s.newCommands.begin(), s.newCommands.end());
+        QCOMPARE(commands.size(), std::size_t(70));
+        QVERIFY2(commands[69].text.contains(QLatin1String("69.000000")),
+                 qPrintable(commands[69].text));
+    }
+
+    void aWatchpointStopIsReportedAsOneEvenBeforeABreakpoint() {
+        SimWorker worker([] { return makeVmBackend(); });
+        Recorder rec;
+        rec.attach(&worker);
+        // The store is watched; the next instruction (halt) has a breakpoint.
+        const auto program =
+            assembled("        set r0, 256\n        set r1, 7\n        st r0, r1\n        halt\n");
+        const std::uint32_t next = *program->addressOfLine(4);
+        worker.load(program, {next});
+        worker.setWatchpoints({{256, 260}});
+        worker.run();
+        QTRY_VERIFY(!rec.snapshots.empty() && rec.last().runState != RunState::Running);
+        QCOMPARE(rec.last().stopReason, StopReason::Watchpoint);
+        QCOMPARE(rec.last().watchAddress, 256u);
+        QCOMPARE(rec.last().registers.pc, next);
+        // Continue: the breakpoint under the PC was shown with the watchpoint; the VM runs on.
+        worker.run();
+        QTRY_VERIFY(rec.last().runState == RunState::Finished);
+    }
+
+    void aConditionalBreakpointOnASliceBoundaryRunsOnWhileItsConditionIsFalse() {
+        SimWorker worker([] { return makeVmBackend(250); }); // one instruction a tick
+        Recorder rec;
+        rec.attach(&worker);
+        worker.load(assembled("        set r0, 1\n        set r1, 2\n        halt\n"), {6u});
+        const auto never = parseBreakpointCondition(QStringLiteral("r0 == 5"));
+        QVERIFY(never);
+        worker.setBreakpointConditions({{6u, *never}});
+        worker.setWarp(1000);
+        worker.run();
+        QTRY_VERIFY(!rec.snapshots.empty() && rec.last().runState == RunState::Finished);
+        QCOMPARE(rec.last().registers.r[1], 2u);
     }
 
     void controllerRunsTheWorkerOnItsOwnThread() {
@@ -144,13 +196,25 @@ private slots:
         SimWorker worker([] { return makeFlightBackend(); });
         Recorder rec;
         rec.attach(&worker);
-        worker.load(assembled(manualPilotSource()), {});
+        worker.load(assembled(manualIdleSource()), {});
         worker.manualCommand(1, 0.4);
         worker.runUntil(3.0);
         QTRY_VERIFY_WITH_TIMEOUT(
             !rec.snapshots.empty() && rec.last().stopReason == StopReason::TimeReached, 30000);
         QCOMPARE(readMemoryDouble(rec.last().memory, 65448), 0.4);  // TM_THRUST
         QVERIFY(readMemoryDouble(rec.last().memory, 65440) > 0.01); // lifted off
+    }
+
+    void theFlightsTelemetryReadsThePadBeforeLaunch() {
+        SimWorker worker([] { return makeFlightBackend(); });
+        Recorder rec;
+        rec.attach(&worker);
+        worker.load(assembled("loop: jmp loop\n"), {});
+        QCOMPARE(rec.last().ticks, 0u);
+        TelemetryBlockModel block;
+        block.setMemory(rec.last().memory);
+        QVERIFY(block.value(block.rowOf(QStringLiteral("TM_MASS"))) > 5.0);
+        QVERIFY(block.value(block.rowOf(QStringLiteral("TM_PROPELLANT"))) > 1.0);
     }
 
     void flightPublishesTelemetryAndRecorderSamples() {
