@@ -83,30 +83,34 @@ void BM_PhysicsWorldStep(benchmark::State& state) {
 }
 BENCHMARK(BM_PhysicsWorldStep);
 
-// A full tick in flight through the air: telemetry written, a VM slice of 400 instructions
-// (a polling loop, which the VM counts rather than runs), the bus, the substep, events, the
-// recorder every 25th tick.
-void BM_FullTick(benchmark::State& state) {
-    const auto program = std::make_shared<vm::Program>(vm::assemble(R"(
-        set r0, TM_ALTITUDE
-        fset f1, 1.0e9
-loop:   fld f0, r0
-        fcmp f0, f1
-        jc loop
-        halt
-)"));
+// Ticks of `source` in orbit at 400 km: telemetry written, a VM slice of 400 instructions,
+// the bus, the substep, events, the recorder every 25th tick.
+void tickCost(benchmark::State& state, const char* source) {
+    const auto program = std::make_shared<vm::Program>(vm::assemble(source));
     Simulation sim(loadPreset("leo-400", presetDir()), program);
     for (auto _ : state)
         sim.tick();
     state.counters["instructions/tick"] = static_cast<double>(sim.machine().instructionCount()) /
                                           static_cast<double>(sim.tickCount());
 }
+
+// A program waiting on telemetry, the way flight programs do: the VM counts its polling
+// loop rather than runs it.
+void BM_FullTick(benchmark::State& state) {
+    tickCost(state, R"(
+        set r0, TM_ALTITUDE
+        fset f1, 1.0e9
+loop:   fld f0, r0
+        fcmp f0, f1
+        jc loop
+        halt
+)");
+}
 BENCHMARK(BM_FullTick);
 
-// The same tick with a VM that computes all 400 instructions (no polling loop the interpreter
-// can count instead of run): the worst case for the tick's cost.
+// A VM that computes all 400 instructions (nothing to count instead of run): the worst case.
 void BM_FullTickComputingVm(benchmark::State& state) {
-    const auto program = std::make_shared<vm::Program>(vm::assemble(R"(
+    tickCost(state, R"(
         set r0, TM_ALTITUDE
         fset f2, 1.000001
 loop:   fld f0, r0
@@ -114,12 +118,7 @@ loop:   fld f0, r0
         fadd f3, f0
         fsub f3, f2
         jmp loop
-)"));
-    Simulation sim(loadPreset("leo-400", presetDir()), program);
-    for (auto _ : state)
-        sim.tick();
-    state.counters["instructions/tick"] = static_cast<double>(sim.machine().instructionCount()) /
-                                          static_cast<double>(sim.tickCount());
+)");
 }
 BENCHMARK(BM_FullTickComputingVm);
 
