@@ -12,6 +12,7 @@
 #include <QInputDialog>
 #include <QMessageBox>
 #include <QPainter>
+#include <QRegularExpression>
 #include <QShortcut>
 #include <QToolTip>
 
@@ -50,11 +51,36 @@ QString htmlEscape(std::string_view s) {
     return QString::fromUtf8(s.data(), s.size()).toHtmlEscaped();
 }
 
+// The operands named with the role letters the description uses ("fld fD, rA" for
+// "fD = double at address rA"), so the signature and the description read alike. The letters
+// of each register kind are taken in the order they first appear; an operand the description
+// names no letter for keeps its kind's name (rN, fN, value, label|address).
 QString operandSignature(const vm::InstructionInfo& info) {
+    const QString description =
+        QString::fromUtf8(info.description.data(), static_cast<qsizetype>(info.description.size()));
+    QStringList intRoles, floatRoles;
+    static const QRegularExpression role(QStringLiteral("\\b([rf])([A-Z])\\b"));
+    for (auto it = role.globalMatch(description); it.hasNext();) {
+        const QString name = it.next().captured(0);
+        QStringList& roles = name.startsWith(QLatin1Char('r')) ? intRoles : floatRoles;
+        if (!roles.contains(name)) roles << name;
+    }
+    const bool namesValue = description.contains(QLatin1String("value"));
     QStringList parts;
+    int nextInt = 0, nextFloat = 0;
     for (int i = 0; i < info.operandCount; ++i) {
-        const auto name = vm::operandKindName(info.operands[i]);
-        parts << QString::fromUtf8(name.data(), name.size());
+        const vm::OperandKind kind = info.operands[i];
+        if (kind == vm::OperandKind::IntReg && nextInt < intRoles.size()) {
+            parts << intRoles[nextInt++];
+        } else if (kind == vm::OperandKind::FloatReg && nextFloat < floatRoles.size()) {
+            parts << floatRoles[nextFloat++];
+        } else if ((kind == vm::OperandKind::Imm32 || kind == vm::OperandKind::Float64) &&
+                   namesValue) {
+            parts << QStringLiteral("value");
+        } else {
+            const auto name = vm::operandKindName(kind);
+            parts << QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
+        }
     }
     return parts.join(QStringLiteral(", "));
 }
@@ -447,8 +473,17 @@ void CodeEditor::showCompletions() {
 void CodeEditor::onCharAdded(int ch) {
     const bool wordChar = std::isalnum(ch) || ch == '_' || ch == '.';
     if (!wordChar) return;
+    const QString word = wordBeforeCursor();
+    if (isListActive()) {
+        // The word is complete when nothing longer is left to offer: close the list.
+        const QStringList rest = completionsFor(word);
+        if (rest.isEmpty() ||
+            (rest.size() == 1 && rest.front().compare(word, Qt::CaseInsensitive) == 0))
+            cancelList();
+        return;
+    }
     // Two characters before offering anything, so typing is not interrupted on every key.
-    if (wordBeforeCursor().size() >= 2 && !isListActive()) showCompletions();
+    if (word.size() >= 2) showCompletions();
 }
 
 } // namespace ofs::ide

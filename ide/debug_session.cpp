@@ -53,9 +53,12 @@ bool DebugSession::start(CodeEditor* editor) {
     if (!editor) return false;
     editor->assembleNow();
     if (!editor->program().ok()) {
-        emit message(tr("%1 has %2 assembly errors: fix them to run it (see Problems)")
-                         .arg(editor->displayName())
-                         .arg(editor->program().errorCount()));
+        const int errors = static_cast<int>(editor->program().errorCount());
+        emit message(
+            tr("%1 has %2: fix %3 to run it (see Problems)")
+                .arg(editor->displayName(),
+                     errors == 1 ? tr("1 assembly error") : tr("%1 assembly errors").arg(errors),
+                     errors == 1 ? tr("it") : tr("them")));
         emit assemblyFailed(editor);
         return false;
     }

@@ -131,6 +131,7 @@ CodeEditor* EditorTabs::openFile(const QString& path, QString* error) {
 
 bool EditorTabs::writeEditor(CodeEditor* editor, const QString& path) {
     QString why;
+    editor->cancelList(); // a save ends the word being typed
     const QString text = editor->text();
     if (!saveFileAtomically(path, text.toUtf8(), &why)) {
         emit fileError(tr("Cannot save %1: %2").arg(path, why));
@@ -143,6 +144,7 @@ bool EditorTabs::writeEditor(CodeEditor* editor, const QString& path) {
     addRecentFile(editor->filePath());
     if (recovery_) recovery_->remove(recoveryId(editor));
     watch(editor->filePath());
+    emit fileSaved(editor->filePath());
     return true;
 }
 

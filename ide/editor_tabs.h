@@ -68,6 +68,7 @@ signals:
     void editorBreakpointsChanged(ofs::ide::CodeEditor* editor);
     void recentFilesChanged();
     void fileError(const QString& message);
+    void fileSaved(const QString& path);
 
 private:
     CodeEditor* addEditor(CodeEditor* editor);

@@ -36,13 +36,16 @@
 #include <QFileInfo>
 #include <QKeyEvent>
 #include <QLabel>
+#include <QLayout>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTimer>
 #include <QToolBar>
 
+#include <algorithm>
 #include <utility>
 
 namespace ofs::ide {
@@ -109,6 +112,9 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
     connect(editors_, &EditorTabs::recentFilesChanged, this, &MainWindow::updateRecentMenu);
     connect(editors_, &EditorTabs::fileError, this,
             [this](const QString& m) { statusBar()->showMessage(m, 8000); });
+    connect(editors_, &EditorTabs::fileSaved, this, [this](const QString& path) {
+        statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 5000);
+    });
     connect(problemsDock_, &ProblemsDock::problemActivated, this, [this](int line, int column) {
         if (CodeEditor* e = editors_->currentEditor()) {
             e->setCursorPosition(std::max(0, line - 1), std::max(0, column - 1));
@@ -182,19 +188,41 @@ void MainWindow::createDocks() {
 }
 
 void MainWindow::applyDefaultDockSizes() {
-    // Proportions rather than pixels, so 1280x800 and 1920x1080 both read well.
+    // Proportions rather than pixels, so 1280x800 and 1920x1080 both read well. The right
+    // column is at least as wide as the Memory dock's 16 hex bytes and their text.
     const int w = width(), h = height();
-    resizeDocks({editorDock_, registersDock_}, {w * 33 / 100, w * 32 / 100}, Qt::Horizontal);
-    resizeDocks({registersDock_, telemetryDock_}, {h / 2, h / 2}, Qt::Vertical);
-    resizeDocks({plotsDock_}, {h * 33 / 100}, Qt::Vertical);
+    const int right = std::clamp(memoryDock_->hexWidthHint(), w * 32 / 100, w * 40 / 100);
+    resizeDocks({editorDock_, registersDock_}, {w * 31 / 100, right}, Qt::Horizontal);
+    resizeDocks({plotsDock_}, {h * 40 / 100}, Qt::Vertical);
+    // The Telemetry dock gets the height its rows need (the whole list, down to Period);
+    // Registers, whose rows a student scrolls anyway, gets the rest: at most half, at least 38%.
+    // The tab bar below the Telemetry dock takes a share of what is asked: ask for its height more.
+    layout()->activate();
+    const int column = registersDock_->height() + telemetryDock_->height();
+    const int tabBar = fontMetrics().height() + 10;
+    const int needed = telemetryDock_->height() + telemetryDock_->missingHeight() + tabBar;
+    const int telemetry = std::clamp(needed, column / 2, column * 62 / 100);
+    resizeDocks({registersDock_, telemetryDock_}, {column - telemetry, telemetry}, Qt::Vertical);
 }
 
 void MainWindow::showEvent(QShowEvent* event) {
     QMainWindow::showEvent(event);
     if (!shownOnce_) {
         shownOnce_ = true;
-        if (!layoutRestored_) applyDefaultDockSizes();
+        shownClock_.start();
+        if (!layoutRestored_) {
+            applyDefaultDockSizes();
+            QTimer::singleShot(0, this, [this] { applyDefaultDockSizes(); });
+        }
     }
+}
+
+void MainWindow::resizeEvent(QResizeEvent* event) {
+    QMainWindow::resizeEvent(event);
+    // A first start: the window manager (or -geometry) sizes the window after it is shown.
+    // Until the user had a moment to touch the layout, the default sizes follow the window.
+    if (shownOnce_ && !layoutRestored_ && shownClock_.elapsed() < 2000)
+        QTimer::singleShot(0, this, [this] { applyDefaultDockSizes(); });
 }
 
 QList<QDockWidget*> MainWindow::docks() const {
@@ -324,8 +352,20 @@ void MainWindow::createMenus() {
     debug->addAction(manualFlightAction_);
 
     viewMenu_ = menuBar()->addMenu(tr("&View"));
-    for (QDockWidget* d : docks())
-        viewMenu_->addAction(d->toggleViewAction());
+    for (QDockWidget* d : docks()) {
+        if (d != problemsDock_) {
+            viewMenu_->addAction(d->toggleViewAction());
+            continue;
+        }
+        // The dock's title counts the problems; its View entry is just "Problems".
+        QAction* toggle = d->toggleViewAction();
+        QAction* entry = viewMenu_->addAction(tr("Problems"));
+        entry->setObjectName(QStringLiteral("viewProblemsAction"));
+        entry->setCheckable(true);
+        entry->setChecked(toggle->isChecked());
+        connect(toggle, &QAction::toggled, entry, &QAction::setChecked);
+        connect(entry, &QAction::triggered, toggle, &QAction::trigger);
+    }
     viewMenu_->addSeparator();
     QMenu* theme = viewMenu_->addMenu(tr("&Theme"));
     theme->addAction(lightThemeAction_);

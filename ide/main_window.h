@@ -7,6 +7,7 @@
 #include "ide/sim_worker.h"
 #include "ide/theme.h"
 
+#include <QElapsedTimer>
 #include <QMainWindow>
 
 #include <functional>
@@ -90,6 +91,7 @@ public:
 protected:
     void closeEvent(QCloseEvent* event) override;
     void showEvent(QShowEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
@@ -154,6 +156,7 @@ private:
     QList<RecoveryStore::Entry> pendingRecovery_;
     bool layoutRestored_ = false;
     bool shownOnce_ = false;
+    QElapsedTimer shownClock_;
 };
 
 } // namespace ofs::ide

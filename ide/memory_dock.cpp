@@ -6,11 +6,13 @@
 #include "vm/memory_map.h"
 
 #include <QCheckBox>
+#include <QFontMetrics>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenu>
+#include <QStyle>
 #include <QTabWidget>
 #include <QTableView>
 #include <QVBoxLayout>
@@ -55,15 +57,21 @@ MemoryDock::MemoryDock(MemoryModel* memory, TelemetryBlockModel* telemetry, QWid
 
     hexView_->setModel(memory);
     hexView_->setShowGrid(false);
+    hexView_->setTextElideMode(Qt::ElideNone);
     hexView_->setSelectionMode(QAbstractItemView::SingleSelection);
     hexView_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     hexView_->verticalHeader()->setDefaultSectionSize(18);
     hexView_->verticalHeader()->setSectionResizeMode(QHeaderView::Fixed);
-    hexView_->horizontalHeader()->setMinimumSectionSize(18);
-    hexView_->horizontalHeader()->setDefaultSectionSize(21);
+    // Columns measured in the model's monospace font: two hex digits each, then 16 characters.
+    const QFontMetrics mono(monospaceFont(8));
+    const int hexColumn = mono.horizontalAdvance(QStringLiteral("00")) + 7;
+    hexView_->horizontalHeader()->setMinimumSectionSize(hexColumn);
+    hexView_->horizontalHeader()->setDefaultSectionSize(hexColumn);
     hexView_->horizontalHeader()->setSectionResizeMode(QHeaderView::Fixed);
-    hexView_->horizontalHeader()->setSectionResizeMode(MemoryModel::kAsciiColumn,
-                                                       QHeaderView::Stretch);
+    hexView_->horizontalHeader()->resizeSection(
+        MemoryModel::kAsciiColumn,
+        mono.horizontalAdvance(QString(MemoryModel::kBytesPerRow, QLatin1Char('W'))) + 8);
+    hexView_->horizontalHeader()->setStretchLastSection(true);
     layout->addWidget(hexView_, 1);
     tabs_->addTab(hexPage, tr("Hex"));
 
@@ -73,10 +81,10 @@ MemoryDock::MemoryDock(MemoryModel* memory, TelemetryBlockModel* telemetry, QWid
     telemetryView_->setShowGrid(false);
     telemetryView_->setAlternatingRowColors(true);
     telemetryView_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    telemetryView_->horizontalHeader()->setSectionResizeMode(TelemetryBlockModel::NameColumn,
-                                                             QHeaderView::ResizeToContents);
-    telemetryView_->horizontalHeader()->setSectionResizeMode(TelemetryBlockModel::ValueColumn,
-                                                             QHeaderView::Stretch);
+    // Every column as wide as its contents, so that no value is elided; the unit takes the rest.
+    telemetryView_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    telemetryView_->horizontalHeader()->setStretchLastSection(true);
+    telemetryView_->setTextElideMode(Qt::ElideNone);
     tabs_->addTab(telemetryView_, tr("Telemetry block"));
     setWidget(tabs_);
 
@@ -101,6 +109,17 @@ MemoryDock::MemoryDock(MemoryModel* memory, TelemetryBlockModel* telemetry, QWid
         menu.exec(hexView_->viewport()->mapToGlobal(at));
     });
     setTheme(Theme::Light);
+}
+
+int MemoryDock::hexWidthHint() const {
+    const QFontMetrics mono(monospaceFont(8));
+    const int address = mono.horizontalAdvance(QStringLiteral("FFF0")) + 12;
+    const int bytes =
+        MemoryModel::kBytesPerRow * hexView_->horizontalHeader()->defaultSectionSize();
+    const int text =
+        mono.horizontalAdvance(QString(MemoryModel::kBytesPerRow, QLatin1Char('W'))) + 8;
+    const int scrollBar = hexView_->style()->pixelMetric(QStyle::PM_ScrollBarExtent);
+    return address + bytes + text + scrollBar + 2 * hexView_->frameWidth() + 24; // + margins
 }
 
 void MemoryDock::setTheme(Theme theme) {

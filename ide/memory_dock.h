@@ -38,6 +38,8 @@ public:
     void setTheme(Theme theme);
 
     QTableView* hexView() const { return hexView_; }
+    // The dock width that shows the 16 hex columns and the text column without clipping.
+    int hexWidthHint() const;
     QTableView* telemetryView() const { return telemetryView_; }
     QTabWidget* tabs() const { return tabs_; }
     QLineEdit* addressBox() const { return addressBox_; }

@@ -34,6 +34,11 @@ PlotsDock::PlotsDock(FlightHistory* history, QWidget* parent)
         secondBox_->addItem(tr("and %1").arg(FlightHistory::seriesName(series)), s);
     }
     secondBox_->setToolTip(tr("A second series below, on the same time axis"));
+    // Sized for "Altitude (km)", not the longest entry, so the dock leaves room to the editor.
+    for (QComboBox* box : {seriesBox_, secondBox_}) {
+        box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        box->setMinimumContentsLength(11);
+    }
     bar->addWidget(secondBox_);
     const auto button = [&](const QString& text, const QString& tip) {
         auto* b = new QToolButton;
@@ -112,6 +117,7 @@ void PlotsDock::setSecondSeries(FlightHistory::Series series) {
             secondRect_ = nullptr;
             secondGraph_ = nullptr;
             plot_->xAxis->setLabel(tr("time (s)"));
+            plot_->yAxis->ticker()->setTickCount(4);
         }
     } else if (!secondRect_) {
         secondRect_ = new QCPAxisRect(plot_);
@@ -127,7 +133,9 @@ void PlotsDock::setSecondSeries(FlightHistory::Series series) {
                 qOverload<const QCPRange&>(&QCPAxis::setRange));
         x2->setLabel(tr("time (s)"));
         plot_->xAxis->setLabel({}); // one time label, under the lower plot
-        secondRect_->axis(QCPAxis::atLeft)->ticker()->setTickCount(4);
+        // Two plots share the dock's height: fewer ticks, so the labels do not crowd.
+        plot_->yAxis->ticker()->setTickCount(3);
+        secondRect_->axis(QCPAxis::atLeft)->ticker()->setTickCount(3);
         secondGraph_ = plot_->addGraph(x2, secondRect_->axis(QCPAxis::atLeft));
         setTheme(theme_);
     }

@@ -45,7 +45,9 @@ void ProblemsDock::updateTitle() {
     if (errors == 0 && warnings == 0)
         setWindowTitle(tr("Problems"));
     else
-        setWindowTitle(tr("Problems (%1 errors, %2 warnings)").arg(errors).arg(warnings));
+        setWindowTitle(tr("Problems (%1, %2)")
+                           .arg(errors == 1 ? tr("1 error") : tr("%1 errors").arg(errors),
+                                warnings == 1 ? tr("1 warning") : tr("%1 warnings").arg(warnings)));
 }
 
 } // namespace ofs::ide

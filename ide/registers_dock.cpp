@@ -1,6 +1,7 @@
 #include "ide/registers_dock.h"
 
 #include "ide/registers_model.h"
+#include "ide/theme.h"
 
 #include <QHeaderView>
 #include <QTableView>
@@ -12,7 +13,7 @@ RegistersDock::RegistersDock(RegistersModel* model, QWidget* parent)
     setObjectName(QStringLiteral("registersDock"));
     view_->setModel(model);
     view_->verticalHeader()->hide();
-    view_->verticalHeader()->setDefaultSectionSize(20);
+    view_->verticalHeader()->setDefaultSectionSize(compactRowHeight(*view_));
     view_->setShowGrid(false);
     view_->setAlternatingRowColors(true);
     view_->setSelectionBehavior(QAbstractItemView::SelectRows);

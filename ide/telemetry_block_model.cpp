@@ -27,6 +27,14 @@ QString str(std::string_view s) {
     return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
 }
 
+// The memory map spells units in ASCII; show them as the rest of the IDE does.
+QString displayUnit(std::string_view unit) {
+    QString u = str(unit);
+    u.replace(QStringLiteral("^2"), QStringLiteral("²"));
+    u.replace(QStringLiteral("^3"), QStringLiteral("³"));
+    return u;
+}
+
 } // namespace
 
 TelemetryBlockModel::TelemetryBlockModel(QObject* parent)
@@ -70,9 +78,9 @@ QVariant TelemetryBlockModel::data(const QModelIndex& index, int role) const {
     case AddressColumn:
         return QString::number(p->value);
     case ValueColumn:
-        return QString::number(value(index.row()), 'g', 10);
+        return QString::number(value(index.row()), 'g', 6);
     case UnitColumn:
-        return str(p->unit);
+        return displayUnit(p->unit);
     }
     return {};
 }

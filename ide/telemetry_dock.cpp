@@ -1,6 +1,7 @@
 #include "ide/telemetry_dock.h"
 
 #include "ide/telemetry_model.h"
+#include "ide/theme.h"
 
 #include <QHeaderView>
 #include <QTableView>
@@ -12,7 +13,7 @@ TelemetryDock::TelemetryDock(TelemetryModel* model, QWidget* parent)
     setObjectName(QStringLiteral("telemetryDock"));
     view_->setModel(model);
     view_->verticalHeader()->hide();
-    view_->verticalHeader()->setDefaultSectionSize(20);
+    view_->verticalHeader()->setDefaultSectionSize(compactRowHeight(*view_));
     view_->setShowGrid(false);
     view_->setAlternatingRowColors(true);
     view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -24,6 +25,14 @@ TelemetryDock::TelemetryDock(TelemetryModel* model, QWidget* parent)
     view_->horizontalHeader()->setSectionResizeMode(TelemetryModel::UnitColumn,
                                                     QHeaderView::ResizeToContents);
     setWidget(view_);
+}
+
+int TelemetryDock::missingHeight() const {
+    const int rows = view_->model()->rowCount();
+    const int needed = view_->horizontalHeader()->sizeHint().height() +
+                       rows * view_->verticalHeader()->defaultSectionSize() +
+                       2 * view_->frameWidth();
+    return needed - view_->height();
 }
 
 } // namespace ofs::ide

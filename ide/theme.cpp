@@ -1,9 +1,13 @@
 #include "ide/theme.h"
 
+#include <algorithm>
+
 #include <QApplication>
+#include <QFontMetrics>
 #include <QPalette>
 #include <QStyle>
 #include <QStyleFactory>
+#include <QWidget>
 
 namespace ofs::ide {
 
@@ -80,6 +84,11 @@ QFont monospaceFont(int pointSize) {
     font.setStyleHint(QFont::TypeWriter);
     font.setFixedPitch(true);
     return font;
+}
+
+int compactRowHeight(const QWidget& view) {
+    const int text = std::max(view.fontMetrics().height(), QFontMetrics(monospaceFont(9)).height());
+    return text + 3;
 }
 
 void applyApplicationTheme(Theme theme) {

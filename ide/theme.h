@@ -6,6 +6,8 @@
 #include <QFont>
 #include <QString>
 
+class QWidget;
+
 namespace ofs::ide {
 
 enum class Theme { Light, Dark };
@@ -41,6 +43,9 @@ Theme themeFromName(const QString& name); // unknown names give Light
 
 // The fixed-pitch font of the editor, the registers and the memory view.
 QFont monospaceFont(int pointSize = 10);
+// A table row just tall enough for `view`'s font and the 9 pt monospace values: compact, so
+// the docks show more rows at 1280x800.
+int compactRowHeight(const QWidget& view);
 
 // Fusion style with a palette to match, so docks and tables follow the editor.
 void applyApplicationTheme(Theme theme);

@@ -77,7 +77,17 @@ private slots:
         const QString text = e.hoverTextAt(e.positionAt(1, 10));
         QVERIFY2(text.contains(QLatin1String("fld")), qPrintable(text));
         QVERIFY2(text.contains(QLatin1String("double at address")), qPrintable(text));
-        QVERIFY2(text.contains(QLatin1String("fN, rN")), qPrintable(text));
+        // The operands carry the description's role letters: fD = double at address rA.
+        QVERIFY2(text.contains(QLatin1String("fld</b> fD, rA")), qPrintable(text));
+    }
+
+    void hoverSignatureUsesTheDescriptionsRoleLetters() {
+        CodeEditor e;
+        e.setText(QStringLiteral("        fset f0, 0.5\n        st r0, r1\n"));
+        const QString fset = e.hoverTextAt(e.positionAt(1, 10));
+        QVERIFY2(fset.contains(QLatin1String("fset</b> fD, value")), qPrintable(fset));
+        const QString st = e.hoverTextAt(e.positionAt(2, 10));
+        QVERIFY2(st.contains(QLatin1String("st</b> rA, rS")), qPrintable(st));
     }
 
     void hoverOnTelemetryNameShowsAddressAndUnit() {
@@ -86,6 +96,30 @@ private slots:
         const QString text = e.hoverTextAt(e.positionAt(1, 20));
         QVERIFY2(text.contains(QLatin1String("65440")), qPrintable(text));
         QVERIFY2(text.contains(QLatin1String("km")), qPrintable(text));
+    }
+
+    void completionListClosesWhenTheWordIsCompleteAndOnSave() {
+        QTemporaryDir dir;
+        EditorTabs tabs;
+        tabs.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&tabs));
+        CodeEditor* e = tabs.newFile();
+        e->setFocus();
+        QTest::keyClicks(e, QStringLiteral("fs"));
+        QVERIFY(e->isListActive());
+        QTest::keyClick(e, Qt::Key_E);
+        QVERIFY(e->isListActive()); // "fse" could still become "fset"
+        QTest::keyClick(e, Qt::Key_T);
+        QVERIFY(!e->isListActive()); // "fset" is complete
+
+        QTest::keyClicks(e, QStringLiteral(" f0"));
+        QTest::keyClick(e, Qt::Key_Return);
+        QTest::keyClicks(e, QStringLiteral("fs"));
+        QVERIFY(e->isListActive());
+        QSignalSpy saved(&tabs, &EditorTabs::fileSaved);
+        QVERIFY(tabs.saveAs(e, dir.filePath(QStringLiteral("x.asm"))));
+        QVERIFY(!e->isListActive());
+        QCOMPARE(saved.count(), 1);
     }
 
     void completionOffersMnemonicsLabelsAndPredefinedNames() {

@@ -188,8 +188,12 @@ private slots:
         openProgram(kAddProgram);
         editor_->setText(QStringLiteral("        vxnz r0, r0\n"));
         QSignalSpy failed(window_->session(), &DebugSession::assemblyFailed);
+        QSignalSpy message(window_->session(), &DebugSession::message);
         window_->runAction()->trigger();
         QCOMPARE(failed.count(), 1);
+        QVERIFY(!message.isEmpty());
+        const QString said = message.last().at(0).toString();
+        QVERIFY2(said.contains(QLatin1String("has 1 assembly error: fix it")), qPrintable(said));
         QVERIFY(window_->problemsDock()->isVisible());
     }
 

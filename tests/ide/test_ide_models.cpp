@@ -69,6 +69,19 @@ private slots:
                  QStringLiteral("km"));
     }
 
+    void telemetryBlockValuesAreCompactAndUnitsReadable() {
+        TelemetryBlockModel m;
+        m.setMemory(memoryWith(65440, 1789.7512345678));
+        const int row = m.rowOf(QStringLiteral("TM_ALTITUDE"));
+        QCOMPARE(m.data(m.index(row, TelemetryBlockModel::ValueColumn), Qt::DisplayRole).toString(),
+                 QStringLiteral("1789.75"));
+        const int accel = m.rowOf(QStringLiteral("TM_ACCEL"));
+        QVERIFY(accel >= 0);
+        QCOMPARE(
+            m.data(m.index(accel, TelemetryBlockModel::UnitColumn), Qt::DisplayRole).toString(),
+            QStringLiteral("m/s²"));
+    }
+
     void telemetryDockReadsTheBlockTheProgramSees() {
         TelemetryModel m;
         SimSnapshot s;

@@ -3,8 +3,11 @@
 #include "ide/editor_tabs.h"
 #include "ide/main_window.h"
 #include "ide/placeholder_view.h"
+#include "ide/problems_dock.h"
 #include "ide/programs_dock.h"
 #include "ide/programs_model.h"
+#include "ide/registers_dock.h"
+#include "ide/telemetry_dock.h"
 #include "ide_test_support.h"
 
 #include <QAction>
@@ -38,9 +41,53 @@ private slots:
         for (QDockWidget* d : w.docks()) {
             QVERIFY2(!d->objectName().isEmpty(),
                      qPrintable(d->windowTitle())); // saveState needs it
+            if (d == w.problemsDock()) continue;    // its own entry, see below
             QVERIFY2(actions.contains(d->toggleViewAction()), qPrintable(d->windowTitle()));
         }
         QCOMPARE(w.docks().size(), 8);
+    }
+
+    void firstStartLaysTheDocksOutForTheSizeTheWindowGetsAfterShowing() {
+        // As under a window manager or -geometry: shown at one size, then resized.
+        MainWindow w(test::vmWindowOptions());
+        w.resize(800, 600);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.resize(1280, 800);
+        QTest::qWait(100);
+        QVERIFY2(w.docks().at(0)->width() >= 1280 / 4,
+                 qPrintable(QString::number(w.docks().at(0)->width())));
+        QVERIFY2(w.registersDock()->width() >= 1280 * 32 / 100 - 8,
+                 qPrintable(QString::number(w.registersDock()->width())));
+        QVERIFY2(w.telemetryDock()->missingHeight() <= 0,
+                 qPrintable(QString::number(w.telemetryDock()->missingHeight())));
+    }
+
+    void problemsEntryInTheViewMenuKeepsItsNameWhileTheTitleCounts() {
+        MainWindow w(test::vmWindowOptions());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        CodeEditor* e = w.editors()->newFile();
+        e->setText(QStringLiteral("        vxnz r0, r0\n"));
+        e->assembleNow();
+        QTRY_COMPARE(w.problemsDock()->windowTitle(),
+                     QStringLiteral("Problems (1 error, 0 warnings)"));
+        QAction* entry = w.viewMenu()->findChild<QAction*>(QStringLiteral("viewProblemsAction"));
+        if (!entry)
+            for (QAction* a : w.viewMenu()->actions())
+                if (a->objectName() == QLatin1String("viewProblemsAction")) entry = a;
+        QVERIFY(entry);
+        QCOMPARE(entry->text(), QStringLiteral("Problems"));
+        QVERIFY(entry->isChecked());
+        entry->trigger();
+        QVERIFY(!w.problemsDock()->isVisible());
+        QVERIFY(!entry->isChecked());
+        entry->trigger();
+        QVERIFY(w.problemsDock()->isVisible());
+        e->setText(QStringLiteral("        vxnz r0, r0\n        vxnz r0, r0\n"));
+        e->assembleNow();
+        QTRY_COMPARE(w.problemsDock()->windowTitle(),
+                     QStringLiteral("Problems (2 errors, 0 warnings)"));
     }
 
     void closedDockComesBackFromTheViewMenu() {
