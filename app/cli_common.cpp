@@ -1,5 +1,7 @@
 #include "app/cli_common.h"
 
+#include "app/cli.h"
+
 #include <cerrno>
 #include <charconv>
 #include <cstdio>
@@ -65,6 +67,20 @@ std::optional<std::uint64_t> parseUnsigned(const std::string& text) {
 
 bool isHelp(const std::string& arg) {
     return arg == "--help" || arg == "-h";
+}
+
+int usageError(const std::string& prefix, const std::string& message, const char* help) {
+    std::cerr << prefix << ": " << message << "\n\n" << help;
+    return kUsage;
+}
+
+std::optional<vm::Program> assembleFile(const std::string& path) {
+    auto source = readFile(path);
+    if (!source) return std::nullopt;
+    vm::Program program = vm::assemble(*source);
+    for (const auto& d : program.diagnostics)
+        std::cerr << vm::formatDiagnostic(path, d) << "\n";
+    return program;
 }
 
 } // namespace ofs::cli

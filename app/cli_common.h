@@ -1,6 +1,8 @@
 // Small helpers shared by the ofs-cli subcommands: file I/O with clear errors, option parsing.
 #pragma once
 
+#include "vm/assembler.h"
+
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -19,5 +21,12 @@ bool writeOutput(const std::string& path, const std::string& data);
 std::optional<std::uint64_t> parseUnsigned(const std::string& text);
 
 bool isHelp(const std::string& arg);
+
+// Prints "PREFIX: MESSAGE", a blank line and the subcommand's help on stderr; returns kUsage.
+int usageError(const std::string& prefix, const std::string& message, const char* help);
+
+// Reads and assembles FILE, printing every diagnostic as FILE:LINE:COL. nullopt when the file
+// could not be read (the reason is printed).
+std::optional<vm::Program> assembleFile(const std::string& path);
 
 } // namespace ofs::cli

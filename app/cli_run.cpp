@@ -47,8 +47,7 @@ Exit codes: 0 done, 1 assembly errors, 2 VM fault, 3 bad usage, 4 file error, 5 
 )";
 
 int usageError(const std::string& message) {
-    std::cerr << "ofs-cli run: " << message << "\n\n" << kRunHelp;
-    return kUsage;
+    return cli::usageError("ofs-cli run", message, kRunHelp);
 }
 
 std::optional<double> parseNumber(const std::string& text) {
@@ -174,12 +173,10 @@ int runCommand(const Args& args) {
     }
     if (file.empty()) return usageError("no program given");
 
-    const std::optional<std::string> source = readFile(file);
-    if (!source) return kFileError;
-    auto program = std::make_shared<vm::Program>(vm::assemble(*source));
-    for (const auto& d : program->diagnostics)
-        std::cerr << vm::formatDiagnostic(file, d) << "\n";
-    if (!program->ok()) return kAsmErrors;
+    std::optional<vm::Program> assembled = assembleFile(file);
+    if (!assembled) return kFileError;
+    if (!assembled->ok()) return kAsmErrors;
+    auto program = std::make_shared<vm::Program>(std::move(*assembled));
 
     if (looksLikeFile(scenarioArg) && !readFile(scenarioArg)) return kFileError;
     Scenario scenario;

@@ -47,23 +47,12 @@ Exit codes: 0 done (halted or budget), 1 assembly errors, 2 VM fault, 3 bad usag
 )";
 
 int usageError(const std::string& message, const char* help) {
-    std::cerr << "ofs-cli: " << message << "\n\n" << help;
-    return kUsage;
+    return cli::usageError("ofs-cli", message, help);
 }
 
 bool endsWith(const std::string& s, const std::string& suffix) {
     return s.size() >= suffix.size() &&
            s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-// Assembles FILE, printing every diagnostic. nullopt when the file could not be read.
-std::optional<vm::Program> assembleFile(const std::string& path) {
-    auto source = readFile(path);
-    if (!source) return std::nullopt;
-    vm::Program program = vm::assemble(*source);
-    for (const auto& d : program.diagnostics)
-        std::cerr << vm::formatDiagnostic(path, d) << "\n";
-    return program;
 }
 
 // Records every cmd; the bus is never full when there is no rocket.
