@@ -15,9 +15,13 @@ ProblemsDock::ProblemsDock(ProblemsModel* model, QWidget* parent)
     view_->setSelectionMode(QAbstractItemView::SingleSelection);
     view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     view_->verticalHeader()->hide();
-    view_->verticalHeader()->setDefaultSectionSize(22);
+    // A long message ("did you mean …") wraps onto a second line rather than being cut off in
+    // a narrow dock; rows grow to fit it.
+    view_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    view_->verticalHeader()->setMinimumSectionSize(22);
     configureColumns();
-    view_->setWordWrap(false);
+    view_->setWordWrap(true);
+    view_->setTextElideMode(Qt::ElideNone);
     view_->setShowGrid(false);
     setWidget(view_);
     connect(view_, &QAbstractItemView::activated, this, [this](const QModelIndex& index) {
