@@ -9,6 +9,7 @@ find_package(nlohmann_json REQUIRED)
 add_library(ofs_engine STATIC
   atmosphere.cpp
   bus.cpp
+  condition.cpp
   events.cpp
   flight.cpp
   flight_model.cpp
@@ -22,6 +23,7 @@ add_library(ofs_engine STATIC
   rocket.cpp
   scenario.cpp
   simulation.cpp
+  watchpoints.cpp
 )
 target_include_directories(ofs_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(ofs_engine PUBLIC cxx_std_20)

@@ -41,12 +41,12 @@ add_library(ofs_ide STATIC
 set_target_properties(ofs_ide PROPERTIES AUTOMOC ON)
 target_include_directories(ofs_ide PUBLIC ${PROJECT_SOURCE_DIR} ${OFS_QSCINTILLA_INCLUDE_DIR})
 target_compile_features(ofs_ide PUBLIC cxx_std_20)
-target_link_libraries(ofs_ide PUBLIC ofs_vm Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6
+# engine/ gives the debugger its expression language and watchpoints, with or without a flight.
+target_link_libraries(ofs_ide PUBLIC ofs_vm ofs_engine Qt6::Widgets Qt6::PrintSupport QCustomPlotQt6::QCustomPlotQt6
                                      ${OFS_QSCINTILLA_LIBRARY})
 target_compile_definitions(ofs_ide PRIVATE OFS_IDE_PROGRAMS_DIR="${PROJECT_SOURCE_DIR}/programs")
 # The flight needs engine/; without it the IDE debugs the flight computer alone.
 if(TARGET ofs_engine)
   target_sources(ofs_ide PRIVATE flight_backend.cpp)
-  target_link_libraries(ofs_ide PUBLIC ofs_engine)
   target_compile_definitions(ofs_ide PUBLIC OFS_IDE_HAVE_ENGINE=1)
 endif()

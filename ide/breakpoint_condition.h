@@ -1,9 +1,8 @@
-// Conditional breakpoints (SPEC §8): "altitude > 100", "r3 == 0", "f1 <= -2.5". The left side
-// is a register or a telemetry name (TM_ALTITUDE, or its short form "altitude"; "time" is
-// TM_TIMESTAMP in seconds), compared with a number in the telemetry's own units.
+// Conditional breakpoints (SPEC §8): the IDE's side of engine/'s expression language
+// (engine/condition.h), e.g. `altitude > 100 && f3 == 0` or `TM_VSPEED < 0`.
 #pragma once
 
-#include "vm/machine.h"
+#include "engine/condition.h"
 
 #include <QString>
 
@@ -11,22 +10,9 @@
 
 namespace ofs::ide {
 
-struct BreakpointCondition {
-    enum class Source { IntRegister, FloatRegister, Telemetry };
-    enum class Op { Less, LessEqual, Greater, GreaterEqual, Equal, NotEqual };
-    Source source = Source::IntRegister;
-    int reg = 0;               // register number
-    std::uint32_t address = 0; // telemetry address
-    double scale = 1.0;        // "time" reads milliseconds as seconds
-    Op op = Op::Equal;
-    double value = 0.0;
-    QString text; // as the user wrote it
+using BreakpointCondition = ofs::Condition;
 
-    // Integer registers compare as signed 32-bit values, like `cmp`.
-    [[nodiscard]] bool holds(const vm::Machine& machine) const;
-};
-
-// nullopt and a message in `error` when `text` is not a condition.
+// nullopt and, in `error`, "column N: what is wrong; a hint" when `text` is no condition.
 std::optional<BreakpointCondition> parseBreakpointCondition(const QString& text,
                                                             QString* error = nullptr);
 

@@ -433,6 +433,7 @@ RunResult Machine::execute(const std::uint64_t budget) {
         if (!watchpoints_.empty() && watched(address, (size))) {                                   \
             result.reason = StopReason::Watchpoint;                                                \
             result.watchAddress = address;                                                         \
+            result.watchSize = (size);                                                             \
             goto stop;                                                                             \
         }                                                                                          \
         OFS_DISPATCH();                                                                            \

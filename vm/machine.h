@@ -52,6 +52,7 @@ struct RunResult {
     StopReason reason = StopReason::Budget;
     std::uint64_t executed = 0;     // instructions executed by this call
     std::uint32_t watchAddress = 0; // first written address, for StopReason::Watchpoint
+    std::uint32_t watchSize = 0;    // and how many bytes that store wrote
 };
 
 // Receives each `cmd`. Returns false when the bus is full: the VM stalls on the cmd and retries

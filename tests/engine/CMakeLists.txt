@@ -7,6 +7,8 @@ foreach(name
     rocket
     physics_world
     bus
+    condition
+    watchpoints
     orbit
     scenario
     simulation
