@@ -5,6 +5,8 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 
 namespace ofs {
@@ -128,6 +130,64 @@ bool MemoryWatch::stops(const vm::Machine& m, std::uint32_t storeAddress,
     const vm::WatchRange r = range();
     const bool touched = storeAddress < r.end && storeAddress + storeSize > r.begin;
     return touched && (!value || current(m) == *value);
+}
+
+std::optional<MemoryWatch> parseMemoryWatch(std::string_view text, ConditionError* error) {
+    const auto failed = [&](std::string_view part, std::string message, std::string hint = {}) {
+        if (error) *error = {columnOf(text, part), std::move(message), std::move(hint)};
+        return std::nullopt;
+    };
+    std::string_view where = text, value;
+    const std::size_t eq = text.find('=');
+    if (eq != std::string_view::npos) {
+        where = text.substr(0, eq);
+        value = text.substr(eq + 1);
+        if (!value.empty() && value.front() == '=') value.remove_prefix(1);
+    }
+    std::string_view address = where, size;
+    if (const std::size_t comma = where.find(','); comma != std::string_view::npos) {
+        address = where.substr(0, comma);
+        size = where.substr(comma + 1);
+    }
+    MemoryWatch w;
+    w.size = 4;
+    address = vm::text::trim(address);
+    const vm::text::IntegerResult a = vm::text::parseInteger(address);
+    if (a.status != vm::text::NumberStatus::Ok || a.value < 0 || a.value >= vm::kMemorySize)
+        return failed(address.empty() ? text : address,
+                      "'" + std::string(address) + "' is no address",
+                      "write an address from 0 to 65535, e.g. 0x100");
+    w.address = static_cast<std::uint32_t>(a.value);
+    if (const std::string_view s = vm::text::trim(size); !size.empty()) {
+        const vm::text::IntegerResult n = vm::text::parseInteger(s);
+        if (n.status != vm::text::NumberStatus::Ok || n.value < 1 || n.value > vm::kMemorySize)
+            return failed(s.empty() ? size : s, "'" + std::string(s) + "' is no size in bytes",
+                          "1 (byte), 4 (int32) and 8 (double) can also take a value");
+        w.size = static_cast<std::uint32_t>(n.value);
+    }
+    if (const std::string_view v = vm::text::trim(value); eq != std::string_view::npos) {
+        const vm::text::FloatResult f = vm::text::parseFloat(v);
+        const vm::text::IntegerResult i = vm::text::parseInteger(v);
+        if (i.status == vm::text::NumberStatus::Ok)
+            w.value = static_cast<double>(i.value);
+        else if (f.status == vm::text::NumberStatus::Ok)
+            w.value = f.value;
+        else
+            return failed(v.empty() ? value : v, "'" + std::string(v) + "' is not a number");
+    }
+    if (std::string why = validateMemoryWatch(w); !why.empty()) return failed(text, why);
+    return w;
+}
+
+std::string describeMemoryWatchValue(const MemoryWatch& w) {
+    if (!w.value) return "any write";
+    const char* type = w.size == 1 ? "byte" : w.size == 4 ? "int32" : "double";
+    char number[32];
+    for (int digits = 6; digits <= 17; ++digits) { // the shortest that reads back the same
+        std::snprintf(number, sizeof number, "%.*g", digits, *w.value);
+        if (std::strtod(number, nullptr) == *w.value) break;
+    }
+    return std::string("== ") + number + " (" + type + ")";
 }
 
 std::string validateMemoryWatch(const MemoryWatch& w) {

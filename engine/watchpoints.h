@@ -39,6 +39,12 @@ struct MemoryWatch {
                              std::uint32_t storeSize) const;
 };
 
+// "ADDRESS[, SIZE][ == VALUE]", e.g. `0x100`, `256, 1`, `0x100 == -2`, `0x200, 8 == 2.5`; the
+// size is 4 when not given. Checked by validateMemoryWatch.
+std::optional<MemoryWatch> parseMemoryWatch(std::string_view text, ConditionError* error = nullptr);
+// "0x0100, 4 bytes == -2 (int32)" style pieces, for lists and messages.
+std::string describeMemoryWatchValue(const MemoryWatch& watch); // "any write" or "== -2 (int32)"
+
 // Empty when `watch` is sound, else why not (a value on a size other than 1, 4 or 8; a range
 // outside memory).
 std::string validateMemoryWatch(const MemoryWatch& watch);

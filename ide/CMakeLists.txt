@@ -9,6 +9,8 @@ find_path(OFS_QSCINTILLA_INCLUDE_DIR Qsci/qsciscintilla.h
 add_library(ofs_ide STATIC
   asm_lexer.cpp
   breakpoint_condition.cpp
+  breakpoints_dock.cpp
+  breakpoints_model.cpp
   code_editor.cpp
   commands_dock.cpp
   debug_session.cpp

@@ -110,9 +110,9 @@ CodeEditor::CodeEditor(QWidget* parent) : QsciScintilla(parent) {
     setMarginType(MarkersMargin, SymbolMargin);
     setMarginWidth(MarkersMargin, 16);
     setMarginSensitivity(MarkersMargin, true);
-    setMarginMarkerMask(MarkersMargin, (1 << BreakpointMarker) |
-                                           (1 << ConditionalBreakpointMarker) |
-                                           (1 << ExecutionArrowMarker));
+    setMarginMarkerMask(MarkersMargin,
+                        (1 << BreakpointMarker) | (1 << ConditionalBreakpointMarker) |
+                            (1 << DisabledBreakpointMarker) | (1 << ExecutionArrowMarker));
     setMarginType(ProblemsMargin, SymbolMargin);
     setMarginWidth(ProblemsMargin, 16);
     setMarginSensitivity(ProblemsMargin, true);
@@ -122,6 +122,7 @@ CodeEditor::CodeEditor(QWidget* parent) : QsciScintilla(parent) {
 
     markerDefine(Circle, BreakpointMarker);
     markerDefine(Circle, ConditionalBreakpointMarker);
+    markerDefine(Circle, DisabledBreakpointMarker);
     markerDefine(RightArrow, ExecutionArrowMarker);
     markerDefine(Background, ExecutionLineMarker);
     markerDefine(Background, FaultLineMarker);
@@ -173,6 +174,8 @@ void CodeEditor::setTheme(Theme theme) {
     setMarkerForegroundColor(c.breakpoint.darker(130), BreakpointMarker);
     setMarkerBackgroundColor(QColor(0xf0, 0x8c, 0x00), ConditionalBreakpointMarker);
     setMarkerForegroundColor(QColor(0xa0, 0x50, 0x00), ConditionalBreakpointMarker);
+    setMarkerBackgroundColor(c.margin, DisabledBreakpointMarker); // hollow: the margin shows
+    setMarkerForegroundColor(c.marginText, DisabledBreakpointMarker);
     setMarkerBackgroundColor(QColor(0xf0, 0xc0, 0x20), ExecutionArrowMarker);
     setMarkerForegroundColor(QColor(0x80, 0x60, 0x00), ExecutionArrowMarker);
     setMarkerBackgroundColor(c.currentLine, ExecutionLineMarker);
@@ -240,16 +243,19 @@ void CodeEditor::applyDiagnostics() {
 }
 
 void CodeEditor::toggleBreakpoint(int line) {
-    setBreakpoint(line, !hasBreakpoint(line));
+    setBreakpoint(line, !hasBreakpoint(line) && !hasDisabledBreakpoint(line));
 }
 
 void CodeEditor::setBreakpoint(int line, bool enabled) {
-    if (line < 1 || line > lines() || hasBreakpoint(line) == enabled) return;
+    if (line < 1 || line > lines()) return;
+    if (enabled && hasDisabledBreakpoint(line)) return setBreakpointEnabled(line, true);
+    if (hasBreakpoint(line) == enabled && !hasDisabledBreakpoint(line)) return;
     if (enabled) {
         markerAdd(line - 1, BreakpointMarker);
     } else {
         markerDelete(line - 1, BreakpointMarker);
         markerDelete(line - 1, ConditionalBreakpointMarker);
+        markerDelete(line - 1, DisabledBreakpointMarker);
         for (auto it = conditions_.begin(); it != conditions_.end();)
             it = markerLine(it.key()) < 0 ? conditions_.erase(it) : std::next(it);
     }
@@ -270,24 +276,51 @@ QList<int> CodeEditor::breakpointLines() const {
 }
 
 void CodeEditor::clearBreakpoints() {
-    if (breakpointLines().isEmpty()) return;
+    if (breakpointLines().isEmpty() && disabledBreakpointLines().isEmpty()) return;
     markerDeleteAll(BreakpointMarker);
     markerDeleteAll(ConditionalBreakpointMarker);
+    markerDeleteAll(DisabledBreakpointMarker);
     conditions_.clear();
+    emit breakpointsChanged();
+}
+
+void CodeEditor::placeBreakpoint(int line, bool enabled, const QString& condition) {
+    for (int marker : {BreakpointMarker, ConditionalBreakpointMarker, DisabledBreakpointMarker})
+        markerDelete(line - 1, marker);
+    for (auto it = conditions_.begin(); it != conditions_.end();)
+        it = markerLine(it.key()) < 0 ? conditions_.erase(it) : std::next(it);
+    const QString text = condition.trimmed();
+    if (!enabled)
+        conditions_.insert(markerAdd(line - 1, DisabledBreakpointMarker), text);
+    else if (text.isEmpty())
+        markerAdd(line - 1, BreakpointMarker);
+    else
+        conditions_.insert(markerAdd(line - 1, ConditionalBreakpointMarker), text);
     emit breakpointsChanged();
 }
 
 void CodeEditor::setBreakpointCondition(int line, const QString& condition) {
     if (line < 1 || line > lines()) return;
-    markerDelete(line - 1, BreakpointMarker);
-    markerDelete(line - 1, ConditionalBreakpointMarker);
-    for (auto it = conditions_.begin(); it != conditions_.end();)
-        it = markerLine(it.key()) < 0 ? conditions_.erase(it) : std::next(it);
-    if (condition.trimmed().isEmpty())
-        markerAdd(line - 1, BreakpointMarker);
-    else
-        conditions_.insert(markerAdd(line - 1, ConditionalBreakpointMarker), condition.trimmed());
-    emit breakpointsChanged();
+    placeBreakpoint(line, !hasDisabledBreakpoint(line), condition);
+}
+
+void CodeEditor::setBreakpointEnabled(int line, bool enabled) {
+    if (line < 1 || line > lines()) return;
+    if (!hasBreakpoint(line) && !hasDisabledBreakpoint(line)) return;
+    if (enabled == hasBreakpoint(line)) return;
+    placeBreakpoint(line, enabled, breakpointCondition(line));
+}
+
+bool CodeEditor::hasDisabledBreakpoint(int line) const {
+    return line >= 1 && (markersAtLine(line - 1) & (1u << DisabledBreakpointMarker));
+}
+
+QList<int> CodeEditor::disabledBreakpointLines() const {
+    QList<int> result;
+    const unsigned mask = 1u << DisabledBreakpointMarker;
+    for (int l = markerFindNext(0, mask); l >= 0; l = markerFindNext(l + 1, mask))
+        result << l + 1;
+    return result;
 }
 
 QString CodeEditor::breakpointCondition(int line) const {
@@ -300,7 +333,8 @@ void CodeEditor::editConditionAt(int line) {
     bool ok = false;
     const QString text = QInputDialog::getText(
         this, tr("Breakpoint condition"),
-        tr("Stop at line %1 only when (e.g. altitude > 100, r3 == 0; empty: always):").arg(line),
+        tr("Stop at line %1 only when (e.g. altitude > 100 && f3 == 0, r3 == 0; empty: always):")
+            .arg(line),
         QLineEdit::Normal, breakpointCondition(line), &ok);
     if (!ok) return;
     QString error;

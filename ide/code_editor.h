@@ -29,6 +29,7 @@ public:
         WarningMarker = 4,
         FaultLineMarker = 5, // line tint
         ConditionalBreakpointMarker = 6,
+        DisabledBreakpointMarker = 7, // hollow: kept, with its condition, but not stopping
     };
     enum IndicatorId { ErrorIndicator = 8, WarningIndicator = 9 };
     static constexpr int kAssembleDelayMs = 300; // long enough not to flicker while typing
@@ -60,6 +61,11 @@ public:
     // which is set if it was not. An empty condition makes it unconditional.
     void setBreakpointCondition(int line, const QString& condition);
     QString breakpointCondition(int line) const;
+    // A disabled breakpoint keeps its line and condition but does not stop (a hollow marker);
+    // breakpointLines() lists only the enabled ones, which are what the debugger uses.
+    void setBreakpointEnabled(int line, bool enabled);
+    bool hasDisabledBreakpoint(int line) const;
+    QList<int> disabledBreakpointLines() const;
 
     void setExecutionLine(int line); // 0 removes the arrow and the tint
     int executionLine() const { return executionLine_; }
@@ -86,6 +92,8 @@ private:
     void applyDiagnostics();
     void onMarginClicked(int margin, int line, Qt::KeyboardModifiers modifiers);
     void editConditionAt(int line);
+    // Replaces whatever breakpoint marker `line` has with the one for `enabled` and `condition`.
+    void placeBreakpoint(int line, bool enabled, const QString& condition);
     static constexpr unsigned kBreakpointMask =
         (1u << BreakpointMarker) | (1u << ConditionalBreakpointMarker);
     void onCharAdded(int ch);

@@ -1,5 +1,6 @@
 #include "ide/debug_session.h"
 
+#include "ide/breakpoints_model.h"
 #include "ide/code_editor.h"
 #include "ide/flight_history.h"
 #include "ide/log_model.h"
@@ -19,8 +20,16 @@ DebugSession::DebugSession(SimController* sim, QObject* parent)
     : QObject(parent), sim_(sim), registers_(new RegistersModel(this)),
       memory_(new MemoryModel(this)), telemetryBlock_(new TelemetryBlockModel(this)),
       telemetry_(new TelemetryModel(this)), commands_(new LogModel(this)),
-      events_(new LogModel(this)), history_(new FlightHistory(this)) {
+      events_(new LogModel(this)), history_(new FlightHistory(this)),
+      breakpoints_(new BreakpointsModel(this)) {
     connect(sim_, &SimController::snapshot, this, &DebugSession::onSnapshot);
+    connect(breakpoints_, &BreakpointsModel::watchpointsChanged, this,
+            &DebugSession::syncWatchpoints);
+}
+
+void DebugSession::syncWatchpoints() {
+    sim_->setMemoryWatchpoints(breakpoints_->activeMemoryWatches());
+    sim_->setFlightWatchpoints(breakpoints_->activeFlightWatches());
 }
 
 const SimSnapshot& DebugSession::latest() const {
@@ -185,16 +194,15 @@ bool DebugSession::runUntil(CodeEditor* editor, double t_s) {
 }
 
 void DebugSession::addWatchpoint(std::uint32_t address, std::uint32_t size) {
-    watchpoints_.append({address, std::min<std::uint32_t>(address + size, vm::kMemorySize)});
-    sim_->setWatchpoints(watchpoints_);
+    size = std::min<std::uint32_t>(size, vm::kMemorySize - std::min(address, vm::kMemorySize));
+    if (!breakpoints_->addMemoryWatch(MemoryWatch{address, size, std::nullopt})) return;
     emit message(tr("Watching %1 byte(s) at 0x%2: the run stops after the program writes there")
                      .arg(size)
                      .arg(address, 4, 16, QLatin1Char('0')));
 }
 
 void DebugSession::clearWatchpoints() {
-    watchpoints_.clear();
-    sim_->setWatchpoints(watchpoints_);
+    breakpoints_->removeMemoryWatches();
 }
 
 void DebugSession::syncBreakpoints() {
@@ -222,6 +230,7 @@ void DebugSession::onSnapshot(const SimSnapshot& s) {
         commands_->clear();
         events_->clear();
         history_->clear();
+        breakpoints_->resetHits();
         faultShown_ = false;
         if (editor_) editor_->setFaultLine(0, {});
     }
@@ -248,13 +257,21 @@ void DebugSession::onSnapshot(const SimSnapshot& s) {
             emit message(report.section(QLatin1Char('\n'), 0, 0));
         }
     }
-    if (s.stopReason == StopReason::Breakpoint && program_)
-        emit message(tr("Breakpoint at line %1").arg(lineForAddress(*program_, s.registers.pc)));
-    if (s.stopReason == StopReason::Watchpoint && program_)
+    reportStop(s);
+    emit snapshotApplied(s);
+}
+
+void DebugSession::reportStop(const SimSnapshot& s) {
+    breakpoints_->noteStop(s, editor_);
+    if (!program_) return;
+    const int line = lineForAddress(*program_, s.registers.pc);
+    if (s.stopReason == StopReason::Breakpoint) emit message(tr("Breakpoint at line %1").arg(line));
+    if (s.stopReason == StopReason::Watchpoint)
         emit message(tr("Watchpoint: the program wrote 0x%1; next is line %2")
                          .arg(s.watchAddress, 4, 16, QLatin1Char('0'))
-                         .arg(lineForAddress(*program_, s.registers.pc)));
-    emit snapshotApplied(s);
+                         .arg(line));
+    if (s.stopReason == StopReason::FlightWatchpoint)
+        emit message(tr("Flight watchpoint at T+%1 s: %2").arg(s.t_s, 0, 'f', 3).arg(s.stopDetail));
 }
 
 } // namespace ofs::ide

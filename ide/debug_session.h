@@ -16,6 +16,7 @@
 
 namespace ofs::ide {
 
+class BreakpointsModel;
 class CodeEditor;
 class FlightHistory;
 class LogModel;
@@ -37,6 +38,7 @@ public:
     LogModel* commands() const { return commands_; }
     LogModel* events() const { return events_; }
     FlightHistory* history() const { return history_; }
+    BreakpointsModel* breakpoints() const { return breakpoints_; }
     SimController* simulation() const { return sim_; }
 
     // Assembles `editor` now and loads its program at t = 0. False (and assemblyFailed) when
@@ -63,10 +65,10 @@ public:
     void setManual(bool manual);
     bool isManual() const { return manual_; }
     void manualCommand(std::uint32_t code, double value);
-    // Watchpoints: stop after the program writes into [address, address + size).
+    // Watchpoints: stop after the program writes into [address, address + size). They live
+    // in breakpoints(), with the flight watchpoints.
     void addWatchpoint(std::uint32_t address, std::uint32_t size);
     void clearWatchpoints();
-    const QList<vm::WatchRange>& watchpoints() const { return watchpoints_; }
 
     // A breakpoint on a line without code stops at the next line that has some.
     static std::optional<std::uint32_t> addressForLine(const vm::Program& program, int line);
@@ -84,6 +86,8 @@ private:
     QList<quint32> breakpointAddresses() const;
     QHash<quint32, BreakpointCondition> breakpointConditions() const;
     void onSnapshot(const SimSnapshot& snapshot);
+    void syncWatchpoints();
+    void reportStop(const SimSnapshot& snapshot);
 
     SimController* sim_;
     RegistersModel* registers_;
@@ -93,11 +97,11 @@ private:
     LogModel* commands_;
     LogModel* events_;
     FlightHistory* history_;
+    BreakpointsModel* breakpoints_;
     QPointer<CodeEditor> editor_;
     std::shared_ptr<const vm::Program> program_;
     bool faultShown_ = false;
     bool manual_ = false;
-    QList<vm::WatchRange> watchpoints_;
     std::uint64_t loadedAfterSerial_ = 0; // the latest serial when we last asked for a load
 };
 

@@ -6,6 +6,7 @@
 #include "engine/simulation.h"
 #include "engine/units.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -45,9 +46,14 @@ public:
     void load(std::shared_ptr<const vm::Program> program) override {
         sim_.emplace(scenario_, std::move(program));
         samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
+        factsTick_ = 0;
+        factsEvents_ = sim_->recorder().events().size();
+        factsCommands_ = sim_->bus().log().size();
+        facts_ = {};
     }
-    TickResult tick() override { return toResult(sim_->tick()); }
-    TickResult stepInstruction() override { return toResult(sim_->stepInstruction()); }
+    TickResult tick() override { return noteTick(sim_->tick()); }
+    TickResult stepInstruction() override { return noteTick(sim_->stepInstruction()); }
+    TickFacts lastTickFacts() const override { return facts_; }
     bool offerCommand(std::uint32_t code, double value) override {
         return sim_ && sim_->offerCommand(code, value);
     }
@@ -90,11 +96,31 @@ public:
     }
 
 private:
+    // When a tick has completed: what it added to the events and the commands log.
+    TickResult noteTick(TickStatus status) {
+        if (sim_->tickCount() != factsTick_) {
+            factsTick_ = sim_->tickCount();
+            const auto& events = sim_->recorder().events();
+            const auto& log = sim_->bus().log();
+            factsEvents_ = std::min(factsEvents_, events.size());
+            factsCommands_ = std::min(factsCommands_, log.size());
+            facts_ = tickFacts(std::span(events).subspan(factsEvents_),
+                               std::span(log).subspan(factsCommands_));
+            factsEvents_ = events.size();
+            factsCommands_ = log.size();
+        }
+        return toResult(status);
+    }
+
     Scenario scenario_;
     std::optional<Simulation> sim_;
     std::size_t samplesTaken_ = 0;
     std::size_t commandsTaken_ = 0;
     std::size_t eventsTaken_ = 0;
+    std::uint64_t factsTick_ = 0;
+    std::size_t factsEvents_ = 0;
+    std::size_t factsCommands_ = 0;
+    TickFacts facts_;
 };
 
 } // namespace

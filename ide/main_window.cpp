@@ -3,6 +3,8 @@
 #include "ide/manual_flight.h"
 #include "vm/memory_map.h"
 
+#include "ide/breakpoints_dock.h"
+#include "ide/breakpoints_model.h"
 #include "ide/code_editor.h"
 #include "ide/commands_dock.h"
 #include "ide/debug_session.h"
@@ -109,6 +111,7 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
     connect(editors_, &EditorTabs::editorBreakpointsChanged, this, [this](CodeEditor* e) {
         if (e == session_->editor()) session_->syncBreakpoints();
     });
+    connectBreakpointsDock();
     connect(editors_, &EditorTabs::recentFilesChanged, this, &MainWindow::updateRecentMenu);
     connect(editors_, &EditorTabs::fileError, this,
             [this](const QString& m) { statusBar()->showMessage(m, 8000); });
@@ -171,6 +174,7 @@ void MainWindow::createDocks() {
     programsDock_ = new ProgramsDock(programsModel_, this);
     connect(programsDock_, &ProgramsDock::programActivated, this,
             [this](const QString& path) { openFile(path); });
+    breakpointsDock_ = new BreakpointsDock(session_->breakpoints(), this);
 
     // Code on the left, the machine on the right, the flight below the (future) 3D view.
     addDockWidget(Qt::LeftDockWidgetArea, editorDock_);
@@ -183,6 +187,7 @@ void MainWindow::createDocks() {
     addDockWidget(Qt::BottomDockWidgetArea, plotsDock_);
     tabifyDockWidget(plotsDock_, commandsDock_);
     tabifyDockWidget(commandsDock_, problemsDock_);
+    tabifyDockWidget(problemsDock_, breakpointsDock_);
     plotsDock_->raise();
     telemetryDock_->raise();
 }
@@ -226,8 +231,25 @@ void MainWindow::resizeEvent(QResizeEvent* event) {
 }
 
 QList<QDockWidget*> MainWindow::docks() const {
-    return {editorDock_,    problemsDock_, registersDock_, memoryDock_,
-            telemetryDock_, plotsDock_,    commandsDock_,  programsDock_};
+    return {editorDock_, problemsDock_, registersDock_, memoryDock_,     telemetryDock_,
+            plotsDock_,  commandsDock_, programsDock_,  breakpointsDock_};
+}
+
+void MainWindow::connectBreakpointsDock() {
+    // The dock lists the margins of every open editor, so it follows them all.
+    BreakpointsModel* model = session_->breakpoints();
+    const auto follow = [this, model] { model->setEditors(editors_->editors()); };
+    connect(editors_, &EditorTabs::currentEditorChanged, this, follow);
+    connect(editors_, &EditorTabs::editorBreakpointsChanged, this, follow);
+    connect(editors_, &EditorTabs::editorAssembled, this, follow);
+    connect(breakpointsDock_, &BreakpointsDock::lineActivated, this,
+            [this](CodeEditor* e, int line) {
+                editors_->setCurrentWidget(e);
+                e->setCursorPosition(std::max(0, line - 1), 0);
+                e->ensureLineVisible(std::max(0, line - 1));
+                editorDock_->raise();
+                e->setFocus();
+            });
 }
 
 void MainWindow::createActions() {
@@ -348,6 +370,16 @@ void MainWindow::createMenus() {
     debug->addAction(runToCursorAction_);
     debug->addSeparator();
     debug->addAction(toggleBreakpointAction_);
+    debug->addAction(tr("Add &Watchpoint…"), this, [this] {
+        breakpointsDock_->show();
+        breakpointsDock_->raise();
+        breakpointsDock_->addWatchpoint();
+    });
+    debug->addAction(tr("Add &Flight Watchpoint…"), this, [this] {
+        breakpointsDock_->show();
+        breakpointsDock_->raise();
+        breakpointsDock_->addFlightWatchpoint();
+    });
     debug->addSeparator();
     debug->addAction(manualFlightAction_);
 
@@ -451,7 +483,8 @@ QString MainWindow::statusText() const {
 void MainWindow::onSnapshot(const SimSnapshot& s) {
     // Where the program stopped is what the user wants to see next.
     if (s.stopReason == StopReason::Breakpoint || s.stopReason == StopReason::Step ||
-        s.stopReason == StopReason::Cursor || s.stopReason == StopReason::Watchpoint)
+        s.stopReason == StopReason::Cursor || s.stopReason == StopReason::Watchpoint ||
+        s.stopReason == StopReason::FlightWatchpoint)
         if (session_->editor()) editorDock_->raise();
     timeLabel_->setText(formatTime(s.t_s));
     warpLabel_->setText(s.warp < 1 ? QStringLiteral("warp ×1/%1").arg(1 / s.warp)

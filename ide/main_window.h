@@ -21,6 +21,7 @@ class QDockWidget;
 
 namespace ofs::ide {
 
+class BreakpointsDock;
 class CodeEditor;
 class CommandsDock;
 class DebugSession;
@@ -65,6 +66,7 @@ public:
     PlotsDock* plotsDock() const { return plotsDock_; }
     CommandsDock* commandsDock() const { return commandsDock_; }
     ProgramsDock* programsDock() const { return programsDock_; }
+    BreakpointsDock* breakpointsDock() const { return breakpointsDock_; }
     ProgramsModel* programs() const { return programsModel_; }
     QMenu* viewMenu() const { return viewMenu_; }
 
@@ -106,6 +108,7 @@ private:
     void onSnapshot(const SimSnapshot& snapshot);
     void openWithDialog();
     void toggleBreakpointAtCursor();
+    void connectBreakpointsDock();
     void setManualFlight(bool on);
 
     Options options_;
@@ -123,6 +126,7 @@ private:
     PlotsDock* plotsDock_ = nullptr;
     CommandsDock* commandsDock_ = nullptr;
     ProgramsDock* programsDock_ = nullptr;
+    BreakpointsDock* breakpointsDock_ = nullptr;
     ProgramsModel* programsModel_ = nullptr;
 
     QMenu* viewMenu_ = nullptr;

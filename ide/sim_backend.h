@@ -3,6 +3,7 @@
 // the clock). Both advance in 4 ms ticks and can stop inside a tick's VM slice.
 #pragma once
 
+#include "engine/watchpoints.h"
 #include "ide/sim_snapshot.h"
 #include "vm/assembler.h"
 #include "vm/machine.h"
@@ -42,6 +43,9 @@ public:
     // Why the VM last stopped inside a tick: after MidTick, a breakpoint, a watchpoint (with the
     // address written) or a single step's budget.
     virtual vm::RunResult lastStop() const = 0;
+    // What the latest completed tick did (events recorded, the command carried out), for
+    // flight watchpoints.
+    virtual TickFacts lastTickFacts() const = 0;
 
     virtual vm::Machine& machine() = 0;
     virtual double time_s() const = 0;

@@ -59,6 +59,12 @@ void SimController::setBreakpointConditions(const QHash<quint32, BreakpointCondi
 void SimController::setWatchpoints(const QList<vm::WatchRange>& ranges) {
     post([w = worker_, ranges] { w->setWatchpoints(ranges); });
 }
+void SimController::setMemoryWatchpoints(const QList<MemoryWatchpoint>& watches) {
+    post([w = worker_, watches] { w->setMemoryWatchpoints(watches); });
+}
+void SimController::setFlightWatchpoints(const QList<FlightWatchpoint>& watches) {
+    post([w = worker_, watches] { w->setFlightWatchpoints(watches); });
+}
 void SimController::manualCommand(std::uint32_t code, double value) {
     post([w = worker_, code, value] { w->manualCommand(code, value); });
 }

@@ -27,6 +27,8 @@ public:
     void setBreakpoints(const QList<quint32>& addresses);
     void setBreakpointConditions(const QHash<quint32, BreakpointCondition>& conditions);
     void setWatchpoints(const QList<vm::WatchRange>& ranges);
+    void setMemoryWatchpoints(const QList<MemoryWatchpoint>& watches);
+    void setFlightWatchpoints(const QList<FlightWatchpoint>& watches);
     void manualCommand(std::uint32_t code, double value);
     void runUntil(double t_s);
     void runTo(std::uint32_t address);

@@ -40,10 +40,11 @@ enum class RunState {
 
 enum class StopReason {
     None,
-    Paused,     // the user asked
-    Breakpoint, // the VM is about to execute a breakpoint's instruction
-    Watchpoint,
-    Step, // a single step ended
+    Paused,           // the user asked
+    Breakpoint,       // the VM is about to execute a breakpoint's instruction
+    Watchpoint,       // a store into a watched range (with its value reached, if one was given)
+    FlightWatchpoint, // after a tick: a flight watchpoint's condition, event or command
+    Step,             // a single step ended
     TimeReached,
     Cursor, // run to cursor arrived
     FlightOver,
@@ -57,7 +58,9 @@ struct SimSnapshot {
     RunState runState = RunState::NoProgram;
     StopReason stopReason = StopReason::None;
     std::uint32_t watchAddress = 0; // StopReason::Watchpoint: the first byte the program wrote
-    bool hasRocket = false;         // false: the VM alone, telemetry reads zero
+    int watchId = -1;       // (Flight)Watchpoint: the id of the one that fired, -1 if it had none
+    QString stopDetail;     // FlightWatchpoint: what happened ("altitude < 50 became true")
+    bool hasRocket = false; // false: the VM alone, telemetry reads zero
     QString backendName;
 
     vm::Registers registers;

@@ -57,7 +57,8 @@ void SimWorker::load(std::shared_ptr<const vm::Program> program,
     backend_->load(program_);
     breakpoints_.clear();
     setBreakpoints(breakpoints);
-    setWatchpoints(watchpoints_);
+    setMemoryWatchpoints(memoryWatches_);
+    primeFlightWatches();
     state_ = RunState::Stopped;
     until_s_.reset();
     ticksOwed_ = 0;
@@ -117,7 +118,7 @@ void SimWorker::stepInstruction() {
     offerManualCommands();
     const TickResult result = backend_->stepInstruction();
     state_ = result == TickResult::Finished ? RunState::Finished : RunState::Paused;
-    publish(StopReason::Step);
+    publish(flightWatchFired() ? StopReason::FlightWatchpoint : StopReason::Step);
 }
 
 void SimWorker::stepTick() {
@@ -125,9 +126,11 @@ void SimWorker::stepTick() {
     frameTimer_.stop();
     // Stepping a tick from a breakpoint runs its instruction; another breakpoint still stops.
     offerManualCommands();
-    const TickResult result = backend_->tick();
+    StopReason stop = StopReason::Step;
+    const TickResult result = tickThrough(stop);
     state_ = result == TickResult::Finished ? RunState::Finished : RunState::Paused;
-    publish(result == TickResult::MidTick ? midTickReason() : StopReason::Step);
+    if (result != TickResult::MidTick && flightWatchFired()) stop = StopReason::FlightWatchpoint;
+    publish(stop);
 }
 
 bool SimWorker::breakpointStops(std::uint32_t pc) const {
@@ -136,13 +139,59 @@ bool SimWorker::breakpointStops(std::uint32_t pc) const {
     return it == conditions_.constEnd() || it->holds(backend_->machine());
 }
 
+StopReason SimWorker::breakpointReason(std::uint32_t pc) const {
+    return cursorTarget_ == pc ? StopReason::Cursor : StopReason::Breakpoint;
+}
+
 void SimWorker::setWatchpoints(const QList<vm::WatchRange>& ranges) {
-    watchpoints_ = ranges;
+    QList<MemoryWatchpoint> watches;
+    for (const vm::WatchRange& r : ranges)
+        watches.append({-1, MemoryWatch{r.begin, r.end - r.begin, std::nullopt}});
+    setMemoryWatchpoints(watches);
+}
+
+void SimWorker::setMemoryWatchpoints(const QList<MemoryWatchpoint>& watches) {
+    memoryWatches_ = watches;
     if (!backend_) return;
     vm::Machine& m = backend_->machine();
     m.clearWatchpoints();
-    for (const vm::WatchRange& r : ranges)
-        m.addWatchpoint(r);
+    for (const MemoryWatchpoint& w : watches)
+        m.addWatchpoint(w.watch.range());
+}
+
+bool SimWorker::memoryWatchStops(const vm::RunResult& stop) {
+    for (const MemoryWatchpoint& w : memoryWatches_)
+        if (w.watch.stops(backend_->machine(), stop.watchAddress, stop.watchSize)) {
+            firedWatch_ = w.id;
+            return true;
+        }
+    return false;
+}
+
+void SimWorker::setFlightWatchpoints(const QList<FlightWatchpoint>& watches) {
+    flightWatches_ = watches;
+    primeFlightWatches();
+}
+
+void SimWorker::primeFlightWatches() {
+    if (!backend_) return;
+    std::vector<FlightWatch> watches;
+    for (const FlightWatchpoint& w : flightWatches_)
+        watches.push_back(w.watch);
+    flightWatcher_.setWatches(std::move(watches), backend_->machine());
+    watchedTick_ = backend_->tickCount();
+}
+
+bool SimWorker::flightWatchFired() {
+    if (!backend_ || backend_->tickCount() == watchedTick_) return false;
+    watchedTick_ = backend_->tickCount();
+    if (flightWatcher_.empty()) return false;
+    const auto fired = flightWatcher_.check(backend_->machine(), backend_->lastTickFacts());
+    if (!fired) return false;
+    const FlightWatchpoint& w = flightWatches_.at(static_cast<qsizetype>(*fired));
+    firedWatch_ = w.id;
+    stopDetail_ = QString::fromStdString(w.watch.describe());
+    return true;
 }
 
 void SimWorker::manualCommand(std::uint32_t code, double value) {
@@ -162,17 +211,49 @@ void SimWorker::setBreakpointConditions(const QHash<quint32, BreakpointCondition
     conditions_ = conditions;
 }
 
+TickResult SimWorker::tickThrough(StopReason& stop) {
+    // A stop that does not stand resumes inside the same tick (the backend runs on over the
+    // breakpoint or store it just stopped at).
+    TickResult result = backend_->tick();
+    while (result == TickResult::MidTick) {
+        if (const auto reason = standingStop()) {
+            stop = *reason;
+            return result;
+        }
+        result = backend_->tick();
+    }
+    return result;
+}
+
+std::optional<StopReason> SimWorker::standingStop() {
+    const vm::RunResult stop = backend_->lastStop();
+    const std::uint32_t pc = backend_->machine().registers().pc;
+    switch (stop.reason) {
+    case vm::StopReason::Breakpoint:
+        if (breakpointStops(pc)) return breakpointReason(pc);
+        return std::nullopt;
+    case vm::StopReason::Watchpoint:
+        if (memoryWatchStops(stop)) return StopReason::Watchpoint;
+        // Resuming would step over a breakpoint on the instruction after the store.
+        if (backend_->machine().hasBreakpoint(pc) && breakpointStops(pc))
+            return breakpointReason(pc);
+        return std::nullopt;
+    default:
+        return StopReason::Step;
+    }
+}
+
 bool SimWorker::advanceOneTick() {
     offerManualCommands();
-    TickResult result = backend_->tick();
-    // A conditional breakpoint whose condition is false resumes inside the same tick (the
-    // backend runs on over the breakpoint it just stopped at).
-    while (result == TickResult::MidTick &&
-           backend_->lastStop().reason == vm::StopReason::Breakpoint &&
-           !breakpointStops(backend_->machine().registers().pc))
-        result = backend_->tick();
+    StopReason stop = StopReason::Step;
+    const TickResult result = tickThrough(stop);
     if (result == TickResult::MidTick) {
-        stopRunning(RunState::Paused, midTickReason());
+        stopRunning(RunState::Paused, stop);
+        return false;
+    }
+    if (flightWatchFired()) {
+        stopRunning(result == TickResult::Finished ? RunState::Finished : RunState::Paused,
+                    StopReason::FlightWatchpoint);
         return false;
     }
     if (result == TickResult::Finished) {
@@ -225,20 +306,6 @@ void SimWorker::stopRunning(RunState state, StopReason reason) {
     publish(reason);
 }
 
-StopReason SimWorker::midTickReason() const {
-    // What stopped the VM, not what the PC's line has: a watched store can end just before a
-    // breakpoint's instruction.
-    switch (backend_->lastStop().reason) {
-    case vm::StopReason::Watchpoint:
-        return StopReason::Watchpoint;
-    case vm::StopReason::Breakpoint:
-        return cursorTarget_ == backend_->machine().registers().pc ? StopReason::Cursor
-                                                                   : StopReason::Breakpoint;
-    default:
-        return StopReason::Step;
-    }
-}
-
 void SimWorker::clearCursorTarget() {
     if (!cursorTarget_ || !backend_) return;
     if (!breakpoints_.contains(*cursorTarget_))
@@ -277,6 +344,9 @@ void SimWorker::publish(StopReason reason) {
         s.deltaVLeft_kmps = backend_->deltaVLeft_kmps();
         s.maxThrust_MN = backend_->maxThrust_MN();
         if (reason == StopReason::Watchpoint) s.watchAddress = backend_->lastStop().watchAddress;
+        if (reason == StopReason::Watchpoint || reason == StopReason::FlightWatchpoint)
+            s.watchId = firedWatch_;
+        if (reason == StopReason::FlightWatchpoint) s.stopDetail = stopDetail_;
         backend_->takeOutput(s.newSamples, s.newCommands, s.newEvents);
     }
     emit snapshotReady(s);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "ide/breakpoint_condition.h"
+#include "ide/debug_points.h"
 #include "ide/manual_flight.h"
 #include "ide/sim_backend.h"
 #include "ide/sim_snapshot.h"
@@ -43,6 +44,10 @@ public:
     void setBreakpointConditions(const QHash<quint32, BreakpointCondition>& conditions);
     // Stop after a store that touches one of these byte ranges.
     void setWatchpoints(const QList<vm::WatchRange>& ranges);
+    // The same, each with an optional value: then only once the value is reached.
+    void setMemoryWatchpoints(const QList<MemoryWatchpoint>& watches);
+    // Checked after every tick; conditions fire when they turn true.
+    void setFlightWatchpoints(const QList<FlightWatchpoint>& watches);
     // Manual flight: onto the backend's command bus at the next tick boundary (one delivered a
     // tick, logged like the program's); kept here, in order, while the bus is full.
     void manualCommand(std::uint32_t code, double value);
@@ -61,14 +66,23 @@ private:
     void frame();
     // One tick, or the rest of one; false when the run must stop (the reason is in stop_).
     bool advanceOneTick();
+    // One tick through the backend, running on over stops that do not stand (a condition
+    // that is false, a value not reached); `stop` says why a MidTick stands.
+    TickResult tickThrough(StopReason& stop);
     void stopRunning(RunState state, StopReason reason);
     void publish(StopReason reason);
     void offerManualCommands();
     void clearCursorTarget();
-    // Why a tick stopped inside its slice, from the backend's last VM stop.
-    StopReason midTickReason() const;
+    // Why the VM's stop inside the tick stands, or nullopt when the run goes on over it.
+    std::optional<StopReason> standingStop();
     // At a breakpoint: does it stop here (its condition holds, or it has none)?
     bool breakpointStops(std::uint32_t pc) const;
+    StopReason breakpointReason(std::uint32_t pc) const; // Breakpoint or Cursor
+    // After a watched store: does one of the memory watchpoints stop (and which)?
+    bool memoryWatchStops(const vm::RunResult& stop);
+    // After a completed tick: the flight watchpoint that fired, if any.
+    bool flightWatchFired();
+    void primeFlightWatches();
 
     BackendFactory factory_;
     std::unique_ptr<SimBackend> backend_;
@@ -83,7 +97,12 @@ private:
     std::optional<double> until_s_;
     std::optional<std::uint32_t> cursorTarget_; // a one-shot breakpoint for runTo()
     QHash<quint32, BreakpointCondition> conditions_;
-    QList<vm::WatchRange> watchpoints_;
+    QList<MemoryWatchpoint> memoryWatches_;
+    QList<FlightWatchpoint> flightWatches_;
+    FlightWatcher flightWatcher_;
+    std::uint64_t watchedTick_ = 0; // the tick flight watchpoints were last checked after
+    int firedWatch_ = -1;
+    QString stopDetail_;
     std::deque<ManualCommand> manualQueue_;
     std::uint64_t serial_ = 0;
 };

@@ -53,6 +53,7 @@ public:
         sliceLeft_ = 0;
         sliceOpen_ = false;
         lastStop_ = {};
+        facts_ = {};
         resumeFrom_.reset();
         commands_.clear();
         events_.clear();
@@ -66,6 +67,7 @@ public:
         return bus_.offer(code, value);
     }
     vm::RunResult lastStop() const override { return lastStop_; }
+    TickFacts lastTickFacts() const override { return facts_; }
 
     vm::Machine& machine() override { return machine_; }
     double time_s() const override { return static_cast<double>(tick_) / kTicksPerSecond; }
@@ -99,9 +101,11 @@ private:
         sliceOpen_ = false;
         sliceLeft_ = 0;
         const double now = time_s();
+        facts_ = {};
         if (!bus_.queue.empty()) {
             const auto c = bus_.queue.front();
             bus_.queue.pop_front();
+            facts_.command = c.code;
             commands_.push_back({now, QStringLiteral("%1s: %2: %3 (no rocket: the VM runs alone)")
                                           .arg(now, 0, 'f', 3)
                                           .arg(commandName(c.code))
@@ -110,6 +114,8 @@ private:
         ++tick_;
         if (machine_.state() != lastState_) {
             lastState_ = machine_.state();
+            facts_.events |= TickFacts::bit(
+                lastState_ == vm::MachineState::Halted ? EventKind::VmHalt : EventKind::VmFault);
             if (lastState_ == vm::MachineState::Halted)
                 events_.push_back({now, QStringLiteral("program halted after %1 instructions")
                                             .arg(machine_.instructionCount())});
@@ -159,6 +165,7 @@ private:
     bool sliceOpen_ = false;
     vm::MachineState lastState_ = vm::MachineState::Ready;
     vm::RunResult lastStop_;
+    TickFacts facts_;
     std::optional<std::uint32_t> resumeFrom_;
     std::vector<LogLine> commands_;
     std::vector<LogLine> events_;

@@ -100,6 +100,34 @@ private slots:
         QVERIFY(!validateMemoryWatch({65535, 4, std::nullopt}).empty());
     }
 
+    void memoryWatchTextReadsAddressSizeAndValue() {
+        const auto plain = parseMemoryWatch("0x100");
+        QVERIFY(plain);
+        QCOMPARE(plain->address, 0x100u);
+        QCOMPARE(plain->size, 4u); // a word unless told
+        QVERIFY(!plain->value);
+        const auto byte = parseMemoryWatch(" 256 , 1 == 42 ");
+        QVERIFY(byte);
+        QCOMPARE(byte->size, 1u);
+        QCOMPARE(*byte->value, 42.0);
+        QCOMPARE(*parseMemoryWatch("0x200, 8 == 2.5")->value, 2.5);
+        QCOMPARE(*parseMemoryWatch("0x200 = -2")->value, -2.0);
+        QCOMPARE(describeMemoryWatchValue(*parseMemoryWatch("0x200, 8 == 0.1")),
+                 std::string("== 0.1 (double)"));
+        QCOMPARE(describeMemoryWatchValue(*plain), std::string("any write"));
+    }
+
+    void badMemoryWatchTextSaysWhatIsWrong() {
+        ConditionError e;
+        QVERIFY(!parseMemoryWatch("counter", &e));
+        QCOMPARE(e.column, 1);
+        QVERIFY(!parseMemoryWatch("0x100, 3 == 1", &e));
+        QVERIFY(e.message.find("1 (byte), 4 (int32) or 8 (double)") != std::string::npos);
+        QVERIFY(!parseMemoryWatch("0x100 == lots", &e));
+        QCOMPARE(e.column, 10);
+        QVERIFY(!parseMemoryWatch("70000", &e));
+    }
+
     void flightWatchTextNamesItsKind() {
         QCOMPARE(watch("altitude < 50").kind, FlightWatch::Kind::Condition);
         const FlightWatch apogee = watch("event apogee");

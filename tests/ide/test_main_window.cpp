@@ -44,7 +44,7 @@ private slots:
             if (d == w.problemsDock()) continue;    // its own entry, see below
             QVERIFY2(actions.contains(d->toggleViewAction()), qPrintable(d->windowTitle()));
         }
-        QCOMPARE(w.docks().size(), 8);
+        QCOMPARE(w.docks().size(), 9);
     }
 
     void firstStartLaysTheDocksOutForTheSizeTheWindowGetsAfterShowing() {
