@@ -1,10 +1,17 @@
 // How fast the IDE answers while the simulation runs flat out: the time from Pause on the UI
 // thread to the paused snapshot arriving back, with a program stuck in a tight loop at ×1000
 // warp (SPEC §8 / the IDE issue: input handled within 50 ms). Real flight backend.
+//
+// What breakpoints and watchpoints cost the simulation thread's loop (issue 6: conditions
+// evaluated without slowing unconditional running more than 10 %): ticks flown unpaced by a
+// SimWorker with nothing to check, with three flight watchpoints, and with a conditional
+// breakpoint that never holds on the hot loop.
+#include "ide/breakpoint_condition.h"
 #include "ide/flight_history.h"
 #include "ide/plots_dock.h"
 #include "ide/sim_backend.h"
 #include "ide/sim_controller.h"
+#include "ide/sim_worker.h"
 #include "vm/assembler.h"
 
 #include <QApplication>
@@ -76,6 +83,73 @@ void BM_PlotRefresh36kPoints(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_PlotRefresh36kPoints)->Unit(benchmark::kMillisecond);
+
+// A VM that computes every one of its 400 instructions a tick, looping over five of them.
+constexpr const char* kHotLoop = R"(
+        set r0, TM_ALTITUDE
+        fset f2, 1.000001
+loop:   fld f0, r0          ; address 16
+        fmul f0, f2
+        fadd f3, f0
+        fsub f3, f2
+        jmp loop
+)";
+constexpr std::uint32_t kHotLoopAddress = 16;
+constexpr double kFlown_s = 20.0; // 5,000 ticks
+
+enum class Checks { None, ThreeFlightWatchpoints, ConditionalBreakpointOnHotLoop };
+
+void workerTicks(benchmark::State& state, Checks checks) {
+    SimWorker worker([] { return makeFlightBackend(QStringLiteral("leo-400")); });
+    SimSnapshot latest;
+    QObject::connect(&worker, &SimWorker::snapshotReady,
+                     [&latest](const SimSnapshot& s) { latest = s; });
+    const auto program = std::make_shared<ofs::vm::Program>(ofs::vm::assemble(kHotLoop));
+    QList<quint32> breakpoints;
+    if (checks == Checks::ConditionalBreakpointOnHotLoop) {
+        breakpoints = {kHotLoopAddress};
+        worker.setBreakpointConditions(
+            {{kHotLoopAddress, *parseBreakpointCondition(QStringLiteral("f0 < -1 && r0 == 0"))}});
+    }
+    if (checks == Checks::ThreeFlightWatchpoints) {
+        QList<FlightWatchpoint> watches;
+        int id = 0;
+        for (const char* text : {"altitude < 100 && vspeed < 0", "event impact", "cmd 99"})
+            watches.append({++id, *ofs::parseFlightWatch(text)});
+        worker.setFlightWatchpoints(watches);
+    }
+    worker.load(program, breakpoints);
+    std::uint64_t ticks = 0, instructions = 0;
+    for (auto _ : state) {
+        worker.stop(); // back to t = 0
+        worker.runUntil(kFlown_s);
+        while (latest.runState != RunState::Paused || latest.stopReason == StopReason::None)
+            QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
+        if (latest.stopReason != StopReason::TimeReached)
+            state.SkipWithError("something other than the time stopped the run");
+        ticks += latest.ticks;
+        instructions += latest.instructions;
+    }
+    state.counters["ticks/s"] =
+        benchmark::Counter(static_cast<double>(ticks), benchmark::Counter::kIsRate);
+    state.counters["instructions/tick"] =
+        static_cast<double>(instructions) / static_cast<double>(ticks);
+}
+
+void BM_WorkerTicks_NoChecks(benchmark::State& state) {
+    workerTicks(state, Checks::None);
+}
+void BM_WorkerTicks_ThreeFlightWatchpoints(benchmark::State& state) {
+    workerTicks(state, Checks::ThreeFlightWatchpoints);
+}
+void BM_WorkerTicks_ConditionalBreakpointOnHotLoop(benchmark::State& state) {
+    workerTicks(state, Checks::ConditionalBreakpointOnHotLoop);
+}
+BENCHMARK(BM_WorkerTicks_NoChecks)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WorkerTicks_ThreeFlightWatchpoints)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_WorkerTicks_ConditionalBreakpointOnHotLoop)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 } // namespace
 

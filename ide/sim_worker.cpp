@@ -55,8 +55,8 @@ void SimWorker::load(std::shared_ptr<const vm::Program> program,
     manualQueue_.clear();
     backend_ = factory_();
     backend_->load(program_);
-    breakpoints_.clear();
-    setBreakpoints(breakpoints);
+    // A copy: stop() and setBackendFactory() pass breakpoints_ itself.
+    setBreakpoints(QList<quint32>(breakpoints));
     setMemoryWatchpoints(memoryWatches_);
     primeFlightWatches();
     state_ = RunState::Stopped;

@@ -139,6 +139,19 @@ private slots:
         QCOMPARE(latest().registers.pc, 12u);
     }
 
+    void breakpointsStillStopAfterStopReset() {
+        openProgram(kCountingLoop);
+        editor_->setBreakpoint(3, true);
+        window_->runAction()->trigger();
+        QTRY_COMPARE(latest().stopReason, StopReason::Breakpoint);
+        window_->stopAction()->trigger();
+        QTRY_COMPARE(latest().runState, RunState::Stopped);
+        window_->runAction()->trigger();
+        QTRY_COMPARE(latest().stopReason, StopReason::Breakpoint);
+        QCOMPARE(latest().registers.pc, 12u);
+        QCOMPARE(latest().registers.r[0], 0u);
+    }
+
     void aDisabledBreakpointKeepsItsCondition() {
         openProgram(kCountingLoop);
         editor_->setBreakpointCondition(3, QStringLiteral("r0 == 9"));
