@@ -1,5 +1,7 @@
 // `ofs [FILE.asm]` opens the IDE; `ofs --screenshot FILE.png [--run-for SECONDS] [PROGRAM.asm]`
 // renders the window after that much simulated time and exits (SPEC §10).
+#include "ide/breakpoint_condition.h"
+#include "ide/breakpoints_model.h"
 #include "ide/code_editor.h"
 #include "ide/debug_session.h"
 #include "ide/editor_tabs.h"
@@ -73,8 +75,23 @@ struct Cli {
                               QStringLiteral("Run the flight computer alone, without the rocket.")};
     QCommandLineOption raise{
         QStringLiteral("raise"),
-        QStringLiteral("With --screenshot: bring these docks to the front (e.g. memory,commands)."),
+        QStringLiteral("With --screenshot: bring these docks to the front (e.g. memory,commands,"
+                       "breakpoints)."),
         QStringLiteral("DOCKS")};
+    QCommandLineOption breakAt{
+        QStringLiteral("break"),
+        QStringLiteral("A breakpoint in the first file, at LINE, optionally conditional "
+                       "(e.g. \"42:altitude > 100 && f3 == 0\"). Repeatable."),
+        QStringLiteral("LINE[:CONDITION]")};
+    QCommandLineOption watch{
+        QStringLiteral("watch"),
+        QStringLiteral("A memory watchpoint, e.g. \"0x100, 4 == 42\". Repeatable."),
+        QStringLiteral("ADDRESS[, SIZE][ == VALUE]")};
+    QCommandLineOption flightWatch{
+        QStringLiteral("flight-watch"),
+        QStringLiteral("A flight watchpoint: a condition (altitude < 50), event NAME or cmd CODE. "
+                       "Repeatable."),
+        QStringLiteral("WATCH")};
     QCommandLineOption plots{
         QStringLiteral("plots"),
         QStringLiteral(
@@ -89,9 +106,44 @@ struct Cli {
         parser.addPositionalArgument(QStringLiteral("file"),
                                      QStringLiteral("Assembly program(s) to open."),
                                      QStringLiteral("[FILE.asm...]"));
-        parser.addOptions({shot, runFor, theme, size, vmOnly, raise, plots});
+        parser.addOptions(
+            {shot, runFor, theme, size, vmOnly, raise, plots, breakAt, watch, flightWatch});
     }
 };
+
+// --break, --watch and --flight-watch; false (after saying why) when one is not understood.
+bool addDebugPoints(MainWindow& window, CodeEditor* editor, const Cli& cli) {
+    for (const QString& spec : cli.parser.values(cli.breakAt)) {
+        bool ok = false;
+        const int line = spec.section(QLatin1Char(':'), 0, 0).toInt(&ok);
+        const QString condition = spec.section(QLatin1Char(':'), 1);
+        if (!editor || !ok) {
+            std::fprintf(stderr, "ofs: --break needs a file and LINE[:CONDITION]: %s\n",
+                         qPrintable(spec));
+            return false;
+        }
+        QString why;
+        if (!condition.trimmed().isEmpty() && !parseBreakpointCondition(condition, &why)) {
+            std::fprintf(stderr, "ofs: --break %s: %s\n", qPrintable(spec), qPrintable(why));
+            return false;
+        }
+        editor->setBreakpointCondition(line, condition);
+    }
+    BreakpointsModel* model = window.session()->breakpoints();
+    QString error;
+    for (const QString& spec : cli.parser.values(cli.watch))
+        if (!model->addMemoryWatch(spec, &error)) {
+            std::fprintf(stderr, "ofs: --watch %s: %s\n", qPrintable(spec), qPrintable(error));
+            return false;
+        }
+    for (const QString& spec : cli.parser.values(cli.flightWatch))
+        if (!model->addFlightWatch(spec, &error)) {
+            std::fprintf(stderr, "ofs: --flight-watch %s: %s\n", qPrintable(spec),
+                         qPrintable(error));
+            return false;
+        }
+    return true;
+}
 
 void nameApplication() {
     QCoreApplication::setOrganizationName(QStringLiteral("OFS"));
@@ -141,6 +193,7 @@ int main(int argc, char** argv) {
         if (!first) first = e;
     }
     if (!first && screenshotMode) window.editors()->newFile();
+    if (!addDebugPoints(window, first, cli)) return 3;
 
     if (screenshotMode) {
         const QStringList wh = parser.value(cli.size).split(QLatin1Char('x'));

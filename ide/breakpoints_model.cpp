@@ -5,6 +5,7 @@
 #include "ide/debug_session.h"
 
 #include <QColor>
+#include <QFont>
 #include <QGuiApplication>
 #include <QLocale>
 #include <QPalette>
@@ -230,32 +231,48 @@ QList<FlightWatchpoint> BreakpointsModel::activeFlightWatches() const {
 }
 
 void BreakpointsModel::noteStop(const SimSnapshot& s, const CodeEditor* editor) {
-    int row = -1;
+    if (s.stopReason == StopReason::None) return;
+    firedLine_ = {nullptr, 0};
+    firedWatch_ = -1;
     if (s.stopReason == StopReason::Breakpoint) {
-        for (std::size_t i = 0; i < lines_.size(); ++i)
-            if (lines_[i].editor == editor && lines_[i].enabled &&
-                lines_[i].address == s.registers.pc) {
-                ++lineHits_[{editor, lines_[i].line}];
-                row = static_cast<int>(i);
+        for (const LineRow& r : lines_)
+            if (r.editor == editor && r.enabled && r.address == s.registers.pc) {
+                ++lineHits_[{editor, r.line}];
+                firedLine_ = {editor, r.line};
             }
     } else if (s.stopReason == StopReason::Watchpoint) {
-        for (std::size_t i = 0; i < memory_.size(); ++i)
-            if (memory_[i].id == s.watchId) {
-                ++memory_[i].hits;
-                row = static_cast<int>(lines_.size() + i);
-            }
+        for (MemoryRow& r : memory_)
+            if (r.id == s.watchId) ++r.hits;
+        firedWatch_ = s.watchId;
     } else if (s.stopReason == StopReason::FlightWatchpoint) {
-        for (std::size_t i = 0; i < flight_.size(); ++i)
-            if (flight_[i].id == s.watchId) {
-                ++flight_[i].hits;
-                row = static_cast<int>(lines_.size() + memory_.size() + i);
-            }
+        for (FlightRow& r : flight_)
+            if (r.id == s.watchId) ++r.hits;
+        firedWatch_ = s.watchId;
     }
-    if (row >= 0) emit dataChanged(index(0, HitsColumn), index(rowCount() - 1, HitsColumn));
+    if (rowCount() > 0) emit dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
+}
+
+bool BreakpointsModel::firedAt(int row) const {
+    switch (kindAt(row)) {
+    case Kind::Line: {
+        const LineRow& r = lines_[static_cast<std::size_t>(row)];
+        return firedLine_.first && firedLine_.first == r.editor.data() &&
+               firedLine_.second == r.line;
+    }
+    case Kind::Memory:
+        return firedWatch_ >= 0 &&
+               memory_[static_cast<std::size_t>(memoryRow(row))].id == firedWatch_;
+    case Kind::Flight:
+        return firedWatch_ >= 0 &&
+               flight_[static_cast<std::size_t>(flightRow(row))].id == firedWatch_;
+    }
+    return false;
 }
 
 void BreakpointsModel::resetHits() {
     lineHits_.clear();
+    firedLine_ = {nullptr, 0};
+    firedWatch_ = -1;
     for (MemoryRow& r : memory_)
         r.hits = 0;
     for (FlightRow& r : flight_)
@@ -299,6 +316,11 @@ QVariant BreakpointsModel::data(const QModelIndex& index, int role) const {
         return isEnabled(row) ? Qt::Checked : Qt::Unchecked;
     if (role == Qt::ForegroundRole && !isEnabled(row))
         return QGuiApplication::palette().color(QPalette::Disabled, QPalette::Text);
+    if (role == Qt::FontRole && firedAt(row)) {
+        QFont bold;
+        bold.setBold(true);
+        return bold;
+    }
     return {};
 }
 
@@ -355,7 +377,7 @@ QVariant BreakpointsModel::flightData(const FlightRow& r, int column, int role) 
     case KindColumn:
         return tr("Flight");
     case LocationColumn:
-        return tr("each tick");
+        return QString();
     case AddressColumn:
         return QString();
     case ConditionColumn:

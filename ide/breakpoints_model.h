@@ -61,8 +61,8 @@ public:
     QList<MemoryWatchpoint> activeMemoryWatches() const;
     QList<FlightWatchpoint> activeFlightWatches() const;
 
-    // Counts the stop a snapshot reports against the breakpoint or watchpoint that made it;
-    // `editor` is the one whose program runs.
+    // Counts the stop a snapshot reports against the breakpoint or watchpoint that made it,
+    // which is then shown in bold; `editor` is the one whose program runs.
     void noteStop(const SimSnapshot& snapshot, const CodeEditor* editor);
     void resetHits();
 
@@ -105,6 +105,7 @@ private:
     QVariant memoryData(const MemoryRow& r, int column, int role) const;
     QVariant flightData(const FlightRow& r, int column, int role) const;
     int lineHits(const LineRow& r) const;
+    bool firedAt(int row) const; // made the latest stop: shown in bold
     void changed(int row);
 
     QList<QPointer<CodeEditor>> editors_;
@@ -112,6 +113,8 @@ private:
     std::vector<MemoryRow> memory_;
     std::vector<FlightRow> flight_;
     QHash<QPair<const CodeEditor*, int>, int> lineHits_;
+    QPair<const CodeEditor*, int> firedLine_{nullptr, 0};
+    int firedWatch_ = -1;
     int nextId_ = 1;
 };
 
