@@ -84,7 +84,8 @@ void BM_PlotRefresh36kPoints(benchmark::State& state) {
 }
 BENCHMARK(BM_PlotRefresh36kPoints)->Unit(benchmark::kMillisecond);
 
-// A VM that computes every one of its 400 instructions a tick, looping over five of them.
+// A VM that computes every one of its 400 instructions a tick, looping over five of them: a
+// breakpoint on the loop is reached 80 times a tick.
 constexpr const char* kHotLoop = R"(
         set r0, TM_ALTITUDE
         fset f2, 1.000001
@@ -95,21 +96,35 @@ loop:   fld f0, r0          ; address 16
         jmp loop
 )";
 constexpr std::uint32_t kHotLoopAddress = 16;
+// A program waiting on telemetry, the way flight programs do, doing its work once a tick: a
+// breakpoint on that work is reached once a tick.
+constexpr const char* kPolling = R"(
+        set r0, TM_TIMESTAMP
+        fld f1, r0
+wait:   fld f0, r0
+        fcmp f0, f1
+        jz wait             ; until the next tick's telemetry
+        fmov f1, f0         ; address 20
+        jmp wait
+)";
+constexpr std::uint32_t kPollingWorkAddress = 20;
 constexpr double kFlown_s = 20.0; // 5,000 ticks
 
-enum class Checks { None, ThreeFlightWatchpoints, ConditionalBreakpointOnHotLoop };
+enum class Checks { None, ThreeFlightWatchpoints, ConditionalBreakpoint };
 
-void workerTicks(benchmark::State& state, Checks checks) {
+void workerTicks(benchmark::State& state, const char* source, std::uint32_t breakAt,
+                 Checks checks) {
     SimWorker worker([] { return makeFlightBackend(QStringLiteral("leo-400")); });
     SimSnapshot latest;
     QObject::connect(&worker, &SimWorker::snapshotReady,
                      [&latest](const SimSnapshot& s) { latest = s; });
-    const auto program = std::make_shared<ofs::vm::Program>(ofs::vm::assemble(kHotLoop));
+    const auto program = std::make_shared<ofs::vm::Program>(ofs::vm::assemble(source));
     QList<quint32> breakpoints;
-    if (checks == Checks::ConditionalBreakpointOnHotLoop) {
-        breakpoints = {kHotLoopAddress};
+    if (checks == Checks::ConditionalBreakpoint) {
+        // Never true, so the run goes on: what is measured is asking.
+        breakpoints = {breakAt};
         worker.setBreakpointConditions(
-            {{kHotLoopAddress, *parseBreakpointCondition(QStringLiteral("f0 < -1 && r0 == 0"))}});
+            {{breakAt, *parseBreakpointCondition(QStringLiteral("f0 < -1 && r0 == 0"))}});
     }
     if (checks == Checks::ThreeFlightWatchpoints) {
         QList<FlightWatchpoint> watches;
@@ -136,20 +151,26 @@ void workerTicks(benchmark::State& state, Checks checks) {
         static_cast<double>(instructions) / static_cast<double>(ticks);
 }
 
-void BM_WorkerTicks_NoChecks(benchmark::State& state) {
-    workerTicks(state, Checks::None);
+void BM_WorkerTicks_HotLoop_NoChecks(benchmark::State& state) {
+    workerTicks(state, kHotLoop, kHotLoopAddress, Checks::None);
 }
-void BM_WorkerTicks_ThreeFlightWatchpoints(benchmark::State& state) {
-    workerTicks(state, Checks::ThreeFlightWatchpoints);
+void BM_WorkerTicks_HotLoop_ThreeFlightWatchpoints(benchmark::State& state) {
+    workerTicks(state, kHotLoop, kHotLoopAddress, Checks::ThreeFlightWatchpoints);
 }
-void BM_WorkerTicks_ConditionalBreakpointOnHotLoop(benchmark::State& state) {
-    workerTicks(state, Checks::ConditionalBreakpointOnHotLoop);
+void BM_WorkerTicks_HotLoop_ConditionalBreakpoint(benchmark::State& state) {
+    workerTicks(state, kHotLoop, kHotLoopAddress, Checks::ConditionalBreakpoint);
 }
-BENCHMARK(BM_WorkerTicks_NoChecks)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_WorkerTicks_ThreeFlightWatchpoints)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_WorkerTicks_ConditionalBreakpointOnHotLoop)
-    ->Unit(benchmark::kMillisecond)
-    ->UseRealTime();
+void BM_WorkerTicks_Polling_NoChecks(benchmark::State& state) {
+    workerTicks(state, kPolling, kPollingWorkAddress, Checks::None);
+}
+void BM_WorkerTicks_Polling_ConditionalBreakpoint(benchmark::State& state) {
+    workerTicks(state, kPolling, kPollingWorkAddress, Checks::ConditionalBreakpoint);
+}
+BENCHMARK(BM_WorkerTicks_HotLoop_NoChecks)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WorkerTicks_HotLoop_ThreeFlightWatchpoints)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WorkerTicks_HotLoop_ConditionalBreakpoint)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WorkerTicks_Polling_NoChecks)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WorkerTicks_Polling_ConditionalBreakpoint)->Unit(benchmark::kMillisecond);
 
 } // namespace
 

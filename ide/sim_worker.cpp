@@ -55,6 +55,7 @@ void SimWorker::load(std::shared_ptr<const vm::Program> program,
     manualQueue_.clear();
     backend_ = factory_();
     backend_->load(program_);
+    backend_->machine().setBreakpointFilter(this);
     // A copy: stop() and setBackendFactory() pass breakpoints_ itself.
     setBreakpoints(QList<quint32>(breakpoints));
     setMemoryWatchpoints(memoryWatches_);
@@ -139,6 +140,18 @@ bool SimWorker::breakpointStops(std::uint32_t pc) const {
     return it == conditions_.constEnd() || it->holds(backend_->machine());
 }
 
+bool SimWorker::stopsAt(const vm::Machine& machine) {
+    // Asked at every hit, so a hot loop's breakpoint keeps its condition at hand.
+    const std::uint32_t pc = machine.registers().pc;
+    if (cursorTarget_ == pc) return true;
+    if (pc != cachedPc_) {
+        const auto it = conditions_.constFind(pc);
+        cachedPc_ = pc;
+        cachedCondition_ = it == conditions_.constEnd() ? nullptr : &*it;
+    }
+    return !cachedCondition_ || cachedCondition_->holds(machine);
+}
+
 StopReason SimWorker::breakpointReason(std::uint32_t pc) const {
     return cursorTarget_ == pc ? StopReason::Cursor : StopReason::Breakpoint;
 }
@@ -209,6 +222,8 @@ void SimWorker::offerManualCommands() {
 
 void SimWorker::setBreakpointConditions(const QHash<quint32, BreakpointCondition>& conditions) {
     conditions_ = conditions;
+    cachedPc_ = vm::kMemorySize; // no address: look up afresh
+    cachedCondition_ = nullptr;
 }
 
 TickResult SimWorker::tickThrough(StopReason& stop) {

@@ -21,7 +21,9 @@
 
 namespace ofs::ide {
 
-class SimWorker : public QObject {
+// The worker is also the VM's breakpoint filter: a conditional breakpoint whose condition is
+// false lets the VM run on inside its slice, without stopping the tick.
+class SimWorker : public QObject, private vm::BreakpointFilter {
     Q_OBJECT
 public:
     using BackendFactory = std::function<std::unique_ptr<SimBackend>()>;
@@ -77,6 +79,7 @@ private:
     std::optional<StopReason> standingStop();
     // At a breakpoint: does it stop here (its condition holds, or it has none)?
     bool breakpointStops(std::uint32_t pc) const;
+    bool stopsAt(const vm::Machine& machine) override;   // vm::BreakpointFilter
     StopReason breakpointReason(std::uint32_t pc) const; // Breakpoint or Cursor
     // After a watched store: does one of the memory watchpoints stop (and which)?
     bool memoryWatchStops(const vm::RunResult& stop);
@@ -97,6 +100,8 @@ private:
     std::optional<double> until_s_;
     std::optional<std::uint32_t> cursorTarget_; // a one-shot breakpoint for runTo()
     QHash<quint32, BreakpointCondition> conditions_;
+    std::uint32_t cachedPc_ = vm::kMemorySize;             // stopsAt()'s last lookup …
+    const BreakpointCondition* cachedCondition_ = nullptr; // … and what it found
     QList<MemoryWatchpoint> memoryWatches_;
     QList<FlightWatchpoint> flightWatches_;
     FlightWatcher flightWatcher_;

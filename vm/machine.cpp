@@ -652,6 +652,14 @@ op_break:
     // The breakpoint where this run started is stepped over, so Continue makes progress.
     if (pc == startPc && static_cast<std::uint64_t>(remaining) + 1 == budget)
         goto* kTargets[ins->realOp];
+    if (breakpointFilter_) {
+        std::copy(r, r + 16, regs_.r.begin());
+        std::copy(f, f + 16, regs_.f.begin());
+        regs_.zf = zf;
+        regs_.cf = cf;
+        regs_.pc = pc;
+        if (!breakpointFilter_->stopsAt(*this)) goto* kTargets[ins->realOp];
+    }
     ++remaining;
     result.reason = StopReason::Breakpoint;
     goto stop;

@@ -63,6 +63,18 @@ public:
     virtual bool offer(std::uint32_t code, double value) = 0;
 };
 
+class Machine;
+
+// Asked by run() at a breakpoint it reaches (not the one a run starts on, which it steps
+// over), with registers() up to date: false lets the VM run on without stopping, as for a
+// conditional breakpoint whose condition does not hold. Deciding inside run() spares a stop
+// and a resume per hit.
+class BreakpointFilter {
+public:
+    virtual ~BreakpointFilter() = default;
+    virtual bool stopsAt(const Machine& machine) = 0;
+};
+
 struct Registers {
     std::array<std::uint32_t, 16> r{};
     std::array<double, 16> f{};
@@ -104,6 +116,8 @@ public:
     RunResult step() { return run(1); }
 
     void setCommandSink(CommandSink* sink) { sink_ = sink; }
+    // Like the sink, it belongs to this machine's owner: a copy starts without one.
+    void setBreakpointFilter(BreakpointFilter* filter) { breakpointFilter_ = filter; }
 
     // Breakpoints by address; watchpoints on written byte ranges.
     void setBreakpoint(std::uint32_t address, bool enabled = true);
@@ -149,6 +163,7 @@ private:
     std::vector<std::uint64_t> breakpoints_; // bitmap, kMemorySize bits
     std::vector<WatchRange> watchpoints_;
     CommandSink* sink_ = nullptr;
+    BreakpointFilter* breakpointFilter_ = nullptr;
     bool telemetryDecoded_ = false; // code was decoded inside the telemetry block
 };
 

@@ -391,6 +391,39 @@ private slots:
         m.setBreakpoint(jcAddress, false);
         QCOMPARE(m.run(1000).reason, StopReason::Halted);
     }
+    void aBreakpointFilterDecidesInsideTheRunWithRegistersUpToDate() {
+        // A loop counting r1 up to 10 with a breakpoint on its add; the filter stops only at 7.
+        Program p =
+            assembleOrFail("set r2, 1\nset r3, 10\nloop: add r1, r2\ncmp r1, r3\njc loop\nhalt");
+        struct AtSeven final : BreakpointFilter {
+            int asked = 0;
+            bool stopsAt(const Machine& m) override {
+                ++asked;
+                return m.registers().r[1] == 7 && m.registers().pc == 12;
+            }
+        } filter;
+        Machine m;
+        m.load(p.image);
+        m.setBreakpointFilter(&filter);
+        m.setBreakpoint(12);
+        const RunResult stop = m.run(1000);
+        QCOMPARE(stop.reason, StopReason::Breakpoint);
+        QCOMPARE(m.registers().r[1], 7u);
+        QCOMPARE(filter.asked, 8);
+        // The same instruction count as a run that never had the breakpoint.
+        Machine plain;
+        plain.load(p.image);
+        const RunResult runOn = m.run(1000);
+        QCOMPARE(runOn.reason, StopReason::Halted);
+        QCOMPARE(m.instructionCount(), plain.run(1000).executed);
+        QCOMPARE(m.registers(), plain.registers());
+        // A copy does not take the filter: it stops at every breakpoint.
+        Machine copy(m);
+        copy.load(p.image);
+        copy.setBreakpoint(12);
+        QCOMPARE(copy.run(1000).reason, StopReason::Breakpoint);
+        QCOMPARE(copy.registers().r[1], 0u);
+    }
     void watchpointStopsAfterStore() {
         Program p = assembleOrFail("set r0, 1000\nset r1, 5\nst r0, r1\nset r2, 1\nhalt");
         Machine m;
