@@ -27,7 +27,8 @@ namespace {
 
 constexpr const char* kRunHelp =
     R"(usage: ofs-cli run FILE.asm [--scenario NAME|FILE.json] [--t-max SECONDS] [--clock HZ]
-                    [--until impact|halt|t-max] [--csv FILE] [--sample-hz N] [--json FILE|-]
+                    [--until impact|halt|t-max] [--stop-when WATCH]... [--csv FILE]
+                    [--sample-hz N] [--json FILE|-]
 
 Fly a program headless: the flight computer, the bus and the rocket in lockstep, 4 ms a tick,
 as fast as the host allows. Prints a summary of the flight (or JSON with --json -).
@@ -39,6 +40,10 @@ as fast as the host allows. Prints a summary of the flight (or JSON with --json 
   --until impact         end at impact, a VM fault or t-max (the default)
   --until halt           also end when the program halts
   --until t-max          fly on after a halt or a fault, to impact or t-max
+  --stop-when WATCH      end the flight when a flight watchpoint fires (repeatable): a
+                         condition becoming true ('altitude < 50', 'TM_VSPEED < 0'),
+                         'event apogee' (or lift-off, engine-cut-off, perigee, ...), or
+                         'cmd 1' (a command with that code carried out); outcome "watch"
   --csv FILE|-           write the telemetry as CSV (header row, 17 significant digits)
   --sample-hz N          CSV rows per simulated second (default 10, at most 250); the final
                          state is always the last row
@@ -96,8 +101,12 @@ public:
         std::fflush(stderr);
     }
 
+    void stopped(const FlightWatch& watch) override { stoppedBy_ = watch.text; }
+    const std::string& stoppedBy() const { return stoppedBy_; }
+
 private:
     std::ostream* csv_;
+    std::string stoppedBy_;
     bool showProgress_;
     bool shown_ = false;
     std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
@@ -115,6 +124,7 @@ int runCommand(const Args& args) {
     std::string csvPath;
     double sampleHz = 10.0;
     std::string jsonPath;
+    std::vector<FlightWatch> stopWhen;
 
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& arg = args[i];
@@ -128,7 +138,7 @@ int runCommand(const Args& args) {
             return args[++i];
         };
         if (arg == "--scenario" || arg == "--t-max" || arg == "--clock" || arg == "--until" ||
-            arg == "--csv" || arg == "--sample-hz" || arg == "--json") {
+            arg == "--csv" || arg == "--sample-hz" || arg == "--json" || arg == "--stop-when") {
             const auto v = value(arg.c_str());
             if (!v) return usageError(arg + " needs a value");
             if (arg == "--scenario") {
@@ -152,6 +162,11 @@ int runCommand(const Args& args) {
                     until = StopAt::TMax;
                 else
                     return usageError("--until: expected impact, halt or t-max, got '" + *v + "'");
+            } else if (arg == "--stop-when") {
+                ConditionError error;
+                auto watch = parseFlightWatch(*v, &error);
+                if (!watch) return usageError("--stop-when '" + *v + "': " + error.text());
+                stopWhen.push_back(std::move(*watch));
             } else if (arg == "--csv") {
                 csvPath = *v;
             } else if (arg == "--sample-hz") {
@@ -209,6 +224,7 @@ int runCommand(const Args& args) {
     options.until = until;
     options.tMax_s = scenario.tMax_s;
     options.sampleHz = csv ? sampleHz : 0.0;
+    options.stopWhen = std::move(stopWhen);
     RunObserver observer(csv, isatty(STDERR_FILENO) != 0);
     const Outcome outcome = fly(simulation, options, &observer);
     observer.erase();
@@ -227,6 +243,7 @@ int runCommand(const Args& args) {
     report.programName = file;
     report.scenarioName = scenarioArg;
     report.outcome = outcome;
+    report.stoppedBy = observer.stoppedBy();
     if (!jsonPath.empty()) {
         if (!writeOutput(jsonPath, summaryJson(simulation, report).dump(2) + "\n"))
             return kFileError;

@@ -1,6 +1,7 @@
 #include "engine/flight.h"
 
 #include <cmath>
+#include <span>
 #include <utility>
 
 namespace ofs {
@@ -15,6 +16,8 @@ std::string_view outcomeName(Outcome outcome) {
         return "halt";
     case Outcome::Fault:
         return "fault";
+    case Outcome::Watch:
+        return "watch";
     }
     return "?";
 }
@@ -38,6 +41,10 @@ Outcome fly(Simulation& simulation, const FlightOptions& options, FlightObserver
     std::uint64_t nextSample = 0;
     std::uint64_t lastSampled = UINT64_MAX;
     Outcome outcome = Outcome::TMax;
+    FlightWatcher watcher;
+    watcher.setWatches(options.stopWhen, std::as_const(simulation).machine());
+    std::size_t eventsSeen = simulation.recorder().events().size();
+    std::size_t commandsSeen = simulation.bus().log().size();
     for (;;) {
         const std::uint64_t tick = simulation.tickCount();
         if (sampling) {
@@ -67,6 +74,18 @@ Outcome fly(Simulation& simulation, const FlightOptions& options, FlightObserver
             break;
         }
         simulation.tick();
+        if (watcher.empty()) continue;
+        const auto& events = simulation.recorder().events();
+        const auto& commands = simulation.bus().log();
+        const TickFacts facts = tickFacts(std::span(events).subspan(eventsSeen),
+                                          std::span(commands).subspan(commandsSeen));
+        eventsSeen = events.size();
+        commandsSeen = commands.size();
+        if (const auto fired = watcher.check(std::as_const(simulation).machine(), facts)) {
+            if (observer != nullptr) observer->stopped(watcher.watches()[*fired]);
+            outcome = Outcome::Watch;
+            break;
+        }
     }
     if (sampling && lastSampled != simulation.tickCount()) observer->sample(simulation.readout());
     return outcome;

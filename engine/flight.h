@@ -2,8 +2,10 @@
 #pragma once
 
 #include "engine/simulation.h"
+#include "engine/watchpoints.h"
 
 #include <string_view>
+#include <vector>
 
 namespace ofs {
 
@@ -13,13 +15,17 @@ enum class StopAt {
     TMax,   // only impact or the time limit: fly on after a halt or a fault
 };
 
-enum class Outcome { Impact, TMax, Halt, Fault };
-std::string_view outcomeName(Outcome outcome); // "impact", "t-max", "halt", "fault"
+enum class Outcome { Impact, TMax, Halt, Fault, Watch };
+// "impact", "t-max", "halt", "fault", "watch"
+std::string_view outcomeName(Outcome outcome);
 
 struct FlightOptions {
     StopAt until = StopAt::Impact;
     double tMax_s = 3600.0;
     double sampleHz = 0.0; // FlightObserver::sample calls a second; 0 for none
+    // Flight watchpoints (engine/watchpoints.h), checked after every tick: the first to fire
+    // ends the flight (Outcome::Watch) and is told to FlightObserver::stopped.
+    std::vector<FlightWatch> stopWhen;
 };
 
 class FlightObserver {
@@ -29,6 +35,8 @@ public:
     virtual void sample(const Readout& /*readout*/) {}
     // Every 10 simulated seconds, for a progress display.
     virtual void progress(const Simulation& /*simulation*/) {}
+    // The flight watchpoint of FlightOptions::stopWhen that ended the flight.
+    virtual void stopped(const FlightWatch& /*watch*/) {}
 };
 
 Outcome fly(Simulation& simulation, const FlightOptions& options,

@@ -63,6 +63,7 @@ json summaryJson(const Simulation& sim, const FlightReport& report) {
     summary["program"] = report.programName;
     summary["scenario"] = report.scenarioName.empty() ? sim.scenario().name : report.scenarioName;
     summary["outcome"] = std::string(outcomeName(report.outcome));
+    if (report.outcome == Outcome::Watch) summary["stopped_by"] = report.stoppedBy;
     summary["t_end_s"] = sim.time_s();
 
     json vmJson;
@@ -136,6 +137,9 @@ std::string summaryText(const Simulation& sim, const FlightReport& report) {
         break;
     case Outcome::Fault:
         ending = "program FAULT at " + printf1("%.1f s", sim.time_s());
+        break;
+    case Outcome::Watch:
+        ending = "stopped by '" + report.stoppedBy + "' at " + printf1("%.3f s", sim.time_s());
         break;
     }
     out += "Flight of " + report.programName + " in scenario " + scenario + ": " + ending + "\n\n";

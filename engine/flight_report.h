@@ -14,6 +14,7 @@ struct FlightReport {
     std::string programName;  // as the user named it, e.g. "programs/leo.asm"
     std::string scenarioName; // the preset name or file given
     Outcome outcome = Outcome::TMax;
+    std::string stoppedBy = {}; // Outcome::Watch: the flight watchpoint, as written
 };
 
 nlohmann::json summaryJson(const Simulation& simulation, const FlightReport& report);

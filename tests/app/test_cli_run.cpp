@@ -44,6 +44,26 @@ private slots:
         QVERIFY(j["t_end_s"].toDouble() < 120.0);
         QVERIFY(j["impact"].isNull());
     }
+    void stopWhenEndsTheFlightAtAFlightWatchpoint() {
+        const CliResult r = cli({"run", "programs/ballistic.asm", "--stop-when", "altitude > 50",
+                                 "--stop-when", "event apogee", "--json", "-"});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject j = parseJson(r.out);
+        QCOMPARE(j["outcome"].toString(), "watch");
+        QCOMPARE(j["stopped_by"].toString(), "altitude > 50");
+        const QJsonArray events = j["events"].toArray();
+        for (const QJsonValue& e : events)
+            QVERIFY(e.toObject()["kind"].toString() != "apogee");
+        const CliResult apogee =
+            cli({"run", "programs/ballistic.asm", "--stop-when", "event apogee"});
+        QCOMPARE(apogee.exitCode, 0);
+        QVERIFY2(apogee.out.contains("stopped by 'event apogee' at"), qPrintable(apogee.out));
+    }
+    void aBadStopWhenIsAUsageErrorWithAHint() {
+        const CliResult r = cli({"run", "programs/ballistic.asm", "--stop-when", "event apogy"});
+        QCOMPARE(r.exitCode, 3);
+        QVERIFY2(r.err.contains("did you mean 'apogee'?"), qPrintable(r.err));
+    }
     void tMaxEndsTheFlight() {
         const CliResult r = cli({"run", "programs/ballistic.asm", "--t-max", "30", "--json", "-"});
         QCOMPARE(r.exitCode, 0);

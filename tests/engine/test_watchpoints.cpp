@@ -1,6 +1,7 @@
 // Watchpoints (engine/watchpoints.h): memory watchpoints with a value in its size's type, and
 // flight watchpoints on a condition's rising edge, on an event and on a carried-out command,
 // checked after every tick of a real flight.
+#include "engine/flight.h"
 #include "engine/watchpoints.h"
 #include "engine_test_support.h"
 #include "vm/memory_map.h"
@@ -177,6 +178,20 @@ private slots:
         QCOMPARE(hit->index, std::size_t{1});
         QCOMPARE(sim.recorder().events().back().kind, EventKind::Apogee);
         QVERIFY(hit->altitude_km > 30.0);
+    }
+
+    void aHeadlessFlightEndsWhereAStopWhenWatchFires() {
+        struct Told final : FlightObserver {
+            std::string text;
+            void stopped(const FlightWatch& w) override { text = w.text; }
+        } told;
+        Simulation sim(preset("earth"), assembleOrDie(kHop));
+        FlightOptions options;
+        options.stopWhen = {watch("altitude < 0"), watch("event apogee")};
+        QCOMPARE(fly(sim, options, &told), Outcome::Watch);
+        QCOMPARE(told.text, std::string("event apogee"));
+        QCOMPARE(sim.recorder().events().back().kind, EventKind::Apogee);
+        QCOMPARE(outcomeName(Outcome::Watch), std::string_view("watch"));
     }
 
     void aCommandWatchFiresWhenTheCommandIsCarriedOut() {
