@@ -40,14 +40,17 @@ enum class RunState {
 
 enum class StopReason {
     None,
-    Paused,           // the user asked
-    Breakpoint,       // the VM is about to execute a breakpoint's instruction
-    Watchpoint,       // a store into a watched range (with its value reached, if one was given)
-    FlightWatchpoint, // after a tick: a flight watchpoint's condition, event or command
-    Step,             // a single step ended
+    Paused,     // the user asked
+    Breakpoint, // the VM is about to execute a breakpoint's instruction
+    Watchpoint,
+    Step, // a single step ended
     TimeReached,
     Cursor, // run to cursor arrived
     FlightOver,
+
+    // After a tick: a flight watchpoint's condition became true, or its event or command
+    // happened. (Watchpoint is a store into a watched range, its value reached if one was given.)
+    FlightWatchpoint,
 };
 
 QString runStateName(RunState state);
@@ -58,10 +61,12 @@ struct SimSnapshot {
     RunState runState = RunState::NoProgram;
     StopReason stopReason = StopReason::None;
     std::uint32_t watchAddress = 0; // StopReason::Watchpoint: the first byte the program wrote
-    int watchId = -1;       // (Flight)Watchpoint: the id of the one that fired, -1 if it had none
-    QString stopDetail;     // FlightWatchpoint: what happened ("altitude < 50 became true")
-    bool hasRocket = false; // false: the VM alone, telemetry reads zero
+    bool hasRocket = false;         // false: the VM alone, telemetry reads zero
     QString backendName;
+    // (Flight)Watchpoint: the id of the one that fired (-1 if it had none) and, for a flight
+    // watchpoint, what happened ("altitude < 50 became true").
+    int watchId = -1;
+    QString stopDetail;
 
     vm::Registers registers;
     vm::MachineState vmState = vm::MachineState::Ready;
