@@ -411,86 +411,84 @@ std::optional<Condition> Condition::compile(std::string_view text, ConditionErro
 
 double Condition::evaluate(const vm::Machine& m) const {
     if (code_.empty()) return 1.0;
-    std::array<double, kMaxStack + 1> stack;
-    int top = -1;
+    // One switch per instruction, operands in place on the stack: a breakpoint on a hot loop
+    // asks this at every pass.
+    double stack[kMaxStack + 1];
+    double* top = stack - 1;
     const vm::Registers& regs = m.registers();
+    const auto binary = [&top](auto f) {
+        top[-1] = f(top[-1], top[0]);
+        --top;
+    };
     for (const Instruction& i : code_) {
         switch (i.op) {
         case Op::Constant:
-            stack[++top] = i.value;
-            continue;
+            *++top = i.value;
+            break;
         case Op::IntReg:
-            stack[++top] = static_cast<std::int32_t>(regs.r[i.index]);
-            continue;
+            *++top = static_cast<std::int32_t>(regs.r[i.index]);
+            break;
         case Op::FloatReg:
-            stack[++top] = regs.f[i.index];
-            continue;
+            *++top = regs.f[i.index];
+            break;
         case Op::Pc:
-            stack[++top] = regs.pc;
-            continue;
+            *++top = regs.pc;
+            break;
         case Op::Zf:
-            stack[++top] = regs.zf ? 1.0 : 0.0;
-            continue;
+            *++top = regs.zf ? 1.0 : 0.0;
+            break;
         case Op::Cf:
-            stack[++top] = regs.cf ? 1.0 : 0.0;
-            continue;
+            *++top = regs.cf ? 1.0 : 0.0;
+            break;
         case Op::Telemetry:
-            stack[++top] = m.readDouble(i.index) * i.value;
-            continue;
+            *++top = m.readDouble(i.index) * i.value;
+            break;
         case Op::ReadByte:
         case Op::ReadWord:
         case Op::ReadDouble:
-            stack[top] = readMemory(m, i.op, stack[top]);
-            continue;
-        case Op::Negate:
-            stack[top] = -stack[top];
-            continue;
-        case Op::Not:
-            stack[top] = truthy(stack[top]) ? 0.0 : 1.0;
-            continue;
-        default:
+            *top = readMemory(m, i.op, *top);
             break;
-        }
-        const double b = stack[top--];
-        double& a = stack[top];
-        switch (i.op) {
+        case Op::Negate:
+            *top = -*top;
+            break;
+        case Op::Not:
+            *top = truthy(*top) ? 0.0 : 1.0;
+            break;
         case Op::Add:
-            a = a + b;
+            binary([](double a, double b) { return a + b; });
             break;
         case Op::Subtract:
-            a = a - b;
+            binary([](double a, double b) { return a - b; });
             break;
         case Op::Multiply:
-            a = a * b;
+            binary([](double a, double b) { return a * b; });
             break;
         case Op::Divide:
-            a = a / b;
+            binary([](double a, double b) { return a / b; });
             break;
         case Op::Less:
-            a = a < b;
+            binary([](double a, double b) { return a < b ? 1.0 : 0.0; });
             break;
         case Op::LessEqual:
-            a = a <= b;
+            binary([](double a, double b) { return a <= b ? 1.0 : 0.0; });
             break;
         case Op::Greater:
-            a = a > b;
+            binary([](double a, double b) { return a > b ? 1.0 : 0.0; });
             break;
         case Op::GreaterEqual:
-            a = a >= b;
+            binary([](double a, double b) { return a >= b ? 1.0 : 0.0; });
             break;
         case Op::Equal:
-            a = a == b;
+            binary([](double a, double b) { return a == b ? 1.0 : 0.0; });
             break;
         case Op::NotEqual:
-            a = a != b;
+            binary([](double a, double b) { return a != b ? 1.0 : 0.0; });
             break;
         case Op::And:
-            a = truthy(a) && truthy(b);
+            binary([](double a, double b) { return truthy(a) && truthy(b) ? 1.0 : 0.0; });
             break;
         case Op::Or:
-            a = truthy(a) || truthy(b);
-            break;
-        default:
+            binary([](double a, double b) { return truthy(a) || truthy(b) ? 1.0 : 0.0; });
             break;
         }
     }
