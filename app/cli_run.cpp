@@ -124,7 +124,7 @@ int runCommand(const Args& args) {
     std::string csvPath;
     double sampleHz = 10.0;
     std::string jsonPath;
-    std::vector<FlightWatch> stopWhen;
+    std::vector<std::string> stopWhenText; // parsed once the program is there: it may name labels
 
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& arg = args[i];
@@ -163,10 +163,7 @@ int runCommand(const Args& args) {
                 else
                     return usageError("--until: expected impact, halt or t-max, got '" + *v + "'");
             } else if (arg == "--stop-when") {
-                ConditionError error;
-                auto watch = parseFlightWatch(*v, &error);
-                if (!watch) return usageError("--stop-when '" + *v + "': " + error.text());
-                stopWhen.push_back(std::move(*watch));
+                stopWhenText.push_back(*v);
             } else if (arg == "--csv") {
                 csvPath = *v;
             } else if (arg == "--sample-hz") {
@@ -192,6 +189,13 @@ int runCommand(const Args& args) {
     if (!assembled) return kFileError;
     if (!assembled->ok()) return kAsmErrors;
     auto program = std::make_shared<vm::Program>(std::move(*assembled));
+    std::vector<FlightWatch> stopWhen;
+    for (const std::string& text : stopWhenText) {
+        ConditionError error;
+        auto watch = parseFlightWatch(text, &error, program.get());
+        if (!watch) return usageError("--stop-when '" + text + "': " + error.text());
+        stopWhen.push_back(std::move(*watch));
+    }
 
     if (looksLikeFile(scenarioArg) && !readFile(scenarioArg)) return kFileError;
     Scenario scenario;

@@ -123,7 +123,8 @@ bool addDebugPoints(MainWindow& window, CodeEditor* editor, const Cli& cli) {
             return false;
         }
         QString why;
-        if (!condition.trimmed().isEmpty() && !parseBreakpointCondition(condition, &why)) {
+        if (!condition.trimmed().isEmpty() &&
+            !parseBreakpointCondition(condition, &why, &editor->program())) {
             std::fprintf(stderr, "ofs: --break %s: %s\n", qPrintable(spec), qPrintable(why));
             return false;
         }

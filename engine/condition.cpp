@@ -69,7 +69,7 @@ struct Token {
 
 class Compiler {
 public:
-    explicit Compiler(std::string_view text) : text_(text) {}
+    Compiler(std::string_view text, const vm::Program* program) : text_(text), program_(program) {}
 
     std::optional<std::vector<Instruction>> compile(ConditionError* error) {
         if (!advance()) return fail(error);
@@ -328,7 +328,7 @@ private:
             return parseGroup("]", read);
         }
         if (emitName(low, name.text)) return checkDepth();
-        std::string hint = nearestConditionName(name.text);
+        std::string hint = nearestConditionName(name.text, program_);
         hint = hint.empty() ? "names are r0-r15, f0-f15, pc, zf, cf, time and telemetry such as "
                               "altitude or TM_VSPEED"
                             : "did you mean '" + hint + "'?";
@@ -354,7 +354,7 @@ private:
         const std::string full = upper(original);
         const vm::PredefinedName* p = vm::findPredefinedName(full);
         if (!p && full.rfind("CMD_", 0) != 0) p = vm::findPredefinedName("TM_" + full);
-        if (!p) return false;
+        if (!p) return emitSymbol(original);
         if (p->kind == vm::PredefinedName::Kind::Telemetry)
             emit(Op::Telemetry, p->value, 1.0);
         else
@@ -362,7 +362,17 @@ private:
         return true;
     }
 
+    // The program's labels and equ constants, case-sensitive as in the assembler.
+    bool emitSymbol(std::string_view name) {
+        if (!program_) return false;
+        const auto it = program_->symbols.find(std::string(name));
+        if (it == program_->symbols.end()) return false;
+        emit(Op::Constant, 0, static_cast<double>(it->second.value));
+        return true;
+    }
+
     std::string_view text_;
+    const vm::Program* program_;
     std::size_t pos_ = 0;
     Token token_;
     ConditionError error_;
@@ -400,8 +410,9 @@ std::string ConditionError::text() const {
     return out;
 }
 
-std::optional<Condition> Condition::compile(std::string_view text, ConditionError* error) {
-    auto code = Compiler(text).compile(error);
+std::optional<Condition> Condition::compile(std::string_view text, ConditionError* error,
+                                            const vm::Program* program) {
+    auto code = Compiler(text, program).compile(error);
     if (!code) return std::nullopt;
     Condition c;
     c.text_ = std::string(vm::text::trim(text));
@@ -414,45 +425,45 @@ double Condition::evaluate(const vm::Machine& m) const {
     // One switch per instruction, operands in place on the stack: a breakpoint on a hot loop
     // asks this at every pass.
     double stack[kMaxStack + 1];
-    double* top = stack - 1;
+    double* top = stack; // one past the top value
     const vm::Registers& regs = m.registers();
     const auto binary = [&top](auto f) {
-        top[-1] = f(top[-1], top[0]);
+        top[-2] = f(top[-2], top[-1]);
         --top;
     };
     for (const Instruction& i : code_) {
         switch (i.op) {
         case Op::Constant:
-            *++top = i.value;
+            *top++ = i.value;
             break;
         case Op::IntReg:
-            *++top = static_cast<std::int32_t>(regs.r[i.index]);
+            *top++ = static_cast<std::int32_t>(regs.r[i.index]);
             break;
         case Op::FloatReg:
-            *++top = regs.f[i.index];
+            *top++ = regs.f[i.index];
             break;
         case Op::Pc:
-            *++top = regs.pc;
+            *top++ = regs.pc;
             break;
         case Op::Zf:
-            *++top = regs.zf ? 1.0 : 0.0;
+            *top++ = regs.zf ? 1.0 : 0.0;
             break;
         case Op::Cf:
-            *++top = regs.cf ? 1.0 : 0.0;
+            *top++ = regs.cf ? 1.0 : 0.0;
             break;
         case Op::Telemetry:
-            *++top = m.readDouble(i.index) * i.value;
+            *top++ = m.readDouble(i.index) * i.value;
             break;
         case Op::ReadByte:
         case Op::ReadWord:
         case Op::ReadDouble:
-            *top = readMemory(m, i.op, *top);
+            top[-1] = readMemory(m, i.op, top[-1]);
             break;
         case Op::Negate:
-            *top = -*top;
+            top[-1] = -top[-1];
             break;
         case Op::Not:
-            *top = truthy(*top) ? 0.0 : 1.0;
+            top[-1] = truthy(top[-1]) ? 0.0 : 1.0;
             break;
         case Op::Add:
             binary([](double a, double b) { return a + b; });
@@ -499,12 +510,12 @@ bool Condition::holds(const vm::Machine& machine) const {
     return truthy(evaluate(machine));
 }
 
-std::string nearestConditionName(std::string_view word) {
+std::string nearestConditionName(std::string_view word, const vm::Program* program) {
     // As the assembler's hints: smallest edit distance, ties to the longest common prefix.
     const std::string low = lower(word);
     const std::string* best = nullptr;
     int bestDistance = std::numeric_limits<int>::max(), bestPrefix = -1;
-    for (const std::string& name : knownNames()) {
+    const auto consider = [&](const std::string& name) {
         const std::string candidate = lower(name);
         const int d = vm::text::editDistance(low, candidate);
         const int prefix = vm::text::commonPrefix(low, candidate);
@@ -513,7 +524,12 @@ std::string nearestConditionName(std::string_view word) {
             bestDistance = d;
             bestPrefix = prefix;
         }
-    }
+    };
+    for (const std::string& name : knownNames())
+        consider(name);
+    if (program)
+        for (const auto& [name, symbol] : program->symbols)
+            consider(name);
     if (!best || !vm::text::closeEnough(bestDistance, low)) return {};
     return *best;
 }

@@ -13,11 +13,14 @@
 // Numbers: 42, 0x2A, 2.5, .5, 1e3. Names (case-insensitive): r0-r15 (signed 32-bit, as `cmp`
 // reads them), f0-f15, pc, zf, cf, every TM_* telemetry name and its short form (`altitude`
 // for TM_ALTITUDE) in the telemetry's units, `time` (TM_TIMESTAMP in seconds), and the CMD_*
-// command codes. `[a]` and `word[a]` read a signed 32-bit word, `byte[a]` an unsigned byte,
-// `double[a]` a double; an address outside memory reads NaN, which makes comparisons false.
-// Arithmetic is in doubles; a comparison gives 1 or 0; true is nonzero and not NaN.
+// command codes; with a program, its labels and equ constants too (`[counter] == 10`,
+// `byte[message]`), case-sensitive as in the assembler. `[a]` and `word[a]` read a signed 32-bit
+// word, `byte[a]` an unsigned byte, `double[a]` a double; an address outside memory reads NaN,
+// which makes comparisons false. Arithmetic is in doubles; a comparison gives 1 or 0; true is
+// nonzero and not NaN.
 #pragma once
 
+#include "vm/assembler.h"
 #include "vm/machine.h"
 
 #include <cstdint>
@@ -40,8 +43,9 @@ class Condition {
 public:
     Condition() = default; // empty: always holds (an unconditional breakpoint)
     // Compiles `text` once into stack code; nullopt (and `error`, when given) if it is no
-    // condition.
-    static std::optional<Condition> compile(std::string_view text, ConditionError* error = nullptr);
+    // condition. `program` gives the names of its labels and constants (their values now).
+    static std::optional<Condition> compile(std::string_view text, ConditionError* error = nullptr,
+                                            const vm::Program* program = nullptr);
 
     [[nodiscard]] double evaluate(const vm::Machine& machine) const;
     [[nodiscard]] bool holds(const vm::Machine& machine) const;
@@ -88,6 +92,6 @@ private:
 };
 
 // The nearest name the language knows, for "did you mean" hints; empty when none is close.
-std::string nearestConditionName(std::string_view word);
+std::string nearestConditionName(std::string_view word, const vm::Program* program = nullptr);
 
 } // namespace ofs

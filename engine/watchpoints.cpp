@@ -36,6 +36,15 @@ std::optional<std::string_view> afterKeyword(std::string_view text, std::string_
     return text.substr(keyword.size());
 }
 
+// A number, or the value of one of the program's labels or constants.
+vm::text::IntegerResult integerOrSymbol(std::string_view text, const vm::Program* program) {
+    vm::text::IntegerResult n = vm::text::parseInteger(text);
+    if (n.status == vm::text::NumberStatus::Ok || !program) return n;
+    if (const auto it = program->symbols.find(std::string(text)); it != program->symbols.end())
+        n = {vm::text::NumberStatus::Ok, it->second.value};
+    return n;
+}
+
 int columnOf(std::string_view whole, std::string_view part) {
     return static_cast<int>(part.data() - whole.data()) + 1;
 }
@@ -72,11 +81,11 @@ std::optional<FlightWatch> parseEvent(std::string_view whole, std::string_view r
 }
 
 std::optional<FlightWatch> parseCommand(std::string_view whole, std::string_view rest,
-                                        ConditionError* error) {
+                                        ConditionError* error, const vm::Program* program) {
     const std::string_view code = vm::text::trim(rest);
     FlightWatch w;
     w.kind = FlightWatch::Kind::Command;
-    const vm::text::IntegerResult n = vm::text::parseInteger(code);
+    const vm::text::IntegerResult n = integerOrSymbol(code, program);
     if (n.status == vm::text::NumberStatus::Ok && n.value >= 0 && n.value <= 0xFFFFFFFFLL) {
         w.command = static_cast<std::uint32_t>(n.value);
         return w;
@@ -132,7 +141,8 @@ bool MemoryWatch::stops(const vm::Machine& m, std::uint32_t storeAddress,
     return touched && (!value || current(m) == *value);
 }
 
-std::optional<MemoryWatch> parseMemoryWatch(std::string_view text, ConditionError* error) {
+std::optional<MemoryWatch> parseMemoryWatch(std::string_view text, ConditionError* error,
+                                            const vm::Program* program) {
     const auto failed = [&](std::string_view part, std::string message, std::string hint = {}) {
         if (error) *error = {columnOf(text, part), std::move(message), std::move(hint)};
         return std::nullopt;
@@ -152,11 +162,11 @@ std::optional<MemoryWatch> parseMemoryWatch(std::string_view text, ConditionErro
     MemoryWatch w;
     w.size = 4;
     address = vm::text::trim(address);
-    const vm::text::IntegerResult a = vm::text::parseInteger(address);
+    const vm::text::IntegerResult a = integerOrSymbol(address, program);
     if (a.status != vm::text::NumberStatus::Ok || a.value < 0 || a.value >= vm::kMemorySize)
         return failed(address.empty() ? text : address,
                       "'" + std::string(address) + "' is no address",
-                      "write an address from 0 to 65535, e.g. 0x100");
+                      "write an address from 0 to 65535 (e.g. 0x100) or a label");
     w.address = static_cast<std::uint32_t>(a.value);
     if (const std::string_view s = vm::text::trim(size); !size.empty()) {
         const vm::text::IntegerResult n = vm::text::parseInteger(s);
@@ -211,14 +221,15 @@ std::string FlightWatch::describe() const {
     return text;
 }
 
-std::optional<FlightWatch> parseFlightWatch(std::string_view text, ConditionError* error) {
+std::optional<FlightWatch> parseFlightWatch(std::string_view text, ConditionError* error,
+                                            const vm::Program* program) {
     const std::string_view trimmed = vm::text::trim(text);
     std::optional<FlightWatch> w;
     if (const auto rest = afterKeyword(trimmed, "event"))
         w = parseEvent(text, *rest, error);
     else if (const auto code = afterKeyword(trimmed, "cmd"))
-        w = parseCommand(text, *code, error);
-    else if (auto c = Condition::compile(text, error)) {
+        w = parseCommand(text, *code, error, program);
+    else if (auto c = Condition::compile(text, error, program)) {
         w.emplace();
         w->condition = std::move(*c);
     }

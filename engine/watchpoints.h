@@ -40,8 +40,10 @@ struct MemoryWatch {
 };
 
 // "ADDRESS[, SIZE][ == VALUE]", e.g. `0x100`, `256, 1`, `0x100 == -2`, `0x200, 8 == 2.5`; the
-// size is 4 when not given. Checked by validateMemoryWatch.
-std::optional<MemoryWatch> parseMemoryWatch(std::string_view text, ConditionError* error = nullptr);
+// size is 4 when not given; with a program, ADDRESS may be one of its labels. Checked by
+// validateMemoryWatch.
+std::optional<MemoryWatch> parseMemoryWatch(std::string_view text, ConditionError* error = nullptr,
+                                            const vm::Program* program = nullptr);
 // "0x0100, 4 bytes == -2 (int32)" style pieces, for lists and messages.
 std::string describeMemoryWatchValue(const MemoryWatch& watch); // "any write" or "== -2 (int32)"
 
@@ -70,7 +72,9 @@ struct FlightWatch {
     [[nodiscard]] std::string describe() const;
 };
 
-std::optional<FlightWatch> parseFlightWatch(std::string_view text, ConditionError* error = nullptr);
+// `program` lends its labels and constants to conditions and `cmd` codes.
+std::optional<FlightWatch> parseFlightWatch(std::string_view text, ConditionError* error = nullptr,
+                                            const vm::Program* program = nullptr);
 
 // The flight watchpoints of a run and the edge state of their conditions.
 class FlightWatcher {

@@ -2,9 +2,10 @@
 
 namespace ofs::ide {
 
-std::optional<BreakpointCondition> parseBreakpointCondition(const QString& text, QString* error) {
+std::optional<BreakpointCondition> parseBreakpointCondition(const QString& text, QString* error,
+                                                            const vm::Program* program) {
     ConditionError why;
-    auto condition = Condition::compile(text.toStdString(), &why);
+    auto condition = Condition::compile(text.toStdString(), &why, program);
     if (!condition && error) *error = QString::fromStdString(why.text());
     return condition;
 }

@@ -13,7 +13,9 @@ namespace ofs::ide {
 using BreakpointCondition = ofs::Condition;
 
 // nullopt and, in `error`, "column N: what is wrong; a hint" when `text` is no condition.
+// `program` lends it its labels and constants ([counter] == 10).
 std::optional<BreakpointCondition> parseBreakpointCondition(const QString& text,
-                                                            QString* error = nullptr);
+                                                            QString* error = nullptr,
+                                                            const vm::Program* program = nullptr);
 
 } // namespace ofs::ide

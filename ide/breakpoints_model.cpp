@@ -53,7 +53,7 @@ void BreakpointsModel::refreshLines() {
 
 bool BreakpointsModel::addMemoryWatch(const QString& text, QString* error) {
     ConditionError why;
-    const auto watch = parseMemoryWatch(text.toStdString(), &why);
+    const auto watch = parseMemoryWatch(text.toStdString(), &why, program());
     if (!watch) {
         if (error) *error = fromStd(why.text());
         return false;
@@ -76,7 +76,7 @@ bool BreakpointsModel::addMemoryWatch(const MemoryWatch& watch, QString* error) 
 
 bool BreakpointsModel::addFlightWatch(const QString& text, QString* error) {
     ConditionError why;
-    auto watch = parseFlightWatch(text.toStdString(), &why);
+    auto watch = parseFlightWatch(text.toStdString(), &why, program());
     if (!watch) {
         if (error) *error = fromStd(why.text());
         return false;
@@ -147,7 +147,9 @@ bool BreakpointsModel::setConditionText(int row, const QString& text, QString* e
     case Kind::Line: {
         const LineRow& r = lines_[static_cast<std::size_t>(row)];
         QString why;
-        if (!text.trimmed().isEmpty() && !parseBreakpointCondition(text, &why)) return refuse(why);
+        if (!text.trimmed().isEmpty() &&
+            !parseBreakpointCondition(text, &why, r.editor ? &r.editor->program() : nullptr))
+            return refuse(why);
         if (r.editor) r.editor->setBreakpointCondition(r.line, text);
         return true;
     }
@@ -174,7 +176,7 @@ bool BreakpointsModel::setConditionText(int row, const QString& text, QString* e
     }
     case Kind::Flight: {
         ConditionError why;
-        auto parsed = parseFlightWatch(text.toStdString(), &why);
+        auto parsed = parseFlightWatch(text.toStdString(), &why, program());
         if (!parsed) return refuse(fromStd(why.text()));
         flight_[static_cast<std::size_t>(flightRow(row))].watch = std::move(*parsed);
         break;

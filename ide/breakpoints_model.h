@@ -14,6 +14,7 @@
 #include <QHash>
 #include <QPointer>
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -36,6 +37,11 @@ public:
 
     explicit BreakpointsModel(QObject* parent = nullptr);
 
+    // Whose labels and constants watchpoints may name (the running program, or the one being
+    // edited); none when it returns nullptr.
+    void setProgramSource(std::function<const vm::Program*()> source) {
+        programSource_ = std::move(source);
+    }
     // The editors whose margins are listed; call again when their breakpoints change.
     void setEditors(const QList<CodeEditor*>& editors);
     void refreshLines();
@@ -105,6 +111,7 @@ private:
     QVariant memoryData(const MemoryRow& r, int column, int role) const;
     QVariant flightData(const FlightRow& r, int column, int role) const;
     int lineHits(const LineRow& r) const;
+    const vm::Program* program() const { return programSource_ ? programSource_() : nullptr; }
     bool firedAt(int row) const; // made the latest stop: shown in bold
     void changed(int row);
 
@@ -116,6 +123,7 @@ private:
     QPair<const CodeEditor*, int> firedLine_{nullptr, 0};
     int firedWatch_ = -1;
     int nextId_ = 1;
+    std::function<const vm::Program*()> programSource_;
 };
 
 } // namespace ofs::ide

@@ -338,7 +338,7 @@ void CodeEditor::editConditionAt(int line) {
         QLineEdit::Normal, breakpointCondition(line), &ok);
     if (!ok) return;
     QString error;
-    if (!text.trimmed().isEmpty() && !parseBreakpointCondition(text, &error)) {
+    if (!text.trimmed().isEmpty() && !parseBreakpointCondition(text, &error, &program_)) {
         QMessageBox::warning(this, tr("Breakpoint condition"), error);
         return;
     }

@@ -218,7 +218,7 @@ QHash<quint32, BreakpointCondition> DebugSession::breakpointConditions() const {
         const QString text = editor_->breakpointCondition(line);
         if (text.isEmpty()) continue;
         const auto address = addressForLine(*program_, line);
-        if (const auto c = parseBreakpointCondition(text); c && address)
+        if (const auto c = parseBreakpointCondition(text, nullptr, program_.get()); c && address)
             conditions.insert(*address, *c);
     }
     return conditions;

@@ -238,6 +238,11 @@ QList<QDockWidget*> MainWindow::docks() const {
 void MainWindow::connectBreakpointsDock() {
     // The dock lists the margins of every open editor, so it follows them all.
     BreakpointsModel* model = session_->breakpoints();
+    model->setProgramSource([this]() -> const vm::Program* {
+        if (session_->program()) return session_->program();
+        CodeEditor* e = editors_->currentEditor();
+        return e ? &e->program() : nullptr;
+    });
     const auto follow = [this, model] { model->setEditors(editors_->editors()); };
     connect(editors_, &EditorTabs::currentEditorChanged, this, follow);
     connect(editors_, &EditorTabs::editorBreakpointsChanged, this, follow);

@@ -1,6 +1,7 @@
 // The debugger's expression language (engine/condition.h): precedence, every kind of name,
 // memory reads, and errors that give a column and a hint.
 #include "engine/condition.h"
+#include "vm/assembler.h"
 #include "vm/memory_map.h"
 
 #include <QTest>
@@ -133,6 +134,28 @@ private slots:
         QVERIFY(std::isnan(value("double[65530]"))); // past the end
         QVERIFY(!holds("double[65530] == 0"));
         QVERIFY(std::isnan(value("byte[1.5]")));
+    }
+
+    void theProgramsLabelsAndConstantsAreNames() {
+        const vm::Program program = vm::assemble("        halt\n"
+                                                 "        equ LIMIT, 7\n"
+                                                 "        org 0x100\n"
+                                                 "count:  dw -2\n");
+        QVERIFY(program.ok());
+        const auto at = [&](const char* text) {
+            ConditionError error;
+            const auto c = Condition::compile(text, &error, &program);
+            if (!c) qWarning("%s: %s", text, error.text().c_str());
+            return c ? c->evaluate(m_) : std::nan("");
+        };
+        QCOMPARE(at("count"), 256.0);
+        QCOMPARE(at("[count]"), -2.0); // init() put -2 at 0x100 too
+        QCOMPARE(at("r4 == LIMIT"), 1.0);
+        QVERIFY(!Condition::compile("Count > 0", nullptr, &program)); // case-sensitive, as labels
+        ConditionError e;
+        QVERIFY(!Condition::compile("[cuont] > 0", &e, &program));
+        QCOMPARE(e.hint, std::string("did you mean 'count'?"));
+        QVERIFY(!Condition::compile("[count] > 0")); // without the program, no labels
     }
 
     void divisionByZeroAndNanAreFalseNotFaults() {

@@ -118,6 +118,18 @@ private slots:
         QCOMPARE(describeMemoryWatchValue(*plain), std::string("any write"));
     }
 
+    void watchesMayNameTheProgramsLabels() {
+        const vm::Program program = vm::assemble("halt\nequ MY_CMD, 6\norg 0x300\ncount: dw 0\n");
+        QVERIFY(program.ok());
+        const auto w = parseMemoryWatch("count == 5", nullptr, &program);
+        QVERIFY(w);
+        QCOMPARE(w->address, 0x300u);
+        QCOMPARE(*w->value, 5.0);
+        QCOMPARE(parseFlightWatch("cmd MY_CMD", nullptr, &program)->command, 6u);
+        QVERIFY(parseFlightWatch("[count] > 2", nullptr, &program));
+        QVERIFY(!parseMemoryWatch("count"));
+    }
+
     void badMemoryWatchTextSaysWhatIsWrong() {
         ConditionError e;
         QVERIFY(!parseMemoryWatch("counter", &e));

@@ -152,6 +152,29 @@ private slots:
         QCOMPARE(latest().registers.r[0], 0u);
     }
 
+    void conditionsAndWatchpointsNameTheProgramsLabels() {
+        openProgram(QStringLiteral("        set r0, counter\n"
+                                   "        set r1, 0\n"
+                                   "        set r2, 1\n"
+                                   "loop:   add r1, r2\n" // 18
+                                   "        st r0, r1\n"  // 21
+                                   "        jmp loop\n"   // 24
+                                   "counter: dw 0\n"));
+        editor_->setBreakpointCondition(4, QStringLiteral("[counter] == 4"));
+        window_->runAction()->trigger();
+        QTRY_COMPARE(latest().stopReason, StopReason::Breakpoint);
+        QCOMPARE(latest().registers.r[1], 4u); // the add has not run yet
+        window_->stopAction()->trigger();
+        QTRY_COMPARE(latest().runState, RunState::Stopped);
+        editor_->setBreakpoint(4, false);
+        QString error;
+        QVERIFY2(model()->addMemoryWatch(QStringLiteral("counter == 9"), &error),
+                 qPrintable(error));
+        window_->runAction()->trigger();
+        QTRY_COMPARE(latest().stopReason, StopReason::Watchpoint);
+        QCOMPARE(latest().registers.r[1], 9u);
+    }
+
     void aDisabledBreakpointKeepsItsCondition() {
         openProgram(kCountingLoop);
         editor_->setBreakpointCondition(3, QStringLiteral("r0 == 9"));
