@@ -99,9 +99,10 @@ std::optional<QString> BreakpointsDock::ask(const QString& title, const QString&
 
 void BreakpointsDock::addWatchpoint() {
     const auto text =
-        ask(tr("Add watchpoint"), tr("ADDRESS[, SIZE][ == VALUE], e.g. 0x100, or 0x100, 4 == 42\n"
-                                     "(size 4 unless given; a value is a byte for size 1, an int32 "
-                                     "for 4, a double for 8)"));
+        ask(tr("Add watchpoint"),
+            tr("ADDRESS[, SIZE][ == VALUE], e.g. 0x100, 0x100, 4 == 42 or counter == 10\n"
+               "(size 4 unless given; a value is a byte for size 1, an int32 "
+               "for 4, a double for 8)"));
     if (!text || text->trimmed().isEmpty()) return;
     QString error;
     if (model_->addMemoryWatch(*text, &error))
