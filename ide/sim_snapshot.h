@@ -47,6 +47,10 @@ enum class StopReason {
     TimeReached,
     Cursor, // run to cursor arrived
     FlightOver,
+
+    // After a tick: a flight watchpoint's condition became true, or its event or command
+    // happened. (Watchpoint is a store into a watched range, its value reached if one was given.)
+    FlightWatchpoint,
 };
 
 QString runStateName(RunState state);
@@ -59,6 +63,10 @@ struct SimSnapshot {
     std::uint32_t watchAddress = 0; // StopReason::Watchpoint: the first byte the program wrote
     bool hasRocket = false;         // false: the VM alone, telemetry reads zero
     QString backendName;
+    // (Flight)Watchpoint: the id of the one that fired (-1 if it had none) and, for a flight
+    // watchpoint, what happened ("altitude < 50 became true").
+    int watchId = -1;
+    QString stopDetail;
 
     vm::Registers registers;
     vm::MachineState vmState = vm::MachineState::Ready;

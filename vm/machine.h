@@ -52,6 +52,7 @@ struct RunResult {
     StopReason reason = StopReason::Budget;
     std::uint64_t executed = 0;     // instructions executed by this call
     std::uint32_t watchAddress = 0; // first written address, for StopReason::Watchpoint
+    std::uint32_t watchSize = 0;    // and how many bytes that store wrote
 };
 
 // Receives each `cmd`. Returns false when the bus is full: the VM stalls on the cmd and retries
@@ -60,6 +61,18 @@ class CommandSink {
 public:
     virtual ~CommandSink() = default;
     virtual bool offer(std::uint32_t code, double value) = 0;
+};
+
+class Machine;
+
+// Asked by run() at a breakpoint it reaches (not the one a run starts on, which it steps
+// over), with registers() up to date: false lets the VM run on without stopping, as for a
+// conditional breakpoint whose condition does not hold. Deciding inside run() spares a stop
+// and a resume per hit.
+class BreakpointFilter {
+public:
+    virtual ~BreakpointFilter() = default;
+    virtual bool stopsAt(const Machine& machine) = 0;
 };
 
 struct Registers {
@@ -103,6 +116,8 @@ public:
     RunResult step() { return run(1); }
 
     void setCommandSink(CommandSink* sink) { sink_ = sink; }
+    // Like the sink, it belongs to this machine's owner: a copy starts without one.
+    void setBreakpointFilter(BreakpointFilter* filter) { breakpointFilter_ = filter; }
 
     // Breakpoints by address; watchpoints on written byte ranges.
     void setBreakpoint(std::uint32_t address, bool enabled = true);
@@ -148,6 +163,7 @@ private:
     std::vector<std::uint64_t> breakpoints_; // bitmap, kMemorySize bits
     std::vector<WatchRange> watchpoints_;
     CommandSink* sink_ = nullptr;
+    BreakpointFilter* breakpointFilter_ = nullptr;
     bool telemetryDecoded_ = false; // code was decoded inside the telemetry block
 };
 
