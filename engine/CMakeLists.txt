@@ -22,6 +22,7 @@ add_library(ofs_engine STATIC
   rocket.cpp
   scenario.cpp
   simulation.cpp
+  timeline.cpp
 )
 target_include_directories(ofs_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(ofs_engine PUBLIC cxx_std_20)

@@ -3,6 +3,7 @@
 #include "engine/units.h"
 #include "vm/memory_map.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -55,6 +56,28 @@ std::optional<Command> Bus::take() {
     head_ = (head_ + 1) % kQueueCapacity;
     --count_;
     return command;
+}
+
+std::vector<Command> Bus::queuedCommands() const {
+    std::vector<Command> commands;
+    commands.reserve(count_);
+    for (std::size_t i = 0; i < count_; ++i)
+        commands.push_back(queue_[(head_ + i) % kQueueCapacity]);
+    return commands;
+}
+
+void Bus::restoreQueue(const std::vector<Command>& commands) {
+    head_ = 0;
+    count_ = std::min(commands.size(), kQueueCapacity);
+    std::copy_n(commands.begin(), count_, queue_.begin());
+}
+
+void Bus::restoreLog(const std::vector<CommandLogEntry>* source, std::size_t length) {
+    if (log_.size() > length) log_.resize(length);
+    if (source == nullptr || source == &log_) return;
+    const std::size_t end = std::min(length, source->size());
+    for (std::size_t i = log_.size(); i < end; ++i)
+        log_.push_back((*source)[i]);
 }
 
 void Bus::deliver(const Command& command, double time_s, RocketState& rocket, double maxThrust_N,

@@ -48,6 +48,13 @@ public:
                  bool canBurn);
     [[nodiscard]] const std::vector<CommandLogEntry>& log() const { return log_; }
 
+    // Time travel: the queued commands, oldest first, and putting such a queue back.
+    [[nodiscard]] std::vector<Command> queuedCommands() const;
+    void restoreQueue(const std::vector<Command>& commands);
+    // The log cut to `length` entries, or extended to it from `source`, the same flight's log
+    // flown at least that far (entries a re-run would write again identically).
+    void restoreLog(const std::vector<CommandLogEntry>* source, std::size_t length);
+
     // Writes the seed block and our extensions (SPEC §3.1) in their units.
     static void writeTelemetry(vm::Machine& machine, const Readout& readout);
 

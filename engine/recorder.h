@@ -22,6 +22,13 @@ public:
     void record(const Readout& readout) { samples_.push_back(readout); }
     void addEvent(Event event) { events_.push_back(std::move(event)); }
     void clearSamples() { samples_.clear(); }
+    void clear() {
+        samples_.clear();
+        events_.clear();
+    }
+    // Time travel: cut to these counts, or extend to them from `source`, the same flight's
+    // history recorded at least that far.
+    void restorePrefix(const Recorder* source, std::size_t samples, std::size_t events);
 
     [[nodiscard]] const std::vector<Readout>& samples() const { return samples_; }
     [[nodiscard]] const std::vector<Event>& events() const { return events_; }

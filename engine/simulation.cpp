@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <glm/geometric.hpp>
 #include <limits>
+#include <type_traits>
 
 namespace ofs {
 
@@ -31,6 +33,54 @@ std::shared_ptr<const vm::Program> programFromImage(std::span<const std::uint8_t
     program->image.assign(image.begin(), image.end());
     return program;
 }
+
+// A 64-bit digest over the fields fed to it, field by field (never a struct's padding).
+// FNV-1a's offset and prime with a final avalanche: not cryptographic, only a fingerprint.
+class Digest {
+public:
+    void bytes(const void* data, std::size_t size) {
+        const auto* p = static_cast<const unsigned char*>(data);
+        for (std::size_t i = 0; i < size; ++i)
+            hash_ = (hash_ ^ p[i]) * 0x100000001b3ULL;
+    }
+    // Memory goes by 8-byte words: 64 KiB per digest must stay cheap.
+    void words(std::span<const std::uint8_t> data) {
+        std::size_t i = 0;
+        for (; i + 8 <= data.size(); i += 8) {
+            std::uint64_t word;
+            std::memcpy(&word, data.data() + i, 8);
+            hash_ = (hash_ ^ word) * 0x100000001b3ULL;
+            hash_ ^= hash_ >> 32;
+        }
+        bytes(data.data() + i, data.size() - i);
+    }
+    template <typename T>
+    void add(const T& value) {
+        static_assert(std::is_arithmetic_v<T> || std::is_enum_v<T>);
+        bytes(&value, sizeof value);
+    }
+    void add(const glm::dvec3& v) {
+        add(v.x);
+        add(v.y);
+        add(v.z);
+    }
+    void add(const glm::dquat& q) {
+        add(q.w);
+        add(q.x);
+        add(q.y);
+        add(q.z);
+    }
+    [[nodiscard]] std::uint64_t value() const {
+        std::uint64_t h = hash_;
+        h ^= h >> 33;
+        h *= 0xff51afd7ed558ccdULL;
+        h ^= h >> 33;
+        return h;
+    }
+
+private:
+    std::uint64_t hash_ = 0xcbf29ce484222325ULL;
+};
 
 } // namespace
 
@@ -144,12 +194,7 @@ void Simulation::writeTelemetry() {
 }
 
 bool Simulation::runVmSlice(std::uint64_t maxInstructions) {
-    if (!sliceOpen_) {
-        const std::uint64_t cycles = scenario_.clock_Hz + clockRemainder_;
-        sliceLeft_ = cycles / kTicksPerSecond;
-        clockRemainder_ = cycles % kTicksPerSecond;
-        sliceOpen_ = true;
-    }
+    if (!sliceOpen_) openSlice();
     rebind();
     // A single step always executes its instruction; a tick honours a breakpoint under the PC.
     if (maxInstructions != kSingleStep && breakpointAhead()) {
@@ -173,6 +218,13 @@ bool Simulation::runVmSlice(std::uint64_t maxInstructions) {
     sliceOpen_ = false;
     sliceLeft_ = 0;
     return true;
+}
+
+void Simulation::openSlice() {
+    const std::uint64_t cycles = scenario_.clock_Hz + clockRemainder_;
+    sliceLeft_ = cycles / kTicksPerSecond;
+    clockRemainder_ = cycles % kTicksPerSecond;
+    sliceOpen_ = true;
 }
 
 // Machine::run steps over a breakpoint at the PC it starts from (that is how a resumed stop
@@ -310,6 +362,169 @@ void Simulation::recordEvents() {
         recorder_.record(readout());
     }
     lastAltitude_m_ = altitude;
+}
+
+TimePoint Simulation::position() const {
+    return TimePoint{tick_, sliceOpen_, machine_.instructionCount()};
+}
+
+HistoryMark Simulation::historyMark() const {
+    return HistoryMark{recorder_.samples().size(), recorder_.events().size(), bus_.log().size(),
+                       hostInputs_.size()};
+}
+
+FlightState Simulation::state() const {
+    FlightState s;
+    s.program = program_;
+    s.machine = machine_.snapshot();
+    s.queued = bus_.queuedCommands();
+    s.rocket = rocket_;
+    s.tick = tick_;
+    s.clockRemainder = clockRemainder_;
+    s.sliceLeft = sliceLeft_;
+    s.sliceOpen = sliceOpen_;
+    s.surroundings = surroundings_;
+    s.gravityHere = gravityHere_;
+    s.padUp = padUp_;
+    s.lastRadialSpeed = lastRadialSpeed_;
+    s.lastAltitude_m = lastAltitude_m_;
+    s.maxAltitude_m = maxAltitude_m_;
+    s.lastVmState = lastVmState_;
+    s.lastStop = lastStop_;
+    s.resumeFrom = resumeFrom_;
+    s.finished = finished_;
+    s.impact = impact_;
+    s.history = historyMark();
+    return s;
+}
+
+void Simulation::restore(const FlightState& s, const Simulation* history) {
+    program_ = s.program;
+    machine_.restore(s.machine);
+    rebind();
+    bus_.restoreQueue(s.queued);
+    rocket_ = s.rocket;
+    tick_ = s.tick;
+    clockRemainder_ = s.clockRemainder;
+    sliceLeft_ = s.sliceLeft;
+    sliceOpen_ = s.sliceOpen;
+    surroundings_ = s.surroundings;
+    gravityHere_ = s.gravityHere;
+    padUp_ = s.padUp;
+    lastRadialSpeed_ = s.lastRadialSpeed;
+    lastAltitude_m_ = s.lastAltitude_m;
+    maxAltitude_m_ = s.maxAltitude_m;
+    lastVmState_ = s.lastVmState;
+    lastStop_ = s.lastStop;
+    resumeFrom_ = s.resumeFrom;
+    finished_ = s.finished;
+    impact_ = s.impact;
+    notes_ = {};
+    recorder_.restorePrefix(history ? &history->recorder_ : nullptr, s.history.samples,
+                            s.history.events);
+    bus_.restoreLog(history ? &history->bus_.log() : nullptr, s.history.commandLog);
+    if (hostInputs_.size() > s.history.hostInputs) hostInputs_.resize(s.history.hostInputs);
+    if (history != nullptr && history != this)
+        for (std::size_t i = hostInputs_.size();
+             i < std::min(s.history.hostInputs, history->hostInputs_.size()); ++i)
+            hostInputs_.push_back(history->hostInputs_[i]);
+}
+
+void Simulation::forgetHistory() {
+    recorder_.clear();
+    bus_.restoreLog(nullptr, 0);
+    hostInputs_.clear();
+}
+
+void Simulation::advanceInSlice(std::uint64_t instructionCount) {
+    if (finished_) return;
+    if (!sliceOpen_) {
+        writeTelemetry();
+        openSlice();
+    }
+    rebind();
+    while (sliceLeft_ > 0 && machine_.instructionCount() < instructionCount) {
+        lastStop_ =
+            machine_.run(std::min(sliceLeft_, instructionCount - machine_.instructionCount()));
+        sliceLeft_ -= lastStop_.executed;
+        if (lastStop_.reason != vm::StopReason::Budget || lastStop_.executed == 0) break;
+    }
+    resumeFrom_ = machine_.registers().pc;
+}
+
+bool Simulation::reprogram(std::shared_ptr<const vm::Program> program) {
+    if (finished_ || sliceOpen_ || !program) return false;
+    program_ = std::move(program);
+    machine_.load(program_->image);
+    rebind();
+    lastVmState_ = machine_.state();
+    lastStop_ = vm::RunResult{};
+    resumeFrom_.reset();
+    Bus::writeTelemetry(machine_, readout());
+    return true;
+}
+
+std::uint64_t Simulation::digest() const {
+    Digest d;
+    const vm::Registers& regs = machine_.registers();
+    for (const std::uint32_t r : regs.r)
+        d.add(r);
+    for (const double f : regs.f)
+        d.add(f);
+    d.add(regs.zf);
+    d.add(regs.cf);
+    d.add(regs.pc);
+    d.add(machine_.state());
+    d.add(machine_.fault().kind);
+    d.add(machine_.fault().pc);
+    d.add(machine_.fault().value);
+    d.add(machine_.instructionCount());
+    d.words(machine_.memory());
+    for (const Command& c : bus_.queuedCommands()) {
+        d.add(c.code);
+        d.add(c.value);
+    }
+    d.add(bus_.queued());
+    d.add(rocket_.position_m);
+    d.add(rocket_.velocity_mps);
+    d.add(rocket_.orientation);
+    d.add(rocket_.propellant_kg);
+    d.add(rocket_.thrust_N);
+    d.add(rocket_.commandedRotation_deg);
+    d.add(rocket_.onPad);
+    d.add(tick_);
+    d.add(clockRemainder_);
+    d.add(sliceLeft_);
+    d.add(sliceOpen_);
+    d.add(surroundings_.altitude_m);
+    d.add(surroundings_.air.temperature_K);
+    d.add(surroundings_.air.pressure_Pa);
+    d.add(surroundings_.air.density_kgpm3);
+    d.add(surroundings_.air.speedOfSound_mps);
+    d.add(surroundings_.speed_mps);
+    d.add(surroundings_.mach);
+    d.add(surroundings_.dynamicPressure_Pa);
+    d.add(surroundings_.drag_N);
+    d.add(gravityHere_);
+    d.add(padUp_);
+    d.add(lastRadialSpeed_);
+    d.add(lastAltitude_m_);
+    d.add(maxAltitude_m_);
+    d.add(lastVmState_);
+    d.add(finished_);
+    d.add(impact_.has_value());
+    if (impact_) {
+        d.add(impact_->time_s);
+        d.add(impact_->speed_mps);
+        d.add(impact_->latitude_deg);
+        d.add(impact_->longitude_deg);
+    }
+    const HistoryMark mark = historyMark();
+    d.add(mark.samples);
+    d.add(mark.events);
+    d.add(mark.commandLog);
+    d.add(mark.hostInputs);
+    return d.value();
 }
 
 void Simulation::addEvent(EventKind kind, double time_s, std::string text) {

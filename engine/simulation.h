@@ -46,6 +46,26 @@ struct HostInput {
     double value = 0.0;
 };
 
+// Where a flight is in time, exactly (time travel, engine/timeline.h): a tick boundary, or
+// inside a tick's VM slice after some of its instructions. Ordered as time runs.
+struct TimePoint {
+    std::uint64_t tick = 0;         // ticks completed
+    bool inSlice = false;           // inside tick `tick`'s VM slice (its telemetry is written)
+    std::uint64_t instructions = 0; // the VM's instruction count
+    auto operator<=>(const TimePoint&) const = default;
+};
+
+// How far a flight's history reached at some moment: a re-run from there writes the same
+// entries again.
+struct HistoryMark {
+    std::size_t samples = 0;
+    std::size_t events = 0;
+    std::size_t commandLog = 0;
+    std::size_t hostInputs = 0;
+};
+
+struct FlightState;
+
 namespace detail {
 
 // Everything a flight is, except its recorded history (see Simulation::fork).
@@ -87,6 +107,32 @@ struct FlightCore {
 };
 
 } // namespace detail
+
+// The whole state of a flight at one moment except its history (which it marks) and the VM's
+// code caches: what a keyframe keeps. Restoring it into a Simulation of the same scenario puts
+// the flight back there, and it flies on bit for bit.
+struct FlightState {
+    std::shared_ptr<const vm::Program> program;
+    vm::MachineSnapshot machine; // memory: all kMemorySize bytes
+    std::vector<Command> queued; // the bus queue, oldest first
+    RocketState rocket;
+    std::uint64_t tick = 0;
+    std::uint64_t clockRemainder = 0;
+    std::uint64_t sliceLeft = 0;
+    bool sliceOpen = false;
+    Surroundings surroundings;
+    glm::dvec3 gravityHere{0.0};
+    glm::dvec3 padUp{0.0, 1.0, 0.0};
+    double lastRadialSpeed = 0.0;
+    double lastAltitude_m = 0.0;
+    double maxAltitude_m = 0.0;
+    vm::MachineState lastVmState = vm::MachineState::Ready;
+    vm::RunResult lastStop;
+    std::optional<std::uint32_t> resumeFrom;
+    bool finished = false;
+    std::optional<Impact> impact;
+    HistoryMark history;
+};
 
 class Simulation : private detail::FlightCore {
 public:
@@ -148,6 +194,31 @@ public:
     [[nodiscard]] const Bus& bus() const { return bus_; }
     [[nodiscard]] const Recorder& recorder() const { return recorder_; }
 
+    // Time travel (engine/timeline.h builds on these).
+    [[nodiscard]] TimePoint position() const;
+    [[nodiscard]] HistoryMark historyMark() const;
+    [[nodiscard]] FlightState state() const;
+    // Puts the flight at `state` (which must come from a flight of the same scenario). The
+    // history is cut to the state's marks, or extended to them from `history`: the same flight
+    // flown at least that far (nullptr: only cut). Breakpoints and watchpoints stay.
+    void restore(const FlightState& state, const Simulation* history);
+    // Empties the history (recorder, command log, host inputs): a scratch flight of time
+    // travel then holds only what it records after the moment it was restored to.
+    void forgetHistory();
+    // Inside the current tick's VM slice (opening it, with its telemetry, if needed), runs
+    // until the VM has executed `instructionCount` instructions in all; the tick stays open
+    // even when that spends the slice. Breakpoints are not honoured: a seek, not a run.
+    void advanceInSlice(std::uint64_t instructionCount);
+    // Re-fly from here: at a tick boundary, the VM restarts with `program` (PC 0, fresh
+    // registers and memory, the telemetry block written); the rocket, the time, the bus queue
+    // and log, the host inputs and the history stay. False mid-tick or after the flight.
+    bool reprogram(std::shared_ptr<const vm::Program> program);
+    // A 64-bit digest of the state: VM (registers, flags, state, fault, count, all memory),
+    // bus queue, rocket, tick, the slice and every scalar the next tick reads, and the history
+    // marks. The host's stop bookkeeping (lastStop, where the host last saw the VM stopped) and
+    // breakpoints are not flight state and are left out. Equal digests: the same flight.
+    [[nodiscard]] std::uint64_t digest() const;
+
 private:
     Simulation(const Simulation& other, const Recorder& history);
     // Copies share nothing, so the VM must post its commands to its own copy of the bus.
@@ -158,9 +229,10 @@ private:
     // The five steps of a tick.
     void writeTelemetry();                          // (1)
     bool runVmSlice(std::uint64_t maxInstructions); // (2) false: stopped mid-slice
-    void deliverCommand();                          // (3)
-    void advancePhysics();                          // (4)
-    void recordEvents();                            // (5)
+    void openSlice();
+    void deliverCommand(); // (3)
+    void advancePhysics(); // (4)
+    void recordEvents();   // (5)
 
     [[nodiscard]] bool breakpointAhead() const;
 

@@ -10,6 +10,7 @@ foreach(name
     orbit
     scenario
     simulation
+    timeline
     prediction
     flight_report
     accuracy

@@ -1,0 +1,292 @@
+// Time travel (SPEC §5): keyframes, exact jumps back and forth, stepping back by instruction and
+// by tick, reverse-continue, re-fly from here, and the memory bound.
+#include "engine/timeline.h"
+#include "engine_test_support.h"
+#include "vm/memory_map.h"
+
+#include <QTest>
+
+#include <cstring>
+#include <vector>
+
+using namespace ofs;
+using test::assembleOrDie;
+using test::preset;
+
+namespace {
+
+std::shared_ptr<const vm::Program> orbital() {
+    return assembleOrDie(test::readSourceFile("programs/orbital.asm"), "orbital.asm");
+}
+
+// Adds f2 to f1 every 3 s of flight, at `mark` (a breakpoint's place).
+constexpr const char* kEveryThreeSeconds = R"(
+        set r0, TM_TIMESTAMP
+        fset f1, 3000.0
+        fset f2, 3000.0
+wait:   fld f0, r0
+        fcmp f0, f1
+        jc wait
+mark:   fadd f1, f2
+        add r1, r3
+        jmp wait
+)";
+
+std::uint32_t markAddress(const vm::Program& program) {
+    return static_cast<std::uint32_t>(program.symbols.at("mark").value);
+}
+
+bool sameRocket(const RocketState& a, const RocketState& b) {
+    return std::memcmp(&a.position_m, &b.position_m, sizeof a.position_m) == 0 &&
+           std::memcmp(&a.velocity_mps, &b.velocity_mps, sizeof a.velocity_mps) == 0 &&
+           std::memcmp(&a.orientation, &b.orientation, sizeof a.orientation) == 0 &&
+           test::sameBits(a.propellant_kg, b.propellant_kg) &&
+           test::sameBits(a.thrust_N, b.thrust_N);
+}
+
+bool sameMemory(const Simulation& a, const Simulation& b) {
+    const auto ma = a.machine().memory();
+    const auto mb = b.machine().memory();
+    return std::memcmp(ma.data(), mb.data(), ma.size()) == 0;
+}
+
+bool sameReadout(const Readout& a, const Readout& b) {
+    return std::memcmp(&a, &b, sizeof(Readout)) == 0;
+}
+
+} // namespace
+
+class TestTimeline : public QObject {
+    Q_OBJECT
+private slots:
+    void stepsForwardThenBackRestoreEveryBit() {
+        Timeline timeline(preset("earth"), orbital());
+        timeline.run(30 * kTicksPerSecond - 2); // two ticks before a keyframe
+        const Simulation before = timeline.present();
+        std::vector<std::uint64_t> digests{before.digest()};
+        constexpr int kSteps = 1500; // about four ticks of slices, across the keyframe
+        for (int i = 0; i < kSteps; ++i) {
+            timeline.stepInstruction();
+            digests.push_back(timeline.present().digest());
+        }
+        QVERIFY(timeline.now().tick > 30 * kTicksPerSecond);
+        for (int i = kSteps - 1; i >= 0; --i) {
+            QVERIFY(timeline.stepBackInstruction());
+            QCOMPARE(timeline.present().digest(), digests[static_cast<std::size_t>(i)]);
+        }
+        const Simulation& after = timeline.present();
+        QCOMPARE(after.tickCount(), before.tickCount());
+        QCOMPARE(after.midTick(), before.midTick());
+        QVERIFY(after.machine().registers() == before.machine().registers());
+        QCOMPARE(after.machine().instructionCount(), before.machine().instructionCount());
+        QVERIFY(sameMemory(after, before));
+        QVERIFY(sameRocket(after.rocket(), before.rocket()));
+        QCOMPARE(after.bus().queued(), before.bus().queued());
+        QCOMPARE(after.bus().log().size(), before.bus().log().size());
+        QCOMPARE(after.recorder().samples().size(), before.recorder().samples().size());
+    }
+
+    void stepsBackTickByTick() {
+        Timeline timeline(preset("earth"), orbital());
+        timeline.run(5 * kTicksPerSecond - 3);
+        std::vector<std::uint64_t> digests{timeline.present().digest()};
+        for (int i = 0; i < 6; ++i) {
+            timeline.tick();
+            digests.push_back(timeline.present().digest());
+        }
+        for (int i = 5; i >= 0; --i) {
+            QVERIFY(timeline.stepBackTick());
+            QCOMPARE(timeline.present().digest(), digests[static_cast<std::size_t>(i)]);
+        }
+        timeline.stepInstruction();
+        QVERIFY(timeline.present().midTick());
+        QVERIFY(timeline.stepBackTick()); // mid-tick: back to the tick's start
+        QCOMPARE(timeline.present().digest(), digests[0]);
+        Timeline start(preset("earth"), orbital());
+        QVERIFY(!start.stepBackTick());
+        QVERIFY(!start.stepBackInstruction());
+    }
+
+    void jumpThenRunEqualsRunningStraight() {
+        const Scenario scenario = preset("earth");
+        auto program = orbital();
+        constexpr std::uint64_t t = 97 * kTicksPerSecond + 13;
+        constexpr std::uint64_t delta = 3 * kTicksPerSecond + 101;
+        Simulation straight(scenario, program);
+        straight.run(t + delta);
+
+        Timeline timeline(scenario, program);
+        timeline.run(200 * kTicksPerSecond);
+        const std::uint64_t frontierDigest = timeline.present().digest();
+        QVERIFY(timeline.jumpToTick(t));
+        QCOMPARE(timeline.now().tick, t);
+        QVERIFY(timeline.rewound());
+        QCOMPARE(timeline.frontier().tick, 200 * kTicksPerSecond);
+        QCOMPARE(timeline.known().recorder().samples().size(), std::size_t{200 * 10});
+        timeline.run(delta);
+        const Simulation& p = timeline.present();
+        QCOMPARE(p.digest(), straight.digest());
+        QVERIFY(sameReadout(p.readout(), straight.readout()));
+        QCOMPARE(p.recorder().samples().size(), straight.recorder().samples().size());
+        QVERIFY(sameReadout(p.recorder().samples().back(), straight.recorder().samples().back()));
+        QCOMPARE(p.recorder().events().size(), straight.recorder().events().size());
+        QCOMPARE(p.bus().log().size(), straight.bus().log().size());
+        QCOMPARE(p.bus().log().back().text, straight.bus().log().back().text);
+
+        // The known future is still there, bit for bit.
+        QVERIFY(timeline.jumpToTick(200 * kTicksPerSecond));
+        QVERIFY(!timeline.rewound());
+        QCOMPARE(timeline.present().digest(), frontierDigest);
+        // Never past what is known.
+        QVERIFY(timeline.jumpToTime(1.0e6));
+        QCOMPARE(timeline.now().tick, 200 * kTicksPerSecond);
+    }
+
+    void flyingOnFromARewindCatchesUpWithTheKnownFuture() {
+        Timeline timeline(preset("earth"), orbital());
+        timeline.run(20 * kTicksPerSecond);
+        const std::uint64_t end = timeline.present().digest();
+        timeline.jumpToTime(7.5);
+        timeline.run(20 * kTicksPerSecond); // runs on past the old frontier
+        QVERIFY(!timeline.rewound());
+        Simulation straight(preset("earth"), orbital());
+        straight.run(27 * kTicksPerSecond + kTicksPerSecond / 2);
+        QCOMPARE(timeline.present().digest(), straight.digest());
+        timeline.jumpToTime(20.0);
+        QCOMPARE(timeline.present().digest(), end);
+    }
+
+    void hostInputsAreReplayedAfterAJump() {
+        const Scenario scenario = preset("earth");
+        Timeline timeline(scenario, test::haltProgram());
+        constexpr auto kThrust = static_cast<std::uint32_t>(vm::CommandCode::CMD_THRUST);
+        constexpr auto kRotZ = static_cast<std::uint32_t>(vm::CommandCode::CMD_ROT_Z);
+        timeline.run(2 * kTicksPerSecond + 7);
+        QVERIFY(timeline.offerCommand(kThrust, 0.4));
+        timeline.run(3 * kTicksPerSecond);
+        QVERIFY(timeline.offerCommand(kRotZ, 5.0));
+        QVERIFY(timeline.offerCommand(kRotZ, 5.0));
+        timeline.run(4 * kTicksPerSecond);
+        const std::uint64_t end = timeline.present().digest();
+        const TimePoint frontier = timeline.now();
+
+        timeline.jumpToTime(1.0); // before every input
+        QCOMPARE(timeline.present().hostInputs().size(), std::size_t{0});
+        timeline.run(frontier.tick - timeline.now().tick);
+        QCOMPARE(timeline.present().digest(), end);
+        QCOMPARE(timeline.present().hostInputs().size(), std::size_t{3});
+
+        // A new input in a rewound flight is a new branch: the old future is gone.
+        timeline.jumpToTime(4.0);
+        QVERIFY(timeline.rewound());
+        QVERIFY(timeline.offerCommand(kThrust, 0.0));
+        QVERIFY(!timeline.rewound());
+        QCOMPARE(timeline.frontier(), timeline.now());
+        QCOMPARE(timeline.present().hostInputs().size(), std::size_t{2});
+    }
+
+    void reverseContinueFindsThePreviousHit() {
+        auto program = assembleOrDie(kEveryThreeSeconds);
+        Timeline timeline(preset("earth"), program);
+        const std::uint32_t mark = markAddress(*program);
+        timeline.machine().setBreakpoint(mark);
+        std::vector<std::uint64_t> hits;
+        std::vector<TimePoint> where;
+        while (hits.size() < 5) {
+            if (timeline.tick() == TickStatus::MidTick) {
+                hits.push_back(timeline.present().digest());
+                where.push_back(timeline.now());
+            }
+        }
+        timeline.run(kTicksPerSecond / 2); // and on a little
+        QVERIFY(timeline.reverseContinue({mark}));
+        QCOMPARE(timeline.now(), where[4]);
+        QCOMPARE(timeline.present().digest(), hits[4]);
+        QVERIFY(timeline.reverseContinue({mark})); // from a hit, the one before
+        QCOMPARE(timeline.present().digest(), hits[3]);
+        QCOMPARE(timeline.present().machine().registers().pc, mark);
+
+        // A condition skips hits that do not satisfy it.
+        auto atSixSeconds = [](const Simulation& sim) {
+            return sim.machine().registers().f[1] == 6000.0;
+        };
+        QVERIFY(timeline.reverseContinue({mark}, atSixSeconds));
+        QCOMPARE(timeline.present().digest(), hits[1]);
+        // Continue goes on over the breakpoint it stands on, to the next hit.
+        while (timeline.tick() != TickStatus::MidTick) {
+        }
+        QCOMPARE(timeline.present().digest(), hits[2]);
+        timeline.jumpTo(where[0]);
+        QVERIFY(!timeline.reverseContinue({mark})); // nothing earlier: the launch
+        QCOMPARE(timeline.now().tick, std::uint64_t{0});
+    }
+
+    void reflyFromHereKeepsTheRocketAndRestartsTheComputer() {
+        const Scenario scenario = preset("earth");
+        auto first = orbital();
+        auto second = assembleOrDie("set r5, 42\nhalt\n");
+        Timeline timeline(scenario, first);
+        timeline.run(30 * kTicksPerSecond);
+        timeline.jumpToTime(20.0);
+        timeline.stepInstruction(); // mid-tick: re-flies from the tick's start
+        const RocketState rocket = timeline.present().rocket();
+        const std::size_t log = timeline.present().bus().log().size();
+        QVERIFY(timeline.reflyFrom(second));
+        QCOMPARE(timeline.now().tick, 20 * kTicksPerSecond);
+        QVERIFY(!timeline.rewound());
+        QCOMPARE(timeline.segments().size(), std::size_t{2});
+        QCOMPARE(timeline.segments()[1].fromTick, 20 * kTicksPerSecond);
+        const Simulation& p = timeline.present();
+        QVERIFY(sameRocket(p.rocket(), rocket));
+        QCOMPARE(p.bus().log().size(), log);
+        QCOMPARE(p.machine().registers().pc, 0u);
+        QCOMPARE(p.machine().instructionCount(), std::uint64_t{0});
+        timeline.run(4 * kTicksPerSecond);
+        QCOMPARE(timeline.present().machine().registers().r[5], 42u);
+        QCOMPARE(timeline.present().machine().state(), vm::MachineState::Halted);
+        const std::uint64_t end = timeline.present().digest();
+
+        // The branched flight, flown straight, is the same flight.
+        Simulation straight(scenario, first);
+        straight.run(20 * kTicksPerSecond);
+        QVERIFY(straight.reprogram(second));
+        straight.run(4 * kTicksPerSecond);
+        QCOMPARE(end, straight.digest());
+        // And rewinding across the branch point flies the branch again.
+        timeline.jumpToTime(12.0);
+        QCOMPARE(timeline.present().program(), first.get());
+        timeline.run(12 * kTicksPerSecond);
+        QCOMPARE(timeline.present().program(), second.get());
+        QCOMPARE(timeline.present().digest(), end);
+        // Stepping back stops at the branch: the new program's first moment.
+        timeline.jumpToTick(20 * kTicksPerSecond + 1);
+        QVERIFY(timeline.stepBackInstruction()); // before the halt
+        QCOMPARE(timeline.now(), (TimePoint{20 * kTicksPerSecond, true, 1}));
+        QVERIFY(timeline.stepBackInstruction()); // before the first instruction
+        QCOMPARE(timeline.now(), (TimePoint{20 * kTicksPerSecond, false, 0}));
+        QVERIFY(!timeline.stepBackInstruction());
+    }
+
+    void keyframesStayUnderTheBoundForThreeHours() {
+        Timeline timeline(preset("earth"), orbital());
+        timeline.run(3 * 3600 * kTicksPerSecond);
+        QCOMPARE(timeline.now().tick, std::uint64_t{3 * 3600 * kTicksPerSecond});
+        const std::size_t budget = timeline.options().memoryBudget_bytes;
+        qInfo("3 h of orbital.asm: %zu keyframes every %llu ticks, %zu bytes (budget %zu)",
+              timeline.keyframeCount(),
+              static_cast<unsigned long long>(timeline.keyframeInterval()), timeline.memoryBytes(),
+              budget);
+        QVERIFY(timeline.memoryBytes() <= budget);
+        QVERIFY(timeline.keyframeCount() > 100);
+        // Every moment is still reachable, back to the launch, exactly.
+        Simulation straight(preset("earth"), orbital());
+        straight.run(10 * kTicksPerSecond + 3);
+        QVERIFY(timeline.jumpToTick(10 * kTicksPerSecond + 3));
+        QCOMPARE(timeline.present().digest(), straight.digest());
+        QVERIFY(timeline.jumpToTick(0));
+        QCOMPARE(timeline.now().tick, std::uint64_t{0});
+    }
+};
+
+QTEST_GUILESS_MAIN(TestTimeline)
+#include "test_timeline.moc"
