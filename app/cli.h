@@ -1,5 +1,6 @@
 // The subcommands of ofs-cli. Each takes the arguments after its name and returns the exit code
-// of SPEC §7: 0 done, 1 assembly errors, 2 VM fault, 3 bad usage, 4 file error, 5 bad scenario.
+// of SPEC §7: 0 done, 1 assembly errors, 2 VM fault, 3 bad usage, 4 file error, 5 bad scenario;
+// and 6 when `run --replay` does not reproduce its recording.
 #pragma once
 
 #include <string>
@@ -13,7 +14,8 @@ enum ExitCode {
     kVmFault = 2,
     kUsage = 3,
     kFileError = 4,
-    kBadScenario = 5
+    kBadScenario = 5,
+    kReplayDiverged = 6
 };
 
 using Args = std::vector<std::string>;

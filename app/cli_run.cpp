@@ -5,6 +5,7 @@
 
 #include "engine/flight.h"
 #include "engine/flight_report.h"
+#include "engine/recording.h"
 #include "engine/resources.h"
 #include "engine/scenario.h"
 #include "engine/simulation.h"
@@ -28,6 +29,8 @@ namespace {
 constexpr const char* kRunHelp =
     R"(usage: ofs-cli run FILE.asm [--scenario NAME|FILE.json] [--t-max SECONDS] [--clock HZ]
                     [--until impact|halt|t-max] [--csv FILE] [--sample-hz N] [--json FILE|-]
+                    [--record FILE.ofsflight]
+       ofs-cli run --replay FILE.ofsflight [--csv FILE] [--sample-hz N] [--json FILE|-]
 
 Fly a program headless: the flight computer, the bus and the rocket in lockstep, 4 ms a tick,
 as fast as the host allows. Prints a summary of the flight (or JSON with --json -).
@@ -43,7 +46,12 @@ as fast as the host allows. Prints a summary of the flight (or JSON with --json 
   --sample-hz N          CSV rows per simulated second (default 10, at most 250); the final
                          state is always the last row
   --json FILE|-          write the summary as JSON to FILE, or to standard output with -
-Exit codes: 0 done, 1 assembly errors, 2 VM fault, 3 bad usage, 4 file error, 5 bad scenario.
+  --record FILE          also save the flight as a recording (.ofsflight: program, scenario,
+                         inputs, build and state digests), written when the flight ends
+  --replay FILE          fly a recording again and check that it reproduces bit for bit; if
+                         not, names the first tick known to differ and exits with 6
+Exit codes: 0 done, 1 assembly errors, 2 VM fault, 3 bad usage, 4 file error (also a
+recording that cannot be read), 5 bad scenario, 6 the replay diverged from its recording.
 )";
 
 int usageError(const std::string& message) {
@@ -104,141 +112,261 @@ private:
     std::chrono::steady_clock::time_point lastShown_{};
 };
 
-} // namespace
-
-int runCommand(const Args& args) {
+struct RunArgs {
     std::string file;
-    std::string scenarioArg = "earth";
+    std::string scenario = "earth";
+    bool scenarioGiven = false;
     std::optional<double> tMax;
     std::optional<std::uint64_t> clock;
-    StopAt until = StopAt::Impact;
+    std::optional<StopAt> until;
     std::string csvPath;
     double sampleHz = 10.0;
     std::string jsonPath;
+    std::string recordPath;
+    std::string replayPath;
+};
 
+// Parses the options; returns an exit code when the command must end here.
+std::optional<int> parseArgs(const Args& args, RunArgs& out) {
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& arg = args[i];
         if (isHelp(arg)) {
             std::cout << kRunHelp;
             return kOk;
         }
-        const auto value = [&](const char* option) -> std::optional<std::string> {
-            if (i + 1 >= args.size()) return std::nullopt;
-            (void)option;
-            return args[++i];
-        };
         if (arg == "--scenario" || arg == "--t-max" || arg == "--clock" || arg == "--until" ||
-            arg == "--csv" || arg == "--sample-hz" || arg == "--json") {
-            const auto v = value(arg.c_str());
-            if (!v) return usageError(arg + " needs a value");
+            arg == "--csv" || arg == "--sample-hz" || arg == "--json" || arg == "--record" ||
+            arg == "--replay") {
+            if (i + 1 >= args.size()) return usageError(arg + " needs a value");
+            const std::string& v = args[++i];
             if (arg == "--scenario") {
-                scenarioArg = *v;
+                out.scenario = v;
+                out.scenarioGiven = true;
             } else if (arg == "--t-max") {
-                tMax = parseNumber(*v);
-                if (!tMax || *tMax <= 0.0)
-                    return usageError("--t-max: expected a positive number of seconds, got '" + *v +
+                out.tMax = parseNumber(v);
+                if (!out.tMax || *out.tMax <= 0.0)
+                    return usageError("--t-max: expected a positive number of seconds, got '" + v +
                                       "'");
             } else if (arg == "--clock") {
-                clock = parseUnsigned(*v);
-                if (!clock || *clock < kMinClock_Hz || *clock > kMaxClock_Hz)
+                out.clock = parseUnsigned(v);
+                if (!out.clock || *out.clock < kMinClock_Hz || *out.clock > kMaxClock_Hz)
                     return usageError("--clock: expected an integer from 1000 to 100000000, got '" +
-                                      *v + "'");
+                                      v + "'");
             } else if (arg == "--until") {
-                if (*v == "impact")
-                    until = StopAt::Impact;
-                else if (*v == "halt")
-                    until = StopAt::Halt;
-                else if (*v == "t-max")
-                    until = StopAt::TMax;
+                if (v == "impact")
+                    out.until = StopAt::Impact;
+                else if (v == "halt")
+                    out.until = StopAt::Halt;
+                else if (v == "t-max")
+                    out.until = StopAt::TMax;
                 else
-                    return usageError("--until: expected impact, halt or t-max, got '" + *v + "'");
+                    return usageError("--until: expected impact, halt or t-max, got '" + v + "'");
             } else if (arg == "--csv") {
-                csvPath = *v;
+                out.csvPath = v;
             } else if (arg == "--sample-hz") {
-                const auto hz = parseNumber(*v);
+                const auto hz = parseNumber(v);
                 if (!hz || *hz <= 0.0 || *hz > 250.0)
                     return usageError(
-                        "--sample-hz: expected a number above 0 and at most 250, got '" + *v + "'");
-                sampleHz = *hz;
+                        "--sample-hz: expected a number above 0 and at most 250, got '" + v + "'");
+                out.sampleHz = *hz;
+            } else if (arg == "--json") {
+                out.jsonPath = v;
+            } else if (arg == "--record") {
+                out.recordPath = v;
             } else {
-                jsonPath = *v;
+                out.replayPath = v;
             }
         } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
             return usageError("unknown option '" + arg + "'");
-        } else if (file.empty()) {
-            file = arg;
+        } else if (out.file.empty()) {
+            out.file = arg;
         } else {
-            return usageError("one program at a time (got '" + file + "' and '" + arg + "')");
+            return usageError("one program at a time (got '" + out.file + "' and '" + arg + "')");
         }
     }
-    if (file.empty()) return usageError("no program given");
+    if (!out.replayPath.empty()) {
+        // A recording says what it flies, and how far.
+        if (!out.file.empty())
+            return usageError("--replay flies the recording's own program (got '" + out.file +
+                              "' too)");
+        if (out.scenarioGiven || out.tMax || out.clock || out.until)
+            return usageError("--replay takes the scenario, clock, t-max and --until from the "
+                              "recording");
+        if (!out.recordPath.empty()) return usageError("--record and --replay together");
+        return std::nullopt;
+    }
+    if (out.file.empty()) return usageError("no program given");
+    return std::nullopt;
+}
 
-    std::optional<vm::Program> assembled = assembleFile(file);
+// The CSV streams as the flight goes into a temporary file, renamed at the end.
+class CsvOutput {
+public:
+    explicit CsvOutput(std::string path) : path_(std::move(path)), temp_(path_ + ".tmp-ofs") {}
+
+    // False (after saying why) when the file cannot be written: before flying.
+    bool open() {
+        if (path_ == "-") {
+            stream_ = &std::cout;
+        } else if (!path_.empty()) {
+            file_.open(temp_, std::ios::binary | std::ios::trunc);
+            if (!file_) {
+                std::cerr << "ofs-cli: cannot write " << path_ << "\n";
+                return false;
+            }
+            stream_ = &file_;
+        }
+        return true;
+    }
+    [[nodiscard]] std::ostream* stream() const { return stream_; }
+    bool close() {
+        if (!file_.is_open()) return true;
+        file_.close();
+        std::error_code error;
+        if (!file_ || (std::filesystem::rename(temp_, path_, error), error)) {
+            std::cerr << "ofs-cli: cannot write " << path_ << "\n";
+            std::filesystem::remove(temp_, error);
+            return false;
+        }
+        return true;
+    }
+
+private:
+    std::string path_;
+    std::string temp_;
+    std::ofstream file_;
+    std::ostream* stream_ = nullptr;
+};
+
+// What a flight was, for the summary and the exit code.
+int report(const RunArgs& a, const std::string& programName, const std::string& scenarioName,
+           const Simulation& simulation, Outcome outcome, const ReplayCheck* replay) {
+    FlightReport report;
+    report.programName = programName;
+    report.scenarioName = scenarioName;
+    report.outcome = outcome;
+    if (!a.jsonPath.empty()) {
+        nlohmann::json summary = summaryJson(simulation, report);
+        if (replay) {
+            summary["replay"] = {{"reproduced", replay->reproduced},
+                                 {"first_divergent_tick", nullptr},
+                                 {"message", replay->message}};
+            if (replay->firstDivergentTick)
+                summary["replay"]["first_divergent_tick"] = *replay->firstDivergentTick;
+        }
+        if (!writeOutput(a.jsonPath, summary.dump(2) + "\n")) return kFileError;
+    }
+    if (a.jsonPath != "-" && a.csvPath != "-") std::cout << summaryText(simulation, report);
+    if (replay) std::cerr << "ofs-cli: " << replay->message << "\n";
+    if (replay && !replay->reproduced) return kReplayDiverged;
+
+    const vm::Machine& machine = std::as_const(simulation).machine();
+    if (machine.state() == vm::MachineState::Faulted) {
+        std::cerr << vm::formatFault(programName, machine.fault(), simulation.program()) << "\n";
+        return kVmFault;
+    }
+    return kOk;
+}
+
+int replayCommand(const RunArgs& a) {
+    const std::optional<std::string> text = readFile(a.replayPath);
+    if (!text) return kFileError;
+    Recording recording;
+    try {
+        recording = parseRecording(*text, a.replayPath);
+    } catch (const RecordingError& e) {
+        std::cerr << "ofs-cli: " << e.what() << "\n";
+        return kFileError;
+    }
+    Scenario scenario;
+    try {
+        scenario = recordedScenario(recording.scenario, scenariosDir());
+    } catch (const ScenarioError& e) {
+        std::cerr << a.replayPath << ": " << e.what() << "\n";
+        return kBadScenario;
+    }
+    std::vector<std::shared_ptr<const vm::Program>> programs;
+    try {
+        programs = assemblePrograms(recording);
+    } catch (const RecordingError& e) {
+        std::cerr << a.replayPath << ": " << e.what() << "\n";
+        return kAsmErrors;
+    }
+
+    CsvOutput csv(a.csvPath);
+    if (!csv.open()) return kFileError;
+    Simulation simulation(scenario, programs.front());
+    FlightOptions options = recordedOptions(recording);
+    options.sampleHz = csv.stream() ? a.sampleHz : 0.0;
+    RunObserver observer(csv.stream(), isatty(STDERR_FILENO) != 0);
+    ReplayObserver replay(recording, programs, &observer);
+    const Outcome outcome = fly(simulation, options, &replay);
+    observer.erase();
+    if (!csv.close()) return kFileError;
+    const ReplayCheck check = replay.finish(simulation);
+    return report(a, recording.programs.back().file, recording.scenario.source, simulation, outcome,
+                  &check);
+}
+
+int flyCommand(const RunArgs& a) {
+    const std::optional<std::string> source = readFile(a.file);
+    if (!source) return kFileError;
+    std::optional<vm::Program> assembled = assembleFile(a.file);
     if (!assembled) return kFileError;
     if (!assembled->ok()) return kAsmErrors;
     auto program = std::make_shared<vm::Program>(std::move(*assembled));
 
-    if (looksLikeFile(scenarioArg) && !readFile(scenarioArg)) return kFileError;
+    std::optional<std::string> scenarioText;
+    if (looksLikeFile(a.scenario)) {
+        scenarioText = readFile(a.scenario);
+        if (!scenarioText) return kFileError;
+    }
     Scenario scenario;
     try {
-        scenario = loadScenario(scenarioArg, scenariosDir());
+        scenario = loadScenario(a.scenario, scenariosDir());
     } catch (const ScenarioError& e) {
         std::cerr << e.what() << "\n";
         return kBadScenario;
     }
-    if (clock) scenario.clock_Hz = *clock;
-    if (tMax) scenario.tMax_s = *tMax;
+    if (a.clock) scenario.clock_Hz = *a.clock;
+    if (a.tMax) scenario.tMax_s = *a.tMax;
 
-    // The CSV streams as the flight goes; open it first so a bad path fails before flying.
-    std::ofstream csvFile;
-    std::ostream* csv = nullptr;
-    const std::string csvTemp = csvPath + ".tmp-ofs";
-    if (csvPath == "-") {
-        csv = &std::cout;
-    } else if (!csvPath.empty()) {
-        csvFile.open(csvTemp, std::ios::binary | std::ios::trunc);
-        if (!csvFile) {
-            std::cerr << "ofs-cli: cannot write " << csvPath << "\n";
-            return kFileError;
-        }
-        csv = &csvFile;
-    }
-
+    CsvOutput csv(a.csvPath);
+    if (!csv.open()) return kFileError;
     Simulation simulation(scenario, program);
     FlightOptions options;
-    options.until = until;
+    options.until = a.until.value_or(StopAt::Impact);
     options.tMax_s = scenario.tMax_s;
-    options.sampleHz = csv ? sampleHz : 0.0;
-    RunObserver observer(csv, isatty(STDERR_FILENO) != 0);
-    const Outcome outcome = fly(simulation, options, &observer);
+    options.sampleHz = csv.stream() ? a.sampleHz : 0.0;
+    RunObserver observer(csv.stream(), isatty(STDERR_FILENO) != 0);
+
+    Recording recording;
+    recording.scenario.source = a.scenario;
+    recording.scenario.fileText = scenarioText.value_or("");
+    recording.scenario.clock_Hz = scenario.clock_Hz;
+    recording.scenario.tMax_s = scenario.tMax_s;
+    recording.until = options.until;
+    recording.programs.push_back(RecordedProgram{0, a.file, *source});
+    RecordingObserver recorder(recording, &observer);
+    const bool recording_ = !a.recordPath.empty();
+    const Outcome outcome =
+        fly(simulation, options, recording_ ? static_cast<FlightObserver*>(&recorder) : &observer);
     observer.erase();
-
-    if (csvFile.is_open()) {
-        csvFile.close();
-        std::error_code error;
-        if (!csvFile || (std::filesystem::rename(csvTemp, csvPath, error), error)) {
-            std::cerr << "ofs-cli: cannot write " << csvPath << "\n";
-            std::filesystem::remove(csvTemp, error);
-            return kFileError;
-        }
+    if (!csv.close()) return kFileError;
+    if (recording_) {
+        recording.inputs = simulation.hostInputs();
+        recorder.finish(simulation);
+        if (!writeFileAtomic(a.recordPath, toJson(recording))) return kFileError;
     }
+    return report(a, a.file, a.scenario, simulation, outcome, nullptr);
+}
 
-    FlightReport report;
-    report.programName = file;
-    report.scenarioName = scenarioArg;
-    report.outcome = outcome;
-    if (!jsonPath.empty()) {
-        if (!writeOutput(jsonPath, summaryJson(simulation, report).dump(2) + "\n"))
-            return kFileError;
-    }
-    if (jsonPath != "-" && csvPath != "-") std::cout << summaryText(simulation, report);
+} // namespace
 
-    const vm::Machine& machine = std::as_const(simulation).machine();
-    if (machine.state() == vm::MachineState::Faulted) {
-        std::cerr << vm::formatFault(file, machine.fault(), program.get()) << "\n";
-        return kVmFault;
-    }
-    return kOk;
+int runCommand(const Args& args) {
+    RunArgs a;
+    if (const std::optional<int> done = parseArgs(args, a)) return *done;
+    return a.replayPath.empty() ? flyCommand(a) : replayCommand(a);
 }
 
 } // namespace ofs::cli

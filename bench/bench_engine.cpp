@@ -1,7 +1,9 @@
 // Engine speed (SPEC §4.3, issue targets):
 //  - one full tick (telemetry, a 400-instruction VM slice at 100 kHz, bus, Bullet substep,
 //    recorder) against one bare Bullet substep for the same body: target <= 2x;
-//  - orbital.asm headless, simulated seconds per wall second: target >= 2,000x (an hour < 2 s).
+//  - orbital.asm headless, simulated seconds per wall second: target >= 2,000x (an hour < 2 s);
+//  - time travel: a jump to a random moment of a one-hour flight of orbital.asm: target < 200 ms
+//    (median and worst of the jumps are the counters median_ms and max_ms).
 // Memory is measured on the real CLI: /usr/bin/time -v ofs-cli run programs/orbital.asm
 // --t-max 10800 (see engine/README.md).
 //
@@ -10,14 +12,19 @@
 #include "engine/physics_world.h"
 #include "engine/scenario.h"
 #include "engine/simulation.h"
+#include "engine/timeline.h"
 #include "vm/assembler.h"
 
 #include <benchmark/benchmark.h>
 #include <btBulletDynamicsCommon.h>
 
+#include <algorithm>
+#include <chrono>
 #include <fstream>
 #include <memory>
+#include <random>
 #include <sstream>
+#include <vector>
 
 namespace {
 
@@ -143,6 +150,65 @@ BENCHMARK(BM_OrbitalFlight)
     ->Arg(30000)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2)
+    ->UseRealTime();
+
+// One hour of orbital.asm flown once through a Timeline, shared by the time-travel benchmarks.
+Timeline& hourOfOrbital() {
+    static Timeline timeline(loadPreset("earth", presetDir()),
+                             assembleFile("programs/orbital.asm"));
+    if (timeline.frontier().tick == 0) timeline.run(3600 * kTicksPerSecond);
+    return timeline;
+}
+
+// Times `jump` once per iteration and reports the median and the worst as counters.
+template <typename Jump>
+void timeJumps(benchmark::State& state, Jump jump) {
+    std::mt19937_64 random(20261212); // deterministic targets
+    std::vector<double> times_ms;
+    for (auto _ : state) {
+        const auto start = std::chrono::steady_clock::now();
+        jump(random);
+        const auto end = std::chrono::steady_clock::now();
+        times_ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+    }
+    std::sort(times_ms.begin(), times_ms.end());
+    state.counters["median_ms"] = times_ms[times_ms.size() / 2];
+    state.counters["max_ms"] = times_ms.back();
+    state.counters["keyframes"] = static_cast<double>(hourOfOrbital().keyframeCount());
+    state.counters["keyframe_MiB"] =
+        static_cast<double>(hourOfOrbital().memoryBytes()) / (1024.0 * 1024.0);
+}
+
+// A jump to a random tick of the hour (the slider, a click on a plot).
+void BM_TimelineJump(benchmark::State& state) {
+    Timeline& timeline = hourOfOrbital();
+    std::uniform_int_distribution<std::uint64_t> tick(0, timeline.frontier().tick);
+    timeJumps(state, [&](std::mt19937_64& random) { timeline.jumpToTick(tick(random)); });
+}
+BENCHMARK(BM_TimelineJump)->Unit(benchmark::kMillisecond)->Iterations(200)->UseRealTime();
+
+// Step back one instruction from a random moment of the hour (the jump there not timed).
+void BM_TimelineStepBackInstruction(benchmark::State& state) {
+    Timeline& timeline = hourOfOrbital();
+    std::uniform_int_distribution<std::uint64_t> tick(1, timeline.frontier().tick);
+    std::mt19937_64 random(7);
+    std::vector<double> times_ms;
+    for (auto _ : state) {
+        state.PauseTiming();
+        timeline.jumpToTick(tick(random));
+        state.ResumeTiming();
+        const auto start = std::chrono::steady_clock::now();
+        timeline.stepBackInstruction();
+        const auto end = std::chrono::steady_clock::now();
+        times_ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+    }
+    std::sort(times_ms.begin(), times_ms.end());
+    state.counters["median_ms"] = times_ms[times_ms.size() / 2];
+    state.counters["max_ms"] = times_ms.back();
+}
+BENCHMARK(BM_TimelineStepBackInstruction)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(100)
     ->UseRealTime();
 
 } // namespace

@@ -18,6 +18,7 @@ add_library(ofs_engine STATIC
   physics_world.cpp
   prediction.cpp
   recorder.cpp
+  recording.cpp
   resources.cpp
   rocket.cpp
   scenario.cpp
@@ -27,6 +28,24 @@ add_library(ofs_engine STATIC
 target_include_directories(ofs_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(ofs_engine PUBLIC cxx_std_20)
 target_link_libraries(ofs_engine PUBLIC ofs_vm PkgConfig::BULLET glm::glm nlohmann_json::nlohmann_json)
+# The build a recording names (engine/recording.h): the project version and `git describe`,
+# fixed at configure time.
+find_package(Git QUIET)
+set(OFS_GIT_DESCRIBE "")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --tags
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE OFS_GIT_DESCRIBE OUTPUT_STRIP_TRAILING_WHITESPACE
+                  ERROR_QUIET)
+endif()
+if(OFS_GIT_DESCRIBE)
+  set(OFS_BUILD_VERSION "${PROJECT_VERSION}+${OFS_GIT_DESCRIBE}")
+else()
+  set(OFS_BUILD_VERSION "${PROJECT_VERSION}")
+endif()
+set_source_files_properties(recording.cpp PROPERTIES
+  COMPILE_DEFINITIONS "OFS_BUILD_VERSION=\"${OFS_BUILD_VERSION}\"")
+
 # The last place resources.cpp looks for scenarios: the source tree (a build that is not installed).
 target_compile_definitions(ofs_engine PRIVATE OFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

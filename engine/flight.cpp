@@ -39,6 +39,7 @@ Outcome fly(Simulation& simulation, const FlightOptions& options, FlightObserver
     std::uint64_t lastSampled = UINT64_MAX;
     Outcome outcome = Outcome::TMax;
     for (;;) {
+        if (observer != nullptr) observer->beforeTick(simulation);
         const std::uint64_t tick = simulation.tickCount();
         if (sampling) {
             while (nextSample < tick)

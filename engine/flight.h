@@ -29,6 +29,9 @@ public:
     virtual void sample(const Readout& /*readout*/) {}
     // Every 10 simulated seconds, for a progress display.
     virtual void progress(const Simulation& /*simulation*/) {}
+    // At every tick boundary, before anything else looks at it (the last one included): where
+    // a recording takes its checkpoints and a replay puts the host inputs back.
+    virtual void beforeTick(Simulation& /*simulation*/) {}
 };
 
 Outcome fly(Simulation& simulation, const FlightOptions& options,

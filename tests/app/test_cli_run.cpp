@@ -137,6 +137,113 @@ private slots:
         const CliResult r = cli({"run", "--help"});
         QCOMPARE(r.exitCode, 0);
         QVERIFY(r.out.startsWith("usage: ofs-cli run"));
+        QVERIFY(r.out.contains("--replay FILE"));
+        QVERIFY(r.out.contains("6 the replay diverged"));
+    }
+    // Recordings: --record writes one, --replay flies it again and checks every digest.
+    void recordThenReplayReproducesBitForBit() {
+        QTemporaryDir dir;
+        const QString flight = dir.filePath("b.ofsflight");
+        const CliResult rec = cli({"run", "programs/ballistic.asm", "--scenario", "leo-400",
+                                   "--t-max", "40", "--record", flight, "--json", "-"});
+        QCOMPARE(rec.exitCode, 0);
+        const QJsonObject recorded = parseJson(rec.out);
+        QFile f(flight);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject doc = parseJson(f.readAll());
+        QCOMPARE(doc["format"].toString(), "ofsflight");
+        QCOMPARE(doc["version"].toInt(), 1);
+        QVERIFY(!doc["build"].toString().isEmpty());
+        QCOMPARE(doc["scenario"].toObject()["source"].toString(), "leo-400");
+        QCOMPARE(doc["checkpoints"].toArray().size(), 41); // t = 0 to 40 s, one a second
+        QVERIFY(doc["programs"].toArray()[0].toObject()["text"].toString().contains("halt"));
+
+        const CliResult rep = cli({"run", "--replay", flight, "--json", "-"});
+        QCOMPARE(rep.exitCode, 0);
+        QVERIFY2(rep.err.contains("bit for bit"), rep.err.constData());
+        QJsonObject replayed = parseJson(rep.out);
+        QVERIFY(replayed["replay"].toObject()["reproduced"].toBool());
+        replayed.remove("replay");
+        QCOMPARE(replayed, recorded); // the same summary, to the last digit
+    }
+    void replayWritesTheCsvToo() {
+        QTemporaryDir dir;
+        const QString flight = dir.filePath("b.ofsflight");
+        const QString a = dir.filePath("a.csv");
+        const QString b = dir.filePath("b.csv");
+        QCOMPARE(
+            cli({"run", "programs/ballistic.asm", "--t-max", "20", "--record", flight, "--csv", a})
+                .exitCode,
+            0);
+        QCOMPARE(cli({"run", "--replay", flight, "--csv", b}).exitCode, 0);
+        QFile fa(a), fb(b);
+        QVERIFY(fa.open(QIODevice::ReadOnly) && fb.open(QIODevice::ReadOnly));
+        const QByteArray rows = fa.readAll();
+        QVERIFY(rows.count('\n') > 200);
+        QCOMPARE(fb.readAll(), rows);
+    }
+    void tamperedRecordingNamesTheFirstDivergentTick() {
+        QTemporaryDir dir;
+        const QString flight = dir.filePath("b.ofsflight");
+        QCOMPARE(
+            cli({"run", "programs/ballistic.asm", "--t-max", "30", "--record", flight}).exitCode,
+            0);
+        QFile f(flight);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QJsonObject doc = parseJson(f.readAll());
+        f.close();
+        // A manual thrust cut at t = 12 s that the recorded flight never had.
+        doc["inputs"] = QJsonArray{QJsonObject{{"tick", 3000}, {"code", 1}, {"value", 0.0}}};
+        const QString tampered =
+            writeTemp(dir, "t.ofsflight", QJsonDocument(doc).toJson(QJsonDocument::Compact));
+        const CliResult r = cli({"run", "--replay", tampered, "--json", "-"});
+        QCOMPARE(r.exitCode, 6);
+        QVERIFY2(r.err.contains("diverges from the recording at tick 3000 (t = 12.000 s)"),
+                 r.err.constData());
+        QVERIFY(r.err.contains("identical up to tick 2750"));
+        const QJsonObject replay = parseJson(r.out)["replay"].toObject();
+        QVERIFY(!replay["reproduced"].toBool());
+        QCOMPARE(replay["first_divergent_tick"].toInt(), 3000);
+
+        // Another program text: the start itself differs.
+        QJsonArray programs = doc["programs"].toArray();
+        QJsonObject program = programs[0].toObject();
+        program["text"] = program["text"].toString().replace("0.3", "0.31");
+        programs[0] = program;
+        doc["programs"] = programs;
+        doc["inputs"] = QJsonArray{};
+        const QString other =
+            writeTemp(dir, "p.ofsflight", QJsonDocument(doc).toJson(QJsonDocument::Compact));
+        const CliResult p = cli({"run", "--replay", other});
+        QCOMPARE(p.exitCode, 6);
+        QVERIFY2(p.err.contains("at tick 0 (t = 0.000 s): the start already differs"),
+                 p.err.constData());
+    }
+    void badRecordingsGetClearErrors() {
+        QTemporaryDir dir;
+        const CliResult missing = cli({"run", "--replay", dir.filePath("none.ofsflight")});
+        QCOMPARE(missing.exitCode, 4);
+        QVERIFY(missing.err.contains("cannot read"));
+        const QString garbage = writeTemp(dir, "g.ofsflight", "not json at all");
+        const CliResult g = cli({"run", "--replay", garbage});
+        QCOMPARE(g.exitCode, 4);
+        QVERIFY2(g.err.contains("g.ofsflight: JSON: not valid JSON"), g.err.constData());
+        const QString wrong = writeTemp(dir, "w.ofsflight", R"({"format": "ofsflight",
+            "version": 1, "build": "x", "scenario": {"source": "earth", "clock_hz": 100000,
+            "t_max_s": 10}, "until": "impact", "programs": [{"from_tick": 0, "file": "a.asm"}]})");
+        const CliResult w = cli({"run", "--replay", wrong});
+        QCOMPARE(w.exitCode, 4);
+        QVERIFY2(w.err.contains("w.ofsflight: programs[0].text: missing"), w.err.constData());
+        const QString mars = writeTemp(dir, "m.ofsflight", R"({"format": "ofsflight",
+            "version": 1, "build": "x", "scenario": {"source": "mars", "clock_hz": 100000,
+            "t_max_s": 10}, "until": "impact", "programs": [{"from_tick": 0, "file": "a.asm",
+            "text": "halt"}], "inputs": [], "checkpoint_ticks": 250, "checkpoints": [],
+            "end": {"tick": 10, "digest": "0123456789abcdef"}})");
+        const CliResult m = cli({"run", "--replay", mars});
+        QCOMPARE(m.exitCode, 5);
+        QVERIFY2(m.err.contains("no preset named \"mars\""), m.err.constData());
+        QCOMPARE(cli({"run", "programs/ballistic.asm", "--replay", mars}).exitCode, 3);
+        QCOMPARE(cli({"run", "--replay", mars, "--t-max", "5"}).exitCode, 3);
     }
     void progressNeverGoesIntoPipes() {
         const CliResult r = cli({"run", "programs/orbital.asm", "--t-max", "3600", "--json", "-"});

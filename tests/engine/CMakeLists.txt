@@ -11,6 +11,7 @@ foreach(name
     scenario
     simulation
     timeline
+    recording
     prediction
     flight_report
     accuracy

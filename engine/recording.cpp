@@ -1,0 +1,358 @@
+#include "engine/recording.h"
+
+#include "vm/assembler.h"
+
+#include <cinttypes>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#ifndef OFS_BUILD_VERSION
+#define OFS_BUILD_VERSION "unknown"
+#endif
+
+namespace ofs {
+
+using json = nlohmann::json;
+
+std::string_view buildVersion() {
+    return OFS_BUILD_VERSION;
+}
+
+namespace {
+
+std::string hex(std::uint64_t value) {
+    char text[24];
+    std::snprintf(text, sizeof text, "%016" PRIx64, value);
+    return text;
+}
+
+std::string_view untilName(StopAt until) {
+    switch (until) {
+    case StopAt::Impact:
+        return "impact";
+    case StopAt::Halt:
+        return "halt";
+    case StopAt::TMax:
+        return "t-max";
+    }
+    return "impact";
+}
+
+double seconds(std::uint64_t tick) {
+    return static_cast<double>(tick) / static_cast<double>(kTicksPerSecond);
+}
+
+std::string tickText(std::uint64_t tick) {
+    char text[64];
+    std::snprintf(text, sizeof text, "tick %" PRIu64 " (t = %.3f s)", tick, seconds(tick));
+    return text;
+}
+
+// Reads the fields of one JSON document, each error naming the file and the field.
+class Reader {
+public:
+    explicit Reader(std::string source) : source_(std::move(source)) {}
+
+    [[noreturn]] void fail(const std::string& field, const std::string& message) const {
+        throw RecordingError(source_ + ": " + field + ": " + message);
+    }
+    const json& member(const json& object, const char* key, const std::string& field) const {
+        if (!object.is_object() || !object.contains(key)) fail(field, "missing");
+        return object.at(key);
+    }
+    std::string string(const json& object, const char* key, const std::string& field) const {
+        const json& v = member(object, key, field);
+        if (!v.is_string()) fail(field, "expected a string");
+        return v.get<std::string>();
+    }
+    std::uint64_t unsignedNumber(const json& object, const char* key,
+                                 const std::string& field) const {
+        const json& v = member(object, key, field);
+        if (!v.is_number_unsigned()) fail(field, "expected a non-negative integer");
+        return v.get<std::uint64_t>();
+    }
+    double number(const json& object, const char* key, const std::string& field) const {
+        const json& v = member(object, key, field);
+        if (!v.is_number()) fail(field, "expected a number");
+        return v.get<double>();
+    }
+    std::uint64_t digest(const json& v, const std::string& field) const {
+        if (!v.is_string() || v.get<std::string>().size() != 16)
+            fail(field, "expected 16 hexadecimal digits");
+        const std::string text = v.get<std::string>();
+        std::uint64_t value = 0;
+        for (const char c : text) {
+            const int d = c >= '0' && c <= '9'   ? c - '0'
+                          : c >= 'a' && c <= 'f' ? c - 'a' + 10
+                          : c >= 'A' && c <= 'F' ? c - 'A' + 10
+                                                 : -1;
+            if (d < 0) fail(field, "expected 16 hexadecimal digits");
+            value = value << 4 | static_cast<std::uint64_t>(d);
+        }
+        return value;
+    }
+
+private:
+    std::string source_;
+};
+
+} // namespace
+
+std::string toJson(const Recording& r) {
+    json doc;
+    doc["format"] = Recording::kFormat;
+    doc["version"] = Recording::kVersion;
+    doc["build"] = r.build;
+    json scenario{{"source", r.scenario.source},
+                  {"clock_hz", r.scenario.clock_Hz},
+                  {"t_max_s", r.scenario.tMax_s}};
+    if (!r.scenario.fileText.empty()) scenario["file_text"] = r.scenario.fileText;
+    doc["scenario"] = scenario;
+    doc["until"] = untilName(r.until);
+    json programs = json::array();
+    for (const RecordedProgram& p : r.programs)
+        programs.push_back({{"from_tick", p.fromTick}, {"file", p.file}, {"text", p.text}});
+    doc["programs"] = programs;
+    json inputs = json::array();
+    for (const HostInput& in : r.inputs)
+        inputs.push_back({{"tick", in.tick}, {"code", in.code}, {"value", in.value}});
+    doc["inputs"] = inputs;
+    doc["checkpoint_ticks"] = r.checkpointTicks;
+    json checkpoints = json::array();
+    for (const std::uint64_t d : r.checkpoints)
+        checkpoints.push_back(hex(d));
+    doc["checkpoints"] = checkpoints;
+    doc["end"] = {{"tick", r.endTick}, {"digest", hex(r.endDigest)}};
+    return doc.dump(1) + "\n";
+}
+
+Recording parseRecording(std::string_view text, std::string_view sourceName) {
+    const Reader in{std::string(sourceName)};
+    json doc;
+    try {
+        doc = json::parse(text);
+    } catch (const json::parse_error& e) {
+        in.fail("JSON", std::string("not valid JSON (") + e.what() + ")");
+    }
+    if (!doc.is_object()) in.fail("JSON", "expected an object");
+    if (in.string(doc, "format", "format") != Recording::kFormat)
+        in.fail("format", "expected \"ofsflight\": not a recorded flight");
+    const std::uint64_t version = in.unsignedNumber(doc, "version", "version");
+    if (version != static_cast<std::uint64_t>(Recording::kVersion))
+        in.fail("version", "version " + std::to_string(version) + " is not known to this build (" +
+                               std::string(buildVersion()) + ")");
+    Recording r;
+    r.build = in.string(doc, "build", "build");
+
+    const json& scenario = in.member(doc, "scenario", "scenario");
+    r.scenario.source = in.string(scenario, "source", "scenario.source");
+    if (scenario.contains("file_text"))
+        r.scenario.fileText = in.string(scenario, "file_text", "scenario.file_text");
+    r.scenario.clock_Hz = in.unsignedNumber(scenario, "clock_hz", "scenario.clock_hz");
+    r.scenario.tMax_s = in.number(scenario, "t_max_s", "scenario.t_max_s");
+
+    const std::string until = in.string(doc, "until", "until");
+    if (until == "impact")
+        r.until = StopAt::Impact;
+    else if (until == "halt")
+        r.until = StopAt::Halt;
+    else if (until == "t-max")
+        r.until = StopAt::TMax;
+    else
+        in.fail("until", "expected impact, halt or t-max, got '" + until + "'");
+
+    const json& programs = in.member(doc, "programs", "programs");
+    if (!programs.is_array() || programs.empty()) in.fail("programs", "expected a non-empty array");
+    for (std::size_t i = 0; i < programs.size(); ++i) {
+        const std::string field = "programs[" + std::to_string(i) + "]";
+        RecordedProgram p;
+        p.fromTick = in.unsignedNumber(programs[i], "from_tick", field + ".from_tick");
+        p.file = in.string(programs[i], "file", field + ".file");
+        p.text = in.string(programs[i], "text", field + ".text");
+        if (i == 0 && p.fromTick != 0)
+            in.fail(field + ".from_tick", "the first program flies from 0");
+        if (i > 0 && p.fromTick <= r.programs.back().fromTick)
+            in.fail(field + ".from_tick", "programs must be in the order they were flown");
+        r.programs.push_back(std::move(p));
+    }
+
+    const json& inputs = in.member(doc, "inputs", "inputs");
+    if (!inputs.is_array()) in.fail("inputs", "expected an array");
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+        const std::string field = "inputs[" + std::to_string(i) + "]";
+        HostInput h;
+        h.tick = in.unsignedNumber(inputs[i], "tick", field + ".tick");
+        const std::uint64_t code = in.unsignedNumber(inputs[i], "code", field + ".code");
+        if (code > UINT32_MAX) in.fail(field + ".code", "out of range");
+        h.code = static_cast<std::uint32_t>(code);
+        h.value = in.number(inputs[i], "value", field + ".value");
+        if (!r.inputs.empty() && h.tick < r.inputs.back().tick)
+            in.fail(field + ".tick", "inputs must be in tick order");
+        r.inputs.push_back(h);
+    }
+
+    r.checkpointTicks = in.unsignedNumber(doc, "checkpoint_ticks", "checkpoint_ticks");
+    if (r.checkpointTicks == 0) in.fail("checkpoint_ticks", "expected a positive integer");
+    const json& checkpoints = in.member(doc, "checkpoints", "checkpoints");
+    if (!checkpoints.is_array()) in.fail("checkpoints", "expected an array");
+    for (std::size_t i = 0; i < checkpoints.size(); ++i)
+        r.checkpoints.push_back(
+            in.digest(checkpoints[i], "checkpoints[" + std::to_string(i) + "]"));
+    const json& end = in.member(doc, "end", "end");
+    r.endTick = in.unsignedNumber(end, "tick", "end.tick");
+    r.endDigest = in.digest(in.member(end, "digest", "end.digest"), "end.digest");
+    return r;
+}
+
+Scenario recordedScenario(const RecordedScenario& recorded,
+                          const std::filesystem::path& presetDir) {
+    Scenario scenario = recorded.fileText.empty()
+                            ? loadPreset(recorded.source, presetDir)
+                            : parseScenario(recorded.fileText, recorded.source, presetDir);
+    if (recorded.clock_Hz < kMinClock_Hz || recorded.clock_Hz > kMaxClock_Hz)
+        throw ScenarioError(recorded.source + ": clock_hz: expected 1000 to 100000000");
+    scenario.clock_Hz = recorded.clock_Hz;
+    scenario.tMax_s = recorded.tMax_s;
+    return scenario;
+}
+
+std::vector<std::shared_ptr<const vm::Program>> assemblePrograms(const Recording& recording) {
+    std::vector<std::shared_ptr<const vm::Program>> programs;
+    for (const RecordedProgram& p : recording.programs) {
+        auto program = std::make_shared<vm::Program>(vm::assemble(p.text));
+        if (!program->ok()) {
+            std::string message = "the recorded program " + p.file + " does not assemble:";
+            for (const vm::Diagnostic& d : program->diagnostics)
+                message += "\n" + vm::formatDiagnostic(p.file, d);
+            throw RecordingError(message);
+        }
+        programs.push_back(std::move(program));
+    }
+    return programs;
+}
+
+FlightOptions recordedOptions(const Recording& recording) {
+    FlightOptions options;
+    options.until = recording.until;
+    // Exactly the recorded end tick: fly() ends at ceil(t_max * 250).
+    options.tMax_s = seconds(recording.endTick);
+    return options;
+}
+
+// --- Recording as the flight goes -----------------------------------------------------------
+
+RecordingObserver::RecordingObserver(Recording& recording, FlightObserver* next)
+    : recording_(recording), next_(next) {}
+
+void RecordingObserver::sample(const Readout& readout) {
+    if (next_) next_->sample(readout);
+}
+
+void RecordingObserver::progress(const Simulation& simulation) {
+    if (next_) next_->progress(simulation);
+}
+
+// After `next` (a replay putting inputs back): a checkpoint is the state as the tick begins.
+void RecordingObserver::beforeTick(Simulation& simulation) {
+    if (next_) next_->beforeTick(simulation);
+    const std::uint64_t tick = simulation.tickCount();
+    if (tick % recording_.checkpointTicks == 0 &&
+        tick / recording_.checkpointTicks == recording_.checkpoints.size())
+        recording_.checkpoints.push_back(simulation.digest());
+}
+
+void RecordingObserver::finish(const Simulation& simulation) {
+    recording_.endTick = simulation.tickCount();
+    recording_.endDigest = simulation.digest();
+}
+
+// --- Replaying ------------------------------------------------------------------------------
+
+ReplayObserver::ReplayObserver(const Recording& recording,
+                               std::vector<std::shared_ptr<const vm::Program>> programs,
+                               FlightObserver* next)
+    : recording_(recording), programs_(std::move(programs)), next_(next) {}
+
+void ReplayObserver::sample(const Readout& readout) {
+    if (next_) next_->sample(readout);
+}
+
+void ReplayObserver::progress(const Simulation& simulation) {
+    if (next_) next_->progress(simulation);
+}
+
+void ReplayObserver::beforeTick(Simulation& simulation) {
+    const std::uint64_t tick = simulation.tickCount();
+    for (std::size_t i = 1; i < programs_.size() && i < recording_.programs.size(); ++i)
+        if (recording_.programs[i].fromTick == tick) simulation.reprogram(programs_[i]);
+    const auto& inputs = recording_.inputs;
+    for (; nextInput_ < inputs.size() && inputs[nextInput_].tick <= tick; ++nextInput_)
+        simulation.offerCommand(inputs[nextInput_].code, inputs[nextInput_].value);
+    if (next_) next_->beforeTick(simulation);
+    const std::uint64_t every = recording_.checkpointTicks;
+    if (firstBad_ || tick % every != 0 || tick / every >= recording_.checkpoints.size()) return;
+    if (simulation.digest() == recording_.checkpoints[tick / every])
+        lastGood_ = tick;
+    else
+        firstBad_ = tick;
+}
+
+ReplayCheck ReplayObserver::finish(const Simulation& simulation) const {
+    ReplayCheck check;
+    check.lastAgreeingTick = lastGood_;
+    check.firstDivergentTick = firstBad_;
+    const std::uint64_t end = simulation.tickCount();
+    if (!firstBad_ && (end != recording_.endTick || simulation.digest() != recording_.endDigest))
+        check.firstDivergentTick = std::min(end, recording_.endTick);
+    check.reproduced = !check.firstDivergentTick;
+    if (check.reproduced) {
+        check.message = "replay reproduced the recorded flight bit for bit to " + tickText(end);
+        return check;
+    }
+    const std::uint64_t bad = *check.firstDivergentTick;
+    check.message = "replay diverges from the recording at " + tickText(bad);
+    if (bad == 0)
+        check.message += ": the start already differs (program, scenario or build)";
+    else if (lastGood_)
+        check.message += "; identical up to " + tickText(*lastGood_) +
+                         ", so the first different tick lies after it and at most at " +
+                         tickText(bad);
+    if (end != recording_.endTick)
+        check.message += "; the recorded flight ended at " + tickText(recording_.endTick) +
+                         ", the replay at " + tickText(end);
+    if (recording_.build != buildVersion())
+        check.message += " (recorded by build " + recording_.build + ", replayed by " +
+                         std::string(buildVersion()) + ")";
+    return check;
+}
+
+Recording recordFlight(const Scenario& scenario, const RecordedScenario& recorded,
+                       std::vector<RecordedProgram> programs, std::vector<HostInput> inputs,
+                       std::uint64_t endTick) {
+    Recording recording;
+    recording.scenario = recorded;
+    recording.until = StopAt::TMax; // a debugger's flight ends where the user left it
+    recording.programs = std::move(programs);
+    recording.inputs = std::move(inputs);
+    recording.endTick = endTick;
+    const auto assembled = assemblePrograms(recording);
+    Simulation simulation(scenario, assembled.front());
+    // The replay observer puts the inputs back (it has no checkpoints to compare yet), the
+    // recording observer takes the checkpoints after it.
+    ReplayObserver inputs_(recording, assembled, nullptr);
+    RecordingObserver checkpoints(recording, &inputs_);
+    fly(simulation, recordedOptions(recording), &checkpoints);
+    checkpoints.finish(simulation);
+    return recording;
+}
+
+ReplayCheck replayRecording(const Recording& recording, const std::filesystem::path& presetDir) {
+    const Scenario scenario = recordedScenario(recording.scenario, presetDir);
+    const auto programs = assemblePrograms(recording);
+    Simulation simulation(scenario, programs.front());
+    ReplayObserver replay(recording, programs, nullptr);
+    fly(simulation, recordedOptions(recording), &replay);
+    return replay.finish(simulation);
+}
+
+} // namespace ofs

@@ -1,0 +1,136 @@
+// Recordings (`.ofsflight`): one small JSON file that flies a flight again, exactly. It holds
+// what a flight is a function of (SPEC §1): the program text (a program per branch when the
+// flight was re-flown from some moment), the scenario as the preset or file it was read from
+// plus the clock and time limit, the host inputs with their ticks; and, to check a replay, the
+// build that flew it and a 64-bit digest of the whole state (Simulation::digest) every
+// `checkpointTicks` ticks from the launch, and at the end.
+//
+// A replay compares its own digests at the same ticks: the first checkpoint that differs
+// names the first tick known to diverge; the flights were identical up to the checkpoint
+// before it, so the divergence began within those ticks (1 s apart by default). That is as
+// exact as the digests allow without keeping every tick's state.
+#pragma once
+
+#include "engine/flight.h"
+#include "engine/scenario.h"
+#include "engine/simulation.h"
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ofs {
+
+// The project version and `git describe` of the build, fixed at configure time.
+std::string_view buildVersion();
+
+class RecordingError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct RecordedProgram {
+    std::uint64_t fromTick = 0; // the first program from 0; later ones from a re-fly's tick
+    std::string file;           // its file name, for messages and the IDE's tab
+    std::string text;           // the source as assembled
+};
+
+struct RecordedScenario {
+    std::string source = "earth"; // a preset name, or the scenario file's name
+    std::string fileText;         // the scenario file's JSON when `source` is a file
+    std::uint64_t clock_Hz = 100000;
+    double tMax_s = 3600.0;
+};
+
+struct Recording {
+    static constexpr std::string_view kFormat = "ofsflight";
+    static constexpr int kVersion = 1;
+
+    std::string build{buildVersion()};
+    RecordedScenario scenario;
+    StopAt until = StopAt::Impact;
+    std::vector<RecordedProgram> programs;
+    std::vector<HostInput> inputs;
+    std::uint64_t checkpointTicks = 250;
+    std::vector<std::uint64_t> checkpoints; // the digest at tick i * checkpointTicks
+    std::uint64_t endTick = 0;
+    std::uint64_t endDigest = 0;
+};
+
+std::string toJson(const Recording& recording);
+// Throws RecordingError naming `sourceName` and the field at fault.
+Recording parseRecording(std::string_view text, std::string_view sourceName);
+
+// The scenario the recording was flown in. Throws ScenarioError.
+Scenario recordedScenario(const RecordedScenario& recorded, const std::filesystem::path& presetDir);
+// Each program assembled; throws RecordingError (with the assembler's messages) if one fails.
+std::vector<std::shared_ptr<const vm::Program>> assemblePrograms(const Recording& recording);
+
+// Takes a recording's checkpoints while fly() flies: pass it as the observer (it hands
+// everything on to `next`). The caller fills in the rest and calls finish() at the end.
+class RecordingObserver final : public FlightObserver {
+public:
+    RecordingObserver(Recording& recording, FlightObserver* next);
+    void sample(const Readout& readout) override;
+    void progress(const Simulation& simulation) override;
+    void beforeTick(Simulation& simulation) override;
+    void finish(const Simulation& simulation);
+
+private:
+    Recording& recording_;
+    FlightObserver* next_;
+};
+
+// What a replay found.
+struct ReplayCheck {
+    bool reproduced = false;
+    // The first checkpoint tick whose digest differs (or the end tick, if only the end does),
+    // and the last checkpoint tick that still agreed (none: it differs from the start).
+    std::optional<std::uint64_t> firstDivergentTick;
+    std::optional<std::uint64_t> lastAgreeingTick;
+    std::string message; // for people: what differs and where
+};
+
+// Flies a recording again in `simulation` (built from recordedScenario() and the first of
+// assemblePrograms()): puts the inputs and program changes back at their ticks and compares
+// the digests. `next` sees the flight as fly() shows it (CSV rows, progress).
+class ReplayObserver final : public FlightObserver {
+public:
+    ReplayObserver(const Recording& recording,
+                   std::vector<std::shared_ptr<const vm::Program>> programs, FlightObserver* next);
+    void sample(const Readout& readout) override;
+    void progress(const Simulation& simulation) override;
+    void beforeTick(Simulation& simulation) override;
+    // After fly(): the end compared, and the verdict.
+    [[nodiscard]] ReplayCheck finish(const Simulation& simulation) const;
+
+private:
+    const Recording& recording_;
+    std::vector<std::shared_ptr<const vm::Program>> programs_;
+    FlightObserver* next_;
+    std::size_t nextInput_ = 0;
+    std::optional<std::uint64_t> firstBad_;
+    std::optional<std::uint64_t> lastGood_;
+};
+
+// The FlightOptions a recording was flown with.
+FlightOptions recordedOptions(const Recording& recording);
+
+// A recording of a flight known by its parts (the IDE's flight, from its Timeline): flies it
+// once from the launch to `endTick` to take the checkpoints. `programs` are the texts of the
+// programs flown, each from its tick; `inputs` the host inputs. Throws RecordingError when a
+// program does not assemble.
+Recording recordFlight(const Scenario& scenario, const RecordedScenario& recorded,
+                       std::vector<RecordedProgram> programs, std::vector<HostInput> inputs,
+                       std::uint64_t endTick);
+
+// Flies `recording` again and checks it (what `ofs-cli run --replay` does, without output).
+// Throws RecordingError or ScenarioError as the parts do.
+ReplayCheck replayRecording(const Recording& recording, const std::filesystem::path& presetDir);
+
+} // namespace ofs
