@@ -102,8 +102,9 @@ private slots:
         changed.inputs[1].value = 3.5;
         const ReplayCheck diverged = replayRecording(changed, test::presetDir());
         QVERIFY(!diverged.reproduced);
-        QCOMPARE(*diverged.firstDivergentTick,
-                 changed.inputs[1].tick + 250 - changed.inputs[1].tick % 250);
+        // The first checkpoint at or after the changed input (taken once its tick's inputs are in).
+        const std::uint64_t tick = changed.inputs[1].tick;
+        QCOMPARE(*diverged.firstDivergentTick, (tick + 249) / 250 * 250);
     }
 };
 
