@@ -109,6 +109,7 @@ void Timeline::afterAdvance() {
 
 void Timeline::discardFuture() {
     const std::uint64_t t = present_->tickCount();
+    if (future_) ++branches_;
     future_.reset();
     std::erase_if(keyframes_, [t](const Keyframe& k) { return k.state.tick > t; });
     std::erase_if(segments_, [t](const Segment& s) { return s.fromTick > t; });

@@ -68,6 +68,9 @@ public:
     [[nodiscard]] TimePoint now() const { return present_->position(); }
     [[nodiscard]] TimePoint frontier() const { return known().position(); }
     [[nodiscard]] bool rewound() const { return future_ != nullptr; }
+    // How many times a known future was discarded (a new branch): a view of known()'s history
+    // starts over when this changes.
+    [[nodiscard]] std::uint64_t branches() const { return branches_; }
 
     // Flying the present on, as Simulation's own (keyframes are taken on the way).
     TickStatus tick();
@@ -147,6 +150,7 @@ private:
     std::vector<Segment> segments_;
     std::uint64_t interval_;
     std::size_t bytes_ = 0;
+    std::uint64_t branches_ = 0;
 };
 
 } // namespace ofs

@@ -36,6 +36,7 @@ add_library(ofs_ide STATIC
   telemetry_dock.cpp
   telemetry_model.cpp
   theme.cpp
+  time_travel_controls.cpp
   vm_backend.cpp
 )
 set_target_properties(ofs_ide PROPERTIES AUTOMOC ON)

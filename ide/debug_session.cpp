@@ -52,16 +52,7 @@ QList<quint32> DebugSession::breakpointAddresses() const {
 bool DebugSession::start(CodeEditor* editor) {
     if (!editor) return false;
     editor->assembleNow();
-    if (!editor->program().ok()) {
-        const int errors = static_cast<int>(editor->program().errorCount());
-        emit message(
-            tr("%1 has %2: fix %3 to run it (see Problems)")
-                .arg(editor->displayName(),
-                     errors == 1 ? tr("1 assembly error") : tr("%1 assembly errors").arg(errors),
-                     errors == 1 ? tr("it") : tr("them")));
-        emit assemblyFailed(editor);
-        return false;
-    }
+    if (!checkAssembles(editor)) return false;
     if (editor_ && editor_ != editor) {
         editor_->setExecutionLine(0);
         editor_->setFaultLine(0, {});
@@ -92,6 +83,61 @@ bool DebugSession::ensureStarted(CodeEditor* editor) {
         return true;
     }
     return start(editor);
+}
+
+bool DebugSession::checkAssembles(CodeEditor* editor) {
+    if (editor->program().ok()) return true;
+    const int errors = static_cast<int>(editor->program().errorCount());
+    emit message(
+        tr("%1 has %2: fix %3 to run it (see Problems)")
+            .arg(editor->displayName(),
+                 errors == 1 ? tr("1 assembly error") : tr("%1 assembly errors").arg(errors),
+                 errors == 1 ? tr("it") : tr("them")));
+    emit assemblyFailed(editor);
+    return false;
+}
+
+bool DebugSession::canTravel() const {
+    return program_ && latest().canTravel;
+}
+
+void DebugSession::stepBackInstruction() {
+    if (canTravel()) sim_->stepBackInstruction();
+}
+
+void DebugSession::stepBackTick() {
+    if (canTravel()) sim_->stepBackTick();
+}
+
+void DebugSession::reverseContinue() {
+    if (!canTravel()) return;
+    syncBreakpoints();
+    sim_->reverseContinue();
+}
+
+void DebugSession::jumpToTime(double t_s) {
+    if (canTravel()) sim_->jumpToTime(t_s);
+}
+
+bool DebugSession::reflyFromHere(CodeEditor* editor) {
+    if (!canTravel() || manual_ || !editor) return false;
+    editor->assembleNow();
+    if (!checkAssembles(editor)) return false;
+    if (editor_ && editor_ != editor) {
+        editor_->setExecutionLine(0);
+        editor_->setFaultLine(0, {});
+    }
+    editor_ = editor;
+    editor_->setFaultLine(0, {});
+    faultShown_ = false;
+    program_ = std::make_shared<const vm::Program>(editor->program());
+    memory_->setProgram(*program_);
+    sim_->setBreakpointConditions(breakpointConditions());
+    sim_->reflyFrom(program_, breakpointAddresses());
+    emit message(tr("Re-flying from %1 with %2: the computer restarts, the rocket flies on")
+                     .arg(QString::number(latest().t_s, 'f', 3) + QStringLiteral(" s"),
+                          editor->displayName()));
+    return true;
 }
 
 void DebugSession::setManual(bool manual) {
@@ -225,6 +271,12 @@ void DebugSession::onSnapshot(const SimSnapshot& s) {
         faultShown_ = false;
         if (editor_) editor_->setFaultLine(0, {});
     }
+    if (s.historyRestarts) {
+        // A new branch: the known future the docks showed is gone; the history comes again.
+        commands_->clear();
+        events_->clear();
+        history_->clear();
+    }
     registers_->setRegisters(s.registers, !fresh);
     memory_->setMemory(s.memory, s.registers.pc, !fresh);
     telemetryBlock_->setMemory(s.memory);
@@ -232,6 +284,7 @@ void DebugSession::onSnapshot(const SimSnapshot& s) {
     commands_->append(s.newCommands);
     events_->append(s.newEvents);
     history_->append(s.newSamples);
+    history_->setPresent(s.t_s);
 
     if (editor_ && program_) {
         const bool showArrow =

@@ -59,6 +59,16 @@ public:
     bool runUntil(CodeEditor* editor, double t_s); // false: the program has errors
     void syncBreakpoints();
 
+    // Time travel, on the flight being debugged (a scenario with a rocket; not the VM alone).
+    bool canTravel() const;
+    void stepBackInstruction();
+    void stepBackTick();
+    void reverseContinue();
+    void jumpToTime(double t_s);
+    // Re-fly from here: assembles `editor` and flies its program on from the present moment
+    // (the rocket and the time stay, the computer restarts). False when it has errors.
+    bool reflyFromHere(CodeEditor* editor);
+
     // Manual flight: the keyboard flies instead of a program; its commands go onto the bus.
     void setManual(bool manual);
     bool isManual() const { return manual_; }
@@ -80,6 +90,8 @@ signals:
 
 private:
     bool ensureStarted(CodeEditor* editor);
+    // False (with a message) when `editor` has errors.
+    bool checkAssembles(CodeEditor* editor);
     void startManual();
     QList<quint32> breakpointAddresses() const;
     QHash<quint32, BreakpointCondition> breakpointConditions() const;

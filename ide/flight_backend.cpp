@@ -4,6 +4,7 @@
 #include "engine/resources.h"
 #include "engine/scenario.h"
 #include "engine/simulation.h"
+#include "engine/timeline.h"
 #include "engine/units.h"
 
 #include <cmath>
@@ -43,28 +44,56 @@ public:
     bool hasRocket() const override { return true; }
 
     void load(std::shared_ptr<const vm::Program> program) override {
-        sim_.emplace(scenario_, std::move(program));
+        timeline_ = std::make_unique<Timeline>(scenario_, std::move(program));
         samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
+        branchesSeen_ = 0;
     }
-    TickResult tick() override { return toResult(sim_->tick()); }
-    TickResult stepInstruction() override { return toResult(sim_->stepInstruction()); }
+    TickResult tick() override { return toResult(timeline_->tick()); }
+    TickResult stepInstruction() override { return toResult(timeline_->stepInstruction()); }
     bool offerCommand(std::uint32_t code, double value) override {
-        return sim_ && sim_->offerCommand(code, value);
+        return timeline_ && timeline_->offerCommand(code, value);
     }
-    vm::RunResult lastStop() const override { return sim_ ? sim_->lastStop() : vm::RunResult{}; }
+    vm::RunResult lastStop() const override {
+        return timeline_ ? timeline_->present().lastStop() : vm::RunResult{};
+    }
 
-    vm::Machine& machine() override { return sim_->machine(); }
-    double time_s() const override { return sim_ ? sim_->time_s() : 0.0; }
-    std::uint64_t tickCount() const override { return sim_ ? sim_->tickCount() : 0; }
-    bool midTick() const override { return sim_ && sim_->midTick(); }
+    vm::Machine& machine() override { return timeline_->machine(); }
+    double time_s() const override { return timeline_ ? timeline_->present().time_s() : 0.0; }
+    std::uint64_t tickCount() const override {
+        return timeline_ ? timeline_->present().tickCount() : 0;
+    }
+    bool midTick() const override { return timeline_ && timeline_->present().midTick(); }
+
+    bool canTravel() const override { return timeline_ != nullptr; }
+    double knownEnd_s() const override { return timeline_ ? timeline_->known().time_s() : 0.0; }
+    bool jumpToTime(double t_s) override { return timeline_ && timeline_->jumpToTime(t_s); }
+    bool stepBackInstruction() override { return timeline_ && timeline_->stepBackInstruction(); }
+    bool stepBackTick() override { return timeline_ && timeline_->stepBackTick(); }
+    bool reverseContinue(const std::vector<std::uint32_t>& addresses,
+                         const std::function<bool(const vm::Machine&)>& accept) override {
+        if (!timeline_) return false;
+        return timeline_->reverseContinue(addresses, [&accept](const Simulation& sim) {
+            return !accept || accept(sim.machine());
+        });
+    }
+    bool reflyFrom(std::shared_ptr<const vm::Program> program) override {
+        return timeline_ && timeline_->reflyFrom(std::move(program));
+    }
+    bool takeHistoryRestart() override {
+        if (!timeline_ || timeline_->branches() == branchesSeen_) return false;
+        branchesSeen_ = timeline_->branches();
+        samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
+        return true;
+    }
 
     double maxThrust_MN() const override { return scenario_.rocket.maxThrust_N / kNewtonsPerMN; }
 
     double deltaVLeft_kmps() const override {
-        if (!sim_) return std::nan("");
+        if (!timeline_) return std::nan("");
+        const Simulation* sim = &timeline_->present();
         // Tsiolkovsky with the vacuum exhaust speed: what the tank could still give.
         const RocketSpec& spec = scenario_.rocket;
-        const double mass = sim_->mass_kg();
+        const double mass = sim->mass_kg();
         const double ve = spec.ispVacuum_s * kStandardGravity;
         if (spec.dryMass_kg <= 0 || mass <= spec.dryMass_kg) return 0.0;
         return ve * std::log(mass / spec.dryMass_kg) / kMetresPerKm;
@@ -72,15 +101,18 @@ public:
 
     void takeOutput(std::vector<FlightSample>& samples, std::vector<LogLine>& commands,
                     std::vector<LogLine>& events) override {
-        if (!sim_) return;
-        const auto& recorded = sim_->recorder().samples();
+        if (!timeline_) return;
+        // The known flight: after a jump back it runs ahead of the present, and the plots
+        // show all of it with the present marked.
+        const Simulation* sim = &timeline_->known();
+        const auto& recorded = sim->recorder().samples();
         for (; samplesTaken_ < recorded.size(); ++samplesTaken_)
             samples.push_back(toSample(recorded[samplesTaken_]));
-        const auto& log = sim_->bus().log();
+        const auto& log = sim->bus().log();
         for (; commandsTaken_ < log.size(); ++commandsTaken_)
             commands.push_back(
                 {log[commandsTaken_].time_s, QString::fromStdString(log[commandsTaken_].text)});
-        const auto& recordedEvents = sim_->recorder().events();
+        const auto& recordedEvents = sim->recorder().events();
         for (; eventsTaken_ < recordedEvents.size(); ++eventsTaken_) {
             const Event& e = recordedEvents[eventsTaken_];
             events.push_back({e.time_s, QStringLiteral("%1s: %2")
@@ -91,7 +123,8 @@ public:
 
 private:
     Scenario scenario_;
-    std::optional<Simulation> sim_;
+    std::unique_ptr<Timeline> timeline_;
+    std::uint64_t branchesSeen_ = 0;
     std::size_t samplesTaken_ = 0;
     std::size_t commandsTaken_ = 0;
     std::size_t eventsTaken_ = 0;

@@ -18,6 +18,12 @@ void FlightHistory::append(const std::vector<FlightSample>& samples) {
     emit appended(static_cast<int>(samples.size()));
 }
 
+void FlightHistory::setPresent(double t_s) {
+    if (t_s == present_s_) return;
+    present_s_ = t_s;
+    emit presentChanged(t_s);
+}
+
 void FlightHistory::clear() {
     time_.clear();
     for (auto& v : values_)

@@ -19,6 +19,9 @@ public:
 
     void append(const std::vector<FlightSample>& samples);
     void clear();
+    // The moment the simulation shows: after a jump back, the history runs on past it.
+    void setPresent(double t_s);
+    double present() const { return present_s_; }
 
     const QVector<double>& time() const { return time_; }
     const QVector<double>& values(Series series) const { return values_[series]; }
@@ -32,10 +35,12 @@ public:
 signals:
     void appended(int count);
     void cleared();
+    void presentChanged(double t_s);
 
 private:
     QVector<double> time_;
     QVector<double> values_[SeriesCount];
+    double present_s_ = 0;
 };
 
 } // namespace ofs::ide

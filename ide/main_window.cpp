@@ -22,6 +22,7 @@
 #include "ide/sim_backend.h"
 #include "ide/sim_controller.h"
 #include "ide/telemetry_dock.h"
+#include "ide/time_travel_controls.h"
 
 #ifdef OFS_IDE_HAVE_ENGINE
 #include "engine/resources.h"
@@ -91,6 +92,8 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
 
     sim_ = new SimController(options_.backend ? options_.backend : defaultBackend(), this);
     session_ = new DebugSession(sim_, this);
+    timeTravel_ = new TimeTravelControls(
+        session_, [this] { return editors_ ? editors_->currentEditor() : nullptr; }, this);
     problemsModel_ = new ProblemsModel(this);
 
     setCentralWidget(new PlaceholderView(this));
@@ -130,6 +133,7 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
         problemsDock_->raise();
     });
     connect(session_, &DebugSession::snapshotApplied, this, &MainWindow::onSnapshot);
+    connect(plotsDock_, &PlotsDock::timeClicked, session_, &DebugSession::jumpToTime);
     connect(memoryDock_, &MemoryDock::watchRequested, session_, &DebugSession::addWatchpoint);
     connect(memoryDock_, &MemoryDock::clearWatchesRequested, session_,
             &DebugSession::clearWatchpoints);
@@ -347,6 +351,11 @@ void MainWindow::createMenus() {
     debug->addAction(stepTickAction_);
     debug->addAction(runToCursorAction_);
     debug->addSeparator();
+    debug->addAction(timeTravel_->stepBackAction());
+    debug->addAction(timeTravel_->stepBackTickAction());
+    debug->addAction(timeTravel_->reverseContinueAction());
+    debug->addAction(timeTravel_->reflyAction());
+    debug->addSeparator();
     debug->addAction(toggleBreakpointAction_);
     debug->addSeparator();
     debug->addAction(manualFlightAction_);
@@ -394,6 +403,7 @@ void MainWindow::createMenus() {
     sim->addSeparator();
     sim->addAction(stepInstructionAction_);
     sim->addAction(stepTickAction_);
+    sim->addAction(timeTravel_->stepBackAction());
     sim->addSeparator();
     sim->addWidget(new QLabel(tr(" Warp ")));
     sim->addWidget(warpBox_);
@@ -424,6 +434,8 @@ void MainWindow::createMenus() {
         sim->addWidget(scenarioBox_);
     }
 #endif
+    sim->addSeparator();
+    sim->addWidget(timeTravel_->timeline()->widget());
 }
 
 void MainWindow::createStatusBar() {
@@ -451,7 +463,8 @@ QString MainWindow::statusText() const {
 void MainWindow::onSnapshot(const SimSnapshot& s) {
     // Where the program stopped is what the user wants to see next.
     if (s.stopReason == StopReason::Breakpoint || s.stopReason == StopReason::Step ||
-        s.stopReason == StopReason::Cursor || s.stopReason == StopReason::Watchpoint)
+        s.stopReason == StopReason::Cursor || s.stopReason == StopReason::Watchpoint ||
+        s.stopReason == StopReason::Travelled)
         if (session_->editor()) editorDock_->raise();
     timeLabel_->setText(formatTime(s.t_s));
     warpLabel_->setText(s.warp < 1 ? QStringLiteral("warp ×1/%1").arg(1 / s.warp)
@@ -463,6 +476,7 @@ void MainWindow::onSnapshot(const SimSnapshot& s) {
                                                    : tr("scenario: %1").arg(s.backendName));
     if (s.runState != RunState::Running) memoryDock_->setPc(s.registers.pc);
     memoryDock_->setProgram(session_->program());
+    timeTravel_->setSnapshot(s);
     updateActions();
 }
 

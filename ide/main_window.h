@@ -27,6 +27,7 @@ class DebugSession;
 class EditorTabs;
 class MemoryDock;
 class PlotsDock;
+class TimeTravelControls;
 class ProblemsDock;
 class ProblemsModel;
 class ProgramsDock;
@@ -67,6 +68,7 @@ public:
     ProgramsDock* programsDock() const { return programsDock_; }
     ProgramsModel* programs() const { return programsModel_; }
     QMenu* viewMenu() const { return viewMenu_; }
+    TimeTravelControls* timeTravel() const { return timeTravel_; }
 
     QAction* runAction() const { return runAction_; }
     QAction* pauseAction() const { return pauseAction_; }
@@ -112,6 +114,7 @@ private:
     Theme theme_ = Theme::Light;
     SimController* sim_ = nullptr;
     DebugSession* session_ = nullptr;
+    TimeTravelControls* timeTravel_ = nullptr;
     EditorTabs* editors_ = nullptr;
     ProblemsModel* problemsModel_ = nullptr;
 

@@ -4,9 +4,12 @@
 
 #include <qcustomplot.h>
 
+#include <algorithm>
+
 #include <QComboBox>
 #include <QFileDialog>
 #include <QHBoxLayout>
+#include <QMouseEvent>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -83,7 +86,24 @@ PlotsDock::PlotsDock(FlightHistory* history, QWidget* parent)
     });
     // A user's zoom or pan holds the view still; Fit hands it back to the data.
     connect(plot_, &QCustomPlot::mouseWheel, this, [this] { followLatest_ = false; });
-    connect(plot_, &QCustomPlot::mousePress, this, [this] { followLatest_ = false; });
+    connect(plot_, &QCustomPlot::mousePress, this, [this](QMouseEvent* e) {
+        pressPos_ = e->pos();
+        followBeforePress_ = followLatest_;
+        followLatest_ = false;
+    });
+    // Clicking a time jumps there: a press and release in (nearly) one place, not a pan.
+    connect(plot_, &QCustomPlot::mouseRelease, this, [this](QMouseEvent* e) {
+        if (e->button() != Qt::LeftButton || (e->pos() - pressPos_).manhattanLength() > 3) return;
+        followLatest_ = followBeforePress_;
+        QCPAxis* axis = plot_->xAxis;
+        if (secondRect_ && secondRect_->rect().contains(e->pos()))
+            axis = secondRect_->axis(QCPAxis::atBottom);
+        emit timeClicked(std::max(0.0, axis->pixelToCoord(e->pos().x())));
+    });
+    presentLine_ = new QCPItemStraightLine(plot_);
+    presentLine_->setPen(QPen(QColor(220, 60, 60), 1, Qt::DashLine));
+    presentLine_->setVisible(false);
+    connect(history_, &FlightHistory::presentChanged, this, &PlotsDock::scheduleRefresh);
     connect(png, &QToolButton::clicked, this, [this] {
         const QString path = QFileDialog::getSaveFileName(
             this, tr("Export plot"), QStringLiteral("plot.png"), tr("PNG images (*.png)"));
@@ -200,6 +220,12 @@ void PlotsDock::refresh() {
         secondGraph_->setData(history_->time(), history_->values(second_), true);
         secondGraph_->valueAxis()->setLabel(label(second_));
     }
+    // The present, where the known history runs on past it (after a jump back).
+    const double now = history_->present();
+    const bool rewound = history_->size() > 0 && now < history_->time().back();
+    presentLine_->setVisible(rewound);
+    presentLine_->point1->setCoords(now, 0);
+    presentLine_->point2->setCoords(now, 1);
     if (followLatest_) {
         fitGraph(plot_->graph(0), history_->size() > 0);
         if (secondGraph_) {

@@ -8,9 +8,11 @@
 #include "ide/theme.h"
 
 #include <QDockWidget>
+#include <QPoint>
 #include <QTimer>
 
 class QCPAxisRect;
+class QCPItemStraightLine;
 class QCPGraph;
 class QCustomPlot;
 class QComboBox;
@@ -38,6 +40,10 @@ public:
     // Rebuild the graphs from the history now (normally at most 10 times a second).
     void refresh();
 
+signals:
+    // A click (not a drag) on a plot at this time: time travel jumps there.
+    void timeClicked(double t_s);
+
 private:
     void scheduleRefresh();
     void styleAxes(QCPAxisRect* rect);
@@ -54,6 +60,10 @@ private:
     QTimer refreshTimer_;
     Theme theme_ = Theme::Light;
     bool followLatest_ = true; // autoscale until the user zooms or pans
+    // Time travel: the present marked on the known history, and a click told from a drag.
+    QCPItemStraightLine* presentLine_ = nullptr;
+    QPoint pressPos_;
+    bool followBeforePress_ = true;
 };
 
 } // namespace ofs::ide

@@ -7,6 +7,7 @@
 #include "vm/assembler.h"
 #include "vm/machine.h"
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -50,9 +51,30 @@ public:
     virtual double deltaVLeft_kmps() const { return std::nan(""); }
     virtual double maxThrust_MN() const { return 0.5; }
 
-    // What was produced since the previous call.
+    // What was produced since the previous call. With time travel it is the known flight's
+    // history, which runs ahead of the present after a jump back.
     virtual void takeOutput(std::vector<FlightSample>& samples, std::vector<LogLine>& commands,
                             std::vector<LogLine>& events) = 0;
+
+    // Time travel (engine/timeline.h; the VM alone has none). Each returns false when it
+    // cannot go anywhere and leaves the state as it was.
+    virtual bool canTravel() const { return false; }
+    // The furthest moment known (the end of the timeline slider).
+    virtual double knownEnd_s() const { return time_s(); }
+    virtual bool jumpToTime(double /*t_s*/) { return false; }
+    virtual bool stepBackInstruction() { return false; }
+    virtual bool stepBackTick() { return false; }
+    // To the last moment before now when the VM was about to execute the instruction at one of
+    // `addresses` and `accept` (a condition) holds; with none, to the program's first moment.
+    virtual bool reverseContinue(const std::vector<std::uint32_t>& /*addresses*/,
+                                 const std::function<bool(const vm::Machine&)>& /*accept*/) {
+        return false;
+    }
+    // Re-fly from here: the VM restarts with `program`, the rocket flies on from this moment.
+    virtual bool reflyFrom(std::shared_ptr<const vm::Program> /*program*/) { return false; }
+    // True once after the known future was discarded (a new branch): the history that
+    // takeOutput() gives next starts from the launch again.
+    virtual bool takeHistoryRestart() { return false; }
 };
 
 // The flight computer alone, at `clock_Hz` instructions per simulated second.

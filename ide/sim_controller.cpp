@@ -38,6 +38,24 @@ void SimController::stepInstruction() {
 void SimController::stepTick() {
     post([w = worker_] { w->stepTick(); });
 }
+void SimController::jumpToTime(double t_s) {
+    post([w = worker_, t_s] { w->jumpToTime(t_s); });
+}
+void SimController::stepBackInstruction() {
+    post([w = worker_] { w->stepBackInstruction(); });
+}
+void SimController::stepBackTick() {
+    post([w = worker_] { w->stepBackTick(); });
+}
+void SimController::reverseContinue() {
+    post([w = worker_] { w->reverseContinue(); });
+}
+void SimController::reflyFrom(std::shared_ptr<const vm::Program> program,
+                              const QList<quint32>& breakpoints) {
+    post([w = worker_, program = std::move(program), breakpoints] {
+        w->reflyFrom(program, breakpoints);
+    });
+}
 void SimController::stop() {
     post([w = worker_] { w->stop(); });
 }

@@ -31,6 +31,12 @@ public:
     void runUntil(double t_s);
     void runTo(std::uint32_t address);
     void setBackendFactory(SimWorker::BackendFactory factory);
+    // Time travel (see SimWorker).
+    void jumpToTime(double t_s);
+    void stepBackInstruction();
+    void stepBackTick();
+    void reverseContinue();
+    void reflyFrom(std::shared_ptr<const vm::Program> program, const QList<quint32>& breakpoints);
 
     const SimSnapshot& latest() const { return latest_; }
     bool hasProgram() const { return latest_.runState != RunState::NoProgram; }

@@ -47,6 +47,7 @@ enum class StopReason {
     TimeReached,
     Cursor, // run to cursor arrived
     FlightOver,
+    Travelled, // a jump or a step back landed (time travel)
 };
 
 QString runStateName(RunState state);
@@ -71,6 +72,13 @@ struct SimSnapshot {
     double warp = 1;
     double deltaVLeft_kmps = std::nan("");
     double maxThrust_MN = 0.5;
+
+    // Time travel: whether the backend has it, and the furthest moment known (after a jump
+    // back the history below runs ahead of t_s, which marks the present in it).
+    bool canTravel = false;
+    double knownEnd_s = 0;
+    // The known future was discarded (a new branch): the history below starts from the launch.
+    bool historyRestarts = false;
 
     // Produced since the previous snapshot.
     std::vector<FlightSample> newSamples;

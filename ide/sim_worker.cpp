@@ -254,6 +254,60 @@ void SimWorker::runTo(std::uint32_t address) {
     run();
 }
 
+void SimWorker::jumpToTime(double t_s) {
+    if (!backend_ || !backend_->canTravel()) return;
+    frameTimer_.stop();
+    landed(backend_->jumpToTime(t_s));
+}
+
+void SimWorker::stepBackInstruction() {
+    if (!backend_ || !backend_->canTravel()) return;
+    frameTimer_.stop();
+    landed(backend_->stepBackInstruction());
+}
+
+void SimWorker::stepBackTick() {
+    if (!backend_ || !backend_->canTravel()) return;
+    frameTimer_.stop();
+    landed(backend_->stepBackTick());
+}
+
+void SimWorker::reverseContinue() {
+    if (!backend_ || !backend_->canTravel()) return;
+    frameTimer_.stop();
+    const std::vector<std::uint32_t> addresses(breakpoints_.begin(), breakpoints_.end());
+    const bool hit = backend_->reverseContinue(addresses, [this](const vm::Machine& m) {
+        const auto it = conditions_.constFind(m.registers().pc);
+        return it == conditions_.constEnd() || it->holds(m);
+    });
+    landed(true, hit ? StopReason::Breakpoint : StopReason::Travelled);
+}
+
+void SimWorker::reflyFrom(std::shared_ptr<const vm::Program> program,
+                          const QList<quint32>& breakpoints) {
+    if (!backend_ || !backend_->canTravel() || !program) return;
+    frameTimer_.stop();
+    if (!backend_->reflyFrom(program)) {
+        landed(false);
+        return;
+    }
+    program_ = std::move(program);
+    setBreakpoints(breakpoints);
+    landed(true);
+}
+
+void SimWorker::landed(bool ok, StopReason reason) {
+    until_s_.reset();
+    clearCursorTarget();
+    if (ok) {
+        // Back from the impact, the flight goes on again; at the end it is still over.
+        const bool over =
+            state_ == RunState::Finished && backend_->time_s() >= backend_->knownEnd_s();
+        state_ = over ? RunState::Finished : RunState::Paused;
+    }
+    publish(ok ? reason : StopReason::None);
+}
+
 void SimWorker::publish(StopReason reason) {
     if (reason != StopReason::None) stop_ = reason;
     SimSnapshot s;
@@ -277,6 +331,9 @@ void SimWorker::publish(StopReason reason) {
         s.deltaVLeft_kmps = backend_->deltaVLeft_kmps();
         s.maxThrust_MN = backend_->maxThrust_MN();
         if (reason == StopReason::Watchpoint) s.watchAddress = backend_->lastStop().watchAddress;
+        s.canTravel = backend_->canTravel();
+        s.knownEnd_s = backend_->knownEnd_s();
+        s.historyRestarts = backend_->takeHistoryRestart();
         backend_->takeOutput(s.newSamples, s.newCommands, s.newEvents);
     }
     emit snapshotReady(s);

@@ -51,6 +51,16 @@ public:
     // Runs until the VM reaches `address` (or anything else stops it): Run to Cursor.
     void runTo(std::uint32_t address);
     void publishNow() { publish(StopReason::None); }
+
+    // Time travel (a backend with canTravel()): each pauses the run and publishes the moment
+    // it lands on.
+    void jumpToTime(double t_s);
+    void stepBackInstruction();
+    void stepBackTick();
+    // Back to the last breakpoint hit (its condition holding) before now.
+    void reverseContinue();
+    // Re-fly from here with `program` (the editor's, edited after rewinding).
+    void reflyFrom(std::shared_ptr<const vm::Program> program, const QList<quint32>& breakpoints);
     // Another scenario (or the VM alone): the loaded program starts over in it.
     void setBackendFactory(BackendFactory factory);
 
@@ -62,6 +72,8 @@ private:
     // One tick, or the rest of one; false when the run must stop (the reason is in stop_).
     bool advanceOneTick();
     void stopRunning(RunState state, StopReason reason);
+    // After a time-travel call that went `ok`: paused there (or finished) and published.
+    void landed(bool ok, StopReason reason = StopReason::Travelled);
     void publish(StopReason reason);
     void offerManualCommands();
     void clearCursorTarget();

@@ -9,4 +9,5 @@ ofs_add_qtest(test_ide_models SOURCES test_ide_models.cpp LIBS ofs_ide ARGS ${OF
 ofs_add_qtest(test_main_window SOURCES test_main_window.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
 if(TARGET ofs_engine)
   ofs_add_qtest(test_flight_ide SOURCES test_flight_ide.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
+  ofs_add_qtest(test_time_travel SOURCES test_time_travel.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
 endif()
