@@ -21,6 +21,7 @@ DebugSession::DebugSession(SimController* sim, QObject* parent)
       telemetry_(new TelemetryModel(this)), commands_(new LogModel(this)),
       events_(new LogModel(this)), history_(new FlightHistory(this)) {
     connect(sim_, &SimController::snapshot, this, &DebugSession::onSnapshot);
+    connect(sim_, &SimController::notice, this, &DebugSession::message);
 }
 
 const SimSnapshot& DebugSession::latest() const {
@@ -137,6 +138,32 @@ bool DebugSession::reflyFromHere(CodeEditor* editor) {
     emit message(tr("Re-flying from %1 with %2: the computer restarts, the rocket flies on")
                      .arg(QString::number(latest().t_s, 'f', 3) + QStringLiteral(" s"),
                           editor->displayName()));
+    return true;
+}
+
+void DebugSession::saveFlight(const QString& path) {
+    if (!canTravel()) {
+        emit message(tr("Fly a program with a rocket first: there is no flight to save"));
+        return;
+    }
+    sim_->saveRecording(path, editor_ ? editor_->displayName() : QStringLiteral("program.asm"));
+}
+
+bool DebugSession::openFlight(CodeEditor* editor, const QString& path) {
+    if (!editor || manual_) return false;
+    editor->assembleNow();
+    if (!checkAssembles(editor)) return false;
+    if (editor_ && editor_ != editor) {
+        editor_->setExecutionLine(0);
+        editor_->setFaultLine(0, {});
+    }
+    editor_ = editor;
+    faultShown_ = false;
+    program_ = std::make_shared<const vm::Program>(editor->program());
+    loadedAfterSerial_ = sim_->latest().serial;
+    memory_->setProgram(*program_);
+    sim_->setBreakpointConditions(breakpointConditions());
+    sim_->loadRecording(path, program_, breakpointAddresses());
     return true;
 }
 

@@ -68,6 +68,11 @@ public:
     // Re-fly from here: assembles `editor` and flies its program on from the present moment
     // (the rocket and the time stay, the computer restarts). False when it has errors.
     bool reflyFromHere(CodeEditor* editor);
+    // Recordings (.ofsflight): the flight known so far to `path`; or the recording at `path`
+    // replayed with time travel, `editor` holding its (first) program. The outcome comes as
+    // message().
+    void saveFlight(const QString& path);
+    bool openFlight(CodeEditor* editor, const QString& path);
 
     // Manual flight: the keyboard flies instead of a program; its commands go onto the bus.
     void setManual(bool manual);

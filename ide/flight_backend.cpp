@@ -1,11 +1,15 @@
 // The whole flight: engine/'s Simulation behind the IDE's backend seam.
 #include "ide/sim_backend.h"
 
+#include "engine/recording.h"
 #include "engine/resources.h"
 #include "engine/scenario.h"
 #include "engine/simulation.h"
 #include "engine/timeline.h"
 #include "engine/units.h"
+
+#include <QFile>
+#include <QSaveFile>
 
 #include <cmath>
 #include <optional>
@@ -24,6 +28,42 @@ FlightSample toSample(const Readout& r) {
             r.nonGravitationalAccel_mps2};
 }
 
+// The program's text as the assembler read it: its lines, joined again.
+std::string programText(const vm::Program& program) {
+    std::string text;
+    for (const std::string& line : program.lines)
+        text += line + "\n";
+    return text;
+}
+
+// Flies `recording` into `timeline` (at its launch): program changes and host inputs at their
+// ticks, to the recorded end.
+void flyRecording(Timeline& timeline, const Recording& recording,
+                  const std::vector<std::shared_ptr<const vm::Program>>& programs) {
+    std::size_t nextInput = 0;
+    while (!timeline.present().finished() && timeline.now().tick < recording.endTick) {
+        const std::uint64_t t = timeline.now().tick;
+        std::uint64_t next = recording.endTick;
+        for (std::size_t i = 1; i < programs.size(); ++i) {
+            if (recording.programs[i].fromTick == t) timeline.reflyFrom(programs[i]);
+            if (recording.programs[i].fromTick > t)
+                next = std::min(next, recording.programs[i].fromTick);
+        }
+        for (; nextInput < recording.inputs.size() && recording.inputs[nextInput].tick <= t;
+             ++nextInput)
+            timeline.offerCommand(recording.inputs[nextInput].code,
+                                  recording.inputs[nextInput].value);
+        if (nextInput < recording.inputs.size())
+            next = std::min(next, recording.inputs[nextInput].tick);
+        if (timeline.run(next - t) < next - t) break;
+    }
+    // Inputs of the last tick too: the recorded end state has them queued.
+    for (; nextInput < recording.inputs.size() &&
+           recording.inputs[nextInput].tick == timeline.now().tick;
+         ++nextInput)
+        timeline.offerCommand(recording.inputs[nextInput].code, recording.inputs[nextInput].value);
+}
+
 TickResult toResult(TickStatus status) {
     switch (status) {
     case TickStatus::Done:
@@ -38,7 +78,8 @@ TickResult toResult(TickStatus status) {
 
 class FlightBackend final : public SimBackend {
 public:
-    explicit FlightBackend(Scenario scenario) : scenario_(std::move(scenario)) {}
+    FlightBackend(Scenario scenario, QString preset)
+        : scenario_(std::move(scenario)), preset_(std::move(preset)) {}
 
     QString name() const override { return QString::fromStdString(scenario_.name); }
     bool hasRocket() const override { return true; }
@@ -121,8 +162,83 @@ public:
         }
     }
 
+    bool writeRecording(const QString& path, const QString& programFile, QString* error) override {
+        if (!timeline_) {
+            *error = QObject::tr("nothing has flown yet");
+            return false;
+        }
+        std::vector<RecordedProgram> programs;
+        for (const Timeline::Segment& segment : timeline_->segments())
+            programs.push_back(RecordedProgram{segment.fromTick, programFile.toStdString(),
+                                               programText(*segment.program)});
+        RecordedScenario recorded;
+        recorded.source = (recordedSource_.isEmpty() ? preset_ : recordedSource_).toStdString();
+        recorded.fileText = recordedFileText_;
+        recorded.clock_Hz = scenario_.clock_Hz;
+        recorded.tMax_s = scenario_.tMax_s;
+        const Simulation& known = timeline_->known();
+        try {
+            // The checkpoints come from flying it once more, from the launch to the end known.
+            const Recording recording = recordFlight(scenario_, recorded, std::move(programs),
+                                                     known.hostInputs(), known.tickCount());
+            QSaveFile file(path);
+            const std::string json = toJson(recording);
+            if (!file.open(QIODevice::WriteOnly) ||
+                file.write(json.data(), static_cast<qint64>(json.size())) !=
+                    static_cast<qint64>(json.size()) ||
+                !file.commit()) {
+                *error = QObject::tr("cannot write %1: %2").arg(path, file.errorString());
+                return false;
+            }
+        } catch (const std::exception& e) {
+            *error = QString::fromStdString(e.what());
+            return false;
+        }
+        return true;
+    }
+
+    bool loadRecording(const QString& path, QString* report) override {
+        QFile file(path);
+        if (!file.open(QIODevice::ReadOnly)) {
+            *report = QObject::tr("cannot read %1: %2").arg(path, file.errorString());
+            return false;
+        }
+        const QByteArray bytes = file.readAll();
+        try {
+            const Recording recording = parseRecording(
+                std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
+                path.toStdString());
+            Scenario scenario = recordedScenario(recording.scenario, scenariosDir());
+            const auto programs = assemblePrograms(recording);
+            scenario_ = std::move(scenario);
+            recordedSource_ = QString::fromStdString(recording.scenario.source);
+            recordedFileText_ = recording.scenario.fileText;
+            timeline_ = std::make_unique<Timeline>(scenario_, programs.front());
+            samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
+            branchesSeen_ = 0;
+            flyRecording(*timeline_, recording, programs);
+            const Simulation& end = timeline_->present();
+            const bool same =
+                end.tickCount() == recording.endTick && end.digest() == recording.endDigest;
+            *report = same ? QObject::tr("the recording reproduces bit for bit (%1 s)")
+                                 .arg(end.time_s(), 0, 'f', 3)
+                           : QObject::tr("the recording does NOT reproduce exactly in this build "
+                                         "(recorded by %1); check it with ofs-cli run --replay")
+                                 .arg(QString::fromStdString(recording.build));
+            timeline_->jumpToTick(0);
+        } catch (const std::exception& e) {
+            *report = QString::fromStdString(e.what());
+            return false;
+        }
+        return true;
+    }
+
 private:
     Scenario scenario_;
+    QString preset_;
+    // A loaded recording's scenario, to record it again as it came.
+    QString recordedSource_;
+    std::string recordedFileText_;
     std::unique_ptr<Timeline> timeline_;
     std::uint64_t branchesSeen_ = 0;
     std::size_t samplesTaken_ = 0;
@@ -141,7 +257,7 @@ std::unique_ptr<SimBackend> makeFlightBackend(const QString& scenario) {
         // the "earth" preset's values.
         s = Scenario{};
     }
-    return std::make_unique<FlightBackend>(std::move(s));
+    return std::make_unique<FlightBackend>(std::move(s), scenario);
 }
 
 } // namespace ofs::ide

@@ -92,12 +92,11 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
 
     sim_ = new SimController(options_.backend ? options_.backend : defaultBackend(), this);
     session_ = new DebugSession(sim_, this);
-    timeTravel_ = new TimeTravelControls(
-        session_, [this] { return editors_ ? editors_->currentEditor() : nullptr; }, this);
     problemsModel_ = new ProblemsModel(this);
 
     setCentralWidget(new PlaceholderView(this));
     createDocks();
+    timeTravel_ = new TimeTravelControls(session_, editors_, this);
     createActions();
     createMenus();
     createStatusBar();
@@ -338,6 +337,9 @@ void MainWindow::createMenus() {
     file->addAction(saveAsAction_);
     file->addAction(reloadAction_);
     file->addAction(closeAction_);
+    file->addSeparator();
+    file->addAction(timeTravel_->openFlightAction());
+    file->addAction(timeTravel_->saveFlightAction());
     file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
     quit->setMenuRole(QAction::QuitRole);

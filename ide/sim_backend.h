@@ -4,8 +4,10 @@
 #pragma once
 
 #include "ide/sim_snapshot.h"
+
 #include "vm/assembler.h"
 #include "vm/machine.h"
+#include <QObject>
 
 #include <functional>
 #include <memory>
@@ -75,6 +77,20 @@ public:
     // True once after the known future was discarded (a new branch): the history that
     // takeOutput() gives next starts from the launch again.
     virtual bool takeHistoryRestart() { return false; }
+
+    // Recordings (.ofsflight, engine/recording.h) of the known flight. `programFile` names its
+    // program. False with `error` set when it cannot.
+    virtual bool writeRecording(const QString& /*path*/, const QString& /*programFile*/,
+                                QString* error) {
+        *error = QObject::tr("only a flight with a rocket can be recorded");
+        return false;
+    }
+    // Flies a recording (in its own scenario) and stands at its start with the whole flight
+    // known. `report` says whether it reproduced bit for bit; false with it set on an error.
+    virtual bool loadRecording(const QString& /*path*/, QString* report) {
+        *report = QObject::tr("only a flight with a rocket can replay a recording");
+        return false;
+    }
 };
 
 // The flight computer alone, at `clock_Hz` instructions per simulated second.

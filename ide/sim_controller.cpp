@@ -14,6 +14,7 @@ SimController::SimController(SimWorker::BackendFactory factory, QObject* parent)
         latest_ = s;
         emit snapshot(latest_);
     });
+    connect(worker_, &SimWorker::notice, this, &SimController::notice);
     thread_.start();
 }
 
@@ -54,6 +55,15 @@ void SimController::reflyFrom(std::shared_ptr<const vm::Program> program,
                               const QList<quint32>& breakpoints) {
     post([w = worker_, program = std::move(program), breakpoints] {
         w->reflyFrom(program, breakpoints);
+    });
+}
+void SimController::saveRecording(const QString& path, const QString& programFile) {
+    post([w = worker_, path, programFile] { w->saveRecording(path, programFile); });
+}
+void SimController::loadRecording(const QString& path, std::shared_ptr<const vm::Program> program,
+                                  const QList<quint32>& breakpoints) {
+    post([w = worker_, path, program = std::move(program), breakpoints] {
+        w->loadRecording(path, program, breakpoints);
     });
 }
 void SimController::stop() {

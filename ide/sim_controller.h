@@ -37,12 +37,16 @@ public:
     void stepBackTick();
     void reverseContinue();
     void reflyFrom(std::shared_ptr<const vm::Program> program, const QList<quint32>& breakpoints);
+    void saveRecording(const QString& path, const QString& programFile);
+    void loadRecording(const QString& path, std::shared_ptr<const vm::Program> program,
+                       const QList<quint32>& breakpoints);
 
     const SimSnapshot& latest() const { return latest_; }
     bool hasProgram() const { return latest_.runState != RunState::NoProgram; }
 
 signals:
     void snapshot(const ofs::ide::SimSnapshot& snapshot);
+    void notice(const QString& text);
 
 private:
     template <typename F>

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <utility>
 
 namespace ofs::ide {
 
@@ -296,6 +297,39 @@ void SimWorker::reflyFrom(std::shared_ptr<const vm::Program> program,
     landed(true);
 }
 
+void SimWorker::saveRecording(const QString& path, const QString& programFile) {
+    if (!backend_) return;
+    pause();
+    QString error;
+    if (backend_->writeRecording(path, programFile, &error))
+        emit notice(tr("Saved the flight (%1 s) to %2").arg(backend_->knownEnd_s()).arg(path));
+    else
+        emit notice(tr("Could not save the flight: %1").arg(error));
+}
+
+void SimWorker::loadRecording(const QString& path, std::shared_ptr<const vm::Program> program,
+                              const QList<quint32>& breakpoints) {
+    frameTimer_.stop();
+    auto backend = factory_();
+    QString report;
+    if (!backend->loadRecording(path, &report)) {
+        emit notice(tr("Could not open the flight: %1").arg(report));
+        return;
+    }
+    backend_ = std::move(backend);
+    program_ = std::move(program);
+    manualQueue_.clear();
+    breakpoints_.clear();
+    setBreakpoints(breakpoints);
+    setWatchpoints(watchpoints_);
+    until_s_.reset();
+    ticksOwed_ = 0;
+    state_ = RunState::Paused;
+    restartHistory_ = true;
+    publish(StopReason::Travelled);
+    emit notice(tr("Opened %1: %2").arg(path, report));
+}
+
 void SimWorker::landed(bool ok, StopReason reason) {
     until_s_.reset();
     clearCursorTarget();
@@ -333,7 +367,7 @@ void SimWorker::publish(StopReason reason) {
         if (reason == StopReason::Watchpoint) s.watchAddress = backend_->lastStop().watchAddress;
         s.canTravel = backend_->canTravel();
         s.knownEnd_s = backend_->knownEnd_s();
-        s.historyRestarts = backend_->takeHistoryRestart();
+        s.historyRestarts = backend_->takeHistoryRestart() || std::exchange(restartHistory_, false);
         backend_->takeOutput(s.newSamples, s.newCommands, s.newEvents);
     }
     emit snapshotReady(s);

@@ -61,11 +61,19 @@ public:
     void reverseContinue();
     // Re-fly from here with `program` (the editor's, edited after rewinding).
     void reflyFrom(std::shared_ptr<const vm::Program> program, const QList<quint32>& breakpoints);
+    // Recordings: the known flight to `path`; or a recording flown (in a fresh backend, its
+    // own scenario) and shown from its start, `program` being its first program. Each says
+    // how it went through notice().
+    void saveRecording(const QString& path, const QString& programFile);
+    void loadRecording(const QString& path, std::shared_ptr<const vm::Program> program,
+                       const QList<quint32>& breakpoints);
     // Another scenario (or the VM alone): the loaded program starts over in it.
     void setBackendFactory(BackendFactory factory);
 
 signals:
     void snapshotReady(const ofs::ide::SimSnapshot& snapshot);
+    // For the status bar: what a recording's save or load did.
+    void notice(const QString& text);
 
 private:
     void frame();
@@ -98,6 +106,7 @@ private:
     QList<vm::WatchRange> watchpoints_;
     std::deque<ManualCommand> manualQueue_;
     std::uint64_t serial_ = 0;
+    bool restartHistory_ = false; // a recording was loaded: the UI's history starts over
 };
 
 } // namespace ofs::ide

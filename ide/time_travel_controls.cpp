@@ -2,8 +2,15 @@
 
 #include "ide/code_editor.h"
 #include "ide/debug_session.h"
+#include "ide/editor_tabs.h"
+
+#ifdef OFS_IDE_HAVE_ENGINE
+#include "engine/recording.h"
+#endif
 
 #include <QAction>
+#include <QFile>
+#include <QFileDialog>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSlider>
@@ -78,13 +85,15 @@ void TimelineSlider::setSnapshot(const SimSnapshot& s) {
     slider_->setValue(static_cast<int>(std::lround(s.t_s * kStepsPerSecond)));
 }
 
-TimeTravelControls::TimeTravelControls(DebugSession* session,
-                                       std::function<CodeEditor*()> currentEditor, QObject* parent)
-    : QObject(parent), session_(session), currentEditor_(std::move(currentEditor)),
+TimeTravelControls::TimeTravelControls(DebugSession* session, EditorTabs* editors,
+                                       QWidget* window)
+    : QObject(window), session_(session), editors_(editors), window_(window),
       stepBack_(new QAction(tr("Step &Back"), this)),
       stepBackTick_(new QAction(tr("Step Back T&ick"), this)),
       reverseContinue_(new QAction(tr("Reverse &Continue"), this)),
-      refly_(new QAction(tr("Re-&fly from Here"), this)), timeline_(new TimelineSlider(this)) {
+      refly_(new QAction(tr("Re-&fly from Here"), this)),
+      saveFlight_(new QAction(tr("Save &Flight…"), this)),
+      openFlight_(new QAction(tr("Open F&light…"), this)), timeline_(new TimelineSlider(this)) {
     stepBack_->setObjectName(QStringLiteral("stepBackAction"));
     stepBack_->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F11));
     stepBack_->setToolTip(tr("Undo one instruction; the rocket goes back with it (Shift+F11)"));
@@ -103,9 +112,58 @@ TimeTravelControls::TimeTravelControls(DebugSession* session,
     connect(stepBackTick_, &QAction::triggered, session_, &DebugSession::stepBackTick);
     connect(reverseContinue_, &QAction::triggered, session_, &DebugSession::reverseContinue);
     connect(refly_, &QAction::triggered, this,
-            [this] { session_->reflyFromHere(currentEditor_()); });
+            [this] { session_->reflyFromHere(editors_->currentEditor()); });
+    saveFlight_->setObjectName(QStringLiteral("saveFlightAction"));
+    saveFlight_->setToolTip(tr("Save the flight (program, scenario, manual inputs) as a "
+                               "recording that replays exactly"));
+    openFlight_->setObjectName(QStringLiteral("openFlightAction"));
+    openFlight_->setToolTip(tr("Open a recorded flight: it replays, with time travel"));
+    connect(saveFlight_, &QAction::triggered, this, [this] {
+        QString path = QFileDialog::getSaveFileName(window_, tr("Save flight"),
+                                                    QStringLiteral("flight.ofsflight"),
+                                                    tr("Recorded flights (*.ofsflight)"));
+        if (path.isEmpty()) return;
+        if (!path.endsWith(QStringLiteral(".ofsflight"))) path += QStringLiteral(".ofsflight");
+        saveFlight(path);
+    });
+    connect(openFlight_, &QAction::triggered, this, [this] {
+        const QString path =
+            QFileDialog::getOpenFileName(window_, tr("Open flight"), QString(),
+                                         tr("Recorded flights (*.ofsflight);;All files (*)"));
+        if (!path.isEmpty()) openFlight(path);
+    });
     connect(timeline_, &TimelineSlider::jumpRequested, session_, &DebugSession::jumpToTime);
     setSnapshot(SimSnapshot{});
+}
+
+void TimeTravelControls::saveFlight(const QString& path) {
+    session_->saveFlight(path);
+}
+
+bool TimeTravelControls::openFlight(const QString& path) {
+#ifdef OFS_IDE_HAVE_ENGINE
+    // Read here for the program's text (the editor shows it); the worker flies it.
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        emit session_->message(tr("Cannot read %1: %2").arg(path, file.errorString()));
+        return false;
+    }
+    const QByteArray bytes = file.readAll();
+    try {
+        const Recording recording = parseRecording(
+            std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
+            path.toStdString());
+        CodeEditor* editor = editors_->newFile();
+        editor->setText(QString::fromStdString(recording.programs.front().text));
+        return session_->openFlight(editor, path);
+    } catch (const std::exception& e) {
+        emit session_->message(QString::fromStdString(e.what()));
+        return false;
+    }
+#else
+    emit session_->message(tr("This build has no flight engine: %1 cannot be replayed").arg(path));
+    return false;
+#endif
 }
 
 void TimeTravelControls::setSnapshot(const SimSnapshot& s) {
@@ -116,6 +174,7 @@ void TimeTravelControls::setSnapshot(const SimSnapshot& s) {
     stepBackTick_->setEnabled(back);
     reverseContinue_->setEnabled(back);
     refly_->setEnabled(travel && s.runState != RunState::Finished);
+    saveFlight_->setEnabled(s.canTravel && s.runState != RunState::NoProgram);
     timeline_->setSnapshot(s);
 }
 

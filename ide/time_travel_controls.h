@@ -2,15 +2,14 @@
 // Tick Shift+F10, Reverse Continue Ctrl+Shift+F5, Re-fly from Here Ctrl+Shift+R) and the
 // timeline slider of the simulation toolbar, from the launch to the furthest moment known.
 // Dragging the slider jumps, at most every 50 ms while it moves and once more where it is let
-// go. The main window adds the actions to its menus and toolbar and hands in snapshots.
+// go. Also File ▸ Save Flight… and Open Flight… (.ofsflight recordings). The main window adds
+// the actions to its menus and toolbar and hands in snapshots.
 #pragma once
 
 #include "ide/sim_snapshot.h"
 
 #include <QObject>
 #include <QTimer>
-
-#include <functional>
 
 class QAction;
 class QLabel;
@@ -21,6 +20,7 @@ namespace ofs::ide {
 
 class CodeEditor;
 class DebugSession;
+class EditorTabs;
 
 class TimelineSlider : public QObject {
     Q_OBJECT
@@ -50,24 +50,32 @@ private:
 class TimeTravelControls : public QObject {
     Q_OBJECT
 public:
-    TimeTravelControls(DebugSession* session, std::function<CodeEditor*()> currentEditor,
-                       QObject* parent = nullptr);
+    // `window` parents the file dialogs; Open Flight puts the recorded program in a new tab.
+    TimeTravelControls(DebugSession* session, EditorTabs* editors, QWidget* window);
 
     QAction* stepBackAction() const { return stepBack_; }
     QAction* stepBackTickAction() const { return stepBackTick_; }
     QAction* reverseContinueAction() const { return reverseContinue_; }
     QAction* reflyAction() const { return refly_; }
+    QAction* saveFlightAction() const { return saveFlight_; }
+    QAction* openFlightAction() const { return openFlight_; }
+    // What the two actions do once they have a path (the tests call these directly).
+    void saveFlight(const QString& path);
+    bool openFlight(const QString& path);
     TimelineSlider* timeline() const { return timeline_; }
 
     void setSnapshot(const SimSnapshot& snapshot);
 
 private:
     DebugSession* session_;
-    std::function<CodeEditor*()> currentEditor_;
+    EditorTabs* editors_;
+    QWidget* window_;
     QAction* stepBack_;
     QAction* stepBackTick_;
     QAction* reverseContinue_;
     QAction* refly_;
+    QAction* saveFlight_;
+    QAction* openFlight_;
     TimelineSlider* timeline_;
 };
 

@@ -7,6 +7,7 @@
 #include "ide/flight_history.h"
 #include "ide/main_window.h"
 #include "ide/plots_dock.h"
+#include "ide/sim_controller.h"
 #include "ide/time_travel_controls.h"
 #include "ide_test_support.h"
 
@@ -200,6 +201,50 @@ private slots:
         QVERIFY(settles(w, serial));
         QCOMPARE(w.session()->latest().registers.r[5], 77u);
         QCOMPARE(w.session()->latest().ticks, std::uint64_t{501});
+    }
+
+    // Save Flight… then Open Flight… in another window: the same flight, known to its end.
+    void aSavedFlightOpensAndReplaysExactly() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("f.ofsflight"));
+        SimSnapshot end;
+        {
+            MainWindow w(flightOptions());
+            w.show();
+            w.session()->setManual(true); // flown by hand: the inputs are in the recording
+            w.session()->manualCommand(1, 0.45);
+            w.session()->simulation()->runUntil(3.0);
+            QTRY_COMPARE_WITH_TIMEOUT(w.session()->latest().t_s, 3.0, 20000);
+            w.session()->manualCommand(4, 2.0);
+            w.session()->simulation()->runUntil(8.0);
+            QTRY_COMPARE_WITH_TIMEOUT(w.session()->latest().t_s, 8.0, 20000);
+            end = w.session()->latest();
+            QStringList messages;
+            connect(w.session(), &DebugSession::message, this,
+                    [&](const QString& m) { messages << m; });
+            QVERIFY(w.timeTravel()->saveFlightAction()->isEnabled());
+            w.timeTravel()->saveFlight(path);
+            QTRY_VERIFY(!messages.isEmpty());
+            QVERIFY2(messages.last().startsWith(QStringLiteral("Saved the flight")),
+                     qPrintable(messages.last()));
+        }
+        MainWindow w(flightOptions());
+        w.show();
+        QStringList messages;
+        connect(w.session(), &DebugSession::message, this,
+                [&](const QString& m) { messages << m; });
+        QVERIFY(w.timeTravel()->openFlight(path));
+        QTRY_VERIFY_WITH_TIMEOUT(
+            messages.join(QLatin1Char('\n')).contains(QStringLiteral("bit for bit")), 20000);
+        QTRY_COMPARE(w.session()->latest().knownEnd_s, 8.0);
+        QCOMPARE(w.session()->latest().t_s, 0.0);
+        QVERIFY(w.session()->history()->size() >= 80);
+        QVERIFY(w.editors()->currentEditor()->text().contains(QStringLiteral("idle:")));
+        w.session()->jumpToTime(8.0);
+        QTRY_COMPARE(w.session()->latest().t_s, 8.0);
+        QVERIFY(w.session()->latest().registers == end.registers);
+        QCOMPARE(w.session()->latest().memory, end.memory);
+        QCOMPARE(w.session()->latest().instructions, end.instructions);
     }
 };
 
