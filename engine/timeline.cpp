@@ -346,6 +346,10 @@ bool Timeline::reverseContinue(const std::vector<std::uint32_t>& addresses,
                                const HitFilter& filter) {
     const TimePoint here = present_->position();
     const Segment& segment = segmentAt(here.tick);
+    if (addresses.empty()) { // nothing can be hit: no need to fly the whole program again
+        jumpTo(boundary(segment.fromTick));
+        return false;
+    }
     TimePoint end = here;
     auto accepts = [&](const Simulation& sim) { return !filter || filter(sim); };
 

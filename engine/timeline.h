@@ -11,8 +11,8 @@
 // keyframe wherever they are unchanged (a flight program changes its stack and the telemetry
 // block, not its code), never the decode cache. Keyframes are taken every `keyframeTicks`;
 // when they outgrow `memoryBudget_bytes`, every other one is dropped and the interval doubles,
-// so any flight length fits, and a jump re-runs at most one interval (1 s at first; 8 s after
-// three hours with the default budget).
+// so any flight length fits, and a jump re-runs at most one interval (1 s at first; 2 s after
+// three hours of orbital.asm with the default budget).
 //
 // The future already flown stays known after a jump back: known() is the furthest flight
 // with its whole history (plots, commands log), present() the moment shown. Flying on from a

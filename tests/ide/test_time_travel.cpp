@@ -203,6 +203,51 @@ private slots:
         QCOMPARE(w.session()->latest().ticks, std::uint64_t{501});
     }
 
+    // The walk-through: leo.asm to orbit, back to the pitch-over, backwards through the
+    // instructions that commanded it, a conditional breakpoint, and a re-fly from there.
+    void backToThePitchOverAndReflyFromThere() {
+        MainWindow w(flightOptions());
+        w.show();
+        CodeEditor* e = w.openFile(QStringLiteral(OFS_SOURCE_DIR "/programs/leo.asm"));
+        QVERIFY(e);
+        QVERIFY(w.session()->runUntil(e, 1300.0));
+        QTRY_VERIFY_WITH_TIMEOUT(w.session()->latest().stopReason == StopReason::TimeReached,
+                                 60000);
+        QVERIFY(w.session()->history()->values(FlightHistory::Altitude).last() > 150.0);
+        w.session()->jumpToTime(30.0);
+        QTRY_COMPARE(w.session()->latest().t_s, 30.0);
+        const int cmdLine =
+            e->text().split(QLatin1Char('\n')).indexOf(QStringLiteral("        cmd r2, f9")) + 1;
+        QVERIFY(cmdLine > 0);
+        e->setBreakpoint(cmdLine, true);
+        w.timeTravel()->reverseContinueAction()->trigger();
+        QTRY_COMPARE(w.session()->latest().stopReason, StopReason::Breakpoint);
+        const SimSnapshot hit = w.session()->latest();
+        QCOMPARE(hit.registers.pc, *DebugSession::addressForLine(*w.session()->program(), cmdLine));
+        QVERIFY(hit.t_s < 30.0 && hit.t_s > 29.0);
+        QCOMPARE(e->executionLine(), cmdLine);
+        for (int i = 0; i < 40; ++i) {
+            const std::uint64_t serial = w.session()->latest().serial;
+            w.timeTravel()->stepBackAction()->trigger();
+            QVERIFY(settles(w, serial));
+        }
+        QCOMPARE(w.session()->latest().instructions, hit.instructions - 40);
+        QVERIFY(e->executionLine() != cmdLine);
+
+        // A conditional breakpoint, an edit, and the new branch from this moment.
+        e->append(QStringLiteral("; re-flown from the pitch-over\n"));
+        e->setBreakpoint(cmdLine, true);
+        e->setBreakpointCondition(cmdLine, QStringLiteral("time > 40"));
+        w.timeTravel()->reflyAction()->trigger();
+        QTRY_VERIFY(w.session()->latest().knownEnd_s < 30.0);
+        w.session()->setWarp(100);
+        w.session()->run(e);
+        QTRY_VERIFY_WITH_TIMEOUT(w.session()->latest().stopReason == StopReason::Breakpoint, 30000);
+        QVERIFY2(w.session()->latest().t_s > 40.0,
+                 qPrintable(QString::number(w.session()->latest().t_s)));
+        QCOMPARE(w.session()->latest().registers.pc, hit.registers.pc);
+    }
+
     // Save Flight… then Open Flight… in another window: the same flight, known to its end.
     void aSavedFlightOpensAndReplaysExactly() {
         QTemporaryDir dir;
