@@ -29,6 +29,10 @@ QPixmap draw(DebugIcon kind, int size, bool enabled) {
     case DebugIcon::StepTick:
         color = QColor(0x3a, 0x85, 0xe0);
         break;
+    case DebugIcon::StepBack: // time travel: a colour of its own
+    case DebugIcon::ReverseContinue:
+        color = QColor(0x9b, 0x59, 0xd0);
+        break;
     }
     if (!enabled) color = QColor(0x90, 0x90, 0x90, 0x90);
     p.setPen(Qt::NoPen);
@@ -59,6 +63,26 @@ QPixmap draw(DebugIcon kind, int size, bool enabled) {
         path.closeSubpath();
         p.drawPath(path);
         p.drawRect(QRectF(2.5, 13, 11, 1.8));
+        break;
+    }
+    case DebugIcon::StepBack: {
+        // The step's arrow turned round: up, off the line, one instruction back.
+        QPainterPath path;
+        path.moveTo(6.5, 11.5);
+        path.lineTo(9.5, 11.5);
+        path.lineTo(9.5, 6);
+        path.lineTo(12.5, 6);
+        path.lineTo(8, 1.5);
+        path.lineTo(3.5, 6);
+        path.lineTo(6.5, 6);
+        path.closeSubpath();
+        p.drawPath(path);
+        p.drawRect(QRectF(2.5, 13, 11, 1.8));
+        break;
+    }
+    case DebugIcon::ReverseContinue: {
+        const QPointF tri[3] = {{12, 2}, {2, 8}, {12, 14}};
+        p.drawPolygon(tri, 3);
         break;
     }
     case DebugIcon::StepTick: {

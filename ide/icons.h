@@ -6,7 +6,7 @@
 
 namespace ofs::ide {
 
-enum class DebugIcon { Run, Pause, Stop, StepInstruction, StepTick };
+enum class DebugIcon { Run, Pause, Stop, StepInstruction, StepTick, StepBack, ReverseContinue };
 
 QIcon debugIcon(DebugIcon kind);
 

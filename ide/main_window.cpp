@@ -405,7 +405,6 @@ void MainWindow::createMenus() {
     sim->addSeparator();
     sim->addAction(stepInstructionAction_);
     sim->addAction(stepTickAction_);
-    sim->addAction(timeTravel_->stepBackAction());
     sim->addSeparator();
     sim->addWidget(new QLabel(tr(" Warp ")));
     sim->addWidget(warpBox_);
@@ -436,8 +435,17 @@ void MainWindow::createMenus() {
         sim->addWidget(scenarioBox_);
     }
 #endif
-    sim->addSeparator();
-    sim->addWidget(timeTravel_->timeline()->widget());
+    // Time travel gets a row of its own: the slider wants the window's width.
+    addToolBarBreak();
+    QToolBar* timeline = addToolBar(tr("Timeline"));
+    timeline->setObjectName(QStringLiteral("timelineToolBar"));
+    timeline->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    timeline->addAction(timeTravel_->stepBackAction());
+    timeline->addAction(timeTravel_->stepBackTickAction());
+    timeline->addAction(timeTravel_->reverseContinueAction());
+    timeline->addAction(timeTravel_->reflyAction());
+    timeline->addSeparator();
+    timeline->addWidget(timeTravel_->timeline()->widget());
 }
 
 void MainWindow::createStatusBar() {

@@ -3,6 +3,7 @@
 #include "ide/code_editor.h"
 #include "ide/debug_session.h"
 #include "ide/editor_tabs.h"
+#include "ide/icons.h"
 
 #ifdef OFS_IDE_HAVE_ENGINE
 #include "engine/recording.h"
@@ -85,8 +86,7 @@ void TimelineSlider::setSnapshot(const SimSnapshot& s) {
     slider_->setValue(static_cast<int>(std::lround(s.t_s * kStepsPerSecond)));
 }
 
-TimeTravelControls::TimeTravelControls(DebugSession* session, EditorTabs* editors,
-                                       QWidget* window)
+TimeTravelControls::TimeTravelControls(DebugSession* session, EditorTabs* editors, QWidget* window)
     : QObject(window), session_(session), editors_(editors), window_(window),
       stepBack_(new QAction(tr("Step &Back"), this)),
       stepBackTick_(new QAction(tr("Step Back T&ick"), this)),
@@ -94,6 +94,8 @@ TimeTravelControls::TimeTravelControls(DebugSession* session, EditorTabs* editor
       refly_(new QAction(tr("Re-&fly from Here"), this)),
       saveFlight_(new QAction(tr("Save &Flight…"), this)),
       openFlight_(new QAction(tr("Open F&light…"), this)), timeline_(new TimelineSlider(this)) {
+    stepBack_->setIcon(debugIcon(DebugIcon::StepBack));
+    reverseContinue_->setIcon(debugIcon(DebugIcon::ReverseContinue));
     stepBack_->setObjectName(QStringLiteral("stepBackAction"));
     stepBack_->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F11));
     stepBack_->setToolTip(tr("Undo one instruction; the rocket goes back with it (Shift+F11)"));

@@ -1,6 +1,6 @@
 // Time travel in the window: the debugger's backward actions (Step Back Shift+F11, Step Back
 // Tick Shift+F10, Reverse Continue Ctrl+Shift+F5, Re-fly from Here Ctrl+Shift+R) and the
-// timeline slider of the simulation toolbar, from the launch to the furthest moment known.
+// timeline slider (the window's Timeline toolbar), from the launch to the furthest moment known.
 // Dragging the slider jumps, at most every 50 ms while it moves and once more where it is let
 // go. Also File ▸ Save Flight… and Open Flight… (.ofsflight recordings). The main window adds
 // the actions to its menus and toolbar and hands in snapshots.
