@@ -201,6 +201,16 @@ Recording parseRecording(std::string_view text, std::string_view sourceName) {
     const json& end = in.member(doc, "end", "end");
     r.endTick = in.unsignedNumber(end, "tick", "end.tick");
     r.endDigest = in.digest(in.member(end, "digest", "end.digest"), "end.digest");
+    // One checkpoint per `checkpoint_ticks` from 0 to the end: a tampered end cannot send a
+    // replay flying for ever, and a cut file is told from a whole one.
+    if (r.checkpoints.size() != r.endTick / r.checkpointTicks + 1)
+        in.fail("checkpoints", "expected " + std::to_string(r.endTick / r.checkpointTicks + 1) +
+                                   " for an end at tick " + std::to_string(r.endTick) + ", got " +
+                                   std::to_string(r.checkpoints.size()));
+    if (!r.inputs.empty() && r.inputs.back().tick > r.endTick)
+        in.fail("inputs", "an input after the end of the flight");
+    if (r.programs.back().fromTick > r.endTick)
+        in.fail("programs", "a program that starts after the end of the flight");
     return r;
 }
 

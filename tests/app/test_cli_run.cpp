@@ -237,12 +237,24 @@ private slots:
         const QString mars = writeTemp(dir, "m.ofsflight", R"({"format": "ofsflight",
             "version": 1, "build": "x", "scenario": {"source": "mars", "clock_hz": 100000,
             "t_max_s": 10}, "until": "impact", "programs": [{"from_tick": 0, "file": "a.asm",
-            "text": "halt"}], "inputs": [], "checkpoint_ticks": 250, "checkpoints": [],
+            "text": "halt"}], "inputs": [], "checkpoint_ticks": 250,
+            "checkpoints": ["0123456789abcdef"],
             "end": {"tick": 10, "digest": "0123456789abcdef"}})");
         const CliResult m = cli({"run", "--replay", mars});
         QCOMPARE(m.exitCode, 5);
         QVERIFY2(m.err.contains("no preset named \"mars\""), m.err.constData());
         QCOMPARE(cli({"run", "programs/ballistic.asm", "--replay", mars}).exitCode, 3);
+        // A cut or tampered end: the checkpoints do not cover it.
+        QByteArray endless;
+        {
+            QFile f(mars);
+            QVERIFY(f.open(QIODevice::ReadOnly));
+            endless = f.readAll().replace("\"tick\": 10", "\"tick\": 1000000000000");
+        }
+        const CliResult e = cli({"run", "--replay", writeTemp(dir, "e.ofsflight", endless)});
+        QCOMPARE(e.exitCode, 4);
+        QVERIFY2(e.err.contains("checkpoints: expected 4000000001 for an end at tick"),
+                 e.err.constData());
         QCOMPARE(cli({"run", "--replay", mars, "--t-max", "5"}).exitCode, 3);
     }
     void progressNeverGoesIntoPipes() {

@@ -25,8 +25,8 @@ Recording sample() {
     r.programs.push_back(RecordedProgram{0, "a.asm", "halt\n"});
     r.programs.push_back(RecordedProgram{500, "b.asm", "spin: jmp spin\n"});
     r.inputs.push_back(HostInput{12, kThrust, 0.1 + 0.2});
-    r.checkpoints = {0x0123456789abcdefULL, 0xfedcba9876543210ULL};
-    r.endTick = 300;
+    r.checkpoints = {0x0123456789abcdefULL, 0xfedcba9876543210ULL, 7};
+    r.endTick = 600;
     r.endDigest = 42;
     return r;
 }
@@ -69,6 +69,10 @@ private slots:
         text.replace(text.find(digest), digest.size(), "0123456789abcdeZ");
         QCOMPARE(message(text),
                  std::string("f.ofsflight: checkpoints[0]: expected 16 hexadecimal digits"));
+        Recording cut = sample();
+        cut.checkpoints.pop_back(); // a file cut short, or an end moved on
+        QCOMPARE(message(toJson(cut)),
+                 std::string("f.ofsflight: checkpoints: expected 3 for an end at tick 600, got 2"));
     }
 
     void aBranchedFlightWithInputsReplaysBitForBit() {
