@@ -161,7 +161,8 @@ void Timeline::capture(bool segmentStart) {
         k.pages[i] = std::move(page);
         ++newPages;
     }
-    k.state.machine.memory = {};
+    // Not "= {}": that assigns an empty list and keeps the 64 KiB allocated.
+    std::vector<std::uint8_t>().swap(k.state.machine.memory);
     bytes_ += sizeof(Keyframe) + k.state.queued.capacity() * sizeof(Command) +
               newPages * (kPageSize + kPageOverhead);
     keyframes_.push_back(std::move(k));
@@ -203,10 +204,10 @@ FlightState Timeline::stateAt(const Keyframe& keyframe) const {
     return state;
 }
 
-const Timeline::Keyframe& Timeline::keyframeAtOrBefore(std::uint64_t tick) const {
+std::size_t Timeline::keyframeIndexAtOrBefore(std::uint64_t tick) const {
     auto it = std::upper_bound(keyframes_.begin(), keyframes_.end(), tick,
                                [](std::uint64_t t, const Keyframe& k) { return t < k.state.tick; });
-    return it == keyframes_.begin() ? keyframes_.front() : *(it - 1);
+    return it == keyframes_.begin() ? 0 : static_cast<std::size_t>(it - keyframes_.begin()) - 1;
 }
 
 const Timeline::Segment& Timeline::segmentAt(std::uint64_t tick) const {
@@ -353,8 +354,8 @@ bool Timeline::reverseContinue(const std::vector<std::uint32_t>& addresses,
     TimePoint end = here;
     auto accepts = [&](const Simulation& sim) { return !filter || filter(sim); };
 
-    const Keyframe* first = &keyframeAtOrBefore(here.tick);
-    for (auto i = static_cast<std::ptrdiff_t>(first - keyframes_.data()); i >= 0; --i) {
+    const auto first = static_cast<std::ptrdiff_t>(keyframeIndexAtOrBefore(here.tick));
+    for (std::ptrdiff_t i = first; i >= 0; --i) {
         const Keyframe& keyframe = keyframes_[static_cast<std::size_t>(i)];
         if (keyframe.state.tick < segment.fromTick) break;
         Simulation* sim = &scratchAt(keyframe);

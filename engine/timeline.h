@@ -30,6 +30,7 @@
 
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -119,7 +120,10 @@ private:
     void thin();
     void recount();
     [[nodiscard]] FlightState stateAt(const Keyframe& keyframe) const;
-    [[nodiscard]] const Keyframe& keyframeAtOrBefore(std::uint64_t tick) const;
+    [[nodiscard]] std::size_t keyframeIndexAtOrBefore(std::uint64_t tick) const;
+    [[nodiscard]] const Keyframe& keyframeAtOrBefore(std::uint64_t tick) const {
+        return keyframes_[keyframeIndexAtOrBefore(tick)];
+    }
     [[nodiscard]] std::uint64_t ticksToNextKeyframe() const;
     [[nodiscard]] const Segment& segmentAt(std::uint64_t tick) const;
 
@@ -146,7 +150,8 @@ private:
     std::unique_ptr<Simulation> present_;
     std::unique_ptr<Simulation> future_;  // the furthest known flight, while rewound
     std::unique_ptr<Simulation> scratch_; // where jumps and searches re-run
-    std::vector<Keyframe> keyframes_;     // by tick; the first at tick 0
+    // By tick; the first at tick 0. A deque: no doubling slack to leave out of the count.
+    std::deque<Keyframe> keyframes_;
     std::vector<Segment> segments_;
     std::uint64_t interval_;
     std::size_t bytes_ = 0;

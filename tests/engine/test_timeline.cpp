@@ -7,6 +7,8 @@
 #include <QTest>
 
 #include <cstring>
+#include <fstream>
+#include <string>
 #include <vector>
 
 using namespace ofs;
@@ -48,6 +50,15 @@ bool sameMemory(const Simulation& a, const Simulation& b) {
     const auto ma = a.machine().memory();
     const auto mb = b.machine().memory();
     return std::memcmp(ma.data(), mb.data(), ma.size()) == 0;
+}
+
+// The process's resident memory (Linux), 0 where /proc cannot tell.
+std::size_t residentBytes() {
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+        if (line.rfind("VmRSS:", 0) == 0) return std::stoul(line.substr(6)) * 1024;
+    return 0;
 }
 
 bool sameReadout(const Readout& a, const Readout& b) {
@@ -268,8 +279,21 @@ private slots:
     }
 
     void keyframesStayUnderTheBoundForThreeHours() {
+        const std::size_t residentBefore = residentBytes();
         Timeline timeline(preset("earth"), orbital());
         timeline.run(3 * 3600 * kTicksPerSecond);
+        // What the process really holds, not only what the timeline counts: the keyframes'
+        // budget, the 10 Hz history (about 25 MB for 3 h) and some slack for the allocator.
+        const std::size_t residentAfter = residentBytes();
+        const std::size_t grown =
+            residentAfter > residentBefore ? residentAfter - residentBefore : 0;
+        const std::size_t history =
+            timeline.present().recorder().samples().capacity() * sizeof(Readout);
+        qInfo("resident memory grew by %zu bytes (history %zu)", grown, history);
+#ifndef __SANITIZE_ADDRESS__ // AddressSanitizer's shadow memory and quarantine count too
+        if (residentBefore > 0)
+            QVERIFY(grown < timeline.options().memoryBudget_bytes + history + (16u << 20));
+#endif
         QCOMPARE(timeline.now().tick, std::uint64_t{3 * 3600 * kTicksPerSecond});
         const std::size_t budget = timeline.options().memoryBudget_bytes;
         qInfo("3 h of orbital.asm: %zu keyframes every %llu ticks, %zu bytes (budget %zu)",
