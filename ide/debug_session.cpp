@@ -206,6 +206,11 @@ void DebugSession::run(CodeEditor* editor) {
         return;
     }
     if (!ensureStarted(editor)) return;
+    // Edited in mid-flight: F5 flies on with the program as loaded; say how to take the edit.
+    if (canTravel() && editor_ && latest().runState == RunState::Paused && latest().ticks > 0 &&
+        editor_->program().ok() && editor_->program().image != program_->image)
+        emit message(tr("The program was edited: it flies on as loaded. Re-fly from Here "
+                        "(Ctrl+Shift+R) flies the edited one from this moment"));
     sim_->run();
 }
 
