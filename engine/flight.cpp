@@ -46,6 +46,7 @@ Outcome fly(Simulation& simulation, const FlightOptions& options, FlightObserver
     std::size_t eventsSeen = simulation.recorder().events().size();
     std::size_t commandsSeen = simulation.bus().log().size();
     for (;;) {
+        if (observer != nullptr) observer->beforeTick(simulation);
         const std::uint64_t tick = simulation.tickCount();
         if (sampling) {
             while (nextSample < tick)

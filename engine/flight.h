@@ -37,6 +37,9 @@ public:
     virtual void progress(const Simulation& /*simulation*/) {}
     // The flight watchpoint of FlightOptions::stopWhen that ended the flight.
     virtual void stopped(const FlightWatch& /*watch*/) {}
+    // At every tick boundary, before anything else looks at it (the last one included): where
+    // a recording takes its checkpoints and a replay puts the host inputs back.
+    virtual void beforeTick(Simulation& /*simulation*/) {}
 };
 
 Outcome fly(Simulation& simulation, const FlightOptions& options,

@@ -1,10 +1,15 @@
 // The whole flight: engine/'s Simulation behind the IDE's backend seam.
 #include "ide/sim_backend.h"
 
+#include "engine/recording.h"
 #include "engine/resources.h"
 #include "engine/scenario.h"
 #include "engine/simulation.h"
+#include "engine/timeline.h"
 #include "engine/units.h"
+
+#include <QFile>
+#include <QSaveFile>
 
 #include <algorithm>
 #include <cmath>
@@ -24,6 +29,42 @@ FlightSample toSample(const Readout& r) {
             r.nonGravitationalAccel_mps2};
 }
 
+// The program's text as the assembler read it: its lines, joined again.
+std::string programText(const vm::Program& program) {
+    std::string text;
+    for (const std::string& line : program.lines)
+        text += line + "\n";
+    return text;
+}
+
+// Flies `recording` into `timeline` (at its launch): program changes and host inputs at their
+// ticks, to the recorded end.
+void flyRecording(Timeline& timeline, const Recording& recording,
+                  const std::vector<std::shared_ptr<const vm::Program>>& programs) {
+    std::size_t nextInput = 0;
+    while (!timeline.present().finished() && timeline.now().tick < recording.endTick) {
+        const std::uint64_t t = timeline.now().tick;
+        std::uint64_t next = recording.endTick;
+        for (std::size_t i = 1; i < programs.size(); ++i) {
+            if (recording.programs[i].fromTick == t) timeline.reflyFrom(programs[i]);
+            if (recording.programs[i].fromTick > t)
+                next = std::min(next, recording.programs[i].fromTick);
+        }
+        for (; nextInput < recording.inputs.size() && recording.inputs[nextInput].tick <= t;
+             ++nextInput)
+            timeline.offerCommand(recording.inputs[nextInput].code,
+                                  recording.inputs[nextInput].value);
+        if (nextInput < recording.inputs.size())
+            next = std::min(next, recording.inputs[nextInput].tick);
+        if (timeline.run(next - t) < next - t) break;
+    }
+    // Inputs of the last tick too: the recorded end state has them queued.
+    for (; nextInput < recording.inputs.size() &&
+           recording.inputs[nextInput].tick == timeline.now().tick;
+         ++nextInput)
+        timeline.offerCommand(recording.inputs[nextInput].code, recording.inputs[nextInput].value);
+}
+
 TickResult toResult(TickStatus status) {
     switch (status) {
     case TickStatus::Done:
@@ -38,39 +79,69 @@ TickResult toResult(TickStatus status) {
 
 class FlightBackend final : public SimBackend {
 public:
-    explicit FlightBackend(Scenario scenario) : scenario_(std::move(scenario)) {}
+    FlightBackend(Scenario scenario, QString preset)
+        : scenario_(std::move(scenario)), preset_(std::move(preset)) {}
 
     QString name() const override { return QString::fromStdString(scenario_.name); }
     bool hasRocket() const override { return true; }
 
     void load(std::shared_ptr<const vm::Program> program) override {
-        sim_.emplace(scenario_, std::move(program));
+        timeline_ = std::make_unique<Timeline>(scenario_, std::move(program));
         samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
-        factsTick_ = 0;
-        factsEvents_ = sim_->recorder().events().size();
-        factsCommands_ = sim_->bus().log().size();
+        branchesSeen_ = 0;
         facts_ = {};
     }
-    TickResult tick() override { return noteTick(sim_->tick()); }
-    TickResult stepInstruction() override { return noteTick(sim_->stepInstruction()); }
+    TickResult tick() override {
+        return noteTick([this] { return timeline_->tick(); });
+    }
+    TickResult stepInstruction() override {
+        return noteTick([this] { return timeline_->stepInstruction(); });
+    }
     TickFacts lastTickFacts() const override { return facts_; }
     bool offerCommand(std::uint32_t code, double value) override {
-        return sim_ && sim_->offerCommand(code, value);
+        return timeline_ && timeline_->offerCommand(code, value);
     }
-    vm::RunResult lastStop() const override { return sim_ ? sim_->lastStop() : vm::RunResult{}; }
+    vm::RunResult lastStop() const override {
+        return timeline_ ? timeline_->present().lastStop() : vm::RunResult{};
+    }
 
-    vm::Machine& machine() override { return sim_->machine(); }
-    double time_s() const override { return sim_ ? sim_->time_s() : 0.0; }
-    std::uint64_t tickCount() const override { return sim_ ? sim_->tickCount() : 0; }
-    bool midTick() const override { return sim_ && sim_->midTick(); }
+    vm::Machine& machine() override { return timeline_->machine(); }
+    double time_s() const override { return timeline_ ? timeline_->present().time_s() : 0.0; }
+    std::uint64_t tickCount() const override {
+        return timeline_ ? timeline_->present().tickCount() : 0;
+    }
+    bool midTick() const override { return timeline_ && timeline_->present().midTick(); }
+
+    bool canTravel() const override { return timeline_ != nullptr; }
+    double knownEnd_s() const override { return timeline_ ? timeline_->known().time_s() : 0.0; }
+    bool jumpToTime(double t_s) override { return timeline_ && timeline_->jumpToTime(t_s); }
+    bool stepBackInstruction() override { return timeline_ && timeline_->stepBackInstruction(); }
+    bool stepBackTick() override { return timeline_ && timeline_->stepBackTick(); }
+    bool reverseContinue(const std::vector<std::uint32_t>& addresses,
+                         const std::function<bool(const vm::Machine&)>& accept) override {
+        if (!timeline_) return false;
+        return timeline_->reverseContinue(addresses, [&accept](const Simulation& sim) {
+            return !accept || accept(sim.machine());
+        });
+    }
+    bool reflyFrom(std::shared_ptr<const vm::Program> program) override {
+        return timeline_ && timeline_->reflyFrom(std::move(program));
+    }
+    bool takeHistoryRestart() override {
+        if (!timeline_ || timeline_->branches() == branchesSeen_) return false;
+        branchesSeen_ = timeline_->branches();
+        samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
+        return true;
+    }
 
     double maxThrust_MN() const override { return scenario_.rocket.maxThrust_N / kNewtonsPerMN; }
 
     double deltaVLeft_kmps() const override {
-        if (!sim_) return std::nan("");
+        if (!timeline_) return std::nan("");
+        const Simulation* sim = &timeline_->present();
         // Tsiolkovsky with the vacuum exhaust speed: what the tank could still give.
         const RocketSpec& spec = scenario_.rocket;
-        const double mass = sim_->mass_kg();
+        const double mass = sim->mass_kg();
         const double ve = spec.ispVacuum_s * kStandardGravity;
         if (spec.dryMass_kg <= 0 || mass <= spec.dryMass_kg) return 0.0;
         return ve * std::log(mass / spec.dryMass_kg) / kMetresPerKm;
@@ -78,15 +149,18 @@ public:
 
     void takeOutput(std::vector<FlightSample>& samples, std::vector<LogLine>& commands,
                     std::vector<LogLine>& events) override {
-        if (!sim_) return;
-        const auto& recorded = sim_->recorder().samples();
+        if (!timeline_) return;
+        // The known flight: after a jump back it runs ahead of the present, and the plots
+        // show all of it with the present marked.
+        const Simulation* sim = &timeline_->known();
+        const auto& recorded = sim->recorder().samples();
         for (; samplesTaken_ < recorded.size(); ++samplesTaken_)
             samples.push_back(toSample(recorded[samplesTaken_]));
-        const auto& log = sim_->bus().log();
+        const auto& log = sim->bus().log();
         for (; commandsTaken_ < log.size(); ++commandsTaken_)
             commands.push_back(
                 {log[commandsTaken_].time_s, QString::fromStdString(log[commandsTaken_].text)});
-        const auto& recordedEvents = sim_->recorder().events();
+        const auto& recordedEvents = sim->recorder().events();
         for (; eventsTaken_ < recordedEvents.size(); ++eventsTaken_) {
             const Event& e = recordedEvents[eventsTaken_];
             events.push_back({e.time_s, QStringLiteral("%1s: %2")
@@ -95,31 +169,108 @@ public:
         }
     }
 
+    bool writeRecording(const QString& path, const QString& programFile, QString* error) override {
+        if (!timeline_) {
+            *error = QObject::tr("nothing has flown yet");
+            return false;
+        }
+        std::vector<RecordedProgram> programs;
+        for (const Timeline::Segment& segment : timeline_->segments())
+            programs.push_back(RecordedProgram{segment.fromTick, programFile.toStdString(),
+                                               programText(*segment.program)});
+        RecordedScenario recorded;
+        recorded.source = (recordedSource_.isEmpty() ? preset_ : recordedSource_).toStdString();
+        recorded.fileText = recordedFileText_;
+        recorded.clock_Hz = scenario_.clock_Hz;
+        recorded.tMax_s = scenario_.tMax_s;
+        const Simulation& known = timeline_->known();
+        try {
+            // The checkpoints come from flying it once more, from the launch to the end known.
+            const Recording recording = recordFlight(scenario_, recorded, std::move(programs),
+                                                     known.hostInputs(), known.tickCount());
+            QSaveFile file(path);
+            const std::string json = toJson(recording);
+            if (!file.open(QIODevice::WriteOnly) ||
+                file.write(json.data(), static_cast<qint64>(json.size())) !=
+                    static_cast<qint64>(json.size()) ||
+                !file.commit()) {
+                *error = QObject::tr("cannot write %1: %2").arg(path, file.errorString());
+                return false;
+            }
+        } catch (const std::exception& e) {
+            *error = QString::fromStdString(e.what());
+            return false;
+        }
+        return true;
+    }
+
+    bool loadRecording(const QString& path, QString* report) override {
+        QFile file(path);
+        if (!file.open(QIODevice::ReadOnly)) {
+            *report = QObject::tr("cannot read %1: %2").arg(path, file.errorString());
+            return false;
+        }
+        const QByteArray bytes = file.readAll();
+        try {
+            const Recording recording = parseRecording(
+                std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
+                path.toStdString());
+            Scenario scenario = recordedScenario(recording.scenario, scenariosDir());
+            const auto programs = assemblePrograms(recording);
+            scenario_ = std::move(scenario);
+            recordedSource_ = QString::fromStdString(recording.scenario.source);
+            recordedFileText_ = recording.scenario.fileText;
+            timeline_ = std::make_unique<Timeline>(scenario_, programs.front());
+            samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
+            branchesSeen_ = 0;
+            flyRecording(*timeline_, recording, programs);
+            const Simulation& end = timeline_->present();
+            const bool same =
+                end.tickCount() == recording.endTick && end.digest() == recording.endDigest;
+            *report = same ? QObject::tr("the recording reproduces bit for bit (%1 s)")
+                                 .arg(end.time_s(), 0, 'f', 3)
+                           : QObject::tr("the recording does NOT reproduce exactly in this build "
+                                         "(recorded by %1); check it with ofs-cli run --replay")
+                                 .arg(QString::fromStdString(recording.build));
+            timeline_->jumpToTick(0);
+        } catch (const std::exception& e) {
+            *report = QString::fromStdString(e.what());
+            return false;
+        }
+        return true;
+    }
+
 private:
-    // When a tick has completed: what it added to the events and the commands log.
-    TickResult noteTick(TickStatus status) {
-        if (sim_->tickCount() != factsTick_) {
-            factsTick_ = sim_->tickCount();
-            const auto& events = sim_->recorder().events();
-            const auto& log = sim_->bus().log();
-            factsEvents_ = std::min(factsEvents_, events.size());
-            factsCommands_ = std::min(factsCommands_, log.size());
-            facts_ = tickFacts(std::span(events).subspan(factsEvents_),
-                               std::span(log).subspan(factsCommands_));
-            factsEvents_ = events.size();
-            factsCommands_ = log.size();
+    // Runs one tick (or its rest, or one instruction) and, when a tick completed, keeps what it
+    // did (its events and the command carried out) for the flight watchpoints.
+    template <typename Advance>
+    TickResult noteTick(Advance advance) {
+        const Simulation& before = timeline_->present();
+        const std::uint64_t tick = before.tickCount();
+        const std::size_t events = before.recorder().events().size();
+        const std::size_t commands = before.bus().log().size();
+        const TickStatus status = advance();
+        // The present may be a new object after the call (a rewound flight catching up).
+        const Simulation& after = timeline_->present();
+        if (after.tickCount() != tick) {
+            const auto& newEvents = after.recorder().events();
+            const auto& log = after.bus().log();
+            facts_ = tickFacts(std::span(newEvents).subspan(std::min(events, newEvents.size())),
+                               std::span(log).subspan(std::min(commands, log.size())));
         }
         return toResult(status);
     }
 
     Scenario scenario_;
-    std::optional<Simulation> sim_;
+    QString preset_;
+    // A loaded recording's scenario, to record it again as it came.
+    QString recordedSource_;
+    std::string recordedFileText_;
+    std::unique_ptr<Timeline> timeline_;
+    std::uint64_t branchesSeen_ = 0;
     std::size_t samplesTaken_ = 0;
     std::size_t commandsTaken_ = 0;
     std::size_t eventsTaken_ = 0;
-    std::uint64_t factsTick_ = 0;
-    std::size_t factsEvents_ = 0;
-    std::size_t factsCommands_ = 0;
     TickFacts facts_;
 };
 
@@ -134,7 +285,7 @@ std::unique_ptr<SimBackend> makeFlightBackend(const QString& scenario) {
         // the "earth" preset's values.
         s = Scenario{};
     }
-    return std::make_unique<FlightBackend>(std::move(s));
+    return std::make_unique<FlightBackend>(std::move(s), scenario);
 }
 
 } // namespace ofs::ide

@@ -24,6 +24,7 @@
 #include "ide/sim_backend.h"
 #include "ide/sim_controller.h"
 #include "ide/telemetry_dock.h"
+#include "ide/time_travel_controls.h"
 
 #ifdef OFS_IDE_HAVE_ENGINE
 #include "engine/resources.h"
@@ -97,6 +98,7 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
 
     setCentralWidget(new PlaceholderView(this));
     createDocks();
+    timeTravel_ = new TimeTravelControls(session_, editors_, this);
     createActions();
     createMenus();
     createStatusBar();
@@ -133,6 +135,7 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
         problemsDock_->raise();
     });
     connect(session_, &DebugSession::snapshotApplied, this, &MainWindow::onSnapshot);
+    connect(plotsDock_, &PlotsDock::timeClicked, session_, &DebugSession::jumpToTime);
     connect(memoryDock_, &MemoryDock::watchRequested, session_, &DebugSession::addWatchpoint);
     connect(memoryDock_, &MemoryDock::clearWatchesRequested, session_,
             &DebugSession::clearWatchpoints);
@@ -362,6 +365,9 @@ void MainWindow::createMenus() {
     file->addAction(reloadAction_);
     file->addAction(closeAction_);
     file->addSeparator();
+    file->addAction(timeTravel_->openFlightAction());
+    file->addAction(timeTravel_->saveFlightAction());
+    file->addSeparator();
     QAction* quit = file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
     quit->setMenuRole(QAction::QuitRole);
 
@@ -373,6 +379,11 @@ void MainWindow::createMenus() {
     debug->addAction(stepInstructionAction_);
     debug->addAction(stepTickAction_);
     debug->addAction(runToCursorAction_);
+    debug->addSeparator();
+    debug->addAction(timeTravel_->stepBackAction());
+    debug->addAction(timeTravel_->stepBackTickAction());
+    debug->addAction(timeTravel_->reverseContinueAction());
+    debug->addAction(timeTravel_->reflyAction());
     debug->addSeparator();
     debug->addAction(toggleBreakpointAction_);
     debug->addAction(tr("Add &Watchpoint…"), this, [this] {
@@ -461,6 +472,17 @@ void MainWindow::createMenus() {
         sim->addWidget(scenarioBox_);
     }
 #endif
+    // Time travel gets a row of its own: the slider wants the window's width.
+    addToolBarBreak();
+    QToolBar* timeline = addToolBar(tr("Timeline"));
+    timeline->setObjectName(QStringLiteral("timelineToolBar"));
+    timeline->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    timeline->addAction(timeTravel_->stepBackAction());
+    timeline->addAction(timeTravel_->stepBackTickAction());
+    timeline->addAction(timeTravel_->reverseContinueAction());
+    timeline->addAction(timeTravel_->reflyAction());
+    timeline->addSeparator();
+    timeline->addWidget(timeTravel_->timeline()->widget());
 }
 
 void MainWindow::createStatusBar() {
@@ -489,7 +511,7 @@ void MainWindow::onSnapshot(const SimSnapshot& s) {
     // Where the program stopped is what the user wants to see next.
     if (s.stopReason == StopReason::Breakpoint || s.stopReason == StopReason::Step ||
         s.stopReason == StopReason::Cursor || s.stopReason == StopReason::Watchpoint ||
-        s.stopReason == StopReason::FlightWatchpoint)
+        s.stopReason == StopReason::FlightWatchpoint || s.stopReason == StopReason::Travelled)
         if (session_->editor()) editorDock_->raise();
     timeLabel_->setText(formatTime(s.t_s));
     warpLabel_->setText(s.warp < 1 ? QStringLiteral("warp ×1/%1").arg(1 / s.warp)
@@ -501,6 +523,7 @@ void MainWindow::onSnapshot(const SimSnapshot& s) {
                                                    : tr("scenario: %1").arg(s.backendName));
     if (s.runState != RunState::Running) memoryDock_->setPc(s.registers.pc);
     memoryDock_->setProgram(session_->program());
+    timeTravel_->setSnapshot(s);
     updateActions();
 }
 

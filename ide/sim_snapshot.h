@@ -51,6 +51,7 @@ enum class StopReason {
     // After a tick: a flight watchpoint's condition became true, or its event or command
     // happened. (Watchpoint is a store into a watched range, its value reached if one was given.)
     FlightWatchpoint,
+    Travelled, // a jump or a step back landed (time travel)
 };
 
 QString runStateName(RunState state);
@@ -79,6 +80,13 @@ struct SimSnapshot {
     double warp = 1;
     double deltaVLeft_kmps = std::nan("");
     double maxThrust_MN = 0.5;
+
+    // Time travel: whether the backend has it, and the furthest moment known (after a jump
+    // back the history below runs ahead of t_s, which marks the present in it).
+    bool canTravel = false;
+    double knownEnd_s = 0;
+    // The known future was discarded (a new branch): the history below starts from the launch.
+    bool historyRestarts = false;
 
     // Produced since the previous snapshot.
     std::vector<FlightSample> newSamples;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <utility>
 
 namespace ofs::ide {
 
@@ -336,6 +337,93 @@ void SimWorker::runTo(std::uint32_t address) {
     run();
 }
 
+void SimWorker::jumpToTime(double t_s) {
+    if (!backend_ || !backend_->canTravel()) return;
+    frameTimer_.stop();
+    landed(backend_->jumpToTime(t_s));
+}
+
+void SimWorker::stepBackInstruction() {
+    if (!backend_ || !backend_->canTravel()) return;
+    frameTimer_.stop();
+    landed(backend_->stepBackInstruction());
+}
+
+void SimWorker::stepBackTick() {
+    if (!backend_ || !backend_->canTravel()) return;
+    frameTimer_.stop();
+    landed(backend_->stepBackTick());
+}
+
+void SimWorker::reverseContinue() {
+    if (!backend_ || !backend_->canTravel()) return;
+    frameTimer_.stop();
+    const std::vector<std::uint32_t> addresses(breakpoints_.begin(), breakpoints_.end());
+    const bool hit = backend_->reverseContinue(addresses, [this](const vm::Machine& m) {
+        const auto it = conditions_.constFind(m.registers().pc);
+        return it == conditions_.constEnd() || it->holds(m);
+    });
+    landed(true, hit ? StopReason::Breakpoint : StopReason::Travelled);
+}
+
+void SimWorker::reflyFrom(std::shared_ptr<const vm::Program> program,
+                          const QList<quint32>& breakpoints) {
+    if (!backend_ || !backend_->canTravel() || !program) return;
+    frameTimer_.stop();
+    if (!backend_->reflyFrom(program)) {
+        landed(false);
+        return;
+    }
+    program_ = std::move(program);
+    setBreakpoints(breakpoints);
+    landed(true);
+}
+
+void SimWorker::saveRecording(const QString& path, const QString& programFile) {
+    if (!backend_) return;
+    pause();
+    QString error;
+    if (backend_->writeRecording(path, programFile, &error))
+        emit notice(tr("Saved the flight (%1 s) to %2").arg(backend_->knownEnd_s()).arg(path));
+    else
+        emit notice(tr("Could not save the flight: %1").arg(error));
+}
+
+void SimWorker::loadRecording(const QString& path, std::shared_ptr<const vm::Program> program,
+                              const QList<quint32>& breakpoints) {
+    frameTimer_.stop();
+    auto backend = factory_();
+    QString report;
+    if (!backend->loadRecording(path, &report)) {
+        emit notice(tr("Could not open the flight: %1").arg(report));
+        return;
+    }
+    backend_ = std::move(backend);
+    program_ = std::move(program);
+    manualQueue_.clear();
+    breakpoints_.clear();
+    setBreakpoints(breakpoints);
+    setWatchpoints(watchpoints_);
+    until_s_.reset();
+    ticksOwed_ = 0;
+    state_ = RunState::Paused;
+    restartHistory_ = true;
+    publish(StopReason::Travelled);
+    emit notice(tr("Opened %1: %2").arg(path, report));
+}
+
+void SimWorker::landed(bool ok, StopReason reason) {
+    until_s_.reset();
+    clearCursorTarget();
+    if (ok) {
+        // Back from the impact, the flight goes on again; at the end it is still over.
+        const bool over =
+            state_ == RunState::Finished && backend_->time_s() >= backend_->knownEnd_s();
+        state_ = over ? RunState::Finished : RunState::Paused;
+    }
+    publish(ok ? reason : StopReason::None);
+}
+
 void SimWorker::publish(StopReason reason) {
     if (reason != StopReason::None) stop_ = reason;
     SimSnapshot s;
@@ -362,6 +450,9 @@ void SimWorker::publish(StopReason reason) {
         if (reason == StopReason::Watchpoint || reason == StopReason::FlightWatchpoint)
             s.watchId = firedWatch_;
         if (reason == StopReason::FlightWatchpoint) s.stopDetail = stopDetail_;
+        s.canTravel = backend_->canTravel();
+        s.knownEnd_s = backend_->knownEnd_s();
+        s.historyRestarts = backend_->takeHistoryRestart() || std::exchange(restartHistory_, false);
         backend_->takeOutput(s.newSamples, s.newCommands, s.newEvents);
     }
     emit snapshotReady(s);

@@ -58,11 +58,29 @@ public:
     // Runs until the VM reaches `address` (or anything else stops it): Run to Cursor.
     void runTo(std::uint32_t address);
     void publishNow() { publish(StopReason::None); }
+
+    // Time travel (a backend with canTravel()): each pauses the run and publishes the moment
+    // it lands on.
+    void jumpToTime(double t_s);
+    void stepBackInstruction();
+    void stepBackTick();
+    // Back to the last breakpoint hit (its condition holding) before now.
+    void reverseContinue();
+    // Re-fly from here with `program` (the editor's, edited after rewinding).
+    void reflyFrom(std::shared_ptr<const vm::Program> program, const QList<quint32>& breakpoints);
+    // Recordings: the known flight to `path`; or a recording flown (in a fresh backend, its
+    // own scenario) and shown from its start, `program` being its first program. Each says
+    // how it went through notice().
+    void saveRecording(const QString& path, const QString& programFile);
+    void loadRecording(const QString& path, std::shared_ptr<const vm::Program> program,
+                       const QList<quint32>& breakpoints);
     // Another scenario (or the VM alone): the loaded program starts over in it.
     void setBackendFactory(BackendFactory factory);
 
 signals:
     void snapshotReady(const ofs::ide::SimSnapshot& snapshot);
+    // For the status bar: what a recording's save or load did.
+    void notice(const QString& text);
 
 private:
     void frame();
@@ -72,6 +90,8 @@ private:
     // that is false, a value not reached); `stop` says why a MidTick stands.
     TickResult tickThrough(StopReason& stop);
     void stopRunning(RunState state, StopReason reason);
+    // After a time-travel call that went `ok`: paused there (or finished) and published.
+    void landed(bool ok, StopReason reason = StopReason::Travelled);
     void publish(StopReason reason);
     void offerManualCommands();
     void clearCursorTarget();
@@ -110,6 +130,7 @@ private:
     QString stopDetail_;
     std::deque<ManualCommand> manualQueue_;
     std::uint64_t serial_ = 0;
+    bool restartHistory_ = false; // a recording was loaded: the UI's history starts over
 };
 
 } // namespace ofs::ide

@@ -12,6 +12,8 @@ foreach(name
     orbit
     scenario
     simulation
+    timeline
+    recording
     prediction
     flight_report
     accuracy
