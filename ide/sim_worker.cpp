@@ -401,9 +401,10 @@ void SimWorker::loadRecording(const QString& path, std::shared_ptr<const vm::Pro
     backend_ = std::move(backend);
     program_ = std::move(program);
     manualQueue_.clear();
-    breakpoints_.clear();
-    setBreakpoints(breakpoints);
-    setWatchpoints(watchpoints_);
+    backend_->machine().setBreakpointFilter(this);
+    setBreakpoints(QList<quint32>(breakpoints));
+    setMemoryWatchpoints(memoryWatches_);
+    primeFlightWatches();
     until_s_.reset();
     ticksOwed_ = 0;
     state_ = RunState::Paused;
@@ -420,6 +421,8 @@ void SimWorker::landed(bool ok, StopReason reason) {
         const bool over =
             state_ == RunState::Finished && backend_->time_s() >= backend_->knownEnd_s();
         state_ = over ? RunState::Finished : RunState::Paused;
+        // A flight watchpoint fires on a change from here on, not on the jump itself.
+        primeFlightWatches();
     }
     publish(ok ? reason : StopReason::None);
 }
