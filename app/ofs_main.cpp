@@ -6,15 +6,18 @@
 #include "ide/main_window.h"
 #include "ide/plots_dock.h"
 #include "ide/sim_backend.h"
+#include "ide/view3d/flight_view.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QEventLoop>
+#include <QPainter>
 #include <QTimer>
 
 #include <cstdio>
+#include <optional>
 #include <string_view>
 
 using namespace ofs::ide;
@@ -29,7 +32,17 @@ void settle(int ms) {
         QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
 }
 
-int screenshot(MainWindow& window, const QString& png, double runFor_s, CodeEditor* editor) {
+std::optional<view3d::CameraMode> cameraModeFromName(const QString& name) {
+    const QString n = name.trimmed().toLower();
+    if (n == QLatin1String("chase")) return view3d::CameraMode::Chase;
+    if (n == QLatin1String("free")) return view3d::CameraMode::Free;
+    if (n == QLatin1String("map")) return view3d::CameraMode::Map;
+    if (n == QLatin1String("moon")) return view3d::CameraMode::Moon;
+    return std::nullopt;
+}
+
+int screenshot(MainWindow& window, const QString& png, double runFor_s, CodeEditor* editor,
+               view3d::CameraMode camera) {
     settle(200);
     if (editor) {
         DebugSession* session = window.session();
@@ -47,8 +60,25 @@ int screenshot(MainWindow& window, const QString& png, double runFor_s, CodeEdit
         }
         window.plotsDock()->refresh();
     }
+    // The camera after the flight, its switch finished; the Moon demo at its end (the Earth
+    // rising over the Moon's limb).
+    if (view3d::FlightView* view = window.flightView()) {
+        view->setCameraMode(camera);
+        view->camera().setMoonProgress(1.0);
+        view->setFixedFrameTime(view3d::CameraRig::kTransition_s);
+        view->renderFrame();
+        view->setFixedFrameTime(0.0);
+    }
     settle(300);
-    if (!window.grab().save(png)) {
+    // QWidget::grab() redraws the GL view without what QPainter adds over it (its labels):
+    // the view's own frame goes on top.
+    QImage shot = window.grab().toImage();
+    if (view3d::FlightView* view = window.flightView(); view && view->hasGl()) {
+        const QImage frame = view->renderFrame();
+        QPainter p(&shot);
+        p.drawImage(QRect(view->mapTo(&window, QPoint(0, 0)), view->size()), frame);
+    }
+    if (!shot.save(png)) {
         std::fprintf(stderr, "ofs: cannot write %s\n", qPrintable(png));
         return 4;
     }
@@ -75,6 +105,10 @@ struct Cli {
         QStringLiteral("raise"),
         QStringLiteral("With --screenshot: bring these docks to the front (e.g. memory,commands)."),
         QStringLiteral("DOCKS")};
+    QCommandLineOption camera{
+        QStringLiteral("camera"),
+        QStringLiteral("With --screenshot: the 3D view's camera, chase, free, map or moon."),
+        QStringLiteral("MODE"), QStringLiteral("chase")};
     QCommandLineOption plots{
         QStringLiteral("plots"),
         QStringLiteral(
@@ -89,7 +123,7 @@ struct Cli {
         parser.addPositionalArgument(QStringLiteral("file"),
                                      QStringLiteral("Assembly program(s) to open."),
                                      QStringLiteral("[FILE.asm...]"));
-        parser.addOptions({shot, runFor, theme, size, vmOnly, raise, plots});
+        parser.addOptions({shot, runFor, theme, size, vmOnly, raise, plots, camera});
     }
 };
 
@@ -176,7 +210,12 @@ int main(int argc, char** argv) {
             else
                 window.plotsDock()->setSecondSeries(static_cast<FlightHistory::Series>(s));
         }
-        return screenshot(window, parser.value(cli.shot), seconds, first);
+        const auto mode = cameraModeFromName(parser.value(cli.camera));
+        if (!mode) {
+            std::fprintf(stderr, "ofs: --camera takes chase, free, map or moon\n");
+            return 3;
+        }
+        return screenshot(window, parser.value(cli.shot), seconds, first, *mode);
     }
     window.show();
     window.offerRecovery();

@@ -1,6 +1,8 @@
 // The whole flight: engine/'s Simulation behind the IDE's backend seam.
 #include "ide/sim_backend.h"
 
+#include "ide/flight_view_source.h"
+
 #include "engine/resources.h"
 #include "engine/scenario.h"
 #include "engine/simulation.h"
@@ -12,16 +14,6 @@
 namespace ofs::ide {
 
 namespace {
-
-FlightSample toSample(const Readout& r) {
-    return {r.time_s,
-            r.altitude_m / kMetresPerKm,
-            r.speed_mps / kMetresPerKm,
-            r.mass_kg / kKgPerTonne,
-            r.thrust_N / kNewtonsPerMN,
-            r.dynamicPressure_Pa / kPascalsPerKPa,
-            r.nonGravitationalAccel_mps2};
-}
 
 TickResult toResult(TickStatus status) {
     switch (status) {
@@ -45,6 +37,7 @@ public:
     void load(std::shared_ptr<const vm::Program> program) override {
         sim_.emplace(scenario_, std::move(program));
         samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
+        view_.reset();
     }
     TickResult tick() override { return toResult(sim_->tick()); }
     TickResult stepInstruction() override { return toResult(sim_->stepInstruction()); }
@@ -75,7 +68,7 @@ public:
         if (!sim_) return;
         const auto& recorded = sim_->recorder().samples();
         for (; samplesTaken_ < recorded.size(); ++samplesTaken_)
-            samples.push_back(toSample(recorded[samplesTaken_]));
+            samples.push_back(toFlightSample(recorded[samplesTaken_]));
         const auto& log = sim_->bus().log();
         for (; commandsTaken_ < log.size(); ++commandsTaken_)
             commands.push_back(
@@ -89,8 +82,14 @@ public:
         }
     }
 
+    void takeView(FlightViewState& view) override {
+        if (sim_) view_.fill(*sim_, view);
+    }
+    void setGhostSpan(double seconds) override { view_.setGhostSpan(seconds); }
+
 private:
     Scenario scenario_;
+    FlightViewSource view_;
     std::optional<Simulation> sim_;
     std::size_t samplesTaken_ = 0;
     std::size_t commandsTaken_ = 0;

@@ -18,6 +18,25 @@ void FlightHistory::append(const std::vector<FlightSample>& samples) {
     emit appended(static_cast<int>(samples.size()));
 }
 
+double FlightHistory::sampleValue(const FlightSample& s, Series series) {
+    switch (series) {
+    case Altitude:
+        return s.altitude_km;
+    case Speed:
+        return s.speed_kmps;
+    case Mass:
+        return s.mass_t;
+    case Thrust:
+        return s.thrust_mn;
+    case Qbar:
+        return s.qbar_kpa;
+    case Accel:
+    case SeriesCount:
+        break;
+    }
+    return s.accel_mps2;
+}
+
 void FlightHistory::clear() {
     time_.clear();
     for (auto& v : values_)

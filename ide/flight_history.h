@@ -25,6 +25,8 @@ public:
     int size() const { return static_cast<int>(time_.size()); }
 
     static QString seriesName(Series series);
+    // One series' value of a sample (the ghost run's samples are plotted the same way).
+    static double sampleValue(const FlightSample& sample, Series series);
     static QString seriesUnit(Series series);
 
     QString toCsv() const;

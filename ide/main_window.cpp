@@ -10,7 +10,6 @@
 #include "ide/icons.h"
 #include "ide/memory_dock.h"
 #include "ide/memory_model.h"
-#include "ide/placeholder_view.h"
 #include "ide/plots_dock.h"
 #include "ide/problems_dock.h"
 #include "ide/problems_model.h"
@@ -22,6 +21,7 @@
 #include "ide/sim_backend.h"
 #include "ide/sim_controller.h"
 #include "ide/telemetry_dock.h"
+#include "ide/view3d/flight_view.h"
 
 #ifdef OFS_IDE_HAVE_ENGINE
 #include "engine/resources.h"
@@ -93,7 +93,8 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
     session_ = new DebugSession(sim_, this);
     problemsModel_ = new ProblemsModel(this);
 
-    setCentralWidget(new PlaceholderView(this));
+    flightView_ = new view3d::FlightView(this);
+    setCentralWidget(flightView_);
     createDocks();
     createActions();
     createMenus();
@@ -130,6 +131,10 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
         problemsDock_->raise();
     });
     connect(session_, &DebugSession::snapshotApplied, this, &MainWindow::onSnapshot);
+    connect(session_, &DebugSession::snapshotApplied, flightView_,
+            &view3d::FlightView::applySnapshot);
+    connect(session_, &DebugSession::snapshotApplied, plotsDock_,
+            [this](const SimSnapshot& s) { plotsDock_->setGhost(s.view.ghost); });
     connect(memoryDock_, &MemoryDock::watchRequested, session_, &DebugSession::addWatchpoint);
     connect(memoryDock_, &MemoryDock::clearWatchesRequested, session_,
             &DebugSession::clearWatchpoints);
@@ -306,6 +311,30 @@ void MainWindow::createActions() {
     connect(toggleBreakpointAction_, &QAction::triggered, this,
             &MainWindow::toggleBreakpointAtCursor);
 
+    // The ghost run (SPEC §6): the whole flight, program included, flown ahead on the
+    // simulation's side and drawn dashed in the 3D view.
+    ghostAction_ = new QAction(tr("&Ghost Run"), this);
+    ghostAction_->setCheckable(true);
+    ghostAction_->setChecked(true);
+    ghostAction_->setToolTip(tr("Fly the program ahead and draw where it will take the rocket"));
+    ghostSpans_ = new QActionGroup(this);
+    for (int seconds : {120, 300, 600}) {
+        QAction* a = ghostSpans_->addAction(tr("%1 s ahead").arg(seconds));
+        a->setCheckable(true);
+        a->setData(seconds);
+        a->setChecked(seconds == kDefaultGhostSpan_s);
+    }
+    auto applyGhost = [this] {
+        const QAction* span = ghostSpans_->checkedAction();
+        const double seconds = span ? span->data().toDouble() : kDefaultGhostSpan_s;
+        sim_->setGhostSpan(ghostAction_->isChecked() ? seconds : 0.0);
+        flightView_->setGhostVisible(ghostAction_->isChecked());
+        plotsDock_->setGhostVisible(ghostAction_->isChecked());
+    };
+    connect(ghostAction_, &QAction::toggled, this, applyGhost);
+    connect(ghostSpans_, &QActionGroup::triggered, this, applyGhost);
+    applyGhost();
+
     auto* themes = new QActionGroup(this);
     lightThemeAction_ = new QAction(tr("&Light"), themes);
     darkThemeAction_ = new QAction(tr("&Dark"), themes);
@@ -366,6 +395,12 @@ void MainWindow::createMenus() {
         connect(toggle, &QAction::toggled, entry, &QAction::setChecked);
         connect(entry, &QAction::triggered, toggle, &QAction::trigger);
     }
+    viewMenu_->addSeparator();
+    QMenu* camera = viewMenu_->addMenu(tr("&Camera"));
+    camera->addActions(flightView_->cameraActions());
+    viewMenu_->addAction(ghostAction_);
+    QMenu* ghostSpan = viewMenu_->addMenu(tr("Ghost Run &Span"));
+    ghostSpan->addActions(ghostSpans_->actions());
     viewMenu_->addSeparator();
     QMenu* theme = viewMenu_->addMenu(tr("&Theme"));
     theme->addAction(lightThemeAction_);
@@ -518,8 +553,7 @@ void MainWindow::openWithDialog() {
 
 void MainWindow::setManualFlight(bool on) {
     session_->setManual(on);
-    if (auto* placeholder = qobject_cast<PlaceholderView*>(centralWidget()))
-        placeholder->setNote(on ? manualKeyMapText() : QString());
+    flightView_->setNote(on ? manualKeyMapText() : QString());
     if (on)
         qApp->installEventFilter(this);
     else

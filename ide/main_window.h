@@ -14,6 +14,7 @@
 #include <memory>
 
 class QAction;
+class QActionGroup;
 class QComboBox;
 class QLabel;
 class QMenu;
@@ -35,6 +36,9 @@ class RegistersDock;
 class SimController;
 class TelemetryDock;
 struct SimSnapshot;
+namespace view3d {
+class FlightView;
+}
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -48,6 +52,7 @@ public:
         QString recoveryDir;               // empty: the default place for them
     };
     static constexpr int kLayoutVersion = 1;
+    static constexpr int kDefaultGhostSpan_s = 120;
 
     explicit MainWindow(Options options);
     MainWindow() : MainWindow(Options{}) {}
@@ -67,6 +72,8 @@ public:
     ProgramsDock* programsDock() const { return programsDock_; }
     ProgramsModel* programs() const { return programsModel_; }
     QMenu* viewMenu() const { return viewMenu_; }
+    view3d::FlightView* flightView() const { return flightView_; }
+    QAction* ghostAction() const { return ghostAction_; }
 
     QAction* runAction() const { return runAction_; }
     QAction* pauseAction() const { return pauseAction_; }
@@ -125,6 +132,9 @@ private:
     ProgramsDock* programsDock_ = nullptr;
     ProgramsModel* programsModel_ = nullptr;
 
+    view3d::FlightView* flightView_ = nullptr;
+    QAction* ghostAction_ = nullptr;
+    QActionGroup* ghostSpans_ = nullptr;
     QMenu* viewMenu_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QAction* newAction_ = nullptr;

@@ -58,6 +58,8 @@ PlotsDock::PlotsDock(FlightHistory* history, QWidget* parent)
 
     plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
     plot_->addGraph();
+    ghostGraph_ = plot_->addGraph();
+    ghostGraph_->setName(tr("ghost run"));
     plot_->xAxis->setLabel(tr("time (s)"));
     plot_->yAxis->ticker()->setTickCount(4); // readable in a short dock
     plot_->setMinimumHeight(120);
@@ -163,6 +165,9 @@ void PlotsDock::setTheme(Theme theme) {
     styleAxes(plot_->axisRect(0));
     plot_->graph(0)->setPen(
         QPen(theme == Theme::Dark ? QColor(0x4f, 0xc1, 0xff) : QColor(0x17, 0x50, 0xeb), 1.5));
+    ghostGraph_->setPen(
+        QPen(theme == Theme::Dark ? QColor(0xff, 0xd8, 0x40) : QColor(0xc0, 0x80, 0x00), 1.5,
+             Qt::DashLine));
     if (secondRect_) {
         styleAxes(secondRect_);
         secondGraph_->setPen(
@@ -200,14 +205,33 @@ void PlotsDock::refresh() {
         secondGraph_->setData(history_->time(), history_->values(second_), true);
         secondGraph_->valueAxis()->setLabel(label(second_));
     }
+    QVector<double> ghostTime, ghostValue;
+    if (ghost_ && ghostVisible_)
+        for (const FlightSample& g : ghost_->samples) {
+            ghostTime.push_back(g.t_s);
+            ghostValue.push_back(FlightHistory::sampleValue(g, series_));
+        }
+    ghostGraph_->setData(ghostTime, ghostValue, true);
     if (followLatest_) {
         fitGraph(plot_->graph(0), history_->size() > 0);
+        if (!ghostTime.isEmpty()) ghostGraph_->rescaleAxes(true); // the future in view too
         if (secondGraph_) {
             fitGraph(secondGraph_, history_->size() > 0);
             secondGraph_->keyAxis()->setRange(plot_->xAxis->range());
         }
     }
     plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void PlotsDock::setGhost(const std::shared_ptr<const GhostPath>& ghost) {
+    if (ghost == ghost_) return;
+    ghost_ = ghost;
+    scheduleRefresh();
+}
+
+void PlotsDock::setGhostVisible(bool on) {
+    ghostVisible_ = on;
+    scheduleRefresh();
 }
 
 bool PlotsDock::exportPng(const QString& path) {

@@ -10,6 +10,8 @@
 #include <QDockWidget>
 #include <QTimer>
 
+#include <memory>
+
 class QCPAxisRect;
 class QCPGraph;
 class QCustomPlot;
@@ -37,6 +39,10 @@ public:
     QCustomPlot* plot() const { return plot_; }
     // Rebuild the graphs from the history now (normally at most 10 times a second).
     void refresh();
+    // The ghost run's samples (SPEC §6), drawn dashed after the flown series; null clears it.
+    void setGhost(const std::shared_ptr<const GhostPath>& ghost);
+    void setGhostVisible(bool on);
+    QCPGraph* ghostGraph() const { return ghostGraph_; }
 
 private:
     void scheduleRefresh();
@@ -51,6 +57,9 @@ private:
     QComboBox* secondBox_;
     QCPAxisRect* secondRect_ = nullptr;
     QCPGraph* secondGraph_ = nullptr;
+    QCPGraph* ghostGraph_ = nullptr;
+    std::shared_ptr<const GhostPath> ghost_;
+    bool ghostVisible_ = true;
     QTimer refreshTimer_;
     Theme theme_ = Theme::Light;
     bool followLatest_ = true; // autoscale until the user zooms or pans

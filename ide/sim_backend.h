@@ -53,6 +53,11 @@ public:
     // What was produced since the previous call.
     virtual void takeOutput(std::vector<FlightSample>& samples, std::vector<LogLine>& commands,
                             std::vector<LogLine>& events) = 0;
+    // The rocket, the path recorded since the previous call and the latest predictions, for
+    // the 3D view. The VM alone has no rocket: it leaves `view` as it is (the pad).
+    virtual void takeView(FlightViewState& view) { (void)view; }
+    // The ghost run's look-ahead in simulated seconds; 0 turns it off.
+    virtual void setGhostSpan(double seconds) { (void)seconds; }
 };
 
 // The flight computer alone, at `clock_Hz` instructions per simulated second.

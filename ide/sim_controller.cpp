@@ -50,6 +50,9 @@ void SimController::setBreakpoints(const QList<quint32>& addresses) {
 void SimController::setBackendFactory(SimWorker::BackendFactory factory) {
     post([w = worker_, factory = std::move(factory)] { w->setBackendFactory(factory); });
 }
+void SimController::setGhostSpan(double seconds) {
+    post([w = worker_, seconds] { w->setGhostSpan(seconds); });
+}
 void SimController::runTo(std::uint32_t address) {
     post([w = worker_, address] { w->runTo(address); });
 }

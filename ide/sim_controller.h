@@ -31,6 +31,7 @@ public:
     void runUntil(double t_s);
     void runTo(std::uint32_t address);
     void setBackendFactory(SimWorker::BackendFactory factory);
+    void setGhostSpan(double seconds);
 
     const SimSnapshot& latest() const { return latest_; }
     bool hasProgram() const { return latest_.runState != RunState::NoProgram; }

@@ -2,6 +2,7 @@
 // A snapshot is a value: the UI never touches the simulation itself (SPEC §1, threading).
 #pragma once
 
+#include "ide/flight_view_state.h"
 #include "vm/machine.h"
 
 #include <QByteArray>
@@ -76,6 +77,8 @@ struct SimSnapshot {
     std::vector<FlightSample> newSamples;
     std::vector<LogLine> newCommands;
     std::vector<LogLine> newEvents;
+
+    FlightViewState view; // what the 3D view draws
 };
 
 // A double of the telemetry block as the program reads it (little-endian in memory).

@@ -54,6 +54,7 @@ void SimWorker::load(std::shared_ptr<const vm::Program> program,
     program_ = std::move(program);
     manualQueue_.clear();
     backend_ = factory_();
+    backend_->setGhostSpan(ghostSpan_s_);
     backend_->load(program_);
     breakpoints_.clear();
     setBreakpoints(breakpoints);
@@ -67,6 +68,11 @@ void SimWorker::load(std::shared_ptr<const vm::Program> program,
 void SimWorker::setBackendFactory(BackendFactory factory) {
     factory_ = std::move(factory);
     if (program_) load(program_, breakpoints_);
+}
+
+void SimWorker::setGhostSpan(double seconds) {
+    ghostSpan_s_ = std::max(0.0, seconds);
+    if (backend_) backend_->setGhostSpan(ghostSpan_s_);
 }
 
 void SimWorker::setBreakpoints(const QList<quint32>& addresses) {
@@ -278,6 +284,7 @@ void SimWorker::publish(StopReason reason) {
         s.maxThrust_MN = backend_->maxThrust_MN();
         if (reason == StopReason::Watchpoint) s.watchAddress = backend_->lastStop().watchAddress;
         backend_->takeOutput(s.newSamples, s.newCommands, s.newEvents);
+        backend_->takeView(s.view);
     }
     emit snapshotReady(s);
 }

@@ -51,6 +51,8 @@ public:
     // Runs until the VM reaches `address` (or anything else stops it): Run to Cursor.
     void runTo(std::uint32_t address);
     void publishNow() { publish(StopReason::None); }
+    // The ghost run's look-ahead (simulated seconds, 0 = off), kept for later backends too.
+    void setGhostSpan(double seconds);
     // Another scenario (or the VM alone): the loaded program starts over in it.
     void setBackendFactory(BackendFactory factory);
 
@@ -86,6 +88,7 @@ private:
     QList<vm::WatchRange> watchpoints_;
     std::deque<ManualCommand> manualQueue_;
     std::uint64_t serial_ = 0;
+    double ghostSpan_s_ = 0.0;
 };
 
 } // namespace ofs::ide

@@ -1,13 +1,14 @@
-// The window's frame: the placeholder, the docks and their restoration, the layout setting.
+// The window's frame: the 3D view in the centre, the docks and their restoration, the layout
+// setting.
 #include "ide/code_editor.h"
 #include "ide/editor_tabs.h"
 #include "ide/main_window.h"
-#include "ide/placeholder_view.h"
 #include "ide/problems_dock.h"
 #include "ide/programs_dock.h"
 #include "ide/programs_model.h"
 #include "ide/registers_dock.h"
 #include "ide/telemetry_dock.h"
+#include "ide/view3d/flight_view.h"
 #include "ide_test_support.h"
 
 #include <QAction>
@@ -25,14 +26,42 @@ class TestMainWindow : public QObject {
 private slots:
     void init() { test::isolateSettings(); }
 
-    void centralAreaSaysThe3DViewIsComing() {
+    void centralAreaIsTheFlightView() {
         MainWindow w(test::vmWindowOptions());
-        auto* placeholder = qobject_cast<PlaceholderView*>(w.centralWidget());
-        QVERIFY(placeholder);
+        auto* view = qobject_cast<view3d::FlightView*>(w.centralWidget());
+        QVERIFY(view);
+        QCOMPARE(view, w.flightView());
+        // The offscreen platform has no OpenGL: the view says so in words, never a blank.
+        QVERIFY(!view->hasGl());
         bool found = false;
-        for (QLabel* l : placeholder->findChildren<QLabel*>())
-            found |= l->text() == QStringLiteral("3D view — coming in the 3D view issue");
+        for (QLabel* l : view->findChildren<QLabel*>())
+            found |= l->text() == view->unavailableReason() && l->text().contains("OpenGL");
         QVERIFY(found);
+    }
+
+    void manualFlightShowsTheKeyMapOverTheView() {
+        MainWindow w(test::vmWindowOptions());
+        w.manualFlightAction()->trigger();
+        QVERIFY(w.flightView()->note().contains("Shift"));
+        w.manualFlightAction()->trigger();
+        QVERIFY(w.flightView()->note().isEmpty());
+    }
+
+    void viewMenuHasTheCameraModesAndTheGhostRun() {
+        MainWindow w(test::vmWindowOptions());
+        QStringList texts;
+        for (QAction* a : w.viewMenu()->actions()) {
+            texts << a->text();
+            if (a->menu())
+                for (QAction* b : a->menu()->actions())
+                    texts << b->text();
+        }
+        for (const char* expected : {"&Chase Camera", "&Free Camera", "&Map (Trajectory)",
+                                     "Moon &Demo Flight", "&Ghost Run", "120 s ahead"})
+            QVERIFY2(texts.contains(QString::fromUtf8(expected)), expected);
+        QCOMPARE(w.flightView()->cameraActions().at(2)->shortcut(), QKeySequence(Qt::Key_M));
+        QCOMPARE(w.flightView()->cameraActions().at(2)->shortcutContext(),
+                 Qt::WidgetWithChildrenShortcut); // typing M in the editor is not a shortcut
     }
 
     void viewMenuListsEveryDock() {

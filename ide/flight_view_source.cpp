@@ -1,0 +1,166 @@
+#include "ide/flight_view_source.h"
+
+#include "engine/prediction.h"
+#include "engine/simulation.h"
+#include "engine/units.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <thread>
+
+namespace ofs::ide {
+
+namespace {
+
+// Below this periapsis the conic is not where the rocket goes: the air (or the ground) takes
+// it first, so the run-out with drag is drawn instead.
+constexpr double kConicPeriapsisFloor_m = 100.0e3;
+constexpr double kRunOutMax_s = 2.0 * 3600.0;
+constexpr double kRunOutSampleInterval_s = 2.0;
+constexpr int kConicPoints = 256;
+
+ApsisMark apsis(const glm::dvec3& direction, double radius_m, double planetRadius_m) {
+    return {true, direction * radius_m, radius_m - planetRadius_m};
+}
+
+void markApsides(PredictedPath& path, const glm::dvec3& r, const glm::dvec3& v, double mu,
+                 double planetRadius_m) {
+    const OrbitalElements e = osculatingElements(r, v, mu, planetRadius_m);
+    // The eccentricity vector points at the periapsis; a circle has none, so mark where we are.
+    const glm::dvec3 ecc = ((glm::dot(v, v) - mu / glm::length(r)) * r - glm::dot(r, v) * v) / mu;
+    const glm::dvec3 toPeriapsis =
+        glm::length(ecc) > 1e-9 ? glm::normalize(ecc) : glm::normalize(r);
+    if (e.periapsisAltitude_m > 0.0)
+        path.periapsis = apsis(toPeriapsis, e.periapsisRadius_m, planetRadius_m);
+    if (e.bound) path.apoapsis = apsis(-toPeriapsis, e.apoapsisRadius_m, planetRadius_m);
+}
+
+} // namespace
+
+FlightSample toFlightSample(const Readout& r) {
+    return {r.time_s,
+            r.altitude_m / kMetresPerKm,
+            r.speed_mps / kMetresPerKm,
+            r.mass_kg / kKgPerTonne,
+            r.thrust_N / kNewtonsPerMN,
+            r.dynamicPressure_Pa / kPascalsPerKPa,
+            r.nonGravitationalAccel_mps2};
+}
+
+struct FlightViewSource::GhostJob {
+    std::atomic<bool> done{false};
+    GhostPath result;
+};
+
+FlightViewSource::FlightViewSource() = default;
+// A ghost still flying owns its own copy of the flight; it finishes and is dropped on its own.
+FlightViewSource::~FlightViewSource() = default;
+
+void FlightViewSource::reset() {
+    pathTaken_ = 0;
+    prediction_.reset();
+    predictionClock_.invalidate();
+    lastTick_ = ~std::uint64_t{0};
+    ghostJob_.reset();
+    ghost_.reset();
+    ghostClock_.invalidate();
+    ghostTick_ = ~std::uint64_t{0};
+}
+
+std::shared_ptr<const PredictedPath> FlightViewSource::predict(const Simulation& simulation) {
+    auto path = std::make_shared<PredictedPath>();
+    path->tick = simulation.tickCount();
+    const RocketState& rocket = simulation.rocket();
+    if (rocket.onPad) return path;
+    const double mu = simulation.model().orbitMu();
+    const double radius = simulation.scenario().planet.radius_m;
+    const OrbitalElements e =
+        osculatingElements(rocket.position_m, rocket.velocity_mps, mu, radius);
+    if (e.periapsisAltitude_m > kConicPeriapsisFloor_m) {
+        path->points_m = predictConic(simulation, kConicPoints);
+        path->closed = e.bound;
+    } else {
+        const double span = e.bound ? std::min(2.0 * e.period_s, kRunOutMax_s) : kRunOutMax_s;
+        const RunOut runOut = predictRunOut(simulation, span, kRunOutSampleInterval_s);
+        path->points_m.reserve(runOut.path.size());
+        for (const PathPoint& p : runOut.path)
+            path->points_m.push_back(p.position_m);
+        path->impacts = runOut.impact.has_value();
+    }
+    markApsides(*path, rocket.position_m, rocket.velocity_mps, mu, radius);
+    return path;
+}
+
+void FlightViewSource::fill(const Simulation& simulation, FlightViewState& view) {
+    const RocketState& rocket = simulation.rocket();
+    const Scenario& scenario = simulation.scenario();
+    view.hasRocket = true;
+    view.planetRadius_m = scenario.planet.radius_m;
+    view.launchSite_m = surfacePoint(scenario.planet.radius_m, scenario.launchSite.latitude_deg,
+                                     scenario.launchSite.longitude_deg);
+    view.position_m = rocket.position_m;
+    view.velocity_mps = rocket.velocity_mps;
+    view.orientation = rocket.orientation;
+    view.thrust_N = rocket.thrust_N;
+    view.maxThrust_N = scenario.rocket.maxThrust_N;
+    view.altitude_m = simulation.model().altitude(rocket.position_m);
+    view.onPad = rocket.onPad;
+
+    const auto& samples = simulation.recorder().samples();
+    for (; pathTaken_ < samples.size(); ++pathTaken_)
+        view.newPath_m.push_back(samples[pathTaken_].position_m);
+
+    // A few times a second while flying; at once when the flight stands still (a step, a
+    // pause), so that what is shown then is exact.
+    const std::uint64_t tick = simulation.tickCount();
+    const bool idle = tick == lastTick_;
+    lastTick_ = tick;
+    if (!prediction_ ||
+        (prediction_->tick != tick && (idle || !predictionClock_.isValid() ||
+                                       predictionClock_.elapsed() >= kPredictionIntervalMs))) {
+        prediction_ = predict(simulation);
+        predictionClock_.start();
+    }
+    view.prediction = prediction_;
+    updateGhost(simulation);
+    view.ghost = ghost_;
+}
+
+void FlightViewSource::updateGhost(const Simulation& simulation) {
+    if (ghostSpan_s_ <= 0.0) {
+        ghostJob_.reset();
+        ghost_.reset();
+        return;
+    }
+    if (ghostJob_ && ghostJob_->done.load(std::memory_order_acquire)) {
+        ghost_ = std::make_shared<const GhostPath>(std::move(ghostJob_->result));
+        ghostJob_.reset();
+    }
+    const std::uint64_t tick = simulation.tickCount();
+    if (ghostJob_ || tick == ghostTick_ || simulation.finished() || simulation.midTick()) return;
+    if (ghostClock_.isValid() && ghostClock_.elapsed() < kGhostIntervalMs) return;
+    ghostTick_ = tick;
+    ghostClock_.start();
+    // The fork is taken here, on the simulation thread, and flown on its own thread: a copy
+    // shares nothing mutable with the flight (engine/simulation.h), so neither waits.
+    auto job = std::make_shared<GhostJob>();
+    auto fork = std::make_shared<const Simulation>(simulation.fork());
+    const double span = ghostSpan_s_;
+    ghostJob_ = job;
+    std::thread([job, fork, span] {
+        const GhostRun run = ghostRun(*fork, span);
+        GhostPath& out = job->result;
+        out.startTime_s = fork->time_s();
+        out.span_s = span;
+        out.impacts = run.impact.has_value();
+        for (std::size_t i = 0; i < run.samples.size(); ++i) {
+            if (i % 10 == 0 || i + 1 == run.samples.size())
+                out.points_m.push_back(run.samples[i].position_m);
+            out.samples.push_back(toFlightSample(run.samples[i]));
+        }
+        job->done.store(true, std::memory_order_release);
+    }).detach();
+}
+
+} // namespace ofs::ide

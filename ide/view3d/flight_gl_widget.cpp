@@ -1,0 +1,237 @@
+#include "ide/view3d/flight_gl_widget.h"
+
+#include "ide/view3d/flight_view.h"
+#include "ide/view3d/sky.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QPainter>
+#include <QWheelEvent>
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ofs::ide::view3d {
+
+namespace {
+
+constexpr int kFrameMs = 16;
+
+// Is the straight line from the eye to `point` cut by the planet?
+bool hiddenByPlanet(const glm::dvec3& eye, const glm::dvec3& point, double radius) {
+    const glm::dvec3 d = point - eye;
+    const double len = glm::length(d);
+    if (len <= 0) return false;
+    const glm::dvec3 u = d / len;
+    const double b = glm::dot(eye, u);
+    const double r = glm::length(eye);
+    const double c = (r - radius) * (r + radius);
+    const double disc = b * b - c;
+    if (disc < 0) return false;
+    const double t = -b - std::sqrt(disc);
+    return t > 0 && t < len * 0.999;
+}
+
+QString formatAltitude(double metres) {
+    return QStringLiteral("%1 km").arg(metres / 1000.0, 0, 'f', metres < 1e6 ? 1 : 0);
+}
+
+} // namespace
+
+FlightGlWidget::FlightGlWidget(FlightScene& scene, QWidget* parent)
+    : QOpenGLWidget(parent), scene_(scene), animation_(this) {
+    setObjectName(QStringLiteral("flightGlWidget"));
+    setFocusPolicy(Qt::StrongFocus);
+    setMouseTracking(false);
+    animation_.setInterval(kFrameMs);
+    connect(&animation_, &QTimer::timeout, this, qOverload<>(&QWidget::update));
+}
+
+FlightGlWidget::~FlightGlWidget() {
+    releaseGl();
+}
+
+void FlightGlWidget::releaseGl() {
+    if (!renderer_.initialized() || !context()) return;
+    makeCurrent();
+    renderer_.release();
+    doneCurrent();
+}
+
+void FlightGlWidget::initializeGL() {
+    // A context that goes away (the widget moved to another window) takes its objects along.
+    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &FlightGlWidget::releaseGl,
+            Qt::UniqueConnection);
+    if (!renderer_.initialize(&initError_)) qWarning("OFS 3D view: %s", qPrintable(initError_));
+    // Everything the scene holds goes to the new context's buffers.
+    scene_.takeReset();
+    renderer_.clearPath();
+    renderer_.setPrediction(scene_.prediction());
+    renderer_.setGhost(scene_.ghost());
+    frameClock_.start();
+}
+
+void FlightGlWidget::showEvent(QShowEvent* event) {
+    QOpenGLWidget::showEvent(event);
+    animation_.start();
+}
+
+void FlightGlWidget::hideEvent(QHideEvent* event) {
+    QOpenGLWidget::hideEvent(event);
+    animation_.stop();
+}
+
+void FlightGlWidget::syncRenderer() {
+    if (scene_.takeReset()) {
+        renderer_.clearPath();
+        renderer_.setPrediction(nullptr);
+        renderer_.setGhost(nullptr);
+    }
+    renderer_.appendPath(scene_.takeNewPath());
+    if (scene_.takePredictionChanged()) renderer_.setPrediction(scene_.prediction());
+    if (scene_.takeGhostChanged()) renderer_.setGhost(scene_.ghost());
+}
+
+void FlightGlWidget::paintGL() {
+    const double wall = frameClock_.isValid() ? frameClock_.restart() / 1000.0 : 0.0;
+    const double dt = fixedDt_ ? *fixedDt_ : std::min(wall, 0.1);
+    if (!renderer_.initialized()) {
+        QPainter p(this);
+        p.fillRect(rect(), Qt::black);
+        p.setPen(Qt::white);
+        p.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap,
+                   tr("The 3D view cannot draw: %1").arg(initError_));
+        return;
+    }
+    syncRenderer();
+    const CameraScene cameraScene = scene_.cameraScene();
+    const CameraPose pose = camera_.update(dt, cameraScene);
+    scene_.updateSmoke(dt);
+
+    const FlightViewState& s = scene_.state();
+    SceneInput input;
+    input.planetRadius_m = s.planetRadius_m;
+    input.launchSite_m = s.launchSite_m;
+    input.rocket_m = s.position_m;
+    input.rocketOrientation = s.orientation;
+    input.velocity_mps = s.velocity_mps;
+    input.thrustFraction = scene_.thrustFraction();
+    input.altitude_m = s.altitude_m;
+    input.showGhost = showGhost_;
+    input.smoke = &scene_.smoke().puffs();
+    // Arrows scale with the view so that they read at every zoom; in the map they only hint.
+    const double toRocket = glm::length(pose.eye - s.position_m);
+    const double share = camera_.mode() == CameraMode::Map ? 0.08 : 0.4;
+    input.arrowLength_m = std::max(6.0, share * toRocket);
+    input.showArrows = camera_.mode() != CameraMode::Moon;
+    const qreal dpr = devicePixelRatioF();
+    renderer_.render(input, pose, static_cast<int>(width() * dpr),
+                     static_cast<int>(height() * dpr));
+    paintLabels(pose);
+}
+
+void FlightGlWidget::paintLabels(const CameraPose& pose) {
+    QPainter p(this);
+    p.setRenderHint(QPainter::Antialiasing);
+    QFont font = p.font();
+    font.setPointSizeF(std::max(8.0, font.pointSizeF()));
+    p.setFont(font);
+    auto shadowed = [&](const QPointF& at, const QString& text, const QColor& colour) {
+        p.setPen(QColor(0, 0, 0, 200));
+        p.drawText(at + QPointF(1, 1), text);
+        p.setPen(colour);
+        p.drawText(at, text);
+    };
+    const FlightViewState& s = scene_.state();
+    if (const auto& prediction = scene_.prediction()) {
+        auto mark = [&](const ApsisMark& m, const QString& name) {
+            glm::dvec2 px;
+            if (!m.valid || hiddenByPlanet(pose.eye, m.position_m, s.planetRadius_m) ||
+                !projectToScreen(pose, m.position_m, width(), height(), px))
+                return;
+            const QPointF at(px.x, px.y);
+            if (!rect().contains(at.toPoint())) return;
+            p.setPen(QPen(QColor(255, 255, 255), 1.5));
+            p.setBrush(QColor(255, 80, 60));
+            const QPointF diamond[4] = {at + QPointF(0, -5), at + QPointF(5, 0), at + QPointF(0, 5),
+                                        at + QPointF(-5, 0)};
+            p.drawPolygon(diamond, 4);
+            shadowed(at + QPointF(8, 4), name + QLatin1Char(' ') + formatAltitude(m.altitude_m),
+                     QColor(255, 235, 225));
+        };
+        mark(prediction->apoapsis, tr("Ap"));
+        mark(prediction->periapsis, tr("Pe"));
+    }
+    const QFontMetrics fm(font);
+    QString hud = tr("%1 camera").arg(cameraModeName(camera_.mode()));
+    if (camera_.mode() == CameraMode::Free) hud += tr(" · W S A D E Q, drag to look");
+    if (camera_.mode() == CameraMode::Chase || camera_.mode() == CameraMode::Map)
+        hud += tr(" · drag, wheel");
+    hud += tr(" · keys C F M L");
+    shadowed(QPointF(8, 6 + fm.ascent()), hud, QColor(235, 240, 255));
+    if (s.hasRocket) {
+        const QString alt = tr("altitude %1   speed %2 km/s")
+                                .arg(formatAltitude(s.altitude_m))
+                                .arg(glm::length(s.velocity_mps) / 1000.0, 0, 'f', 3);
+        shadowed(QPointF(8, 6 + fm.ascent() + fm.height()), alt, QColor(235, 240, 255));
+    }
+    QStringList legend{tr("— flown"), tr("— predicted")};
+    if (showGhost_ && scene_.ghost())
+        legend << tr("- - ghost run %1 s").arg(scene_.ghost()->span_s);
+    const QColor colours[] = {QColor(60, 255, 100), QColor(255, 80, 60), QColor(255, 215, 60)};
+    for (int i = 0; i < legend.size(); ++i)
+        shadowed(QPointF(8, height() - 8 - (legend.size() - 1 - i) * fm.height()), legend[i],
+                 colours[i]);
+}
+
+void FlightGlWidget::mousePressEvent(QMouseEvent* event) {
+    lastMouse_ = event->position().toPoint();
+    setFocus(Qt::MouseFocusReason);
+}
+
+void FlightGlWidget::mouseMoveEvent(QMouseEvent* event) {
+    if (!(event->buttons() & (Qt::LeftButton | Qt::RightButton))) return;
+    const QPoint now = event->position().toPoint();
+    const QPoint d = now - lastMouse_;
+    lastMouse_ = now;
+    camera_.drag(d.x(), d.y());
+    update();
+}
+
+void FlightGlWidget::wheelEvent(QWheelEvent* event) {
+    camera_.zoom(event->angleDelta().y() / 120.0);
+    update();
+}
+
+void FlightGlWidget::keyPressEvent(QKeyEvent* event) {
+    const int keys[6] = {Qt::Key_W, Qt::Key_S, Qt::Key_A, Qt::Key_D, Qt::Key_E, Qt::Key_Q};
+    for (int i = 0; i < 6; ++i)
+        if (event->key() == keys[i] && camera_.mode() == CameraMode::Free) {
+            keysHeld_[i] = 1;
+            updateFreeMotion();
+            return;
+        }
+    QOpenGLWidget::keyPressEvent(event);
+}
+
+void FlightGlWidget::keyReleaseEvent(QKeyEvent* event) {
+    if (event->isAutoRepeat()) return;
+    const int keys[6] = {Qt::Key_W, Qt::Key_S, Qt::Key_A, Qt::Key_D, Qt::Key_E, Qt::Key_Q};
+    for (int i = 0; i < 6; ++i)
+        if (event->key() == keys[i]) {
+            keysHeld_[i] = 0;
+            updateFreeMotion();
+            return;
+        }
+    QOpenGLWidget::keyReleaseEvent(event);
+}
+
+void FlightGlWidget::updateFreeMotion() {
+    camera_.setFreeMotion(glm::dvec3(keysHeld_[3] - keysHeld_[2], keysHeld_[4] - keysHeld_[5],
+                                     keysHeld_[0] - keysHeld_[1]));
+}
+
+} // namespace ofs::ide::view3d

@@ -1,0 +1,66 @@
+// The OpenGL widget behind FlightView: it owns the renderer and the camera rig, turns mouse
+// and keys into camera moves, animates at display rate and paints the labels (apsides, the
+// camera's name) over the GL frame with QPainter.
+#pragma once
+
+#include "ide/view3d/camera.h"
+#include "ide/view3d/flight_scene.h"
+#include "ide/view3d/scene_renderer.h"
+
+#include <QElapsedTimer>
+#include <QOpenGLWidget>
+#include <QTimer>
+
+#include <optional>
+
+namespace ofs::ide::view3d {
+
+class FlightGlWidget : public QOpenGLWidget {
+    Q_OBJECT
+public:
+    explicit FlightGlWidget(FlightScene& scene, QWidget* parent = nullptr);
+    ~FlightGlWidget() override;
+
+    CameraRig& camera() { return camera_; }
+    void setFixedFrameTime(std::optional<double> dt_s) { fixedDt_ = dt_s; }
+    void setGhostVisible(bool on) {
+        showGhost_ = on;
+        update();
+    }
+    [[nodiscard]] QString initError() const { return initError_; }
+    [[nodiscard]] int glErrors() const { return renderer_.glErrors(); }
+    [[nodiscard]] const SceneRenderer& renderer() const { return renderer_; }
+
+signals:
+    void modeKeyPressed(ofs::ide::view3d::CameraMode mode);
+
+protected:
+    void initializeGL() override;
+    void paintGL() override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void keyReleaseEvent(QKeyEvent* event) override;
+    void showEvent(QShowEvent* event) override;
+    void hideEvent(QHideEvent* event) override;
+
+private:
+    void syncRenderer();
+    void paintLabels(const CameraPose& pose);
+    void updateFreeMotion();
+    void releaseGl();
+
+    FlightScene& scene_;
+    SceneRenderer renderer_;
+    CameraRig camera_;
+    QTimer animation_;
+    QElapsedTimer frameClock_;
+    std::optional<double> fixedDt_;
+    QString initError_;
+    QPoint lastMouse_;
+    bool showGhost_ = true;
+    int keysHeld_[6] = {}; // W S A D E Q
+};
+
+} // namespace ofs::ide::view3d

@@ -1,0 +1,104 @@
+#include "ide/view3d/flight_scene.h"
+
+#include "ide/sim_snapshot.h"
+#include "ide/view3d/sky.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+
+namespace ofs::ide::view3d {
+
+namespace {
+
+// The VM alone has no rocket: it stands on the default pad (SPEC §4.1).
+FlightViewState padState() {
+    FlightViewState s;
+    s.planetRadius_m = kDefaultPlanetRadius_m;
+    s.launchSite_m =
+        surfacePoint(kDefaultPlanetRadius_m, kDefaultLatitude_deg, kDefaultLongitude_deg);
+    s.position_m = s.launchSite_m;
+    const glm::dvec3 up = glm::normalize(s.launchSite_m);
+    s.orientation = rotationBetween(glm::dvec3(0, 1, 0), up);
+    return s;
+}
+
+} // namespace
+
+FlightScene::FlightScene() : state_(padState()) {}
+
+void FlightScene::reset() {
+    resetPending_ = true;
+    newPath_.clear();
+    pathPoints_ = 0;
+    pathExtent_m_ = 0.0;
+    prediction_.reset();
+    ghost_.reset();
+    predictionChanged_ = ghostChanged_ = true;
+    smoke_.clear();
+}
+
+void FlightScene::apply(const SimSnapshot& s) {
+    // A new flight (load, Stop/Reset, another scenario): time went back or the backend changed.
+    if (s.ticks < lastTicks_ || s.view.hasRocket != lastHadRocket_ ||
+        (s.ticks == 0 && s.runState == RunState::Stopped && pathPoints_ > 0))
+        reset();
+    lastTicks_ = s.ticks;
+    lastHadRocket_ = s.view.hasRocket;
+    if (!s.view.hasRocket) {
+        state_ = padState();
+        return;
+    }
+    state_ = s.view;
+    state_.newPath_m.clear();
+    for (const glm::dvec3& p : s.view.newPath_m)
+        pathExtent_m_ = std::max(pathExtent_m_, glm::length(p));
+    newPath_.insert(newPath_.end(), s.view.newPath_m.begin(), s.view.newPath_m.end());
+    pathPoints_ += s.view.newPath_m.size();
+    if (s.view.prediction != prediction_) {
+        prediction_ = s.view.prediction;
+        predictionChanged_ = true;
+    }
+    if (s.view.ghost != ghost_) {
+        ghost_ = s.view.ghost;
+        ghostChanged_ = true;
+    }
+}
+
+glm::dvec3 FlightScene::rocketAxis() const {
+    return glm::normalize(state_.orientation * glm::dvec3(0, 1, 0));
+}
+
+double FlightScene::thrustFraction() const {
+    return state_.maxThrust_N > 0 ? std::clamp(state_.thrust_N / state_.maxThrust_N, 0.0, 1.0)
+                                  : 0.0;
+}
+
+CameraScene FlightScene::cameraScene() const {
+    CameraScene c;
+    c.rocket_m = state_.position_m;
+    c.rocketAxis = rocketAxis();
+    c.planetRadius_m = state_.planetRadius_m;
+    double extent = std::max(pathExtent_m_, glm::length(state_.position_m));
+    if (prediction_)
+        for (const glm::dvec3& p : prediction_->points_m)
+            extent = std::max(extent, glm::length(p));
+    c.pathExtent_m = extent;
+    if (!state_.onPad && glm::length(state_.velocity_mps) > 1.0) {
+        const glm::dvec3 n = glm::cross(state_.position_m, state_.velocity_mps);
+        if (glm::length(n) > 0) c.orbitNormal = glm::normalize(n);
+    }
+    return c;
+}
+
+void FlightScene::updateSmoke(double dt_s) {
+    SmokeSource source;
+    source.nozzle = state_.position_m;
+    source.axis = rocketAxis();
+    source.thrustFraction = thrustFraction();
+    source.altitude_m = state_.altitude_m;
+    source.onPad = state_.onPad;
+    smoke_.update(dt_s, source);
+}
+
+} // namespace ofs::ide::view3d

@@ -1,0 +1,62 @@
+// What the 3D view keeps between snapshots, on the UI thread and without GL: the rocket's
+// latest pose, the path points not yet sent to the GPU, the predictions to draw, the smoke,
+// and what the cameras need (CameraScene). The GL widget drains it when it paints.
+#pragma once
+
+#include "ide/flight_view_state.h"
+#include "ide/view3d/camera.h"
+#include "ide/view3d/smoke.h"
+
+#include <memory>
+#include <utility>
+#include <vector>
+
+namespace ofs::ide {
+struct SimSnapshot;
+}
+
+namespace ofs::ide::view3d {
+
+class FlightScene {
+public:
+    FlightScene();
+
+    void apply(const SimSnapshot& snapshot);
+
+    [[nodiscard]] const FlightViewState& state() const { return state_; }
+    [[nodiscard]] CameraScene cameraScene() const;
+    [[nodiscard]] glm::dvec3 rocketAxis() const;
+    [[nodiscard]] double thrustFraction() const;
+
+    // Consumed by the renderer at its next frame.
+    bool takeReset() { return std::exchange(resetPending_, false); }
+    std::vector<glm::dvec3> takeNewPath() { return std::exchange(newPath_, {}); }
+    bool takePredictionChanged() { return std::exchange(predictionChanged_, false); }
+    bool takeGhostChanged() { return std::exchange(ghostChanged_, false); }
+    [[nodiscard]] const std::shared_ptr<const PredictedPath>& prediction() const {
+        return prediction_;
+    }
+    [[nodiscard]] const std::shared_ptr<const GhostPath>& ghost() const { return ghost_; }
+    [[nodiscard]] std::size_t pathPoints() const { return pathPoints_; }
+
+    Smoke& smoke() { return smoke_; }
+    void updateSmoke(double dt_s);
+
+private:
+    void reset();
+
+    FlightViewState state_;
+    std::vector<glm::dvec3> newPath_;
+    std::size_t pathPoints_ = 0;
+    double pathExtent_m_ = 0.0;
+    std::shared_ptr<const PredictedPath> prediction_;
+    std::shared_ptr<const GhostPath> ghost_;
+    bool resetPending_ = true;
+    bool predictionChanged_ = false;
+    bool ghostChanged_ = false;
+    std::uint64_t lastTicks_ = 0;
+    bool lastHadRocket_ = false;
+    Smoke smoke_;
+};
+
+} // namespace ofs::ide::view3d

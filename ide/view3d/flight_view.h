@@ -1,0 +1,76 @@
+// The IDE's central area (SPEC §9): the 3D view of the flight. A plain container that holds
+// the OpenGL view where OpenGL 3.3 core can be had (and a sentence saying why not elsewhere,
+// e.g. on the offscreen platform of the widget tests), and a note over it (the manual-flight
+// key map). It is fed SimSnapshots; it never touches the simulation.
+#pragma once
+
+#include "ide/view3d/camera.h"
+
+#include <QImage>
+#include <QWidget>
+
+#include <optional>
+
+class QAction;
+class QActionGroup;
+class QLabel;
+
+namespace ofs::ide {
+struct SimSnapshot;
+}
+
+namespace ofs::ide::view3d {
+
+class FlightGlWidget;
+class FlightScene;
+
+QString cameraModeName(CameraMode mode);
+
+class FlightView : public QWidget {
+    Q_OBJECT
+public:
+    explicit FlightView(QWidget* parent = nullptr);
+    ~FlightView() override;
+
+    // False where no OpenGL 3.3 core context could be created (the view then says so).
+    [[nodiscard]] bool hasGl() const { return gl_ != nullptr; }
+    [[nodiscard]] QString unavailableReason() const;
+
+    void applySnapshot(const SimSnapshot& snapshot);
+
+    void setCameraMode(CameraMode mode);
+    [[nodiscard]] CameraMode cameraMode() const;
+    [[nodiscard]] CameraRig& camera();
+    [[nodiscard]] FlightScene& scene() { return *scene_; }
+    // The camera and mode actions (C, F, M, L while the view has the focus), for the View menu.
+    [[nodiscard]] QList<QAction*> cameraActions() const;
+    void setGhostVisible(bool on);
+
+    // A line over the view (the manual flight's key map); empty hides it.
+    void setNote(const QString& note);
+    [[nodiscard]] QString note() const;
+
+    // For tests and screenshots: every frame advances the cameras by `dt_s` instead of the
+    // wall time since the last one (0 freezes them); nullopt goes back to wall time.
+    void setFixedFrameTime(std::optional<double> dt_s);
+    // Renders a frame now and returns it (black where there is no GL).
+    QImage renderFrame();
+    [[nodiscard]] int glErrors() const;
+
+signals:
+    void cameraModeChanged(ofs::ide::view3d::CameraMode mode);
+
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+
+private:
+    void placeNote();
+
+    std::unique_ptr<FlightScene> scene_;
+    FlightGlWidget* gl_ = nullptr;
+    QLabel* unavailable_ = nullptr;
+    QLabel* note_ = nullptr;
+    QActionGroup* modes_ = nullptr;
+};
+
+} // namespace ofs::ide::view3d

@@ -1,0 +1,134 @@
+#include "ide/view3d/gl_buffers.h"
+
+#include <QOpenGLShaderProgram>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+
+namespace ofs::ide::view3d {
+
+void GpuMesh::upload(Gl& gl, const MeshData& mesh) {
+    release(gl);
+    gl.glGenVertexArrays(1, &vao_);
+    gl.glBindVertexArray(vao_);
+    gl.glGenBuffers(1, &vbo_);
+    gl.glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    gl.glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(float)),
+                    mesh.vertices.data(), GL_STATIC_DRAW);
+    gl.glGenBuffers(1, &ebo_);
+    gl.glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
+    gl.glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                    static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+                    mesh.indices.data(), GL_STATIC_DRAW);
+    const GLsizei stride = MeshData::kFloatsPerVertex * sizeof(float);
+    for (GLuint a = 0; a < 3; ++a) {
+        gl.glEnableVertexAttribArray(a);
+        gl.glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, stride,
+                                 reinterpret_cast<const void*>(a * 3 * sizeof(float)));
+    }
+    gl.glBindVertexArray(0);
+    count_ = static_cast<GLsizei>(mesh.indices.size());
+}
+
+void GpuMesh::draw(Gl& gl) const {
+    if (!count_) return;
+    gl.glBindVertexArray(vao_);
+    gl.glDrawElements(GL_TRIANGLES, count_, GL_UNSIGNED_INT, nullptr);
+}
+
+void GpuMesh::release(Gl& gl) {
+    if (vao_) gl.glDeleteVertexArrays(1, &vao_);
+    if (vbo_) gl.glDeleteBuffers(1, &vbo_);
+    if (ebo_) gl.glDeleteBuffers(1, &ebo_);
+    vao_ = vbo_ = ebo_ = 0;
+    count_ = 0;
+}
+
+PathBuffer::Chunk PathBuffer::makeChunk(Gl& gl, const glm::dvec3& origin) {
+    Chunk c;
+    c.origin = origin;
+    gl.glGenVertexArrays(1, &c.vao);
+    gl.glBindVertexArray(c.vao);
+    gl.glGenBuffers(1, &c.vbo);
+    gl.glBindBuffer(GL_ARRAY_BUFFER, c.vbo);
+    gl.glBufferData(GL_ARRAY_BUFFER, kChunkPoints * 3 * sizeof(float), nullptr, GL_DYNAMIC_DRAW);
+    gl.glEnableVertexAttribArray(0);
+    gl.glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 3 * sizeof(float), nullptr);
+    gl.glBindVertexArray(0);
+    return c;
+}
+
+void PathBuffer::append(Gl& gl, const std::vector<glm::dvec3>& points) {
+    lastUpload_ = 0;
+    std::size_t i = 0;
+    while (i < points.size()) {
+        if (chunks_.empty() || chunks_.back().count >= kChunkPoints) {
+            // A new chunk starts at the previous one's last point, so the line stays joined.
+            const bool join = !chunks_.empty();
+            chunks_.push_back(makeChunk(gl, join ? last_ : points[i]));
+            if (join) {
+                const float zero[3] = {0, 0, 0};
+                gl.glBindBuffer(GL_ARRAY_BUFFER, chunks_.back().vbo);
+                gl.glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof zero, zero);
+                chunks_.back().count = 1;
+                lastUpload_ += sizeof zero;
+            }
+        }
+        Chunk& c = chunks_.back();
+        const std::size_t n =
+            std::min(points.size() - i, static_cast<std::size_t>(kChunkPoints - c.count));
+        std::vector<float> data;
+        data.reserve(n * 3);
+        for (std::size_t k = 0; k < n; ++k) {
+            const glm::dvec3 d = points[i + k] - c.origin;
+            data.insert(data.end(), {static_cast<float>(d.x), static_cast<float>(d.y),
+                                     static_cast<float>(d.z)});
+        }
+        gl.glBindBuffer(GL_ARRAY_BUFFER, c.vbo);
+        gl.glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(c.count * 3 * sizeof(float)),
+                           static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data());
+        lastUpload_ += data.size() * sizeof(float);
+        c.count += static_cast<int>(n);
+        points_ += n;
+        last_ = points[i + n - 1];
+        i += n;
+    }
+}
+
+void PathBuffer::assign(Gl& gl, const std::vector<glm::dvec3>& points) {
+    clear(gl);
+    append(gl, points);
+}
+
+void PathBuffer::clear(Gl& gl) {
+    for (Chunk& c : chunks_) {
+        gl.glDeleteVertexArrays(1, &c.vao);
+        gl.glDeleteBuffers(1, &c.vbo);
+    }
+    chunks_.clear();
+    points_ = 0;
+}
+
+void PathBuffer::draw(Gl& gl, QOpenGLShaderProgram& program, const CameraPose& pose,
+                      GLenum mode) const {
+    for (const Chunk& c : chunks_) {
+        if (c.count < 2) continue;
+        const glm::mat4 mv = modelView(pose, c.origin, glm::dmat3(1.0));
+        gl.glUniformMatrix4fv(program.uniformLocation("uModelView"), 1, GL_FALSE,
+                              glm::value_ptr(mv));
+        gl.glBindVertexArray(c.vao);
+        gl.glDrawArrays(mode, 0, c.count);
+    }
+}
+
+glm::mat4 modelView(const CameraPose& pose, const glm::dvec3& position, const glm::dmat3& rotation,
+                    double scale) {
+    const glm::dmat4 view = viewRotation(pose);
+    glm::dmat4 model(rotation * scale);
+    model[3] = glm::dvec4(position - pose.eye, 1.0);
+    return glm::mat4(view * model);
+}
+
+} // namespace ofs::ide::view3d

@@ -1,0 +1,476 @@
+#include "ide/view3d/scene_renderer.h"
+
+#include "ide/view3d/resources.h"
+#include "ide/view3d/sky.h"
+#include "ide/view3d/star_catalog.h"
+
+#include <QFile>
+#include <QImage>
+#include <QOpenGLShaderProgram>
+#include <QtGlobal>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ofs::ide::view3d {
+
+namespace {
+
+constexpr double kNearClip_m = 0.5;
+constexpr double kFarClip_m = 1.0e12;
+constexpr double kAtmosphere_m = 100.0e3;
+
+// Every shader gets the version line and the logarithmic depth (SPEC §9) from here.
+QByteArray shaderSource(const QString& name, QString* error) {
+    QFile f(QStringLiteral(":/ofs/shaders/") + name);
+    if (!f.open(QIODevice::ReadOnly)) {
+        if (error) *error = QStringLiteral("missing shader %1").arg(name);
+        return {};
+    }
+    return QByteArrayLiteral("#version 330 core\n"
+                             "uniform float uLogDepthScale;\n"
+                             "float logDepth(float w) {\n"
+                             "    return log2(max(1e-6, 1.0 + w)) * uLogDepthScale;\n"
+                             "}\n#line 1\n") +
+           f.readAll();
+}
+
+std::unique_ptr<QOpenGLShaderProgram> buildProgram(const QString& base, QString* error) {
+    auto program = std::make_unique<QOpenGLShaderProgram>();
+    const QByteArray vert = shaderSource(base + QStringLiteral(".vert"), error);
+    const QByteArray frag = shaderSource(base + QStringLiteral(".frag"), error);
+    if (vert.isEmpty() || frag.isEmpty()) return nullptr;
+    if (!program->addShaderFromSourceCode(QOpenGLShader::Vertex, vert) ||
+        !program->addShaderFromSourceCode(QOpenGLShader::Fragment, frag) || !program->link()) {
+        if (error) *error = QStringLiteral("shader %1: %2").arg(base, program->log());
+        return nullptr;
+    }
+    return program;
+}
+
+void setMat4(QOpenGLShaderProgram& p, Gl& gl, const char* name, const glm::mat4& m) {
+    gl.glUniformMatrix4fv(p.uniformLocation(name), 1, GL_FALSE, glm::value_ptr(m));
+}
+void setMat3(QOpenGLShaderProgram& p, Gl& gl, const char* name, const glm::mat3& m) {
+    gl.glUniformMatrix3fv(p.uniformLocation(name), 1, GL_FALSE, glm::value_ptr(m));
+}
+void setVec3(QOpenGLShaderProgram& p, const char* name, const glm::dvec3& v) {
+    p.setUniformValue(name, static_cast<float>(v.x), static_cast<float>(v.y),
+                      static_cast<float>(v.z));
+}
+
+// The pad's frame at the launch site: +Y up, +X east.
+glm::dmat3 padFrame(const glm::dvec3& site) {
+    const LocalFrame f = localFrame(site);
+    return glm::dmat3(f.east, f.up, glm::cross(f.east, f.up));
+}
+
+// The rotation that turns +Y onto `direction`.
+glm::dmat3 alongY(const glm::dvec3& direction) {
+    return glm::mat3_cast(rotationBetween(glm::dvec3(0, 1, 0), glm::normalize(direction)));
+}
+
+} // namespace
+
+SceneRenderer::SceneRenderer() = default;
+SceneRenderer::~SceneRenderer() = default;
+
+bool SceneRenderer::initialize(QString* error) {
+    registerResources();
+    if (!initializeOpenGLFunctions()) {
+        if (error) *error = QStringLiteral("OpenGL 3.3 core is not available");
+        return false;
+    }
+#ifndef NDEBUG
+    checkGl_ = true;
+#endif
+    checkGl_ = checkGl_ || qEnvironmentVariableIntValue("OFS_GL_CHECK") != 0;
+    logDepthScale_ = static_cast<float>(1.0 / std::log2(kFarDepth_m + 1.0));
+    if (!loadPrograms(error) || !loadTextures(error) || !loadMeshes(error)) return false;
+    loadStars();
+    glGenVertexArrays(1, &emptyVao_);
+    glGenVertexArrays(1, &spriteVao_);
+    glBindVertexArray(spriteVao_);
+    glGenBuffers(1, &spriteVbo_);
+    glBindBuffer(GL_ARRAY_BUFFER, spriteVbo_);
+    glBufferData(GL_ARRAY_BUFFER, (Smoke::kMaxPuffs + 1) * 5 * sizeof(float), nullptr,
+                 GL_DYNAMIC_DRAW);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 1, GL_FLOAT, GL_FALSE, 5 * sizeof(float),
+                          reinterpret_cast<const void*>(3 * sizeof(float)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, 5 * sizeof(float),
+                          reinterpret_cast<const void*>(4 * sizeof(float)));
+    glBindVertexArray(0);
+    checkErrors("initialize");
+    initialized_ = true;
+    return true;
+}
+
+bool SceneRenderer::loadPrograms(QString* error) {
+    meshProgram_ = buildProgram(QStringLiteral("mesh"), error);
+    lineProgram_ = buildProgram(QStringLiteral("line"), error);
+    starProgram_ = buildProgram(QStringLiteral("stars"), error);
+    spriteProgram_ = buildProgram(QStringLiteral("sprite"), error);
+    planetProgram_ = buildProgram(QStringLiteral("planet"), error);
+    for (auto* p : {meshProgram_.get(), lineProgram_.get(), starProgram_.get(),
+                    spriteProgram_.get(), planetProgram_.get()}) {
+        if (!p) return false;
+        p->bind();
+        p->setUniformValue("uLogDepthScale", logDepthScale_);
+    }
+    return true;
+}
+
+bool SceneRenderer::loadTextures(QString* error) {
+    auto load = [&](const QString& name, GLuint& texture) {
+        QImage image(QStringLiteral(":/ofs/textures/") + name);
+        if (image.isNull()) {
+            if (error) *error = QStringLiteral("missing texture %1").arg(name);
+            return false;
+        }
+        image = image.convertToFormat(QImage::Format_RGBA8888);
+        glGenTextures(1, &texture);
+        glBindTexture(GL_TEXTURE_2D, texture);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width(), image.height(), 0, GL_RGBA,
+                     GL_UNSIGNED_BYTE, image.constBits());
+        glGenerateMipmap(GL_TEXTURE_2D);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        return true;
+    };
+    return load(QStringLiteral("earth.jpg"), dayTexture_) &&
+           load(QStringLiteral("night.jpg"), nightTexture_);
+}
+
+bool SceneRenderer::loadMeshes(QString* error) {
+    const MeshData rocket = loadObjFile(QStringLiteral(":/ofs/models/rocket.obj"), error);
+    const MeshData pad = loadObjFile(QStringLiteral(":/ofs/models/pad.obj"), error);
+    if (rocket.indices.empty() || pad.indices.empty()) return false;
+    rocket_.upload(*this, rocket);
+    pad_.upload(*this, pad);
+    velocityArrow_.upload(*this, makeArrow(0.25f, 0.85f, 1.0f));
+    thrustArrow_.upload(*this, makeArrow(1.0f, 0.55f, 0.1f));
+    flame_.upload(*this, makeFlame());
+    return true;
+}
+
+void SceneRenderer::loadStars() {
+    QFile f(QStringLiteral(":/ofs/stars/BSC"));
+    if (!f.open(QIODevice::ReadOnly)) return; // a sky without stars is still a sky
+    const QByteArray text = f.readAll();
+    const StarCatalog catalog = parseStarCatalog(std::string_view(text.constData(), text.size()));
+    std::vector<float> data;
+    data.reserve(catalog.stars.size() * 7);
+    for (const Star& s : catalog.stars)
+        data.insert(data.end(),
+                    {static_cast<float>(s.direction.x), static_cast<float>(s.direction.y),
+                     static_cast<float>(s.direction.z), s.colour.r, s.colour.g, s.colour.b,
+                     static_cast<float>(s.magnitude)});
+    glGenVertexArrays(1, &starVao_);
+    glBindVertexArray(starVao_);
+    glGenBuffers(1, &starVbo_);
+    glBindBuffer(GL_ARRAY_BUFFER, starVbo_);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(),
+                 GL_STATIC_DRAW);
+    const GLsizei stride = 7 * sizeof(float);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(3 * sizeof(float)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(6 * sizeof(float)));
+    glBindVertexArray(0);
+    starCount_ = catalog.stars.size();
+}
+
+void SceneRenderer::release() {
+    if (!initialized_) return;
+    for (GpuMesh* m : {&rocket_, &pad_, &velocityArrow_, &thrustArrow_, &flame_})
+        m->release(*this);
+    for (PathBuffer* p : {&flown_, &predicted_, &ghost_, &live_})
+        p->clear(*this);
+    const GLuint textures[] = {dayTexture_, nightTexture_};
+    glDeleteTextures(2, textures);
+    const GLuint arrays[] = {emptyVao_, starVao_, spriteVao_};
+    glDeleteVertexArrays(3, arrays);
+    const GLuint buffers[] = {starVbo_, spriteVbo_};
+    glDeleteBuffers(2, buffers);
+    meshProgram_.reset();
+    lineProgram_.reset();
+    starProgram_.reset();
+    spriteProgram_.reset();
+    planetProgram_.reset();
+    initialized_ = false;
+}
+
+void SceneRenderer::clearPath() {
+    if (initialized_) flown_.clear(*this);
+}
+
+void SceneRenderer::appendPath(const std::vector<glm::dvec3>& points) {
+    if (initialized_ && !points.empty()) flown_.append(*this, points);
+}
+
+void SceneRenderer::setPrediction(const std::shared_ptr<const PredictedPath>& prediction) {
+    if (!initialized_) return;
+    if (!prediction) {
+        predicted_.clear(*this);
+        return;
+    }
+    predicted_.assign(*this, prediction->points_m);
+    predictionClosed_ = prediction->closed;
+    predictionImpacts_ = prediction->impacts;
+}
+
+void SceneRenderer::setGhost(const std::shared_ptr<const GhostPath>& ghost) {
+    if (!initialized_) return;
+    if (ghost)
+        ghost_.assign(*this, ghost->points_m);
+    else
+        ghost_.clear(*this);
+}
+
+void SceneRenderer::render(const SceneInput& scene, const CameraPose& pose, int width, int height) {
+    if (!initialized_) return;
+    const double aspect = static_cast<double>(width) / std::max(1, height);
+    const glm::mat4 projection(glm::perspective(pose.fovY_rad, aspect, kNearClip_m, kFarClip_m));
+    glViewport(0, 0, width, height);
+    glClearColor(0.0f, 0.0f, 0.008f, 1.0f);
+    glClearDepth(1.0);
+    glDepthMask(GL_TRUE);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_CULL_FACE);
+    glDepthFunc(GL_LEQUAL);
+
+    drawStars(pose, projection, height);
+    drawBodies(scene, pose, aspect);
+    drawSun(pose, projection, height);
+    drawMeshes(scene, pose, projection);
+    drawPaths(scene, pose, projection);
+    drawSmoke(scene, pose, projection, height);
+
+    // Leave the state QPainter expects for the labels drawn over the frame (no buffer bound:
+    // its paint engine may pass client-side arrays).
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glUseProgram(0);
+    glDisable(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_PROGRAM_POINT_SIZE);
+    glDepthMask(GL_TRUE);
+    checkErrors("render");
+}
+
+void SceneRenderer::drawStars(const CameraPose& pose, const glm::mat4& projection, int height) {
+    if (!starCount_) return;
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    starProgram_->bind();
+    setMat4(*starProgram_, *this, "uViewRotation", glm::mat4(viewRotation(pose)));
+    setMat4(*starProgram_, *this, "uProjection", projection);
+    starProgram_->setUniformValue("uPointScale", std::clamp(height / 720.0f, 0.7f, 1.6f));
+    glBindVertexArray(starVao_);
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(starCount_));
+}
+
+void SceneRenderer::drawBodies(const SceneInput& scene, const CameraPose& pose, double aspect) {
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA); // premultiplied: the sky veils the stars
+    planetProgram_->bind();
+    const glm::dmat3 cameraToWorld = glm::mat3_cast(pose.orientation);
+    setMat3(*planetProgram_, *this, "uCameraToWorld", glm::mat3(cameraToWorld));
+    const double tanY = std::tan(pose.fovY_rad / 2.0);
+    planetProgram_->setUniformValue("uTanHalfFov", static_cast<float>(tanY * aspect),
+                                    static_cast<float>(tanY));
+    setVec3(*planetProgram_, "uSun", sunDirection());
+    setVec3(*planetProgram_, "uForward", pose.forward());
+    planetProgram_->setUniformValue("uDay", 0);
+    planetProgram_->setUniformValue("uNight", 1);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, dayTexture_);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, nightTexture_);
+    glActiveTexture(GL_TEXTURE0);
+    glBindVertexArray(emptyVao_);
+    auto body = [&](const glm::dvec3& centre, double radius, double atmosphere, int kind) {
+        const glm::dvec3 o = pose.eye - centre;
+        const double r = glm::length(o);
+        // (r - R)(r + R) instead of r² - R²: exact enough when the eye stands on the ground.
+        const double c = (r - radius) * (r + radius);
+        const double ra = radius + atmosphere;
+        setVec3(*planetProgram_, "uCentre", centre - pose.eye);
+        planetProgram_->setUniformValue("uRadius", static_cast<float>(radius));
+        planetProgram_->setUniformValue("uC", static_cast<float>(c));
+        planetProgram_->setUniformValue("uCAtmosphere", static_cast<float>((r - ra) * (r + ra)));
+        planetProgram_->setUniformValue("uAtmosphere", static_cast<float>(atmosphere));
+        planetProgram_->setUniformValue("uKind", kind);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    };
+    body(glm::dvec3(0.0), scene.planetRadius_m, kAtmosphere_m, 0);
+    body(moonPosition(), kMoonRadius_m, 0.0, 1);
+}
+
+void SceneRenderer::drawSun(const CameraPose& pose, const glm::mat4& projection, int height) {
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    const glm::dvec3 c = toCamera(pose, sunPosition());
+    const float vertex[5] = {static_cast<float>(c.x), static_cast<float>(c.y),
+                             static_cast<float>(c.z), static_cast<float>(kSunRadius_m * 16.0),
+                             1.0f};
+    glBindVertexArray(spriteVao_);
+    glBindBuffer(GL_ARRAY_BUFFER, spriteVbo_);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, sizeof vertex, vertex);
+    spriteProgram_->bind();
+    setMat4(*spriteProgram_, *this, "uProjection", projection);
+    spriteProgram_->setUniformValue(
+        "uPixelsPerRadian", static_cast<float>(height / 2.0 / std::tan(pose.fovY_rad / 2.0)));
+    spriteProgram_->setUniformValue("uColour", 1.0f, 0.95f, 0.85f);
+    spriteProgram_->setUniformValue("uKind", 1);
+    glDrawArrays(GL_POINTS, 0, 1);
+}
+
+void SceneRenderer::drawMesh(const GpuMesh& mesh, const glm::mat4& mv, const glm::vec3& tint,
+                             float emissive, float alpha) {
+    setMat4(*meshProgram_, *this, "uModelView", mv);
+    setMat3(*meshProgram_, *this, "uNormalMatrix", glm::transpose(glm::inverse(glm::mat3(mv))));
+    meshProgram_->setUniformValue("uTint", tint.r, tint.g, tint.b);
+    meshProgram_->setUniformValue("uEmissive", emissive);
+    meshProgram_->setUniformValue("uAlpha", alpha);
+    mesh.draw(*this);
+}
+
+void SceneRenderer::drawMeshes(const SceneInput& scene, const CameraPose& pose,
+                               const glm::mat4& projection) {
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    meshProgram_->bind();
+    setMat4(*meshProgram_, *this, "uProjection", projection);
+    setVec3(*meshProgram_, "uSunDirection", glm::conjugate(pose.orientation) * sunDirection());
+    // Sky light near the ground, the Earth's glow in orbit: never a black silhouette.
+    const double ambient = scene.altitude_m < 50e3 ? 0.22 : 0.18;
+    meshProgram_->setUniformValue("uAmbient", static_cast<float>(ambient));
+    const glm::vec3 white(1.0f);
+    drawMesh(pad_, modelView(pose, scene.launchSite_m, padFrame(scene.launchSite_m)), white, 0.0f,
+             1.0f);
+    const glm::dmat3 attitude = glm::mat3_cast(scene.rocketOrientation);
+    drawMesh(rocket_, modelView(pose, scene.rocket_m, attitude), white, 0.0f, 1.0f);
+
+    const glm::dvec3 axis = attitude * glm::dvec3(0, 1, 0);
+    const glm::dvec3 centre = scene.rocket_m + axis * 6.0;
+    if (scene.showArrows) {
+        const double speed = glm::length(scene.velocity_mps);
+        if (speed > 1.0)
+            drawMesh(velocityArrow_,
+                     modelView(pose, centre, alongY(scene.velocity_mps), scene.arrowLength_m),
+                     white, 1.0f, 1.0f);
+        if (scene.thrustFraction > 0.0)
+            drawMesh(thrustArrow_, modelView(pose, centre, alongY(axis), scene.arrowLength_m * 0.8),
+                     white, 1.0f, 1.0f);
+    }
+    if (scene.thrustFraction > 0.0) {
+        // The flame: longer in thin air, where the exhaust expands.
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_ONE, GL_ONE);
+        glDepthMask(GL_FALSE);
+        const double thin = std::clamp(scene.altitude_m / 40e3, 0.0, 1.0);
+        const double length = (3.0 + 6.0 * scene.thrustFraction) * (1.0 + 1.5 * thin);
+        glm::dmat3 shape =
+            attitude * glm::dmat3(glm::scale(glm::dmat4(1.0), glm::dvec3(0.45 + 0.5 * thin, length,
+                                                                         0.45 + 0.5 * thin)));
+        drawMesh(flame_, modelView(pose, scene.rocket_m, shape), white, 1.0f, 1.0f);
+        glDepthMask(GL_TRUE);
+        glDisable(GL_BLEND);
+    }
+}
+
+void SceneRenderer::drawPaths(const SceneInput& scene, const CameraPose& pose,
+                              const glm::mat4& projection) {
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    lineProgram_->bind();
+    setMat4(*lineProgram_, *this, "uProjection", projection);
+    // Wide lines are optional in a core profile; 1 px is what is left where they are not.
+    GLfloat range[2] = {1.0f, 1.0f};
+    glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, range);
+    glLineWidth(std::min(2.0f, range[1]));
+    if (flown_.pointCount() > 0) {
+        live_.assign(*this, {flown_.last(), scene.rocket_m});
+        lineProgram_->setUniformValue("uColour", 0.2f, 1.0f, 0.35f, 0.95f);
+        flown_.draw(*this, *lineProgram_, pose, GL_LINE_STRIP);
+        live_.draw(*this, *lineProgram_, pose, GL_LINE_STRIP);
+    }
+    lineProgram_->setUniformValue("uColour", 1.0f, 0.25f, 0.2f, 0.9f);
+    predicted_.draw(*this, *lineProgram_, pose,
+                    predictionClosed_ && predicted_.chunkCount() == 1 ? GL_LINE_LOOP
+                                                                      : GL_LINE_STRIP);
+    if (scene.showGhost) {
+        lineProgram_->setUniformValue("uColour", 1.0f, 0.85f, 0.2f, 0.95f);
+        ghost_.draw(*this, *lineProgram_, pose, GL_LINES); // every other segment: dashes
+    }
+    glLineWidth(1.0f);
+    glDepthMask(GL_TRUE);
+}
+
+void SceneRenderer::drawSmoke(const SceneInput& scene, const CameraPose& pose,
+                              const glm::mat4& projection, int height) {
+    if (!scene.smoke || scene.smoke->empty()) return;
+    std::vector<float> data;
+    data.reserve(std::min(scene.smoke->size(), Smoke::kMaxPuffs) * 5);
+    std::size_t n = 0;
+    for (const SmokePuff& p : *scene.smoke) {
+        if (n++ >= Smoke::kMaxPuffs) break;
+        const glm::dvec3 c = toCamera(pose, p.position);
+        const double fade = 1.0 - p.age_s / p.life_s;
+        data.insert(data.end(),
+                    {static_cast<float>(c.x), static_cast<float>(c.y), static_cast<float>(c.z),
+                     static_cast<float>(p.size_m), static_cast<float>(p.alpha * fade)});
+    }
+    glEnable(GL_DEPTH_TEST);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    glBindVertexArray(spriteVao_);
+    glBindBuffer(GL_ARRAY_BUFFER, spriteVbo_);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(data.size() * sizeof(float)),
+                    data.data());
+    spriteProgram_->bind();
+    setMat4(*spriteProgram_, *this, "uProjection", projection);
+    spriteProgram_->setUniformValue(
+        "uPixelsPerRadian", static_cast<float>(height / 2.0 / std::tan(pose.fovY_rad / 2.0)));
+    const float light = static_cast<float>(
+        0.35 + 0.55 * std::max(0.0, glm::dot(glm::normalize(scene.rocket_m), sunDirection())));
+    spriteProgram_->setUniformValue("uColour", 0.85f * light, 0.84f * light, 0.82f * light);
+    spriteProgram_->setUniformValue("uKind", 0);
+    glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(data.size() / 5));
+}
+
+void SceneRenderer::checkErrors(const char* where) {
+    if (!checkGl_) return;
+    for (GLenum e = glGetError(); e != GL_NO_ERROR; e = glGetError()) {
+        ++glErrors_;
+        qWarning("OFS 3D view: GL error 0x%04x in %s", e, where);
+    }
+}
+
+} // namespace ofs::ide::view3d

@@ -1,0 +1,93 @@
+// Draws the flight (SPEC §9) with OpenGL 3.3 core in the current context: the stars, the
+// Earth and its air, the Moon, the Sun, the pad and tower, the rocket, its flame and smoke, the
+// arrows and the paths. Everything is positioned relative to the eye in double precision and
+// only then cast to float; depth is logarithmic from 1 m to 1.5·10^11 m. It owns its GL objects
+// and knows nothing of Qt widgets, so the view, the tests and the benchmark all draw with it.
+#pragma once
+
+#include "ide/flight_view_state.h"
+#include "ide/view3d/camera.h"
+#include "ide/view3d/gl_buffers.h"
+#include "ide/view3d/smoke.h"
+
+#include <QOpenGLFunctions_3_3_Core>
+#include <QString>
+
+#include <memory>
+
+class QOpenGLShaderProgram;
+
+namespace ofs::ide::view3d {
+
+// What one frame shows, besides the camera and the paths the renderer keeps.
+struct SceneInput {
+    double planetRadius_m = 6371.0e3;
+    glm::dvec3 launchSite_m{0.0};
+    glm::dvec3 rocket_m{0.0};
+    glm::dquat rocketOrientation{1.0, 0.0, 0.0, 0.0};
+    glm::dvec3 velocity_mps{0.0};
+    double thrustFraction = 0.0; // of the engine's maximum
+    double altitude_m = 0.0;
+    double arrowLength_m = 14.0;
+    bool showArrows = true;
+    bool showGhost = true;
+    const std::vector<SmokePuff>* smoke = nullptr;
+};
+
+class SceneRenderer : protected QOpenGLFunctions_3_3_Core {
+public:
+    SceneRenderer();
+    ~SceneRenderer();
+
+    // In a current OpenGL 3.3 core context. False (with the reason) when something is missing:
+    // the view then says so instead of drawing.
+    bool initialize(QString* error);
+    [[nodiscard]] bool initialized() const { return initialized_; }
+    // Frees the GL objects; the context must be current.
+    void release();
+
+    void render(const SceneInput& scene, const CameraPose& pose, int width, int height);
+
+    void clearPath();
+    void appendPath(const std::vector<glm::dvec3>& points);
+    void setPrediction(const std::shared_ptr<const PredictedPath>& prediction);
+    void setGhost(const std::shared_ptr<const GhostPath>& ghost);
+    [[nodiscard]] const PathBuffer& flownPath() const { return flown_; }
+    [[nodiscard]] std::size_t starCount() const { return starCount_; }
+    // GL errors seen so far (checked after each frame in debug builds, or with OFS_GL_CHECK=1).
+    [[nodiscard]] int glErrors() const { return glErrors_; }
+
+private:
+    bool loadPrograms(QString* error);
+    bool loadTextures(QString* error);
+    bool loadMeshes(QString* error);
+    void loadStars();
+    void drawStars(const CameraPose& pose, const glm::mat4& projection, int height);
+    void drawBodies(const SceneInput& scene, const CameraPose& pose, double aspect);
+    void drawSun(const CameraPose& pose, const glm::mat4& projection, int height);
+    void drawMeshes(const SceneInput& scene, const CameraPose& pose, const glm::mat4& projection);
+    void drawPaths(const SceneInput& scene, const CameraPose& pose, const glm::mat4& projection);
+    void drawSmoke(const SceneInput& scene, const CameraPose& pose, const glm::mat4& projection,
+                   int height);
+    void drawMesh(const GpuMesh& mesh, const glm::mat4& mv, const glm::vec3& tint, float emissive,
+                  float alpha);
+    void checkErrors(const char* where);
+
+    bool initialized_ = false;
+    bool checkGl_ = false;
+    int glErrors_ = 0;
+    float logDepthScale_ = 0.0f;
+    std::unique_ptr<QOpenGLShaderProgram> meshProgram_, lineProgram_, starProgram_, spriteProgram_,
+        planetProgram_;
+    GLuint dayTexture_ = 0, nightTexture_ = 0;
+    GLuint emptyVao_ = 0;
+    GLuint starVao_ = 0, starVbo_ = 0;
+    std::size_t starCount_ = 0;
+    GLuint spriteVao_ = 0, spriteVbo_ = 0;
+    GpuMesh rocket_, pad_, velocityArrow_, thrustArrow_, flame_;
+    PathBuffer flown_, predicted_, ghost_, live_;
+    bool predictionClosed_ = false;
+    bool predictionImpacts_ = false;
+};
+
+} // namespace ofs::ide::view3d

@@ -1,0 +1,144 @@
+// The Earth (textured day and night, atmosphere) or the Moon (lit grey), ray-traced per pixel
+// so that the ground is exactly round under the pad at any scale. Positions are relative to
+// the eye; the sphere's equation constants that would lose precision in float (|o|² - R²)
+// come from the CPU in double.
+in vec3 vRay;
+
+uniform vec3 uCentre;        // the body's centre minus the eye, world axes
+uniform float uRadius;
+uniform float uC;            // |eye - centre|² - R², computed in double
+uniform float uCAtmosphere;  // |eye - centre|² - (R + atmosphere)²
+uniform float uAtmosphere;   // the shell's thickness, 0 for none
+uniform vec3 uSun;           // unit, world axes
+uniform vec3 uForward;       // the camera's view axis, world axes
+uniform int uKind;           // 0 the Earth, 1 the Moon
+uniform sampler2D uDay;
+uniform sampler2D uNight;
+
+out vec4 fragColour;
+
+const float PI = 3.14159265;
+
+// The near root of |o + t d|² = R² (o = eye - centre), written so that it keeps its precision
+// when the eye stands on the surface (C tiny against b²).
+bool intersect(float b, float c, out float tNear, out float tFar) {
+    float disc = b * b - c;
+    if (disc < 0.0) return false;
+    float s = sqrt(disc);
+    float q = -b + (b < 0.0 ? s : -s);
+    // Roots q and c / q (the product of the roots is c).
+    float t0 = q, t1 = (q != 0.0) ? c / q : 0.0;
+    tNear = min(t0, t1);
+    tFar = max(t0, t1);
+    return tFar > 0.0;
+}
+
+vec2 equirectangular(vec3 n) {
+    // +Y the north pole, longitude 0 on +X, east toward -Z (engine/README.md).
+    float lon = atan(-n.z, n.x);
+    float lat = asin(clamp(n.y, -1.0, 1.0));
+    return vec2(lon / (2.0 * PI) + 0.5, 0.5 - lat / PI);
+}
+
+// A texture read without the seam's mip-map artefact: the derivatives of u are taken on the
+// continuous one of two parametrisations (Tarini).
+vec4 sampleMap(sampler2D map, vec2 uv) {
+    vec2 uv2 = vec2(fract(uv.x + 0.5) - 0.5, uv.y);
+    vec2 dx = dFdx(uv), dy = dFdy(uv);
+    vec2 dx2 = dFdx(uv2), dy2 = dFdy(uv2);
+    if (dot(dx2, dx2) + dot(dy2, dy2) < dot(dx, dx) + dot(dy, dy)) {
+        dx = dx2;
+        dy = dy2;
+    }
+    return textureGrad(map, uv, dx, dy);
+}
+
+float hash(vec3 p) {
+    p = fract(p * 0.3183099 + 0.1);
+    p *= 17.0;
+    return fract(p.x * p.y * p.z * (p.x + p.y + p.z));
+}
+
+float noise(vec3 x) {
+    vec3 i = floor(x), f = fract(x);
+    f = f * f * (3.0 - 2.0 * f);
+    return mix(mix(mix(hash(i), hash(i + vec3(1, 0, 0)), f.x),
+                   mix(hash(i + vec3(0, 1, 0)), hash(i + vec3(1, 1, 0)), f.x), f.y),
+               mix(mix(hash(i + vec3(0, 0, 1)), hash(i + vec3(1, 0, 1)), f.x),
+                   mix(hash(i + vec3(0, 1, 1)), hash(i + vec3(1, 1, 1)), f.x), f.y),
+               f.z);
+}
+
+// The light the air scatters toward the eye along a stretch of `len` metres whose middle is at
+// `mid` (relative to the centre): blue where the Sun is high, orange near the terminator.
+vec3 skyLight(vec3 mid, vec3 d, float len) {
+    vec3 up = normalize(mid);
+    float sunHeight = dot(up, uSun);
+    float lit = smoothstep(-0.18, 0.12, sunHeight);
+    vec3 blue = vec3(0.30, 0.55, 1.00);
+    vec3 dusk = vec3(1.00, 0.50, 0.25);
+    vec3 colour = mix(dusk, blue, smoothstep(-0.05, 0.35, sunHeight));
+    float thickness = 1.0 - exp(-len / (1.6 * uAtmosphere));
+    // Long paths through the air (the horizon) scatter every colour: toward white.
+    colour = mix(colour, vec3(0.80, 0.88, 1.00), pow(thickness, 6.0) * 0.6);
+    float forward = pow(max(dot(normalize(d), uSun), 0.0), 12.0);
+    return colour * lit * thickness * (1.0 + 1.5 * forward);
+}
+
+void main() {
+    vec3 d = normalize(vRay);
+    float b = -dot(uCentre, d); // o · d with o = eye - centre = -uCentre
+    float tNear, tFar;
+    bool hit = intersect(b, uC, tNear, tFar);
+    float tGround = hit ? (tNear > 0.0 ? tNear : tFar) : 0.0;
+    hit = hit && tNear > 0.0;
+
+    // The stretch of air the ray crosses before the ground (or all of it when it misses).
+    float airLength = 0.0;
+    vec3 airMiddle = vec3(0.0);
+    if (uAtmosphere > 0.0) {
+        float aNear, aFar;
+        if (intersect(b, uCAtmosphere, aNear, aFar)) {
+            float enter = max(aNear, 0.0);
+            float leave = hit ? tGround : aFar;
+            airLength = max(leave - enter, 0.0);
+            airMiddle = -uCentre + d * (0.5 * (enter + leave));
+        }
+    }
+
+    if (!hit) {
+        if (airLength <= 0.0) discard;
+        vec3 sky = skyLight(airMiddle, d, airLength);
+        // A daylit sky hides the stars behind it; the night sky lets them through.
+        float cover = clamp(max(sky.r, max(sky.g, sky.b)) * 2.0, 0.0, 1.0);
+        fragColour = vec4(sky, cover);
+        gl_FragDepth = 1.0;
+        return;
+    }
+
+    vec3 n = normalize(-uCentre + d * tGround);
+    float sunHeight = dot(n, uSun);
+    vec3 colour;
+    if (uKind == 0) {
+        vec2 uv = equirectangular(n);
+        vec3 day = sampleMap(uDay, uv).rgb;
+        vec3 night = sampleMap(uNight, uv).rgb;
+        float light = max(sunHeight, 0.0);
+        float dark = 1.0 - smoothstep(-0.12, 0.04, sunHeight);
+        colour = day * (0.015 + 1.15 * pow(light, 0.8)) + night * night * dark * 1.1;
+        if (uAtmosphere > 0.0) {
+            vec3 haze = skyLight(airMiddle, d, airLength);
+            // A thin veil: the ground stays readable from orbit, bluer toward the limb.
+            float veil = 0.35 * (1.0 - exp(-airLength / (8.0 * uAtmosphere)));
+            colour = colour * (1.0 - veil) + haze * 0.25;
+        }
+    } else {
+        // No lunar map ships with xplanet: grey highlands and darker maria, procedurally.
+        float maria = smoothstep(0.45, 0.65, noise(n * 2.2) * 0.7 + noise(n * 6.0) * 0.3);
+        float craters = noise(n * 24.0) * 0.15;
+        float albedo = mix(0.75, 0.42, maria) + craters;
+        colour = vec3(albedo) * max(sunHeight, 0.0) * 1.2 + vec3(0.004);
+    }
+    fragColour = vec4(colour, 1.0);
+    gl_FragDepth = logDepth(tGround * dot(d, uForward));
+}
