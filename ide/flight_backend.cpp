@@ -82,8 +82,8 @@ public:
         }
     }
 
-    void takeView(FlightViewState& view) override {
-        if (sim_) view_.fill(*sim_, view);
+    void takeView(FlightViewState& view, bool settled) override {
+        if (sim_) view_.fill(*sim_, view, settled);
     }
     void setGhostSpan(double seconds) override { view_.setGhostSpan(seconds); }
 

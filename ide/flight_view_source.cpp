@@ -61,7 +61,6 @@ void FlightViewSource::reset() {
     pathTaken_ = 0;
     prediction_.reset();
     predictionClock_.invalidate();
-    lastTick_ = ~std::uint64_t{0};
     ghostJob_.reset();
     ghost_.reset();
     ghostClock_.invalidate();
@@ -92,7 +91,7 @@ std::shared_ptr<const PredictedPath> FlightViewSource::predict(const Simulation&
     return path;
 }
 
-void FlightViewSource::fill(const Simulation& simulation, FlightViewState& view) {
+void FlightViewSource::fill(const Simulation& simulation, FlightViewState& view, bool settled) {
     const RocketState& rocket = simulation.rocket();
     const Scenario& scenario = simulation.scenario();
     view.hasRocket = true;
@@ -112,12 +111,10 @@ void FlightViewSource::fill(const Simulation& simulation, FlightViewState& view)
         view.newPath_m.push_back(samples[pathTaken_].position_m);
 
     // A few times a second while flying; at once when the flight stands still (a step, a
-    // pause), so that what is shown then is exact.
+    // pause, the end of a run), so that what is shown then is exact.
     const std::uint64_t tick = simulation.tickCount();
-    const bool idle = tick == lastTick_;
-    lastTick_ = tick;
     if (!prediction_ ||
-        (prediction_->tick != tick && (idle || !predictionClock_.isValid() ||
+        (prediction_->tick != tick && (settled || !predictionClock_.isValid() ||
                                        predictionClock_.elapsed() >= kPredictionIntervalMs))) {
         prediction_ = predict(simulation);
         predictionClock_.start();

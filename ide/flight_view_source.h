@@ -34,7 +34,8 @@ public:
     void reset();
     void setGhostSpan(double seconds) { ghostSpan_s_ = seconds; }
     double ghostSpan() const { return ghostSpan_s_; }
-    void fill(const Simulation& simulation, FlightViewState& view);
+    // `settled`: the flight stands still; the prediction is brought up to this state now.
+    void fill(const Simulation& simulation, FlightViewState& view, bool settled);
 
     // The conic or run-out through the simulation's state now, with its apsides.
     static std::shared_ptr<const PredictedPath> predict(const Simulation& simulation);
@@ -46,7 +47,6 @@ private:
     std::size_t pathTaken_ = 0;
     std::shared_ptr<const PredictedPath> prediction_;
     QElapsedTimer predictionClock_;
-    std::uint64_t lastTick_ = ~std::uint64_t{0};
     double ghostSpan_s_ = 0.0;
     std::shared_ptr<GhostJob> ghostJob_;
     std::shared_ptr<const GhostPath> ghost_;

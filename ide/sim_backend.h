@@ -54,8 +54,12 @@ public:
     virtual void takeOutput(std::vector<FlightSample>& samples, std::vector<LogLine>& commands,
                             std::vector<LogLine>& events) = 0;
     // The rocket, the path recorded since the previous call and the latest predictions, for
-    // the 3D view. The VM alone has no rocket: it leaves `view` as it is (the pad).
-    virtual void takeView(FlightViewState& view) { (void)view; }
+    // the 3D view; `settled`: the flight stands still (paused, stopped), so the predictions
+    // must be those of this very state. The VM alone has no rocket: `view` stays the pad.
+    virtual void takeView(FlightViewState& view, bool settled) {
+        (void)view;
+        (void)settled;
+    }
     // The ghost run's look-ahead in simulated seconds; 0 turns it off.
     virtual void setGhostSpan(double seconds) { (void)seconds; }
 };

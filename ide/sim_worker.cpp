@@ -284,7 +284,7 @@ void SimWorker::publish(StopReason reason) {
         s.maxThrust_MN = backend_->maxThrust_MN();
         if (reason == StopReason::Watchpoint) s.watchAddress = backend_->lastStop().watchAddress;
         backend_->takeOutput(s.newSamples, s.newCommands, s.newEvents);
-        backend_->takeView(s.view);
+        backend_->takeView(s.view, state_ != RunState::Running);
     }
     emit snapshotReady(s);
 }

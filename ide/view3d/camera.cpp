@@ -156,6 +156,11 @@ void CameraRig::setChaseDistance(double metres) {
     chaseDistance_ = std::clamp(metres, kMinChaseDistance_m, kMaxChaseDistance_m);
 }
 
+void CameraRig::setChaseAngles(double yaw_rad, double pitch_rad) {
+    chaseYaw_ = yaw_rad;
+    chasePitch_ = std::clamp(pitch_rad, -kMaxPitch_rad, kMaxPitch_rad);
+}
+
 void CameraRig::setMoonProgress(double progress) {
     moonProgress_ = std::clamp(progress, 0.0, 1.0);
 }

@@ -77,6 +77,8 @@ public:
     void setAutoOrbit(bool on) { autoOrbit_ = on; }
     [[nodiscard]] bool autoOrbit() const { return autoOrbit_; }
     void setChaseDistance(double metres);
+    // Yaw from the local east toward north, pitch above the local horizon, radians.
+    void setChaseAngles(double yaw_rad, double pitch_rad);
     [[nodiscard]] double chaseDistance() const { return chaseDistance_; }
     // The Moon demo's progress, 0 at the rocket to 1 at the Moon (it runs by itself).
     void setMoonProgress(double progress);

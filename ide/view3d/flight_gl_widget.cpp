@@ -109,7 +109,6 @@ void FlightGlWidget::paintGL() {
     syncRenderer();
     const CameraScene cameraScene = scene_.cameraScene();
     const CameraPose pose = camera_.update(dt, cameraScene);
-    scene_.updateSmoke(dt);
 
     const FlightViewState& s = scene_.state();
     SceneInput input;
@@ -146,7 +145,19 @@ void FlightGlWidget::paintLabels(const CameraPose& pose) {
         p.drawText(at, text);
     };
     const FlightViewState& s = scene_.state();
-    if (const auto& prediction = scene_.prediction()) {
+    const bool moonDemo = camera_.mode() == CameraMode::Moon;
+    // Seen from afar the rocket is below a pixel: a ring marks where it is.
+    glm::dvec2 rocketPx;
+    if (!moonDemo && glm::length(pose.eye - s.position_m) > 3000.0 &&
+        !hiddenByPlanet(pose.eye, s.position_m, s.planetRadius_m) &&
+        projectToScreen(pose, s.position_m, width(), height(), rocketPx)) {
+        const QPointF at(rocketPx.x, rocketPx.y);
+        p.setPen(QPen(QColor(255, 255, 255), 1.5));
+        p.setBrush(Qt::NoBrush);
+        p.drawEllipse(at, 6, 6);
+        shadowed(at + QPointF(9, -6), tr("rocket"), QColor(235, 240, 255));
+    }
+    if (const auto& prediction = moonDemo ? nullptr : scene_.prediction()) {
         auto mark = [&](const ApsisMark& m, const QString& name) {
             glm::dvec2 px;
             if (!m.valid || hiddenByPlanet(pose.eye, m.position_m, s.planetRadius_m) ||

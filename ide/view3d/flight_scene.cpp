@@ -45,11 +45,14 @@ void FlightScene::apply(const SimSnapshot& s) {
         reset();
     lastTicks_ = s.ticks;
     lastHadRocket_ = s.view.hasRocket;
+    const double dt = std::max(0.0, s.t_s - lastTime_s_);
+    lastTime_s_ = s.t_s;
     if (!s.view.hasRocket) {
         state_ = padState();
         return;
     }
     state_ = s.view;
+    updateSmoke(std::min(dt, 10.0));
     state_.newPath_m.clear();
     for (const glm::dvec3& p : s.view.newPath_m)
         pathExtent_m_ = std::max(pathExtent_m_, glm::length(p));

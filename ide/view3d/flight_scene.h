@@ -39,11 +39,11 @@ public:
     [[nodiscard]] const std::shared_ptr<const GhostPath>& ghost() const { return ghost_; }
     [[nodiscard]] std::size_t pathPoints() const { return pathPoints_; }
 
-    Smoke& smoke() { return smoke_; }
-    void updateSmoke(double dt_s);
+    [[nodiscard]] const Smoke& smoke() const { return smoke_; }
 
 private:
     void reset();
+    void updateSmoke(double dt_s);
 
     FlightViewState state_;
     std::vector<glm::dvec3> newPath_;
@@ -55,6 +55,7 @@ private:
     bool predictionChanged_ = false;
     bool ghostChanged_ = false;
     std::uint64_t lastTicks_ = 0;
+    double lastTime_s_ = 0.0;
     bool lastHadRocket_ = false;
     Smoke smoke_;
 };

@@ -38,12 +38,15 @@ QByteArray shaderSource(const QString& name, QString* error) {
            f.readAll();
 }
 
-std::unique_ptr<QOpenGLShaderProgram> buildProgram(const QString& base, QString* error) {
+std::unique_ptr<QOpenGLShaderProgram> buildProgram(const QString& base, QString* error,
+                                                   bool geometry = false) {
     auto program = std::make_unique<QOpenGLShaderProgram>();
     const QByteArray vert = shaderSource(base + QStringLiteral(".vert"), error);
     const QByteArray frag = shaderSource(base + QStringLiteral(".frag"), error);
-    if (vert.isEmpty() || frag.isEmpty()) return nullptr;
+    const QByteArray geom = geometry ? shaderSource(base + QStringLiteral(".geom"), error) : "";
+    if (vert.isEmpty() || frag.isEmpty() || (geometry && geom.isEmpty())) return nullptr;
     if (!program->addShaderFromSourceCode(QOpenGLShader::Vertex, vert) ||
+        (geometry && !program->addShaderFromSourceCode(QOpenGLShader::Geometry, geom)) ||
         !program->addShaderFromSourceCode(QOpenGLShader::Fragment, frag) || !program->link()) {
         if (error) *error = QStringLiteral("shader %1: %2").arg(base, program->log());
         return nullptr;
@@ -114,7 +117,7 @@ bool SceneRenderer::initialize(QString* error) {
 
 bool SceneRenderer::loadPrograms(QString* error) {
     meshProgram_ = buildProgram(QStringLiteral("mesh"), error);
-    lineProgram_ = buildProgram(QStringLiteral("line"), error);
+    lineProgram_ = buildProgram(QStringLiteral("line"), error, true);
     starProgram_ = buildProgram(QStringLiteral("stars"), error);
     spriteProgram_ = buildProgram(QStringLiteral("sprite"), error);
     planetProgram_ = buildProgram(QStringLiteral("planet"), error);
@@ -245,6 +248,7 @@ void SceneRenderer::render(const SceneInput& scene, const CameraPose& pose, int 
     const double aspect = static_cast<double>(width) / std::max(1, height);
     const glm::mat4 projection(glm::perspective(pose.fovY_rad, aspect, kNearClip_m, kFarClip_m));
     glViewport(0, 0, width, height);
+    viewport_ = {width, height};
     glClearColor(0.0f, 0.0f, 0.008f, 1.0f);
     glClearDepth(1.0);
     glDepthMask(GL_TRUE);
@@ -318,6 +322,7 @@ void SceneRenderer::drawBodies(const SceneInput& scene, const CameraPose& pose, 
         planetProgram_->setUniformValue("uCAtmosphere", static_cast<float>((r - ra) * (r + ra)));
         planetProgram_->setUniformValue("uAtmosphere", static_cast<float>(atmosphere));
         planetProgram_->setUniformValue("uKind", kind);
+        planetProgram_->setUniformValue("uEyeAltitude", static_cast<float>(r - radius));
         glDrawArrays(GL_TRIANGLES, 0, 3);
     };
     body(glm::dvec3(0.0), scene.planetRadius_m, kAtmosphere_m, 0);
@@ -371,7 +376,8 @@ void SceneRenderer::drawMeshes(const SceneInput& scene, const CameraPose& pose,
     drawMesh(pad_, modelView(pose, scene.launchSite_m, padFrame(scene.launchSite_m)), white, 0.0f,
              1.0f);
     const glm::dmat3 attitude = glm::mat3_cast(scene.rocketOrientation);
-    drawMesh(rocket_, modelView(pose, scene.rocket_m, attitude), white, 0.0f, 1.0f);
+    if (scene.showRocket)
+        drawMesh(rocket_, modelView(pose, scene.rocket_m, attitude), white, 0.0f, 1.0f);
 
     const glm::dvec3 axis = attitude * glm::dvec3(0, 1, 0);
     const glm::dvec3 centre = scene.rocket_m + axis * 6.0;
@@ -409,25 +415,25 @@ void SceneRenderer::drawPaths(const SceneInput& scene, const CameraPose& pose,
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     lineProgram_->bind();
     setMat4(*lineProgram_, *this, "uProjection", projection);
-    // Wide lines are optional in a core profile; 1 px is what is left where they are not.
-    GLfloat range[2] = {1.0f, 1.0f};
-    glGetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, range);
-    glLineWidth(std::min(2.0f, range[1]));
+    lineProgram_->setUniformValue("uViewport", static_cast<float>(viewport_.x),
+                                  static_cast<float>(viewport_.y));
+    lineProgram_->setUniformValue("uWidthPixels",
+                                  static_cast<float>(std::clamp(viewport_.y / 300.0, 1.5, 4.0)));
+    // The prediction first: where it comes round over the flown path, what was flown shows.
+    lineProgram_->setUniformValue("uColour", 1.0f, 0.25f, 0.2f, 0.9f);
+    predicted_.draw(*this, *lineProgram_, pose,
+                    predictionClosed_ && predicted_.chunkCount() == 1 ? GL_LINE_LOOP
+                                                                      : GL_LINE_STRIP);
     if (flown_.pointCount() > 0) {
         live_.assign(*this, {flown_.last(), scene.rocket_m});
         lineProgram_->setUniformValue("uColour", 0.2f, 1.0f, 0.35f, 0.95f);
         flown_.draw(*this, *lineProgram_, pose, GL_LINE_STRIP);
         live_.draw(*this, *lineProgram_, pose, GL_LINE_STRIP);
     }
-    lineProgram_->setUniformValue("uColour", 1.0f, 0.25f, 0.2f, 0.9f);
-    predicted_.draw(*this, *lineProgram_, pose,
-                    predictionClosed_ && predicted_.chunkCount() == 1 ? GL_LINE_LOOP
-                                                                      : GL_LINE_STRIP);
     if (scene.showGhost) {
         lineProgram_->setUniformValue("uColour", 1.0f, 0.85f, 0.2f, 0.95f);
         ghost_.draw(*this, *lineProgram_, pose, GL_LINES); // every other segment: dashes
     }
-    glLineWidth(1.0f);
     glDepthMask(GL_TRUE);
 }
 

@@ -13,6 +13,8 @@
 #include <QOpenGLFunctions_3_3_Core>
 #include <QString>
 
+#include <glm/vec2.hpp>
+
 #include <memory>
 
 class QOpenGLShaderProgram;
@@ -29,6 +31,7 @@ struct SceneInput {
     double thrustFraction = 0.0; // of the engine's maximum
     double altitude_m = 0.0;
     double arrowLength_m = 14.0;
+    bool showRocket = true;
     bool showArrows = true;
     bool showGhost = true;
     const std::vector<SmokePuff>* smoke = nullptr;
@@ -77,6 +80,7 @@ private:
     bool checkGl_ = false;
     int glErrors_ = 0;
     float logDepthScale_ = 0.0f;
+    glm::ivec2 viewport_{1, 1};
     std::unique_ptr<QOpenGLShaderProgram> meshProgram_, lineProgram_, starProgram_, spriteProgram_,
         planetProgram_;
     GLuint dayTexture_ = 0, nightTexture_ = 0;

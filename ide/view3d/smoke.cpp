@@ -9,8 +9,8 @@ namespace ofs::ide::view3d {
 
 namespace {
 
-constexpr double kSmokeScaleHeight_m = 9000.0; // thins with the air; none above ~60 km
-constexpr int kPuffsPerFrame = 4;
+constexpr double kSmokeScaleHeight_m = 12000.0; // thins with the air; none above ~75 km
+constexpr int kMaxPuffsPerUpdate = 60;
 
 } // namespace
 
@@ -31,10 +31,13 @@ void Smoke::update(double dt_s, const SmokeSource& source) {
     const double density = std::exp(-std::max(0.0, source.altitude_m) / kSmokeScaleHeight_m);
     if (source.thrustFraction > 0.0 && density > 0.002 && dt_s > 0.0) {
         const glm::dvec3 from = haveLast_ ? lastNozzle_ : source.nozzle;
-        // Puffs spread along the stretch flown since the last frame, so that a fast rocket
+        // Puffs spread along the stretch flown since the last update, so that a fast rocket
         // leaves a trail and not a dotted line.
-        for (int k = 0; k < kPuffsPerFrame && puffs_.size() < kMaxPuffs; ++k) {
-            const double f = (k + 0.5 * (random() + 1.0)) / kPuffsPerFrame;
+        owed_ += dt_s * kPuffsPerSecond;
+        const int count = std::min(kMaxPuffsPerUpdate, static_cast<int>(owed_));
+        owed_ -= count;
+        for (int k = 0; k < count && puffs_.size() < kMaxPuffs; ++k) {
+            const double f = (k + 0.5 * (random() + 1.0)) / count;
             SmokePuff p;
             p.position = from + (source.nozzle - from) * f;
             glm::dvec3 jitter(random(), random(), random());
@@ -49,7 +52,7 @@ void Smoke::update(double dt_s, const SmokeSource& source) {
             }
             p.size_m = 2.0 + 0.5 * random();
             p.growth_mps = 2.5 + random();
-            p.alpha = static_cast<float>(0.55 * std::min(1.0, density * 1.5));
+            p.alpha = static_cast<float>(0.75 * std::min(1.0, density * 3.0));
             puffs_.push_back(p);
         }
     }

@@ -1,6 +1,6 @@
-// The exhaust's smoke: puffs left behind the nozzle while the engine burns in the air, at rest
-// in the (non-rotating) air, growing and fading. Display only: it lives in wall time, away
-// from the simulation, with its own fixed random sequence.
+// The exhaust's smoke: puffs left behind the nozzle while the engine burns in the air, coming
+// to rest in the (non-rotating) air, growing and fading. It lives in simulated time (a pause
+// freezes it, a warp speeds it up) but is display only, with its own fixed random sequence.
 #pragma once
 
 #include <glm/vec3.hpp>
@@ -31,7 +31,9 @@ struct SmokeSource {
 class Smoke {
 public:
     static constexpr std::size_t kMaxPuffs = 600;
+    static constexpr double kPuffsPerSecond = 30.0;
 
+    // Advances by `dt_s` of simulated time, the nozzle having moved to `source.nozzle`.
     void update(double dt_s, const SmokeSource& source);
     void clear() { puffs_.clear(); }
     [[nodiscard]] const std::vector<SmokePuff>& puffs() const { return puffs_; }
@@ -41,6 +43,7 @@ private:
 
     std::vector<SmokePuff> puffs_;
     glm::dvec3 lastNozzle_{0.0};
+    double owed_ = 0.0; // puffs due but not yet emitted (fractions carried)
     bool haveLast_ = false;
     std::uint64_t seed_ = 0x9E3779B97F4A7C15ull;
 };

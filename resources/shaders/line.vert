@@ -4,9 +4,6 @@ layout(location = 0) in vec3 aPosition;
 uniform mat4 uModelView;
 uniform mat4 uProjection;
 
-out float vViewDepth;
-
 void main() {
     gl_Position = uProjection * (uModelView * vec4(aPosition, 1.0));
-    vViewDepth = gl_Position.w;
 }

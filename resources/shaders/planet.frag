@@ -12,6 +12,7 @@ uniform float uAtmosphere;   // the shell's thickness, 0 for none
 uniform vec3 uSun;           // unit, world axes
 uniform vec3 uForward;       // the camera's view axis, world axes
 uniform int uKind;           // 0 the Earth, 1 the Moon
+uniform float uEyeAltitude;  // above this body's surface, metres
 uniform sampler2D uDay;
 uniform sampler2D uNight;
 
@@ -59,6 +60,19 @@ float hash(vec3 p) {
     return fract(p.x * p.y * p.z * (p.x + p.y + p.z));
 }
 
+float noise(vec3 x);
+
+// Several octaves of value noise: the Moon's highlands, maria and small craters.
+float fbm(vec3 p) {
+    float sum = 0.0, amplitude = 0.5;
+    for (int i = 0; i < 5; ++i) {
+        sum += amplitude * noise(p);
+        p *= 2.03;
+        amplitude *= 0.5;
+    }
+    return sum;
+}
+
 float noise(vec3 x) {
     vec3 i = floor(x), f = fract(x);
     f = f * f * (3.0 - 2.0 * f);
@@ -74,7 +88,7 @@ float noise(vec3 x) {
 vec3 skyLight(vec3 mid, vec3 d, float len) {
     vec3 up = normalize(mid);
     float sunHeight = dot(up, uSun);
-    float lit = smoothstep(-0.18, 0.12, sunHeight);
+    float lit = smoothstep(-0.10, 0.10, sunHeight);
     vec3 blue = vec3(0.30, 0.55, 1.00);
     vec3 dusk = vec3(1.00, 0.50, 0.25);
     vec3 colour = mix(dusk, blue, smoothstep(-0.05, 0.35, sunHeight));
@@ -109,6 +123,14 @@ void main() {
     if (!hit) {
         if (airLength <= 0.0) discard;
         vec3 sky = skyLight(airMiddle, d, airLength);
+        // Seen from above the air, the limb: bright at the surface, fading within some tens of
+        // km (the closest approach's height, from b² - C without losing precision).
+        float disc = b * b - uC; // negative: the ray misses
+        float closest = sqrt(max(uRadius * uRadius - disc, 0.0));
+        float limbHeight = -disc / (closest + uRadius);
+        vec3 limb = skyLight(-uCentre + d * max(-b, 0.0), d, 2.0 * uAtmosphere) * 1.4 *
+                    exp(-limbHeight / 22.0e3);
+        sky = mix(sky, limb, smoothstep(20.0e3, 90.0e3, uEyeAltitude));
         // A daylit sky hides the stars behind it; the night sky lets them through.
         float cover = clamp(max(sky.r, max(sky.g, sky.b)) * 2.0, 0.0, 1.0);
         fragColour = vec4(sky, cover);
@@ -125,7 +147,7 @@ void main() {
         vec3 night = sampleMap(uNight, uv).rgb;
         float light = max(sunHeight, 0.0);
         float dark = 1.0 - smoothstep(-0.12, 0.04, sunHeight);
-        colour = day * (0.015 + 1.15 * pow(light, 0.8)) + night * night * dark * 1.1;
+        colour = day * (0.015 + 1.15 * pow(light, 0.8)) + night * dark * 1.6;
         if (uAtmosphere > 0.0) {
             vec3 haze = skyLight(airMiddle, d, airLength);
             // A thin veil: the ground stays readable from orbit, bluer toward the limb.
@@ -134,9 +156,10 @@ void main() {
         }
     } else {
         // No lunar map ships with xplanet: grey highlands and darker maria, procedurally.
-        float maria = smoothstep(0.45, 0.65, noise(n * 2.2) * 0.7 + noise(n * 6.0) * 0.3);
-        float craters = noise(n * 24.0) * 0.15;
-        float albedo = mix(0.75, 0.42, maria) + craters;
+        float maria = smoothstep(0.50, 0.58, fbm(n * 1.7 + vec3(3.1, 1.7, 0.4)));
+        float detail = fbm(n * 18.0) - 0.5;
+        float craters = smoothstep(0.78, 0.95, noise(n * 40.0)) * 0.12;
+        float albedo = mix(0.72, 0.38, maria) + 0.22 * detail + craters;
         colour = vec3(albedo) * max(sunHeight, 0.0) * 1.2 + vec3(0.004);
     }
     fragColour = vec4(colour, 1.0);
