@@ -14,3 +14,9 @@ if(NOT OFS_VM_ONLY AND TARGET ofs_ide)
   add_executable(bench_ide bench_ide.cpp)
   target_link_libraries(bench_ide PRIVATE ofs_ide benchmark::benchmark)
 endif()
+
+# The 3D view's frame time; needs a display with OpenGL 3.3 (xvfb-run gives Mesa llvmpipe).
+if(NOT OFS_VM_ONLY AND TARGET ofs_ide)
+  add_executable(bench_view3d bench_view3d.cpp)
+  target_link_libraries(bench_view3d PRIVATE ofs_ide benchmark::benchmark)
+endif()

@@ -6,6 +6,8 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <bit>
+#include <cmath>
 
 namespace ofs::ide::view3d {
 
@@ -83,6 +85,10 @@ void PathBuffer::append(Gl& gl, const std::vector<glm::dvec3>& points) {
         data.reserve(n * 3);
         for (std::size_t k = 0; k < n; ++k) {
             const glm::dvec3 d = points[i + k] - c.origin;
+            if (c.count + k > 0)
+                c.length_m += glm::length(points[i + k] - (k ? points[i + k - 1] : last_));
+            c.lo = glm::min(c.lo, d);
+            c.hi = glm::max(c.hi, d);
             data.insert(data.end(), {static_cast<float>(d.x), static_cast<float>(d.y),
                                      static_cast<float>(d.z)});
         }
@@ -109,17 +115,62 @@ void PathBuffer::clear(Gl& gl) {
     }
     chunks_.clear();
     points_ = 0;
+    for (StrideBuffer& s : strides_)
+        if (s.buffer) {
+            gl.glDeleteBuffers(1, &s.buffer);
+            s = {};
+        }
 }
 
-void PathBuffer::draw(Gl& gl, QOpenGLShaderProgram& program, const CameraPose& pose,
-                      GLenum mode) const {
+GLuint PathBuffer::strideIndices(Gl& gl, int stride, GLsizei& count) const {
+    const int slot = std::countr_zero(static_cast<unsigned>(stride));
+    StrideBuffer& s = strides_[slot];
+    if (!s.buffer) {
+        std::vector<std::uint32_t> indices;
+        for (int i = 0; i < kChunkPoints; i += stride)
+            indices.push_back(static_cast<std::uint32_t>(i));
+        if (indices.back() != kChunkPoints - 1) indices.push_back(kChunkPoints - 1);
+        gl.glGenBuffers(1, &s.buffer);
+        gl.glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, s.buffer);
+        gl.glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+                        static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
+                        indices.data(), GL_STATIC_DRAW);
+        s.count = static_cast<GLsizei>(indices.size());
+    }
+    count = s.count;
+    return s.buffer;
+}
+
+void PathBuffer::draw(Gl& gl, QOpenGLShaderProgram& program, const CameraPose& pose, GLenum mode,
+                      int viewportHeight) const {
+    lastDrawn_ = 0;
+    const double pixelsPerRadian = viewportHeight / (2.0 * std::tan(pose.fovY_rad / 2.0));
     for (const Chunk& c : chunks_) {
         if (c.count < 2) continue;
         const glm::mat4 mv = modelView(pose, c.origin, glm::dmat3(1.0));
         gl.glUniformMatrix4fv(program.uniformLocation("uModelView"), 1, GL_FALSE,
                               glm::value_ptr(mv));
         gl.glBindVertexArray(c.vao);
-        gl.glDrawArrays(mode, 0, c.count);
+        int stride = 1;
+        if (mode == GL_LINE_STRIP && c.count == kChunkPoints) {
+            // About a vertex every 3 pixels of the chunk's length on the screen.
+            const glm::dvec3 centre = c.origin + 0.5 * (c.lo + c.hi);
+            const double radius = 0.5 * glm::length(c.hi - c.lo);
+            const double distance = std::max(1.0, glm::length(centre - pose.eye) - radius);
+            const double pixels = std::min(c.length_m / distance, M_PI) * pixelsPerRadian;
+            const double wanted = std::max(8.0, pixels / 3.0);
+            while (stride < 256 && c.count / (stride * 2) >= wanted)
+                stride *= 2;
+        }
+        if (stride == 1) {
+            gl.glDrawArrays(mode, 0, c.count);
+            lastDrawn_ += static_cast<std::size_t>(c.count);
+            continue;
+        }
+        GLsizei count = 0;
+        gl.glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, strideIndices(gl, stride, count));
+        gl.glDrawElements(mode, count, GL_UNSIGNED_INT, nullptr);
+        lastDrawn_ += static_cast<std::size_t>(count);
     }
 }
 

@@ -41,8 +41,13 @@ public:
     void assign(Gl& gl, const std::vector<glm::dvec3>& points);
     void clear(Gl& gl);
     // Draws every chunk with `mode` (GL_LINE_STRIP, GL_LINE_LOOP for one chunk, GL_LINES for
-    // dashes); `program` is bound and has uModelView.
-    void draw(Gl& gl, QOpenGLShaderProgram& program, const CameraPose& pose, GLenum mode) const;
+    // dashes); `program` is bound and has uModelView. A full chunk of a strip that looks small
+    // from the eye is drawn with every 2nd … 256th point, so that what a frame draws depends on
+    // the screen, not on how long the flight has been (`viewportHeight` in pixels).
+    void draw(Gl& gl, QOpenGLShaderProgram& program, const CameraPose& pose, GLenum mode,
+              int viewportHeight = 720) const;
+    // How many vertices the last draw sent (tests).
+    [[nodiscard]] std::size_t lastDrawnVertices() const { return lastDrawn_; }
 
     [[nodiscard]] std::size_t pointCount() const { return points_; }
     [[nodiscard]] std::size_t chunkCount() const { return chunks_.size(); }
@@ -55,13 +60,23 @@ private:
         glm::dvec3 origin{0.0};
         GLuint vao = 0, vbo = 0;
         int count = 0;
+        double length_m = 0.0;            // along the line
+        glm::dvec3 lo{1e300}, hi{-1e300}; // bounds, relative to the origin
     };
     Chunk makeChunk(Gl& gl, const glm::dvec3& origin);
+    // Every `stride`-th index of a full chunk, and its last (shared by all chunks).
+    GLuint strideIndices(Gl& gl, int stride, GLsizei& count) const;
 
     std::vector<Chunk> chunks_;
     std::size_t points_ = 0;
     std::size_t lastUpload_ = 0;
     glm::dvec3 last_{0.0};
+    mutable std::size_t lastDrawn_ = 0;
+    struct StrideBuffer {
+        GLuint buffer = 0;
+        GLsizei count = 0;
+    };
+    mutable StrideBuffer strides_[9]; // strides 1 (unused), 2, 4, … 256
 };
 
 // The model-view matrix of something at `position` turned by `rotation` and scaled, relative

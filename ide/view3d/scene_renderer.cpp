@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace ofs::ide::view3d {
 
@@ -71,6 +72,33 @@ glm::dmat3 padFrame(const glm::dvec3& site) {
     return glm::dmat3(f.east, f.up, glm::cross(f.east, f.up));
 }
 
+// The pixels (x, y, width, height) of a `size` viewport that a sphere can cover, from its
+// bounding cube's corners; the whole viewport when the eye is near it, nothing when it is
+// behind the eye or off the screen.
+std::optional<glm::ivec4> screenBox(const CameraPose& pose, const glm::dvec3& centre, double radius,
+                                    double aspect, const glm::ivec2& size) {
+    const glm::dvec3 c = toCamera(pose, centre);
+    const glm::ivec4 all(0, 0, size.x, size.y);
+    if (glm::length(c) < radius * 1.8) return all;
+    const double ty = std::tan(pose.fovY_rad / 2.0), tx = ty * aspect;
+    double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30;
+    for (int k = 0; k < 8; ++k) {
+        const glm::dvec3 p =
+            c + radius * glm::dvec3(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1);
+        if (p.z > -1.0) return all; // a corner at or behind the eye: no safe box
+        const double x = p.x / -p.z / tx, y = p.y / -p.z / ty;
+        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+    }
+    if (x1 < -1 || x0 > 1 || y1 < -1 || y0 > 1) return std::nullopt;
+    auto px = [](double ndc, int n) {
+        return std::clamp(static_cast<int>(std::floor((ndc + 1.0) * 0.5 * n)), 0, n);
+    };
+    const int left = px(x0, size.x), right = std::min(size.x, px(x1, size.x) + 1);
+    const int bottom = px(y0, size.y), top = std::min(size.y, px(y1, size.y) + 1);
+    if (right <= left || top <= bottom) return std::nullopt;
+    return glm::ivec4(left, bottom, right - left, top - bottom);
+}
+
 // The rotation that turns +Y onto `direction`.
 glm::dmat3 alongY(const glm::dvec3& direction) {
     return glm::mat3_cast(rotationBetween(glm::dvec3(0, 1, 0), glm::normalize(direction)));
@@ -121,8 +149,9 @@ bool SceneRenderer::loadPrograms(QString* error) {
     starProgram_ = buildProgram(QStringLiteral("stars"), error);
     spriteProgram_ = buildProgram(QStringLiteral("sprite"), error);
     planetProgram_ = buildProgram(QStringLiteral("planet"), error);
+    compositeProgram_ = buildProgram(QStringLiteral("composite"), error);
     for (auto* p : {meshProgram_.get(), lineProgram_.get(), starProgram_.get(),
-                    spriteProgram_.get(), planetProgram_.get()}) {
+                    spriteProgram_.get(), planetProgram_.get(), compositeProgram_.get()}) {
         if (!p) return false;
         p->bind();
         p->setUniformValue("uLogDepthScale", logDepthScale_);
@@ -208,6 +237,8 @@ void SceneRenderer::release() {
     glDeleteVertexArrays(3, arrays);
     const GLuint buffers[] = {starVbo_, spriteVbo_};
     glDeleteBuffers(2, buffers);
+    releasePlanetTarget();
+    compositeProgram_.reset();
     meshProgram_.reset();
     lineProgram_.reset();
     starProgram_.reset();
@@ -247,6 +278,8 @@ void SceneRenderer::render(const SceneInput& scene, const CameraPose& pose, int 
     if (!initialized_) return;
     const double aspect = static_cast<double>(width) / std::max(1, height);
     const glm::mat4 projection(glm::perspective(pose.fovY_rad, aspect, kNearClip_m, kFarClip_m));
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target_);
+    ensurePlanetTarget(width, height);
     glViewport(0, 0, width, height);
     viewport_ = {width, height};
     glClearColor(0.0f, 0.0f, 0.008f, 1.0f);
@@ -289,10 +322,66 @@ void SceneRenderer::drawStars(const CameraPose& pose, const glm::mat4& projectio
     glDrawArrays(GL_POINTS, 0, static_cast<GLsizei>(starCount_));
 }
 
+void SceneRenderer::ensurePlanetTarget(int width, int height) {
+    // A software rasteriser spends most of a large frame on the ray-traced bodies: above
+    // about 0.6 Mpixel they are traced at half the resolution and filtered up.
+    const bool large = static_cast<long>(width) * height > 600000;
+    const glm::ivec2 size =
+        large ? glm::ivec2((width + 1) / 2, (height + 1) / 2) : glm::ivec2(width, height);
+    if (size == planetSize_ && planetFbo_) return;
+    releasePlanetTarget();
+    planetSize_ = size;
+    auto texture = [&](GLuint& t, GLint internal, GLenum format, GLenum type, GLint filter) {
+        glGenTextures(1, &t);
+        glBindTexture(GL_TEXTURE_2D, t);
+        glTexImage2D(GL_TEXTURE_2D, 0, internal, size.x, size.y, 0, format, type, nullptr);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    };
+    texture(planetColour_, GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, GL_LINEAR);
+    texture(planetDepthTexture_, GL_R32F, GL_RED, GL_FLOAT, GL_NEAREST);
+    glGenRenderbuffers(1, &planetDepthBuffer_);
+    glBindRenderbuffer(GL_RENDERBUFFER, planetDepthBuffer_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, size.x, size.y);
+    glGenFramebuffers(1, &planetFbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, planetFbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, planetColour_, 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, planetDepthTexture_,
+                           0);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                              planetDepthBuffer_);
+    const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    glDrawBuffers(2, buffers);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+        qWarning("OFS 3D view: the planets' framebuffer is incomplete");
+        ++glErrors_;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target_));
+    glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void SceneRenderer::releasePlanetTarget() {
+    if (planetFbo_) glDeleteFramebuffers(1, &planetFbo_);
+    if (planetDepthBuffer_) glDeleteRenderbuffers(1, &planetDepthBuffer_);
+    const GLuint textures[] = {planetColour_, planetDepthTexture_};
+    if (planetColour_) glDeleteTextures(2, textures);
+    planetFbo_ = planetColour_ = planetDepthTexture_ = planetDepthBuffer_ = 0;
+    planetSize_ = {0, 0};
+}
+
 void SceneRenderer::drawBodies(const SceneInput& scene, const CameraPose& pose, double aspect) {
-    glEnable(GL_DEPTH_TEST);
+    glBindFramebuffer(GL_FRAMEBUFFER, planetFbo_);
+    glViewport(0, 0, planetSize_.x, planetSize_.y);
+    const GLfloat clearColour[] = {0, 0, 0, 0}, clearDepth[] = {1, 0, 0, 0};
     glDepthMask(GL_TRUE);
+    glClearBufferfv(GL_COLOR, 0, clearColour);
+    glClearBufferfv(GL_COLOR, 1, clearDepth);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
     glEnable(GL_BLEND);
+    glDisablei(GL_BLEND, 1);                     // the depth copy is written, never blended
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA); // premultiplied: the sky veils the stars
     planetProgram_->bind();
     const glm::dmat3 cameraToWorld = glm::mat3_cast(pose.orientation);
@@ -310,7 +399,25 @@ void SceneRenderer::drawBodies(const SceneInput& scene, const CameraPose& pose, 
     glBindTexture(GL_TEXTURE_2D, nightTexture_);
     glActiveTexture(GL_TEXTURE0);
     glBindVertexArray(emptyVao_);
+    std::optional<glm::ivec4> covered; // the union of the boxes, in the frame's pixels
     auto body = [&](const glm::dvec3& centre, double radius, double atmosphere, int kind) {
+        // Only the pixels the body can cover are traced (the Moon is mostly a few pixels).
+        const std::optional<glm::ivec4> box =
+            screenBox(pose, centre, radius + atmosphere, aspect, planetSize_);
+        if (!box) return;
+        const glm::ivec4 full =
+            screenBox(pose, centre, radius + atmosphere, aspect, viewport_).value_or(*box);
+        if (!covered) {
+            covered = full;
+        } else {
+            const glm::ivec2 lo = glm::min(glm::ivec2(*covered), glm::ivec2(full));
+            const glm::ivec2 hi =
+                glm::max(glm::ivec2(covered->x + covered->z, covered->y + covered->w),
+                         glm::ivec2(full.x + full.z, full.y + full.w));
+            covered = glm::ivec4(lo, hi - lo);
+        }
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(box->x, box->y, box->z, box->w);
         const glm::dvec3 o = pose.eye - centre;
         const double r = glm::length(o);
         // (r - R)(r + R) instead of r² - R²: exact enough when the eye stands on the ground.
@@ -324,9 +431,29 @@ void SceneRenderer::drawBodies(const SceneInput& scene, const CameraPose& pose, 
         planetProgram_->setUniformValue("uKind", kind);
         planetProgram_->setUniformValue("uEyeAltitude", static_cast<float>(r - radius));
         glDrawArrays(GL_TRIANGLES, 0, 3);
+        glDisable(GL_SCISSOR_TEST);
     };
     body(glm::dvec3(0.0), scene.planetRadius_m, kAtmosphere_m, 0);
     body(moonPosition(), kMoonRadius_m, 0.0, 1);
+
+    // Onto the frame, over the stars, with the bodies' depth for what is drawn next.
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target_));
+    glViewport(0, 0, viewport_.x, viewport_.y);
+    compositeProgram_->bind();
+    compositeProgram_->setUniformValue("uColour", 0);
+    compositeProgram_->setUniformValue("uDepth", 1);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, planetColour_);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, planetDepthTexture_);
+    glActiveTexture(GL_TEXTURE0);
+    if (!covered) return; // nothing of either body in view
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(covered->x, covered->y, covered->z, covered->w);
+    glDepthFunc(GL_ALWAYS);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDepthFunc(GL_LEQUAL);
+    glDisable(GL_SCISSOR_TEST);
 }
 
 void SceneRenderer::drawSun(const CameraPose& pose, const glm::mat4& projection, int height) {
@@ -427,7 +554,7 @@ void SceneRenderer::drawPaths(const SceneInput& scene, const CameraPose& pose,
     if (flown_.pointCount() > 0) {
         live_.assign(*this, {flown_.last(), scene.rocket_m});
         lineProgram_->setUniformValue("uColour", 0.2f, 1.0f, 0.35f, 0.95f);
-        flown_.draw(*this, *lineProgram_, pose, GL_LINE_STRIP);
+        flown_.draw(*this, *lineProgram_, pose, GL_LINE_STRIP, viewport_.y);
         live_.draw(*this, *lineProgram_, pose, GL_LINE_STRIP);
     }
     if (scene.showGhost) {

@@ -67,6 +67,9 @@ private:
     void loadStars();
     void drawStars(const CameraPose& pose, const glm::mat4& projection, int height);
     void drawBodies(const SceneInput& scene, const CameraPose& pose, double aspect);
+    // The bodies' own, smaller target: colour and depth, resized with the frame.
+    void ensurePlanetTarget(int width, int height);
+    void releasePlanetTarget();
     void drawSun(const CameraPose& pose, const glm::mat4& projection, int height);
     void drawMeshes(const SceneInput& scene, const CameraPose& pose, const glm::mat4& projection);
     void drawPaths(const SceneInput& scene, const CameraPose& pose, const glm::mat4& projection);
@@ -82,7 +85,10 @@ private:
     float logDepthScale_ = 0.0f;
     glm::ivec2 viewport_{1, 1};
     std::unique_ptr<QOpenGLShaderProgram> meshProgram_, lineProgram_, starProgram_, spriteProgram_,
-        planetProgram_;
+        planetProgram_, compositeProgram_;
+    GLuint planetFbo_ = 0, planetColour_ = 0, planetDepthTexture_ = 0, planetDepthBuffer_ = 0;
+    glm::ivec2 planetSize_{0, 0};
+    GLint target_ = 0; // the framebuffer the frame goes to (the widget's, a test's)
     GLuint dayTexture_ = 0, nightTexture_ = 0;
     GLuint emptyVao_ = 0;
     GLuint starVao_ = 0, starVbo_ = 0;

@@ -16,7 +16,8 @@ uniform float uEyeAltitude;  // above this body's surface, metres
 uniform sampler2D uDay;
 uniform sampler2D uNight;
 
-out vec4 fragColour;
+layout(location = 0) out vec4 fragColour;
+layout(location = 1) out float fragDepth; // the same depth again, for planet_composite.frag
 
 const float PI = 3.14159265;
 
@@ -102,6 +103,9 @@ vec3 skyLight(vec3 mid, vec3 d, float len) {
 void main() {
     vec3 d = normalize(vRay);
     float b = -dot(uCentre, d); // o · d with o = eye - centre = -uCentre
+    // Most pixels of a distant body miss even its air: leave at once (cheap on a CPU).
+    float outer = uAtmosphere > 0.0 ? uCAtmosphere : uC;
+    if (b * b - outer < 0.0 || (b > 0.0 && outer > 0.0)) discard;
     float tNear, tFar;
     bool hit = intersect(b, uC, tNear, tFar);
     float tGround = hit ? (tNear > 0.0 ? tNear : tFar) : 0.0;
@@ -135,6 +139,7 @@ void main() {
         float cover = clamp(max(sky.r, max(sky.g, sky.b)) * 2.0, 0.0, 1.0);
         fragColour = vec4(sky, cover);
         gl_FragDepth = 1.0;
+        fragDepth = 1.0;
         return;
     }
 
@@ -164,4 +169,5 @@ void main() {
     }
     fragColour = vec4(colour, 1.0);
     gl_FragDepth = logDepth(tGround * dot(d, uForward));
+    fragDepth = gl_FragDepth;
 }

@@ -294,6 +294,33 @@ private slots:
         QCOMPARE(renderer_->flownPath().pointCount(), std::size_t(0));
     }
 
+    void aLongFlightsPathCostsWhatTheScreenShows() {
+        // Three hours at 10 Hz, seen whole from afar: a few thousand vertices are drawn,
+        // not 108,000, and the line still reaches its last point.
+        renderer_->clearPath();
+        std::vector<glm::dvec3> orbit;
+        for (int i = 0; i < 108000; ++i) {
+            const double a = i * 1.6e-4;
+            orbit.push_back(6771e3 * glm::dvec3(std::cos(a), 0.1 * std::sin(3 * a), -std::sin(a)));
+        }
+        renderer_->appendPath(orbit);
+        SceneInput in = padInput();
+        in.rocket_m = orbit.back();
+        CameraPose pose;
+        pose.eye = {0, 4.0 * kR, 0};
+        pose.orientation = lookAt(pose.eye, glm::dvec3(0.0), {1, 0, 0});
+        pose.fovY_rad = 50 * M_PI / 180;
+        const QImage image = render(in, pose);
+        const std::size_t drawn = renderer_->flownPath().lastDrawnVertices();
+        QVERIFY2(drawn < 20000, qPrintable(QString::number(drawn)));
+        int green = 0;
+        for (int y = 0; y < kHeight; ++y)
+            for (int x = 0; x < kWidth; ++x)
+                green += isGreen(image.pixel(x, y));
+        QVERIFY2(green > 600, qPrintable(QString::number(green))); // the whole ring, ~640 px round
+        renderer_->clearPath();
+    }
+
     void flownPathAppearsAfterAFlight() {
         auto options = test::vmWindowOptions();
         options.backend = [] { return makeFlightBackend(); };
