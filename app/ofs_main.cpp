@@ -6,6 +6,7 @@
 #include "ide/main_window.h"
 #include "ide/plots_dock.h"
 #include "ide/sim_backend.h"
+#include "ide/view3d/flight_scene.h"
 #include "ide/view3d/flight_view.h"
 
 #include <QApplication>
@@ -61,8 +62,17 @@ int screenshot(MainWindow& window, const QString& png, double runFor_s, CodeEdit
         window.plotsDock()->refresh();
     }
     // The camera after the flight, its switch finished; the Moon demo at its end (the Earth
-    // rising over the Moon's limb).
+    // rising over the Moon's limb). The ghost run from where the flight stopped, if it is on.
     if (view3d::FlightView* view = window.flightView()) {
+        QElapsedTimer wait;
+        wait.start();
+        const auto ghostFresh = [&] {
+            const auto& g = view->scene().ghost();
+            return !window.ghostAction()->isChecked() || !window.session()->latest().hasRocket ||
+                   (g && g->startTime_s == window.session()->latest().t_s);
+        };
+        while (!ghostFresh() && wait.elapsed() < 5000)
+            settle(50);
         view->setCameraMode(camera);
         view->camera().setMoonProgress(1.0);
         view->setFixedFrameTime(view3d::CameraRig::kTransition_s);

@@ -86,6 +86,7 @@ public:
         if (sim_) view_.fill(*sim_, view, settled);
     }
     void setGhostSpan(double seconds) override { view_.setGhostSpan(seconds); }
+    bool viewPending() const override { return view_.pending(); }
 
 private:
     Scenario scenario_;

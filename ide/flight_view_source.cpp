@@ -120,11 +120,18 @@ void FlightViewSource::fill(const Simulation& simulation, FlightViewState& view,
         predictionClock_.start();
     }
     view.prediction = prediction_;
-    updateGhost(simulation);
+    lastTick_ = tick;
+    lastSettled_ = settled;
+    updateGhost(simulation, settled);
     view.ghost = ghost_;
 }
 
-void FlightViewSource::updateGhost(const Simulation& simulation) {
+bool FlightViewSource::pending() const {
+    if (ghostSpan_s_ <= 0.0) return false;
+    return ghostJob_ != nullptr || (lastSettled_ && ghostTick_ != lastTick_);
+}
+
+void FlightViewSource::updateGhost(const Simulation& simulation, bool settled) {
     if (ghostSpan_s_ <= 0.0) {
         ghostJob_.reset();
         ghost_.reset();
@@ -136,7 +143,9 @@ void FlightViewSource::updateGhost(const Simulation& simulation) {
     }
     const std::uint64_t tick = simulation.tickCount();
     if (ghostJob_ || tick == ghostTick_ || simulation.finished() || simulation.midTick()) return;
-    if (ghostClock_.isValid() && ghostClock_.elapsed() < kGhostIntervalMs) return;
+    // About once a second while flying; at once for a flight that stands still (a pause, a
+    // step): the ghost then shows what the program will do from exactly here.
+    if (!settled && ghostClock_.isValid() && ghostClock_.elapsed() < kGhostIntervalMs) return;
     ghostTick_ = tick;
     ghostClock_.start();
     // The fork is taken here, on the simulation thread, and flown on its own thread: a copy

@@ -37,12 +37,15 @@ public:
     // `settled`: the flight stands still; the prediction is brought up to this state now.
     void fill(const Simulation& simulation, FlightViewState& view, bool settled);
 
+    // A ghost run is flying, or one for the settled state is still to start.
+    [[nodiscard]] bool pending() const;
+
     // The conic or run-out through the simulation's state now, with its apsides.
     static std::shared_ptr<const PredictedPath> predict(const Simulation& simulation);
 
 private:
     struct GhostJob;
-    void updateGhost(const Simulation& simulation);
+    void updateGhost(const Simulation& simulation, bool settled);
 
     std::size_t pathTaken_ = 0;
     std::shared_ptr<const PredictedPath> prediction_;
@@ -52,6 +55,8 @@ private:
     std::shared_ptr<const GhostPath> ghost_;
     QElapsedTimer ghostClock_;
     std::uint64_t ghostTick_ = ~std::uint64_t{0};
+    std::uint64_t lastTick_ = 0;
+    bool lastSettled_ = false;
 };
 
 } // namespace ofs::ide

@@ -135,6 +135,10 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
             &view3d::FlightView::applySnapshot);
     connect(session_, &DebugSession::snapshotApplied, plotsDock_,
             [this](const SimSnapshot& s) { plotsDock_->setGhost(s.view.ghost); });
+    connect(sim_, &SimController::view, this, [this](const FlightViewState& v) {
+        flightView_->applyView(v);
+        plotsDock_->setGhost(v.ghost);
+    });
     connect(memoryDock_, &MemoryDock::watchRequested, session_, &DebugSession::addWatchpoint);
     connect(memoryDock_, &MemoryDock::clearWatchesRequested, session_,
             &DebugSession::clearWatchpoints);

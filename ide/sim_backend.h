@@ -60,6 +60,9 @@ public:
         (void)view;
         (void)settled;
     }
+    // True while a prediction for the state last taken is still being computed (the ghost
+    // run flies on its own thread): takeView again a little later to get it.
+    virtual bool viewPending() const { return false; }
     // The ghost run's look-ahead in simulated seconds; 0 turns it off.
     virtual void setGhostSpan(double seconds) { (void)seconds; }
 };

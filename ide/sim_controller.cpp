@@ -5,6 +5,7 @@ namespace ofs::ide {
 SimController::SimController(SimWorker::BackendFactory factory, QObject* parent)
     : QObject(parent), worker_(new SimWorker(std::move(factory))) {
     qRegisterMetaType<ofs::ide::SimSnapshot>();
+    qRegisterMetaType<ofs::ide::FlightViewState>();
     thread_.setObjectName(QStringLiteral("simulation"));
     worker_->moveToThread(&thread_);
     connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
@@ -14,6 +15,7 @@ SimController::SimController(SimWorker::BackendFactory factory, QObject* parent)
         latest_ = s;
         emit snapshot(latest_);
     });
+    connect(worker_, &SimWorker::viewReady, this, &SimController::view);
     thread_.start();
 }
 

@@ -38,6 +38,7 @@ public:
 
 signals:
     void snapshot(const ofs::ide::SimSnapshot& snapshot);
+    void view(const ofs::ide::FlightViewState& view);
 
 private:
     template <typename F>

@@ -87,3 +87,4 @@ double readMemoryDouble(const QByteArray& memory, std::uint32_t address);
 } // namespace ofs::ide
 
 Q_DECLARE_METATYPE(ofs::ide::SimSnapshot)
+Q_DECLARE_METATYPE(ofs::ide::FlightViewState)

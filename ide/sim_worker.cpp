@@ -41,9 +41,18 @@ double readMemoryDouble(const QByteArray& memory, std::uint32_t address) {
 }
 
 SimWorker::SimWorker(BackendFactory factory, QObject* parent)
-    : QObject(parent), factory_(std::move(factory)), frameTimer_(this) {
+    : QObject(parent), factory_(std::move(factory)), frameTimer_(this), viewPoll_(this) {
     frameTimer_.setInterval(kFrameMs);
     connect(&frameTimer_, &QTimer::timeout, this, &SimWorker::frame);
+    viewPoll_.setInterval(100);
+    viewPoll_.setSingleShot(true);
+    connect(&viewPoll_, &QTimer::timeout, this, [this] {
+        if (!backend_ || state_ == RunState::Running) return;
+        FlightViewState view;
+        backend_->takeView(view, true);
+        emit viewReady(view);
+        if (backend_->viewPending()) viewPoll_.start();
+    });
 }
 
 SimWorker::~SimWorker() = default;
@@ -285,6 +294,7 @@ void SimWorker::publish(StopReason reason) {
         if (reason == StopReason::Watchpoint) s.watchAddress = backend_->lastStop().watchAddress;
         backend_->takeOutput(s.newSamples, s.newCommands, s.newEvents);
         backend_->takeView(s.view, state_ != RunState::Running);
+        if (state_ != RunState::Running && backend_->viewPending()) viewPoll_.start();
     }
     emit snapshotReady(s);
 }

@@ -58,6 +58,8 @@ public:
 
 signals:
     void snapshotReady(const ofs::ide::SimSnapshot& snapshot);
+    // A later look at the view alone (a ghost run finished while the flight stood still).
+    void viewReady(const ofs::ide::FlightViewState& view);
 
 private:
     void frame();
@@ -77,6 +79,7 @@ private:
     std::shared_ptr<const vm::Program> program_;
     QList<quint32> breakpoints_;
     QTimer frameTimer_;
+    QTimer viewPoll_; // while stopped, until the backend's predictions are in
     QElapsedTimer frameClock_;
     RunState state_ = RunState::NoProgram;
     StopReason stop_ = StopReason::None;

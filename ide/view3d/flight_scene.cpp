@@ -58,12 +58,17 @@ void FlightScene::apply(const SimSnapshot& s) {
         pathExtent_m_ = std::max(pathExtent_m_, glm::length(p));
     newPath_.insert(newPath_.end(), s.view.newPath_m.begin(), s.view.newPath_m.end());
     pathPoints_ += s.view.newPath_m.size();
-    if (s.view.prediction != prediction_) {
-        prediction_ = s.view.prediction;
+    applyPredictions(s.view);
+}
+
+void FlightScene::applyPredictions(const FlightViewState& view) {
+    if (!view.hasRocket || !lastHadRocket_) return;
+    if (view.prediction != prediction_) {
+        prediction_ = view.prediction;
         predictionChanged_ = true;
     }
-    if (s.view.ghost != ghost_) {
-        ghost_ = s.view.ghost;
+    if (view.ghost != ghost_) {
+        ghost_ = view.ghost;
         ghostChanged_ = true;
     }
 }

@@ -22,6 +22,8 @@ public:
     FlightScene();
 
     void apply(const SimSnapshot& snapshot);
+    // Only the predictions of a later look at the same state.
+    void applyPredictions(const FlightViewState& view);
 
     [[nodiscard]] const FlightViewState& state() const { return state_; }
     [[nodiscard]] CameraScene cameraScene() const;

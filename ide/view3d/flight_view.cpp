@@ -125,6 +125,11 @@ void FlightView::setCameraMode(CameraMode mode) {
     emit cameraModeChanged(mode);
 }
 
+void FlightView::applyView(const FlightViewState& view) {
+    scene_->applyPredictions(view);
+    if (gl_) gl_->update();
+}
+
 CameraMode FlightView::cameraMode() const {
     return gl_ ? gl_->camera().mode() : CameraMode::Chase;
 }

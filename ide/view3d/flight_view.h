@@ -16,8 +16,9 @@ class QActionGroup;
 class QLabel;
 
 namespace ofs::ide {
+struct FlightViewState;
 struct SimSnapshot;
-}
+} // namespace ofs::ide
 
 namespace ofs::ide::view3d {
 
@@ -37,6 +38,8 @@ public:
     [[nodiscard]] QString unavailableReason() const;
 
     void applySnapshot(const SimSnapshot& snapshot);
+    // Predictions that came in after the snapshot (the flight standing still).
+    void applyView(const FlightViewState& view);
 
     void setCameraMode(CameraMode mode);
     [[nodiscard]] CameraMode cameraMode() const;

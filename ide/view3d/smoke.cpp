@@ -36,6 +36,8 @@ void Smoke::update(double dt_s, const SmokeSource& source) {
         owed_ += dt_s * kPuffsPerSecond;
         const int count = std::min(kMaxPuffsPerUpdate, static_cast<int>(owed_));
         owed_ -= count;
+        // Puffs wide enough to overlap their neighbours: a trail, not a dotted line.
+        const double spacing = count ? glm::length(source.nozzle - from) / count : 0.0;
         for (int k = 0; k < count && puffs_.size() < kMaxPuffs; ++k) {
             const double f = (k + 0.5 * (random() + 1.0)) / count;
             SmokePuff p;
@@ -50,7 +52,7 @@ void Smoke::update(double dt_s, const SmokeSource& source) {
                 p.velocity = -source.axis * 30.0 * source.thrustFraction + jitter * 4.0;
                 p.life_s = 8.0;
             }
-            p.size_m = 2.0 + 0.5 * random();
+            p.size_m = std::max(2.0, 2.5 * spacing) * (1.0 + 0.25 * random());
             p.growth_mps = 2.5 + random();
             p.alpha = static_cast<float>(0.75 * std::min(1.0, density * 3.0));
             puffs_.push_back(p);

@@ -10,6 +10,7 @@
 #include "ide/view3d/flight_view.h"
 #include "ide/view3d/scene_renderer.h"
 #include "ide/view3d/sky.h"
+#include "ide/view3d/smoke.h"
 
 #include "../ide/ide_test_support.h"
 
@@ -278,6 +279,34 @@ private slots:
             const Stats top = stats(image, QRect(kWidth / 2 - 60, kHeight / 2 - 30, 120, 60));
             QVERIFY2(top.stddev < 3.0 && top.mean > 40, qPrintable(describe(top)));
         }
+    }
+
+    void smokeAndFlameShowBehindABurningRocket() {
+        SceneInput in = padInput();
+        const LocalFrame f = localFrame(in.launchSite_m);
+        in.rocket_m = in.launchSite_m + f.up * 3000.0;
+        in.altitude_m = 3000;
+        in.thrustFraction = 0.8;
+        in.velocity_mps = f.up * 300.0;
+        Smoke smoke;
+        SmokeSource source{in.rocket_m - f.up * 900.0, f.up, 0.8, 2500, false};
+        for (int i = 0; i < 30; ++i) {
+            source.nozzle += f.up * 30.0;
+            smoke.update(0.1, source);
+        }
+        in.smoke = &smoke.puffs();
+        SceneInput clean = in;
+        clean.smoke = nullptr;
+        clean.thrustFraction = 0.0;
+        const CameraPose pose = chaseAt(in, 250.0);
+        const QImage burning = render(in, pose), bare = render(clean, pose);
+        burning.save(QDir::temp().filePath(QStringLiteral("ofs-view-smoke.png")));
+        int below = 0;
+        for (int y = kHeight / 2; y < kHeight; ++y)
+            for (int x = 0; x < kWidth; ++x)
+                below +=
+                    std::abs(luminance(burning.pixel(x, y)) - luminance(bare.pixel(x, y))) > 12;
+        QVERIFY2(below > 500, qPrintable(QString::number(below))); // a trail below the rocket
     }
 
     void pathUploadsOnlyWhatIsNew() {
