@@ -10,7 +10,7 @@ out vec4 fragColour;
 
 void main() {
     vec4 c = texture(uColour, vUv);
-    float depth = texture(uDepth, vUv).r;
+    float depth = texelFetch(uDepth, ivec2(vUv * vec2(textureSize(uDepth, 0))), 0).r;
     if (c.a <= 0.0 && depth >= 1.0) discard;
     fragColour = c;
     gl_FragDepth = depth;

@@ -42,9 +42,10 @@ vec2 equirectangular(vec3 n) {
     return vec2(lon / (2.0 * PI) + 0.5, 0.5 - lat / PI);
 }
 
-// A texture read without the seam's mip-map artefact: the derivatives of u are taken on the
-// continuous one of two parametrisations (Tarini).
-vec4 sampleMap(sampler2D map, vec2 uv) {
+// The mip level for both maps, without the seam's artefact: the derivatives of u are taken on
+// the continuous one of two parametrisations (Tarini). One level for both maps (they have the
+// same size) is cheaper than two gradient reads on a software rasteriser.
+float mapLod(vec2 uv, vec2 size) {
     vec2 uv2 = vec2(fract(uv.x + 0.5) - 0.5, uv.y);
     vec2 dx = dFdx(uv), dy = dFdy(uv);
     vec2 dx2 = dFdx(uv2), dy2 = dFdy(uv2);
@@ -52,7 +53,9 @@ vec4 sampleMap(sampler2D map, vec2 uv) {
         dx = dx2;
         dy = dy2;
     }
-    return textureGrad(map, uv, dx, dy);
+    dx *= size;
+    dy *= size;
+    return 0.5 * log2(max(max(dot(dx, dx), dot(dy, dy)), 1e-8));
 }
 
 float hash(vec3 p) {
@@ -126,15 +129,18 @@ void main() {
 
     if (!hit) {
         if (airLength <= 0.0) discard;
-        vec3 sky = skyLight(airMiddle, d, airLength);
-        // Seen from above the air, the limb: bright at the surface, fading within some tens of
-        // km (the closest approach's height, from b² - C without losing precision).
-        float disc = b * b - uC; // negative: the ray misses
-        float closest = sqrt(max(uRadius * uRadius - disc, 0.0));
-        float limbHeight = -disc / (closest + uRadius);
-        vec3 limb = skyLight(-uCentre + d * max(-b, 0.0), d, 2.0 * uAtmosphere) * 1.4 *
-                    exp(-limbHeight / 22.0e3);
-        sky = mix(sky, limb, smoothstep(20.0e3, 90.0e3, uEyeAltitude));
+        float above = smoothstep(20.0e3, 90.0e3, uEyeAltitude);
+        vec3 sky = above < 1.0 ? skyLight(airMiddle, d, airLength) : vec3(0.0);
+        if (above > 0.0) {
+            // Seen from above the air, the limb: bright at the surface, fading within some
+            // tens of km (the closest approach's height, from b² - C without losing precision).
+            float disc = b * b - uC; // negative: the ray misses
+            float closest = sqrt(max(uRadius * uRadius - disc, 0.0));
+            float limbHeight = -disc / (closest + uRadius);
+            vec3 limb = skyLight(-uCentre + d * max(-b, 0.0), d, 2.0 * uAtmosphere) * 1.4 *
+                        exp(-limbHeight / 22.0e3);
+            sky = mix(sky, limb, above);
+        }
         // A daylit sky hides the stars behind it; the night sky lets them through.
         float cover = clamp(max(sky.r, max(sky.g, sky.b)) * 2.0, 0.0, 1.0);
         fragColour = vec4(sky, cover);
@@ -148,12 +154,13 @@ void main() {
     vec3 colour;
     if (uKind == 0) {
         vec2 uv = equirectangular(n);
-        vec3 day = sampleMap(uDay, uv).rgb;
-        vec3 night = sampleMap(uNight, uv).rgb;
+        float lod = mapLod(uv, vec2(textureSize(uDay, 0)));
+        vec3 day = textureLod(uDay, uv, lod).rgb;
         float light = max(sunHeight, 0.0);
         float dark = 1.0 - smoothstep(-0.12, 0.04, sunHeight);
-        colour = day * (0.015 + 1.15 * pow(light, 0.8)) + night * dark * 1.6;
-        if (uAtmosphere > 0.0) {
+        colour = day * (0.015 + 1.15 * pow(light, 0.8));
+        if (dark > 0.0) colour += textureLod(uNight, uv, lod).rgb * dark * 1.6;
+        if (uAtmosphere > 0.0 && airLength > 2000.0) {
             vec3 haze = skyLight(airMiddle, d, airLength);
             // A thin veil: the ground stays readable from orbit, bluer toward the limb.
             float veil = 0.35 * (1.0 - exp(-airLength / (8.0 * uAtmosphere)));
