@@ -8,15 +8,19 @@
 #include "ide/main_window.h"
 #include "ide/plots_dock.h"
 #include "ide/sim_backend.h"
+#include "ide/view3d/flight_scene.h"
+#include "ide/view3d/flight_view.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDockWidget>
 #include <QElapsedTimer>
 #include <QEventLoop>
+#include <QPainter>
 #include <QTimer>
 
 #include <cstdio>
+#include <optional>
 #include <string_view>
 
 using namespace ofs::ide;
@@ -31,7 +35,17 @@ void settle(int ms) {
         QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
 }
 
-int screenshot(MainWindow& window, const QString& png, double runFor_s, CodeEditor* editor) {
+std::optional<view3d::CameraMode> cameraModeFromName(const QString& name) {
+    const QString n = name.trimmed().toLower();
+    if (n == QLatin1String("chase")) return view3d::CameraMode::Chase;
+    if (n == QLatin1String("free")) return view3d::CameraMode::Free;
+    if (n == QLatin1String("map")) return view3d::CameraMode::Map;
+    if (n == QLatin1String("moon")) return view3d::CameraMode::Moon;
+    return std::nullopt;
+}
+
+int screenshot(MainWindow& window, const QString& png, double runFor_s, CodeEditor* editor,
+               view3d::CameraMode camera) {
     settle(200);
     if (editor) {
         DebugSession* session = window.session();
@@ -49,8 +63,34 @@ int screenshot(MainWindow& window, const QString& png, double runFor_s, CodeEdit
         }
         window.plotsDock()->refresh();
     }
+    // The camera after the flight, its switch finished; the Moon demo at its end (the Earth
+    // rising over the Moon's limb). The ghost run from where the flight stopped, if it is on.
+    if (view3d::FlightView* view = window.flightView()) {
+        QElapsedTimer wait;
+        wait.start();
+        const auto ghostFresh = [&] {
+            const auto& g = view->scene().ghost();
+            return !window.ghostAction()->isChecked() || !window.session()->latest().hasRocket ||
+                   (g && g->startTime_s == window.session()->latest().t_s);
+        };
+        while (!ghostFresh() && wait.elapsed() < 5000)
+            settle(50);
+        view->setCameraMode(camera);
+        view->camera().setMoonProgress(1.0);
+        view->setFixedFrameTime(view3d::CameraRig::kTransition_s);
+        view->renderFrame();
+        view->setFixedFrameTime(0.0);
+    }
     settle(300);
-    if (!window.grab().save(png)) {
+    // QWidget::grab() redraws the GL view without what QPainter adds over it (its labels):
+    // the view's own frame goes on top.
+    QImage shot = window.grab().toImage();
+    if (view3d::FlightView* view = window.flightView(); view && view->hasGl()) {
+        const QImage frame = view->renderFrame();
+        QPainter p(&shot);
+        p.drawImage(QRect(view->mapTo(&window, QPoint(0, 0)), view->size()), frame);
+    }
+    if (!shot.save(png)) {
         std::fprintf(stderr, "ofs: cannot write %s\n", qPrintable(png));
         return 4;
     }
@@ -92,6 +132,10 @@ struct Cli {
         QStringLiteral("A flight watchpoint: a condition (altitude < 50), event NAME or cmd CODE. "
                        "Repeatable."),
         QStringLiteral("WATCH")};
+    QCommandLineOption camera{
+        QStringLiteral("camera"),
+        QStringLiteral("With --screenshot: the 3D view's camera, chase, free, map or moon."),
+        QStringLiteral("MODE"), QStringLiteral("chase")};
     QCommandLineOption plots{
         QStringLiteral("plots"),
         QStringLiteral(
@@ -106,8 +150,8 @@ struct Cli {
         parser.addPositionalArgument(QStringLiteral("file"),
                                      QStringLiteral("Assembly program(s) to open."),
                                      QStringLiteral("[FILE.asm...]"));
-        parser.addOptions(
-            {shot, runFor, theme, size, vmOnly, raise, plots, breakAt, watch, flightWatch});
+        parser.addOptions({shot, runFor, theme, size, vmOnly, raise, plots, breakAt, watch,
+                           flightWatch, camera});
     }
 };
 
@@ -230,7 +274,12 @@ int main(int argc, char** argv) {
             else
                 window.plotsDock()->setSecondSeries(static_cast<FlightHistory::Series>(s));
         }
-        return screenshot(window, parser.value(cli.shot), seconds, first);
+        const auto mode = cameraModeFromName(parser.value(cli.camera));
+        if (!mode) {
+            std::fprintf(stderr, "ofs: --camera takes chase, free, map or moon\n");
+            return 3;
+        }
+        return screenshot(window, parser.value(cli.shot), seconds, first, *mode);
     }
     window.show();
     window.offerRecovery();

@@ -2,6 +2,8 @@
 #include "ide/sim_backend.h"
 
 #include "engine/recording.h"
+#include "ide/flight_view_source.h"
+
 #include "engine/resources.h"
 #include "engine/scenario.h"
 #include "engine/simulation.h"
@@ -18,16 +20,6 @@
 namespace ofs::ide {
 
 namespace {
-
-FlightSample toSample(const Readout& r) {
-    return {r.time_s,
-            r.altitude_m / kMetresPerKm,
-            r.speed_mps / kMetresPerKm,
-            r.mass_kg / kKgPerTonne,
-            r.thrust_N / kNewtonsPerMN,
-            r.dynamicPressure_Pa / kPascalsPerKPa,
-            r.nonGravitationalAccel_mps2};
-}
 
 // The program's text as the assembler read it: its lines, joined again.
 std::string programText(const vm::Program& program) {
@@ -90,6 +82,7 @@ public:
         samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
         branchesSeen_ = 0;
         facts_ = {};
+        view_.reset();
     }
     TickResult tick() override {
         return noteTick([this] { return timeline_->tick(); });
@@ -155,7 +148,7 @@ public:
         const Simulation* sim = &timeline_->known();
         const auto& recorded = sim->recorder().samples();
         for (; samplesTaken_ < recorded.size(); ++samplesTaken_)
-            samples.push_back(toSample(recorded[samplesTaken_]));
+            samples.push_back(toFlightSample(recorded[samplesTaken_]));
         const auto& log = sim->bus().log();
         for (; commandsTaken_ < log.size(); ++commandsTaken_)
             commands.push_back(
@@ -240,6 +233,12 @@ public:
         return true;
     }
 
+    void takeView(FlightViewState& view, bool settled) override {
+        if (timeline_) view_.fill(timeline_->present(), view, settled);
+    }
+    void setGhostSpan(double seconds) override { view_.setGhostSpan(seconds); }
+    bool viewPending() const override { return view_.pending(); }
+
 private:
     // Runs one tick (or its rest, or one instruction) and, when a tick completed, keeps what it
     // did (its events and the command carried out) for the flight watchpoints.
@@ -268,6 +267,7 @@ private:
     std::string recordedFileText_;
     std::unique_ptr<Timeline> timeline_;
     std::uint64_t branchesSeen_ = 0;
+    FlightViewSource view_;
     std::size_t samplesTaken_ = 0;
     std::size_t commandsTaken_ = 0;
     std::size_t eventsTaken_ = 0;

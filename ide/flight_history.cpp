@@ -24,6 +24,25 @@ void FlightHistory::setPresent(double t_s) {
     emit presentChanged(t_s);
 }
 
+double FlightHistory::sampleValue(const FlightSample& s, Series series) {
+    switch (series) {
+    case Altitude:
+        return s.altitude_km;
+    case Speed:
+        return s.speed_kmps;
+    case Mass:
+        return s.mass_t;
+    case Thrust:
+        return s.thrust_mn;
+    case Qbar:
+        return s.qbar_kpa;
+    case Accel:
+    case SeriesCount:
+        break;
+    }
+    return s.accel_mps2;
+}
+
 void FlightHistory::clear() {
     time_.clear();
     for (auto& v : values_)

@@ -14,6 +14,7 @@
 #include <memory>
 
 class QAction;
+class QActionGroup;
 class QComboBox;
 class QLabel;
 class QMenu;
@@ -37,6 +38,9 @@ class RegistersDock;
 class SimController;
 class TelemetryDock;
 struct SimSnapshot;
+namespace view3d {
+class FlightView;
+}
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -50,6 +54,7 @@ public:
         QString recoveryDir;               // empty: the default place for them
     };
     static constexpr int kLayoutVersion = 1;
+    static constexpr int kDefaultGhostSpan_s = 120;
 
     explicit MainWindow(Options options);
     MainWindow() : MainWindow(Options{}) {}
@@ -71,6 +76,8 @@ public:
     ProgramsModel* programs() const { return programsModel_; }
     QMenu* viewMenu() const { return viewMenu_; }
     TimeTravelControls* timeTravel() const { return timeTravel_; }
+    view3d::FlightView* flightView() const { return flightView_; }
+    QAction* ghostAction() const { return ghostAction_; }
 
     QAction* runAction() const { return runAction_; }
     QAction* pauseAction() const { return pauseAction_; }
@@ -132,6 +139,9 @@ private:
     BreakpointsDock* breakpointsDock_ = nullptr;
     ProgramsModel* programsModel_ = nullptr;
 
+    view3d::FlightView* flightView_ = nullptr;
+    QAction* ghostAction_ = nullptr;
+    QActionGroup* ghostSpans_ = nullptr;
     QMenu* viewMenu_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     QAction* newAction_ = nullptr;

@@ -11,6 +11,8 @@
 #include <QPoint>
 #include <QTimer>
 
+#include <memory>
+
 class QCPAxisRect;
 class QCPItemStraightLine;
 class QCPGraph;
@@ -39,6 +41,10 @@ public:
     QCustomPlot* plot() const { return plot_; }
     // Rebuild the graphs from the history now (normally at most 10 times a second).
     void refresh();
+    // The ghost run's samples (SPEC §6), drawn dashed after the flown series; null clears it.
+    void setGhost(const std::shared_ptr<const GhostPath>& ghost);
+    void setGhostVisible(bool on);
+    QCPGraph* ghostGraph() const { return ghostGraph_; }
 
 signals:
     // A click (not a drag) on a plot at this time: time travel jumps there.
@@ -57,6 +63,9 @@ private:
     QComboBox* secondBox_;
     QCPAxisRect* secondRect_ = nullptr;
     QCPGraph* secondGraph_ = nullptr;
+    QCPGraph* ghostGraph_ = nullptr;
+    std::shared_ptr<const GhostPath> ghost_;
+    bool ghostVisible_ = true;
     QTimer refreshTimer_;
     Theme theme_ = Theme::Light;
     bool followLatest_ = true; // autoscale until the user zooms or pans

@@ -95,6 +95,18 @@ public:
         *report = QObject::tr("only a flight with a rocket can replay a recording");
         return false;
     }
+    // The rocket, the path recorded since the previous call and the latest predictions, for
+    // the 3D view; `settled`: the flight stands still (paused, stopped), so the predictions
+    // must be those of this very state. The VM alone has no rocket: `view` stays the pad.
+    virtual void takeView(FlightViewState& view, bool settled) {
+        (void)view;
+        (void)settled;
+    }
+    // True while a prediction for the state last taken is still being computed (the ghost
+    // run flies on its own thread): takeView again a little later to get it.
+    virtual bool viewPending() const { return false; }
+    // The ghost run's look-ahead in simulated seconds; 0 turns it off.
+    virtual void setGhostSpan(double seconds) { (void)seconds; }
 };
 
 // The flight computer alone, at `clock_Hz` instructions per simulated second.

@@ -5,6 +5,7 @@ namespace ofs::ide {
 SimController::SimController(SimWorker::BackendFactory factory, QObject* parent)
     : QObject(parent), worker_(new SimWorker(std::move(factory))) {
     qRegisterMetaType<ofs::ide::SimSnapshot>();
+    qRegisterMetaType<ofs::ide::FlightViewState>();
     thread_.setObjectName(QStringLiteral("simulation"));
     worker_->moveToThread(&thread_);
     connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
@@ -15,6 +16,7 @@ SimController::SimController(SimWorker::BackendFactory factory, QObject* parent)
         emit snapshot(latest_);
     });
     connect(worker_, &SimWorker::notice, this, &SimController::notice);
+    connect(worker_, &SimWorker::viewReady, this, &SimController::view);
     thread_.start();
 }
 
@@ -77,6 +79,9 @@ void SimController::setBreakpoints(const QList<quint32>& addresses) {
 }
 void SimController::setBackendFactory(SimWorker::BackendFactory factory) {
     post([w = worker_, factory = std::move(factory)] { w->setBackendFactory(factory); });
+}
+void SimController::setGhostSpan(double seconds) {
+    post([w = worker_, seconds] { w->setGhostSpan(seconds); });
 }
 void SimController::runTo(std::uint32_t address) {
     post([w = worker_, address] { w->runTo(address); });

@@ -42,6 +42,7 @@ public:
     void saveRecording(const QString& path, const QString& programFile);
     void loadRecording(const QString& path, std::shared_ptr<const vm::Program> program,
                        const QList<quint32>& breakpoints);
+    void setGhostSpan(double seconds);
 
     const SimSnapshot& latest() const { return latest_; }
     bool hasProgram() const { return latest_.runState != RunState::NoProgram; }
@@ -49,6 +50,7 @@ public:
 signals:
     void snapshot(const ofs::ide::SimSnapshot& snapshot);
     void notice(const QString& text);
+    void view(const ofs::ide::FlightViewState& view);
 
 private:
     template <typename F>

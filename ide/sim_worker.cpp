@@ -42,9 +42,18 @@ double readMemoryDouble(const QByteArray& memory, std::uint32_t address) {
 }
 
 SimWorker::SimWorker(BackendFactory factory, QObject* parent)
-    : QObject(parent), factory_(std::move(factory)), frameTimer_(this) {
+    : QObject(parent), factory_(std::move(factory)), frameTimer_(this), viewPoll_(this) {
     frameTimer_.setInterval(kFrameMs);
     connect(&frameTimer_, &QTimer::timeout, this, &SimWorker::frame);
+    viewPoll_.setInterval(100);
+    viewPoll_.setSingleShot(true);
+    connect(&viewPoll_, &QTimer::timeout, this, [this] {
+        if (!backend_ || state_ == RunState::Running) return;
+        FlightViewState view;
+        backend_->takeView(view, true);
+        emit viewReady(view);
+        if (backend_->viewPending()) viewPoll_.start();
+    });
 }
 
 SimWorker::~SimWorker() = default;
@@ -55,6 +64,7 @@ void SimWorker::load(std::shared_ptr<const vm::Program> program,
     program_ = std::move(program);
     manualQueue_.clear();
     backend_ = factory_();
+    backend_->setGhostSpan(ghostSpan_s_);
     backend_->load(program_);
     backend_->machine().setBreakpointFilter(this);
     // A copy: stop() and setBackendFactory() pass breakpoints_ itself.
@@ -70,6 +80,11 @@ void SimWorker::load(std::shared_ptr<const vm::Program> program,
 void SimWorker::setBackendFactory(BackendFactory factory) {
     factory_ = std::move(factory);
     if (program_) load(program_, breakpoints_);
+}
+
+void SimWorker::setGhostSpan(double seconds) {
+    ghostSpan_s_ = std::max(0.0, seconds);
+    if (backend_) backend_->setGhostSpan(ghostSpan_s_);
 }
 
 void SimWorker::setBreakpoints(const QList<quint32>& addresses) {
@@ -457,6 +472,8 @@ void SimWorker::publish(StopReason reason) {
         s.knownEnd_s = backend_->knownEnd_s();
         s.historyRestarts = backend_->takeHistoryRestart() || std::exchange(restartHistory_, false);
         backend_->takeOutput(s.newSamples, s.newCommands, s.newEvents);
+        backend_->takeView(s.view, state_ != RunState::Running);
+        if (state_ != RunState::Running && backend_->viewPending()) viewPoll_.start();
     }
     emit snapshotReady(s);
 }

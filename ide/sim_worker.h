@@ -74,6 +74,8 @@ public:
     void saveRecording(const QString& path, const QString& programFile);
     void loadRecording(const QString& path, std::shared_ptr<const vm::Program> program,
                        const QList<quint32>& breakpoints);
+    // The ghost run's look-ahead (simulated seconds, 0 = off), kept for later backends too.
+    void setGhostSpan(double seconds);
     // Another scenario (or the VM alone): the loaded program starts over in it.
     void setBackendFactory(BackendFactory factory);
 
@@ -81,6 +83,8 @@ signals:
     void snapshotReady(const ofs::ide::SimSnapshot& snapshot);
     // For the status bar: what a recording's save or load did.
     void notice(const QString& text);
+    // A later look at the view alone (a ghost run finished while the flight stood still).
+    void viewReady(const ofs::ide::FlightViewState& view);
 
 private:
     void frame();
@@ -112,6 +116,7 @@ private:
     std::shared_ptr<const vm::Program> program_;
     QList<quint32> breakpoints_;
     QTimer frameTimer_;
+    QTimer viewPoll_; // while stopped, until the backend's predictions are in
     QElapsedTimer frameClock_;
     RunState state_ = RunState::NoProgram;
     StopReason stop_ = StopReason::None;
@@ -131,6 +136,7 @@ private:
     std::deque<ManualCommand> manualQueue_;
     std::uint64_t serial_ = 0;
     bool restartHistory_ = false; // a recording was loaded: the UI's history starts over
+    double ghostSpan_s_ = 0.0;
 };
 
 } // namespace ofs::ide
