@@ -8,6 +8,7 @@
 #include "ide/main_window.h"
 #include "ide/plots_dock.h"
 #include "ide/sim_backend.h"
+#include "ide/sim_worker.h"
 #include "ide/view3d/flight_scene.h"
 #include "ide/view3d/flight_view.h"
 
@@ -19,6 +20,7 @@
 #include <QPainter>
 #include <QTimer>
 
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <string_view>
@@ -45,7 +47,7 @@ std::optional<view3d::CameraMode> cameraModeFromName(const QString& name) {
 }
 
 int screenshot(MainWindow& window, const QString& png, double runFor_s, CodeEditor* editor,
-               view3d::CameraMode camera) {
+               view3d::CameraMode camera, std::optional<double> jumpTo_s) {
     settle(200);
     if (editor) {
         DebugSession* session = window.session();
@@ -60,6 +62,14 @@ int screenshot(MainWindow& window, const QString& png, double runFor_s, CodeEdit
             if (s.runState != RunState::Running && s.runState != RunState::NoProgram &&
                 (runFor_s <= 0 || s.ticks > 0 || s.runState == RunState::Finished))
                 break;
+        }
+        // Time travel: back (or forward) to a moment of the flight just flown.
+        if (started && jumpTo_s) {
+            session->jumpToTime(*jumpTo_s);
+            wall.restart();
+            while (wall.elapsed() < 30000 &&
+                   std::abs(session->latest().t_s - *jumpTo_s) > SimWorker::kTick_s)
+                settle(50);
         }
         window.plotsDock()->refresh();
     }
@@ -132,6 +142,10 @@ struct Cli {
         QStringLiteral("A flight watchpoint: a condition (altitude < 50), event NAME or cmd CODE. "
                        "Repeatable."),
         QStringLiteral("WATCH")};
+    QCommandLineOption jumpTo{
+        QStringLiteral("jump-to"),
+        QStringLiteral("With --screenshot: after --run-for, travel back to this simulated time."),
+        QStringLiteral("SECONDS")};
     QCommandLineOption camera{
         QStringLiteral("camera"),
         QStringLiteral("With --screenshot: the 3D view's camera, chase, free, map or moon."),
@@ -151,7 +165,7 @@ struct Cli {
                                      QStringLiteral("Assembly program(s) to open."),
                                      QStringLiteral("[FILE.asm...]"));
         parser.addOptions({shot, runFor, theme, size, vmOnly, raise, plots, breakAt, watch,
-                           flightWatch, camera});
+                           flightWatch, camera, jumpTo});
     }
 };
 
@@ -279,7 +293,15 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "ofs: --camera takes chase, free, map or moon\n");
             return 3;
         }
-        return screenshot(window, parser.value(cli.shot), seconds, first, *mode);
+        std::optional<double> jumpTo;
+        if (parser.isSet(cli.jumpTo)) {
+            jumpTo = parser.value(cli.jumpTo).toDouble(&ok);
+            if (!ok || *jumpTo < 0) {
+                std::fprintf(stderr, "ofs: --jump-to needs a number of seconds\n");
+                return 3;
+            }
+        }
+        return screenshot(window, parser.value(cli.shot), seconds, first, *mode, jumpTo);
     }
     window.show();
     window.offerRecovery();
