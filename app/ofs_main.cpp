@@ -18,6 +18,7 @@
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QPainter>
+#include <QTabWidget>
 #include <QTimer>
 
 #include <cmath>
@@ -47,7 +48,7 @@ std::optional<view3d::CameraMode> cameraModeFromName(const QString& name) {
 }
 
 int screenshot(MainWindow& window, const QString& png, double runFor_s, CodeEditor* editor,
-               view3d::CameraMode camera, std::optional<double> jumpTo_s) {
+               view3d::CameraMode camera, std::optional<double> jumpTo_s, int steps) {
     settle(200);
     if (editor) {
         DebugSession* session = window.session();
@@ -70,6 +71,14 @@ int screenshot(MainWindow& window, const QString& png, double runFor_s, CodeEdit
             while (wall.elapsed() < 30000 &&
                    std::abs(session->latest().t_s - *jumpTo_s) > SimWorker::kTick_s)
                 settle(50);
+        }
+        // Single steps (F11) from where it stopped, each waited for.
+        for (int i = 0; started && i < steps; ++i) {
+            const std::uint64_t serial = session->latest().serial;
+            session->stepInstruction(editor);
+            wall.restart();
+            while (wall.elapsed() < 10000 && session->latest().serial == serial)
+                settle(20);
         }
         window.plotsDock()->refresh();
     }
@@ -125,8 +134,8 @@ struct Cli {
                               QStringLiteral("Run the flight computer alone, without the rocket.")};
     QCommandLineOption raise{
         QStringLiteral("raise"),
-        QStringLiteral("With --screenshot: bring these docks to the front (e.g. memory,commands,"
-                       "breakpoints)."),
+        QStringLiteral("With --screenshot: bring these docks, or tabs inside them, to the "
+                       "front (e.g. memory,commands,breakpoints or \"telemetry block\")."),
         QStringLiteral("DOCKS")};
     QCommandLineOption breakAt{
         QStringLiteral("break"),
@@ -146,6 +155,10 @@ struct Cli {
         QStringLiteral("jump-to"),
         QStringLiteral("With --screenshot: after --run-for, travel back to this simulated time."),
         QStringLiteral("SECONDS")};
+    QCommandLineOption steps{
+        QStringLiteral("steps"),
+        QStringLiteral("With --screenshot: single-step this many instructions (F11) at the end."),
+        QStringLiteral("N"), QStringLiteral("0")};
     QCommandLineOption camera{
         QStringLiteral("camera"),
         QStringLiteral("With --screenshot: the 3D view's camera, chase, free, map or moon."),
@@ -165,7 +178,7 @@ struct Cli {
                                      QStringLiteral("Assembly program(s) to open."),
                                      QStringLiteral("[FILE.asm...]"));
         parser.addOptions({shot, runFor, theme, size, vmOnly, raise, plots, breakAt, watch,
-                           flightWatch, camera, jumpTo});
+                           flightWatch, camera, jumpTo, steps});
     }
 };
 
@@ -272,6 +285,13 @@ int main(int argc, char** argv) {
                     dock->show();
                     dock->raise();
                 }
+        // A name may also be a tab inside a dock ("telemetry block" in Memory).
+        for (const QString& name :
+             parser.value(cli.raise).split(QLatin1Char(','), Qt::SkipEmptyParts))
+            for (QTabWidget* tabs : window.findChildren<QTabWidget*>())
+                for (int i = 0; i < tabs->count(); ++i)
+                    if (tabs->tabText(i).compare(name.trimmed(), Qt::CaseInsensitive) == 0)
+                        tabs->setCurrentIndex(i);
         const QStringList series =
             parser.value(cli.plots).split(QLatin1Char(','), Qt::SkipEmptyParts);
         const QStringList names{QStringLiteral("altitude"), QStringLiteral("speed"),
@@ -301,7 +321,12 @@ int main(int argc, char** argv) {
                 return 3;
             }
         }
-        return screenshot(window, parser.value(cli.shot), seconds, first, *mode, jumpTo);
+        const int steps = parser.value(cli.steps).toInt(&ok);
+        if (!ok || steps < 0) {
+            std::fprintf(stderr, "ofs: --steps needs a number of instructions\n");
+            return 3;
+        }
+        return screenshot(window, parser.value(cli.shot), seconds, first, *mode, jumpTo, steps);
     }
     window.show();
     window.offerRecovery();

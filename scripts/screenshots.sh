@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Takes the user guide's window screenshots again (docs/images/), under xvfb-run, from a build
+# (default build/app/ofs). Each is `ofs --screenshot`: the window after that much simulated
+# time, so the pictures follow the code. Look at them before committing them.
+#   scripts/screenshots.sh [OUT_DIR]        (default docs/images)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+OFS=${OFS:-build/app/ofs}
+OUT=${1:-docs/images}
+mkdir -p "$OUT"
+
+shot() { # NAME THEME SIZE ARGS...
+  local name=$1 theme=$2 size=$3; shift 3
+  xvfb-run -a -s "-screen 0 1920x1080x24" "$OFS" --screenshot "$OUT/$name.png" \
+    --theme "$theme" --size "$size" "$@" 2>/dev/null || echo "screenshots: $name failed" >&2
+}
+
+for theme in light dark; do
+  for size in 1280x800 1920x1080; do
+    w=${size%x*}
+    shot "window-$theme-$w" "$theme" "$size" --run-for 300 --plots altitude,speed programs/leo.asm
+    shot "orbit-$theme-$w" "$theme" "$size" --run-for 1300 --plots altitude,speed programs/leo.asm
+    shot "editor-error-$theme-$w" "$theme" "$size" --raise problems tests/data/seed_listing_5_3.asm
+    shot "programs-$theme-$w" "$theme" "$size" --raise programs programs/ballistic.asm
+    shot "commands-$theme-$w" "$theme" "$size" --run-for 120 --raise commands \
+      --plots altitude,thrust programs/ballistic.asm
+    shot "telemetry-$theme-$w" "$theme" "$size" --run-for 100 --raise telemetry \
+      --plots altitude,speed programs/ballistic.asm
+    shot "memory-hex-$theme-$w" "$theme" "$size" --run-for 7 --raise memory programs/ballistic.asm
+    shot "memory-telemetry-$theme-$w" "$theme" "$size" --run-for 7 \
+      --raise "memory,telemetry block" programs/ballistic.asm
+    shot "debug-breakpoint-$theme-$w" "$theme" "$size" --run-for 5 --break 11 programs/ballistic.asm
+    shot "registers-step-$theme-$w" "$theme" "$size" --run-for 5 --break 11 --steps 1 programs/ballistic.asm
+  done
+done
+shot registers-float-light-1920 light 1920x1080 --run-for 5 --break 11 --steps 2 programs/ballistic.asm
+shot breakpoints-dock light 1280x800 --run-for 60 --flight-watch "altitude > 10" --raise breakpoints \
+  programs/orbital.asm
+shot time-travel-light-1280 light 1280x800 --run-for 500 --jump-to 60 programs/leo.asm
+shot time-travel-dark-1920 dark 1920x1080 --run-for 500 --jump-to 60 --plots altitude,speed \
+  programs/leo.asm
