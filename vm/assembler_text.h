@@ -1,5 +1,7 @@
-// Private to vm/: the lexical rules of the assembly language, shared by the assembler and the
-// disassembler so that what one prints the other reads back bit for bit.
+// The lexical rules of the assembly language, shared by the assembler and the disassembler so
+// that what one prints the other reads back bit for bit, and by engine/'s condition and
+// watchpoint parsers, so that a number or a "did you mean" reads the same in a breakpoint
+// condition as in the program.
 #pragma once
 
 #include <cstdint>
