@@ -4,7 +4,9 @@
 
 #include <cinttypes>
 #include <cstdio>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #ifndef OFS_BUILD_VERSION
 #define OFS_BUILD_VERSION "unknown"
@@ -212,6 +214,13 @@ Recording parseRecording(std::string_view text, std::string_view sourceName) {
     if (r.programs.back().fromTick > r.endTick)
         in.fail("programs", "a program that starts after the end of the flight");
     return r;
+}
+
+Recording readRecording(const std::filesystem::path& path) {
+    std::ifstream file(path, std::ios::binary);
+    std::ostringstream text;
+    if (!file || !(text << file.rdbuf())) throw RecordingError("cannot read " + path.string());
+    return parseRecording(text.str(), path.string());
 }
 
 Scenario recordedScenario(const RecordedScenario& recorded,

@@ -65,6 +65,8 @@ struct Recording {
 std::string toJson(const Recording& recording);
 // Throws RecordingError naming `sourceName` and the field at fault.
 Recording parseRecording(std::string_view text, std::string_view sourceName);
+// Reads and parses the file at `path`; a file that cannot be read is a RecordingError too.
+Recording readRecording(const std::filesystem::path& path);
 
 // The scenario the recording was flown in. Throws ScenarioError.
 Scenario recordedScenario(const RecordedScenario& recorded, const std::filesystem::path& presetDir);

@@ -59,9 +59,7 @@ QList<quint32> DebugSession::breakpointAddresses() const {
     return addresses;
 }
 
-bool DebugSession::start(CodeEditor* editor) {
-    if (!editor) return false;
-    editor->assembleNow();
+bool DebugSession::takeProgram(CodeEditor* editor) {
     if (!checkAssembles(editor)) return false;
     if (editor_ && editor_ != editor) {
         editor_->setExecutionLine(0);
@@ -71,6 +69,13 @@ bool DebugSession::start(CodeEditor* editor) {
     editor_->setFaultLine(0, {});
     faultShown_ = false;
     program_ = std::make_shared<const vm::Program>(editor->program());
+    return true;
+}
+
+bool DebugSession::start(CodeEditor* editor) {
+    if (!editor) return false;
+    editor->assembleNow();
+    if (!takeProgram(editor)) return false;
     loadedAfterSerial_ = sim_->latest().serial;
     memory_->setProgram(*program_);
     sim_->setBreakpointConditions(breakpointConditions());
@@ -132,15 +137,7 @@ void DebugSession::jumpToTime(double t_s) {
 bool DebugSession::reflyFromHere(CodeEditor* editor) {
     if (!canTravel() || manual_ || !editor) return false;
     editor->assembleNow();
-    if (!checkAssembles(editor)) return false;
-    if (editor_ && editor_ != editor) {
-        editor_->setExecutionLine(0);
-        editor_->setFaultLine(0, {});
-    }
-    editor_ = editor;
-    editor_->setFaultLine(0, {});
-    faultShown_ = false;
-    program_ = std::make_shared<const vm::Program>(editor->program());
+    if (!takeProgram(editor)) return false;
     memory_->setProgram(*program_);
     sim_->setBreakpointConditions(breakpointConditions());
     sim_->reflyFrom(program_, breakpointAddresses());

@@ -99,6 +99,8 @@ private:
     bool ensureStarted(CodeEditor* editor);
     // False (with a message) when `editor` has errors.
     bool checkAssembles(CodeEditor* editor);
+    // The editor's program becomes the one the debugger runs (false, and said, if it has errors).
+    bool takeProgram(CodeEditor* editor);
     void startManual();
     QList<quint32> breakpointAddresses() const;
     QHash<quint32, BreakpointCondition> breakpointConditions() const;

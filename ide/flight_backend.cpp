@@ -10,7 +10,6 @@
 #include "engine/timeline.h"
 #include "engine/units.h"
 
-#include <QFile>
 #include <QSaveFile>
 
 #include <algorithm>
@@ -198,16 +197,8 @@ public:
     }
 
     bool loadRecording(const QString& path, QString* report) override {
-        QFile file(path);
-        if (!file.open(QIODevice::ReadOnly)) {
-            *report = QObject::tr("cannot read %1: %2").arg(path, file.errorString());
-            return false;
-        }
-        const QByteArray bytes = file.readAll();
         try {
-            const Recording recording = parseRecording(
-                std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
-                path.toStdString());
+            const Recording recording = readRecording(path.toStdString());
             Scenario scenario = recordedScenario(recording.scenario, scenariosDir());
             const auto programs = assemblePrograms(recording);
             scenario_ = std::move(scenario);

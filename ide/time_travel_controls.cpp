@@ -10,7 +10,6 @@
 #endif
 
 #include <QAction>
-#include <QFile>
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -145,16 +144,8 @@ void TimeTravelControls::saveFlight(const QString& path) {
 bool TimeTravelControls::openFlight(const QString& path) {
 #ifdef OFS_IDE_HAVE_ENGINE
     // Read here for the program's text (the editor shows it); the worker flies it.
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        emit session_->message(tr("Cannot read %1: %2").arg(path, file.errorString()));
-        return false;
-    }
-    const QByteArray bytes = file.readAll();
     try {
-        const Recording recording = parseRecording(
-            std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())),
-            path.toStdString());
+        const Recording recording = readRecording(path.toStdString());
         CodeEditor* editor = editors_->newFile();
         editor->setText(QString::fromStdString(recording.programs.front().text));
         return session_->openFlight(editor, path);
