@@ -389,6 +389,8 @@ void SceneRenderer::drawBodies(const SceneInput& scene, const CameraPose& pose, 
     const double tanY = std::tan(pose.fovY_rad / 2.0);
     planetProgram_->setUniformValue("uTanHalfFov", static_cast<float>(tanY * aspect),
                                     static_cast<float>(tanY));
+    planetProgram_->setUniformValue("uPixelAngle",
+                                    static_cast<float>(2.0 * tanY / std::max(1, planetSize_.y)));
     setVec3(*planetProgram_, "uSun", sunDirection());
     setVec3(*planetProgram_, "uForward", pose.forward());
     planetProgram_->setUniformValue("uDay", 0);
