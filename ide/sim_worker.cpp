@@ -61,20 +61,27 @@ SimWorker::~SimWorker() = default;
 void SimWorker::load(std::shared_ptr<const vm::Program> program,
                      const QList<quint32>& breakpoints) {
     frameTimer_.stop();
+    auto backend = factory_();
+    backend->load(program);
+    adopt(std::move(backend), std::move(program), breakpoints);
+    state_ = RunState::Stopped;
+    publish(StopReason::None);
+}
+
+void SimWorker::adopt(std::unique_ptr<SimBackend> backend,
+                      std::shared_ptr<const vm::Program> program,
+                      const QList<quint32>& breakpoints) {
+    backend_ = std::move(backend);
     program_ = std::move(program);
     manualQueue_.clear();
-    backend_ = factory_();
     backend_->setGhostSpan(ghostSpan_s_);
-    backend_->load(program_);
     backend_->machine().setBreakpointFilter(this);
     // A copy: stop() and setBackendFactory() pass breakpoints_ itself.
     setBreakpoints(QList<quint32>(breakpoints));
     setMemoryWatchpoints(memoryWatches_);
     primeFlightWatches();
-    state_ = RunState::Stopped;
     until_s_.reset();
     ticksOwed_ = 0;
-    publish(StopReason::None);
 }
 
 void SimWorker::setBackendFactory(BackendFactory factory) {
@@ -151,9 +158,12 @@ void SimWorker::stepTick() {
 }
 
 bool SimWorker::breakpointStops(std::uint32_t pc) const {
-    if (cursorTarget_ == pc) return true;
-    const auto it = conditions_.constFind(pc);
-    return it == conditions_.constEnd() || it->holds(backend_->machine());
+    return cursorTarget_ == pc || conditionHolds(backend_->machine());
+}
+
+bool SimWorker::conditionHolds(const vm::Machine& machine) const {
+    const auto it = conditions_.constFind(machine.registers().pc);
+    return it == conditions_.constEnd() || it->holds(machine);
 }
 
 bool SimWorker::stopsAt(const vm::Machine& machine) {
@@ -374,10 +384,8 @@ void SimWorker::reverseContinue() {
     if (!backend_ || !backend_->canTravel()) return;
     frameTimer_.stop();
     const std::vector<std::uint32_t> addresses(breakpoints_.begin(), breakpoints_.end());
-    const bool hit = backend_->reverseContinue(addresses, [this](const vm::Machine& m) {
-        const auto it = conditions_.constFind(m.registers().pc);
-        return it == conditions_.constEnd() || it->holds(m);
-    });
+    const bool hit = backend_->reverseContinue(
+        addresses, [this](const vm::Machine& m) { return conditionHolds(m); });
     landed(true, hit ? StopReason::Breakpoint : StopReason::Travelled);
 }
 
@@ -413,15 +421,7 @@ void SimWorker::loadRecording(const QString& path, std::shared_ptr<const vm::Pro
         emit notice(tr("Could not open the flight: %1").arg(report));
         return;
     }
-    backend_ = std::move(backend);
-    program_ = std::move(program);
-    manualQueue_.clear();
-    backend_->machine().setBreakpointFilter(this);
-    setBreakpoints(QList<quint32>(breakpoints));
-    setMemoryWatchpoints(memoryWatches_);
-    primeFlightWatches();
-    until_s_.reset();
-    ticksOwed_ = 0;
+    adopt(std::move(backend), std::move(program), breakpoints);
     state_ = RunState::Paused;
     restartHistory_ = true;
     publish(StopReason::Travelled);

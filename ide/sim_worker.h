@@ -103,6 +103,12 @@ private:
     std::optional<StopReason> standingStop();
     // At a breakpoint: does it stop here (its condition holds, or it has none)?
     bool breakpointStops(std::uint32_t pc) const;
+    // The condition on the breakpoint at `machine`'s PC holds, or it has none.
+    bool conditionHolds(const vm::Machine& machine) const;
+    // `backend` (loaded) becomes the one simulated, with this worker's breakpoints, watchpoints
+    // and ghost-run span.
+    void adopt(std::unique_ptr<SimBackend> backend, std::shared_ptr<const vm::Program> program,
+               const QList<quint32>& breakpoints);
     bool stopsAt(const vm::Machine& machine) override;   // vm::BreakpointFilter
     StopReason breakpointReason(std::uint32_t pc) const; // Breakpoint or Cursor
     // After a watched store: does one of the memory watchpoints stop (and which)?
