@@ -2,6 +2,7 @@
 
 #include "vm/assembler.h"
 
+#include <algorithm>
 #include <cinttypes>
 #include <cstdio>
 #include <fstream>
@@ -380,6 +381,34 @@ ReplayCheck replayRecording(const Recording& recording, const std::filesystem::p
     ReplayObserver replay(recording, programs, nullptr);
     fly(simulation, recordedOptions(recording), &replay);
     return replay.finish(simulation);
+}
+
+bool flyRecording(Timeline& timeline, const Recording& recording,
+                  const std::vector<std::shared_ptr<const vm::Program>>& programs) {
+    std::size_t nextInput = 0;
+    while (!timeline.present().finished() && timeline.now().tick < recording.endTick) {
+        const std::uint64_t t = timeline.now().tick;
+        std::uint64_t next = recording.endTick;
+        for (std::size_t i = 1; i < programs.size(); ++i) {
+            if (recording.programs[i].fromTick == t) timeline.reflyFrom(programs[i]);
+            if (recording.programs[i].fromTick > t)
+                next = std::min(next, recording.programs[i].fromTick);
+        }
+        for (; nextInput < recording.inputs.size() && recording.inputs[nextInput].tick <= t;
+             ++nextInput)
+            timeline.offerCommand(recording.inputs[nextInput].code,
+                                  recording.inputs[nextInput].value);
+        if (nextInput < recording.inputs.size())
+            next = std::min(next, recording.inputs[nextInput].tick);
+        if (timeline.run(next - t) < next - t) break;
+    }
+    // Inputs of the last tick too: the recorded end state has them queued.
+    for (; nextInput < recording.inputs.size() &&
+           recording.inputs[nextInput].tick == timeline.now().tick;
+         ++nextInput)
+        timeline.offerCommand(recording.inputs[nextInput].code, recording.inputs[nextInput].value);
+    const Simulation& end = timeline.present();
+    return end.tickCount() == recording.endTick && end.digest() == recording.endDigest;
 }
 
 } // namespace ofs

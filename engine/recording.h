@@ -14,6 +14,7 @@
 #include "engine/flight.h"
 #include "engine/scenario.h"
 #include "engine/simulation.h"
+#include "engine/timeline.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -136,5 +137,11 @@ Recording recordFlight(const Scenario& scenario, const RecordedScenario& recorde
 // Flies `recording` again and checks it (what `ofs-cli run --replay` does, without output).
 // Throws RecordingError or ScenarioError as the parts do.
 ReplayCheck replayRecording(const Recording& recording, const std::filesystem::path& presetDir);
+
+// Flies `recording` into `timeline`, which stands at its launch with `programs.front()`: the
+// program changes and host inputs at their ticks, to the recorded end, so that the whole
+// flight is known for time travel. True when the end is the recorded one, bit for bit.
+bool flyRecording(Timeline& timeline, const Recording& recording,
+                  const std::vector<std::shared_ptr<const vm::Program>>& programs);
 
 } // namespace ofs

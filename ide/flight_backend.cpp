@@ -1,16 +1,15 @@
 // The whole flight: engine/'s Simulation behind the IDE's backend seam.
 #include "ide/sim_backend.h"
 
-#include "engine/recording.h"
+#include "ide/file_io.h"
 #include "ide/flight_view_source.h"
 
+#include "engine/recording.h"
 #include "engine/resources.h"
 #include "engine/scenario.h"
 #include "engine/simulation.h"
 #include "engine/timeline.h"
 #include "engine/units.h"
-
-#include <QSaveFile>
 
 #include <algorithm>
 #include <cmath>
@@ -26,34 +25,6 @@ std::string programText(const vm::Program& program) {
     for (const std::string& line : program.lines)
         text += line + "\n";
     return text;
-}
-
-// Flies `recording` into `timeline` (at its launch): program changes and host inputs at their
-// ticks, to the recorded end.
-void flyRecording(Timeline& timeline, const Recording& recording,
-                  const std::vector<std::shared_ptr<const vm::Program>>& programs) {
-    std::size_t nextInput = 0;
-    while (!timeline.present().finished() && timeline.now().tick < recording.endTick) {
-        const std::uint64_t t = timeline.now().tick;
-        std::uint64_t next = recording.endTick;
-        for (std::size_t i = 1; i < programs.size(); ++i) {
-            if (recording.programs[i].fromTick == t) timeline.reflyFrom(programs[i]);
-            if (recording.programs[i].fromTick > t)
-                next = std::min(next, recording.programs[i].fromTick);
-        }
-        for (; nextInput < recording.inputs.size() && recording.inputs[nextInput].tick <= t;
-             ++nextInput)
-            timeline.offerCommand(recording.inputs[nextInput].code,
-                                  recording.inputs[nextInput].value);
-        if (nextInput < recording.inputs.size())
-            next = std::min(next, recording.inputs[nextInput].tick);
-        if (timeline.run(next - t) < next - t) break;
-    }
-    // Inputs of the last tick too: the recorded end state has them queued.
-    for (; nextInput < recording.inputs.size() &&
-           recording.inputs[nextInput].tick == timeline.now().tick;
-         ++nextInput)
-        timeline.offerCommand(recording.inputs[nextInput].code, recording.inputs[nextInput].value);
 }
 
 TickResult toResult(TickStatus status) {
@@ -180,13 +151,10 @@ public:
             // The checkpoints come from flying it once more, from the launch to the end known.
             const Recording recording = recordFlight(scenario_, recorded, std::move(programs),
                                                      known.hostInputs(), known.tickCount());
-            QSaveFile file(path);
             const std::string json = toJson(recording);
-            if (!file.open(QIODevice::WriteOnly) ||
-                file.write(json.data(), static_cast<qint64>(json.size())) !=
-                    static_cast<qint64>(json.size()) ||
-                !file.commit()) {
-                *error = QObject::tr("cannot write %1: %2").arg(path, file.errorString());
+            QString why;
+            if (!saveFileAtomically(path, QByteArray::fromStdString(json), &why)) {
+                *error = QObject::tr("cannot write %1: %2").arg(path, why);
                 return false;
             }
         } catch (const std::exception& e) {
@@ -207,12 +175,9 @@ public:
             timeline_ = std::make_unique<Timeline>(scenario_, programs.front());
             samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
             branchesSeen_ = 0;
-            flyRecording(*timeline_, recording, programs);
-            const Simulation& end = timeline_->present();
-            const bool same =
-                end.tickCount() == recording.endTick && end.digest() == recording.endDigest;
+            const bool same = flyRecording(*timeline_, recording, programs);
             *report = same ? QObject::tr("the recording reproduces bit for bit (%1 s)")
-                                 .arg(end.time_s(), 0, 'f', 3)
+                                 .arg(timeline_->present().time_s(), 0, 'f', 3)
                            : QObject::tr("the recording does NOT reproduce exactly in this build "
                                          "(recorded by %1); check it with ofs-cli run --replay")
                                  .arg(QString::fromStdString(recording.build));
