@@ -158,14 +158,7 @@ void DebugSession::saveFlight(const QString& path) {
 bool DebugSession::openFlight(CodeEditor* editor, const QString& path) {
     if (!editor || manual_) return false;
     editor->assembleNow();
-    if (!checkAssembles(editor)) return false;
-    if (editor_ && editor_ != editor) {
-        editor_->setExecutionLine(0);
-        editor_->setFaultLine(0, {});
-    }
-    editor_ = editor;
-    faultShown_ = false;
-    program_ = std::make_shared<const vm::Program>(editor->program());
+    if (!takeProgram(editor)) return false;
     loadedAfterSerial_ = sim_->latest().serial;
     memory_->setProgram(*program_);
     sim_->setBreakpointConditions(breakpointConditions());
