@@ -1,13 +1,12 @@
 #include "engine/recording.h"
 
+#include "engine/resources.h"
 #include "vm/assembler.h"
 
 #include <algorithm>
 #include <cinttypes>
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #ifndef OFS_BUILD_VERSION
 #define OFS_BUILD_VERSION "unknown"
@@ -218,10 +217,9 @@ Recording parseRecording(std::string_view text, std::string_view sourceName) {
 }
 
 Recording readRecording(const std::filesystem::path& path) {
-    std::ifstream file(path, std::ios::binary);
-    std::ostringstream text;
-    if (!file || !(text << file.rdbuf())) throw RecordingError("cannot read " + path.string());
-    return parseRecording(text.str(), path.string());
+    const std::optional<std::string> text = readFileText(path);
+    if (!text) throw RecordingError("cannot read " + path.string());
+    return parseRecording(*text, path.string());
 }
 
 Scenario recordedScenario(const RecordedScenario& recorded,

@@ -1,6 +1,8 @@
 #include "engine/resources.h"
 
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 
 namespace ofs {
 
@@ -27,6 +29,13 @@ std::filesystem::path resourcesDir() {
 
 std::filesystem::path scenariosDir() {
     return resourcesDir() / "scenarios";
+}
+
+std::optional<std::string> readFileText(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream text;
+    if (!in || !(text << in.rdbuf())) return std::nullopt;
+    return text.str();
 }
 
 } // namespace ofs

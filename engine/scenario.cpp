@@ -1,10 +1,10 @@
 #include "engine/scenario.h"
 
+#include "engine/resources.h"
 #include "engine/units.h"
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -285,11 +285,9 @@ json parseDocument(std::string_view text, const std::string& source) {
 }
 
 std::string readText(const std::filesystem::path& file, const std::string& source) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw ScenarioError(source + ": cannot read the file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+    std::optional<std::string> text = readFileText(file);
+    if (!text) throw ScenarioError(source + ": cannot read the file");
+    return std::move(*text);
 }
 
 std::string availablePresets(const std::filesystem::path& dir) {
