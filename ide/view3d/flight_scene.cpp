@@ -11,12 +11,13 @@ namespace ofs::ide::view3d {
 
 namespace {
 
-// The VM alone has no rocket: it stands on the default pad (SPEC §4.1).
+// The VM alone has no rocket: it stands on the default scenario's pad (SPEC §4.1).
 FlightViewState padState() {
+    const Scenario defaults;
     FlightViewState s;
-    s.planetRadius_m = kDefaultPlanetRadius_m;
-    s.launchSite_m =
-        surfacePoint(kDefaultPlanetRadius_m, kDefaultLatitude_deg, kDefaultLongitude_deg);
+    s.planetRadius_m = defaults.planet.radius_m;
+    s.launchSite_m = surfacePoint(defaults.planet.radius_m, defaults.launchSite.latitude_deg,
+                                  defaults.launchSite.longitude_deg);
     s.position_m = s.launchSite_m;
     const glm::dvec3 up = glm::normalize(s.launchSite_m);
     s.orientation = rotationBetween(glm::dvec3(0, 1, 0), up);

@@ -8,6 +8,8 @@
 //    the launch site's zenith.
 #pragma once
 
+#include "engine/scenario.h"
+
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
@@ -20,9 +22,6 @@ inline constexpr double kSunDistance_m = 149.6e9;
 inline constexpr double kSunRadius_m = 696.0e6;
 inline constexpr double kMoonDistance_m = 384.4e6;
 inline constexpr double kMoonRadius_m = 1737.4e3;
-inline constexpr double kDefaultPlanetRadius_m = 6371.0e3;
-inline constexpr double kDefaultLatitude_deg = 30.0;
-inline constexpr double kDefaultLongitude_deg = 30.0;
 // The depth buffer's range (SPEC §9): 1 m to a little beyond the Sun.
 inline constexpr double kNearDepth_m = 1.0;
 inline constexpr double kFarDepth_m = 1.5e11;
@@ -37,13 +36,8 @@ inline glm::dvec3 moonPosition() {
     return glm::normalize(glm::dvec3(0.8, 0.6, 0.0)) * kMoonDistance_m;
 }
 
-// A point on the planet's surface, as engine/scenario.h's surfacePoint (which the VM-only
-// build of the IDE does not have).
-inline glm::dvec3 surfacePoint(double radius_m, double latitude_deg, double longitude_deg) {
-    const double lat = latitude_deg * M_PI / 180.0, lon = longitude_deg * M_PI / 180.0;
-    return radius_m *
-           glm::dvec3(std::cos(lat) * std::cos(lon), std::sin(lat), -std::cos(lat) * std::sin(lon));
-}
+// A point on the planet's surface: the engine's own, so the pad is drawn where it stands.
+using ofs::surfacePoint;
 
 // The local horizon frame at a point: up (radial), east and north. Near the poles, where east
 // is undefined, +X stands in for it.
