@@ -62,8 +62,4 @@ target_link_libraries(ofs_ide PUBLIC ofs_vm ofs_engine Qt6::Widgets Qt6::PrintSu
 # resources/CREDITS.md); view3d/resources.cpp registers them.
 target_sources(ofs_ide PRIVATE ${PROJECT_SOURCE_DIR}/resources/view3d.qrc)
 target_compile_definitions(ofs_ide PRIVATE OFS_IDE_PROGRAMS_DIR="${PROJECT_SOURCE_DIR}/programs")
-# The flight needs engine/; without it the IDE debugs the flight computer alone.
-if(TARGET ofs_engine)
-  target_sources(ofs_ide PRIVATE flight_backend.cpp flight_view_source.cpp)
-  target_compile_definitions(ofs_ide PUBLIC OFS_IDE_HAVE_ENGINE=1)
-endif()
+target_sources(ofs_ide PRIVATE flight_backend.cpp flight_view_source.cpp)

@@ -26,9 +26,7 @@
 #include "ide/time_travel_controls.h"
 #include "ide/view3d/flight_view.h"
 
-#ifdef OFS_IDE_HAVE_ENGINE
 #include "engine/resources.h"
-#endif
 
 #include <QActionGroup>
 #include <QApplication>
@@ -60,11 +58,7 @@ const QString kStateKey = QStringLiteral("mainWindow/state");
 const QString kThemeKey = QStringLiteral("ui/theme");
 
 SimWorker::BackendFactory defaultBackend() {
-#ifdef OFS_IDE_HAVE_ENGINE
     return [] { return makeFlightBackend(); };
-#else
-    return [] { return makeVmBackend(); };
-#endif
 }
 
 struct WarpChoice {
@@ -484,7 +478,6 @@ void MainWindow::createMenus() {
     sim->addSeparator();
     sim->addWidget(new QLabel(tr(" Warp ")));
     sim->addWidget(warpBox_);
-#ifdef OFS_IDE_HAVE_ENGINE
     if (!options_.backend) {
         // The scenario presets shipped in resources/scenarios, and the VM without a rocket.
         scenarioBox_ = new QComboBox;
@@ -510,7 +503,6 @@ void MainWindow::createMenus() {
         sim->addWidget(new QLabel(tr(" Scenario ")));
         sim->addWidget(scenarioBox_);
     }
-#endif
     // Time travel gets a row of its own: the slider wants the window's width.
     addToolBarBreak();
     QToolBar* timeline = addToolBar(tr("Timeline"));

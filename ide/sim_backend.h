@@ -112,9 +112,7 @@ public:
 // The flight computer alone, at `clock_Hz` instructions per simulated second.
 std::unique_ptr<SimBackend> makeVmBackend(std::uint64_t clock_Hz = 100000);
 
-#ifdef OFS_IDE_HAVE_ENGINE
 // The whole flight in the named scenario preset ("earth" by default).
 std::unique_ptr<SimBackend> makeFlightBackend(const QString& scenario = QStringLiteral("earth"));
-#endif
 
 } // namespace ofs::ide

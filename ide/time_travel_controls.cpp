@@ -5,9 +5,7 @@
 #include "ide/editor_tabs.h"
 #include "ide/icons.h"
 
-#ifdef OFS_IDE_HAVE_ENGINE
 #include "engine/recording.h"
-#endif
 
 #include <QAction>
 #include <QFileDialog>
@@ -142,7 +140,6 @@ void TimeTravelControls::saveFlight(const QString& path) {
 }
 
 bool TimeTravelControls::openFlight(const QString& path) {
-#ifdef OFS_IDE_HAVE_ENGINE
     // Read here for the program's text (the editor shows it); the worker flies it.
     try {
         const Recording recording = readRecording(path.toStdString());
@@ -153,10 +150,6 @@ bool TimeTravelControls::openFlight(const QString& path) {
         emit session_->message(QString::fromStdString(e.what()));
         return false;
     }
-#else
-    emit session_->message(tr("This build has no flight engine: %1 cannot be replayed").arg(path));
-    return false;
-#endif
 }
 
 void TimeTravelControls::setSnapshot(const SimSnapshot& s) {

@@ -191,7 +191,6 @@ private slots:
         QTRY_COMPARE(sim.latest().runState, RunState::Paused);
     }
 
-#ifdef OFS_IDE_HAVE_ENGINE
     void manualThrustFliesTheRocket() {
         SimWorker worker([] { return makeFlightBackend(); });
         Recorder rec;
@@ -241,7 +240,6 @@ private slots:
         QVERIFY(rec.samples.size() >= 45); // 10 Hz
         QVERIFY(rec.samples.back().thrust_mn > 0.29);
     }
-#endif
 };
 
 QTEST_MAIN(TestSimWorker)

@@ -7,13 +7,11 @@
 #include "ide/view3d/smoke.h"
 #include "ide/view3d/star_catalog.h"
 
-#ifdef OFS_IDE_HAVE_ENGINE
 #include "engine/resources.h"
 #include "engine/scenario.h"
 #include "engine/simulation.h"
 #include "ide/flight_view_source.h"
 #include "vm/assembler.h"
-#endif
 
 #include <QFile>
 #include <QtTest>
@@ -304,7 +302,6 @@ private slots:
         QVERIFY(smoke.puffs().empty());
     }
 
-#ifdef OFS_IDE_HAVE_ENGINE
     void predictionOfACircularOrbitIsAClosedConicWithItsApsides() {
         const ofs::Scenario scenario = ofs::loadScenario("leo-400", ofs::scenariosDir());
         auto program = std::make_shared<const ofs::vm::Program>(ofs::vm::assemble("halt\n"));
@@ -334,7 +331,6 @@ private slots:
         QVERIFY(p->apoapsis.valid && p->apoapsis.altitude_m > 50e3);
         QVERIFY(!p->periapsis.valid); // under the ground: not marked
     }
-#endif
 };
 
 QTEST_GUILESS_MAIN(TestView3dMath)
