@@ -41,8 +41,8 @@ OrbitalElements shapeElements(const glm::dvec3& r, const glm::dvec3& v, double m
     const glm::dvec3 h = glm::cross(r, v);
     const double hn = glm::length(h);
     e.specificEnergy_Jpkg = 0.5 * glm::dot(v, v) - mu / rn;
-    const glm::dvec3 eVector = glm::cross(v, h) / mu - r / rn;
-    e.eccentricity = glm::length(eVector);
+    e.eccentricityVector = glm::cross(v, h) / mu - r / rn;
+    e.eccentricity = glm::length(e.eccentricityVector);
     e.inclination_rad = hn > 0.0 ? std::acos(std::clamp(glm::dot(h, kNorth) / hn, -1.0, 1.0)) : 0.0;
     // The semi-latus rectum gives the periapsis for every conic without cancellation.
     const double p = hn * hn / mu;
@@ -70,8 +70,7 @@ OrbitalElements osculatingElements(const glm::dvec3& r, const glm::dvec3& v, dou
     OrbitalElements e = shapeElements(r, v, mu, planetRadius_m);
     const double rn = glm::length(r);
     const double radialSpeed = glm::dot(r, v) / rn;
-    const glm::dvec3 h = glm::cross(r, v);
-    const glm::dvec3 eVector = glm::cross(v, h) / mu - r / rn;
+    const glm::dvec3& eVector = e.eccentricityVector;
     // A circular orbit has no periapsis; measure from the current point so the numbers stay
     // defined (the times to the apsides then read 0 and half a period).
     if (e.eccentricity > 1e-11) {

@@ -10,7 +10,8 @@ namespace ofs {
 struct OrbitalElements {
     double semiMajorAxis_m = 0.0; // negative when hyperbolic, infinite when parabolic
     double eccentricity = 0.0;
-    double inclination_rad = 0.0; // against the equator (the XZ plane)
+    glm::dvec3 eccentricityVector{0.0}; // toward the periapsis, its length the eccentricity
+    double inclination_rad = 0.0;       // against the equator (the XZ plane)
     double periapsisRadius_m = 0.0;
     double apoapsisRadius_m = 0.0; // infinite when unbound
     double periapsisAltitude_m = 0.0;

@@ -24,13 +24,11 @@ ApsisMark apsis(const glm::dvec3& direction, double radius_m, double planetRadiu
     return {true, direction * radius_m, radius_m - planetRadius_m};
 }
 
-void markApsides(PredictedPath& path, const glm::dvec3& r, const glm::dvec3& v, double mu,
+void markApsides(PredictedPath& path, const OrbitalElements& e, const glm::dvec3& r,
                  double planetRadius_m) {
-    const OrbitalElements e = osculatingElements(r, v, mu, planetRadius_m);
     // The eccentricity vector points at the periapsis; a circle has none, so mark where we are.
-    const glm::dvec3 ecc = ((glm::dot(v, v) - mu / glm::length(r)) * r - glm::dot(r, v) * v) / mu;
     const glm::dvec3 toPeriapsis =
-        glm::length(ecc) > 1e-9 ? glm::normalize(ecc) : glm::normalize(r);
+        e.eccentricity > 1e-9 ? e.eccentricityVector / e.eccentricity : glm::normalize(r);
     if (e.periapsisAltitude_m > 0.0)
         path.periapsis = apsis(toPeriapsis, e.periapsisRadius_m, planetRadius_m);
     if (e.bound) path.apoapsis = apsis(-toPeriapsis, e.apoapsisRadius_m, planetRadius_m);
@@ -87,7 +85,7 @@ std::shared_ptr<const PredictedPath> FlightViewSource::predict(const Simulation&
             path->points_m.push_back(p.position_m);
         path->impacts = runOut.impact.has_value();
     }
-    markApsides(*path, rocket.position_m, rocket.velocity_mps, mu, radius);
+    markApsides(*path, e, rocket.position_m, radius);
     return path;
 }
 
