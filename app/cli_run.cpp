@@ -3,8 +3,8 @@
 #include "app/cli.h"
 #include "app/cli_common.h"
 
-#include "engine/flight.h"
-#include "engine/flight_report.h"
+#include "engine/headless_flight.h"
+#include "engine/headless_report.h"
 #include "engine/recording.h"
 #include "engine/resources.h"
 #include "engine/scenario.h"

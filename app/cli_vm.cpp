@@ -3,6 +3,7 @@
 #include "app/cli_common.h"
 
 #include "vm/assembler.h"
+#include "vm/disassembler.h"
 #include "vm/fault_report.h"
 #include "vm/machine.h"
 

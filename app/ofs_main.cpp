@@ -1,14 +1,14 @@
 // `ofs [FILE.asm]` opens the IDE; `ofs --screenshot FILE.png [--run-for SECONDS] [PROGRAM.asm]`
 // renders the window after that much simulated time and exits (SPEC §10).
-#include "ide/breakpoint_condition.h"
-#include "ide/breakpoints_model.h"
-#include "ide/code_editor.h"
-#include "ide/debug_session.h"
-#include "ide/editor_tabs.h"
+#include "ide/debugger/breakpoint_condition.h"
+#include "ide/debugger/breakpoints_model.h"
+#include "ide/editor/code_editor.h"
+#include "ide/debugger/debug_session.h"
+#include "ide/editor/editor_tabs.h"
 #include "ide/main_window.h"
-#include "ide/plots_dock.h"
-#include "ide/sim_backend.h"
-#include "ide/sim_worker.h"
+#include "ide/panels/plots/plots_dock.h"
+#include "ide/sim/sim_backend.h"
+#include "ide/sim/sim_worker.h"
 #include "ide/view3d/flight_scene.h"
 #include "ide/view3d/flight_view.h"
 
@@ -304,9 +304,9 @@ int main(int argc, char** argv) {
                 return 3;
             }
             if (i == 0)
-                window.plotsDock()->setSeries(static_cast<FlightHistory::Series>(s));
+                window.plotsDock()->setSeries(static_cast<PlotSeries::Series>(s));
             else
-                window.plotsDock()->setSecondSeries(static_cast<FlightHistory::Series>(s));
+                window.plotsDock()->setSecondSeries(static_cast<PlotSeries::Series>(s));
         }
         const auto mode = cameraModeFromName(parser.value(cli.camera));
         if (!mode) {

@@ -1,6 +1,6 @@
 // Engine speed (SPEC §4.3, issue targets):
 //  - one full tick (telemetry, a 400-instruction VM slice at 100 kHz, bus, Bullet substep,
-//    recorder) against one bare Bullet substep for the same body: target <= 2x;
+//    history) against one bare Bullet substep for the same body: target <= 2x;
 //  - orbital.asm headless, simulated seconds per wall second: target >= 2,000x (an hour < 2 s);
 //  - time travel: a jump to a random moment of a one-hour flight of orbital.asm: target < 200 ms
 //    (median and worst of the jumps are the counters median_ms and max_ms).
@@ -8,7 +8,7 @@
 // --t-max 10800 (see engine/README.md).
 //
 // The bare substep uses Bullet directly: it is the baseline the engine's tick is compared with.
-#include "engine/flight.h"
+#include "engine/headless_flight.h"
 #include "engine/physics_world.h"
 #include "engine/scenario.h"
 #include "engine/simulation.h"
@@ -91,7 +91,7 @@ void BM_PhysicsWorldStep(benchmark::State& state) {
 BENCHMARK(BM_PhysicsWorldStep);
 
 // Ticks of `source` in orbit at 400 km: telemetry written, a VM slice of 400 instructions,
-// the bus, the substep, events, the recorder every 25th tick.
+// the bus, the substep, events, the history every 25th tick.
 void tickCost(benchmark::State& state, const char* source) {
     const auto program = std::make_shared<vm::Program>(vm::assemble(source));
     Simulation sim(loadPreset("leo-400", presetDir()), program);

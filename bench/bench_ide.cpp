@@ -6,12 +6,12 @@
 // evaluated without slowing unconditional running more than 10 %): ticks flown unpaced by a
 // SimWorker with nothing to check, with three flight watchpoints, and with a conditional
 // breakpoint that never holds on the hot loop.
-#include "ide/breakpoint_condition.h"
-#include "ide/flight_history.h"
-#include "ide/plots_dock.h"
-#include "ide/sim_backend.h"
-#include "ide/sim_controller.h"
-#include "ide/sim_worker.h"
+#include "ide/debugger/breakpoint_condition.h"
+#include "ide/panels/plots/plot_series.h"
+#include "ide/panels/plots/plots_dock.h"
+#include "ide/sim/sim_backend.h"
+#include "ide/sim/sim_controller.h"
+#include "ide/sim/sim_worker.h"
 #include "vm/assembler.h"
 
 #include <QApplication>
@@ -66,7 +66,7 @@ BENCHMARK(BM_PauseLatencyAtWarp1000)
 // One refresh of the Plots dock (new data handed to QCustomPlot and a full replot) with an
 // hour of 10 Hz samples, 36,000 points, two series: what the live plot pays at 10 Hz.
 void BM_PlotRefresh36kPoints(benchmark::State& state) {
-    FlightHistory history;
+    PlotSeries history;
     std::vector<FlightSample> samples(36'000);
     for (std::size_t i = 0; i < samples.size(); ++i) {
         const double t = 0.1 * static_cast<double>(i);
@@ -75,7 +75,7 @@ void BM_PlotRefresh36kPoints(benchmark::State& state) {
     history.append(samples);
     PlotsDock dock(&history);
     dock.resize(900, 500);
-    dock.setSecondSeries(FlightHistory::Series::Speed);
+    dock.setSecondSeries(PlotSeries::Series::Speed);
     dock.show();
     for (auto _ : state) {
         dock.refresh();
@@ -138,9 +138,9 @@ void workerTicks(benchmark::State& state, const char* source, std::uint32_t brea
     for (auto _ : state) {
         worker.stop(); // back to t = 0
         worker.runUntil(kFlown_s);
-        while (latest.runState != RunState::Paused || latest.stopReason == StopReason::None)
+        while (latest.runState != RunState::Paused || latest.pauseReason == PauseReason::None)
             QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
-        if (latest.stopReason != StopReason::TimeReached)
+        if (latest.pauseReason != PauseReason::TimeReached)
             state.SkipWithError("something other than the time stopped the run");
         ticks += latest.ticks;
         instructions += latest.instructions;

@@ -4,8 +4,8 @@
 //       --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Each iteration renders one frame into a 1280×720 framebuffer and waits for it (glFinish).
 // The path's length is the argument: the frame's cost must not grow with the flight's.
-#include "ide/flight_view_state.h"
-#include "ide/sim_snapshot.h"
+#include "ide/view3d/view_state.h"
+#include "ide/sim/sim_snapshot.h"
 #include "ide/view3d/camera.h"
 #include "ide/view3d/scene_renderer.h"
 #include "ide/view3d/sky.h"

@@ -11,21 +11,21 @@ add_library(ofs_engine STATIC
   bus.cpp
   condition.cpp
   events.cpp
-  flight.cpp
-  flight_model.cpp
-  flight_report.cpp
   forces.cpp
+  headless_flight.cpp
+  headless_report.cpp
+  history.cpp
   orbit.cpp
+  physics_model.cpp
   physics_world.cpp
   prediction.cpp
-  recorder.cpp
   recording.cpp
   resources.cpp
   rocket.cpp
   scenario.cpp
   simulation.cpp
-  watchpoints.cpp
   timeline.cpp
+  watchpoints.cpp
 )
 target_include_directories(ofs_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(ofs_engine PUBLIC cxx_std_20)

@@ -1,5 +1,5 @@
 // The force laws, each a small pure function of the state (SI units), so each is unit-tested
-// on its own. FlightModel (flight_model.h) picks the laws a scenario names and sums them; the
+// on its own. PhysicsModel (flight_model.h) picks the laws a scenario names and sums them; the
 // physics world's pre-tick callback applies the sum.
 #pragma once
 

@@ -17,7 +17,7 @@ struct Derivative {
     glm::dvec3 acceleration;
 };
 
-Derivative derivative(const FlightModel& model, const glm::dvec3& r, const glm::dvec3& v,
+Derivative derivative(const PhysicsModel& model, const glm::dvec3& r, const glm::dvec3& v,
                       double mass) {
     const Surroundings air = model.surroundings(r, v);
     return {v, model.gravity(r) + air.drag_N / mass};
@@ -25,7 +25,7 @@ Derivative derivative(const FlightModel& model, const glm::dvec3& r, const glm::
 
 } // namespace
 
-RunOut predictRunOut(const FlightModel& model, const StateVector& state, double mass_kg,
+RunOut predictRunOut(const PhysicsModel& model, const StateVector& state, double mass_kg,
                      double time_s, double maxSeconds, double sampleInterval_s) {
     RunOut out;
     glm::dvec3 r = state.position_m;
@@ -92,8 +92,8 @@ GhostRun ghostRun(const Simulation& simulation, double seconds) {
         if (ghost.tick() == TickStatus::Done) ++done;
     }
     GhostRun out;
-    out.samples = ghost.recorder().samples();
-    out.events = ghost.recorder().events();
+    out.samples = ghost.history().samples();
+    out.events = ghost.history().events();
     out.impact = ghost.impact();
     out.endTime_s = ghost.time_s();
     return out;

@@ -27,7 +27,7 @@ struct RunOut {
 
 // Coast with the engine off from `state` (mass `mass_kg`, at `time_s`) for at most
 // `maxSeconds`, stopping at impact. Fourth-order Runge-Kutta, finer steps in the air.
-RunOut predictRunOut(const FlightModel& model, const StateVector& state, double mass_kg,
+RunOut predictRunOut(const PhysicsModel& model, const StateVector& state, double mass_kg,
                      double time_s, double maxSeconds, double sampleInterval_s = 10.0);
 RunOut predictRunOut(const Simulation& simulation, double maxSeconds,
                      double sampleInterval_s = 10.0);

@@ -11,7 +11,7 @@
 // exact as the digests allow without keeping every tick's state.
 #pragma once
 
-#include "engine/flight.h"
+#include "engine/headless_flight.h"
 #include "engine/scenario.h"
 #include "engine/simulation.h"
 #include "engine/timeline.h"

@@ -102,13 +102,13 @@ Simulation::Simulation(const Scenario& scenario, std::span<const std::uint8_t> i
     start();
 }
 
-Simulation::Simulation(const Simulation& other, const Recorder& history)
-    : FlightCore(other), recorder_(history) {
+Simulation::Simulation(const Simulation& other, const History& history)
+    : FlightCore(other), history_(history) {
     rebind();
 }
 
 Simulation Simulation::fork() const {
-    return Simulation(*this, Recorder{});
+    return Simulation(*this, History{});
 }
 
 void Simulation::start() {
@@ -190,7 +190,7 @@ void Simulation::writeTelemetry() {
     surroundings_ = model_.surroundings(rocket_.position_m, rocket_.velocity_mps);
     const Readout readout = makeReadout(surroundings_);
     Bus::writeTelemetry(machine_, readout);
-    if (Recorder::isSampleTick(tick_)) recorder_.record(readout);
+    if (History::isSampleTick(tick_)) history_.record(readout);
 }
 
 bool Simulation::runVmSlice(std::uint64_t maxInstructions) {
@@ -359,7 +359,7 @@ void Simulation::recordEvents() {
         addEvent(EventKind::Impact, impact.time_s,
                  format("impact at %.3f km/s, ", impact.speed_mps / kMetresPerKm) +
                      placeText(impact.latitude_deg, impact.longitude_deg));
-        recorder_.record(readout());
+        history_.record(readout());
     }
     lastAltitude_m_ = altitude;
 }
@@ -369,7 +369,7 @@ TimePoint Simulation::position() const {
 }
 
 HistoryMark Simulation::historyMark() const {
-    return HistoryMark{recorder_.samples().size(), recorder_.events().size(), bus_.log().size(),
+    return HistoryMark{history_.samples().size(), history_.events().size(), bus_.log().size(),
                        hostInputs_.size()};
 }
 
@@ -420,7 +420,7 @@ void Simulation::restore(const FlightState& s, const Simulation* history) {
     finished_ = s.finished;
     impact_ = s.impact;
     notes_ = {};
-    recorder_.restorePrefix(history ? &history->recorder_ : nullptr, s.history.samples,
+    history_.restorePrefix(history ? &history->history_ : nullptr, s.history.samples,
                             s.history.events);
     bus_.restoreLog(history ? &history->bus_.log() : nullptr, s.history.commandLog);
     if (hostInputs_.size() > s.history.hostInputs) hostInputs_.resize(s.history.hostInputs);
@@ -431,7 +431,7 @@ void Simulation::restore(const FlightState& s, const Simulation* history) {
 }
 
 void Simulation::forgetHistory() {
-    recorder_.clear();
+    history_.clear();
     bus_.restoreLog(nullptr, 0);
     hostInputs_.clear();
 }
@@ -528,7 +528,7 @@ std::uint64_t Simulation::digest() const {
 }
 
 void Simulation::addEvent(EventKind kind, double time_s, std::string text) {
-    recorder_.addEvent(Event{time_s, kind, std::move(text)});
+    history_.addEvent(Event{time_s, kind, std::move(text)});
 }
 
 OrbitalElements Simulation::elements() const {

@@ -5,11 +5,11 @@
 
 #include "engine/bus.h"
 #include "engine/events.h"
-#include "engine/flight_model.h"
+#include "engine/physics_model.h"
 #include "engine/orbit.h"
 #include "engine/physics_world.h"
 #include "engine/readout.h"
-#include "engine/recorder.h"
+#include "engine/history.h"
 #include "engine/rocket.h"
 #include "engine/scenario.h"
 #include "engine/units.h"
@@ -71,7 +71,7 @@ namespace detail {
 // Everything a flight is, except its recorded history (see Simulation::fork).
 struct FlightCore {
     Scenario scenario_;
-    FlightModel model_;
+    PhysicsModel model_;
     std::shared_ptr<const vm::Program> program_;
     vm::Machine machine_;
     Bus bus_;
@@ -183,7 +183,7 @@ public:
     [[nodiscard]] double mass_kg() const { return totalMass(scenario_.rocket, rocket_); }
     [[nodiscard]] double maxAltitude_m() const { return maxAltitude_m_; }
     [[nodiscard]] const Scenario& scenario() const { return scenario_; }
-    [[nodiscard]] const FlightModel& model() const { return model_; }
+    [[nodiscard]] const PhysicsModel& model() const { return model_; }
     [[nodiscard]] const vm::Machine& machine() const { return machine_; }
     // For the debugger's breakpoints and watchpoints.
     vm::Machine& machine() {
@@ -192,7 +192,7 @@ public:
     }
     [[nodiscard]] const vm::Program* program() const { return program_.get(); }
     [[nodiscard]] const Bus& bus() const { return bus_; }
-    [[nodiscard]] const Recorder& recorder() const { return recorder_; }
+    [[nodiscard]] const History& history() const { return history_; }
 
     // Time travel (engine/timeline.h builds on these).
     [[nodiscard]] TimePoint position() const;
@@ -202,7 +202,7 @@ public:
     // history is cut to the state's marks, or extended to them from `history`: the same flight
     // flown at least that far (nullptr: only cut). Breakpoints and watchpoints stay.
     void restore(const FlightState& state, const Simulation* history);
-    // Empties the history (recorder, command log, host inputs): a scratch flight of time
+    // Empties the history (samples and events, command log, host inputs): a scratch flight of time
     // travel then holds only what it records after the moment it was restored to.
     void forgetHistory();
     // Inside the current tick's VM slice (opening it, with its telemetry, if needed), runs
@@ -220,7 +220,7 @@ public:
     [[nodiscard]] std::uint64_t digest() const;
 
 private:
-    Simulation(const Simulation& other, const Recorder& history);
+    Simulation(const Simulation& other, const History& history);
     // Copies share nothing, so the VM must post its commands to its own copy of the bus.
     void rebind() { machine_.setCommandSink(&bus_); }
     void start();
@@ -239,7 +239,7 @@ private:
     void addEvent(EventKind kind, double time_s, std::string text);
     [[nodiscard]] Readout makeReadout(const Surroundings& air) const;
 
-    Recorder recorder_;
+    History history_;
 };
 
 } // namespace ofs

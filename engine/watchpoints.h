@@ -58,7 +58,7 @@ struct TickFacts {
     static std::uint32_t bit(EventKind kind) { return 1u << static_cast<unsigned>(kind); }
 };
 
-// The facts of a tick from what it added to the recorder's events and the bus's log.
+// The facts of a tick from what it added to the history's events and the bus's log.
 TickFacts tickFacts(std::span<const Event> newEvents, std::span<const CommandLogEntry> newCommands);
 
 struct FlightWatch {

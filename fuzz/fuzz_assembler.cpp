@@ -1,6 +1,7 @@
 // Arbitrary text into the assembler: it must never crash, hang or leak, and whatever it accepts
 // must disassemble back to the same bytes and run without harming the host.
 #include "vm/assembler.h"
+#include "vm/disassembler.h"
 #include "vm/machine.h"
 
 #include <cstdint>

@@ -1,5 +1,6 @@
 // Any byte image disassembles to text that assembles back to exactly the same bytes.
 #include "vm/assembler.h"
+#include "vm/disassembler.h"
 #include "vm/memory_map.h"
 
 #include <cstdint>

@@ -3,27 +3,27 @@
 #include "ide/manual_flight.h"
 #include "vm/memory_map.h"
 
-#include "ide/breakpoints_dock.h"
-#include "ide/breakpoints_model.h"
-#include "ide/code_editor.h"
-#include "ide/commands_dock.h"
-#include "ide/debug_session.h"
-#include "ide/editor_tabs.h"
+#include "ide/debugger/breakpoints_dock.h"
+#include "ide/debugger/breakpoints_model.h"
+#include "ide/editor/code_editor.h"
+#include "ide/panels/commands/commands_dock.h"
+#include "ide/debugger/debug_session.h"
+#include "ide/editor/editor_tabs.h"
 #include "ide/icons.h"
-#include "ide/memory_dock.h"
-#include "ide/memory_model.h"
-#include "ide/plots_dock.h"
-#include "ide/problems_dock.h"
-#include "ide/problems_model.h"
-#include "ide/programs_dock.h"
-#include "ide/programs_model.h"
-#include "ide/recovery_store.h"
-#include "ide/registers_dock.h"
-#include "ide/registers_model.h"
-#include "ide/sim_backend.h"
-#include "ide/sim_controller.h"
-#include "ide/telemetry_dock.h"
-#include "ide/time_travel_controls.h"
+#include "ide/panels/memory/memory_dock.h"
+#include "ide/panels/memory/memory_model.h"
+#include "ide/panels/plots/plots_dock.h"
+#include "ide/panels/problems/problems_dock.h"
+#include "ide/panels/problems/problems_model.h"
+#include "ide/panels/programs/programs_dock.h"
+#include "ide/panels/programs/programs_model.h"
+#include "ide/editor/recovery_store.h"
+#include "ide/panels/registers/registers_dock.h"
+#include "ide/panels/registers/registers_model.h"
+#include "ide/sim/sim_backend.h"
+#include "ide/sim/sim_controller.h"
+#include "ide/panels/telemetry/telemetry_dock.h"
+#include "ide/debugger/time_travel_controls.h"
 #include "ide/view3d/flight_view.h"
 
 #include "engine/resources.h"
@@ -174,7 +174,7 @@ void MainWindow::createDocks() {
     registersDock_ = new RegistersDock(session_->registers(), this);
     memoryDock_ = new MemoryDock(session_->memory(), session_->telemetryBlock(), this);
     telemetryDock_ = new TelemetryDock(session_->telemetry(), this);
-    plotsDock_ = new PlotsDock(session_->history(), this);
+    plotsDock_ = new PlotsDock(session_->plotSeries(), this);
     commandsDock_ = new CommandsDock(session_->commands(), session_->events(), this);
     programsModel_ = new ProgramsModel(this);
     programsDock_ = new ProgramsDock(programsModel_, this);
@@ -540,9 +540,9 @@ QString MainWindow::statusText() const {
 
 void MainWindow::onSnapshot(const SimSnapshot& s) {
     // Where the program stopped is what the user wants to see next.
-    if (s.stopReason == StopReason::Breakpoint || s.stopReason == StopReason::Step ||
-        s.stopReason == StopReason::Cursor || s.stopReason == StopReason::Watchpoint ||
-        s.stopReason == StopReason::FlightWatchpoint || s.stopReason == StopReason::Travelled)
+    if (s.pauseReason == PauseReason::Breakpoint || s.pauseReason == PauseReason::Step ||
+        s.pauseReason == PauseReason::Cursor || s.pauseReason == PauseReason::Watchpoint ||
+        s.pauseReason == PauseReason::FlightWatchpoint || s.pauseReason == PauseReason::Travelled)
         if (session_->editor()) editorDock_->raise();
     timeLabel_->setText(formatTime(s.t_s));
     warpLabel_->setText(s.warp < 1 ? QStringLiteral("warp ×1/%1").arg(1 / s.warp)

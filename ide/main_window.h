@@ -3,8 +3,8 @@
 // DebugSession; what happens lives in those, not here.
 #pragma once
 
-#include "ide/recovery_store.h"
-#include "ide/sim_worker.h"
+#include "ide/editor/recovery_store.h"
+#include "ide/sim/sim_worker.h"
 #include "ide/theme.h"
 
 #include <QElapsedTimer>

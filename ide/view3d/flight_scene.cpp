@@ -1,6 +1,6 @@
 #include "ide/view3d/flight_scene.h"
 
-#include "ide/sim_snapshot.h"
+#include "ide/sim/sim_snapshot.h"
 #include "ide/view3d/sky.h"
 
 #include <glm/geometric.hpp>

@@ -3,7 +3,7 @@
 // and what the cameras need (CameraScene). The GL widget drains it when it paints.
 #pragma once
 
-#include "ide/flight_view_state.h"
+#include "ide/view3d/view_state.h"
 #include "ide/view3d/camera.h"
 #include "ide/view3d/smoke.h"
 

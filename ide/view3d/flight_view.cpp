@@ -1,9 +1,9 @@
 #include "ide/view3d/flight_view.h"
 
-#include "ide/sim_snapshot.h"
+#include "ide/sim/sim_snapshot.h"
 #include "ide/view3d/flight_gl_widget.h"
 #include "ide/view3d/flight_scene.h"
-#include "ide/view3d/resources.h"
+#include "ide/view3d/resource_init.h"
 
 #include <QAction>
 #include <QActionGroup>

@@ -1,6 +1,6 @@
 #include "ide/view3d/scene_renderer.h"
 
-#include "ide/view3d/resources.h"
+#include "ide/view3d/resource_init.h"
 #include "ide/view3d/sky.h"
 #include "ide/view3d/star_catalog.h"
 

@@ -5,7 +5,7 @@
 // and knows nothing of Qt widgets, so the view, the tests and the benchmark all draw with it.
 #pragma once
 
-#include "ide/flight_view_state.h"
+#include "ide/view3d/view_state.h"
 #include "ide/view3d/camera.h"
 #include "ide/view3d/gl_buffers.h"
 #include "ide/view3d/smoke.h"

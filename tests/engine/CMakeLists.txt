@@ -15,7 +15,7 @@ foreach(name
     timeline
     recording
     prediction
-    flight_report
+    headless_report
     accuracy
     programs)
   ofs_add_qtest(test_engine_${name} SOURCES test_${name}.cpp LIBS ofs_engine)

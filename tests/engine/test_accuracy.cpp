@@ -124,7 +124,7 @@ private slots:
         QCOMPARE(sim.mass_kg(), 3000.0);
         QCOMPARE(sim.rocket().thrust_N, 0.0);
         // 7 t at 33.3 kg/s lasts 210.2 s.
-        for (const Event& e : sim.recorder().events())
+        for (const Event& e : sim.history().events())
             if (e.kind == EventKind::PropellantExhausted)
                 QVERIFY(std::abs(e.time_s - 7000.0 / 33.3) < 0.01);
     }

@@ -79,7 +79,7 @@ private slots:
         sim.run(60 * 250);
         QCOMPARE(ghost.endTime_s, sim.time_s());
         // Every sample the ghost took is, bit for bit, what the real flight recorded then.
-        const std::vector<Readout>& real = sim.recorder().samples();
+        const std::vector<Readout>& real = sim.history().samples();
         QVERIFY(!ghost.samples.empty());
         for (const Readout& g : ghost.samples) {
             const auto index = static_cast<std::size_t>(std::llround(g.time_s * 10.0));
@@ -97,11 +97,11 @@ private slots:
         Simulation sim(preset("earth"), program);
         sim.run(2000);
         const Readout before = sim.readout();
-        const std::size_t samples = sim.recorder().samples().size();
+        const std::size_t samples = sim.history().samples().size();
         ghostRun(sim, 100.0);
         const Readout after = sim.readout();
         QVERIFY(std::memcmp(&before, &after, sizeof before) == 0);
-        QCOMPARE(sim.recorder().samples().size(), samples);
+        QCOMPARE(sim.history().samples().size(), samples);
         QCOMPARE(sim.tickCount(), std::uint64_t{2000});
     }
 };

@@ -1,7 +1,7 @@
 // The shipped flight programs (programs/*.asm), each flown headless as `ofs-cli run` flies it
 // and judged from its run summary, as a teacher's grading script would.
-#include "engine/flight.h"
-#include "engine/flight_report.h"
+#include "engine/headless_flight.h"
+#include "engine/headless_report.h"
 #include "engine_test_support.h"
 
 #include <QTest>
@@ -24,7 +24,7 @@ Flown flyProgram(const char* file, const char* scenario, double tMax_s) {
     FlightOptions options;
     options.tMax_s = tMax_s;
     const Outcome outcome = fly(sim, options);
-    return {summaryJson(sim, {file, scenario, outcome}), sim.recorder().samples()};
+    return {summaryJson(sim, {file, scenario, outcome}), sim.history().samples()};
 }
 
 std::vector<const json*> eventsOf(const json& summary, const char* kind) {
@@ -34,7 +34,7 @@ std::vector<const json*> eventsOf(const json& summary, const char* kind) {
     return found;
 }
 
-// The altitude (km) the recorder saw at `t_s`, to a tenth of a second.
+// The altitude (km) the history saw at `t_s`, to a tenth of a second.
 double altitudeAt(const std::vector<Readout>& samples, double t_s) {
     return samples.at(static_cast<std::size_t>(std::floor(t_s * 10.0))).altitude_m / 1000.0;
 }

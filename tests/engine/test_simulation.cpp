@@ -1,5 +1,5 @@
 // The simulation loop (SPEC §5, §4.1, §3.2): the tick's five steps, the pad, the clock, the
-// events, the recorder and determinism.
+// events, the history and determinism.
 #include "engine/simulation.h"
 #include "engine_test_support.h"
 #include "vm/memory_map.h"
@@ -33,13 +33,13 @@ spin:   jmp spin
 }
 
 bool hasEvent(const Simulation& sim, EventKind kind) {
-    for (const Event& e : sim.recorder().events())
+    for (const Event& e : sim.history().events())
         if (e.kind == kind) return true;
     return false;
 }
 
 const Event* findEvent(const Simulation& sim, EventKind kind) {
-    for (const Event& e : sim.recorder().events())
+    for (const Event& e : sim.history().events())
         if (e.kind == kind) return &e;
     return nullptr;
 }
@@ -246,7 +246,7 @@ loop:       cmd r1, f1
         const std::uint64_t ticks = sim.tickCount();
         sim.run(100);
         QCOMPARE(sim.tickCount(), ticks);
-        QCOMPARE(sim.recorder().events().back().kind, EventKind::Impact);
+        QCOMPARE(sim.history().events().back().kind, EventKind::Impact);
     }
 
     void aFlightRecordsItsEventsInOrder() {
@@ -267,7 +267,7 @@ climb:      fld f0, r0
         )")));
         sim.run(3600 * 250);
         std::vector<EventKind> kinds;
-        for (const Event& e : sim.recorder().events())
+        for (const Event& e : sim.history().events())
             kinds.push_back(e.kind);
         const std::vector<EventKind> expected{EventKind::Ignition, EventKind::LiftOff,
                                               EventKind::VmHalt,   EventKind::EngineCutOff,
@@ -292,8 +292,8 @@ climb:      fld f0, r0
     void theRecorderKeepsTenSamplesASecond() {
         Simulation sim(preset("earth"), test::haltProgram());
         sim.run(250 * 3);
-        QCOMPARE(sim.recorder().samples().size(), std::size_t{30});
-        QCOMPARE(sim.recorder().samples()[10].time_s, 1.0);
+        QCOMPARE(sim.history().samples().size(), std::size_t{30});
+        QCOMPARE(sim.history().samples()[10].time_s, 1.0);
     }
 
     void theSameProgramAndScenarioGiveBitIdenticalTelemetry() {
@@ -302,9 +302,9 @@ climb:      fld f0, r0
         Simulation b(preset("earth"), program);
         a.run(300 * 250);
         b.run(300 * 250);
-        QCOMPARE(a.recorder().samples().size(), b.recorder().samples().size());
-        for (std::size_t i = 0; i < a.recorder().samples().size(); ++i)
-            QVERIFY(sameReadout(a.recorder().samples()[i], b.recorder().samples()[i]));
+        QCOMPARE(a.history().samples().size(), b.history().samples().size());
+        for (std::size_t i = 0; i < a.history().samples().size(); ++i)
+            QVERIFY(sameReadout(a.history().samples()[i], b.history().samples()[i]));
         QVERIFY(std::memcmp(a.machine().memory().data(), b.machine().memory().data(), 65536) == 0);
     }
 
@@ -340,9 +340,9 @@ climb:      fld f0, r0
         Simulation sim(preset("earth"), test::haltProgram());
         sim.run(250);
         const Simulation fork = sim.fork();
-        QVERIFY(fork.recorder().samples().empty());
+        QVERIFY(fork.history().samples().empty());
         QCOMPARE(fork.tickCount(), sim.tickCount());
-        QVERIFY(!sim.recorder().samples().empty());
+        QVERIFY(!sim.history().samples().empty());
     }
 
     void stepInstructionWalksThroughOneSlice() {
@@ -466,9 +466,9 @@ loop:       add r0, r1
         }
         replay.run(flown.tickCount() - replay.tickCount());
         QVERIFY(flown.readout().altitude_m > 1000.0); // it did fly
-        QCOMPARE(replay.recorder().samples().size(), flown.recorder().samples().size());
-        for (std::size_t i = 0; i < flown.recorder().samples().size(); ++i)
-            QVERIFY(sameReadout(replay.recorder().samples()[i], flown.recorder().samples()[i]));
+        QCOMPARE(replay.history().samples().size(), flown.history().samples().size());
+        for (std::size_t i = 0; i < flown.history().samples().size(); ++i)
+            QVERIFY(sameReadout(replay.history().samples()[i], flown.history().samples()[i]));
         QVERIFY(telemetryBlock(replay) == telemetryBlock(flown));
         QCOMPARE(replay.bus().log().size(), flown.bus().log().size());
     }
@@ -550,9 +550,9 @@ loop:       add r0, r1
 
     void theTelemetryAtTheStartIsNotARecordedSample() {
         Simulation sim(preset("earth"), test::haltProgram());
-        QVERIFY(sim.recorder().samples().empty());
+        QVERIFY(sim.history().samples().empty());
         sim.tick();
-        QCOMPARE(sim.recorder().samples().size(), std::size_t{1});
+        QCOMPARE(sim.history().samples().size(), std::size_t{1});
     }
 
     void lastStopSaysABreakpointStoppedTheTick() {

@@ -94,7 +94,7 @@ private slots:
         QVERIFY(sameRocket(after.rocket(), before.rocket()));
         QCOMPARE(after.bus().queued(), before.bus().queued());
         QCOMPARE(after.bus().log().size(), before.bus().log().size());
-        QCOMPARE(after.recorder().samples().size(), before.recorder().samples().size());
+        QCOMPARE(after.history().samples().size(), before.history().samples().size());
     }
 
     void stepsBackTickByTick() {
@@ -133,14 +133,14 @@ private slots:
         QCOMPARE(timeline.now().tick, t);
         QVERIFY(timeline.rewound());
         QCOMPARE(timeline.frontier().tick, 200 * kTicksPerSecond);
-        QCOMPARE(timeline.known().recorder().samples().size(), std::size_t{200 * 10});
+        QCOMPARE(timeline.known().history().samples().size(), std::size_t{200 * 10});
         timeline.run(delta);
         const Simulation& p = timeline.present();
         QCOMPARE(p.digest(), straight.digest());
         QVERIFY(sameReadout(p.readout(), straight.readout()));
-        QCOMPARE(p.recorder().samples().size(), straight.recorder().samples().size());
-        QVERIFY(sameReadout(p.recorder().samples().back(), straight.recorder().samples().back()));
-        QCOMPARE(p.recorder().events().size(), straight.recorder().events().size());
+        QCOMPARE(p.history().samples().size(), straight.history().samples().size());
+        QVERIFY(sameReadout(p.history().samples().back(), straight.history().samples().back()));
+        QCOMPARE(p.history().events().size(), straight.history().events().size());
         QCOMPARE(p.bus().log().size(), straight.bus().log().size());
         QCOMPARE(p.bus().log().back().text, straight.bus().log().back().text);
 
@@ -288,7 +288,7 @@ private slots:
         const std::size_t grown =
             residentAfter > residentBefore ? residentAfter - residentBefore : 0;
         const std::size_t history =
-            timeline.present().recorder().samples().capacity() * sizeof(Readout);
+            timeline.present().history().samples().capacity() * sizeof(Readout);
         qInfo("resident memory grew by %zu bytes (history %zu)", grown, history);
 #ifndef __SANITIZE_ADDRESS__ // AddressSanitizer's shadow memory and quarantine count too
         if (residentBefore > 0)

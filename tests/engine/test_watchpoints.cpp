@@ -1,7 +1,7 @@
 // Watchpoints (engine/watchpoints.h): memory watchpoints with a value in its size's type, and
 // flight watchpoints on a condition's rising edge, on an event and on a carried-out command,
 // checked after every tick of a real flight.
-#include "engine/flight.h"
+#include "engine/headless_flight.h"
 #include "engine/watchpoints.h"
 #include "engine_test_support.h"
 #include "vm/memory_map.h"
@@ -40,10 +40,10 @@ std::optional<Watched> flyUntilWatch(Simulation& sim, std::vector<FlightWatch> w
                                      std::uint64_t maxTicks = 40000) {
     FlightWatcher watcher;
     watcher.setWatches(std::move(watches), sim.machine());
-    std::size_t events = sim.recorder().events().size(), commands = sim.bus().log().size();
+    std::size_t events = sim.history().events().size(), commands = sim.bus().log().size();
     for (std::uint64_t i = 0; i < maxTicks && !sim.finished(); ++i) {
         sim.tick();
-        const auto& e = sim.recorder().events();
+        const auto& e = sim.history().events();
         const auto& c = sim.bus().log();
         const TickFacts facts =
             tickFacts(std::span(e).subspan(events), std::span(c).subspan(commands));
@@ -188,7 +188,7 @@ private slots:
         const auto hit = flyUntilWatch(sim, {watch("altitude < 0"), watch("event apogee")});
         QVERIFY(hit);
         QCOMPARE(hit->index, std::size_t{1});
-        QCOMPARE(sim.recorder().events().back().kind, EventKind::Apogee);
+        QCOMPARE(sim.history().events().back().kind, EventKind::Apogee);
         QVERIFY(hit->altitude_km > 30.0);
     }
 
@@ -202,7 +202,7 @@ private slots:
         options.stopWhen = {watch("altitude < 0"), watch("event apogee")};
         QCOMPARE(fly(sim, options, &told), Outcome::Watch);
         QCOMPARE(told.text, std::string("event apogee"));
-        QCOMPARE(sim.recorder().events().back().kind, EventKind::Apogee);
+        QCOMPARE(sim.history().events().back().kind, EventKind::Apogee);
         QCOMPARE(outcomeName(Outcome::Watch), std::string_view("watch"));
     }
 

@@ -1,14 +1,34 @@
-# The IDE's tests: widget tests run on the offscreen platform (SPEC §10).
+# The IDE's tests, in the folders of what they test. Widget tests run on the offscreen
+# platform; the 3D view's pictures need OpenGL and run under xvfb-run (Mesa llvmpipe gives
+# OpenGL 4.5 core there; the offscreen platform has no OpenGL at all).
 set(OFS_IDE_TEST_ARGS -platform offscreen)
-ofs_add_qtest(test_asm_lexer SOURCES test_asm_lexer.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
-ofs_add_qtest(test_code_editor SOURCES test_code_editor.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
-ofs_add_qtest(test_editor_files SOURCES test_editor_files.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
-ofs_add_qtest(test_debugger SOURCES test_debugger.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
-ofs_add_qtest(test_sim_worker SOURCES test_sim_worker.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
-ofs_add_qtest(test_ide_models SOURCES test_ide_models.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
-ofs_add_qtest(test_main_window SOURCES test_main_window.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
-if(TARGET ofs_engine)
-  ofs_add_qtest(test_breakpoints SOURCES test_breakpoints.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
-  ofs_add_qtest(test_flight_ide SOURCES test_flight_ide.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
-  ofs_add_qtest(test_time_travel SOURCES test_time_travel.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
+foreach(test
+    editor/test_asm_lexer
+    editor/test_code_editor
+    editor/test_editor_files
+    debugger/test_debugger
+    debugger/test_breakpoints
+    debugger/test_time_travel
+    sim/test_sim_worker
+    panels/test_panel_models
+    test_main_window
+    test_flight_ide)
+  get_filename_component(name ${test} NAME)
+  ofs_add_qtest(${name} SOURCES ${test}.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
+endforeach()
+
+# The 3D view's math without a GPU.
+ofs_add_qtest(test_view3d_math SOURCES view3d/test_view3d_math.cpp LIBS ofs_ide)
+
+find_program(OFS_XVFB_RUN xvfb-run)
+if(OFS_XVFB_RUN)
+  add_executable(test_flight_view view3d/test_flight_view.cpp)
+  target_link_libraries(test_flight_view PRIVATE ofs_ide Qt6::Test)
+  target_compile_definitions(test_flight_view PRIVATE OFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  set_target_properties(test_flight_view PROPERTIES AUTOMOC ON)
+  add_test(NAME test_flight_view
+           COMMAND ${OFS_XVFB_RUN} -a -s "-screen 0 1920x1080x24"
+                   $<TARGET_FILE:test_flight_view> -platform xcb)
+else()
+  message(STATUS "xvfb-run not found: the 3D view's OpenGL tests are not registered")
 endif()

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "ide/main_window.h"
-#include "ide/sim_backend.h"
+#include "ide/sim/sim_backend.h"
 
 #include <QCoreApplication>
 #include <QSettings>

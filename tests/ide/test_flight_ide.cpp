@@ -1,16 +1,16 @@
 // The IDE flying the real rocket (engine/): plots, telemetry and responsiveness at high warp.
-#include "ide/code_editor.h"
-#include "ide/debug_session.h"
-#include "ide/editor_tabs.h"
-#include "ide/flight_history.h"
-#include "ide/log_model.h"
+#include "ide/editor/code_editor.h"
+#include "ide/debugger/debug_session.h"
+#include "ide/editor/editor_tabs.h"
+#include "ide/panels/plots/plot_series.h"
+#include "ide/panels/commands/log_model.h"
 #include "ide/main_window.h"
-#include "ide/memory_dock.h"
-#include "ide/plots_dock.h"
-#include "ide/sim_controller.h"
-#include "ide/telemetry_block_model.h"
-#include "ide/telemetry_model.h"
-#include "ide_test_support.h"
+#include "ide/panels/memory/memory_dock.h"
+#include "ide/panels/plots/plots_dock.h"
+#include "ide/sim/sim_controller.h"
+#include "ide/panels/memory/telemetry_block_model.h"
+#include "ide/panels/telemetry/telemetry_model.h"
+#include "tests/ide/ide_test_support.h"
 
 #include <QComboBox>
 #include <QtTest>
@@ -37,18 +37,18 @@ private slots:
         CodeEditor* e = w.openFile(QStringLiteral(OFS_SOURCE_DIR "/programs/ballistic.asm"));
         QVERIFY(e);
         QVERIFY(w.session()->runUntil(e, 20.0));
-        QTRY_VERIFY_WITH_TIMEOUT(w.session()->latest().stopReason == StopReason::TimeReached,
+        QTRY_VERIFY_WITH_TIMEOUT(w.session()->latest().pauseReason == PauseReason::TimeReached,
                                  20000);
-        FlightHistory* history = w.session()->history();
+        PlotSeries* history = w.session()->plotSeries();
         QVERIFY2(history->size() >= 190, qPrintable(QString::number(history->size()))); // 10 Hz
         w.plotsDock()->refresh();
         QCOMPARE(w.plotsDock()->plot()->graph(0)->dataCount(), history->size());
-        w.plotsDock()->setSecondSeries(FlightHistory::Thrust);
+        w.plotsDock()->setSecondSeries(PlotSeries::Thrust);
         QVERIFY(w.plotsDock()->secondGraph());
         QCOMPARE(w.plotsDock()->secondGraph()->dataCount(), history->size());
         w.plotsDock()->setSecondSeries(PlotsDock::kNoSeries);
         QVERIFY(!w.plotsDock()->secondGraph());
-        QVERIFY(history->values(FlightHistory::Altitude).last() > 0.5);
+        QVERIFY(history->values(PlotSeries::Altitude).last() > 0.5);
         // The memory dock shows what the engine wrote, in the program's units.
         TelemetryBlockModel* block = w.session()->telemetryBlock();
         QVERIFY(block->value(block->rowOf(QStringLiteral("TM_ALTITUDE"))) > 0.5);

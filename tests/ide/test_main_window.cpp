@@ -1,15 +1,15 @@
 // The window's frame: the 3D view in the centre, the docks and their restoration, the layout
 // setting.
-#include "ide/code_editor.h"
-#include "ide/editor_tabs.h"
+#include "ide/editor/code_editor.h"
+#include "ide/editor/editor_tabs.h"
 #include "ide/main_window.h"
-#include "ide/problems_dock.h"
-#include "ide/programs_dock.h"
-#include "ide/programs_model.h"
-#include "ide/registers_dock.h"
-#include "ide/telemetry_dock.h"
+#include "ide/panels/problems/problems_dock.h"
+#include "ide/panels/programs/programs_dock.h"
+#include "ide/panels/programs/programs_model.h"
+#include "ide/panels/registers/registers_dock.h"
+#include "ide/panels/telemetry/telemetry_dock.h"
 #include "ide/view3d/flight_view.h"
-#include "ide_test_support.h"
+#include "tests/ide/ide_test_support.h"
 
 #include <QAction>
 #include <QDockWidget>

@@ -1,6 +1,7 @@
 // The disassembler: one instruction as text, and whole images as text that the assembler turns
 // back into exactly the same bytes — for every instruction, the shipped programs and random bytes.
 #include "vm/assembler.h"
+#include "vm/disassembler.h"
 #include "vm/isa.h"
 #include "vm/memory_map.h"
 

@@ -1,0 +1,95 @@
+#include "engine/headless_flight.h"
+
+#include <cmath>
+#include <span>
+#include <utility>
+
+namespace ofs {
+
+std::string_view outcomeName(Outcome outcome) {
+    switch (outcome) {
+    case Outcome::Impact:
+        return "impact";
+    case Outcome::TMax:
+        return "t-max";
+    case Outcome::Halt:
+        return "halt";
+    case Outcome::Fault:
+        return "fault";
+    case Outcome::Watch:
+        return "watch";
+    }
+    return "?";
+}
+
+namespace {
+
+// The tick of the k-th sample at `hz`: ticks are the only clock, so samples land on ticks.
+std::uint64_t sampleTick(std::uint64_t k, double hz) {
+    return static_cast<std::uint64_t>(
+        std::ceil(static_cast<double>(k) * kTicksPerSecond / hz - 1e-9));
+}
+
+} // namespace
+
+Outcome fly(Simulation& simulation, const FlightOptions& options, FlightObserver* observer) {
+    constexpr std::uint64_t kProgressTicks = 10 * kTicksPerSecond;
+    const auto endTick =
+        static_cast<std::uint64_t>(std::ceil(options.tMax_s * kTicksPerSecond - 1e-9));
+    const bool sampling = observer != nullptr && options.sampleHz > 0.0;
+    std::uint64_t sampleIndex = 0;
+    std::uint64_t nextSample = 0;
+    std::uint64_t lastSampled = UINT64_MAX;
+    Outcome outcome = Outcome::TMax;
+    FlightWatcher watcher;
+    watcher.setWatches(options.stopWhen, std::as_const(simulation).machine());
+    std::size_t eventsSeen = simulation.history().events().size();
+    std::size_t commandsSeen = simulation.bus().log().size();
+    for (;;) {
+        if (observer != nullptr) observer->beforeTick(simulation);
+        const std::uint64_t tick = simulation.tickCount();
+        if (sampling) {
+            while (nextSample < tick)
+                nextSample = sampleTick(++sampleIndex, options.sampleHz);
+            if (nextSample == tick) {
+                observer->sample(simulation.readout());
+                lastSampled = tick;
+            }
+        }
+        if (observer != nullptr && tick % kProgressTicks == 0) observer->progress(simulation);
+        const vm::MachineState vm = std::as_const(simulation).machine().state();
+        if (simulation.finished()) {
+            outcome = Outcome::Impact;
+            break;
+        }
+        if (vm == vm::MachineState::Faulted && options.until != StopAt::TMax) {
+            outcome = Outcome::Fault;
+            break;
+        }
+        if (vm == vm::MachineState::Halted && options.until == StopAt::Halt) {
+            outcome = Outcome::Halt;
+            break;
+        }
+        if (tick >= endTick) {
+            outcome = Outcome::TMax;
+            break;
+        }
+        simulation.tick();
+        if (watcher.empty()) continue;
+        const auto& events = simulation.history().events();
+        const auto& commands = simulation.bus().log();
+        const TickFacts facts = tickFacts(std::span(events).subspan(eventsSeen),
+                                          std::span(commands).subspan(commandsSeen));
+        eventsSeen = events.size();
+        commandsSeen = commands.size();
+        if (const auto fired = watcher.check(std::as_const(simulation).machine(), facts)) {
+            if (observer != nullptr) observer->stopped(watcher.watches()[*fired]);
+            outcome = Outcome::Watch;
+            break;
+        }
+    }
+    if (sampling && lastSampled != simulation.tickCount()) observer->sample(simulation.readout());
+    return outcome;
+}
+
+} // namespace ofs

@@ -1,0 +1,244 @@
+#include "engine/headless_report.h"
+
+#include "engine/units.h"
+
+#include <cmath>
+#include <cstdio>
+#include <glm/geometric.hpp>
+#include <utility>
+
+namespace ofs {
+
+namespace {
+
+using json = nlohmann::json;
+
+double km(double metres) {
+    return metres / kMetresPerKm;
+}
+double apoapsis_km(double metres) {
+    return std::isfinite(metres) ? km(metres) : kUnboundApoapsis_km;
+}
+
+std::string vmStateName(vm::MachineState state) {
+    switch (state) {
+    case vm::MachineState::Ready:
+        return "running";
+    case vm::MachineState::Halted:
+        return "halted";
+    case vm::MachineState::Faulted:
+        return "fault";
+    }
+    return "?";
+}
+
+std::string printf1(const char* pattern, double value) {
+    char text[96];
+    std::snprintf(text, sizeof text, pattern, value);
+    return text;
+}
+
+// 1234567 -> "1,234,567": instruction counts are long.
+std::string grouped(std::uint64_t n) {
+    std::string digits = std::to_string(n);
+    for (int i = static_cast<int>(digits.size()) - 3; i > 0; i -= 3)
+        digits.insert(static_cast<std::size_t>(i), ",");
+    return digits;
+}
+
+std::string place(double latitude_deg, double longitude_deg) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.2f°%c %.2f°%c", std::abs(latitude_deg),
+                  latitude_deg < 0 ? 'S' : 'N', std::abs(longitude_deg),
+                  longitude_deg < 0 ? 'W' : 'E');
+    return text;
+}
+
+} // namespace
+
+json summaryJson(const Simulation& sim, const FlightReport& report) {
+    const vm::Machine& machine = sim.machine();
+    const Readout end = sim.readout();
+    json summary;
+    summary["program"] = report.programName;
+    summary["scenario"] = report.scenarioName.empty() ? sim.scenario().name : report.scenarioName;
+    summary["outcome"] = std::string(outcomeName(report.outcome));
+    if (report.outcome == Outcome::Watch) summary["stopped_by"] = report.stoppedBy;
+    summary["t_end_s"] = sim.time_s();
+
+    json vmJson;
+    vmJson["state"] = vmStateName(machine.state());
+    vmJson["instructions"] = machine.instructionCount();
+    if (machine.state() == vm::MachineState::Faulted) {
+        const vm::Fault& fault = machine.fault();
+        json f;
+        f["kind"] = std::string(vm::faultKindName(fault.kind));
+        f["message"] = fault.message();
+        f["pc"] = fault.pc;
+        const vm::SourceSpan* span = sim.program() ? sim.program()->spanAt(fault.pc) : nullptr;
+        f["line"] = span ? json(span->line) : json(nullptr);
+        vmJson["fault"] = f;
+    } else {
+        vmJson["fault"] = nullptr;
+    }
+    summary["vm"] = vmJson;
+
+    summary["max_altitude_km"] = km(sim.maxAltitude_m());
+    summary["altitude_km"] = km(end.altitude_m);
+    summary["apogee_km"] = apoapsis_km(end.apoapsisAltitude_m);
+    summary["perigee_km"] = km(end.periapsisAltitude_m);
+    summary["eccentricity"] = end.eccentricity;
+    summary["inclination_deg"] = toDegrees(end.inclination_rad);
+    summary["period_s"] = end.period_s;
+    summary["speed_kmps"] = km(end.speed_mps);
+    summary["mass_t"] = end.mass_kg / kKgPerTonne;
+    summary["propellant_t"] = end.propellant_kg / kKgPerTonne;
+    summary["commands_executed"] = sim.bus().log().size();
+
+    json events = json::array();
+    for (const Event& e : sim.history().events())
+        events.push_back(
+            {{"t_s", e.time_s}, {"kind", std::string(eventKindName(e.kind))}, {"text", e.text}});
+    summary["events"] = events;
+
+    json commands = json::array();
+    for (const CommandLogEntry& c : sim.bus().log())
+        commands.push_back(
+            {{"t_s", c.time_s}, {"code", c.code}, {"value", c.value}, {"text", c.text}});
+    summary["commands"] = commands;
+
+    if (const auto& impact = sim.impact()) {
+        summary["impact"] = {{"t_s", impact->time_s},
+                             {"speed_kmps", km(impact->speed_mps)},
+                             {"lat_deg", impact->latitude_deg},
+                             {"lon_deg", impact->longitude_deg}};
+    } else {
+        summary["impact"] = nullptr;
+    }
+    return summary;
+}
+
+std::string summaryText(const Simulation& sim, const FlightReport& report) {
+    const vm::Machine& machine = sim.machine();
+    const Readout end = sim.readout();
+    std::string out;
+    const std::string scenario =
+        report.scenarioName.empty() ? sim.scenario().name : report.scenarioName;
+    std::string ending;
+    switch (report.outcome) {
+    case Outcome::Impact:
+        ending = "impact after " + printf1("%.1f s", sim.impact()->time_s);
+        break;
+    case Outcome::TMax:
+        ending = "still flying at the time limit, " + printf1("%.1f s", sim.time_s());
+        break;
+    case Outcome::Halt:
+        ending = "program halted at " + printf1("%.1f s", sim.time_s());
+        break;
+    case Outcome::Fault:
+        ending = "program FAULT at " + printf1("%.1f s", sim.time_s());
+        break;
+    case Outcome::Watch:
+        ending = "stopped by '" + report.stoppedBy + "' at " + printf1("%.3f s", sim.time_s());
+        break;
+    }
+    out += "Flight of " + report.programName + " in scenario " + scenario + ": " + ending + "\n\n";
+
+    std::string program;
+    if (machine.state() == vm::MachineState::Faulted) {
+        program = "FAULT: " + machine.fault().message();
+        if (sim.program()) {
+            const std::string line = sim.program()->sourceLineText(machine.fault().pc);
+            if (!line.empty()) program += " (" + line + ")";
+        }
+    } else {
+        program = machine.state() == vm::MachineState::Halted ? "halted" : "still running";
+    }
+    program += ", " + grouped(machine.instructionCount()) + " instructions executed";
+    out += "  Program       " + program + "\n";
+    out += "  Highest       " + printf1("%.3f km", km(sim.maxAltitude_m())) + "\n";
+    if (const auto& impact = sim.impact())
+        out += "  Impact        " + printf1("at %.3f s, ", impact->time_s) +
+               printf1("%.3f km/s, ", km(impact->speed_mps)) +
+               place(impact->latitude_deg, impact->longitude_deg) + "\n";
+    else
+        out +=
+            "  Position      " + printf1("altitude %.3f km, ", km(end.altitude_m)) +
+            place(latLonOf(end.position_m).latitude_deg, latLonOf(end.position_m).longitude_deg) +
+            "\n";
+    std::string orbit;
+    if (sim.impact())
+        orbit.clear(); // on the ground: the osculating orbit of the wreck means nothing
+    else if (std::isfinite(end.apoapsisAltitude_m))
+        orbit = printf1("apogee %.3f km, ", km(end.apoapsisAltitude_m)) +
+                printf1("perigee %.3f km, ", km(end.periapsisAltitude_m)) +
+                printf1("e %.5f, ", end.eccentricity) +
+                printf1("i %.2f°, ", toDegrees(end.inclination_rad)) +
+                printf1("period %.1f s", end.period_s);
+    else
+        orbit = printf1("unbound (escape), perigee %.3f km, ", km(end.periapsisAltitude_m)) +
+                printf1("e %.5f", end.eccentricity);
+    if (!orbit.empty() && end.periapsisAltitude_m < 0.0 && std::isfinite(end.apoapsisAltitude_m))
+        orbit += "  (perigee below ground: no orbit)";
+    if (!orbit.empty()) out += "  Orbit at end  " + orbit + "\n";
+    out += "  Speed         " + printf1("%.4f km/s", km(end.speed_mps)) + "\n";
+    out += "  Mass          " + printf1("%.4f t, ", end.mass_kg / kKgPerTonne) +
+           printf1("of which propellant %.4f t", end.propellant_kg / kKgPerTonne) + "\n";
+    out += "  Commands      " + grouped(sim.bus().log().size()) + " executed\n";
+
+    out += "\nEvents\n";
+    for (const Event& e : sim.history().events()) {
+        char line[512];
+        std::snprintf(line, sizeof line, "  %10.3f s  %-21s %s\n", e.time_s,
+                      std::string(eventKindName(e.kind)).c_str(), e.text.c_str());
+        out += line;
+    }
+    return out;
+}
+
+std::string csvHeader() {
+    return "t_s,altitude_km,pos_x_km,pos_y_km,pos_z_km,vel_x_kmps,vel_y_kmps,vel_z_kmps,speed_kmps,"
+           "vspeed_kmps,mass_t,propellant_t,thrust_mn,apogee_km,perigee_km,eccentricity,"
+           "inclination_deg,"
+           "qbar_kpa,mach,accel_mps2,dir_x,dir_y,dir_z\n";
+}
+
+std::string csvRow(const Readout& r) {
+    const double values[] = {
+        r.time_s,
+        km(r.altitude_m),
+        km(r.position_m.x),
+        km(r.position_m.y),
+        km(r.position_m.z),
+        km(r.velocity_mps.x),
+        km(r.velocity_mps.y),
+        km(r.velocity_mps.z),
+        km(r.speed_mps),
+        km(r.verticalSpeed_mps),
+        r.mass_kg / kKgPerTonne,
+        r.propellant_kg / kKgPerTonne,
+        r.thrust_N / kNewtonsPerMN,
+        apoapsis_km(r.apoapsisAltitude_m),
+        km(r.periapsisAltitude_m),
+        r.eccentricity,
+        toDegrees(r.inclination_rad),
+        r.dynamicPressure_Pa / kPascalsPerKPa,
+        r.mach,
+        r.nonGravitationalAccel_mps2,
+        r.thrustAxis.x,
+        r.thrustAxis.y,
+        r.thrustAxis.z,
+    };
+    std::string row;
+    row.reserve(23 * 24);
+    char number[40];
+    for (std::size_t i = 0; i < std::size(values); ++i) {
+        std::snprintf(number, sizeof number, "%.17g", values[i]);
+        if (i) row += ',';
+        row += number;
+    }
+    row += '\n';
+    return row;
+}
+
+} // namespace ofs

@@ -1,0 +1,28 @@
+// What a headless flight reports (SPEC §7): the JSON summary a grading script reads, the same
+// summary for a person, and the CSV telemetry.
+#pragma once
+
+#include "engine/headless_flight.h"
+#include "engine/simulation.h"
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace ofs {
+
+struct FlightReport {
+    std::string programName;  // as the user named it, e.g. "programs/leo.asm"
+    std::string scenarioName; // the preset name or file given
+    Outcome outcome = Outcome::TMax;
+    std::string stoppedBy = {}; // Outcome::Watch: the flight watchpoint, as written
+};
+
+nlohmann::json summaryJson(const Simulation& simulation, const FlightReport& report);
+std::string summaryText(const Simulation& simulation, const FlightReport& report);
+
+// CSV telemetry: one header row, then one row per readout, every number with 17 significant
+// digits so that it reads back to the same double.
+std::string csvHeader();
+std::string csvRow(const Readout& readout);
+
+} // namespace ofs

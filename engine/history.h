@@ -1,0 +1,41 @@
+// The flight's history (SPEC §5): a readout every 0.1 s of simulated time plus every event,
+// enough for the plots, the CSV export and the 3D path. About 250 bytes a sample: a three-hour
+// flight keeps some 27 MB.
+#pragma once
+
+#include "engine/events.h"
+#include "engine/readout.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace ofs {
+
+class History {
+public:
+    static constexpr std::uint64_t kTicksPerSample = 25; // 10 Hz
+
+    [[nodiscard]] static bool isSampleTick(std::uint64_t tick) {
+        return tick % kTicksPerSample == 0;
+    }
+
+    void record(const Readout& readout) { samples_.push_back(readout); }
+    void addEvent(Event event) { events_.push_back(std::move(event)); }
+    void clearSamples() { samples_.clear(); }
+    void clear() {
+        samples_.clear();
+        events_.clear();
+    }
+    // Time travel: cut to these counts, or extend to them from `source`, the same flight's
+    // history recorded at least that far.
+    void restorePrefix(const History* source, std::size_t samples, std::size_t events);
+
+    [[nodiscard]] const std::vector<Readout>& samples() const { return samples_; }
+    [[nodiscard]] const std::vector<Event>& events() const { return events_; }
+
+private:
+    std::vector<Readout> samples_;
+    std::vector<Event> events_;
+};
+
+} // namespace ofs

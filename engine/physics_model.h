@@ -1,0 +1,45 @@
+// The physics a scenario chooses: which gravity, which atmosphere and drag law, which engine.
+// It only picks and sums the pure force laws of forces.h; it holds no flight state.
+#pragma once
+
+#include "engine/atmosphere.h"
+#include "engine/scenario.h"
+
+#include <glm/vec3.hpp>
+
+namespace ofs {
+
+// The air around the rocket at one state.
+struct Surroundings {
+    double altitude_m = 0.0;
+    AtmosphereSample air;
+    double speed_mps = 0.0;
+    double mach = 0.0;
+    double dynamicPressure_Pa = 0.0;
+    glm::dvec3 drag_N{0.0};
+};
+
+class PhysicsModel {
+public:
+    explicit PhysicsModel(const Scenario& scenario);
+
+    [[nodiscard]] glm::dvec3 gravity(const glm::dvec3& position_m) const;
+    [[nodiscard]] Surroundings surroundings(const glm::dvec3& position_m,
+                                            const glm::dvec3& velocity_mps) const;
+    // Propellant consumption of the engine at `thrust_N` in air at `pressure_Pa`.
+    [[nodiscard]] double massFlow(double thrust_N, double pressure_Pa) const;
+
+    [[nodiscard]] double altitude(const glm::dvec3& position_m) const;
+    [[nodiscard]] const PlanetSpec& planet() const { return planet_; }
+    [[nodiscard]] const RocketSpec& rocket() const { return rocket_; }
+    [[nodiscard]] double orbitMu() const { return orbitMu_; }
+
+private:
+    PlanetSpec planet_;
+    AtmosphereModel atmosphere_;
+    RocketSpec rocket_;
+    double orbitMu_;
+    double area_m2_;
+};
+
+} // namespace ofs

@@ -1,0 +1,352 @@
+#include "ide/debugger/debug_session.h"
+
+#include "ide/debugger/breakpoints_model.h"
+#include "ide/editor/code_editor.h"
+#include "ide/panels/plots/plot_series.h"
+#include "ide/panels/commands/log_model.h"
+#include "ide/manual_flight.h"
+#include "ide/panels/memory/memory_model.h"
+#include "ide/panels/registers/registers_model.h"
+#include "ide/sim/sim_controller.h"
+#include "ide/panels/memory/telemetry_block_model.h"
+#include "ide/panels/telemetry/telemetry_model.h"
+#include "vm/fault_report.h"
+
+#include <algorithm>
+
+namespace ofs::ide {
+
+DebugSession::DebugSession(SimController* sim, QObject* parent)
+    : QObject(parent), sim_(sim), registers_(new RegistersModel(this)),
+      memory_(new MemoryModel(this)), telemetryBlock_(new TelemetryBlockModel(this)),
+      telemetry_(new TelemetryModel(this)), commands_(new LogModel(this)),
+      events_(new LogModel(this)), plotSeries_(new PlotSeries(this)),
+      breakpoints_(new BreakpointsModel(this)) {
+    connect(sim_, &SimController::snapshot, this, &DebugSession::onSnapshot);
+    connect(breakpoints_, &BreakpointsModel::watchpointsChanged, this,
+            &DebugSession::syncWatchpoints);
+    connect(sim_, &SimController::notice, this, &DebugSession::message);
+}
+
+void DebugSession::syncWatchpoints() {
+    sim_->setMemoryWatchpoints(breakpoints_->activeMemoryWatches());
+    sim_->setFlightWatchpoints(breakpoints_->activeFlightWatches());
+}
+
+const SimSnapshot& DebugSession::latest() const {
+    return sim_->latest();
+}
+
+std::optional<std::uint32_t> DebugSession::addressForLine(const vm::Program& program, int line) {
+    if (const auto exact = program.addressOfLine(line)) return exact;
+    const vm::SourceSpan* best = nullptr;
+    for (const vm::SourceSpan& span : program.spans)
+        if (span.isCode && span.line > line && (!best || span.line < best->line)) best = &span;
+    return best ? std::optional<std::uint32_t>(best->address) : std::nullopt;
+}
+
+int DebugSession::lineForAddress(const vm::Program& program, std::uint32_t address) {
+    const vm::SourceSpan* span = program.spanAt(address);
+    return span ? span->line : 0;
+}
+
+QList<quint32> DebugSession::breakpointAddresses() const {
+    QList<quint32> addresses;
+    if (!editor_ || !program_) return addresses;
+    for (int line : editor_->breakpointLines())
+        if (const auto a = addressForLine(*program_, line); a && !addresses.contains(*a))
+            addresses << *a;
+    return addresses;
+}
+
+bool DebugSession::takeProgram(CodeEditor* editor) {
+    if (!checkAssembles(editor)) return false;
+    if (editor_ && editor_ != editor) {
+        editor_->setExecutionLine(0);
+        editor_->setFaultLine(0, {});
+    }
+    editor_ = editor;
+    editor_->setFaultLine(0, {});
+    faultShown_ = false;
+    program_ = std::make_shared<const vm::Program>(editor->program());
+    return true;
+}
+
+bool DebugSession::start(CodeEditor* editor) {
+    if (!editor) return false;
+    editor->assembleNow();
+    if (!takeProgram(editor)) return false;
+    loadedAfterSerial_ = sim_->latest().serial;
+    memory_->setProgram(*program_);
+    sim_->setBreakpointConditions(breakpointConditions());
+    sim_->load(program_, breakpointAddresses());
+    emit message(tr("Loaded %1: %2 bytes").arg(editor->displayName()).arg(program_->image.size()));
+    return true;
+}
+
+bool DebugSession::ensureStarted(CodeEditor* editor) {
+    RunState state = sim_->latest().runState;
+    // Until the worker answers our load, the latest snapshot is from before it.
+    if (program_ && sim_->latest().serial <= loadedAfterSerial_) state = RunState::Stopped;
+    // A new session when nothing runs this editor's program, or when it sits at t = 0 and the
+    // text has changed since (nothing would be lost by taking the new one).
+    const bool sameEditor = editor_ == editor && program_;
+    if (sameEditor && state != RunState::NoProgram && state != RunState::Finished) {
+        if (state == RunState::Stopped && editor->program().image != program_->image &&
+            editor->program().ok())
+            return start(editor);
+        return true;
+    }
+    return start(editor);
+}
+
+bool DebugSession::checkAssembles(CodeEditor* editor) {
+    if (editor->program().ok()) return true;
+    const int errors = static_cast<int>(editor->program().errorCount());
+    emit message(
+        tr("%1 has %2: fix %3 to run it (see Problems)")
+            .arg(editor->displayName(),
+                 errors == 1 ? tr("1 assembly error") : tr("%1 assembly errors").arg(errors),
+                 errors == 1 ? tr("it") : tr("them")));
+    emit assemblyFailed(editor);
+    return false;
+}
+
+bool DebugSession::canTravel() const {
+    return program_ && latest().canTravel;
+}
+
+void DebugSession::stepBackInstruction() {
+    if (canTravel()) sim_->stepBackInstruction();
+}
+
+void DebugSession::stepBackTick() {
+    if (canTravel()) sim_->stepBackTick();
+}
+
+void DebugSession::reverseContinue() {
+    if (!canTravel()) return;
+    syncBreakpoints();
+    sim_->reverseContinue();
+}
+
+void DebugSession::jumpToTime(double t_s) {
+    if (canTravel()) sim_->jumpToTime(t_s);
+}
+
+bool DebugSession::reflyFromHere(CodeEditor* editor) {
+    if (!canTravel() || manual_ || !editor) return false;
+    editor->assembleNow();
+    if (!takeProgram(editor)) return false;
+    memory_->setProgram(*program_);
+    sim_->setBreakpointConditions(breakpointConditions());
+    sim_->reflyFrom(program_, breakpointAddresses());
+    emit message(tr("Re-flying from %1 with %2: the computer restarts, the rocket flies on")
+                     .arg(QString::number(latest().t_s, 'f', 3) + QStringLiteral(" s"),
+                          editor->displayName()));
+    return true;
+}
+
+void DebugSession::saveFlight(const QString& path) {
+    if (!canTravel()) {
+        emit message(tr("Fly a program with a rocket first: there is no flight to save"));
+        return;
+    }
+    sim_->saveRecording(path, editor_ ? editor_->displayName() : QStringLiteral("program.asm"));
+}
+
+bool DebugSession::openFlight(CodeEditor* editor, const QString& path) {
+    if (!editor || manual_) return false;
+    editor->assembleNow();
+    if (!takeProgram(editor)) return false;
+    loadedAfterSerial_ = sim_->latest().serial;
+    memory_->setProgram(*program_);
+    sim_->setBreakpointConditions(breakpointConditions());
+    sim_->loadRecording(path, program_, breakpointAddresses());
+    return true;
+}
+
+void DebugSession::setManual(bool manual) {
+    if (manual == manual_) return;
+    manual_ = manual;
+    if (manual_) {
+        startManual();
+        emit message(tr("Manual flight: F5 launches, the keys fly (see the key map)"));
+    } else if (editor_) {
+        start(editor_);
+    } else {
+        program_.reset();
+        sim_->stop();
+    }
+}
+
+void DebugSession::startManual() {
+    if (editor_) {
+        editor_->setExecutionLine(0);
+        editor_->setFaultLine(0, {});
+    }
+    editor_ = nullptr;
+    faultShown_ = false;
+    program_ = std::make_shared<const vm::Program>(vm::assemble(manualIdleSource()));
+    loadedAfterSerial_ = sim_->latest().serial;
+    memory_->setProgram(*program_);
+    sim_->setBreakpointConditions({});
+    sim_->load(program_, {});
+}
+
+void DebugSession::manualCommand(std::uint32_t code, double value) {
+    if (manual_) sim_->manualCommand(code, value);
+}
+
+void DebugSession::run(CodeEditor* editor) {
+    if (manual_) {
+        if (sim_->latest().runState == RunState::Finished) startManual();
+        sim_->run();
+        return;
+    }
+    if (!ensureStarted(editor)) return;
+    // Edited in mid-flight: F5 flies on with the program as loaded; say how to take the edit.
+    if (canTravel() && editor_ && latest().runState == RunState::Paused && latest().ticks > 0 &&
+        editor_->program().ok() && editor_->program().image != program_->image)
+        emit message(tr("The program was edited: it flies on as loaded. Re-fly from Here "
+                        "(Ctrl+Shift+R) flies the edited one from this moment"));
+    sim_->run();
+}
+
+void DebugSession::pause() {
+    sim_->pause();
+}
+
+void DebugSession::stop() {
+    if (!program_) return;
+    if (manual_) {
+        sim_->stop();
+        return;
+    }
+    // Stop also picks up edits: the next run starts from the program as it now reads.
+    if (editor_ && editor_->program().ok() && editor_->program().image != program_->image) {
+        start(editor_);
+        return;
+    }
+    sim_->stop();
+}
+
+void DebugSession::stepInstruction(CodeEditor* editor) {
+    if (!manual_ && !ensureStarted(editor)) return;
+    sim_->stepInstruction();
+}
+
+void DebugSession::stepTick(CodeEditor* editor) {
+    if (!manual_ && !ensureStarted(editor)) return;
+    sim_->stepTick();
+}
+
+void DebugSession::runToLine(CodeEditor* editor, int line) {
+    if (!ensureStarted(editor)) return;
+    const auto address = addressForLine(*program_, line);
+    if (!address) {
+        emit message(tr("No code at or after line %1").arg(line));
+        return;
+    }
+    sim_->runTo(*address);
+}
+
+void DebugSession::setWarp(double warp) {
+    sim_->setWarp(warp);
+}
+
+bool DebugSession::runUntil(CodeEditor* editor, double t_s) {
+    if (!ensureStarted(editor)) return false;
+    sim_->runUntil(t_s);
+    return true;
+}
+
+void DebugSession::addWatchpoint(std::uint32_t address, std::uint32_t size) {
+    size = std::min<std::uint32_t>(size, vm::kMemorySize - std::min(address, vm::kMemorySize));
+    if (!breakpoints_->addMemoryWatch(MemoryWatch{address, size, std::nullopt})) return;
+    emit message(tr("Watching %1 byte(s) at 0x%2: the run stops after the program writes there")
+                     .arg(size)
+                     .arg(address, 4, 16, QLatin1Char('0')));
+}
+
+void DebugSession::clearWatchpoints() {
+    breakpoints_->removeMemoryWatches();
+}
+
+void DebugSession::syncBreakpoints() {
+    if (!program_) return;
+    sim_->setBreakpointConditions(breakpointConditions());
+    sim_->setBreakpoints(breakpointAddresses());
+}
+
+QHash<quint32, BreakpointCondition> DebugSession::breakpointConditions() const {
+    QHash<quint32, BreakpointCondition> conditions;
+    if (!editor_ || !program_) return conditions;
+    for (int line : editor_->breakpointLines()) {
+        const QString text = editor_->breakpointCondition(line);
+        if (text.isEmpty()) continue;
+        const auto address = addressForLine(*program_, line);
+        if (const auto c = parseBreakpointCondition(text, nullptr, program_.get()); c && address)
+            conditions.insert(*address, *c);
+    }
+    return conditions;
+}
+
+void DebugSession::onSnapshot(const SimSnapshot& s) {
+    const bool fresh = s.runState == RunState::Stopped && s.ticks == 0 && s.instructions == 0;
+    if (fresh) {
+        commands_->clear();
+        events_->clear();
+        plotSeries_->clear();
+        breakpoints_->resetHits();
+        faultShown_ = false;
+        if (editor_) editor_->setFaultLine(0, {});
+    }
+    if (s.historyRestarts) {
+        // A new branch: the known future the docks showed is gone; the history comes again.
+        commands_->clear();
+        events_->clear();
+        plotSeries_->clear();
+    }
+    registers_->setRegisters(s.registers, !fresh);
+    memory_->setMemory(s.memory, s.registers.pc, !fresh);
+    telemetryBlock_->setMemory(s.memory);
+    telemetry_->setSnapshot(s);
+    commands_->append(s.newCommands);
+    events_->append(s.newEvents);
+    plotSeries_->append(s.newSamples);
+    plotSeries_->setPresent(s.t_s);
+
+    if (editor_ && program_) {
+        const bool showArrow =
+            s.runState != RunState::Running && s.vmState == vm::MachineState::Ready;
+        editor_->setExecutionLine(showArrow ? lineForAddress(*program_, s.registers.pc) : 0);
+        if (s.vmState == vm::MachineState::Faulted && !faultShown_) {
+            faultShown_ = true;
+            const std::string name = editor_->displayName().toStdString();
+            const QString report =
+                QString::fromStdString(vm::formatFault(name, s.fault, program_.get()));
+            const vm::FaultLocation where = vm::locateFault(s.fault, program_.get());
+            editor_->setFaultLine(where.line, QString::fromStdString(s.fault.message()));
+            emit faulted(report);
+            emit message(report.section(QLatin1Char('\n'), 0, 0));
+        }
+    }
+    reportStop(s);
+    emit snapshotApplied(s);
+}
+
+void DebugSession::reportStop(const SimSnapshot& s) {
+    breakpoints_->noteStop(s, editor_);
+    if (!program_) return;
+    const int line = lineForAddress(*program_, s.registers.pc);
+    if (s.pauseReason == PauseReason::Breakpoint) emit message(tr("Breakpoint at line %1").arg(line));
+    if (s.pauseReason == PauseReason::Watchpoint)
+        emit message(tr("Watchpoint: the program wrote 0x%1; next is line %2")
+                         .arg(s.watchAddress, 4, 16, QLatin1Char('0'))
+                         .arg(line));
+    if (s.pauseReason == PauseReason::FlightWatchpoint)
+        emit message(tr("Flight watchpoint at T+%1 s: %2").arg(s.t_s, 0, 'f', 3).arg(s.stopDetail));
+}
+
+} // namespace ofs::ide

@@ -1,0 +1,127 @@
+// The debugger on the UI thread: which editor's program is being run, breakpoints from its
+// margin turned into addresses, and each snapshot from the simulation thread fanned out to the
+// models behind the docks and to the editor's current-line and fault marks.
+#pragma once
+
+#include "ide/debugger/breakpoint_condition.h"
+#include "ide/sim/sim_snapshot.h"
+#include "vm/assembler.h"
+
+#include <QHash>
+#include <QObject>
+#include <QPointer>
+
+#include <memory>
+#include <optional>
+
+namespace ofs::ide {
+
+class BreakpointsModel;
+class CodeEditor;
+class PlotSeries;
+class LogModel;
+class MemoryModel;
+class RegistersModel;
+class SimController;
+class TelemetryBlockModel;
+class TelemetryModel;
+
+class DebugSession : public QObject {
+    Q_OBJECT
+public:
+    explicit DebugSession(SimController* sim, QObject* parent = nullptr);
+
+    RegistersModel* registers() const { return registers_; }
+    MemoryModel* memory() const { return memory_; }
+    TelemetryBlockModel* telemetryBlock() const { return telemetryBlock_; }
+    TelemetryModel* telemetry() const { return telemetry_; }
+    LogModel* commands() const { return commands_; }
+    LogModel* events() const { return events_; }
+    PlotSeries* plotSeries() const { return plotSeries_; }
+    BreakpointsModel* breakpoints() const { return breakpoints_; }
+    SimController* simulation() const { return sim_; }
+
+    // Assembles `editor` now and loads its program at t = 0. False (and assemblyFailed) when
+    // it has errors.
+    bool start(CodeEditor* editor);
+    CodeEditor* editor() const { return editor_; }
+    const vm::Program* program() const { return program_.get(); }
+    const SimSnapshot& latest() const;
+
+    // The debugger's commands on `editor` (the current tab); each starts a session first when
+    // none runs that editor's program.
+    void run(CodeEditor* editor);
+    void pause();
+    void stop();
+    void stepInstruction(CodeEditor* editor);
+    void stepTick(CodeEditor* editor);
+    // Ctrl+F10: run until the VM reaches `line` (the next line with code).
+    void runToLine(CodeEditor* editor, int line);
+    void setWarp(double warp);
+    bool runUntil(CodeEditor* editor, double t_s); // false: the program has errors
+    void syncBreakpoints();
+
+    // Time travel, on the flight being debugged (a scenario with a rocket; not the VM alone).
+    bool canTravel() const;
+    void stepBackInstruction();
+    void stepBackTick();
+    void reverseContinue();
+    void jumpToTime(double t_s);
+    // Re-fly from here: assembles `editor` and flies its program on from the present moment
+    // (the rocket and the time stay, the computer restarts). False when it has errors.
+    bool reflyFromHere(CodeEditor* editor);
+    // Recordings (.ofsflight): the flight known so far to `path`; or the recording at `path`
+    // replayed with time travel, `editor` holding its (first) program. The outcome comes as
+    // message().
+    void saveFlight(const QString& path);
+    bool openFlight(CodeEditor* editor, const QString& path);
+
+    // Manual flight: the keyboard flies instead of a program; its commands go onto the bus.
+    void setManual(bool manual);
+    bool isManual() const { return manual_; }
+    void manualCommand(std::uint32_t code, double value);
+    // Watchpoints: stop after the program writes into [address, address + size). They live
+    // in breakpoints(), with the flight watchpoints.
+    void addWatchpoint(std::uint32_t address, std::uint32_t size);
+    void clearWatchpoints();
+
+    // A breakpoint on a line without code stops at the next line that has some.
+    static std::optional<std::uint32_t> addressForLine(const vm::Program& program, int line);
+    static int lineForAddress(const vm::Program& program, std::uint32_t address);
+
+signals:
+    void message(const QString& text);
+    void assemblyFailed(ofs::ide::CodeEditor* editor);
+    void snapshotApplied(const ofs::ide::SimSnapshot& snapshot);
+    void faulted(const QString& report);
+
+private:
+    bool ensureStarted(CodeEditor* editor);
+    // False (with a message) when `editor` has errors.
+    bool checkAssembles(CodeEditor* editor);
+    // The editor's program becomes the one the debugger runs (false, and said, if it has errors).
+    bool takeProgram(CodeEditor* editor);
+    void startManual();
+    QList<quint32> breakpointAddresses() const;
+    QHash<quint32, BreakpointCondition> breakpointConditions() const;
+    void onSnapshot(const SimSnapshot& snapshot);
+    void syncWatchpoints();
+    void reportStop(const SimSnapshot& snapshot);
+
+    SimController* sim_;
+    RegistersModel* registers_;
+    MemoryModel* memory_;
+    TelemetryBlockModel* telemetryBlock_;
+    TelemetryModel* telemetry_;
+    LogModel* commands_;
+    LogModel* events_;
+    PlotSeries* plotSeries_;
+    BreakpointsModel* breakpoints_;
+    QPointer<CodeEditor> editor_;
+    std::shared_ptr<const vm::Program> program_;
+    bool faultShown_ = false;
+    bool manual_ = false;
+    std::uint64_t loadedAfterSerial_ = 0; // the latest serial when we last asked for a load
+};
+
+} // namespace ofs::ide

@@ -1,0 +1,523 @@
+#include "ide/editor/code_editor.h"
+
+#include "ide/editor/asm_lexer.h"
+#include "ide/debugger/breakpoint_condition.h"
+#include "vm/isa.h"
+#include "vm/memory_map.h"
+
+#include <Qsci/qscistyle.h>
+
+#include <QFileInfo>
+#include <QImage>
+#include <QInputDialog>
+#include <QMessageBox>
+#include <QPainter>
+#include <QRegularExpression>
+#include <QShortcut>
+#include <QToolTip>
+
+#include <algorithm>
+#include <cctype>
+
+namespace ofs::ide {
+
+namespace {
+
+constexpr int kFaultAnnotationStyle = 40; // a style number the lexer does not use
+
+QImage markerImage(const QColor& fill, QChar glyph, bool triangle) {
+    QImage image(14, 14, QImage::Format_ARGB32);
+    image.fill(Qt::transparent);
+    QPainter p(&image);
+    p.setRenderHint(QPainter::Antialiasing);
+    p.setPen(Qt::NoPen);
+    p.setBrush(fill);
+    if (triangle) {
+        const QPointF points[3] = {{7, 1}, {13, 13}, {1, 13}};
+        p.drawPolygon(points, 3);
+    } else {
+        p.drawEllipse(QRectF(1, 1, 12, 12));
+    }
+    QFont font(QStringLiteral("DejaVu Sans"));
+    font.setPixelSize(10);
+    font.setBold(true);
+    p.setFont(font);
+    p.setPen(triangle ? Qt::black : Qt::white);
+    p.drawText(QRectF(0, triangle ? 2 : 0, 14, 14), Qt::AlignCenter, QString(glyph));
+    return image;
+}
+
+QString htmlEscape(std::string_view s) {
+    return QString::fromUtf8(s.data(), s.size()).toHtmlEscaped();
+}
+
+// The operands named with the role letters the description uses ("fld fD, rA" for
+// "fD = double at address rA"), so the signature and the description read alike. The letters
+// of each register kind are taken in the order they first appear; an operand the description
+// names no letter for keeps its kind's name (rN, fN, value, label|address).
+QString operandSignature(const vm::InstructionInfo& info) {
+    const QString description =
+        QString::fromUtf8(info.description.data(), static_cast<qsizetype>(info.description.size()));
+    QStringList intRoles, floatRoles;
+    static const QRegularExpression role(QStringLiteral("\\b([rf])([A-Z])\\b"));
+    for (auto it = role.globalMatch(description); it.hasNext();) {
+        const QString name = it.next().captured(0);
+        QStringList& roles = name.startsWith(QLatin1Char('r')) ? intRoles : floatRoles;
+        if (!roles.contains(name)) roles << name;
+    }
+    const bool namesValue = description.contains(QLatin1String("value"));
+    QStringList parts;
+    int nextInt = 0, nextFloat = 0;
+    for (int i = 0; i < info.operandCount; ++i) {
+        const vm::OperandKind kind = info.operands[i];
+        if (kind == vm::OperandKind::IntReg && nextInt < intRoles.size()) {
+            parts << intRoles[nextInt++];
+        } else if (kind == vm::OperandKind::FloatReg && nextFloat < floatRoles.size()) {
+            parts << floatRoles[nextFloat++];
+        } else if ((kind == vm::OperandKind::Imm32 || kind == vm::OperandKind::Float64) &&
+                   namesValue) {
+            parts << QStringLiteral("value");
+        } else {
+            const auto name = vm::operandKindName(kind);
+            parts << QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
+        }
+    }
+    return parts.join(QStringLiteral(", "));
+}
+
+} // namespace
+
+CodeEditor::CodeEditor(QWidget* parent) : QsciScintilla(parent) {
+    lexer_ = new AsmLexer(this);
+    setLexer(lexer_);
+    setUtf8(true);
+    setEolMode(EolUnix);
+    setIndentationsUseTabs(false);
+    setTabWidth(8);
+    setAutoIndent(true);
+    setCaretLineVisible(true);
+    setBraceMatching(NoBraceMatch);
+    setAutoCompletionSource(AcsNone); // our own list, see onCharAdded()
+    SendScintilla(SCI_AUTOCSETIGNORECASE, 1);
+    SendScintilla(SCI_AUTOCSETMAXHEIGHT, 10);
+    SendScintilla(SCI_SETMOUSEDWELLTIME, 400);
+    // The horizontal scroll bar follows the longest line instead of a fixed 2000 pixels.
+    SendScintilla(SCI_SETSCROLLWIDTH, 1);
+    SendScintilla(SCI_SETSCROLLWIDTHTRACKING, 1);
+
+    setMarginType(NumbersMargin, NumberMargin);
+    setMarginWidth(NumbersMargin, QStringLiteral("00000"));
+    setMarginType(MarkersMargin, SymbolMargin);
+    setMarginWidth(MarkersMargin, 16);
+    setMarginSensitivity(MarkersMargin, true);
+    setMarginMarkerMask(MarkersMargin,
+                        (1 << BreakpointMarker) | (1 << ConditionalBreakpointMarker) |
+                            (1 << DisabledBreakpointMarker) | (1 << ExecutionArrowMarker));
+    setMarginType(ProblemsMargin, SymbolMargin);
+    setMarginWidth(ProblemsMargin, 16);
+    setMarginSensitivity(ProblemsMargin, true);
+    setMarginMarkerMask(ProblemsMargin, (1 << ErrorMarker) | (1 << WarningMarker));
+    setMarginSensitivity(NumbersMargin, true);
+    setMarginMarkerMask(NumbersMargin, 0);
+
+    markerDefine(Circle, BreakpointMarker);
+    markerDefine(Circle, ConditionalBreakpointMarker);
+    markerDefine(Circle, DisabledBreakpointMarker);
+    markerDefine(RightArrow, ExecutionArrowMarker);
+    markerDefine(Background, ExecutionLineMarker);
+    markerDefine(Background, FaultLineMarker);
+    indicatorDefine(SquiggleIndicator, ErrorIndicator);
+    indicatorDefine(SquiggleIndicator, WarningIndicator);
+    setAnnotationDisplay(AnnotationBoxed);
+
+    assembleTimer_.setSingleShot(true);
+    assembleTimer_.setInterval(kAssembleDelayMs);
+    connect(&assembleTimer_, &QTimer::timeout, this, &CodeEditor::runAssembler);
+    connect(this, &QsciScintilla::textChanged, this, [this] { assembleTimer_.start(); });
+    connect(this, &QsciScintilla::marginClicked, this, &CodeEditor::onMarginClicked);
+    connect(this, &QsciScintilla::marginRightClicked, this,
+            [this](int, int line, Qt::KeyboardModifiers) { editConditionAt(line + 1); });
+    connect(this, &QsciScintillaBase::SCN_CHARADDED, this, &CodeEditor::onCharAdded);
+    connect(this, &QsciScintillaBase::SCN_DWELLSTART, this, &CodeEditor::onDwellStart);
+    connect(this, &QsciScintillaBase::SCN_DWELLEND, this, [] { QToolTip::hideText(); });
+    auto* complete = new QShortcut(QKeySequence(QStringLiteral("Ctrl+Space")), this);
+    complete->setContext(Qt::WidgetShortcut);
+    connect(complete, &QShortcut::activated, this, &CodeEditor::showCompletions);
+
+    setTheme(Theme::Light);
+    runAssembler();
+}
+
+void CodeEditor::setFilePath(const QString& path) {
+    filePath_ = path;
+}
+
+QString CodeEditor::displayName() const {
+    return filePath_.isEmpty() ? untitledName_ : QFileInfo(filePath_).fileName();
+}
+
+void CodeEditor::setTheme(Theme theme) {
+    theme_ = theme;
+    const ThemeColors& c = themeColors(theme);
+    lexer_->setTheme(theme);
+    setPaper(c.paper);
+    setColor(c.text);
+    setCaretForegroundColor(c.text);
+    setCaretLineBackgroundColor(c.caretLine);
+    setMarginsBackgroundColor(c.margin);
+    setMarginsForegroundColor(c.marginText);
+    setMarginsFont(monospaceFont(9));
+    setSelectionBackgroundColor(theme == Theme::Dark ? QColor(0x26, 0x4f, 0x78)
+                                                     : QColor(0xad, 0xd6, 0xff));
+    setSelectionForegroundColor(c.text);
+    setMarkerBackgroundColor(c.breakpoint, BreakpointMarker);
+    setMarkerForegroundColor(c.breakpoint.darker(130), BreakpointMarker);
+    setMarkerBackgroundColor(QColor(0xf0, 0x8c, 0x00), ConditionalBreakpointMarker);
+    setMarkerForegroundColor(QColor(0xa0, 0x50, 0x00), ConditionalBreakpointMarker);
+    setMarkerBackgroundColor(c.margin, DisabledBreakpointMarker); // hollow: the margin shows
+    setMarkerForegroundColor(c.marginText, DisabledBreakpointMarker);
+    setMarkerBackgroundColor(QColor(0xf0, 0xc0, 0x20), ExecutionArrowMarker);
+    setMarkerForegroundColor(QColor(0x80, 0x60, 0x00), ExecutionArrowMarker);
+    setMarkerBackgroundColor(c.currentLine, ExecutionLineMarker);
+    setMarkerBackgroundColor(theme == Theme::Dark ? QColor(0x5a, 0x1e, 0x1e)
+                                                  : QColor(0xff, 0xd6, 0xd6),
+                             FaultLineMarker);
+    markerDefine(markerImage(c.error, QLatin1Char('x'), false), ErrorMarker);
+    markerDefine(markerImage(c.warning, QLatin1Char('!'), true), WarningMarker);
+    setIndicatorForegroundColor(c.error, ErrorIndicator);
+    setIndicatorForegroundColor(c.warning, WarningIndicator);
+    SendScintilla(SCI_STYLESETFORE, kFaultAnnotationStyle, c.error);
+    SendScintilla(SCI_STYLESETBACK, kFaultAnnotationStyle,
+                  theme == Theme::Dark ? QColor(0x3a, 0x1a, 0x1a) : QColor(0xff, 0xee, 0xee));
+    recolor();
+}
+
+void CodeEditor::assembleNow() {
+    assembleTimer_.stop();
+    runAssembler();
+}
+
+void CodeEditor::runAssembler() {
+    program_ = vm::assemble(text().toStdString());
+    applyDiagnostics();
+    emit assembled();
+}
+
+int CodeEditor::positionAt(int line, int column) const {
+    const int lineIndex = std::max(0, line - 1);
+    const long start = SendScintilla(SCI_POSITIONFROMLINE, lineIndex);
+    if (start < 0) return static_cast<int>(SendScintilla(SCI_GETLENGTH));
+    const long end = SendScintilla(SCI_GETLINEENDPOSITION, lineIndex);
+    return static_cast<int>(std::clamp<long>(start + std::max(0, column - 1), start, end));
+}
+
+void CodeEditor::applyDiagnostics() {
+    const long length = SendScintilla(SCI_GETLENGTH);
+    for (int indicator : {ErrorIndicator, WarningIndicator}) {
+        SendScintilla(SCI_SETINDICATORCURRENT, indicator);
+        SendScintilla(SCI_INDICATORCLEARRANGE, 0, length);
+    }
+    markerDeleteAll(ErrorMarker);
+    markerDeleteAll(WarningMarker);
+    for (const vm::Diagnostic& d : program_.diagnostics) {
+        const bool error = d.severity == vm::Diagnostic::Severity::Error;
+        const int line = std::clamp(d.line, 1, std::max(1, lines()));
+        int from = positionAt(line, d.column);
+        int to = d.endColumn > d.column ? positionAt(line, d.endColumn) : from;
+        if (to <= from) {
+            // No range given (or at the line's end): underline the whole statement instead.
+            from = positionAt(line, 1);
+            to = static_cast<int>(SendScintilla(SCI_GETLINEENDPOSITION, line - 1));
+            if (to <= from) to = std::min<int>(from + 1, static_cast<int>(length));
+        }
+        SendScintilla(SCI_SETINDICATORCURRENT, error ? ErrorIndicator : WarningIndicator);
+        SendScintilla(SCI_INDICATORFILLRANGE, from, to - from);
+        const unsigned onLine = markersAtLine(line - 1);
+        if (error) {
+            markerDelete(line - 1, WarningMarker);
+            if (!(onLine & (1u << ErrorMarker))) markerAdd(line - 1, ErrorMarker);
+        } else if (!(onLine & ((1u << ErrorMarker) | (1u << WarningMarker)))) {
+            markerAdd(line - 1, WarningMarker);
+        }
+    }
+}
+
+void CodeEditor::toggleBreakpoint(int line) {
+    setBreakpoint(line, !hasBreakpoint(line) && !hasDisabledBreakpoint(line));
+}
+
+void CodeEditor::setBreakpoint(int line, bool enabled) {
+    if (line < 1 || line > lines()) return;
+    if (enabled && hasDisabledBreakpoint(line)) return setBreakpointEnabled(line, true);
+    if (hasBreakpoint(line) == enabled && !hasDisabledBreakpoint(line)) return;
+    if (enabled) {
+        markerAdd(line - 1, BreakpointMarker);
+    } else {
+        markerDelete(line - 1, BreakpointMarker);
+        markerDelete(line - 1, ConditionalBreakpointMarker);
+        markerDelete(line - 1, DisabledBreakpointMarker);
+        for (auto it = conditions_.begin(); it != conditions_.end();)
+            it = markerLine(it.key()) < 0 ? conditions_.erase(it) : std::next(it);
+    }
+    emit breakpointsChanged();
+}
+
+bool CodeEditor::hasBreakpoint(int line) const {
+    return line >= 1 && (markersAtLine(line - 1) & kBreakpointMask);
+}
+
+QList<int> CodeEditor::breakpointLines() const {
+    // Markers move with the text as lines are inserted and deleted, so they are the truth.
+    QList<int> result;
+    for (int l = markerFindNext(0, kBreakpointMask); l >= 0;
+         l = markerFindNext(l + 1, kBreakpointMask))
+        result << l + 1;
+    return result;
+}
+
+void CodeEditor::clearBreakpoints() {
+    if (breakpointLines().isEmpty() && disabledBreakpointLines().isEmpty()) return;
+    markerDeleteAll(BreakpointMarker);
+    markerDeleteAll(ConditionalBreakpointMarker);
+    markerDeleteAll(DisabledBreakpointMarker);
+    conditions_.clear();
+    emit breakpointsChanged();
+}
+
+void CodeEditor::placeBreakpoint(int line, bool enabled, const QString& condition) {
+    for (int marker : {BreakpointMarker, ConditionalBreakpointMarker, DisabledBreakpointMarker})
+        markerDelete(line - 1, marker);
+    for (auto it = conditions_.begin(); it != conditions_.end();)
+        it = markerLine(it.key()) < 0 ? conditions_.erase(it) : std::next(it);
+    const QString text = condition.trimmed();
+    if (!enabled)
+        conditions_.insert(markerAdd(line - 1, DisabledBreakpointMarker), text);
+    else if (text.isEmpty())
+        markerAdd(line - 1, BreakpointMarker);
+    else
+        conditions_.insert(markerAdd(line - 1, ConditionalBreakpointMarker), text);
+    emit breakpointsChanged();
+}
+
+void CodeEditor::setBreakpointCondition(int line, const QString& condition) {
+    if (line < 1 || line > lines()) return;
+    placeBreakpoint(line, !hasDisabledBreakpoint(line), condition);
+}
+
+void CodeEditor::setBreakpointEnabled(int line, bool enabled) {
+    if (line < 1 || line > lines()) return;
+    if (!hasBreakpoint(line) && !hasDisabledBreakpoint(line)) return;
+    if (enabled == hasBreakpoint(line)) return;
+    placeBreakpoint(line, enabled, breakpointCondition(line));
+}
+
+bool CodeEditor::hasDisabledBreakpoint(int line) const {
+    return line >= 1 && (markersAtLine(line - 1) & (1u << DisabledBreakpointMarker));
+}
+
+QList<int> CodeEditor::disabledBreakpointLines() const {
+    QList<int> result;
+    const unsigned mask = 1u << DisabledBreakpointMarker;
+    for (int l = markerFindNext(0, mask); l >= 0; l = markerFindNext(l + 1, mask))
+        result << l + 1;
+    return result;
+}
+
+QString CodeEditor::breakpointCondition(int line) const {
+    for (auto it = conditions_.constBegin(); it != conditions_.constEnd(); ++it)
+        if (markerLine(it.key()) == line - 1) return it.value();
+    return {};
+}
+
+void CodeEditor::editConditionAt(int line) {
+    bool ok = false;
+    const QString text = QInputDialog::getText(
+        this, tr("Breakpoint condition"),
+        tr("Stop at line %1 only when (e.g. altitude > 100 && f3 == 0, r3 == 0; empty: always):")
+            .arg(line),
+        QLineEdit::Normal, breakpointCondition(line), &ok);
+    if (!ok) return;
+    QString error;
+    if (!text.trimmed().isEmpty() && !parseBreakpointCondition(text, &error, &program_)) {
+        QMessageBox::warning(this, tr("Breakpoint condition"), error);
+        return;
+    }
+    setBreakpointCondition(line, text);
+}
+
+void CodeEditor::setExecutionLine(int line) {
+    if (line == executionLine_) return;
+    markerDeleteAll(ExecutionArrowMarker);
+    markerDeleteAll(ExecutionLineMarker);
+    executionLine_ = line >= 1 && line <= lines() ? line : 0;
+    if (executionLine_) {
+        markerAdd(executionLine_ - 1, ExecutionArrowMarker);
+        markerAdd(executionLine_ - 1, ExecutionLineMarker);
+        ensureLineVisible(executionLine_ - 1);
+    }
+}
+
+void CodeEditor::setFaultLine(int line, const QString& message) {
+    markerDeleteAll(FaultLineMarker);
+    clearAnnotations();
+    faultLine_ = line >= 1 && line <= lines() ? line : 0;
+    if (!faultLine_) return;
+    markerAdd(faultLine_ - 1, FaultLineMarker);
+    annotate(faultLine_ - 1, message, kFaultAnnotationStyle);
+    ensureLineVisible(faultLine_ - 1);
+}
+
+void CodeEditor::onMarginClicked(int, int line, Qt::KeyboardModifiers) {
+    toggleBreakpoint(line + 1);
+}
+
+QString CodeEditor::hoverTextAt(int position) const {
+    if (position < 0) return {};
+    const int line0 = static_cast<int>(SendScintilla(SCI_LINEFROMPOSITION, position));
+    const int lineStart = static_cast<int>(SendScintilla(SCI_POSITIONFROMLINE, line0));
+    const int column = position - lineStart + 1;
+
+    QStringList problems;
+    for (const vm::Diagnostic& d : program_.diagnostics) {
+        if (d.line != line0 + 1) continue;
+        const bool covers =
+            d.endColumn > d.column ? (column >= d.column && column < d.endColumn) : true;
+        if (!covers) continue;
+        QString text =
+            (d.severity == vm::Diagnostic::Severity::Error ? tr("error: ") : tr("warning: ")) +
+            QString::fromStdString(d.message);
+        if (!d.hint.empty())
+            text += QStringLiteral(" (") + QString::fromStdString(d.hint) + QLatin1Char(')');
+        problems << text.toHtmlEscaped();
+    }
+    if (!problems.isEmpty()) return problems.join(QStringLiteral("<br>"));
+
+    const int lineEnd = static_cast<int>(SendScintilla(SCI_GETLINEENDPOSITION, line0));
+    const QByteArray lineText = bytes(lineStart, lineEnd).chopped(1); // bytes() adds a NUL
+    for (const AsmLexer::Token& t : AsmLexer::tokenizeLine(lineText)) {
+        if (column - 1 < t.start || column - 1 >= t.start + t.length) continue;
+        const QByteArray word = lineText.mid(t.start, t.length);
+        const std::string_view name(word.constData(), word.size());
+        switch (t.style) {
+        case AsmLexer::Mnemonic:
+            if (const vm::InstructionInfo* info = vm::instructionByMnemonic(name)) {
+                return QStringLiteral("<b>%1</b> %2<br>%3<br><i>e.g.</i> <code>%4</code>")
+                    .arg(htmlEscape(info->mnemonic), operandSignature(*info).toHtmlEscaped(),
+                         htmlEscape(info->description), htmlEscape(info->example));
+            }
+            break;
+        case AsmLexer::Predefined:
+            if (const vm::PredefinedName* p = vm::findPredefinedName(name)) {
+                if (p->kind == vm::PredefinedName::Kind::Telemetry) {
+                    const QString unit = p->unit.empty() ? tr("no unit") : htmlEscape(p->unit);
+                    return tr("<b>%1</b>: telemetry at address %2 (0x%3), a double in %4<br>%5")
+                        .arg(htmlEscape(p->name))
+                        .arg(p->value)
+                        .arg(p->value, 4, 16, QLatin1Char('0'))
+                        .arg(unit, htmlEscape(p->description));
+                }
+                return tr("<b>%1</b> = %2: command code<br>%3")
+                    .arg(htmlEscape(p->name))
+                    .arg(p->value)
+                    .arg(htmlEscape(p->description));
+            }
+            break;
+        case AsmLexer::Register:
+            return word.toLower().startsWith('f')
+                       ? tr("<b>%1</b>: 64-bit floating-point register")
+                             .arg(QString::fromLatin1(word))
+                       : tr("<b>%1</b>: 32-bit integer register").arg(QString::fromLatin1(word));
+        case AsmLexer::Label:
+        case AsmLexer::Identifier: {
+            QByteArray symbolName = word;
+            if (symbolName.endsWith(':')) symbolName.chop(1);
+            const auto it = program_.symbols.find(symbolName.toStdString());
+            if (it == program_.symbols.end()) break;
+            if (it->second.kind == vm::Symbol::Kind::Constant)
+                return tr("<b>%1</b>: constant = %2 (line %3)")
+                    .arg(QString::fromLatin1(symbolName))
+                    .arg(it->second.value)
+                    .arg(it->second.line);
+            return tr("<b>%1</b>: label at address %2 (0x%3), line %4")
+                .arg(QString::fromLatin1(symbolName))
+                .arg(it->second.value)
+                .arg(it->second.value, 4, 16, QLatin1Char('0'))
+                .arg(it->second.line);
+        }
+        default:
+            break;
+        }
+    }
+    return {};
+}
+
+void CodeEditor::onDwellStart(int position, int x, int y) {
+    const QString text = hoverTextAt(position);
+    if (text.isEmpty()) return;
+    QToolTip::showText(viewport()->mapToGlobal(QPoint(x, y)), text, viewport());
+}
+
+QStringList CodeEditor::completionsFor(const QString& prefix) const {
+    QStringList all;
+    for (const vm::InstructionInfo& info : vm::instructions())
+        all << QString::fromUtf8(info.mnemonic.data(), info.mnemonic.size());
+    for (const char* d : {"db", "dw", "dd", "equ", "org"})
+        all << QString::fromLatin1(d);
+    for (int i = 0; i < 16; ++i)
+        all << QStringLiteral("r%1").arg(i) << QStringLiteral("f%1").arg(i);
+    for (const vm::PredefinedName& p : vm::predefinedNames())
+        all << QString::fromUtf8(p.name.data(), p.name.size());
+    for (const auto& [name, symbol] : program_.symbols)
+        all << QString::fromStdString(name);
+
+    QStringList result;
+    for (const QString& word : all)
+        if (word.startsWith(prefix, Qt::CaseInsensitive) && word.compare(prefix) != 0)
+            result << word;
+    std::sort(result.begin(), result.end(), [](const QString& a, const QString& b) {
+        return a.compare(b, Qt::CaseInsensitive) < 0;
+    });
+    result.erase(std::unique(result.begin(), result.end()), result.end());
+    return result;
+}
+
+QString CodeEditor::wordBeforeCursor() const {
+    const long pos = SendScintilla(SCI_GETCURRENTPOS);
+    const long lineStart =
+        SendScintilla(SCI_POSITIONFROMLINE, SendScintilla(SCI_LINEFROMPOSITION, pos));
+    const QByteArray before = bytes(static_cast<int>(lineStart), static_cast<int>(pos)).chopped(1);
+    if (before.contains(';')) return {}; // in a comment
+    int i = static_cast<int>(before.size());
+    while (i > 0) {
+        const char c = before[i - 1];
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.')) break;
+        --i;
+    }
+    return QString::fromLatin1(before.mid(i));
+}
+
+void CodeEditor::showCompletions() {
+    const QString prefix = wordBeforeCursor();
+    const QStringList list = completionsFor(prefix);
+    if (list.isEmpty()) return;
+    const QByteArray joined = list.join(QLatin1Char(' ')).toLatin1();
+    SendScintilla(SCI_AUTOCSHOW, static_cast<unsigned long>(prefix.size()), joined.constData());
+}
+
+void CodeEditor::onCharAdded(int ch) {
+    const bool wordChar = std::isalnum(ch) || ch == '_' || ch == '.';
+    if (!wordChar) return;
+    const QString word = wordBeforeCursor();
+    if (isListActive()) {
+        // The word is complete when nothing longer is left to offer: close the list.
+        const QStringList rest = completionsFor(word);
+        if (rest.isEmpty() ||
+            (rest.size() == 1 && rest.front().compare(word, Qt::CaseInsensitive) == 0))
+            cancelList();
+        return;
+    }
+    // Two characters before offering anything, so typing is not interrupted on every key.
+    if (word.size() >= 2) showCompletions();
+}
+
+} // namespace ofs::ide

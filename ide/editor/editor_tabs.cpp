@@ -1,0 +1,299 @@
+#include "ide/editor/editor_tabs.h"
+
+#include "ide/editor/code_editor.h"
+#include "ide/editor/file_io.h"
+
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QSettings>
+#include <QUuid>
+
+namespace ofs::ide {
+
+namespace {
+const QString kRecentKey = QStringLiteral("editor/recentFiles");
+const char* const kRecoveryIdProperty = "ofsRecoveryId";
+// What the file held when this editor last read or wrote it: a change notification showing
+// the same text is our own save arriving late, not someone else's edit.
+const char* const kDiskTextProperty = "ofsDiskText";
+
+QString recoveryId(CodeEditor* editor) {
+    QString id = editor->property(kRecoveryIdProperty).toString();
+    if (id.isEmpty()) {
+        id = QUuid::createUuid().toString(QUuid::WithoutBraces);
+        editor->setProperty(kRecoveryIdProperty, id);
+    }
+    return id;
+}
+} // namespace
+
+EditorTabs::EditorTabs(QWidget* parent) : QTabWidget(parent) {
+    setObjectName(QStringLiteral("editorTabs"));
+    setTabsClosable(true);
+    setMovable(true);
+    setDocumentMode(true);
+    unsavedPrompt_ = [this](CodeEditor* editor) {
+        const auto answer = QMessageBox::question(
+            this, tr("Unsaved changes"),
+            tr("%1 has unsaved changes. Save them before closing?").arg(editor->displayName()),
+            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+        if (answer == QMessageBox::Save) return UnsavedChoice::Save;
+        if (answer == QMessageBox::Discard) return UnsavedChoice::Discard;
+        return UnsavedChoice::Cancel;
+    };
+    savePathPrompt_ = [this](CodeEditor* editor) {
+        const QString suggested = editor->filePath().isEmpty()
+                                      ? editor->displayName() + QStringLiteral(".asm")
+                                      : editor->filePath();
+        return QFileDialog::getSaveFileName(this, tr("Save program as"), suggested,
+                                            tr("Assembly programs (*.asm);;All files (*)"));
+    };
+    reloadPrompt_ = [this](CodeEditor* editor) {
+        return QMessageBox::question(
+                   this, tr("File changed on disk"),
+                   tr("%1 was changed by another program. Reload it and lose your "
+                      "unsaved changes?")
+                       .arg(editor->displayName()),
+                   QMessageBox::Yes | QMessageBox::No, QMessageBox::No) == QMessageBox::Yes;
+    };
+    connect(&watcher_, &QFileSystemWatcher::fileChanged, this, &EditorTabs::onFileChanged);
+    connect(this, &QTabWidget::tabCloseRequested, this,
+            [this](int index) { closeEditor(editorAt(index)); });
+    connect(this, &QTabWidget::currentChanged, this,
+            [this](int) { emit currentEditorChanged(currentEditor()); });
+}
+
+CodeEditor* EditorTabs::currentEditor() const {
+    return qobject_cast<CodeEditor*>(currentWidget());
+}
+
+CodeEditor* EditorTabs::editorAt(int index) const {
+    return qobject_cast<CodeEditor*>(widget(index));
+}
+
+QList<CodeEditor*> EditorTabs::editors() const {
+    QList<CodeEditor*> result;
+    for (int i = 0; i < count(); ++i)
+        if (CodeEditor* e = editorAt(i)) result << e;
+    return result;
+}
+
+CodeEditor* EditorTabs::editorForPath(const QString& path) const {
+    const QString canonical = QFileInfo(path).absoluteFilePath();
+    for (CodeEditor* e : editors())
+        if (!e->filePath().isEmpty() && QFileInfo(e->filePath()).absoluteFilePath() == canonical)
+            return e;
+    return nullptr;
+}
+
+CodeEditor* EditorTabs::addEditor(CodeEditor* editor) {
+    editor->setTheme(theme_);
+    connect(editor, &QsciScintilla::modificationChanged, this,
+            [this, editor] { updateTabTitle(editor); });
+    connect(editor, &CodeEditor::assembled, this, [this, editor] { emit editorAssembled(editor); });
+    connect(editor, &CodeEditor::breakpointsChanged, this,
+            [this, editor] { emit editorBreakpointsChanged(editor); });
+    const int index = addTab(editor, QString());
+    updateTabTitle(editor);
+    setCurrentIndex(index);
+    return editor;
+}
+
+CodeEditor* EditorTabs::newFile() {
+    auto* editor = new CodeEditor;
+    editor->setUntitledName(tr("untitled-%1").arg(++untitledCounter_));
+    return addEditor(editor);
+}
+
+CodeEditor* EditorTabs::openFile(const QString& path, QString* error) {
+    if (CodeEditor* open = editorForPath(path)) {
+        setCurrentWidget(open);
+        return open;
+    }
+    QString text, why;
+    if (!readTextFile(path, &text, &why)) {
+        const QString message = tr("Cannot open %1: %2").arg(path, why);
+        if (error) *error = message;
+        emit fileError(message);
+        return nullptr;
+    }
+    auto* editor = new CodeEditor;
+    editor->setFilePath(QFileInfo(path).absoluteFilePath());
+    editor->setText(text);
+    editor->setModified(false);
+    editor->assembleNow();
+    editor->setProperty(kDiskTextProperty, text);
+    addRecentFile(editor->filePath());
+    watch(editor->filePath());
+    return addEditor(editor);
+}
+
+bool EditorTabs::writeEditor(CodeEditor* editor, const QString& path) {
+    QString why;
+    editor->cancelList(); // a save ends the word being typed
+    const QString text = editor->text();
+    if (!saveFileAtomically(path, text.toUtf8(), &why)) {
+        emit fileError(tr("Cannot save %1: %2").arg(path, why));
+        return false;
+    }
+    editor->setFilePath(QFileInfo(path).absoluteFilePath());
+    editor->setProperty(kDiskTextProperty, text);
+    editor->setModified(false);
+    updateTabTitle(editor);
+    addRecentFile(editor->filePath());
+    if (recovery_) recovery_->remove(recoveryId(editor));
+    watch(editor->filePath());
+    emit fileSaved(editor->filePath());
+    return true;
+}
+
+bool EditorTabs::save(CodeEditor* editor) {
+    if (!editor) return false;
+    if (editor->filePath().isEmpty()) return saveAs(editor);
+    return writeEditor(editor, editor->filePath());
+}
+
+bool EditorTabs::saveAs(CodeEditor* editor, const QString& path) {
+    if (!editor) return false;
+    const QString target = path.isEmpty() ? savePathPrompt_(editor) : path;
+    if (target.isEmpty()) return false;
+    return writeEditor(editor, target);
+}
+
+bool EditorTabs::closeEditor(CodeEditor* editor) {
+    if (!editor) return true;
+    if (editor->isModified()) {
+        setCurrentWidget(editor);
+        switch (unsavedPrompt_(editor)) {
+        case UnsavedChoice::Cancel:
+            return false;
+        case UnsavedChoice::Save:
+            if (!save(editor)) return false;
+            break;
+        case UnsavedChoice::Discard:
+            break;
+        }
+    }
+    if (recovery_) recovery_->remove(recoveryId(editor));
+    if (!editor->filePath().isEmpty()) watcher_.removePath(editor->filePath());
+    removeTab(indexOf(editor));
+    editor->deleteLater();
+    return true;
+}
+
+bool EditorTabs::closeAll() {
+    for (CodeEditor* e : editors())
+        if (!closeEditor(e)) return false;
+    return true;
+}
+
+void EditorTabs::watch(const QString& path) {
+    // A save by rename (QSaveFile) drops the old file from the watcher: watch the new one.
+    if (!path.isEmpty() && !watcher_.files().contains(path)) watcher_.addPath(path);
+}
+
+void EditorTabs::onFileChanged(const QString& path) {
+    CodeEditor* editor = editorForPath(path);
+    if (!editor) return;
+    if (!QFileInfo::exists(path)) return; // deleted or mid-rename: the text stays, unsaved
+    watch(path);
+    QString text;
+    if (!readTextFile(path, &text) || text == editor->text() ||
+        text == editor->property(kDiskTextProperty).toString())
+        return; // nothing new, or our own save
+    if (!editor->isModified()) {
+        reload(editor);
+        return;
+    }
+    if (reloadPrompt_(editor)) reload(editor);
+}
+
+bool EditorTabs::reload(CodeEditor* editor) {
+    if (!editor || editor->filePath().isEmpty()) return false;
+    QString text, why;
+    if (!readTextFile(editor->filePath(), &text, &why)) {
+        emit fileError(tr("Cannot reload %1: %2").arg(editor->filePath(), why));
+        return false;
+    }
+    const QList<int> breakpoints = editor->breakpointLines();
+    int line = 0, index = 0;
+    editor->getCursorPosition(&line, &index);
+    editor->setText(text);
+    editor->setProperty(kDiskTextProperty, text);
+    editor->setModified(false);
+    for (int b : breakpoints)
+        editor->setBreakpoint(b, true);
+    editor->setCursorPosition(line, index);
+    editor->assembleNow();
+    updateTabTitle(editor);
+    return true;
+}
+
+void EditorTabs::updateTabTitle(CodeEditor* editor) {
+    const int index = indexOf(editor);
+    if (index < 0) return;
+    setTabText(index,
+               editor->displayName() + (editor->isModified() ? QStringLiteral(" *") : QString()));
+    setTabToolTip(index, editor->filePath().isEmpty() ? editor->displayName() : editor->filePath());
+}
+
+QStringList EditorTabs::recentFiles() const {
+    return QSettings().value(kRecentKey).toStringList();
+}
+
+void EditorTabs::addRecentFile(const QString& path) {
+    QSettings settings;
+    QStringList files = settings.value(kRecentKey).toStringList();
+    files.removeAll(path);
+    files.prepend(path);
+    while (files.size() > kMaxRecentFiles)
+        files.removeLast();
+    settings.setValue(kRecentKey, files);
+    emit recentFilesChanged();
+}
+
+void EditorTabs::setRecoveryStore(RecoveryStore* store) {
+    recovery_ = store;
+    recoveryTimer_.setInterval(kRecoveryIntervalMs);
+    connect(&recoveryTimer_, &QTimer::timeout, this, &EditorTabs::saveRecoveryNow,
+            Qt::UniqueConnection);
+    if (store)
+        recoveryTimer_.start();
+    else
+        recoveryTimer_.stop();
+}
+
+void EditorTabs::saveRecoveryNow() {
+    if (!recovery_) return;
+    for (CodeEditor* e : editors()) {
+        if (e->isModified())
+            recovery_->save({recoveryId(e), e->filePath(), e->displayName(), e->text()});
+        else
+            recovery_->remove(recoveryId(e));
+    }
+}
+
+void EditorTabs::recover(const QList<RecoveryStore::Entry>& entries) {
+    for (const RecoveryStore::Entry& entry : entries) {
+        auto* editor = new CodeEditor;
+        if (!entry.originalPath.isEmpty())
+            editor->setFilePath(entry.originalPath);
+        else
+            editor->setUntitledName(entry.untitledName.isEmpty()
+                                        ? tr("recovered-%1").arg(++untitledCounter_)
+                                        : entry.untitledName);
+        editor->setText(entry.text);
+        editor->setModified(true); // not on disk yet: the user decides
+        editor->assembleNow();
+        addEditor(editor);
+    }
+}
+
+void EditorTabs::setTheme(Theme theme) {
+    theme_ = theme;
+    for (CodeEditor* e : editors())
+        e->setTheme(theme);
+}
+
+} // namespace ofs::ide

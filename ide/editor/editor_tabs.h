@@ -1,0 +1,91 @@
+// The open source files, one CodeEditor per tab: new, open, save, save as, close with a prompt
+// for unsaved changes, and the recent-files list.
+//
+// The questions it asks the user (save changes? where to?) go through replaceable functions so
+// tests can answer them without a modal dialog.
+#pragma once
+
+#include "ide/editor/recovery_store.h"
+#include "ide/theme.h"
+
+#include <QFileSystemWatcher>
+#include <QTabWidget>
+#include <QTimer>
+
+#include <functional>
+
+namespace ofs::ide {
+
+class CodeEditor;
+
+enum class UnsavedChoice { Save, Discard, Cancel };
+
+class EditorTabs : public QTabWidget {
+    Q_OBJECT
+public:
+    using UnsavedPrompt = std::function<UnsavedChoice(CodeEditor*)>;
+    using SavePathPrompt = std::function<QString(CodeEditor*)>; // empty: the user cancelled
+    // The file changed on disk while the editor has unsaved changes: reload (and lose them)?
+    using ReloadPrompt = std::function<bool(CodeEditor*)>;
+    static constexpr int kMaxRecentFiles = 10;
+
+    explicit EditorTabs(QWidget* parent = nullptr);
+
+    void setUnsavedPrompt(UnsavedPrompt prompt) { unsavedPrompt_ = std::move(prompt); }
+    void setSavePathPrompt(SavePathPrompt prompt) { savePathPrompt_ = std::move(prompt); }
+    void setReloadPrompt(ReloadPrompt prompt) { reloadPrompt_ = std::move(prompt); }
+
+    CodeEditor* currentEditor() const;
+    CodeEditor* editorAt(int index) const;
+    QList<CodeEditor*> editors() const;
+    CodeEditor* editorForPath(const QString& path) const;
+
+    CodeEditor* newFile();
+    // Opens `path` in a new tab, or shows the tab that already has it. nullptr on failure.
+    CodeEditor* openFile(const QString& path, QString* error = nullptr);
+    bool save(CodeEditor* editor);
+    // An empty `path` asks the user through the SavePathPrompt.
+    bool saveAs(CodeEditor* editor, const QString& path = {});
+    // False when the user cancelled (the tab stays).
+    bool closeEditor(CodeEditor* editor);
+    bool closeAll();
+    // Reads the file again; with unsaved changes only if the ReloadPrompt agrees.
+    bool reload(CodeEditor* editor);
+
+    QStringList recentFiles() const;
+
+    // Crash recovery: modified buffers are written to `store` every kRecoveryIntervalMs.
+    static constexpr int kRecoveryIntervalMs = 5000;
+    void setRecoveryStore(RecoveryStore* store);
+    void saveRecoveryNow();
+    // Reopens recovered buffers as modified editors (saving writes to their original file).
+    void recover(const QList<RecoveryStore::Entry>& entries);
+    void setTheme(Theme theme);
+
+signals:
+    void currentEditorChanged(ofs::ide::CodeEditor* editor);
+    void editorAssembled(ofs::ide::CodeEditor* editor);
+    void editorBreakpointsChanged(ofs::ide::CodeEditor* editor);
+    void recentFilesChanged();
+    void fileError(const QString& message);
+    void fileSaved(const QString& path);
+
+private:
+    CodeEditor* addEditor(CodeEditor* editor);
+    void updateTabTitle(CodeEditor* editor);
+    void addRecentFile(const QString& path);
+    bool writeEditor(CodeEditor* editor, const QString& path);
+    void watch(const QString& path);
+    void onFileChanged(const QString& path);
+
+    UnsavedPrompt unsavedPrompt_;
+    SavePathPrompt savePathPrompt_;
+    ReloadPrompt reloadPrompt_;
+    QFileSystemWatcher watcher_;
+    Theme theme_ = Theme::Light;
+    int untitledCounter_ = 0;
+    RecoveryStore* recovery_ = nullptr;
+    QTimer recoveryTimer_;
+};
+
+} // namespace ofs::ide

@@ -1,0 +1,272 @@
+#include "ide/panels/plots/plots_dock.h"
+
+#include "ide/editor/file_io.h"
+
+#include <qcustomplot.h>
+
+#include <algorithm>
+
+#include <QComboBox>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QMouseEvent>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+namespace ofs::ide {
+
+PlotsDock::PlotsDock(PlotSeries* history, QWidget* parent)
+    : QDockWidget(tr("Plots"), parent), history_(history), plot_(new QCustomPlot),
+      seriesBox_(new QComboBox), secondBox_(new QComboBox) {
+    setObjectName(QStringLiteral("plotsDock"));
+    auto* page = new QWidget;
+    auto* layout = new QVBoxLayout(page);
+    layout->setContentsMargins(2, 2, 2, 2);
+    layout->setSpacing(2);
+    auto* bar = new QHBoxLayout;
+    for (int s = 0; s < PlotSeries::SeriesCount; ++s) {
+        const auto series = static_cast<PlotSeries::Series>(s);
+        seriesBox_->addItem(QStringLiteral("%1 (%2)").arg(PlotSeries::seriesName(series),
+                                                          PlotSeries::seriesUnit(series)),
+                            s);
+    }
+    bar->addWidget(seriesBox_);
+    secondBox_->addItem(tr("(no second plot)"), static_cast<int>(kNoSeries));
+    for (int s = 0; s < PlotSeries::SeriesCount; ++s) {
+        const auto series = static_cast<PlotSeries::Series>(s);
+        secondBox_->addItem(tr("and %1").arg(PlotSeries::seriesName(series)), s);
+    }
+    secondBox_->setToolTip(tr("A second series below, on the same time axis"));
+    // Sized for "Altitude (km)", not the longest entry, so the dock leaves room to the editor.
+    for (QComboBox* box : {seriesBox_, secondBox_}) {
+        box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        box->setMinimumContentsLength(11);
+    }
+    bar->addWidget(secondBox_);
+    const auto button = [&](const QString& text, const QString& tip) {
+        auto* b = new QToolButton;
+        b->setText(text);
+        b->setToolTip(tip);
+        bar->addWidget(b);
+        return b;
+    };
+    QToolButton* fit =
+        button(tr("Fit"), tr("Show all the data (zoom with the wheel, pan by dragging)"));
+    QToolButton* png = button(tr("PNG…"), tr("Export the plot as a PNG image"));
+    QToolButton* csv = button(tr("CSV…"), tr("Export every series as CSV"));
+    bar->addStretch();
+    layout->addLayout(bar);
+    layout->addWidget(plot_, 1);
+    setWidget(page);
+
+    plot_->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+    plot_->addGraph();
+    ghostGraph_ = plot_->addGraph();
+    ghostGraph_->setName(tr("ghost run"));
+    plot_->xAxis->setLabel(tr("time (s)"));
+    plot_->yAxis->ticker()->setTickCount(4); // readable in a short dock
+    plot_->setMinimumHeight(120);
+    setTheme(Theme::Light);
+
+    refreshTimer_.setSingleShot(true);
+    refreshTimer_.setInterval(100);
+    connect(&refreshTimer_, &QTimer::timeout, this, &PlotsDock::refresh);
+    connect(history_, &PlotSeries::appended, this, &PlotsDock::scheduleRefresh);
+    connect(history_, &PlotSeries::cleared, this, [this] {
+        followLatest_ = true;
+        refresh();
+    });
+    connect(seriesBox_, &QComboBox::currentIndexChanged, this, [this](int i) {
+        setSeries(static_cast<PlotSeries::Series>(seriesBox_->itemData(i).toInt()));
+    });
+    connect(secondBox_, &QComboBox::currentIndexChanged, this, [this](int i) {
+        setSecondSeries(static_cast<PlotSeries::Series>(secondBox_->itemData(i).toInt()));
+    });
+    connect(fit, &QToolButton::clicked, this, [this] {
+        followLatest_ = true;
+        refresh();
+    });
+    // A user's zoom or pan holds the view still; Fit hands it back to the data.
+    connect(plot_, &QCustomPlot::mouseWheel, this, [this] { followLatest_ = false; });
+    connect(plot_, &QCustomPlot::mousePress, this, [this](QMouseEvent* e) {
+        pressPos_ = e->pos();
+        followBeforePress_ = followLatest_;
+        followLatest_ = false;
+    });
+    // Clicking a time jumps there: a press and release in (nearly) one place, not a pan.
+    connect(plot_, &QCustomPlot::mouseRelease, this, [this](QMouseEvent* e) {
+        if (e->button() != Qt::LeftButton || (e->pos() - pressPos_).manhattanLength() > 3) return;
+        followLatest_ = followBeforePress_;
+        QCPAxis* axis = plot_->xAxis;
+        if (secondRect_ && secondRect_->rect().contains(e->pos()))
+            axis = secondRect_->axis(QCPAxis::atBottom);
+        emit timeClicked(std::max(0.0, axis->pixelToCoord(e->pos().x())));
+    });
+    presentLine_ = new QCPItemStraightLine(plot_);
+    presentLine_->setPen(QPen(QColor(220, 60, 60), 1, Qt::DashLine));
+    presentLine_->setVisible(false);
+    connect(history_, &PlotSeries::presentChanged, this, &PlotsDock::scheduleRefresh);
+    connect(png, &QToolButton::clicked, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(
+            this, tr("Export plot"), QStringLiteral("plot.png"), tr("PNG images (*.png)"));
+        if (!path.isEmpty()) exportPng(path);
+    });
+    connect(csv, &QToolButton::clicked, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(
+            this, tr("Export data"), QStringLiteral("flight.csv"), tr("CSV files (*.csv)"));
+        if (!path.isEmpty()) exportCsv(path);
+    });
+    refresh();
+}
+
+void PlotsDock::setSeries(PlotSeries::Series series) {
+    series_ = series;
+    const int i = seriesBox_->findData(static_cast<int>(series));
+    if (i != seriesBox_->currentIndex()) seriesBox_->setCurrentIndex(i);
+    followLatest_ = true;
+    refresh();
+}
+
+void PlotsDock::setSecondSeries(PlotSeries::Series series) {
+    second_ = series;
+    const int i = secondBox_->findData(static_cast<int>(series));
+    if (i != secondBox_->currentIndex()) secondBox_->setCurrentIndex(i);
+    if (series == kNoSeries) {
+        if (secondRect_) {
+            plot_->removeGraph(secondGraph_);
+            plot_->plotLayout()->remove(secondRect_); // deletes it
+            plot_->plotLayout()->simplify();
+            secondRect_ = nullptr;
+            secondGraph_ = nullptr;
+            plot_->xAxis->setLabel(tr("time (s)"));
+            plot_->yAxis->ticker()->setTickCount(4);
+        }
+    } else if (!secondRect_) {
+        secondRect_ = new QCPAxisRect(plot_);
+        plot_->plotLayout()->addElement(1, 0, secondRect_);
+        // Left edges aligned, one time range for both.
+        auto* group = new QCPMarginGroup(plot_);
+        plot_->axisRect(0)->setMarginGroup(QCP::msLeft | QCP::msRight, group);
+        secondRect_->setMarginGroup(QCP::msLeft | QCP::msRight, group);
+        QCPAxis* x2 = secondRect_->axis(QCPAxis::atBottom);
+        connect(plot_->xAxis, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), x2,
+                qOverload<const QCPRange&>(&QCPAxis::setRange));
+        connect(x2, qOverload<const QCPRange&>(&QCPAxis::rangeChanged), plot_->xAxis,
+                qOverload<const QCPRange&>(&QCPAxis::setRange));
+        x2->setLabel(tr("time (s)"));
+        plot_->xAxis->setLabel({}); // one time label, under the lower plot
+        // Two plots share the dock's height: fewer ticks, so the labels do not crowd.
+        plot_->yAxis->ticker()->setTickCount(3);
+        secondRect_->axis(QCPAxis::atLeft)->ticker()->setTickCount(3);
+        secondGraph_ = plot_->addGraph(x2, secondRect_->axis(QCPAxis::atLeft));
+        setTheme(theme_);
+    }
+    followLatest_ = true;
+    refresh();
+}
+
+void PlotsDock::styleAxes(QCPAxisRect* rect) {
+    const ThemeColors& c = themeColors(theme_);
+    for (QCPAxis* a : {rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft)}) {
+        a->setBasePen(QPen(c.text));
+        a->setTickPen(QPen(c.text));
+        a->setSubTickPen(QPen(c.text));
+        a->setTickLabelColor(c.text);
+        a->setLabelColor(c.text);
+        a->grid()->setPen(
+            QPen(theme_ == Theme::Dark ? QColor(0x3a, 0x3a, 0x3a) : QColor(0xdd, 0xdd, 0xdd), 0,
+                 Qt::DotLine));
+    }
+}
+
+void PlotsDock::setTheme(Theme theme) {
+    theme_ = theme;
+    plot_->setBackground(themeColors(theme).paper);
+    styleAxes(plot_->axisRect(0));
+    plot_->graph(0)->setPen(
+        QPen(theme == Theme::Dark ? QColor(0x4f, 0xc1, 0xff) : QColor(0x17, 0x50, 0xeb), 1.5));
+    ghostGraph_->setPen(
+        QPen(theme == Theme::Dark ? QColor(0xff, 0xd8, 0x40) : QColor(0xc0, 0x80, 0x00), 1.5,
+             Qt::DashLine));
+    if (secondRect_) {
+        styleAxes(secondRect_);
+        secondGraph_->setPen(
+            QPen(theme == Theme::Dark ? QColor(0xe5, 0xa0, 0x5a) : QColor(0xb3, 0x50, 0x00), 1.5));
+    }
+    plot_->replot();
+}
+
+void PlotsDock::scheduleRefresh() {
+    if (!refreshTimer_.isActive()) refreshTimer_.start();
+}
+
+void PlotsDock::fitGraph(QCPGraph* graph, bool hasData) {
+    QCPAxis* x = graph->keyAxis();
+    QCPAxis* y = graph->valueAxis();
+    if (!hasData) {
+        x->setRange(0, 10);
+        y->setRange(0, 1);
+        return;
+    }
+    graph->rescaleAxes();
+    // A flat series (the pad) still gets a visible band around its value.
+    if (y->range().size() < 1e-9) y->setRange(y->range().lower - 1, y->range().upper + 1);
+    if (x->range().size() < 1e-9) x->setRange(x->range().lower, x->range().lower + 1);
+}
+
+void PlotsDock::refresh() {
+    const auto label = [](PlotSeries::Series s) {
+        return QStringLiteral("%1 (%2)").arg(PlotSeries::seriesName(s),
+                                             PlotSeries::seriesUnit(s));
+    };
+    plot_->graph(0)->setData(history_->time(), history_->values(series_), true);
+    plot_->yAxis->setLabel(label(series_));
+    if (secondGraph_) {
+        secondGraph_->setData(history_->time(), history_->values(second_), true);
+        secondGraph_->valueAxis()->setLabel(label(second_));
+    }
+    // The present, where the known history runs on past it (after a jump back).
+    const double now = history_->present();
+    const bool rewound = history_->size() > 0 && now < history_->time().back();
+    presentLine_->setVisible(rewound);
+    presentLine_->point1->setCoords(now, 0);
+    presentLine_->point2->setCoords(now, 1);
+    QVector<double> ghostTime, ghostValue;
+    if (ghost_ && ghostVisible_)
+        for (const FlightSample& g : ghost_->samples) {
+            ghostTime.push_back(g.t_s);
+            ghostValue.push_back(PlotSeries::sampleValue(g, series_));
+        }
+    ghostGraph_->setData(ghostTime, ghostValue, true);
+    if (followLatest_) {
+        fitGraph(plot_->graph(0), history_->size() > 0);
+        if (!ghostTime.isEmpty()) ghostGraph_->rescaleAxes(true); // the future in view too
+        if (secondGraph_) {
+            fitGraph(secondGraph_, history_->size() > 0);
+            secondGraph_->keyAxis()->setRange(plot_->xAxis->range());
+        }
+    }
+    plot_->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void PlotsDock::setGhost(const std::shared_ptr<const GhostPath>& ghost) {
+    if (ghost == ghost_) return;
+    ghost_ = ghost;
+    scheduleRefresh();
+}
+
+void PlotsDock::setGhostVisible(bool on) {
+    ghostVisible_ = on;
+    scheduleRefresh();
+}
+
+bool PlotsDock::exportPng(const QString& path) {
+    refresh();
+    return plot_->savePng(path, qMax(plot_->width(), 640), qMax(plot_->height(), 400));
+}
+
+bool PlotsDock::exportCsv(const QString& path) {
+    return saveFileAtomically(path, history_->toCsv().toUtf8());
+}
+
+} // namespace ofs::ide

@@ -1,0 +1,54 @@
+// The Telemetry dock's table: the quantities of SPEC §8 in readable units, read from the
+// telemetry block the program sees (so the dock and the program never disagree).
+#pragma once
+
+#include "ide/sim/sim_snapshot.h"
+
+#include <QAbstractTableModel>
+
+namespace ofs::ide {
+
+class TelemetryModel : public QAbstractTableModel {
+    Q_OBJECT
+public:
+    enum Column { QuantityColumn, ValueColumn, UnitColumn, ColumnCount };
+    enum Row {
+        TimeRow,
+        AltitudeRow,
+        SpeedRow,
+        VerticalSpeedRow,
+        MassRow,
+        PropellantRow,
+        DeltaVRow,
+        ThrustRow,
+        AttitudeRow,
+        RotationRow,
+        QbarRow,
+        MachRow,
+        AccelRow,
+        ApogeeRow,
+        PerigeeRow,
+        EccentricityRow,
+        InclinationRow,
+        PeriodRow,
+        RowCount
+    };
+
+    explicit TelemetryModel(QObject* parent = nullptr);
+    void setSnapshot(const SimSnapshot& snapshot);
+    QString valueText(int row) const;
+
+    int rowCount(const QModelIndex& parent = {}) const override;
+    int columnCount(const QModelIndex& parent = {}) const override;
+    QVariant data(const QModelIndex& index, int role) const override;
+    QVariant headerData(int section, Qt::Orientation orientation, int role) const override;
+
+private:
+    double tm(std::uint32_t address) const;
+
+    QByteArray memory_;
+    double deltaV_kmps_ = std::nan("");
+    bool hasRocket_ = false;
+};
+
+} // namespace ofs::ide

@@ -1,0 +1,247 @@
+// The whole flight: engine/'s Simulation behind the IDE's backend seam.
+#include "ide/sim/sim_backend.h"
+
+#include "ide/editor/file_io.h"
+#include "ide/view3d/view_feed.h"
+
+#include "engine/recording.h"
+#include "engine/resources.h"
+#include "engine/scenario.h"
+#include "engine/simulation.h"
+#include "engine/timeline.h"
+#include "engine/units.h"
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+namespace ofs::ide {
+
+namespace {
+
+// The program's text as the assembler read it: its lines, joined again.
+std::string programText(const vm::Program& program) {
+    std::string text;
+    for (const std::string& line : program.lines)
+        text += line + "\n";
+    return text;
+}
+
+TickResult toResult(TickStatus status) {
+    switch (status) {
+    case TickStatus::Done:
+        return TickResult::Done;
+    case TickStatus::MidTick:
+        return TickResult::MidTick;
+    case TickStatus::Finished:
+        return TickResult::Finished;
+    }
+    return TickResult::Done;
+}
+
+class FlightBackend final : public SimBackend {
+public:
+    FlightBackend(Scenario scenario, QString preset)
+        : scenario_(std::move(scenario)), preset_(std::move(preset)) {}
+
+    QString name() const override { return QString::fromStdString(scenario_.name); }
+    bool hasRocket() const override { return true; }
+
+    void load(std::shared_ptr<const vm::Program> program) override {
+        timeline_ = std::make_unique<Timeline>(scenario_, std::move(program));
+        samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
+        branchesSeen_ = 0;
+        facts_ = {};
+        view_.reset();
+    }
+    TickResult tick() override {
+        return noteTick([this] { return timeline_->tick(); });
+    }
+    TickResult stepInstruction() override {
+        return noteTick([this] { return timeline_->stepInstruction(); });
+    }
+    TickFacts lastTickFacts() const override { return facts_; }
+    bool offerCommand(std::uint32_t code, double value) override {
+        return timeline_ && timeline_->offerCommand(code, value);
+    }
+    vm::RunResult lastStop() const override {
+        return timeline_ ? timeline_->present().lastStop() : vm::RunResult{};
+    }
+
+    vm::Machine& machine() override { return timeline_->machine(); }
+    double time_s() const override { return timeline_ ? timeline_->present().time_s() : 0.0; }
+    std::uint64_t tickCount() const override {
+        return timeline_ ? timeline_->present().tickCount() : 0;
+    }
+    bool midTick() const override { return timeline_ && timeline_->present().midTick(); }
+
+    bool canTravel() const override { return timeline_ != nullptr; }
+    double knownEnd_s() const override { return timeline_ ? timeline_->known().time_s() : 0.0; }
+    bool jumpToTime(double t_s) override { return timeline_ && timeline_->jumpToTime(t_s); }
+    bool stepBackInstruction() override { return timeline_ && timeline_->stepBackInstruction(); }
+    bool stepBackTick() override { return timeline_ && timeline_->stepBackTick(); }
+    bool reverseContinue(const std::vector<std::uint32_t>& addresses,
+                         const std::function<bool(const vm::Machine&)>& accept) override {
+        if (!timeline_) return false;
+        return timeline_->reverseContinue(addresses, [&accept](const Simulation& sim) {
+            return !accept || accept(sim.machine());
+        });
+    }
+    bool reflyFrom(std::shared_ptr<const vm::Program> program) override {
+        return timeline_ && timeline_->reflyFrom(std::move(program));
+    }
+    bool takeHistoryRestart() override {
+        if (!timeline_ || timeline_->branches() == branchesSeen_) return false;
+        branchesSeen_ = timeline_->branches();
+        samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
+        return true;
+    }
+
+    double maxThrust_MN() const override { return scenario_.rocket.maxThrust_N / kNewtonsPerMN; }
+
+    double deltaVLeft_kmps() const override {
+        if (!timeline_) return std::nan("");
+        const Simulation* sim = &timeline_->present();
+        // Tsiolkovsky with the vacuum exhaust speed: what the tank could still give.
+        const RocketSpec& spec = scenario_.rocket;
+        const double mass = sim->mass_kg();
+        const double ve = spec.ispVacuum_s * kStandardGravity;
+        if (spec.dryMass_kg <= 0 || mass <= spec.dryMass_kg) return 0.0;
+        return ve * std::log(mass / spec.dryMass_kg) / kMetresPerKm;
+    }
+
+    void takeOutput(std::vector<FlightSample>& samples, std::vector<LogLine>& commands,
+                    std::vector<LogLine>& events) override {
+        if (!timeline_) return;
+        // The known flight: after a jump back it runs ahead of the present, and the plots
+        // show all of it with the present marked.
+        const Simulation* sim = &timeline_->known();
+        const auto& recorded = sim->history().samples();
+        for (; samplesTaken_ < recorded.size(); ++samplesTaken_)
+            samples.push_back(toFlightSample(recorded[samplesTaken_]));
+        const auto& log = sim->bus().log();
+        for (; commandsTaken_ < log.size(); ++commandsTaken_)
+            commands.push_back(
+                {log[commandsTaken_].time_s, QString::fromStdString(log[commandsTaken_].text)});
+        const auto& recordedEvents = sim->history().events();
+        for (; eventsTaken_ < recordedEvents.size(); ++eventsTaken_) {
+            const Event& e = recordedEvents[eventsTaken_];
+            events.push_back({e.time_s, QStringLiteral("%1s: %2")
+                                            .arg(e.time_s, 0, 'f', 3)
+                                            .arg(QString::fromStdString(e.text))});
+        }
+    }
+
+    bool writeRecording(const QString& path, const QString& programFile, QString* error) override {
+        if (!timeline_) {
+            *error = QObject::tr("nothing has flown yet");
+            return false;
+        }
+        std::vector<RecordedProgram> programs;
+        for (const Timeline::Segment& segment : timeline_->segments())
+            programs.push_back(RecordedProgram{segment.fromTick, programFile.toStdString(),
+                                               programText(*segment.program)});
+        RecordedScenario recorded;
+        recorded.source = (recordedSource_.isEmpty() ? preset_ : recordedSource_).toStdString();
+        recorded.fileText = recordedFileText_;
+        recorded.clock_Hz = scenario_.clock_Hz;
+        recorded.tMax_s = scenario_.tMax_s;
+        const Simulation& known = timeline_->known();
+        try {
+            // The checkpoints come from flying it once more, from the launch to the end known.
+            const Recording recording = recordFlight(scenario_, recorded, std::move(programs),
+                                                     known.hostInputs(), known.tickCount());
+            const std::string json = toJson(recording);
+            QString why;
+            if (!saveFileAtomically(path, QByteArray::fromStdString(json), &why)) {
+                *error = QObject::tr("cannot write %1: %2").arg(path, why);
+                return false;
+            }
+        } catch (const std::exception& e) {
+            *error = QString::fromStdString(e.what());
+            return false;
+        }
+        return true;
+    }
+
+    bool loadRecording(const QString& path, QString* report) override {
+        try {
+            const Recording recording = readRecording(path.toStdString());
+            Scenario scenario = recordedScenario(recording.scenario, scenariosDir());
+            const auto programs = assemblePrograms(recording);
+            scenario_ = std::move(scenario);
+            recordedSource_ = QString::fromStdString(recording.scenario.source);
+            recordedFileText_ = recording.scenario.fileText;
+            timeline_ = std::make_unique<Timeline>(scenario_, programs.front());
+            samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
+            branchesSeen_ = 0;
+            const bool same = flyRecording(*timeline_, recording, programs);
+            *report = same ? QObject::tr("the recording reproduces bit for bit (%1 s)")
+                                 .arg(timeline_->present().time_s(), 0, 'f', 3)
+                           : QObject::tr("the recording does NOT reproduce exactly in this build "
+                                         "(recorded by %1); check it with ofs-cli run --replay")
+                                 .arg(QString::fromStdString(recording.build));
+            timeline_->jumpToTick(0);
+        } catch (const std::exception& e) {
+            *report = QString::fromStdString(e.what());
+            return false;
+        }
+        return true;
+    }
+
+    void takeView(FlightViewState& view, bool settled) override {
+        if (timeline_) view_.fill(timeline_->present(), view, settled);
+    }
+    void setGhostSpan(double seconds) override { view_.setGhostSpan(seconds); }
+    bool viewPending() const override { return view_.pending(); }
+
+private:
+    // Runs one tick (or its rest, or one instruction) and, when a tick completed, keeps what it
+    // did (its events and the command carried out) for the flight watchpoints.
+    template <typename Advance>
+    TickResult noteTick(Advance advance) {
+        const Simulation& before = timeline_->present();
+        const std::uint64_t tick = before.tickCount();
+        const std::size_t events = before.history().events().size();
+        const std::size_t commands = before.bus().log().size();
+        const TickStatus status = advance();
+        // The present may be a new object after the call (a rewound flight catching up).
+        const Simulation& after = timeline_->present();
+        if (after.tickCount() != tick) {
+            const auto& newEvents = after.history().events();
+            const auto& log = after.bus().log();
+            facts_ = tickFacts(std::span(newEvents).subspan(std::min(events, newEvents.size())),
+                               std::span(log).subspan(std::min(commands, log.size())));
+        }
+        return toResult(status);
+    }
+
+    Scenario scenario_;
+    QString preset_;
+    // A loaded recording's scenario, to record it again as it came.
+    QString recordedSource_;
+    std::string recordedFileText_;
+    std::unique_ptr<Timeline> timeline_;
+    std::uint64_t branchesSeen_ = 0;
+    ViewFeed view_;
+    std::size_t samplesTaken_ = 0;
+    std::size_t commandsTaken_ = 0;
+    std::size_t eventsTaken_ = 0;
+    TickFacts facts_;
+};
+
+} // namespace
+
+std::unique_ptr<SimBackend> makeFlightBackend(const QString& scenario) {
+    Scenario s;
+    try {
+        s = loadScenario(scenario.toStdString(), scenariosDir());
+    } catch (const std::exception&) {
+        // A missing preset directory must not keep the IDE from flying: the defaults are
+        // the "earth" preset's values.
+        s = Scenario{};
+    }
+    return std::make_unique<FlightBackend>(std::move(s), scenario);
+}
+
+} // namespace ofs::ide

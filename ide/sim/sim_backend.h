@@ -1,0 +1,118 @@
+// The seam between the IDE's simulation thread and what it simulates: the whole flight
+// (engine/'s Simulation) or the flight computer alone (no rocket; telemetry reads zero except
+// the clock). Both advance in 4 ms ticks and can stop inside a tick's VM slice.
+#pragma once
+
+#include "engine/watchpoints.h"
+#include "ide/sim/sim_snapshot.h"
+
+#include "vm/assembler.h"
+#include "vm/machine.h"
+#include <QObject>
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace ofs::ide {
+
+enum class TickResult {
+    Done,     // the tick ran to its end
+    MidTick,  // the VM stopped inside its slice (breakpoint, watchpoint, single step)
+    Finished, // nothing more will happen
+};
+
+class SimBackend {
+public:
+    virtual ~SimBackend() = default;
+
+    virtual QString name() const = 0;
+    virtual bool hasRocket() const = 0;
+
+    // Resets everything and loads the program's image; the VM starts at PC 0, t = 0, and the
+    // telemetry block already reads the start.
+    virtual void load(std::shared_ptr<const vm::Program> program) = 0;
+    // One tick, or the rest of the tick the VM stopped in. A breakpoint stops the VM before its
+    // instruction, also when it is a slice's first, except where the VM was last seen stopped.
+    virtual TickResult tick() = 0;
+    // One VM instruction; the rest of the tick follows when the slice is spent.
+    virtual TickResult stepInstruction() = 0;
+
+    // The host's side of the command bus (manual flight): queued behind the commands already
+    // there, delivered one per tick and logged like the program's. False when the queue is full,
+    // when the VM is stopped inside a tick (inputs land between ticks) or when it is over: offer
+    // it again before a later tick.
+    virtual bool offerCommand(std::uint32_t code, double value) = 0;
+    // Why the VM last stopped inside a tick: after MidTick, a breakpoint, a watchpoint (with the
+    // address written) or a single step's budget.
+    virtual vm::RunResult lastStop() const = 0;
+    // What the latest completed tick did (events recorded, the command carried out), for
+    // flight watchpoints.
+    virtual TickFacts lastTickFacts() const = 0;
+
+    virtual vm::Machine& machine() = 0;
+    virtual double time_s() const = 0;
+    virtual std::uint64_t tickCount() const = 0;
+    virtual bool midTick() const = 0;
+    virtual double deltaVLeft_kmps() const { return std::nan(""); }
+    virtual double maxThrust_MN() const { return 0.5; }
+
+    // What was produced since the previous call. With time travel it is the known flight's
+    // history, which runs ahead of the present after a jump back.
+    virtual void takeOutput(std::vector<FlightSample>& samples, std::vector<LogLine>& commands,
+                            std::vector<LogLine>& events) = 0;
+
+    // Time travel (engine/timeline.h; the VM alone has none). Each returns false when it
+    // cannot go anywhere and leaves the state as it was.
+    virtual bool canTravel() const { return false; }
+    // The furthest moment known (the end of the timeline slider).
+    virtual double knownEnd_s() const { return time_s(); }
+    virtual bool jumpToTime(double /*t_s*/) { return false; }
+    virtual bool stepBackInstruction() { return false; }
+    virtual bool stepBackTick() { return false; }
+    // To the last moment before now when the VM was about to execute the instruction at one of
+    // `addresses` and `accept` (a condition) holds; with none, to the program's first moment.
+    virtual bool reverseContinue(const std::vector<std::uint32_t>& /*addresses*/,
+                                 const std::function<bool(const vm::Machine&)>& /*accept*/) {
+        return false;
+    }
+    // Re-fly from here: the VM restarts with `program`, the rocket flies on from this moment.
+    virtual bool reflyFrom(std::shared_ptr<const vm::Program> /*program*/) { return false; }
+    // True once after the known future was discarded (a new branch): the history that
+    // takeOutput() gives next starts from the launch again.
+    virtual bool takeHistoryRestart() { return false; }
+
+    // Recordings (.ofsflight, engine/recording.h) of the known flight. `programFile` names its
+    // program. False with `error` set when it cannot.
+    virtual bool writeRecording(const QString& /*path*/, const QString& /*programFile*/,
+                                QString* error) {
+        *error = QObject::tr("only a flight with a rocket can be recorded");
+        return false;
+    }
+    // Flies a recording (in its own scenario) and stands at its start with the whole flight
+    // known. `report` says whether it reproduced bit for bit; false with it set on an error.
+    virtual bool loadRecording(const QString& /*path*/, QString* report) {
+        *report = QObject::tr("only a flight with a rocket can replay a recording");
+        return false;
+    }
+    // The rocket, the path recorded since the previous call and the latest predictions, for
+    // the 3D view; `settled`: the flight stands still (paused, stopped), so the predictions
+    // must be those of this very state. The VM alone has no rocket: `view` stays the pad.
+    virtual void takeView(FlightViewState& view, bool settled) {
+        (void)view;
+        (void)settled;
+    }
+    // True while a prediction for the state last taken is still being computed (the ghost
+    // run flies on its own thread): takeView again a little later to get it.
+    virtual bool viewPending() const { return false; }
+    // The ghost run's look-ahead in simulated seconds; 0 turns it off.
+    virtual void setGhostSpan(double seconds) { (void)seconds; }
+};
+
+// The flight computer alone, at `clock_Hz` instructions per simulated second.
+std::unique_ptr<SimBackend> makeVmBackend(std::uint64_t clock_Hz = 100000);
+
+// The whole flight in the named scenario preset ("earth" by default).
+std::unique_ptr<SimBackend> makeFlightBackend(const QString& scenario = QStringLiteral("earth"));
+
+} // namespace ofs::ide

@@ -1,0 +1,106 @@
+// What the simulation thread publishes to the UI at display rate, and what the UI may read.
+// A snapshot is a value: the UI never touches the simulation itself (SPEC §1, threading).
+#pragma once
+
+#include "ide/view3d/view_state.h"
+#include "vm/machine.h"
+
+#include <QByteArray>
+#include <QMetaType>
+#include <QString>
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace ofs::ide {
+
+// One history sample, in the units the plots and the telemetry show (the seed's).
+struct FlightSample {
+    double t_s = 0;
+    double altitude_km = 0;
+    double speed_kmps = 0;
+    double mass_t = 0;
+    double thrust_mn = 0;
+    double qbar_kpa = 0;
+    double accel_mps2 = 0;
+};
+
+struct LogLine {
+    double t_s = 0;
+    QString text;
+};
+
+enum class RunState {
+    NoProgram, // nothing loaded yet
+    Stopped,   // loaded, at t = 0
+    Running,
+    Paused,
+    Finished, // the flight is over (impact, or a VM-only run whose program stopped)
+};
+
+enum class PauseReason {
+    None,
+    Paused,     // the user asked
+    Breakpoint, // the VM is about to execute a breakpoint's instruction
+    Watchpoint,
+    Step, // a single step ended
+    TimeReached,
+    Cursor, // run to cursor arrived
+    FlightOver,
+
+    // After a tick: a flight watchpoint's condition became true, or its event or command
+    // happened. (Watchpoint is a store into a watched range, its value reached if one was given.)
+    FlightWatchpoint,
+    Travelled, // a jump or a step back landed (time travel)
+};
+
+QString runStateName(RunState state);
+QString vmStateName(vm::MachineState state);
+
+struct SimSnapshot {
+    std::uint64_t serial = 0; // increases with every snapshot
+    RunState runState = RunState::NoProgram;
+    PauseReason pauseReason = PauseReason::None;
+    std::uint32_t watchAddress = 0; // PauseReason::Watchpoint: the first byte the program wrote
+    bool hasRocket = false;         // false: the VM alone, telemetry reads zero
+    QString backendName;
+    // (Flight)Watchpoint: the id of the one that fired (-1 if it had none) and, for a flight
+    // watchpoint, what happened ("altitude < 50 became true").
+    int watchId = -1;
+    QString stopDetail;
+
+    vm::Registers registers;
+    vm::MachineState vmState = vm::MachineState::Ready;
+    vm::Fault fault;
+    std::uint64_t instructions = 0;
+    QByteArray memory; // all kMemorySize bytes
+
+    double t_s = 0;
+    std::uint64_t ticks = 0;
+    double warp = 1;
+    double deltaVLeft_kmps = std::nan("");
+    double maxThrust_MN = 0.5;
+
+    // Time travel: whether the backend has it, and the furthest moment known (after a jump
+    // back the history below runs ahead of t_s, which marks the present in it).
+    bool canTravel = false;
+    double knownEnd_s = 0;
+    // The known future was discarded (a new branch): the history below starts from the launch.
+    bool historyRestarts = false;
+
+    // Produced since the previous snapshot.
+    std::vector<FlightSample> newSamples;
+    std::vector<LogLine> newCommands;
+    std::vector<LogLine> newEvents;
+
+    FlightViewState view; // what the 3D view draws
+};
+
+// A double of the telemetry block as the program reads it (little-endian in memory).
+double readMemoryDouble(const QByteArray& memory, std::uint32_t address);
+
+} // namespace ofs::ide
+
+Q_DECLARE_METATYPE(ofs::ide::SimSnapshot)
+Q_DECLARE_METATYPE(ofs::ide::FlightViewState)

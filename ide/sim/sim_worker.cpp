@@ -1,0 +1,481 @@
+#include "ide/sim/sim_worker.h"
+
+#include <algorithm>
+#include <cstring>
+#include <utility>
+
+namespace ofs::ide {
+
+QString runStateName(RunState state) {
+    switch (state) {
+    case RunState::NoProgram:
+        return QObject::tr("no program");
+    case RunState::Stopped:
+        return QObject::tr("stopped");
+    case RunState::Running:
+        return QObject::tr("running");
+    case RunState::Paused:
+        return QObject::tr("paused");
+    case RunState::Finished:
+        return QObject::tr("finished");
+    }
+    return {};
+}
+
+QString vmStateName(vm::MachineState state) {
+    switch (state) {
+    case vm::MachineState::Ready:
+        return QObject::tr("ready");
+    case vm::MachineState::Halted:
+        return QObject::tr("halted");
+    case vm::MachineState::Faulted:
+        return QObject::tr("fault");
+    }
+    return {};
+}
+
+double readMemoryDouble(const QByteArray& memory, std::uint32_t address) {
+    double value = 0;
+    if (address + sizeof value <= static_cast<std::uint32_t>(memory.size()))
+        std::memcpy(&value, memory.constData() + address, sizeof value); // little-endian host
+    return value;
+}
+
+SimWorker::SimWorker(BackendFactory factory, QObject* parent)
+    : QObject(parent), factory_(std::move(factory)), frameTimer_(this), viewPoll_(this) {
+    frameTimer_.setInterval(kFrameMs);
+    connect(&frameTimer_, &QTimer::timeout, this, &SimWorker::frame);
+    viewPoll_.setInterval(100);
+    viewPoll_.setSingleShot(true);
+    connect(&viewPoll_, &QTimer::timeout, this, [this] {
+        if (!backend_ || state_ == RunState::Running) return;
+        FlightViewState view;
+        backend_->takeView(view, true);
+        emit viewReady(view);
+        if (backend_->viewPending()) viewPoll_.start();
+    });
+}
+
+SimWorker::~SimWorker() = default;
+
+void SimWorker::load(std::shared_ptr<const vm::Program> program,
+                     const QList<quint32>& breakpoints) {
+    frameTimer_.stop();
+    auto backend = factory_();
+    backend->load(program);
+    adopt(std::move(backend), std::move(program), breakpoints);
+    state_ = RunState::Stopped;
+    publish(PauseReason::None);
+}
+
+void SimWorker::adopt(std::unique_ptr<SimBackend> backend,
+                      std::shared_ptr<const vm::Program> program,
+                      const QList<quint32>& breakpoints) {
+    backend_ = std::move(backend);
+    program_ = std::move(program);
+    manualQueue_.clear();
+    backend_->setGhostSpan(ghostSpan_s_);
+    backend_->machine().setBreakpointFilter(this);
+    // A copy: stop() and setBackendFactory() pass breakpoints_ itself.
+    setBreakpoints(QList<quint32>(breakpoints));
+    setMemoryWatchpoints(memoryWatches_);
+    primeFlightWatches();
+    until_s_.reset();
+    ticksOwed_ = 0;
+}
+
+void SimWorker::setBackendFactory(BackendFactory factory) {
+    factory_ = std::move(factory);
+    if (program_) load(program_, breakpoints_);
+}
+
+void SimWorker::setGhostSpan(double seconds) {
+    ghostSpan_s_ = std::max(0.0, seconds);
+    if (backend_) backend_->setGhostSpan(ghostSpan_s_);
+}
+
+void SimWorker::setBreakpoints(const QList<quint32>& addresses) {
+    breakpoints_ = addresses;
+    if (!backend_) return;
+    vm::Machine& m = backend_->machine();
+    m.clearBreakpoints();
+    for (quint32 a : addresses)
+        m.setBreakpoint(a);
+    if (cursorTarget_) m.setBreakpoint(*cursorTarget_);
+}
+
+void SimWorker::setWarp(double warp) {
+    warp_ = std::clamp(warp, 0.25, 1000.0);
+    if (state_ != RunState::Running) publish(stop_);
+}
+
+void SimWorker::run() {
+    if (!backend_ || state_ == RunState::Running || state_ == RunState::Finished) return;
+    state_ = RunState::Running;
+    stop_ = PauseReason::None;
+    ticksOwed_ = 0;
+    frameClock_.start();
+    frameTimer_.setInterval(until_s_ ? 0 : kFrameMs);
+    frameTimer_.start();
+    publish(PauseReason::None);
+}
+
+void SimWorker::runUntil(double t_s) {
+    until_s_ = t_s;
+    if (state_ == RunState::Running) frameTimer_.setInterval(0);
+    run();
+}
+
+void SimWorker::pause() {
+    if (state_ != RunState::Running) return;
+    stopRunning(RunState::Paused, PauseReason::Paused);
+}
+
+void SimWorker::stop() {
+    if (!program_) return;
+    load(program_, breakpoints_);
+}
+
+void SimWorker::stepInstruction() {
+    if (!backend_ || state_ == RunState::Finished) return;
+    frameTimer_.stop();
+    offerManualCommands();
+    const TickResult result = backend_->stepInstruction();
+    state_ = result == TickResult::Finished ? RunState::Finished : RunState::Paused;
+    publish(flightWatchFired() ? PauseReason::FlightWatchpoint : PauseReason::Step);
+}
+
+void SimWorker::stepTick() {
+    if (!backend_ || state_ == RunState::Finished) return;
+    frameTimer_.stop();
+    // Stepping a tick from a breakpoint runs its instruction; another breakpoint still stops.
+    offerManualCommands();
+    PauseReason stop = PauseReason::Step;
+    const TickResult result = tickThrough(stop);
+    state_ = result == TickResult::Finished ? RunState::Finished : RunState::Paused;
+    if (result != TickResult::MidTick && flightWatchFired()) stop = PauseReason::FlightWatchpoint;
+    publish(stop);
+}
+
+bool SimWorker::breakpointStops(std::uint32_t pc) const {
+    return cursorTarget_ == pc || conditionHolds(backend_->machine());
+}
+
+bool SimWorker::conditionHolds(const vm::Machine& machine) const {
+    const auto it = conditions_.constFind(machine.registers().pc);
+    return it == conditions_.constEnd() || it->holds(machine);
+}
+
+bool SimWorker::stopsAt(const vm::Machine& machine) {
+    // Asked at every hit, so a hot loop's breakpoint keeps its condition at hand.
+    const std::uint32_t pc = machine.registers().pc;
+    if (cursorTarget_ == pc) return true;
+    if (pc != cachedPc_) {
+        const auto it = conditions_.constFind(pc);
+        cachedPc_ = pc;
+        cachedCondition_ = it == conditions_.constEnd() ? nullptr : &*it;
+    }
+    return !cachedCondition_ || cachedCondition_->holds(machine);
+}
+
+PauseReason SimWorker::breakpointReason(std::uint32_t pc) const {
+    return cursorTarget_ == pc ? PauseReason::Cursor : PauseReason::Breakpoint;
+}
+
+void SimWorker::setWatchpoints(const QList<vm::WatchRange>& ranges) {
+    QList<MemoryWatchpoint> watches;
+    for (const vm::WatchRange& r : ranges)
+        watches.append({-1, MemoryWatch{r.begin, r.end - r.begin, std::nullopt}});
+    setMemoryWatchpoints(watches);
+}
+
+void SimWorker::setMemoryWatchpoints(const QList<MemoryWatchpoint>& watches) {
+    memoryWatches_ = watches;
+    if (!backend_) return;
+    vm::Machine& m = backend_->machine();
+    m.clearWatchpoints();
+    for (const MemoryWatchpoint& w : watches)
+        m.addWatchpoint(w.watch.range());
+}
+
+bool SimWorker::memoryWatchStops(const vm::RunResult& stop) {
+    for (const MemoryWatchpoint& w : memoryWatches_)
+        if (w.watch.stops(backend_->machine(), stop.watchAddress, stop.watchSize)) {
+            firedWatch_ = w.id;
+            return true;
+        }
+    return false;
+}
+
+void SimWorker::setFlightWatchpoints(const QList<FlightWatchpoint>& watches) {
+    flightWatches_ = watches;
+    primeFlightWatches();
+}
+
+void SimWorker::primeFlightWatches() {
+    if (!backend_) return;
+    std::vector<FlightWatch> watches;
+    for (const FlightWatchpoint& w : flightWatches_)
+        watches.push_back(w.watch);
+    flightWatcher_.setWatches(std::move(watches), backend_->machine());
+    watchedTick_ = backend_->tickCount();
+}
+
+bool SimWorker::flightWatchFired() {
+    if (!backend_ || backend_->tickCount() == watchedTick_) return false;
+    watchedTick_ = backend_->tickCount();
+    if (flightWatcher_.empty()) return false;
+    const auto fired = flightWatcher_.check(backend_->machine(), backend_->lastTickFacts());
+    if (!fired) return false;
+    const FlightWatchpoint& w = flightWatches_.at(static_cast<qsizetype>(*fired));
+    firedWatch_ = w.id;
+    stopDetail_ = QString::fromStdString(w.watch.describe());
+    return true;
+}
+
+void SimWorker::manualCommand(std::uint32_t code, double value) {
+    manualQueue_.push_back({code, value});
+    offerManualCommands();
+}
+
+void SimWorker::offerManualCommands() {
+    // The backend takes host commands only between ticks and while its bus has room; the rest
+    // wait here, in order, for a later tick (nothing typed is lost).
+    while (backend_ && !manualQueue_.empty() &&
+           backend_->offerCommand(manualQueue_.front().code, manualQueue_.front().value))
+        manualQueue_.pop_front();
+}
+
+void SimWorker::setBreakpointConditions(const QHash<quint32, BreakpointCondition>& conditions) {
+    conditions_ = conditions;
+    cachedPc_ = vm::kMemorySize; // no address: look up afresh
+    cachedCondition_ = nullptr;
+}
+
+TickResult SimWorker::tickThrough(PauseReason& stop) {
+    // A stop that does not stand resumes inside the same tick (the backend runs on over the
+    // breakpoint or store it just stopped at).
+    TickResult result = backend_->tick();
+    while (result == TickResult::MidTick) {
+        if (const auto reason = standingStop()) {
+            stop = *reason;
+            return result;
+        }
+        result = backend_->tick();
+    }
+    return result;
+}
+
+std::optional<PauseReason> SimWorker::standingStop() {
+    const vm::RunResult stop = backend_->lastStop();
+    const std::uint32_t pc = backend_->machine().registers().pc;
+    switch (stop.reason) {
+    case vm::StopReason::Breakpoint:
+        if (breakpointStops(pc)) return breakpointReason(pc);
+        return std::nullopt;
+    case vm::StopReason::Watchpoint:
+        if (memoryWatchStops(stop)) return PauseReason::Watchpoint;
+        // Resuming would step over a breakpoint on the instruction after the store.
+        if (backend_->machine().hasBreakpoint(pc) && breakpointStops(pc))
+            return breakpointReason(pc);
+        return std::nullopt;
+    default:
+        return PauseReason::Step;
+    }
+}
+
+bool SimWorker::advanceOneTick() {
+    offerManualCommands();
+    PauseReason stop = PauseReason::Step;
+    const TickResult result = tickThrough(stop);
+    if (result == TickResult::MidTick) {
+        stopRunning(RunState::Paused, stop);
+        return false;
+    }
+    if (flightWatchFired()) {
+        stopRunning(result == TickResult::Finished ? RunState::Finished : RunState::Paused,
+                    PauseReason::FlightWatchpoint);
+        return false;
+    }
+    if (result == TickResult::Finished) {
+        stopRunning(RunState::Finished, PauseReason::FlightOver);
+        return false;
+    }
+    if (until_s_ && backend_->time_s() >= *until_s_ - 1e-9) {
+        until_s_.reset();
+        stopRunning(RunState::Paused, PauseReason::TimeReached);
+        return false;
+    }
+    return true;
+}
+
+void SimWorker::frame() {
+    if (state_ != RunState::Running || !backend_) {
+        frameTimer_.stop();
+        return;
+    }
+    QElapsedTimer wall;
+    wall.start();
+    if (until_s_) {
+        // Unpaced: as many ticks as fit in the frame's budget.
+        for (int i = 0;; ++i) {
+            if (!advanceOneTick()) return;
+            if ((i & 63) == 63 && wall.elapsed() >= kFrameBudgetMs) break;
+        }
+        publish(PauseReason::None);
+        return;
+    }
+    const double elapsed_s = std::min<qint64>(frameClock_.restart(), 100) / 1000.0;
+    ticksOwed_ += elapsed_s * warp_ / kTick_s;
+    for (int i = 0; ticksOwed_ >= 1.0; ++i) {
+        if (!advanceOneTick()) return;
+        ticksOwed_ -= 1.0;
+        if ((i & 63) == 63 && wall.elapsed() >= kFrameBudgetMs) {
+            // The host cannot keep up: let simulated time fall behind rather than the UI.
+            ticksOwed_ = std::min(ticksOwed_, warp_ * kFrameMs / 1000.0 / kTick_s);
+            break;
+        }
+    }
+    publish(PauseReason::None);
+}
+
+void SimWorker::stopRunning(RunState state, PauseReason reason) {
+    frameTimer_.stop();
+    state_ = state;
+    until_s_.reset();
+    clearCursorTarget();
+    publish(reason);
+}
+
+void SimWorker::clearCursorTarget() {
+    if (!cursorTarget_ || !backend_) return;
+    if (!breakpoints_.contains(*cursorTarget_))
+        backend_->machine().setBreakpoint(*cursorTarget_, false);
+    cursorTarget_.reset();
+}
+
+void SimWorker::runTo(std::uint32_t address) {
+    if (!backend_ || state_ == RunState::Running || state_ == RunState::Finished) return;
+    clearCursorTarget();
+    cursorTarget_ = address;
+    backend_->machine().setBreakpoint(address);
+    run();
+}
+
+void SimWorker::jumpToTime(double t_s) {
+    if (!backend_ || !backend_->canTravel()) return;
+    frameTimer_.stop();
+    landed(backend_->jumpToTime(t_s));
+}
+
+void SimWorker::stepBackInstruction() {
+    if (!backend_ || !backend_->canTravel()) return;
+    frameTimer_.stop();
+    landed(backend_->stepBackInstruction());
+}
+
+void SimWorker::stepBackTick() {
+    if (!backend_ || !backend_->canTravel()) return;
+    frameTimer_.stop();
+    landed(backend_->stepBackTick());
+}
+
+void SimWorker::reverseContinue() {
+    if (!backend_ || !backend_->canTravel()) return;
+    frameTimer_.stop();
+    const std::vector<std::uint32_t> addresses(breakpoints_.begin(), breakpoints_.end());
+    const bool hit = backend_->reverseContinue(
+        addresses, [this](const vm::Machine& m) { return conditionHolds(m); });
+    landed(true, hit ? PauseReason::Breakpoint : PauseReason::Travelled);
+}
+
+void SimWorker::reflyFrom(std::shared_ptr<const vm::Program> program,
+                          const QList<quint32>& breakpoints) {
+    if (!backend_ || !backend_->canTravel() || !program) return;
+    frameTimer_.stop();
+    if (!backend_->reflyFrom(program)) {
+        landed(false);
+        return;
+    }
+    program_ = std::move(program);
+    setBreakpoints(breakpoints);
+    landed(true);
+}
+
+void SimWorker::saveRecording(const QString& path, const QString& programFile) {
+    if (!backend_) return;
+    pause();
+    QString error;
+    if (backend_->writeRecording(path, programFile, &error))
+        emit notice(tr("Saved the flight (%1 s) to %2").arg(backend_->knownEnd_s()).arg(path));
+    else
+        emit notice(tr("Could not save the flight: %1").arg(error));
+}
+
+void SimWorker::loadRecording(const QString& path, std::shared_ptr<const vm::Program> program,
+                              const QList<quint32>& breakpoints) {
+    frameTimer_.stop();
+    auto backend = factory_();
+    QString report;
+    if (!backend->loadRecording(path, &report)) {
+        emit notice(tr("Could not open the flight: %1").arg(report));
+        return;
+    }
+    adopt(std::move(backend), std::move(program), breakpoints);
+    state_ = RunState::Paused;
+    restartHistory_ = true;
+    publish(PauseReason::Travelled);
+    emit notice(tr("Opened %1: %2").arg(path, report));
+}
+
+void SimWorker::landed(bool ok, PauseReason reason) {
+    until_s_.reset();
+    clearCursorTarget();
+    if (ok) {
+        // Back from the impact, the flight goes on again; at the end it is still over.
+        const bool over =
+            state_ == RunState::Finished && backend_->time_s() >= backend_->knownEnd_s();
+        state_ = over ? RunState::Finished : RunState::Paused;
+        // A flight watchpoint fires on a change from here on, not on the jump itself.
+        primeFlightWatches();
+    }
+    publish(ok ? reason : PauseReason::None);
+}
+
+void SimWorker::publish(PauseReason reason) {
+    if (reason != PauseReason::None) stop_ = reason;
+    SimSnapshot s;
+    s.serial = ++serial_;
+    s.runState = state_;
+    s.pauseReason = reason;
+    s.warp = warp_;
+    if (backend_) {
+        vm::Machine& m = backend_->machine();
+        s.hasRocket = backend_->hasRocket();
+        s.backendName = backend_->name();
+        s.registers = m.registers();
+        s.vmState = m.state();
+        s.fault = m.fault();
+        s.instructions = m.instructionCount();
+        const auto memory = m.memory();
+        s.memory = QByteArray(reinterpret_cast<const char*>(memory.data()),
+                              static_cast<qsizetype>(memory.size()));
+        s.t_s = backend_->time_s();
+        s.ticks = backend_->tickCount();
+        s.deltaVLeft_kmps = backend_->deltaVLeft_kmps();
+        s.maxThrust_MN = backend_->maxThrust_MN();
+        if (reason == PauseReason::Watchpoint) s.watchAddress = backend_->lastStop().watchAddress;
+        if (reason == PauseReason::Watchpoint || reason == PauseReason::FlightWatchpoint)
+            s.watchId = firedWatch_;
+        if (reason == PauseReason::FlightWatchpoint) s.stopDetail = stopDetail_;
+        s.canTravel = backend_->canTravel();
+        s.knownEnd_s = backend_->knownEnd_s();
+        s.historyRestarts = backend_->takeHistoryRestart() || std::exchange(restartHistory_, false);
+        backend_->takeOutput(s.newSamples, s.newCommands, s.newEvents);
+        backend_->takeView(s.view, state_ != RunState::Running);
+        if (state_ != RunState::Running && backend_->viewPending()) viewPoll_.start();
+    }
+    emit snapshotReady(s);
+}
+
+} // namespace ofs::ide

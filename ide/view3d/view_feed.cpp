@@ -1,0 +1,173 @@
+#include "ide/view3d/view_feed.h"
+
+#include "engine/prediction.h"
+#include "engine/simulation.h"
+#include "engine/units.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <thread>
+
+namespace ofs::ide {
+
+namespace {
+
+// Below this periapsis the conic is not where the rocket goes: the air (or the ground) takes
+// it first, so the run-out with drag is drawn instead.
+constexpr double kConicPeriapsisFloor_m = 100.0e3;
+constexpr double kRunOutMax_s = 2.0 * 3600.0;
+constexpr double kRunOutSampleInterval_s = 2.0;
+constexpr int kConicPoints = 256;
+
+ApsisMark apsis(const glm::dvec3& direction, double radius_m, double planetRadius_m) {
+    return {true, direction * radius_m, radius_m - planetRadius_m};
+}
+
+void markApsides(PredictedPath& path, const OrbitalElements& e, const glm::dvec3& r,
+                 double planetRadius_m) {
+    // The eccentricity vector points at the periapsis; a circle has none, so mark where we are.
+    const glm::dvec3 toPeriapsis =
+        e.eccentricity > 1e-9 ? e.eccentricityVector / e.eccentricity : glm::normalize(r);
+    if (e.periapsisAltitude_m > 0.0)
+        path.periapsis = apsis(toPeriapsis, e.periapsisRadius_m, planetRadius_m);
+    if (e.bound) path.apoapsis = apsis(-toPeriapsis, e.apoapsisRadius_m, planetRadius_m);
+}
+
+} // namespace
+
+FlightSample toFlightSample(const Readout& r) {
+    return {r.time_s,
+            r.altitude_m / kMetresPerKm,
+            r.speed_mps / kMetresPerKm,
+            r.mass_kg / kKgPerTonne,
+            r.thrust_N / kNewtonsPerMN,
+            r.dynamicPressure_Pa / kPascalsPerKPa,
+            r.nonGravitationalAccel_mps2};
+}
+
+struct ViewFeed::GhostJob {
+    std::atomic<bool> done{false};
+    GhostPath result;
+};
+
+ViewFeed::ViewFeed() = default;
+// A ghost still flying owns its own copy of the flight; it finishes and is dropped on its own.
+ViewFeed::~ViewFeed() = default;
+
+void ViewFeed::reset() {
+    pathTaken_ = 0;
+    prediction_.reset();
+    predictionClock_.invalidate();
+    ghostJob_.reset();
+    ghost_.reset();
+    ghostClock_.invalidate();
+    ghostTick_ = ~std::uint64_t{0};
+}
+
+std::shared_ptr<const PredictedPath> ViewFeed::predict(const Simulation& simulation) {
+    auto path = std::make_shared<PredictedPath>();
+    path->tick = simulation.tickCount();
+    const RocketState& rocket = simulation.rocket();
+    if (rocket.onPad) return path;
+    const double mu = simulation.model().orbitMu();
+    const double radius = simulation.scenario().planet.radius_m;
+    const OrbitalElements e =
+        osculatingElements(rocket.position_m, rocket.velocity_mps, mu, radius);
+    if (e.periapsisAltitude_m > kConicPeriapsisFloor_m) {
+        path->points_m = predictConic(simulation, kConicPoints);
+        path->closed = e.bound;
+    } else {
+        const double span = e.bound ? std::min(2.0 * e.period_s, kRunOutMax_s) : kRunOutMax_s;
+        const RunOut runOut = predictRunOut(simulation, span, kRunOutSampleInterval_s);
+        path->points_m.reserve(runOut.path.size());
+        for (const PathPoint& p : runOut.path)
+            path->points_m.push_back(p.position_m);
+        path->impacts = runOut.impact.has_value();
+    }
+    markApsides(*path, e, rocket.position_m, radius);
+    return path;
+}
+
+void ViewFeed::fill(const Simulation& simulation, FlightViewState& view, bool settled) {
+    // Time went back (a jump or a step back): the path is sent again from the launch, as the
+    // view starts it over when the snapshot's tick goes back.
+    if (simulation.tickCount() < lastTick_) reset();
+    const RocketState& rocket = simulation.rocket();
+    const Scenario& scenario = simulation.scenario();
+    view.hasRocket = true;
+    view.planetRadius_m = scenario.planet.radius_m;
+    view.launchSite_m = surfacePoint(scenario.planet.radius_m, scenario.launchSite.latitude_deg,
+                                     scenario.launchSite.longitude_deg);
+    view.position_m = rocket.position_m;
+    view.velocity_mps = rocket.velocity_mps;
+    view.orientation = rocket.orientation;
+    view.thrust_N = rocket.thrust_N;
+    view.maxThrust_N = scenario.rocket.maxThrust_N;
+    view.altitude_m = simulation.model().altitude(rocket.position_m);
+    view.onPad = rocket.onPad;
+
+    const auto& samples = simulation.history().samples();
+    for (; pathTaken_ < samples.size(); ++pathTaken_)
+        view.newPath_m.push_back(samples[pathTaken_].position_m);
+
+    // A few times a second while flying; at once when the flight stands still (a step, a
+    // pause, the end of a run), so that what is shown then is exact.
+    const std::uint64_t tick = simulation.tickCount();
+    if (!prediction_ ||
+        (prediction_->tick != tick && (settled || !predictionClock_.isValid() ||
+                                       predictionClock_.elapsed() >= kPredictionIntervalMs))) {
+        prediction_ = predict(simulation);
+        predictionClock_.start();
+    }
+    view.prediction = prediction_;
+    lastTick_ = tick;
+    lastSettled_ = settled;
+    updateGhost(simulation, settled);
+    view.ghost = ghost_;
+}
+
+bool ViewFeed::pending() const {
+    if (ghostSpan_s_ <= 0.0) return false;
+    return ghostJob_ != nullptr || (lastSettled_ && ghostTick_ != lastTick_);
+}
+
+void ViewFeed::updateGhost(const Simulation& simulation, bool settled) {
+    if (ghostSpan_s_ <= 0.0) {
+        ghostJob_.reset();
+        ghost_.reset();
+        return;
+    }
+    if (ghostJob_ && ghostJob_->done.load(std::memory_order_acquire)) {
+        ghost_ = std::make_shared<const GhostPath>(std::move(ghostJob_->result));
+        ghostJob_.reset();
+    }
+    const std::uint64_t tick = simulation.tickCount();
+    if (ghostJob_ || tick == ghostTick_ || simulation.finished() || simulation.midTick()) return;
+    // About once a second while flying; at once for a flight that stands still (a pause, a
+    // step): the ghost then shows what the program will do from exactly here.
+    if (!settled && ghostClock_.isValid() && ghostClock_.elapsed() < kGhostIntervalMs) return;
+    ghostTick_ = tick;
+    ghostClock_.start();
+    // The fork is taken here, on the simulation thread, and flown on its own thread: a copy
+    // shares nothing mutable with the flight (engine/simulation.h), so neither waits.
+    auto job = std::make_shared<GhostJob>();
+    auto fork = std::make_shared<const Simulation>(simulation.fork());
+    const double span = ghostSpan_s_;
+    ghostJob_ = job;
+    std::thread([job, fork, span] {
+        const GhostRun run = ghostRun(*fork, span);
+        GhostPath& out = job->result;
+        out.startTime_s = fork->time_s();
+        out.span_s = span;
+        out.impacts = run.impact.has_value();
+        for (std::size_t i = 0; i < run.samples.size(); ++i) {
+            if (i % 10 == 0 || i + 1 == run.samples.size())
+                out.points_m.push_back(run.samples[i].position_m);
+            out.samples.push_back(toFlightSample(run.samples[i]));
+        }
+        job->done.store(true, std::memory_order_release);
+    }).detach();
+}
+
+} // namespace ofs::ide

@@ -1,0 +1,62 @@
+// Builds the 3D view's FlightViewState from engine/'s Simulation, on the simulation thread:
+// the rocket's pose every snapshot, the new path points, the conic or run-out a few times a
+// second, and the ghost run (SPEC §6), forked here and flown on a thread of its own so that
+// neither the flight nor the UI waits for it.
+#pragma once
+
+#include "ide/sim/sim_snapshot.h"
+
+#include <QElapsedTimer>
+
+#include <atomic>
+#include <cstddef>
+#include <memory>
+
+namespace ofs {
+class Simulation;
+struct Readout;
+} // namespace ofs
+
+namespace ofs::ide {
+
+// A history sample in the units the plots show.
+FlightSample toFlightSample(const Readout& readout);
+
+class ViewFeed {
+public:
+    static constexpr int kPredictionIntervalMs = 200;
+    static constexpr int kGhostIntervalMs = 1000;
+
+    ViewFeed();
+    ~ViewFeed();
+
+    // A new flight: the path starts over, the predictions are dropped.
+    void reset();
+    void setGhostSpan(double seconds) { ghostSpan_s_ = seconds; }
+    double ghostSpan() const { return ghostSpan_s_; }
+    // `settled`: the flight stands still; the prediction is brought up to this state now.
+    void fill(const Simulation& simulation, FlightViewState& view, bool settled);
+
+    // A ghost run is flying, or one for the settled state is still to start.
+    [[nodiscard]] bool pending() const;
+
+    // The conic or run-out through the simulation's state now, with its apsides.
+    static std::shared_ptr<const PredictedPath> predict(const Simulation& simulation);
+
+private:
+    struct GhostJob;
+    void updateGhost(const Simulation& simulation, bool settled);
+
+    std::size_t pathTaken_ = 0;
+    std::shared_ptr<const PredictedPath> prediction_;
+    QElapsedTimer predictionClock_;
+    double ghostSpan_s_ = 0.0;
+    std::shared_ptr<GhostJob> ghostJob_;
+    std::shared_ptr<const GhostPath> ghost_;
+    QElapsedTimer ghostClock_;
+    std::uint64_t ghostTick_ = ~std::uint64_t{0};
+    std::uint64_t lastTick_ = 0;
+    bool lastSettled_ = false;
+};
+
+} // namespace ofs::ide

@@ -1,0 +1,61 @@
+// What the 3D view needs from the flight, published with every SimSnapshot (SPEC §9). Built on
+// the simulation thread; the UI only reads it. The path grows incrementally (only the points
+// recorded since the previous snapshot), the predictions are shared, immutable and replaced as
+// a whole when the simulation thread recomputes them (a few times a second at most).
+#pragma once
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace ofs::ide {
+
+struct FlightSample; // sim_snapshot.h; complete wherever a GhostPath is built
+
+// A marked point of the predicted orbit (apoapsis or periapsis) and its altitude.
+struct ApsisMark {
+    bool valid = false;
+    glm::dvec3 position_m{0.0};
+    double altitude_m = 0.0;
+};
+
+// Where the rocket goes if the engine stays off: the two-body conic, or the run-out with drag
+// down to the ground when the orbit meets the air or the ground.
+struct PredictedPath {
+    std::uint64_t tick = 0; // the flight's tick it was computed at
+    std::vector<glm::dvec3> points_m;
+    bool closed = false;  // a whole ellipse: draw it as a loop
+    bool impacts = false; // the run-out ends on the ground
+    ApsisMark apoapsis;
+    ApsisMark periapsis;
+};
+
+// The ghost run (engine/prediction.h): the whole flight, program included, flown ahead.
+struct GhostPath {
+    double startTime_s = 0.0;
+    double span_s = 0.0;
+    std::vector<glm::dvec3> points_m;  // one a second of the ghost's flight
+    std::vector<FlightSample> samples; // the ghost's history samples, for the plots
+    bool impacts = false;
+};
+
+struct FlightViewState {
+    bool hasRocket = false; // false: the VM alone; the view shows the pad at the default site
+    double planetRadius_m = 6371.0e3;
+    glm::dvec3 launchSite_m{0.0}; // the pad, on the surface
+    glm::dvec3 position_m{0.0};   // the rocket's base, planet-centred inertial frame
+    glm::dvec3 velocity_mps{0.0};
+    glm::dquat orientation{1.0, 0.0, 0.0, 0.0}; // body to inertial; the thrust axis is body +Y
+    double thrust_N = 0.0;
+    double maxThrust_N = 0.5e6;
+    double altitude_m = 0.0;
+    bool onPad = true;
+    std::vector<glm::dvec3> newPath_m; // recorder positions (10 Hz) since the previous snapshot
+    std::shared_ptr<const PredictedPath> prediction;
+    std::shared_ptr<const GhostPath> ghost;
+};
+
+} // namespace ofs::ide

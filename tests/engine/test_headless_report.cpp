@@ -1,0 +1,161 @@
+// What a headless flight reports (SPEC §7): the JSON summary, the text, the CSV, and how fly()
+// ends a flight.
+#include "engine/headless_flight.h"
+#include "engine/headless_report.h"
+#include "engine_test_support.h"
+
+#include <QTest>
+
+#include <cstdlib>
+#include <sstream>
+
+using namespace ofs;
+using test::assembleOrDie;
+using test::preset;
+
+namespace {
+
+class Rows : public FlightObserver {
+public:
+    void sample(const Readout& r) override {
+        times.push_back(r.time_s);
+        rows.push_back(csvRow(r));
+    }
+    std::vector<double> times;
+    std::vector<std::string> rows;
+};
+
+const char* kLoopForever = "loop: jmp loop\n";
+
+} // namespace
+
+class TestFlightReport : public QObject {
+    Q_OBJECT
+private slots:
+    void theSummaryHasEveryKeyTheSpecLists() {
+        Simulation sim(preset("earth"),
+                       assembleOrDie(test::readSourceFile("programs/ballistic.asm")));
+        FlightReport report{"ballistic.asm", "earth", fly(sim, FlightOptions{})};
+        const nlohmann::json j = summaryJson(sim, report);
+        for (const char* key :
+             {"outcome", "t_end_s", "vm", "max_altitude_km", "apogee_km", "perigee_km",
+              "eccentricity", "inclination_deg", "period_s", "speed_kmps", "mass_t", "propellant_t",
+              "commands_executed", "events", "impact"})
+            QVERIFY2(j.contains(key), key);
+        for (const char* key : {"state", "instructions", "fault"})
+            QVERIFY2(j["vm"].contains(key), key);
+        QCOMPARE(QString::fromStdString(j["outcome"].get<std::string>()), QString("impact"));
+        QCOMPARE(QString::fromStdString(j["vm"]["state"].get<std::string>()), QString("halted"));
+        QVERIFY(j["vm"]["fault"].is_null());
+        for (const char* key : {"t_s", "speed_kmps", "lat_deg", "lon_deg"})
+            QVERIFY2(j["impact"].contains(key), key);
+        for (const auto& e : j["events"])
+            for (const char* key : {"t_s", "kind", "text"})
+                QVERIFY2(e.contains(key), key);
+        QCOMPARE(j["commands_executed"].get<int>(), 3);
+    }
+
+    void aFaultIsReportedWithItsKindMessagePcAndLine() {
+        Simulation sim(preset("earth"), assembleOrDie("set r0, 1\nset r1, 0\ndiv r0, r1\n"));
+        const Outcome outcome = fly(sim, FlightOptions{});
+        QCOMPARE(outcome, Outcome::Fault);
+        const nlohmann::json j = summaryJson(sim, {"f.asm", "earth", outcome});
+        QCOMPARE(QString::fromStdString(j["outcome"].get<std::string>()), QString("fault"));
+        QCOMPARE(QString::fromStdString(j["vm"]["state"].get<std::string>()), QString("fault"));
+        QCOMPARE(QString::fromStdString(j["vm"]["fault"]["kind"].get<std::string>()),
+                 QString("division-by-zero"));
+        QCOMPARE(j["vm"]["fault"]["line"].get<int>(), 3);
+        QCOMPARE(j["vm"]["fault"]["pc"].get<int>(), 12);
+        QVERIFY(j["impact"].is_null());
+    }
+
+    void flyEndsAtTheTimeLimit() {
+        Simulation sim(preset("earth"), assembleOrDie(kLoopForever));
+        FlightOptions options;
+        options.tMax_s = 2.5;
+        QCOMPARE(fly(sim, options), Outcome::TMax);
+        QCOMPARE(sim.time_s(), 2.5);
+    }
+
+    void flyEndsAtAHaltOnlyWhenAsked() {
+        FlightOptions options;
+        options.tMax_s = 1.0;
+        Simulation a(preset("earth"), test::haltProgram());
+        QCOMPARE(fly(a, options), Outcome::TMax);
+        options.until = StopAt::Halt;
+        Simulation b(preset("earth"), test::haltProgram());
+        QCOMPARE(fly(b, options), Outcome::Halt);
+        QCOMPARE(b.tickCount(), std::uint64_t{1});
+    }
+
+    void untilTMaxFliesOnAfterAFault() {
+        FlightOptions options;
+        options.tMax_s = 1.0;
+        options.until = StopAt::TMax;
+        Simulation sim(preset("earth"), assembleOrDie("set r1, 0\ndiv r0, r1\n"));
+        QCOMPARE(fly(sim, options), Outcome::TMax);
+        QCOMPARE(sim.time_s(), 1.0);
+    }
+
+    void theCsvHeaderHasTheColumnsTheSpecLists() {
+        const QString header = QString::fromStdString(csvHeader()).trimmed();
+        const QStringList columns = header.split(',');
+        for (const char* c :
+             {"t_s", "altitude_km", "pos_x_km", "pos_y_km", "pos_z_km", "vel_x_kmps", "vel_y_kmps",
+              "vel_z_kmps", "speed_kmps", "mass_t", "propellant_t", "thrust_mn", "apogee_km",
+              "perigee_km", "qbar_kpa", "mach", "accel_mps2"})
+            QVERIFY2(columns.contains(c), c);
+        QCOMPARE(QString::fromStdString(csvRow(Readout{})).trimmed().split(',').size(),
+                 columns.size());
+    }
+
+    void csvNumbersReadBackToTheSameDouble() {
+        Readout r;
+        r.time_s = 0.1 + 0.2;
+        r.position_m = {1.0 / 3.0 * 1e7, -2.0 / 7.0, 6771000.123456789};
+        const QStringList fields = QString::fromStdString(csvRow(r)).trimmed().split(',');
+        QCOMPARE(std::strtod(fields[0].toStdString().c_str(), nullptr), r.time_s);
+        QVERIFY(std::strtod(fields[2].toStdString().c_str(), nullptr) == r.position_m.x / 1000.0);
+        QVERIFY(std::strtod(fields[4].toStdString().c_str(), nullptr) == r.position_m.z / 1000.0);
+    }
+
+    void samplesComeAtTheRequestedRateAndTheFinalStateLast() {
+        Simulation sim(preset("earth"), assembleOrDie(kLoopForever));
+        FlightOptions options;
+        options.tMax_s = 1.7;
+        options.sampleHz = 2.0;
+        Rows rows;
+        fly(sim, options, &rows);
+        const std::vector<double> expected{0.0, 0.5, 1.0, 1.5, 1.7};
+        QVERIFY(rows.times == expected);
+    }
+
+    void aSampleRateThatDoesNotDivideTheTickRateStillLandsOnTicks() {
+        Simulation sim(preset("earth"), assembleOrDie(kLoopForever));
+        FlightOptions options;
+        options.tMax_s = 1.0;
+        options.sampleHz = 3.0;
+        Rows rows;
+        fly(sim, options, &rows);
+        const std::vector<double> expected{0.0, 0.336, 0.668, 1.0};
+        QCOMPARE(rows.times.size(), expected.size());
+        for (std::size_t i = 0; i < expected.size(); ++i)
+            QVERIFY(std::abs(rows.times[i] - expected[i]) < 1e-12);
+    }
+
+    void theTextSummaryTellsWhatHappened() {
+        Simulation sim(preset("earth"),
+                       assembleOrDie(test::readSourceFile("programs/ballistic.asm")));
+        const FlightReport report{"ballistic.asm", "earth", fly(sim, FlightOptions{})};
+        const QString text = QString::fromStdString(summaryText(sim, report));
+        QVERIFY2(text.startsWith("Flight of ballistic.asm in scenario earth: impact after"),
+                 qPrintable(text));
+        QVERIFY(text.contains("Highest"));
+        QVERIFY(text.contains("Impact"));
+        QVERIFY(text.contains("lift-off"));
+        QVERIFY(text.contains("engine-cut-off"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestFlightReport)
+#include "test_headless_report.moc"

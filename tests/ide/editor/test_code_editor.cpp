@@ -1,0 +1,171 @@
+// The editor as a user meets it: errors flagged while typing, hover help, completion, the
+// breakpoint margin.
+#include "ide/editor/code_editor.h"
+#include "ide/editor/editor_tabs.h"
+#include "ide/main_window.h"
+#include "ide/panels/problems/problems_model.h"
+#include "tests/ide/ide_test_support.h"
+
+#include <QtTest>
+
+using namespace ofs::ide;
+
+class TestCodeEditor : public QObject {
+    Q_OBJECT
+
+    static bool indicatorAt(CodeEditor& e, int indicator, int position) {
+        return e.SendScintilla(QsciScintillaBase::SCI_INDICATORVALUEAT, indicator, position) != 0;
+    }
+
+    // The window-relative centre of a line in the breakpoint margin.
+    static QPoint breakpointMarginPoint(CodeEditor& e, int line) {
+        const int x =
+            e.marginWidth(CodeEditor::NumbersMargin) + e.marginWidth(CodeEditor::MarkersMargin) / 2;
+        const int pos = e.positionAt(line, 1);
+        const int y =
+            static_cast<int>(e.SendScintilla(QsciScintillaBase::SCI_POINTYFROMPOSITION, 0, pos)) +
+            e.textHeight(line - 1) / 2;
+        return {x, y};
+    }
+
+private slots:
+    void initTestCase() { test::isolateSettings(); }
+
+    void assemblyErrorShowsSquiggleMarkerAndProblemsEntry() {
+        MainWindow window(test::vmWindowOptions());
+        CodeEditor* e = window.editors()->newFile();
+        e->setText(QStringLiteral("        set r1, 5\n        addd r1, r1\n        halt\n"));
+        // Assembled as typed, after the debounce, without anyone asking.
+        QVERIFY(e->assemblyPending());
+        QTRY_VERIFY(!e->assemblyPending());
+        QCOMPARE(e->program().errorCount(), 1);
+        const ofs::vm::Diagnostic& d = e->program().diagnostics.front();
+        QCOMPARE(d.line, 2);
+        QVERIFY(indicatorAt(*e, CodeEditor::ErrorIndicator, e->positionAt(2, d.column)));
+        QVERIFY(indicatorAt(*e, CodeEditor::ErrorIndicator, e->positionAt(2, d.endColumn - 1)));
+        QVERIFY(!indicatorAt(*e, CodeEditor::ErrorIndicator, e->positionAt(1, 9)));
+        QVERIFY(e->markersAtLine(1) & (1u << CodeEditor::ErrorMarker));
+        QCOMPARE(window.problems()->rowCount(), 1);
+        const QString message =
+            window.problems()
+                ->data(window.problems()->index(0, ProblemsModel::MessageColumn), Qt::DisplayRole)
+                .toString();
+        QVERIFY2(message.contains(QLatin1String("add")), qPrintable(message)); // the hint
+        QCOMPARE(window.problems()
+                     ->data(window.problems()->index(0, 0), ProblemsModel::LineRole)
+                     .toInt(),
+                 2);
+        // The squiggle's tooltip is the message.
+        QVERIFY(e->hoverTextAt(e->positionAt(2, d.column)).contains(QLatin1String("error")));
+    }
+
+    void fixingTheErrorClearsSquiggleAndProblems() {
+        MainWindow window(test::vmWindowOptions());
+        CodeEditor* e = window.editors()->newFile();
+        e->setText(QStringLiteral("        addd r1, r1\n"));
+        e->assembleNow();
+        QCOMPARE(window.problems()->rowCount(), 1);
+        e->setText(QStringLiteral("        add r1, r1\n"));
+        QTRY_COMPARE(window.problems()->rowCount(), 0);
+        QVERIFY(!indicatorAt(*e, CodeEditor::ErrorIndicator, e->positionAt(1, 9)));
+        QVERIFY(!(e->markersAtLine(0) & (1u << CodeEditor::ErrorMarker)));
+    }
+
+    void hoverOnMnemonicShowsDescriptionAndOperands() {
+        CodeEditor e;
+        e.setText(QStringLiteral("        fld f0, r1\n"));
+        const QString text = e.hoverTextAt(e.positionAt(1, 10));
+        QVERIFY2(text.contains(QLatin1String("fld")), qPrintable(text));
+        QVERIFY2(text.contains(QLatin1String("double at address")), qPrintable(text));
+        // The operands carry the description's role letters: fD = double at address rA.
+        QVERIFY2(text.contains(QLatin1String("fld</b> fD, rA")), qPrintable(text));
+    }
+
+    void hoverSignatureUsesTheDescriptionsRoleLetters() {
+        CodeEditor e;
+        e.setText(QStringLiteral("        fset f0, 0.5\n        st r0, r1\n"));
+        const QString fset = e.hoverTextAt(e.positionAt(1, 10));
+        QVERIFY2(fset.contains(QLatin1String("fset</b> fD, value")), qPrintable(fset));
+        const QString st = e.hoverTextAt(e.positionAt(2, 10));
+        QVERIFY2(st.contains(QLatin1String("st</b> rA, rS")), qPrintable(st));
+    }
+
+    void hoverOnTelemetryNameShowsAddressAndUnit() {
+        CodeEditor e;
+        e.setText(QStringLiteral("        set r3, TM_ALTITUDE\n"));
+        const QString text = e.hoverTextAt(e.positionAt(1, 20));
+        QVERIFY2(text.contains(QLatin1String("65440")), qPrintable(text));
+        QVERIFY2(text.contains(QLatin1String("km")), qPrintable(text));
+    }
+
+    void completionListClosesWhenTheWordIsCompleteAndOnSave() {
+        QTemporaryDir dir;
+        EditorTabs tabs;
+        tabs.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&tabs));
+        CodeEditor* e = tabs.newFile();
+        e->setFocus();
+        QTest::keyClicks(e, QStringLiteral("fs"));
+        QVERIFY(e->isListActive());
+        QTest::keyClick(e, Qt::Key_E);
+        QVERIFY(e->isListActive()); // "fse" could still become "fset"
+        QTest::keyClick(e, Qt::Key_T);
+        QVERIFY(!e->isListActive()); // "fset" is complete
+
+        QTest::keyClicks(e, QStringLiteral(" f0"));
+        QTest::keyClick(e, Qt::Key_Return);
+        QTest::keyClicks(e, QStringLiteral("fs"));
+        QVERIFY(e->isListActive());
+        QSignalSpy saved(&tabs, &EditorTabs::fileSaved);
+        QVERIFY(tabs.saveAs(e, dir.filePath(QStringLiteral("x.asm"))));
+        QVERIFY(!e->isListActive());
+        QCOMPARE(saved.count(), 1);
+    }
+
+    void completionOffersMnemonicsLabelsAndPredefinedNames() {
+        CodeEditor e;
+        e.setText(QStringLiteral("liftoff: halt\n"));
+        e.assembleNow();
+        QVERIFY(e.completionsFor(QStringLiteral("fs")).contains(QStringLiteral("fset")));
+        QVERIFY(e.completionsFor(QStringLiteral("fs")).contains(QStringLiteral("fst")));
+        QVERIFY(e.completionsFor(QStringLiteral("TM_AL")).contains(QStringLiteral("TM_ALTITUDE")));
+        QVERIFY(e.completionsFor(QStringLiteral("lif")).contains(QStringLiteral("liftoff")));
+        QVERIFY(e.completionsFor(QStringLiteral("r1")).contains(QStringLiteral("r15")));
+        QVERIFY(e.completionsFor(QStringLiteral("CMD_T")).contains(QStringLiteral("CMD_THRUST")));
+    }
+
+    void marginClickTogglesBreakpoint() {
+        CodeEditor e;
+        e.resize(600, 300);
+        e.setText(QStringLiteral("        set r1, 1\n        set r2, 2\n        halt\n"));
+        e.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&e));
+        QSignalSpy changed(&e, &CodeEditor::breakpointsChanged);
+        QTest::mouseClick(e.viewport(), Qt::LeftButton, {}, breakpointMarginPoint(e, 2));
+        QCOMPARE(e.breakpointLines(), QList<int>{2});
+        QCOMPARE(changed.count(), 1);
+        QTest::mouseClick(e.viewport(), Qt::LeftButton, {}, breakpointMarginPoint(e, 2));
+        QVERIFY(e.breakpointLines().isEmpty());
+    }
+
+    void breakpointsFollowTheirLineWhenTextIsInserted() {
+        CodeEditor e;
+        e.setText(QStringLiteral("        set r1, 1\n        halt\n"));
+        e.setBreakpoint(2, true);
+        e.insertAt(QStringLiteral("; a comment\n"), 0, 0);
+        QCOMPARE(e.breakpointLines(), QList<int>{3});
+    }
+
+    void executionLineShowsArrowAndTint() {
+        CodeEditor e;
+        e.setText(QStringLiteral("        set r1, 1\n        halt\n"));
+        e.setExecutionLine(2);
+        QVERIFY(e.markersAtLine(1) & (1u << CodeEditor::ExecutionArrowMarker));
+        QVERIFY(e.markersAtLine(1) & (1u << CodeEditor::ExecutionLineMarker));
+        e.setExecutionLine(0);
+        QCOMPARE(e.markersAtLine(1) & (1u << CodeEditor::ExecutionArrowMarker), 0u);
+    }
+};
+
+QTEST_MAIN(TestCodeEditor)
+#include "test_code_editor.moc"

@@ -1,0 +1,237 @@
+// Files as a user handles them: open, save atomically, save as, prompts for unsaved changes.
+#include "ide/editor/code_editor.h"
+#include "ide/editor/editor_tabs.h"
+#include "ide/editor/file_io.h"
+#include "ide/main_window.h"
+#include "ide/editor/recovery_store.h"
+#include "tests/ide/ide_test_support.h"
+
+#include <QtTest>
+
+#include <sys/stat.h>
+
+using namespace ofs::ide;
+
+namespace {
+
+QString readAll(const QString& path) {
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) return {};
+    return QString::fromUtf8(f.readAll());
+}
+
+void writeFile(const QString& path, const QByteArray& text) {
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(text);
+}
+
+ino_t inodeOf(const QString& path) {
+    struct stat st {};
+    ::stat(QFile::encodeName(path).constData(), &st);
+    return st.st_ino;
+}
+
+} // namespace
+
+class TestEditorFiles : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { test::isolateSettings(); }
+
+    void saveReplacesTheFileAtomically() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("flight.asm"));
+        writeFile(path, "        halt\n");
+        const ino_t before = inodeOf(path);
+
+        EditorTabs tabs;
+        CodeEditor* e = tabs.openFile(path);
+        QVERIFY(e);
+        e->setText(QStringLiteral("        set r0, 1\n        halt\n"));
+        QVERIFY(e->isModified());
+        QVERIFY(tabs.save(e));
+        QVERIFY(!e->isModified());
+        QCOMPARE(readAll(path), QStringLiteral("        set r0, 1\n        halt\n"));
+        // QSaveFile wrote a new file and renamed it over the old one.
+        QVERIFY(inodeOf(path) != before);
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden).size(),
+                 1); // no temporary left
+    }
+
+    void failedSaveLeavesTheOldFileAndReportsIt() {
+        QString error;
+        QVERIFY(!saveFileAtomically(QStringLiteral("/nonexistent-dir/x.asm"), "halt\n", &error));
+        QVERIFY(!error.isEmpty());
+    }
+
+    void closingModifiedEditorAsksAndCancelKeepsIt() {
+        EditorTabs tabs;
+        int asked = 0;
+        tabs.setUnsavedPrompt([&](CodeEditor*) {
+            ++asked;
+            return UnsavedChoice::Cancel;
+        });
+        CodeEditor* e = tabs.newFile();
+        e->setText(QStringLiteral("halt\n"));
+        QVERIFY(!tabs.closeEditor(e));
+        QCOMPARE(asked, 1);
+        QCOMPARE(tabs.count(), 1);
+    }
+
+    void discardClosesWithoutSaving() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("a.asm"));
+        writeFile(path, "halt\n");
+        EditorTabs tabs;
+        tabs.setUnsavedPrompt([](CodeEditor*) { return UnsavedChoice::Discard; });
+        CodeEditor* e = tabs.openFile(path);
+        e->setText(QStringLiteral("jmp 0\n"));
+        QVERIFY(tabs.closeEditor(e));
+        QCOMPARE(tabs.count(), 0);
+        QCOMPARE(readAll(path), QStringLiteral("halt\n"));
+    }
+
+    void saveChoiceOnUntitledAsksForAPathAndSaves() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("new.asm"));
+        EditorTabs tabs;
+        tabs.setUnsavedPrompt([](CodeEditor*) { return UnsavedChoice::Save; });
+        tabs.setSavePathPrompt([&](CodeEditor*) { return path; });
+        CodeEditor* e = tabs.newFile();
+        e->setText(QStringLiteral("halt\n"));
+        QVERIFY(tabs.closeAll());
+        QCOMPARE(readAll(path), QStringLiteral("halt\n"));
+    }
+
+    void unmodifiedEditorClosesWithoutAsking() {
+        EditorTabs tabs;
+        bool asked = false;
+        tabs.setUnsavedPrompt([&](CodeEditor*) {
+            asked = true;
+            return UnsavedChoice::Cancel;
+        });
+        QVERIFY(tabs.closeEditor(tabs.newFile()));
+        QVERIFY(!asked);
+    }
+
+    void tabTitleMarksUnsavedChanges() {
+        EditorTabs tabs;
+        CodeEditor* e = tabs.newFile();
+        QVERIFY(!tabs.tabText(0).endsWith(QLatin1Char('*')));
+        e->setText(QStringLiteral("halt\n"));
+        QVERIFY(tabs.tabText(0).endsWith(QLatin1Char('*')));
+    }
+
+    void openedFilesAreRecentNewestFirst() {
+        QTemporaryDir dir;
+        const QString a = dir.filePath(QStringLiteral("a.asm")),
+                      b = dir.filePath(QStringLiteral("b.asm"));
+        writeFile(a, "halt\n");
+        writeFile(b, "halt\n");
+        EditorTabs tabs;
+        tabs.openFile(a);
+        tabs.openFile(b);
+        QCOMPARE(tabs.recentFiles().value(0), QFileInfo(b).absoluteFilePath());
+        QCOMPARE(tabs.recentFiles().value(1), QFileInfo(a).absoluteFilePath());
+    }
+
+    void unsavedEditsSurviveACrashAndAreOfferedBack() {
+        QTemporaryDir dir;
+        const QString recoveryDir = dir.filePath(QStringLiteral("recovery"));
+        const QString path = dir.filePath(QStringLiteral("flight.asm"));
+        writeFile(path, "halt\n");
+        auto options = test::vmWindowOptions();
+        options.crashRecovery = true;
+        options.recoveryDir = recoveryDir;
+        {
+            // A session that edits and "crashes": its files are never closed cleanly.
+            auto* crashed = new MainWindow(options);
+            CodeEditor* e = crashed->openFile(path);
+            e->setText(QStringLiteral("        set r0, 1\n        halt\n"));
+            crashed->editors()->saveRecoveryNow();
+            QCOMPARE(RecoveryStore(recoveryDir).entries().size(), 1);
+            crashed->editors()->setRecoveryStore(nullptr); // what a crash leaves is left
+            crashed->editors()->setUnsavedPrompt(
+                [](CodeEditor*) { return UnsavedChoice::Discard; });
+            delete crashed;
+        }
+        MainWindow next(options);
+        int offered = 0;
+        QCOMPARE(next.offerRecovery([&](int count) {
+            offered = count;
+            return true;
+        }),
+                 1);
+        QCOMPARE(offered, 1);
+        CodeEditor* recovered = next.editors()->currentEditor();
+        QVERIFY(recovered);
+        QCOMPARE(recovered->filePath(), QFileInfo(path).absoluteFilePath());
+        QCOMPARE(recovered->text(), QStringLiteral("        set r0, 1\n        halt\n"));
+        QVERIFY(recovered->isModified());
+        QCOMPARE(readAll(path), QStringLiteral("halt\n")); // nothing written behind the user's back
+    }
+
+    void fileChangedOnDiskReloadsAnUnmodifiedEditor() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("a.asm"));
+        writeFile(path, "halt\n");
+        EditorTabs tabs;
+        CodeEditor* e = tabs.openFile(path);
+        QTest::qWait(50);
+        writeFile(path, "        jmp 0\n");
+        QTRY_COMPARE(e->text(), QStringLiteral("        jmp 0\n"));
+        QVERIFY(!e->isModified());
+    }
+
+    void fileChangedOnDiskAsksBeforeDroppingUnsavedChanges() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("a.asm"));
+        writeFile(path, "halt\n");
+        EditorTabs tabs;
+        int asked = 0;
+        tabs.setReloadPrompt([&](CodeEditor*) {
+            ++asked;
+            return false;
+        });
+        CodeEditor* e = tabs.openFile(path);
+        e->setText(QStringLiteral("; mine\n"));
+        QTest::qWait(50);
+        writeFile(path, "        jmp 0\n");
+        QTRY_COMPARE(asked, 1);
+        QCOMPARE(e->text(), QStringLiteral("; mine\n"));
+    }
+
+    void ownSaveDoesNotCountAsAnOutsideChange() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("a.asm"));
+        writeFile(path, "halt\n");
+        EditorTabs tabs;
+        int asked = 0;
+        tabs.setReloadPrompt([&](CodeEditor*) {
+            ++asked;
+            return false;
+        });
+        CodeEditor* e = tabs.openFile(path);
+        e->setText(QStringLiteral("        halt\n"));
+        QVERIFY(tabs.save(e));
+        e->setText(QStringLiteral("; editing on\n"));
+        QTest::qWait(300);
+        QCOMPARE(asked, 0);
+    }
+
+    void openingAnOpenFileShowsItsTab() {
+        QTemporaryDir dir;
+        const QString a = dir.filePath(QStringLiteral("a.asm"));
+        writeFile(a, "halt\n");
+        EditorTabs tabs;
+        CodeEditor* first = tabs.openFile(a);
+        tabs.newFile();
+        QCOMPARE(tabs.openFile(a), first);
+        QCOMPARE(tabs.count(), 2);
+        QCOMPARE(tabs.currentEditor(), first);
+    }
+};
+
+QTEST_MAIN(TestEditorFiles)
+#include "test_editor_files.moc"

@@ -1,0 +1,337 @@
+// The 3D view's math and data, without a GPU: the cameras, camera-relative precision, the
+// logarithmic depth, the star catalogue, the models, the smoke and the predictions it draws.
+#include "ide/view3d/camera.h"
+#include "ide/view3d/mesh_data.h"
+#include "ide/view3d/resource_init.h"
+#include "ide/view3d/sky.h"
+#include "ide/view3d/smoke.h"
+#include "ide/view3d/star_catalog.h"
+
+#include "engine/resources.h"
+#include "engine/scenario.h"
+#include "engine/simulation.h"
+#include "ide/view3d/view_feed.h"
+#include "vm/assembler.h"
+
+#include <QFile>
+#include <QtTest>
+
+#include <glm/geometric.hpp>
+
+using namespace ofs::ide::view3d;
+
+namespace {
+
+constexpr double kR = 6371.0e3;
+
+CameraScene padScene() {
+    CameraScene s;
+    s.rocket_m = surfacePoint(kR, 30, 30);
+    s.rocketAxis = glm::normalize(s.rocket_m);
+    s.planetRadius_m = kR;
+    return s;
+}
+
+CameraScene orbitScene() {
+    CameraScene s;
+    s.rocket_m = {6771.0e3, 0, 0};
+    s.rocketAxis = {0, 0, -1};
+    s.planetRadius_m = kR;
+    s.orbitNormal = {0, 1, 0};
+    s.pathExtent_m = 6771.0e3;
+    return s;
+}
+
+double altitude(const glm::dvec3& p) {
+    return glm::length(p) - kR;
+}
+
+} // namespace
+
+class TestView3dMath : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() { registerResources(); }
+
+    void chaseCameraLooksAtTheRocketFromItsDistance() {
+        CameraRig rig;
+        rig.setAutoOrbit(false);
+        const CameraScene s = padScene();
+        const CameraPose p = rig.update(0.0, s);
+        const glm::dvec3 centre = s.rocket_m + s.rocketAxis * 6.0;
+        QVERIFY(glm::dot(p.forward(), glm::normalize(centre - p.eye)) > 0.999999);
+        QVERIFY(std::abs(glm::length(centre - p.eye) - CameraRig::kChaseDistance_m) < 1e-6);
+        QVERIFY(glm::dot(p.up(), glm::normalize(s.rocket_m)) > 0.9); // the horizon is level
+    }
+
+    void chaseCameraNeverGoesUnderground() {
+        CameraRig rig;
+        rig.setAutoOrbit(false);
+        rig.drag(0, -10000); // pitch as far down as it goes
+        rig.setChaseDistance(5000);
+        const CameraPose p = rig.update(0.0, padScene());
+        QVERIFY2(altitude(p.eye) >= CameraRig::kMinAltitude_m - 1e-6,
+                 qPrintable(QString::number(altitude(p.eye))));
+    }
+
+    void chaseCameraOrbitsSlowlyWhenLeftAlone() {
+        CameraRig rig;
+        const CameraScene s = padScene();
+        const glm::dvec3 before = rig.update(0.0, s).eye;
+        const glm::dvec3 after = rig.update(10.0, s).eye; // after the idle time, it turns
+        QVERIFY(glm::length(after - before) > 1.0);
+        rig.setAutoOrbit(false);
+        QCOMPARE(rig.update(10.0, s).eye, rig.update(10.0, s).eye);
+    }
+
+    void wheelZoomsTheChaseCamera() {
+        CameraRig rig;
+        const double d = rig.chaseDistance();
+        rig.zoom(2);
+        QVERIFY(rig.chaseDistance() < d);
+        rig.zoom(-100);
+        QVERIFY(rig.chaseDistance() <= 5.0e7);
+    }
+
+    void freeCameraFliesWhereItLooks() {
+        CameraRig rig;
+        rig.setAutoOrbit(false);
+        const CameraScene s = padScene();
+        rig.update(0.0, s);
+        rig.setMode(CameraMode::Free);
+        rig.update(CameraRig::kTransition_s, s);
+        const CameraPose start = rig.pose();
+        rig.setFreeMotion({0, 0, 1});
+        const CameraPose moved = rig.update(0.5, s);
+        const glm::dvec3 step = moved.eye - start.eye;
+        QVERIFY(glm::length(step) > 1.0);
+        QVERIFY(glm::dot(glm::normalize(step), start.forward()) > 0.99);
+        // Flying down into the ground stops at the surface.
+        rig.setFreeMotion({0, -1, 0});
+        for (int i = 0; i < 50; ++i)
+            rig.update(1.0, s);
+        QVERIFY(altitude(rig.pose().eye) >= CameraRig::kMinAltitude_m - 1e-6);
+    }
+
+    void mapCameraShowsTheWholeOrbit() {
+        CameraRig rig;
+        CameraScene s = orbitScene();
+        rig.setMode(CameraMode::Map);
+        const CameraPose p = rig.update(CameraRig::kTransition_s, s);
+        for (int k = 0; k < 36; ++k) {
+            const double a = k * M_PI / 18;
+            const glm::dvec3 point = 6771.0e3 * glm::dvec3(std::cos(a), 0, -std::sin(a));
+            glm::dvec2 px;
+            QVERIFY(projectToScreen(p, point, 1280, 720, px));
+            QVERIFY2(px.x > 0 && px.x < 1280 && px.y > 0 && px.y < 720,
+                     qPrintable(QStringLiteral("%1 %2").arg(px.x).arg(px.y)));
+        }
+    }
+
+    void switchingModesIsSmoothAndEndsInTheNewMode() {
+        CameraRig rig;
+        rig.setAutoOrbit(false);
+        const CameraScene s = orbitScene();
+        const CameraPose chase = rig.update(0.0, s);
+        rig.setMode(CameraMode::Map);
+        QVERIFY(rig.transitioning());
+        double lastRadius = glm::length(chase.eye);
+        const int steps = 60;
+        for (int i = 0; i < steps; ++i) {
+            const CameraPose p = rig.update(CameraRig::kTransition_s / steps, s);
+            const double r = glm::length(p.eye);
+            QVERIFY(r >= lastRadius * 0.999);    // out, never back and forth
+            QVERIFY(r <= lastRadius * 1.25 + 1); // no jump
+            lastRadius = r;
+        }
+        QVERIFY(!rig.transitioning());
+        const CameraPose map = rig.mapPose(s);
+        QVERIFY(glm::length(rig.pose().eye - map.eye) < 1e-3);
+    }
+
+    void moonDemoEndsWithTheEarthOverTheMoonsLimb() {
+        CameraRig rig;
+        const CameraScene s = padScene();
+        rig.setMode(CameraMode::Moon);
+        rig.update(CameraRig::kTransition_s, s);
+        QVERIFY(rig.moonProgress() < 0.01);
+        for (int i = 0; i < 40; ++i)
+            rig.update(1.0, s); // runs by itself, 30 s
+        QCOMPARE(rig.moonProgress(), 1.0);
+        const CameraPose p = rig.pose();
+        QVERIFY(glm::length(p.eye - moonPosition()) < 5 * kMoonRadius_m);
+        QVERIFY(glm::dot(p.forward(), glm::normalize(-p.eye)) > 0.999); // at the Earth
+        glm::dvec2 px;
+        QVERIFY(projectToScreen(p, glm::dvec3(0.0), 1280, 720, px));
+        QVERIFY(std::abs(px.x - 640) < 2 && std::abs(px.y - 360) < 2);
+    }
+
+    void matricesRelativeToTheEyeKeepMillimetresInOrbit() {
+        // 20 m from a rocket 6,771 km from the centre: computed relative to the eye in double,
+        // then cast, the rocket's offset is exact to a micrometre; in float world coordinates
+        // it would be off by decimetres and jump from frame to frame.
+        CameraPose pose;
+        pose.eye = glm::dvec3(6771.0e3 + 0.123456, 20.0, 3.0);
+        const glm::dvec3 rocket(6771.0e3, 0.0, 0.0);
+        const glm::dvec3 relative = toCamera(pose, rocket);
+        const glm::vec3 asFloat(relative);
+        QVERIFY(glm::length(glm::dvec3(asFloat) - relative) < 1e-5);
+        const glm::vec3 naive = glm::vec3(rocket) - glm::vec3(pose.eye);
+        QVERIFY(glm::length(glm::dvec3(naive) - (rocket - pose.eye)) > 0.05);
+    }
+
+    void logarithmicDepthCoversOneMetreToTheSun() {
+        const double far = kFarDepth_m;
+        QVERIFY(logDepth(kNearDepth_m, far) > 0.0);
+        QVERIFY(logDepth(kSunDistance_m, far) <= 1.0);
+        double last = 0.0;
+        for (double d = 1.0; d < far; d *= 1.7) {
+            QVERIFY(logDepth(d, far) > last);
+            last = logDepth(d, far);
+        }
+        // A 24-bit buffer tells apart 1 mm at 20 m (the pad's top is 0.6 m above the ground).
+        const double steps = (logDepth(20.001, far) - logDepth(20.0, far)) * (1 << 24);
+        QVERIFY2(steps >= 1.0, qPrintable(QString::number(steps)));
+    }
+
+    void sunAndMoonStandWhereTheReadmeSays() {
+        QCOMPARE(glm::length(sunPosition()), kSunDistance_m);
+        QCOMPARE(glm::length(moonPosition()), kMoonDistance_m);
+        const glm::dvec3 site = glm::normalize(surfacePoint(kR, 30, 30));
+        const double sunElevation = std::asin(glm::dot(site, sunDirection())) * 180 / M_PI;
+        QVERIFY(sunElevation > 20 && sunElevation < 30); // a morning launch
+        QVERIFY(std::abs(glm::dot(sunDirection(), glm::normalize(moonPosition()))) < 1e-9);
+    }
+
+    void starCatalogReadsXplanetsFormat() {
+        const char* text = "# comment\n"
+                           "\n"
+                           "-16.7161  6.7525 -1.46 \"  9Alp CMa\" 2491  48915 151881\n"
+                           " 89.2642  2.5303  2.02 \"  1Alp UMi\"  424   8890    308\n";
+        const StarCatalog c = parseStarCatalog(text);
+        QCOMPARE(c.stars.size(), std::size_t(2));
+        QVERIFY(c.errors.empty());
+        const Star& sirius = c.stars[0];
+        QCOMPARE(sirius.hr, 2491);
+        QCOMPARE(sirius.magnitude, -1.46);
+        QVERIFY(std::abs(glm::length(sirius.direction) - 1.0) < 1e-12);
+        QVERIFY(sirius.direction.y < 0);         // south of the celestial equator
+        QVERIFY(c.stars[1].direction.y > 0.999); // Polaris, at the pole
+        QCOMPARE(tabulatedBv(2491), 0.00);
+        QVERIFY(std::isnan(tabulatedBv(1)));
+    }
+
+    void starColoursRunFromBlueToRed() {
+        const glm::vec3 rigel = colourForBv(-0.03), betelgeuse = colourForBv(1.85);
+        QVERIFY(rigel.b > rigel.r);
+        QVERIFY(betelgeuse.r > betelgeuse.b);
+        QCOMPARE(colourForBv(std::nan("")), glm::vec3(1.0f));
+    }
+
+    void starCatalogSkipsBadLinesAndSaysWhich() {
+        const StarCatalog c = parseStarCatalog("abc def\n10 25 1.0\n 1.0 2.0 3.0\n");
+        QCOMPARE(c.stars.size(), std::size_t(1));
+        QCOMPARE(c.errors.size(), std::size_t(2));
+        QVERIFY(QString::fromStdString(c.errors[0]).startsWith("line 1:"));
+        QVERIFY(QString::fromStdString(c.errors[1]).startsWith("line 2:")); // RA 25 h
+    }
+
+    void shippedCatalogHasTheWholeBrightStarCatalogue() {
+        QFile f(QStringLiteral(":/ofs/stars/BSC"));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QByteArray text = f.readAll();
+        const StarCatalog c = parseStarCatalog(std::string_view(text.constData(), text.size()));
+        QVERIFY2(c.stars.size() > 9000, qPrintable(QString::number(c.stars.size())));
+        QVERIFY(c.errors.empty());
+    }
+
+    void rocketModelIsTwelveMetresLongAlongY() {
+        QString error;
+        const MeshData m = loadObjFile(QStringLiteral(":/ofs/models/rocket.obj"), &error);
+        QVERIFY2(!m.indices.empty(), qPrintable(error));
+        float lo[3], hi[3];
+        m.bounds(lo, hi);
+        QVERIFY(std::abs(lo[1]) < 1e-3 && std::abs(hi[1] - 12.0f) < 1e-3);
+        QVERIFY(hi[0] < 1.6f && lo[0] > -1.6f); // the body 1.2 m across, fins to 1.55 m
+        // Vertex colours came through assimp: the nose is red, the body not all one colour.
+        bool red = false;
+        for (std::size_t i = 0; i < m.vertices.size(); i += MeshData::kFloatsPerVertex)
+            red |= m.vertices[i + 6] > 0.7f && m.vertices[i + 7] < 0.2f;
+        QVERIFY(red);
+    }
+
+    void padModelHasItsTowerAndStandsOnTheGround() {
+        const MeshData m = loadObjFile(QStringLiteral(":/ofs/models/pad.obj"));
+        QVERIFY(!m.indices.empty());
+        float lo[3], hi[3];
+        m.bounds(lo, hi);
+        QVERIFY(hi[1] > 16.0f); // the tower
+        QVERIFY(lo[1] < 0.0f);  // the slab sits in the ground, its top above it
+    }
+
+    void badModelTextSaysWhy() {
+        QString error;
+        const MeshData m = loadObj("this is not a model", &error);
+        QVERIFY(m.indices.empty());
+        QVERIFY(!error.isEmpty());
+        QVERIFY(loadObjFile(QStringLiteral("/nonexistent.obj"), &error).indices.empty());
+        QVERIFY(error.contains("nonexistent"));
+    }
+
+    void smokeTrailsABurningRocketInTheAirOnly() {
+        Smoke smoke;
+        SmokeSource air;
+        air.nozzle = surfacePoint(kR, 30, 30) + glm::normalize(surfacePoint(kR, 30, 30)) * 500.0;
+        air.axis = glm::normalize(air.nozzle);
+        air.thrustFraction = 0.8;
+        air.altitude_m = 500;
+        for (int i = 0; i < 10; ++i) {
+            air.nozzle += air.axis * 20.0;
+            smoke.update(0.1, air);
+        }
+        QVERIFY(smoke.puffs().size() >= 25);
+        for (const SmokePuff& p : smoke.puffs())
+            QVERIFY(glm::dot(p.position - air.nozzle, air.axis) <= 1.0); // behind the nozzle
+        SmokeSource space = air;
+        space.altitude_m = 200e3;
+        Smoke none;
+        none.update(1.0, space);
+        QVERIFY(none.puffs().empty());
+        air.thrustFraction = 0.0;
+        smoke.update(20.0, air); // the engine off: the smoke fades away
+        QVERIFY(smoke.puffs().empty());
+    }
+
+    void predictionOfACircularOrbitIsAClosedConicWithItsApsides() {
+        const ofs::Scenario scenario = ofs::loadScenario("leo-400", ofs::scenariosDir());
+        auto program = std::make_shared<const ofs::vm::Program>(ofs::vm::assemble("halt\n"));
+        const ofs::Simulation sim(scenario, program);
+        const auto p = ofs::ide::ViewFeed::predict(sim);
+        QVERIFY(p->closed);
+        QVERIFY(!p->impacts);
+        QVERIFY(p->points_m.size() >= 100);
+        QVERIFY(p->apoapsis.valid && p->periapsis.valid);
+        QVERIFY(std::abs(p->apoapsis.altitude_m - 400e3) < 2e3);
+        QVERIFY(std::abs(p->periapsis.altitude_m - 400e3) < 2e3);
+        QVERIFY(std::abs(glm::length(p->apoapsis.position_m) - 6771e3) < 2e3);
+    }
+
+    void predictionOfABallisticHopRunsOutToTheGround() {
+        ofs::Scenario scenario = ofs::loadScenario("earth", ofs::scenariosDir());
+        ofs::InitialState start;
+        start.position_m = {6371e3 + 50e3, 0, 0};
+        start.velocity_mps = {500, 0, -1000};
+        scenario.initialState = start;
+        auto program = std::make_shared<const ofs::vm::Program>(ofs::vm::assemble("halt\n"));
+        const ofs::Simulation sim(scenario, program);
+        const auto p = ofs::ide::ViewFeed::predict(sim);
+        QVERIFY(p->impacts);
+        QVERIFY(!p->closed);
+        QVERIFY(std::abs(glm::length(p->points_m.back()) - 6371e3) < 10.0); // on the ground
+        QVERIFY(p->apoapsis.valid && p->apoapsis.altitude_m > 50e3);
+        QVERIFY(!p->periapsis.valid); // under the ground: not marked
+    }
+};
+
+QTEST_GUILESS_MAIN(TestView3dMath)
+#include "test_view3d_math.moc"
