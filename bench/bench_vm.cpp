@@ -1,6 +1,6 @@
-// Interpreter speed. The target: the loop below for 10^8 iterations at least as fast as
-// lua5.4 runs `local s,i,n=0,0,100000000 while i<n do s=s+i i=i+1 end` (scripts/bench_vm.sh
-// times both side by side).
+// Interpreter speed inside one process. The loop below is bench/counting_loop.asm, which
+// scripts/bench_vm.sh runs through `ofs-cli exec` against lua5.4 and luajit -joff running
+// `local s,i,n=0,0,100000000 while i<n do s=s+i i=i+1 end`: the VM must keep up with lua5.4.
 #include "vm/machine.h"
 
 #include <benchmark/benchmark.h>

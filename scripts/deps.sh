@@ -10,6 +10,7 @@ PACKAGES=(
   xvfb xauth libgl1-mesa-dri
   clang libclang-rt-14-dev clang-format
   lua5.4
+  luajit # scripts/bench_vm.sh: the VM's speed against luajit -joff's interpreter
 )
 
 missing=()

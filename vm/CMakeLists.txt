@@ -1,4 +1,4 @@
-# The flight computer: standard C++ only (SPEC §1). No Qt, Bullet or GLM here.
+# The flight computer: standard C++ only. No Qt, Bullet or GLM here.
 add_library(ofs_vm STATIC
   isa.cpp
   memory_map.cpp

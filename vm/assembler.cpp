@@ -361,7 +361,7 @@ private:
         while (pos < n && isBlank(s[pos]))
             ++pos;
         if (pos >= n || s[pos] != '"') {
-            // The seed's form: the rest of the line, trimmed, up to a comment.
+            // The original form: the rest of the line, trimmed, up to a comment.
             std::size_t end = s.find(';', pos);
             if (end == std::string_view::npos) end = n;
             while (end > pos && isBlank(s[end - 1]))

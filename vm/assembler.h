@@ -1,4 +1,4 @@
-// The two-pass assembler for the flight computer's language (SPEC §2.3).
+// The two-pass assembler for the flight computer's language.
 //
 // It never stops at the first problem: every error and warning is collected with its line and
 // column, and a hint where one helps. Besides the bytes it produces the source map and the

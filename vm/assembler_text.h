@@ -18,7 +18,7 @@ bool isBlank(char c);
 std::string_view trim(std::string_view s);
 std::string toLower(std::string_view s);
 
-// Letters, digits, '_' and '.', not starting with a digit (SPEC §2.3).
+// Letters, digits, '_' and '.', not starting with a digit.
 bool isLabelName(std::string_view s);
 
 // "r7" / "F12": a register-shaped token. `number` may be out of range (r16); the caller says so.

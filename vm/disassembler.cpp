@@ -11,14 +11,14 @@
 //     directive emits 4, 8 or zero-terminated bytes and so cannot end an image on an arbitrary
 //     byte.
 // An instruction whose text would not read back to the same bits (a NaN with a payload) is data.
-#include "vm/assembler.h"
 #include "vm/disassembler.h"
+#include "vm/assembler.h"
 
 #include "vm/assembler_text.h"
 #include "vm/isa.h"
 #include "vm/memory_map.h"
+#include "vm/operand_decoder.h"
 
-#include <array>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -28,48 +28,11 @@ namespace ofs::vm {
 
 namespace {
 
-struct Decoded {
-    const InstructionInfo* info = nullptr;
-    int size = 0;
-    std::array<std::uint8_t, 2> registers{};
-    std::uint32_t word = 0; // Imm32 or Address
-    double value = 0;       // Float64
-};
-
-std::uint32_t readWord(const std::uint8_t* p) {
-    return static_cast<std::uint32_t>(p[0]) | static_cast<std::uint32_t>(p[1]) << 8 |
-           static_cast<std::uint32_t>(p[2]) << 16 | static_cast<std::uint32_t>(p[3]) << 24;
-}
-
-std::optional<Decoded> decode(const std::uint8_t* bytes, std::size_t available) {
-    if (available == 0) return std::nullopt;
-    Decoded d;
-    d.info = instructionByOpcode(bytes[0]);
-    if (!d.info || static_cast<std::size_t>(d.info->size()) > available) return std::nullopt;
-    d.size = d.info->size();
-    const std::uint8_t* p = bytes + 1;
-    for (int i = 0; i < d.info->operandCount; ++i) {
-        switch (d.info->operands[static_cast<std::size_t>(i)]) {
-        case OperandKind::IntReg:
-        case OperandKind::FloatReg:
-            if (*p > 15) return std::nullopt;
-            d.registers[static_cast<std::size_t>(i)] = *p++;
-            break;
-        case OperandKind::Imm32:
-        case OperandKind::Address:
-            d.word = readWord(p);
-            p += 4;
-            break;
-        case OperandKind::Float64: {
-            std::uint64_t bits = 0;
-            for (int b = 0; b < 8; ++b)
-                bits |= static_cast<std::uint64_t>(p[b]) << (8 * b);
-            std::memcpy(&d.value, &bits, sizeof bits);
-            p += 8;
-            break;
-        }
-        }
-    }
+// The interpreter's own decoder, so a byte the VM would refuse is data here; nullopt when the
+// bytes there are no valid instruction.
+std::optional<DecodedInstruction> decode(const std::uint8_t* bytes, std::size_t available) {
+    const DecodedInstruction d = decodeInstruction(bytes, available);
+    if (!d.ok()) return std::nullopt;
     return d;
 }
 
@@ -91,7 +54,8 @@ std::string labelName(std::uint32_t address) {
 
 // `labels` (address -> name) and telemetry names are used by disassemble(); disassembleOne
 // prints plain numbers.
-std::string format(const Decoded& d, const std::map<std::uint32_t, std::string>* labels) {
+std::string format(const DecodedInstruction& d,
+                   const std::map<std::uint32_t, std::string>* labels) {
     std::string out(d.info->mnemonic);
     for (int i = 0; i < d.info->operandCount; ++i) {
         out += i ? ", " : " ";
@@ -125,7 +89,8 @@ std::string format(const Decoded& d, const std::map<std::uint32_t, std::string>*
 }
 
 // Decodes and checks that the printed form reads back to the same bits.
-std::optional<Decoded> decodeExact(const std::vector<std::uint8_t>& image, std::size_t address) {
+std::optional<DecodedInstruction> decodeExact(const std::vector<std::uint8_t>& image,
+                                              std::size_t address) {
     auto d = decode(image.data() + address, image.size() - address);
     if (!d) return std::nullopt;
     for (int i = 0; i < d->info->operandCount; ++i) {
@@ -228,7 +193,7 @@ std::string disassemble(const std::vector<std::uint8_t>& image) {
     struct Item {
         std::size_t address;
         std::size_t size;
-        std::optional<Decoded> code;
+        std::optional<DecodedInstruction> code;
     };
     std::vector<Item> items;
     std::vector<char> codeStart(n + 1, 0), inData(n + 1, 0);

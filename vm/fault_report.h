@@ -18,7 +18,7 @@ struct FaultLocation {
 FaultLocation locateFault(const Fault& fault, const Program* program);
 
 // "FILE:LINE:COL: error: VM fault (division-by-zero) at pc 0x0012: integer division by zero
-// (dividend 5)\n   12 | div r0, r1" — the first line in the diagnostic format of SPEC §2.3.
+// (dividend 5)\n   12 | div r0, r1" — the first line in the assembler's diagnostic format.
 std::string formatFault(std::string_view fileName, const Fault& fault, const Program* program);
 
 } // namespace ofs::vm

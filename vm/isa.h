@@ -1,7 +1,8 @@
 // The instruction set of the flight computer: ONE table that the assembler, the interpreter,
 // the disassembler, the IDE's highlighter and completion, and docs/isa.md all read.
 //
-// Adding an instruction: one row in OFS_INSTRUCTION_TABLE plus its `case` in machine.cpp.
+// Adding an instruction: one row in OFS_INSTRUCTION_TABLE plus its handler, the label
+// `op<EnumName>` in Machine::execute (machine.cpp), which the dispatch table requires.
 #pragma once
 
 #include <array>
@@ -116,7 +117,35 @@ inline constexpr InstructionInfo kInstructions[] = {
 #undef OFS_OPCODE_INFO
 };
 
-inline constexpr int kMaxInstructionSize = 10; // fset: opcode, register, 8-byte double
+// Register operands name r0..r15 and f0..f15; a byte above that is a bad-register fault.
+inline constexpr int kRegisterCount = 16;
+
+// Derived from the table so that a new row cannot outgrow what the interpreter assumes.
+inline constexpr int kMaxInstructionSize = [] {
+    int size = 0;
+    for (const auto& info : kInstructions)
+        size = info.size() > size ? info.size() : size;
+    return size;
+}();
+inline constexpr std::uint8_t kMaxOpcode = [] {
+    std::uint8_t highest = 0;
+    for (const auto& info : kInstructions)
+        highest = static_cast<std::uint8_t>(info.opcode) > highest
+                      ? static_cast<std::uint8_t>(info.opcode)
+                      : highest;
+    return highest;
+}();
+// Two rows with one opcode would leave one of them unreachable.
+static_assert(
+    [] {
+        bool seen[256] = {};
+        for (const auto& info : kInstructions) {
+            if (seen[static_cast<std::uint8_t>(info.opcode)]) return false;
+            seen[static_cast<std::uint8_t>(info.opcode)] = true;
+        }
+        return true;
+    }(),
+    "two rows of OFS_INSTRUCTION_TABLE share an opcode");
 
 // All instructions, in opcode order.
 std::span<const InstructionInfo> instructions();

@@ -1,6 +1,7 @@
 #include "vm/machine.h"
 
 #include "vm/isa.h"
+#include "vm/operand_decoder.h"
 
 #include <algorithm>
 #include <bit>
@@ -8,31 +9,78 @@
 #include <cstring>
 #include <limits>
 
-// The interpreter uses GCC/Clang labels-as-values (computed goto), a documented extension.
-#pragma GCC diagnostic ignored "-Wpedantic"
-
 namespace ofs::vm {
 
 namespace {
 
-// Dispatch values just past the last real opcode (0x25), so the jump table stays dense.
-constexpr std::uint8_t kUndecoded = 0x26; // not decoded yet, or invalidated by a store
-constexpr std::uint8_t kBreak = 0x27;     // a breakpoint sits here; the real opcode is in realOp
-// Fused "compare, then conditional jump" pairs, the heart of every loop. One dispatch runs both
-// (and counts both); 6 jump kinds (jz jnz jc jnc jbe ja) after cmp, then the same after fcmp.
-constexpr std::uint8_t kFusedCmp = 0x28;
-constexpr std::uint8_t kFusedFcmp = kFusedCmp + 6;
-constexpr std::uint8_t kJumpSize = 5; // opcode + 4-byte address
+constexpr const InstructionInfo& infoOf(Opcode opcode) {
+    for (const auto& info : kInstructions)
+        if (info.opcode == opcode) return info;
+    return kInstructions[0]; // unreachable: every Opcode has its row
+}
+constexpr std::uint32_t sizeOf(Opcode opcode) {
+    return static_cast<std::uint32_t>(infoOf(opcode).size());
+}
+
+// The conditional jumps and when each is taken, in one list: the plain jump handlers, the fused
+// compare-and-jump handlers and the polling loop are all generated from it, so they cannot
+// disagree, and nothing depends on where the jumps sit among the opcodes.
+// X(enumName, condition on the locals zf and cf)
+#define OFS_CONDITIONAL_JUMPS(X)                                                                   \
+    X(Jz, zf)                                                                                      \
+    X(Jnz, !zf)                                                                                    \
+    X(Jc, cf)                                                                                      \
+    X(Jnc, !cf)                                                                                    \
+    X(Jbe, zf || cf)                                                                               \
+    X(Ja, !zf && !cf)
+
+#define OFS_JUMP_OPCODE(name, condition) Opcode::name,
+constexpr Opcode kConditionalJumps[] = {OFS_CONDITIONAL_JUMPS(OFS_JUMP_OPCODE)};
+#undef OFS_JUMP_OPCODE
+constexpr std::uint16_t kJumpKinds = std::size(kConditionalJumps);
+
+// A fused jump skips the jump's own decode, so they must all be laid out alike: opcode, address.
+constexpr std::uint32_t kJumpSize = sizeOf(Opcode::Jz);
+static_assert(std::ranges::all_of(kConditionalJumps, [](Opcode jump) {
+    const InstructionInfo& info = infoOf(jump);
+    return info.operandCount == 1 && info.operands[0] == OperandKind::Address &&
+           static_cast<std::uint32_t>(info.size()) == kJumpSize;
+}));
+
+// The index of `byte` in kConditionalJumps, or -1 when it is no conditional jump.
+constexpr int conditionalJumpKind(std::uint8_t byte) {
+    for (int kind = 0; kind < kJumpKinds; ++kind)
+        if (static_cast<std::uint8_t>(kConditionalJumps[kind]) == byte) return kind;
+    return -1;
+}
+
+// Dispatch values. Every opcode byte dispatches as itself, through an entry of its own (the
+// invalid-opcode handler where the table has no row), so the markers that follow can never
+// collide with an instruction, whatever opcodes are added.
+constexpr std::uint16_t kOpcodeValues = 256;
+static_assert(kMaxOpcode < kOpcodeValues);
+constexpr std::uint16_t kUndecoded = kOpcodeValues; // not decoded yet, or invalidated by a store
+constexpr std::uint16_t kBreak = kUndecoded + 1;    // a breakpoint sits here
 // A polling loop `L: fld fA, rB / fcmp fX, fY / jcc L`, the way flight programs wait on
 // telemetry. Within one slice nothing can change what it reads (no store, no cmd in the loop;
 // the bus writes between slices), so once an iteration has jumped back every further one is
 // identical: the VM counts them instead of running them. Same state, same instruction count.
-constexpr std::uint8_t kPoll = kFusedFcmp + 6;
-constexpr std::uint32_t kFldSize = 3, kFcmpSize = 3;
+constexpr std::uint16_t kPoll = kBreak + 1;
+// Fused "compare, then conditional jump" pairs, the heart of every loop. One dispatch runs both
+// (and counts both); one value per conditional jump after cmp, then the same after fcmp.
+constexpr std::uint16_t kFusedCmp = kPoll + 1;
+constexpr std::uint16_t kFusedFcmp = kFusedCmp + kJumpKinds;
+constexpr std::size_t kDispatchValues = kFusedFcmp + kJumpKinds;
+static_assert(kUndecoded > kMaxOpcode && kBreak > kMaxOpcode && kPoll > kMaxOpcode &&
+              kFusedCmp > kMaxOpcode);
+
+constexpr std::uint32_t kCmpSize = sizeOf(Opcode::Cmp), kFcmpSize = sizeOf(Opcode::Fcmp);
+constexpr std::uint32_t kFldSize = sizeOf(Opcode::Fld);
 constexpr std::uint32_t kPollSize = kFldSize + kFcmpSize + kJumpSize;
 // The longest byte run one cache entry depends on: a store there must invalidate it.
-constexpr std::uint32_t kMaxDecodedSpan = kPollSize;
-static_assert(kMaxDecodedSpan >= static_cast<std::uint32_t>(ofs::vm::kMaxInstructionSize));
+constexpr std::uint32_t kMaxDecodedSpan =
+    std::max({kPollSize, kCmpSize + kJumpSize, kFcmpSize + kJumpSize,
+              static_cast<std::uint32_t>(kMaxInstructionSize)});
 
 // Decode cache entries cover every address plus one past the end, which stays undecoded so
 // that falling off the end of memory is reported as a fault by decodeAt().
@@ -53,11 +101,10 @@ double loadDouble(const std::uint8_t* p) {
 } // namespace
 
 struct Machine::Decoded {
-    std::uint8_t op = kUndecoded; // what the interpreter dispatches on
-    std::uint8_t realOp = 0;      // the instruction's opcode (differs from op under kBreak)
-    std::uint8_t a = 0;           // first register operand
-    std::uint8_t b = 0;           // second register operand
-    std::uint32_t next = 0;       // address of the following instruction
+    std::uint16_t op = kUndecoded; // what the interpreter dispatches on: an opcode or a marker
+    std::uint8_t a = 0;            // operand 0's register
+    std::uint8_t b = 0;            // operand 1's register
+    std::uint32_t next = 0;        // address of the following instruction
     union {
         std::uint32_t imm;
         double fimm = 0.0;
@@ -95,9 +142,11 @@ std::string Fault::message() const {
     case FaultKind::None:
         return "no fault";
     case FaultKind::MemoryOutOfRange:
-        return "memory access out of range: address " + v + " runs past the end of memory (65536)";
+        return "memory access out of range: address " + v + " runs past the end of memory (" +
+               std::to_string(kMemorySize) + ")";
     case FaultKind::TelemetryWrite:
-        return "store into the read-only telemetry block (65232-65535) at address " + v;
+        return "store into the read-only telemetry block (" + std::to_string(kTelemetryBase) + "-" +
+               std::to_string(kTelemetryEnd - 1) + ") at address " + v;
     case FaultKind::DivisionByZero:
         return "integer division by zero (dividend " + v + ")";
     case FaultKind::UnknownOpcode: {
@@ -106,7 +155,8 @@ std::string Fault::message() const {
         return std::string("unknown opcode ") + hex + " (did the program run into data?)";
     }
     case FaultKind::BadRegister:
-        return "operand byte " + v + " names no register (registers are 0-15)";
+        return "operand byte " + v + " names no register (registers are 0-" +
+               std::to_string(kRegisterCount - 1) + ")";
     case FaultKind::PcOutOfRange:
         return "program counter out of range: " + v;
     }
@@ -139,7 +189,7 @@ Machine::Machine(const Machine& other)
     : regs_(other.regs_), state_(other.state_), fault_(other.fault_),
       instructionCount_(other.instructionCount_), memory_(other.memory_),
       decoded_(new Decoded[kDecodedEntries]), breakpoints_(other.breakpoints_),
-      watchpoints_(other.watchpoints_), sink_(nullptr), telemetryDecoded_(other.telemetryDecoded_) {
+      watchpoints_(other.watchpoints_), telemetryDecoded_(other.telemetryDecoded_) {
     std::copy_n(other.decoded_.get(), kDecodedEntries, decoded_.get());
 }
 
@@ -154,7 +204,7 @@ Machine& Machine::operator=(const Machine& other) {
     breakpoints_ = other.breakpoints_;
     watchpoints_ = other.watchpoints_;
     telemetryDecoded_ = other.telemetryDecoded_;
-    // The sink belongs to whoever owns this machine; a copy does not steal the original's bus.
+    // The breakpoint filter belongs to whoever owns this machine: an assignment keeps it.
     return *this;
 }
 
@@ -265,108 +315,123 @@ void Machine::restore(const MachineSnapshot& s) {
 // Decodes the instruction at pc into the cache. On a bad instruction records the fault
 // (state Faulted) and returns false.
 bool Machine::decodeAt(std::uint32_t pc) {
+    static_assert(sizeof(Decoded) == 16, "four entries to a cache line");
     auto raise = [&](FaultKind kind, std::uint32_t value) {
         fault_ = Fault{kind, pc, value};
         state_ = MachineState::Faulted;
         return false;
     };
     if (pc >= kMemorySize) return raise(FaultKind::PcOutOfRange, pc);
-    const std::uint8_t opcode = memory_[pc];
-    const InstructionInfo* info = instructionByOpcode(opcode);
-    if (!info) return raise(FaultKind::UnknownOpcode, opcode);
-    if (pc + static_cast<std::uint32_t>(info->size()) > kMemorySize)
+    const DecodedInstruction in = decodeInstruction(memory_.data() + pc, kMemorySize - pc);
+    switch (in.status) {
+    case DecodeStatus::Ok:
+        break;
+    case DecodeStatus::UnknownOpcode:
+        return raise(FaultKind::UnknownOpcode, memory_[pc]);
+    case DecodeStatus::Truncated:
         return raise(FaultKind::PcOutOfRange, pc);
+    case DecodeStatus::BadRegister:
+        return raise(FaultKind::BadRegister, in.badRegister);
+    }
 
     Decoded d;
-    d.realOp = opcode;
-    d.next = pc + static_cast<std::uint32_t>(info->size());
-    const std::uint8_t* p = memory_.data() + pc + 1;
-    std::uint8_t* regSlots[2] = {&d.a, &d.b};
-    int regIndex = 0;
-    for (int i = 0; i < info->operandCount; ++i) {
-        switch (info->operands[i]) {
-        case OperandKind::IntReg:
-        case OperandKind::FloatReg:
-            if (*p > 15) return raise(FaultKind::BadRegister, *p);
-            *regSlots[regIndex++] = *p;
-            p += 1;
-            break;
-        case OperandKind::Imm32:
-        case OperandKind::Address:
-            d.imm = loadWord(p);
-            p += 4;
-            break;
-        case OperandKind::Float64:
-            d.fimm = loadDouble(p);
-            p += 8;
-            break;
-        }
-    }
+    d.a = in.registers[0];
+    d.b = in.registers[1];
+    d.next = pc + static_cast<std::uint32_t>(in.size);
+    const auto& kinds = in.info->operands;
+    if (std::find(kinds.begin(), kinds.begin() + in.info->operandCount, OperandKind::Float64) !=
+        kinds.begin() + in.info->operandCount)
+        d.fimm = in.value;
+    else
+        d.imm = in.word;
     d.op = hasBreakpoint(pc) ? kBreak : fusedOpcode(pc, d);
     decoded_[pc] = d;
-    if (d.next > kTelemetryBase) telemetryDecoded_ = true;
+    // An entry may depend on up to kMaxDecodedSpan bytes from pc (a fused jump, a polling
+    // loop), not only on its own instruction: once any of those lie in the telemetry block, the
+    // bus's writes there must invalidate, exactly as invalidate() assumes for stores.
+    if (pc + kMaxDecodedSpan > kTelemetryBase) telemetryDecoded_ = true;
     return true;
 }
 
 // For a cmp/fcmp followed by a conditional jump that has no breakpoint of its own, the fused
 // dispatch value, with the jump's target in d.imm; otherwise the plain opcode. A store into
-// the jump's bytes invalidates this entry too (they lie within kMaxInstructionSize of pc).
-std::uint8_t Machine::fusedOpcode(std::uint32_t pc, Decoded& d) const {
-    const std::uint8_t opcode = d.realOp;
+// the jump's bytes invalidates this entry too (they lie within kMaxDecodedSpan of pc).
+std::uint16_t Machine::fusedOpcode(std::uint32_t pc, Decoded& d) const {
+    const std::uint8_t opcode = memory_[pc];
     if (opcode == static_cast<std::uint8_t>(Opcode::Fld)) return pollOpcode(pc, d);
     if (opcode != static_cast<std::uint8_t>(Opcode::Cmp) &&
         opcode != static_cast<std::uint8_t>(Opcode::Fcmp))
         return opcode;
     const std::uint32_t jumpPc = d.next;
-    if (jumpPc + kJumpSize > kMemorySize || hasBreakpoint(jumpPc)) return opcode;
-    const std::uint8_t jump = memory_[jumpPc];
-    if (jump < static_cast<std::uint8_t>(Opcode::Jz) ||
-        jump > static_cast<std::uint8_t>(Opcode::Ja))
-        return opcode;
-    const std::uint32_t target = loadWord(memory_.data() + jumpPc + 1);
-    if (target >= kMemorySize) return opcode; // let the jump itself fault
-    d.imm = target;
-    const std::uint8_t base =
+    if (hasBreakpoint(jumpPc)) return opcode;
+    const DecodedInstruction jump =
+        decodeInstruction(memory_.data() + jumpPc, kMemorySize - jumpPc);
+    const int kind = jump.ok() ? conditionalJumpKind(memory_[jumpPc]) : -1;
+    if (kind < 0 || jump.word >= kMemorySize) return opcode; // let the jump itself fault
+    d.imm = jump.word;
+    const std::uint16_t base =
         opcode == static_cast<std::uint8_t>(Opcode::Cmp) ? kFusedCmp : kFusedFcmp;
-    return static_cast<std::uint8_t>(base + (jump - static_cast<std::uint8_t>(Opcode::Jz)));
+    return static_cast<std::uint16_t>(base + kind);
 }
 
 // For `pc: fld / fcmp / jcc pc` with no breakpoint inside, kPoll with fcmp's registers and the
-// jump kind packed in d.imm; otherwise plain fld.
-std::uint8_t Machine::pollOpcode(std::uint32_t pc, Decoded& d) const {
+// jump's opcode packed in d.imm; otherwise plain fld.
+std::uint16_t Machine::pollOpcode(std::uint32_t pc, Decoded& d) const {
     const std::uint8_t fld = static_cast<std::uint8_t>(Opcode::Fld);
     const std::uint32_t cmpPc = pc + kFldSize, jumpPc = cmpPc + kFcmpSize;
     if (pc + kPollSize > kMemorySize || hasBreakpoint(cmpPc) || hasBreakpoint(jumpPc)) return fld;
     const std::uint8_t* m = memory_.data();
-    if (m[cmpPc] != static_cast<std::uint8_t>(Opcode::Fcmp) || m[cmpPc + 1] > 15 ||
-        m[cmpPc + 2] > 15)
-        return fld;
-    const std::uint8_t jump = m[jumpPc];
-    if (jump < static_cast<std::uint8_t>(Opcode::Jz) ||
-        jump > static_cast<std::uint8_t>(Opcode::Ja) || loadWord(m + jumpPc + 1) != pc)
-        return fld;
-    d.imm = static_cast<std::uint32_t>(m[cmpPc + 1]) |
-            static_cast<std::uint32_t>(m[cmpPc + 2]) << 8 |
-            static_cast<std::uint32_t>(jump - static_cast<std::uint8_t>(Opcode::Jz)) << 16;
+    const DecodedInstruction cmp = decodeInstruction(m + cmpPc, kMemorySize - cmpPc);
+    if (!cmp.ok() || cmp.info->opcode != Opcode::Fcmp) return fld;
+    const DecodedInstruction jump = decodeInstruction(m + jumpPc, kMemorySize - jumpPc);
+    if (!jump.ok() || conditionalJumpKind(m[jumpPc]) < 0 || jump.word != pc) return fld;
+    d.imm = static_cast<std::uint32_t>(cmp.registers[0]) |
+            static_cast<std::uint32_t>(cmp.registers[1]) << 8 |
+            static_cast<std::uint32_t>(m[jumpPc]) << 16;
     return kPoll;
 }
 
-RunResult Machine::run(std::uint64_t budget) {
+RunResult Machine::run(std::uint64_t budget, CommandSink* bus) {
     if (state_ == MachineState::Halted) return {StopReason::Halted, 0};
     if (state_ == MachineState::Faulted) return {StopReason::Fault, 0};
     if (budget == 0) return {StopReason::Budget, 0};
     // The hot loop counts down in a signed register; 2^63 instructions is centuries anyway.
     budget = std::min<std::uint64_t>(budget, std::numeric_limits<std::int64_t>::max());
-    RunResult result = execute(budget);
+    RunResult result = execute(budget, bus);
     instructionCount_ += result.executed;
     return result;
 }
 
+namespace {
+
+using DispatchTable = std::array<void*, kDispatchValues>;
+
+// Every opcode byte to its row's handler (`byRow`, in table order) or to `invalid`, then the
+// markers from kOpcodeValues on. The array sizes are checked by the parameter types.
+DispatchTable makeDispatchTable(void* const (&byRow)[std::size(kInstructions)], void* invalid,
+                                void* const (&markers)[kDispatchValues - kOpcodeValues]) {
+    DispatchTable table;
+    table.fill(invalid);
+    for (std::size_t row = 0; row < std::size(kInstructions); ++row)
+        table[static_cast<std::uint8_t>(kInstructions[row].opcode)] = byRow[row];
+    std::copy(std::begin(markers), std::end(markers), table.begin() + kOpcodeValues);
+    return table;
+}
+
+} // namespace
+
+// The interpreter uses GCC/Clang labels-as-values (computed goto), a documented extension; only
+// this function needs it, the rest of the file stays -Wpedantic clean.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpedantic"
+
 // The hot loop (clox style): registers and PC in locals, one indirect jump per instruction,
 // nothing allocated, no lookups. Each handler ends by dispatching the next instruction.
-RunResult Machine::execute(const std::uint64_t budget) {
-    std::uint32_t r[16];
-    double f[16];
+RunResult Machine::execute(const std::uint64_t budget, CommandSink* const bus) {
+    static_assert(std::tuple_size_v<decltype(Registers::r)> == kRegisterCount &&
+                  std::tuple_size_v<decltype(Registers::f)> == kRegisterCount);
+    std::uint32_t r[kRegisterCount];
+    double f[kRegisterCount];
     std::copy(regs_.r.begin(), regs_.r.end(), r);
     std::copy(regs_.f.begin(), regs_.f.end(), f);
     bool zf = regs_.zf;
@@ -381,21 +446,26 @@ RunResult Machine::execute(const std::uint64_t budget) {
     RunResult result;
 
     // GCC/Clang "labels as values": one indirect jump per handler predicts far better than a
-    // single switch. Indexed by opcode; 0x02 is no instruction (decodeAt never caches it).
-    static void* const kTargets[] = {
-        &&op_mov,   &&op_fmov,  &&op_invalid, &&op_set,       &&op_fset,  &&op_ld,    &&op_fld,
-        &&op_bld,   &&op_st,    &&op_fst,     &&op_bst,       &&op_add,   &&op_fadd,  &&op_sub,
-        &&op_fsub,  &&op_mul,   &&op_fmul,    &&op_div,       &&op_fdiv,  &&op_mod,   &&op_vor,
-        &&op_vand,  &&op_vxor,  &&op_vnot,    &&op_vshl,      &&op_vshr,  &&op_cmp,   &&op_fcmp,
-        &&op_jz,    &&op_jnz,   &&op_jc,      &&op_jnc,       &&op_jbe,   &&op_ja,    &&op_jmp,
-        &&op_jmpr,  &&op_halt,  &&op_cmd,     &&op_undecoded, &&op_break, &&cmp_jz,   &&cmp_jnz,
-        &&cmp_jc,   &&cmp_jnc,  &&cmp_jbe,    &&cmp_ja,       &&fcmp_jz,  &&fcmp_jnz, &&fcmp_jc,
-        &&fcmp_jnc, &&fcmp_jbe, &&fcmp_ja,    &&op_poll};
-    static_assert(sizeof(kTargets) / sizeof(kTargets[0]) == kPoll + 1);
+    // single switch. Each row's handler is the label `op` + its enum name, so a row without a
+    // handler does not compile; the table puts it at the row's opcode, whatever the order.
+#define OFS_HANDLER_ADDRESS(name, mnemonic, code, count, k0, k1, desc, example) &&op##name,
+    static void* const kInstructionHandlers[] = {OFS_INSTRUCTION_TABLE(OFS_HANDLER_ADDRESS)};
+#undef OFS_HANDLER_ADDRESS
+#define OFS_FUSED_CMP_ADDRESS(name, condition) &&cmp##name,
+#define OFS_FUSED_FCMP_ADDRESS(name, condition) &&fcmp##name,
+    // In the order of the marker values: kUndecoded, kBreak, kPoll, kFusedCmp.., kFusedFcmp..
+    // clang-format off
+    static void* const kMarkerHandlers[] = {&&opUndecoded, &&opBreak, &&opPoll,
+        OFS_CONDITIONAL_JUMPS(OFS_FUSED_CMP_ADDRESS) OFS_CONDITIONAL_JUMPS(OFS_FUSED_FCMP_ADDRESS)};
+    // clang-format on
+#undef OFS_FUSED_CMP_ADDRESS
+#undef OFS_FUSED_FCMP_ADDRESS
+    static const DispatchTable kTargets =
+        makeDispatchTable(kInstructionHandlers, &&opInvalid, kMarkerHandlers);
 
 #define OFS_DISPATCH()                                                                             \
     do {                                                                                           \
-        if (--remaining < 0) goto stop_budget;                                                     \
+        if (--remaining < 0) goto stopBudget;                                                      \
         ins = &code[pc];                                                                           \
         goto* kTargets[ins->op];                                                                   \
     } while (0)
@@ -444,107 +514,108 @@ RunResult Machine::execute(const std::uint64_t budget) {
 
     OFS_DISPATCH();
 
-op_mov:
+opMov:
     r[ins->a] = r[ins->b];
     OFS_NEXT();
-op_fmov:
+opFmov:
     f[ins->a] = f[ins->b];
     OFS_NEXT();
-op_set:
+opSet:
     r[ins->a] = ins->imm;
     OFS_NEXT();
-op_fset:
+opFset:
     f[ins->a] = ins->fimm;
     OFS_NEXT();
-op_ld : {
+opLd : {
     OFS_LOAD_CHECK(4);
     r[ins->a] = loadWord(mem + address);
     OFS_NEXT();
 }
-op_fld : {
+opFld : {
     OFS_LOAD_CHECK(8);
     f[ins->a] = loadDouble(mem + address);
     OFS_NEXT();
 }
-op_bld : {
+opBld : {
     OFS_LOAD_CHECK(1);
     r[ins->a] = mem[address];
     OFS_NEXT();
 }
-op_st : {
+opSt : {
     const std::uint32_t value = r[ins->b];
     OFS_STORE(4, &value);
 }
-op_fst : {
+opFst : {
     const double value = f[ins->b];
     OFS_STORE(8, &value);
 }
-op_bst : {
+opBst : {
     const std::uint8_t value = static_cast<std::uint8_t>(r[ins->b]);
     OFS_STORE(1, &value);
 }
-op_add:
+opAdd:
     r[ins->a] += r[ins->b];
     OFS_NEXT();
-op_fadd:
+opFadd:
     f[ins->a] += f[ins->b];
     OFS_NEXT();
-op_sub:
+opSub:
     r[ins->a] -= r[ins->b];
     OFS_NEXT();
-op_fsub:
+opFsub:
     f[ins->a] -= f[ins->b];
     OFS_NEXT();
-op_mul:
+opMul:
     r[ins->a] *= r[ins->b];
     OFS_NEXT();
-op_fmul:
+opFmul:
     f[ins->a] *= f[ins->b];
     OFS_NEXT();
-op_div:
+opDiv:
     if (r[ins->b] == 0) OFS_FAULT(FaultKind::DivisionByZero, r[ins->a]);
     r[ins->a] /= r[ins->b];
     OFS_NEXT();
-op_fdiv:
+opFdiv:
     f[ins->a] /= f[ins->b];
     OFS_NEXT();
-op_mod:
+opMod:
     if (r[ins->b] == 0) OFS_FAULT(FaultKind::DivisionByZero, r[ins->a]);
     r[ins->a] %= r[ins->b];
     OFS_NEXT();
-op_vor:
+opVor:
     r[ins->a] |= r[ins->b];
     OFS_NEXT();
-op_vand:
+opVand:
     r[ins->a] &= r[ins->b];
     OFS_NEXT();
-op_vxor:
+opVxor:
     r[ins->a] ^= r[ins->b];
     OFS_NEXT();
-op_vnot:
+opVnot:
     r[ins->a] = ~r[ins->a];
     OFS_NEXT();
-op_vshl:
+opVshl:
     r[ins->a] <<= (r[ins->b] & 31u);
     OFS_NEXT();
-op_vshr:
+opVshr:
     r[ins->a] >>= (r[ins->b] & 31u);
     OFS_NEXT();
-op_cmp : {
+opCmp : {
     const auto a = static_cast<std::int32_t>(r[ins->a]);
     const auto b = static_cast<std::int32_t>(r[ins->b]);
     zf = a == b;
     cf = a < b;
     OFS_NEXT();
 }
-op_fcmp : {
+opFcmp : {
     const double a = f[ins->a];
     const double b = f[ins->b];
     zf = a == b; // both false when either is NaN
     cf = a < b;
     OFS_NEXT();
 }
-// Fused pairs. With budget for only one instruction left, run the plain compare.
+// Fused pairs, cmp<Jump> and fcmp<Jump>. With budget for only one instruction left, run the
+// plain compare.
 #define OFS_FUSED(label, plain, compareType, regs, condition)                                      \
     label : {                                                                                      \
         if (remaining == 0) goto plain;                                                            \
@@ -556,23 +627,17 @@ op_fcmp : {
         pc = (condition) ? ins->imm : ins->next + kJumpSize;                                       \
         OFS_DISPATCH();                                                                            \
     }
-    OFS_FUSED(cmp_jz, op_cmp, std::int32_t, r, zf)
-    OFS_FUSED(cmp_jnz, op_cmp, std::int32_t, r, !zf)
-    OFS_FUSED(cmp_jc, op_cmp, std::int32_t, r, cf)
-    OFS_FUSED(cmp_jnc, op_cmp, std::int32_t, r, !cf)
-    OFS_FUSED(cmp_jbe, op_cmp, std::int32_t, r, zf || cf)
-    OFS_FUSED(cmp_ja, op_cmp, std::int32_t, r, !zf && !cf)
-    OFS_FUSED(fcmp_jz, op_fcmp, double, f, zf)
-    OFS_FUSED(fcmp_jnz, op_fcmp, double, f, !zf)
-    OFS_FUSED(fcmp_jc, op_fcmp, double, f, cf)
-    OFS_FUSED(fcmp_jnc, op_fcmp, double, f, !cf)
-    OFS_FUSED(fcmp_jbe, op_fcmp, double, f, zf || cf)
-    OFS_FUSED(fcmp_ja, op_fcmp, double, f, !zf && !cf)
+#define OFS_FUSED_CMP(name, condition) OFS_FUSED(cmp##name, opCmp, std::int32_t, r, condition)
+#define OFS_FUSED_FCMP(name, condition) OFS_FUSED(fcmp##name, opFcmp, double, f, condition)
+    OFS_CONDITIONAL_JUMPS(OFS_FUSED_CMP)
+    OFS_CONDITIONAL_JUMPS(OFS_FUSED_FCMP)
+#undef OFS_FUSED_CMP
+#undef OFS_FUSED_FCMP
 #undef OFS_FUSED
 
-op_poll : {
+opPoll : {
     // One real iteration (fld, fcmp, jump) needs 3 budget units; with less run plain fld.
-    if (remaining < 2) goto op_fld;
+    if (remaining < 2) goto opFld;
     OFS_LOAD_CHECK(8);
     remaining -= 2;
     f[ins->a] = loadDouble(mem + address);
@@ -581,25 +646,15 @@ op_poll : {
     zf = a == b;
     cf = a < b;
     bool taken = false;
-    switch (ins->imm >> 16) {
-    case 0:
-        taken = zf;
+    switch (static_cast<Opcode>(ins->imm >> 16)) {
+#define OFS_POLL_JUMP(name, condition)                                                             \
+    case Opcode::name:                                                                             \
+        taken = (condition);                                                                       \
         break;
-    case 1:
-        taken = !zf;
-        break;
-    case 2:
-        taken = cf;
-        break;
-    case 3:
-        taken = !cf;
-        break;
-    case 4:
-        taken = zf || cf;
-        break;
-    case 5:
-        taken = !zf && !cf;
-        break;
+        OFS_CONDITIONAL_JUMPS(OFS_POLL_JUMP)
+#undef OFS_POLL_JUMP
+    default:
+        break; // pollOpcode() packs only conditional jumps
     }
     if (!taken) {
         pc += kPollSize;
@@ -609,70 +664,63 @@ op_poll : {
     remaining -= (remaining / 3) * 3;
     OFS_DISPATCH();
 }
-op_jz:
-    OFS_JUMP_IF(zf);
-op_jnz:
-    OFS_JUMP_IF(!zf);
-op_jc:
-    OFS_JUMP_IF(cf);
-op_jnc:
-    OFS_JUMP_IF(!cf);
-op_jbe:
-    OFS_JUMP_IF(zf || cf);
-op_ja:
-    OFS_JUMP_IF(!zf && !cf);
-op_jmp:
+#define OFS_CONDITIONAL_JUMP(name, condition) op##name : OFS_JUMP_IF(condition);
+    OFS_CONDITIONAL_JUMPS(OFS_CONDITIONAL_JUMP)
+#undef OFS_CONDITIONAL_JUMP
+opJmp:
     OFS_JUMP_IF(true);
-op_jmpr : {
+opJmpr : {
     const std::uint32_t target = r[ins->a];
     if (target >= kMemorySize) OFS_FAULT(FaultKind::PcOutOfRange, target);
     pc = target;
     OFS_DISPATCH();
 }
-op_halt:
+opHalt:
     // PC stays on the halt; it counts as executed.
     state_ = MachineState::Halted;
     result.reason = StopReason::Halted;
     goto stop;
-op_cmd:
-    if (sink_ && !sink_->offer(r[ins->a], f[ins->b])) {
+opCmd:
+    if (bus && !bus->offer(r[ins->a], f[ins->b])) {
         ++remaining; // stalled: the cmd did not execute and will be retried
         result.reason = StopReason::CommandBusFull;
         goto stop;
     }
     OFS_NEXT();
-op_undecoded:
+opUndecoded:
     ++remaining; // decoding is not an instruction
     if (!decodeAt(pc)) {
         result.reason = StopReason::Fault;
         goto stop;
     }
     OFS_DISPATCH();
-op_break:
-    // The breakpoint where this run started is stepped over, so Continue makes progress.
+opBreak:
+    // The entry's operands are the plain instruction's; its opcode is the byte at pc (a store
+    // there would have invalidated this entry). The breakpoint where this run started is
+    // stepped over, so Continue makes progress.
     if (pc == startPc && static_cast<std::uint64_t>(remaining) + 1 == budget)
-        goto* kTargets[ins->realOp];
+        goto* kTargets[mem[pc]];
     if (breakpointFilter_) {
-        std::copy(r, r + 16, regs_.r.begin());
-        std::copy(f, f + 16, regs_.f.begin());
+        std::copy(r, r + kRegisterCount, regs_.r.begin());
+        std::copy(f, f + kRegisterCount, regs_.f.begin());
         regs_.zf = zf;
         regs_.cf = cf;
         regs_.pc = pc;
-        if (!breakpointFilter_->stopsAt(*this)) goto* kTargets[ins->realOp];
+        if (!breakpointFilter_->stopsAt(*this)) goto* kTargets[mem[pc]];
     }
     ++remaining;
     result.reason = StopReason::Breakpoint;
     goto stop;
-op_invalid:
+opInvalid:
     OFS_FAULT(FaultKind::UnknownOpcode, mem[pc]);
 
-stop_budget:
+stopBudget:
     remaining = 0; // the failed check decremented past zero
     result.reason = StopReason::Budget;
 stop:
     result.executed = budget - static_cast<std::uint64_t>(remaining);
-    std::copy(r, r + 16, regs_.r.begin());
-    std::copy(f, f + 16, regs_.f.begin());
+    std::copy(r, r + kRegisterCount, regs_.r.begin());
+    std::copy(f, f + kRegisterCount, regs_.f.begin());
     regs_.zf = zf;
     regs_.cf = cf;
     regs_.pc = pc;
@@ -685,5 +733,7 @@ stop:
 #undef OFS_STORE
 #undef OFS_LOAD_CHECK
 }
+
+#pragma GCC diagnostic pop
 
 } // namespace ofs::vm

@@ -1,7 +1,7 @@
-// The flight computer: registers, 64 KiB of memory and the interpreter (SPEC §2.1, §2.2, §2.4).
+// The flight computer: registers, 64 KiB of memory and the interpreter (docs/design.md).
 //
-// The machine knows nothing of rockets. The engine connects its command bus through a
-// CommandSink and writes telemetry through writeTelemetryDouble(); the debugger drives it with
+// The machine knows nothing of rockets. The engine hands run() its command bus (a CommandSink)
+// and writes telemetry through writeTelemetryDouble(); the debugger drives it with
 // run()/step(), breakpoints and watchpoints, and saves it with snapshot()/restore().
 #pragma once
 
@@ -112,11 +112,13 @@ public:
 
     // Run at most `budget` instructions. A breakpoint at the PC where the call starts is
     // stepped over (so continue works); any other breakpoint stops before its instruction.
-    RunResult run(std::uint64_t budget);
-    RunResult step() { return run(1); }
+    // Each `cmd` is offered to `bus`; with none (the VM on its own, in tests) a cmd does nothing.
+    // The bus is an argument, not a member: whoever runs the machine owns it, and a copy of the
+    // machine (a fork of a flight) cannot post into the original's bus.
+    RunResult run(std::uint64_t budget, CommandSink* bus = nullptr);
+    RunResult step(CommandSink* bus = nullptr) { return run(1, bus); }
 
-    void setCommandSink(CommandSink* sink) { sink_ = sink; }
-    // Like the sink, it belongs to this machine's owner: a copy starts without one.
+    // It belongs to this machine's owner: a copy starts without one.
     void setBreakpointFilter(BreakpointFilter* filter) { breakpointFilter_ = filter; }
 
     // Breakpoints by address; watchpoints on written byte ranges.
@@ -144,10 +146,10 @@ public:
 
 private:
     struct Decoded;
-    RunResult execute(std::uint64_t budget);
+    RunResult execute(std::uint64_t budget, CommandSink* bus);
     bool decodeAt(std::uint32_t pc);
-    std::uint8_t fusedOpcode(std::uint32_t pc, Decoded& d) const;
-    std::uint8_t pollOpcode(std::uint32_t pc, Decoded& d) const;
+    std::uint16_t fusedOpcode(std::uint32_t pc, Decoded& d) const;
+    std::uint16_t pollOpcode(std::uint32_t pc, Decoded& d) const;
     void invalidate(std::uint32_t address, std::uint32_t size);
     void invalidateAll();
     bool watched(std::uint32_t address, std::uint32_t size) const;
@@ -162,9 +164,8 @@ private:
     std::unique_ptr<Decoded[]> decoded_;
     std::vector<std::uint64_t> breakpoints_; // bitmap, kMemorySize bits
     std::vector<WatchRange> watchpoints_;
-    CommandSink* sink_ = nullptr;
     BreakpointFilter* breakpointFilter_ = nullptr;
-    bool telemetryDecoded_ = false; // code was decoded inside the telemetry block
+    bool telemetryDecoded_ = false; // a cache entry depends on bytes in the telemetry block
 };
 
 } // namespace ofs::vm

@@ -1,6 +1,7 @@
 // The flight computer's memory map and the names the assembly language predefines for it:
-// telemetry addresses (SPEC §3.1) and command codes (SPEC §3.2). The engine's bus writes the
-// telemetry block through these constants; the assembler, the IDE and docs/isa.md read the tables.
+// telemetry addresses and command codes (docs/design.md, "The ODDMA bus"). The engine's bus writes
+// the telemetry block through these constants; the assembler, the IDE and docs/isa.md read the
+// tables.
 #pragma once
 
 #include <cstdint>

@@ -1,4 +1,4 @@
-// The assembly language (SPEC §2.3), one behaviour per test: what each statement emits, what
+// The assembly language, one behaviour per test: what each statement emits, what
 // each mistake reports (message, line, column, hint), the source map, symbols and listing.
 #include "vm/assembler.h"
 #include "vm/isa.h"
@@ -793,18 +793,18 @@ private slots:
         QVERIFY(rows[1].endsWith("end:"));
     }
 
-    // ---- the seed's listings and the shipped programs ----------------------------------------
+    // ---- the paper's listings and the shipped programs ---------------------------------------
 
-    void seedListing53ReportsItsTypoWithAHint() {
-        const std::string source = readFile(OFS_SOURCE_DIR "/tests/data/seed_listing_5_3.asm");
+    void paperListing53ReportsItsTypoWithAHint() {
+        const std::string source = readFile(OFS_SOURCE_DIR "/tests/data/listing_5_3.asm");
         QVERIFY(!source.empty());
         const Program program = assemble(source);
         QCOMPARE(program.errorCount(), 1);
         REQUIRE_DIAGNOSTIC(program, Severity::Error, "unknown instruction 'vxnz'", 7, 9);
         const Diagnostic* d = find(program, Severity::Error, "vxnz");
         QCOMPARE(d->hint, std::string("did you mean 'vxor'?"));
-        QCOMPARE(formatDiagnostic("seed_listing_5_3.asm", *d),
-                 std::string("seed_listing_5_3.asm:7:9: error: unknown instruction 'vxnz' "
+        QCOMPARE(formatDiagnostic("listing_5_3.asm", *d),
+                 std::string("listing_5_3.asm:7:9: error: unknown instruction 'vxnz' "
                              "(did you mean 'vxor'?)"));
     }
 

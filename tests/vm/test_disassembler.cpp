@@ -3,6 +3,7 @@
 #include "vm/assembler.h"
 #include "vm/disassembler.h"
 #include "vm/isa.h"
+#include "vm/machine.h"
 #include "vm/memory_map.h"
 
 #include <QDir>
@@ -188,6 +189,35 @@ private slots:
         const Bytes bytes{0x03, 0x00, 0x01};
         QCOMPARE(disassembleOne(bytes.data(), bytes.size()).size, 0);
         QCOMPARE(disassembleOne(bytes.data(), 0).size, 0);
+    }
+
+    void disassembleOneAcceptsExactlyWhatTheMachineDecodes() {
+        // Both read bytes through decodeInstruction(): for every opcode byte and the register
+        // bytes either side of the last register, an instruction here is one the machine runs
+        // (or faults while executing), and "no instruction" here is an unknown-opcode,
+        // bad-register or truncation fault there (the bytes sit at the end of memory).
+        Machine m;
+        for (int opcode = 0; opcode < 256; ++opcode)
+            for (const int operand : {0, 1, kRegisterCount - 1, kRegisterCount, 0xFF})
+                for (const std::uint32_t room : {1u, 2u, 16u}) {
+                    Bytes image(kMemorySize, 0);
+                    const std::uint32_t at = kMemorySize - room;
+                    image[at] = static_cast<std::uint8_t>(opcode);
+                    if (room > 1) image[at + 1] = static_cast<std::uint8_t>(operand);
+                    const DisassembledInstruction d = disassembleOne(image.data() + at, room);
+                    m.load(image);
+                    Registers start;
+                    start.pc = at;
+                    m.setRegisters(start);
+                    m.step();
+                    const FaultKind fault = m.fault().kind;
+                    const bool refused = fault == FaultKind::UnknownOpcode ||
+                                         fault == FaultKind::BadRegister ||
+                                         (fault == FaultKind::PcOutOfRange && m.fault().pc == at &&
+                                          m.fault().value == at);
+                    QVERIFY2(refused == (d.size == 0),
+                             (d.text + " with " + std::to_string(room) + " bytes left").c_str());
+                }
     }
 
     void disassembleOnePrintsFloatsThatReadBackExactly() {

@@ -1,4 +1,4 @@
-// docs/isa.md against the instruction table (SPEC §1: one source of truth): every instruction is
+// docs/isa.md against the instruction table (one source of truth): every instruction is
 // documented with the opcode, operands and size the table gives, the doc names no instruction the
 // table lacks, and its examples and predefined names are real.
 #include "vm/assembler.h"
@@ -211,8 +211,8 @@ private slots:
                      qPrintable(QString("directive %1 has no row").arg(directive)));
     }
 
-    void docExplainsTheDifferencesFromTheSeed() {
-        QVERIFY(doc_.contains("Differences from the seed's original implementation"));
+    void docExplainsTheDifferencesFromTheOriginalDesign() {
+        QVERIFY(doc_.contains("Differences from the original design"));
     }
 
 private:

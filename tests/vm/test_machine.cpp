@@ -1,4 +1,4 @@
-// The flight computer's semantics (SPEC §2.1, §2.2, §2.4), one behaviour per test.
+// The flight computer's semantics (docs/design.md, "The flight computer"), one behaviour per test.
 #include "vm/assembler.h"
 #include "vm/fault_report.h"
 #include "vm/isa.h"
@@ -38,6 +38,44 @@ struct Run {
     bool cf() const { return machine.registers().cf; }
 };
 
+// `info` encoded with operands that run without a fault when r1 = 0x300 and r2 = 0x200: its
+// register operands are r1 then r2 (f1, f2), an immediate or address is `word`, a double 2.5.
+std::vector<std::uint8_t> encodeRunnable(const InstructionInfo& info, std::uint32_t word) {
+    std::vector<std::uint8_t> bytes{static_cast<std::uint8_t>(info.opcode)};
+    for (int i = 0; i < info.operandCount; ++i) {
+        switch (info.operands[static_cast<std::size_t>(i)]) {
+        case OperandKind::IntReg:
+        case OperandKind::FloatReg:
+            bytes.push_back(static_cast<std::uint8_t>(1 + i));
+            break;
+        case OperandKind::Imm32:
+        case OperandKind::Address:
+            for (int k = 0; k < 4; ++k)
+                bytes.push_back(static_cast<std::uint8_t>(word >> (8 * k)));
+            break;
+        case OperandKind::Float64: {
+            std::uint8_t raw[8];
+            const double value = 2.5;
+            std::memcpy(raw, &value, 8);
+            bytes.insert(bytes.end(), raw, raw + 8);
+            break;
+        }
+        }
+    }
+    return bytes;
+}
+
+bool isJump(const InstructionInfo& info) {
+    return info.operandCount == 1 && info.operands[0] == OperandKind::Address;
+}
+
+// Runs `machine` one instruction at a time until it stops for another reason than the budget
+// or has run `budget` instructions.
+void stepUntilStopped(Machine& machine, std::uint64_t budget) {
+    for (std::uint64_t i = 0; i < budget; ++i)
+        if (machine.step().reason != StopReason::Budget) return;
+}
+
 class RecordingBus : public CommandSink {
 public:
     bool offer(std::uint32_t code, double value) override {
@@ -65,7 +103,7 @@ private slots:
         QCOMPARE(m.memory().size(), std::size_t{65536});
     }
     void tableSizesMatchSpec() {
-        // Bytes after the opcode, SPEC §2.2.
+        // Bytes after the opcode, as docs/isa.md lists them.
         QCOMPARE(instructionByMnemonic("mov")->operandBytes(), 2);
         QCOMPARE(instructionByMnemonic("set")->operandBytes(), 5);
         QCOMPARE(instructionByMnemonic("fset")->operandBytes(), 9);
@@ -76,6 +114,61 @@ private slots:
         QCOMPARE(instructionByMnemonic("cmd")->operandBytes(), 2);
         QCOMPARE(int(instructionByMnemonic("cmd")->opcode), 0x25);
         QCOMPARE(instructionByOpcode(0x02), nullptr);
+    }
+    void everyOpcodeDispatchesToItsHandlerOrFaults() {
+        // Every byte runs as the table's instruction for it, or faults as an unknown opcode
+        // with the byte as the value; nothing is added to the table. Also when a breakpoint
+        // sits on it (run() steps over the one it starts on, through the plain handler).
+        constexpr std::uint32_t kTarget = 0x100;
+        Registers start;
+        start.r[1] = 0x300; // jmpr's target, and the address st/fst/bst write to
+        start.r[2] = 0x200; // the address ld/fld/bld read, and a non-zero divisor
+        for (int byte = 0; byte < 256; ++byte) {
+            const InstructionInfo* info = instructionByOpcode(static_cast<std::uint8_t>(byte));
+            const std::vector<std::uint8_t> image =
+                info ? encodeRunnable(*info, kTarget)
+                     : std::vector<std::uint8_t>{static_cast<std::uint8_t>(byte)};
+            for (const bool breakpoint : {false, true}) {
+                Machine m;
+                m.load(image);
+                m.setRegisters(start);
+                if (breakpoint) m.setBreakpoint(0);
+                const RunResult result = m.run(1);
+                const QByteArray what =
+                    QStringLiteral("byte 0x%1 (%2)%3")
+                        .arg(byte, 2, 16, QLatin1Char('0'))
+                        .arg(info ? QString::fromUtf8(info->mnemonic.data(), info->mnemonic.size())
+                                  : QStringLiteral("no instruction"))
+                        .arg(breakpoint ? " under a breakpoint" : "")
+                        .toUtf8();
+                const std::uint32_t pc = m.registers().pc;
+                if (!info) {
+                    QVERIFY2(result.reason == StopReason::Fault, what);
+                    QVERIFY2(m.fault().kind == FaultKind::UnknownOpcode, what);
+                    QVERIFY2(m.fault().value == static_cast<std::uint32_t>(byte), what);
+                    QVERIFY2(m.fault().pc == 0 && pc == 0, what);
+                    QVERIFY2(m.instructionCount() == 0, what);
+                    continue;
+                }
+                QVERIFY2(result.executed == 1 && m.instructionCount() == 1, what);
+                const auto next = static_cast<std::uint32_t>(info->size());
+                if (info->opcode == Opcode::Halt) {
+                    QVERIFY2(result.reason == StopReason::Halted, what);
+                    QVERIFY2(m.state() == MachineState::Halted && pc == 0, what);
+                    continue;
+                }
+                QVERIFY2(result.reason == StopReason::Budget, what);
+                QVERIFY2(m.state() == MachineState::Ready, what);
+                if (info->opcode == Opcode::Jmpr)
+                    QVERIFY2(pc == start.r[1], what);
+                else if (info->opcode == Opcode::Jmp)
+                    QVERIFY2(pc == kTarget, what);
+                else if (isJump(*info))
+                    QVERIFY2(pc == kTarget || pc == next, what); // taken or not, by the flags
+                else
+                    QVERIFY2(pc == next, what);
+            }
+        }
     }
     void movCopiesRegister() {
         Run t("set r2, 77\nmov r1, r2\nhalt");
@@ -237,8 +330,8 @@ private slots:
         Run t("fset f0, 2\nfset f1, 1\nfcmp f0, f1\nja yes\nhalt\nyes: set r5, 9\nhalt");
         QCOMPARE(t.r(5), 9u);
     }
-    void jaIsNotTheSeedsCarryTest() {
-        // The seed's ja tested CF; ours is "greater than": equal values must not jump.
+    void jaIsGreaterThanNotCarryClear() {
+        // ja means "greater than" (neither ZF nor CF): equal values must not jump.
         Run t(
             "set r0, 7\nset r1, 7\ncmp r0, r1\nja wrong\nset r5, 1\nhalt\nwrong: set r5, 2\nhalt");
         QCOMPARE(t.r(5), 1u);
@@ -261,9 +354,8 @@ private slots:
         Program p = assembleOrFail("set r1, CMD_THRUST\nfset f0, 0.25\ncmd r1, f0\nhalt");
         Machine m;
         RecordingBus bus;
-        m.setCommandSink(&bus);
         m.load(p.image);
-        QCOMPARE(m.run(100).reason, StopReason::Halted);
+        QCOMPARE(m.run(100, &bus).reason, StopReason::Halted);
         QCOMPARE(bus.codes, std::vector<std::uint32_t>{1});
         QCOMPARE(bus.values, std::vector<double>{0.25});
     }
@@ -272,15 +364,14 @@ private slots:
         Machine m;
         RecordingBus bus;
         bus.full = true;
-        m.setCommandSink(&bus);
         m.load(p.image);
-        const RunResult stalled = m.run(100);
+        const RunResult stalled = m.run(100, &bus);
         QCOMPARE(stalled.reason, StopReason::CommandBusFull);
         QCOMPARE(stalled.executed, std::uint64_t{2});
         QCOMPARE(m.registers().pc, 16u); // still on the cmd (set is 6 bytes, fset 10)
-        QCOMPARE(m.run(100).reason, StopReason::CommandBusFull);
+        QCOMPARE(m.run(100, &bus).reason, StopReason::CommandBusFull);
         bus.full = false;
-        QCOMPARE(m.run(100).reason, StopReason::Halted);
+        QCOMPARE(m.run(100, &bus).reason, StopReason::Halted);
         QCOMPARE(bus.codes.size(), std::size_t{1});
     }
     void budgetStopsExactly() {
@@ -303,6 +394,57 @@ private slots:
         QCOMPARE(b.registers(), a.registers());
         QCOMPARE(b.instructionCount(), a.instructionCount());
         QCOMPARE(steps + 1, a.instructionCount());
+    }
+    void fusedCompareAndJumpMatchesSteppingForEveryJump() {
+        // The fused handlers are generated apart from the plain jumps; a run (fused) and single
+        // steps (never fused: each has budget for one instruction) must agree for every jump
+        // in the table, after cmp and fcmp, on less, equal, greater and unordered.
+        const struct {
+            int a, b;
+            bool nan; // f1 = a / 0 with a = 0: unordered
+        } pairs[] = {{1, 2, false}, {2, 2, false}, {3, 2, false}, {-1, 2, false}, {0, 2, true}};
+        for (const InstructionInfo& jump : instructions()) {
+            if (!isJump(jump)) continue;
+            for (const char* compare : {"cmp r1, r2", "fcmp f1, f2"})
+                for (const auto& pair : pairs) {
+                    const std::string a = std::to_string(pair.a), b = std::to_string(pair.b);
+                    const std::string source =
+                        "set r1, " + a + "\nset r2, " + b + "\nfset f1, " + a + "\nfset f2, " + b +
+                        (pair.nan ? "\nfdiv f1, f0\n" : "\n") + compare + "\n" +
+                        std::string(jump.mnemonic) + " yes\nset r5, 1\nhalt\nyes: set r5, 2\nhalt";
+                    const Program p = assembleOrFail(source.c_str());
+                    Machine fused, stepped;
+                    fused.load(p.image);
+                    stepped.load(p.image);
+                    QCOMPARE(fused.run(1000).reason, StopReason::Halted);
+                    stepUntilStopped(stepped, 1000);
+                    QVERIFY2(fused.registers() == stepped.registers(), source.c_str());
+                    QCOMPARE(fused.instructionCount(), stepped.instructionCount());
+                }
+        }
+    }
+    void pollingLoopMatchesSteppingForEveryJump() {
+        // `wait: fld / fcmp / jcc wait` with each conditional jump of the table: some wait
+        // (budget), some fall through (halt); counting iterations must equal running them.
+        for (const InstructionInfo& jump : instructions()) {
+            if (!isJump(jump) || jump.opcode == Opcode::Jmp) continue;
+            for (const char* limit : {"-1", "0", "1"}) {
+                const std::string source = std::string("set r0, 1000\nfset f1, ") + limit +
+                                           "\nwait: fld f0, r0\nfcmp f0, f1\n" +
+                                           std::string(jump.mnemonic) + " wait\nset r5, 1\nhalt";
+                const Program p = assembleOrFail(source.c_str());
+                for (std::uint64_t budget : {2, 3, 4, 100, 101}) {
+                    Machine fast, slow;
+                    fast.load(p.image);
+                    slow.load(p.image);
+                    fast.run(budget);
+                    stepUntilStopped(slow, budget);
+                    QVERIFY2(fast.registers() == slow.registers(), source.c_str());
+                    QCOMPARE(fast.instructionCount(), slow.instructionCount());
+                    QCOMPARE(fast.state(), slow.state());
+                }
+            }
+        }
     }
     void pollingLoopCountsEveryIterationExactly() {
         // `wait: fld / fcmp / jc wait` is skipped ahead, not run; the result must be the same
@@ -331,14 +473,30 @@ private slots:
         }
     }
     void breakpointInsidePollingLoopHits() {
-        Program p = assembleOrFail("set r0, 1000\nwait: fld f0, r0\nfcmp f0, f1\njnz wait\nhalt");
-        Machine m;
-        m.load(p.image);
-        m.run(100); // decoded as a polling loop (f0 = f1 = 0: jnz not taken, halts)
-        m.load(p.image);
-        m.setBreakpoint(*p.addressOfLine(3));
-        QCOMPARE(m.run(100).reason, StopReason::Breakpoint);
-        QCOMPARE(m.registers().pc, *p.addressOfLine(3));
+        // The loop polls (f0 = 0 never equals f1 = 1) and is counted, not run, until a
+        // breakpoint is set inside it without reloading: the next run must stop there.
+        Program p = assembleOrFail("set r0, 1000\nfset f1, 1\n"
+                                   "wait: fld f0, r0\nfcmp f0, f1\njnz wait\nhalt");
+        const std::uint32_t wait = *p.addressOfLine(3);
+        for (const int line : {3, 4, 5}) {
+            const std::uint32_t address = *p.addressOfLine(line);
+            Machine m;
+            m.load(p.image);
+            QCOMPARE(m.run(1000).reason, StopReason::Budget);
+            QCOMPARE(m.instructionCount(), std::uint64_t{1000});
+            QVERIFY(m.registers().pc >= wait && m.registers().pc < *p.addressOfLine(6));
+            m.setBreakpoint(address);
+            QCOMPARE(m.run(1000).reason, StopReason::Breakpoint);
+            QCOMPARE(m.registers().pc, address);
+            // Continue: one more iteration and the same breakpoint again.
+            const std::uint64_t before = m.instructionCount();
+            QCOMPARE(m.run(1000).reason, StopReason::Breakpoint);
+            QCOMPARE(m.registers().pc, address);
+            QCOMPARE(m.instructionCount(), before + 3);
+            // Cleared, the loop polls on to the end of the budget.
+            m.setBreakpoint(address, false);
+            QCOMPARE(m.run(1000).reason, StopReason::Budget);
+        }
     }
     void storeIntoPollingLoopJumpIsSeen() {
         // The loop's jc is rewritten to jnc (0x1E -> 0x1F) by the program after it ran once.
@@ -379,17 +537,39 @@ private slots:
         QCOMPARE(m.registers().r[0], 2u);
     }
     void breakpointOnFusedJumpStillHits() {
+        // cmp+jc has run fused for a few iterations when the breakpoint is set on the jc,
+        // without reloading: every further iteration must stop on it, before it jumps.
         Program p =
             assembleOrFail("set r2, 1\nset r3, 5\nloop: add r1, r2\ncmp r1, r3\njc loop\nhalt");
+        const std::uint32_t jcAddress = *p.addressOfLine(5);
         Machine m;
         m.load(p.image);
-        m.run(7); // decodes and fuses cmp+jc
-        const std::uint32_t jcAddress = *p.addressOfLine(5);
+        QCOMPARE(m.run(8).reason, StopReason::Budget); // set, set, 3 x (add, cmp+jc)
+        QCOMPARE(m.registers().pc, *p.addressOfLine(3));
+        QCOMPARE(m.registers().r[1], 2u);
         m.setBreakpoint(jcAddress);
-        QCOMPARE(m.run(100).reason, StopReason::Breakpoint);
-        QCOMPARE(m.registers().pc, jcAddress);
+        for (std::uint32_t r1 = 3; r1 <= 5; ++r1) {
+            QCOMPARE(m.run(100).reason, StopReason::Breakpoint);
+            QCOMPARE(m.registers().pc, jcAddress);
+            QCOMPARE(m.registers().r[1], r1);
+        }
         m.setBreakpoint(jcAddress, false);
         QCOMPARE(m.run(1000).reason, StopReason::Halted);
+        QCOMPARE(m.instructionCount(), std::uint64_t{2 + 5 * 3 + 1});
+    }
+    void breakpointOnAFusedCompareStopsBeforeIt() {
+        // The other half of the pair: a breakpoint on the cmp itself, set after it fused.
+        Program p =
+            assembleOrFail("set r2, 1\nset r3, 5\nloop: add r1, r2\ncmp r1, r3\njc loop\nhalt");
+        const std::uint32_t cmpAddress = *p.addressOfLine(4);
+        Machine m;
+        m.load(p.image);
+        QCOMPARE(m.run(8).reason, StopReason::Budget);
+        m.setBreakpoint(cmpAddress);
+        QCOMPARE(m.run(100).reason, StopReason::Breakpoint);
+        QCOMPARE(m.registers().pc, cmpAddress);
+        QCOMPARE(m.registers().r[1], 3u);
+        QCOMPARE(m.instructionCount(), std::uint64_t{9});
     }
     void aBreakpointFilterDecidesInsideTheRunWithRegistersUpToDate() {
         // A loop counting r1 up to 10 with a breakpoint on its add; the filter stops only at 7.
@@ -455,6 +635,33 @@ private slots:
         m.load(q.image);
         m.run(1000);
         QCOMPARE(m.registers().f[0], 65536.0);
+    }
+    void telemetryWriteIntoAFusedJumpJustBelowTheBlockIsSeen() {
+        // cmp at 65226, jz at 65229: the jump's address bytes 65230-65233 straddle the
+        // telemetry block (65232). Fused, the jz is never decoded on its own, yet a host
+        // write at 65232 changes its target and must be seen: it now lies past memory.
+        constexpr std::uint32_t kCmp = kTelemetryBase - 6, kJz = kCmp + 3, kBack = 0x100;
+        std::vector<std::uint8_t> image(kMemorySize, 0);
+        const std::uint8_t cmp[] = {0x1A, 1, 2};
+        const std::uint8_t jz[] = {0x1C, kBack & 0xFF, kBack >> 8}; // upper bytes in telemetry
+        const std::uint8_t jmp[] = {0x22, kCmp & 0xFF, kCmp >> 8, 0, 0};
+        std::copy(std::begin(cmp), std::end(cmp), image.begin() + kCmp);
+        std::copy(std::begin(jz), std::end(jz), image.begin() + kJz);
+        std::copy(std::begin(jmp), std::end(jmp), image.begin() + kBack);
+        Machine m;
+        m.load(image);
+        Registers regs;
+        regs.pc = kCmp;
+        m.setRegisters(regs);
+        // r1 == r2: jz always taken. Whole iterations (cmp+jz, jmp), so the run ends back on
+        // the cmp, whose fused entry holds the jump's target.
+        QCOMPARE(m.run(99).reason, StopReason::Budget);
+        QCOMPARE(m.registers().pc, kCmp);
+        m.writeTelemetryDouble(kTelemetryBase, 0.1); // 0x3FB999999999999A, low bytes 9A 99
+        QCOMPARE(m.run(100).reason, StopReason::Fault);
+        QCOMPARE(m.fault().kind, FaultKind::PcOutOfRange);
+        QCOMPARE(m.fault().pc, kJz);
+        QCOMPARE(m.fault().value, 0x999A0000u | kBack);
     }
     void telemetryIsReadableByTheProgram() {
         Program p = assembleOrFail("set r0, TM_ALTITUDE\nfld f0, r0\nhalt");
@@ -560,6 +767,19 @@ private slots:
         }());
         QCOMPARE(m.run(10).reason, StopReason::Fault);
         QCOMPARE(m.fault().kind, FaultKind::PcOutOfRange);
+    }
+    void faultMessagesNameTheMemoryMap() {
+        const std::string end = std::to_string(kMemorySize);
+        const std::string block =
+            std::to_string(kTelemetryBase) + "-" + std::to_string(kTelemetryEnd - 1);
+        const std::string outOfRange = Fault{FaultKind::MemoryOutOfRange, 0, 65533}.message();
+        QVERIFY2(outOfRange.find("(" + end + ")") != std::string::npos, outOfRange.c_str());
+        const std::string telemetry = Fault{FaultKind::TelemetryWrite, 0, 65440}.message();
+        QVERIFY2(telemetry.find("(" + block + ")") != std::string::npos, telemetry.c_str());
+        QVERIFY2(telemetry.find("65440") != std::string::npos, telemetry.c_str());
+        const std::string bad = Fault{FaultKind::BadRegister, 0, 16}.message();
+        QVERIFY2(bad.find("0-" + std::to_string(kRegisterCount - 1)) != std::string::npos,
+                 bad.c_str());
     }
     void faultReportNamesLineAndText() {
         Run t("set r0, 5\n  div r0, r1   ; boom\nhalt");
