@@ -1,4 +1,4 @@
-# Only main()s and argument parsing live here (SPEC §1).
+# Only main()s and argument parsing live here (docs/design.md, "Layers").
 find_package(nlohmann_json REQUIRED)
 
 set(OFS_CLI_SOURCES ofs_cli.cpp cli_vm.cpp cli_common.cpp)

@@ -1,5 +1,5 @@
 // The subcommands of ofs-cli. Each takes the arguments after its name and returns the exit code
-// of SPEC §7: 0 done, 1 assembly errors, 2 VM fault, 3 bad usage, 4 file error, 5 bad scenario;
+// of ofs-cli: 0 done, 1 assembly errors, 2 VM fault, 3 bad usage, 4 file error, 5 bad scenario;
 // and 6 when `run --replay` does not reproduce its recording.
 #pragma once
 

@@ -1,5 +1,5 @@
-// ofs-cli run: a headless flight (SPEC §7). Only argument parsing and output lives here; the
-// flight and its report are engine/flight.h and engine/flight_report.h.
+// ofs-cli run: a headless flight. Only argument parsing and output lives here; the
+// flight and its report are engine/headless_flight.h and engine/headless_report.h.
 #include "app/cli.h"
 #include "app/cli_common.h"
 
@@ -9,6 +9,7 @@
 #include "engine/resources.h"
 #include "engine/scenario.h"
 #include "engine/simulation.h"
+#include "engine/units.h"
 #include "vm/assembler.h"
 #include "vm/fault_report.h"
 
@@ -162,13 +163,8 @@ std::optional<int> parseArgs(const Args& args, RunArgs& out) {
                     return usageError("--clock: expected an integer from 1000 to 100000000, got '" +
                                       v + "'");
             } else if (arg == "--until") {
-                if (v == "impact")
-                    out.until = StopAt::Impact;
-                else if (v == "halt")
-                    out.until = StopAt::Halt;
-                else if (v == "t-max")
-                    out.until = StopAt::TMax;
-                else
+                out.until = stopAtFromName(v);
+                if (!out.until)
                     return usageError("--until: expected impact, halt or t-max, got '" + v + "'");
             } else if (arg == "--stop-when") {
                 out.stopWhen.push_back(v);
@@ -176,7 +172,8 @@ std::optional<int> parseArgs(const Args& args, RunArgs& out) {
                 out.csvPath = v;
             } else if (arg == "--sample-hz") {
                 const auto hz = parseNumber(v);
-                if (!hz || *hz <= 0.0 || *hz > 250.0)
+                // At most one sample a tick.
+                if (!hz || *hz <= 0.0 || *hz > static_cast<double>(kTicksPerSecond))
                     return usageError(
                         "--sample-hz: expected a number above 0 and at most 250, got '" + v + "'");
                 out.sampleHz = *hz;

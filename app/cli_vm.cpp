@@ -1,4 +1,4 @@
-// ofs-cli asm / disasm / exec: the flight computer on its own (SPEC §7).
+// ofs-cli asm / disasm / exec: the flight computer on its own.
 #include "app/cli.h"
 #include "app/cli_common.h"
 
@@ -304,8 +304,7 @@ int execCommand(const Args& args) {
     vm::Machine machine;
     CommandLog log;
     machine.load(image);
-    machine.setCommandSink(&log);
-    machine.run(maxInstructions);
+    machine.run(maxInstructions, &log);
 
     const vm::Program* source = program ? &*program : nullptr;
     if (!jsonPath.empty()) {

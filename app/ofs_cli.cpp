@@ -1,4 +1,4 @@
-// ofs-cli: the headless front door (SPEC §7): assemble, disassemble, execute, fly.
+// ofs-cli: the headless front door: assemble, disassemble, execute, fly.
 #include "app/cli.h"
 
 #include <cstring>

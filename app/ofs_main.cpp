@@ -1,9 +1,9 @@
 // `ofs [FILE.asm]` opens the IDE; `ofs --screenshot FILE.png [--run-for SECONDS] [PROGRAM.asm]`
-// renders the window after that much simulated time and exits (SPEC §10).
+// renders the window after that much simulated time and exits.
 #include "ide/debugger/breakpoint_condition.h"
 #include "ide/debugger/breakpoints_model.h"
-#include "ide/editor/code_editor.h"
 #include "ide/debugger/debug_session.h"
+#include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
 #include "ide/main_window.h"
 #include "ide/panels/plots/plots_dock.h"
@@ -165,9 +165,9 @@ struct Cli {
         QStringLiteral("MODE"), QStringLiteral("chase")};
     QCommandLineOption plots{
         QStringLiteral("plots"),
-        QStringLiteral(
-            "With --screenshot: the plotted series, one or two of altitude, speed, mass, "
-            "thrust, qbar, accel (e.g. altitude,thrust)."),
+        QStringLiteral("With --screenshot: the plotted series, one or two of %1 "
+                       "(e.g. altitude,thrust).")
+            .arg(PlotSeries::seriesKeys().join(QStringLiteral(", "))),
         QStringLiteral("SERIES")};
 
     Cli() {
@@ -251,7 +251,7 @@ int main(int argc, char** argv) {
     options.restoreLayout = !screenshotMode;
     options.saveLayout = !screenshotMode;
     options.crashRecovery = !screenshotMode;
-    if (parser.isSet(cli.vmOnly)) options.backend = [] { return makeVmBackend(); };
+    if (parser.isSet(cli.vmOnly)) options.backend = [] { return makeComputerOnlyBackend(); };
     MainWindow window(options);
     if (parser.isSet(cli.theme)) window.setTheme(themeFromName(parser.value(cli.theme)));
 
@@ -294,19 +294,16 @@ int main(int argc, char** argv) {
                         tabs->setCurrentIndex(i);
         const QStringList series =
             parser.value(cli.plots).split(QLatin1Char(','), Qt::SkipEmptyParts);
-        const QStringList names{QStringLiteral("altitude"), QStringLiteral("speed"),
-                                QStringLiteral("mass"),     QStringLiteral("thrust"),
-                                QStringLiteral("qbar"),     QStringLiteral("accel")};
         for (int i = 0; i < series.size() && i < 2; ++i) {
-            const int s = static_cast<int>(names.indexOf(series[i].trimmed().toLower()));
-            if (s < 0) {
+            const auto s = PlotSeries::seriesFromKey(series[i]);
+            if (!s) {
                 std::fprintf(stderr, "ofs: unknown series %s\n", qPrintable(series[i]));
                 return 3;
             }
             if (i == 0)
-                window.plotsDock()->setSeries(static_cast<PlotSeries::Series>(s));
+                window.plotsDock()->setSeries(*s);
             else
-                window.plotsDock()->setSecondSeries(static_cast<PlotSeries::Series>(s));
+                window.plotsDock()->setSecondSeries(*s);
         }
         const auto mode = cameraModeFromName(parser.value(cli.camera));
         if (!mode) {

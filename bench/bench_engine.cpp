@@ -1,4 +1,4 @@
-// Engine speed (SPEC §4.3, issue targets):
+// Engine speed (issue targets):
 //  - one full tick (telemetry, a 400-instruction VM slice at 100 kHz, bus, Bullet substep,
 //    history) against one bare Bullet substep for the same body: target <= 2x;
 //  - orbital.asm headless, simulated seconds per wall second: target >= 2,000x (an hour < 2 s);

@@ -1,6 +1,6 @@
 // How fast the IDE answers while the simulation runs flat out: the time from Pause on the UI
 // thread to the paused snapshot arriving back, with a program stuck in a tight loop at ×1000
-// warp (SPEC §8 / the IDE issue: input handled within 50 ms). Real flight backend.
+// warp (the IDE issue: input handled within 50 ms). Real flight backend.
 //
 // What breakpoints and watchpoints cost the simulation thread's loop (issue 6: conditions
 // evaluated without slowing unconditional running more than 10 %): ticks flown unpaced by a

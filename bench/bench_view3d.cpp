@@ -1,15 +1,15 @@
-// The 3D view's frame time (SPEC §9 / the 3D view issue: median ≤ 16.7 ms at 1280×720 with
+// The 3D view's frame time (the 3D view issue: median ≤ 16.7 ms at 1280×720 with
 // everything on screen under Mesa llvmpipe). Run it under a display with OpenGL 3.3:
 //   xvfb-run -a -s "-screen 0 1920x1080x24" build/bench/bench_view3d \
 //       --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // Each iteration renders one frame into a 1280×720 framebuffer and waits for it (glFinish).
 // The path's length is the argument: the frame's cost must not grow with the flight's.
-#include "ide/view3d/view_state.h"
 #include "ide/sim/sim_snapshot.h"
 #include "ide/view3d/camera.h"
 #include "ide/view3d/scene_renderer.h"
 #include "ide/view3d/sky.h"
 #include "ide/view3d/smoke.h"
+#include "ide/view3d/view_state.h"
 
 #include <QGuiApplication>
 #include <QOffscreenSurface>

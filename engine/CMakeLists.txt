@@ -1,7 +1,7 @@
-# The flight engine: physics, the ODDMA bus, the simulation loop, scenarios (SPEC §1, §3-§6).
+# The flight engine: physics, the ODDMA bus, the simulation loop, scenarios (docs/design.md).
 # Uses vm/, Bullet (double precision), GLM and nlohmann_json; never Qt.
 find_package(PkgConfig REQUIRED)
-# Bullet's own CMake config for float64 is broken on Debian 12 (SPEC §4.3); pkg-config is not.
+# Bullet's own CMake config for float64 is broken on Debian 12; pkg-config is not.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -18,6 +18,7 @@ add_library(ofs_engine STATIC
   orbit.cpp
   physics_model.cpp
   physics_world.cpp
+  place_text.cpp
   prediction.cpp
   recording.cpp
   resources.cpp

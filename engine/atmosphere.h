@@ -1,4 +1,4 @@
-// US Standard Atmosphere 1976 (SPEC §4.1): the layer formulas up to 86 km geometric altitude,
+// US Standard Atmosphere 1976: the layer formulas up to 86 km geometric altitude,
 // the standard's tabulated values log-interpolated from 86 km to 1,000 km, vacuum above.
 #pragma once
 

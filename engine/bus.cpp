@@ -121,6 +121,23 @@ void Bus::deliver(const Command& command, double time_s, RocketState& rocket, do
     log_.push_back(CommandLogEntry{time_s, code, v, std::move(text)});
 }
 
+void Bus::logWithoutRocket(const Command& command, double time_s) {
+    std::string name = "unknown command " + std::to_string(command.code);
+    for (const vm::PredefinedName& p : vm::predefinedNames())
+        if (p.kind == vm::PredefinedName::Kind::Command && p.value == command.code)
+            name = std::string(p.name);
+    log_.push_back(CommandLogEntry{time_s, command.code, command.value,
+                                   formatLogTime(time_s) + ": " + name + ": " +
+                                       formatValue(command.value) +
+                                       " (no rocket: the VM runs alone)"});
+}
+
+void Bus::writeClockOnly(vm::Machine& machine, std::uint64_t tick) {
+    // tick * 4 ms exactly: a product of integers in a double, not ticks / 250 * 1000.
+    machine.writeTelemetryDouble(static_cast<std::uint32_t>(vm::TelemetryAddress::TM_TIMESTAMP),
+                                 static_cast<double>(tick) * kMillisecondsPerTick);
+}
+
 void Bus::writeTelemetry(vm::Machine& machine, const Readout& r) {
     const auto km = [](double metres) { return metres / kMetresPerKm; };
     put(machine, TelemetryAddress::TM_TIMESTAMP, std::round(r.time_s * 1000.0));

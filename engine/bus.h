@@ -1,10 +1,10 @@
-// ODDMA, the bus between the flight computer and the rocket (SPEC §3).
+// ODDMA, the bus between the flight computer and the rocket (docs/design.md, "The ODDMA bus").
 //
 // Down the bus: each tick, the telemetry block is written into the VM's memory before its
 // slice. Up the bus: `cmd` offers a command to a queue of 64; a full queue refuses it and the
 // VM stalls on the cmd until there is room (back-pressure, nothing lost). The simulation
-// delivers at most one command per tick, and every delivered command is logged in the seed's
-// wording, with what was clamped or rejected.
+// delivers at most one command per tick, and every delivered command is logged in the original
+// design's wording, with what was clamped or rejected.
 #pragma once
 
 #include "engine/readout.h"
@@ -46,6 +46,9 @@ public:
     // `canBurn` is false once the tank is dry (a thrust command is then rejected).
     void deliver(const Command& command, double time_s, RocketState& rocket, double maxThrust_N,
                  bool canBurn);
+    // With no rocket (a computer-only flight) a command acts on nothing: it is only logged,
+    // by its predefined name ("0.004s: CMD_THRUST: 0.300000 (no rocket: the VM runs alone)").
+    void logWithoutRocket(const Command& command, double time_s);
     [[nodiscard]] const std::vector<CommandLogEntry>& log() const { return log_; }
 
     // Time travel: the queued commands, oldest first, and putting such a queue back.
@@ -55,8 +58,11 @@ public:
     // flown at least that far (entries a re-run would write again identically).
     void restoreLog(const std::vector<CommandLogEntry>* source, std::size_t length);
 
-    // Writes the seed block and our extensions (SPEC §3.1) in their units.
+    // Writes the original block and its extensions (docs/design.md, "Telemetry map") in their
+    // units.
     static void writeTelemetry(vm::Machine& machine, const Readout& readout);
+    // A computer-only flight's block: zero but for TM_TIMESTAMP, the clock at `tick`.
+    static void writeClockOnly(vm::Machine& machine, std::uint64_t tick);
 
 private:
     std::array<Command, kQueueCapacity> queue_{};
@@ -65,7 +71,7 @@ private:
     std::vector<CommandLogEntry> log_;
 };
 
-// "121.167s" — the seed's timestamp of a log line.
+// "121.167s" — the timestamp of a log line, as the original design wrote it.
 std::string formatLogTime(double time_s);
 
 } // namespace ofs

@@ -1,4 +1,5 @@
-// What happens during a flight, in the order it happens (SPEC §5 step 5).
+// What happens during a flight, in the order it happens (step 5 of the tick: docs/design.md,
+// "The tick loop").
 #pragma once
 
 #include <string>

@@ -1,5 +1,5 @@
 // The force laws, each a small pure function of the state (SI units), so each is unit-tested
-// on its own. PhysicsModel (flight_model.h) picks the laws a scenario names and sums them; the
+// on its own. PhysicsModel (physics_model.h) picks the laws a scenario names and sums them; the
 // physics world's pre-tick callback applies the sum.
 #pragma once
 
@@ -11,19 +11,20 @@ namespace ofs {
 
 // Newton: -mu r / |r|³.
 glm::dvec3 inverseSquareGravity(const glm::dvec3& position_m, double mu_m3ps2);
-// The seed paper's: a constant magnitude toward the centre, whatever the distance.
+// ofs-classic's: a constant magnitude toward the centre, whatever the distance.
 glm::dvec3 constantGravity(const glm::dvec3& position_m, double gravity_mps2);
 
 // --- aerodynamics: forces (N), against the velocity ---
 
-// Cd(Mach) of a slender rocket (SPEC §4.1), linear between the table's points.
+// Cd(Mach) of a slender rocket, linear between the table's points.
 double dragCoefficient(double mach);
 // D = ½ ρ v² Cd A, opposite to the velocity.
 glm::dvec3 aerodynamicDrag(const glm::dvec3& velocity_mps, double density_kgpm3, double cd,
                            double area_m2);
-// The seed paper's law, in its units: F = 1.1 |v| / (1.2 h) MN (v km/s, h km), a further 1/h
-// above 20 km, nothing above 98 km. The law is singular at the ground, where the seed's rocket
-// never was with speed; h is taken as at least kClassicDragMinAltitude_km.
+// ofs-classic's drag law (docs/design.md, "Scenarios and presets"), in its units:
+// F = 1.1 |v| / (1.2 h) MN (v km/s, h km), a further 1/h above 20 km, nothing above 98 km. The
+// law is singular at the ground, where the rocket it was written for never was with speed; h is
+// taken as at least kClassicDragMinAltitude_km.
 inline constexpr double kClassicDragMinAltitude_km = 1.0;
 double classicDragMagnitude_MN(double speed_kmps, double altitude_km);
 glm::dvec3 classicDrag(const glm::dvec3& velocity_mps, double altitude_m);

@@ -6,6 +6,30 @@
 
 namespace ofs {
 
+namespace {
+
+constexpr StopAt kStopAts[] = {StopAt::Impact, StopAt::Halt, StopAt::TMax};
+
+} // namespace
+
+std::string_view stopAtName(StopAt until) {
+    switch (until) {
+    case StopAt::Impact:
+        return "impact";
+    case StopAt::Halt:
+        return "halt";
+    case StopAt::TMax:
+        return "t-max";
+    }
+    return "impact";
+}
+
+std::optional<StopAt> stopAtFromName(std::string_view name) {
+    for (StopAt until : kStopAts)
+        if (stopAtName(until) == name) return until;
+    return std::nullopt;
+}
+
 std::string_view outcomeName(Outcome outcome) {
     switch (outcome) {
     case Outcome::Impact:

@@ -4,6 +4,7 @@
 #include "engine/simulation.h"
 #include "engine/watchpoints.h"
 
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -14,6 +15,9 @@ enum class StopAt {
     Halt,   // also when the program halts
     TMax,   // only impact or the time limit: fly on after a halt or a fault
 };
+// "impact", "halt", "t-max": the words of `ofs-cli run --until` and of a recording's "until".
+std::string_view stopAtName(StopAt until);
+std::optional<StopAt> stopAtFromName(std::string_view name); // nullopt for any other word
 
 enum class Outcome { Impact, TMax, Halt, Fault, Watch };
 // "impact", "t-max", "halt", "fault", "watch"

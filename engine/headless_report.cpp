@@ -1,5 +1,6 @@
 #include "engine/headless_report.h"
 
+#include "engine/place_text.h"
 #include "engine/units.h"
 
 #include <cmath>
@@ -46,12 +47,13 @@ std::string grouped(std::uint64_t n) {
     return digits;
 }
 
+// The summary's places to about a kilometre: two decimals.
 std::string place(double latitude_deg, double longitude_deg) {
-    char text[64];
-    std::snprintf(text, sizeof text, "%.2f°%c %.2f°%c", std::abs(latitude_deg),
-                  latitude_deg < 0 ? 'S' : 'N', std::abs(longitude_deg),
-                  longitude_deg < 0 ? 'W' : 'E');
-    return text;
+    return formatLatLon(latitude_deg, longitude_deg, 2);
+}
+std::string placeOf(const glm::dvec3& position_m) {
+    const LatLon at = latLonOf(position_m);
+    return place(at.latitude_deg, at.longitude_deg);
 }
 
 } // namespace
@@ -162,10 +164,8 @@ std::string summaryText(const Simulation& sim, const FlightReport& report) {
                printf1("%.3f km/s, ", km(impact->speed_mps)) +
                place(impact->latitude_deg, impact->longitude_deg) + "\n";
     else
-        out +=
-            "  Position      " + printf1("altitude %.3f km, ", km(end.altitude_m)) +
-            place(latLonOf(end.position_m).latitude_deg, latLonOf(end.position_m).longitude_deg) +
-            "\n";
+        out += "  Position      " + printf1("altitude %.3f km, ", km(end.altitude_m)) +
+               placeOf(end.position_m) + "\n";
     std::string orbit;
     if (sim.impact())
         orbit.clear(); // on the ground: the osculating orbit of the wreck means nothing

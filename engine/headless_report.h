@@ -1,4 +1,4 @@
-// What a headless flight reports (SPEC §7): the JSON summary a grading script reads, the same
+// What a headless flight reports: the JSON summary a grading script reads, the same
 // summary for a person, and the CSV telemetry.
 #pragma once
 

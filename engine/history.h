@@ -1,4 +1,4 @@
-// The flight's history (SPEC §5): a readout every 0.1 s of simulated time plus every event,
+// The flight's history: a readout every 0.1 s of simulated time plus every event,
 // enough for the plots, the CSV export and the 3D path. About 250 bytes a sample: a three-hour
 // flight keeps some 27 MB.
 #pragma once
@@ -21,7 +21,6 @@ public:
 
     void record(const Readout& readout) { samples_.push_back(readout); }
     void addEvent(Event event) { events_.push_back(std::move(event)); }
-    void clearSamples() { samples_.clear(); }
     void clear() {
         samples_.clear();
         events_.clear();

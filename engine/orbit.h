@@ -1,4 +1,4 @@
-// Osculating orbital elements and the two-body conic (SPEC §6): what the rocket would do from
+// Osculating orbital elements and the two-body conic: what the rocket would do from
 // here with the engine off and no air. Planet-centred inertial frame, +Y the north pole, SI.
 #pragma once
 

@@ -21,7 +21,7 @@ double PhysicsModel::altitude(const glm::dvec3& position_m) const {
 }
 
 Surroundings PhysicsModel::surroundings(const glm::dvec3& position_m,
-                                       const glm::dvec3& velocity_mps) const {
+                                        const glm::dvec3& velocity_mps) const {
     Surroundings s;
     s.altitude_m = altitude(position_m);
     s.speed_mps = glm::length(velocity_mps);

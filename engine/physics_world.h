@@ -1,4 +1,5 @@
-// The rocket's rigid body in Bullet (SPEC §4.3). The only file that includes Bullet headers.
+// The rocket's rigid body in Bullet (docs/design.md, "Bullet integration"). The only file that
+// includes Bullet headers.
 //
 // Bullet integrates semi-implicit Euler: v += (F/m) h, then x += v h. The world holds no state
 // that outlives a step: every step is handed the body's full state, so a copy of a simulation

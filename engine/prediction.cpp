@@ -80,18 +80,30 @@ RunOut predictRunOut(const Simulation& simulation, double maxSeconds, double sam
                          simulation.mass_kg(), simulation.time_s(), maxSeconds, sampleInterval_s);
 }
 
-GhostRun ghostRun(const Simulation& simulation, double seconds) {
+namespace {
+
+bool cancelled(const std::atomic<bool>* cancel, std::uint64_t tick) {
+    return cancel && tick % kGhostCancelCheckTicks == 0 && cancel->load(std::memory_order_relaxed);
+}
+
+} // namespace
+
+GhostRun ghostRun(const Simulation& simulation, double seconds, const std::atomic<bool>* cancel) {
     Simulation ghost = simulation.fork();
     const std::uint64_t ticks =
         static_cast<std::uint64_t>(seconds * static_cast<double>(kTicksPerSecond));
     // Breakpoints belong to the user's debugging session, not to the prediction.
     ghost.machine().clearBreakpoints();
     ghost.machine().clearWatchpoints();
+    GhostRun out;
     std::uint64_t done = 0;
-    while (done < ticks && !ghost.finished()) {
+    for (std::uint64_t tried = 0; done < ticks && !ghost.finished(); ++tried) {
+        if (cancelled(cancel, tried)) {
+            out.cancelled = true;
+            break;
+        }
         if (ghost.tick() == TickStatus::Done) ++done;
     }
-    GhostRun out;
     out.samples = ghost.history().samples();
     out.events = ghost.history().events();
     out.impact = ghost.impact();

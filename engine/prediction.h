@@ -1,4 +1,4 @@
-// Predictions for the IDE to draw (SPEC §6), from cheapest to truest:
+// Predictions for the IDE to draw (docs/design.md, "Predictions"), from cheapest to truest:
 //  - the conic: the two-body orbit through the current state (exact, instant);
 //  - the run-out: the engine off, gravity and drag integrated to the impact point;
 //  - the ghost run: the whole simulation forked, program included, and flown ahead.
@@ -7,6 +7,7 @@
 #include "engine/orbit.h"
 #include "engine/simulation.h"
 
+#include <atomic>
 #include <optional>
 #include <vector>
 
@@ -37,10 +38,15 @@ struct GhostRun {
     std::vector<Event> events;    // what the program and the rocket will do
     std::optional<Impact> impact;
     double endTime_s = 0.0;
+    bool cancelled = false; // stopped by `cancel`: what was flown up to then
 };
 
 // Forks `simulation` and flies the fork `seconds` ahead (or to its impact); the original is
 // untouched. The fork is exactly the flight the original will fly, given no outside input.
-GhostRun ghostRun(const Simulation& simulation, double seconds);
+// A set `cancel` (read every kGhostCancelCheckTicks ticks, the first time before any) ends the
+// run early, so that a caller on another thread can drop a run it no longer needs at once.
+inline constexpr std::uint64_t kGhostCancelCheckTicks = 250;
+GhostRun ghostRun(const Simulation& simulation, double seconds,
+                  const std::atomic<bool>* cancel = nullptr);
 
 } // namespace ofs

@@ -1,5 +1,5 @@
 // Everything the rocket's instruments show at one instant, in SI. The bus turns it into the
-// telemetry block (seed units), the history keeps it at 10 Hz, the CSV prints it.
+// telemetry block (telemetry units), the history keeps it at 10 Hz, the CSV prints it.
 #pragma once
 
 #include <glm/vec3.hpp>

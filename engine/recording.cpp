@@ -1,6 +1,7 @@
 #include "engine/recording.h"
 
 #include "engine/resources.h"
+#include "engine/units.h"
 #include "vm/assembler.h"
 
 #include <algorithm>
@@ -28,25 +29,9 @@ std::string hex(std::uint64_t value) {
     return text;
 }
 
-std::string_view untilName(StopAt until) {
-    switch (until) {
-    case StopAt::Impact:
-        return "impact";
-    case StopAt::Halt:
-        return "halt";
-    case StopAt::TMax:
-        return "t-max";
-    }
-    return "impact";
-}
-
-double seconds(std::uint64_t tick) {
-    return static_cast<double>(tick) / static_cast<double>(kTicksPerSecond);
-}
-
 std::string tickText(std::uint64_t tick) {
     char text[64];
-    std::snprintf(text, sizeof text, "tick %" PRIu64 " (t = %.3f s)", tick, seconds(tick));
+    std::snprintf(text, sizeof text, "tick %" PRIu64 " (t = %.3f s)", tick, ticksToSeconds(tick));
     return text;
 }
 
@@ -110,7 +95,7 @@ std::string toJson(const Recording& r) {
                   {"t_max_s", r.scenario.tMax_s}};
     if (!r.scenario.fileText.empty()) scenario["file_text"] = r.scenario.fileText;
     doc["scenario"] = scenario;
-    doc["until"] = untilName(r.until);
+    doc["until"] = stopAtName(r.until);
     json programs = json::array();
     for (const RecordedProgram& p : r.programs)
         programs.push_back({{"from_tick", p.fromTick}, {"file", p.file}, {"text", p.text}});
@@ -154,12 +139,8 @@ Recording parseRecording(std::string_view text, std::string_view sourceName) {
     r.scenario.tMax_s = in.number(scenario, "t_max_s", "scenario.t_max_s");
 
     const std::string until = in.string(doc, "until", "until");
-    if (until == "impact")
-        r.until = StopAt::Impact;
-    else if (until == "halt")
-        r.until = StopAt::Halt;
-    else if (until == "t-max")
-        r.until = StopAt::TMax;
+    if (const auto stop = stopAtFromName(until))
+        r.until = *stop;
     else
         in.fail("until", "expected impact, halt or t-max, got '" + until + "'");
 
@@ -253,7 +234,7 @@ FlightOptions recordedOptions(const Recording& recording) {
     FlightOptions options;
     options.until = recording.until;
     // Exactly the recorded end tick: fly() ends at ceil(t_max * 250).
-    options.tMax_s = seconds(recording.endTick);
+    options.tMax_s = ticksToSeconds(recording.endTick);
     return options;
 }
 

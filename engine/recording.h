@@ -1,9 +1,9 @@
 // Recordings (`.ofsflight`): one small JSON file that flies a flight again, exactly. It holds
-// what a flight is a function of (SPEC §1): the program text (a program per branch when the
-// flight was re-flown from some moment), the scenario as the preset or file it was read from
-// plus the clock and time limit, the host inputs with their ticks; and, to check a replay, the
-// build that flew it and a 64-bit digest of the whole state (Simulation::digest) every
-// `checkpointTicks` ticks from the launch, and at the end.
+// what a flight is a function of (docs/design.md, "Determinism"): the program text (a program
+// per branch when the flight was re-flown from some moment), the scenario as the preset or file
+// it was read from plus the clock and time limit, the host inputs with their ticks; and, to
+// check a replay, the build that flew it and a 64-bit digest of the whole state
+// (Simulation::digest) every `checkpointTicks` ticks from the launch, and at the end.
 //
 // A replay compares its own digests at the same ticks: the first checkpoint that differs
 // names the first tick known to diverge; the flights were identical up to the checkpoint

@@ -10,7 +10,7 @@ namespace ofs {
 
 enum class EngineModel {
     SpecificImpulse, // ṁ = F / (Isp(p) g0), Isp linear in ambient pressure
-    ConstantFlow,    // the seed paper's: a fixed ṁ while the thrust exceeds a threshold
+    ConstantFlow,    // ofs-classic's: a fixed ṁ while the thrust exceeds a threshold
 };
 
 struct RocketSpec {

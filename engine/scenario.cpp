@@ -357,6 +357,15 @@ Scenario loadScenarioFile(const std::filesystem::path& file,
     return parseScenario(readText(file, source), source, presetDir);
 }
 
+Scenario computerOnlyScenario(std::uint64_t clock_Hz) {
+    Scenario scenario;
+    scenario.name = "vm-only";
+    scenario.description = "the flight computer alone, without a rocket";
+    scenario.clock_Hz = clock_Hz;
+    scenario.computerOnly = true;
+    return scenario;
+}
+
 Scenario loadPreset(std::string_view name, const std::filesystem::path& presetDir) {
     return presetNamed(std::string(name), "scenario", presetDir, 0);
 }

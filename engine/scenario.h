@@ -1,7 +1,8 @@
-// Scenarios (SPEC §4.5): the planet, its atmosphere, the rocket, the launch site or an initial
-// orbit, the VM clock and the time limit. Read from JSON: a file starts from a preset
-// (resources/scenarios/NAME.json; "earth" when it names none) and overrides only the fields it
-// names. Every error names the file, the field and the form expected.
+// Scenarios (docs/design.md, "Scenarios and presets"): the planet, its atmosphere, the rocket,
+// the launch site or an initial orbit, the VM clock and the time limit. Read from JSON: a file
+// starts from a preset (resources/scenarios/NAME.json; "earth" when it names none) and
+// overrides only the fields it names. Every error names the file, the field and the form
+// expected.
 #pragma once
 
 #include "engine/rocket.h"
@@ -54,7 +55,15 @@ struct Scenario {
     std::optional<InitialState> initialState;
     std::uint64_t clock_Hz = 100000;
     double tMax_s = 3600.0;
+    // The flight computer alone: no rocket, no physics. The telemetry block reads zero but for
+    // the clock (TM_TIMESTAMP), commands are logged and dropped, and the flight is over once the
+    // program has stopped and its commands are out. The same ticks, slices, breakpoints and
+    // time travel as a flight: the IDE's "VM only" scenario.
+    bool computerOnly = false;
 };
+
+// A computer-only scenario (see Scenario::computerOnly) at `clock_Hz` instructions a second.
+Scenario computerOnlyScenario(std::uint64_t clock_Hz = 100000);
 
 class ScenarioError : public std::runtime_error {
 public:

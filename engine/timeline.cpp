@@ -111,7 +111,7 @@ void Timeline::discardFuture() {
     const std::uint64_t t = present_->tickCount();
     if (future_) ++branches_;
     future_.reset();
-    std::erase_if(keyframes_, [t](const Keyframe& k) { return k.state.tick > t; });
+    std::erase_if(keyframes_, [t](const Keyframe& k) { return k.state.loop.tick > t; });
     std::erase_if(segments_, [t](const Segment& s) { return s.fromTick > t; });
     recount();
 }
@@ -122,7 +122,7 @@ bool Timeline::reflyFrom(std::shared_ptr<const vm::Program> program) {
     discardFuture();
     const std::uint64_t t = present_->tickCount();
     if (!present_->reprogram(program)) return false;
-    std::erase_if(keyframes_, [t](const Keyframe& k) { return k.state.tick >= t; });
+    std::erase_if(keyframes_, [t](const Keyframe& k) { return k.state.loop.tick >= t; });
     std::erase_if(segments_, [t](const Segment& s) { return s.fromTick >= t; });
     segments_.push_back(Segment{t, std::move(program)});
     recount();
@@ -139,7 +139,7 @@ std::uint64_t Timeline::ticksToNextKeyframe() const {
 void Timeline::captureIfDue() {
     const Simulation& p = *present_;
     if (p.midTick() || p.tickCount() % interval_ != 0) return;
-    if (!keyframes_.empty() && keyframes_.back().state.tick >= p.tickCount()) return;
+    if (!keyframes_.empty() && keyframes_.back().state.loop.tick >= p.tickCount()) return;
     capture(false);
 }
 
@@ -176,7 +176,7 @@ void Timeline::thin() {
         interval_ *= 2;
         const std::uint64_t interval = interval_;
         std::erase_if(keyframes_, [interval](const Keyframe& k) {
-            return !k.segmentStart && k.state.tick % interval != 0;
+            return !k.segmentStart && k.state.loop.tick % interval != 0;
         });
         recount();
     }
@@ -205,8 +205,9 @@ FlightState Timeline::stateAt(const Keyframe& keyframe) const {
 }
 
 std::size_t Timeline::keyframeIndexAtOrBefore(std::uint64_t tick) const {
-    auto it = std::upper_bound(keyframes_.begin(), keyframes_.end(), tick,
-                               [](std::uint64_t t, const Keyframe& k) { return t < k.state.tick; });
+    auto it =
+        std::upper_bound(keyframes_.begin(), keyframes_.end(), tick,
+                         [](std::uint64_t t, const Keyframe& k) { return t < k.state.loop.tick; });
     return it == keyframes_.begin() ? 0 : static_cast<std::size_t>(it - keyframes_.begin()) - 1;
 }
 
@@ -228,7 +229,7 @@ Simulation& Timeline::scratchAt(const FlightState& state) {
     FlightState start = state;
     start.history = HistoryMark{};
     // A search with breakpoints must stop on one under the PC, wherever the host once stood.
-    start.resumeFrom.reset();
+    start.host.resumeFrom.reset();
     sim.restore(start, nullptr);
     return sim;
 }
@@ -259,7 +260,7 @@ void Timeline::land(const Simulation& sim, const HistoryMark& base) {
     FlightState state = sim.state();
     state.history = base + sim.historyMark();
     // The host sees the VM stopped here: going on runs the instruction under a breakpoint.
-    state.resumeFrom = state.machine.registers.pc;
+    state.host.resumeFrom = state.machine.registers.pc;
     const TimePoint target = sim.position();
     if (!future_ && target < present_->position())
         future_ = std::make_unique<Simulation>(*present_);
@@ -280,7 +281,7 @@ bool Timeline::jumpTo(TimePoint target) {
     Simulation* sim = nullptr;
     HistoryMark base;
     // Fly on from the present where that is closer than the keyframe, in the same program.
-    if (here <= target && here.tick >= keyframe.state.tick && segment.fromTick <= here.tick &&
+    if (here <= target && here.tick >= keyframe.state.loop.tick && segment.fromTick <= here.tick &&
         present_->program() == segment.program.get()) {
         base = present_->historyMark();
         sim = &scratchAt(present_->state());
@@ -319,8 +320,8 @@ bool Timeline::stepBackInstruction() {
     // The latest keyframe of this program from before the instruction ran.
     const Keyframe* start = nullptr;
     for (auto it = keyframes_.rbegin(); it != keyframes_.rend(); ++it) {
-        if (it->state.tick > here.tick) continue;
-        if (it->state.tick < segment.fromTick) break;
+        if (it->state.loop.tick > here.tick) continue;
+        if (it->state.loop.tick < segment.fromTick) break;
         if (it->state.machine.instructionCount < count) {
             start = &*it;
             break;
@@ -330,7 +331,7 @@ bool Timeline::stepBackInstruction() {
     // Tick by tick to the last boundary before instruction `count` ran: it ran in that tick.
     Simulation* sim = &scratchAt(*start);
     std::size_t nextInput = start->state.history.hostInputs;
-    std::uint64_t tick = start->state.tick;
+    std::uint64_t tick = start->state.loop.tick;
     std::uint64_t countThere = start->state.machine.instructionCount;
     while (sim->tickCount() < here.tick && !sim->finished()) {
         flyTo(*sim, sim->tickCount() + 1, nextInput, false);
@@ -357,7 +358,7 @@ bool Timeline::reverseContinue(const std::vector<std::uint32_t>& addresses,
     const auto first = static_cast<std::ptrdiff_t>(keyframeIndexAtOrBefore(here.tick));
     for (std::ptrdiff_t i = first; i >= 0; --i) {
         const Keyframe& keyframe = keyframes_[static_cast<std::size_t>(i)];
-        if (keyframe.state.tick < segment.fromTick) break;
+        if (keyframe.state.loop.tick < segment.fromTick) break;
         Simulation* sim = &scratchAt(keyframe);
         for (const std::uint32_t a : addresses)
             sim->machine().setBreakpoint(a);
@@ -384,7 +385,7 @@ bool Timeline::reverseContinue(const std::vector<std::uint32_t>& addresses,
             }
         }
         if (hit) return jumpTo(*hit);
-        end = TimePoint{keyframe.state.tick, false, keyframe.state.machine.instructionCount};
+        end = TimePoint{keyframe.state.loop.tick, false, keyframe.state.machine.instructionCount};
     }
     jumpTo(boundary(segment.fromTick));
     return false;

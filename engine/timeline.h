@@ -1,7 +1,7 @@
-// Time travel (SPEC §5): a flight that can be rewound. The Timeline flies the present moment
-// and keeps keyframes of the full state as it goes; any earlier moment, back to the launch, is
-// reached by restoring the nearest keyframe at or before it and re-running forward, which the
-// determinism of the simulation (SPEC §1) makes exact.
+// Time travel (docs/design.md, "Time travel"): a flight that can be rewound. The Timeline flies
+// the present moment and keeps keyframes of the full state as it goes; any earlier moment, back
+// to the launch, is reached by restoring the nearest keyframe at or before it and re-running
+// forward, which the determinism of the simulation (docs/design.md, "Determinism") makes exact.
 //
 // Moments are TimePoints: a tick boundary, or inside a tick's VM slice after some instruction,
 // so the debugger can step back one instruction. The state "just before an instruction that

@@ -1,5 +1,5 @@
 // Constants and unit conversions. The engine works in SI (metres, seconds, kilograms, newtons);
-// the seed's units (km, km/s, t, MN, ms) appear only at the telemetry boundary and in scenario
+// the telemetry's units (km, km/s, t, MN, ms) appear only at the telemetry boundary and in scenario
 // files, and every name that holds a non-SI value says so (altitude_km, thrust_MN).
 #pragma once
 
@@ -10,9 +10,10 @@ namespace ofs {
 inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kDegreesPerRadian = 180.0 / kPi;
 
-// One tick of the simulation loop (SPEC §5): the bus, the VM slice and one Bullet substep.
+// One tick of the simulation loop: the bus, the VM slice and one Bullet substep.
 inline constexpr double kTickSeconds = 0.004;
 inline constexpr std::uint64_t kTicksPerSecond = 250;
+inline constexpr double kMillisecondsPerTick = 4.0;
 
 // Standard gravity: the g0 of the rocket equation (Isp in seconds), not the planet's gravity.
 inline constexpr double kStandardGravity = 9.80665;
@@ -22,7 +23,7 @@ inline constexpr double kKgPerTonne = 1000.0;
 inline constexpr double kNewtonsPerMN = 1.0e6;
 inline constexpr double kPascalsPerKPa = 1000.0;
 
-// Apoapsis readout of an unbound orbit, in km (SPEC §3.1).
+// Apoapsis readout of an unbound orbit, in km (TM_APOGEE).
 inline constexpr double kUnboundApoapsis_km = 1.0e9;
 
 inline constexpr double toRadians(double degrees) {

@@ -109,7 +109,7 @@ TickFacts tickFacts(std::span<const Event> newEvents,
     TickFacts facts;
     for (const Event& e : newEvents)
         facts.events |= TickFacts::bit(e.kind);
-    if (!newCommands.empty()) facts.command = newCommands.back().code; // one a tick (SPEC §3.2)
+    if (!newCommands.empty()) facts.command = newCommands.back().code; // one a tick
     return facts;
 }
 

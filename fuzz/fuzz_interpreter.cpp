@@ -20,7 +20,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     static ofs::vm::Machine machine;
     static ofs::vm::Machine copy;
     FlakyBus bus;
-    machine.setCommandSink(&bus);
     machine.load(std::span(data, size));
     machine.clearBreakpoints();
     machine.clearWatchpoints();
@@ -30,7 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     std::uint64_t total = 0;
     for (int slice = 0; slice < 50 && machine.state() == ofs::vm::MachineState::Ready; ++slice) {
-        const auto result = machine.run(400);
+        const auto result = machine.run(400, &bus);
         total += result.executed;
         if (result.executed > 400) std::abort();
     }

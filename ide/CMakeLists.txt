@@ -1,4 +1,4 @@
-# The IDE (SPEC §8): Qt Widgets, QScintilla and QCustomPlot over vm/ and engine/.
+# The IDE: Qt Widgets, QScintilla and QCustomPlot over vm/ and engine/.
 find_package(Qt6 REQUIRED COMPONENTS Widgets PrintSupport OpenGL OpenGLWidgets)
 find_package(assimp REQUIRED)
 find_package(QCustomPlotQt6 REQUIRED)
@@ -25,7 +25,6 @@ add_library(ofs_ide STATIC
   sim/engine_backend.cpp
   sim/sim_controller.cpp
   sim/sim_worker.cpp
-  sim/vm_backend.cpp
   panels/commands/commands_dock.cpp
   panels/commands/log_model.cpp
   panels/memory/memory_dock.cpp
@@ -60,7 +59,7 @@ target_compile_features(ofs_ide PUBLIC cxx_std_20)
 target_link_libraries(ofs_ide PUBLIC ofs_vm ofs_engine Qt6::Widgets Qt6::PrintSupport Qt6::OpenGL
                                      Qt6::OpenGLWidgets QCustomPlotQt6::QCustomPlotQt6
                                      ${OFS_QSCINTILLA_LIBRARY} assimp::assimp)
-# The 3D view's shaders, textures, models and stars are compiled in (SPEC §9;
+# The 3D view's shaders, textures, models and stars are compiled in (credits in
 # resources/CREDITS.md); view3d/resource_init.cpp registers them.
 target_sources(ofs_ide PRIVATE ${PROJECT_SOURCE_DIR}/resources/view3d.qrc)
 target_compile_definitions(ofs_ide PRIVATE OFS_IDE_PROGRAMS_DIR="${PROJECT_SOURCE_DIR}/programs")

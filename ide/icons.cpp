@@ -3,10 +3,28 @@
 #include <QPainter>
 #include <QPainterPath>
 #include <QPixmap>
+#include <QTransform>
 
 namespace ofs::ide {
 
 namespace {
+
+// An arrow stepping down onto a line: one instruction. Turned round (`back`, the same arrow
+// mirrored): up, off the line, one instruction back.
+void drawStepArrow(QPainter& p, bool back) {
+    QPainterPath path;
+    path.moveTo(6.5, 1.5);
+    path.lineTo(9.5, 1.5);
+    path.lineTo(9.5, 7);
+    path.lineTo(12.5, 7);
+    path.lineTo(8, 11.5);
+    path.lineTo(3.5, 7);
+    path.lineTo(6.5, 7);
+    path.closeSubpath();
+    if (back) path = QTransform(1, 0, 0, -1, 0, 13).map(path); // y -> 13 - y
+    p.drawPath(path);
+    p.drawRect(QRectF(2.5, 13, 11, 1.8));
+}
 
 QPixmap draw(DebugIcon kind, int size, bool enabled) {
     QPixmap pm(size, size);
@@ -50,36 +68,12 @@ QPixmap draw(DebugIcon kind, int size, bool enabled) {
     case DebugIcon::Stop:
         p.drawRoundedRect(QRectF(3, 3, 10, 10), 1.5, 1.5);
         break;
-    case DebugIcon::StepInstruction: {
-        // An arrow stepping down onto a line: one instruction.
-        QPainterPath path;
-        path.moveTo(6.5, 1.5);
-        path.lineTo(9.5, 1.5);
-        path.lineTo(9.5, 7);
-        path.lineTo(12.5, 7);
-        path.lineTo(8, 11.5);
-        path.lineTo(3.5, 7);
-        path.lineTo(6.5, 7);
-        path.closeSubpath();
-        p.drawPath(path);
-        p.drawRect(QRectF(2.5, 13, 11, 1.8));
+    case DebugIcon::StepInstruction:
+        drawStepArrow(p, false);
         break;
-    }
-    case DebugIcon::StepBack: {
-        // The step's arrow turned round: up, off the line, one instruction back.
-        QPainterPath path;
-        path.moveTo(6.5, 11.5);
-        path.lineTo(9.5, 11.5);
-        path.lineTo(9.5, 6);
-        path.lineTo(12.5, 6);
-        path.lineTo(8, 1.5);
-        path.lineTo(3.5, 6);
-        path.lineTo(6.5, 6);
-        path.closeSubpath();
-        p.drawPath(path);
-        p.drawRect(QRectF(2.5, 13, 11, 1.8));
+    case DebugIcon::StepBack:
+        drawStepArrow(p, true);
         break;
-    }
     case DebugIcon::ReverseContinue: {
         const QPointF tri[3] = {{12, 2}, {2, 8}, {12, 14}};
         p.drawPolygon(tri, 3);

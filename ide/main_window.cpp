@@ -5,11 +5,13 @@
 
 #include "ide/debugger/breakpoints_dock.h"
 #include "ide/debugger/breakpoints_model.h"
-#include "ide/editor/code_editor.h"
-#include "ide/panels/commands/commands_dock.h"
 #include "ide/debugger/debug_session.h"
+#include "ide/debugger/time_travel_controls.h"
+#include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
+#include "ide/editor/recovery_store.h"
 #include "ide/icons.h"
+#include "ide/panels/commands/commands_dock.h"
 #include "ide/panels/memory/memory_dock.h"
 #include "ide/panels/memory/memory_model.h"
 #include "ide/panels/plots/plots_dock.h"
@@ -17,13 +19,11 @@
 #include "ide/panels/problems/problems_model.h"
 #include "ide/panels/programs/programs_dock.h"
 #include "ide/panels/programs/programs_model.h"
-#include "ide/editor/recovery_store.h"
 #include "ide/panels/registers/registers_dock.h"
 #include "ide/panels/registers/registers_model.h"
+#include "ide/panels/telemetry/telemetry_dock.h"
 #include "ide/sim/sim_backend.h"
 #include "ide/sim/sim_controller.h"
-#include "ide/panels/telemetry/telemetry_dock.h"
-#include "ide/debugger/time_travel_controls.h"
 #include "ide/view3d/flight_view.h"
 
 #include "engine/resources.h"
@@ -182,7 +182,7 @@ void MainWindow::createDocks() {
             [this](const QString& path) { openFile(path); });
     breakpointsDock_ = new BreakpointsDock(session_->breakpoints(), this);
 
-    // Code on the left, the machine on the right, the flight below the (future) 3D view.
+    // Code on the left, the machine on the right, the flight below the 3D view in the centre.
     addDockWidget(Qt::LeftDockWidgetArea, editorDock_);
     addDockWidget(Qt::LeftDockWidgetArea, programsDock_);
     tabifyDockWidget(editorDock_, programsDock_);
@@ -339,8 +339,8 @@ void MainWindow::createActions() {
     connect(toggleBreakpointAction_, &QAction::triggered, this,
             &MainWindow::toggleBreakpointAtCursor);
 
-    // The ghost run (SPEC §6): the whole flight, program included, flown ahead on the
-    // simulation's side and drawn dashed in the 3D view.
+    // The ghost run (docs/design.md, "Predictions"): the whole flight, program included, flown
+    // ahead on the simulation's side and drawn dashed in the 3D view.
     ghostAction_ = new QAction(tr("&Ghost Run"), this);
     ghostAction_->setCheckable(true);
     ghostAction_->setChecked(true);
@@ -494,7 +494,7 @@ void MainWindow::createMenus() {
         connect(scenarioBox_, &QComboBox::currentIndexChanged, this, [this](int i) {
             const QString name = scenarioBox_->itemData(i).toString();
             if (name.isEmpty())
-                sim_->setBackendFactory([] { return makeVmBackend(); });
+                sim_->setBackendFactory([] { return makeComputerOnlyBackend(); });
             else
                 sim_->setBackendFactory([name] { return makeFlightBackend(name); });
             statusBar()->showMessage(tr("Scenario: %1").arg(scenarioBox_->itemText(i)), 5000);

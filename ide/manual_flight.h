@@ -1,8 +1,9 @@
-// Manual flight (SPEC §8): the keyboard flies the rocket instead of a program, as the seed's
-// later version allowed. The keys do not touch the rocket directly: each becomes a host
+// Manual flight: the keyboard flies the rocket instead of a program, as a later version of the
+// original design allowed. The keys do not touch the rocket directly: each becomes a host
 // command that the simulation queues on the same command bus as a program's `cmd`
 // (Simulation::offerCommand), so it is delivered one per tick, logged in the Commands dock,
-// and kept with its tick so that the flight stays a function of its inputs (SPEC §1).
+// and kept with its tick so that the flight stays a function of its inputs (docs/design.md,
+// "Determinism").
 #pragma once
 
 #include <QString>

@@ -4,9 +4,11 @@
 
 #include <QApplication>
 #include <QFontMetrics>
+#include <QHeaderView>
 #include <QPalette>
 #include <QStyle>
 #include <QStyleFactory>
+#include <QTableView>
 #include <QWidget>
 
 namespace ofs::ide {
@@ -89,6 +91,15 @@ QFont monospaceFont(int pointSize) {
 int compactRowHeight(const QWidget& view) {
     const int text = std::max(view.fontMetrics().height(), QFontMetrics(monospaceFont(9)).height());
     return text + 3;
+}
+
+void setUpCompactTable(QTableView& view, int extraRowHeight) {
+    view.verticalHeader()->hide();
+    view.verticalHeader()->setDefaultSectionSize(compactRowHeight(view) + extraRowHeight);
+    view.setShowGrid(false);
+    view.setAlternatingRowColors(true);
+    view.setSelectionBehavior(QAbstractItemView::SelectRows);
+    view.setEditTriggers(QAbstractItemView::NoEditTriggers);
 }
 
 void applyApplicationTheme(Theme theme) {

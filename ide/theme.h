@@ -6,6 +6,7 @@
 #include <QFont>
 #include <QString>
 
+class QTableView;
 class QWidget;
 
 namespace ofs::ide {
@@ -46,6 +47,10 @@ QFont monospaceFont(int pointSize = 10);
 // A table row just tall enough for `view`'s font and the 9 pt monospace values: compact, so
 // the docks show more rows at 1280x800.
 int compactRowHeight(const QWidget& view);
+// The docks' tables of named values alike: compact rows (`extraRowHeight` taller for a table
+// edited in place), no row numbers, no grid, alternate rows shaded, whole rows selected,
+// read-only (a dock that edits sets its own triggers afterwards).
+void setUpCompactTable(QTableView& view, int extraRowHeight = 0);
 
 // Fusion style with a palette to match, so docks and tables follow the editor.
 void applyApplicationTheme(Theme theme);

@@ -1,7 +1,7 @@
-; ballistic.asm — the seed paper's Listing 9.1: a sounding-rocket flight.
+; ballistic.asm — a sounding-rocket flight: Listing 9.1 of the paper OFS grew from.
 ; Waits 1 s on the pad, lights the engine, tilts the thrust axis 10 degrees at 1.5 km,
 ; shuts the engine down above 100 km and halts; the rocket coasts up and falls back.
-; Telemetry is read by address, as in the seed (65432 = timestamp ms, 65440 = altitude km).
+; Telemetry is read by address, as in the paper (65432 = timestamp ms, 65440 = altitude km).
         set r0, 65432       ; address of the timestamp
         set r1, 65440       ; address of the altitude
         fset f1, 1000.0     ; lift-off time, ms

@@ -1,4 +1,4 @@
-; deorbit.asm — the seed's third demo: into orbit, round, and back down (scenario "earth").
+; deorbit.asm — into orbit, round, back down (scenario "earth"): the original design's third demo.
 ;
 ; What it does: flies leo.asm's guided ascent into a 250 x 220 km orbit, coasts ten minutes,
 ; turns the rocket round with gyroscope commands (CMD_GYRO_*), brakes until the perigee is

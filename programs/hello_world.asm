@@ -1,5 +1,5 @@
-; hello_world.asm — the seed paper's Listing 5.3: copy the string "Hello world" byte by byte
-; to address 256, terminating zero included. Run it with `ofs-cli exec hello_world.asm
+; hello_world.asm — copy the string "Hello world" byte by byte to address 256, terminating zero
+; included: Listing 5.3 of the paper OFS grew from. Run it with `ofs-cli exec hello_world.asm
 ; --dump 256:12` and read the text back.
         set r0, msg         ; where the string is
         set r1, 256         ; where it goes

@@ -4,7 +4,7 @@
 ; circularises there, ending in an orbit of about 250 km with its perigee above 180 km.
 ;
 ; How: every 0.1 s it works out where the thrust should point from the telemetry alone, no
-; timetable (the point-mass guidance of SPEC §4.2):
+; timetable (the gravity turn checked as a point mass in docs/design.md, section 7.2):
 ;   - pitch from the local vertical: theta = 90° * (h / 80 km)^0.3, horizontal above 80 km;
 ;   - the turn stays in the plane through the launch site and its local north (an eastward
 ;     launch, inclination = launch latitude);

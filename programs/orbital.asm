@@ -1,4 +1,4 @@
-; orbital.asm — the seed's second demo: an eccentric orbit that the air brings down
+; orbital.asm — an eccentric orbit that the air brings down (the original design's second demo)
 ; (scenario "earth"; the flight lasts about five hours: run it with --t-max 20000).
 ;
 ; What it does: flies the guided ascent of leo.asm but keeps burning until the apoapsis is
@@ -8,7 +8,7 @@
 ; the perigee with it, until the rocket comes down.
 ;
 ; How: every 0.1 s it works out from the telemetry where the thrust should point (the
-; point-mass guidance of SPEC §4.2):
+; gravity turn checked as a point mass in docs/design.md, section 7.2):
 ;   - pitch from the local vertical: theta = 90° * (h / 80 km)^0.3, horizontal above 80 km;
 ;   - the turn stays in the plane through the launch site and its local north (an eastward
 ;     launch, inclination = launch latitude);

@@ -20,7 +20,7 @@ corpus_name=${target#fuzz_}
 work=fuzz-corpus-work/$corpus_name
 mkdir -p "$work"
 cp -n fuzz/corpus/"$corpus_name"/* "$work"/ 2>/dev/null || true
-# The shipped programs and the seed listings are the assembler's best seeds.
+# The shipped programs and the test listings are the assembler's best seeds.
 [[ $corpus_name == assembler ]] && cp -n programs/*.asm tests/data/*.asm "$work"/
 "$BUILD_DIR/fuzz/$target" -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
   -print_final_stats=1 -artifact_prefix="fuzz-corpus-work/$target-" "$work"

@@ -20,7 +20,7 @@ for theme in light dark; do
     w=${size%x*}
     shot "window-$theme-$w" "$theme" "$size" --run-for 300 --plots altitude,speed programs/leo.asm
     shot "orbit-$theme-$w" "$theme" "$size" --run-for 1300 --plots altitude,speed programs/leo.asm
-    shot "editor-error-$theme-$w" "$theme" "$size" --raise problems tests/data/seed_listing_5_3.asm
+    shot "editor-error-$theme-$w" "$theme" "$size" --raise problems tests/data/listing_5_3.asm
     shot "programs-$theme-$w" "$theme" "$size" --raise programs programs/ballistic.asm
     shot "commands-$theme-$w" "$theme" "$size" --run-for 120 --raise commands \
       --plots altitude,thrust programs/ballistic.asm

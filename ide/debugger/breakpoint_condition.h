@@ -1,4 +1,4 @@
-// Conditional breakpoints (SPEC §8): the IDE's side of engine/'s expression language
+// Conditional breakpoints: the IDE's side of engine/'s expression language
 // (engine/condition.h), e.g. `altitude > 100 && f3 == 0` or `TM_VSPEED < 0`.
 #pragma once
 

@@ -19,15 +19,12 @@ BreakpointsDock::BreakpointsDock(BreakpointsModel* model, QWidget* parent)
       message_(new QLabel), removeButton_(new QToolButton) {
     setObjectName(QStringLiteral("breakpointsDock"));
     view_->setModel(model_);
-    view_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    // Conditions are edited in their cells: rows a little taller, for the line edit.
+    setUpCompactTable(*view_, 4);
     view_->setSelectionMode(QAbstractItemView::SingleSelection);
     view_->setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
                            QAbstractItemView::SelectedClicked);
-    view_->verticalHeader()->hide();
-    view_->verticalHeader()->setDefaultSectionSize(compactRowHeight(*view_) + 4);
     view_->setWordWrap(false);
-    view_->setShowGrid(false);
-    view_->setAlternatingRowColors(true);
     configureColumns();
 
     auto* addWatch = new QToolButton;

@@ -1,8 +1,8 @@
 #include "ide/debugger/breakpoints_model.h"
 
 #include "ide/debugger/breakpoint_condition.h"
-#include "ide/editor/code_editor.h"
 #include "ide/debugger/debug_session.h"
+#include "ide/editor/code_editor.h"
 
 #include <QColor>
 #include <QFont>

@@ -2,14 +2,14 @@
 
 #include "ide/debugger/breakpoints_model.h"
 #include "ide/editor/code_editor.h"
-#include "ide/panels/plots/plot_series.h"
-#include "ide/panels/commands/log_model.h"
 #include "ide/manual_flight.h"
+#include "ide/panels/commands/log_model.h"
 #include "ide/panels/memory/memory_model.h"
-#include "ide/panels/registers/registers_model.h"
-#include "ide/sim/sim_controller.h"
 #include "ide/panels/memory/telemetry_block_model.h"
+#include "ide/panels/plots/plot_series.h"
+#include "ide/panels/registers/registers_model.h"
 #include "ide/panels/telemetry/telemetry_model.h"
+#include "ide/sim/sim_controller.h"
 #include "vm/fault_report.h"
 
 #include <algorithm>
@@ -340,7 +340,8 @@ void DebugSession::reportStop(const SimSnapshot& s) {
     breakpoints_->noteStop(s, editor_);
     if (!program_) return;
     const int line = lineForAddress(*program_, s.registers.pc);
-    if (s.pauseReason == PauseReason::Breakpoint) emit message(tr("Breakpoint at line %1").arg(line));
+    if (s.pauseReason == PauseReason::Breakpoint)
+        emit message(tr("Breakpoint at line %1").arg(line));
     if (s.pauseReason == PauseReason::Watchpoint)
         emit message(tr("Watchpoint: the program wrote 0x%1; next is line %2")
                          .arg(s.watchAddress, 4, 16, QLatin1Char('0'))

@@ -1,7 +1,7 @@
 #include "ide/debugger/time_travel_controls.h"
 
-#include "ide/editor/code_editor.h"
 #include "ide/debugger/debug_session.h"
+#include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
 #include "ide/icons.h"
 
@@ -160,7 +160,8 @@ void TimeTravelControls::setSnapshot(const SimSnapshot& s) {
     stepBackTick_->setEnabled(back);
     reverseContinue_->setEnabled(back);
     refly_->setEnabled(travel && s.runState != RunState::Finished);
-    saveFlight_->setEnabled(s.canTravel && s.runState != RunState::NoProgram);
+    // A recording replays a scenario with a rocket; the VM alone has nothing to record.
+    saveFlight_->setEnabled(s.canTravel && s.hasRocket && s.runState != RunState::NoProgram);
     timeline_->setSnapshot(s);
 }
 

@@ -1,4 +1,4 @@
-// Syntax highlighting for the flight computer's assembly language (SPEC §2.3).
+// Syntax highlighting for the flight computer's assembly language (docs/isa.md).
 //
 // Which words are mnemonics and predefined names comes from vm/'s tables, never from a list
 // here, so a new instruction is highlighted the day it is added. Tokenising is a pure function

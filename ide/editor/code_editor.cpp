@@ -1,7 +1,7 @@
 #include "ide/editor/code_editor.h"
 
-#include "ide/editor/asm_lexer.h"
 #include "ide/debugger/breakpoint_condition.h"
+#include "ide/editor/asm_lexer.h"
 #include "vm/isa.h"
 #include "vm/memory_map.h"
 

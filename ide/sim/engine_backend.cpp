@@ -1,4 +1,5 @@
-// The whole flight: engine/'s Simulation behind the IDE's backend seam.
+// engine/'s Simulation, flown through a Timeline, behind the IDE's backend seam: the whole
+// flight, or the computer-only scenario (the IDE's "VM only").
 #include "ide/sim/sim_backend.h"
 
 #include "ide/editor/file_io.h"
@@ -27,25 +28,16 @@ std::string programText(const vm::Program& program) {
     return text;
 }
 
-TickResult toResult(TickStatus status) {
-    switch (status) {
-    case TickStatus::Done:
-        return TickResult::Done;
-    case TickStatus::MidTick:
-        return TickResult::MidTick;
-    case TickStatus::Finished:
-        return TickResult::Finished;
-    }
-    return TickResult::Done;
-}
-
 class FlightBackend final : public SimBackend {
 public:
     FlightBackend(Scenario scenario, QString preset)
         : scenario_(std::move(scenario)), preset_(std::move(preset)) {}
 
-    QString name() const override { return QString::fromStdString(scenario_.name); }
-    bool hasRocket() const override { return true; }
+    QString name() const override {
+        return scenario_.computerOnly ? QObject::tr("VM only")
+                                      : QString::fromStdString(scenario_.name);
+    }
+    bool hasRocket() const override { return !scenario_.computerOnly; }
 
     void load(std::shared_ptr<const vm::Program> program) override {
         timeline_ = std::make_unique<Timeline>(scenario_, std::move(program));
@@ -54,10 +46,10 @@ public:
         facts_ = {};
         view_.reset();
     }
-    TickResult tick() override {
+    TickStatus tick() override {
         return noteTick([this] { return timeline_->tick(); });
     }
-    TickResult stepInstruction() override {
+    TickStatus stepInstruction() override {
         return noteTick([this] { return timeline_->stepInstruction(); });
     }
     TickFacts lastTickFacts() const override { return facts_; }
@@ -100,7 +92,7 @@ public:
     double maxThrust_MN() const override { return scenario_.rocket.maxThrust_N / kNewtonsPerMN; }
 
     double deltaVLeft_kmps() const override {
-        if (!timeline_) return std::nan("");
+        if (!timeline_ || scenario_.computerOnly) return std::nan("");
         const Simulation* sim = &timeline_->present();
         // Tsiolkovsky with the vacuum exhaust speed: what the tank could still give.
         const RocketSpec& spec = scenario_.rocket;
@@ -133,6 +125,10 @@ public:
     }
 
     bool writeRecording(const QString& path, const QString& programFile, QString* error) override {
+        if (scenario_.computerOnly) {
+            *error = QObject::tr("only a flight with a rocket can be recorded");
+            return false;
+        }
         if (!timeline_) {
             *error = QObject::tr("nothing has flown yet");
             return false;
@@ -190,7 +186,7 @@ public:
     }
 
     void takeView(FlightViewState& view, bool settled) override {
-        if (timeline_) view_.fill(timeline_->present(), view, settled);
+        if (timeline_ && !scenario_.computerOnly) view_.fill(timeline_->present(), view, settled);
     }
     void setGhostSpan(double seconds) override { view_.setGhostSpan(seconds); }
     bool viewPending() const override { return view_.pending(); }
@@ -199,7 +195,7 @@ private:
     // Runs one tick (or its rest, or one instruction) and, when a tick completed, keeps what it
     // did (its events and the command carried out) for the flight watchpoints.
     template <typename Advance>
-    TickResult noteTick(Advance advance) {
+    TickStatus noteTick(Advance advance) {
         const Simulation& before = timeline_->present();
         const std::uint64_t tick = before.tickCount();
         const std::size_t events = before.history().events().size();
@@ -213,7 +209,7 @@ private:
             facts_ = tickFacts(std::span(newEvents).subspan(std::min(events, newEvents.size())),
                                std::span(log).subspan(std::min(commands, log.size())));
         }
-        return toResult(status);
+        return status;
     }
 
     Scenario scenario_;
@@ -231,6 +227,10 @@ private:
 };
 
 } // namespace
+
+std::unique_ptr<SimBackend> makeComputerOnlyBackend(std::uint64_t clock_Hz) {
+    return std::make_unique<FlightBackend>(computerOnlyScenario(clock_Hz), QString());
+}
 
 std::unique_ptr<SimBackend> makeFlightBackend(const QString& scenario) {
     Scenario s;

@@ -1,8 +1,10 @@
-// The seam between the IDE's simulation thread and what it simulates: the whole flight
-// (engine/'s Simulation) or the flight computer alone (no rocket; telemetry reads zero except
-// the clock). Both advance in 4 ms ticks and can stop inside a tick's VM slice.
+// The seam between the IDE's simulation thread and what it simulates: engine/'s Simulation,
+// flown through a Timeline, in a scenario with a rocket or in the computer-only one (no rocket;
+// the telemetry block reads zero but for the clock). It advances in 4 ms ticks and can stop
+// inside a tick's VM slice.
 #pragma once
 
+#include "engine/simulation.h"
 #include "engine/watchpoints.h"
 #include "ide/sim/sim_snapshot.h"
 
@@ -16,12 +18,6 @@
 
 namespace ofs::ide {
 
-enum class TickResult {
-    Done,     // the tick ran to its end
-    MidTick,  // the VM stopped inside its slice (breakpoint, watchpoint, single step)
-    Finished, // nothing more will happen
-};
-
 class SimBackend {
 public:
     virtual ~SimBackend() = default;
@@ -34,9 +30,9 @@ public:
     virtual void load(std::shared_ptr<const vm::Program> program) = 0;
     // One tick, or the rest of the tick the VM stopped in. A breakpoint stops the VM before its
     // instruction, also when it is a slice's first, except where the VM was last seen stopped.
-    virtual TickResult tick() = 0;
+    virtual TickStatus tick() = 0;
     // One VM instruction; the rest of the tick follows when the slice is spent.
-    virtual TickResult stepInstruction() = 0;
+    virtual TickStatus stepInstruction() = 0;
 
     // The host's side of the command bus (manual flight): queued behind the commands already
     // there, delivered one per tick and logged like the program's. False when the queue is full,
@@ -62,7 +58,7 @@ public:
     virtual void takeOutput(std::vector<FlightSample>& samples, std::vector<LogLine>& commands,
                             std::vector<LogLine>& events) = 0;
 
-    // Time travel (engine/timeline.h; the VM alone has none). Each returns false when it
+    // Time travel (engine/timeline.h). Each returns false when it
     // cannot go anywhere and leaves the state as it was.
     virtual bool canTravel() const { return false; }
     // The furthest moment known (the end of the timeline slider).
@@ -97,7 +93,7 @@ public:
     }
     // The rocket, the path recorded since the previous call and the latest predictions, for
     // the 3D view; `settled`: the flight stands still (paused, stopped), so the predictions
-    // must be those of this very state. The VM alone has no rocket: `view` stays the pad.
+    // must be those of this very state. Without a rocket `view` stays the pad.
     virtual void takeView(FlightViewState& view, bool settled) {
         (void)view;
         (void)settled;
@@ -109,8 +105,9 @@ public:
     virtual void setGhostSpan(double seconds) { (void)seconds; }
 };
 
-// The flight computer alone, at `clock_Hz` instructions per simulated second.
-std::unique_ptr<SimBackend> makeVmBackend(std::uint64_t clock_Hz = 100000);
+// The flight computer alone (engine/'s computer-only scenario), at `clock_Hz` instructions per
+// simulated second.
+std::unique_ptr<SimBackend> makeComputerOnlyBackend(std::uint64_t clock_Hz = 100000);
 
 // The whole flight in the named scenario preset ("earth" by default).
 std::unique_ptr<SimBackend> makeFlightBackend(const QString& scenario = QStringLiteral("earth"));

@@ -45,7 +45,6 @@ public:
     void setGhostSpan(double seconds);
 
     const SimSnapshot& latest() const { return latest_; }
-    bool hasProgram() const { return latest_.runState != RunState::NoProgram; }
 
 signals:
     void snapshot(const ofs::ide::SimSnapshot& snapshot);

@@ -1,5 +1,6 @@
 // What the simulation thread publishes to the UI at display rate, and what the UI may read.
-// A snapshot is a value: the UI never touches the simulation itself (SPEC §1, threading).
+// A snapshot is a value: the UI never touches the simulation itself (docs/design.md,
+// "Threading in the IDE").
 #pragma once
 
 #include "ide/view3d/view_state.h"
@@ -15,7 +16,7 @@
 
 namespace ofs::ide {
 
-// One history sample, in the units the plots and the telemetry show (the seed's).
+// One history sample, in the units the plots and the telemetry show (the telemetry block's).
 struct FlightSample {
     double t_s = 0;
     double altitude_km = 0;

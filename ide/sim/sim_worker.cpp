@@ -140,8 +140,8 @@ void SimWorker::stepInstruction() {
     if (!backend_ || state_ == RunState::Finished) return;
     frameTimer_.stop();
     offerManualCommands();
-    const TickResult result = backend_->stepInstruction();
-    state_ = result == TickResult::Finished ? RunState::Finished : RunState::Paused;
+    const TickStatus result = backend_->stepInstruction();
+    state_ = result == TickStatus::Finished ? RunState::Finished : RunState::Paused;
     publish(flightWatchFired() ? PauseReason::FlightWatchpoint : PauseReason::Step);
 }
 
@@ -151,9 +151,9 @@ void SimWorker::stepTick() {
     // Stepping a tick from a breakpoint runs its instruction; another breakpoint still stops.
     offerManualCommands();
     PauseReason stop = PauseReason::Step;
-    const TickResult result = tickThrough(stop);
-    state_ = result == TickResult::Finished ? RunState::Finished : RunState::Paused;
-    if (result != TickResult::MidTick && flightWatchFired()) stop = PauseReason::FlightWatchpoint;
+    const TickStatus result = tickThrough(stop);
+    state_ = result == TickStatus::Finished ? RunState::Finished : RunState::Paused;
+    if (result != TickStatus::MidTick && flightWatchFired()) stop = PauseReason::FlightWatchpoint;
     publish(stop);
 }
 
@@ -252,11 +252,11 @@ void SimWorker::setBreakpointConditions(const QHash<quint32, BreakpointCondition
     cachedCondition_ = nullptr;
 }
 
-TickResult SimWorker::tickThrough(PauseReason& stop) {
+TickStatus SimWorker::tickThrough(PauseReason& stop) {
     // A stop that does not stand resumes inside the same tick (the backend runs on over the
     // breakpoint or store it just stopped at).
-    TickResult result = backend_->tick();
-    while (result == TickResult::MidTick) {
+    TickStatus result = backend_->tick();
+    while (result == TickStatus::MidTick) {
         if (const auto reason = standingStop()) {
             stop = *reason;
             return result;
@@ -287,17 +287,17 @@ std::optional<PauseReason> SimWorker::standingStop() {
 bool SimWorker::advanceOneTick() {
     offerManualCommands();
     PauseReason stop = PauseReason::Step;
-    const TickResult result = tickThrough(stop);
-    if (result == TickResult::MidTick) {
+    const TickStatus result = tickThrough(stop);
+    if (result == TickStatus::MidTick) {
         stopRunning(RunState::Paused, stop);
         return false;
     }
     if (flightWatchFired()) {
-        stopRunning(result == TickResult::Finished ? RunState::Finished : RunState::Paused,
+        stopRunning(result == TickStatus::Finished ? RunState::Finished : RunState::Paused,
                     PauseReason::FlightWatchpoint);
         return false;
     }
-    if (result == TickResult::Finished) {
+    if (result == TickStatus::Finished) {
         stopRunning(RunState::Finished, PauseReason::FlightOver);
         return false;
     }

@@ -3,6 +3,7 @@
 // is meant to be called through a queued connection from the UI thread (see SimController).
 #pragma once
 
+#include "engine/units.h"
 #include "ide/debugger/breakpoint_condition.h"
 #include "ide/debugger/debug_points.h"
 #include "ide/manual_flight.h"
@@ -29,7 +30,7 @@ public:
     using BackendFactory = std::function<std::unique_ptr<SimBackend>()>;
     static constexpr int kFrameMs = 16;       // ~60 snapshots a second while running
     static constexpr int kFrameBudgetMs = 12; // wall time a frame may spend simulating
-    static constexpr double kTick_s = 0.004;
+    static constexpr double kTick_s = kTickSeconds;
 
     explicit SimWorker(BackendFactory factory, QObject* parent = nullptr);
     ~SimWorker() override;
@@ -57,7 +58,6 @@ public:
     void runUntil(double t_s);
     // Runs until the VM reaches `address` (or anything else stops it): Run to Cursor.
     void runTo(std::uint32_t address);
-    void publishNow() { publish(PauseReason::None); }
 
     // Time travel (a backend with canTravel()): each pauses the run and publishes the moment
     // it lands on.
@@ -92,7 +92,7 @@ private:
     bool advanceOneTick();
     // One tick through the backend, running on over stops that do not stand (a condition
     // that is false, a value not reached); `stop` says why a MidTick stands.
-    TickResult tickThrough(PauseReason& stop);
+    TickStatus tickThrough(PauseReason& stop);
     void stopRunning(RunState state, PauseReason reason);
     // After a time-travel call that went `ok`: paused there (or finished) and published.
     void landed(bool ok, PauseReason reason = PauseReason::Travelled);
@@ -109,7 +109,7 @@ private:
     // and ghost-run span.
     void adopt(std::unique_ptr<SimBackend> backend, std::shared_ptr<const vm::Program> program,
                const QList<quint32>& breakpoints);
-    bool stopsAt(const vm::Machine& machine) override;   // vm::BreakpointFilter
+    bool stopsAt(const vm::Machine& machine) override;    // vm::BreakpointFilter
     PauseReason breakpointReason(std::uint32_t pc) const; // Breakpoint or Cursor
     // After a watched store: does one of the memory watchpoints stop (and which)?
     bool memoryWatchStops(const vm::RunResult& stop);

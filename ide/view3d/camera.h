@@ -1,6 +1,6 @@
-// The 3D view's cameras (SPEC §9), as double-precision math without any GL or Qt: the chase
-// camera orbiting the rocket, the free camera, the map (the seed's trajectory-prediction mode)
-// and the demo flight to the Moon. Switching modes blends the old pose into the new one; the
+// The 3D view's cameras, as double-precision math without any GL or Qt: the chase camera
+// orbiting the rocket, the free camera, the map (the original design's trajectory-prediction
+// mode) and the demo flight to the Moon. Switching modes blends the old pose into the new one; the
 // eye is always kept above the ground.
 #pragma once
 
@@ -36,7 +36,7 @@ struct CameraScene {
 // The rotation part of the view matrix (world to camera), for drawing relative to the eye.
 glm::dmat4 viewRotation(const CameraPose& pose);
 // A world point relative to the eye, in camera axes: what a vertex shader receives after the
-// double-precision subtraction (SPEC §9), so it is small wherever precision matters.
+// double-precision subtraction, so it is small wherever precision matters.
 glm::dvec3 toCamera(const CameraPose& pose, const glm::dvec3& world);
 // The orientation that looks from `eye` at `target` with `up` kept up.
 glm::dquat lookAt(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& up);
@@ -83,7 +83,6 @@ public:
     // The Moon demo's progress, 0 at the rocket to 1 at the Moon (it runs by itself).
     void setMoonProgress(double progress);
     [[nodiscard]] double moonProgress() const { return moonProgress_; }
-    void setFieldOfView(double fovY_rad) { fovY_ = fovY_rad; }
 
     // Advances the rig by `dt_s` of wall time and returns the pose to draw.
     CameraPose update(double dt_s, const CameraScene& scene);

@@ -11,7 +11,7 @@ namespace ofs::ide::view3d {
 
 namespace {
 
-// The VM alone has no rocket: it stands on the default scenario's pad (SPEC §4.1).
+// The VM alone has no rocket: it stands on the default scenario's pad.
 FlightViewState padState() {
     const Scenario defaults;
     FlightViewState s;

@@ -3,9 +3,9 @@
 // and what the cameras need (CameraScene). The GL widget drains it when it paints.
 #pragma once
 
-#include "ide/view3d/view_state.h"
 #include "ide/view3d/camera.h"
 #include "ide/view3d/smoke.h"
+#include "ide/view3d/view_state.h"
 
 #include <memory>
 #include <utility>

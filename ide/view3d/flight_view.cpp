@@ -95,7 +95,7 @@ FlightView::FlightView(QWidget* parent) : QWidget(parent), scene_(std::make_uniq
         addAction(a);
         const CameraMode mode = e.mode;
         connect(a, &QAction::triggered, this, [this, mode] {
-            // M again goes back to the chase camera, as the seed's prediction mode did.
+            // M again goes back to the chase camera, as the original design's prediction mode did.
             setCameraMode(mode == CameraMode::Map && cameraMode() == CameraMode::Map
                               ? CameraMode::Chase
                               : mode);

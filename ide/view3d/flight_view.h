@@ -1,4 +1,4 @@
-// The IDE's central area (SPEC §9): the 3D view of the flight. A plain container that holds
+// The IDE's central area: the 3D view of the flight. A plain container that holds
 // the OpenGL view where OpenGL 3.3 core can be had (and a sentence saying why not elsewhere,
 // e.g. on the offscreen platform of the widget tests), and a note over it (the manual-flight
 // key map). It is fed SimSnapshots; it never touches the simulation.

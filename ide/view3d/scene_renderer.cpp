@@ -24,7 +24,7 @@ constexpr double kNearClip_m = 0.5;
 constexpr double kFarClip_m = 1.0e12;
 constexpr double kAtmosphere_m = 100.0e3;
 
-// Every shader gets the version line and the logarithmic depth (SPEC §9) from here.
+// Every shader gets the version line and the logarithmic depth from here.
 QByteArray shaderSource(const QString& name, QString* error) {
     QFile f(QStringLiteral(":/ofs/shaders/") + name);
     if (!f.open(QIODevice::ReadOnly)) {

@@ -1,14 +1,14 @@
-// Draws the flight (SPEC §9) with OpenGL 3.3 core in the current context: the stars, the
+// Draws the flight with OpenGL 3.3 core in the current context: the stars, the
 // Earth and its air, the Moon, the Sun, the pad and tower, the rocket, its flame and smoke, the
 // arrows and the paths. Everything is positioned relative to the eye in double precision and
 // only then cast to float; depth is logarithmic from 1 m to 1.5·10^11 m. It owns its GL objects
 // and knows nothing of Qt widgets, so the view, the tests and the benchmark all draw with it.
 #pragma once
 
-#include "ide/view3d/view_state.h"
 #include "ide/view3d/camera.h"
 #include "ide/view3d/gl_buffers.h"
 #include "ide/view3d/smoke.h"
+#include "ide/view3d/view_state.h"
 
 #include <QOpenGLFunctions_3_3_Core>
 #include <QString>

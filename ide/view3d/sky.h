@@ -1,6 +1,6 @@
 // Where things are in the 3D view's world: the engine's planet-centred inertial frame (+Y the
 // north pole, longitude 0 on +X, east toward -Z; engine/README.md), metres. The Moon and the
-// Sun are drawn at their distances (SPEC §4.1) in fixed directions; they do not pull.
+// Sun are drawn at their distances in fixed directions; they do not pull.
 //  - Sun: along -Z (longitude 90° E, on the equator: an equinox). The default launch site
 //    (30° N, 30° E) sees it 26° above its eastern horizon: a morning launch, with the
 //    terminator in view from orbit.
@@ -22,7 +22,7 @@ inline constexpr double kSunDistance_m = 149.6e9;
 inline constexpr double kSunRadius_m = 696.0e6;
 inline constexpr double kMoonDistance_m = 384.4e6;
 inline constexpr double kMoonRadius_m = 1737.4e3;
-// The depth buffer's range (SPEC §9): 1 m to a little beyond the Sun.
+// The depth buffer's range: 1 m to a little beyond the Sun.
 inline constexpr double kNearDepth_m = 1.0;
 inline constexpr double kFarDepth_m = 1.5e11;
 

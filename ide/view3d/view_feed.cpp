@@ -34,6 +34,21 @@ void markApsides(PredictedPath& path, const OrbitalElements& e, const glm::dvec3
     if (e.bound) path.apoapsis = apsis(-toPeriapsis, e.apoapsisRadius_m, planetRadius_m);
 }
 
+// What the view draws of a ghost run: every tenth sample's position (and the last), and every
+// sample for the plots.
+GhostPath ghostPathOf(const GhostRun& run, double startTime_s, double span_s) {
+    GhostPath out;
+    out.startTime_s = startTime_s;
+    out.span_s = span_s;
+    out.impacts = run.impact.has_value();
+    for (std::size_t i = 0; i < run.samples.size(); ++i) {
+        if (i % 10 == 0 || i + 1 == run.samples.size())
+            out.points_m.push_back(run.samples[i].position_m);
+        out.samples.push_back(toFlightSample(run.samples[i]));
+    }
+    return out;
+}
+
 } // namespace
 
 FlightSample toFlightSample(const Readout& r) {
@@ -47,19 +62,23 @@ FlightSample toFlightSample(const Readout& r) {
 }
 
 struct ViewFeed::GhostJob {
+    std::atomic<bool> cancel{false};
     std::atomic<bool> done{false};
-    GhostPath result;
+    GhostPath result; // written by the thread, read once `done`
+    std::thread thread;
 };
 
 ViewFeed::ViewFeed() = default;
-// A ghost still flying owns its own copy of the flight; it finishes and is dropped on its own.
-ViewFeed::~ViewFeed() = default;
+
+ViewFeed::~ViewFeed() {
+    cancelGhost();
+}
 
 void ViewFeed::reset() {
     pathTaken_ = 0;
     prediction_.reset();
     predictionClock_.invalidate();
-    ghostJob_.reset();
+    cancelGhost();
     ghost_.reset();
     ghostClock_.invalidate();
     ghostTick_ = ~std::uint64_t{0};
@@ -134,40 +153,53 @@ bool ViewFeed::pending() const {
 
 void ViewFeed::updateGhost(const Simulation& simulation, bool settled) {
     if (ghostSpan_s_ <= 0.0) {
-        ghostJob_.reset();
+        cancelGhost();
         ghost_.reset();
         return;
     }
-    if (ghostJob_ && ghostJob_->done.load(std::memory_order_acquire)) {
-        ghost_ = std::make_shared<const GhostPath>(std::move(ghostJob_->result));
-        ghostJob_.reset();
-    }
+    takeFinishedGhost();
     const std::uint64_t tick = simulation.tickCount();
-    if (ghostJob_ || tick == ghostTick_ || simulation.finished() || simulation.midTick()) return;
+    if (tick == ghostTick_ || simulation.finished() || simulation.midTick()) return;
+    if (ghostJob_) {
+        // While flying the run under way finishes first (one restarted every second might
+        // never land); a flight that stands still at a new moment wants its own ghost now.
+        if (!settled) return;
+        cancelGhost();
+    }
     // About once a second while flying; at once for a flight that stands still (a pause, a
     // step): the ghost then shows what the program will do from exactly here.
     if (!settled && ghostClock_.isValid() && ghostClock_.elapsed() < kGhostIntervalMs) return;
-    ghostTick_ = tick;
+    startGhost(simulation);
+}
+
+void ViewFeed::startGhost(const Simulation& simulation) {
+    ghostTick_ = simulation.tickCount();
     ghostClock_.start();
     // The fork is taken here, on the simulation thread, and flown on its own thread: a copy
     // shares nothing mutable with the flight (engine/simulation.h), so neither waits.
-    auto job = std::make_shared<GhostJob>();
-    auto fork = std::make_shared<const Simulation>(simulation.fork());
-    const double span = ghostSpan_s_;
-    ghostJob_ = job;
-    std::thread([job, fork, span] {
-        const GhostRun run = ghostRun(*fork, span);
-        GhostPath& out = job->result;
-        out.startTime_s = fork->time_s();
-        out.span_s = span;
-        out.impacts = run.impact.has_value();
-        for (std::size_t i = 0; i < run.samples.size(); ++i) {
-            if (i % 10 == 0 || i + 1 == run.samples.size())
-                out.points_m.push_back(run.samples[i].position_m);
-            out.samples.push_back(toFlightSample(run.samples[i]));
-        }
+    auto job = std::make_unique<GhostJob>();
+    auto fork = std::make_unique<const Simulation>(simulation.fork());
+    job->thread = std::thread([job = job.get(), fork = std::move(fork), span = ghostSpan_s_] {
+        const GhostRun run = ghostRun(*fork, span, &job->cancel);
+        if (run.cancelled) return; // nobody waits for it
+        job->result = ghostPathOf(run, fork->time_s(), span);
         job->done.store(true, std::memory_order_release);
-    }).detach();
+    });
+    ghostJob_ = std::move(job);
+}
+
+void ViewFeed::takeFinishedGhost() {
+    if (!ghostJob_ || !ghostJob_->done.load(std::memory_order_acquire)) return;
+    ghostJob_->thread.join(); // it has stored its result: it is returning
+    ghost_ = std::make_shared<const GhostPath>(std::move(ghostJob_->result));
+    ghostJob_.reset();
+}
+
+void ViewFeed::cancelGhost() {
+    if (!ghostJob_) return;
+    ghostJob_->cancel.store(true, std::memory_order_relaxed);
+    ghostJob_->thread.join();
+    ghostJob_.reset();
 }
 
 } // namespace ofs::ide

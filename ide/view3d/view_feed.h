@@ -1,7 +1,9 @@
 // Builds the 3D view's FlightViewState from engine/'s Simulation, on the simulation thread:
 // the rocket's pose every snapshot, the new path points, the conic or run-out a few times a
-// second, and the ghost run (SPEC §6), forked here and flown on a thread of its own so that
-// neither the flight nor the UI waits for it.
+// second, and the ghost run, forked here and flown on a thread of its own so that neither the
+// flight nor the UI waits for it. The feed owns that thread: a reset, a ghost for a newer
+// moment and the destructor cancel the run under way and join it (it stops within a few
+// hundred ticks).
 #pragma once
 
 #include "ide/sim/sim_snapshot.h"
@@ -29,6 +31,8 @@ public:
 
     ViewFeed();
     ~ViewFeed();
+    ViewFeed(const ViewFeed&) = delete;
+    ViewFeed& operator=(const ViewFeed&) = delete;
 
     // A new flight: the path starts over, the predictions are dropped.
     void reset();
@@ -46,12 +50,17 @@ public:
 private:
     struct GhostJob;
     void updateGhost(const Simulation& simulation, bool settled);
+    void startGhost(const Simulation& simulation);
+    // The finished run's path becomes the ghost shown; a run still flying is left to fly.
+    void takeFinishedGhost();
+    // Stops the run under way, if any, and waits for its thread: quick, the run checks.
+    void cancelGhost();
 
     std::size_t pathTaken_ = 0;
     std::shared_ptr<const PredictedPath> prediction_;
     QElapsedTimer predictionClock_;
     double ghostSpan_s_ = 0.0;
-    std::shared_ptr<GhostJob> ghostJob_;
+    std::unique_ptr<GhostJob> ghostJob_; // the run under way, with its thread
     std::shared_ptr<const GhostPath> ghost_;
     QElapsedTimer ghostClock_;
     std::uint64_t ghostTick_ = ~std::uint64_t{0};

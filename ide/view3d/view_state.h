@@ -1,4 +1,4 @@
-// What the 3D view needs from the flight, published with every SimSnapshot (SPEC §9). Built on
+// What the 3D view needs from the flight, published with every SimSnapshot. Built on
 // the simulation thread; the UI only reads it. The path grows incrementally (only the points
 // recorded since the previous snapshot), the predictions are shared, immutable and replaced as
 // a whole when the simulation thread recomputes them (a few times a second at most).

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes the 3D view's models as Wavefront OBJ (python3, no extra packages):
 
-  rocket.obj  the ofs-1 of SPEC 4.2: 12 m long, 1.2 m across, engine bell, slender body,
+  rocket.obj  the ofs-1 of docs/design.md, 7.2: 12 m long, 1.2 m across, engine bell, slender body,
               nose cone and four fins; origin at the nozzle's exit, +Y the thrust axis.
   pad.obj     the launch pad (a raised slab with a flame pit under the rocket, its top 0.6 m
               above the ground) and the service tower; origin where the rocket stands, +Y up.

@@ -1,4 +1,4 @@
-// ofs-cli as a user runs it (SPEC §7): the real binary, its exit codes, its JSON and its errors.
+// ofs-cli as a user runs it: the real binary, its exit codes, its JSON and its errors.
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -68,9 +68,9 @@ private slots:
         QVERIFY2(r.err.contains("fault.asm:3:1: error: VM fault"), r.err.constData());
     }
     void asmErrorsUseFileLineColumnAndExitOne() {
-        const CliResult r = cli({"asm", "tests/data/seed_listing_5_3.asm", "-o", "/dev/null"});
+        const CliResult r = cli({"asm", "tests/data/listing_5_3.asm", "-o", "/dev/null"});
         QCOMPARE(r.exitCode, 1);
-        QVERIFY2(r.err.contains("tests/data/seed_listing_5_3.asm:"), r.err.constData());
+        QVERIFY2(r.err.contains("tests/data/listing_5_3.asm:"), r.err.constData());
         QVERIFY2(r.err.contains("error:"), r.err.constData());
         QVERIFY2(r.err.contains("did you mean 'vxor'?"), r.err.constData());
     }

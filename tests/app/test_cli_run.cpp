@@ -1,4 +1,4 @@
-// `ofs-cli run` as a teacher uses it (SPEC §7): summary JSON, CSV, exit codes, scenario errors.
+// `ofs-cli run` as a teacher uses it: summary JSON, CSV, exit codes, scenario errors.
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -124,7 +124,7 @@ private slots:
         QCOMPARE(fault["line"].toInt(), 2);
     }
     void assemblyErrorsExitOne() {
-        const CliResult r = cli({"run", "tests/data/seed_listing_5_3.asm"});
+        const CliResult r = cli({"run", "tests/data/listing_5_3.asm"});
         QCOMPARE(r.exitCode, 1);
         QVERIFY(r.err.contains("did you mean 'vxor'?"));
     }

@@ -1,4 +1,4 @@
-; seed_listing_5_3.asm — Listing 5.3 of the seed paper exactly as printed, typo included:
+; listing_5_3.asm — Listing 5.3 of the paper OFS grew from exactly as printed, typo included:
 ; line 7 says vxnz where vxor is meant. The assembler must reject it with a hint.
 ; (programs/hello_world.asm is the corrected listing.)
         set r0, msg         ; where the string is

@@ -1,6 +1,6 @@
 # The flight engine's suites: one per engine file they specify (test_bus.cpp <-> bus.cpp, …),
-# plus SPEC §4.4's accuracy targets and the shipped programs. CTest names start with
-# test_engine_ so that `ctest -R engine` runs exactly these.
+# plus the accuracy targets (docs/design.md, "Accuracy") and the shipped programs. CTest names
+# start with test_engine_ so that `ctest -R engine` runs exactly these.
 foreach(name
     atmosphere
     forces

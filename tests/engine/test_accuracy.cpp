@@ -1,5 +1,5 @@
-// The accuracy targets of SPEC §4.4, on the numbers it gives, and the seed paper's force laws
-// of the ofs-classic scenario (SPEC §4.5) through the whole simulation.
+// The accuracy targets of docs/design.md ("Accuracy"), on the numbers it gives, and the classic
+// force laws of the ofs-classic scenario ("Scenarios and presets") through the whole simulation.
 #include "engine/orbit.h"
 #include "engine/simulation.h"
 #include "engine_test_support.h"

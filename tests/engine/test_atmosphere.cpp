@@ -1,4 +1,4 @@
-// US Standard Atmosphere 1976 (SPEC §4.1): layer formulas to 86 km, the standard's table above.
+// US Standard Atmosphere 1976: layer formulas to 86 km, the standard's table above.
 #include "engine/atmosphere.h"
 
 #include <QTest>

@@ -1,5 +1,5 @@
-// ODDMA (SPEC §3): the telemetry block in the seed's units, the 64-command queue with
-// back-pressure, and the commands log in the seed's wording.
+// ODDMA (docs/design.md, "The ODDMA bus"): the telemetry block in its units, the 64-command
+// queue with back-pressure, and the commands log in the original design's wording.
 #include "engine/bus.h"
 #include "vm/memory_map.h"
 
@@ -53,7 +53,7 @@ void fill(Bus& bus, int n) {
 class TestBus : public QObject {
     Q_OBJECT
 private slots:
-    void telemetryIsWrittenAtTheSeedAddressesInTheSeedUnits() {
+    void telemetryIsWrittenAtTheOriginalAddressesInTheirUnits() {
         vm::Machine m;
         Bus::writeTelemetry(m, sampleReadout());
         QCOMPARE(telemetry(m, TelemetryAddress::TM_TIMESTAMP), 121168.0); // ms
@@ -71,7 +71,7 @@ private slots:
         QCOMPARE(telemetry(m, TelemetryAddress::TM_ROT_Z), 2.5);
     }
 
-    void theExtensionsAreWrittenBelowTheSeedBlock() {
+    void theExtensionsAreWrittenBelowTheOriginalBlock() {
         vm::Machine m;
         Bus::writeTelemetry(m, sampleReadout());
         QCOMPARE(telemetry(m, TelemetryAddress::TM_SPEED), 7.6);
@@ -124,7 +124,7 @@ private slots:
         QVERIFY(!bus.take().has_value());
     }
 
-    void aThrustCommandIsLoggedInTheSeedsWording() {
+    void aThrustCommandIsLoggedInTheOriginalWording() {
         Bus bus;
         RocketState rocket;
         rocket.propellant_kg = 100.0;

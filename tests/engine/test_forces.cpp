@@ -1,4 +1,4 @@
-// The force laws as pure functions (SPEC §4.1, §4.2, §4.5), each term on its own.
+// The force laws as pure functions (docs/design.md, "The physics model"), each term on its own.
 #include "engine/forces.h"
 
 #include <QTest>

@@ -1,7 +1,8 @@
-// What a headless flight reports (SPEC §7): the JSON summary, the text, the CSV, and how fly()
+// What a headless flight reports: the JSON summary, the text, the CSV, and how fly()
 // ends a flight.
 #include "engine/headless_flight.h"
 #include "engine/headless_report.h"
+#include "engine/place_text.h"
 #include "engine_test_support.h"
 
 #include <QTest>
@@ -154,6 +155,20 @@ private slots:
         QVERIFY(text.contains("Impact"));
         QVERIFY(text.contains("lift-off"));
         QVERIFY(text.contains("engine-cut-off"));
+        QVERIFY2(text.contains(QString::fromUtf8("°N ")) || text.contains(QString::fromUtf8("°S ")),
+                 qPrintable(text));
+    }
+
+    void placesAreWrittenWithTheirHemispheres() {
+        QVERIFY(formatLatLon(30.0, -45.25) == "30.000°N 45.250°W");
+        QVERIFY(formatLatLon(-12.5, 120.0, 2) == "12.50°S 120.00°E");
+    }
+
+    void theUntilWordsGoBothWays() {
+        for (StopAt until : {StopAt::Impact, StopAt::Halt, StopAt::TMax})
+            QVERIFY(stopAtFromName(stopAtName(until)) == until);
+        QVERIFY(stopAtName(StopAt::TMax) == "t-max");
+        QVERIFY(!stopAtFromName("never"));
     }
 };
 

@@ -1,4 +1,4 @@
-// Osculating elements, Kepler propagation and the conic (SPEC §6).
+// Osculating elements, Kepler propagation and the conic.
 #include "engine/orbit.h"
 
 #include <QTest>
@@ -28,7 +28,7 @@ private slots:
         QVERIFY(std::abs(e.semiMajorAxis_m - r) < 1e-6);
         QVERIFY(std::abs(e.apoapsisAltitude_m - 400e3) < 1e-6);
         QVERIFY(std::abs(e.periapsisAltitude_m - 400e3) < 1e-6);
-        QVERIFY(std::abs(e.period_s - 5544.855) < 0.01); // SPEC §4.4: 5,544.9 s
+        QVERIFY(std::abs(e.period_s - 5544.855) < 0.01); // docs/design.md, "Accuracy": 5,544.9 s
         QVERIFY(std::abs(circularSpeed(r) - 7672.6) < 0.05);
     }
 

@@ -1,5 +1,6 @@
-// Bullet as SPEC §4.3 measured it: semi-implicit Euler, no damping, no sleep, forces applied
-// by the pre-tick callback and cleared each step, a world that copies fresh.
+// Bullet as measured (docs/design.md, "Bullet integration"): semi-implicit Euler, no damping,
+// no sleep, forces applied by the pre-tick callback and cleared each step, a world that copies
+// fresh.
 #include "engine/physics_world.h"
 
 #include <QTest>

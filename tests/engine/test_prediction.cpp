@@ -1,9 +1,10 @@
-// Predictions (SPEC §6): the conic, the run-out with drag to the ground, the ghost run.
+// Predictions: the conic, the run-out with drag to the ground, the ghost run.
 #include "engine/prediction.h"
 #include "engine_test_support.h"
 
 #include <QTest>
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <glm/geometric.hpp>
@@ -103,6 +104,25 @@ private slots:
         QVERIFY(std::memcmp(&before, &after, sizeof before) == 0);
         QCOMPARE(sim.history().samples().size(), samples);
         QCOMPARE(sim.tickCount(), std::uint64_t{2000});
+    }
+
+    void aCancelledGhostRunReturnsBeforeFlying() {
+        Simulation sim(preset("leo-400"), test::haltProgram());
+        sim.run(100);
+        const std::atomic<bool> cancel{true};
+        const GhostRun ghost = ghostRun(sim, 3600.0, &cancel);
+        QVERIFY(ghost.cancelled);
+        QCOMPARE(ghost.endTime_s, sim.time_s()); // not a tick flown
+        QVERIFY(ghost.samples.size() <= 1);
+    }
+
+    void aGhostRunWithItsFlagClearFliesItsWholeSpan() {
+        Simulation sim(preset("leo-400"), test::haltProgram());
+        const std::atomic<bool> cancel{false};
+        const GhostRun ghost = ghostRun(sim, 10.0, &cancel);
+        QVERIFY(!ghost.cancelled);
+        QCOMPARE(ghost.endTime_s, 10.0);
+        QVERIFY(!ghost.samples.empty());
     }
 };
 

@@ -1,4 +1,4 @@
-// The rocket's figures and attitude (SPEC §4.2, §3.2): a uniform cylinder whose thrust axis
+// The rocket's figures and attitude: a uniform cylinder whose thrust axis
 // turns about the inertial axes.
 #include "engine/rocket.h"
 

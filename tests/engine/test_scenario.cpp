@@ -1,4 +1,4 @@
-// Scenarios (SPEC §4.5): presets, overrides of named fields only, errors that name the field.
+// Scenarios: presets, overrides of named fields only, errors that name the field.
 #include "engine/scenario.h"
 #include "engine_test_support.h"
 
@@ -60,7 +60,7 @@ private slots:
         QCOMPARE(s.planet.radius_m, 6371e3);      // everything else is earth
     }
 
-    void ofsClassicIsTheSeedPapersPhysics() {
+    void ofsClassicIsASmallPlanetWithConstantGravityAndFlow() {
         const Scenario s = test::preset("ofs-classic");
         QCOMPARE(s.planet.radius_m, 3185e3);
         QVERIFY(s.planet.gravity == GravityModel::Constant);

@@ -1,4 +1,4 @@
-// The simulation loop (SPEC §5, §4.1, §3.2): the tick's five steps, the pad, the clock, the
+// The simulation loop: the tick's five steps, the pad, the clock, the
 // events, the history and determinism.
 #include "engine/simulation.h"
 #include "engine_test_support.h"
@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <type_traits>
 
 using namespace ofs;
 using test::assembleOrDie;
@@ -83,6 +84,70 @@ void flyByHand(Simulation& sim) {
     QVERIFY(sim.offerCommand(kRotZ, 3.0));
     QVERIFY(sim.offerCommand(kRotX, -1.5));
     sim.run(2000);
+}
+
+// Changes one leaf of a state (a number, a flag, a vector, an optional) to another value.
+template <typename T>
+void perturb(T& value) {
+    if constexpr (std::is_same_v<T, bool>) {
+        value = !value;
+    } else if constexpr (std::is_enum_v<T>) {
+        value = static_cast<T>(static_cast<std::underlying_type_t<T>>(value) + 1);
+    } else if constexpr (std::is_arithmetic_v<T>) {
+        value = static_cast<T>(value + 1);
+    } else if constexpr (std::is_same_v<T, glm::dvec3>) {
+        value.z += 1.0;
+    } else if constexpr (std::is_same_v<T, glm::dquat>) {
+        value.z += 0.5;
+    } else if constexpr (requires { value.has_value(); }) {
+        if (value)
+            value.reset();
+        else
+            value.emplace();
+    } else {
+        value.back() = static_cast<std::remove_reference_t<decltype(value.back())>>(
+            value.back() + 1); // std::array: the last element
+    }
+}
+
+// Calls `f` with each leaf of a state struct, through its field list (engine/flight_state.h).
+template <typename T, typename F>
+void forEachLeaf(T& value, F& f) {
+    if constexpr (HasFields<T>)
+        visitFields(value, [&f](auto& field) { forEachLeaf(field, f); });
+    else
+        f(value);
+}
+
+// The digest of `state` restored into a new flight of `source`'s scenario, its history taken
+// from `source`.
+std::uint64_t digestOf(const Simulation& source, const FlightState& state) {
+    Simulation sim(source.scenario(), state.program);
+    sim.restore(state, &source);
+    return sim.digest();
+}
+
+// How many leaves `pick` reaches in a state, and each changed in turn: every change must move
+// the digest. A leaf the digest did not read would leave it equal.
+template <typename Pick>
+void checkEveryLeafMovesTheDigest(const Simulation& source, const FlightState& base, Pick pick) {
+    const std::uint64_t digest = digestOf(source, base);
+    FlightState copy = base;
+    int leaves = 0;
+    auto count = [&leaves](auto&) { ++leaves; };
+    forEachLeaf(pick(copy), count);
+    QVERIFY(leaves > 0);
+    for (int i = 0; i < leaves; ++i) {
+        FlightState changed = base;
+        int k = 0;
+        auto change = [&](auto& leaf) {
+            if (k++ == i) perturb(leaf);
+        };
+        forEachLeaf(pick(changed), change);
+        if (digestOf(source, changed) == digest)
+            QFAIL(qPrintable(
+                QStringLiteral("leaf %1 of %2 is not in the digest").arg(i).arg(leaves)));
+    }
 }
 
 } // namespace
@@ -602,6 +667,111 @@ loop:       add r0, r1
         sim.run(1000 * 250);
         QVERIFY(!sim.finished());
         QVERIFY(std::abs(sim.readout().altitude_m - 400e3) < 100.0);
+    }
+
+    void theDigestSeesEveryFieldOfTheLoopState() {
+        Simulation sim(preset("earth"), assembleOrDie(igniteAt1s("0.4")));
+        sim.run(5 * 250);
+        const FlightState state = sim.state();
+        QCOMPARE(digestOf(sim, state), sim.digest());
+        checkEveryLeafMovesTheDigest(sim, state,
+                                     [](FlightState& s) -> LoopState& { return s.loop; });
+        // A flight that has hit the ground: the impact's own fields.
+        Simulation fallen(preset("earth"), assembleOrDie(igniteAt1s("0.4")));
+        FlightState impacted = fallen.state();
+        impacted.loop.impact = Impact{1.0, 2.0, 3.0, 4.0};
+        checkEveryLeafMovesTheDigest(fallen, impacted,
+                                     [](FlightState& s) -> Impact& { return *s.loop.impact; });
+    }
+
+    void theDigestSeesTheMachinesRegistersAndFault() {
+        Simulation sim(preset("earth"), assembleOrDie(igniteAt1s("0.4")));
+        sim.run(300);
+        const FlightState state = sim.state();
+        checkEveryLeafMovesTheDigest(
+            sim, state, [](FlightState& s) -> vm::Registers& { return s.machine.registers; });
+        checkEveryLeafMovesTheDigest(sim, state,
+                                     [](FlightState& s) -> vm::Fault& { return s.machine.fault; });
+    }
+
+    void theDigestLeavesOutWhereTheHostSawTheVmStop() {
+        Simulation sim(preset("earth"), assembleOrDie(igniteAt1s("0.4")));
+        sim.run(300);
+        FlightState state = sim.state();
+        state.host.resumeFrom = 1234;
+        state.host.lastStop.reason = vm::StopReason::Breakpoint;
+        QCOMPARE(digestOf(sim, state), sim.digest());
+    }
+
+    void aStateRestoredIsTheSameFlight() {
+        Simulation sim(preset("earth"), assembleOrDie(igniteAt1s("0.4")));
+        sim.run(3 * 250);
+        const FlightState state = sim.state();
+        Simulation other(preset("earth"), assembleOrDie(igniteAt1s("0.4")));
+        other.restore(state, &sim);
+        QCOMPARE(other.digest(), sim.digest());
+        sim.run(500);
+        other.run(500);
+        QCOMPARE(other.digest(), sim.digest());
+        QVERIFY(sameBits(other.readout().position_m.y, sim.readout().position_m.y));
+    }
+
+    // --- The computer-only scenario: the VM alone, no rocket ---------------------------------
+
+    void computerOnlyTelemetryIsZeroButTheClock() {
+        Simulation sim(computerOnlyScenario(), assembleOrDie("loop: jmp loop\n"));
+        sim.run(10);
+        const vm::Machine& m = sim.machine();
+        QCOMPARE(m.readDouble(static_cast<std::uint32_t>(vm::TelemetryAddress::TM_TIMESTAMP)),
+                 9 * 4.0); // written before the 10th tick's slice
+        for (std::uint32_t a = vm::kTelemetryBase; a < vm::kMemorySize; a += 8)
+            if (a != static_cast<std::uint32_t>(vm::TelemetryAddress::TM_TIMESTAMP))
+                QCOMPARE(m.readDouble(a), 0.0);
+        QVERIFY(sim.history().samples().empty()); // nothing to plot without a rocket
+    }
+
+    void computerOnlyCommandsAreLoggedOnePerTickAndDropped() {
+        Simulation sim(computerOnlyScenario(), assembleOrDie(R"(
+            set r0, CMD_THRUST
+            fset f0, 0.3
+            cmd r0, f0
+            cmd r0, f0
+            halt
+        )"));
+        QCOMPARE(sim.tick(), TickStatus::Done); // one command delivered, one still queued
+        QCOMPARE(sim.bus().log().size(), std::size_t{1});
+        QCOMPARE(sim.bus().log()[0].text,
+                 std::string("0.000s: CMD_THRUST: 0.300000 (no rocket: the VM runs alone)"));
+        QCOMPARE(sim.rocket().thrust_N, 0.0);
+        // The program has halted; the flight ends once its last command is out.
+        QCOMPARE(sim.tick(), TickStatus::Finished);
+        QCOMPARE(sim.bus().log().size(), std::size_t{2});
+        QVERIFY(hasEvent(sim, EventKind::VmHalt));
+        QCOMPARE(sim.tick(), TickStatus::Finished);
+    }
+
+    void computerOnlyRunsClockOver250InstructionsATick() {
+        Simulation sim(computerOnlyScenario(1000), assembleOrDie("loop: jmp loop\n"));
+        sim.run(3);
+        QCOMPARE(sim.machine().instructionCount(), std::uint64_t{12});
+    }
+
+    void computerOnlyStopsAtBreakpointsLikeAFlight() {
+        auto program = assembleOrDie("set r0, 1\nset r1, 2\nloop: jmp loop\n");
+        Simulation sim(computerOnlyScenario(), program);
+        sim.machine().setBreakpoint(*program->addressOfLine(2));
+        QCOMPARE(sim.tick(), TickStatus::MidTick);
+        QCOMPARE(sim.machine().registers().pc, *program->addressOfLine(2));
+        QCOMPARE(sim.tick(), TickStatus::Done);
+    }
+
+    void computerOnlyIsDeterministic() {
+        auto program = assembleOrDie(igniteAt1s("0.3"));
+        Simulation a(computerOnlyScenario(), program), b(computerOnlyScenario(), program);
+        a.run(700);
+        for (int i = 0; i < 7; ++i)
+            b.run(100);
+        QCOMPARE(a.digest(), b.digest());
     }
 };
 

@@ -1,4 +1,4 @@
-// Time travel (SPEC §5): keyframes, exact jumps back and forth, stepping back by instruction and
+// Time travel: keyframes, exact jumps back and forth, stepping back by instruction and
 // by tick, reverse-continue, re-fly from here, and the memory bound.
 #include "engine/timeline.h"
 #include "engine_test_support.h"

@@ -23,7 +23,7 @@ inline MainWindow::Options vmWindowOptions(std::uint64_t clock_Hz = 100000) {
     options.restoreLayout = false;
     options.saveLayout = false;
     options.crashRecovery = false;
-    options.backend = [clock_Hz] { return makeVmBackend(clock_Hz); };
+    options.backend = [clock_Hz] { return makeComputerOnlyBackend(clock_Hz); };
     return options;
 }
 

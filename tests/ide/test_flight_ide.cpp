@@ -1,15 +1,15 @@
 // The IDE flying the real rocket (engine/): plots, telemetry and responsiveness at high warp.
-#include "ide/editor/code_editor.h"
 #include "ide/debugger/debug_session.h"
+#include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
-#include "ide/panels/plots/plot_series.h"
-#include "ide/panels/commands/log_model.h"
 #include "ide/main_window.h"
+#include "ide/panels/commands/log_model.h"
 #include "ide/panels/memory/memory_dock.h"
-#include "ide/panels/plots/plots_dock.h"
-#include "ide/sim/sim_controller.h"
 #include "ide/panels/memory/telemetry_block_model.h"
+#include "ide/panels/plots/plot_series.h"
+#include "ide/panels/plots/plots_dock.h"
 #include "ide/panels/telemetry/telemetry_model.h"
+#include "ide/sim/sim_controller.h"
 #include "tests/ide/ide_test_support.h"
 
 #include <QComboBox>
@@ -89,7 +89,7 @@ private slots:
         QTRY_COMPARE(w.session()->latest().runState, RunState::Running);
         QTest::qWait(300);
         w.session()->pause();
-        // It must pause at all; how fast (SPEC: within 50 ms) is bench_ide's figure, not a
+        // It must pause at all; how fast (within 50 ms) is bench_ide's figure, not a
         // timed test.
         QTRY_COMPARE_WITH_TIMEOUT(w.session()->latest().runState, RunState::Paused, 2000);
     }

@@ -1,4 +1,4 @@
-// The Commands dock: the executed commands in the seed's wording, newest first, and the
+// The Commands dock: the executed commands in the original design's wording, newest first, and the
 // flight's events beside them.
 #pragma once
 

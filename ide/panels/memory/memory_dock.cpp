@@ -76,11 +76,7 @@ MemoryDock::MemoryDock(MemoryModel* memory, TelemetryBlockModel* telemetry, QWid
     tabs_->addTab(hexPage, tr("Hex"));
 
     telemetryView_->setModel(telemetry);
-    telemetryView_->verticalHeader()->hide();
-    telemetryView_->verticalHeader()->setDefaultSectionSize(20);
-    telemetryView_->setShowGrid(false);
-    telemetryView_->setAlternatingRowColors(true);
-    telemetryView_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    setUpCompactTable(*telemetryView_);
     // Every column as wide as its contents, so that no value is elided; the unit takes the rest.
     telemetryView_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     telemetryView_->horizontalHeader()->setStretchLastSection(true);

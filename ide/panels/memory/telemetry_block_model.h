@@ -1,5 +1,5 @@
-// The telemetry block of memory (SPEC §3.1) as named values in their units: what the program
-// reads at each TM_* address.
+// The telemetry block of memory (docs/design.md, "Telemetry map") as named values in their
+// units: what the program reads at each TM_* address.
 #pragma once
 
 #include <QAbstractTableModel>

@@ -1,6 +1,44 @@
 #include "ide/panels/plots/plot_series.h"
 
+#include <iterator>
+
 namespace ofs::ide {
+
+namespace {
+
+// The one list of the series, in Series order: the command line's name, the CSV column (as
+// ofs-cli's CSV), the title, the unit and the sample's field.
+struct SeriesInfo {
+    const char* key;
+    const char* csvColumn;
+    const char* title; // translated in PlotSeries' context
+    const char* unit;  // UTF-8
+    double FlightSample::*field;
+};
+
+constexpr SeriesInfo kSeries[] = {
+    {"altitude", "altitude_km", QT_TRANSLATE_NOOP("ofs::ide::PlotSeries", "Altitude"), "km",
+     &FlightSample::altitude_km},
+    {"speed", "speed_kmps", QT_TRANSLATE_NOOP("ofs::ide::PlotSeries", "Speed"), "km/s",
+     &FlightSample::speed_kmps},
+    {"mass", "mass_t", QT_TRANSLATE_NOOP("ofs::ide::PlotSeries", "Mass"), "t",
+     &FlightSample::mass_t},
+    {"thrust", "thrust_mn", QT_TRANSLATE_NOOP("ofs::ide::PlotSeries", "Thrust"), "MN",
+     &FlightSample::thrust_mn},
+    {"qbar", "qbar_kpa", QT_TRANSLATE_NOOP("ofs::ide::PlotSeries", "Dynamic pressure"), "kPa",
+     &FlightSample::qbar_kpa},
+    {"accel", "accel_mps2", QT_TRANSLATE_NOOP("ofs::ide::PlotSeries", "Acceleration"), "m/s²",
+     &FlightSample::accel_mps2},
+};
+static_assert(std::size(kSeries) == PlotSeries::SeriesCount);
+
+// nullptr for SeriesCount (a dock's "no series").
+const SeriesInfo* infoOf(PlotSeries::Series series) {
+    const int k = static_cast<int>(series);
+    return k >= 0 && k < PlotSeries::SeriesCount ? &kSeries[k] : nullptr;
+}
+
+} // namespace
 
 PlotSeries::PlotSeries(QObject* parent) : QObject(parent) {}
 
@@ -8,12 +46,8 @@ void PlotSeries::append(const std::vector<FlightSample>& samples) {
     if (samples.empty()) return;
     for (const FlightSample& s : samples) {
         time_ << s.t_s;
-        values_[Altitude] << s.altitude_km;
-        values_[Speed] << s.speed_kmps;
-        values_[Mass] << s.mass_t;
-        values_[Thrust] << s.thrust_mn;
-        values_[Qbar] << s.qbar_kpa;
-        values_[Accel] << s.accel_mps2;
+        for (int k = 0; k < SeriesCount; ++k)
+            values_[k] << s.*kSeries[k].field;
     }
     emit appended(static_cast<int>(samples.size()));
 }
@@ -25,22 +59,8 @@ void PlotSeries::setPresent(double t_s) {
 }
 
 double PlotSeries::sampleValue(const FlightSample& s, Series series) {
-    switch (series) {
-    case Altitude:
-        return s.altitude_km;
-    case Speed:
-        return s.speed_kmps;
-    case Mass:
-        return s.mass_t;
-    case Thrust:
-        return s.thrust_mn;
-    case Qbar:
-        return s.qbar_kpa;
-    case Accel:
-    case SeriesCount:
-        break;
-    }
-    return s.accel_mps2;
+    const SeriesInfo* info = infoOf(series);
+    return info ? s.*info->field : 0.0;
 }
 
 void PlotSeries::clear() {
@@ -51,47 +71,41 @@ void PlotSeries::clear() {
 }
 
 QString PlotSeries::seriesName(Series series) {
-    switch (series) {
-    case Altitude:
-        return tr("Altitude");
-    case Speed:
-        return tr("Speed");
-    case Mass:
-        return tr("Mass");
-    case Thrust:
-        return tr("Thrust");
-    case Qbar:
-        return tr("Dynamic pressure");
-    case Accel:
-        return tr("Acceleration");
-    default:
-        return {};
-    }
+    const SeriesInfo* info = infoOf(series);
+    return info ? tr(info->title) : QString();
 }
 
 QString PlotSeries::seriesUnit(Series series) {
-    switch (series) {
-    case Altitude:
-        return QStringLiteral("km");
-    case Speed:
-        return QStringLiteral("km/s");
-    case Mass:
-        return QStringLiteral("t");
-    case Thrust:
-        return QStringLiteral("MN");
-    case Qbar:
-        return QStringLiteral("kPa");
-    case Accel:
-        return QStringLiteral("m/s²");
-    default:
-        return {};
-    }
+    const SeriesInfo* info = infoOf(series);
+    return info ? QString::fromUtf8(info->unit) : QString();
+}
+
+QString PlotSeries::seriesKey(Series series) {
+    const SeriesInfo* info = infoOf(series);
+    return info ? QString::fromLatin1(info->key) : QString();
+}
+
+QStringList PlotSeries::seriesKeys() {
+    QStringList keys;
+    for (const SeriesInfo& info : kSeries)
+        keys << QString::fromLatin1(info.key);
+    return keys;
+}
+
+std::optional<PlotSeries::Series> PlotSeries::seriesFromKey(const QString& key) {
+    const QString wanted = key.trimmed();
+    for (int k = 0; k < SeriesCount; ++k)
+        if (wanted.compare(QLatin1String(kSeries[k].key), Qt::CaseInsensitive) == 0)
+            return static_cast<Series>(k);
+    return std::nullopt;
 }
 
 QString PlotSeries::toCsv() const {
-    // Column names as ofs-cli's CSV (SPEC §7), so the two exports read the same way.
-    QString csv =
-        QStringLiteral("t_s,altitude_km,speed_kmps,mass_t,thrust_mn,qbar_kpa,accel_mps2\n");
+    // Column names as ofs-cli's CSV, so the two exports read the same way.
+    QString csv = QStringLiteral("t_s");
+    for (const SeriesInfo& info : kSeries)
+        csv += QLatin1Char(',') + QLatin1String(info.csvColumn);
+    csv += QLatin1Char('\n');
     for (qsizetype i = 0; i < time_.size(); ++i) {
         csv += QString::number(time_[i], 'g', 17);
         for (const auto& v : values_)

@@ -6,7 +6,10 @@
 
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <QVector>
+
+#include <optional>
 
 namespace ofs::ide {
 
@@ -28,6 +31,11 @@ public:
     int size() const { return static_cast<int>(time_.size()); }
 
     static QString seriesName(Series series);
+    // The short lower-case name a command line uses ("altitude", "qbar"), and back (any case,
+    // spaces around it ignored); nullopt for a name that is not a series.
+    static QString seriesKey(Series series);
+    static QStringList seriesKeys();
+    static std::optional<Series> seriesFromKey(const QString& key);
     // One series' value of a sample (the ghost run's samples are plotted the same way).
     static double sampleValue(const FlightSample& sample, Series series);
     static QString seriesUnit(Series series);

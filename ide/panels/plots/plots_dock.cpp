@@ -216,8 +216,7 @@ void PlotsDock::fitGraph(QCPGraph* graph, bool hasData) {
 
 void PlotsDock::refresh() {
     const auto label = [](PlotSeries::Series s) {
-        return QStringLiteral("%1 (%2)").arg(PlotSeries::seriesName(s),
-                                             PlotSeries::seriesUnit(s));
+        return QStringLiteral("%1 (%2)").arg(PlotSeries::seriesName(s), PlotSeries::seriesUnit(s));
     };
     plot_->graph(0)->setData(history_->time(), history_->values(series_), true);
     plot_->yAxis->setLabel(label(series_));

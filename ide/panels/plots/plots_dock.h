@@ -32,7 +32,6 @@ public:
     PlotSeries::Series series() const { return series_; }
     // A second series below the first, sharing its time axis; kNoSeries removes it.
     void setSecondSeries(PlotSeries::Series series);
-    PlotSeries::Series secondSeries() const { return second_; }
     QCPGraph* secondGraph() const { return secondGraph_; }
 
     void setTheme(Theme theme);
@@ -41,7 +40,7 @@ public:
     QCustomPlot* plot() const { return plot_; }
     // Rebuild the graphs from the history now (normally at most 10 times a second).
     void refresh();
-    // The ghost run's samples (SPEC §6), drawn dashed after the flown series; null clears it.
+    // The ghost run's samples, drawn dashed after the flown series; null clears it.
     void setGhost(const std::shared_ptr<const GhostPath>& ghost);
     void setGhostVisible(bool on);
     QCPGraph* ghostGraph() const { return ghostGraph_; }

@@ -12,12 +12,7 @@ RegistersDock::RegistersDock(RegistersModel* model, QWidget* parent)
     : QDockWidget(tr("Registers"), parent), view_(new QTableView(this)) {
     setObjectName(QStringLiteral("registersDock"));
     view_->setModel(model);
-    view_->verticalHeader()->hide();
-    view_->verticalHeader()->setDefaultSectionSize(compactRowHeight(*view_));
-    view_->setShowGrid(false);
-    view_->setAlternatingRowColors(true);
-    view_->setSelectionBehavior(QAbstractItemView::SelectRows);
-    view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    setUpCompactTable(*view_);
     auto* header = view_->horizontalHeader();
     header->setSectionResizeMode(RegistersModel::NameColumn, QHeaderView::ResizeToContents);
     header->setSectionResizeMode(RegistersModel::ValueColumn, QHeaderView::Stretch);

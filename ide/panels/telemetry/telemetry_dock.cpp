@@ -12,12 +12,7 @@ TelemetryDock::TelemetryDock(TelemetryModel* model, QWidget* parent)
     : QDockWidget(tr("Telemetry"), parent), view_(new QTableView(this)) {
     setObjectName(QStringLiteral("telemetryDock"));
     view_->setModel(model);
-    view_->verticalHeader()->hide();
-    view_->verticalHeader()->setDefaultSectionSize(compactRowHeight(*view_));
-    view_->setShowGrid(false);
-    view_->setAlternatingRowColors(true);
-    view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    view_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    setUpCompactTable(*view_);
     view_->horizontalHeader()->setSectionResizeMode(TelemetryModel::QuantityColumn,
                                                     QHeaderView::ResizeToContents);
     view_->horizontalHeader()->setSectionResizeMode(TelemetryModel::ValueColumn,

@@ -1,4 +1,4 @@
-// The Telemetry dock's table: the quantities of SPEC §8 in readable units, read from the
+// The Telemetry dock's table: the flight's quantities in readable units, read from the
 // telemetry block the program sees (so the dock and the program never disagree).
 #pragma once
 

@@ -3,11 +3,11 @@
 // disables, edits and removes them.
 #include "ide/debugger/breakpoints_dock.h"
 #include "ide/debugger/breakpoints_model.h"
-#include "ide/editor/code_editor.h"
 #include "ide/debugger/debug_session.h"
+#include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
-#include "ide/panels/commands/log_model.h"
 #include "ide/main_window.h"
+#include "ide/panels/commands/log_model.h"
 #include "ide/sim/sim_controller.h"
 #include "tests/ide/ide_test_support.h"
 #include "vm/memory_map.h"

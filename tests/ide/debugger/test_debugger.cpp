@@ -1,9 +1,9 @@
 // The debugger as a user drives it: breakpoints from the margin, F5, F11, faults, stop.
-#include "ide/editor/code_editor.h"
 #include "ide/debugger/debug_session.h"
+#include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
-#include "ide/panels/commands/log_model.h"
 #include "ide/main_window.h"
+#include "ide/panels/commands/log_model.h"
 #include "ide/panels/memory/memory_model.h"
 #include "ide/panels/problems/problems_dock.h"
 #include "ide/panels/registers/registers_model.h"

@@ -1,14 +1,14 @@
 // Time travel in the IDE (engine/'s Timeline behind the flight backend): stepping back, the
 // timeline slider, a click on a plot, reverse-continue and re-fly from here, as a user drives
 // them through the window's actions and widgets.
-#include "ide/editor/code_editor.h"
 #include "ide/debugger/debug_session.h"
+#include "ide/debugger/time_travel_controls.h"
+#include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
-#include "ide/panels/plots/plot_series.h"
 #include "ide/main_window.h"
+#include "ide/panels/plots/plot_series.h"
 #include "ide/panels/plots/plots_dock.h"
 #include "ide/sim/sim_controller.h"
-#include "ide/debugger/time_travel_controls.h"
 #include "tests/ide/ide_test_support.h"
 
 #include <QAction>
@@ -53,7 +53,8 @@ class TestTimeTravel : public QObject {
         e->setText(QString::fromLatin1(kCounter));
         if (!w.session()->runUntil(e, t_s)) return nullptr;
         if (!QTest::qWaitFor(
-                [&] { return w.session()->latest().pauseReason == PauseReason::TimeReached; }, 20000))
+                [&] { return w.session()->latest().pauseReason == PauseReason::TimeReached; },
+                20000))
             return nullptr;
         return e;
     }
@@ -242,7 +243,8 @@ private slots:
         QTRY_VERIFY(w.session()->latest().knownEnd_s < 30.0);
         w.session()->setWarp(100);
         w.session()->run(e);
-        QTRY_VERIFY_WITH_TIMEOUT(w.session()->latest().pauseReason == PauseReason::Breakpoint, 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(w.session()->latest().pauseReason == PauseReason::Breakpoint,
+                                 30000);
         QVERIFY2(w.session()->latest().t_s > 40.0,
                  qPrintable(QString::number(w.session()->latest().t_s)));
         QCOMPARE(w.session()->latest().registers.pc, hit.registers.pc);

@@ -2,8 +2,8 @@
 #include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
 #include "ide/editor/file_io.h"
-#include "ide/main_window.h"
 #include "ide/editor/recovery_store.h"
+#include "ide/main_window.h"
 #include "tests/ide/ide_test_support.h"
 
 #include <QtTest>

@@ -1,11 +1,11 @@
 // The models behind the docks, without their views.
 #include "ide/debugger/breakpoint_condition.h"
-#include "ide/panels/plots/plot_series.h"
-#include "ide/panels/commands/log_model.h"
 #include "ide/manual_flight.h"
+#include "ide/panels/commands/log_model.h"
 #include "ide/panels/memory/memory_dock.h"
-#include "ide/panels/registers/registers_model.h"
 #include "ide/panels/memory/telemetry_block_model.h"
+#include "ide/panels/plots/plot_series.h"
+#include "ide/panels/registers/registers_model.h"
 #include "ide/panels/telemetry/telemetry_model.h"
 #include "vm/memory_map.h"
 
@@ -111,7 +111,29 @@ private slots:
         QCOMPARE(h.values(PlotSeries::Mass).value(1), 9.99);
         const QStringList lines = h.toCsv().split(QLatin1Char('\n'), Qt::SkipEmptyParts);
         QCOMPARE(lines.size(), 3);
-        QVERIFY(lines[0].startsWith(QLatin1String("t_s,altitude_km")));
+        QCOMPARE(lines[0],
+                 QStringLiteral("t_s,altitude_km,speed_kmps,mass_t,thrust_mn,qbar_kpa,accel_mps2"));
+        const QStringList row = lines[2].split(QLatin1Char(','));
+        const double expected[] = {0.1, 0.01, 0.02, 9.99, 0.3, 0.1, 20.0};
+        QCOMPARE(row.size(), 7);
+        for (int i = 0; i < 7; ++i)
+            QCOMPARE(row[i].toDouble(), expected[i]);
+    }
+
+    void plotSeriesAreNamedByOneTable() {
+        QCOMPARE(PlotSeries::seriesKeys().size(), int(PlotSeries::SeriesCount));
+        for (int k = 0; k < PlotSeries::SeriesCount; ++k) {
+            const auto series = static_cast<PlotSeries::Series>(k);
+            QCOMPARE(PlotSeries::seriesFromKey(PlotSeries::seriesKey(series)), series);
+            QVERIFY(!PlotSeries::seriesName(series).isEmpty());
+            QVERIFY(!PlotSeries::seriesUnit(series).isEmpty());
+        }
+        QCOMPARE(PlotSeries::seriesFromKey(QStringLiteral(" QBar ")), PlotSeries::Qbar);
+        QVERIFY(!PlotSeries::seriesFromKey(QStringLiteral("height")));
+        QCOMPARE(PlotSeries::seriesUnit(PlotSeries::Accel), QString::fromUtf8("m/s²"));
+        const ofs::ide::FlightSample sample{1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0};
+        QCOMPARE(PlotSeries::sampleValue(sample, PlotSeries::Qbar), 6.0);
+        QCOMPARE(PlotSeries::sampleValue(sample, PlotSeries::Accel), 7.0);
     }
 
     void breakpointConditionsReadRegistersAndTelemetry() {

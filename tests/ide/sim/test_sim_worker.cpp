@@ -1,11 +1,11 @@
 // The simulation thread's object on its own: pacing, breakpoints at slice boundaries, runUntil,
-// and (with engine/) the flight's telemetry and samples reaching the snapshots.
+// time travel, and the flight's telemetry and samples reaching the snapshots.
 #include "ide/editor/file_io.h"
 #include "ide/manual_flight.h"
+#include "ide/panels/memory/telemetry_block_model.h"
 #include "ide/sim/sim_backend.h"
 #include "ide/sim/sim_controller.h"
 #include "ide/sim/sim_worker.h"
-#include "ide/panels/memory/telemetry_block_model.h"
 #include "vm/assembler.h"
 #include "vm/memory_map.h"
 
@@ -38,7 +38,7 @@ class TestSimWorker : public QObject {
     Q_OBJECT
 private slots:
     void freshRunStopsAtABreakpointOnTheFirstInstruction() {
-        SimWorker worker([] { return makeVmBackend(); });
+        SimWorker worker([] { return makeComputerOnlyBackend(); });
         SnapshotLog rec;
         rec.attach(&worker);
         worker.load(assembled("loop: jmp loop\n"), {0u});
@@ -49,7 +49,7 @@ private slots:
 
     void breakpointOnASliceBoundaryIsNotSteppedOver() {
         // At 250 Hz the slice is one instruction, so every instruction starts a tick.
-        SimWorker worker([] { return makeVmBackend(250); });
+        SimWorker worker([] { return makeComputerOnlyBackend(250); });
         SnapshotLog rec;
         rec.attach(&worker);
         worker.load(
@@ -68,7 +68,7 @@ private slots:
     }
 
     void runUntilPausesAtTheRequestedTime() {
-        SimWorker worker([] { return makeVmBackend(); });
+        SimWorker worker([] { return makeComputerOnlyBackend(); });
         SnapshotLog rec;
         rec.attach(&worker);
         worker.load(assembled("loop: jmp loop\n"), {});
@@ -81,7 +81,7 @@ private slots:
     }
 
     void stepInstructionCrossesIntoTheNextTickOnlyWhenTheSliceIsSpent() {
-        SimWorker worker([] { return makeVmBackend(500); }); // two instructions a tick
+        SimWorker worker([] { return makeComputerOnlyBackend(500); }); // two instructions a tick
         SnapshotLog rec;
         rec.attach(&worker);
         worker.load(assembled("loop: jmp loop\n"), {});
@@ -94,7 +94,7 @@ private slots:
     }
 
     void commandsAreLoggedOnePerTick() {
-        SimWorker worker([] { return makeVmBackend(); });
+        SimWorker worker([] { return makeComputerOnlyBackend(); });
         SnapshotLog rec;
         rec.attach(&worker);
         worker.load(assembled("        set r0, 1\n        fset f0, 0.25\n        cmd r0, f0\n      "
@@ -110,7 +110,7 @@ private slots:
     }
 
     void manualCommandsReachTheBusOnePerTick() {
-        SimWorker worker([] { return makeVmBackend(); });
+        SimWorker worker([] { return makeComputerOnlyBackend(); });
         SnapshotLog rec;
         rec.attach(&worker);
         worker.load(assembled(manualIdleSource()), {});
@@ -131,7 +131,7 @@ private slots:
     }
 
     void manualCommandsBeyondAFullBusWaitTheirTurn() {
-        SimWorker worker([] { return makeVmBackend(); });
+        SimWorker worker([] { return makeComputerOnlyBackend(); });
         SnapshotLog rec;
         rec.attach(&worker);
         worker.load(assembled(manualIdleSource()), {});
@@ -148,7 +148,7 @@ private slots:
     }
 
     void aWatchpointStopIsReportedAsOneEvenBeforeABreakpoint() {
-        SimWorker worker([] { return makeVmBackend(); });
+        SimWorker worker([] { return makeComputerOnlyBackend(); });
         SnapshotLog rec;
         rec.attach(&worker);
         // The store is watched; the next instruction (halt) has a breakpoint.
@@ -168,7 +168,7 @@ private slots:
     }
 
     void aConditionalBreakpointOnASliceBoundaryRunsOnWhileItsConditionIsFalse() {
-        SimWorker worker([] { return makeVmBackend(250); }); // one instruction a tick
+        SimWorker worker([] { return makeComputerOnlyBackend(250); }); // one instruction a tick
         SnapshotLog rec;
         rec.attach(&worker);
         worker.load(assembled("        set r0, 1\n        set r1, 2\n        halt\n"), {6u});
@@ -181,8 +181,26 @@ private slots:
         QCOMPARE(rec.last().registers.r[1], 2u);
     }
 
+    void theVmAloneTravelsBackInTimeLikeAFlight() {
+        // The computer-only scenario is engine/'s Simulation in a Timeline, like a flight.
+        SimWorker worker([] { return makeComputerOnlyBackend(250); }); // one instruction a tick
+        SnapshotLog rec;
+        rec.attach(&worker);
+        worker.load(assembled("set r0, 1\nset r1, 2\nset r2, 3\nloop: jmp loop\n"), {});
+        for (int i = 0; i < 3; ++i)
+            worker.stepInstruction();
+        QTRY_COMPARE(rec.last().registers.r[2], 3u);
+        QVERIFY(rec.last().canTravel);
+        QVERIFY(!rec.last().hasRocket);
+        worker.stepBackInstruction();
+        QTRY_COMPARE(rec.last().pauseReason, PauseReason::Travelled);
+        QCOMPARE(rec.last().instructions, std::uint64_t{2});
+        QCOMPARE(rec.last().registers.r[1], 2u);
+        QCOMPARE(rec.last().registers.r[2], 0u);
+    }
+
     void controllerRunsTheWorkerOnItsOwnThread() {
-        SimController sim([] { return makeVmBackend(); });
+        SimController sim([] { return makeComputerOnlyBackend(); });
         QSignalSpy spy(&sim, &SimController::snapshot);
         sim.load(assembled("loop: jmp loop\n"), {});
         sim.run();

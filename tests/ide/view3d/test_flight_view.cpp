@@ -1,8 +1,8 @@
-// The 3D view's pictures, checked as a person would look at them (SPEC §9). OpenGL: run
+// The 3D view's pictures, checked as a person would look at them. OpenGL: run
 // under xvfb-run (Mesa llvmpipe); the renderer draws into an offscreen framebuffer with the
 // cameras and scenes set here, and the IDE's view draws a real flight.
-#include "ide/editor/code_editor.h"
 #include "ide/debugger/debug_session.h"
+#include "ide/editor/code_editor.h"
 #include "ide/main_window.h"
 #include "ide/sim/sim_backend.h"
 #include "ide/view3d/camera.h"

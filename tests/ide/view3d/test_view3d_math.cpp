@@ -13,6 +13,7 @@
 #include "ide/view3d/view_feed.h"
 #include "vm/assembler.h"
 
+#include <QElapsedTimer>
 #include <QFile>
 #include <QtTest>
 
@@ -330,6 +331,79 @@ private slots:
         QVERIFY(std::abs(glm::length(p->points_m.back()) - 6371e3) < 10.0); // on the ground
         QVERIFY(p->apoapsis.valid && p->apoapsis.altitude_m > 50e3);
         QVERIFY(!p->periapsis.valid); // under the ground: not marked
+    }
+
+    void aShortGhostRunLandsInTheView() {
+        ofs::Simulation sim = orbitingSimulation();
+        ofs::ide::ViewFeed feed;
+        feed.setGhostSpan(2.0);
+        ofs::ide::FlightViewState view;
+        feed.fill(sim, view, true);
+        for (int i = 0; i < 3000 && feed.pending(); ++i) {
+            QTest::qSleep(10);
+            feed.fill(sim, view, true);
+        }
+        QVERIFY(!feed.pending());
+        QVERIFY(view.ghost);
+        QCOMPARE(view.ghost->span_s, 2.0);
+        QVERIFY(!view.ghost->samples.empty());
+    }
+
+    // In orbit, with nothing to end it, a ghost of kLongGhost_s takes minutes to fly: only a run
+    // that is cancelled lets these return in a couple of seconds.
+    void aResetCancelsTheGhostRunUnderWay() {
+        ofs::Simulation sim = orbitingSimulation();
+        ofs::ide::ViewFeed feed;
+        feed.setGhostSpan(kLongGhost_s);
+        ofs::ide::FlightViewState view;
+        feed.fill(sim, view, true);
+        QVERIFY(feed.pending());
+        QElapsedTimer clock;
+        clock.start();
+        feed.reset();
+        QVERIFY2(clock.elapsed() < 2000, qPrintable(QString::number(clock.elapsed())));
+    }
+
+    void aGhostForANewerMomentCancelsTheOldOne() {
+        ofs::Simulation sim = orbitingSimulation();
+        ofs::ide::ViewFeed feed;
+        feed.setGhostSpan(kLongGhost_s);
+        ofs::ide::FlightViewState view;
+        feed.fill(sim, view, true);
+        sim.tick();
+        QElapsedTimer clock;
+        clock.start();
+        feed.fill(sim, view, true); // paused one tick on: that moment's ghost replaces the old
+        QVERIFY2(clock.elapsed() < 2000, qPrintable(QString::number(clock.elapsed())));
+        QVERIFY(feed.pending());
+        feed.setGhostSpan(0.0); // off: the run under way is cancelled too
+        clock.start();
+        feed.fill(sim, view, true);
+        QVERIFY2(clock.elapsed() < 2000, qPrintable(QString::number(clock.elapsed())));
+        QVERIFY(!feed.pending());
+    }
+
+    void destroyingTheFeedCancelsTheGhostRun() {
+        ofs::Simulation sim = orbitingSimulation();
+        QElapsedTimer clock;
+        {
+            ofs::ide::ViewFeed feed;
+            feed.setGhostSpan(kLongGhost_s);
+            ofs::ide::FlightViewState view;
+            feed.fill(sim, view, true);
+            QVERIFY(feed.pending());
+            clock.start();
+        }
+        QVERIFY2(clock.elapsed() < 2000, qPrintable(QString::number(clock.elapsed())));
+    }
+
+private:
+    static constexpr double kLongGhost_s = 1.0e5;
+
+    static ofs::Simulation orbitingSimulation() {
+        const ofs::Scenario scenario = ofs::loadScenario("leo-400", ofs::scenariosDir());
+        auto program = std::make_shared<const ofs::vm::Program>(ofs::vm::assemble("halt\n"));
+        return ofs::Simulation(scenario, program);
     }
 };
 

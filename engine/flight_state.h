@@ -1,0 +1,132 @@
+// The state of a flight at one moment, as ONE list: what Simulation::state() exports, what
+// restore() puts back and what digest() hashes. A keyframe of time travel is a FlightState.
+//
+// Each struct's fields are walked by a visitFields() overload that names them all in a
+// structured binding, so a field added to a struct and not to its visitor does not compile;
+// the digest walks the same visitors down to their leaves (tests/engine/test_simulation.cpp
+// changes every leaf in turn and checks that the digest sees it).
+#pragma once
+
+#include "engine/atmosphere.h"
+#include "engine/bus.h"
+#include "engine/physics_model.h"
+#include "engine/rocket.h"
+#include "vm/assembler.h"
+#include "vm/machine.h"
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
+
+#include <compare>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <type_traits>
+#include <vector>
+
+namespace ofs {
+
+struct Impact {
+    double time_s = 0.0;
+    double speed_mps = 0.0;
+    double latitude_deg = 0.0;
+    double longitude_deg = 0.0;
+};
+
+// A command the host (manual flight) put on the bus, and the tick before which it was offered:
+// with the program and the scenario, these are what a flight is a function of.
+struct HostInput {
+    std::uint64_t tick = 0; // tickCount() when offered: it joins the queue before that tick's slice
+    std::uint32_t code = 0;
+    double value = 0.0;
+};
+
+// Where a flight is in time, exactly (time travel, engine/timeline.h): a tick boundary, or
+// inside a tick's VM slice after some of its instructions. Ordered as time runs.
+struct TimePoint {
+    std::uint64_t tick = 0;         // ticks completed
+    bool inSlice = false;           // inside tick `tick`'s VM slice (its telemetry is written)
+    std::uint64_t instructions = 0; // the VM's instruction count
+    auto operator<=>(const TimePoint&) const = default;
+};
+
+// How far a flight's history reached at some moment: a re-run from there writes the same
+// entries again.
+struct HistoryMark {
+    std::size_t samples = 0;
+    std::size_t events = 0;
+    std::size_t commandLog = 0;
+    std::size_t hostInputs = 0;
+};
+
+// The rocket and every scalar the next tick reads: the tick loop's own state, besides the VM
+// and the bus queue (objects of their own) and the history (which HistoryMark marks).
+struct LoopState {
+    RocketState rocket;
+    std::uint64_t tick = 0;
+    std::uint64_t clockRemainder = 0; // clock/250 remainders carried: the long-run rate is exact
+    std::uint64_t sliceLeft = 0;      // instructions left in this tick's VM slice
+    bool sliceOpen = false;           // steps 1 and 2 began, the VM stopped mid-slice
+    Surroundings surroundings;        // at the start of this tick, for steps 1 and 4
+    glm::dvec3 gravityHere{0.0};      // at the current position, for the velocity hand-over
+    glm::dvec3 padUp{0.0, 1.0, 0.0};
+    double lastRadialSpeed = 0.0;
+    double lastAltitude_m = 0.0;
+    double maxAltitude_m = 0.0;
+    vm::MachineState lastVmState = vm::MachineState::Ready;
+    bool finished = false;
+    std::optional<Impact> impact;
+};
+
+// Where the host last saw the VM stop. Not flight state (the digest leaves it out: two flights
+// are the same whoever watched them), but a restore puts it back so that Continue behaves.
+struct HostStops {
+    vm::RunResult lastStop;                  // why the VM last stopped running in a tick
+    std::optional<std::uint32_t> resumeFrom; // a stop the host saw here: the VM runs on over it
+};
+
+// The whole state of a flight at one moment except its history (which it marks) and the VM's
+// code caches. Restoring it into a Simulation of the same scenario puts the flight back there,
+// and it flies on bit for bit.
+struct FlightState {
+    std::shared_ptr<const vm::Program> program;
+    vm::MachineSnapshot machine; // memory: all kMemorySize bytes
+    std::vector<Command> queued; // the bus queue, oldest first
+    LoopState loop;
+    HostStops host;
+    HistoryMark history;
+};
+
+// --- The field lists --------------------------------------------------------------------------
+// `State` is the struct or a const one; `visit` is called with each field in declaration order.
+
+#define OFS_VISIT_FIELDS(Type, ...)                                                                \
+    template <typename State, typename Visitor>                                                    \
+    requires std::is_same_v<std::remove_cvref_t<State>, Type>                                      \
+    void visitFields(State&& state, Visitor&& visit) {                                             \
+        auto& [__VA_ARGS__] = state;                                                               \
+        [&visit](auto&... field) { (visit(field), ...); }(__VA_ARGS__);                            \
+    }
+
+OFS_VISIT_FIELDS(RocketState, position_m, velocity_mps, orientation, propellant_kg, thrust_N,
+                 commandedRotation_deg, onPad)
+OFS_VISIT_FIELDS(AtmosphereSample, temperature_K, pressure_Pa, density_kgpm3, speedOfSound_mps)
+OFS_VISIT_FIELDS(Surroundings, altitude_m, air, speed_mps, mach, dynamicPressure_Pa, drag_N)
+OFS_VISIT_FIELDS(Impact, time_s, speed_mps, latitude_deg, longitude_deg)
+OFS_VISIT_FIELDS(LoopState, rocket, tick, clockRemainder, sliceLeft, sliceOpen, surroundings,
+                 gravityHere, padUp, lastRadialSpeed, lastAltitude_m, maxAltitude_m, lastVmState,
+                 finished, impact)
+OFS_VISIT_FIELDS(HistoryMark, samples, events, commandLog, hostInputs)
+OFS_VISIT_FIELDS(vm::Registers, r, f, zf, cf, pc)
+OFS_VISIT_FIELDS(vm::Fault, kind, pc, value)
+OFS_VISIT_FIELDS(Command, code, value)
+
+#undef OFS_VISIT_FIELDS
+
+// A value with a field list of its own (the visitor recurses into it).
+template <typename T>
+concept HasFields = requires(const T& value) {
+    visitFields(value, [](const auto&) {});
+};
+
+} // namespace ofs

@@ -1,0 +1,16 @@
+#include "engine/place_text.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace ofs {
+
+std::string formatLatLon(double latitude_deg, double longitude_deg, int decimals) {
+    char text[80];
+    std::snprintf(text, sizeof text, "%.*f°%c %.*f°%c", decimals, std::abs(latitude_deg),
+                  latitude_deg < 0 ? 'S' : 'N', decimals, std::abs(longitude_deg),
+                  longitude_deg < 0 ? 'W' : 'E');
+    return text;
+}
+
+} // namespace ofs
