@@ -13,17 +13,27 @@ endif()
 option(OFS_BUILD_TESTS "Build the Qt Test suites" ON)
 option(OFS_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(OFS_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
-option(OFS_VM_ONLY "Build only vm/, its tests and ofs-cli's VM commands (sanitizer job)" OFF)
+option(OFS_VM_ONLY "Build only vm/, its tests and ofs-cli's VM commands" OFF)
+option(OFS_HEADLESS "Build vm/, engine/ and ofs-cli with their tests; no ide/ and no ofs (sanitizer and fuzz jobs)" OFF)
 option(OFS_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 
+# float-cast-overflow is outside clang's "undefined" group, and a double from a scenario, a
+# recording or a condition cast to an integer is exactly what outside input can break.
+set(OFS_UBSAN_CHECKS undefined)
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(OFS_UBSAN_CHECKS undefined,float-cast-overflow)
+endif()
+
 if(OFS_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=address,${OFS_UBSAN_CHECKS} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,${OFS_UBSAN_CHECKS})
 endif()
 
 if(OFS_BUILD_FUZZERS)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,${OFS_UBSAN_CHECKS}
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,${OFS_UBSAN_CHECKS})
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
@@ -36,7 +46,9 @@ set(OFS_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(vm)
 if(NOT OFS_VM_ONLY)
   add_subdirectory(engine)
-  add_subdirectory(ide)
+  if(NOT OFS_HEADLESS)
+    add_subdirectory(ide)
+  endif()
 endif()
 add_subdirectory(app)
 

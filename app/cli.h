@@ -1,10 +1,14 @@
-// The subcommands of ofs-cli. Each takes the arguments after its name and returns the exit code
-// of ofs-cli: 0 done, 1 assembly errors, 2 VM fault, 3 bad usage, 4 file error, 5 bad scenario;
+// The subcommands of ofs-cli. Each adds itself, with its options, to the command line that
+// main() parses (CLI11), and runs once its options are parsed, returning the exit code of
+// ofs-cli: 0 done, 1 assembly errors, 2 VM fault, 3 bad usage, 4 file error, 5 bad scenario;
 // and 6 when `run --replay` does not reproduce its recording.
 #pragma once
 
-#include <string>
-#include <vector>
+#include <functional>
+
+namespace CLI {
+class App;
+}
 
 namespace ofs::cli {
 
@@ -18,11 +22,14 @@ enum ExitCode {
     kReplayDiverged = 6
 };
 
-using Args = std::vector<std::string>;
+struct Subcommand {
+    CLI::App* app;            // owned by the root command line
+    std::function<int()> run; // the command itself, once `app` has parsed its options
+};
 
-int asmCommand(const Args& args);
-int disasmCommand(const Args& args);
-int execCommand(const Args& args);
-int runCommand(const Args& args); // cli_run.cpp (engine)
+Subcommand addAsmCommand(CLI::App& root);
+Subcommand addDisasmCommand(CLI::App& root);
+Subcommand addExecCommand(CLI::App& root);
+Subcommand addRunCommand(CLI::App& root); // cli_run.cpp (engine)
 
 } // namespace ofs::cli

@@ -2,85 +2,137 @@
 
 #include "app/cli.h"
 
+#include "app/printable.h"
+
 #include <cerrno>
-#include <charconv>
-#include <cstdio>
 #include <cstring>
-#include <fstream>
+#include <fcntl.h>
 #include <iostream>
 #include <sstream>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace ofs::cli {
 
-std::optional<std::string> readFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        std::cerr << "ofs-cli: cannot read " << path << ": " << std::strerror(errno) << "\n";
-        return std::nullopt;
-    }
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+namespace {
+
+std::nullopt_t cannotRead(const std::string& path, const std::string& why) {
+    std::cerr << "ofs-cli: cannot read " << printable(path) << ": " << why << "\n";
+    return std::nullopt;
 }
 
-bool writeFileAtomic(const std::string& path, const std::string& data) {
-    const std::string temp = path + ".tmp-ofs";
-    {
-        std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-        if (!out || !out.write(data.data(), static_cast<std::streamsize>(data.size())) ||
-            !out.flush()) {
-            std::cerr << "ofs-cli: cannot write " << path << ": " << std::strerror(errno) << "\n";
-            std::remove(temp.c_str());
-            return false;
-        }
-    }
-    if (std::rename(temp.c_str(), path.c_str()) != 0) {
-        std::cerr << "ofs-cli: cannot write " << path << ": " << std::strerror(errno) << "\n";
-        std::remove(temp.c_str());
-        return false;
-    }
-    return true;
+std::string tooLarge(std::size_t maxBytes) {
+    return "larger than " + std::to_string(maxBytes >> 20) +
+           " MiB, the largest program ofs-cli reads";
 }
 
-bool writeOutput(const std::string& path, const std::string& data) {
-    if (path == "-") {
-        std::cout << data;
-        std::cout.flush();
-        return static_cast<bool>(std::cout);
+class FdCloser {
+public:
+    explicit FdCloser(int fd) : fd_(fd) {}
+    ~FdCloser() { ::close(fd_); }
+    FdCloser(const FdCloser&) = delete;
+    FdCloser& operator=(const FdCloser&) = delete;
+
+private:
+    int fd_;
+};
+
+// One help layout for every command: the usage line first, then what the command does, its
+// arguments, its options and its exit codes.
+class HelpFormatter final : public CLI::Formatter {
+public:
+    HelpFormatter() {
+        label("Usage", "usage");
+        label("OPTIONS", "options");
+        label("Positionals", "Arguments");
+        label("REQUIRED", "(required)");
+        label("SUBCOMMAND", "COMMAND");
+        column_width(28);
     }
-    return writeFileAtomic(path, data);
-}
 
-std::optional<std::uint64_t> parseUnsigned(const std::string& text) {
-    std::uint64_t value = 0;
-    const char* begin = text.data();
-    const char* end = text.data() + text.size();
-    int base = 10;
-    if (text.size() > 2 && text[0] == '0' && (text[1] == 'x' || text[1] == 'X')) {
-        begin += 2;
-        base = 16;
+    // A command's description starts with a one-line summary: that is its line in the list.
+    std::string make_subcommand(const CLI::App* command) const override {
+        const std::string& about = command->get_description();
+        std::ostringstream out;
+        CLI::detail::format_help(out, command->get_name(), about.substr(0, about.find('\n')),
+                                 column_width_);
+        return out.str();
     }
-    auto [ptr, ec] = std::from_chars(begin, end, value, base);
-    if (ec != std::errc() || ptr != end || begin == end) return std::nullopt;
-    return value;
+
+    std::string make_help(const CLI::App* app, std::string name,
+                          CLI::AppFormatMode mode) const override {
+        if (mode == CLI::AppFormatMode::Sub) return make_expanded(app);
+        std::string out = make_usage(app, name);
+        if (const std::string about = make_description(app); !about.empty()) out += "\n" + about;
+        out += make_positionals(app);
+        out += make_groups(app, mode);
+        out += make_subcommands(app, mode);
+        if (const std::string footer = make_footer(app); !footer.empty()) out += "\n" + footer;
+        return out;
+    }
+};
+
+} // namespace
+
+std::optional<std::string> readFile(const std::string& path, std::size_t maxBytes) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) return cannotRead(path, std::strerror(errno));
+    const FdCloser closer(fd);
+    struct stat status {};
+    if (::fstat(fd, &status) != 0) return cannotRead(path, std::strerror(errno));
+    // A directory opens and reads as empty: it would assemble to nothing and "succeed".
+    if (S_ISDIR(status.st_mode)) return cannotRead(path, "it is a directory");
+    if (S_ISREG(status.st_mode) && static_cast<std::uint64_t>(status.st_size) > maxBytes)
+        return cannotRead(path, tooLarge(maxBytes));
+    std::string text;
+    char chunk[1 << 16];
+    for (;;) {
+        const ssize_t n = ::read(fd, chunk, sizeof chunk);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) return cannotRead(path, std::strerror(errno));
+        if (n == 0) return text;
+        // A stream (/dev/zero, a pipe) may never end: stop at the cap.
+        if (text.size() + static_cast<std::size_t>(n) > maxBytes)
+            return cannotRead(path, tooLarge(maxBytes));
+        text.append(chunk, static_cast<std::size_t>(n));
+    }
 }
 
-bool isHelp(const std::string& arg) {
-    return arg == "--help" || arg == "-h";
-}
-
-int usageError(const std::string& prefix, const std::string& message, const char* help) {
-    std::cerr << prefix << ": " << message << "\n\n" << help;
-    return kUsage;
+vm::Program assembleSource(const std::string& path, const std::string& source) {
+    vm::Program program = vm::assemble(source);
+    for (const auto& d : program.diagnostics)
+        std::cerr << printable(vm::formatDiagnostic(path, d)) << "\n";
+    return program;
 }
 
 std::optional<vm::Program> assembleFile(const std::string& path) {
     auto source = readFile(path);
     if (!source) return std::nullopt;
-    vm::Program program = vm::assemble(*source);
-    for (const auto& d : program.diagnostics)
-        std::cerr << vm::formatDiagnostic(path, d) << "\n";
-    return program;
+    return assembleSource(path, *source);
+}
+
+void configureApp(CLI::App& root, const std::string& footer) {
+    root.formatter(std::make_shared<HelpFormatter>());
+    root.set_help_flag("-h,--help", "show this help and exit");
+    root.footer(footer);
+}
+
+int usageError(const CLI::App& command, const std::string& message) {
+    std::string name = command.get_name();
+    for (const CLI::App* up = command.get_parent(); up; up = up->get_parent())
+        name = up->get_name() + " " + name;
+    std::cerr << printable(name + ": " + message) << "\nRun '" << printable(name)
+              << " --help' for its options.\n";
+    return kUsage;
+}
+
+CLI::Option* addValueOption(CLI::App& app, const std::string& name, ValueParser parse,
+                            const std::string& valueName, const std::string& description) {
+    auto apply = [name, parse = std::move(parse)](const std::string& text) {
+        if (std::string error = parse(text); !error.empty())
+            throw CLI::ValidationError(name, error);
+    };
+    return app.add_option_function<std::string>(name, apply, description)->type_name(valueName);
 }
 
 } // namespace ofs::cli

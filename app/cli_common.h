@@ -1,32 +1,62 @@
-// Small helpers shared by the ofs-cli subcommands: file I/O with clear errors, option parsing.
+// What the ofs-cli subcommands share: reading input files with clear errors and a size cap,
+// assembling a program, and the CLI11 setup that gives every command the same help layout and
+// the same usage errors (exit code 3).
 #pragma once
 
 #include "vm/assembler.h"
 
-#include <cstdint>
+#include <CLI/CLI.hpp>
+
+#include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
-#include <vector>
+#include <string_view>
 
 namespace ofs::cli {
 
-// Reads a whole file; on failure prints "ofs-cli: cannot read FILE: reason" and returns nullopt.
-std::optional<std::string> readFile(const std::string& path);
-// Writes atomically (temporary file + rename) so a failed write never leaves half a file.
-bool writeFileAtomic(const std::string& path, const std::string& data);
-// "-" means standard output.
-bool writeOutput(const std::string& path, const std::string& data);
+// The most ofs-cli reads of a program (.asm or .bin): far beyond any flight program, and a
+// bound on what a mistaken argument (/dev/zero, a disk image) can cost.
+inline constexpr std::size_t kMaxProgramBytes = std::size_t{16} << 20;
 
-// Parses an unsigned number (decimal or 0x hex); nullopt on anything else.
-std::optional<std::uint64_t> parseUnsigned(const std::string& text);
+// Reads a whole file of at most `maxBytes`, and never more than that from a stream; on failure
+// (missing, a directory, too large) prints "ofs-cli: cannot read FILE: reason", returns nullopt.
+std::optional<std::string> readFile(const std::string& path,
+                                    std::size_t maxBytes = kMaxProgramBytes);
 
-bool isHelp(const std::string& arg);
-
-// Prints "PREFIX: MESSAGE", a blank line and the subcommand's help on stderr; returns kUsage.
-int usageError(const std::string& prefix, const std::string& message, const char* help);
-
-// Reads and assembles FILE, printing every diagnostic as FILE:LINE:COL. nullopt when the file
-// could not be read (the reason is printed).
+// Assembles `source`, read from `path`, printing every diagnostic as FILE:LINE:COL.
+vm::Program assembleSource(const std::string& path, const std::string& source);
+// Reads and assembles FILE. nullopt when the file could not be read (the reason is printed).
 std::optional<vm::Program> assembleFile(const std::string& path);
+
+// The help layout, usage errors and help flag of ofs-cli; subcommands added to `root` after
+// this inherit them. `footer` ends the help (the exit codes).
+void configureApp(CLI::App& root, const std::string& footer);
+
+// Prints "ofs-cli COMMAND: MESSAGE" and where the help is, on stderr; returns kUsage. For the
+// usage errors found after parsing.
+int usageError(const CLI::App& command, const std::string& message);
+
+// Parses an option's value and stores it (cli_values.h); an error string for a bad value.
+using ValueParser = std::function<std::string(const std::string&)>;
+
+template <class T>
+ValueParser storeInto(T& out, std::string (*parse)(std::string_view, T&)) {
+    return [&out, parse](const std::string& text) { return parse(text, out); };
+}
+template <class T>
+ValueParser storeInto(std::optional<T>& out, std::string (*parse)(std::string_view, T&)) {
+    return [&out, parse](const std::string& text) {
+        T value{};
+        std::string error = parse(text, value);
+        if (error.empty()) out = value;
+        return error;
+    };
+}
+
+// An option taking one value, given at most once, checked by `parse`: a bad value is a usage
+// error that names the option.
+CLI::Option* addValueOption(CLI::App& app, const std::string& name, ValueParser parse,
+                            const std::string& valueName, const std::string& description);
 
 } // namespace ofs::cli

@@ -2,6 +2,9 @@
 // flight and its report are engine/headless_flight.h and engine/headless_report.h.
 #include "app/cli.h"
 #include "app/cli_common.h"
+#include "app/cli_values.h"
+#include "app/output_file.h"
+#include "app/printable.h"
 
 #include "engine/headless_flight.h"
 #include "engine/headless_report.h"
@@ -14,10 +17,7 @@
 #include "vm/fault_report.h"
 
 #include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -25,54 +25,20 @@
 
 namespace ofs::cli {
 
+// cli_values.h cannot include the engine's scenario.h (the VM-only CLI has no engine).
+static_assert(kClockMin_Hz == ofs::kMinClock_Hz && kClockMax_Hz == ofs::kMaxClock_Hz);
+static_assert(kMaxProgramBytes == ofs::kMaxProgramBytes);
+
 namespace {
 
-constexpr const char* kRunHelp =
-    R"(usage: ofs-cli run FILE.asm [--scenario NAME|FILE.json] [--t-max SECONDS] [--clock HZ]
-                    [--until impact|halt|t-max] [--stop-when WATCH]... [--csv FILE]
-                    [--sample-hz N] [--json FILE|-] [--record FILE.ofsflight]
-       ofs-cli run --replay FILE.ofsflight [--csv FILE] [--sample-hz N] [--json FILE|-]
+constexpr const char* kRunAbout = R"(fly the program headless in a scenario
+The flight computer, the bus and the rocket in lockstep, 4 ms a tick, as fast as the host
+allows. Prints a summary of the flight (or JSON with --json -). With --replay FILE.ofsflight
+instead of FILE, flies a recording again and checks that it reproduces bit for bit.)";
 
-Fly a program headless: the flight computer, the bus and the rocket in lockstep, 4 ms a tick,
-as fast as the host allows. Prints a summary of the flight (or JSON with --json -).
-  --scenario NAME|FILE   a preset (earth, leo-400, ofs-classic) or a scenario JSON file
-                         (default: earth)
-  --t-max SECONDS        end the flight at this simulated time (default: the scenario's, 3600)
-  --clock HZ             instructions per simulated second, 1000 to 100000000
-                         (default: the scenario's, 100000)
-  --until impact         end at impact, a VM fault or t-max (the default)
-  --until halt           also end when the program halts
-  --until t-max          fly on after a halt or a fault, to impact or t-max
-  --stop-when WATCH      end the flight when a flight watchpoint fires (repeatable): a
-                         condition becoming true ('altitude < 50', 'TM_VSPEED < 0'),
-                         'event apogee' (or lift-off, engine-cut-off, perigee, ...), or
-                         'cmd 1' (a command with that code carried out); outcome "watch"
-  --csv FILE|-           write the telemetry as CSV (header row, 17 significant digits)
-  --sample-hz N          CSV rows per simulated second (default 10, at most 250); the final
-                         state is always the last row
-  --json FILE|-          write the summary as JSON to FILE, or to standard output with -
-  --record FILE          also save the flight as a recording (.ofsflight: program, scenario,
-                         inputs, build and state digests), written when the flight ends
-  --replay FILE          fly a recording again and check that it reproduces bit for bit; if
-                         not, names the first tick known to differ and exits with 6
-Exit codes: 0 done, 1 assembly errors, 2 VM fault, 3 bad usage, 4 file error (also a
-recording that cannot be read), 5 bad scenario, 6 the replay diverged from its recording.
-)";
-
-int usageError(const std::string& message) {
-    return cli::usageError("ofs-cli run", message, kRunHelp);
-}
-
-std::optional<double> parseNumber(const std::string& text) {
-    try {
-        std::size_t used = 0;
-        const double value = std::stod(text, &used);
-        if (used != text.size() || !std::isfinite(value)) return std::nullopt;
-        return value;
-    } catch (...) {
-        return std::nullopt;
-    }
-}
+constexpr const char* kRunExitCodes =
+    R"(Exit codes: 0 done, 1 assembly errors, 2 VM fault, 3 bad usage, 4 file error (also a
+recording that cannot be read), 5 bad scenario, 6 the replay diverged from its recording.)";
 
 bool looksLikeFile(const std::string& scenario) {
     return scenario.find('/') != std::string::npos ||
@@ -82,12 +48,12 @@ bool looksLikeFile(const std::string& scenario) {
 // CSV rows as the flight goes, and a one-line progress display on a terminal.
 class RunObserver final : public FlightObserver {
 public:
-    RunObserver(std::ostream* csv, bool showProgress) : csv_(csv), showProgress_(showProgress) {
-        if (csv_) *csv_ << csvHeader();
+    RunObserver(OutputFile* csv, bool showProgress) : csv_(csv), showProgress_(showProgress) {
+        if (csv_) csv_->write(csvHeader());
     }
 
     void sample(const Readout& readout) override {
-        if (csv_) *csv_ << csvRow(readout);
+        if (csv_) csv_->write(csvRow(readout));
     }
 
     void progress(const Simulation& sim) override {
@@ -113,7 +79,7 @@ public:
     const std::string& stoppedBy() const { return stoppedBy_; }
 
 private:
-    std::ostream* csv_;
+    OutputFile* csv_;
     std::string stoppedBy_;
     bool showProgress_;
     bool shown_ = false;
@@ -136,115 +102,38 @@ struct RunArgs {
     std::vector<std::string> stopWhen; // parsed once the program is there: it may name labels
 };
 
-// Parses the options; returns an exit code when the command must end here.
-std::optional<int> parseArgs(const Args& args, RunArgs& out) {
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& arg = args[i];
-        if (isHelp(arg)) {
-            std::cout << kRunHelp;
-            return kOk;
-        }
-        if (arg == "--scenario" || arg == "--t-max" || arg == "--clock" || arg == "--until" ||
-            arg == "--csv" || arg == "--sample-hz" || arg == "--json" || arg == "--record" ||
-            arg == "--replay" || arg == "--stop-when") {
-            if (i + 1 >= args.size()) return usageError(arg + " needs a value");
-            const std::string& v = args[++i];
-            if (arg == "--scenario") {
-                out.scenario = v;
-                out.scenarioGiven = true;
-            } else if (arg == "--t-max") {
-                out.tMax = parseNumber(v);
-                if (!out.tMax || *out.tMax <= 0.0)
-                    return usageError("--t-max: expected a positive number of seconds, got '" + v +
-                                      "'");
-            } else if (arg == "--clock") {
-                out.clock = parseUnsigned(v);
-                if (!out.clock || *out.clock < kMinClock_Hz || *out.clock > kMaxClock_Hz)
-                    return usageError("--clock: expected an integer from 1000 to 100000000, got '" +
-                                      v + "'");
-            } else if (arg == "--until") {
-                out.until = stopAtFromName(v);
-                if (!out.until)
-                    return usageError("--until: expected impact, halt or t-max, got '" + v + "'");
-            } else if (arg == "--stop-when") {
-                out.stopWhen.push_back(v);
-            } else if (arg == "--csv") {
-                out.csvPath = v;
-            } else if (arg == "--sample-hz") {
-                const auto hz = parseNumber(v);
-                // At most one sample a tick.
-                if (!hz || *hz <= 0.0 || *hz > static_cast<double>(kTicksPerSecond))
-                    return usageError(
-                        "--sample-hz: expected a number above 0 and at most 250, got '" + v + "'");
-                out.sampleHz = *hz;
-            } else if (arg == "--json") {
-                out.jsonPath = v;
-            } else if (arg == "--record") {
-                out.recordPath = v;
-            } else {
-                out.replayPath = v;
-            }
-        } else if (!arg.empty() && arg[0] == '-' && arg != "-") {
-            return usageError("unknown option '" + arg + "'");
-        } else if (out.file.empty()) {
-            out.file = arg;
-        } else {
-            return usageError("one program at a time (got '" + out.file + "' and '" + arg + "')");
-        }
-    }
-    if (!out.replayPath.empty()) {
-        // A recording says what it flies, and how far.
-        if (!out.file.empty())
-            return usageError("--replay flies the recording's own program (got '" + out.file +
-                              "' too)");
-        if (out.scenarioGiven || out.tMax || out.clock || out.until || !out.stopWhen.empty())
-            return usageError("--replay takes the scenario, clock, t-max, --until and "
-                              "--stop-when from the recording");
-        if (!out.recordPath.empty()) return usageError("--record and --replay together");
-        return std::nullopt;
-    }
-    if (out.file.empty()) return usageError("no program given");
-    return std::nullopt;
+// The CSV of --csv, streamed as the flight goes into a temporary file that the end renames;
+// none without --csv. False, after saying why, when it cannot be created: before flying.
+bool openCsv(const std::string& path, std::optional<OutputFile>& csv) {
+    if (path.empty()) return true;
+    csv.emplace(path);
+    return csv->open();
 }
 
-// The CSV streams as the flight goes into a temporary file, renamed at the end.
-class CsvOutput {
-public:
-    explicit CsvOutput(std::string path) : path_(std::move(path)), temp_(path_ + ".tmp-ofs") {}
-
-    // False (after saying why) when the file cannot be written: before flying.
-    bool open() {
-        if (path_ == "-") {
-            stream_ = &std::cout;
-        } else if (!path_.empty()) {
-            file_.open(temp_, std::ios::binary | std::ios::trunc);
-            if (!file_) {
-                std::cerr << "ofs-cli: cannot write " << path_ << "\n";
-                return false;
-            }
-            stream_ = &file_;
+// The scenario of --scenario: a preset, or a file read once, so that a recording holds the
+// very text that was flown. An exit code when it cannot be had (after saying why).
+int loadRunScenario(const std::string& nameOrFile, Scenario& scenario, std::string& fileText) {
+    try {
+        if (looksLikeFile(nameOrFile)) {
+            fileText = readFileText(nameOrFile, kMaxScenarioBytes);
+            scenario = parseScenario(fileText, nameOrFile, scenariosDir());
+        } else {
+            scenario = loadPreset(nameOrFile, scenariosDir());
         }
-        return true;
+    } catch (const FileReadError& e) {
+        std::cerr << "ofs-cli: " << printable(e.what()) << "\n";
+        return kFileError;
+    } catch (const ScenarioError& e) {
+        std::cerr << printable(e.what()) << "\n";
+        return kBadScenario;
     }
-    [[nodiscard]] std::ostream* stream() const { return stream_; }
-    bool close() {
-        if (!file_.is_open()) return true;
-        file_.close();
-        std::error_code error;
-        if (!file_ || (std::filesystem::rename(temp_, path_, error), error)) {
-            std::cerr << "ofs-cli: cannot write " << path_ << "\n";
-            std::filesystem::remove(temp_, error);
-            return false;
-        }
-        return true;
-    }
+    return kOk;
+}
 
-private:
-    std::string path_;
-    std::string temp_;
-    std::ofstream file_;
-    std::ostream* stream_ = nullptr;
-};
+std::string jsonText(const nlohmann::json& value) {
+    // A file name in the JSON need not be UTF-8: replace what is not, rather than throw.
+    return value.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
 
 // What a flight was, for the summary and the exit code.
 int report(const RunArgs& a, const std::string& programName, const std::string& scenarioName,
@@ -264,127 +153,263 @@ int report(const RunArgs& a, const std::string& programName, const std::string& 
             if (replay->firstDivergentTick)
                 summary["replay"]["first_divergent_tick"] = *replay->firstDivergentTick;
         }
-        if (!writeOutput(a.jsonPath, summary.dump(2) + "\n")) return kFileError;
+        if (!writeOutput(a.jsonPath, jsonText(summary))) return kFileError;
     }
-    if (a.jsonPath != "-" && a.csvPath != "-") std::cout << summaryText(simulation, report);
-    if (replay) std::cerr << "ofs-cli: " << replay->message << "\n";
+    if (a.jsonPath != "-" && a.csvPath != "-")
+        std::cout << printableLines(summaryText(simulation, report));
+    if (replay) std::cerr << "ofs-cli: " << printable(replay->message) << "\n";
     if (replay && !replay->reproduced) return kReplayDiverged;
+    if (outcome == Outcome::Invalid) {
+        // The scenario's figures passed their ranges but the physics still broke down.
+        std::cerr << "ofs-cli: the simulation stopped: the flight's state is no longer finite "
+                     "(check the scenario's figures)\n";
+        return kBadScenario;
+    }
 
     const vm::Machine& machine = std::as_const(simulation).machine();
     if (machine.state() == vm::MachineState::Faulted) {
-        std::cerr << vm::formatFault(programName, machine.fault(), simulation.program()) << "\n";
+        std::cerr << printableLines(
+                         vm::formatFault(programName, machine.fault(), simulation.program()))
+                  << "\n";
         return kVmFault;
     }
     return kOk;
 }
 
-int replayCommand(const RunArgs& a) {
-    const std::optional<std::string> text = readFile(a.replayPath);
-    if (!text) return kFileError;
+// The recording of --replay, its scenario and its programs. An exit code when one of them
+// cannot be had (after saying why).
+struct Replayed {
     Recording recording;
+    Scenario scenario;
+    std::vector<std::shared_ptr<const vm::Program>> programs;
+};
+
+int loadReplay(const std::string& path, Replayed& out) {
     try {
-        recording = parseRecording(*text, a.replayPath);
+        out.recording = parseRecording(readFileText(path, kMaxRecordingBytes), path);
+    } catch (const FileReadError& e) {
+        std::cerr << "ofs-cli: " << printable(e.what()) << "\n";
+        return kFileError;
     } catch (const RecordingError& e) {
-        std::cerr << "ofs-cli: " << e.what() << "\n";
+        std::cerr << "ofs-cli: " << printable(e.what()) << "\n";
         return kFileError;
     }
-    Scenario scenario;
     try {
-        scenario = recordedScenario(recording.scenario, scenariosDir());
+        out.scenario = recordedScenario(out.recording.scenario, scenariosDir());
     } catch (const ScenarioError& e) {
-        std::cerr << a.replayPath << ": " << e.what() << "\n";
+        std::cerr << printable(path + ": " + e.what()) << "\n";
         return kBadScenario;
     }
-    std::vector<std::shared_ptr<const vm::Program>> programs;
     try {
-        programs = assemblePrograms(recording);
+        out.programs = assemblePrograms(out.recording);
     } catch (const RecordingError& e) {
-        std::cerr << a.replayPath << ": " << e.what() << "\n";
+        std::cerr << printableLines(path + ": " + e.what()) << "\n";
         return kAsmErrors;
     }
+    return kOk;
+}
 
-    CsvOutput csv(a.csvPath);
-    if (!csv.open()) return kFileError;
-    Simulation simulation(scenario, programs.front());
+int replayCommand(const RunArgs& a) {
+    OutputCheck outputs;
+    outputs.input(a.replayPath);
+    outputs.output("--csv", a.csvPath);
+    outputs.output("--json", a.jsonPath);
+    if (const int code = outputs.check()) return code;
+    Replayed replayed;
+    if (const int code = loadReplay(a.replayPath, replayed)) return code;
+    const Recording& recording = replayed.recording;
+
+    std::optional<OutputFile> csv;
+    if (!openCsv(a.csvPath, csv)) return kFileError;
+    Simulation simulation(replayed.scenario, replayed.programs.front());
     FlightOptions options = recordedOptions(recording);
-    options.sampleHz = csv.stream() ? a.sampleHz : 0.0;
-    RunObserver observer(csv.stream(), isatty(STDERR_FILENO) != 0);
-    ReplayObserver replay(recording, programs, &observer);
+    options.sampleHz = csv ? a.sampleHz : 0.0;
+    // The CSV rows come from the observer, the summary from the events: no 10 Hz history, so
+    // memory does not grow with the flight's length.
+    options.keepHistory = false;
+    RunObserver observer(csv ? &*csv : nullptr, isatty(STDERR_FILENO) != 0);
+    ReplayObserver replay(recording, replayed.programs, &observer);
     const Outcome outcome = fly(simulation, options, &replay);
     observer.erase();
-    if (!csv.close()) return kFileError;
+    if (csv && !csv->commit()) return kFileError;
     const ReplayCheck check = replay.finish(simulation);
     return report(a, recording.programs.back().file, recording.scenario.source, simulation, outcome,
                   &check);
 }
 
-int flyCommand(const RunArgs& a) {
-    const std::optional<std::string> source = readFile(a.file);
-    if (!source) return kFileError;
-    std::optional<vm::Program> assembled = assembleFile(a.file);
-    if (!assembled) return kFileError;
-    if (!assembled->ok()) return kAsmErrors;
-    auto program = std::make_shared<vm::Program>(std::move(*assembled));
+// The program of a flight, assembled from the text read once (the text a recording keeps),
+// and its --stop-when watchpoints, which may name its labels.
+struct FlightProgram {
+    std::string source;
+    std::shared_ptr<const vm::Program> program;
     std::vector<FlightWatch> stopWhen;
+};
+
+int loadProgram(const CLI::App& app, const RunArgs& a, FlightProgram& out) {
+    std::optional<std::string> source = readFile(a.file);
+    if (!source) return kFileError;
+    out.source = std::move(*source);
+    auto program = std::make_shared<vm::Program>(assembleSource(a.file, out.source));
+    if (!program->ok()) return kAsmErrors;
+    out.program = program;
     for (const std::string& text : a.stopWhen) {
         ConditionError error;
         auto watch = parseFlightWatch(text, &error, program.get());
-        if (!watch) return usageError("--stop-when '" + text + "': " + error.text());
-        stopWhen.push_back(std::move(*watch));
+        if (!watch) return usageError(app, "--stop-when '" + text + "': " + error.text());
+        out.stopWhen.push_back(std::move(*watch));
     }
+    return kOk;
+}
 
-    std::optional<std::string> scenarioText;
-    if (looksLikeFile(a.scenario)) {
-        scenarioText = readFile(a.scenario);
-        if (!scenarioText) return kFileError;
-    }
-    Scenario scenario;
+Recording recordingOf(const RunArgs& a, const FlightProgram& flight, const Scenario& scenario,
+                      std::string scenarioText, StopAt until) {
+    Recording recording;
+    recording.scenario.source = a.scenario;
+    recording.scenario.fileText = std::move(scenarioText);
+    recording.scenario.clock_Hz = scenario.clock_Hz;
+    recording.scenario.tMax_s = scenario.tMax_s;
+    recording.until = until;
+    recording.programs.push_back(RecordedProgram{0, a.file, flight.source});
+    return recording;
+}
+
+// The JSON writer throws on text that is not UTF-8 (a program's file name may be any bytes):
+// that is an output that cannot be written, not a crash.
+bool writeRecording(const std::string& path, const Recording& recording) {
+    std::string text;
     try {
-        scenario = loadScenario(a.scenario, scenariosDir());
-    } catch (const ScenarioError& e) {
-        std::cerr << e.what() << "\n";
-        return kBadScenario;
+        text = toJson(recording);
+    } catch (const std::exception& e) {
+        std::cerr << "ofs-cli: cannot write " << printable(path) << ": " << printable(e.what())
+                  << "\n";
+        return false;
     }
+    return writeOutput(path, text);
+}
+
+int flyCommand(const CLI::App& app, const RunArgs& a) {
+    OutputCheck outputs;
+    outputs.input(a.file);
+    if (looksLikeFile(a.scenario)) outputs.input(a.scenario);
+    outputs.output("--csv", a.csvPath);
+    outputs.output("--json", a.jsonPath);
+    outputs.output("--record", a.recordPath);
+    if (const int code = outputs.check()) return code;
+    FlightProgram flight;
+    if (const int code = loadProgram(app, a, flight)) return code;
+    Scenario scenario;
+    std::string scenarioText;
+    if (const int code = loadRunScenario(a.scenario, scenario, scenarioText)) return code;
     if (a.clock) scenario.clock_Hz = *a.clock;
     if (a.tMax) scenario.tMax_s = *a.tMax;
 
-    CsvOutput csv(a.csvPath);
-    if (!csv.open()) return kFileError;
-    Simulation simulation(scenario, program);
+    std::optional<OutputFile> csv;
+    if (!openCsv(a.csvPath, csv)) return kFileError;
+    Simulation simulation(scenario, flight.program);
     FlightOptions options;
     options.until = a.until.value_or(StopAt::Impact);
     options.tMax_s = scenario.tMax_s;
-    options.sampleHz = csv.stream() ? a.sampleHz : 0.0;
-    options.stopWhen = std::move(stopWhen);
-    RunObserver observer(csv.stream(), isatty(STDERR_FILENO) != 0);
-
-    Recording recording;
-    recording.scenario.source = a.scenario;
-    recording.scenario.fileText = scenarioText.value_or("");
-    recording.scenario.clock_Hz = scenario.clock_Hz;
-    recording.scenario.tMax_s = scenario.tMax_s;
-    recording.until = options.until;
-    recording.programs.push_back(RecordedProgram{0, a.file, *source});
+    options.sampleHz = csv ? a.sampleHz : 0.0;
+    options.keepHistory = false; // as for a replay: memory independent of the flight's length
+    options.stopWhen = std::move(flight.stopWhen);
+    RunObserver observer(csv ? &*csv : nullptr, isatty(STDERR_FILENO) != 0);
+    Recording recording = recordingOf(a, flight, scenario, std::move(scenarioText), options.until);
     RecordingObserver recorder(recording, &observer);
-    const bool recording_ = !a.recordPath.empty();
+    const bool recorded = !a.recordPath.empty();
     const Outcome outcome =
-        fly(simulation, options, recording_ ? static_cast<FlightObserver*>(&recorder) : &observer);
+        fly(simulation, options, recorded ? static_cast<FlightObserver*>(&recorder) : &observer);
     observer.erase();
-    if (!csv.close()) return kFileError;
-    if (recording_) {
+    if (csv && !csv->commit()) return kFileError;
+    if (recorded) {
         recording.inputs = simulation.hostInputs();
         recorder.finish(simulation);
-        if (!writeFileAtomic(a.recordPath, toJson(recording))) return kFileError;
+        if (!writeRecording(a.recordPath, recording)) return kFileError;
     }
     return report(a, a.file, a.scenario, simulation, outcome, nullptr, observer.stoppedBy());
 }
 
+// What the parser cannot say alone: a replay takes everything but its outputs from the
+// recording, and a flight needs a program.
+int runCommand(const CLI::App& app, RunArgs& a) {
+    a.scenarioGiven = app.count("--scenario") > 0;
+    if (a.replayPath.empty())
+        return a.file.empty() ? usageError(app, "no program given") : flyCommand(app, a);
+    if (!a.file.empty())
+        return usageError(app,
+                          "--replay flies the recording's own program (got '" + a.file + "' too)");
+    if (a.scenarioGiven || a.tMax || a.clock || a.until || !a.stopWhen.empty())
+        return usageError(app, "--replay takes the scenario, clock, t-max, --until and "
+                               "--stop-when from the recording");
+    if (!a.recordPath.empty()) return usageError(app, "--record and --replay together");
+    return replayCommand(a);
+}
+
+ValueParser parseUntil(std::optional<StopAt>& out) {
+    return [&out](const std::string& text) -> std::string {
+        const std::optional<StopAt> until = stopAtFromName(text);
+        if (!until) return "expected impact, halt or t-max, got '" + text + "'";
+        out = until;
+        return {};
+    };
+}
+
+void addFlightOptions(CLI::App& app, RunArgs& a) {
+    app.add_option("FILE", a.file, "the program, FILE.asm")->type_name("");
+    app.add_option("--scenario", a.scenario,
+                   "a preset (earth, leo-400, ofs-classic) or a scenario JSON\n"
+                   "file (default: earth)")
+        ->type_name("NAME|FILE");
+    addValueOption(app, "--t-max", storeInto(a.tMax, parseTMax), "SECONDS",
+                   "end the flight at this simulated time, at most 1e9 s\n"
+                   "(default: the scenario's, 3600)");
+    addValueOption(app, "--clock", storeInto(a.clock, parseClock), "HZ",
+                   "instructions per simulated second, 1000 to 100000000\n"
+                   "(default: the scenario's, 100000)");
+    addValueOption(app, "--until", parseUntil(a.until), "WHEN",
+                   "impact: end at impact, a VM fault or t-max (the default)\n"
+                   "halt: also end when the program halts\n"
+                   "t-max: fly on after a halt or a fault, to impact or t-max");
+    app.add_option("--stop-when", a.stopWhen,
+                   "end the flight when a flight watchpoint fires (repeatable):\n"
+                   "a condition becoming true ('altitude < 50', 'TM_VSPEED < 0'),\n"
+                   "'event apogee' (or lift-off, engine-cut-off, perigee, ...),\n"
+                   "or 'cmd 1' (a command with that code carried out); outcome\n"
+                   "\"watch\"")
+        ->type_name("WATCH")
+        ->allow_extra_args(false);
+}
+
+void addOutputOptions(CLI::App& app, RunArgs& a) {
+    app.add_option("--csv", a.csvPath,
+                   "write the telemetry as CSV (header row, 17 significant\ndigits)")
+        ->type_name("FILE|-");
+    addValueOption(app, "--sample-hz", storeInto(a.sampleHz, parseSampleHz), "N",
+                   "CSV rows per simulated second (default 10, at most 250);\n"
+                   "the final state is always the last row");
+    app.add_option("--json", a.jsonPath,
+                   "write the summary as JSON to FILE, or to standard output\nwith -")
+        ->type_name("FILE|-");
+    app.add_option("--record", a.recordPath,
+                   "also save the flight as a recording (.ofsflight: program,\n"
+                   "scenario, inputs, build and state digests), written when\n"
+                   "the flight ends")
+        ->type_name("FILE");
+    app.add_option("--replay", a.replayPath,
+                   "fly a recording again and check that it reproduces bit for\n"
+                   "bit; if not, names the first tick known to differ and\n"
+                   "exits with 6")
+        ->type_name("FILE");
+}
+
 } // namespace
 
-int runCommand(const Args& args) {
-    RunArgs a;
-    if (const std::optional<int> done = parseArgs(args, a)) return *done;
-    return a.replayPath.empty() ? flyCommand(a) : replayCommand(a);
+Subcommand addRunCommand(CLI::App& root) {
+    auto a = std::make_shared<RunArgs>();
+    CLI::App* app = root.add_subcommand("run", kRunAbout);
+    app->footer(kRunExitCodes);
+    addFlightOptions(*app, *a);
+    addOutputOptions(*app, *a);
+    return {app, [app, a] { return runCommand(*app, *a); }};
 }
 
 } // namespace ofs::cli

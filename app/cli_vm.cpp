@@ -1,6 +1,9 @@
 // ofs-cli asm / disasm / exec: the flight computer on its own.
 #include "app/cli.h"
 #include "app/cli_common.h"
+#include "app/cli_values.h"
+#include "app/output_file.h"
+#include "app/printable.h"
 
 #include "vm/assembler.h"
 #include "vm/disassembler.h"
@@ -12,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 namespace ofs::cli {
@@ -20,54 +24,47 @@ namespace {
 
 using nlohmann::json;
 
-constexpr const char* kAsmHelp = R"(usage: ofs-cli asm FILE.asm [-o OUT.bin] [--listing]
+constexpr const char* kAsmAbout = R"(assemble a flight program
+Every error and warning is printed as FILE:LINE:COL: error: ...)";
+constexpr const char* kAsmExitCodes =
+    "Exit codes: 0 assembled, 1 assembly errors, 3 bad usage, 4 file error.";
 
-Assemble a flight program. Every error and warning is printed as FILE:LINE:COL: error: ...
-  -o OUT.bin   where to write the byte-code (default: FILE with .bin instead of .asm)
-  --listing    print the listing (address, bytes, source) on standard output
-Exit codes: 0 assembled, 1 assembly errors, 3 bad usage, 4 file error.
-)";
+constexpr const char* kDisasmAbout = R"(print byte-code as assembly
+The text assembles back to the same bytes.)";
+constexpr const char* kDisasmExitCodes = "Exit codes: 0 done, 3 bad usage, 4 file error.";
 
-constexpr const char* kDisasmHelp = R"(usage: ofs-cli disasm FILE.bin
-
-Print byte-code as assembly text that assembles back to the same bytes.
-Exit codes: 0 done, 3 bad usage, 4 file error.
-)";
-
-constexpr const char* kExecHelp =
-    R"(usage: ofs-cli exec FILE.asm [--max-instructions N] [--dump ADDR:LEN] [--json FILE|-]
-
-Run the flight computer alone, as fast as the host allows, with no rocket: telemetry reads zero
-and every cmd is only logged. Prints the registers, flags, PC, instruction count, final state
-(halted, budget, fault), the commands and the dumped memory.
-  --max-instructions N   stop after N instructions (default 100000000; reaching N is 'budget')
-  --dump ADDR:LEN        show LEN bytes from ADDR (decimal or 0x hex)
-  --json FILE|-          write the result as JSON to FILE, or to standard output with -
-FILE may also be byte-code (.bin) from 'ofs-cli asm'.
-Exit codes: 0 done (halted or budget), 1 assembly errors, 2 VM fault, 3 bad usage, 4 file error.
-)";
-
-int usageError(const std::string& message, const char* help) {
-    return cli::usageError("ofs-cli", message, help);
-}
+constexpr const char* kExecAbout = R"(run the flight computer alone, no rocket
+As fast as the host allows: telemetry reads zero and every cmd is only logged. Prints the
+registers, flags, PC, instruction count, final state (halted, budget, fault), the commands
+(the first 10000, and how many more) and the dumped memory.)";
+constexpr const char* kExecExitCodes = "Exit codes: 0 done (halted or budget), 1 assembly errors, "
+                                       "2 VM fault, 3 bad usage, 4 file error.";
 
 bool endsWith(const std::string& s, const std::string& suffix) {
     return s.size() >= suffix.size() &&
            s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// Records every cmd; the bus is never full when there is no rocket.
+// Records the commands a program gives; the bus is never full when there is no rocket. Only
+// the first kKept are kept and the rest counted: a program commanding in a loop gives one
+// every other instruction, 50 million in a default run.
 class CommandLog : public vm::CommandSink {
 public:
+    static constexpr std::size_t kKept = 10'000;
     struct Entry {
         std::uint32_t code;
         double value;
     };
     bool offer(std::uint32_t code, double value) override {
-        entries.push_back({code, value});
+        if (entries.size() < kKept)
+            entries.push_back({code, value});
+        else
+            ++dropped;
         return true;
     }
+    [[nodiscard]] std::uint64_t total() const { return entries.size() + dropped; }
     std::vector<Entry> entries;
+    std::uint64_t dropped = 0;
 };
 
 json jsonNumber(double v) {
@@ -94,20 +91,7 @@ std::string printableText(std::span<const std::uint8_t> bytes) {
     return out;
 }
 
-struct Dump {
-    std::uint32_t address = 0;
-    std::uint32_t length = 0;
-};
-
-std::optional<Dump> parseDump(const std::string& text) {
-    const auto colon = text.find(':');
-    if (colon == std::string::npos) return std::nullopt;
-    auto address = parseUnsigned(text.substr(0, colon));
-    auto length = parseUnsigned(text.substr(colon + 1));
-    if (!address || !length || *address >= vm::kMemorySize || *address + *length > vm::kMemorySize)
-        return std::nullopt;
-    return Dump{static_cast<std::uint32_t>(*address), static_cast<std::uint32_t>(*length)};
-}
+using Dump = MemoryRange;
 
 std::string stateName(const vm::Machine& machine) {
     switch (machine.state()) {
@@ -148,6 +132,7 @@ json execJson(const vm::Machine& machine, const vm::Program* program, const Comm
     out["commands"] = json::array();
     for (const auto& c : log.entries)
         out["commands"].push_back({{"code", c.code}, {"value", jsonNumber(c.value)}});
+    out["commands_dropped"] = log.dropped;
     if (dump) {
         const auto bytes = machine.memory().subspan(dump->address, dump->length);
         out["memory"] = {
@@ -162,7 +147,7 @@ void printHuman(const vm::Machine& machine, const vm::Program* program, const Co
     std::ostringstream out;
     char buf[128];
     std::string where;
-    if (program) where = program->sourceLineText(regs.pc);
+    if (program) where = printable(program->sourceLineText(regs.pc));
     std::snprintf(buf, sizeof buf, "state: %s after %llu instructions, pc 0x%04X",
                   stateName(machine).c_str(),
                   static_cast<unsigned long long>(machine.instructionCount()), regs.pc);
@@ -177,11 +162,12 @@ void printHuman(const vm::Machine& machine, const vm::Program* program, const Co
         std::snprintf(buf, sizeof buf, "f%-2d = %-22.17g%s", i, regs.f[i], i % 4 == 3 ? "\n" : " ");
         out << buf;
     }
-    out << "commands: " << log.entries.size() << "\n";
+    out << "commands: " << log.total() << "\n";
     for (const auto& c : log.entries) {
         std::snprintf(buf, sizeof buf, "  cmd %u, %.17g\n", c.code, c.value);
         out << buf;
     }
+    if (log.dropped > 0) out << "  … and " << log.dropped << " more\n";
     if (dump) {
         const auto bytes = machine.memory().subspan(dump->address, dump->length);
         out << "memory " << dump->address << ".." << dump->address + dump->length - 1 << ": "
@@ -190,62 +176,49 @@ void printHuman(const vm::Machine& machine, const vm::Program* program, const Co
     std::cout << out.str();
 }
 
-} // namespace
+std::string jsonText(const json& value) {
+    // A file name in the JSON need not be UTF-8: replace what is not, rather than throw.
+    return value.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
+}
 
-int asmCommand(const Args& args) {
-    std::string input, output;
-    bool wantListing = false;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        if (isHelp(a)) {
-            std::cout << kAsmHelp;
-            return kOk;
-        } else if (a == "-o") {
-            if (++i >= args.size()) return usageError("-o needs a file name", kAsmHelp);
-            output = args[i];
-        } else if (a == "--listing") {
-            wantListing = true;
-        } else if (!a.empty() && a[0] == '-') {
-            return usageError("unknown option '" + a + "'", kAsmHelp);
-        } else if (input.empty()) {
-            input = a;
-        } else {
-            return usageError("more than one input file", kAsmHelp);
-        }
-    }
-    if (input.empty()) return usageError("no input file", kAsmHelp);
-    auto program = assembleFile(input);
+struct AsmArgs {
+    std::string input;
+    std::string output;
+    bool listing = false;
+};
+
+int runAsm(const AsmArgs& a) {
+    const std::string output =
+        a.output.empty()
+            ? (endsWith(a.input, ".asm") ? a.input.substr(0, a.input.size() - 4) : a.input) + ".bin"
+            : a.output;
+    OutputCheck outputs;
+    outputs.input(a.input);
+    outputs.output("-o", output);
+    if (a.listing) outputs.output("--listing", "-");
+    if (const int code = outputs.check()) return code;
+
+    auto program = assembleFile(a.input);
     if (!program) return kFileError;
     if (!program->ok()) {
-        std::cerr << input << ": " << program->errorCount() << " error(s); nothing written\n";
+        std::cerr << printable(a.input) << ": " << program->errorCount()
+                  << " error(s); nothing written\n";
         return kAsmErrors;
     }
-    if (wantListing) std::cout << vm::listing(*program);
-    if (output.empty())
-        output = (endsWith(input, ".asm") ? input.substr(0, input.size() - 4) : input) + ".bin";
+    if (a.listing) std::cout << printableLines(vm::listing(*program));
     const std::string bytes(program->image.begin(), program->image.end());
-    if (!writeFileAtomic(output, bytes)) return kFileError;
-    if (!wantListing)
-        std::cerr << input << ": " << program->image.size() << " bytes -> " << output << "\n";
+    if (!writeOutput(output, bytes)) return kFileError;
+    if (!a.listing)
+        std::cerr << printable(a.input) << ": " << program->image.size() << " bytes -> "
+                  << (output == "-" ? "standard output" : printable(output)) << "\n";
     return kOk;
 }
 
-int disasmCommand(const Args& args) {
-    std::string input;
-    for (const auto& a : args) {
-        if (isHelp(a)) {
-            std::cout << kDisasmHelp;
-            return kOk;
-        }
-        if (!a.empty() && a[0] == '-') return usageError("unknown option '" + a + "'", kDisasmHelp);
-        if (!input.empty()) return usageError("more than one input file", kDisasmHelp);
-        input = a;
-    }
-    if (input.empty()) return usageError("no input file", kDisasmHelp);
+int runDisasm(const std::string& input) {
     auto bytes = readFile(input);
     if (!bytes) return kFileError;
     if (bytes->size() > vm::kMemorySize) {
-        std::cerr << "ofs-cli: " << input << ": " << bytes->size()
+        std::cerr << "ofs-cli: " << printable(input) << ": " << bytes->size()
                   << " bytes do not fit in the flight computer's 65536\n";
         return kFileError;
     }
@@ -253,49 +226,42 @@ int disasmCommand(const Args& args) {
     return kOk;
 }
 
-int execCommand(const Args& args) {
-    std::string input, jsonPath;
-    std::uint64_t maxInstructions = 100'000'000;
+struct ExecArgs {
+    std::string input;
+    std::string jsonPath;
+    std::uint64_t maxInstructions = kDefaultMaxInstructions;
     std::optional<Dump> dump;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string& a = args[i];
-        auto value = [&]() -> const std::string* { return ++i < args.size() ? &args[i] : nullptr; };
-        if (isHelp(a)) {
-            std::cout << kExecHelp;
-            return kOk;
-        } else if (a == "--max-instructions") {
-            const std::string* v = value();
-            auto n = v ? parseUnsigned(*v) : std::nullopt;
-            if (!n) return usageError("--max-instructions needs a whole number", kExecHelp);
-            maxInstructions = *n;
-        } else if (a == "--dump") {
-            const std::string* v = value();
-            if (dump) return usageError("--dump can be given once", kExecHelp);
-            dump = v ? parseDump(*v) : std::nullopt;
-            if (!dump)
-                return usageError("--dump needs ADDR:LEN inside 0..65535, e.g. 256:12", kExecHelp);
-        } else if (a == "--json") {
-            const std::string* v = value();
-            if (!v) return usageError("--json needs a file name or -", kExecHelp);
-            jsonPath = *v;
-        } else if (!a.empty() && a[0] == '-') {
-            return usageError("unknown option '" + a + "'", kExecHelp);
-        } else if (input.empty()) {
-            input = a;
-        } else {
-            return usageError("more than one input file", kExecHelp);
-        }
+};
+
+// Byte-code from FILE.bin. It must end below the telemetry block, as an assembled program
+// does: the VM would load the rest into the block, where the bus overwrites it.
+std::optional<std::vector<std::uint8_t>> readImage(const std::string& path) {
+    auto bytes = readFile(path);
+    if (!bytes) return std::nullopt;
+    if (bytes->size() > vm::kTelemetryBase) {
+        std::cerr << "ofs-cli: " << printable(path) << ": " << bytes->size()
+                  << " bytes of byte-code do not fit in the flight computer: a program ends "
+                     "below the telemetry block at address "
+                  << vm::kTelemetryBase << "\n";
+        return std::nullopt;
     }
-    if (input.empty()) return usageError("no input file", kExecHelp);
+    return std::vector<std::uint8_t>(bytes->begin(), bytes->end());
+}
+
+int runExec(const ExecArgs& a) {
+    OutputCheck outputs;
+    outputs.input(a.input);
+    outputs.output("--json", a.jsonPath);
+    if (const int code = outputs.check()) return code;
 
     std::optional<vm::Program> program;
     std::vector<std::uint8_t> image;
-    if (endsWith(input, ".bin")) {
-        auto bytes = readFile(input);
-        if (!bytes) return kFileError;
-        image.assign(bytes->begin(), bytes->end());
+    if (endsWith(a.input, ".bin")) {
+        auto loaded = readImage(a.input);
+        if (!loaded) return kFileError;
+        image = std::move(*loaded);
     } else {
-        program = assembleFile(input);
+        program = assembleFile(a.input);
         if (!program) return kFileError;
         if (!program->ok()) return kAsmErrors;
         image = program->image;
@@ -304,19 +270,61 @@ int execCommand(const Args& args) {
     vm::Machine machine;
     CommandLog log;
     machine.load(image);
-    machine.run(maxInstructions, &log);
+    machine.run(a.maxInstructions, &log);
 
     const vm::Program* source = program ? &*program : nullptr;
-    if (!jsonPath.empty()) {
-        if (!writeOutput(jsonPath, execJson(machine, source, log, dump).dump(2) + "\n"))
-            return kFileError;
-    }
-    if (jsonPath != "-") printHuman(machine, source, log, dump);
+    if (!a.jsonPath.empty() &&
+        !writeOutput(a.jsonPath, jsonText(execJson(machine, source, log, a.dump))))
+        return kFileError;
+    if (a.jsonPath != "-") printHuman(machine, source, log, a.dump);
     if (machine.state() == vm::MachineState::Faulted) {
-        std::cerr << vm::formatFault(input, machine.fault(), source) << "\n";
+        std::cerr << printableLines(vm::formatFault(a.input, machine.fault(), source)) << "\n";
         return kVmFault;
     }
     return kOk;
+}
+
+} // namespace
+
+Subcommand addAsmCommand(CLI::App& root) {
+    auto a = std::make_shared<AsmArgs>();
+    CLI::App* app = root.add_subcommand("asm", kAsmAbout);
+    app->footer(kAsmExitCodes);
+    app->add_option("FILE", a->input, "the program, FILE.asm")->required()->type_name("");
+    app->add_option("-o", a->output,
+                    "where to write the byte-code (default: FILE with .bin instead\n"
+                    "of .asm; - for standard output)")
+        ->type_name("OUT.bin");
+    app->add_flag("--listing", a->listing,
+                  "print the listing (address, bytes, source) on standard output");
+    return {app, [a] { return runAsm(*a); }};
+}
+
+Subcommand addDisasmCommand(CLI::App& root) {
+    auto input = std::make_shared<std::string>();
+    CLI::App* app = root.add_subcommand("disasm", kDisasmAbout);
+    app->footer(kDisasmExitCodes);
+    app->add_option("FILE", *input, "byte-code, FILE.bin")->required()->type_name("");
+    return {app, [input] { return runDisasm(*input); }};
+}
+
+Subcommand addExecCommand(CLI::App& root) {
+    auto a = std::make_shared<ExecArgs>();
+    CLI::App* app = root.add_subcommand("exec", kExecAbout);
+    app->footer(kExecExitCodes);
+    app->add_option("FILE", a->input,
+                    "the program, FILE.asm, or byte-code (FILE.bin) from 'ofs-cli asm'")
+        ->required()
+        ->type_name("");
+    addValueOption(*app, "--max-instructions", storeInto(a->maxInstructions, parseMaxInstructions),
+                   "N", "stop after N instructions (default 100000000; reaching N is\n'budget')");
+    addValueOption(*app, "--dump", storeInto(a->dump, parseDump), "ADDR:LEN",
+                   "show LEN bytes from ADDR (decimal or 0x hex), inside the\n"
+                   "65536 bytes of memory");
+    app->add_option("--json", a->jsonPath,
+                    "write the result as JSON to FILE, or to standard output with -")
+        ->type_name("FILE|-");
+    return {app, [a] { return runExec(*a); }};
 }
 
 } // namespace ofs::cli

@@ -1,7 +1,7 @@
 // The 3D view's frame time (the 3D view issue: median ≤ 16.7 ms at 1280×720 with
 // everything on screen under Mesa llvmpipe). Run it under a display with OpenGL 3.3:
-//   xvfb-run -a -s "-screen 0 1920x1080x24" build/bench/bench_view3d \
-//       --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   xvfb-run -a -s "-screen 0 1920x1080x24" build/bench/bench_view3d
+//       --benchmark_repetitions=5 --benchmark_report_aggregates_only=true (one line)
 // Each iteration renders one frame into a 1280×720 framebuffer and waits for it (glFinish).
 // The path's length is the argument: the frame's cost must not grow with the flight's.
 #include "ide/sim/sim_snapshot.h"

@@ -72,12 +72,30 @@ void Bus::restoreQueue(const std::vector<Command>& commands) {
     std::copy_n(commands.begin(), count_, queue_.begin());
 }
 
-void Bus::restoreLog(const std::vector<CommandLogEntry>* source, std::size_t length) {
-    if (log_.size() > length) log_.resize(length);
-    if (source == nullptr || source == &log_) return;
-    const std::size_t end = std::min(length, source->size());
-    for (std::size_t i = log_.size(); i < end; ++i)
-        log_.push_back((*source)[i]);
+void Bus::restoreLog(const Bus* source, std::size_t length) {
+    const std::size_t kept = std::min(length, kMaxLoggedCommands);
+    if (log_.size() > kept) log_.resize(kept);
+    if (source != nullptr && source != this) {
+        const std::size_t end = std::min(kept, source->log_.size());
+        for (std::size_t i = log_.size(); i < end; ++i)
+            log_.push_back(source->log_[i]);
+    }
+    // The last delivery is known where it was kept, or where the source stands right there.
+    if (length == 0)
+        last_.reset();
+    else if (length <= log_.size())
+        last_ = log_[length - 1];
+    else if (source != nullptr && source->total_ == length)
+        last_ = source->last_;
+    else
+        last_.reset();
+    total_ = length;
+}
+
+void Bus::append(CommandLogEntry entry) {
+    ++total_;
+    if (log_.size() < kMaxLoggedCommands) log_.push_back(entry);
+    last_ = std::move(entry);
 }
 
 void Bus::deliver(const Command& command, double time_s, RocketState& rocket, double maxThrust_N,
@@ -118,7 +136,7 @@ void Bus::deliver(const Command& command, double time_s, RocketState& rocket, do
     } else {
         text += "unknown command " + std::to_string(code);
     }
-    log_.push_back(CommandLogEntry{time_s, code, v, std::move(text)});
+    append(CommandLogEntry{time_s, code, v, std::move(text)});
 }
 
 void Bus::logWithoutRocket(const Command& command, double time_s) {
@@ -126,10 +144,9 @@ void Bus::logWithoutRocket(const Command& command, double time_s) {
     for (const vm::PredefinedName& p : vm::predefinedNames())
         if (p.kind == vm::PredefinedName::Kind::Command && p.value == command.code)
             name = std::string(p.name);
-    log_.push_back(CommandLogEntry{time_s, command.code, command.value,
-                                   formatLogTime(time_s) + ": " + name + ": " +
-                                       formatValue(command.value) +
-                                       " (no rocket: the VM runs alone)"});
+    append(CommandLogEntry{time_s, command.code, command.value,
+                           formatLogTime(time_s) + ": " + name + ": " + formatValue(command.value) +
+                               " (no rocket: the VM runs alone)"});
 }
 
 void Bus::writeClockOnly(vm::Machine& machine, std::uint64_t tick) {

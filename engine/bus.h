@@ -4,7 +4,10 @@
 // slice. Up the bus: `cmd` offers a command to a queue of 64; a full queue refuses it and the
 // VM stalls on the cmd until there is room (back-pressure, nothing lost). The simulation
 // delivers at most one command per tick, and every delivered command is logged in the original
-// design's wording, with what was clamped or rejected.
+// design's wording, with what was clamped or rejected. The log keeps the first
+// kMaxLoggedCommands entries and counts the rest, so that a program commanding every tick for
+// hours cannot fill the memory; the count of all is flight state (the history marks), the
+// entries kept are not.
 #pragma once
 
 #include "engine/readout.h"
@@ -34,6 +37,8 @@ struct CommandLogEntry {
 class Bus final : public vm::CommandSink {
 public:
     static constexpr std::size_t kQueueCapacity = 64;
+    // About 7 hours of a command every tick, some 10 MB of log.
+    static constexpr std::size_t kMaxLoggedCommands = 100000;
 
     // The VM's side: false when the queue is full.
     bool offer(std::uint32_t code, double value) override;
@@ -49,14 +54,22 @@ public:
     // With no rocket (a computer-only flight) a command acts on nothing: it is only logged,
     // by its predefined name ("0.004s: CMD_THRUST: 0.300000 (no rocket: the VM runs alone)").
     void logWithoutRocket(const Command& command, double time_s);
+    // The entries kept: the first kMaxLoggedCommands delivered.
     [[nodiscard]] const std::vector<CommandLogEntry>& log() const { return log_; }
+    // Every command delivered, kept or not, and how many of them the log dropped.
+    [[nodiscard]] std::size_t loggedTotal() const { return total_; }
+    [[nodiscard]] std::size_t logDropped() const { return total_ - log_.size(); }
+    // The command delivered last, kept in the log or not (nullptr before the first, or when a
+    // restore could not know it): what a tick did, for flight watchpoints.
+    [[nodiscard]] const CommandLogEntry* lastDelivered() const { return last_ ? &*last_ : nullptr; }
 
     // Time travel: the queued commands, oldest first, and putting such a queue back.
     [[nodiscard]] std::vector<Command> queuedCommands() const;
     void restoreQueue(const std::vector<Command>& commands);
-    // The log cut to `length` entries, or extended to it from `source`, the same flight's log
-    // flown at least that far (entries a re-run would write again identically).
-    void restoreLog(const std::vector<CommandLogEntry>* source, std::size_t length);
+    // The log as it was after `length` deliveries: its entries cut to that, or extended to it
+    // (up to kMaxLoggedCommands) from `source`, the same flight's bus flown at least that far
+    // (entries a re-run would write again identically); the total becomes `length`.
+    void restoreLog(const Bus* source, std::size_t length);
 
     // Writes the original block and its extensions (docs/design.md, "Telemetry map") in their
     // units.
@@ -69,6 +82,10 @@ private:
     std::size_t head_ = 0;
     std::size_t count_ = 0;
     std::vector<CommandLogEntry> log_;
+    std::size_t total_ = 0;
+    std::optional<CommandLogEntry> last_;
+
+    void append(CommandLogEntry entry);
 };
 
 // "121.167s" — the timestamp of a log line, as the original design wrote it.

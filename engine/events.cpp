@@ -22,6 +22,8 @@ std::string_view eventKindName(EventKind kind) {
         return "vm-halt";
     case EventKind::VmFault:
         return "vm-fault";
+    case EventKind::StateInvalid:
+        return "state-invalid";
     }
     return "unknown";
 }

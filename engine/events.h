@@ -17,6 +17,7 @@ enum class EventKind {
     Impact,              // altitude reached 0 after lift-off: the flight ends
     VmHalt,              // the program executed halt; the rocket flies on
     VmFault,             // the program faulted; the rocket flies on without it
+    StateInvalid,        // the rocket's position, velocity or mass is no longer finite: the end
 };
 
 // Stable identifiers for JSON and CSV: "ignition", "lift-off", "engine-cut-off", …

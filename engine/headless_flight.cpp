@@ -1,5 +1,6 @@
 #include "engine/headless_flight.h"
 
+#include <algorithm>
 #include <cmath>
 #include <span>
 #include <utility>
@@ -42,6 +43,8 @@ std::string_view outcomeName(Outcome outcome) {
         return "fault";
     case Outcome::Watch:
         return "watch";
+    case Outcome::Invalid:
+        return "invalid";
     }
     return "?";
 }
@@ -54,12 +57,26 @@ std::uint64_t sampleTick(std::uint64_t k, double hz) {
         std::ceil(static_cast<double>(k) * kTicksPerSecond / hz - 1e-9));
 }
 
+// The command the tick just flown carried out, if any (one a tick), whether or not the log still
+// keeps its entries: by the bus's total count, not the log's length.
+std::span<const CommandLogEntry> commandOfTick(const Simulation& simulation,
+                                               std::size_t deliveredBefore) {
+    const Bus& bus = simulation.bus();
+    if (bus.loggedTotal() == deliveredBefore || bus.lastDelivered() == nullptr) return {};
+    return {bus.lastDelivered(), 1};
+}
+
 } // namespace
+
+std::uint64_t endTickOf(double tMax_s) {
+    if (!(tMax_s > 0.0)) return 0; // NaN too
+    const double seconds = std::min(tMax_s, kMaxFlightTime_s);
+    return static_cast<std::uint64_t>(std::ceil(seconds * kTicksPerSecond - 1e-9));
+}
 
 Outcome fly(Simulation& simulation, const FlightOptions& options, FlightObserver* observer) {
     constexpr std::uint64_t kProgressTicks = 10 * kTicksPerSecond;
-    const auto endTick =
-        static_cast<std::uint64_t>(std::ceil(options.tMax_s * kTicksPerSecond - 1e-9));
+    const std::uint64_t endTick = options.lastTick();
     const bool sampling = observer != nullptr && options.sampleHz > 0.0;
     std::uint64_t sampleIndex = 0;
     std::uint64_t nextSample = 0;
@@ -67,8 +84,9 @@ Outcome fly(Simulation& simulation, const FlightOptions& options, FlightObserver
     Outcome outcome = Outcome::TMax;
     FlightWatcher watcher;
     watcher.setWatches(options.stopWhen, std::as_const(simulation).machine());
+    simulation.keepHistorySamples(options.keepHistory);
     std::size_t eventsSeen = simulation.history().events().size();
-    std::size_t commandsSeen = simulation.bus().log().size();
+    std::size_t commandsSeen = simulation.bus().loggedTotal();
     for (;;) {
         if (observer != nullptr) observer->beforeTick(simulation);
         const std::uint64_t tick = simulation.tickCount();
@@ -83,7 +101,7 @@ Outcome fly(Simulation& simulation, const FlightOptions& options, FlightObserver
         if (observer != nullptr && tick % kProgressTicks == 0) observer->progress(simulation);
         const vm::MachineState vm = std::as_const(simulation).machine().state();
         if (simulation.finished()) {
-            outcome = Outcome::Impact;
+            outcome = simulation.stateFinite() ? Outcome::Impact : Outcome::Invalid;
             break;
         }
         if (vm == vm::MachineState::Faulted && options.until != StopAt::TMax) {
@@ -101,11 +119,10 @@ Outcome fly(Simulation& simulation, const FlightOptions& options, FlightObserver
         simulation.tick();
         if (watcher.empty()) continue;
         const auto& events = simulation.history().events();
-        const auto& commands = simulation.bus().log();
         const TickFacts facts = tickFacts(std::span(events).subspan(eventsSeen),
-                                          std::span(commands).subspan(commandsSeen));
+                                          commandOfTick(simulation, commandsSeen));
         eventsSeen = events.size();
-        commandsSeen = commands.size();
+        commandsSeen = simulation.bus().loggedTotal();
         if (const auto fired = watcher.check(std::as_const(simulation).machine(), facts)) {
             if (observer != nullptr) observer->stopped(watcher.watches()[*fired]);
             outcome = Outcome::Watch;

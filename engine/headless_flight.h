@@ -19,9 +19,15 @@ enum class StopAt {
 std::string_view stopAtName(StopAt until);
 std::optional<StopAt> stopAtFromName(std::string_view name); // nullopt for any other word
 
-enum class Outcome { Impact, TMax, Halt, Fault, Watch };
-// "impact", "t-max", "halt", "fault", "watch"
+// Invalid: the rocket's state stopped being finite (EventKind::StateInvalid); the flight
+// ended there, without an impact.
+enum class Outcome { Impact, TMax, Halt, Fault, Watch, Invalid };
+// "impact", "t-max", "halt", "fault", "watch", "invalid"
 std::string_view outcomeName(Outcome outcome);
+
+// The tick a flight limited to `tMax_s` ends at: the first at or after it, with `tMax_s` taken
+// within [0, kMaxFlightTime_s] (so no time limit can overflow the tick count).
+std::uint64_t endTickOf(double tMax_s);
 
 struct FlightOptions {
     StopAt until = StopAt::Impact;
@@ -30,6 +36,17 @@ struct FlightOptions {
     // Flight watchpoints (engine/watchpoints.h), checked after every tick: the first to fire
     // ends the flight (Outcome::Watch) and is told to FlightObserver::stopped.
     std::vector<FlightWatch> stopWhen;
+    // Whether the simulation's history keeps its 10 Hz readouts (Simulation::keepHistorySamples).
+    // fly() itself never reads them, and FlightObserver::sample gets its own readouts: a
+    // headless run that plots nothing afterwards sets this false, and its memory then stays
+    // flat however long it flies.
+    bool keepHistory = true;
+    // The exact last tick, instead of tMax_s's (a replay ends where its recording did: a tick
+    // count turned into seconds and back is one tick off past some 36 hours of flight).
+    std::optional<std::uint64_t> endTick;
+
+    // The tick the flight ends at, at the latest.
+    [[nodiscard]] std::uint64_t lastTick() const { return endTick.value_or(endTickOf(tMax_s)); }
 };
 
 class FlightObserver {

@@ -95,7 +95,9 @@ json summaryJson(const Simulation& sim, const FlightReport& report) {
     summary["speed_kmps"] = km(end.speed_mps);
     summary["mass_t"] = end.mass_kg / kKgPerTonne;
     summary["propellant_t"] = end.propellant_kg / kKgPerTonne;
-    summary["commands_executed"] = sim.bus().log().size();
+    // All commands carried out; "commands" lists the first Bus::kMaxLoggedCommands of them.
+    summary["commands_executed"] = sim.bus().loggedTotal();
+    summary["commands_dropped"] = sim.bus().logDropped();
 
     json events = json::array();
     for (const Event& e : sim.history().events())
@@ -120,45 +122,11 @@ json summaryJson(const Simulation& sim, const FlightReport& report) {
     return summary;
 }
 
-std::string summaryText(const Simulation& sim, const FlightReport& report) {
-    const vm::Machine& machine = sim.machine();
-    const Readout end = sim.readout();
-    std::string out;
-    const std::string scenario =
-        report.scenarioName.empty() ? sim.scenario().name : report.scenarioName;
-    std::string ending;
-    switch (report.outcome) {
-    case Outcome::Impact:
-        ending = "impact after " + printf1("%.1f s", sim.impact()->time_s);
-        break;
-    case Outcome::TMax:
-        ending = "still flying at the time limit, " + printf1("%.1f s", sim.time_s());
-        break;
-    case Outcome::Halt:
-        ending = "program halted at " + printf1("%.1f s", sim.time_s());
-        break;
-    case Outcome::Fault:
-        ending = "program FAULT at " + printf1("%.1f s", sim.time_s());
-        break;
-    case Outcome::Watch:
-        ending = "stopped by '" + report.stoppedBy + "' at " + printf1("%.3f s", sim.time_s());
-        break;
-    }
-    out += "Flight of " + report.programName + " in scenario " + scenario + ": " + ending + "\n\n";
+namespace {
 
-    std::string program;
-    if (machine.state() == vm::MachineState::Faulted) {
-        program = "FAULT: " + machine.fault().message();
-        if (sim.program()) {
-            const std::string line = sim.program()->sourceLineText(machine.fault().pc);
-            if (!line.empty()) program += " (" + line + ")";
-        }
-    } else {
-        program = machine.state() == vm::MachineState::Halted ? "halted" : "still running";
-    }
-    program += ", " + grouped(machine.instructionCount()) + " instructions executed";
-    out += "  Program       " + program + "\n";
-    out += "  Highest       " + printf1("%.3f km", km(sim.maxAltitude_m())) + "\n";
+// Where the rocket ended and how: impact or position, orbit, speed, mass.
+std::string rocketLines(const Simulation& sim, const Readout& end) {
+    std::string out;
     if (const auto& impact = sim.impact())
         out += "  Impact        " + printf1("at %.3f s, ", impact->time_s) +
                printf1("%.3f km/s, ", km(impact->speed_mps)) +
@@ -184,7 +152,62 @@ std::string summaryText(const Simulation& sim, const FlightReport& report) {
     out += "  Speed         " + printf1("%.4f km/s", km(end.speed_mps)) + "\n";
     out += "  Mass          " + printf1("%.4f t, ", end.mass_kg / kKgPerTonne) +
            printf1("of which propellant %.4f t", end.propellant_kg / kKgPerTonne) + "\n";
-    out += "  Commands      " + grouped(sim.bus().log().size()) + " executed\n";
+    return out;
+}
+
+} // namespace
+
+std::string summaryText(const Simulation& sim, const FlightReport& report) {
+    const vm::Machine& machine = sim.machine();
+    const Readout end = sim.readout();
+    std::string out;
+    const std::string scenario =
+        report.scenarioName.empty() ? sim.scenario().name : report.scenarioName;
+    std::string ending;
+    switch (report.outcome) {
+    case Outcome::Impact:
+        ending = "impact after " + printf1("%.1f s", sim.impact()->time_s);
+        break;
+    case Outcome::TMax:
+        ending = "still flying at the time limit, " + printf1("%.1f s", sim.time_s());
+        break;
+    case Outcome::Halt:
+        ending = "program halted at " + printf1("%.1f s", sim.time_s());
+        break;
+    case Outcome::Fault:
+        ending = "program FAULT at " + printf1("%.1f s", sim.time_s());
+        break;
+    case Outcome::Watch:
+        ending = "stopped by '" + report.stoppedBy + "' at " + printf1("%.3f s", sim.time_s());
+        break;
+    case Outcome::Invalid:
+        ending = "the state stopped being finite at " + printf1("%.3f s", sim.time_s()) +
+                 ": the simulation stopped";
+        break;
+    }
+    out += "Flight of " + report.programName + " in scenario " + scenario + ": " + ending + "\n\n";
+
+    std::string program;
+    if (machine.state() == vm::MachineState::Faulted) {
+        program = "FAULT: " + machine.fault().message();
+        if (sim.program()) {
+            const std::string line = sim.program()->sourceLineText(machine.fault().pc);
+            if (!line.empty()) program += " (" + line + ")";
+        }
+    } else {
+        program = machine.state() == vm::MachineState::Halted ? "halted" : "still running";
+    }
+    program += ", " + grouped(machine.instructionCount()) + " instructions executed";
+    out += "  Program       " + program + "\n";
+    out += "  Highest       " + printf1("%.3f km", km(sim.maxAltitude_m())) + "\n";
+    // A state no longer finite has no place, orbit, speed or mass to print ("nan km").
+    out += sim.stateFinite()
+               ? rocketLines(sim, end)
+               : "  State         no longer finite: the simulation stopped (see the events)\n";
+    std::string commands = grouped(sim.bus().loggedTotal()) + " executed";
+    if (sim.bus().logDropped() > 0)
+        commands += " (the log keeps the first " + grouped(sim.bus().log().size()) + ")";
+    out += "  Commands      " + commands + "\n";
 
     out += "\nEvents\n";
     for (const Event& e : sim.history().events()) {

@@ -18,8 +18,14 @@ void cutOrExtend(std::vector<T>& mine, const std::vector<T>* source, std::size_t
 
 } // namespace
 
+void History::keepSamples(bool keep) {
+    keepSamples_ = keep;
+    if (!keep) std::vector<Readout>().swap(samples_); // not clear(): that keeps the capacity
+}
+
 void History::restorePrefix(const History* source, std::size_t samples, std::size_t events) {
-    cutOrExtend(samples_, source ? &source->samples_ : nullptr, samples);
+    if (keepSamples_) cutOrExtend(samples_, source ? &source->samples_ : nullptr, samples);
+    sampleCount_ = samples;
     cutOrExtend(events_, source ? &source->events_ : nullptr, events);
 }
 

@@ -29,6 +29,13 @@ std::string hex(std::uint64_t value) {
     return text;
 }
 
+// "3600 s", "1e+09 s": a time limit in a message.
+std::string secondsText(double seconds) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%g s", seconds);
+    return text;
+}
+
 std::string tickText(std::uint64_t tick) {
     char text[64];
     std::snprintf(text, sizeof text, "tick %" PRIu64 " (t = %.3f s)", tick, ticksToSeconds(tick));
@@ -110,40 +117,29 @@ std::string toJson(const Recording& r) {
         checkpoints.push_back(hex(d));
     doc["checkpoints"] = checkpoints;
     doc["end"] = {{"tick", r.endTick}, {"digest", hex(r.endDigest)}};
-    return doc.dump(1) + "\n";
+    // A file name that is not UTF-8 must not abort the save: such bytes become U+FFFD.
+    return doc.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
-Recording parseRecording(std::string_view text, std::string_view sourceName) {
-    const Reader in{std::string(sourceName)};
-    json doc;
-    try {
-        doc = json::parse(text);
-    } catch (const json::parse_error& e) {
-        in.fail("JSON", std::string("not valid JSON (") + e.what() + ")");
-    }
-    if (!doc.is_object()) in.fail("JSON", "expected an object");
-    if (in.string(doc, "format", "format") != Recording::kFormat)
-        in.fail("format", "expected \"ofsflight\": not a recorded flight");
-    const std::uint64_t version = in.unsignedNumber(doc, "version", "version");
-    if (version != static_cast<std::uint64_t>(Recording::kVersion))
-        in.fail("version", "version " + std::to_string(version) + " is not known to this build (" +
-                               std::string(buildVersion()) + ")");
-    Recording r;
-    r.build = in.string(doc, "build", "build");
+namespace {
 
+// The scenario's part: its source, and a time limit and clock the simulation can fly.
+void parseScenarioPart(const json& doc, const Reader& in, RecordedScenario& out) {
     const json& scenario = in.member(doc, "scenario", "scenario");
-    r.scenario.source = in.string(scenario, "source", "scenario.source");
+    out.source = in.string(scenario, "source", "scenario.source");
     if (scenario.contains("file_text"))
-        r.scenario.fileText = in.string(scenario, "file_text", "scenario.file_text");
-    r.scenario.clock_Hz = in.unsignedNumber(scenario, "clock_hz", "scenario.clock_hz");
-    r.scenario.tMax_s = in.number(scenario, "t_max_s", "scenario.t_max_s");
+        out.fileText = in.string(scenario, "file_text", "scenario.file_text");
+    out.clock_Hz = in.unsignedNumber(scenario, "clock_hz", "scenario.clock_hz");
+    if (out.clock_Hz < kMinClock_Hz || out.clock_Hz > kMaxClock_Hz)
+        in.fail("scenario.clock_hz", "expected an integer from " + std::to_string(kMinClock_Hz) +
+                                         " to " + std::to_string(kMaxClock_Hz));
+    out.tMax_s = in.number(scenario, "t_max_s", "scenario.t_max_s");
+    if (!(out.tMax_s > 0.0 && out.tMax_s <= kMaxFlightTime_s))
+        in.fail("scenario.t_max_s",
+                "expected a number above 0 and at most " + secondsText(kMaxFlightTime_s));
+}
 
-    const std::string until = in.string(doc, "until", "until");
-    if (const auto stop = stopAtFromName(until))
-        r.until = *stop;
-    else
-        in.fail("until", "expected impact, halt or t-max, got '" + until + "'");
-
+void parsePrograms(const json& doc, const Reader& in, std::vector<RecordedProgram>& out) {
     const json& programs = in.member(doc, "programs", "programs");
     if (!programs.is_array() || programs.empty()) in.fail("programs", "expected a non-empty array");
     for (std::size_t i = 0; i < programs.size(); ++i) {
@@ -154,13 +150,16 @@ Recording parseRecording(std::string_view text, std::string_view sourceName) {
         p.text = in.string(programs[i], "text", field + ".text");
         if (i == 0 && p.fromTick != 0)
             in.fail(field + ".from_tick", "the first program flies from 0");
-        if (i > 0 && p.fromTick <= r.programs.back().fromTick)
+        if (i > 0 && p.fromTick <= out.back().fromTick)
             in.fail(field + ".from_tick", "programs must be in the order they were flown");
-        r.programs.push_back(std::move(p));
+        out.push_back(std::move(p));
     }
+}
 
+void parseInputs(const json& doc, const Reader& in, std::vector<HostInput>& out) {
     const json& inputs = in.member(doc, "inputs", "inputs");
     if (!inputs.is_array()) in.fail("inputs", "expected an array");
+    std::size_t sameTick = 0; // inputs so far at the last one's tick
     for (std::size_t i = 0; i < inputs.size(); ++i) {
         const std::string field = "inputs[" + std::to_string(i) + "]";
         HostInput h;
@@ -169,27 +168,69 @@ Recording parseRecording(std::string_view text, std::string_view sourceName) {
         if (code > UINT32_MAX) in.fail(field + ".code", "out of range");
         h.code = static_cast<std::uint32_t>(code);
         h.value = in.number(inputs[i], "value", field + ".value");
-        if (!r.inputs.empty() && h.tick < r.inputs.back().tick)
+        if (!out.empty() && h.tick < out.back().tick)
             in.fail(field + ".tick", "inputs must be in tick order");
-        r.inputs.push_back(h);
+        sameTick = !out.empty() && h.tick == out.back().tick ? sameTick + 1 : 1;
+        // The host's offers join the bus queue: no more than it holds are accepted at a tick.
+        if (sameTick > Bus::kQueueCapacity)
+            in.fail(field + ".tick", "more than " + std::to_string(Bus::kQueueCapacity) +
+                                         " inputs at one tick (the bus queue holds no more)");
+        out.push_back(h);
     }
+}
 
+// The end, and the checkpoints that cover it: checked before the checkpoints are read, so that
+// an impossible end is named as such.
+void parseEnd(const json& doc, const Reader& in, Recording& r) {
     r.checkpointTicks = in.unsignedNumber(doc, "checkpoint_ticks", "checkpoint_ticks");
-    if (r.checkpointTicks == 0) in.fail("checkpoint_ticks", "expected a positive integer");
-    const json& checkpoints = in.member(doc, "checkpoints", "checkpoints");
-    if (!checkpoints.is_array()) in.fail("checkpoints", "expected an array");
-    for (std::size_t i = 0; i < checkpoints.size(); ++i)
-        r.checkpoints.push_back(
-            in.digest(checkpoints[i], "checkpoints[" + std::to_string(i) + "]"));
+    // At least one checkpoint a simulated second: the flight a replay flies is then bounded
+    // by the file's size.
+    if (r.checkpointTicks == 0 || r.checkpointTicks > kTicksPerSecond)
+        in.fail("checkpoint_ticks",
+                "expected an integer from 1 to " + std::to_string(kTicksPerSecond));
     const json& end = in.member(doc, "end", "end");
     r.endTick = in.unsignedNumber(end, "tick", "end.tick");
     r.endDigest = in.digest(in.member(end, "digest", "end.digest"), "end.digest");
+    const std::uint64_t lastTick = endTickOf(r.scenario.tMax_s);
+    if (r.endTick > lastTick)
+        in.fail("end.tick", "tick " + std::to_string(r.endTick) +
+                                " is after the scenario's time limit (scenario.t_max_s " +
+                                secondsText(r.scenario.tMax_s) + ": " + tickText(lastTick) + ")");
+    const json& checkpoints = in.member(doc, "checkpoints", "checkpoints");
+    if (!checkpoints.is_array()) in.fail("checkpoints", "expected an array");
     // One checkpoint per `checkpoint_ticks` from 0 to the end: a tampered end cannot send a
-    // replay flying for ever, and a cut file is told from a whole one.
-    if (r.checkpoints.size() != r.endTick / r.checkpointTicks + 1)
-        in.fail("checkpoints", "expected " + std::to_string(r.endTick / r.checkpointTicks + 1) +
-                                   " for an end at tick " + std::to_string(r.endTick) + ", got " +
-                                   std::to_string(r.checkpoints.size()));
+    // replay flying for ever, and a cut file is told from a whole one. The end is at most
+    // kMaxFlightTime_s * 250 ticks, so the count cannot wrap.
+    const std::uint64_t expected = r.endTick / r.checkpointTicks + 1;
+    if (checkpoints.size() != expected)
+        in.fail("checkpoints", "expected " + std::to_string(expected) + " for an end at tick " +
+                                   std::to_string(r.endTick) + ", got " +
+                                   std::to_string(checkpoints.size()));
+    r.checkpoints.reserve(checkpoints.size());
+    for (std::size_t i = 0; i < checkpoints.size(); ++i)
+        r.checkpoints.push_back(
+            in.digest(checkpoints[i], "checkpoints[" + std::to_string(i) + "]"));
+}
+
+Recording parseDocument(const json& doc, const Reader& in) {
+    if (!doc.is_object()) in.fail("JSON", "expected an object");
+    if (in.string(doc, "format", "format") != Recording::kFormat)
+        in.fail("format", "expected \"ofsflight\": not a recorded flight");
+    const std::uint64_t version = in.unsignedNumber(doc, "version", "version");
+    if (version != static_cast<std::uint64_t>(Recording::kVersion))
+        in.fail("version", "version " + std::to_string(version) + " is not known to this build (" +
+                               std::string(buildVersion()) + ")");
+    Recording r;
+    r.build = in.string(doc, "build", "build");
+    parseScenarioPart(doc, in, r.scenario);
+    const std::string until = in.string(doc, "until", "until");
+    if (const auto stop = stopAtFromName(until))
+        r.until = *stop;
+    else
+        in.fail("until", "expected impact, halt or t-max, got '" + clipText(until) + "'");
+    parsePrograms(doc, in, r.programs);
+    parseInputs(doc, in, r.inputs);
+    parseEnd(doc, in, r);
     if (!r.inputs.empty() && r.inputs.back().tick > r.endTick)
         in.fail("inputs", "an input after the end of the flight");
     if (r.programs.back().fromTick > r.endTick)
@@ -197,10 +238,33 @@ Recording parseRecording(std::string_view text, std::string_view sourceName) {
     return r;
 }
 
+} // namespace
+
+Recording parseRecording(std::string_view text, std::string_view sourceName) {
+    const Reader in{std::string(sourceName)};
+    json doc;
+    try {
+        doc = parseJsonText(text, kMaxRecordingDepth);
+    } catch (const JsonTextError& e) {
+        in.fail("JSON", std::string("not valid JSON (") + e.what() + ")");
+    }
+    try {
+        return parseDocument(doc, in);
+    } catch (const json::exception& e) {
+        // Every read checks the type first; this only keeps the promise of RecordingError.
+        in.fail("JSON", clipText(e.what(), 200));
+    }
+}
+
 Recording readRecording(const std::filesystem::path& path) {
-    const std::optional<std::string> text = readFileText(path);
-    if (!text) throw RecordingError("cannot read " + path.string());
-    return parseRecording(*text, path.string());
+    std::string text;
+    try {
+        text = readFileText(path, kMaxRecordingBytes);
+    } catch (const FileReadError& e) {
+        throw RecordingFileError(e.what());
+    }
+    if (text.empty()) throw RecordingFileError("cannot read " + path.string() + ": it is empty");
+    return parseRecording(text, path.string());
 }
 
 Scenario recordedScenario(const RecordedScenario& recorded,
@@ -210,6 +274,9 @@ Scenario recordedScenario(const RecordedScenario& recorded,
                             : parseScenario(recorded.fileText, recorded.source, presetDir);
     if (recorded.clock_Hz < kMinClock_Hz || recorded.clock_Hz > kMaxClock_Hz)
         throw ScenarioError(recorded.source + ": clock_hz: expected 1000 to 100000000");
+    if (!(recorded.tMax_s > 0.0 && recorded.tMax_s <= kMaxFlightTime_s))
+        throw ScenarioError(recorded.source + ": t_max_s: expected a number above 0 and at most " +
+                            secondsText(kMaxFlightTime_s));
     scenario.clock_Hz = recorded.clock_Hz;
     scenario.tMax_s = recorded.tMax_s;
     return scenario;
@@ -233,8 +300,9 @@ std::vector<std::shared_ptr<const vm::Program>> assemblePrograms(const Recording
 FlightOptions recordedOptions(const Recording& recording) {
     FlightOptions options;
     options.until = recording.until;
-    // Exactly the recorded end tick: fly() ends at ceil(t_max * 250).
+    // Exactly the recorded end tick, not its time: seconds back to ticks can be one tick off.
     options.tMax_s = ticksToSeconds(recording.endTick);
+    options.endTick = recording.endTick;
     return options;
 }
 
@@ -290,8 +358,12 @@ void ReplayObserver::progress(const Simulation& simulation) {
 
 void ReplayObserver::beforeTick(Simulation& simulation) {
     const std::uint64_t tick = simulation.tickCount();
-    for (std::size_t i = 1; i < programs_.size() && i < recording_.programs.size(); ++i)
-        if (recording_.programs[i].fromTick == tick) simulation.reprogram(programs_[i]);
+    // Programs are in tick order: one index, not a search of them all every tick.
+    const auto& recorded = recording_.programs;
+    for (; nextProgram_ < programs_.size() && nextProgram_ < recorded.size() &&
+           recorded[nextProgram_].fromTick <= tick;
+         ++nextProgram_)
+        if (recorded[nextProgram_].fromTick == tick) simulation.reprogram(programs_[nextProgram_]);
     const auto& inputs = recording_.inputs;
     for (; nextInput_ < inputs.size() && inputs[nextInput_].tick <= tick; ++nextInput_)
         simulation.offerCommand(inputs[nextInput_].code, inputs[nextInput_].value);
@@ -338,6 +410,10 @@ Recording recordFlight(const Scenario& scenario, const RecordedScenario& recorde
                        std::uint64_t endTick) {
     Recording recording;
     recording.scenario = recorded;
+    // A debugger's flight may go on past the scenario's time limit: the recording's limit then
+    // covers its end, or it would be refused as a flight that cannot be.
+    if (endTick > endTickOf(recording.scenario.tMax_s))
+        recording.scenario.tMax_s = ticksToSeconds(endTick);
     recording.until = StopAt::TMax; // a debugger's flight ends where the user left it
     recording.programs = std::move(programs);
     recording.inputs = std::move(inputs);
@@ -365,14 +441,16 @@ ReplayCheck replayRecording(const Recording& recording, const std::filesystem::p
 bool flyRecording(Timeline& timeline, const Recording& recording,
                   const std::vector<std::shared_ptr<const vm::Program>>& programs) {
     std::size_t nextInput = 0;
+    std::size_t nextProgram = 1; // programs are in tick order, the first from the launch
     while (!timeline.present().finished() && timeline.now().tick < recording.endTick) {
         const std::uint64_t t = timeline.now().tick;
         std::uint64_t next = recording.endTick;
-        for (std::size_t i = 1; i < programs.size(); ++i) {
-            if (recording.programs[i].fromTick == t) timeline.reflyFrom(programs[i]);
-            if (recording.programs[i].fromTick > t)
-                next = std::min(next, recording.programs[i].fromTick);
-        }
+        for (; nextProgram < programs.size() && recording.programs[nextProgram].fromTick <= t;
+             ++nextProgram)
+            if (recording.programs[nextProgram].fromTick == t)
+                timeline.reflyFrom(programs[nextProgram]);
+        if (nextProgram < programs.size())
+            next = std::min(next, recording.programs[nextProgram].fromTick);
         for (; nextInput < recording.inputs.size() && recording.inputs[nextInput].tick <= t;
              ++nextInput)
             timeline.offerCommand(recording.inputs[nextInput].code,

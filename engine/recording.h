@@ -35,6 +35,17 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+// The recording's file itself could not be read: missing, a directory, unreadable, larger
+// than kMaxRecordingBytes (engine/resources.h) or empty.
+class RecordingFileError : public RecordingError {
+public:
+    using RecordingError::RecordingError;
+};
+
+// How deeply a recording's arrays and objects may nest (its own need is three; the scenario
+// it carries is text, parsed with the scenario's own bound).
+inline constexpr std::size_t kMaxRecordingDepth = 32;
+
 struct RecordedProgram {
     std::uint64_t fromTick = 0; // the first program from 0; later ones from a re-fly's tick
     std::string file;           // its file name, for messages and the IDE's tab
@@ -64,9 +75,14 @@ struct Recording {
 };
 
 std::string toJson(const Recording& recording);
-// Throws RecordingError naming `sourceName` and the field at fault.
+// Throws RecordingError naming `sourceName` and the field at fault, and nothing else whatever
+// the text. Besides the form, it refuses what no flight can be, so that a replay always ends:
+// a time limit beyond kMaxFlightTime_s, an end after the time limit, checkpoints that do not
+// cover the end once every `checkpoint_ticks` (at most a second apart, so the length of a
+// replay is bounded by the file's size), inputs or programs after the end, more inputs at one
+// tick than the bus queue holds.
 Recording parseRecording(std::string_view text, std::string_view sourceName);
-// Reads and parses the file at `path`; a file that cannot be read is a RecordingError too.
+// Reads and parses the file at `path`; a file that cannot be read is a RecordingFileError.
 Recording readRecording(const std::filesystem::path& path);
 
 // The scenario the recording was flown in. Throws ScenarioError.
@@ -119,6 +135,7 @@ private:
     std::vector<std::shared_ptr<const vm::Program>> programs_;
     FlightObserver* next_;
     std::size_t nextInput_ = 0;
+    std::size_t nextProgram_ = 1; // the first flies from the launch
     std::optional<std::uint64_t> firstBad_;
     std::optional<std::uint64_t> lastGood_;
 };

@@ -18,6 +18,68 @@ using json = nlohmann::json;
 
 constexpr int kMaxPresetDepth = 8;
 
+// The accepted range of every number a scenario sets, in the file's units. Wide enough for any
+// planet, rocket or orbit a lesson could want; narrow enough that the physics stays finite: no
+// division by a vanishing mass, radius or Isp, no square of a distance or a speed beyond a
+// double, and a time limit far inside a 64-bit tick count. A flight whose state still turns
+// non-finite is stopped by the simulation (EventKind::StateInvalid).
+struct NumberRange {
+    std::string_view field;
+    double low;
+    double high;
+    bool aboveLow = false; // `low` itself is refused: the quantity must be positive
+
+    [[nodiscard]] bool holds(double x) const {
+        return std::isfinite(x) && (aboveLow ? x > low : x >= low) && x <= high;
+    }
+    [[nodiscard]] std::string form() const {
+        std::ostringstream text;
+        if (aboveLow)
+            text << "a number above " << low << " and at most " << high;
+        else
+            text << "a number from " << low << " to " << high;
+        return text.str();
+    }
+    // The member's own name, after its section's.
+    [[nodiscard]] std::string key() const {
+        const auto dot = field.rfind('.');
+        return std::string(dot == std::string_view::npos ? field : field.substr(dot + 1));
+    }
+};
+
+constexpr NumberRange kNumberRanges[] = {
+    {"planet.radius_km", 1.0, 1.0e6},                  // a small asteroid to 1.4 Suns
+    {"planet.mu_m3ps2", 0.0, 1.0e21, true},            // up to 7.5 Suns
+    {"planet.surface_gravity_mps2", 0.0, 1.0e4, true}, // 36 times the Sun's
+    {"rocket.dry_mass_t", 1.0e-6, 1.0e9},              // a gram to a billion tonnes
+    {"rocket.propellant_t", 0.0, 1.0e9},
+    {"rocket.max_thrust_mn", 0.0, 1.0e6, true},
+    {"rocket.isp_vacuum_s", 1.0, 1.0e5}, // ion engines reach some 1e4 s
+    {"rocket.isp_sea_level_s", 1.0, 1.0e5},
+    {"rocket.mass_flow_kgps", 0.0, 1.0e9},
+    {"rocket.min_flow_thrust_mn", 0.0, 1.0e6},
+    {"rocket.diameter_m", 1.0e-3, 1.0e4},
+    {"rocket.length_m", 1.0e-3, 1.0e4},
+    {"launch_site.lat_deg", -90.0, 90.0},
+    {"launch_site.lon_deg", -180.0, 360.0},
+    {"initial_state.position_km", -1.0e9, 1.0e9},   // each component: 6.7 au
+    {"initial_state.velocity_kmps", -1.0e6, 1.0e6}, // each component: 3.3 times light
+    {"initial_state.thrust_axis", -1.0e6, 1.0e6},   // each component, before normalising
+    {"t_max_s", 0.0, kMaxFlightTime_s, true},
+};
+
+// A field's range; a field missing from the table does not compile.
+consteval NumberRange rangeOf(std::string_view field) {
+    for (const NumberRange& range : kNumberRanges)
+        if (range.field == field) return range;
+    throw "no range for this field in kNumberRanges";
+}
+
+bool isPresetNameCharacter(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '-';
+}
+
 // Levenshtein distance, for "did you mean" hints on misspelt fields.
 std::size_t editDistance(std::string_view a, std::string_view b) {
     std::vector<std::size_t> row(b.size() + 1);
@@ -46,7 +108,7 @@ public:
     }
     [[noreturn]] void expected(const std::string& field, const std::string& form,
                                const json& got) const {
-        fail(field, "expected " + form + ", got " + got.dump());
+        fail(field, "expected " + form + ", got " + jsonPreview(got));
     }
 
     // Every key of `object` must be one of `known`.
@@ -87,33 +149,14 @@ public:
         out = it->get<std::string>();
     }
 
-    enum class Range { Positive, NonNegative, Any };
-    void number(const json& object, const std::string& prefix, const char* key, double& out,
-                Range range, double scale = 1.0) const {
-        const auto it = object.find(key);
+    // A number within its range (kNumberRanges), times `scale` into SI.
+    void number(const json& object, const NumberRange& range, double& out,
+                double scale = 1.0) const {
+        const auto it = object.find(range.key());
         if (it == object.end()) return;
-        const json& v = *it;
-        const char* form = range == Range::Positive      ? "a positive number"
-                           : range == Range::NonNegative ? "a number >= 0"
-                                                         : "a number";
-        if (!v.is_number()) expected(prefix + key, form, v);
-        const double x = v.get<double>();
-        if (!std::isfinite(x) || (range == Range::Positive && !(x > 0.0)) ||
-            (range == Range::NonNegative && !(x >= 0.0)))
-            expected(prefix + key, form, v);
-        out = x * scale;
-    }
-
-    void numberIn(const json& object, const std::string& prefix, const char* key, double& out,
-                  double low, double high) const {
-        const auto it = object.find(key);
-        if (it == object.end()) return;
-        const json& v = *it;
-        std::ostringstream form;
-        form << "a number from " << low << " to " << high;
-        if (!v.is_number() || !(v.get<double>() >= low && v.get<double>() <= high))
-            expected(prefix + key, form.str(), v);
-        out = v.get<double>();
+        if (!it->is_number() || !range.holds(it->get<double>()))
+            expected(std::string(range.field), range.form(), *it);
+        out = it->get<double>() * scale;
     }
 
     template <typename Enum>
@@ -134,16 +177,20 @@ public:
         expected(prefix + key, form, *it);
     }
 
-    bool vector3(const json& object, const std::string& prefix, const char* key, glm::dvec3& out,
+    // Three numbers, each within the range (kNumberRanges), times `scale` into SI.
+    bool vector3(const json& object, const NumberRange& range, glm::dvec3& out,
                  double scale) const {
-        const auto it = object.find(key);
+        const auto it = object.find(range.key());
         if (it == object.end()) return false;
         const json& v = *it;
-        const char* form = "an array of three numbers [x, y, z]";
-        if (!v.is_array() || v.size() != 3) expected(prefix + key, form, v);
+        const std::string field(range.field);
+        const std::string form = "an array of three numbers [x, y, z]";
+        if (!v.is_array() || v.size() != 3) expected(field, form, v);
+        for (int i = 0; i < 3; ++i)
+            if (!v[i].is_number()) expected(field, form, v);
         for (int i = 0; i < 3; ++i) {
-            if (!v[i].is_number() || !std::isfinite(v[i].get<double>()))
-                expected(prefix + key, form, v);
+            if (!range.holds(v[i].get<double>()))
+                expected(field, form + ", each " + range.form().substr(2), v);
             out[i] = v[i].get<double>() * scale;
         }
         return true;
@@ -160,13 +207,12 @@ public:
             checkKeys(*planet, p,
                       {"name", "radius_km", "gravity", "mu_m3ps2", "surface_gravity_mps2"});
             text(*planet, p, "name", s.planet.name);
-            number(*planet, p, "radius_km", s.planet.radius_m, Range::Positive, kMetresPerKm);
+            number(*planet, rangeOf("planet.radius_km"), s.planet.radius_m, kMetresPerKm);
             choice(*planet, p, "gravity", s.planet.gravity,
                    {{"inverse-square", GravityModel::InverseSquare},
                     {"constant", GravityModel::Constant}});
-            number(*planet, p, "mu_m3ps2", s.planet.mu_m3ps2, Range::Positive);
-            number(*planet, p, "surface_gravity_mps2", s.planet.surfaceGravity_mps2,
-                   Range::Positive);
+            number(*planet, rangeOf("planet.mu_m3ps2"), s.planet.mu_m3ps2);
+            number(*planet, rangeOf("planet.surface_gravity_mps2"), s.planet.surfaceGravity_mps2);
         }
         choice(doc, "", "atmosphere", s.atmosphere,
                {{"ussa76", AtmosphereModel::Ussa76},
@@ -180,25 +226,24 @@ public:
                        "isp_vacuum_s", "isp_sea_level_s", "mass_flow_kgps", "min_flow_thrust_mn",
                        "diameter_m", "length_m"});
             text(*rocket, p, "name", r.name);
-            number(*rocket, p, "dry_mass_t", r.dryMass_kg, Range::Positive, kKgPerTonne);
-            number(*rocket, p, "propellant_t", r.propellant_kg, Range::NonNegative, kKgPerTonne);
-            number(*rocket, p, "max_thrust_mn", r.maxThrust_N, Range::Positive, kNewtonsPerMN);
+            number(*rocket, rangeOf("rocket.dry_mass_t"), r.dryMass_kg, kKgPerTonne);
+            number(*rocket, rangeOf("rocket.propellant_t"), r.propellant_kg, kKgPerTonne);
+            number(*rocket, rangeOf("rocket.max_thrust_mn"), r.maxThrust_N, kNewtonsPerMN);
             choice(*rocket, p, "engine", r.engine,
                    {{"isp", EngineModel::SpecificImpulse},
                     {"constant-flow", EngineModel::ConstantFlow}});
-            number(*rocket, p, "isp_vacuum_s", r.ispVacuum_s, Range::Positive);
-            number(*rocket, p, "isp_sea_level_s", r.ispSeaLevel_s, Range::Positive);
-            number(*rocket, p, "mass_flow_kgps", r.massFlow_kgps, Range::NonNegative);
-            number(*rocket, p, "min_flow_thrust_mn", r.minFlowThrust_N, Range::NonNegative,
-                   kNewtonsPerMN);
-            number(*rocket, p, "diameter_m", r.diameter_m, Range::Positive);
-            number(*rocket, p, "length_m", r.length_m, Range::Positive);
+            number(*rocket, rangeOf("rocket.isp_vacuum_s"), r.ispVacuum_s);
+            number(*rocket, rangeOf("rocket.isp_sea_level_s"), r.ispSeaLevel_s);
+            number(*rocket, rangeOf("rocket.mass_flow_kgps"), r.massFlow_kgps);
+            number(*rocket, rangeOf("rocket.min_flow_thrust_mn"), r.minFlowThrust_N, kNewtonsPerMN);
+            number(*rocket, rangeOf("rocket.diameter_m"), r.diameter_m);
+            number(*rocket, rangeOf("rocket.length_m"), r.length_m);
         }
         if (const json* site = section(doc, "launch_site")) {
             const std::string p = "launch_site.";
             checkKeys(*site, p, {"lat_deg", "lon_deg"});
-            numberIn(*site, p, "lat_deg", s.launchSite.latitude_deg, -90.0, 90.0);
-            numberIn(*site, p, "lon_deg", s.launchSite.longitude_deg, -180.0, 360.0);
+            number(*site, rangeOf("launch_site.lat_deg"), s.launchSite.latitude_deg);
+            number(*site, rangeOf("launch_site.lon_deg"), s.launchSite.longitude_deg);
         }
         if (const auto it = doc.find("initial_state"); it != doc.end()) {
             if (it->is_null()) {
@@ -213,10 +258,10 @@ public:
                 checkKeys(*it, p, {"position_km", "velocity_kmps", "thrust_axis"});
                 const bool fresh = !s.initialState.has_value();
                 InitialState state = s.initialState.value_or(InitialState{});
-                const bool hasPosition =
-                    vector3(*it, p, "position_km", state.position_m, kMetresPerKm);
-                const bool hasVelocity =
-                    vector3(*it, p, "velocity_kmps", state.velocity_mps, kMetresPerKm);
+                const bool hasPosition = vector3(*it, rangeOf("initial_state.position_km"),
+                                                 state.position_m, kMetresPerKm);
+                const bool hasVelocity = vector3(*it, rangeOf("initial_state.velocity_kmps"),
+                                                 state.velocity_mps, kMetresPerKm);
                 if (fresh && !hasPosition)
                     fail(p + "position_km",
                          "missing (an initial state needs a position and a velocity)");
@@ -224,7 +269,7 @@ public:
                     fail(p + "velocity_kmps",
                          "missing (an initial state needs a position and a velocity)");
                 glm::dvec3 axis(0.0);
-                if (vector3(*it, p, "thrust_axis", axis, 1.0)) {
+                if (vector3(*it, rangeOf("initial_state.thrust_axis"), axis, 1.0)) {
                     if (glm::length(axis) == 0.0)
                         expected(p + "thrust_axis", "a non-zero vector", (*it)["thrust_axis"]);
                     state.thrustAxis = glm::normalize(axis);
@@ -246,7 +291,7 @@ public:
                 s.clock_Hz = static_cast<std::uint64_t>(hz);
             }
         }
-        number(doc, "", "t_max_s", s.tMax_s, Range::Positive);
+        number(doc, rangeOf("t_max_s"), s.tMax_s);
     }
 
     // Checks that need the fields of every layer together.
@@ -268,26 +313,30 @@ private:
 };
 
 json parseDocument(std::string_view text, const std::string& source) {
+    // Text that is not from a file (a recording's copy of one) is held to a file's size too.
+    if (text.size() > kMaxScenarioBytes)
+        throw ScenarioError(source + ": larger than " + byteSizeText(kMaxScenarioBytes));
     json doc;
     try {
-        doc = json::parse(text.begin(), text.end());
-    } catch (const json::parse_error& e) {
-        std::string message = e.what();
-        // "[json.exception.parse_error.101] parse error at line 3, column 5: ..."
-        if (const auto at = message.find("] "); at != std::string::npos)
-            message = message.substr(at + 2);
-        throw ScenarioError(source + ": invalid JSON: " + message);
+        doc = parseJsonText(text, kMaxScenarioDepth);
+    } catch (const JsonTextError& e) {
+        throw ScenarioError(source + ": invalid JSON: " + e.what());
     }
     if (!doc.is_object())
         throw ScenarioError(source + ": expected a JSON object at the top level, got " +
-                            doc.dump());
+                            jsonPreview(doc));
     return doc;
 }
 
-std::string readText(const std::filesystem::path& file, const std::string& source) {
-    std::optional<std::string> text = readFileText(file);
-    if (!text) throw ScenarioError(source + ": cannot read the file");
-    return std::move(*text);
+std::string readText(const std::filesystem::path& file) {
+    std::string text;
+    try {
+        text = readFileText(file, kMaxScenarioBytes);
+    } catch (const FileReadError& e) {
+        throw ScenarioFileError(e.what());
+    }
+    if (text.empty()) throw ScenarioFileError("cannot read " + file.string() + ": it is empty");
+    return text;
 }
 
 std::string availablePresets(const std::filesystem::path& dir) {
@@ -309,16 +358,19 @@ Scenario presetNamed(const std::string& name, const std::string& requester,
                      const std::filesystem::path& presetDir, int depth) {
     if (depth > kMaxPresetDepth)
         throw ScenarioError(requester + ": presets nest too deeply (a cycle?)");
+    // A name, never a path: "../../x" must not reach a file outside the presets.
+    if (!isPresetName(name))
+        throw ScenarioError(requester + ": expected a preset name (letters, digits, '_' and " +
+                            "'-', such as \"earth\"), got " + clipText(json(name).dump()));
     const std::filesystem::path file = presetDir / (name + ".json");
     std::error_code error;
     if (!std::filesystem::is_regular_file(file, error)) {
         if (name == "earth") return Scenario{}; // the built-in defaults are the earth preset
-        throw ScenarioError(requester + ": no preset named " + json(name).dump() +
+        throw ScenarioError(requester + ": no preset named " + clipText(json(name).dump()) +
                             " (available: " + availablePresets(presetDir) + ")");
     }
     const std::string source = file.filename().string();
-    return resolve(parseDocument(readText(file, source), source), source, presetDir, true,
-                   depth + 1);
+    return resolve(parseDocument(readText(file), source), source, presetDir, true, depth + 1);
 }
 
 Scenario resolve(const json& doc, const std::string& source, const std::filesystem::path& presetDir,
@@ -338,6 +390,17 @@ Scenario resolve(const json& doc, const std::string& source, const std::filesyst
     return base;
 }
 
+// Every read of a value checks its type first, so nlohmann should never throw here; this
+// keeps the promise that only ScenarioError leaves the parser whatever the text.
+template <typename Read>
+Scenario guarded(const std::string& source, Read read) {
+    try {
+        return read();
+    } catch (const json::exception& e) {
+        throw ScenarioError(source + ": " + clipText(e.what(), 200));
+    }
+}
+
 } // namespace
 
 double PlanetSpec::orbitMu() const {
@@ -348,13 +411,18 @@ double PlanetSpec::orbitMu() const {
 Scenario parseScenario(std::string_view jsonText, std::string_view sourceName,
                        const std::filesystem::path& presetDir) {
     const std::string source(sourceName);
-    return resolve(parseDocument(jsonText, source), source, presetDir, false, 0);
+    return guarded(source, [&] {
+        return resolve(parseDocument(jsonText, source), source, presetDir, false, 0);
+    });
 }
 
 Scenario loadScenarioFile(const std::filesystem::path& file,
                           const std::filesystem::path& presetDir) {
-    const std::string source = file.string();
-    return parseScenario(readText(file, source), source, presetDir);
+    return parseScenario(readText(file), file.string(), presetDir);
+}
+
+bool isPresetName(std::string_view name) {
+    return !name.empty() && std::all_of(name.begin(), name.end(), isPresetNameCharacter);
 }
 
 Scenario computerOnlyScenario(std::uint64_t clock_Hz) {
@@ -367,7 +435,8 @@ Scenario computerOnlyScenario(std::uint64_t clock_Hz) {
 }
 
 Scenario loadPreset(std::string_view name, const std::filesystem::path& presetDir) {
-    return presetNamed(std::string(name), "scenario", presetDir, 0);
+    return guarded("scenario",
+                   [&] { return presetNamed(std::string(name), "scenario", presetDir, 0); });
 }
 
 Scenario loadScenario(std::string_view nameOrFile, const std::filesystem::path& presetDir) {

@@ -20,6 +20,10 @@ std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0
     return text;
 }
 
+bool isFinite(const glm::dvec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
 // stepInstruction()'s budget: a debugger's step rather than a tick, wherever the two differ.
 constexpr std::uint64_t kSingleStep = 1;
 
@@ -371,6 +375,14 @@ void Simulation::recordEvents() {
             format("propellant exhausted at %.3f km; the engine stops", altitude / kMetresPerKm));
     notes_ = {};
 
+    if (!stateFinite()) {
+        // Nothing after this can be computed: the flight ends here, saying why.
+        addEvent(EventKind::StateInvalid, now,
+                 "the flight's state is no longer finite (" + nonFiniteParts() +
+                     "): the simulation stops");
+        loop_.finished = true;
+        return;
+    }
     if (loop_.rocket.onPad) return;
     loop_.maxAltitude_m = std::max(loop_.maxAltitude_m, altitude);
     const double radialSpeed = glm::dot(loop_.rocket.position_m, loop_.rocket.velocity_mps) /
@@ -404,12 +416,33 @@ void Simulation::recordEvents() {
     loop_.lastAltitude_m = altitude;
 }
 
+bool Simulation::stateFinite() const {
+    return isFinite(loop_.rocket.position_m) && isFinite(loop_.rocket.velocity_mps) &&
+           std::isfinite(mass_kg());
+}
+
+// "position, velocity": what of the rocket's state is NaN or infinite.
+std::string Simulation::nonFiniteParts() const {
+    std::string parts;
+    const auto add = [&parts](const char* part) {
+        parts += (parts.empty() ? "" : ", ") + std::string(part);
+    };
+    if (!isFinite(loop_.rocket.position_m)) add("position");
+    if (!isFinite(loop_.rocket.velocity_mps)) add("velocity");
+    if (!std::isfinite(mass_kg())) add("mass");
+    return parts;
+}
+
+void Simulation::keepHistorySamples(bool keep) {
+    history_.keepSamples(keep);
+}
+
 TimePoint Simulation::position() const {
     return TimePoint{loop_.tick, loop_.sliceOpen, machine_.instructionCount()};
 }
 
 HistoryMark Simulation::historyMark() const {
-    return HistoryMark{history_.samples().size(), history_.events().size(), bus_.log().size(),
+    return HistoryMark{history_.sampleCount(), history_.events().size(), bus_.loggedTotal(),
                        hostInputs_.size()};
 }
 
@@ -427,7 +460,7 @@ void Simulation::restore(const FlightState& s, const Simulation* history) {
     notes_ = {};
     history_.restorePrefix(history ? &history->history_ : nullptr, s.history.samples,
                            s.history.events);
-    bus_.restoreLog(history ? &history->bus_.log() : nullptr, s.history.commandLog);
+    bus_.restoreLog(history ? &history->bus_ : nullptr, s.history.commandLog);
     if (hostInputs_.size() > s.history.hostInputs) hostInputs_.resize(s.history.hostInputs);
     if (history != nullptr && history != this)
         for (std::size_t i = hostInputs_.size();

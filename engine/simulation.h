@@ -30,7 +30,7 @@ enum class TickStatus {
     Done,     // the tick ran to its end
     MidTick,  // the VM stopped inside its slice (breakpoint, watchpoint, single step); the next
               // tick() or stepInstruction() resumes it
-    Finished, // the flight is over (impact): nothing more happens
+    Finished, // the flight is over (impact, or a state no longer finite): nothing more happens
 };
 
 namespace detail {
@@ -100,6 +100,10 @@ public:
     [[nodiscard]] bool finished() const { return loop_.finished; }
     [[nodiscard]] bool midTick() const { return loop_.sliceOpen; }
     [[nodiscard]] const std::optional<Impact>& impact() const { return loop_.impact; }
+    // Whether the rocket's position, velocity and mass are all finite numbers. A tick that
+    // leaves them otherwise (a scenario at the edge of its ranges, a restored state) records
+    // EventKind::StateInvalid and ends the flight: finished() with no impact.
+    [[nodiscard]] bool stateFinite() const;
 
     // The instruments now: what the next tick writes to the bus.
     [[nodiscard]] Readout readout() const;
@@ -116,6 +120,9 @@ public:
     [[nodiscard]] const vm::Program* program() const { return program_.get(); }
     [[nodiscard]] const Bus& bus() const { return bus_; }
     [[nodiscard]] const History& history() const { return history_; }
+    // Whether the history keeps its 10 Hz readouts or only counts them (History::keepSamples):
+    // a flight nobody plots need not hold them. The flight is the same either way.
+    void keepHistorySamples(bool keep);
 
     // Time travel (engine/timeline.h builds on these).
     [[nodiscard]] TimePoint position() const;
@@ -159,6 +166,7 @@ private:
     void recordEvents();   // (5)
 
     [[nodiscard]] bool breakpointAhead() const;
+    [[nodiscard]] std::string nonFiniteParts() const;
 
     void addEvent(EventKind kind, double time_s, std::string text);
     [[nodiscard]] Readout makeReadout(const Surroundings& air) const;

@@ -15,6 +15,9 @@ inline constexpr double kTickSeconds = 0.004;
 inline constexpr std::uint64_t kTicksPerSecond = 250;
 inline constexpr double kMillisecondsPerTick = 4.0;
 
+// The longest flight a scenario, a recording or the command line may ask for.
+inline constexpr double kMaxFlightTime_s = 1.0e9; // about 31 years: ticks stay far inside 64 bits
+
 // Standard gravity: the g0 of the rocket equation (Isp in seconds), not the planet's gravity.
 inline constexpr double kStandardGravity = 9.80665;
 

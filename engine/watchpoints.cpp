@@ -18,7 +18,7 @@ constexpr EventKind kEventKinds[] = {
     EventKind::EngineCutOff, EventKind::PropellantExhausted,
     EventKind::Apogee,       EventKind::Perigee,
     EventKind::Impact,       EventKind::VmHalt,
-    EventKind::VmFault,
+    EventKind::VmFault,      EventKind::StateInvalid,
 };
 
 std::string lower(std::string_view s) {

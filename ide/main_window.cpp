@@ -146,7 +146,7 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
     // What a crash left behind is read before this session starts writing its own.
     if (options_.crashRecovery) {
         recovery_ = std::make_unique<RecoveryStore>(options_.recoveryDir);
-        pendingRecovery_ = recovery_->entries();
+        pendingRecovery_ = recovery_->claimStranded();
         editors_->setRecoveryStore(recovery_.get());
     }
 
@@ -682,9 +682,9 @@ int MainWindow::offerRecovery(const RecoveryPrompt& prompt) {
                         nullptr, static_cast<int>(entries.size())),
                      QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) == QMessageBox::Yes;
     if (accept) editors_->recover(entries);
-    // Recovered buffers get new ids (and are saved again on the next tick); the old files go.
-    for (const RecoveryStore::Entry& e : entries)
-        recovery_->remove(e.id);
+    // Recovered buffers get new ids in this session (saved again on the next tick); what the
+    // crashed sessions left goes, whatever the answer.
+    recovery_->discardStranded();
     if (accept) editors_->saveRecoveryNow();
     return accept ? static_cast<int>(entries.size()) : 0;
 }

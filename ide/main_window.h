@@ -61,6 +61,8 @@ public:
     ~MainWindow() override;
 
     EditorTabs* editors() const { return editors_; }
+    // Null when crash recovery is off (Options::crashRecovery).
+    RecoveryStore* recoveryStore() const { return recovery_.get(); }
     DebugSession* session() const { return session_; }
     ProblemsModel* problems() const { return problemsModel_; }
     QList<QDockWidget*> docks() const;

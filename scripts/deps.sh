@@ -6,7 +6,7 @@ set -euo pipefail
 PACKAGES=(
   build-essential cmake ninja-build pkg-config
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libqscintilla2-qt6-dev libqcustomplot-dev
-  libglm-dev libassimp-dev libbullet-dev nlohmann-json3-dev libbenchmark-dev
+  libglm-dev libassimp-dev libbullet-dev nlohmann-json3-dev libbenchmark-dev libcli11-dev
   xvfb xauth libgl1-mesa-dri
   clang libclang-rt-14-dev clang-format
   lua5.4

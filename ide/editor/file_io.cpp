@@ -1,7 +1,10 @@
 #include "ide/editor/file_io.h"
 
 #include <QFile>
+#include <QFileInfo>
+#include <QObject>
 #include <QSaveFile>
+#include <QStringDecoder>
 
 namespace ofs::ide {
 
@@ -24,12 +27,29 @@ bool saveFileAtomically(const QString& path, const QByteArray& contents, QString
 }
 
 bool readTextFile(const QString& path, QString* text, QString* error) {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        if (error) *error = file.errorString();
+    const auto fail = [error](const QString& why) {
+        if (error) *error = why;
         return false;
-    }
-    *text = QString::fromUtf8(file.readAll());
+    };
+    if (QFileInfo(path).isDir()) return fail(QObject::tr("it is a folder"));
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) return fail(file.errorString());
+    // Read one byte past the cap: an endless or huge file (a device, a disk image) is refused
+    // instead of filling the memory.
+    const QByteArray bytes = file.read(kMaxTextFileBytes + 1);
+    if (bytes.size() > kMaxTextFileBytes)
+        return fail(QObject::tr("it is larger than %1 MiB, too large for a program")
+                        .arg(kMaxTextFileBytes / (1024 * 1024)));
+    // An editor that silently dropped what it cannot show would save less than it read.
+    if (const qsizetype nul = bytes.indexOf('\0'); nul >= 0)
+        return fail(QObject::tr("this looks like a binary file (a zero byte at offset %1), "
+                                "not a program")
+                        .arg(nul));
+    QStringDecoder utf8(QStringDecoder::Utf8, QStringDecoder::Flag::Stateless);
+    QString decoded = utf8.decode(bytes);
+    if (utf8.hasError())
+        return fail(QObject::tr("this is not UTF-8 text; save it as UTF-8 and open it again"));
+    *text = std::move(decoded);
     return true;
 }
 

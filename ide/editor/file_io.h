@@ -8,6 +8,10 @@
 namespace ofs::ide {
 
 bool saveFileAtomically(const QString& path, const QByteArray& contents, QString* error = nullptr);
+// A program's text, or false with `error` saying why: a folder, a file larger than
+// kMaxTextFileBytes, a binary file (a zero byte) or text that is not UTF-8 are refused whole,
+// never opened cut short (saving such a buffer would lose the rest of the file).
+inline constexpr qsizetype kMaxTextFileBytes = 16 * 1024 * 1024;
 bool readTextFile(const QString& path, QString* text, QString* error = nullptr);
 
 } // namespace ofs::ide

@@ -42,6 +42,7 @@ public:
     void load(std::shared_ptr<const vm::Program> program) override {
         timeline_ = std::make_unique<Timeline>(scenario_, std::move(program));
         samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
+        droppedNoted_ = false;
         branchesSeen_ = 0;
         facts_ = {};
         view_.reset();
@@ -86,6 +87,7 @@ public:
         if (!timeline_ || timeline_->branches() == branchesSeen_) return false;
         branchesSeen_ = timeline_->branches();
         samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
+        droppedNoted_ = false;
         return true;
     }
 
@@ -115,6 +117,14 @@ public:
         for (; commandsTaken_ < log.size(); ++commandsTaken_)
             commands.push_back(
                 {log[commandsTaken_].time_s, QString::fromStdString(log[commandsTaken_].text)});
+        // Past the bus's bound the commands are counted, not kept: say so once.
+        if (sim->bus().logDropped() > 0 && !droppedNoted_) {
+            droppedNoted_ = true;
+            commands.push_back(
+                {sim->time_s(), QObject::tr("(the log keeps the first %1 commands; later ones "
+                                            "are carried out but not listed)")
+                                    .arg(log.size())});
+        }
         const auto& recordedEvents = sim->history().events();
         for (; eventsTaken_ < recordedEvents.size(); ++eventsTaken_) {
             const Event& e = recordedEvents[eventsTaken_];
@@ -170,6 +180,7 @@ public:
             recordedFileText_ = recording.scenario.fileText;
             timeline_ = std::make_unique<Timeline>(scenario_, programs.front());
             samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
+            droppedNoted_ = false;
             branchesSeen_ = 0;
             const bool same = flyRecording(*timeline_, recording, programs);
             *report = same ? QObject::tr("the recording reproduces bit for bit (%1 s)")
@@ -199,15 +210,18 @@ private:
         const Simulation& before = timeline_->present();
         const std::uint64_t tick = before.tickCount();
         const std::size_t events = before.history().events().size();
-        const std::size_t commands = before.bus().log().size();
+        const std::size_t commands = before.bus().loggedTotal();
         const TickStatus status = advance();
         // The present may be a new object after the call (a rewound flight catching up).
         const Simulation& after = timeline_->present();
         if (after.tickCount() != tick) {
             const auto& newEvents = after.history().events();
-            const auto& log = after.bus().log();
+            // The log keeps only its first entries; the tick's command is the last delivered.
+            const CommandLogEntry* delivered = after.bus().lastDelivered();
+            const bool carriedOut = after.bus().loggedTotal() > commands && delivered != nullptr;
             facts_ = tickFacts(std::span(newEvents).subspan(std::min(events, newEvents.size())),
-                               std::span(log).subspan(std::min(commands, log.size())));
+                               carriedOut ? std::span(delivered, 1)
+                                          : std::span<const CommandLogEntry>());
         }
         return status;
     }
@@ -222,6 +236,7 @@ private:
     ViewFeed view_;
     std::size_t samplesTaken_ = 0;
     std::size_t commandsTaken_ = 0;
+    bool droppedNoted_ = false;
     std::size_t eventsTaken_ = 0;
     TickFacts facts_;
 };

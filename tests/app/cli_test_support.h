@@ -22,6 +22,31 @@ inline CliResult cli(const QStringList& args) {
     return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
 }
 
+// Like cli(), for a run that might never end: killed after `timeoutMs`, with exitCode -1.
+inline CliResult cliWithin(const QStringList& args, int timeoutMs) {
+    QProcess p;
+    p.setWorkingDirectory(OFS_SOURCE_DIR);
+    p.start(OFS_CLI_PATH, args);
+    if (!p.waitForFinished(timeoutMs)) {
+        p.kill();
+        p.waitForFinished();
+        return {-1, {}, p.readAllStandardError()};
+    }
+    return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
+}
+
+// Starts `ofs-cli ARGS` without waiting for it.
+inline void startCli(QProcess& p, const QStringList& args) {
+    p.setWorkingDirectory(OFS_SOURCE_DIR);
+    p.start(OFS_CLI_PATH, args);
+    if (!p.waitForStarted()) qFatal("ofs-cli did not start");
+}
+
+inline QByteArray readAll(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
 inline QString writeTemp(QTemporaryDir& dir, const QString& name, const QByteArray& text) {
     const QString path = dir.filePath(name);
     QFile f(path);

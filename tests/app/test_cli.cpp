@@ -1,4 +1,6 @@
 // ofs-cli as a user runs it: the real binary, its exit codes, its JSON and its errors.
+#include <QDir>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -7,6 +9,8 @@
 #include <QTest>
 
 #include "cli_test_support.h"
+
+#include <unistd.h>
 
 class TestCli : public QObject {
     Q_OBJECT
@@ -122,6 +126,183 @@ private slots:
         QVERIFY2(r.out.contains("state: halted"), r.out.constData());
         QVERIFY(r.out.contains("r0 "));
         QVERIFY(r.out.contains("|Hello world.|"));
+    }
+
+    // ---- Hardening: what a careless or hostile command line or file must not do ----------
+
+    void dumpRangeIsCheckedWithoutWrapping() {
+        // ADDR + LEN used to wrap around to a small number and read far past memory.
+        const CliResult wrap =
+            cli({"exec", "programs/hello_world.asm", "--dump", "1:18446744073709551615"});
+        QCOMPARE(wrap.exitCode, 3);
+        QVERIFY2(wrap.err.contains("past the end of memory"), wrap.err.constData());
+        const CliResult empty = cli({"exec", "programs/hello_world.asm", "--dump", "0:0"});
+        QCOMPARE(empty.exitCode, 3);
+        QVERIFY2(empty.err.contains("LEN must be at least 1"), empty.err.constData());
+        QCOMPARE(cli({"exec", "programs/hello_world.asm", "--dump", "65535:2"}).exitCode, 3);
+        QCOMPARE(cli({"exec", "programs/hello_world.asm", "--dump", "4294967296:1"}).exitCode, 3);
+        QCOMPARE(cli({"exec", "programs/hello_world.asm", "--dump", "256"}).exitCode, 3);
+        const CliResult last =
+            cli({"exec", "programs/hello_world.asm", "--dump", "65535:1", "--json", "-"});
+        QCOMPARE(last.exitCode, 0);
+        QCOMPARE(parseJson(last.out)["memory"].toObject()["hex"].toString(), "00");
+        const CliResult all =
+            cli({"exec", "programs/hello_world.asm", "--dump", "0:65536", "--json", "-"});
+        QCOMPARE(all.exitCode, 0);
+        QCOMPARE(parseJson(all.out)["memory"].toObject()["text"].toString().size(), 65536);
+    }
+    void maxInstructionsIsRangeChecked() {
+        // More than the VM's signed 64-bit budget can count.
+        const CliResult r =
+            cli({"exec", "programs/hello_world.asm", "--max-instructions", "9223372036854775808"});
+        QCOMPARE(r.exitCode, 3);
+        QVERIFY2(r.err.contains("--max-instructions"), r.err.constData());
+        QCOMPARE(cli({"exec", "programs/hello_world.asm", "--max-instructions", "-1"}).exitCode, 3);
+        const CliResult none =
+            cli({"exec", "programs/hello_world.asm", "--max-instructions", "0", "--json", "-"});
+        QCOMPARE(none.exitCode, 0);
+        QCOMPARE(parseJson(none.out)["instructions"].toInt(), 0);
+    }
+    void aDirectoryIsNoProgram() {
+        // `asm DIR` used to succeed and write an empty DIR.bin.
+        QTemporaryDir dir;
+        const QString folder = dir.filePath("prog");
+        QVERIFY(QDir().mkdir(folder));
+        const CliResult a = cli({"asm", folder});
+        QCOMPARE(a.exitCode, 4);
+        QVERIFY2(a.err.contains("is a directory"), a.err.constData());
+        QVERIFY(!QFileInfo::exists(folder + ".bin"));
+        QCOMPARE(cli({"exec", folder}).exitCode, 4);
+        QCOMPARE(cli({"disasm", folder}).exitCode, 4);
+    }
+    void byteCodeMustFitBelowTheTelemetryBlock() {
+        // A 70 KB image used to be cut to 64 KiB without a word.
+        QTemporaryDir dir;
+        const QString big = writeTemp(dir, "big.bin", QByteArray(70'000, '\0'));
+        const CliResult r = cli({"exec", big});
+        QCOMPARE(r.exitCode, 4);
+        QVERIFY2(r.err.contains("70000 bytes of byte-code do not fit"), r.err.constData());
+        QCOMPARE(cli({"exec", writeTemp(dir, "over.bin", QByteArray(65'233, '\0'))}).exitCode, 4);
+        const CliResult fits = cli({"exec", writeTemp(dir, "fits.bin", QByteArray(65'232, '\0')),
+                                    "--max-instructions", "3", "--json", "-"});
+        QCOMPARE(fits.exitCode, 0);
+        QCOMPARE(parseJson(fits.out)["instructions"].toInt(), 3);
+    }
+    void endlessOrHugeProgramsStopAtTheCap() {
+        // /dev/zero as a program used to be read until memory ran out.
+        const CliResult zero = cliWithin({"exec", "/dev/zero"}, 20'000);
+        QCOMPARE(zero.exitCode, 4);
+        QVERIFY2(zero.err.contains("larger than 16 MiB"), zero.err.constData());
+        QTemporaryDir dir;
+        const QString out = dir.filePath("zero.bin");
+        QCOMPARE(cliWithin({"asm", "/dev/zero", "-o", out}, 20'000).exitCode, 4);
+        QVERIFY(!QFileInfo::exists(out));
+        const QString huge = dir.filePath("huge.asm");
+        {
+            QFile f(huge);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            QVERIFY(f.resize((16 << 20) + 1));
+        }
+        const CliResult h = cli({"exec", huge});
+        QCOMPARE(h.exitCode, 4);
+        QVERIFY2(h.err.contains("larger than 16 MiB"), h.err.constData());
+    }
+    void execCommandLogIsBounded() {
+        // 10^7 instructions of this loop used to keep 5 million commands (1.7 GB, a 245 MB JSON).
+        QTemporaryDir dir;
+        const QString path = writeTemp(dir, "cmds.asm", "loop: cmd r0, f0\n jmp loop\n");
+        const CliResult r = cli({"exec", path, "--max-instructions", "1000000", "--json", "-"});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject j = parseJson(r.out);
+        QCOMPARE(j["commands"].toArray().size(), 10000);
+        QCOMPARE(j["commands_dropped"].toInt(), 490000);
+        const CliResult text = cli({"exec", path, "--max-instructions", "1000000"});
+        QVERIFY(text.out.contains("commands: 500000\n"));
+        QVERIFY2(text.out.contains("… and 490000 more\n"), text.out.right(200).constData());
+        const CliResult small = cli({"exec", "programs/hello_world.asm", "--json", "-"});
+        QCOMPARE(parseJson(small.out)["commands_dropped"].toInt(), 0);
+    }
+    void asmNeverOverwritesItsInput() {
+        QTemporaryDir dir;
+        const QByteArray source = readAll(OFS_SOURCE_DIR "/programs/hello_world.asm");
+        const QString program = writeTemp(dir, "p.asm", source);
+        const CliResult self = cli({"asm", program, "-o", program});
+        QCOMPARE(self.exitCode, 3);
+        QVERIFY2(self.err.contains("input"), self.err.constData());
+        // The same file under another name: a symlink, a hard link.
+        const QString link = dir.filePath("link.asm");
+        QVERIFY(QFile::link(program, link));
+        QCOMPARE(cli({"asm", program, "-o", link}).exitCode, 3);
+        const QString hard = dir.filePath("hard.asm");
+        QVERIFY(::link(QFile::encodeName(program).constData(),
+                       QFile::encodeName(hard).constData()) == 0);
+        QCOMPARE(cli({"exec", program, "--json", hard}).exitCode, 3);
+        QCOMPARE(cli({"asm", program, "--listing", "-o", "-"}).exitCode, 3); // both on stdout
+        QCOMPARE(readAll(program), source);
+    }
+    void outputsAreCheckedBeforeAssembling() {
+        // The listing used to be printed, and only then the output found unwritable.
+        QTemporaryDir dir;
+        const CliResult r = cli({"asm", "programs/hello_world.asm", "--listing", "-o",
+                                 dir.filePath("no/such/folder/p.bin")});
+        QCOMPARE(r.exitCode, 4);
+        QVERIFY2(r.err.contains("cannot write"), r.err.constData());
+        QVERIFY(r.out.isEmpty());
+        const CliResult d = cli({"asm", "programs/hello_world.asm", "--listing", "-o", dir.path()});
+        QCOMPARE(d.exitCode, 4);
+        QVERIFY2(d.err.contains("is a directory"), d.err.constData());
+        QVERIFY(d.out.isEmpty());
+    }
+    void asmWritesThroughASymlink() {
+        // The rename used to replace the link itself with a regular file.
+        QTemporaryDir dir;
+        QVERIFY(QDir().mkdir(dir.filePath("real")) && QDir().mkdir(dir.filePath("links")));
+        const QString target = writeTemp(dir, "real/p.bin", "old");
+        const QString link = dir.filePath("links/p.bin");
+        QVERIFY(QFile::link("../real/p.bin", link));
+        QCOMPARE(cli({"asm", "programs/hello_world.asm", "-o", link}).exitCode, 0);
+        QVERIFY(QFileInfo(link).isSymLink());
+        const QString direct = dir.filePath("direct.bin");
+        QCOMPARE(cli({"asm", "programs/hello_world.asm", "-o", direct}).exitCode, 0);
+        QCOMPARE(readAll(target), readAll(direct));
+        QCOMPARE(QDir(dir.filePath("links")).entryList(QDir::Files | QDir::System | QDir::Hidden),
+                 QStringList{"p.bin"});
+        QCOMPARE(QDir(dir.filePath("real")).entryList(QDir::Files | QDir::Hidden),
+                 QStringList{"p.bin"});
+    }
+    void controlCharactersAreEscapedInMessages() {
+        // A label with an ESC sequence used to reach the terminal raw.
+        QTemporaryDir dir;
+        const QString label = writeTemp(dir, "esc.asm", "halt\n\x1b[31mred: nop\n");
+        const CliResult a = cli({"asm", label, "-o", dir.filePath("esc.bin")});
+        QCOMPARE(a.exitCode, 1);
+        QVERIFY(!a.err.contains('\x1b'));
+        QVERIFY2(a.err.contains("\\x1B[31mred"), a.err.constData());
+        const QString fault =
+            writeTemp(dir, "fault.asm", "set r0, 1\ndiv r0, r1 ; \x1b]0;title\x07\nhalt\n");
+        const CliResult f = cli({"exec", fault});
+        QCOMPARE(f.exitCode, 2);
+        QVERIFY(!f.err.contains('\x1b') && !f.err.contains('\x07'));
+        QVERIFY2(f.err.contains("\\x1B]0;title\\x07"), f.err.constData());
+        QVERIFY(!f.out.contains('\x1b'));
+        const QString comment = writeTemp(dir, "c.asm", "halt ; \x1b[2J\n");
+        const CliResult l = cli({"asm", comment, "--listing", "-o", dir.filePath("c.bin")});
+        QCOMPARE(l.exitCode, 0);
+        QVERIFY(!l.out.contains('\x1b'));
+        QVERIFY(l.out.contains("\\x1B[2J"));
+    }
+    void helpListsEveryExitCode() {
+        const CliResult r = cli({"--help"});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(r.out.startsWith("usage: ofs-cli"));
+        for (const char* text :
+             {"asm", "disasm", "exec", "0 done", "1 assembly errors", "2 VM fault", "3 bad usage",
+              "4 file error", "5 bad scenario", "6 the replay diverged"})
+            QVERIFY2(r.out.contains(text), text);
+        const CliResult exec = cli({"help", "exec"});
+        QCOMPARE(exec.exitCode, 0);
+        QVERIFY(exec.out.startsWith("usage: ofs-cli exec"));
+        QVERIFY(exec.out.contains("--dump ADDR:LEN"));
     }
 };
 

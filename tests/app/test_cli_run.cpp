@@ -1,5 +1,7 @@
 // `ofs-cli run` as a teacher uses it: summary JSON, CSV, exit codes, scenario errors.
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -8,6 +10,9 @@
 #include <QTest>
 
 #include "cli_test_support.h"
+
+#include <csignal>
+#include <sys/types.h>
 
 class TestCliRun : public QObject {
     Q_OBJECT
@@ -264,17 +269,23 @@ private slots:
         QCOMPARE(m.exitCode, 5);
         QVERIFY2(m.err.contains("no preset named \"mars\""), m.err.constData());
         QCOMPARE(cli({"run", "programs/ballistic.asm", "--replay", mars}).exitCode, 3);
-        // A cut or tampered end: the checkpoints do not cover it.
-        QByteArray endless;
-        {
-            QFile f(mars);
-            QVERIFY(f.open(QIODevice::ReadOnly));
-            endless = f.readAll().replace("\"tick\": 10", "\"tick\": 1000000000000");
-        }
-        const CliResult e = cli({"run", "--replay", writeTemp(dir, "e.ofsflight", endless)});
+        // A tampered end: past the recording's own time limit, or not covered by the
+        // checkpoints (a cut file).
+        const QByteArray whole = readAll(mars);
+        const CliResult e =
+            cli({"run", "--replay",
+                 writeTemp(dir, "e.ofsflight",
+                           QByteArray(whole).replace("\"tick\": 10", "\"tick\": 1000000000000"))});
         QCOMPARE(e.exitCode, 4);
-        QVERIFY2(e.err.contains("checkpoints: expected 4000000001 for an end at tick"),
+        QVERIFY2(e.err.contains("end.tick: tick 1000000000000 is after the scenario's time limit"),
                  e.err.constData());
+        const CliResult c =
+            cli({"run", "--replay",
+                 writeTemp(dir, "c.ofsflight",
+                           QByteArray(whole).replace("\"tick\": 10", "\"tick\": 2000"))});
+        QCOMPARE(c.exitCode, 4);
+        QVERIFY2(c.err.contains("checkpoints: expected 9 for an end at tick 2000, got 1"),
+                 c.err.constData());
         QCOMPARE(cli({"run", "--replay", mars, "--t-max", "5"}).exitCode, 3);
     }
     void progressNeverGoesIntoPipes() {
@@ -282,6 +293,160 @@ private slots:
         QCOMPARE(r.exitCode, 0);
         QVERIFY(!r.err.contains('\r'));
         QVERIFY(parseJson(r.out).contains("outcome"));
+    }
+
+    // ---- Hardening: limits, and outputs that never destroy the user's work ----------------
+
+    void timesAndRatesAreRangeChecked() {
+        // --t-max 1e17 used to overflow the tick count: "still flying at the time limit, 0.0 s".
+        const CliResult far = cli({"run", "programs/ballistic.asm", "--t-max", "1e17"});
+        QCOMPARE(far.exitCode, 3);
+        QVERIFY2(far.err.contains("--t-max"), far.err.constData());
+        QCOMPARE(cli({"run", "programs/ballistic.asm", "--t-max", "1000000001"}).exitCode, 3);
+        QCOMPARE(cli({"run", "programs/ballistic.asm", "--t-max", "inf"}).exitCode, 3);
+        const CliResult most =
+            cli({"run", "programs/ballistic.asm", "--t-max", "1e9", "--json", "-"});
+        QCOMPARE(most.exitCode, 0);
+        QCOMPARE(parseJson(most.out)["outcome"].toString(), "impact");
+        QCOMPARE(cli({"run", "programs/ballistic.asm", "--clock", "999"}).exitCode, 3);
+        QCOMPARE(cli({"run", "programs/ballistic.asm", "--clock", "100000001"}).exitCode, 3);
+        QCOMPARE(cli({"run", "programs/ballistic.asm", "--clock", "1e5"}).exitCode, 3);
+        QCOMPARE(cli({"run", "programs/ballistic.asm", "--sample-hz", "0"}).exitCode, 3);
+        QCOMPARE(cli({"run", "programs/ballistic.asm", "--sample-hz", "250.5"}).exitCode, 3);
+        QCOMPARE(cli({"run", "programs/ballistic.asm", "--t-max", "1", "--sample-hz", "250",
+                      "--clock", "1000", "--csv", "-"})
+                     .exitCode,
+                 0);
+    }
+    void runNeverOverwritesItsInputs() {
+        QTemporaryDir dir;
+        const QByteArray source = readAll(OFS_SOURCE_DIR "/programs/ballistic.asm");
+        const QString program = writeTemp(dir, "p.asm", source);
+        const QByteArray scenarioText = R"({"preset": "earth"})";
+        const QString scenario = writeTemp(dir, "s.json", scenarioText);
+        for (const char* option : {"--csv", "--record", "--json"}) {
+            const CliResult r = cli({"run", program, "--t-max", "1", option, program});
+            QCOMPARE(r.exitCode, 3);
+            QVERIFY2(r.err.contains("input"), r.err.constData());
+        }
+        QCOMPARE(cli({"run", program, "--scenario", scenario, "--t-max", "1", "--json", scenario})
+                     .exitCode,
+                 3);
+        const QString flight = dir.filePath("f.ofsflight");
+        QCOMPARE(cli({"run", program, "--t-max", "2", "--record", flight}).exitCode, 0);
+        const QByteArray recording = readAll(flight);
+        QCOMPARE(cli({"run", "--replay", flight, "--csv", flight}).exitCode, 3);
+        QCOMPARE(readAll(program), source);
+        QCOMPARE(readAll(scenario), scenarioText);
+        QCOMPARE(readAll(flight), recording);
+    }
+    void twoOutputsNeverShareAFile() {
+        QTemporaryDir dir;
+        const QString out = dir.filePath("out");
+        const CliResult same =
+            cli({"run", "programs/ballistic.asm", "--t-max", "1", "--csv", out, "--json", out});
+        QCOMPARE(same.exitCode, 3);
+        QVERIFY2(same.err.contains("--csv and --json both write"), same.err.constData());
+        // The same file spelled another way, before it exists.
+        const QString other = dir.path() + "/./sub/../out";
+        QVERIFY(QDir().mkdir(dir.filePath("sub")));
+        QCOMPARE(
+            cli({"run", "programs/ballistic.asm", "--t-max", "1", "--csv", out, "--record", other})
+                .exitCode,
+            3);
+        QVERIFY(!QFileInfo::exists(out));
+        const CliResult stdoutTwice =
+            cli({"run", "programs/ballistic.asm", "--t-max", "1", "--csv", "-", "--json", "-"});
+        QCOMPARE(stdoutTwice.exitCode, 3);
+        QVERIFY2(stdoutTwice.err.contains("standard output"), stdoutTwice.err.constData());
+    }
+    void outputsAreCheckedBeforeFlying() {
+        // The CSV used to be written, and only at the end the JSON found unwritable.
+        QTemporaryDir dir;
+        const QString csv = dir.filePath("t.csv");
+        const CliResult r = cli({"run", "programs/ballistic.asm", "--csv", csv, "--json",
+                                 dir.filePath("no/such/folder/s.json")});
+        QCOMPARE(r.exitCode, 4);
+        QVERIFY2(r.err.contains("cannot write"), r.err.constData());
+        QVERIFY(!QFileInfo::exists(csv));
+        const CliResult d =
+            cli({"run", "programs/ballistic.asm", "--csv", csv, "--record", dir.path()});
+        QCOMPARE(d.exitCode, 4);
+        QVERIFY2(d.err.contains("is a directory"), d.err.constData());
+        QVERIFY(!QFileInfo::exists(csv));
+    }
+    void concurrentRunsNeverMixTheirCsv() {
+        // Both runs used to share one temporary name and write into each other's file.
+        QTemporaryDir dir;
+        const auto args = [](const QString& csv, const char* hz) {
+            return QStringList{"run", "programs/leo.asm", "--t-max", "600", "--csv",
+                               csv,   "--sample-hz",      hz};
+        };
+        const QString ten = dir.filePath("ten.csv"), seven = dir.filePath("seven.csv");
+        QCOMPARE(cli(args(ten, "10")).exitCode, 0);
+        QCOMPARE(cli(args(seven, "7")).exitCode, 0);
+        const QString csv = dir.filePath("same.csv");
+        QProcess a, b;
+        startCli(a, args(csv, "10"));
+        startCli(b, args(csv, "7"));
+        QVERIFY(a.waitForFinished(120'000) && b.waitForFinished(120'000));
+        QCOMPARE(a.exitCode(), 0);
+        QCOMPARE(b.exitCode(), 0);
+        // Exactly one run's whole file, not a mix of rows.
+        const QByteArray result = readAll(csv);
+        QVERIFY(result == readAll(ten) || result == readAll(seven));
+        QCOMPARE(QDir(dir.path()).entryList(QDir::Files | QDir::Hidden),
+                 (QStringList{"same.csv", "seven.csv", "ten.csv"}));
+    }
+    void aSignalRemovesTheTemporaryFile() {
+        QTemporaryDir dir;
+        const QString program = writeTemp(dir, "loop.asm", "loop: jmp loop\n");
+        QTemporaryDir out;
+        for (int signal : {SIGTERM, SIGINT}) {
+            QProcess p;
+            // A test run from a background job inherits SIGINT ignored; ofs-cli keeps that.
+            p.setChildProcessModifier([] { ::signal(SIGINT, SIG_DFL); });
+            startCli(p, {"run", program, "--scenario", "leo-400", "--until", "t-max", "--t-max",
+                         "1e8", "--csv", out.filePath("t.csv")});
+            QTRY_VERIFY_WITH_TIMEOUT(!QDir(out.path()).isEmpty(QDir::Files | QDir::Hidden), 20'000);
+            ::kill(static_cast<pid_t>(p.processId()), signal);
+            QVERIFY(p.waitForFinished(20'000));
+            QCOMPARE(p.exitStatus(), QProcess::CrashExit); // ended by the signal
+            QVERIFY2(QDir(out.path()).isEmpty(QDir::Files | QDir::Hidden),
+                     qPrintable(QDir(out.path()).entryList(QDir::Files | QDir::Hidden).join(' ')));
+        }
+    }
+    void csvWritesThroughASymlink() {
+        // The rename used to replace the link with a regular file.
+        QTemporaryDir dir;
+        QVERIFY(QDir().mkdir(dir.filePath("real")) && QDir().mkdir(dir.filePath("links")));
+        const QString target = writeTemp(dir, "real/t.csv", "old");
+        const QString link = dir.filePath("links/t.csv");
+        QVERIFY(QFile::link("../real/t.csv", link));
+        QCOMPARE(cli({"run", "programs/ballistic.asm", "--t-max", "2", "--csv", link}).exitCode, 0);
+        QVERIFY(QFileInfo(link).isSymLink());
+        QVERIFY(readAll(target).startsWith("t_s,"));
+        QCOMPARE(QDir(dir.filePath("links")).entryList(QDir::Files | QDir::System | QDir::Hidden),
+                 QStringList{"t.csv"});
+        QCOMPARE(QDir(dir.filePath("real")).entryList(QDir::Files | QDir::Hidden),
+                 QStringList{"t.csv"});
+        // A link to a file not there yet is written through too.
+        const QString dangling = dir.filePath("links/new.csv");
+        QVERIFY(QFile::link("../real/new.csv", dangling));
+        QCOMPARE(cli({"run", "programs/ballistic.asm", "--t-max", "2", "--csv", dangling}).exitCode,
+                 0);
+        QVERIFY(QFileInfo(dangling).isSymLink());
+        QCOMPARE(readAll(dir.filePath("real/new.csv")), readAll(target));
+    }
+    void scenarioErrorsEscapeControlCharacters() {
+        // A JSON key with an ESC sequence used to be echoed raw in the error.
+        QTemporaryDir dir;
+        // (Not a raw string: moc stops parsing the file at a \u inside one.)
+        const QString path = writeTemp(dir, "s.json", "{\"rocket\": {\"\\u001b[31m\": 1}}");
+        const CliResult r = cli({"run", "programs/ballistic.asm", "--scenario", path});
+        QCOMPARE(r.exitCode, 5);
+        QVERIFY(!r.err.contains('\x1b'));
+        QVERIFY2(r.err.contains("\\x1B[31m"), r.err.constData());
     }
 };
 

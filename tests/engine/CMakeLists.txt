@@ -11,6 +11,7 @@ foreach(name
     watchpoints
     orbit
     scenario
+    resources
     simulation
     timeline
     recording

@@ -48,6 +48,25 @@ inline std::shared_ptr<const vm::Program> haltProgram() {
     return assembleOrDie("halt\n");
 }
 
+// A program that commands a 0° turn about X `count` times, then a thrust of 0, then halts: one
+// command is delivered a tick from the first, so the thrust command is the tick `count`'s.
+inline std::string commandStream(std::uint32_t count) {
+    return "        set r1, CMD_ROT_X\n"
+           "        set r2, " +
+           std::to_string(count) +
+           "\n"
+           "        set r3, 1\n"
+           "        set r4, 0\n"
+           "        fset f1, 0.0\n"
+           "loop:   cmd r1, f1\n"
+           "        sub r2, r3\n"
+           "        cmp r2, r4\n"
+           "        jnz loop\n"
+           "        set r1, CMD_THRUST\n"
+           "        cmd r1, f1\n"
+           "        halt\n";
+}
+
 // Bit-for-bit equality of doubles (NaN equal to itself), for determinism checks.
 inline bool sameBits(double a, double b) {
     return std::memcmp(&a, &b, sizeof a) == 0;

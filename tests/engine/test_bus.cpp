@@ -203,6 +203,33 @@ private slots:
         QCOMPARE(rocket.commandedRotation_deg.y, 90.0);
     }
 
+    void theLogKeepsTheFirstEntriesAndTimeTravelKeepsTheTotal() {
+        Bus full;
+        RocketState rocket;
+        const std::size_t n = Bus::kMaxLoggedCommands + 10;
+        for (std::size_t i = 0; i < n; ++i)
+            full.deliver(Command{2, static_cast<double>(i)}, 0.004 * i, rocket, 1e6, true);
+        QCOMPARE(full.loggedTotal(), n);
+        QCOMPARE(full.log().size(), Bus::kMaxLoggedCommands);
+        QCOMPARE(full.logDropped(), std::size_t{10});
+        QCOMPARE(full.lastDelivered()->value, static_cast<double>(n - 1));
+
+        Bus bus = full;
+        bus.restoreLog(nullptr, 7); // cut: entries and total
+        QCOMPARE(bus.log().size(), std::size_t{7});
+        QCOMPARE(bus.loggedTotal(), std::size_t{7});
+        QCOMPARE(bus.lastDelivered()->value, 6.0);
+        bus.restoreLog(&full, n - 3); // extended from the source, up to the cap
+        QCOMPARE(bus.log().size(), Bus::kMaxLoggedCommands);
+        QCOMPARE(bus.log().back().value, full.log().back().value);
+        QCOMPARE(bus.loggedTotal(), n - 3);
+        QVERIFY(bus.lastDelivered() == nullptr); // dropped, and the source is elsewhere
+        bus.restoreLog(&full, n);
+        QCOMPARE(bus.lastDelivered()->value, static_cast<double>(n - 1));
+        bus.restoreLog(nullptr, 0);
+        QVERIFY(bus.log().empty() && bus.loggedTotal() == 0 && bus.lastDelivered() == nullptr);
+    }
+
     void anUnknownCommandIsLoggedAndIgnored() {
         Bus bus;
         RocketState rocket;

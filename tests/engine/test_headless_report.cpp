@@ -8,6 +8,7 @@
 #include <QTest>
 
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 
 using namespace ofs;
@@ -41,7 +42,7 @@ private slots:
         for (const char* key :
              {"outcome", "t_end_s", "vm", "max_altitude_km", "apogee_km", "perigee_km",
               "eccentricity", "inclination_deg", "period_s", "speed_kmps", "mass_t", "propellant_t",
-              "commands_executed", "events", "impact"})
+              "commands_executed", "commands_dropped", "events", "impact"})
             QVERIFY2(j.contains(key), key);
         for (const char* key : {"state", "instructions", "fault"})
             QVERIFY2(j["vm"].contains(key), key);
@@ -54,6 +55,73 @@ private slots:
             for (const char* key : {"t_s", "kind", "text"})
                 QVERIFY2(e.contains(key), key);
         QCOMPARE(j["commands_executed"].get<int>(), 3);
+        QCOMPARE(j["commands_dropped"].get<int>(), 0);
+    }
+
+    // --- Hardening ---------------------------------------------------------------------------
+
+    void aStateNoLongerFiniteIsItsOwnOutcome() {
+        // Such a flight flew to the time limit printing "-nan km", with outcome t-max.
+        Simulation sim(preset("leo-400"), test::haltProgram());
+        FlightState state = sim.state();
+        state.loop.rocket.velocity_mps.y = std::numeric_limits<double>::infinity();
+        sim.restore(state, nullptr);
+        const Outcome outcome = fly(sim, FlightOptions{});
+        QCOMPARE(outcome, Outcome::Invalid);
+        QCOMPARE(outcomeName(outcome), std::string_view("invalid"));
+        QCOMPARE(sim.tickCount(), std::uint64_t{1});
+        const FlightReport report{"halt.asm", "leo-400", outcome};
+        QCOMPARE(summaryJson(sim, report)["outcome"].get<std::string>(), std::string("invalid"));
+        const std::string text = summaryText(sim, report);
+        QVERIFY2(text.starts_with("Flight of halt.asm in scenario leo-400: the state stopped being "
+                                  "finite at 0.004 s: the simulation stopped\n"),
+                 text.c_str());
+        QVERIFY2(text.find("State         no longer finite") != std::string::npos, text.c_str());
+        QVERIFY2(text.find("nan") == std::string::npos, text.c_str());
+        QVERIFY(text.find("state-invalid") != std::string::npos);
+    }
+
+    void aCommandWatchFiresAfterTheLogIsFull() {
+        // The log stops keeping entries at Bus::kMaxLoggedCommands; what a tick carried out is
+        // still known to the flight watchpoints.
+        constexpr std::uint32_t kCount = Bus::kMaxLoggedCommands + 5;
+        Simulation sim(preset("earth"), assembleOrDie(test::commandStream(kCount)));
+        FlightOptions options;
+        options.tMax_s = 1000.0;
+        options.stopWhen.push_back(*parseFlightWatch("cmd CMD_THRUST"));
+        QCOMPARE(fly(sim, options), Outcome::Watch);
+        QCOMPARE(sim.tickCount(), std::uint64_t{kCount + 1});
+        const nlohmann::json j = summaryJson(sim, {"stream.asm", "earth", Outcome::Watch});
+        QCOMPARE(j["commands_executed"].get<std::size_t>(), std::size_t{kCount + 1});
+        QCOMPARE(j["commands_dropped"].get<std::size_t>(), std::size_t{6});
+        QCOMPARE(j["commands"].size(), Bus::kMaxLoggedCommands);
+        QVERIFY(summaryText(sim, {"stream.asm", "earth", Outcome::Watch})
+                    .find("100,006 executed (the log keeps the first 100,000)") !=
+                std::string::npos);
+    }
+
+    void flyWithoutHistoryKeepsNoSamplesAndFliesTheSame() {
+        // A long headless run held every 0.1 s readout it never read: 129 MB at 10 hours.
+        const auto program = assembleOrDie(test::readSourceFile("programs/orbital.asm"));
+        FlightOptions options;
+        options.tMax_s = 300.0;
+        Simulation kept(preset("earth"), program), counted(preset("earth"), program);
+        fly(kept, options);
+        options.keepHistory = false;
+        fly(counted, options);
+        QCOMPARE(counted.digest(), kept.digest());
+        QVERIFY(counted.history().samples().empty());
+        QCOMPARE(counted.history().sampleCount(), kept.history().samples().size());
+        QCOMPARE(counted.history().events().size(), kept.history().events().size());
+    }
+
+    void theEndTickOfATimeLimitCannotOverflow() {
+        QCOMPARE(endTickOf(2.5), std::uint64_t{625});
+        QCOMPARE(endTickOf(0.001), std::uint64_t{1});
+        QCOMPARE(endTickOf(1e30), std::uint64_t{250000000000});
+        QCOMPARE(endTickOf(std::numeric_limits<double>::infinity()), std::uint64_t{250000000000});
+        QCOMPARE(endTickOf(std::nan("")), std::uint64_t{0});
+        QCOMPARE(endTickOf(-5.0), std::uint64_t{0});
     }
 
     void aFaultIsReportedWithItsKindMessagePcAndLine() {

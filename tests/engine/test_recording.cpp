@@ -1,11 +1,15 @@
 // Recordings (.ofsflight): the JSON form, its errors, and replays of flights with host inputs
 // and a re-fly branch, as the IDE saves them.
 #include "engine/recording.h"
+#include "engine/resources.h"
 #include "engine/timeline.h"
 #include "engine_test_support.h"
 #include "vm/memory_map.h"
 
+#include <QTemporaryDir>
 #include <QTest>
+
+#include <fstream>
 
 using namespace ofs;
 using test::assembleOrDie;
@@ -29,6 +33,40 @@ Recording sample() {
     r.endTick = 600;
     r.endDigest = 42;
     return r;
+}
+
+// The message parseRecording gives `text`, or "no error".
+std::string errorOf(const std::string& text) {
+    try {
+        parseRecording(text, "f.ofsflight");
+    } catch (const RecordingError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+std::string errorOf(const Recording& r) {
+    return errorOf(toJson(r));
+}
+
+// `text` with its one `from` replaced by `to`.
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    if (at == std::string::npos || text.find(from, at + 1) != std::string::npos)
+        qFatal("'%s' is not in the text exactly once", from.c_str());
+    return text.replace(at, from.size(), to);
+}
+
+// The file error readRecording gives `path`, or why there was none.
+std::string fileErrorOf(const std::filesystem::path& path) {
+    try {
+        readRecording(path);
+    } catch (const RecordingFileError& e) {
+        return e.what();
+    } catch (const RecordingError& e) {
+        return std::string("(not a file error) ") + e.what();
+    }
+    return "no error";
 }
 
 } // namespace
@@ -73,6 +111,128 @@ private slots:
         cut.checkpoints.pop_back(); // a file cut short, or an end moved on
         QCOMPARE(message(toJson(cut)),
                  std::string("f.ofsflight: checkpoints: expected 3 for an end at tick 600, got 2"));
+    }
+
+    // Hardening: each of these once crashed the reader or sent a replay flying for ever.
+
+    void aNumberBeyondADoubleSaysWhere() {
+        // nlohmann's out_of_range escaped the parser: the program aborted.
+        const std::string text =
+            replaced(toJson(sample()), "\"t_max_s\": 3600.0", "\"t_max_s\": 1e400");
+        const std::string e = errorOf(text);
+        QVERIFY2(e.starts_with("f.ofsflight: JSON: not valid JSON (number out of range at line "),
+                 e.c_str());
+        QVERIFY2(e.ends_with("(scenario.t_max_s): 1e400 does not fit a double)"), e.c_str());
+    }
+
+    void deepNestingIsRefusedInTheRecordingAndInItsScenario() {
+        // 100,000 '[' crashed the stack, in the file and in the scenario it carries.
+        QCOMPARE(errorOf(std::string(100000, '[')),
+                 std::string("f.ofsflight: JSON: not valid JSON (nesting too deep at line 1, "
+                             "column 33: more than 32 levels of arrays and objects)"));
+        Recording r = sample();
+        r.scenario.source = "deep.json";
+        r.scenario.fileText = std::string(100000, '[');
+        const Recording read = parseRecording(toJson(r), "f.ofsflight");
+        try {
+            recordedScenario(read.scenario, test::presetDir());
+            QFAIL("a scenario nested 100,000 deep was read");
+        } catch (const ScenarioError& e) {
+            QCOMPARE(std::string(e.what()),
+                     std::string("deep.json: invalid JSON: nesting too deep at line 1, column 33: "
+                                 "more than 32 levels of arrays and objects"));
+        }
+    }
+
+    void anEndAfterTheTimeLimitIsRefused() {
+        // checkpoint_ticks = end.tick = 1e12 passed the coverage check with two checkpoints,
+        // and the replay (or the IDE's Open Flight) flew for ever.
+        Recording r = sample();
+        r.checkpointTicks = r.endTick = 1000000000000ULL;
+        r.checkpoints = {1, 2};
+        QCOMPARE(errorOf(r), std::string("f.ofsflight: checkpoint_ticks: expected an integer "
+                                         "from 1 to 250"));
+        Recording late = sample();
+        late.endTick = 3600 * 250 + 1;
+        late.checkpoints.assign(late.endTick / 250 + 1, 0);
+        QCOMPARE(errorOf(late),
+                 std::string("f.ofsflight: end.tick: tick 900001 is after the scenario's time "
+                             "limit (scenario.t_max_s 3600 s: tick 900000 (t = 3600.000 s))"));
+        late.endTick = 3600 * 250;
+        QCOMPARE(errorOf(late), std::string("no error"));
+    }
+
+    void theCheckpointCountCannotWrap() {
+        // end.tick = 2^64 - 1 every tick: the expected count wrapped to 0, and an empty list
+        // passed.
+        Recording r = sample();
+        r.checkpointTicks = 1;
+        r.endTick = UINT64_MAX;
+        r.checkpoints.clear();
+        QVERIFY(
+            errorOf(r).starts_with("f.ofsflight: end.tick: tick 18446744073709551615 is after"));
+        r.scenario.tMax_s = kMaxFlightTime_s;
+        QVERIFY(
+            errorOf(r).starts_with("f.ofsflight: end.tick: tick 18446744073709551615 is after"));
+    }
+
+    void theTimeLimitAndClockAreThoseAFlightCanHave() {
+        Recording r = sample();
+        r.scenario.tMax_s = 1e30;
+        QCOMPARE(errorOf(r), std::string("f.ofsflight: scenario.t_max_s: expected a number above 0 "
+                                         "and at most 1e+09 s"));
+        r.scenario.tMax_s = -1.0;
+        QVERIFY(errorOf(r).starts_with("f.ofsflight: scenario.t_max_s: expected"));
+        r = sample();
+        r.scenario.clock_Hz = 5;
+        QCOMPARE(errorOf(r), std::string("f.ofsflight: scenario.clock_hz: expected an integer "
+                                         "from 1000 to 100000000"));
+        RecordedScenario bad;
+        bad.tMax_s = 1e30;
+        QVERIFY_THROWS_EXCEPTION(ScenarioError, recordedScenario(bad, test::presetDir()));
+    }
+
+    void noMoreInputsAtATickThanTheBusHolds() {
+        Recording r = sample();
+        r.inputs.assign(Bus::kQueueCapacity, HostInput{12, kThrust, 0.1});
+        QCOMPARE(errorOf(r), std::string("no error"));
+        r.inputs.push_back(HostInput{12, kThrust, 0.1});
+        QCOMPARE(errorOf(r), std::string("f.ofsflight: inputs[64].tick: more than 64 inputs at one "
+                                         "tick (the bus queue holds no more)"));
+    }
+
+    void fileProblemsAreRecordingFileErrors() {
+        QTemporaryDir dir;
+        const std::filesystem::path root = dir.path().toStdString();
+        std::ofstream(root / "empty.ofsflight") << "";
+        QCOMPARE(fileErrorOf(root), "cannot read " + root.string() + ": it is a directory");
+        QCOMPARE(fileErrorOf(root / "empty.ofsflight"),
+                 "cannot read " + (root / "empty.ofsflight").string() + ": it is empty");
+        QVERIFY(fileErrorOf(root / "none.ofsflight").ends_with(": No such file or directory"));
+    }
+
+    void aDebuggersFlightPastTheTimeLimitStillMakesARecording() {
+        // The IDE flies on past t_max: the recording's limit must cover its end.
+        Scenario scenario = preset("earth");
+        scenario.tMax_s = 1.0;
+        RecordedScenario recorded;
+        recorded.tMax_s = 1.0;
+        const Recording recording =
+            recordFlight(scenario, recorded, {RecordedProgram{0, "idle.asm", kIdle}}, {}, 600);
+        const Recording read = parseRecording(toJson(recording), "t.ofsflight");
+        QCOMPARE(read.endTick, std::uint64_t{600});
+        QCOMPARE(read.scenario.tMax_s, 2.4);
+        const ReplayCheck check = replayRecording(read, test::presetDir());
+        QVERIFY2(check.reproduced, check.message.c_str());
+    }
+
+    void aReplayEndsAtTheRecordedTickExactly() {
+        // The end went through seconds and back: past 36 hours of flight, one tick too far, and
+        // the replay reported a divergence at the end.
+        Recording r = sample();
+        r.endTick = 32768010;
+        QCOMPARE(endTickOf(ticksToSeconds(r.endTick)), r.endTick + 1);
+        QCOMPARE(recordedOptions(r).lastTick(), r.endTick);
     }
 
     void aBranchedFlightWithInputsReplaysBitForBit() {

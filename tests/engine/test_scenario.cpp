@@ -1,10 +1,13 @@
 // Scenarios: presets, overrides of named fields only, errors that name the field.
+#include "engine/resources.h"
 #include "engine/scenario.h"
 #include "engine_test_support.h"
 
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <cmath>
+#include <fstream>
 #include <glm/geometric.hpp>
 
 using namespace ofs;
@@ -16,13 +19,29 @@ Scenario parse(const char* json) {
     return parseScenario(json, "scenario.json", presetDir());
 }
 
-QString errorOf(const char* json) {
+QString errorOf(const std::string& json) {
     try {
-        parse(json);
+        parse(json.c_str());
     } catch (const ScenarioError& e) {
         return QString::fromStdString(e.what());
     }
     return "(no error)";
+}
+
+// The message of the ScenarioFileError that loading `file` throws, or why there was none.
+QString fileErrorOf(const std::filesystem::path& file) {
+    try {
+        loadScenarioFile(file, presetDir());
+    } catch (const ScenarioFileError& e) {
+        return QString::fromStdString(e.what());
+    } catch (const ScenarioError& e) {
+        return "(not a file error) " + QString::fromStdString(e.what());
+    }
+    return "(no error)";
+}
+
+void writeFile(const std::filesystem::path& file, const std::string& text) {
+    std::ofstream(file, std::ios::binary) << text;
 }
 
 } // namespace
@@ -107,12 +126,16 @@ private slots:
         QCOMPARE(s.initialState->velocity_mps.z, -8000.0);
     }
 
-    void aBadNumberNamesTheFileTheFieldAndTheForm() {
-        QCOMPARE(
-            errorOf(R"({"rocket": {"dry_mass_t": "abc"}})"),
-            QString(R"(scenario.json: rocket.dry_mass_t: expected a positive number, got "abc")"));
+    void aBadNumberNamesTheFileTheFieldAndTheRange() {
+        QCOMPARE(errorOf(R"({"rocket": {"dry_mass_t": "abc"}})"),
+                 QString(R"(scenario.json: rocket.dry_mass_t: expected a number from 1e-06 to )"
+                         R"(1e+09, got "abc")"));
         QCOMPARE(errorOf(R"({"rocket": {"dry_mass_t": -1}})"),
-                 QString("scenario.json: rocket.dry_mass_t: expected a positive number, got -1"));
+                 QString("scenario.json: rocket.dry_mass_t: expected a number from 1e-06 to "
+                         "1e+09, got -1"));
+        QCOMPARE(errorOf(R"({"planet": {"mu_m3ps2": 0}})"),
+                 QString("scenario.json: planet.mu_m3ps2: expected a number above 0 and at most "
+                         "1e+21, got 0"));
     }
 
     void aMisspeltFieldGetsAHint() {
@@ -177,6 +200,145 @@ private slots:
         const QString e = errorOf("{\"t_max_s\": 5,,}");
         QVERIFY2(e.startsWith("scenario.json: invalid JSON: parse error at line 1, column"),
                  qPrintable(e));
+    }
+
+    // Hardening: each of these once crashed, hung or flew nonsense.
+
+    void aNumberBeyondADoubleIsAnErrorThatSaysWhere() {
+        // nlohmann's out_of_range escaped the parser: the program aborted.
+        const QString e = errorOf(R"({"planet": {"radius_km": 1e400}})");
+        QCOMPARE(e, QString("scenario.json: invalid JSON: number out of range at line 1, column "
+                            "26 (planet.radius_km): 1e400 does not fit a double"));
+        QVERIFY(errorOf("[-1e999]").contains("line 1, column 2 ([0])"));
+    }
+
+    void deepNestingIsRefusedWithoutEchoingIt() {
+        // 100,000 '[' crashed the stack: the error message dumped the value recursively.
+        const QString e = errorOf(std::string(100000, '['));
+        QCOMPARE(e, QString("scenario.json: invalid JSON: nesting too deep at line 1, column 33: "
+                            "more than 32 levels of arrays and objects"));
+        const std::string deep =
+            "{\"planet\": " + std::string(40, '[') + std::string(40, ']') + "}";
+        QVERIFY(errorOf(deep).contains("nesting too deep at line 1, column 43"));
+        // 31 levels inside the top object are still a document (and the wrong type here).
+        const std::string fine =
+            "{\"planet\": " + std::string(31, '[') + std::string(31, ']') + "}";
+        QVERIFY2(errorOf(fine).startsWith("scenario.json: planet: expected an object, got [[["),
+                 qPrintable(errorOf(fine)));
+    }
+
+    void anEchoedValueIsClipped() {
+        std::string list = "[";
+        for (int i = 0; i < 10000; ++i)
+            list += (i ? ",1" : "1");
+        const QString e = errorOf(R"({"planet": )" + list + "]}");
+        QVERIFY2(e.startsWith("scenario.json: planet: expected an object, got [1,1,1,"),
+                 qPrintable(e));
+        QVERIFY2(e.endsWith("…") && e.size() < 150, qPrintable(e));
+        // A long unterminated string: the parser's "last read" token is clipped too.
+        const QString s = errorOf("{\"name\": \"" + std::string(100000, 'a'));
+        QVERIFY2(s.contains("invalid JSON") && s.size() < 400, qPrintable(s));
+    }
+
+    void aPresetIsANameNotAPath() {
+        // "../x" loaded any JSON file on the machine as a preset.
+        QTemporaryDir dir;
+        const std::filesystem::path root = dir.path().toStdString();
+        std::filesystem::create_directory(root / "presets");
+        writeFile(root / "outside.json", R"({"t_max_s": 123})");
+        writeFile(root / "presets" / "inside.json", R"({"t_max_s": 7})");
+        const auto parseIn = [&](const char* text) {
+            return parseScenario(text, "s.json", root / "presets");
+        };
+        QCOMPARE(parseIn(R"({"preset": "inside"})").tMax_s, 7.0);
+        try {
+            parseIn(R"({"preset": "../outside"})");
+            QFAIL("a path was taken for a preset");
+        } catch (const ScenarioError& e) {
+            QCOMPARE(QString(e.what()), QString(R"(s.json: preset: expected a preset name )"
+                                                "(letters, digits, '_' and '-', such as "
+                                                R"("earth"), got "../outside")"));
+        }
+        QVERIFY(errorOf(R"({"preset": ""})").contains("expected a preset name"));
+        QVERIFY(errorOf(R"({"preset": "leo-400/"})").contains("expected a preset name"));
+        QVERIFY_THROWS_EXCEPTION(ScenarioError, loadPreset("../scenarios/earth", presetDir()));
+        QVERIFY_THROWS_EXCEPTION(ScenarioError, loadScenario("..", presetDir()));
+        QVERIFY(isPresetName("leo-400") && isPresetName("ofs_classic2"));
+        QVERIFY(!isPresetName("a.b") && !isPresetName("a b") && !isPresetName("é"));
+    }
+
+    void aTimeLimitBeyondThirtyYearsIsRefused() {
+        QCOMPARE(errorOf(R"({"t_max_s": 1e30})"),
+                 QString("scenario.json: t_max_s: expected a number above 0 and at most 1e+09, "
+                         "got 1e+30"));
+        QCOMPARE(parse(R"({"t_max_s": 1e9})").tMax_s, kMaxFlightTime_s);
+    }
+
+    void valuesThatBreakThePhysicsAreRefused_data() {
+        QTest::addColumn<QString>("json");
+        QTest::addColumn<QString>("error");
+        // Each of these flew and printed "-nan km" with exit 0.
+        QTest::newRow("radius") << R"({"planet": {"radius_km": 1e308}})"
+                                << "planet.radius_km: expected a number from 1 to 1e+06, got "
+                                   "1e+308";
+        QTest::newRow("propellant")
+            << R"({"rocket": {"propellant_t": 1e306}})"
+            << "rocket.propellant_t: expected a number from 0 to 1e+09, got 1e+306";
+        QTest::newRow("position")
+            << R"({"initial_state": {"position_km": [1e300, 0, 0], "velocity_kmps": [0, 0, 0]}})"
+            << "initial_state.position_km: expected an array of three numbers [x, y, z], each "
+               "number from -1e+09 to 1e+09, got [1e+300,0,0]";
+        QTest::newRow("velocity")
+            << R"({"preset": "leo-400", "initial_state": {"velocity_kmps": [0, -2e6, 0]}})"
+            << "initial_state.velocity_kmps: expected an array of three numbers [x, y, z], each "
+               "number from -1e+06 to 1e+06, got [0,-2000000.0,0]";
+        QTest::newRow("tiny mass") << R"({"rocket": {"dry_mass_t": 1e-300}})"
+                                   << "rocket.dry_mass_t: expected a number from 1e-06 to 1e+09, "
+                                      "got 1e-300";
+        QTest::newRow("isp") << R"({"rocket": {"isp_vacuum_s": 1e-300}})"
+                             << "rocket.isp_vacuum_s: expected a number from 1 to 100000, got "
+                                "1e-300";
+        QTest::newRow("axis")
+            << R"({"preset": "leo-400", "initial_state": {"thrust_axis": [1e200, 1e200, 0]}})"
+            << "initial_state.thrust_axis: expected an array of three numbers "
+               "[x, y, z], each number from -1e+06 to 1e+06, got "
+               "[1e+200,1e+200,0]";
+    }
+    void valuesThatBreakThePhysicsAreRefused() {
+        QFETCH(QString, json);
+        QFETCH(QString, error);
+        QCOMPARE(errorOf(json.toStdString()), "scenario.json: " + error);
+    }
+
+    void theRangesLetThePresetsAndTheirExtremesThrough() {
+        QCOMPARE(parse(R"({"planet": {"radius_km": 1e6}, "rocket": {"dry_mass_t": 1e9,
+                 "propellant_t": 0}})")
+                     .planet.radius_m,
+                 1e9);
+        QVERIFY(parse(R"({"initial_state": {"position_km": [1e9, -1e9, 0],
+                "velocity_kmps": [1e6, 0, -1e6]}})")
+                    .initialState);
+    }
+
+    void fileProblemsAreScenarioFileErrors() {
+        // A directory or an empty file was "cannot read" as a bad scenario (exit 5, not 4),
+        // /dev/zero read for ever.
+        QTemporaryDir dir;
+        const std::filesystem::path root = dir.path().toStdString();
+        writeFile(root / "empty.json", "");
+        writeFile(root / "big.json", std::string(kMaxScenarioBytes + 1, ' '));
+        QCOMPARE(fileErrorOf(root),
+                 "cannot read " + QString::fromStdString(root.string()) + ": it is a directory");
+        QCOMPARE(fileErrorOf(root / "empty.json"),
+                 "cannot read " + QString::fromStdString((root / "empty.json").string()) +
+                     ": it is empty");
+        QVERIFY(
+            fileErrorOf(root / "missing.json").endsWith("missing.json: No such file or directory"));
+        QCOMPARE(fileErrorOf("/dev/zero"), QString("/dev/zero is larger than 4 MiB"));
+        QVERIFY(fileErrorOf(root / "big.json").endsWith("big.json is larger than 4 MiB"));
+        // A scenario's own text is held to the same size, wherever it comes from.
+        QCOMPARE(errorOf(std::string(kMaxScenarioBytes + 1, ' ')),
+                 QString("scenario.json: larger than 4 MiB"));
     }
 
     void theTopLevelMustBeAnObject() {

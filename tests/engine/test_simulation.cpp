@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <limits>
 #include <type_traits>
 
 using namespace ofs;
@@ -714,6 +715,78 @@ loop:       add r0, r1
         other.run(500);
         QCOMPARE(other.digest(), sim.digest());
         QVERIFY(sameBits(other.readout().position_m.y, sim.readout().position_m.y));
+    }
+
+    // --- Hardening: a state gone non-finite, a history that only counts, a bounded log -------
+
+    void aStateNoLongerFiniteEndsTheFlightSayingWhy() {
+        // A NaN position flew on for ever, printing "-nan km".
+        Simulation sim(preset("leo-400"), test::haltProgram());
+        sim.run(10);
+        QVERIFY(sim.stateFinite());
+        FlightState state = sim.state();
+        state.loop.rocket.position_m.x = std::nan("");
+        sim.restore(state, nullptr);
+        QVERIFY(!sim.stateFinite());
+        QCOMPARE(sim.tick(), TickStatus::Finished);
+        QVERIFY(sim.finished() && !sim.impact());
+        const Event* e = findEvent(sim, EventKind::StateInvalid);
+        QVERIFY(e != nullptr);
+        QCOMPARE(e->text, std::string("the flight's state is no longer finite (position, "
+                                      "velocity): the simulation stops"));
+        QCOMPARE(e->time_s, ticksToSeconds(11));
+        QCOMPARE(eventKindName(EventKind::StateInvalid), std::string_view("state-invalid"));
+        const std::size_t events = sim.history().events().size();
+        QCOMPARE(sim.tick(), TickStatus::Finished);
+        QCOMPARE(sim.history().events().size(), events); // nothing more happens
+    }
+
+    void anInfiniteMassIsCaughtToo() {
+        Simulation sim(preset("leo-400"), test::haltProgram());
+        FlightState state = sim.state();
+        state.loop.rocket.propellant_kg = std::numeric_limits<double>::infinity();
+        sim.restore(state, nullptr);
+        QCOMPARE(sim.tick(), TickStatus::Finished);
+        QCOMPARE(findEvent(sim, EventKind::StateInvalid)->text,
+                 std::string("the flight's state is no longer finite (mass): the simulation "
+                             "stops"));
+    }
+
+    void aHistoryThatOnlyCountsItsSamplesIsTheSameFlight() {
+        // A long headless flight kept a readout every 0.1 s it never read: 129 MB at 10 hours.
+        auto program = assembleOrDie(igniteAt1s("0.3"));
+        Simulation kept(preset("earth"), program), counted(preset("earth"), program);
+        counted.keepHistorySamples(false);
+        kept.run(2500);
+        counted.run(2500);
+        QCOMPARE(counted.digest(), kept.digest());
+        QVERIFY(counted.history().samples().empty());
+        QCOMPARE(counted.history().sampleCount(), kept.history().samples().size());
+        QCOMPARE(counted.history().sampleCount(), std::size_t{100});
+        // Time travel marks the count, kept or not.
+        const FlightState earlier = kept.state();
+        kept.run(100);
+        counted.run(100);
+        counted.restore(earlier, &kept);
+        kept.restore(earlier, &kept);
+        QCOMPARE(counted.digest(), kept.digest());
+        QCOMPARE(counted.history().sampleCount(), std::size_t{100});
+    }
+
+    void theCommandLogKeepsItsFirstEntriesAndCountsTheRest() {
+        // A program commanding every tick grew the log without bound.
+        constexpr std::uint32_t kCount = Bus::kMaxLoggedCommands + 5;
+        Simulation sim(preset("earth"), assembleOrDie(test::commandStream(kCount)));
+        QCOMPARE(sim.run(kCount + 3), std::uint64_t{kCount + 3});
+        const Bus& bus = sim.bus();
+        QCOMPARE(bus.loggedTotal(), std::size_t{kCount + 1});
+        QCOMPARE(bus.log().size(), Bus::kMaxLoggedCommands);
+        QCOMPARE(bus.logDropped(), std::size_t{6});
+        QCOMPARE(bus.log().back().code, kRotX);
+        QCOMPARE(bus.lastDelivered()->code, kThrust);
+        QCOMPARE(bus.lastDelivered()->time_s, ticksToSeconds(kCount));
+        // The digest marks the total, as the history marks do.
+        QCOMPARE(sim.historyMark().commandLog, std::size_t{kCount + 1});
     }
 
     // --- The computer-only scenario: the VM alone, no rocket ---------------------------------

@@ -278,6 +278,35 @@ private slots:
         QVERIFY(!timeline.stepBackInstruction());
     }
 
+    void timeTravelKeepsTheCommandLogsTotalPastItsCap() {
+        // The log keeps its first Bus::kMaxLoggedCommands entries: a jump back and forth across
+        // the cap flies the same flight, with the same total, as flying straight there.
+        constexpr std::uint32_t kCount = Bus::kMaxLoggedCommands + 5;
+        const auto program = assembleOrDie(test::commandStream(kCount));
+        Timeline timeline(preset("earth"), program);
+        timeline.run(kCount + 3);
+        for (const std::uint64_t tick : {std::uint64_t{50000}, std::uint64_t{kCount - 1},
+                                         std::uint64_t{kCount + 2}, std::uint64_t{99999}}) {
+            QVERIFY(timeline.jumpToTick(tick));
+            Simulation straight(preset("earth"), program);
+            straight.run(tick);
+            const Bus& bus = timeline.present().bus();
+            QCOMPARE(timeline.present().digest(), straight.digest());
+            QCOMPARE(bus.loggedTotal(), straight.bus().loggedTotal());
+            QCOMPARE(bus.log().size(), straight.bus().log().size());
+            QCOMPARE(bus.log().back().text, straight.bus().log().back().text);
+        }
+        // Flying on from a rewound moment past the cap: what each tick carried out is known.
+        timeline.jumpToTick(kCount - 1);
+        timeline.tick();
+        QCOMPARE(timeline.present().bus().lastDelivered()->code,
+                 static_cast<std::uint32_t>(vm::CommandCode::CMD_ROT_X));
+        timeline.tick();
+        QCOMPARE(timeline.present().bus().lastDelivered()->code,
+                 static_cast<std::uint32_t>(vm::CommandCode::CMD_THRUST));
+        QCOMPARE(timeline.present().bus().loggedTotal(), std::size_t{kCount + 1});
+    }
+
     void keyframesStayUnderTheBoundForThreeHours() {
         const std::size_t residentBefore = residentBytes();
         Timeline timeline(preset("earth"), orbital());

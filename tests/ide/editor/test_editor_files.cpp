@@ -6,6 +6,10 @@
 #include "ide/main_window.h"
 #include "tests/ide/ide_test_support.h"
 
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLockFile>
+#include <QProcess>
 #include <QtTest>
 
 #include <sys/stat.h>
@@ -150,7 +154,7 @@ private slots:
             CodeEditor* e = crashed->openFile(path);
             e->setText(QStringLiteral("        set r0, 1\n        halt\n"));
             crashed->editors()->saveRecoveryNow();
-            QCOMPARE(RecoveryStore(recoveryDir).entries().size(), 1);
+            QCOMPARE(crashed->recoveryStore()->entries().size(), 1);
             crashed->editors()->setRecoveryStore(nullptr); // what a crash leaves is left
             crashed->editors()->setUnsavedPrompt(
                 [](CodeEditor*) { return UnsavedChoice::Discard; });
@@ -170,6 +174,118 @@ private slots:
         QCOMPARE(recovered->text(), QStringLiteral("        set r0, 1\n        halt\n"));
         QVERIFY(recovered->isModified());
         QCOMPARE(readAll(path), QStringLiteral("halt\n")); // nothing written behind the user's back
+    }
+
+    void aSecondIdeNeitherOffersNorRemovesTheFirstOnesEdits() {
+        QTemporaryDir dir;
+        const QString recoveryDir = dir.filePath(QStringLiteral("recovery"));
+        const QString path = dir.filePath(QStringLiteral("flight.asm"));
+        writeFile(path, "halt\n");
+        auto options = test::vmWindowOptions();
+        options.crashRecovery = true;
+        options.recoveryDir = recoveryDir;
+        MainWindow first(options);
+        CodeEditor* e = first.openFile(path);
+        e->setText(QStringLiteral("        set r0, 7\n        halt\n"));
+        first.editors()->saveRecoveryNow();
+        {
+            // A second IDE starts while the first one runs, is told nothing, and quits.
+            MainWindow second(options);
+            bool asked = false;
+            QCOMPARE(second.offerRecovery([&](int) {
+                asked = true;
+                return false;
+            }),
+                     0);
+            QVERIFY(!asked);
+            second.editors()->setUnsavedPrompt([](CodeEditor*) { return UnsavedChoice::Discard; });
+            QVERIFY(second.close());
+        }
+        // The first one's live edit is still kept for it.
+        QCOMPARE(first.recoveryStore()->entries().size(), 1);
+        QCOMPARE(first.recoveryStore()->entries().value(0).text,
+                 QStringLiteral("        set r0, 7\n        halt\n"));
+        first.editors()->setUnsavedPrompt([](CodeEditor*) { return UnsavedChoice::Discard; });
+    }
+
+    void aCrashedSessionWhoseProcessDiedIsOfferedBack() {
+        QTemporaryDir dir;
+        const QString recoveryDir = dir.filePath(QStringLiteral("recovery"));
+        // What a killed IDE leaves: its folder, an edit and a lock naming a process now gone.
+        const QString crashed = recoveryDir + QStringLiteral("/session-crashed");
+        QVERIFY(QDir().mkpath(crashed));
+        QProcess gone;
+        gone.start(QStringLiteral("sleep"), {QStringLiteral("0.1")});
+        QVERIFY(gone.waitForStarted());
+        const qint64 deadPid = gone.processId(); // 0 once it has finished
+        QVERIFY(gone.waitForFinished());
+        const QString lockPath = crashed + QStringLiteral("/lock");
+        QByteArray lockText;
+        {
+            // Qt's own lock file, then the process id in it replaced by one that has exited.
+            QLockFile live(lockPath);
+            QVERIFY(live.tryLock(0));
+            QFile written(lockPath);
+            QVERIFY(written.open(QIODevice::ReadOnly));
+            lockText = written.readAll();
+        }
+        lockText = QByteArray::number(deadPid) + lockText.mid(lockText.indexOf('\n'));
+        QFile lock(lockPath);
+        QVERIFY(lock.open(QIODevice::WriteOnly));
+        lock.write(lockText);
+        lock.close();
+        RecoveryStore::Entry entry{QStringLiteral("e1"), QString(), QStringLiteral("untitled-1"),
+                                   QStringLiteral("halt\n")};
+        QVERIFY(saveFileAtomically(
+            crashed + QStringLiteral("/e1.json"),
+            QJsonDocument(QJsonObject{{QStringLiteral("path"), entry.originalPath},
+                                      {QStringLiteral("name"), entry.untitledName},
+                                      {QStringLiteral("text"), entry.text}})
+                .toJson()));
+        RecoveryStore store(recoveryDir);
+        const auto stranded = store.claimStranded();
+        QCOMPARE(stranded.size(), 1);
+        QCOMPARE(stranded.value(0).text, QStringLiteral("halt\n"));
+        store.discardStranded();
+        QVERIFY(!QFileInfo::exists(crashed));
+    }
+
+    void aBinaryFileIsRefusedNotOpenedCutShort() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("image.asm"));
+        {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(QByteArray("halt\n\0\1\2 more after the zero\n", 30));
+        }
+        EditorTabs tabs;
+        QString error;
+        QVERIFY(!tabs.openFile(path, &error));
+        QVERIFY2(error.contains(QStringLiteral("binary")), qPrintable(error));
+        QCOMPARE(tabs.count(), 0);
+        QCOMPARE(QFileInfo(path).size(), qint64{30}); // nothing written
+    }
+
+    void textThatIsNotUtf8IsRefused() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("latin1.asm"));
+        {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("; caf\xE9\nhalt\n");
+        }
+        EditorTabs tabs;
+        QString error;
+        QVERIFY(!tabs.openFile(path, &error));
+        QVERIFY2(error.contains(QStringLiteral("UTF-8")), qPrintable(error));
+    }
+
+    void aFolderIsRefusedAsAProgram() {
+        QTemporaryDir dir;
+        EditorTabs tabs;
+        QString error;
+        QVERIFY(!tabs.openFile(dir.path(), &error));
+        QVERIFY2(error.contains(QStringLiteral("folder")), qPrintable(error));
     }
 
     void fileChangedOnDiskReloadsAnUnmodifiedEditor() {

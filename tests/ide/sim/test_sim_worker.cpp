@@ -9,6 +9,7 @@
 #include "vm/assembler.h"
 #include "vm/memory_map.h"
 
+#include <QTemporaryDir>
 #include <QtTest>
 
 using namespace ofs::ide;
@@ -197,6 +198,35 @@ private slots:
         QCOMPARE(rec.last().instructions, std::uint64_t{2});
         QCOMPARE(rec.last().registers.r[1], 2u);
         QCOMPARE(rec.last().registers.r[2], 0u);
+    }
+
+    void aHostileRecordingIsRefusedAndTheWorkerLivesOn() {
+        // A value nested 100,000 levels deep inside a recording used to overflow the stack of
+        // the simulation thread (echoed whole into the error) and take the IDE with it.
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("deep.ofsflight"));
+        {
+            QFile f(path);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(R"({"format":"ofsflight","version":1,"scenario":)");
+            f.write(QByteArray(100000, '['));
+            f.write(QByteArray(100000, ']'));
+            f.write("}");
+        }
+        SimWorker worker([] { return makeFlightBackend(); });
+        QStringList notices;
+        QObject::connect(&worker, &SimWorker::notice, [&](const QString& n) { notices << n; });
+        worker.loadRecording(path, assembled("halt\n"), {});
+        QTRY_VERIFY(!notices.isEmpty());
+        QVERIFY2(notices.last().startsWith(QStringLiteral("Could not open the flight")),
+                 qPrintable(notices.last()));
+        QVERIFY(notices.last().size() < 400); // the value is not echoed whole
+        // The worker still flies.
+        SnapshotLog rec;
+        rec.attach(&worker);
+        worker.load(assembled("halt\n"), {});
+        worker.stepTick();
+        QTRY_VERIFY(!rec.snapshots.empty() && rec.last().ticks == 1);
     }
 
     void controllerRunsTheWorkerOnItsOwnThread() {
