@@ -1,7 +1,28 @@
-# libFuzzer targets (clang). Built by scripts/fuzz.sh in build-fuzz/ with OFS_BUILD_FUZZERS=ON.
-set(OFS_FUZZ_TARGETS fuzz_assembler fuzz_interpreter fuzz_roundtrip)
-foreach(target ${OFS_FUZZ_TARGETS})
+# libFuzzer targets (clang). Built by scripts/fuzz.sh in build-fuzz/ with OFS_BUILD_FUZZERS=ON;
+# the engine's targets need OFS_HEADLESS (or a full build), the VM's only vm/.
+set(OFS_FUZZ_VM_TARGETS fuzz_assembler fuzz_interpreter fuzz_roundtrip)
+set(OFS_FUZZ_ENGINE_TARGETS fuzz_condition fuzz_scenario fuzz_recording fuzz_flight)
+
+foreach(target ${OFS_FUZZ_VM_TARGETS})
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE ofs_vm)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+if(TARGET ofs_engine)
+  foreach(target ${OFS_FUZZ_ENGINE_TARGETS})
+    add_executable(${target} ${target}.cpp)
+    target_link_libraries(${target} PRIVATE ofs_engine)
+    target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+    # "preset": NAME in a fuzzed scenario reads the shipped presets, as a user's file does.
+    target_compile_definitions(${target} PRIVATE
+      OFS_FUZZ_PRESET_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios")
+  endforeach()
+endif()
+
+# ofs-cli's option values (app/cli_values.h): standard C++ alone, so any build has it.
+if(TARGET ofs_cli_values)
+  add_executable(fuzz_cli_values fuzz_cli_values.cpp)
+  target_link_libraries(fuzz_cli_values PRIVATE ofs_cli_values)
+  target_link_options(fuzz_cli_values PRIVATE -fsanitize=fuzzer)
+endif()

@@ -1,0 +1,32 @@
+// Arbitrary text as a scenario file: parseScenario either returns a scenario the engine can
+// fly or throws ScenarioError naming the field. Any other exception, a crash, a hang or a leak
+// is a finding. The shipped presets are reachable through "preset", as for a user's file.
+#include "engine/scenario.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <string_view>
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const std::string_view text(reinterpret_cast<const char*>(data), size);
+    ofs::Scenario scenario;
+    try {
+        scenario = ofs::parseScenario(text, "fuzz.json", OFS_FUZZ_PRESET_DIR);
+    } catch (const ofs::ScenarioError& e) {
+        // Every message names the file first.
+        if (std::string_view(e.what()).substr(0, 9) != "fuzz.json") std::abort();
+        return 0;
+    }
+    // What the engine relies on of an accepted scenario (engine/scenario.h).
+    if (scenario.clock_Hz < ofs::kMinClock_Hz || scenario.clock_Hz > ofs::kMaxClock_Hz)
+        std::abort();
+    if (!(scenario.planet.radius_m > 0.0) || !std::isfinite(scenario.planet.radius_m)) std::abort();
+    if (!(scenario.tMax_s > 0.0) || !std::isfinite(scenario.tMax_s)) std::abort();
+    (void)ofs::gravityModelName(scenario.planet.gravity);
+    (void)ofs::atmosphereModelName(scenario.atmosphere);
+    (void)ofs::engineModelName(scenario.rocket.engine);
+    (void)ofs::surfacePoint(scenario.planet.radius_m, scenario.launchSite.latitude_deg,
+                            scenario.launchSite.longitude_deg);
+    return 0;
+}
