@@ -263,20 +263,33 @@ void MainWindow::connectBreakpointsDock() {
             });
 }
 
+namespace {
+
+// The desktop's keys for a standard action, or `fallback` where it has none: on a plain X11
+// desktop QKeySequence::SaveAs is empty, and Save As would have no key at all.
+QList<QKeySequence> keysFor(QKeySequence::StandardKey key, const QKeySequence& fallback) {
+    QList<QKeySequence> keys = QKeySequence::keyBindings(key);
+    if (keys.isEmpty()) keys << fallback;
+    return keys;
+}
+
+} // namespace
+
 void MainWindow::createActions() {
     QStyle* s = style();
     newAction_ = new QAction(s->standardIcon(QStyle::SP_FileIcon), tr("&New"), this);
-    newAction_->setShortcut(QKeySequence::New);
+    newAction_->setShortcuts(keysFor(QKeySequence::New, QKeySequence(QStringLiteral("Ctrl+N"))));
     connect(newAction_, &QAction::triggered, this, [this] { editors_->newFile(); });
     openAction_ = new QAction(s->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open…"), this);
-    openAction_->setShortcut(QKeySequence::Open);
+    openAction_->setShortcuts(keysFor(QKeySequence::Open, QKeySequence(QStringLiteral("Ctrl+O"))));
     connect(openAction_, &QAction::triggered, this, &MainWindow::openWithDialog);
     saveAction_ = new QAction(s->standardIcon(QStyle::SP_DialogSaveButton), tr("&Save"), this);
-    saveAction_->setShortcut(QKeySequence::Save);
+    saveAction_->setShortcuts(keysFor(QKeySequence::Save, QKeySequence(QStringLiteral("Ctrl+S"))));
     connect(saveAction_, &QAction::triggered, this,
             [this] { editors_->save(editors_->currentEditor()); });
     saveAsAction_ = new QAction(tr("Save &As…"), this);
-    saveAsAction_->setShortcut(QKeySequence::SaveAs);
+    saveAsAction_->setShortcuts(
+        keysFor(QKeySequence::SaveAs, QKeySequence(QStringLiteral("Ctrl+Shift+S"))));
     connect(saveAsAction_, &QAction::triggered, this,
             [this] { editors_->saveAs(editors_->currentEditor()); });
     reloadAction_ = new QAction(tr("&Reload from Disk"), this);
@@ -292,7 +305,8 @@ void MainWindow::createActions() {
         editors_->reload(e);
     });
     closeAction_ = new QAction(tr("&Close"), this);
-    closeAction_->setShortcut(QKeySequence::Close);
+    closeAction_->setShortcuts(
+        keysFor(QKeySequence::Close, QKeySequence(QStringLiteral("Ctrl+W"))));
     connect(closeAction_, &QAction::triggered, this,
             [this] { editors_->closeEditor(editors_->currentEditor()); });
 
@@ -395,7 +409,8 @@ void MainWindow::createMenus() {
     file->addAction(timeTravel_->openFlightAction());
     file->addAction(timeTravel_->saveFlightAction());
     file->addSeparator();
-    QAction* quit = file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcuts(keysFor(QKeySequence::Quit, QKeySequence(QStringLiteral("Ctrl+Q"))));
     quit->setMenuRole(QAction::QuitRole);
 
     QMenu* debug = menuBar()->addMenu(tr("&Debug"));

@@ -15,6 +15,8 @@
 #include <QRegularExpression>
 #include <QShortcut>
 #include <QToolTip>
+#include <Qsci/qscicommand.h>
+#include <Qsci/qscicommandset.h>
 
 #include <algorithm>
 #include <cctype>
@@ -144,8 +146,29 @@ CodeEditor::CodeEditor(QWidget* parent) : QsciScintilla(parent) {
     complete->setContext(Qt::WidgetShortcut);
     connect(complete, &QShortcut::activated, this, &CodeEditor::showCompletions);
 
+    dropDestructiveKeys();
     setTheme(Theme::Light);
     runAssembler();
+}
+
+// Scintilla binds keys that change the text in ways no menu shows (Ctrl+L cuts the line, Ctrl+T
+// swaps two lines, Ctrl+U lowercases the selection): a newcomer looking for "go to line" or
+// "new tab" would lose code without knowing why. Those keys do nothing here.
+void CodeEditor::dropDestructiveKeys() {
+    const QsciCommand::Command destructive[] = {
+        QsciCommand::LineCut,
+        QsciCommand::LineDelete,
+        QsciCommand::LineTranspose,
+        QsciCommand::SelectionLowerCase,
+        QsciCommand::SelectionUpperCase,
+        QsciCommand::DeleteLineLeft,
+        QsciCommand::DeleteLineRight,
+    };
+    for (const QsciCommand::Command command : destructive)
+        if (QsciCommand* c = standardCommands()->find(command)) {
+            c->setKey(0);
+            c->setAlternateKey(0);
+        }
 }
 
 void CodeEditor::setFilePath(const QString& path) {

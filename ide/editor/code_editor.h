@@ -88,6 +88,7 @@ signals:
     void breakpointsChanged();
 
 private:
+    void dropDestructiveKeys();
     void runAssembler();
     void applyDiagnostics();
     void onMarginClicked(int margin, int line, Qt::KeyboardModifiers modifiers);

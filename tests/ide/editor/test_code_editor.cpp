@@ -134,6 +134,35 @@ private slots:
         QVERIFY(e.completionsFor(QStringLiteral("CMD_T")).contains(QStringLiteral("CMD_THRUST")));
     }
 
+    void keysThatWouldSilentlyChangeTheTextDoNothing() {
+        // Ctrl+L (cut the line), Ctrl+T (swap lines), Ctrl+U / Ctrl+Shift+U (case), and the
+        // line-part deletions: Scintilla's defaults, shown in no menu.
+        CodeEditor e;
+        e.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&e));
+        const QString text = QStringLiteral("        set r0, 1\n        halt\n");
+        e.setText(text);
+        e.setCursorPosition(0, 10);
+        e.setSelection(0, 8, 0, 11);
+        const std::pair<Qt::Key, Qt::KeyboardModifiers> keys[] = {
+            {Qt::Key_L, Qt::ControlModifier},
+            {Qt::Key_L, Qt::ControlModifier | Qt::ShiftModifier},
+            {Qt::Key_T, Qt::ControlModifier},
+            {Qt::Key_U, Qt::ControlModifier},
+            {Qt::Key_U, Qt::ControlModifier | Qt::ShiftModifier},
+            {Qt::Key_Backspace, Qt::ControlModifier | Qt::ShiftModifier},
+            {Qt::Key_Delete, Qt::ControlModifier | Qt::ShiftModifier},
+        };
+        for (const auto& [key, modifiers] : keys) {
+            QTest::keyClick(&e, key, modifiers);
+            QCOMPARE(e.text(), text);
+        }
+        // Typing still types.
+        e.setCursorPosition(1, 12);
+        QTest::keyClicks(&e, QStringLiteral(" ; done"));
+        QVERIFY(e.text().contains(QStringLiteral("halt ; done")));
+    }
+
     void marginClickTogglesBreakpoint() {
         CodeEditor e;
         e.resize(600, 300);

@@ -288,6 +288,32 @@ private slots:
         QVERIFY2(error.contains(QStringLiteral("folder")), qPrintable(error));
     }
 
+    void ctrlShiftSSavesAsOnAnyDesktop() {
+        // QKeySequence::SaveAs is empty on a plain X11 desktop (and on the offscreen platform):
+        // the window gives Ctrl+Shift+S itself.
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("first.asm"));
+        const QString copy = dir.filePath(QStringLiteral("copy.asm"));
+        writeFile(path, "halt\n");
+        MainWindow w(test::vmWindowOptions());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        CodeEditor* e = w.openFile(path);
+        QVERIFY(e);
+        int asked = 0;
+        w.editors()->setSavePathPrompt([&](CodeEditor*) {
+            ++asked;
+            return copy;
+        });
+        e->setFocus();
+        QTest::keyClick(e, Qt::Key_S, Qt::ControlModifier | Qt::ShiftModifier);
+        QTRY_COMPARE(asked, 1);
+        QCOMPARE(readAll(copy), QStringLiteral("halt\n"));
+        QCOMPARE(e->filePath(), QFileInfo(copy).absoluteFilePath());
+    }
+
     void fileChangedOnDiskReloadsAnUnmodifiedEditor() {
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("a.asm"));
