@@ -135,4 +135,20 @@ CLI::Option* addValueOption(CLI::App& app, const std::string& name, ValueParser 
     return app.add_option_function<std::string>(name, apply, description)->type_name(valueName);
 }
 
+std::string jsonText(const nlohmann::json& value) {
+    return value.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+nlohmann::json assemblyErrorsJson(const std::string& path, const vm::Program& program) {
+    nlohmann::json diagnostics = nlohmann::json::array();
+    for (const vm::Diagnostic& d : program.diagnostics)
+        diagnostics.push_back(
+            {{"severity", d.severity == vm::Diagnostic::Severity::Error ? "error" : "warning"},
+             {"line", d.line},
+             {"column", d.column},
+             {"message", d.message},
+             {"hint", d.hint}});
+    return {{"file", path}, {"state", "assembly-errors"}, {"diagnostics", diagnostics}};
+}
+
 } // namespace ofs::cli

@@ -6,6 +6,7 @@
 #include "vm/assembler.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cstddef>
 #include <functional>
@@ -28,6 +29,13 @@ std::optional<std::string> readFile(const std::string& path,
 vm::Program assembleSource(const std::string& path, const std::string& source);
 // Reads and assembles FILE. nullopt when the file could not be read (the reason is printed).
 std::optional<vm::Program> assembleFile(const std::string& path);
+
+// JSON as ofs-cli writes it: indented, and a file name that is not UTF-8 replaced rather than
+// thrown over.
+std::string jsonText(const nlohmann::json& value);
+// What --json holds when the program does not assemble: the file, "state": "assembly-errors"
+// and every diagnostic ({severity, line, column, message, hint}), so a grading script sees why.
+nlohmann::json assemblyErrorsJson(const std::string& path, const vm::Program& program);
 
 // The help layout, usage errors and help flag of ofs-cli; subcommands added to `root` after
 // this inherit them. `footer` ends the help (the exit codes).

@@ -130,11 +130,6 @@ int loadRunScenario(const std::string& nameOrFile, Scenario& scenario, std::stri
     return kOk;
 }
 
-std::string jsonText(const nlohmann::json& value) {
-    // A file name in the JSON need not be UTF-8: replace what is not, rather than throw.
-    return value.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
-}
-
 // What a flight was, for the summary and the exit code.
 int report(const RunArgs& a, const std::string& programName, const std::string& scenarioName,
            const Simulation& simulation, Outcome outcome, const ReplayCheck* replay,
@@ -250,7 +245,12 @@ int loadProgram(const CLI::App& app, const RunArgs& a, FlightProgram& out) {
     if (!source) return kFileError;
     out.source = std::move(*source);
     auto program = std::make_shared<vm::Program>(assembleSource(a.file, out.source));
-    if (!program->ok()) return kAsmErrors;
+    if (!program->ok()) {
+        // A grading script reading --json learns why there is no flight.
+        if (!a.jsonPath.empty())
+            writeOutput(a.jsonPath, jsonText(assemblyErrorsJson(a.file, *program)));
+        return kAsmErrors;
+    }
     out.program = program;
     for (const std::string& text : a.stopWhen) {
         ConditionError error;

@@ -176,11 +176,6 @@ void printHuman(const vm::Machine& machine, const vm::Program* program, const Co
     std::cout << out.str();
 }
 
-std::string jsonText(const json& value) {
-    // A file name in the JSON need not be UTF-8: replace what is not, rather than throw.
-    return value.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
-}
-
 struct AsmArgs {
     std::string input;
     std::string output;
@@ -263,7 +258,11 @@ int runExec(const ExecArgs& a) {
     } else {
         program = assembleFile(a.input);
         if (!program) return kFileError;
-        if (!program->ok()) return kAsmErrors;
+        if (!program->ok()) {
+            if (!a.jsonPath.empty())
+                writeOutput(a.jsonPath, jsonText(assemblyErrorsJson(a.input, *program)));
+            return kAsmErrors;
+        }
         image = program->image;
     }
 

@@ -133,6 +133,19 @@ private slots:
         QCOMPARE(r.exitCode, 1);
         QVERIFY(r.err.contains("did you mean 'vxor'?"));
     }
+    void assemblyErrorsAreInTheJsonForAGradingScript() {
+        for (const char* command : {"run", "exec"}) {
+            const CliResult r = cli({command, "tests/data/listing_5_3.asm", "--json", "-"});
+            QCOMPARE(r.exitCode, 1);
+            const QJsonObject j = parseJson(r.out);
+            QCOMPARE(j["state"].toString(), QStringLiteral("assembly-errors"));
+            const QJsonObject d = j["diagnostics"].toArray().at(0).toObject();
+            QCOMPARE(d["severity"].toString(), QStringLiteral("error"));
+            QCOMPARE(d["line"].toInt(), 7);
+            QCOMPARE(d["column"].toInt(), 9);
+            QVERIFY(d["hint"].toString().contains(QStringLiteral("vxor")));
+        }
+    }
     void badScenarioNamesTheFieldAndExitsFive() {
         QTemporaryDir dir;
         const QString path =
