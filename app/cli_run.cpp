@@ -40,11 +40,6 @@ constexpr const char* kRunExitCodes =
     R"(Exit codes: 0 done, 1 assembly errors, 2 VM fault, 3 bad usage, 4 file error (also a
 recording that cannot be read), 5 bad scenario, 6 the replay diverged from its recording.)";
 
-bool looksLikeFile(const std::string& scenario) {
-    return scenario.find('/') != std::string::npos ||
-           (scenario.size() > 5 && scenario.compare(scenario.size() - 5, 5, ".json") == 0);
-}
-
 // CSV rows as the flight goes, and a one-line progress display on a terminal.
 class RunObserver final : public FlightObserver {
 public:
@@ -114,7 +109,7 @@ bool openCsv(const std::string& path, std::optional<OutputFile>& csv) {
 // very text that was flown. An exit code when it cannot be had (after saying why).
 int loadRunScenario(const std::string& nameOrFile, Scenario& scenario, std::string& fileText) {
     try {
-        if (looksLikeFile(nameOrFile)) {
+        if (namesScenarioFile(nameOrFile)) {
             fileText = readFileText(nameOrFile, kMaxScenarioBytes);
             scenario = parseScenario(fileText, nameOrFile, scenariosDir());
         } else {
@@ -290,7 +285,7 @@ bool writeRecording(const std::string& path, const Recording& recording) {
 int flyCommand(const CLI::App& app, const RunArgs& a) {
     OutputCheck outputs;
     outputs.input(a.file);
-    if (looksLikeFile(a.scenario)) outputs.input(a.scenario);
+    if (namesScenarioFile(a.scenario)) outputs.input(a.scenario);
     outputs.output("--csv", a.csvPath);
     outputs.output("--json", a.jsonPath);
     outputs.output("--record", a.recordPath);

@@ -439,11 +439,14 @@ Scenario loadPreset(std::string_view name, const std::filesystem::path& presetDi
                    [&] { return presetNamed(std::string(name), "scenario", presetDir, 0); });
 }
 
+bool namesScenarioFile(std::string_view nameOrFile) {
+    return nameOrFile.find('/') != std::string_view::npos ||
+           (nameOrFile.size() > 5 && nameOrFile.substr(nameOrFile.size() - 5) == ".json");
+}
+
 Scenario loadScenario(std::string_view nameOrFile, const std::filesystem::path& presetDir) {
-    const bool isFile =
-        nameOrFile.find('/') != std::string_view::npos ||
-        (nameOrFile.size() > 5 && nameOrFile.substr(nameOrFile.size() - 5) == ".json");
-    if (isFile) return loadScenarioFile(std::filesystem::path(nameOrFile), presetDir);
+    if (namesScenarioFile(nameOrFile))
+        return loadScenarioFile(std::filesystem::path(nameOrFile), presetDir);
     return loadPreset(nameOrFile, presetDir);
 }
 

@@ -94,6 +94,7 @@ Scenario loadScenarioFile(const std::filesystem::path& file,
 Scenario loadPreset(std::string_view name, const std::filesystem::path& presetDir);
 [[nodiscard]] bool isPresetName(std::string_view name);
 // --scenario NAME|FILE: a value ending in .json or containing a '/' is a file, else a preset.
+[[nodiscard]] bool namesScenarioFile(std::string_view nameOrFile);
 Scenario loadScenario(std::string_view nameOrFile, const std::filesystem::path& presetDir);
 
 // Point of the planet's surface at a latitude and longitude (the +Y axis is the north pole,
