@@ -104,7 +104,7 @@ void Bus::deliver(const Command& command, double time_s, RocketState& rocket, do
     const double v = command.value;
     const auto code = command.code;
     if (code == static_cast<std::uint32_t>(CommandCode::CMD_THRUST)) {
-        text += "change of the thrust magnitude: " + formatValue(v);
+        text += "change of the thrust magnitude: " + formatValue(v) + " MN";
         if (std::isnan(v)) {
             text += " (rejected: not a number)";
         } else if (v > 0.0 && !canBurn) {
@@ -115,7 +115,7 @@ void Bus::deliver(const Command& command, double time_s, RocketState& rocket, do
             double applied_MN = v;
             if (v < 0.0) applied_MN = 0.0;
             if (v > max_MN) applied_MN = max_MN;
-            if (applied_MN != v) text += " (clamped to " + formatValue(applied_MN) + ")";
+            if (applied_MN != v) text += " (clamped to " + formatValue(applied_MN) + " MN)";
             rocket.thrust_N = applied_MN * kNewtonsPerMN;
         }
     } else if (code >= static_cast<std::uint32_t>(CommandCode::CMD_ROT_X) &&
@@ -126,7 +126,7 @@ void Bus::deliver(const Command& command, double time_s, RocketState& rocket, do
                                                                     : CommandCode::CMD_ROT_X));
         text += gyro ? "gyroscope rotation about the " : "rotation of the thrust vector about the ";
         text += axisName(axis);
-        text += " axis: " + formatValue(v);
+        text += " axis: " + formatValue(v) + " deg";
         if (!std::isfinite(v)) {
             text += " (rejected: not a finite angle)";
         } else {

@@ -31,7 +31,7 @@ struct CommandLogEntry {
     double time_s = 0.0;
     std::uint32_t code = 0;
     double value = 0.0;
-    std::string text; // "121.167s: change of the thrust magnitude: 0.001000"
+    std::string text; // "121.167s: change of the thrust magnitude: 0.001000 MN"
 };
 
 class Bus final : public vm::CommandSink {

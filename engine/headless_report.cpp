@@ -221,9 +221,9 @@ std::string summaryText(const Simulation& sim, const FlightReport& report) {
 
 std::string csvHeader() {
     return "t_s,altitude_km,pos_x_km,pos_y_km,pos_z_km,vel_x_kmps,vel_y_kmps,vel_z_kmps,speed_kmps,"
-           "vspeed_kmps,mass_t,propellant_t,thrust_mn,apogee_km,perigee_km,eccentricity,"
+           "vspeed_kmps,mass_t,propellant_t,thrust_MN,apogee_km,perigee_km,eccentricity,"
            "inclination_deg,"
-           "qbar_kpa,mach,accel_mps2,dir_x,dir_y,dir_z\n";
+           "qbar_kPa,mach,accel_mps2,dir_x,dir_y,dir_z\n";
 }
 
 std::string csvRow(const Readout& r) {

@@ -562,7 +562,9 @@ void MainWindow::onSnapshot(const SimSnapshot& s) {
     timeLabel_->setText(formatTime(s.t_s));
     warpLabel_->setText(s.warp < 1 ? QStringLiteral("warp ×1/%1").arg(1 / s.warp)
                                    : QStringLiteral("warp ×%1").arg(s.warp));
-    QString vm = tr("VM %1, %2").arg(vmStateName(s.vmState), runStateName(s.runState));
+    // Two states in one line: the program's (ready/halted/fault) and the flight's. Naming each
+    // keeps "halted" and "running" from reading as a contradiction.
+    QString vm = tr("program %1 · flight %2").arg(vmStateName(s.vmState), runStateName(s.runState));
     vmLabel_->setText(vm);
     instructionsLabel_->setText(tr("%L1 instructions").arg(s.instructions));
     backendLabel_->setText(s.backendName.isEmpty() ? QString()

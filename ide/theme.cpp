@@ -102,9 +102,29 @@ void setUpCompactTable(QTableView& view, int extraRowHeight) {
     view.setEditTriggers(QAbstractItemView::NoEditTriggers);
 }
 
+namespace {
+
+// Fusion draws a slider's empty groove and its handle in shades of the button colour, which in
+// a dark palette is the window's own colour: the Time slider vanished. Explicit colours keep the
+// groove and the handle clear of the window in both themes.
+QString sliderStyleSheet(Theme theme) {
+    const bool dark = theme == Theme::Dark;
+    return QStringLiteral(
+               "QSlider::groove:horizontal { height: 6px; border-radius: 3px; background: %1; }"
+               "QSlider::sub-page:horizontal { border-radius: 3px; background: palette(highlight); }"
+               "QSlider::handle:horizontal { width: 14px; margin: -5px 0; border-radius: 8px;"
+               " background: %2; border: 1px solid %3; }")
+        .arg(dark ? QStringLiteral("#5c6066") : QStringLiteral("#b4b4b4"),
+             dark ? QStringLiteral("#d0d0d0") : QStringLiteral("#ffffff"),
+             dark ? QStringLiteral("#1e1f22") : QStringLiteral("#707070"));
+}
+
+} // namespace
+
 void applyApplicationTheme(Theme theme) {
     // Fusion draws the same everywhere (and under offscreen/xvfb), so screenshots match a desktop.
     QApplication::setStyle(QStyleFactory::create(QStringLiteral("Fusion")));
+    qApp->setStyleSheet(sliderStyleSheet(theme));
     if (theme == Theme::Light) {
         QApplication::setPalette(QApplication::style()->standardPalette());
         return;

@@ -9,7 +9,7 @@ namespace ofs::ide {
 QString runStateName(RunState state) {
     switch (state) {
     case RunState::NoProgram:
-        return QObject::tr("no program");
+        return QObject::tr("not started");
     case RunState::Stopped:
         return QObject::tr("stopped");
     case RunState::Running:

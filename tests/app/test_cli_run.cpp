@@ -88,8 +88,8 @@ private slots:
         const QList<QByteArray> header = lines.first().split(',');
         for (const char* column :
              {"t_s", "altitude_km", "pos_x_km", "pos_y_km", "pos_z_km", "vel_x_kmps", "vel_y_kmps",
-              "vel_z_kmps", "speed_kmps", "mass_t", "propellant_t", "thrust_mn", "apogee_km",
-              "perigee_km", "qbar_kpa", "mach", "accel_mps2"})
+              "vel_z_kmps", "speed_kmps", "mass_t", "propellant_t", "thrust_MN", "apogee_km",
+              "perigee_km", "qbar_kPa", "mach", "accel_mps2"})
             QVERIFY2(header.contains(column), column);
         QCOMPARE(lines.size(), 1 + 21 + 1); // header, 0..10 s at 2 Hz, the final state at 10.052
         QVERIFY(lines.last().startsWith("10.052"));

@@ -130,7 +130,7 @@ private slots:
         rocket.propellant_kg = 100.0;
         bus.deliver({1, 0.001}, 121.167, rocket, 0.5e6, true);
         QCOMPARE(QString::fromStdString(bus.log().back().text),
-                 QString("121.167s: change of the thrust magnitude: 0.001000"));
+                 QString("121.167s: change of the thrust magnitude: 0.001000 MN"));
         QCOMPARE(rocket.thrust_N, 1000.0);
     }
 
@@ -140,7 +140,7 @@ private slots:
         bus.deliver({1, 0.7}, 2.0, rocket, 0.5e6, true);
         QCOMPARE(rocket.thrust_N, 0.5e6);
         QCOMPARE(QString::fromStdString(bus.log().back().text),
-                 QString("2.000s: change of the thrust magnitude: 0.700000 (clamped to 0.500000)"));
+                 QString("2.000s: change of the thrust magnitude: 0.700000 MN (clamped to 0.500000 MN)"));
     }
 
     void negativeThrustIsClampedToZero() {
@@ -149,7 +149,7 @@ private slots:
         rocket.thrust_N = 1e5;
         bus.deliver({1, -1.0}, 0.0, rocket, 0.5e6, true);
         QCOMPARE(rocket.thrust_N, 0.0);
-        QVERIFY(bus.log().back().text.find("(clamped to 0.000000)") != std::string::npos);
+        QVERIFY(bus.log().back().text.find("(clamped to 0.000000 MN)") != std::string::npos);
     }
 
     void aThrustThatIsNotANumberIsRejected() {
@@ -169,7 +169,7 @@ private slots:
         QCOMPARE(
             QString::fromStdString(bus.log().back().text),
             QString(
-                "5.000s: change of the thrust magnitude: 0.300000 (rejected: no propellant left)"));
+                "5.000s: change of the thrust magnitude: 0.300000 MN (rejected: no propellant left)"));
     }
 
     void aRotationTurnsTheThrustAxisAndAddsUp() {
@@ -180,7 +180,7 @@ private slots:
         QVERIFY(glm::length(rocket.thrustAxis() - glm::dvec3(0, 0, 1)) < 1e-12);
         QCOMPARE(rocket.commandedRotation_deg.x, 90.0);
         QCOMPARE(QString::fromStdString(bus.log().front().text),
-                 QString("0.000s: rotation of the thrust vector about the X axis: 45.000000"));
+                 QString("0.000s: rotation of the thrust vector about the X axis: 45.000000 deg"));
     }
 
     void gyroscopeCommandsAreTheSameRotations() {
@@ -192,7 +192,7 @@ private slots:
         QCOMPARE(a.thrustAxis().y, b.thrustAxis().y);
         QCOMPARE(b.commandedRotation_deg.z, 30.0);
         QCOMPARE(QString::fromStdString(bus.log().back().text),
-                 QString("0.000s: gyroscope rotation about the Z axis: 30.000000"));
+                 QString("0.000s: gyroscope rotation about the Z axis: 30.000000 deg"));
     }
 
     void rotationsWorkWhateverTheThrust() {

@@ -171,8 +171,8 @@ private slots:
         const QStringList columns = header.split(',');
         for (const char* c :
              {"t_s", "altitude_km", "pos_x_km", "pos_y_km", "pos_z_km", "vel_x_kmps", "vel_y_kmps",
-              "vel_z_kmps", "speed_kmps", "mass_t", "propellant_t", "thrust_mn", "apogee_km",
-              "perigee_km", "qbar_kpa", "mach", "accel_mps2"})
+              "vel_z_kmps", "speed_kmps", "mass_t", "propellant_t", "thrust_MN", "apogee_km",
+              "perigee_km", "qbar_kPa", "mach", "accel_mps2"})
             QVERIFY2(columns.contains(c), c);
         QCOMPARE(QString::fromStdString(csvRow(Readout{})).trimmed().split(',').size(),
                  columns.size());

@@ -448,7 +448,7 @@ loop:       add r0, r1
         sim.tick();
         QCOMPARE(sim.bus().log().size(), std::size_t{1});
         QCOMPARE(sim.bus().log()[0].text,
-                 std::string("0.000s: change of the thrust magnitude: 0.300000"));
+                 std::string("0.000s: change of the thrust magnitude: 0.300000 MN"));
         QCOMPARE(sim.rocket().thrust_N, 0.3 * kNewtonsPerMN);
         QVERIFY(hasEvent(sim, EventKind::Ignition));
     }

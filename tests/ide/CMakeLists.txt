@@ -12,6 +12,7 @@ foreach(test
     sim/test_sim_worker
     panels/test_panel_models
     test_main_window
+    test_theme
     test_flight_ide)
   get_filename_component(name ${test} NAME)
   ofs_add_qtest(${name} SOURCES ${test}.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})

@@ -197,6 +197,8 @@ private slots:
         QVERIFY2(status.contains(QLatin1String("T+00:00:00.000")), qPrintable(status));
         QVERIFY2(status.contains(QStringLiteral("warp ×1")), qPrintable(status));
         QVERIFY2(status.contains(QLatin1String("instructions")), qPrintable(status));
+        // Each state says whose it is: the program's and the flight's.
+        QVERIFY2(status.contains(QStringLiteral("program ready · flight ")), qPrintable(status));
     }
 };
 

@@ -112,7 +112,7 @@ private slots:
         const QStringList lines = h.toCsv().split(QLatin1Char('\n'), Qt::SkipEmptyParts);
         QCOMPARE(lines.size(), 3);
         QCOMPARE(lines[0],
-                 QStringLiteral("t_s,altitude_km,speed_kmps,mass_t,thrust_mn,qbar_kpa,accel_mps2"));
+                 QStringLiteral("t_s,altitude_km,speed_kmps,mass_t,thrust_MN,qbar_kPa,accel_mps2"));
         const QStringList row = lines[2].split(QLatin1Char(','));
         const double expected[] = {0.1, 0.01, 0.02, 9.99, 0.3, 0.1, 20.0};
         QCOMPARE(row.size(), 7);
