@@ -40,6 +40,7 @@
 #include <QLayout>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
@@ -542,9 +543,31 @@ void MainWindow::createStatusBar() {
         statusBar()->addPermanentWidget(l);
     }
     timeLabel_->setFont(monospaceFont(9));
+    // Saving or opening a long flight replays it; the bar and the busy cursor say it is working.
+    busyBar_ = new QProgressBar;
+    busyBar_->setObjectName(QStringLiteral("busyIndicator"));
+    busyBar_->setRange(0, 0);
+    busyBar_->setMaximumWidth(120);
+    busyBar_->setMaximumHeight(fontMetrics().height());
+    busyBar_->hide();
+    statusBar()->insertPermanentWidget(0, busyBar_);
+    connect(sim_, &SimController::fileWorkStarted, this, [this](const QString& what) {
+        statusBar()->showMessage(what);
+        if (!busyBar_->isVisible()) QApplication::setOverrideCursor(Qt::BusyCursor);
+        busyBar_->show();
+    });
+    connect(sim_, &SimController::fileWorkFinished, this, [this] {
+        if (!busyBar_->isVisible()) return;
+        busyBar_->hide();
+        QApplication::restoreOverrideCursor();
+    });
     onSnapshot(SimSnapshot{});
     statusBar()->showMessage(
         tr("Open a program (Ctrl+O) or pick one from File ▸ Open Recent; F5 runs it."));
+}
+
+QWidget* MainWindow::busyIndicator() const {
+    return busyBar_;
 }
 
 QString MainWindow::statusText() const {

@@ -17,6 +17,7 @@ class QAction;
 class QActionGroup;
 class QComboBox;
 class QLabel;
+class QProgressBar;
 class QMenu;
 class QDockWidget;
 
@@ -99,7 +100,8 @@ public:
     void setTheme(Theme theme);
     Theme theme() const { return theme_; }
     void resetLayout();
-    QString statusText() const; // the permanent status fields, for tests
+    QString statusText() const;     // the permanent status fields, for tests
+    QWidget* busyIndicator() const; // shown while a flight is saved or opened
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -170,6 +172,7 @@ private:
     QLabel* vmLabel_ = nullptr;
     QLabel* instructionsLabel_ = nullptr;
     QLabel* backendLabel_ = nullptr;
+    QProgressBar* busyBar_ = nullptr;
     QByteArray defaultState_;
     std::unique_ptr<RecoveryStore> recovery_;
     QList<RecoveryStore::Entry> pendingRecovery_;

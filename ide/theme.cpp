@@ -111,7 +111,8 @@ QString sliderStyleSheet(Theme theme) {
     const bool dark = theme == Theme::Dark;
     return QStringLiteral(
                "QSlider::groove:horizontal { height: 6px; border-radius: 3px; background: %1; }"
-               "QSlider::sub-page:horizontal { border-radius: 3px; background: palette(highlight); }"
+               "QSlider::sub-page:horizontal { border-radius: 3px; background: palette(highlight); "
+               "}"
                "QSlider::handle:horizontal { width: 14px; margin: -5px 0; border-radius: 8px;"
                " background: %2; border: 1px solid %3; }")
         .arg(dark ? QStringLiteral("#5c6066") : QStringLiteral("#b4b4b4"),

@@ -16,6 +16,7 @@ SimController::SimController(SimWorker::BackendFactory factory, QObject* parent)
         emit snapshot(latest_);
     });
     connect(worker_, &SimWorker::notice, this, &SimController::notice);
+    connect(worker_, &SimWorker::fileWorkFinished, this, &SimController::fileWorkFinished);
     connect(worker_, &SimWorker::viewReady, this, &SimController::view);
     thread_.start();
 }
@@ -60,10 +61,12 @@ void SimController::reflyFrom(std::shared_ptr<const vm::Program> program,
     });
 }
 void SimController::saveRecording(const QString& path, const QString& programFile) {
+    emit fileWorkStarted(tr("Saving the flight…"));
     post([w = worker_, path, programFile] { w->saveRecording(path, programFile); });
 }
 void SimController::loadRecording(const QString& path, std::shared_ptr<const vm::Program> program,
                                   const QList<quint32>& breakpoints) {
+    emit fileWorkStarted(tr("Opening the flight…"));
     post([w = worker_, path, program = std::move(program), breakpoints] {
         w->loadRecording(path, program, breakpoints);
     });

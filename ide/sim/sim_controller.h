@@ -50,6 +50,10 @@ signals:
     void snapshot(const ofs::ide::SimSnapshot& snapshot);
     void notice(const QString& text);
     void view(const ofs::ide::FlightViewState& view);
+    // Saving or opening a flight replays it on the simulation thread and can take seconds on a
+    // long flight: these say when that starts (with what to show) and when it is over.
+    void fileWorkStarted(const QString& what);
+    void fileWorkFinished();
 
 private:
     template <typename F>

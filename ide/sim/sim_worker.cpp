@@ -403,13 +403,15 @@ void SimWorker::reflyFrom(std::shared_ptr<const vm::Program> program,
 }
 
 void SimWorker::saveRecording(const QString& path, const QString& programFile) {
-    if (!backend_) return;
-    pause();
-    QString error;
-    if (backend_->writeRecording(path, programFile, &error))
-        emit notice(tr("Saved the flight (%1 s) to %2").arg(backend_->knownEnd_s()).arg(path));
-    else
-        emit notice(tr("Could not save the flight: %1").arg(error));
+    if (backend_) {
+        pause();
+        QString error;
+        if (backend_->writeRecording(path, programFile, &error))
+            emit notice(tr("Saved the flight (%1 s) to %2").arg(backend_->knownEnd_s()).arg(path));
+        else
+            emit notice(tr("Could not save the flight: %1").arg(error));
+    }
+    emit fileWorkFinished();
 }
 
 void SimWorker::loadRecording(const QString& path, std::shared_ptr<const vm::Program> program,
@@ -419,6 +421,7 @@ void SimWorker::loadRecording(const QString& path, std::shared_ptr<const vm::Pro
     QString report;
     if (!backend->loadRecording(path, &report)) {
         emit notice(tr("Could not open the flight: %1").arg(report));
+        emit fileWorkFinished();
         return;
     }
     adopt(std::move(backend), std::move(program), breakpoints);
@@ -426,6 +429,7 @@ void SimWorker::loadRecording(const QString& path, std::shared_ptr<const vm::Pro
     restartHistory_ = true;
     publish(PauseReason::Travelled);
     emit notice(tr("Opened %1: %2").arg(path, report));
+    emit fileWorkFinished();
 }
 
 void SimWorker::landed(bool ok, PauseReason reason) {

@@ -83,6 +83,8 @@ signals:
     void snapshotReady(const ofs::ide::SimSnapshot& snapshot);
     // For the status bar: what a recording's save or load did.
     void notice(const QString& text);
+    // A Save or Open Flight has finished, well or not (the IDE hides its busy indicator).
+    void fileWorkFinished();
     // A later look at the view alone (a ghost run finished while the flight stood still).
     void viewReady(const ofs::ide::FlightViewState& view);
 

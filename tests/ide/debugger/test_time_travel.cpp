@@ -271,7 +271,10 @@ private slots:
                     [&](const QString& m) { messages << m; });
             QVERIFY(w.timeTravel()->saveFlightAction()->isEnabled());
             w.timeTravel()->saveFlight(path);
+            // Saving replays the flight: the window says it is busy until it is done.
+            QVERIFY(w.busyIndicator()->isVisible());
             QTRY_VERIFY(!messages.isEmpty());
+            QTRY_VERIFY(!w.busyIndicator()->isVisible());
             QVERIFY2(messages.last().startsWith(QStringLiteral("Saved the flight")),
                      qPrintable(messages.last()));
         }
@@ -281,8 +284,10 @@ private slots:
         connect(w.session(), &DebugSession::message, this,
                 [&](const QString& m) { messages << m; });
         QVERIFY(w.timeTravel()->openFlight(path));
+        QVERIFY(w.busyIndicator()->isVisible());
         QTRY_VERIFY_WITH_TIMEOUT(
             messages.join(QLatin1Char('\n')).contains(QStringLiteral("bit for bit")), 20000);
+        QTRY_VERIFY(!w.busyIndicator()->isVisible());
         QTRY_COMPARE(w.session()->latest().knownEnd_s, 8.0);
         QCOMPARE(w.session()->latest().t_s, 0.0);
         QVERIFY(w.session()->plotSeries()->size() >= 80);
