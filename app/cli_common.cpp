@@ -3,6 +3,7 @@
 #include "app/cli.h"
 
 #include "app/printable.h"
+#include "vm/include_files.h"
 
 #include <cerrno>
 #include <cstring>
@@ -99,7 +100,7 @@ std::optional<std::string> readFile(const std::string& path, std::size_t maxByte
 }
 
 vm::Program assembleSource(const std::string& path, const std::string& source) {
-    vm::Program program = vm::assemble(source);
+    vm::Program program = vm::assemble(source, vm::fileOptions(path));
     for (const auto& d : program.diagnostics)
         std::cerr << printable(vm::formatDiagnostic(path, d)) << "\n";
     return program;

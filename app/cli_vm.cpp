@@ -118,6 +118,7 @@ json execJson(const vm::Machine& machine, const vm::Program* program, const Comm
     out["zf"] = regs.zf;
     out["cf"] = regs.cf;
     out["pc"] = regs.pc;
+    out["sp"] = regs.sp;
     out["instructions"] = machine.instructionCount();
     out["state"] = stateName(machine);
     if (machine.state() == vm::MachineState::Faulted) {
@@ -125,7 +126,10 @@ json execJson(const vm::Machine& machine, const vm::Program* program, const Comm
         out["fault"] = {{"kind", vm::faultKindName(machine.fault().kind)},
                         {"message", machine.fault().message()},
                         {"pc", machine.fault().pc},
-                        {"line", where.line > 0 ? json(where.line) : json(nullptr)}};
+                        {"sp", regs.sp},
+                        {"line", where.line > 0 ? json(where.line) : json(nullptr)},
+                        {"file", where.line > 0 && program ? json(program->fileNameOf(where.file))
+                                                           : json(nullptr)}};
     } else {
         out["fault"] = nullptr;
     }
@@ -152,7 +156,8 @@ void printHuman(const vm::Machine& machine, const vm::Program* program, const Co
                   stateName(machine).c_str(),
                   static_cast<unsigned long long>(machine.instructionCount()), regs.pc);
     out << buf << (where.empty() ? "" : " (" + where + ")") << "\n";
-    out << "flags: ZF=" << regs.zf << " CF=" << regs.cf << "\n";
+    std::snprintf(buf, sizeof buf, "sp = %u (0x%04X)", regs.sp, regs.sp);
+    out << "flags: ZF=" << regs.zf << " CF=" << regs.cf << "   " << buf << "\n";
     for (int i = 0; i < 16; ++i) {
         std::snprintf(buf, sizeof buf, "r%-2d = 0x%08X %11d%s", i, regs.r[i],
                       static_cast<std::int32_t>(regs.r[i]), i % 4 == 3 ? "\n" : "   ");

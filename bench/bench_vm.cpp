@@ -38,6 +38,40 @@ void BM_CountingLoop(benchmark::State& state) {
 }
 BENCHMARK(BM_CountingLoop)->Arg(100'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// The library's pattern: a loop that calls a subroutine each iteration, the subroutine saving a
+// register on the stack (call, push, add, pop, ret: the cost of a call with one saved register).
+// set r2, 1 / set r3, N / loop: call sub / add r1,r2 / cmp r1,r3 / jc loop / halt
+// sub: push r4 / add r0,r1 / pop r4 / ret
+std::vector<std::uint8_t> callingLoop(std::uint32_t iterations) {
+    std::vector<std::uint8_t> code = {0x03, 2, 1, 0, 0, 0, 0x03, 3};
+    for (int i = 0; i < 4; ++i)
+        code.push_back(static_cast<std::uint8_t>(iterations >> (8 * i)));
+    const std::uint8_t loop = static_cast<std::uint8_t>(code.size());
+    const std::uint8_t sub = static_cast<std::uint8_t>(loop + 5 + 3 + 3 + 5 + 1);
+    code.insert(code.end(),
+                {0x26, sub, 0, 0, 0, 0x0B, 1, 2, 0x1A, 1, 3, 0x1E, loop, 0, 0, 0, 0x24});
+    code.insert(code.end(), {0x28, 4, 0x0B, 0, 1, 0x29, 4, 0x27});
+    return code;
+}
+
+void BM_CallingLoop(benchmark::State& state) {
+    const auto iterations = static_cast<std::uint32_t>(state.range(0));
+    const auto image = callingLoop(iterations);
+    Machine machine;
+    std::uint64_t instructions = 0;
+    for (auto _ : state) {
+        machine.load(image);
+        const auto result = machine.run(~std::uint64_t{0});
+        instructions += result.executed;
+        benchmark::DoNotOptimize(machine.registers().r[0]);
+    }
+    state.counters["instr/s"] =
+        benchmark::Counter(static_cast<double>(instructions), benchmark::Counter::kIsRate);
+    state.counters["calls/s"] = benchmark::Counter(
+        static_cast<double>(state.iterations()) * iterations, benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_CallingLoop)->Arg(10'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 // The engine's pattern: many short slices (400 instructions = one 4 ms tick at 100 kHz).
 void BM_TickSlices(benchmark::State& state) {
     const auto image = countingLoop(2'000'000'000u);

@@ -117,7 +117,7 @@ OFS_VISIT_FIELDS(LoopState, rocket, tick, clockRemainder, sliceLeft, sliceOpen, 
                  gravityHere, padUp, lastRadialSpeed, lastAltitude_m, maxAltitude_m, lastVmState,
                  finished, impact)
 OFS_VISIT_FIELDS(HistoryMark, samples, events, commandLog, hostInputs)
-OFS_VISIT_FIELDS(vm::Registers, r, f, zf, cf, pc)
+OFS_VISIT_FIELDS(vm::Registers, r, f, zf, cf, pc, sp)
 OFS_VISIT_FIELDS(vm::Fault, kind, pc, value)
 OFS_VISIT_FIELDS(Command, code, value)
 

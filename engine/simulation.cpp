@@ -500,9 +500,16 @@ bool Simulation::reprogram(std::shared_ptr<const vm::Program> program) {
     return true;
 }
 
-std::uint64_t Simulation::digest() const {
+std::uint64_t Simulation::digest(DigestForm form) const {
     Digest d;
-    d.add(machine_.registers());
+    const vm::Registers& regs = machine_.registers();
+    if (form == DigestForm::Current) {
+        d.add(regs);
+    } else {
+        visitFields(regs, [&](const auto& field) {
+            if (static_cast<const void*>(&field) != &regs.sp) d.add(field);
+        });
+    }
     d.add(machine_.state());
     d.add(machine_.fault());
     d.add(machine_.instructionCount());

@@ -60,6 +60,8 @@ struct FlightCore {
 
 } // namespace detail
 
+enum class DigestForm : std::uint8_t { Current, BeforeStack };
+
 class Simulation : private detail::FlightCore {
 public:
     // The program's source map lets fault events name the source line.
@@ -147,7 +149,9 @@ public:
     // bus queue, rocket, tick, the slice and every scalar the next tick reads, and the history
     // marks. The host's stop bookkeeping (lastStop, where the host last saw the VM stopped) and
     // breakpoints are not flight state and are left out. Equal digests: the same flight.
-    [[nodiscard]] std::uint64_t digest() const;
+    // DigestForm::BeforeStack is the digest as builds before the stack pointer computed it
+    // (the same fields without sp), so that their recordings still check (engine/recording.h).
+    [[nodiscard]] std::uint64_t digest(DigestForm form = DigestForm::Current) const;
 
 private:
     Simulation(const Simulation& other, const History& history);

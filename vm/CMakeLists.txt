@@ -7,6 +7,10 @@ add_library(ofs_vm STATIC
   assembler.cpp
   assembler_text.cpp
   disassembler.cpp
+  include_files.cpp
 )
 target_include_directories(ofs_vm PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(ofs_vm PUBLIC cxx_std_20)
+# The source tree's programs/lib, where a build run from where it was built finds the library.
+set_source_files_properties(include_files.cpp PROPERTIES COMPILE_DEFINITIONS
+                            OFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

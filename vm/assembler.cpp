@@ -26,7 +26,7 @@ struct Token {
     int endColumn = 0; // one past the last character
 };
 
-enum class StatementKind { Empty, Instruction, Db, Dw, Dd, Byte, Equ, Org, Invalid };
+enum class StatementKind { Empty, Instruction, Db, Dw, Dd, Byte, Equ, Org, Include, Invalid };
 
 struct Directive {
     std::string_view name;
@@ -36,8 +36,31 @@ struct Directive {
 // `byte` is our extension: the only way to write a lone arbitrary byte, which the disassembler
 // needs to reproduce any image exactly (db always appends a zero).
 constexpr Directive kDirectives[] = {
-    {"db", StatementKind::Db},     {"dw", StatementKind::Dw},   {"dd", StatementKind::Dd},
-    {"byte", StatementKind::Byte}, {"equ", StatementKind::Equ}, {"org", StatementKind::Org},
+    {"db", StatementKind::Db},           {"dw", StatementKind::Dw},   {"dd", StatementKind::Dd},
+    {"byte", StatementKind::Byte},       {"equ", StatementKind::Equ}, {"org", StatementKind::Org},
+    {"include", StatementKind::Include},
+};
+
+std::vector<std::string> splitLines(std::string_view source) {
+    std::vector<std::string> lines;
+    std::size_t start = 0;
+    while (start < source.size()) {
+        std::size_t end = source.find('\n', start);
+        if (end == std::string_view::npos) end = source.size();
+        std::string_view line = source.substr(start, end - start);
+        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+        lines.emplace_back(line);
+        start = end + 1;
+    }
+    return lines;
+}
+
+// Where a line of the assembled text comes from. Inside the assembler a line is numbered
+// across all files in the order they are read (so that sorting diagnostics sorts them as the
+// program reads); finish() turns every number back into a file and its own line.
+struct LineRef {
+    int file = 0;
+    int line = 0;
 };
 
 struct Statement {
@@ -47,7 +70,7 @@ struct Statement {
     Token word; // the mnemonic or directive as written
     const InstructionInfo* info = nullptr;
     std::vector<Token> operands;
-    std::string data; // db's bytes, without the terminating zero
+    std::string data; // db's bytes, without the terminating zero; include's path
     int column = 0;
     int endColumn = 0;
     std::int64_t address = 0;
@@ -77,7 +100,7 @@ struct IntegerContext {
 
 bool isTerminator(const InstructionInfo* info) {
     return info && (info->opcode == Opcode::Halt || info->opcode == Opcode::Jmp ||
-                    info->opcode == Opcode::Jmpr);
+                    info->opcode == Opcode::Jmpr || info->opcode == Opcode::Ret);
 }
 
 std::string quoted(std::string_view s) {
@@ -143,25 +166,16 @@ std::string didYouMean(const std::vector<std::string>& names) {
 
 class Assembler {
 public:
-    explicit Assembler(std::string_view source) {
-        std::size_t start = 0;
-        while (start < source.size()) {
-            std::size_t end = source.find('\n', start);
-            if (end == std::string_view::npos) end = source.size();
-            std::string_view line = source.substr(start, end - start);
-            if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-            program_.lines.emplace_back(line);
-            start = end + 1;
-        }
+    Assembler(std::string_view source, const AssembleOptions& options) : options_(options) {
+        program_.lines = splitLines(source);
+        program_.fileName = options.fileName;
     }
 
     Program run() {
         owner_.assign(kMemorySize, 0);
         statements_.reserve(program_.lines.size());
-        for (std::size_t i = 0; i < program_.lines.size(); ++i) {
-            statements_.push_back(parseLine(program_.lines[i], static_cast<int>(i) + 1));
-            placeStatement(statements_.back());
-        }
+        std::vector<int> chain{0};
+        readFile(0, chain);
         resolveConstants();
         std::int64_t imageSize = 0;
         for (const Statement& st : statements_)
@@ -195,6 +209,109 @@ private:
     void warning(int line, const Token& at, std::string message, std::string hint = {}) {
         report(Diagnostic::Severity::Warning, line, at.column, at.endColumn, std::move(message),
                std::move(hint));
+    }
+
+    // "line 7", or "line 7 of lib/math.asm" for an included line: a line named in a message.
+    std::string lineText(int line) const {
+        const LineRef ref = lines_[static_cast<std::size_t>(line) - 1];
+        std::string out = "line " + std::to_string(ref.line);
+        if (ref.file != 0) out += " of " + fileName(ref.file);
+        return out;
+    }
+    std::string fileName(int file) const { return program_.fileNameOf(file, "the program"); }
+    int fileOfLine(int line) const { return lines_[static_cast<std::size_t>(line) - 1].file; }
+
+    // ---- includes ----------------------------------------------------------------------------
+
+    // Reads file `file` statement by statement, an include's file in its place. `chain` is the
+    // files being read, the program first: what a cycle and the depth are told by.
+    void readFile(int file, std::vector<int>& chain) {
+        // Looked up again each time: an include adds files, which may move the lists (the lines'
+        // own characters stay where they are, so the statements' tokens do too).
+        for (std::size_t i = 0; i < program_.linesOf(file).size(); ++i) {
+            lines_.push_back(LineRef{file, static_cast<int>(i) + 1});
+            const int line = static_cast<int>(lines_.size());
+            statements_.push_back(parseLine(program_.linesOf(file)[i], line));
+            placeStatement(statements_.back());
+            if (statements_.back().kind == StatementKind::Include && !statements_.back().broken) {
+                const Statement st = statements_.back();
+                include(st, file, static_cast<int>(i) + 1, chain);
+            }
+        }
+    }
+
+    std::string identityOf(int file) const {
+        if (file == 0)
+            return options_.fileIdentity.empty() ? options_.fileName : options_.fileIdentity;
+        return identities_[static_cast<std::size_t>(file) - 1];
+    }
+
+    std::string chainText(const std::vector<int>& chain, const std::string& last) const {
+        std::string out;
+        const std::size_t n = chain.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            if (n > 8 && i == 3) {
+                out += " -> ... (" + std::to_string(n - 6) + " more)";
+                i = n - 3;
+            }
+            out += (i ? " -> " : "") + fileName(chain[i]);
+        }
+        return out + " -> " + last;
+    }
+
+    void include(const Statement& st, int file, int localLine, std::vector<int>& chain) {
+        const Token& at = st.operands.front();
+        const std::string& name = st.data;
+        const std::string what = "cannot include \"" + name + "\": ";
+        if (static_cast<int>(chain.size()) >= kMaxIncludeDepth) {
+            error(st.line, at,
+                  what + "includes nest more than " + std::to_string(kMaxIncludeDepth) +
+                      " files deep (" + chainText(chain, name) + ")",
+                  "is there a cycle through files that differ only by name?");
+            return;
+        }
+        if (!options_.resolver) {
+            error(st.line, at, what + "this program has no include lookup",
+                  "save the program to a file first");
+            return;
+        }
+        IncludeLookup found = options_.resolver(name, program_.fileNameOf(file));
+        if (!found.found) {
+            error(st.line, at, what + found.error);
+            return;
+        }
+        const std::string identity = found.identity.empty() ? found.path : found.identity;
+        for (const int open : chain)
+            if (identityOf(open) == identity) {
+                error(st.line, at,
+                      open == file ? what + "a file cannot include itself"
+                                   : what + "include cycle: " + chainText(chain, found.path),
+                      "a file that includes another must not be included by it");
+                return;
+            }
+        for (std::size_t k = 0; k < identities_.size(); ++k)
+            if (identities_[k] == identity) { // once per file: the second include adds nothing
+                program_.inclusions.push_back(
+                    Inclusion{file, localLine, name, static_cast<int>(k) + 1});
+                return;
+            }
+        if (found.text.find('\0') != std::string::npos) {
+            error(st.line, at, what + found.path + " is not a text file (it holds NUL bytes)");
+            return;
+        }
+        if (static_cast<int>(identities_.size()) >= kMaxIncludedFiles) {
+            error(st.line, at,
+                  what + "a program may include at most " + std::to_string(kMaxIncludedFiles) +
+                      " files");
+            return;
+        }
+        program_.includes.push_back(SourceFile{found.path, splitLines(found.text)});
+        identities_.push_back(identity);
+        const int index = static_cast<int>(program_.includes.size());
+        program_.inclusions.push_back(Inclusion{file, localLine, name, index});
+        chain.push_back(index);
+        readFile(index, chain);
+        chain.pop_back();
     }
 
     // ---- pass 1: lexing ----------------------------------------------------------------------
@@ -245,6 +362,10 @@ private:
 
         if (st.kind == StatementKind::Db) {
             parseDbText(s, pos, st);
+            return st;
+        }
+        if (st.kind == StatementKind::Include) {
+            parseIncludePath(s, pos, st);
             return st;
         }
         std::size_t end = s.find(';', pos);
@@ -457,6 +578,41 @@ private:
         }
     }
 
+    // `include "PATH"`: the path between double quotes, nothing after it but a comment.
+    void parseIncludePath(std::string_view s, std::size_t pos, Statement& st) {
+        const std::size_t n = s.size();
+        const auto col = [](std::size_t p) { return static_cast<int>(p) + 1; };
+        while (pos < n && isBlank(s[pos]))
+            ++pos;
+        std::size_t end = s.find(';', pos);
+        if (end == std::string_view::npos) end = n;
+        while (end > pos && isBlank(s[end - 1]))
+            --end;
+        const Token all{s.substr(pos, end - pos), col(pos), col(end)};
+        st.broken = true;
+        if (end > pos) st.endColumn = col(end);
+        const std::size_t close = pos < n && s[pos] == '"' ? s.find('"', pos + 1) : s.npos;
+        if (close == s.npos || close >= end) {
+            error(st.line, pos < end ? all : st.word,
+                  pos < end && s[pos] == '"' ? "unterminated file name"
+                                             : "'include' takes a file name in double quotes",
+                  "write include \"lib/math.asm\"");
+            return;
+        }
+        if (close + 1 != end) {
+            error(st.line, Token{s.substr(close + 1, end - close - 1), col(close + 1), col(end)},
+                  "unexpected text after the file name", "a comment starts with ';'");
+            return;
+        }
+        st.data = std::string(s.substr(pos + 1, close - pos - 1));
+        if (st.data.empty()) {
+            error(st.line, all, "empty file name");
+            return;
+        }
+        st.operands.push_back(all);
+        st.broken = false;
+    }
+
     // ---- pass 1: placing ---------------------------------------------------------------------
 
     void placeStatement(Statement& st) {
@@ -467,6 +623,7 @@ private:
         switch (st.kind) {
         case StatementKind::Empty:
         case StatementKind::Invalid:
+        case StatementKind::Include:
             return;
         case StatementKind::Instruction:
             sizeInstruction(st);
@@ -554,7 +711,7 @@ private:
         }
         for (std::int64_t a = st.address; a < end; ++a) {
             if (const int other = owner_[static_cast<std::size_t>(a)]) {
-                error(st.line, at, "overlaps bytes emitted at line " + std::to_string(other),
+                error(st.line, at, "overlaps bytes emitted at " + lineText(other),
                       "address " + std::to_string(a) + " is already used");
                 return;
             }
@@ -575,7 +732,7 @@ private:
         auto [it, inserted] = symbols_.try_emplace(name, entry);
         if (!inserted) {
             error(line, token, std::string("duplicate ") + what + " " + quoted(name),
-                  "first defined at line " + std::to_string(it->second.symbol.line));
+                  "first defined at " + lineText(it->second.symbol.line));
             return false;
         }
         order_.push_back(name);
@@ -828,7 +985,9 @@ private:
         SourceSpan span;
         span.address = static_cast<std::uint32_t>(st.address);
         span.size = static_cast<std::uint32_t>(st.size);
-        span.line = st.line;
+        const LineRef ref = lines_[static_cast<std::size_t>(st.line) - 1];
+        span.line = ref.line;
+        span.file = ref.file;
         span.column = st.column;
         span.endColumn = st.endColumn;
         span.isCode = st.kind == StatementKind::Instruction;
@@ -953,7 +1112,9 @@ private:
     void reportUnusedLabels() {
         for (const std::string& name : order_) {
             const Entry& entry = symbols_.at(name);
-            if (entry.symbol.kind == Symbol::Kind::Label && !entry.used)
+            // A library's routines are there to be picked from: only the program's own count.
+            if (entry.symbol.kind == Symbol::Kind::Label && !entry.used &&
+                fileOfLine(entry.symbol.line) == 0)
                 warning(entry.symbol.line,
                         Token{name, entry.symbol.column,
                               entry.symbol.column + static_cast<int>(name.size())},
@@ -962,8 +1123,13 @@ private:
     }
 
     void finish() {
-        for (const std::string& name : order_)
-            program_.symbols.emplace(name, symbols_.at(name).symbol);
+        for (const std::string& name : order_) {
+            Symbol symbol = symbols_.at(name).symbol;
+            const LineRef ref = lines_[static_cast<std::size_t>(symbol.line) - 1];
+            symbol.line = ref.line;
+            symbol.file = ref.file;
+            program_.symbols.emplace(name, symbol);
+        }
         std::stable_sort(
             program_.spans.begin(), program_.spans.end(),
             [](const SourceSpan& a, const SourceSpan& b) { return a.address < b.address; });
@@ -971,9 +1137,17 @@ private:
                          [](const Diagnostic& a, const Diagnostic& b) {
                              return a.line != b.line ? a.line < b.line : a.column < b.column;
                          });
+        for (Diagnostic& d : program_.diagnostics) {
+            const LineRef ref = lines_[static_cast<std::size_t>(d.line) - 1];
+            d.line = ref.line;
+            if (ref.file != 0) d.file = fileName(ref.file);
+        }
     }
 
+    const AssembleOptions& options_;
     Program program_;
+    std::vector<LineRef> lines_;          // every line read, numbered from 1 across all files
+    std::vector<std::string> identities_; // of program_.includes, index for index
     std::vector<Statement> statements_;
     std::unordered_map<std::string, Entry> symbols_;
     std::vector<std::string> order_; // symbol names in definition order
@@ -987,7 +1161,7 @@ private:
 } // namespace
 
 std::string formatDiagnostic(std::string_view fileName, const Diagnostic& diagnostic) {
-    std::string out(fileName);
+    std::string out(diagnostic.file.empty() ? fileName : std::string_view(diagnostic.file));
     out += ':' + std::to_string(diagnostic.line) + ':' + std::to_string(diagnostic.column) + ": ";
     out += diagnostic.severity == Diagnostic::Severity::Error ? "error: " : "warning: ";
     out += diagnostic.message;
@@ -1016,11 +1190,36 @@ const SourceSpan* Program::spanAt(std::uint32_t address) const {
 }
 
 std::optional<std::uint32_t> Program::addressOfLine(int line) const {
+    return addressOfLine(0, line);
+}
+
+std::optional<std::uint32_t> Program::addressOfLine(int file, int line) const {
     std::optional<std::uint32_t> best;
     for (const SourceSpan& span : spans)
-        if (span.isCode && span.line == line && (!best || span.address < *best))
+        if (span.isCode && span.file == file && span.line == line &&
+            (!best || span.address < *best))
             best = span.address;
     return best;
+}
+
+const std::vector<std::string>& Program::linesOf(int file) const {
+    static const std::vector<std::string> kNone;
+    if (file == 0) return lines;
+    if (file < 0 || static_cast<std::size_t>(file) > includes.size()) return kNone;
+    return includes[static_cast<std::size_t>(file) - 1].lines;
+}
+
+std::string Program::fileNameOf(int file, std::string_view mainName) const {
+    if (file == 0) return fileName.empty() ? std::string(mainName) : fileName;
+    if (file < 0 || static_cast<std::size_t>(file) > includes.size()) return {};
+    return includes[static_cast<std::size_t>(file) - 1].path;
+}
+
+std::optional<int> Program::fileIndexOf(std::string_view path) const {
+    if (path == fileName) return 0;
+    for (std::size_t i = 0; i < includes.size(); ++i)
+        if (includes[i].path == path) return static_cast<int>(i) + 1;
+    return std::nullopt;
 }
 
 std::optional<std::string> Program::labelAt(std::uint32_t address) const {
@@ -1035,41 +1234,104 @@ std::optional<std::string> Program::labelAt(std::uint32_t address) const {
 
 std::string Program::sourceLineText(std::uint32_t address) const {
     const SourceSpan* span = spanAt(address);
-    if (!span || span->line < 1 || span->line > static_cast<int>(lines.size())) return {};
-    const std::string& line = lines[static_cast<std::size_t>(span->line) - 1];
+    const std::vector<std::string>& text = span ? linesOf(span->file) : lines;
+    if (!span || span->line < 1 || span->line > static_cast<int>(text.size())) return {};
+    const std::string& line = text[static_cast<std::size_t>(span->line) - 1];
     const std::size_t end =
         std::min<std::size_t>(line.size(), static_cast<std::size_t>(span->endColumn - 1));
     std::string_view code = trim(std::string_view(line).substr(0, end));
-    return "line " + std::to_string(span->line) + ": " + std::string(code);
+    const std::string where = span->file == 0 ? "" : " of " + fileNameOf(span->file);
+    return "line " + std::to_string(span->line) + where + ": " + std::string(code);
 }
 
 Program assemble(std::string_view source) {
-    return Assembler(source).run();
+    return assemble(source, AssembleOptions{});
 }
 
-std::string listing(const Program& program) {
-    constexpr std::size_t kBytesPerLine = 10; // the longest instruction (fset) on one row
-    const std::size_t lineCount = program.lines.size();
-    std::vector<const SourceSpan*> spanOfLine(lineCount + 1, nullptr);
-    for (const SourceSpan& span : program.spans)
-        if (span.line >= 1 && static_cast<std::size_t>(span.line) <= lineCount &&
-            !spanOfLine[span.line])
-            spanOfLine[span.line] = &span;
-    std::vector<std::string> prefixOfLine(lineCount + 1);
-    for (const auto& [name, symbol] : program.symbols) {
-        if (symbol.line < 1 || static_cast<std::size_t>(symbol.line) > lineCount) continue;
-        char buffer[40];
-        if (symbol.kind == Symbol::Kind::Label)
-            std::snprintf(buffer, sizeof buffer, "%04llX",
-                          static_cast<unsigned long long>(symbol.value));
-        else
-            std::snprintf(buffer, sizeof buffer, "      = %lld",
-                          static_cast<long long>(symbol.value));
-        if (prefixOfLine[symbol.line].empty()) prefixOfLine[symbol.line] = buffer;
+Program assemble(std::string_view source, const AssembleOptions& options) {
+    return Assembler(source, options).run();
+}
+
+namespace {
+
+// The listing's rows of one file, an included file's rows after the include that read it.
+class Lister {
+public:
+    explicit Lister(const Program& program) : program_(program) {
+        const std::size_t files = program.includes.size() + 1;
+        spanOfLine_.resize(files);
+        prefixOfLine_.resize(files);
+        for (std::size_t f = 0; f < files; ++f) {
+            spanOfLine_[f].assign(program.linesOf(static_cast<int>(f)).size() + 1, nullptr);
+            prefixOfLine_[f].resize(spanOfLine_[f].size());
+        }
+        for (const SourceSpan& span : program.spans)
+            if (const SourceSpan** slot = at(spanOfLine_, span.file, span.line); slot && !*slot)
+                *slot = &span;
+        for (const auto& [name, symbol] : program.symbols) {
+            std::string* prefix = at(prefixOfLine_, symbol.file, symbol.line);
+            if (!prefix || !prefix->empty()) continue;
+            char buffer[40];
+            if (symbol.kind == Symbol::Kind::Label)
+                std::snprintf(buffer, sizeof buffer, "%04llX",
+                              static_cast<unsigned long long>(symbol.value));
+            else
+                std::snprintf(buffer, sizeof buffer, "      = %lld",
+                              static_cast<long long>(symbol.value));
+            *prefix = buffer;
+        }
+        for (std::size_t i = 0; i < program.inclusions.size(); ++i)
+            if (firstRead_.emplace(program.inclusions[i].included, i).second)
+                readAt_[{program.inclusions[i].file, program.inclusions[i].line}] =
+                    program.inclusions[i].included;
     }
 
-    std::string out;
-    const auto emitRow = [&](const std::string& left, std::string_view source) {
+    std::string run() {
+        file(0);
+        return std::move(out_);
+    }
+
+private:
+    static constexpr std::size_t kBytesPerLine = 10; // the longest instruction (fset) on one row
+
+    template <typename T>
+    static T* at(std::vector<std::vector<T>>& table, int file, int line) {
+        if (file < 0 || static_cast<std::size_t>(file) >= table.size()) return nullptr;
+        auto& lines = table[static_cast<std::size_t>(file)];
+        if (line < 1 || static_cast<std::size_t>(line) >= lines.size()) return nullptr;
+        return &lines[static_cast<std::size_t>(line)];
+    }
+
+    void file(int f) {
+        const std::vector<std::string>& lines = program_.linesOf(f);
+        for (std::size_t line = 1; line <= lines.size(); ++line) {
+            const int l = static_cast<int>(line);
+            row(f, l, lines[line - 1]);
+            if (const auto it = readAt_.find({f, l}); it != readAt_.end()) file(it->second);
+        }
+    }
+
+    void row(int f, int line, const std::string& text) {
+        // With includes, each source line says where it is from.
+        const std::string source =
+            program_.includes.empty()
+                ? text
+                : program_.fileNameOf(f, "program") + ":" + std::to_string(line) + "  " + text;
+        const SourceSpan* span = *at(spanOfLine_, f, line);
+        if (!span || span->address + span->size > program_.image.size()) {
+            emit(*at(prefixOfLine_, f, line), source);
+            return;
+        }
+        std::size_t done = std::min<std::size_t>(span->size, kBytesPerLine);
+        emit(bytes(span->address, done), source);
+        while (done < span->size) {
+            const std::size_t count = std::min<std::size_t>(span->size - done, kBytesPerLine);
+            emit(bytes(span->address + static_cast<std::uint32_t>(done), count), {});
+            done += count;
+        }
+    }
+
+    void emit(const std::string& left, std::string_view source) {
         std::string row = left;
         if (!source.empty()) {
             row.resize(std::max<std::size_t>(row.size(), 4 + 2 + 3 * kBytesPerLine + 1), ' ');
@@ -1077,35 +1339,33 @@ std::string listing(const Program& program) {
         }
         while (!row.empty() && row.back() == ' ')
             row.pop_back();
-        out += row;
-        out += '\n';
-    };
-    const auto bytesRow = [&](std::uint32_t address, std::size_t count) {
+        out_ += row;
+        out_ += '\n';
+    }
+
+    std::string bytes(std::uint32_t address, std::size_t count) const {
         char buffer[16];
         std::snprintf(buffer, sizeof buffer, "%04X  ", address);
         std::string row = buffer;
         for (std::size_t i = 0; i < count; ++i) {
-            std::snprintf(buffer, sizeof buffer, "%02X ", program.image[address + i]);
+            std::snprintf(buffer, sizeof buffer, "%02X ", program_.image[address + i]);
             row += buffer;
         }
         return row;
-    };
-    for (std::size_t line = 1; line <= lineCount; ++line) {
-        const std::string& source = program.lines[line - 1];
-        const SourceSpan* span = spanOfLine[line];
-        if (!span || span->address + span->size > program.image.size()) {
-            emitRow(prefixOfLine[line], source);
-            continue;
-        }
-        std::size_t done = std::min<std::size_t>(span->size, kBytesPerLine);
-        emitRow(bytesRow(span->address, done), source);
-        while (done < span->size) {
-            const std::size_t count = std::min<std::size_t>(span->size - done, kBytesPerLine);
-            emitRow(bytesRow(span->address + static_cast<std::uint32_t>(done), count), {});
-            done += count;
-        }
     }
-    return out;
+
+    const Program& program_;
+    std::vector<std::vector<const SourceSpan*>> spanOfLine_; // [file][line]
+    std::vector<std::vector<std::string>> prefixOfLine_;     // a label's address, a constant
+    std::map<int, std::size_t> firstRead_;                   // file -> its first inclusion
+    std::map<std::pair<int, int>, int> readAt_;              // (file, line) -> file read there
+    std::string out_;
+};
+
+} // namespace
+
+std::string listing(const Program& program) {
+    return Lister(program).run();
 }
 
 std::vector<std::string_view> directiveNames() {

@@ -185,7 +185,7 @@ std::string disassemble(const std::vector<std::uint8_t>& image) {
         isStart[p] = 1;
         if (isJump(*d->info) && d->word < n) work.push_back(d->word);
         const Opcode op = d->info->opcode;
-        if (op != Opcode::Halt && op != Opcode::Jmp && op != Opcode::Jmpr)
+        if (op != Opcode::Halt && op != Opcode::Jmp && op != Opcode::Jmpr && op != Opcode::Ret)
             work.push_back(p + static_cast<std::size_t>(d->size));
     }
 

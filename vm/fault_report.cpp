@@ -10,8 +10,10 @@ FaultLocation locateFault(const Fault& fault, const Program* program) {
     if (const SourceSpan* span = program->spanAt(fault.pc)) {
         where.line = span->line;
         where.column = span->column;
-        if (span->line >= 1 && static_cast<std::size_t>(span->line) <= program->lines.size()) {
-            std::string text = program->lines[static_cast<std::size_t>(span->line) - 1];
+        where.file = span->file;
+        const std::vector<std::string>& lines = program->linesOf(span->file);
+        if (span->line >= 1 && static_cast<std::size_t>(span->line) <= lines.size()) {
+            std::string text = lines[static_cast<std::size_t>(span->line) - 1];
             const auto first = text.find_first_not_of(" \t");
             const auto last = text.find_last_not_of(" \t\r");
             where.sourceText =
@@ -25,7 +27,7 @@ std::string formatFault(std::string_view fileName, const Fault& fault, const Pro
     const FaultLocation where = locateFault(fault, program);
     char pc[16];
     std::snprintf(pc, sizeof pc, "0x%04X", static_cast<unsigned>(fault.pc));
-    std::string out(fileName);
+    std::string out(where.file != 0 ? program->fileNameOf(where.file) : std::string(fileName));
     if (where.line > 0)
         out += ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
     out += ": error: VM fault (" + std::string(faultKindName(fault.kind)) + ") at pc " + pc + ": " +

@@ -70,7 +70,17 @@ enum class OperandKind : std::uint8_t {
       "jmpr r5")                                                                                   \
     X(Halt, "halt", 0x24, 0, IntReg, IntReg, "stop the program; the rocket keeps flying", "halt")  \
     X(Cmd, "cmd", 0x25, 2, IntReg, FloatReg, "put command (code rC, value fV) on the command bus", \
-      "cmd r1, f0")
+      "cmd r1, f0")                                                                                \
+    X(Call, "call", 0x26, 1, Address, IntReg,                                                      \
+      "sp -= 4; word at sp = address of the next instruction; jump", "call sqrt")                  \
+    X(Ret, "ret", 0x27, 0, IntReg, IntReg, "PC = word at sp; sp += 4", "ret")                      \
+    X(Push, "push", 0x28, 1, IntReg, IntReg, "sp -= 4; word at sp = rS", "push r4")                \
+    X(Pop, "pop", 0x29, 1, IntReg, IntReg, "rD = word at sp; sp += 4", "pop r4")                   \
+    X(Fpush, "fpush", 0x2A, 1, FloatReg, IntReg, "sp -= 8; double at sp = fS", "fpush f4")         \
+    X(Fpop, "fpop", 0x2B, 1, FloatReg, IntReg, "fD = double at sp; sp += 8", "fpop f4")            \
+    X(Getsp, "getsp", 0x2C, 1, IntReg, IntReg, "rD = sp", "getsp r0")                              \
+    X(Setsp, "setsp", 0x2D, 1, IntReg, IntReg,                                                     \
+      "sp = rS (from the end of the program to the top of the stack)", "setsp r0")
 
 enum class Opcode : std::uint8_t {
 #define OFS_OPCODE_ENUM(name, mnemonic, code, count, k0, k1, desc, example) name = code,

@@ -113,7 +113,7 @@ struct Machine::Decoded {
 
 bool Registers::operator==(const Registers& other) const {
     return r == other.r && std::memcmp(f.data(), other.f.data(), sizeof f) == 0 && zf == other.zf &&
-           cf == other.cf && pc == other.pc;
+           cf == other.cf && pc == other.pc && sp == other.sp;
 }
 
 std::string_view faultKindName(FaultKind kind) {
@@ -132,6 +132,10 @@ std::string_view faultKindName(FaultKind kind) {
         return "bad-register";
     case FaultKind::PcOutOfRange:
         return "pc-out-of-range";
+    case FaultKind::StackOverflow:
+        return "stack-overflow";
+    case FaultKind::StackUnderflow:
+        return "stack-underflow";
     }
     return "unknown";
 }
@@ -159,6 +163,16 @@ std::string Fault::message() const {
                std::to_string(kRegisterCount - 1) + ")";
     case FaultKind::PcOutOfRange:
         return "program counter out of range: " + v;
+    case FaultKind::StackOverflow:
+        return "stack overflow: sp would become " + v +
+               ", below the end of the program's bytes (too deep a recursion, or a push "
+               "without its pop?)";
+    case FaultKind::StackUnderflow:
+        if (value > kStackTop)
+            return "stack underflow: sp would become " + v + ", above the top of the stack (" +
+                   std::to_string(kStackTop) + ")";
+        return "stack underflow: sp " + v + ": a pop or ret would read at or above " +
+               std::to_string(kStackTop) + " (a ret without its call, or a pop without its push?)";
     }
     return "fault";
 }
@@ -189,7 +203,8 @@ Machine::Machine(const Machine& other)
     : regs_(other.regs_), state_(other.state_), fault_(other.fault_),
       instructionCount_(other.instructionCount_), memory_(other.memory_),
       decoded_(new Decoded[kDecodedEntries]), breakpoints_(other.breakpoints_),
-      watchpoints_(other.watchpoints_), telemetryDecoded_(other.telemetryDecoded_) {
+      watchpoints_(other.watchpoints_), telemetryDecoded_(other.telemetryDecoded_),
+      stackLimit_(other.stackLimit_) {
     std::copy_n(other.decoded_.get(), kDecodedEntries, decoded_.get());
 }
 
@@ -204,6 +219,7 @@ Machine& Machine::operator=(const Machine& other) {
     breakpoints_ = other.breakpoints_;
     watchpoints_ = other.watchpoints_;
     telemetryDecoded_ = other.telemetryDecoded_;
+    stackLimit_ = other.stackLimit_;
     // The breakpoint filter belongs to whoever owns this machine: an assignment keeps it.
     return *this;
 }
@@ -214,6 +230,7 @@ void Machine::reset() {
     fault_ = Fault{};
     instructionCount_ = 0;
     memory_.fill(0);
+    stackLimit_ = 0;
     invalidateAll();
 }
 
@@ -221,6 +238,7 @@ void Machine::load(std::span<const std::uint8_t> image) {
     reset();
     const std::size_t n = std::min<std::size_t>(image.size(), kMemorySize);
     std::copy_n(image.begin(), n, memory_.begin());
+    stackLimit_ = static_cast<std::uint32_t>(n);
 }
 
 void Machine::invalidateAll() {
@@ -297,8 +315,12 @@ bool Machine::watched(std::uint32_t address, std::uint32_t size) const {
 }
 
 MachineSnapshot Machine::snapshot() const {
-    return MachineSnapshot{regs_, state_, fault_, instructionCount_,
-                           std::vector<std::uint8_t>(memory_.begin(), memory_.end())};
+    return MachineSnapshot{regs_,
+                           state_,
+                           fault_,
+                           instructionCount_,
+                           std::vector<std::uint8_t>(memory_.begin(), memory_.end()),
+                           stackLimit_};
 }
 
 void Machine::restore(const MachineSnapshot& s) {
@@ -306,6 +328,7 @@ void Machine::restore(const MachineSnapshot& s) {
     state_ = s.state;
     fault_ = s.fault;
     instructionCount_ = s.instructionCount;
+    stackLimit_ = s.stackLimit;
     memory_.fill(0);
     std::copy_n(s.memory.begin(), std::min<std::size_t>(s.memory.size(), kMemorySize),
                 memory_.begin());
@@ -508,6 +531,30 @@ RunResult Machine::execute(const std::uint64_t budget, CommandSink* const bus) {
         }                                                                                          \
         OFS_DISPATCH();                                                                            \
     } while (0)
+// A push: the new top must stay at or above the end of the program. A host may have set any
+// sp (setRegisters), so one above the stack's top is refused too, before memory is touched.
+#define OFS_PUSH(size, valuePtr, target)                                                           \
+    do {                                                                                           \
+        const std::uint32_t top = regs_.sp;                                                        \
+        if (top > kStackTop) OFS_FAULT(FaultKind::StackUnderflow, top);                            \
+        if (top < stackLimit_ + (size)) OFS_FAULT(FaultKind::StackOverflow, top - (size));         \
+        const std::uint32_t address = top - (size);                                                \
+        std::memcpy(mem + address, (valuePtr), (size));                                            \
+        regs_.sp = address;                                                                        \
+        invalidate(address, (size));                                                               \
+        pc = (target);                                                                             \
+        if (!watchpoints_.empty() && watched(address, (size))) {                                   \
+            result.reason = StopReason::Watchpoint;                                                \
+            result.watchAddress = address;                                                         \
+            result.watchSize = (size);                                                             \
+            goto stop;                                                                             \
+        }                                                                                          \
+        OFS_DISPATCH();                                                                            \
+    } while (0)
+// A pop or ret reads `size` bytes at sp, all below the stack's top.
+#define OFS_POP_CHECK(size)                                                                        \
+    const std::uint32_t top = regs_.sp;                                                            \
+    if (top > kStackTop - (size)) OFS_FAULT(FaultKind::StackUnderflow, top)
 #define OFS_LOAD_CHECK(size)                                                                       \
     const std::uint32_t address = r[ins->b];                                                       \
     if (address > kMemorySize - (size)) OFS_FAULT(FaultKind::MemoryOutOfRange, address)
@@ -687,6 +734,51 @@ opCmd:
         goto stop;
     }
     OFS_NEXT();
+// The stack lives in regs_.sp, not in a local: only these handlers touch it, and the loop's
+// other instructions keep their registers.
+opCall : {
+    if (ins->imm >= kMemorySize) OFS_FAULT(FaultKind::PcOutOfRange, ins->imm);
+    const std::uint32_t back = ins->next;
+    OFS_PUSH(4, &back, ins->imm);
+}
+opRet : {
+    OFS_POP_CHECK(4);
+    const std::uint32_t target = loadWord(mem + top);
+    if (target >= kMemorySize) OFS_FAULT(FaultKind::PcOutOfRange, target);
+    regs_.sp = top + 4;
+    pc = target;
+    OFS_DISPATCH();
+}
+opPush : {
+    const std::uint32_t value = r[ins->a];
+    OFS_PUSH(4, &value, ins->next);
+}
+opPop : {
+    OFS_POP_CHECK(4);
+    r[ins->a] = loadWord(mem + top);
+    regs_.sp = top + 4;
+    OFS_NEXT();
+}
+opFpush : {
+    const double value = f[ins->a];
+    OFS_PUSH(8, &value, ins->next);
+}
+opFpop : {
+    OFS_POP_CHECK(8);
+    f[ins->a] = loadDouble(mem + top);
+    regs_.sp = top + 8;
+    OFS_NEXT();
+}
+opGetsp:
+    r[ins->a] = regs_.sp;
+    OFS_NEXT();
+opSetsp : {
+    const std::uint32_t value = r[ins->a];
+    if (value > kStackTop) OFS_FAULT(FaultKind::StackUnderflow, value);
+    if (value < stackLimit_) OFS_FAULT(FaultKind::StackOverflow, value);
+    regs_.sp = value;
+    OFS_NEXT();
+}
 opUndecoded:
     ++remaining; // decoding is not an instruction
     if (!decodeAt(pc)) {
@@ -732,6 +824,8 @@ stop:
 #undef OFS_JUMP_IF
 #undef OFS_STORE
 #undef OFS_LOAD_CHECK
+#undef OFS_PUSH
+#undef OFS_POP_CHECK
 }
 
 #pragma GCC diagnostic pop

@@ -24,14 +24,18 @@ enum class FaultKind : std::uint8_t {
     UnknownOpcode,    // e.g. PC ran into data
     BadRegister,      // an operand byte that names no register (> 15)
     PcOutOfRange,     // the instruction does not fit before the end of memory
+    StackOverflow,    // push, call or setsp would put sp below the end of the program's bytes
+    StackUnderflow,   // pop or ret would read at or above the stack's top, or sp set above it
 };
 
 std::string_view faultKindName(FaultKind kind); // stable identifiers: "memory-out-of-range", …
 
 struct Fault {
     FaultKind kind = FaultKind::None;
-    std::uint32_t pc = 0;    // address of the faulting instruction
-    std::uint32_t value = 0; // the offending value: address, opcode byte, register byte
+    std::uint32_t pc = 0; // address of the faulting instruction
+    // The offending value: address, opcode byte, register byte; for the stack faults the sp
+    // the instruction would have set (overflow, setsp) or found (pop, ret).
+    std::uint32_t value = 0;
     [[nodiscard]] std::string message() const; // without source information
 };
 
@@ -81,6 +85,9 @@ struct Registers {
     bool zf = false;
     bool cf = false;
     std::uint32_t pc = 0;
+    // The stack pointer: not one of r0..r15, so no program that predates it can clobber it.
+    // It starts at the top of the stack, the first byte of the telemetry block, and grows down.
+    std::uint32_t sp = kStackTop;
     // Bit for bit, so a NaN equals itself: what determinism and snapshots mean by "equal".
     bool operator==(const Registers& other) const;
 };
@@ -92,6 +99,7 @@ struct MachineSnapshot {
     Fault fault;
     std::uint64_t instructionCount = 0;
     std::vector<std::uint8_t> memory; // kMemorySize bytes
+    std::uint32_t stackLimit = 0;     // Machine::stackLimit()
 };
 
 struct WatchRange {
@@ -106,7 +114,8 @@ public:
     Machine(const Machine& other);
     Machine& operator=(const Machine& other);
 
-    // Reset registers, flags, memory and counters to zero, then copy `image` to address 0.
+    // Reset registers, flags, memory and counters to zero (sp to kStackTop), then copy `image`
+    // to address 0; the stack may grow down to the image's end.
     void load(std::span<const std::uint8_t> image);
     void reset();
 
@@ -134,6 +143,9 @@ public:
     [[nodiscard]] MachineState state() const { return state_; }
     [[nodiscard]] const Fault& fault() const { return fault_; }
     [[nodiscard]] std::uint64_t instructionCount() const { return instructionCount_; }
+    // The lowest address the stack may occupy: one past the loaded image's last byte, so that
+    // a runaway recursion faults before it overwrites the program.
+    [[nodiscard]] std::uint32_t stackLimit() const { return stackLimit_; }
     [[nodiscard]] std::span<const std::uint8_t> memory() const { return memory_; }
     // Host-side writes: not subject to the telemetry read-only rule (the bus uses them).
     void writeBytes(std::uint32_t address, std::span<const std::uint8_t> bytes);
@@ -166,6 +178,7 @@ private:
     std::vector<WatchRange> watchpoints_;
     BreakpointFilter* breakpointFilter_ = nullptr;
     bool telemetryDecoded_ = false; // a cache entry depends on bytes in the telemetry block
+    std::uint32_t stackLimit_ = 0;
 };
 
 } // namespace ofs::vm

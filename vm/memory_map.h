@@ -13,6 +13,8 @@ namespace ofs::vm {
 inline constexpr std::uint32_t kMemorySize = 65536;
 inline constexpr std::uint32_t kTelemetryBase = 65232; // first byte of the read-only block
 inline constexpr std::uint32_t kTelemetryEnd = kMemorySize;
+// The stack grows down from just below the telemetry block.
+inline constexpr std::uint32_t kStackTop = kTelemetryBase;
 
 // X(NAME, address, unit, description)
 #define OFS_TELEMETRY_TABLE(X)                                                                     \

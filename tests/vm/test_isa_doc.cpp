@@ -206,9 +206,12 @@ private slots:
     }
 
     void everyDirectiveIsDocumented() {
-        for (const char* directive : {"db", "dw", "dd", "byte", "equ", "org"})
-            QVERIFY2(doc_.contains(QRegularExpression(QString("\\|\\s*`%1[ `]").arg(directive))),
-                     qPrintable(QString("directive %1 has no row").arg(directive)));
+        for (const std::string_view directive : directiveNames())
+            QVERIFY2(doc_.contains(QRegularExpression(
+                         QString("\\|\\s*`%1[ `]")
+                             .arg(QString::fromUtf8(directive.data(), directive.size())))),
+                     qPrintable(QString("directive %1 has no row")
+                                    .arg(QString::fromUtf8(directive.data(), directive.size()))));
     }
 
     void docExplainsTheDifferencesFromTheOriginalDesign() {

@@ -123,6 +123,7 @@ private slots:
         Registers start;
         start.r[1] = 0x300; // jmpr's target, and the address st/fst/bst write to
         start.r[2] = 0x200; // the address ld/fld/bld read, and a non-zero divisor
+        start.sp = 0x400;   // a stack with room to push and words to pop (zeros: ret goes to 0)
         for (int byte = 0; byte < 256; ++byte) {
             const InstructionInfo* info = instructionByOpcode(static_cast<std::uint8_t>(byte));
             const std::vector<std::uint8_t> image =
@@ -161,6 +162,8 @@ private slots:
                 QVERIFY2(m.state() == MachineState::Ready, what);
                 if (info->opcode == Opcode::Jmpr)
                     QVERIFY2(pc == start.r[1], what);
+                else if (info->opcode == Opcode::Ret)
+                    QVERIFY2(pc == 0 && m.registers().sp == start.sp + 4, what);
                 else if (info->opcode == Opcode::Jmp)
                     QVERIFY2(pc == kTarget, what);
                 else if (isJump(*info))
@@ -789,6 +792,240 @@ private slots:
         QVERIFY(report.find("0x0006") != std::string::npos);
         QVERIFY(report.find("div r0, r1") != std::string::npos);
     }
+    // The stack: sp beside the registers, call/ret/push/pop/fpush/fpop/getsp/setsp.
+    void stackPointerStartsAtTheTopOfTheStack() {
+        Machine m;
+        QCOMPARE(m.registers().sp, kStackTop);
+        QCOMPARE(kStackTop, std::uint32_t{65232});
+        const std::uint8_t image[] = {0x24};
+        m.load(image);
+        QCOMPARE(m.registers().sp, 65232u);
+        QCOMPARE(m.stackLimit(), 1u);
+    }
+    void callPushesTheReturnAddressAndJumps() {
+        Run t("call sub\nhalt\nsub: getsp r0\nhalt");
+        QCOMPARE(t.result.reason, StopReason::Halted);
+        QCOMPARE(t.r(0), 65228u);
+        QCOMPARE(t.machine.readWord(65228), 5u); // call is 5 bytes: back to the halt at 5
+        QCOMPARE(t.machine.registers().sp, 65228u);
+    }
+    void retReturnsToTheInstructionAfterTheCall() {
+        Run t("set r1, 0\ncall sub\nset r2, 7\nhalt\nsub: set r1, 3\nret");
+        QCOMPARE(t.result.reason, StopReason::Halted);
+        QCOMPARE(t.r(1), 3u);
+        QCOMPARE(t.r(2), 7u);
+        QCOMPARE(t.machine.registers().sp, 65232u);
+        QCOMPARE(t.machine.instructionCount(), std::uint64_t{6});
+    }
+    void nestedCallsReturnInOrder() {
+        Run t(R"(
+            call a
+            halt
+        a:  set r3, 1
+            call b
+            set r4, 2
+            ret
+        b:  set r5, 3
+            ret
+        )");
+        QCOMPARE(t.result.reason, StopReason::Halted);
+        QCOMPARE(t.r(3), 1u);
+        QCOMPARE(t.r(4), 2u);
+        QCOMPARE(t.r(5), 3u);
+        QCOMPARE(t.machine.registers().sp, 65232u);
+    }
+    void recursionComputesFactorial() {
+        Run t(R"(
+            set r0, 10
+            call fact
+            halt
+        ; r1 = r0!, by recursion: each level pushes its n
+        fact: set r2, 1
+            cmp r0, r2
+            jnc deeper
+            set r1, 1
+            ret
+        deeper: push r0
+            sub r0, r2
+            call fact
+            pop r0
+            mul r1, r0
+            ret
+        )");
+        QCOMPARE(t.result.reason, StopReason::Halted);
+        QCOMPARE(t.r(1), 3628800u);
+        QCOMPARE(t.machine.registers().sp, 65232u);
+    }
+    void pushAndPopAreLastInFirstOut() {
+        Run t("set r0, 11\nset r1, 22\npush r0\npush r1\ngetsp r5\npop r2\npop r3\nhalt");
+        QCOMPARE(t.r(2), 22u);
+        QCOMPARE(t.r(3), 11u);
+        QCOMPARE(t.r(5), 65224u);
+        QCOMPARE(t.machine.readWord(65228), 11u); // little-endian words below the top
+        QCOMPARE(t.machine.registers().sp, 65232u);
+    }
+    void fpushAndFpopMoveDoubles() {
+        Run t("fset f0, -2.5\nfset f1, 1e300\nfpush f0\nfpush f1\ngetsp r0\nfpop f2\nfpop f3\n"
+              "halt");
+        QCOMPARE(t.f(2), 1e300);
+        QCOMPARE(t.f(3), -2.5);
+        QCOMPARE(t.r(0), 65216u);
+        QCOMPARE(t.machine.readDouble(65224), -2.5);
+        QCOMPARE(t.machine.registers().sp, 65232u);
+    }
+    void getspAndSetspMoveTheStackPointer() {
+        Run t("getsp r0\nset r1, 16\nsub r0, r1\nsetsp r0\ngetsp r2\nhalt");
+        QCOMPARE(t.result.reason, StopReason::Halted);
+        QCOMPARE(t.r(2), 65216u);
+        QCOMPARE(t.machine.registers().sp, 65216u);
+    }
+    void setspAcceptsTheWholeStack() {
+        // From one past the program's last byte up to the top of the stack (empty).
+        Run t("set r0, end\nsetsp r0\nset r0, 65232\nsetsp r0\nhalt\nend:");
+        QCOMPARE(t.result.reason, StopReason::Halted);
+        QCOMPARE(t.machine.stackLimit(), 17u);
+        Run low("set r0, 9\nsetsp r0\nhalt\nend:");
+        QCOMPARE(low.result.reason, StopReason::Halted);
+        QCOMPARE(low.machine.registers().sp, 9u);
+        Run below("set r0, 8\nsetsp r0\nhalt\nend:");
+        QCOMPARE(below.machine.fault().kind, FaultKind::StackOverflow);
+    }
+    void faultStackOverflowByRecursion() {
+        Run t("loop: call loop");
+        QCOMPARE(t.result.reason, StopReason::Fault);
+        QCOMPARE(t.machine.fault().kind, FaultKind::StackOverflow);
+        QCOMPARE(t.machine.fault().pc, 0u);
+        // The lowest word the stack may hold starts at 5, one past the call: sp stops above it.
+        QCOMPARE(t.machine.registers().sp, 8u);
+        QCOMPARE(t.machine.fault().value, 4u);
+        QCOMPARE(t.machine.readWord(8), 5u);
+        QCOMPARE(t.machine.memory()[0], std::uint8_t{0x26}); // the program is intact
+        QCOMPARE(locateFault(t.machine.fault(), &t.program).line, 1);
+    }
+    void faultStackOverflowByPushIntoTheProgram() {
+        Run t("loop: push r0\njmp loop");
+        QCOMPARE(t.machine.fault().kind, FaultKind::StackOverflow);
+        QCOMPARE(t.machine.fault().pc, 0u);
+        QVERIFY(t.machine.registers().sp >= 7u && t.machine.registers().sp < 11u);
+        Run f("loop: fpush f0\njmp loop");
+        QCOMPARE(f.machine.fault().kind, FaultKind::StackOverflow);
+        QVERIFY(f.machine.registers().sp >= 7u && f.machine.registers().sp < 15u);
+    }
+    void faultStackOverflowBySetspBelowTheProgram() {
+        Run t("set r0, 0\nsetsp r0\nhalt");
+        QCOMPARE(t.machine.fault().kind, FaultKind::StackOverflow);
+        QCOMPARE(t.machine.fault().value, 0u);
+        QCOMPARE(t.machine.fault().pc, 6u);
+        QCOMPARE(t.machine.registers().sp, 65232u); // unchanged: the setsp did not run
+        QCOMPARE(locateFault(t.machine.fault(), &t.program).line, 2);
+        const std::string report = formatFault("prog.asm", t.machine.fault(), &t.program);
+        QVERIFY2(report.find("prog.asm:2:") == 0, report.c_str());
+        QVERIFY2(report.find("stack-overflow") != std::string::npos, report.c_str());
+        QVERIFY2(report.find("sp would become 0") != std::string::npos, report.c_str());
+    }
+    void faultStackUnderflowBySetspAboveTheTop() {
+        Run t("set r0, 70000\nsetsp r0\nhalt");
+        QCOMPARE(t.machine.fault().kind, FaultKind::StackUnderflow);
+        QCOMPARE(t.machine.fault().value, 70000u);
+        QCOMPARE(t.machine.registers().sp, 65232u);
+        const std::string message = t.machine.fault().message();
+        QVERIFY2(message.find("70000") != std::string::npos, message.c_str());
+        QVERIFY2(message.find("above the top of the stack (65232)") != std::string::npos,
+                 message.c_str());
+        Run one("set r0, 65233\nsetsp r0\nhalt");
+        QCOMPARE(one.machine.fault().kind, FaultKind::StackUnderflow);
+    }
+    void faultStackUnderflowByRetOnAnEmptyStack() {
+        Run t("set r0, 1\nret");
+        QCOMPARE(t.result.reason, StopReason::Fault);
+        QCOMPARE(t.machine.fault().kind, FaultKind::StackUnderflow);
+        QCOMPARE(t.machine.fault().pc, 6u);
+        QCOMPARE(t.machine.fault().value, 65232u);
+        QCOMPARE(t.machine.registers().pc, 6u);
+        QCOMPARE(locateFault(t.machine.fault(), &t.program).line, 2);
+        const std::string message = t.machine.fault().message();
+        QVERIFY2(message.find("sp 65232") != std::string::npos, message.c_str());
+    }
+    void faultStackUnderflowByPopOnAnEmptyStack() {
+        Run t("pop r0");
+        QCOMPARE(t.machine.fault().kind, FaultKind::StackUnderflow);
+        Run f("fpop f0");
+        QCOMPARE(f.machine.fault().kind, FaultKind::StackUnderflow);
+        // Four bytes on the stack are not a double.
+        Run half("push r0\nfpop f0");
+        QCOMPARE(half.machine.fault().kind, FaultKind::StackUnderflow);
+        QCOMPARE(half.machine.fault().value, 65228u);
+        QCOMPARE(half.machine.fault().pc, 2u);
+    }
+    void faultRetToAnAddressOutsideMemory() {
+        Run t("set r0, 70000\npush r0\nret");
+        QCOMPARE(t.machine.fault().kind, FaultKind::PcOutOfRange);
+        QCOMPARE(t.machine.fault().value, 70000u);
+        QCOMPARE(t.machine.registers().sp, 65228u);
+    }
+    void stackFaultsOnAHostSetStackPointer() {
+        // A debugger may set any sp: the stack instructions refuse one above the top, never
+        // reading or writing outside memory.
+        const std::uint8_t image[] = {0x28, 0x00, 0x29, 0x00}; // push r0, pop r0
+        for (const std::uint32_t sp : {65536u, 0xFFFFFFFFu, 0xFFFFFFFCu}) {
+            for (const std::uint32_t pc : {0u, 2u}) {
+                Machine m;
+                m.load(image);
+                Registers regs;
+                regs.sp = sp;
+                regs.pc = pc;
+                m.setRegisters(regs);
+                QCOMPARE(m.run(10).reason, StopReason::Fault);
+                QCOMPARE(m.fault().kind, FaultKind::StackUnderflow);
+            }
+        }
+    }
+    void pushUnderAWatchpointStops() {
+        Program p = assembleOrFail("set r0, 9\npush r0\nhalt");
+        Machine m;
+        m.load(p.image);
+        m.addWatchpoint({65228, 65232});
+        const RunResult stop = m.run(100);
+        QCOMPARE(stop.reason, StopReason::Watchpoint);
+        QCOMPARE(stop.watchAddress, 65228u);
+        QCOMPARE(stop.watchSize, 4u);
+        QCOMPARE(m.registers().pc, 8u);
+    }
+    void stackStateSurvivesSnapshotAndRestore() {
+        Program p = assembleOrFail("call sub\nhalt\nsub: push r0\npush r0\npop r0\npop r0\nret");
+        Machine m;
+        m.load(p.image);
+        m.run(3);
+        const MachineSnapshot s = m.snapshot();
+        QCOMPARE(s.registers.sp, 65220u);
+        m.run(100);
+        QCOMPARE(m.registers().sp, 65232u);
+        Machine other;
+        other.restore(s);
+        QCOMPARE(other.registers().sp, 65220u);
+        QCOMPARE(other.stackLimit(), m.stackLimit());
+        QCOMPARE(other.run(100).reason, StopReason::Halted);
+        QCOMPARE(other.registers(), m.registers());
+        Registers a = m.registers();
+        Registers b = a;
+        b.sp -= 4;
+        QVERIFY(!(a == b));
+    }
+    void stackInstructionsHaveTheirDocumentedSizes() {
+        QCOMPARE(int(instructionByMnemonic("call")->opcode), 0x26);
+        QCOMPARE(instructionByMnemonic("call")->operandBytes(), 4);
+        QCOMPARE(int(instructionByMnemonic("ret")->opcode), 0x27);
+        QCOMPARE(instructionByMnemonic("ret")->operandBytes(), 0);
+        const char* oneRegister[] = {"push", "pop", "fpush", "fpop", "getsp", "setsp"};
+        for (int i = 0; i < 6; ++i) {
+            QCOMPARE(int(instructionByMnemonic(oneRegister[i])->opcode), 0x28 + i);
+            QCOMPARE(instructionByMnemonic(oneRegister[i])->operandBytes(), 1);
+        }
+        QCOMPARE(instructionByMnemonic("fpush")->operands[0], OperandKind::FloatReg);
+        QCOMPARE(instructionByMnemonic("fpop")->operands[0], OperandKind::FloatReg);
+        QCOMPARE(instructionByMnemonic("push")->operands[0], OperandKind::IntReg);
+    }
+
     void faultNeverEscapesAfterwards() {
         Run t("div r0, r1");
         QCOMPARE(t.machine.run(100).reason, StopReason::Fault);

@@ -1,0 +1,140 @@
+#include "vm/include_files.h"
+
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <system_error>
+
+#ifndef OFS_SOURCE_DIR
+#define OFS_SOURCE_DIR "."
+#endif
+
+namespace ofs::vm {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The folders an include is looked for in, in order: the including file's, then the library's.
+template <typename Dir>
+std::vector<fs::path> candidates(std::string_view name, std::string_view from,
+                                 const std::vector<Dir>& libraryDirs) {
+    const fs::path wanted{std::string(name)};
+    if (wanted.is_absolute()) return {wanted.lexically_normal()};
+    std::vector<fs::path> out;
+    out.push_back((fs::path(std::string(from)).parent_path() / wanted).lexically_normal());
+    for (const Dir& dir : libraryDirs)
+        out.push_back((fs::path(dir) / wanted).lexically_normal());
+    return out;
+}
+
+template <typename Dir>
+std::string notFound(std::string_view from, const std::vector<Dir>& libraryDirs) {
+    std::string where = fs::path(std::string(from)).parent_path().string();
+    std::string out = "no such file (looked in " + (where.empty() ? std::string(".") : where);
+    for (const Dir& dir : libraryDirs)
+        out += ", " + fs::path(dir).string();
+    return out + ")";
+}
+
+IncludeLookup failed(std::string error) {
+    IncludeLookup lookup;
+    lookup.error = std::move(error);
+    return lookup;
+}
+
+// Reads a regular file whole, at most kMaxIncludeBytes.
+IncludeLookup readFile(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return failed("cannot read " + path.string());
+    IncludeLookup lookup;
+    std::string& text = lookup.text;
+    char chunk[65536];
+    while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+        text.append(chunk, static_cast<std::size_t>(in.gcount()));
+        if (text.size() > kMaxIncludeBytes)
+            return failed(path.string() + " is larger than " +
+                          std::to_string(kMaxIncludeBytes >> 20) + " MiB");
+    }
+    lookup.found = true;
+    lookup.path = path.string();
+    std::error_code error;
+    const fs::path canonical = fs::weakly_canonical(path, error);
+    lookup.identity = error ? lookup.path : canonical.string();
+    return lookup;
+}
+
+IncludeLookup lookOnDisk(std::string_view name, std::string_view from,
+                         const std::vector<fs::path>& libraryDirs) {
+    std::string problem;
+    for (const fs::path& path : candidates(name, from, libraryDirs)) {
+        std::error_code error;
+        const fs::file_status status = fs::status(path, error);
+        if (error || !fs::exists(status)) continue;
+        if (fs::is_regular_file(status)) return readFile(path);
+        if (problem.empty())
+            problem = path.string() +
+                      (fs::is_directory(status) ? " is a directory" : " is not a regular file");
+    }
+    return failed(problem.empty() ? notFound(from, libraryDirs) : problem);
+}
+
+IncludeLookup lookInMemory(std::string_view name, std::string_view from,
+                           const std::map<std::string, std::string>& files,
+                           const std::vector<std::string>& libraryDirs) {
+    std::string problem;
+    for (const fs::path& path : candidates(name, from, libraryDirs)) {
+        const std::string key = path.generic_string();
+        if (const auto it = files.find(key); it != files.end()) {
+            IncludeLookup lookup;
+            lookup.found = true;
+            lookup.path = key;
+            lookup.text = it->second;
+            return lookup;
+        }
+        const auto below = files.lower_bound(key + "/");
+        if (problem.empty() && below != files.end() && below->first.starts_with(key + "/"))
+            problem = key + " is a directory";
+    }
+    return failed(problem.empty() ? notFound(from, libraryDirs) : problem);
+}
+
+} // namespace
+
+IncludeResolver diskIncludes(std::vector<fs::path> libraryDirs) {
+    return [dirs = std::move(libraryDirs)](std::string_view name, std::string_view from) {
+        return lookOnDisk(name, from, dirs);
+    };
+}
+
+IncludeResolver memoryIncludes(std::map<std::string, std::string> files,
+                               std::vector<std::string> libraryDirs) {
+    return [files = std::move(files), dirs = std::move(libraryDirs)](std::string_view name,
+                                                                     std::string_view from) {
+        return lookInMemory(name, from, files, dirs);
+    };
+}
+
+fs::path shippedLibraryDir() {
+    if (const char* env = std::getenv("OFS_PROGRAMS_DIR"); env && *env)
+        return fs::path(env) / "lib";
+    std::error_code error;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", error);
+    if (!error) {
+        const fs::path installed = exe.parent_path() / ".." / "share" / "ofs" / "programs" / "lib";
+        if (fs::is_directory(installed, error)) return installed.lexically_normal();
+    }
+    return fs::path(OFS_SOURCE_DIR) / "programs" / "lib";
+}
+
+AssembleOptions fileOptions(const fs::path& path, std::vector<fs::path> libraryDirs) {
+    AssembleOptions options;
+    options.fileName = path.string();
+    std::error_code error;
+    const fs::path canonical = fs::weakly_canonical(path, error);
+    options.fileIdentity = error ? options.fileName : canonical.string();
+    options.resolver = diskIncludes(std::move(libraryDirs));
+    return options;
+}
+
+} // namespace ofs::vm
