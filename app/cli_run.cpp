@@ -264,7 +264,7 @@ Recording recordingOf(const RunArgs& a, const FlightProgram& flight, const Scena
     recording.scenario.clock_Hz = scenario.clock_Hz;
     recording.scenario.tMax_s = scenario.tMax_s;
     recording.until = until;
-    recording.programs.push_back(RecordedProgram{0, a.file, flight.source});
+    recording.programs.push_back(recordedProgram(0, a.file, flight.source, *flight.program));
     return recording;
 }
 

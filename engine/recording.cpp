@@ -104,8 +104,19 @@ std::string toJson(const Recording& r) {
     doc["scenario"] = scenario;
     doc["until"] = stopAtName(r.until);
     json programs = json::array();
-    for (const RecordedProgram& p : r.programs)
-        programs.push_back({{"from_tick", p.fromTick}, {"file", p.file}, {"text", p.text}});
+    for (const RecordedProgram& p : r.programs) {
+        json program{{"from_tick", p.fromTick}, {"file", p.file}, {"text", p.text}};
+        if (!p.files.empty() || !p.includes.empty()) {
+            json files = json::array(), includes = json::array();
+            for (const RecordedFile& f : p.files)
+                files.push_back({{"path", f.path}, {"text", f.text}});
+            for (const RecordedInclude& i : p.includes)
+                includes.push_back({{"from", i.from}, {"name", i.name}, {"path", i.path}});
+            program["files"] = files;
+            program["includes"] = includes;
+        }
+        programs.push_back(program);
+    }
     doc["programs"] = programs;
     json inputs = json::array();
     for (const HostInput& in : r.inputs)
@@ -139,6 +150,33 @@ void parseScenarioPart(const json& doc, const Reader& in, RecordedScenario& out)
                 "expected a number above 0 and at most " + secondsText(kMaxFlightTime_s));
 }
 
+// A program's included files and lookups (absent: it included none); each lookup must name a
+// recorded file, so that a replay can never look elsewhere.
+void parseIncludedFiles(const json& program, const Reader& in, const std::string& field,
+                        RecordedProgram& p) {
+    if (!program.is_object() || (!program.contains("files") && !program.contains("includes")))
+        return;
+    const json& files = in.member(program, "files", field + ".files");
+    if (!files.is_array()) in.fail(field + ".files", "expected an array");
+    for (std::size_t k = 0; k < files.size(); ++k) {
+        const std::string at = field + ".files[" + std::to_string(k) + "]";
+        p.files.push_back(RecordedFile{in.string(files[k], "path", at + ".path"),
+                                       in.string(files[k], "text", at + ".text")});
+    }
+    const json& includes = in.member(program, "includes", field + ".includes");
+    if (!includes.is_array()) in.fail(field + ".includes", "expected an array");
+    for (std::size_t k = 0; k < includes.size(); ++k) {
+        const std::string at = field + ".includes[" + std::to_string(k) + "]";
+        RecordedInclude include{in.string(includes[k], "from", at + ".from"),
+                                in.string(includes[k], "name", at + ".name"),
+                                in.string(includes[k], "path", at + ".path")};
+        if (std::none_of(p.files.begin(), p.files.end(),
+                         [&](const RecordedFile& f) { return f.path == include.path; }))
+            in.fail(at + ".path", "names no file of " + field + ".files");
+        p.includes.push_back(std::move(include));
+    }
+}
+
 void parsePrograms(const json& doc, const Reader& in, std::vector<RecordedProgram>& out) {
     const json& programs = in.member(doc, "programs", "programs");
     if (!programs.is_array() || programs.empty()) in.fail("programs", "expected a non-empty array");
@@ -148,6 +186,7 @@ void parsePrograms(const json& doc, const Reader& in, std::vector<RecordedProgra
         p.fromTick = in.unsignedNumber(programs[i], "from_tick", field + ".from_tick");
         p.file = in.string(programs[i], "file", field + ".file");
         p.text = in.string(programs[i], "text", field + ".text");
+        parseIncludedFiles(programs[i], in, field, p);
         if (i == 0 && p.fromTick != 0)
             in.fail(field + ".from_tick", "the first program flies from 0");
         if (i > 0 && p.fromTick <= out.back().fromTick)
@@ -217,10 +256,12 @@ Recording parseDocument(const json& doc, const Reader& in) {
     if (in.string(doc, "format", "format") != Recording::kFormat)
         in.fail("format", "expected \"ofsflight\": not a recorded flight");
     const std::uint64_t version = in.unsignedNumber(doc, "version", "version");
-    if (version != static_cast<std::uint64_t>(Recording::kVersion))
+    if (version < static_cast<std::uint64_t>(Recording::kOldestVersion) ||
+        version > static_cast<std::uint64_t>(Recording::kVersion))
         in.fail("version", "version " + std::to_string(version) + " is not known to this build (" +
                                std::string(buildVersion()) + ")");
     Recording r;
+    r.version = static_cast<int>(version);
     r.build = in.string(doc, "build", "build");
     parseScenarioPart(doc, in, r.scenario);
     const std::string until = in.string(doc, "until", "until");
@@ -285,7 +326,7 @@ Scenario recordedScenario(const RecordedScenario& recorded,
 std::vector<std::shared_ptr<const vm::Program>> assemblePrograms(const Recording& recording) {
     std::vector<std::shared_ptr<const vm::Program>> programs;
     for (const RecordedProgram& p : recording.programs) {
-        auto program = std::make_shared<vm::Program>(vm::assemble(p.text));
+        auto program = std::make_shared<vm::Program>(vm::assemble(p.text, assembleOptionsOf(p)));
         if (!program->ok()) {
             std::string message = "the recorded program " + p.file + " does not assemble:";
             for (const vm::Diagnostic& d : program->diagnostics)
@@ -295,6 +336,47 @@ std::vector<std::shared_ptr<const vm::Program>> assemblePrograms(const Recording
         programs.push_back(std::move(program));
     }
     return programs;
+}
+
+RecordedProgram recordedProgram(std::uint64_t fromTick, std::string file, std::string text,
+                                const vm::Program& assembled) {
+    RecordedProgram p{fromTick, std::move(file), std::move(text), {}, {}};
+    for (const vm::SourceFile& included : assembled.includes) {
+        std::string body;
+        for (const std::string& line : included.lines)
+            body += line + "\n";
+        p.files.push_back(RecordedFile{included.path, std::move(body)});
+    }
+    for (const vm::Inclusion& inclusion : assembled.inclusions)
+        p.includes.push_back(
+            RecordedInclude{inclusion.file == 0 ? p.file : assembled.fileNameOf(inclusion.file),
+                            inclusion.name, assembled.fileNameOf(inclusion.included)});
+    return p;
+}
+
+vm::AssembleOptions assembleOptionsOf(const RecordedProgram& program) {
+    vm::AssembleOptions options;
+    options.fileName = program.file;
+    options.resolver = [&program](std::string_view name, std::string_view from) {
+        vm::IncludeLookup lookup;
+        for (const RecordedInclude& include : program.includes) {
+            if (include.from != from || include.name != name) continue;
+            for (const RecordedFile& file : program.files)
+                if (file.path == include.path) {
+                    lookup.found = true;
+                    lookup.path = file.path;
+                    lookup.text = file.text;
+                    return lookup;
+                }
+        }
+        lookup.error = "the recording holds no file for it";
+        return lookup;
+    };
+    return options;
+}
+
+DigestForm recordedDigest(const Recording& recording) {
+    return recording.version >= 2 ? DigestForm::Current : DigestForm::BeforeStack;
 }
 
 FlightOptions recordedOptions(const Recording& recording) {
@@ -370,7 +452,7 @@ void ReplayObserver::beforeTick(Simulation& simulation) {
     if (next_) next_->beforeTick(simulation);
     const std::uint64_t every = recording_.checkpointTicks;
     if (firstBad_ || tick % every != 0 || tick / every >= recording_.checkpoints.size()) return;
-    if (simulation.digest() == recording_.checkpoints[tick / every])
+    if (simulation.digest(recordedDigest(recording_)) == recording_.checkpoints[tick / every])
         lastGood_ = tick;
     else
         firstBad_ = tick;
@@ -381,7 +463,8 @@ ReplayCheck ReplayObserver::finish(const Simulation& simulation) const {
     check.lastAgreeingTick = lastGood_;
     check.firstDivergentTick = firstBad_;
     const std::uint64_t end = simulation.tickCount();
-    if (!firstBad_ && (end != recording_.endTick || simulation.digest() != recording_.endDigest))
+    if (!firstBad_ && (end != recording_.endTick ||
+                       simulation.digest(recordedDigest(recording_)) != recording_.endDigest))
         check.firstDivergentTick = std::min(end, recording_.endTick);
     check.reproduced = !check.firstDivergentTick;
     if (check.reproduced) {
@@ -465,7 +548,8 @@ bool flyRecording(Timeline& timeline, const Recording& recording,
          ++nextInput)
         timeline.offerCommand(recording.inputs[nextInput].code, recording.inputs[nextInput].value);
     const Simulation& end = timeline.present();
-    return end.tickCount() == recording.endTick && end.digest() == recording.endDigest;
+    return end.tickCount() == recording.endTick &&
+           end.digest(recordedDigest(recording)) == recording.endDigest;
 }
 
 } // namespace ofs

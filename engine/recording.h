@@ -3,7 +3,13 @@
 // per branch when the flight was re-flown from some moment), the scenario as the preset or file
 // it was read from plus the clock and time limit, the host inputs with their ticks; and, to
 // check a replay, the build that flew it and a 64-bit digest of the whole state
-// (Simulation::digest) every `checkpointTicks` ticks from the launch, and at the end.
+// (Simulation::digest) every `checkpointTicks` ticks from the launch, and at the end. A
+// program's included files travel with it (their text and where each include found them), so
+// a recording replays on a machine that has none of them.
+//
+// Version 1 is the format of builds before the stack pointer: the same fields without included
+// files, checked with the digest of those builds (DigestForm::BeforeStack), so that such
+// recordings still replay and check. A build writes the current version.
 //
 // A replay compares its own digests at the same ticks: the first checkpoint that differs
 // names the first tick known to diverge; the flights were identical up to the checkpoint
@@ -46,11 +52,32 @@ public:
 // it carries is text, parsed with the scenario's own bound).
 inline constexpr std::size_t kMaxRecordingDepth = 32;
 
-struct RecordedProgram {
-    std::uint64_t fromTick = 0; // the first program from 0; later ones from a re-fly's tick
-    std::string file;           // its file name, for messages and the IDE's tab
-    std::string text;           // the source as assembled
+// A file a program's includes read.
+struct RecordedFile {
+    std::string path; // as the include lookup found it
+    std::string text;
 };
+
+// Where one include found its file: `include "name"` in the file `from` read `path`.
+struct RecordedInclude {
+    std::string from;
+    std::string name;
+    std::string path;
+};
+
+struct RecordedProgram {
+    std::uint64_t fromTick = 0;      // the first program from 0; later ones from a re-fly's tick
+    std::string file;                // its file name, for messages and the IDE's tab
+    std::string text;                // the source as assembled
+    std::vector<RecordedFile> files; // every file its includes read
+    std::vector<RecordedInclude> includes; // and every lookup they made
+};
+
+// A program as recorded: its text, and the included files `assembled` read.
+RecordedProgram recordedProgram(std::uint64_t fromTick, std::string file, std::string text,
+                                const vm::Program& assembled);
+// How a recorded program assembles: under its file name, its includes found among its files.
+vm::AssembleOptions assembleOptionsOf(const RecordedProgram& program);
 
 struct RecordedScenario {
     std::string source = "earth"; // a preset name, or the scenario file's name
@@ -61,8 +88,10 @@ struct RecordedScenario {
 
 struct Recording {
     static constexpr std::string_view kFormat = "ofsflight";
-    static constexpr int kVersion = 1;
+    static constexpr int kVersion = 2;
+    static constexpr int kOldestVersion = 1;
 
+    int version = kVersion; // the one it was read in; toJson() writes kVersion
     std::string build{buildVersion()};
     RecordedScenario scenario;
     StopAt until = StopAt::Impact;
@@ -139,6 +168,9 @@ private:
     std::optional<std::uint64_t> firstBad_;
     std::optional<std::uint64_t> lastGood_;
 };
+
+// The digest a recording's checkpoints were taken with.
+DigestForm recordedDigest(const Recording& recording);
 
 // The FlightOptions a recording was flown with.
 FlightOptions recordedOptions(const Recording& recording);

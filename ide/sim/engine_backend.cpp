@@ -145,8 +145,8 @@ public:
         }
         std::vector<RecordedProgram> programs;
         for (const Timeline::Segment& segment : timeline_->segments())
-            programs.push_back(RecordedProgram{segment.fromTick, programFile.toStdString(),
-                                               programText(*segment.program)});
+            programs.push_back(recordedProgram(segment.fromTick, programFile.toStdString(),
+                                               programText(*segment.program), *segment.program));
         RecordedScenario recorded;
         recorded.source = (recordedSource_.isEmpty() ? preset_ : recordedSource_).toStdString();
         recorded.fileText = recordedFileText_;

@@ -36,7 +36,7 @@ private slots:
         QCOMPARE(r.exitCode, 0);
         const QJsonObject j = parseJson(r.out);
         for (const char* key :
-             {"r", "f", "zf", "cf", "pc", "instructions", "state", "fault", "commands"})
+             {"r", "f", "zf", "cf", "pc", "sp", "instructions", "state", "fault", "commands"})
             QVERIFY2(j.contains(key), key);
         QCOMPARE(j["r"].toArray().size(), 16);
         QCOMPARE(j["r"].toArray()[1].toDouble(), 4294967295.0); // unsigned
@@ -70,6 +70,53 @@ private slots:
         QCOMPARE(fault["pc"].toInt(), 6);
         QVERIFY(!fault["message"].toString().isEmpty());
         QVERIFY2(r.err.contains("fault.asm:3:1: error: VM fault"), r.err.constData());
+    }
+    void execJsonShowsTheStackPointer() {
+        QTemporaryDir dir;
+        const QString path = writeTemp(dir, "s.asm", "set r0, 7\npush r0\npush r0\nhalt\n");
+        const CliResult r = cli({"exec", path, "--json", "-"});
+        QCOMPARE(r.exitCode, 0);
+        QCOMPARE(parseJson(r.out)["sp"].toInt(), 65224);
+    }
+    void aStackFaultExitsTwoWithLineAndSp() {
+        QTemporaryDir dir;
+        const QString path = writeTemp(dir, "deep.asm", "set r0, 1\nloop: call loop\n");
+        const CliResult r = cli({"exec", path, "--json", "-"});
+        QCOMPARE(r.exitCode, 2);
+        const QJsonObject fault = parseJson(r.out)["fault"].toObject();
+        QCOMPARE(fault["kind"].toString(), "stack-overflow");
+        QCOMPARE(fault["line"].toInt(), 2);
+        QCOMPARE(fault["sp"].toInt(), 12); // the program ends at 11: one more push would pass it
+        QCOMPARE(fault["file"].toString(), path);
+        QVERIFY2(r.err.contains("deep.asm:2:7: error: VM fault (stack-overflow)"),
+                 r.err.constData());
+        const CliResult empty = cli({"exec", writeTemp(dir, "ret.asm", "ret\n")});
+        QCOMPARE(empty.exitCode, 2);
+        QVERIFY2(empty.err.contains("ret.asm:1:1: error: VM fault (stack-underflow)"),
+                 empty.err.constData());
+    }
+    void includesAreFoundBesideTheProgramAndNamedInTheListing() {
+        QTemporaryDir dir;
+        writeTemp(dir, "util.asm", "twice: add r0, r0\nret\n");
+        const QString path =
+            writeTemp(dir, "main.asm", "set r0, 4\ncall twice\nhalt\ninclude \"util.asm\"\n");
+        const CliResult r = cli({"exec", path, "--json", "-"});
+        QCOMPARE(r.exitCode, 0);
+        QCOMPARE(parseJson(r.out)["r"].toArray()[0].toInt(), 8);
+        const CliResult listed = cli({"asm", path, "-o", dir.filePath("m.bin"), "--listing"});
+        QCOMPARE(listed.exitCode, 0);
+        QVERIFY2(listed.out.contains((dir.filePath("util.asm") + ":1  twice: add r0, r0").toUtf8()),
+                 listed.out.constData());
+        QVERIFY2(listed.out.contains((path + ":2  call twice").toUtf8()), listed.out.constData());
+    }
+    void aMissingIncludeIsAnErrorAtItsLine() {
+        QTemporaryDir dir;
+        const QString path = writeTemp(dir, "main.asm", "halt\ninclude \"gone.asm\"\n");
+        const CliResult r = cli({"asm", path, "-o", dir.filePath("m.bin")});
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY2(r.err.contains(
+                     (path + ":2:9: error: cannot include \"gone.asm\": no such file").toUtf8()),
+                 r.err.constData());
     }
     void asmErrorsUseFileLineColumnAndExitOne() {
         const CliResult r = cli({"asm", "tests/data/listing_5_3.asm", "-o", "/dev/null"});

@@ -4,6 +4,7 @@
 #include "engine/resources.h"
 #include "engine/timeline.h"
 #include "engine_test_support.h"
+#include "vm/include_files.h"
 #include "vm/memory_map.h"
 
 #include <QTemporaryDir>
@@ -269,6 +270,88 @@ private slots:
         // The first checkpoint at or after the changed input (taken once its tick's inputs are in).
         const std::uint64_t tick = changed.inputs[1].tick;
         QCOMPARE(*diverged.firstDivergentTick, (tick + 249) / 250 * 250);
+    }
+
+    // --- Versions and included files --------------------------------------------------------
+
+    void aRecordingOfTheVersionBeforeTheStackStillReplays() {
+        // Flown by the build before sp existed (ofs-cli run programs/leo.asm --t-max 30
+        // --record): its digests leave sp out, and the replay checks them as they were taken.
+        const Recording old = readRecording(OFS_SOURCE_DIR "/tests/data/leo_30s_v1.ofsflight");
+        QCOMPARE(old.version, 1);
+        QVERIFY(old.programs[0].files.empty());
+        QCOMPARE(recordedDigest(old), DigestForm::BeforeStack);
+        const ReplayCheck check = replayRecording(old, test::presetDir());
+        QVERIFY2(check.reproduced, check.message.c_str());
+        // The same file claiming the current version fails its checkpoints: the digest differs.
+        Recording relabelled = old;
+        relabelled.version = Recording::kVersion;
+        QVERIFY(!replayRecording(relabelled, test::presetDir()).reproduced);
+    }
+
+    void newRecordingsAreWrittenInTheCurrentVersion() {
+        Recording r = sample();
+        r.version = 1;
+        QCOMPARE(parseRecording(toJson(r), "x").version, Recording::kVersion);
+        QCOMPARE(errorOf(replaced(toJson(r), "\"version\": 2", "\"version\": 3")),
+                 std::string("f.ofsflight: version: version 3 is not known to this build (") +
+                     std::string(buildVersion()) + ")");
+        QVERIFY(errorOf(replaced(toJson(r), "\"version\": 2", "\"version\": 0")) != "no error");
+    }
+
+    void aRecordingCarriesTheFilesItsProgramIncluded() {
+        QTemporaryDir dir;
+        const std::filesystem::path root = dir.path().toStdString();
+        std::filesystem::create_directories(root / "lib");
+        const std::string main =
+            "include \"util.asm\"\ninclude \"far.asm\"\nstart: call idle\njmp start\n";
+        std::ofstream(root / "main.asm") << main;
+        std::ofstream(root / "util.asm") << "include \"far.asm\"\nidle: ret\n";
+        std::ofstream(root / "lib" / "far.asm") << "far: dw 1\n";
+        const vm::Program program =
+            vm::assemble(main, vm::fileOptions(root / "main.asm", {root / "lib"}));
+        QVERIFY(program.ok());
+        QCOMPARE(program.includes.size(), std::size_t{2});
+        const RecordedProgram recorded =
+            recordedProgram(0, (root / "main.asm").string(), main, program);
+        QCOMPARE(recorded.files.size(), std::size_t{2});
+        QCOMPARE(recorded.includes.size(), std::size_t{3});
+        QCOMPARE(recorded.files[1].text, std::string("far: dw 1\n"));
+
+        RecordedScenario scenario;
+        const Recording recording = recordFlight(preset("earth"), scenario, {recorded}, {}, 500);
+        const std::string json = toJson(recording);
+        // Replayed where the files are gone: the recording's own copies are assembled.
+        std::filesystem::remove_all(root);
+        const Recording read = parseRecording(json, "t.ofsflight");
+        QCOMPARE(read.programs[0].files.size(), std::size_t{2});
+        QCOMPARE(read.programs[0].includes[2].path, recorded.includes[2].path);
+        const auto assembled = assemblePrograms(read);
+        QCOMPARE(assembled[0]->image, program.image);
+        const ReplayCheck check = replayRecording(read, test::presetDir());
+        QVERIFY2(check.reproduced, check.message.c_str());
+    }
+
+    void anIncludeThatNamesNoRecordedFileIsRefused() {
+        Recording r = sample();
+        r.programs[0].text = "include \"a.asm\"\nhalt\n";
+        r.programs[0].files = {RecordedFile{"a.asm", "dw 1\n"}};
+        r.programs[0].includes = {RecordedInclude{"a.asm", "a.asm", "b.asm"}};
+        QCOMPARE(errorOf(r),
+                 std::string("f.ofsflight: programs[0].includes[0].path: names no file of "
+                             "programs[0].files"));
+        // A lookup the recording does not hold fails as an assembly error, never a search.
+        r.programs[0].includes.clear();
+        const Recording read = parseRecording(toJson(r), "t");
+        try {
+            assemblePrograms(read);
+            QFAIL("assembled an include the recording does not hold");
+        } catch (const RecordingError& e) {
+            QVERIFY2(std::string(e.what()).find("a.asm:1:9: error: cannot include \"a.asm\": the "
+                                                "recording holds no file for it") !=
+                         std::string::npos,
+                     e.what());
+        }
     }
 };
 
