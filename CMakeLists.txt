@@ -44,6 +44,7 @@ include(GNUInstallDirs)
 set(OFS_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_subdirectory(vm)
+add_subdirectory(pl0)
 if(NOT OFS_VM_ONLY)
   add_subdirectory(engine)
   if(NOT OFS_HEADLESS)

@@ -13,6 +13,7 @@ function(ofs_add_qtest name)
 endfunction()
 
 add_subdirectory(vm)
+add_subdirectory(pl0)
 add_subdirectory(app)
 if(NOT OFS_VM_ONLY)
   add_subdirectory(engine)

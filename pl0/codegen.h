@@ -1,0 +1,24 @@
+// Code generation: the checked tree to readable assembly for the flight computer, each
+// statement introduced by its PL/0 line as a comment.
+//
+// Registers: r0-r12 and f0-f14 hold expression temporaries (spilled to the stack, oldest
+// first, when they run out); r13 and r15, f15 are scratch; r14 is the frame pointer.
+// A frame: [fp] the caller's fp, [fp+4] the return address, [fp+8] the static link (the frame
+// of the routine's enclosing block), then the arguments; locals below fp.
+#pragma once
+
+#include "pl0/ast.h"
+
+#include <string>
+#include <vector>
+
+namespace ofs::pl0 {
+
+struct Generated {
+    std::string assembly;
+    std::vector<int> sourceLineOfAsmLine; // [asm line - 1] -> PL/0 line, 0 for none
+};
+
+Generated generate(const Program& program, const std::vector<std::string>& sourceLines);
+
+} // namespace ofs::pl0

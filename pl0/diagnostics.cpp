@@ -1,0 +1,54 @@
+#include "pl0/diagnostics.h"
+
+#include "vm/assembler_text.h"
+
+namespace ofs::pl0 {
+
+namespace {
+
+Diagnostic make(Diagnostic::Severity severity, int line, int column, int length,
+                std::string message, std::string hint) {
+    Diagnostic d;
+    d.severity = severity;
+    d.line = line;
+    d.column = column;
+    d.endColumn = column + (length > 0 ? length : 1);
+    d.message = std::move(message);
+    d.hint = std::move(hint);
+    return d;
+}
+
+} // namespace
+
+void Diagnostics::error(int line, int column, int length, std::string message, std::string hint) {
+    list_.push_back(make(Diagnostic::Severity::Error, line, column, length, std::move(message),
+                         std::move(hint)));
+}
+
+void Diagnostics::warning(int line, int column, int length, std::string message, std::string hint) {
+    list_.push_back(make(Diagnostic::Severity::Warning, line, column, length, std::move(message),
+                         std::move(hint)));
+}
+
+bool Diagnostics::hasErrors() const {
+    for (const Diagnostic& d : list_)
+        if (d.severity == Diagnostic::Severity::Error) return true;
+    return false;
+}
+
+std::string nearestName(const std::string& name, const std::vector<std::string>& candidates) {
+    std::string best;
+    int bestDistance = 1 << 30, bestPrefix = -1;
+    for (const std::string& c : candidates) {
+        const int d = vm::text::editDistance(name, c);
+        const int p = vm::text::commonPrefix(name, c);
+        if (d < bestDistance || (d == bestDistance && p > bestPrefix)) {
+            best = c;
+            bestDistance = d;
+            bestPrefix = p;
+        }
+    }
+    return !best.empty() && vm::text::closeEnough(bestDistance, name) ? best : std::string();
+}
+
+} // namespace ofs::pl0

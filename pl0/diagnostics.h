@@ -1,0 +1,29 @@
+// What the compiler says about a program: errors and warnings in the assembler's format.
+#pragma once
+
+#include "vm/assembler.h"
+
+#include <string>
+#include <vector>
+
+namespace ofs::pl0 {
+
+using Diagnostic = vm::Diagnostic;
+
+class Diagnostics {
+public:
+    void error(int line, int column, int length, std::string message, std::string hint = {});
+    void warning(int line, int column, int length, std::string message, std::string hint = {});
+    [[nodiscard]] bool hasErrors() const;
+    [[nodiscard]] const std::vector<Diagnostic>& all() const { return list_; }
+    std::vector<Diagnostic> take() { return std::move(list_); }
+
+private:
+    std::vector<Diagnostic> list_;
+};
+
+// The nearest of `candidates` to `name` (the assembler's rule: edit distance, then the longest
+// common prefix), or empty when none is close enough to suggest.
+std::string nearestName(const std::string& name, const std::vector<std::string>& candidates);
+
+} // namespace ofs::pl0

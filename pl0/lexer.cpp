@@ -1,0 +1,178 @@
+#include "pl0/lexer.h"
+
+#include "vm/assembler_text.h"
+
+#include <cctype>
+#include <cstdlib>
+
+namespace ofs::pl0 {
+
+namespace {
+
+bool isNameStart(char c) {
+    return std::isalpha(static_cast<unsigned char>(c)) || c == '_';
+}
+
+bool isNameChar(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+}
+
+bool isDigit(char c) {
+    return std::isdigit(static_cast<unsigned char>(c)) != 0;
+}
+
+class Lexer {
+public:
+    Lexer(std::string_view source, Diagnostics& diagnostics)
+        : source_(source), diagnostics_(diagnostics) {}
+
+    std::vector<Token> run() {
+        std::vector<Token> tokens;
+        while (skipBlanksAndComments()) {
+            Token t;
+            t.line = line_;
+            t.column = column();
+            const std::size_t start = pos_;
+            const char c = source_[pos_];
+            if (isNameStart(c)) {
+                while (pos_ < source_.size() && isNameChar(source_[pos_]))
+                    ++pos_;
+                t.kind = Token::Kind::Name;
+                t.text = vm::text::toLower(source_.substr(start, pos_ - start));
+            } else if (isDigit(c)) {
+                number(t);
+            } else {
+                symbol(t);
+            }
+            t.length = static_cast<int>(pos_ - start);
+            if (t.length > static_cast<int>(kMaxTokenLength)) {
+                diagnostics_.error(t.line, t.column, t.length, "token too long");
+                t.text.resize(kMaxTokenLength);
+            }
+            if (!t.text.empty() || t.kind != Token::Kind::Symbol) tokens.push_back(std::move(t));
+        }
+        Token end;
+        end.line = line_;
+        end.column = column();
+        tokens.push_back(end);
+        return tokens;
+    }
+
+private:
+    int column() const { return static_cast<int>(pos_ - lineStart_) + 1; }
+
+    void newLine() {
+        ++line_;
+        lineStart_ = pos_;
+    }
+
+    // Skips blanks and comments; false at the end of the source.
+    bool skipBlanksAndComments() {
+        while (pos_ < source_.size()) {
+            const char c = source_[pos_];
+            if (c == '\n') {
+                ++pos_;
+                newLine();
+            } else if (std::isspace(static_cast<unsigned char>(c))) {
+                ++pos_;
+            } else if (c == '/' && pos_ + 1 < source_.size() && source_[pos_ + 1] == '/') {
+                while (pos_ < source_.size() && source_[pos_] != '\n')
+                    ++pos_;
+            } else if (c == '{') {
+                const int line = line_, col = column();
+                ++pos_;
+                while (pos_ < source_.size() && source_[pos_] != '}') {
+                    if (source_[pos_++] == '\n') newLine();
+                }
+                if (pos_ >= source_.size()) {
+                    diagnostics_.error(line, col, 1, "comment not closed",
+                                       "a comment opened with '{' ends with '}'");
+                    return false;
+                }
+                ++pos_;
+            } else {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    void number(Token& t) {
+        const std::size_t start = pos_;
+        while (pos_ < source_.size() && isDigit(source_[pos_]))
+            ++pos_;
+        bool real = false;
+        if (pos_ + 1 < source_.size() && source_[pos_] == '.' && isDigit(source_[pos_ + 1])) {
+            real = true;
+            ++pos_;
+            while (pos_ < source_.size() && isDigit(source_[pos_]))
+                ++pos_;
+        }
+        if (pos_ < source_.size() && (source_[pos_] == 'e' || source_[pos_] == 'E')) {
+            std::size_t p = pos_ + 1;
+            if (p < source_.size() && (source_[p] == '+' || source_[p] == '-')) ++p;
+            if (p < source_.size() && isDigit(source_[p])) {
+                real = true;
+                pos_ = p;
+                while (pos_ < source_.size() && isDigit(source_[pos_]))
+                    ++pos_;
+            }
+        }
+        const std::string text(source_.substr(start, pos_ - start));
+        t.text = text;
+        if (real) {
+            t.kind = Token::Kind::Real;
+            t.realValue = std::strtod(text.c_str(), nullptr);
+            return;
+        }
+        t.kind = Token::Kind::Integer;
+        // Integers are 32-bit; 2147483648 is allowed so that -2147483648 can be written.
+        if (text.size() > 10 || std::strtoll(text.c_str(), nullptr, 10) > 2147483648LL) {
+            diagnostics_.error(t.line, t.column, static_cast<int>(text.size()),
+                               "integer " + text + " does not fit in 32 bits",
+                               "write it as a real (" + text + ".0) or use a smaller number");
+            return;
+        }
+        t.intValue = std::strtoll(text.c_str(), nullptr, 10);
+    }
+
+    void symbol(Token& t) {
+        static constexpr std::string_view kTwo[] = {":=", "<=", ">=", "<>"};
+        t.kind = Token::Kind::Symbol;
+        for (std::string_view two : kTwo)
+            if (source_.substr(pos_, 2) == two) {
+                t.text = std::string(two);
+                pos_ += 2;
+                return;
+            }
+        const char c = source_[pos_];
+        static constexpr std::string_view kOne = "+-*/=#<>(),;:.";
+        if (kOne.find(c) != std::string_view::npos) {
+            t.text = std::string(1, c);
+            ++pos_;
+            return;
+        }
+        // Skip a whole UTF-8 sequence so that one stray character is one error.
+        std::size_t n = 1;
+        while (pos_ + n < source_.size() &&
+               (static_cast<unsigned char>(source_[pos_ + n]) & 0xC0) == 0x80)
+            ++n;
+        diagnostics_.error(t.line, t.column, 1,
+                           "unexpected character '" + std::string(source_.substr(pos_, n)) + "'");
+        pos_ += n;
+    }
+
+    std::string_view source_;
+    Diagnostics& diagnostics_;
+    std::size_t pos_ = 0;
+    std::size_t lineStart_ = 0;
+    int line_ = 1;
+};
+
+} // namespace
+
+std::vector<Token> tokenize(std::string_view source, Diagnostics& diagnostics) {
+    return Lexer(source, diagnostics).run();
+}
+
+} // namespace ofs::pl0

@@ -1,0 +1,31 @@
+// Flight PL/0's tokens: names (keywords are names the parser knows), numbers, punctuation.
+// Comments `{ … }` and `// …` are skipped; names are case-insensitive and kept in lower case.
+#pragma once
+
+#include "pl0/diagnostics.h"
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace ofs::pl0 {
+
+struct Token {
+    enum class Kind { Name, Integer, Real, Symbol, End };
+    Kind kind = Kind::End;
+    std::string text; // a name in lower case; a symbol as written (":=", "<=", "(" …)
+    std::int64_t intValue = 0;
+    double realValue = 0.0;
+    int line = 1;
+    int column = 1;
+    int length = 0;
+};
+
+// Longest source the compiler reads, and the longest name or number it keeps.
+inline constexpr std::size_t kMaxSourceBytes = 4 * 1024 * 1024;
+inline constexpr std::size_t kMaxTokenLength = 256;
+
+std::vector<Token> tokenize(std::string_view source, Diagnostics& diagnostics);
+
+} // namespace ofs::pl0

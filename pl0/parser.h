@@ -1,0 +1,16 @@
+// Recursive descent, as Wirth wrote it: one function per rule of the grammar (docs/pl0.md).
+// It reports every syntax error it can (resynchronising at `;`, `end` and `.`) and builds the
+// untyped tree; names and types are the checker's job.
+#pragma once
+
+#include "pl0/ast.h"
+#include "pl0/lexer.h"
+
+namespace ofs::pl0 {
+
+// Blocks, statements and expressions nest at most this deep.
+inline constexpr int kMaxNesting = 200;
+
+Program parse(const std::vector<Token>& tokens, Diagnostics& diagnostics);
+
+} // namespace ofs::pl0
