@@ -29,6 +29,7 @@ struct Subcommand {
 
 Subcommand addAsmCommand(CLI::App& root);
 Subcommand addDisasmCommand(CLI::App& root);
+Subcommand addCompileCommand(CLI::App& root);
 Subcommand addExecCommand(CLI::App& root);
 Subcommand addRunCommand(CLI::App& root); // cli_run.cpp (engine)
 

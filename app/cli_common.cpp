@@ -1,5 +1,7 @@
 #include "app/cli_common.h"
 
+#include "pl0/compiler.h"
+
 #include "app/cli.h"
 
 #include "app/printable.h"
@@ -100,7 +102,7 @@ std::optional<std::string> readFile(const std::string& path, std::size_t maxByte
 }
 
 vm::Program assembleSource(const std::string& path, const std::string& source) {
-    vm::Program program = vm::assemble(source, vm::fileOptions(path));
+    vm::Program program = pl0::assembleProgram(source, vm::fileOptions(path));
     for (const auto& d : program.diagnostics)
         std::cerr << printable(vm::formatDiagnostic(path, d)) << "\n";
     return program;

@@ -4,10 +4,12 @@
 #include "app/cli_values.h"
 #include "app/output_file.h"
 #include "app/printable.h"
+#include "pl0/compiler.h"
 
 #include "vm/assembler.h"
 #include "vm/disassembler.h"
 #include "vm/fault_report.h"
+#include "vm/include_files.h"
 #include "vm/machine.h"
 
 #include <nlohmann/json.hpp>
@@ -28,6 +30,12 @@ constexpr const char* kAsmAbout = R"(assemble a flight program
 Every error and warning is printed as FILE:LINE:COL: error: ...)";
 constexpr const char* kAsmExitCodes =
     "Exit codes: 0 assembled, 1 assembly errors, 3 bad usage, 4 file error.";
+
+constexpr const char* kCompileAbout = R"(compile a Flight PL/0 program to assembly
+Each statement's PL/0 line is a comment above the instructions it became. Every error is
+printed as FILE:LINE:COL: error: ...)";
+constexpr const char* kCompileExitCodes =
+    "Exit codes: 0 compiled, 1 compile errors, 3 bad usage, 4 file error.";
 
 constexpr const char* kDisasmAbout = R"(print byte-code as assembly
 The text assembles back to the same bytes.)";
@@ -188,9 +196,11 @@ struct AsmArgs {
 };
 
 int runAsm(const AsmArgs& a) {
+    const bool pl0 = pl0::isPl0File(a.input);
     const std::string output =
         a.output.empty()
-            ? (endsWith(a.input, ".asm") ? a.input.substr(0, a.input.size() - 4) : a.input) + ".bin"
+            ? (endsWith(a.input, ".asm") || pl0 ? a.input.substr(0, a.input.size() - 4) : a.input) +
+                  ".bin"
             : a.output;
     OutputCheck outputs;
     outputs.input(a.input);
@@ -205,12 +215,44 @@ int runAsm(const AsmArgs& a) {
                   << " error(s); nothing written\n";
         return kAsmErrors;
     }
-    if (a.listing) std::cout << printableLines(vm::listing(*program));
+    if (a.listing && pl0) {
+        // PL/0: each line, the instructions it became and their bytes.
+        const auto source = readFile(a.input);
+        if (!source) return kFileError;
+        std::cout << printableLines(pl0::listing(pl0::build(*source, vm::fileOptions(a.input))));
+    } else if (a.listing) {
+        std::cout << printableLines(vm::listing(*program));
+    }
     const std::string bytes(program->image.begin(), program->image.end());
     if (!writeOutput(output, bytes)) return kFileError;
     if (!a.listing)
         std::cerr << printable(a.input) << ": " << program->image.size() << " bytes -> "
                   << (output == "-" ? "standard output" : printable(output)) << "\n";
+    return kOk;
+}
+
+struct CompileArgs {
+    std::string input;
+    std::string output;
+};
+
+int runCompile(const CompileArgs& a) {
+    const std::string output =
+        a.output.empty()
+            ? (pl0::isPl0File(a.input) ? a.input.substr(0, a.input.size() - 4) : a.input) + ".asm"
+            : a.output;
+    OutputCheck outputs;
+    outputs.input(a.input);
+    outputs.output("-o", output);
+    if (const int code = outputs.check()) return code;
+    const auto source = readFile(a.input);
+    if (!source) return kFileError;
+    const pl0::Compiled compiled = pl0::compile(*source);
+    for (const auto& d : compiled.diagnostics)
+        std::cerr << printable(vm::formatDiagnostic(a.input, d)) << "\n";
+    if (!compiled.ok()) return kAsmErrors;
+    if (!writeOutput(output, compiled.assembly)) return kFileError;
+    if (output != "-") std::cerr << printable(a.input) << " -> " << printable(output) << "\n";
     return kOk;
 }
 
@@ -302,6 +344,18 @@ Subcommand addAsmCommand(CLI::App& root) {
     app->add_flag("--listing", a->listing,
                   "print the listing (address, bytes, source) on standard output");
     return {app, [a] { return runAsm(*a); }};
+}
+
+Subcommand addCompileCommand(CLI::App& root) {
+    auto a = std::make_shared<CompileArgs>();
+    CLI::App* app = root.add_subcommand("compile", kCompileAbout);
+    app->footer(kCompileExitCodes);
+    app->add_option("FILE", a->input, "the program, FILE.pl0")->required()->type_name("");
+    app->add_option("-o", a->output,
+                    "where to write the assembly (default: FILE with .asm instead\n"
+                    "of .pl0; - for standard output)")
+        ->type_name("OUT.asm");
+    return {app, [a] { return runCompile(*a); }};
 }
 
 Subcommand addDisasmCommand(CLI::App& root) {

@@ -51,8 +51,8 @@ int main(int argc, char** argv) {
     CLI::App root(kAbout, "ofs-cli");
     configureApp(root, kExitCodes);
     root.require_subcommand(1);
-    std::vector<Subcommand> commands{addAsmCommand(root), addDisasmCommand(root),
-                                     addExecCommand(root)};
+    std::vector<Subcommand> commands{addAsmCommand(root), addCompileCommand(root),
+                                     addDisasmCommand(root), addExecCommand(root)};
 #ifdef OFS_HAVE_ENGINE
     commands.push_back(addRunCommand(root));
 #endif

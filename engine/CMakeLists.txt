@@ -30,7 +30,7 @@ add_library(ofs_engine STATIC
 )
 target_include_directories(ofs_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(ofs_engine PUBLIC cxx_std_20)
-target_link_libraries(ofs_engine PUBLIC ofs_vm PkgConfig::BULLET glm::glm nlohmann_json::nlohmann_json)
+target_link_libraries(ofs_engine PUBLIC ofs_vm ofs_pl0 PkgConfig::BULLET glm::glm nlohmann_json::nlohmann_json)
 # The build a recording names (engine/recording.h): the project version and `git describe`,
 # fixed at configure time.
 find_package(Git QUIET)

@@ -1,5 +1,7 @@
 #include "engine/recording.h"
 
+#include "pl0/compiler.h"
+
 #include "engine/resources.h"
 #include "engine/units.h"
 #include "vm/assembler.h"
@@ -326,7 +328,8 @@ Scenario recordedScenario(const RecordedScenario& recorded,
 std::vector<std::shared_ptr<const vm::Program>> assemblePrograms(const Recording& recording) {
     std::vector<std::shared_ptr<const vm::Program>> programs;
     for (const RecordedProgram& p : recording.programs) {
-        auto program = std::make_shared<vm::Program>(vm::assemble(p.text, assembleOptionsOf(p)));
+        auto program =
+            std::make_shared<vm::Program>(pl0::assembleProgram(p.text, assembleOptionsOf(p)));
         if (!program->ok()) {
             std::string message = "the recorded program " + p.file + " does not assemble:";
             for (const vm::Diagnostic& d : program->diagnostics)

@@ -28,6 +28,10 @@ struct Operand {
     bool isReal() const { return type == Type::Real; }
 };
 
+bool isComparison(const std::string& op) {
+    return op == "=" || op == "#" || op == "<" || op == "<=" || op == ">" || op == ">=";
+}
+
 class Generator {
 public:
     explicit Generator(const std::vector<std::string>& sourceLines) : source_(sourceLines) {}
@@ -573,8 +577,48 @@ private:
         assert(stack_.empty());
     }
 
-    // Jumps to `otherwise` when the condition is false.
+    // Jumps to `otherwise` when the condition is false. A comparison jumps on its flags and
+    // `and` chains its sides, so a loop's test costs a compare and a jump, not a 0/1 value.
     void condition(const Expression& e, const std::string& otherwise) {
+        if (e.kind == Expression::Kind::Binary && e.op == "and") {
+            condition(*e.operands[0], otherwise);
+            condition(*e.operands[1], otherwise);
+            return;
+        }
+        if (e.kind == Expression::Kind::Binary && isComparison(e.op)) {
+            expression(*e.operands[0]);
+            expression(*e.operands[1]);
+            ensureTopTwo();
+            const bool real = top(0).isReal() || top(1).isReal();
+            if (real) {
+                widen(1);
+                widen(0);
+            }
+            const std::string& op = e.op;
+            const std::string a = name(top(1)), b = name(top(0));
+            if (real) {
+                const bool swap = op == ">" || op == ">=";
+                line("fcmp " + (swap ? b + ", " + a : a + ", " + b));
+                // False also for a NaN: "not below" and "neither equal nor below".
+                line((op == "="                  ? "jnz "
+                      : op == "#"                ? "jz "
+                      : (op == "<" || op == ">") ? "jnc "
+                                                 : "ja ") +
+                     otherwise);
+            } else {
+                line("cmp " + a + ", " + b);
+                line((op == "="    ? "jnz "
+                      : op == "#"  ? "jz "
+                      : op == "<"  ? "jnc "
+                      : op == "<=" ? "ja "
+                      : op == ">"  ? "jbe "
+                                   : "jc ") +
+                     otherwise);
+            }
+            pop();
+            pop();
+            return;
+        }
         expression(e);
         ensureTop();
         line("set r15, 0");

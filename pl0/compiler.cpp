@@ -26,6 +26,30 @@ std::vector<std::string> splitLines(std::string_view text) {
     return lines;
 }
 
+// The program's source map, symbols and lines become the PL/0 file's: a fault, a breakpoint,
+// the debugger's current line and a listing all speak of the lines the student wrote. (The
+// generated assembly stays in Compiled::assembly; included library files keep their own.)
+void toSourceLines(Pl0Program& p) {
+    const std::vector<int>& map = p.compiled.sourceLineOfAsmLine;
+    const auto pl0Line = [&](int asmLine) {
+        const auto i = static_cast<std::size_t>(asmLine - 1);
+        return asmLine > 0 && i < map.size() ? map[i] : 0;
+    };
+    p.assemblySpans = p.program.spans;
+    for (vm::SourceSpan& span : p.program.spans) {
+        if (span.file != 0) continue;
+        span.line = pl0Line(span.line);
+        const auto i = static_cast<std::size_t>(span.line - 1);
+        span.column = 1;
+        span.endColumn = span.line > 0 && i < p.sourceLines.size()
+                             ? static_cast<int>(p.sourceLines[i].size()) + 1
+                             : 1;
+    }
+    for (auto& [name, symbol] : p.program.symbols)
+        if (symbol.file == 0) symbol.line = pl0Line(symbol.line), symbol.column = 1;
+    p.program.lines = p.sourceLines;
+}
+
 } // namespace
 
 bool Compiled::ok() const {
@@ -86,14 +110,18 @@ Pl0Program build(std::string_view source, const vm::AssembleOptions& options) {
         diagnostics.push_back(std::move(d));
     }
     out.program.diagnostics = std::move(diagnostics);
+    toSourceLines(out);
     return out;
+}
+
+vm::Program assembleProgram(std::string_view source, const vm::AssembleOptions& options) {
+    if (!isPl0File(options.fileName)) return vm::assemble(source, options);
+    return build(source, options).program;
 }
 
 int Pl0Program::sourceLineAt(std::uint32_t address) const {
     const vm::SourceSpan* span = program.spanAt(address);
-    if (!span || span->file != 0 || span->line <= 0) return 0;
-    const auto i = static_cast<std::size_t>(span->line - 1);
-    return i < compiled.sourceLineOfAsmLine.size() ? compiled.sourceLineOfAsmLine[i] : 0;
+    return span && span->file == 0 ? span->line : 0;
 }
 
 std::optional<std::uint32_t> Pl0Program::addressOfSourceLine(int line) const {
@@ -101,6 +129,36 @@ std::optional<std::uint32_t> Pl0Program::addressOfSourceLine(int line) const {
         if (span.isCode && span.file == 0 && sourceLineAt(span.address) == line)
             return span.address;
     return std::nullopt;
+}
+
+std::string listing(const Pl0Program& p) {
+    std::vector<std::string> asmLines = splitLines(p.compiled.assembly);
+    std::vector<const vm::SourceSpan*> spanOfLine(asmLines.size() + 1, nullptr);
+    for (const vm::SourceSpan& span : p.assemblySpans)
+        if (span.file == 0 && span.line > 0 &&
+            static_cast<std::size_t>(span.line) <= asmLines.size() &&
+            !spanOfLine[static_cast<std::size_t>(span.line)])
+            spanOfLine[static_cast<std::size_t>(span.line)] = &span;
+    std::string out;
+    char prefix[64];
+    for (std::size_t i = 0; i < asmLines.size(); ++i) {
+        const vm::SourceSpan* span = spanOfLine[i + 1];
+        if (!span) {
+            out += std::string(30, ' ') + asmLines[i] + "\n";
+            continue;
+        }
+        std::snprintf(prefix, sizeof prefix, "%04X  ", span->address);
+        std::string bytes;
+        for (std::uint32_t k = 0; k < std::min<std::uint32_t>(span->size, 8); ++k) {
+            char b[4];
+            std::snprintf(b, sizeof b, "%02X ", p.program.image[span->address + k]);
+            bytes += b;
+        }
+        if (span->size > 8) bytes += "…";
+        bytes.resize(std::max<std::size_t>(bytes.size(), 24), ' ');
+        out += prefix + bytes + asmLines[i] + "\n";
+    }
+    return out;
 }
 
 bool isPl0File(std::string_view path) {

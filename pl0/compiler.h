@@ -20,12 +20,13 @@ struct Compiled {
 
 Compiled compile(std::string_view source);
 
-// A compiled and assembled program. `program`'s spans and lines are the generated assembly's;
-// sourceLineAt() maps an address back to the PL/0 line it came from.
+// A compiled and assembled program. `program`'s source map, symbols and lines are the PL/0
+// file's (the generated assembly is in compiled.assembly).
 struct Pl0Program {
     vm::Program program;
     Compiled compiled;
     std::vector<std::string> sourceLines;
+    std::vector<vm::SourceSpan> assemblySpans; // the source map by generated assembly line
     [[nodiscard]] bool ok() const { return compiled.ok() && program.ok(); }
     [[nodiscard]] int sourceLineAt(std::uint32_t address) const;
     // The first address of PL/0 line `line`'s code, if it has any.
@@ -38,5 +39,13 @@ Pl0Program build(std::string_view source, const vm::AssembleOptions& options);
 
 // True for a file the tools should compile as Flight PL/0 (its name ends in .pl0).
 bool isPl0File(std::string_view path);
+
+// The generated assembly with each instruction's address and bytes: the PL/0 lines are its
+// comments, so a reader sees each line, the instructions it became and their bytes.
+std::string listing(const Pl0Program& program);
+
+// What every tool calls on a program's text: Flight PL/0 when options.fileName ends in .pl0
+// (compiled, then assembled), assembly otherwise.
+vm::Program assembleProgram(std::string_view source, const vm::AssembleOptions& options);
 
 } // namespace ofs::pl0

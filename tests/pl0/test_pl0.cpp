@@ -163,6 +163,30 @@ private slots:
         QCOMPARE(p->integer("d"), 1);
     }
 
+    void everyComparisonBranchesRightForIntegersRealsAndNaN() {
+        // Each comparison as a condition (a jump on the flags) and as a value (0 or 1) agree.
+        const char* ops[] = {"=", "#", "<", "<=", ">", ">="};
+        for (const char* op : ops) {
+            for (const char* pair :
+                 {"1, 2", "2, 1", "2, 2", "-3, 2", "1.5, 2.5", "2.5, 2.5", "n, 1.0", "1.0, n"}) {
+                const std::string args(pair);
+                const std::string l = args.substr(0, args.find(',')),
+                                  r = args.substr(args.find(',') + 2);
+                const std::string src =
+                    "var n, zero: real; a, b: integer;\nbegin zero := 0.0; n := zero / zero;"
+                    " if " +
+                    l + " " + op + " " + r +
+                    " then a := 1 else a := 2;"
+                    " b := 2; if not (" +
+                    l + " " + op + " " + r + ") then b := 2 else b := 1 end.";
+                RUN_OK(p, src);
+                QVERIFY2(p->integer("a") == p->integer("b"), src.c_str());
+                const bool nan = l == "n" || r == "n";
+                if (nan) QVERIFY2((p->integer("a") == 1) == (std::string(op) == "#"), src.c_str());
+            }
+        }
+    }
+
     void constantsOfBothTypes() {
         RUN_OK(p, "const g = 9.81, n = -3;\nvar x: real; k;\nbegin x := g * 2; k := n * n end.");
         QCOMPARE(p->real("x"), 19.62);
