@@ -7,6 +7,7 @@
 
 #include <QTest>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -105,7 +106,7 @@ private:
 // Max error of one function, and its cost, over all the points it is given.
 struct Score {
     const char* name;
-    double maxRel = 0.0; // over references in the normal range
+    double maxRel = 0.0;           // over references in the normal range
     double worstVsTolerance = 0.0; // |error| / max(1e-12 |ref|, 1e-15): at most 1 to pass
     double worstInput = 0.0;
     double worstInput2 = 0.0;
@@ -183,9 +184,8 @@ double anyPositive() {
     return value;
 }
 
-const std::vector<std::string> kMathRoutines{"sqrt", "sin", "cos", "tan", "atan", "atan2",
-                                              "asin", "acos", "exp", "ln", "pow", "abs",
-                                              "min", "max"};
+const std::vector<std::string> kMathRoutines{"sqrt", "sin", "cos", "tan", "atan", "atan2", "asin",
+                                             "acos", "exp", "ln",  "pow", "abs",  "min",   "max"};
 
 Bench& mathBench() {
     static Bench bench(kMathRoutines, readLibrary("math.asm"));
@@ -214,9 +214,26 @@ void expectPass(const Score& score) {
 }
 
 std::vector<double> trigInputs() {
-    std::vector<double> xs{0.0,    -0.0,   1e-300, -1e-300, 5e-324, 1e-9,  0.5,   0.7853981633974483,
-                           1.5707963267948966, 3.141592653589793, 6.283185307179586, 100.0,
-                           1e5,    1.6e6,  -1.6e6, kInf,   -kInf,  kNan,  2e6,   1e300};
+    std::vector<double> xs{0.0,
+                           -0.0,
+                           1e-300,
+                           -1e-300,
+                           5e-324,
+                           1e-9,
+                           0.5,
+                           0.7853981633974483,
+                           1.5707963267948966,
+                           3.141592653589793,
+                           6.283185307179586,
+                           100.0,
+                           1e5,
+                           1.6e6,
+                           -1.6e6,
+                           kInf,
+                           -kInf,
+                           kNan,
+                           2e6,
+                           1e300};
     for (int i = 0; i < 4000; ++i)
         xs.push_back(uniform(-10.0, 10.0));
     for (int i = 0; i < 4000; ++i)
@@ -236,6 +253,32 @@ long double inRange(double x, long double value) {
     return std::fabs(x) <= 1647099.3291652855 ? value : static_cast<long double>(kNan);
 }
 
+const std::vector<std::string> kVecRoutines{
+    "vec3_dot", "vec3_cross", "vec3_norm", "vec3_normalize", "vec3_scale", "vec3_add", "vec3_sub"};
+
+Bench& vecBench() {
+    static Bench bench(kVecRoutines, readLibrary("vec3.asm") + readLibrary("math.asm"));
+    return bench;
+}
+
+using Vec = std::array<double, 3>;
+constexpr std::uint32_t kA = 0x9000, kB = 0x9100, kDst = 0x9200;
+
+void put(Bench& bench, std::uint32_t address, const Vec& v) {
+    std::uint8_t raw[24];
+    std::memcpy(raw, v.data(), sizeof raw);
+    bench.machine().writeBytes(address, raw);
+}
+
+Vec get(Bench& bench, std::uint32_t address) {
+    return {bench.machine().readDouble(address), bench.machine().readDouble(address + 8),
+            bench.machine().readDouble(address + 16)};
+}
+
+Vec randomVec() {
+    return {uniform(-1e4, 1e4), uniform(-1e4, 1e4), uniform(-1e4, 1e4)};
+}
+
 } // namespace
 
 class TestLibrary : public QObject {
@@ -243,8 +286,19 @@ class TestLibrary : public QObject {
 
 private slots:
     void sqrtIsCorrectlyRounded() {
-        std::vector<double> xs{0.0, -0.0, kInf, -kInf, kNan, -1.0, 5e-324, 2.2250738585072014e-308,
-                               1.7976931348623157e308, 1.0, 2.0, 4.0, 0x1.fffffffffffffp1};
+        std::vector<double> xs{0.0,
+                               -0.0,
+                               kInf,
+                               -kInf,
+                               kNan,
+                               -1.0,
+                               5e-324,
+                               2.2250738585072014e-308,
+                               1.7976931348623157e308,
+                               1.0,
+                               2.0,
+                               4.0,
+                               0x1.fffffffffffffp1};
         for (int i = 0; i < 12'000; ++i)
             xs.push_back(anyPositive());
         for (int i = 0; i < 3000; ++i)
@@ -270,20 +324,17 @@ private slots:
 
     void sinCosTan() {
         const auto xs = trigInputs();
-        expectPass(scoreUnary("sin", xs, [](long double x) {
-            return inRange(static_cast<double>(x), std::sin(x));
-        }));
-        expectPass(scoreUnary("cos", xs, [](long double x) {
-            return inRange(static_cast<double>(x), std::cos(x));
-        }));
-        expectPass(scoreUnary("tan", xs, [](long double x) {
-            return inRange(static_cast<double>(x), std::tan(x));
-        }));
+        expectPass(scoreUnary(
+            "sin", xs, [](long double x) { return inRange(static_cast<double>(x), std::sin(x)); }));
+        expectPass(scoreUnary(
+            "cos", xs, [](long double x) { return inRange(static_cast<double>(x), std::cos(x)); }));
+        expectPass(scoreUnary(
+            "tan", xs, [](long double x) { return inRange(static_cast<double>(x), std::tan(x)); }));
     }
 
     void atanOverAllDoubles() {
-        std::vector<double> xs{0.0, -0.0, kInf, -kInf, kNan, 5e-324, 1e-300, 0.4375, 0.6875,
-                               1.1875, 2.4375, 1.0, -1.0, 0x1p66, 1e300};
+        std::vector<double> xs{0.0,    -0.0,   kInf,   -kInf, kNan, 5e-324, 1e-300, 0.4375,
+                               0.6875, 1.1875, 2.4375, 1.0,   -1.0, 0x1p66, 1e300};
         for (int i = 0; i < 5000; ++i)
             xs.push_back(uniform(-5.0, 5.0));
         for (int i = 0; i < 5000; ++i)
@@ -305,7 +356,8 @@ private slots:
         Score score{"atan2"};
         for (const auto& [y, x] : points) {
             QVERIFY(bench.call("atan2", y, x));
-            score.add(bench.f0(), std::atan2(static_cast<long double>(y), static_cast<long double>(x)),
+            score.add(bench.f0(),
+                      std::atan2(static_cast<long double>(y), static_cast<long double>(x)),
                       bench.cost(), y, x);
         }
         score.report();
@@ -313,8 +365,8 @@ private slots:
     }
 
     void asinAcos() {
-        std::vector<double> xs{0.0, -0.0, 1.0, -1.0, 0.5, -0.5, 1e-300, kNan, kInf, 1.0000000001,
-                               -2.0};
+        std::vector<double> xs{0.0,    -0.0, 1.0,  -1.0,         0.5, -0.5,
+                               1e-300, kNan, kInf, 1.0000000001, -2.0};
         for (int i = 0; i < 7000; ++i)
             xs.push_back(uniform(-1.0, 1.0));
         for (int i = 0; i < 3000; ++i) {
@@ -327,8 +379,9 @@ private slots:
     }
 
     void expOverItsRange() {
-        std::vector<double> xs{0.0, -0.0, 1.0, -1.0, kInf, -kInf, kNan, 709.78, 709.79, -745.1,
-                               -745.2, 1e-300, -1e-20, 0.34657359027997264, 88.0, -708.0};
+        std::vector<double> xs{0.0,    -0.0,   1.0,    -1.0,   kInf,   -kInf,  kNan,
+                               709.78, 709.79, -745.1, -745.2, 1e-300, -1e-20, 0.34657359027997264,
+                               88.0,   -708.0};
         for (int i = 0; i < 8000; ++i)
             xs.push_back(uniform(-745.0, 709.7));
         for (int i = 0; i < 3000; ++i)
@@ -337,8 +390,19 @@ private slots:
     }
 
     void lnOverAllDoubles() {
-        std::vector<double> xs{0.0, -0.0, 1.0, -1.0, kInf, -kInf, kNan, 5e-324, 2.0, 0.5,
-                               1.7976931348623157e308, 1.4142135623730951, 0.7071067811865476};
+        std::vector<double> xs{0.0,
+                               -0.0,
+                               1.0,
+                               -1.0,
+                               kInf,
+                               -kInf,
+                               kNan,
+                               5e-324,
+                               2.0,
+                               0.5,
+                               1.7976931348623157e308,
+                               1.4142135623730951,
+                               0.7071067811865476};
         for (int i = 0; i < 6000; ++i)
             xs.push_back(anyPositive());
         for (int i = 0; i < 4000; ++i)
@@ -348,8 +412,8 @@ private slots:
 
     void powGeneralAndSpecial() {
         std::vector<std::pair<double, double>> points;
-        const double specials[] = {0.0, -0.0, 1.0, -1.0, 2.0, -2.0, 0.5, -0.5, 3.0, -3.0,
-                                   kInf, -kInf, kNan, 1e-310, 1e300, 0x1p53, 0x1p52 + 1.0};
+        const double specials[] = {0.0,  -0.0, 1.0,   -1.0, 2.0,    -2.0,  0.5,    -0.5,        3.0,
+                                   -3.0, kInf, -kInf, kNan, 1e-310, 1e300, 0x1p53, 0x1p52 + 1.0};
         for (double x : specials)
             for (double y : specials)
                 points.emplace_back(x, y);
@@ -372,10 +436,10 @@ private slots:
             // Where C's pow defines the value exactly (zeros, infinities, NaN, 1), compare with
             // it; elsewhere with the long double result.
             const double exact = std::pow(x, y);
-            const long double ref = std::isfinite(exact) && exact != 0.0 && exact != 1.0
-                                        ? std::pow(static_cast<long double>(x),
-                                                   static_cast<long double>(y))
-                                        : static_cast<long double>(exact);
+            const long double ref =
+                std::isfinite(exact) && exact != 0.0 && exact != 1.0
+                    ? std::pow(static_cast<long double>(x), static_cast<long double>(y))
+                    : static_cast<long double>(exact);
             score.add(bench.f0(), ref, bench.cost(), x, y);
         }
         score.report();
@@ -392,6 +456,68 @@ private slots:
         QCOMPARE(bench.f0(), -1.0);
         QVERIFY(bench.call("max", 2.0, -1.0));
         QCOMPARE(bench.f0(), 2.0);
+    }
+
+    // The same operations in the same order as the host: the results agree bit for bit.
+    void vec3MatchesTheHostsArithmetic() {
+        Bench& bench = vecBench();
+        std::uint64_t maxCost[7] = {};
+        for (int i = 0; i < 2000; ++i) {
+            const Vec a = randomVec(), b = randomVec();
+            const double s = uniform(-10.0, 10.0);
+            put(bench, kA, a);
+            put(bench, kB, b);
+            QVERIFY(bench.call("vec3_dot", 0.0, 0.0, kA, kB));
+            QCOMPARE(bench.f0(), (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]);
+            maxCost[0] = std::max(maxCost[0], bench.cost());
+            QVERIFY(bench.call("vec3_cross", 0.0, 0.0, kDst, kA, kB));
+            QCOMPARE(get(bench, kDst), (Vec{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                                            a[0] * b[1] - a[1] * b[0]}));
+            maxCost[1] = std::max(maxCost[1], bench.cost());
+            const double norm = std::sqrt((a[0] * a[0] + a[1] * a[1]) + a[2] * a[2]);
+            QVERIFY(bench.call("vec3_norm", 0.0, 0.0, kA));
+            QCOMPARE(bench.f0(), norm);
+            maxCost[2] = std::max(maxCost[2], bench.cost());
+            QVERIFY(bench.call("vec3_normalize", 0.0, 0.0, kDst, kA));
+            QCOMPARE(bench.f0(), norm);
+            QCOMPARE(get(bench, kDst), (Vec{a[0] / norm, a[1] / norm, a[2] / norm}));
+            maxCost[3] = std::max(maxCost[3], bench.cost());
+            QVERIFY(bench.call("vec3_scale", s, 0.0, kDst, kA));
+            QCOMPARE(get(bench, kDst), (Vec{a[0] * s, a[1] * s, a[2] * s}));
+            maxCost[4] = std::max(maxCost[4], bench.cost());
+            QVERIFY(bench.call("vec3_add", 0.0, 0.0, kDst, kA, kB));
+            QCOMPARE(get(bench, kDst), (Vec{a[0] + b[0], a[1] + b[1], a[2] + b[2]}));
+            maxCost[5] = std::max(maxCost[5], bench.cost());
+            QVERIFY(bench.call("vec3_sub", 0.0, 0.0, kDst, kA, kB));
+            QCOMPARE(get(bench, kDst), (Vec{a[0] - b[0], a[1] - b[1], a[2] - b[2]}));
+            maxCost[6] = std::max(maxCost[6], bench.cost());
+        }
+        for (std::size_t i = 0; i < kVecRoutines.size(); ++i)
+            qInfo("%-15s cost at most %llu", kVecRoutines[i].c_str(),
+                  static_cast<unsigned long long>(maxCost[i]));
+    }
+
+    void vec3DestinationMayBeAnOperand() {
+        Bench& bench = vecBench();
+        put(bench, kA, {1.0, 2.0, 3.0});
+        put(bench, kB, {4.0, 5.0, 6.0});
+        QVERIFY(bench.call("vec3_cross", 0.0, 0.0, kA, kA, kB));
+        QCOMPARE(get(bench, kA),
+                 (Vec{2.0 * 6.0 - 3.0 * 5.0, 3.0 * 4.0 - 1.0 * 6.0, 1.0 * 5.0 - 2.0 * 4.0}));
+        put(bench, kA, {1.0, 2.0, 3.0});
+        QVERIFY(bench.call("vec3_add", 0.0, 0.0, kB, kA, kB));
+        QCOMPARE(get(bench, kB), (Vec{5.0, 7.0, 9.0}));
+        QVERIFY(bench.call("vec3_normalize", 0.0, 0.0, kA, kA));
+        QCOMPARE(bench.machine().readDouble(kA + 16), 3.0 / std::sqrt(14.0));
+    }
+
+    void vec3NormalizeKeepsTheZeroVector() {
+        Bench& bench = vecBench();
+        put(bench, kA, {0.0, 0.0, 0.0});
+        put(bench, kDst, {7.0, 7.0, 7.0});
+        QVERIFY(bench.call("vec3_normalize", 1.0, 0.0, kDst, kA));
+        QCOMPARE(bench.f0(), 0.0);
+        QCOMPARE(get(bench, kDst), (Vec{0.0, 0.0, 0.0}));
     }
 };
 
