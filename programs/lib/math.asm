@@ -389,9 +389,9 @@ atan.r3:
 atan.poly:
         fmov f1, f0
         fmul f1, f0                 ; z = t^2
+        fset f3, 1.62858201153657823623e-02
         fmov f2, f1
         fmul f2, f1                 ; w = z^2
-        fset f3, 1.62858201153657823623e-02
         fmul f3, f2
         fset f4, 4.97687799461593236017e-02
         fadd f3, f4
@@ -532,28 +532,24 @@ atan2.done:
 ; ---------------------------------------------------------------------------------------------
 ; asin: f0 = asin(f0) = atan2(x, sqrt((1 - x)(1 + x))), in [-pi/2, pi/2]; NaN for |x| > 1.
 ; acos: f0 = acos(f0) = atan2(sqrt((1 - x)(1 + x)), x), in [0, pi]; NaN for |x| > 1.
-; Both: all of [-1, 1]. Clobbers r0-r7, f1-f7. Cost at most 289 (acos 291).
+; Both: all of [-1, 1]. Clobbers r0-r7, f1-f7. Cost at most 290 (acos 292).
 asin:   fpush f0
-        fset f1, 1.0
-        fset f2, 1.0
-        fsub f1, f0
-        fadd f2, f0
-        fmul f1, f2
-        fmov f0, f1
-        call sqrt
+        call asin.root
         fmov f1, f0
         fpop f0
         jmp atan2                   ; tail call: atan2 returns to our caller
 acos:   fpush f0
+        call asin.root
+        fpop f1
+        jmp atan2                   ; tail call: atan2(sqrt(1 - x^2), x)
+asin.root:                          ; f0 = sqrt((1 - f0)(1 + f0))
         fset f1, 1.0
         fset f2, 1.0
         fsub f1, f0
         fadd f2, f0
         fmul f1, f2
         fmov f0, f1
-        call sqrt
-        fpop f1
-        jmp atan2                   ; tail call: atan2(sqrt(1 - x^2), x)
+        jmp sqrt
 
 ; ---------------------------------------------------------------------------------------------
 ; exp: f0 = e^f0, all doubles: +inf above 709.78, +0 below -745.13, exp(-inf) = 0, NaN -> NaN.

@@ -29,36 +29,23 @@ vec3_store:
         fst r0, f3
         ret
 
-; vec3_dot: f0 = a . b = (ax bx + ay by) + az bz, with r0 = &a, r1 = &b. Cost 18.
+; vec3_dot: f0 = a . b = (ax bx + ay by) + az bz, with r0 = &a, r1 = &b. Cost 32.
 vec3_dot:
-        fld f0, r0
-        fld f1, r1
-        fmul f0, f1
-        set r7, 8
-        add r0, r7
-        add r1, r7
-        fld f1, r0
-        fld f2, r1
-        fmul f1, f2
-        fadd f0, f1
-        add r0, r7
-        add r1, r7
-        fld f1, r0
-        fld f2, r1
-        fmul f1, f2
-        fadd f0, f1
+        mov r2, r1
+        mov r1, r0
+        call vec3.load_pair
+        fmov f0, f1
+        fmul f0, f4
+        fmul f2, f5
+        fadd f0, f2
+        fmul f3, f6
+        fadd f0, f3
         ret
 
 ; vec3_cross: the vector at r0 = a x b, with r1 = &a, r2 = &b. Cost 47.
 vec3_cross:
         mov r3, r0
-        mov r0, r2
-        call vec3_load
-        fmov f4, f1                 ; b
-        fmov f5, f2
-        fmov f6, f3
-        mov r0, r1
-        call vec3_load              ; a
+        call vec3.load_pair
         fmov f0, f2
         fmul f0, f6
         fmov f7, f3
@@ -76,6 +63,16 @@ vec3_cross:
         fmov f1, f0
         mov r0, r3
         jmp vec3_store              ; tail call
+
+; f1..f3 = the vector at r1, f4..f6 = the one at r2. Clobbers r0, r7.
+vec3.load_pair:
+        mov r0, r2
+        call vec3_load
+        fmov f4, f1
+        fmov f5, f2
+        fmov f6, f3
+        mov r0, r1
+        jmp vec3_load
 
 ; vec3_scale: the vector at r0 = f0 * (the vector at r1). Cost 23.
 vec3_scale:
@@ -96,13 +93,7 @@ vec3_sub:
         set r4, 1
 vec3.add_sub:
         mov r3, r0
-        mov r0, r2
-        call vec3_load
-        fmov f4, f1                 ; b
-        fmov f5, f2
-        fmov f6, f3
-        mov r0, r1
-        call vec3_load              ; a
+        call vec3.load_pair
         set r5, 0
         cmp r4, r5
         jnz vec3.sub
@@ -119,14 +110,14 @@ vec3.sub:
         jmp vec3_store
 
 ; vec3_norm: f0 = |a| = sqrt(a . a), with r0 = &a (no scaling: |a| above 1e154 overflows).
-; Clobbers r0-r7, f1-f7. Cost at most 163.
+; Clobbers r0-r7, f1-f7. Cost at most 177.
 vec3_norm:
         mov r1, r0
         call vec3_dot
         jmp sqrt
 
 ; vec3_normalize: the vector at r0 = a / |a| and f0 = |a|, with r1 = &a. The zero vector
-; stays zero (f0 = 0). Clobbers r0-r7, f1-f7. Cost at most 191.
+; stays zero (f0 = 0). Clobbers r0-r7, f1-f7. Cost at most 205.
 vec3_normalize:
         push r0
         push r1

@@ -279,6 +279,34 @@ Vec randomVec() {
     return {uniform(-1e4, 1e4), uniform(-1e4, 1e4), uniform(-1e4, 1e4)};
 }
 
+// guidance.asm with its includes replaced by the files they name.
+std::string guidanceWithItsLibrary() {
+    std::istringstream lines(readLibrary("guidance.asm"));
+    std::string text, line;
+    while (std::getline(lines, line))
+        if (line.find("include \"") == std::string::npos) text += line + "\n";
+    return text + readLibrary("vec3.asm") + readLibrary("math.asm");
+}
+
+const std::vector<std::string> kGuideRoutines{"guide_up",    "guide_set_plane", "guide_ahead",
+                                              "guide_pitch", "guide_point",     "guide_throttle"};
+
+Bench& guideBench() {
+    static Bench bench(kGuideRoutines, guidanceWithItsLibrary());
+    return bench;
+}
+
+// The telemetry of a rocket at `pos` (km), its thrust axis along `dir`.
+void fly(Bench& bench, const Vec& pos, const Vec& dir) {
+    Machine& m = bench.machine();
+    m.writeTelemetryDouble(65464, pos[0]);
+    m.writeTelemetryDouble(65472, pos[1]);
+    m.writeTelemetryDouble(65480, pos[2]);
+    m.writeTelemetryDouble(65344, dir[0]);
+    m.writeTelemetryDouble(65336, dir[1]);
+    m.writeTelemetryDouble(65328, dir[2]);
+}
+
 } // namespace
 
 class TestLibrary : public QObject {
@@ -518,6 +546,36 @@ private slots:
         QVERIFY(bench.call("vec3_normalize", 1.0, 0.0, kDst, kA));
         QCOMPARE(bench.f0(), 0.0);
         QCOMPARE(get(bench, kDst), (Vec{0.0, 0.0, 0.0}));
+    }
+
+    // On the pad at 30° N: up, the plane's normal (north), ahead (east), a pitch of 30° east.
+    void guidanceVectorsOnThePad() {
+        Bench& bench = guideBench();
+        const double lat = 30.0 * M_PI / 180.0;
+        const Vec up{std::cos(lat), std::sin(lat), 0.0};
+        fly(bench, {6371.0 * up[0], 6371.0 * up[1], 0.0}, up);
+        auto near = [](const Vec& a, const Vec& b) {
+            return std::fabs(a[0] - b[0]) + std::fabs(a[1] - b[1]) + std::fabs(a[2] - b[2]) < 1e-14;
+        };
+        QVERIFY(bench.call("guide_up", 0.0, 0.0, kDst));
+        qInfo("guide_up        cost %llu", static_cast<unsigned long long>(bench.cost()));
+        QVERIFY(near(get(bench, kDst), up));
+        QVERIFY(bench.call("guide_set_plane", 0.0));
+        qInfo("guide_set_plane cost %llu", static_cast<unsigned long long>(bench.cost()));
+        QVERIFY(bench.call("guide_ahead", 0.0, 0.0, kDst));
+        qInfo("guide_ahead     cost %llu", static_cast<unsigned long long>(bench.cost()));
+        // North x up at 30° N, with +Y through the pole: east is -Z here.
+        QVERIFY(near(get(bench, kDst), {0.0, 0.0, -1.0}));
+        QVERIFY(bench.call("guide_pitch", M_PI / 6, 0.0, kDst));
+        qInfo("guide_pitch     cost %llu", static_cast<unsigned long long>(bench.cost()));
+        const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+        QVERIFY(near(get(bench, kDst), {c * up[0], c * up[1], -s}));
+        // Pointing along the axis already: nothing to turn (and no command is offered).
+        put(bench, kA, up);
+        QVERIFY(bench.call("guide_point", 0.0, 0.0, kA, 2));
+        qInfo("guide_point     cost %llu", static_cast<unsigned long long>(bench.cost()));
+        QVERIFY(bench.call("guide_throttle", 39.2266));
+        qInfo("guide_throttle  cost %llu", static_cast<unsigned long long>(bench.cost()));
     }
 };
 
