@@ -15,8 +15,7 @@
 ; angle between them; for small angles it is d x t itself, split into rotations about X, Y
 ; and Z (in degrees). Each cycle corrects what the last one left, so the errors of the
 ; small-angle split do not add up.
-        include "vec3.asm"
-        include "math.asm"
+        include "vec3.asm"          ; and math.asm
 
 ; guide_up: the vector at r0 = the unit vector up, from the planet's centre to the rocket.
 ; Cost at most 200.

@@ -6,7 +6,8 @@
 ; Vectors are passed by address: r0 is the destination where there is one, then the operands.
 ; A destination may be one of the operands (vec3_add r0 = r1 = v adds in place).
 ; Costs are instructions executed, call and ret included (tests/vm/test_library.cpp).
-; Needs math.asm (vec3_norm and vec3_normalize call sqrt).
+; vec3_norm and vec3_normalize call math.asm's sqrt:
+        include "math.asm"
 
 ; vec3_load: f1, f2, f3 = the vector at r0 (three results: the one exception to "f0").
 ; Clobbers r7. Cost 9.

@@ -3,6 +3,7 @@
 // calling convention (r8-r15 and f8-f15 preserved, the stack balanced), the costs, and
 // vec3.asm against the same arithmetic done on the host.
 #include "vm/assembler.h"
+#include "vm/include_files.h"
 #include "vm/machine.h"
 
 #include <QTest>
@@ -10,11 +11,10 @@
 #include <array>
 #include <cmath>
 #include <cstring>
-#include <fstream>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -27,25 +27,20 @@ constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 constexpr double kRelTolerance = 1e-12;
 constexpr double kAbsTolerance = 1e-15;
 
-std::string readLibrary(const char* name) {
-    std::ifstream in(std::string(OFS_SOURCE_DIR) + "/programs/lib/" + name, std::ios::binary);
-    if (!in) qFatal("cannot read programs/lib/%s", name);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
-// One `NAME.t: call NAME` / `NAME.back: halt` pair a routine, then the library's text. A run
-// starts at NAME.t and stops at the breakpoint on NAME.back: what it executed is the cost of
-// the call, call and ret included.
+// One `NAME.t: call NAME` / `NAME.back: halt` pair a routine, then the library files
+// included as a program includes them. A run starts at NAME.t and stops at the breakpoint on
+// NAME.back: what it executed is the cost of the call, call and ret included.
 class Bench {
 public:
-    Bench(const std::vector<std::string>& routines, const std::string& library) {
+    Bench(const std::vector<std::string>& routines, const std::vector<std::string>& files) {
         std::string source;
         for (const auto& name : routines)
             source += "t." + name + ": call " + name + "\nt." + name + ".back: halt\n";
-        source += library;
-        program_ = assemble(source);
+        for (const auto& file : files)
+            source += "include \"" + file + "\"\n";
+        const std::filesystem::path library =
+            std::filesystem::path(OFS_SOURCE_DIR) / "programs/lib";
+        program_ = assemble(source, fileOptions(library / "bench.asm", {library}));
         for (const auto& d : program_.diagnostics)
             if (d.severity == Diagnostic::Severity::Error)
                 qWarning("%s", formatDiagnostic("library", d).c_str());
@@ -188,7 +183,7 @@ const std::vector<std::string> kMathRoutines{"sqrt", "sin", "cos", "tan", "atan"
                                              "acos", "exp", "ln",  "pow", "abs",  "min",   "max"};
 
 Bench& mathBench() {
-    static Bench bench(kMathRoutines, readLibrary("math.asm"));
+    static Bench bench(kMathRoutines, {"math.asm"});
     return bench;
 }
 
@@ -257,7 +252,7 @@ const std::vector<std::string> kVecRoutines{
     "vec3_dot", "vec3_cross", "vec3_norm", "vec3_normalize", "vec3_scale", "vec3_add", "vec3_sub"};
 
 Bench& vecBench() {
-    static Bench bench(kVecRoutines, readLibrary("vec3.asm") + readLibrary("math.asm"));
+    static Bench bench(kVecRoutines, {"vec3.asm"});
     return bench;
 }
 
@@ -279,20 +274,11 @@ Vec randomVec() {
     return {uniform(-1e4, 1e4), uniform(-1e4, 1e4), uniform(-1e4, 1e4)};
 }
 
-// guidance.asm with its includes replaced by the files they name.
-std::string guidanceWithItsLibrary() {
-    std::istringstream lines(readLibrary("guidance.asm"));
-    std::string text, line;
-    while (std::getline(lines, line))
-        if (line.find("include \"") == std::string::npos) text += line + "\n";
-    return text + readLibrary("vec3.asm") + readLibrary("math.asm");
-}
-
 const std::vector<std::string> kGuideRoutines{"guide_up",    "guide_set_plane", "guide_ahead",
                                               "guide_pitch", "guide_point",     "guide_throttle"};
 
 Bench& guideBench() {
-    static Bench bench(kGuideRoutines, guidanceWithItsLibrary());
+    static Bench bench(kGuideRoutines, {"guidance.asm"});
     return bench;
 }
 
