@@ -14,6 +14,7 @@
 #include "engine/simulation.h"
 #include "engine/timeline.h"
 #include "vm/assembler.h"
+#include "vm/include_files.h"
 
 #include <benchmark/benchmark.h>
 #include <btBulletDynamicsCommon.h>
@@ -34,11 +35,15 @@ std::filesystem::path presetDir() {
     return std::filesystem::path(OFS_SOURCE_DIR) / "resources" / "scenarios";
 }
 
+// As ofs-cli assembles it: the includes from beside the file, then the source tree's library.
 std::shared_ptr<const vm::Program> assembleFile(const char* relative) {
-    std::ifstream in(std::filesystem::path(OFS_SOURCE_DIR) / relative);
+    const std::filesystem::path path = std::filesystem::path(OFS_SOURCE_DIR) / relative;
+    std::ifstream in(path);
     std::ostringstream text;
     text << in.rdbuf();
-    return std::make_shared<vm::Program>(vm::assemble(text.str()));
+    return std::make_shared<vm::Program>(vm::assemble(
+        text.str(),
+        vm::fileOptions(path, {std::filesystem::path(OFS_SOURCE_DIR) / "programs" / "lib"})));
 }
 
 // One body in a btDiscreteDynamicsWorld, a force applied in the pre-tick callback, one 4 ms

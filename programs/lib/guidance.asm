@@ -18,13 +18,13 @@
         include "vec3.asm"          ; and math.asm
 
 ; guide_up: the vector at r0 = the unit vector up, from the planet's centre to the rocket.
-; Cost at most 200.
+; Cost 205.
 guide_up:
         set r1, TM_POS_X
         jmp vec3_normalize          ; tail call
 
 ; guide_set_plane: N = the local north here, (Y - uy u) / |Y - uy u|, kept as the plane's
-; normal for guide_ahead and guide_pitch. Call it on the pad. Cost about 450.
+; normal for guide_ahead and guide_pitch. Call it on the pad. Cost 437.
 guide_set_plane:
         set r0, guide.up
         call guide_up
@@ -44,7 +44,7 @@ guide_set_plane:
         jmp vec3_normalize
 
 ; guide_ahead: the vector at r0 = N x up, the horizontal direction of flight in the ascent
-; plane (east on the pad); guide.up is left holding up. Cost at most 250.
+; plane (east on the pad); guide.up is left holding up. Cost 259.
 guide_ahead:
         push r0
         set r0, guide.up
@@ -55,7 +55,7 @@ guide_ahead:
         jmp vec3_cross
 
 ; guide_pitch: the vector at r0 = cos(f0) up + sin(f0) ahead: the direction f0 radians from
-; the vertical, towards ahead. Cost at most 460.
+; the vertical, towards ahead. Cost 448.
 guide_pitch:
         push r0
         call sincos
@@ -78,7 +78,8 @@ guide_pitch:
 
 ; guide_point: turn the thrust axis d (TM_DIR_*) toward the unit vector at r0, with the
 ; rotation commands from r1 on (CMD_ROT_X, or CMD_GYRO_X for the gyroscopes): about X, Y and
-; Z by the components of d x t in degrees, each skipped when below 0.01°. Cost at most 200.
+; Z by the components of d x t in degrees, each skipped when below 0.01°. Cost 138, and 4
+; a command.
 guide_point:
         push r1
         push r0
@@ -125,7 +126,7 @@ guide.turn_next:
 ; guide_throttle: keep the acceleration at most f0 m/s². As the tank empties the limit falls;
 ; throttle down to 99% of it whenever the thrust is above it (so the acceleration stays
 ; between 99% and 100% of the limit, with a command per 1% instead of one per cycle), and
-; light the engine when it is off. Cost at most 17.
+; light the engine when it is off. Cost 16 (21 with a command).
 guide_throttle:
         set r0, TM_MASS
         fld f1, r0
@@ -174,7 +175,7 @@ guide.ge_done:
 ; guide_fly: a flight phase. Every f0 ms it calls the routine at r0 (a guidance cycle:
 ; steer, throttle), and every tick in between the routine at r1, until that one returns
 ; r0 = 1. Both follow the calling convention; guide_fly keeps its own state in memory.
-; Cost: the two routines' plus 22 a cycle and 20 a poll.
+; Cost: the two routines' plus 11 a cycle and 13 a poll.
 guide_fly:
         set r2, guide.cycle
         st r2, r0
@@ -213,7 +214,7 @@ guide.indirect:
         ld r0, r0
         jmpr r0
 
-; guide_wait: let f0 ms of flight time pass. Cost 13 a poll.
+; guide_wait: let f0 ms of flight time pass. Cost 7, and 3 a poll.
 guide_wait:
         set r0, TM_TIMESTAMP
         fld f1, r0

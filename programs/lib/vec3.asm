@@ -43,7 +43,7 @@ vec3_dot:
         fadd f0, f3
         ret
 
-; vec3_cross: the vector at r0 = a x b, with r1 = &a, r2 = &b. Cost 47.
+; vec3_cross: the vector at r0 = a x b, with r1 = &a, r2 = &b. Cost 48.
 vec3_cross:
         mov r3, r0
         call vec3.load_pair
@@ -86,7 +86,7 @@ vec3_scale:
         mov r0, r3
         jmp vec3_store
 
-; vec3_add: the vector at r0 = a + b; vec3_sub: a - b; r1 = &a, r2 = &b. Cost 40 (sub 39).
+; vec3_add: the vector at r0 = a + b; vec3_sub: a - b; r1 = &a, r2 = &b. Cost 41 (sub 40).
 vec3_add:
         set r4, 0
         jmp vec3.add_sub

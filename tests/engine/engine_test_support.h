@@ -5,6 +5,7 @@
 #include "engine/scenario.h"
 #include "engine/simulation.h"
 #include "vm/assembler.h"
+#include "vm/include_files.h"
 
 #include <QtGlobal>
 
@@ -39,6 +40,21 @@ inline std::shared_ptr<const vm::Program> assembleOrDie(const std::string& sourc
         for (const auto& d : program->diagnostics)
             qWarning("%s", vm::formatDiagnostic(name, d).c_str());
         qFatal("%s does not assemble", name);
+    }
+    return program;
+}
+
+// A shipped program (`programs/leo.asm`, …) assembled as ofs-cli does: its includes found
+// beside it, then in the source tree's programs/lib.
+inline std::shared_ptr<const vm::Program> assembleProgramFile(const std::string& relative) {
+    const std::filesystem::path path = std::filesystem::path(OFS_SOURCE_DIR) / relative;
+    auto program = std::make_shared<vm::Program>(vm::assemble(
+        readSourceFile(relative),
+        vm::fileOptions(path, {std::filesystem::path(OFS_SOURCE_DIR) / "programs" / "lib"})));
+    if (!program->ok()) {
+        for (const auto& d : program->diagnostics)
+            qWarning("%s", vm::formatDiagnostic(relative, d).c_str());
+        qFatal("%s does not assemble", relative.c_str());
     }
     return program;
 }

@@ -102,7 +102,7 @@ private slots:
 
     void flyWithoutHistoryKeepsNoSamplesAndFliesTheSame() {
         // A long headless run held every 0.1 s readout it never read: 129 MB at 10 hours.
-        const auto program = assembleOrDie(test::readSourceFile("programs/orbital.asm"));
+        const auto program = test::assembleProgramFile("programs/orbital.asm");
         FlightOptions options;
         options.tMax_s = 300.0;
         Simulation kept(preset("earth"), program), counted(preset("earth"), program);

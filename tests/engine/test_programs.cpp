@@ -19,7 +19,7 @@ struct Flown {
 };
 
 Flown flyProgram(const char* file, const char* scenario, double tMax_s) {
-    const auto program = test::assembleOrDie(test::readSourceFile(file), file);
+    const auto program = test::assembleProgramFile(file);
     Simulation sim(test::preset(scenario), program);
     FlightOptions options;
     options.tMax_s = tMax_s;

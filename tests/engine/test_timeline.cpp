@@ -18,7 +18,7 @@ using test::preset;
 namespace {
 
 std::shared_ptr<const vm::Program> orbital() {
-    return assembleOrDie(test::readSourceFile("programs/orbital.asm"), "orbital.asm");
+    return test::assembleProgramFile("programs/orbital.asm");
 }
 
 // Adds f2 to f1 every 3 s of flight, at `mark` (a breakpoint's place).
