@@ -49,6 +49,23 @@ double kmInText(const json& event) {
     return std::stod(text.substr(text.find(" at ") + 4));
 }
 
+// The user guide's worked example (docs/user-guide.md, "Subroutines and the library"), as if
+// saved beside the shipped programs.
+std::shared_ptr<const vm::Program> userGuideExample() {
+    const std::string guide = test::readSourceFile("docs/user-guide.md");
+    const std::size_t begin = guide.find("; lean.asm");
+    const std::size_t end = guide.find("```", begin);
+    if (begin == std::string::npos || end == std::string::npos) qFatal("no lean.asm in the guide");
+    const std::filesystem::path programs = std::filesystem::path(OFS_SOURCE_DIR) / "programs";
+    auto program = std::make_shared<vm::Program>(
+        vm::assemble(guide.substr(begin, end - begin),
+                     vm::fileOptions(programs / "lean.asm", {programs / "lib"})));
+    for (const auto& d : program->diagnostics)
+        qWarning("%s", vm::formatDiagnostic("lean.asm", d).c_str());
+    if (!program->ok()) qFatal("the user guide's lean.asm does not assemble");
+    return program;
+}
+
 } // namespace
 
 class TestPrograms : public QObject {
@@ -120,6 +137,27 @@ private slots:
         qInfo("leo: %.1f x %.1f km, e %.5f, %.3f t of propellant left",
               s["apogee_km"].get<double>(), s["perigee_km"].get<double>(),
               s["eccentricity"].get<double>(), s["propellant_t"].get<double>());
+    }
+
+    void theUserGuidesLibraryExampleLeansTheRocketOver() {
+        Simulation sim(test::preset("earth"), userGuideExample());
+        FlightOptions options;
+        options.tMax_s = 40.0;
+        const Outcome outcome = fly(sim, options);
+        const json s = summaryJson(sim, {"lean.asm", "earth", outcome});
+        QCOMPARE(QString::fromStdString(s["vm"]["state"].get<std::string>()), QString("running"));
+        // Lift-off, then the lean: the first rotations come at 1 km, and they turn the axis by
+        // d x t, of length sin 20°, in degrees.
+        const json& commands = s["commands"];
+        QVERIFY(commands.size() >= 4);
+        QCOMPARE(commands.at(1)["code"].get<int>(), 2);
+        const double leanAt = commands.at(1)["t_s"].get<double>();
+        QVERIFY(std::abs(altitudeAt(sim.history().samples(), leanAt) - 1.0) < 0.1);
+        double turned = 0.0;
+        for (std::size_t i = 1; i <= 3; ++i)
+            turned += std::pow(commands.at(i)["value"].get<double>(), 2);
+        QVERIFY2(std::abs(std::sqrt(turned) - std::sin(20.0 * M_PI / 180.0) * 180.0 / M_PI) < 0.05,
+                 s["commands"].dump().c_str());
     }
 };
 
