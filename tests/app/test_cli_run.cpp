@@ -40,6 +40,49 @@ private slots:
         for (const char* key : {"t_s", "kind", "text"})
             QVERIFY2(first.contains(key), key);
     }
+    // Flight PL/0 flies like assembly: ballistic.pl0 is ballistic.asm line for line, and its
+    // flight is the same to the last digit; its recording replays from the PL/0 text.
+    void aPl0ProgramFliesLikeItsAssemblyTwin() {
+        const CliResult a = cli({"run", "programs/ballistic.asm", "--json", "-"});
+        const CliResult p = cli({"run", "programs/ballistic.pl0", "--json", "-"});
+        QCOMPARE(p.exitCode, 0);
+        const QJsonObject ja = parseJson(a.out), jp = parseJson(p.out);
+        for (const char* key : {"outcome", "t_end_s", "max_altitude_km", "impact", "commands"})
+            QVERIFY2(ja[key] == jp[key], key);
+        QTemporaryDir dir;
+        const QString flight = dir.filePath("p.ofsflight");
+        QCOMPARE(
+            cli({"run", "programs/ballistic.pl0", "--t-max", "30", "--record", flight}).exitCode,
+            0);
+        const CliResult rep = cli({"run", "--replay", flight});
+        QCOMPARE(rep.exitCode, 0);
+        QVERIFY2(rep.err.contains("bit for bit"), rep.err.constData());
+    }
+
+    void compileWritesCommentedAssemblyAndAsmListsPl0Lines() {
+        const CliResult c = cli({"compile", "programs/ballistic.pl0", "-o", "-"});
+        QCOMPARE(c.exitCode, 0);
+        QVERIFY2(c.out.contains("; 7: thrust(0.3);"), c.out.constData());
+        QVERIFY(c.out.contains("cmd r13,"));
+        const CliResult l =
+            cli({"asm", "programs/ballistic.pl0", "--listing", "-o", "/tmp/ofs_pl0_listing.bin"});
+        QCOMPARE(l.exitCode, 0);
+        QVERIFY2(l.out.contains("; 7: thrust(0.3);"), l.out.constData());
+        QVERIFY(l.out.contains("0000  "));
+        QFile::remove("/tmp/ofs_pl0_listing.bin");
+        QTemporaryDir dir;
+        const QString bad = dir.filePath("bad.pl0");
+        QFile f(bad);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write("var h: real;\nbegin\n  h := altitud\nend.\n");
+        f.close();
+        const CliResult e = cli({"compile", bad});
+        QCOMPARE(e.exitCode, 1);
+        QVERIFY2(e.err.contains(
+                     "bad.pl0:3:8: error: 'altitud' is not declared (did you mean 'altitude'?)"),
+                 e.err.constData());
+    }
+
     void untilHaltEndsAtTheHalt() {
         const CliResult r =
             cli({"run", "programs/ballistic.asm", "--until", "halt", "--json", "-"});
