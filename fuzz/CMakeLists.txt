@@ -20,6 +20,13 @@ if(TARGET ofs_engine)
   endforeach()
 endif()
 
+# The Flight PL/0 compiler: pl0/ on vm/ alone.
+if(TARGET ofs_pl0)
+  add_executable(fuzz_pl0 fuzz_pl0.cpp)
+  target_link_libraries(fuzz_pl0 PRIVATE ofs_pl0)
+  target_link_options(fuzz_pl0 PRIVATE -fsanitize=fuzzer)
+endif()
+
 # ofs-cli's option values (app/cli_values.h): standard C++ alone, so any build has it.
 if(TARGET ofs_cli_values)
   add_executable(fuzz_cli_values fuzz_cli_values.cpp)

@@ -385,6 +385,23 @@ private slots:
         QVERIFY(p->built.compiled.assembly.find("; 4: a := a + 1") != std::string::npos);
     }
 
+    void theLanguageReferencesProgramsCompile() {
+        QFile doc(QStringLiteral(OFS_SOURCE_DIR "/docs/pl0.md"));
+        QVERIFY(doc.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(doc.readAll());
+        int programs = 0;
+        for (qsizetype at = text.indexOf("```pascal"); at >= 0;
+             at = text.indexOf("```pascal", at + 1)) {
+            const qsizetype start = text.indexOf('\n', at) + 1;
+            const QString block = text.mid(start, text.indexOf("```", start) - start);
+            if (!block.trimmed().endsWith(QLatin1String("end."))) continue; // a fragment
+            ++programs;
+            const std::string e = compileErrors(block.toStdString());
+            QVERIFY2(e.find("error") == std::string::npos, (block.toStdString() + e).c_str());
+        }
+        QVERIFY(programs >= 2);
+    }
+
     // ---- differential: random expressions, compiled vs a reference evaluator ---------------
     void randomIntegerExpressionsAgreeExactly() {
         std::mt19937 rng(12345);
