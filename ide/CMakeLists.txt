@@ -16,12 +16,15 @@ add_library(ofs_ide STATIC
   editor/code_editor.cpp
   editor/editor_tabs.cpp
   editor/file_io.cpp
+  editor/find_bar.cpp
   editor/recovery_store.cpp
   debugger/breakpoint_condition.cpp
   debugger/breakpoints_dock.cpp
   debugger/breakpoints_model.cpp
   debugger/debug_session.cpp
   debugger/time_travel_controls.cpp
+  help/help_window.cpp
+  help/help.qrc
   sim/engine_backend.cpp
   sim/sim_controller.cpp
   sim/sim_worker.cpp
@@ -63,3 +66,13 @@ target_link_libraries(ofs_ide PUBLIC ofs_vm ofs_engine Qt6::Widgets Qt6::PrintSu
 # resources/CREDITS.md); view3d/resource_init.cpp registers them.
 target_sources(ofs_ide PRIVATE ${PROJECT_SOURCE_DIR}/resources/view3d.qrc)
 target_compile_definitions(ofs_ide PRIVATE OFS_IDE_PROGRAMS_DIR="${PROJECT_SOURCE_DIR}/programs")
+# Help: the guide's pictures from the source tree, and the commit date for About.
+find_package(Git QUIET)
+set(OFS_GIT_DATE "")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} log -1 --format=%cd --date=short
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE OFS_GIT_DATE OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+endif()
+set_source_files_properties(help/help_window.cpp PROPERTIES COMPILE_DEFINITIONS
+  "OFS_GIT_DATE=\"${OFS_GIT_DATE}\";OFS_SOURCE_DOCS_DIR=\"${PROJECT_SOURCE_DIR}/docs\"")

@@ -1,6 +1,7 @@
 #include "ide/main_window.h"
 
 #include "ide/manual_flight.h"
+#include "vm/isa.h"
 #include "vm/memory_map.h"
 
 #include "ide/debugger/breakpoints_dock.h"
@@ -9,7 +10,9 @@
 #include "ide/debugger/time_travel_controls.h"
 #include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
+#include "ide/editor/find_bar.h"
 #include "ide/editor/recovery_store.h"
+#include "ide/help/help_window.h"
 #include "ide/icons.h"
 #include "ide/panels/commands/commands_dock.h"
 #include "ide/panels/memory/memory_dock.h"
@@ -35,16 +38,21 @@
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QKeyEvent>
 #include <QLabel>
 #include <QLayout>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTabBar>
+#include <QTextBrowser>
 #include <QTimer>
 #include <QToolBar>
+#include <QVBoxLayout>
 
 #include <algorithm>
 #include <utility>
@@ -83,6 +91,8 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
     setObjectName(QStringLiteral("mainWindow"));
     setWindowTitle(tr("OFS — Orbital Flight Simulator"));
     setDockOptions(AnimatedDocks | AllowTabbedDocks | AllowNestedDocks);
+    // The handles between the docks wide enough to grab (the styles' default is 4 px or less).
+    setStyleSheet(QStringLiteral("QMainWindow::separator { width: 7px; height: 7px; }"));
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
 
@@ -152,10 +162,11 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
 
     defaultState_ = saveState(kLayoutVersion);
     QSettings settings;
-    if (options_.restoreLayout) {
-        restoreGeometry(settings.value(kGeometryKey).toByteArray());
+    const bool geometryRestored =
+        options_.restoreLayout && restoreGeometry(settings.value(kGeometryKey).toByteArray());
+    if (!geometryRestored) fitToScreen();
+    if (options_.restoreLayout)
         layoutRestored_ = restoreState(settings.value(kStateKey).toByteArray(), kLayoutVersion);
-    }
     setTheme(options_.restoreLayout && settings.contains(kThemeKey)
                  ? themeFromName(settings.value(kThemeKey).toString())
                  : options_.theme);
@@ -165,11 +176,33 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
 
 MainWindow::~MainWindow() = default;
 
+void MainWindow::fitToScreen() {
+    const QScreen* screen = QGuiApplication::primaryScreen();
+    if (!screen) return;
+    const QRect available = screen->availableGeometry();
+    const QSize size(available.width() * 85 / 100, available.height() * 85 / 100);
+    resize(size);
+    move(available.center() - QPoint(size.width() / 2, size.height() / 2));
+}
+
 void MainWindow::createDocks() {
     editors_ = new EditorTabs;
+    findBar_ = new FindBar;
+    auto* editorArea = new QWidget;
+    editorArea->setObjectName(QStringLiteral("editorArea"));
+    auto* column = new QVBoxLayout(editorArea);
+    column->setContentsMargins(0, 0, 0, 0);
+    column->setSpacing(0);
+    column->addWidget(editors_, 1);
+    column->addWidget(findBar_);
+    connect(editors_, &EditorTabs::currentEditorChanged, findBar_, &FindBar::setEditor);
     editorDock_ = new QDockWidget(tr("Editor"), this);
     editorDock_->setObjectName(QStringLiteral("editorDock"));
-    editorDock_->setWidget(editors_);
+    editorDock_->setWidget(editorArea);
+    // A click on the tabs or the dock's title means the editor: the keys go there next, not
+    // to the 3D view that had them (tab bars take no focus of their own).
+    editors_->tabBar()->installEventFilter(this);
+    editorDock_->installEventFilter(this);
     problemsDock_ = new ProblemsDock(problemsModel_, this);
     registersDock_ = new RegistersDock(session_->registers(), this);
     memoryDock_ = new MemoryDock(session_->memory(), session_->telemetryBlock(), this);
@@ -203,7 +236,15 @@ void MainWindow::applyDefaultDockSizes() {
     // column is at least as wide as the Memory dock's 16 hex bytes and their text.
     const int w = width(), h = height();
     const int right = std::clamp(memoryDock_->hexWidthHint(), w * 32 / 100, w * 40 / 100);
-    resizeDocks({editorDock_, registersDock_}, {w * 31 / 100, right}, Qt::Horizontal);
+    // The editor shows 80 columns (and the margins) where the window is wide enough.
+    const int columns80 =
+        QFontMetrics(monospaceFont()).horizontalAdvance(QString(80, u'0')) +
+        QFontMetrics(monospaceFont(9)).horizontalAdvance(QStringLiteral("00000")) + 2 * 16 +
+        style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 24;
+    // What the 3D view needs in the middle is the limit.
+    const int spare = w - right - std::max(flightView_->minimumSizeHint().width(), w * 22 / 100);
+    const int editor = std::clamp(columns80, w * 31 / 100, std::max(w * 31 / 100, spare));
+    resizeDocks({editorDock_, registersDock_}, {editor, right}, Qt::Horizontal);
     resizeDocks({plotsDock_}, {h * 40 / 100}, Qt::Vertical);
     // The Telemetry dock gets the height its rows need (the whole list, down to Period);
     // Registers, whose rows a student scrolls anyway, gets the rest: at most half, at least 38%.
@@ -316,7 +357,9 @@ void MainWindow::createActions() {
     connect(runAction_, &QAction::triggered, this,
             [this] { session_->run(editors_->currentEditor()); });
     pauseAction_ = new QAction(debugIcon(DebugIcon::Pause), tr("&Pause"), this);
-    pauseAction_->setToolTip(tr("Pause the program and the flight together"));
+    // F6 beside F5 (Run), as debuggers keep Continue and Interrupt apart; the Pause key too.
+    pauseAction_->setShortcuts({QKeySequence(Qt::Key_F6), QKeySequence(Qt::Key_Pause)});
+    pauseAction_->setToolTip(tr("Pause the program and the flight together (F6)"));
     connect(pauseAction_, &QAction::triggered, this, [this] { session_->pause(); });
     stopAction_ = new QAction(debugIcon(DebugIcon::Stop), tr("&Stop / Reset"), this);
     stopAction_->setShortcut(QKeySequence(Qt::SHIFT | Qt::Key_F5));
@@ -347,7 +390,14 @@ void MainWindow::createActions() {
     manualFlightAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_M));
     manualFlightAction_->setToolTip(
         tr("Fly with the keyboard instead of a program (switch before launch)"));
-    connect(manualFlightAction_, &QAction::toggled, this, &MainWindow::setManualFlight);
+    connect(manualFlightAction_, &QAction::toggled, this, [this](bool on) {
+        if (on != session_->isManual() && !confirmManualSwitch(on)) {
+            const QSignalBlocker quiet(manualFlightAction_);
+            manualFlightAction_->setChecked(!on);
+            return;
+        }
+        setManualFlight(on);
+    });
     toggleBreakpointAction_ = new QAction(tr("Toggle &Breakpoint"), this);
     toggleBreakpointAction_->setShortcut(Qt::Key_F9);
     connect(toggleBreakpointAction_, &QAction::triggered, this,
@@ -385,6 +435,8 @@ void MainWindow::createActions() {
     connect(lightThemeAction_, &QAction::triggered, this, [this] { setTheme(Theme::Light); });
     connect(darkThemeAction_, &QAction::triggered, this, [this] { setTheme(Theme::Dark); });
 
+    createEditActions();
+
     warpBox_ = new QComboBox;
     warpBox_->setToolTip(
         tr("Time warp: how fast simulated time runs (the flight is the same at every warp)"));
@@ -412,6 +464,8 @@ void MainWindow::createMenus() {
     QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
     quit->setShortcuts(keysFor(QKeySequence::Quit, QKeySequence(QStringLiteral("Ctrl+Q"))));
     quit->setMenuRole(QAction::QuitRole);
+
+    createEditMenu();
 
     QMenu* debug = menuBar()->addMenu(tr("&Debug"));
     debug->addAction(runAction_);
@@ -468,13 +522,7 @@ void MainWindow::createMenus() {
     theme->addAction(darkThemeAction_);
     viewMenu_->addAction(tr("&Reset Layout"), this, &MainWindow::resetLayout);
 
-    QMenu* help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&About OFS"), this, [this] {
-        QMessageBox::about(
-            this, tr("About OFS"),
-            tr("<b>OFS — Orbital Flight Simulator</b><p>Fly a rocket by programming its on-board "
-               "computer in assembly.</p>"));
-    });
+    createHelpMenu();
 
     QToolBar* files = addToolBar(tr("File"));
     files->setObjectName(QStringLiteral("fileToolBar"));
@@ -531,6 +579,169 @@ void MainWindow::createMenus() {
     timeline->addWidget(timeTravel_->timeline()->widget());
 }
 
+void MainWindow::createEditActions() {
+    // Each action works on the current editor. Keys are set explicitly where a plain X11
+    // desktop defines none (keysFor); the editing keys act only while the focus is in the
+    // editor's dock, so Ctrl+C in a table still copies the table.
+    const auto add = [this](const char* name, const QString& text, QList<QKeySequence> keys,
+                            std::function<void(CodeEditor*)> act, bool editorOnly) {
+        auto* a = new QAction(text, this);
+        a->setObjectName(QString::fromLatin1(name));
+        a->setShortcuts(keys);
+        if (editorOnly) {
+            a->setShortcutContext(Qt::WidgetWithChildrenShortcut);
+            editorDock_->addAction(a);
+        }
+        connect(a, &QAction::triggered, this, [this, act] {
+            if (CodeEditor* e = editors_->currentEditor()) act(e);
+        });
+        editActions_ << a;
+        return a;
+    };
+    const auto key = [](const char* text) { return QKeySequence(QString::fromLatin1(text)); };
+    add(
+        "undoAction", tr("&Undo"), keysFor(QKeySequence::Undo, key("Ctrl+Z")),
+        [](CodeEditor* e) { e->undo(); }, true);
+    add(
+        "redoAction", tr("&Redo"), keysFor(QKeySequence::Redo, key("Ctrl+Shift+Z")),
+        [](CodeEditor* e) { e->redo(); }, true);
+    add(
+        "cutAction", tr("Cu&t"), keysFor(QKeySequence::Cut, key("Ctrl+X")),
+        [](CodeEditor* e) { e->cut(); }, true);
+    add(
+        "copyAction", tr("&Copy"), keysFor(QKeySequence::Copy, key("Ctrl+C")),
+        [](CodeEditor* e) { e->copy(); }, true);
+    add(
+        "pasteAction", tr("&Paste"), keysFor(QKeySequence::Paste, key("Ctrl+V")),
+        [](CodeEditor* e) { e->paste(); }, true);
+    add(
+        "findAction", tr("&Find…"), keysFor(QKeySequence::Find, key("Ctrl+F")),
+        [this](CodeEditor*) {
+            editorDock_->show();
+            editorDock_->raise();
+            findBar_->showFind();
+        },
+        false);
+    // F3 only: some desktops also give Find Next Ctrl+G, which is Go to Line here.
+    add(
+        "findNextAction", tr("Find &Next"), {key("F3")},
+        [this](CodeEditor*) {
+            if (!findBar_->isVisible() || !findBar_->findNext()) findBar_->showFind();
+        },
+        false);
+    add(
+        "findPreviousAction", tr("Find Pre&vious"), {key("Shift+F3")},
+        [this](CodeEditor*) {
+            if (!findBar_->isVisible() || !findBar_->findPrevious()) findBar_->showFind();
+        },
+        false);
+    add(
+        "replaceAction", tr("R&eplace…"), {key("Ctrl+H")},
+        [this](CodeEditor*) {
+            editorDock_->show();
+            editorDock_->raise();
+            findBar_->showReplace();
+        },
+        false);
+    add(
+        "goToLineAction", tr("&Go to Line…"), {key("Ctrl+G")}, [this](CodeEditor*) { goToLine(); },
+        false);
+    add(
+        "toggleCommentAction", tr("Toggle &Comment"), {key("Ctrl+/")},
+        [](CodeEditor* e) { e->toggleComment(); }, true);
+    add(
+        "zoomInAction", tr("Zoom &In"), {key("Ctrl++"), key("Ctrl+=")},
+        [this](CodeEditor*) { editors_->setZoom(editors_->zoom() + 1); }, false);
+    add(
+        "zoomOutAction", tr("Zoom &Out"), {key("Ctrl+-")},
+        [this](CodeEditor*) { editors_->setZoom(editors_->zoom() - 1); }, false);
+    add(
+        "zoomResetAction", tr("&Reset Zoom"), {key("Ctrl+0")},
+        [this](CodeEditor*) { editors_->setZoom(0); }, false);
+}
+
+void MainWindow::createEditMenu() {
+    editMenu_ = menuBar()->addMenu(tr("&Edit"));
+    for (QAction* a : editActions_) {
+        editMenu_->addAction(a);
+        const QString name = a->objectName();
+        if (name == QLatin1String("redoAction") || name == QLatin1String("pasteAction") ||
+            name == QLatin1String("findPreviousAction") ||
+            name == QLatin1String("toggleCommentAction"))
+            editMenu_->addSeparator();
+    }
+}
+
+void MainWindow::createHelpMenu() {
+    helpMenu_ = menuBar()->addMenu(tr("&Help"));
+    QAction* context =
+        helpMenu_->addAction(tr("Help on the &Word at the Cursor"), this, &MainWindow::contextHelp);
+    context->setObjectName(QStringLiteral("contextHelpAction"));
+    context->setShortcuts(keysFor(QKeySequence::HelpContents, QKeySequence(Qt::Key_F1)));
+    context->setToolTip(tr("The instruction reference's entry for the word at the cursor (a "
+                           "mnemonic, a TM_ or CMD_ name), else the user guide (F1)"));
+    helpMenu_
+        ->addAction(tr("User &Guide"), this,
+                    [this] { ensureHelpWindow()->showPage(HelpWindow::Page::Guide); })
+        ->setObjectName(QStringLiteral("userGuideAction"));
+    helpMenu_
+        ->addAction(tr("&Instruction Reference"), this,
+                    [this] { ensureHelpWindow()->showPage(HelpWindow::Page::Reference); })
+        ->setObjectName(QStringLiteral("referenceAction"));
+    helpMenu_->addSeparator();
+    QAction* about = helpMenu_->addAction(
+        tr("&About OFS"), this, [this] { QMessageBox::about(this, tr("About OFS"), aboutText()); });
+    about->setMenuRole(QAction::AboutRole);
+}
+
+HelpWindow* MainWindow::ensureHelpWindow() {
+    if (!helpWindow_) {
+        helpWindow_ = new HelpWindow(this);
+        const QRect frame = geometry();
+        helpWindow_->resize(std::min(900, frame.width() * 2 / 3), frame.height() * 9 / 10);
+    }
+    return helpWindow_;
+}
+
+void MainWindow::contextHelp() {
+    CodeEditor* e = editors_->currentEditor();
+    const QString word = e ? e->wordAtCursor() : QString();
+    const std::string name = word.toStdString();
+    const std::string lower = word.toLower().toStdString();
+    const bool known = vm::instructionByMnemonic(lower) || vm::findPredefinedName(name) ||
+                       QStringList{"db", "dw", "dd", "byte", "equ", "org"}.contains(word.toLower());
+    HelpWindow* help = ensureHelpWindow();
+    if (!known || !help->showEntry(word)) help->showPage(HelpWindow::Page::Guide);
+}
+
+void MainWindow::goToLine() {
+    CodeEditor* e = editors_->currentEditor();
+    if (!e) return;
+    int line = 0, index = 0;
+    e->getCursorPosition(&line, &index);
+    bool ok = false;
+    const int target =
+        QInputDialog::getInt(this, tr("Go to Line"), tr("Line (1 to %1):").arg(e->lines()),
+                             line + 1, 1, std::max(1, e->lines()), 1, &ok);
+    if (!ok) return;
+    e->setCursorPosition(target - 1, 0);
+    e->ensureLineVisible(target - 1);
+    e->setFocus();
+}
+
+bool MainWindow::confirmManualSwitch(bool on) {
+    const SimSnapshot& s = session_->latest();
+    if (s.runState == RunState::NoProgram || (s.ticks == 0 && s.instructions == 0)) return true;
+    const QString question =
+        on ? tr("Flying by hand starts a new flight from the launch pad: the flight now at %1 "
+                "ends (save it first with File ▸ Save Flight… to keep it). Fly by hand?")
+           : tr("Turning manual flight off ends the flight now at %1 and goes back to the "
+                "launch pad (save it first with File ▸ Save Flight… to keep it). Turn it off?");
+    return QMessageBox::question(this, tr("Manual Flight"), question.arg(formatTime(s.t_s)),
+                                 QMessageBox::Yes | QMessageBox::No,
+                                 QMessageBox::No) == QMessageBox::Yes;
+}
+
 void MainWindow::createStatusBar() {
     timeLabel_ = new QLabel;
     warpLabel_ = new QLabel;
@@ -543,8 +754,8 @@ void MainWindow::createStatusBar() {
     }
     timeLabel_->setFont(monospaceFont(9));
     onSnapshot(SimSnapshot{});
-    statusBar()->showMessage(
-        tr("Open a program (Ctrl+O) or pick one from File ▸ Open Recent; F5 runs it."));
+    statusBar()->showMessage(tr("Open a program (Ctrl+O) or pick one from File ▸ Open Recent; "
+                                "F5 runs it, F6 pauses. F1: help."));
 }
 
 QString MainWindow::statusText() const {
@@ -587,6 +798,8 @@ void MainWindow::updateActions() {
     closeAction_->setEnabled(haveEditor);
     reloadAction_->setEnabled(haveEditor && !editors_->currentEditor()->filePath().isEmpty());
     toggleBreakpointAction_->setEnabled(haveEditor);
+    for (QAction* a : editActions_)
+        a->setEnabled(haveEditor);
 }
 
 void MainWindow::updateProblems(CodeEditor* editor) {
@@ -634,6 +847,12 @@ void MainWindow::setManualFlight(bool on) {
 }
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
+    if (event->type() == QEvent::MouseButtonPress &&
+        (watched == editors_->tabBar() || watched == editorDock_)) {
+        QWidget* focus = QApplication::focusWidget();
+        if (CodeEditor* e = editors_->currentEditor(); e && !editorDock_->isAncestorOf(focus))
+            QTimer::singleShot(0, e, [e] { e->setFocus(Qt::MouseFocusReason); });
+    }
     // While flying by hand, the flight keys belong to the rocket wherever the focus is in
     // this window (the editor would otherwise type them).
     if (event->type() == QEvent::KeyPress && session_->isManual()) {

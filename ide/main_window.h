@@ -27,6 +27,8 @@ class CodeEditor;
 class CommandsDock;
 class DebugSession;
 class EditorTabs;
+class FindBar;
+class HelpWindow;
 class MemoryDock;
 class PlotsDock;
 class TimeTravelControls;
@@ -77,6 +79,11 @@ public:
     BreakpointsDock* breakpointsDock() const { return breakpointsDock_; }
     ProgramsModel* programs() const { return programsModel_; }
     QMenu* viewMenu() const { return viewMenu_; }
+    QMenu* editMenu() const { return editMenu_; }
+    QMenu* helpMenu() const { return helpMenu_; }
+    FindBar* findBar() const { return findBar_; }
+    // Null until Help is first opened.
+    HelpWindow* helpWindow() const { return helpWindow_; }
     TimeTravelControls* timeTravel() const { return timeTravel_; }
     view3d::FlightView* flightView() const { return flightView_; }
     QAction* ghostAction() const { return ghostAction_; }
@@ -111,7 +118,17 @@ private:
     void createDocks();
     void applyDefaultDockSizes();
     void createActions();
+    void createEditActions();
     void createMenus();
+    void createEditMenu();
+    void createHelpMenu();
+    // The first start's size: most of the screen, not Qt's guess from the docks' hints.
+    void fitToScreen();
+    HelpWindow* ensureHelpWindow();
+    void contextHelp();
+    void goToLine();
+    // Manual flight on or off ends the flight in progress: asked first. False: keep flying.
+    bool confirmManualSwitch(bool on);
     void createStatusBar();
     void updateProblems(CodeEditor* editor);
     void updateRecentMenu();
@@ -145,6 +162,11 @@ private:
     QAction* ghostAction_ = nullptr;
     QActionGroup* ghostSpans_ = nullptr;
     QMenu* viewMenu_ = nullptr;
+    QMenu* editMenu_ = nullptr;
+    QMenu* helpMenu_ = nullptr;
+    FindBar* findBar_ = nullptr;
+    HelpWindow* helpWindow_ = nullptr;
+    QList<QAction*> editActions_;
     QMenu* recentMenu_ = nullptr;
     QAction* newAction_ = nullptr;
     QAction* openAction_ = nullptr;

@@ -4,11 +4,13 @@
 #include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
 #include "ide/icons.h"
+#include "ide/sim/sim_worker.h"
 
 #include "engine/recording.h"
 
 #include <QAction>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QSlider>
@@ -140,12 +142,29 @@ void TimeTravelControls::saveFlight(const QString& path) {
 }
 
 bool TimeTravelControls::openFlight(const QString& path) {
-    // Read here for the program's text (the editor shows it); the worker flies it.
+    // Read here for the programs' text (the editors show it); the worker flies it. A re-flown
+    // recording holds a program per branch: each gets its tab, named after the recording and
+    // the moment it took over, as the file has it (not modified). The flight opens at T+0,
+    // where the first one runs.
     try {
         const Recording recording = readRecording(path.toStdString());
-        CodeEditor* editor = editors_->newFile();
-        editor->setText(QString::fromStdString(recording.programs.front().text));
-        return session_->openFlight(editor, path);
+        const QString base = QFileInfo(path).completeBaseName();
+        const std::size_t count = recording.programs.size();
+        CodeEditor* first = nullptr;
+        for (std::size_t i = 0; i < count; ++i) {
+            const RecordedProgram& program = recording.programs[i];
+            const double from_s = static_cast<double>(program.fromTick) * SimWorker::kTick_s;
+            const QString name =
+                count == 1 ? base
+                           : tr("%1 v%2 (from T+%3 s)").arg(base).arg(i + 1).arg(from_s, 0, 'f', 3);
+            CodeEditor* editor = editors_->newFile(name);
+            editor->setText(QString::fromStdString(program.text));
+            editor->setModified(false);
+            if (!first) first = editor;
+        }
+        if (!first) return false;
+        editors_->setCurrentWidget(first);
+        return session_->openFlight(first, path);
     } catch (const std::exception& e) {
         emit session_->message(QString::fromStdString(e.what()));
         return false;

@@ -7,9 +7,11 @@
 
 #include <Qsci/qscistyle.h>
 
+#include <QContextMenuEvent>
 #include <QFileInfo>
 #include <QImage>
 #include <QInputDialog>
+#include <QKeyEvent>
 #include <QMessageBox>
 #include <QPainter>
 #include <QRegularExpression>
@@ -137,8 +139,8 @@ CodeEditor::CodeEditor(QWidget* parent) : QsciScintilla(parent) {
     connect(&assembleTimer_, &QTimer::timeout, this, &CodeEditor::runAssembler);
     connect(this, &QsciScintilla::textChanged, this, [this] { assembleTimer_.start(); });
     connect(this, &QsciScintilla::marginClicked, this, &CodeEditor::onMarginClicked);
-    connect(this, &QsciScintilla::marginRightClicked, this,
-            [this](int, int line, Qt::KeyboardModifiers) { editConditionAt(line + 1); });
+    // A right click in the margins edits the breakpoint's condition: handled as the context
+    // menu event it becomes (contextMenuEvent), so the text's own menu does not follow it.
     connect(this, &QsciScintillaBase::SCN_CHARADDED, this, &CodeEditor::onCharAdded);
     connect(this, &QsciScintillaBase::SCN_DWELLSTART, this, &CodeEditor::onDwellStart);
     connect(this, &QsciScintillaBase::SCN_DWELLEND, this, [] { QToolTip::hideText(); });
@@ -147,6 +149,7 @@ CodeEditor::CodeEditor(QWidget* parent) : QsciScintilla(parent) {
     connect(complete, &QShortcut::activated, this, &CodeEditor::showCompletions);
 
     dropDestructiveKeys();
+    freeMenuKeys();
     setTheme(Theme::Light);
     runAssembler();
 }
@@ -169,6 +172,41 @@ void CodeEditor::dropDestructiveKeys() {
             c->setKey(0);
             c->setAlternateKey(0);
         }
+}
+
+void CodeEditor::freeMenuKeys() {
+    const int keys[] = {QKeyCombination(Qt::CTRL, Qt::Key_Slash).toCombined(),
+                        QKeyCombination(Qt::CTRL | Qt::SHIFT, Qt::Key_Slash).toCombined()};
+    for (QsciCommand* c : standardCommands()->commands()) {
+        for (int key : keys) {
+            if (c->key() == key) c->setKey(0);
+            if (c->alternateKey() == key) c->setAlternateKey(0);
+        }
+    }
+}
+
+void CodeEditor::keyPressEvent(QKeyEvent* event) {
+    // Enter on a word that is already whole ends the line; it never swaps the word for a
+    // longer one from the list (f1 for f10).
+    const bool enter = event->key() == Qt::Key_Return || event->key() == Qt::Key_Enter;
+    if (enter && isListActive() && isCompleteWord(wordBeforeCursor())) cancelList();
+    QsciScintilla::keyPressEvent(event);
+}
+
+void CodeEditor::contextMenuEvent(QContextMenuEvent* event) {
+    int margins = 0;
+    for (int m = NumbersMargin; m <= ProblemsMargin; ++m)
+        margins += marginWidth(m);
+    if (event->reason() != QContextMenuEvent::Mouse || event->pos().x() >= margins) {
+        QsciScintilla::contextMenuEvent(event);
+        return;
+    }
+    event->accept();
+    // The viewport's coordinates, as Scintilla's own handler reads them.
+    const long position = SendScintilla(SCI_POSITIONFROMPOINT, static_cast<unsigned long>(margins),
+                                        static_cast<long>(event->pos().y()));
+    const int line = static_cast<int>(SendScintilla(SCI_LINEFROMPOSITION, position));
+    editConditionAt(line + 1);
 }
 
 void CodeEditor::setFilePath(const QString& path) {
@@ -353,17 +391,23 @@ QString CodeEditor::breakpointCondition(int line) const {
 }
 
 void CodeEditor::editConditionAt(int line) {
-    bool ok = false;
-    const QString text = QInputDialog::getText(
-        this, tr("Breakpoint condition"),
-        tr("Stop at line %1 only when (e.g. altitude > 100 && f3 == 0, r3 == 0; empty: always):")
-            .arg(line),
-        QLineEdit::Normal, breakpointCondition(line), &ok);
-    if (!ok) return;
+    // A condition that does not parse comes back in the dialog with the error above it, so
+    // the user fixes it instead of typing it again.
+    QString text = breakpointCondition(line);
     QString error;
-    if (!text.trimmed().isEmpty() && !parseBreakpointCondition(text, &error, &program_)) {
-        QMessageBox::warning(this, tr("Breakpoint condition"), error);
-        return;
+    for (;;) {
+        QInputDialog dialog(this);
+        dialog.setObjectName(QStringLiteral("breakpointConditionDialog"));
+        dialog.setWindowTitle(tr("Breakpoint condition"));
+        const QString ask =
+            tr("Stop at line %1 only when (e.g. altitude > 100 && f3 == 0, r3 == 0; empty: "
+               "always):")
+                .arg(line);
+        dialog.setLabelText(error.isEmpty() ? ask : tr("Error: %1\n\n%2").arg(error, ask));
+        dialog.setTextValue(text);
+        if (dialog.exec() != QDialog::Accepted) return;
+        text = dialog.textValue();
+        if (text.trimmed().isEmpty() || parseBreakpointCondition(text, &error, &program_)) break;
     }
     setBreakpointCondition(line, text);
 }
@@ -480,11 +524,11 @@ void CodeEditor::onDwellStart(int position, int x, int y) {
     QToolTip::showText(viewport()->mapToGlobal(QPoint(x, y)), text, viewport());
 }
 
-QStringList CodeEditor::completionsFor(const QString& prefix) const {
+QStringList CodeEditor::allNames() const {
     QStringList all;
     for (const vm::InstructionInfo& info : vm::instructions())
         all << QString::fromUtf8(info.mnemonic.data(), info.mnemonic.size());
-    for (const char* d : {"db", "dw", "dd", "equ", "org"})
+    for (const char* d : {"db", "dw", "dd", "byte", "equ", "org"})
         all << QString::fromLatin1(d);
     for (int i = 0; i < 16; ++i)
         all << QStringLiteral("r%1").arg(i) << QStringLiteral("f%1").arg(i);
@@ -492,16 +536,75 @@ QStringList CodeEditor::completionsFor(const QString& prefix) const {
         all << QString::fromUtf8(p.name.data(), p.name.size());
     for (const auto& [name, symbol] : program_.symbols)
         all << QString::fromStdString(name);
+    return all;
+}
 
+bool CodeEditor::isCompleteWord(const QString& word) const {
+    if (word.isEmpty()) return false;
+    const QStringList all = allNames();
+    return std::any_of(all.begin(), all.end(), [&word](const QString& name) {
+        return name.compare(word, Qt::CaseInsensitive) == 0;
+    });
+}
+
+QStringList CodeEditor::completionsFor(const QString& prefix) const {
     QStringList result;
-    for (const QString& word : all)
-        if (word.startsWith(prefix, Qt::CaseInsensitive) && word.compare(prefix) != 0)
+    for (const QString& word : allNames())
+        if (word.startsWith(prefix, Qt::CaseInsensitive) &&
+            word.compare(prefix, Qt::CaseInsensitive) != 0)
             result << word;
     std::sort(result.begin(), result.end(), [](const QString& a, const QString& b) {
         return a.compare(b, Qt::CaseInsensitive) < 0;
     });
     result.erase(std::unique(result.begin(), result.end()), result.end());
     return result;
+}
+
+QString CodeEditor::wordAtCursor() const {
+    int line = 0, index = 0;
+    getCursorPosition(&line, &index);
+    const QString text = this->text(line);
+    const auto isWordChar = [](QChar c) {
+        return c.isLetterOrNumber() || c == QLatin1Char('_') || c == QLatin1Char('.');
+    };
+    int from = std::min<int>(index, static_cast<int>(text.size()));
+    int to = from;
+    while (from > 0 && isWordChar(text[from - 1]))
+        --from;
+    while (to < text.size() && isWordChar(text[to]))
+        ++to;
+    return text.mid(from, to - from);
+}
+
+void CodeEditor::toggleComment() {
+    int fromLine = 0, fromIndex = 0, toLine = 0, toIndex = 0;
+    if (hasSelectedText()) {
+        getSelection(&fromLine, &fromIndex, &toLine, &toIndex);
+        if (toIndex == 0 && toLine > fromLine) --toLine; // a selection up to the next line's start
+    } else {
+        getCursorPosition(&fromLine, &fromIndex);
+        toLine = fromLine;
+    }
+    const auto commented = [this](int l) { return text(l).trimmed().startsWith(QLatin1Char(';')); };
+    const auto blank = [this](int l) { return text(l).trimmed().isEmpty(); };
+    bool all = true;
+    for (int l = fromLine; l <= toLine; ++l)
+        all &= blank(l) || commented(l);
+    beginUndoAction();
+    for (int l = fromLine; l <= toLine; ++l) {
+        if (blank(l)) continue;
+        if (!all) {
+            insertAt(QStringLiteral("; "), l, 0);
+            continue;
+        }
+        const QString t = text(l);
+        const int at = static_cast<int>(t.indexOf(QLatin1Char(';')));
+        const int length = at + 1 < t.size() && t[at + 1] == QLatin1Char(' ') ? 2 : 1;
+        setSelection(l, at, l, at + length);
+        removeSelectedText();
+    }
+    endUndoAction();
+    if (fromLine != toLine) setSelection(fromLine, 0, toLine + 1, 0);
 }
 
 QString CodeEditor::wordBeforeCursor() const {
@@ -531,12 +634,14 @@ void CodeEditor::onCharAdded(int ch) {
     const bool wordChar = std::isalnum(ch) || ch == '_' || ch == '.';
     if (!wordChar) return;
     const QString word = wordBeforeCursor();
+    // A whole word (f1, fcmp) gets no list, even where longer ones start with it (f10…f15):
+    // the next Enter must end the line.
+    if (isCompleteWord(word)) {
+        if (isListActive()) cancelList();
+        return;
+    }
     if (isListActive()) {
-        // The word is complete when nothing longer is left to offer: close the list.
-        const QStringList rest = completionsFor(word);
-        if (rest.isEmpty() ||
-            (rest.size() == 1 && rest.front().compare(word, Qt::CaseInsensitive) == 0))
-            cancelList();
+        if (completionsFor(word).isEmpty()) cancelList();
         return;
     }
     // Two characters before offering anything, so typing is not interrupted on every key.

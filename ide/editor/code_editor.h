@@ -79,6 +79,15 @@ public:
     QStringList completionsFor(const QString& prefix) const;
     // Show the completion list for the word before the cursor (Ctrl+Space).
     void showCompletions();
+    // A whole name as it stands (a mnemonic, a register, a directive, a predefined name or one
+    // of the program's symbols, any case): completion never replaces it.
+    bool isCompleteWord(const QString& word) const;
+    // The word under the cursor (a mnemonic, a TM_/CMD_ name, a label), for context help.
+    QString wordAtCursor() const;
+
+    // Edit ▸ Toggle Comment: a `;` at the start of each line of the selection (or the cursor's
+    // line) when any lacks one, else each line's first `;` (and one space after it) removed.
+    void toggleComment();
 
     // Byte position of a 1-based line and column, clamped to the line.
     int positionAt(int line, int column) const;
@@ -87,8 +96,15 @@ signals:
     void assembled(); // program() has changed
     void breakpointsChanged();
 
+protected:
+    void keyPressEvent(QKeyEvent* event) override;
+    void contextMenuEvent(QContextMenuEvent* event) override;
+
 private:
     void dropDestructiveKeys();
+    // Scintilla's bindings for keys the window's menus use (Ctrl+/ moves by word part).
+    void freeMenuKeys();
+    QStringList allNames() const;
     void runAssembler();
     void applyDiagnostics();
     void onMarginClicked(int margin, int line, Qt::KeyboardModifiers modifiers);

@@ -2,17 +2,22 @@
 
 #include "ide/editor/code_editor.h"
 #include "ide/editor/file_io.h"
+#include "ide/panels/programs/programs_model.h"
 
+#include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QSettings>
 #include <QUuid>
 
+#include <algorithm>
+
 namespace ofs::ide {
 
 namespace {
 const QString kRecentKey = QStringLiteral("editor/recentFiles");
+const QString kZoomKey = QStringLiteral("editor/zoom");
 const char* const kRecoveryIdProperty = "ofsRecoveryId";
 // What the file held when this editor last read or wrote it: a change notification showing
 // the same text is our own save arriving late, not someone else's edit.
@@ -43,11 +48,18 @@ EditorTabs::EditorTabs(QWidget* parent) : QTabWidget(parent) {
         return UnsavedChoice::Cancel;
     };
     savePathPrompt_ = [this](CodeEditor* editor) {
-        const QString suggested = editor->filePath().isEmpty()
-                                      ? editor->displayName() + QStringLiteral(".asm")
-                                      : editor->filePath();
+        // The user's own folder, never the shipped programs: a copy there keeps the original.
+        QString suggested = editor->filePath();
+        if (suggested.isEmpty() || isProtected(suggested))
+            suggested = QDir(userFolder())
+                            .filePath(editor->filePath().isEmpty()
+                                          ? editor->displayName() + QStringLiteral(".asm")
+                                          : QFileInfo(editor->filePath()).fileName());
         return QFileDialog::getSaveFileName(this, tr("Save program as"), suggested,
                                             tr("Assembly programs (*.asm);;All files (*)"));
+    };
+    errorReport_ = [this](const QString& message) {
+        QMessageBox::warning(this, tr("Cannot save"), message);
     };
     reloadPrompt_ = [this](CodeEditor* editor) {
         return QMessageBox::question(
@@ -57,6 +69,7 @@ EditorTabs::EditorTabs(QWidget* parent) : QTabWidget(parent) {
                        .arg(editor->displayName()),
                    QMessageBox::Yes | QMessageBox::No, QMessageBox::No) == QMessageBox::Yes;
     };
+    zoom_ = std::clamp(QSettings().value(kZoomKey, 0).toInt(), kMinZoom, kMaxZoom);
     connect(&watcher_, &QFileSystemWatcher::fileChanged, this, &EditorTabs::onFileChanged);
     connect(this, &QTabWidget::tabCloseRequested, this,
             [this](int index) { closeEditor(editorAt(index)); });
@@ -87,8 +100,41 @@ CodeEditor* EditorTabs::editorForPath(const QString& path) const {
     return nullptr;
 }
 
+QString EditorTabs::userFolder() {
+    const QString dir = ProgramsModel::userDir();
+    QDir().mkpath(dir);
+    return dir;
+}
+
+bool EditorTabs::isProtected(const QString& path) {
+    const QFileInfo file(path);
+    if (file.exists() && !file.isWritable()) return true;
+    QStringList shipped{ProgramsModel::shippedDir()};
+#ifdef OFS_IDE_PROGRAMS_DIR
+    shipped << QStringLiteral(OFS_IDE_PROGRAMS_DIR);
+#endif
+    const QString folder = QFileInfo(file.absolutePath()).canonicalFilePath();
+    for (const QString& dir : shipped)
+        if (!dir.isEmpty() && !folder.isEmpty() && folder == QFileInfo(dir).canonicalFilePath())
+            return true;
+    return false;
+}
+
+void EditorTabs::setZoom(int zoom) {
+    zoom_ = std::clamp(zoom, kMinZoom, kMaxZoom);
+    for (CodeEditor* e : editors())
+        if (e->SendScintilla(QsciScintillaBase::SCI_GETZOOM) != zoom_) e->zoomTo(zoom_);
+    QSettings().setValue(kZoomKey, zoom_);
+}
+
 CodeEditor* EditorTabs::addEditor(CodeEditor* editor) {
     editor->setTheme(theme_);
+    editor->zoomTo(zoom_);
+    // Ctrl+wheel zooms one editor in Scintilla: every tab follows, and the settings keep it.
+    connect(editor, &QsciScintillaBase::SCN_ZOOM, this, [this, editor] {
+        const int zoom = static_cast<int>(editor->SendScintilla(QsciScintillaBase::SCI_GETZOOM));
+        if (zoom != zoom_) setZoom(zoom);
+    });
     connect(editor, &QsciScintilla::modificationChanged, this,
             [this, editor] { updateTabTitle(editor); });
     connect(editor, &CodeEditor::assembled, this, [this, editor] { emit editorAssembled(editor); });
@@ -100,9 +146,9 @@ CodeEditor* EditorTabs::addEditor(CodeEditor* editor) {
     return editor;
 }
 
-CodeEditor* EditorTabs::newFile() {
+CodeEditor* EditorTabs::newFile(const QString& name) {
     auto* editor = new CodeEditor;
-    editor->setUntitledName(tr("untitled-%1").arg(++untitledCounter_));
+    editor->setUntitledName(name.isEmpty() ? tr("untitled-%1").arg(++untitledCounter_) : name);
     return addEditor(editor);
 }
 
@@ -134,7 +180,9 @@ bool EditorTabs::writeEditor(CodeEditor* editor, const QString& path) {
     editor->cancelList(); // a save ends the word being typed
     const QString text = editor->text();
     if (!saveFileAtomically(path, text.toUtf8(), &why)) {
-        emit fileError(tr("Cannot save %1: %2").arg(path, why));
+        const QString message = tr("Cannot save %1: %2").arg(QDir::toNativeSeparators(path), why);
+        emit fileError(message);
+        errorReport_(message);
         return false;
     }
     editor->setFilePath(QFileInfo(path).absoluteFilePath());
@@ -150,7 +198,7 @@ bool EditorTabs::writeEditor(CodeEditor* editor, const QString& path) {
 
 bool EditorTabs::save(CodeEditor* editor) {
     if (!editor) return false;
-    if (editor->filePath().isEmpty()) return saveAs(editor);
+    if (editor->filePath().isEmpty() || isProtected(editor->filePath())) return saveAs(editor);
     return writeEditor(editor, editor->filePath());
 }
 
@@ -158,6 +206,13 @@ bool EditorTabs::saveAs(CodeEditor* editor, const QString& path) {
     if (!editor) return false;
     const QString target = path.isEmpty() ? savePathPrompt_(editor) : path;
     if (target.isEmpty()) return false;
+    if (isProtected(target)) {
+        errorReport_(
+            tr("%1 is a program shipped with OFS (or a file you cannot write): save "
+               "your version under another name, in %2.")
+                .arg(QDir::toNativeSeparators(target), QDir::toNativeSeparators(userFolder())));
+        return false;
+    }
     return writeEditor(editor, target);
 }
 
@@ -235,7 +290,11 @@ void EditorTabs::updateTabTitle(CodeEditor* editor) {
     if (index < 0) return;
     setTabText(index,
                editor->displayName() + (editor->isModified() ? QStringLiteral(" *") : QString()));
-    setTabToolTip(index, editor->filePath().isEmpty() ? editor->displayName() : editor->filePath());
+    QString tip = editor->filePath().isEmpty() ? editor->displayName() : editor->filePath();
+    if (!editor->filePath().isEmpty() && isProtected(editor->filePath()))
+        tip += tr("\nShipped with OFS: Save puts your version in %1")
+                   .arg(QDir::toNativeSeparators(ProgramsModel::userDir()));
+    setTabToolTip(index, tip);
 }
 
 QStringList EditorTabs::recentFiles() const {

@@ -27,20 +27,31 @@ public:
     using SavePathPrompt = std::function<QString(CodeEditor*)>; // empty: the user cancelled
     // The file changed on disk while the editor has unsaved changes: reload (and lose them)?
     using ReloadPrompt = std::function<bool(CodeEditor*)>;
+    // A save that failed: the user must see it (a dialog), not only a status-bar line.
+    using ErrorReport = std::function<void(const QString& message)>;
     static constexpr int kMaxRecentFiles = 10;
+    static constexpr int kMinZoom = -8, kMaxZoom = 20; // Scintilla's points added to the font
 
     explicit EditorTabs(QWidget* parent = nullptr);
 
     void setUnsavedPrompt(UnsavedPrompt prompt) { unsavedPrompt_ = std::move(prompt); }
     void setSavePathPrompt(SavePathPrompt prompt) { savePathPrompt_ = std::move(prompt); }
     void setReloadPrompt(ReloadPrompt prompt) { reloadPrompt_ = std::move(prompt); }
+    void setErrorReport(ErrorReport report) { errorReport_ = std::move(report); }
+
+    // Where Save As starts: the user's folder (~/OFS), made if it is missing.
+    static QString userFolder();
+    // A program shipped with OFS (or a file this user cannot write): Save on it saves a copy
+    // in the user's folder instead (Save As), never over the original.
+    static bool isProtected(const QString& path);
 
     CodeEditor* currentEditor() const;
     CodeEditor* editorAt(int index) const;
     QList<CodeEditor*> editors() const;
     CodeEditor* editorForPath(const QString& path) const;
 
-    CodeEditor* newFile();
+    // An untitled editor; `name` (e.g. a recording's program) instead of "untitled-N".
+    CodeEditor* newFile(const QString& name = {});
     // Opens `path` in a new tab, or shows the tab that already has it. nullptr on failure.
     CodeEditor* openFile(const QString& path, QString* error = nullptr);
     bool save(CodeEditor* editor);
@@ -61,6 +72,10 @@ public:
     // Reopens recovered buffers as modified editors (saving writes to their original file).
     void recover(const QList<RecoveryStore::Entry>& entries);
     void setTheme(Theme theme);
+    // The editors' zoom (Edit ▸ Zoom In/Out/Reset and Ctrl+wheel), the same in every tab and
+    // kept in the settings: classroom projectors need big text.
+    void setZoom(int zoom);
+    int zoom() const { return zoom_; }
 
 signals:
     void currentEditorChanged(ofs::ide::CodeEditor* editor);
@@ -81,6 +96,8 @@ private:
     UnsavedPrompt unsavedPrompt_;
     SavePathPrompt savePathPrompt_;
     ReloadPrompt reloadPrompt_;
+    ErrorReport errorReport_;
+    int zoom_ = 0;
     QFileSystemWatcher watcher_;
     Theme theme_ = Theme::Light;
     int untitledCounter_ = 0;

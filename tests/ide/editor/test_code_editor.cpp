@@ -5,6 +5,11 @@
 #include "ide/main_window.h"
 #include "ide/panels/problems/problems_model.h"
 #include "tests/ide/ide_test_support.h"
+#include "tests/ide/modal_dialogs.h"
+
+#include <QInputDialog>
+#include <QLabel>
+#include <QLineEdit>
 
 #include <QtTest>
 
@@ -122,6 +127,42 @@ private slots:
         QCOMPARE(saved.count(), 1);
     }
 
+    void enterAfterACompleteRegisterEndsTheLine() {
+        // "f1" is whole although f10…f15 start with it: no list, and Enter is a new line, never
+        // "f10" with the next line joined on.
+        EditorTabs tabs;
+        tabs.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&tabs));
+        CodeEditor* e = tabs.newFile();
+        e->setText(QStringLiteral("\n        halt\n"));
+        e->setCursorPosition(0, 0);
+        e->setFocus();
+        QTest::keyClicks(e, QStringLiteral("        fcmp f0, f1"));
+        QVERIFY(!e->isListActive());
+        QTest::keyClick(e, Qt::Key_Return);
+        QCOMPARE(e->text(0), QStringLiteral("        fcmp f0, f1\n"));
+        QCOMPARE(e->lines(), 4);
+        QCOMPARE(e->text(2), QStringLiteral("        halt\n"));
+
+        // Asked for with Ctrl+Space, the list offers the longer names; Enter still ends the line.
+        e->setText(QString());
+        QTest::keyClicks(e, QStringLiteral("        fmov f2, f1"));
+        QTest::keyClick(e, Qt::Key_Space, Qt::ControlModifier);
+        QVERIFY(e->isListActive());
+        QTest::keyClick(e, Qt::Key_Return);
+        QCOMPARE(e->text(0), QStringLiteral("        fmov f2, f1\n"));
+        QCOMPARE(e->lines(), 2);
+
+        // A mnemonic typed whole closes the list it had opened.
+        e->setText(QString());
+        QTest::keyClicks(e, QStringLiteral("fcm"));
+        QVERIFY(e->isListActive());
+        QTest::keyClick(e, Qt::Key_P);
+        QVERIFY(!e->isListActive());
+        QTest::keyClick(e, Qt::Key_Return);
+        QCOMPARE(e->text(0), QStringLiteral("fcmp\n"));
+    }
+
     void completionOffersMnemonicsLabelsAndPredefinedNames() {
         CodeEditor e;
         e.setText(QStringLiteral("liftoff: halt\n"));
@@ -175,6 +216,60 @@ private slots:
         QCOMPARE(changed.count(), 1);
         QTest::mouseClick(e.viewport(), Qt::LeftButton, {}, breakpointMarginPoint(e, 2));
         QVERIFY(e.breakpointLines().isEmpty());
+    }
+
+    void marginRightClickEditsTheConditionAndNothingElse() {
+        CodeEditor e;
+        e.resize(600, 300);
+        e.setText(QStringLiteral("        set r1, 1\n        set r2, 2\n        halt\n"));
+        e.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&e));
+        e.assembleNow();
+        const QString before = e.text();
+        const auto answered = test::answerNextDialog([](QWidget* dialog) {
+            QVERIFY(qobject_cast<QInputDialog*>(dialog));
+            QTest::keyClicks(dialog->focusWidget(), QStringLiteral("r1 == 1"));
+            QTest::keyClick(dialog->focusWidget(), Qt::Key_Return);
+        });
+        // Through the window system, as a mouse does it: the press becomes a context menu event.
+        const QPoint at = e.viewport()->mapTo(&e, breakpointMarginPoint(e, 2));
+        QTest::mouseClick(e.windowHandle(), Qt::RightButton, {}, at);
+        QTRY_VERIFY(*answered);
+        QCOMPARE(e.breakpointCondition(2), QStringLiteral("r1 == 1"));
+        QCOMPARE(e.text(), before); // what was typed went to the dialog
+        QTest::qWait(50);
+        QVERIFY(!QApplication::activePopupWidget()); // no text menu after the dialog
+    }
+
+    void aConditionWithAnErrorComesBackWithTheTextKept() {
+        CodeEditor e;
+        e.resize(600, 300);
+        e.setText(QStringLiteral("        set r1, 1\n        halt\n"));
+        e.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&e));
+        e.assembleNow();
+        QString secondLabel, secondText;
+        auto second = std::make_shared<std::shared_ptr<bool>>();
+        const auto first = test::answerNextDialog([&](QWidget* dialog) {
+            QTest::keyClicks(dialog->focusWidget(), QStringLiteral("r1 == == 2"));
+            *second = test::answerNextDialog([&](QWidget* again) {
+                for (QLabel* l : again->findChildren<QLabel*>())
+                    secondLabel += l->text();
+                const auto* field = again->findChild<QLineEdit*>();
+                secondText = field ? field->text() : QString();
+                QTest::keyClick(again->focusWidget(), Qt::Key_A, Qt::ControlModifier);
+                QTest::keyClicks(again->focusWidget(), QStringLiteral("r1 == 2"));
+                QTest::keyClick(again->focusWidget(), Qt::Key_Return);
+            });
+            QTest::keyClick(dialog->focusWidget(), Qt::Key_Return);
+        });
+        QTest::mouseClick(e.windowHandle(), Qt::RightButton, {},
+                          e.viewport()->mapTo(&e, breakpointMarginPoint(e, 1)));
+        QTRY_VERIFY(*first);
+        QTRY_VERIFY(*second && **second);
+        QCOMPARE(secondText, QStringLiteral("r1 == == 2"));
+        QVERIFY2(secondLabel.contains(QLatin1String("Error")), qPrintable(secondLabel));
+        QTRY_COMPARE(e.breakpointCondition(1), QStringLiteral("r1 == 2"));
     }
 
     void breakpointsFollowTheirLineWhenTextIsInserted() {
