@@ -535,7 +535,8 @@ private slots:
         QCOMPARE(reference->textCursor().selectedText(), QStringLiteral("fld"));
         // Its row is on the screen, not somewhere below.
         QVERIFY(reference->viewport()->rect().contains(reference->cursorRect().center()));
-        e->activateWindow();
+        w.activateWindow(); // back from the help window, as a click does it
+        QVERIFY(QTest::qWaitForWindowActive(&w));
         e->setFocus();
         e->setCursorPosition(1, 20);
         QTest::keyClick(e, Qt::Key_F1);
