@@ -11,8 +11,11 @@ if(NOT OFS_VM_ONLY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_engine.cpp)
 endif()
 
 if(NOT OFS_VM_ONLY AND TARGET ofs_ide)
+  find_package(Qt6 REQUIRED COMPONENTS Test)
   add_executable(bench_ide bench_ide.cpp)
-  target_link_libraries(bench_ide PRIVATE ofs_ide benchmark::benchmark)
+  target_link_libraries(bench_ide PRIVATE ofs_ide Qt6::Test benchmark::benchmark)
+  # The window benchmarks fly the shipped programs/leo.asm.
+  target_compile_definitions(bench_ide PRIVATE OFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
 # The 3D view's frame time; needs a display with OpenGL 3.3 (xvfb-run gives Mesa llvmpipe).
