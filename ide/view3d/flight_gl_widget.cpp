@@ -19,6 +19,7 @@ namespace ofs::ide::view3d {
 namespace {
 
 constexpr int kFrameMs = 16;
+constexpr int kSlowestFrameMs = 100; // the animation goes on at 10 Hz at least
 
 // Is the straight line from the eye to `point` cut by the planet?
 bool hiddenByPlanet(const glm::dvec3& eye, const glm::dvec3& point, double radius) {
@@ -48,6 +49,12 @@ FlightGlWidget::FlightGlWidget(FlightScene& scene, QWidget* parent)
     setMouseTracking(false);
     animation_.setInterval(kFrameMs);
     connect(&animation_, &QTimer::timeout, this, qOverload<>(&QWidget::update));
+    connect(this, &QOpenGLWidget::frameSwapped, this, [this] {
+        if (!frameCost_.isValid()) return;
+        animation_.setInterval(
+            static_cast<int>(std::clamp<qint64>(frameCost_.elapsed(), kFrameMs, kSlowestFrameMs)));
+        frameCost_.invalidate();
+    });
 }
 
 FlightGlWidget::~FlightGlWidget() {
@@ -90,12 +97,14 @@ void FlightGlWidget::syncRenderer() {
         renderer_.setPrediction(nullptr);
         renderer_.setGhost(nullptr);
     }
+    if (const auto cut = scene_.takePathCut()) renderer_.cutPath(cut->first, cut->second);
     renderer_.appendPath(scene_.takeNewPath());
     if (scene_.takePredictionChanged()) renderer_.setPrediction(scene_.prediction());
     if (scene_.takeGhostChanged()) renderer_.setGhost(scene_.ghost());
 }
 
 void FlightGlWidget::paintGL() {
+    frameCost_.start();
     const double wall = frameClock_.isValid() ? frameClock_.restart() / 1000.0 : 0.0;
     const double dt = fixedDt_ ? *fixedDt_ : std::min(wall, 0.1);
     if (!renderer_.initialized()) {

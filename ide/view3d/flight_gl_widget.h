@@ -55,6 +55,10 @@ private:
     SceneRenderer renderer_;
     CameraRig camera_;
     QTimer animation_;
+    // How long the last frame took, paint to swap: the animation waits as long again after
+    // it, so a slow renderer (software GL) leaves the UI thread free for input half the time
+    // and the simulation its share of the CPU.
+    QElapsedTimer frameCost_;
     QElapsedTimer frameClock_;
     std::optional<double> fixedDt_;
     QString initError_;

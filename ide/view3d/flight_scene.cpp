@@ -31,6 +31,7 @@ FlightScene::FlightScene() : state_(padState()) {}
 void FlightScene::reset() {
     resetPending_ = true;
     newPath_.clear();
+    pathCut_.reset();
     pathPoints_ = 0;
     pathExtent_m_ = 0.0;
     prediction_.reset();
@@ -39,11 +40,24 @@ void FlightScene::reset() {
     smoke_.clear();
 }
 
+void FlightScene::cutPath(std::size_t points, const glm::dvec3& last) {
+    const std::size_t sent = pathPoints_ - newPath_.size();
+    if (points >= sent) {
+        newPath_.resize(points - sent); // only points not drawn yet go
+    } else {
+        newPath_.clear();
+        pathCut_ = {points, last};
+    }
+    pathPoints_ = points;
+}
+
 void FlightScene::apply(const SimSnapshot& s) {
-    // A new flight (load, Stop/Reset, another scenario): time went back or the backend changed.
-    if (s.ticks < lastTicks_ || s.view.hasRocket != lastHadRocket_ ||
+    // A new flight (load, Stop/Reset, another scenario): the backend changed or the flight
+    // starts over. Time going back (a jump) only cuts the path back, below.
+    if (s.view.hasRocket != lastHadRocket_ ||
         (s.ticks == 0 && s.runState == RunState::Stopped && pathPoints_ > 0))
         reset();
+    if (s.ticks < lastTicks_) smoke_.clear();
     lastTicks_ = s.ticks;
     lastHadRocket_ = s.view.hasRocket;
     const double dt = std::max(0.0, s.t_s - lastTime_s_);
@@ -55,6 +69,7 @@ void FlightScene::apply(const SimSnapshot& s) {
     state_ = s.view;
     updateSmoke(std::min(dt, 10.0));
     state_.newPath_m.clear();
+    if (s.view.pathStart < pathPoints_) cutPath(s.view.pathStart, s.view.pathBefore_m);
     for (const glm::dvec3& p : s.view.newPath_m)
         pathExtent_m_ = std::max(pathExtent_m_, glm::length(p));
     newPath_.insert(newPath_.end(), s.view.newPath_m.begin(), s.view.newPath_m.end());

@@ -8,6 +8,7 @@
 #include "ide/view3d/view_state.h"
 
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -32,6 +33,10 @@ public:
 
     // Consumed by the renderer at its next frame.
     bool takeReset() { return std::exchange(resetPending_, false); }
+    // Time went back: the renderer's path is cut to this many points, ending at the second.
+    std::optional<std::pair<std::size_t, glm::dvec3>> takePathCut() {
+        return std::exchange(pathCut_, std::nullopt);
+    }
     std::vector<glm::dvec3> takeNewPath() { return std::exchange(newPath_, {}); }
     bool takePredictionChanged() { return std::exchange(predictionChanged_, false); }
     bool takeGhostChanged() { return std::exchange(ghostChanged_, false); }
@@ -45,10 +50,13 @@ public:
 
 private:
     void reset();
+    // The path back to `points` (a jump back), ending at `last`.
+    void cutPath(std::size_t points, const glm::dvec3& last);
     void updateSmoke(double dt_s);
 
     FlightViewState state_;
-    std::vector<glm::dvec3> newPath_;
+    std::vector<glm::dvec3> newPath_; // points pathPoints_ - size() … pathPoints_ - 1
+    std::optional<std::pair<std::size_t, glm::dvec3>> pathCut_;
     std::size_t pathPoints_ = 0;
     double pathExtent_m_ = 0.0;
     std::shared_ptr<const PredictedPath> prediction_;

@@ -70,6 +70,8 @@ void PathBuffer::append(Gl& gl, const std::vector<glm::dvec3>& points) {
             // A new chunk starts at the previous one's last point, so the line stays joined.
             const bool join = !chunks_.empty();
             chunks_.push_back(makeChunk(gl, join ? last_ : points[i]));
+            chunks_.back().first = points_;
+            chunks_.back().joined = join ? 1 : 0;
             if (join) {
                 const float zero[3] = {0, 0, 0};
                 gl.glBindBuffer(GL_ARRAY_BUFFER, chunks_.back().vbo);
@@ -106,6 +108,24 @@ void PathBuffer::append(Gl& gl, const std::vector<glm::dvec3>& points) {
 void PathBuffer::assign(Gl& gl, const std::vector<glm::dvec3>& points) {
     clear(gl);
     append(gl, points);
+}
+
+void PathBuffer::truncate(Gl& gl, std::size_t points, const glm::dvec3& last) {
+    if (points >= points_) return;
+    if (points == 0) {
+        clear(gl);
+        return;
+    }
+    while (chunks_.back().first >= points) {
+        gl.glDeleteVertexArrays(1, &chunks_.back().vao);
+        gl.glDeleteBuffers(1, &chunks_.back().vbo);
+        chunks_.pop_back();
+    }
+    Chunk& c = chunks_.back();
+    c.count = static_cast<int>(points - c.first) + c.joined;
+    points_ = points;
+    last_ = last;
+    lastUpload_ = 0;
 }
 
 void PathBuffer::clear(Gl& gl) {
@@ -150,6 +170,8 @@ void PathBuffer::draw(Gl& gl, QOpenGLShaderProgram& program, const CameraPose& p
         const glm::mat4 mv = modelView(pose, c.origin, glm::dmat3(1.0));
         gl.glUniformMatrix4fv(program.uniformLocation("uModelView"), 1, GL_FALSE,
                               glm::value_ptr(mv));
+        // The path's index of vertex 0 (the joining vertex repeats the point before).
+        program.setUniformValue("uFirstIndex", static_cast<float>(c.first) - c.joined);
         gl.glBindVertexArray(c.vao);
         int stride = 1;
         if (mode == GL_LINE_STRIP && c.count == kChunkPoints) {

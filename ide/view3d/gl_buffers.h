@@ -40,6 +40,10 @@ public:
     // Replaces the whole line (predictions, a few hundred points, recomputed as a whole).
     void assign(Gl& gl, const std::vector<glm::dvec3>& points);
     void clear(Gl& gl);
+    // Keeps the first `points` points (a jump back in time), `last` being the last of them: the
+    // chunks after it go, the one it is in is filled again from there. Its bounds and length
+    // stay those of the longer line, which only makes its level of detail finer.
+    void truncate(Gl& gl, std::size_t points, const glm::dvec3& last);
     // Draws every chunk with `mode` (GL_LINE_STRIP, GL_LINE_LOOP for one chunk, GL_LINES for
     // dashes); `program` is bound and has uModelView. A full chunk of a strip that looks small
     // from the eye is drawn with every 2nd … 256th point, so that what a frame draws depends on
@@ -59,7 +63,9 @@ private:
     struct Chunk {
         glm::dvec3 origin{0.0};
         GLuint vao = 0, vbo = 0;
-        int count = 0;
+        int count = 0;                    // vertices, the joining one included
+        std::size_t first = 0;            // the line's index of its first own point
+        int joined = 0;                   // 1: vertex 0 repeats the previous chunk's last point
         double length_m = 0.0;            // along the line
         glm::dvec3 lo{1e300}, hi{-1e300}; // bounds, relative to the origin
     };

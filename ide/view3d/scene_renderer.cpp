@@ -106,6 +106,11 @@ glm::dmat3 alongY(const glm::dvec3& direction) {
 
 } // namespace
 
+PathFade pathFade(double eyeToRocket_m) {
+    const double from = std::max(kPathFadeMin_m, kPathFadeScale * eyeToRocket_m);
+    return {from, 4.0 * from, eyeToRocket_m < kTrailFadeEye_m};
+}
+
 SceneRenderer::SceneRenderer() = default;
 SceneRenderer::~SceneRenderer() = default;
 
@@ -249,6 +254,10 @@ void SceneRenderer::release() {
 
 void SceneRenderer::clearPath() {
     if (initialized_) flown_.clear(*this);
+}
+
+void SceneRenderer::cutPath(std::size_t points, const glm::dvec3& last) {
+    if (initialized_) flown_.truncate(*this, points, last);
 }
 
 void SceneRenderer::appendPath(const std::vector<glm::dvec3>& points) {
@@ -548,6 +557,17 @@ void SceneRenderer::drawPaths(const SceneInput& scene, const CameraPose& pose,
                                   static_cast<float>(viewport_.y));
     lineProgram_->setUniformValue("uWidthPixels",
                                   static_cast<float>(std::clamp(viewport_.y / 300.0, 1.5, 4.0)));
+    const PathFade fade = pathFade(glm::length(pose.eye - scene.rocket_m));
+    lineProgram_->setUniformValue("uFade", static_cast<float>(fade.from_m),
+                                  static_cast<float>(fade.to_m));
+    const auto trail = [&](bool flown) {
+        // Only the flown path has an age; only near the rocket does it fade with it.
+        const bool near = flown && fade.trail;
+        lineProgram_->setUniformValue("uTrail", near ? kTrailFadeFrom : 1e30f,
+                                      near ? 2.0f * kTrailFadeFrom : 2e30f);
+        lineProgram_->setUniformValue("uPathEnd", static_cast<float>(flown_.pointCount()));
+    };
+    trail(false);
     // The prediction first: where it comes round over the flown path, what was flown shows.
     lineProgram_->setUniformValue("uColour", 1.0f, 0.25f, 0.2f, 0.9f);
     predicted_.draw(*this, *lineProgram_, pose,
@@ -556,7 +576,9 @@ void SceneRenderer::drawPaths(const SceneInput& scene, const CameraPose& pose,
     if (flown_.pointCount() > 0) {
         live_.assign(*this, {flown_.last(), scene.rocket_m});
         lineProgram_->setUniformValue("uColour", 0.2f, 1.0f, 0.35f, 0.95f);
+        trail(true);
         flown_.draw(*this, *lineProgram_, pose, GL_LINE_STRIP, viewport_.y);
+        trail(false);
         live_.draw(*this, *lineProgram_, pose, GL_LINE_STRIP);
     }
     if (scene.showGhost) {

@@ -37,6 +37,25 @@ struct SceneInput {
     const std::vector<SmokePuff>* smoke = nullptr;
 };
 
+// How the paths fade for an eye this far from the rocket. Seen from next to the rocket (the
+// chase camera, tens of metres), the earlier revolutions of a long flight pass within a few
+// kilometres, nearly parallel to the present one: perspective runs them all, with the
+// prediction and the ghost, into the vanishing point of the flight's direction, a fan of
+// straight spokes from one point (the green spokes bug; neither the level of detail nor float
+// precision). So near the rocket the flown path shows its recent trail (`trail`: it fades with
+// age from kTrailFadeFrom points, 5 minutes at 10 Hz) and every path fades with view depth
+// from `from_m`, gone at `to_m`. From afar (the map, a zoomed-out camera) neither applies and
+// whole orbits show.
+struct PathFade {
+    double from_m, to_m;
+    bool trail;
+};
+inline constexpr double kPathFadeMin_m = 300.0e3;
+inline constexpr double kPathFadeScale = 200.0;   // times the eye's distance to the rocket
+inline constexpr double kTrailFadeEye_m = 50.0e3; // nearer than this, the trail fades
+inline constexpr float kTrailFadeFrom = 3000.0f;  // points (10 Hz): 5 minutes
+PathFade pathFade(double eyeToRocket_m);
+
 class SceneRenderer : protected QOpenGLFunctions_3_3_Core {
 public:
     SceneRenderer();
@@ -53,6 +72,8 @@ public:
 
     void clearPath();
     void appendPath(const std::vector<glm::dvec3>& points);
+    // The flown path back to its first `points` points, the last of which is `last`.
+    void cutPath(std::size_t points, const glm::dvec3& last);
     void setPrediction(const std::shared_ptr<const PredictedPath>& prediction);
     void setGhost(const std::shared_ptr<const GhostPath>& ghost);
     [[nodiscard]] const PathBuffer& flownPath() const { return flown_; }

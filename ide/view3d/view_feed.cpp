@@ -76,6 +76,10 @@ ViewFeed::~ViewFeed() {
 
 void ViewFeed::reset() {
     pathTaken_ = 0;
+    resetPredictions();
+}
+
+void ViewFeed::resetPredictions() {
     prediction_.reset();
     predictionClock_.invalidate();
     cancelGhost();
@@ -109,9 +113,10 @@ std::shared_ptr<const PredictedPath> ViewFeed::predict(const Simulation& simulat
 }
 
 void ViewFeed::fill(const Simulation& simulation, FlightViewState& view, bool settled) {
-    // Time went back (a jump or a step back): the path is sent again from the launch, as the
-    // view starts it over when the snapshot's tick goes back.
-    if (simulation.tickCount() < lastTick_) reset();
+    // Time went back (a jump or a step back): the path so far is the same flight's, so the view
+    // only cuts its path back (pathStart); sending it again from the launch would cost a jump
+    // the flight's whole length.
+    if (simulation.tickCount() < lastTick_) resetPredictions();
     const RocketState& rocket = simulation.rocket();
     const Scenario& scenario = simulation.scenario();
     view.hasRocket = true;
@@ -127,6 +132,9 @@ void ViewFeed::fill(const Simulation& simulation, FlightViewState& view, bool se
     view.onPad = rocket.onPad;
 
     const auto& samples = simulation.history().samples();
+    pathTaken_ = std::min(pathTaken_, samples.size());
+    view.pathStart = pathTaken_;
+    if (pathTaken_ > 0) view.pathBefore_m = samples[pathTaken_ - 1].position_m;
     for (; pathTaken_ < samples.size(); ++pathTaken_)
         view.newPath_m.push_back(samples[pathTaken_].position_m);
 

@@ -36,6 +36,8 @@ public:
 
     // A new flight: the path starts over, the predictions are dropped.
     void reset();
+    // Time went back: the predictions are dropped; the path is cut back, not sent again.
+    void resetPredictions();
     void setGhostSpan(double seconds) { ghostSpan_s_ = seconds; }
     double ghostSpan() const { return ghostSpan_s_; }
     // `settled`: the flight stands still; the prediction is brought up to this state now.

@@ -54,6 +54,11 @@ struct FlightViewState {
     double altitude_m = 0.0;
     bool onPad = true;
     std::vector<glm::dvec3> newPath_m; // recorder positions (10 Hz) since the previous snapshot
+    // Where newPath_m goes in the flight's path: its first point's index. After a jump back it
+    // is below what the view holds, which cuts its path back to it (no resend from the launch);
+    // pathBefore_m is then the point before it, where the cut path ends.
+    std::size_t pathStart = 0;
+    glm::dvec3 pathBefore_m{0.0};
     std::shared_ptr<const PredictedPath> prediction;
     std::shared_ptr<const GhostPath> ghost;
 };

@@ -350,6 +350,50 @@ private slots:
         renderer_->clearPath();
     }
 
+    void aLongPathFromTheChaseCameraIsNoFanOfSpokes() {
+        // Bug: after a few orbits the chase camera drew the path as straight green spokes
+        // fanning out from one point. Two revolutions of a 400 km orbit whose plane turns by
+        // half a degree (as the Earth's flattening turns it), seen from next to the rocket:
+        // the far parts of each revolution lie nearly in a plane through the eye and project
+        // to straight lines through one point. What reads is the trail near the rocket.
+        renderer_->clearPath();
+        const double r = 6771e3, period = 5553.0;
+        const auto at = [&](double t) {
+            const double a = 2 * M_PI * t / period, tilt = 0.5 * M_PI / 180 * t / (2 * period);
+            return r * glm::dvec3(std::cos(a), -std::sin(a) * std::sin(tilt),
+                                  -std::sin(a) * std::cos(tilt));
+        };
+        std::vector<glm::dvec3> path;
+        for (int i = 0; i <= 2 * 55530; ++i)
+            path.push_back(at(i * 0.1));
+        SceneInput in = orbitInput(0);
+        in.rocket_m = path.back();
+        in.velocity_mps = (path.back() - path[path.size() - 2]) / 0.1;
+        in.rocketOrientation = rotationBetween({0, 1, 0}, glm::normalize(in.velocity_mps));
+        CameraRig rig;
+        rig.setAutoOrbit(false);
+        const CameraPose pose = rig.update(0.0, cameraSceneOf(in));
+        const auto greenPixels = [&](const std::vector<glm::dvec3>& points, const char* name) {
+            renderer_->clearPath();
+            renderer_->appendPath(points);
+            const QImage image = render(in, pose);
+            image.save(QDir::temp().filePath(QString::fromLatin1(name)));
+            int n = 0;
+            for (int y = 0; y < kHeight; ++y)
+                for (int x = 0; x < kWidth; ++x)
+                    n += isGreen(image.pixel(x, y));
+            return n;
+        };
+        // The last three minutes alone: the trail as it should read.
+        const std::vector<glm::dvec3> recent(path.end() - 1800, path.end());
+        const int trail = greenPixels(recent, "ofs-view-chase-trail.png");
+        const int whole = greenPixels(path, "ofs-view-chase-orbits.png");
+        QVERIFY2(trail > 20, qPrintable(QString::number(trail)));
+        QVERIFY2(whole < trail * 3 / 2 + 20,
+                 qPrintable(QStringLiteral("trail %1, whole path %2").arg(trail).arg(whole)));
+        renderer_->clearPath();
+    }
+
     void flownPathAppearsAfterAFlight() {
         auto options = test::vmWindowOptions();
         options.backend = [] { return makeFlightBackend(); };
