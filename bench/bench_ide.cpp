@@ -261,6 +261,7 @@ struct WindowBench {
     // also to the plots' next replot after it. Seconds; nullopt past 20 s.
     struct Latency {
         double paint_s = 0, plot_s = 0; // plot_s: paint_s when the plots did not redraw
+        double answer_s = 0;            // to the snapshot applied (status bar and docks set)
     };
     template <typename Input, typename Answers>
     std::optional<Latency> latency(Input input, Answers answers) {
@@ -293,7 +294,8 @@ struct WindowBench {
         if (!painted) return std::nullopt;
         const std::chrono::duration<double> paint = *painted - start;
         const std::chrono::duration<double> replot = plotted ? *plotted - start : paint;
-        return Latency{paint.count(), replot.count()};
+        const std::chrono::duration<double> answer = *answered - start;
+        return Latency{paint.count(), replot.count(), answer.count()};
     }
 
     QAction* action(const QString& text) const {
@@ -330,8 +332,19 @@ WindowBench* flownWindow(benchmark::State& state) {
     return windowBench;
 }
 
-void report(benchmark::State& state, double plotSum, int n) {
-    state.counters["plot ms"] = 1000.0 * plotSum / std::max(1, n);
+struct Sums {
+    double plot_s = 0, answer_s = 0;
+    int n = 0;
+    void add(const WindowBench::Latency& l) {
+        plot_s += l.plot_s;
+        answer_s += l.answer_s;
+        ++n;
+    }
+};
+
+void report(benchmark::State& state, const Sums& sums) {
+    state.counters["plot ms"] = 1000.0 * sums.plot_s / std::max(1, sums.n);
+    state.counters["answer ms"] = 1000.0 * sums.answer_s / std::max(1, sums.n);
 }
 
 // Pause: the toolbar button clicked while the flight runs at ×1000.
@@ -343,8 +356,7 @@ void BM_WindowPause(benchmark::State& state) {
     QWidget* button = pause ? w->toolButton(pause) : nullptr;
     if (!button || !run) return state.SkipWithError("no Pause button");
     w->session().setWarp(1000);
-    double plotSum = 0;
-    int n = 0;
+    Sums sums;
     for (auto _ : state) {
         run->trigger();
         QTest::qWait(250); // running, as a user would see it before pressing Pause
@@ -353,10 +365,9 @@ void BM_WindowPause(benchmark::State& state) {
                        [](const SimSnapshot& s) { return s.runState == RunState::Paused; });
         if (!l) return state.SkipWithError("no painted pause within 20 s");
         state.SetIterationTime(l->paint_s);
-        plotSum += l->plot_s;
-        ++n;
+        sums.add(*l);
     }
-    report(state, plotSum, n);
+    report(state, sums);
     w->flown_s = w->session().latest().t_s;
 }
 
@@ -365,8 +376,7 @@ void BM_WindowSliderJump(benchmark::State& state) {
     WindowBench* w = flownWindow(state);
     if (!w) return;
     QSlider* slider = w->window->timeTravel()->timeline()->slider();
-    double plotSum = 0;
-    int n = 0;
+    Sums sums;
     for (auto _ : state) {
         const double before = w->session().latest().t_s;
         QTest::qWait(TimelineSlider::kThrottleMs + 50);
@@ -377,18 +387,16 @@ void BM_WindowSliderJump(benchmark::State& state) {
                        });
         if (!l) return state.SkipWithError("no painted jump within 20 s");
         state.SetIterationTime(l->paint_s);
-        plotSum += l->plot_s;
-        ++n;
+        sums.add(*l);
     }
-    report(state, plotSum, n);
+    report(state, sums);
 }
 
 // Step Back (Shift+F11) from a paused flight.
 void BM_WindowStepBack(benchmark::State& state) {
     WindowBench* w = flownWindow(state);
     if (!w) return;
-    double plotSum = 0;
-    int n = 0;
+    Sums sums;
     for (auto _ : state) {
         const std::uint64_t before = w->session().latest().instructions;
         QTest::qWait(50);
@@ -399,10 +407,9 @@ void BM_WindowStepBack(benchmark::State& state) {
             });
         if (!l) return state.SkipWithError("no painted step back within 20 s");
         state.SetIterationTime(l->paint_s);
-        plotSum += l->plot_s;
-        ++n;
+        sums.add(*l);
     }
-    report(state, plotSum, n);
+    report(state, sums);
 }
 
 // One frame of the 3D view (update() to the frame swapped), standing still on the flight.

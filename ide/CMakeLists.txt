@@ -30,6 +30,7 @@ add_library(ofs_ide STATIC
   panels/memory/memory_dock.cpp
   panels/memory/memory_model.cpp
   panels/memory/telemetry_block_model.cpp
+  panels/plots/plot_decimation.cpp
   panels/plots/plot_series.cpp
   panels/plots/plots_dock.cpp
   panels/problems/problems_dock.cpp

@@ -560,8 +560,7 @@ void MainWindow::onSnapshot(const SimSnapshot& s) {
         s.pauseReason == PauseReason::FlightWatchpoint || s.pauseReason == PauseReason::Travelled)
         if (session_->editor()) editorDock_->raise();
     timeLabel_->setText(formatTime(s.t_s));
-    warpLabel_->setText(s.warp < 1 ? QStringLiteral("warp ×1/%1").arg(1 / s.warp)
-                                   : QStringLiteral("warp ×%1").arg(s.warp));
+    warpLabel_->setText(warpText(s));
     QString vm = tr("VM %1, %2").arg(vmStateName(s.vmState), runStateName(s.runState));
     vmLabel_->setText(vm);
     instructionsLabel_->setText(tr("%L1 instructions").arg(s.instructions));

@@ -5,6 +5,7 @@
 #include "ide/editor/file_io.h"
 #include "ide/view3d/view_feed.h"
 
+#include "engine/bus.h"
 #include "engine/recording.h"
 #include "engine/resources.h"
 #include "engine/scenario.h"
@@ -89,6 +90,20 @@ public:
         samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
         droppedNoted_ = false;
         return true;
+    }
+
+    QByteArray presentTelemetry() override {
+        if (!timeline_ || timeline_->present().midTick()) return {};
+        // What the next tick's step (1) will write: the same readout of the same state.
+        if (!scratch_) scratch_ = std::make_unique<vm::Machine>();
+        const Simulation& sim = timeline_->present();
+        if (scenario_.computerOnly)
+            Bus::writeClockOnly(*scratch_, sim.tickCount());
+        else
+            Bus::writeTelemetry(*scratch_, sim.readout());
+        const auto memory = scratch_->memory();
+        return QByteArray(reinterpret_cast<const char*>(memory.data()) + vm::kTelemetryBase,
+                          static_cast<qsizetype>(vm::kMemorySize - vm::kTelemetryBase));
     }
 
     double maxThrust_MN() const override { return scenario_.rocket.maxThrust_N / kNewtonsPerMN; }
@@ -182,6 +197,7 @@ public:
             samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
             droppedNoted_ = false;
             branchesSeen_ = 0;
+            view_.reset();
             const bool same = flyRecording(*timeline_, recording, programs);
             *report = same ? QObject::tr("the recording reproduces bit for bit (%1 s)")
                                  .arg(timeline_->present().time_s(), 0, 'f', 3)
@@ -234,6 +250,7 @@ private:
     std::unique_ptr<Timeline> timeline_;
     std::uint64_t branchesSeen_ = 0;
     ViewFeed view_;
+    std::unique_ptr<vm::Machine> scratch_; // presentTelemetry()'s block is written here
     std::size_t samplesTaken_ = 0;
     std::size_t commandsTaken_ = 0;
     bool droppedNoted_ = false;
@@ -242,6 +259,23 @@ private:
 };
 
 } // namespace
+
+std::vector<FlightSample> recordedFlightSamples(const QString& path, QString* error) {
+    std::vector<FlightSample> samples;
+    try {
+        const Recording recording = readRecording(path.toStdString());
+        const Scenario scenario = recordedScenario(recording.scenario, scenariosDir());
+        const auto programs = assemblePrograms(recording);
+        Timeline timeline(scenario, programs.front());
+        flyRecording(timeline, recording, programs);
+        for (const Readout& r : timeline.known().history().samples())
+            samples.push_back(toFlightSample(r));
+    } catch (const std::exception& e) {
+        *error = QString::fromStdString(e.what());
+        samples.clear();
+    }
+    return samples;
+}
 
 std::unique_ptr<SimBackend> makeComputerOnlyBackend(std::uint64_t clock_Hz) {
     return std::make_unique<FlightBackend>(computerOnlyScenario(clock_Hz), QString());

@@ -51,6 +51,10 @@ public:
     virtual std::uint64_t tickCount() const = 0;
     virtual bool midTick() const = 0;
     virtual double deltaVLeft_kmps() const { return std::nan(""); }
+    // The telemetry block (vm::kTelemetryBase to the end) as it reads at this moment. The
+    // memory's own block is written at each tick's start, so between ticks it is a tick old;
+    // empty inside a tick's slice, where the memory's block is this moment's.
+    virtual QByteArray presentTelemetry() { return {}; }
     virtual double maxThrust_MN() const { return 0.5; }
 
     // What was produced since the previous call. With time travel it is the known flight's
@@ -104,6 +108,11 @@ public:
     // The ghost run's look-ahead in simulated seconds; 0 turns it off.
     virtual void setGhostSpan(double seconds) { (void)seconds; }
 };
+
+// A recording's flight flown again, in its own scenario, as history samples (to compare its
+// plots with this flight's); empty with `error` set when it cannot be. It takes as long as
+// flying the whole flight unpaced: call it off the UI thread.
+std::vector<FlightSample> recordedFlightSamples(const QString& path, QString* error);
 
 // The flight computer alone (engine/'s computer-only scenario), at `clock_Hz` instructions per
 // simulated second.

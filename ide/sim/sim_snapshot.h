@@ -58,6 +58,9 @@ enum class PauseReason {
 
 QString runStateName(RunState state);
 QString vmStateName(vm::MachineState state);
+// The status bar's warp: "warp ×1000", and "warp ×1000 (×675 achieved)" while the host cannot
+// keep up with the chosen warp (the achieved one more than 5 % below it).
+QString warpText(const struct SimSnapshot& snapshot);
 
 struct SimSnapshot {
     std::uint64_t serial = 0; // increases with every snapshot
@@ -76,10 +79,16 @@ struct SimSnapshot {
     vm::Fault fault;
     std::uint64_t instructions = 0;
     QByteArray memory; // all kMemorySize bytes
+    // The telemetry block at t_s (SimBackend::presentTelemetry): between ticks the next slice
+    // reads it; the memory's block above is then a tick older. Empty inside a slice.
+    QByteArray presentTelemetry;
 
     double t_s = 0;
     std::uint64_t ticks = 0;
     double warp = 1;
+    // While running paced: the warp the host kept up over the last half second or so (below
+    // `warp` when it cannot simulate that fast); 0 until measured, and when not running.
+    double achievedWarp = 0;
     double deltaVLeft_kmps = std::nan("");
     double maxThrust_MN = 0.5;
 

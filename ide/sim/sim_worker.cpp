@@ -1,6 +1,7 @@
 #include "ide/sim/sim_worker.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <utility>
 
@@ -32,6 +33,18 @@ QString vmStateName(vm::MachineState state) {
         return QObject::tr("fault");
     }
     return {};
+}
+
+QString warpText(const SimSnapshot& s) {
+    const auto factor = [](double w) {
+        if (w < 1) return QStringLiteral("×1/%1").arg(1 / w);
+        return QStringLiteral("×%1").arg(w, 0, 'f', w < 10 && w != std::floor(w) ? 1 : 0);
+    };
+    QString text =
+        QObject::tr("warp %1").arg(s.warp < 1 ? factor(s.warp) : QStringLiteral("×%1").arg(s.warp));
+    if (s.achievedWarp > 0 && s.achievedWarp < 0.95 * s.warp)
+        text += QObject::tr(" (%1 achieved)").arg(factor(s.achievedWarp));
+    return text;
 }
 
 double readMemoryDouble(const QByteArray& memory, std::uint32_t address) {
@@ -106,6 +119,10 @@ void SimWorker::setBreakpoints(const QList<quint32>& addresses) {
 
 void SimWorker::setWarp(double warp) {
     warp_ = std::clamp(warp, 0.25, 1000.0);
+    // A new warp is measured afresh.
+    achievedWarp_ = 0.0;
+    achievedClock_.start();
+    if (backend_) achievedFrom_s_ = backend_->time_s();
     if (state_ != RunState::Running) publish(stop_);
 }
 
@@ -115,6 +132,9 @@ void SimWorker::run() {
     stop_ = PauseReason::None;
     ticksOwed_ = 0;
     frameClock_.start();
+    achievedClock_.start();
+    achievedFrom_s_ = backend_->time_s();
+    achievedWarp_ = 0.0;
     frameTimer_.setInterval(until_s_ ? 0 : kFrameMs);
     frameTimer_.start();
     publish(PauseReason::None);
@@ -336,7 +356,17 @@ void SimWorker::frame() {
             break;
         }
     }
+    measureAchievedWarp();
     publish(PauseReason::None);
+}
+
+void SimWorker::measureAchievedWarp() {
+    if (!achievedClock_.isValid()) return;
+    const qint64 wall_ms = achievedClock_.elapsed();
+    if (wall_ms < kAchievedWindowMs) return;
+    achievedWarp_ = (backend_->time_s() - achievedFrom_s_) / (wall_ms / 1000.0);
+    achievedClock_.start();
+    achievedFrom_s_ = backend_->time_s();
 }
 
 void SimWorker::stopRunning(RunState state, PauseReason reason) {
@@ -449,6 +479,7 @@ void SimWorker::publish(PauseReason reason) {
     s.runState = state_;
     s.pauseReason = reason;
     s.warp = warp_;
+    s.achievedWarp = state_ == RunState::Running && !until_s_ ? achievedWarp_ : 0.0;
     if (backend_) {
         vm::Machine& m = backend_->machine();
         s.hasRocket = backend_->hasRocket();
@@ -460,6 +491,7 @@ void SimWorker::publish(PauseReason reason) {
         const auto memory = m.memory();
         s.memory = QByteArray(reinterpret_cast<const char*>(memory.data()),
                               static_cast<qsizetype>(memory.size()));
+        s.presentTelemetry = backend_->presentTelemetry();
         s.t_s = backend_->time_s();
         s.ticks = backend_->tickCount();
         s.deltaVLeft_kmps = backend_->deltaVLeft_kmps();

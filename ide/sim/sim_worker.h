@@ -31,6 +31,7 @@ public:
     static constexpr int kFrameMs = 16;       // ~60 snapshots a second while running
     static constexpr int kFrameBudgetMs = 12; // wall time a frame may spend simulating
     static constexpr double kTick_s = kTickSeconds;
+    static constexpr int kAchievedWindowMs = 500; // the achieved warp is measured over this
 
     explicit SimWorker(BackendFactory factory, QObject* parent = nullptr);
     ~SimWorker() override;
@@ -88,6 +89,8 @@ signals:
 
 private:
     void frame();
+    // After a paced frame: the simulated time that wall time bought, over kAchievedWindowMs.
+    void measureAchievedWarp();
     // One tick, or the rest of one; false when the run must stop (the reason is in stop_).
     bool advanceOneTick();
     // One tick through the backend, running on over stops that do not stand (a condition
@@ -128,6 +131,9 @@ private:
     PauseReason stop_ = PauseReason::None;
     double warp_ = 1.0;
     double ticksOwed_ = 0.0;
+    QElapsedTimer achievedClock_;
+    double achievedFrom_s_ = 0.0; // simulated time when achievedClock_ started
+    double achievedWarp_ = 0.0;
     std::optional<double> until_s_;
     std::optional<std::uint32_t> cursorTarget_; // a one-shot breakpoint for runTo()
     QHash<quint32, BreakpointCondition> conditions_;

@@ -31,6 +31,7 @@ constexpr SeriesInfo kSeries[] = {
      &FlightSample::accel_mps2},
 };
 static_assert(std::size(kSeries) == PlotSeries::SeriesCount);
+static_assert(SeriesTable::kSeriesCount == PlotSeries::SeriesCount);
 
 // nullptr for SeriesCount (a dock's "no series").
 const SeriesInfo* infoOf(PlotSeries::Series series) {
@@ -40,15 +41,35 @@ const SeriesInfo* infoOf(PlotSeries::Series series) {
 
 } // namespace
 
+void SeriesTable::append(const std::vector<FlightSample>& samples) {
+    for (const FlightSample& s : samples) {
+        time_ << s.t_s;
+        for (int k = 0; k < kSeriesCount; ++k) {
+            values_[k] << s.*kSeries[k].field;
+            pyramids_[k].append(values_[k]);
+        }
+    }
+}
+
+void SeriesTable::clear() {
+    time_.clear();
+    for (auto& v : values_)
+        v.clear();
+    for (auto& p : pyramids_)
+        p.clear();
+}
+
+DecimatedSeries SeriesTable::decimated(int series, double t0, double t1, int pixels) const {
+    qsizetype first = 0, last = 0;
+    visibleRange(time_, t0, t1, first, last);
+    return decimateByPixel(time_, values_[series], pyramids_[series], first, last, pixels);
+}
+
 PlotSeries::PlotSeries(QObject* parent) : QObject(parent) {}
 
 void PlotSeries::append(const std::vector<FlightSample>& samples) {
     if (samples.empty()) return;
-    for (const FlightSample& s : samples) {
-        time_ << s.t_s;
-        for (int k = 0; k < SeriesCount; ++k)
-            values_[k] << s.*kSeries[k].field;
-    }
+    table_.append(samples);
     emit appended(static_cast<int>(samples.size()));
 }
 
@@ -64,9 +85,10 @@ double PlotSeries::sampleValue(const FlightSample& s, Series series) {
 }
 
 void PlotSeries::clear() {
-    time_.clear();
-    for (auto& v : values_)
-        v.clear();
+    if (table_.size() > 0) {
+        previous_ = std::make_shared<const SeriesTable>(std::move(table_));
+        table_ = SeriesTable();
+    }
     emit cleared();
 }
 
@@ -106,10 +128,10 @@ QString PlotSeries::toCsv() const {
     for (const SeriesInfo& info : kSeries)
         csv += QLatin1Char(',') + QLatin1String(info.csvColumn);
     csv += QLatin1Char('\n');
-    for (qsizetype i = 0; i < time_.size(); ++i) {
-        csv += QString::number(time_[i], 'g', 17);
-        for (const auto& v : values_)
-            csv += QLatin1Char(',') + QString::number(v[i], 'g', 17);
+    for (qsizetype i = 0; i < table_.time().size(); ++i) {
+        csv += QString::number(table_.time()[i], 'g', 17);
+        for (int k = 0; k < SeriesCount; ++k)
+            csv += QLatin1Char(',') + QString::number(table_.values(k)[i], 'g', 17);
         csv += QLatin1Char('\n');
     }
     return csv;

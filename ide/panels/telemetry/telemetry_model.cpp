@@ -21,6 +21,11 @@ TelemetryModel::TelemetryModel(QObject* parent)
 void TelemetryModel::setSnapshot(const SimSnapshot& snapshot) {
     if (snapshot.memory.size() == static_cast<qsizetype>(vm::kMemorySize))
         memory_ = snapshot.memory;
+    // Between ticks the memory's block is a tick old: show this moment's, so that the dock's
+    // time is the status bar's.
+    constexpr auto kBlock = static_cast<qsizetype>(vm::kMemorySize - vm::kTelemetryBase);
+    if (snapshot.presentTelemetry.size() == kBlock && memory_.size() == vm::kMemorySize)
+        memory_.replace(vm::kTelemetryBase, kBlock, snapshot.presentTelemetry);
     deltaV_kmps_ = snapshot.deltaVLeft_kmps;
     hasRocket_ = snapshot.hasRocket;
     emit dataChanged(index(0, ValueColumn), index(RowCount - 1, ValueColumn));

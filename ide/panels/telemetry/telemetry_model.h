@@ -1,5 +1,7 @@
 // The Telemetry dock's table: the flight's quantities in readable units, read from the
-// telemetry block the program sees (so the dock and the program never disagree).
+// telemetry block the program sees (so the dock and the program never disagree), as it reads
+// at the moment shown: between ticks, the block the next slice will read (the memory's own is a
+// tick old then), so the dock's time is the status bar's.
 #pragma once
 
 #include "ide/sim/sim_snapshot.h"
