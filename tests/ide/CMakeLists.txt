@@ -11,6 +11,7 @@ foreach(test
     debugger/test_time_travel
     sim/test_sim_worker
     panels/test_panel_models
+    panels/test_flight_feedback
     test_main_window
     test_flight_ide)
   get_filename_component(name ${test} NAME)

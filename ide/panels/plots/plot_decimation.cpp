@@ -19,15 +19,6 @@ MinMaxPyramid::Bucket single(const QVector<double>& values, qsizetype i) {
     return {values[i], values[i], at, at};
 }
 
-// The extremes of samples [begin, end), read from the samples themselves (a range's ragged
-// ends, shorter than a bucket).
-MinMaxPyramid::Bucket scan(const QVector<double>& values, qsizetype begin, qsizetype end) {
-    MinMaxPyramid::Bucket b = single(values, begin);
-    for (qsizetype i = begin + 1; i < end; ++i)
-        b = combine(b, single(values, i));
-    return b;
-}
-
 // A bucket's extremes at their own times, in the order they happened.
 void emitBucket(DecimatedSeries& out, const QVector<double>& time, const MinMaxPyramid::Bucket& b) {
     const auto point = [&](std::uint32_t at, double value) {
@@ -69,43 +60,54 @@ const std::vector<MinMaxPyramid::Bucket>& MinMaxPyramid::level(int k) const {
     return k >= 1 && k <= levels() ? levels_[k - 1] : none;
 }
 
+MinMaxPyramid::Bucket MinMaxPyramid::extremes(const QVector<double>& values, qsizetype begin,
+                                              qsizetype end) const {
+    // From the left, the widest whole bucket that starts here and fits: O(log n) of them.
+    Bucket b = single(values, begin);
+    auto at = static_cast<std::uint64_t>(begin);
+    const auto stop = static_cast<std::uint64_t>(end);
+    while (at < stop) {
+        int k = 0;
+        while (k < levels() && at % (std::uint64_t{2} << k) == 0 &&
+               at + (std::uint64_t{2} << k) <= stop &&
+               (at >> (k + 1)) < levels_[static_cast<std::size_t>(k)].size())
+            ++k;
+        b = combine(b, k == 0 ? single(values, static_cast<qsizetype>(at))
+                              : levels_[static_cast<std::size_t>(k - 1)][at >> k]);
+        at += std::uint64_t{1} << k;
+    }
+    return b;
+}
+
 DecimatedSeries decimateByPixel(const QVector<double>& time, const QVector<double>& values,
-                                const MinMaxPyramid& pyramid, qsizetype first, qsizetype last,
-                                int pixels) {
+                                const MinMaxPyramid& pyramid, double t0, double t1, int pixels) {
     DecimatedSeries out;
-    first = std::max<qsizetype>(0, first);
-    last = std::min(last, std::min(time.size(), values.size()));
+    qsizetype first = 0, last = 0;
+    visibleRange(time, t0, t1, first, last);
+    last = std::min(last, values.size());
     const qsizetype count = last - first;
     if (count <= 0) return out;
-    if (pixels <= 0 || count <= 4 * static_cast<qsizetype>(pixels)) {
+    if (pixels <= 0 || t1 <= t0 || count <= 4 * static_cast<qsizetype>(pixels)) {
         out.keys = time.mid(first, count);
         out.values = values.mid(first, count);
         return out;
     }
-    // The widest buckets that still fit in a pixel column: 2^k ≤ samples per pixel.
-    const auto perPixel = static_cast<std::uint64_t>(count / pixels);
-    const int k = std::min(pyramid.levels(), static_cast<int>(std::bit_width(perPixel)) - 1);
-    if (k < 1) {
-        out.keys = time.mid(first, count);
-        out.values = values.mid(first, count);
-        return out;
-    }
-    const qsizetype size = qsizetype{1} << k;
-    const std::vector<MinMaxPyramid::Bucket>& buckets = pyramid.level(k);
-    out.keys.reserve(4 * pixels + 8);
-    out.values.reserve(4 * pixels + 8);
+    out.keys.reserve(2 * pixels + 4);
+    out.values.reserve(2 * pixels + 4);
+    // The range's ends exactly (one sample either side, so the line reaches the edges), and in
+    // between, per pixel column, its lowest and highest sample.
     emitBucket(out, time, single(values, first));
-    // Samples first+1 … last-2 between the exact ends: a ragged head, whole buckets, a tail.
-    const qsizetype inner = first + 1, innerEnd = last - 1;
-    const qsizetype alignedBegin = std::min(innerEnd, (inner + size - 1) / size * size);
-    const qsizetype bucketsEnd =
-        std::min<qsizetype>(innerEnd / size, static_cast<qsizetype>(buckets.size()));
-    const qsizetype alignedEnd = std::max(alignedBegin, bucketsEnd * size);
-    if (alignedBegin > inner) emitBucket(out, time, scan(values, inner, alignedBegin));
-    for (qsizetype j = alignedBegin / size; j < bucketsEnd; ++j)
-        emitBucket(out, time, buckets[static_cast<std::size_t>(j)]);
-    if (innerEnd > alignedEnd) emitBucket(out, time, scan(values, alignedEnd, innerEnd));
-    if (last - 1 > first) emitBucket(out, time, single(values, last - 1));
+    qsizetype begin = first + 1;
+    for (int c = 1; c <= pixels && begin < last - 1; ++c) {
+        const double edge = c == pixels ? t1 : t0 + (t1 - t0) * c / pixels;
+        const qsizetype end =
+            c == pixels ? last - 1
+                        : std::lower_bound(time.begin() + begin, time.begin() + (last - 1), edge) -
+                              time.begin();
+        if (end > begin) emitBucket(out, time, pyramid.extremes(values, begin, end));
+        begin = end;
+    }
+    emitBucket(out, time, single(values, last - 1));
     return out;
 }
 

@@ -1,9 +1,9 @@
 // Plots of long flights, drawn at the cost of the screen rather than of the flight: a series
 // keeps, besides its samples, a pyramid of min/max buckets (2, 4, 8 … samples each, built as
 // the samples come), and a plot asks for the points of a time range at its width in pixels.
-// It gets, per bucket no wider than a pixel column, the bucket's lowest and highest sample at
-// their own times and in their order, so the line drawn covers exactly the pixels the full
-// series would: the shape, the peaks and the end points stay exact (docs/design.md,
+// It gets, per pixel column, the column's lowest and highest sample at their own times and in
+// their order (a few buckets answer each column), so the line drawn covers the pixels the
+// full series would: the shape, the peaks and the end points stay exact (docs/design.md,
 // "Plots of long flights").
 #pragma once
 
@@ -28,6 +28,10 @@ public:
     // Level k ≥ 1 (buckets of 2^k samples); empty when the series is too short for it.
     [[nodiscard]] const std::vector<Bucket>& level(int k) const;
     [[nodiscard]] int levels() const { return static_cast<int>(levels_.size()); }
+    // The extremes of samples [begin, end) of `values` (begin < end): a few buckets of the
+    // pyramid (O(log n)), the samples themselves only at the ragged edges.
+    [[nodiscard]] Bucket extremes(const QVector<double>& values, qsizetype begin,
+                                  qsizetype end) const;
 
 private:
     std::vector<std::vector<Bucket>> levels_; // levels_[k - 1] is level k
@@ -37,13 +41,12 @@ struct DecimatedSeries {
     QVector<double> keys, values;
 };
 
-// The points to draw of samples [first, last) (times `time`, values `values`, pyramid of
-// `values`) on `pixels` columns: all of them when there are few, else each bucket's min and max
-// in time order, with the range's first and last samples exact. At most about 4·pixels + 4
-// points, whatever the number of samples.
+// The points to draw of [t0, t1] (times `time`, sorted; values `values`, `pyramid` of them)
+// on `pixels` columns: all the samples when there are few, else each column's lowest and
+// highest sample in time order, and the samples just outside the range. At most 2·pixels + 2
+// points, at O(pixels · log n), whatever the number of samples.
 DecimatedSeries decimateByPixel(const QVector<double>& time, const QVector<double>& values,
-                                const MinMaxPyramid& pyramid, qsizetype first, qsizetype last,
-                                int pixels);
+                                const MinMaxPyramid& pyramid, double t0, double t1, int pixels);
 
 // The samples [first, last) of a sorted time axis that a plot of [t0, t1] needs: those inside
 // and one either side, so that the line reaches the edges.

@@ -60,9 +60,7 @@ void SeriesTable::clear() {
 }
 
 DecimatedSeries SeriesTable::decimated(int series, double t0, double t1, int pixels) const {
-    qsizetype first = 0, last = 0;
-    visibleRange(time_, t0, t1, first, last);
-    return decimateByPixel(time_, values_[series], pyramids_[series], first, last, pixels);
+    return decimateByPixel(time_, values_[series], pyramids_[series], t0, t1, pixels);
 }
 
 PlotSeries::PlotSeries(QObject* parent) : QObject(parent) {}
