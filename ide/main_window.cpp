@@ -794,8 +794,7 @@ void MainWindow::onSnapshot(const SimSnapshot& s) {
         s.pauseReason == PauseReason::FlightWatchpoint || s.pauseReason == PauseReason::Travelled)
         if (session_->editor()) editorDock_->raise();
     timeLabel_->setText(formatTime(s.t_s));
-    warpLabel_->setText(s.warp < 1 ? QStringLiteral("warp ×1/%1").arg(1 / s.warp)
-                                   : QStringLiteral("warp ×%1").arg(s.warp));
+    warpLabel_->setText(warpText(s));
     // Two states in one line: the program's (ready/halted/fault) and the flight's. Naming each
     // keeps "halted" and "running" from reading as a contradiction.
     QString vm = tr("program %1 · flight %2").arg(vmStateName(s.vmState), runStateName(s.runState));
