@@ -30,6 +30,8 @@ struct Subcommand {
 Subcommand addAsmCommand(CLI::App& root);
 Subcommand addDisasmCommand(CLI::App& root);
 Subcommand addExecCommand(CLI::App& root);
-Subcommand addRunCommand(CLI::App& root); // cli_run.cpp (engine)
+Subcommand addRunCommand(CLI::App& root);      // cli_run.cpp (engine)
+Subcommand addGradeCommand(CLI::App& root);    // cli_grade.cpp (engine)
+Subcommand addMissionsCommand(CLI::App& root); // cli_grade.cpp (engine)
 
 } // namespace ofs::cli

@@ -6,8 +6,10 @@
 #include "app/output_file.h"
 #include "app/printable.h"
 
+#include "engine/grading.h"
 #include "engine/headless_flight.h"
 #include "engine/headless_report.h"
+#include "engine/mission.h"
 #include "engine/recording.h"
 #include "engine/resources.h"
 #include "engine/scenario.h"
@@ -94,6 +96,7 @@ struct RunArgs {
     std::string jsonPath;
     std::string recordPath;
     std::string replayPath;
+    std::string mission;               // --mission: its scenario and t_max_s, evaluated every tick
     std::vector<std::string> stopWhen; // parsed once the program is there: it may name labels
 };
 
@@ -123,6 +126,32 @@ int loadRunScenario(const std::string& nameOrFile, Scenario& scenario, std::stri
         return kBadScenario;
     }
     return kOk;
+}
+
+// The mission of --mission, or an exit code after saying why not.
+int loadRunMission(const std::string& idOrFile, std::shared_ptr<const Mission>& out) {
+    try {
+        out = std::make_shared<const Mission>(loadMission(idOrFile, scenariosDir()));
+    } catch (const MissionFileError& e) {
+        std::cerr << "ofs-cli: " << printable(e.what()) << "\n";
+        return kFileError;
+    } catch (const MissionError& e) {
+        std::cerr << printable(e.what()) << "\n";
+        return kBadScenario;
+    }
+    return kOk;
+}
+
+// A passed mission goes into the user's progress file, with its best scores.
+void recordMissionPass(const Mission& mission, const Simulation& simulation) {
+    const MissionProgress& progress = simulation.missionProgress();
+    if (progress.status != MissionStatus::Passed) return;
+    std::vector<std::optional<double>> scores;
+    const std::size_t bytes = simulation.program() ? simulation.program()->image.size() : 0;
+    for (const MissionScore& score : mission.scores)
+        scores.push_back(scoreValue(score, progress, bytes));
+    if (!recordPass(mission, scores))
+        std::cerr << "ofs-cli: cannot write " << printable(progressFile().string()) << "\n";
 }
 
 // What a flight was, for the summary and the exit code.
@@ -212,6 +241,12 @@ int replayCommand(const RunArgs& a) {
     std::optional<OutputFile> csv;
     if (!openCsv(a.csvPath, csv)) return kFileError;
     Simulation simulation(replayed.scenario, replayed.programs.front());
+    // A flight recorded with a mission replays with it: its digests cover the mission's part.
+    if (!recording.mission.empty()) {
+        std::shared_ptr<const Mission> mission;
+        if (const int code = loadRunMission(recording.mission, mission)) return code;
+        simulation.setMission(mission);
+    }
     FlightOptions options = recordedOptions(recording);
     options.sampleHz = csv ? a.sampleHz : 0.0;
     // The CSV rows come from the observer, the summary from the events: no 10 Hz history, so
@@ -294,14 +329,22 @@ int flyCommand(const CLI::App& app, const RunArgs& a) {
     if (const int code = loadProgram(app, a, flight)) return code;
     Scenario scenario;
     std::string scenarioText;
-    if (const int code = loadRunScenario(a.scenario, scenario, scenarioText)) return code;
+    std::shared_ptr<const Mission> mission;
+    if (!a.mission.empty()) {
+        if (const int code = loadRunMission(a.mission, mission)) return code;
+        scenario = mission->scenario;
+    } else if (const int code = loadRunScenario(a.scenario, scenario, scenarioText)) {
+        return code;
+    }
     if (a.clock) scenario.clock_Hz = *a.clock;
     if (a.tMax) scenario.tMax_s = *a.tMax;
 
     std::optional<OutputFile> csv;
     if (!openCsv(a.csvPath, csv)) return kFileError;
     Simulation simulation(scenario, flight.program);
+    if (mission) simulation.setMission(mission);
     FlightOptions options;
+    options.stopAtMissionEnd = mission != nullptr;
     options.until = a.until.value_or(StopAt::Impact);
     options.tMax_s = scenario.tMax_s;
     options.sampleHz = csv ? a.sampleHz : 0.0;
@@ -309,6 +352,10 @@ int flyCommand(const CLI::App& app, const RunArgs& a) {
     options.stopWhen = std::move(flight.stopWhen);
     RunObserver observer(csv ? &*csv : nullptr, isatty(STDERR_FILENO) != 0);
     Recording recording = recordingOf(a, flight, scenario, std::move(scenarioText), options.until);
+    if (mission) {
+        recording.mission = mission->id;
+        recording.scenario.source = mission->scenarioSource;
+    }
     RecordingObserver recorder(recording, &observer);
     const bool recorded = !a.recordPath.empty();
     const Outcome outcome =
@@ -320,6 +367,7 @@ int flyCommand(const CLI::App& app, const RunArgs& a) {
         recorder.finish(simulation);
         if (!writeRecording(a.recordPath, recording)) return kFileError;
     }
+    if (mission) recordMissionPass(*mission, simulation);
     return report(a, a.file, a.scenario, simulation, outcome, nullptr, observer.stoppedBy());
 }
 
@@ -327,6 +375,8 @@ int flyCommand(const CLI::App& app, const RunArgs& a) {
 // recording, and a flight needs a program.
 int runCommand(const CLI::App& app, RunArgs& a) {
     a.scenarioGiven = app.count("--scenario") > 0;
+    if (!a.mission.empty() && a.scenarioGiven)
+        return usageError(app, "--mission flies in the mission's own scenario (no --scenario)");
     if (a.replayPath.empty())
         return a.file.empty() ? usageError(app, "no program given") : flyCommand(app, a);
     if (!a.file.empty())
@@ -336,6 +386,7 @@ int runCommand(const CLI::App& app, RunArgs& a) {
         return usageError(app, "--replay takes the scenario, clock, t-max, --until and "
                                "--stop-when from the recording");
     if (!a.recordPath.empty()) return usageError(app, "--record and --replay together");
+    if (!a.mission.empty()) return usageError(app, "--mission flies a program, not a recording");
     return replayCommand(a);
 }
 
@@ -372,6 +423,12 @@ void addFlightOptions(CLI::App& app, RunArgs& a) {
                    "\"watch\"")
         ->type_name("WATCH")
         ->allow_extra_args(false);
+    app.add_option("--mission", a.mission,
+                   "fly against a mission (an id from `ofs-cli missions`, or a\n"
+                   "mission file): its scenario and time limit, the flight ends\n"
+                   "when it is passed or failed, the summary and the JSON say\n"
+                   "which (\"mission\"), and a pass is kept in your progress file")
+        ->type_name("ID|FILE");
 }
 
 void addOutputOptions(CLI::App& app, RunArgs& a) {

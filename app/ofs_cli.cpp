@@ -55,6 +55,8 @@ int main(int argc, char** argv) {
                                      addExecCommand(root)};
 #ifdef OFS_HAVE_ENGINE
     commands.push_back(addRunCommand(root));
+    commands.push_back(addGradeCommand(root));
+    commands.push_back(addMissionsCommand(root));
 #endif
     for (const Subcommand& command : commands)
         command.app->group("Commands");

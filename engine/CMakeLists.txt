@@ -14,7 +14,9 @@ add_library(ofs_engine STATIC
   forces.cpp
   headless_flight.cpp
   headless_report.cpp
+  grading.cpp
   history.cpp
+  mission.cpp
   orbit.cpp
   physics_model.cpp
   physics_world.cpp

@@ -35,6 +35,10 @@ void put(vm::Machine& machine, TelemetryAddress address, double value) {
     machine.writeTelemetryDouble(static_cast<std::uint32_t>(address), value);
 }
 
+void put(TelemetryBlock& block, TelemetryAddress address, double value) {
+    block.write(static_cast<std::uint32_t>(address), value);
+}
+
 } // namespace
 
 std::string formatLogTime(double time_s) {
@@ -155,7 +159,11 @@ void Bus::writeClockOnly(vm::Machine& machine, std::uint64_t tick) {
                                  static_cast<double>(tick) * kMillisecondsPerTick);
 }
 
-void Bus::writeTelemetry(vm::Machine& machine, const Readout& r) {
+namespace {
+
+// The one encoding of a readout into telemetry units, into the VM's memory or a block.
+template <typename Target>
+void encodeTelemetry(Target& machine, const Readout& r) {
     const auto km = [](double metres) { return metres / kMetresPerKm; };
     put(machine, TelemetryAddress::TM_TIMESTAMP, std::round(r.time_s * 1000.0));
     put(machine, TelemetryAddress::TM_ALTITUDE, km(r.altitude_m));
@@ -186,6 +194,21 @@ void Bus::writeTelemetry(vm::Machine& machine, const Readout& r) {
     put(machine, TelemetryAddress::TM_DIR_Z, r.thrustAxis.z);
     put(machine, TelemetryAddress::TM_MACH, r.mach);
     put(machine, TelemetryAddress::TM_ACCEL, r.nonGravitationalAccel_mps2);
+    put(machine, TelemetryAddress::TM_LAT, r.latitude_deg);
+    put(machine, TelemetryAddress::TM_LON, r.longitude_deg);
+    put(machine, TelemetryAddress::TM_DOWNRANGE, km(r.downrange_m));
+}
+
+} // namespace
+
+void Bus::writeTelemetry(vm::Machine& machine, const Readout& r) {
+    encodeTelemetry(machine, r);
+}
+
+TelemetryBlock Bus::telemetryBlock(const Readout& r) {
+    TelemetryBlock block;
+    encodeTelemetry(block, r);
+    return block;
 }
 
 } // namespace ofs

@@ -22,6 +22,20 @@
 
 namespace ofs {
 
+// The telemetry block as values, outside any machine: what a mission's conditions read, so that
+// a program writing over its own telemetry cannot fool them.
+struct TelemetryBlock {
+    static constexpr std::size_t kSlots = (vm::kTelemetryEnd - vm::kTelemetryBase) / 8;
+    std::array<double, kSlots> slots{};
+    // `address` must lie in the block (a telemetry name's address).
+    [[nodiscard]] double read(std::uint32_t address) const {
+        return slots[(address - vm::kTelemetryBase) / 8];
+    }
+    void write(std::uint32_t address, double value) {
+        slots[(address - vm::kTelemetryBase) / 8] = value;
+    }
+};
+
 struct Command {
     std::uint32_t code = 0;
     double value = 0.0;
@@ -74,6 +88,8 @@ public:
     // Writes the original block and its extensions (docs/design.md, "Telemetry map") in their
     // units.
     static void writeTelemetry(vm::Machine& machine, const Readout& readout);
+    // The same values as a block of their own.
+    static TelemetryBlock telemetryBlock(const Readout& readout);
     // A computer-only flight's block: zero but for TM_TIMESTAMP, the clock at `tick`.
     static void writeClockOnly(vm::Machine& machine, std::uint64_t tick);
 

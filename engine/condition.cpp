@@ -45,7 +45,7 @@ bool isNameChar(char c) {
 // Every name the language accepts, as a user would write it: for hints.
 const std::vector<std::string>& knownNames() {
     static const std::vector<std::string> names = [] {
-        std::vector<std::string> out{"pc", "zf", "cf", "time", "byte", "word", "double"};
+        std::vector<std::string> out{"pc", "zf", "cf", "time", "byte", "word", "double", "text"};
         for (int i = 0; i < 16; ++i) {
             out.push_back("r" + std::to_string(i));
             out.push_back("f" + std::to_string(i));
@@ -61,7 +61,7 @@ const std::vector<std::string>& knownNames() {
 }
 
 struct Token {
-    enum class Kind { End, Number, Name, Punct } kind = Kind::End;
+    enum class Kind { End, Number, Name, Punct, String } kind = Kind::End;
     std::string_view text;
     int column = 1;
     double number = 0.0;
@@ -69,7 +69,10 @@ struct Token {
 
 class Compiler {
 public:
-    Compiler(std::string_view text, const vm::Program* program) : text_(text), program_(program) {}
+    Compiler(std::string_view text, const vm::Program* program, ConditionNames names)
+        : text_(text), program_(program), names_(names) {}
+
+    std::vector<std::string> takeStrings() { return std::move(strings_); }
 
     std::optional<std::vector<Instruction>> compile(ConditionError* error) {
         if (!advance()) return fail(error);
@@ -129,10 +132,22 @@ private:
             ++pos_;
             return true;
         }
+        if (c == '"') return lexString();
         if (c == '&' || c == '|')
             return setError(token_.column, std::string("'") + c + "' alone is no operator",
                             std::string("write ") + c + c);
         return setError(token_.column, std::string("unexpected character '") + c + "'");
+    }
+
+    // "…": no escapes; a text to compare with has no use for a quote or a control character.
+    bool lexString() {
+        const std::size_t start = pos_;
+        const std::size_t close = text_.find('"', start + 1);
+        if (close == std::string_view::npos)
+            return setError(token_.column, "the string has no closing '\"'");
+        token_ = {Token::Kind::String, text_.substr(start + 1, close - start - 1), token_.column};
+        pos_ = close + 1;
+        return true;
     }
 
     bool lexNumber() {
@@ -200,6 +215,11 @@ private:
         case Op::ReadDouble:
         case Op::Negate:
         case Op::Not:
+        case Op::TextEquals:
+            break;
+        case Op::Impacted:
+        case Op::Halted:
+            ++depth_;
             break;
         default:
             --depth_; // binary: two in, one out
@@ -327,6 +347,7 @@ private:
                                             : Op::ReadDouble;
             return parseGroup("]", read);
         }
+        if (low == "text") return parseText();
         if (emitName(low, name.text)) return checkDepth();
         std::string hint = nearestConditionName(name.text, program_);
         hint = hint.empty() ? "names are r0-r15, f0-f15, pc, zf, cf, time and telemetry such as "
@@ -335,7 +356,30 @@ private:
         return setError(name.column, "unknown name '" + std::string(name.text) + "'", hint);
     }
 
+    // text(ADDRESS) == "…" or text(ADDRESS) != "…", a comparison of its own.
+    bool parseText() {
+        if (!isPunct("("))
+            return setError(token_.column, "'text' reads memory: write text(ADDRESS) == \"…\"");
+        if (!parseGroup(")", std::nullopt)) return false;
+        const bool equal = isPunct("==") || isPunct("=");
+        if (!equal && !isPunct("!="))
+            return setError(token_.column, "text(…) is compared with a string",
+                            "write text(256) == \"Hello world\"");
+        if (!advance()) return false;
+        if (token_.kind != Token::Kind::String)
+            return setError(token_.column, "expected a string in double quotes",
+                            "write text(256) == \"Hello world\"");
+        strings_.emplace_back(token_.text);
+        emit(Op::TextEquals, static_cast<std::uint32_t>(strings_.size() - 1));
+        if (!equal) emit(Op::Not);
+        return advance();
+    }
+
     bool emitName(const std::string& low, std::string_view original) {
+        if (names_ == ConditionNames::Mission && (low == "impacted" || low == "halted")) {
+            emit(low == "impacted" ? Op::Impacted : Op::Halted);
+            return true;
+        }
         if (const auto reg = vm::text::parseRegister(low);
             reg && reg->number <= 15 && low.size() <= 3) {
             emit(reg->kind == 'r' ? Op::IntReg : Op::FloatReg,
@@ -373,6 +417,8 @@ private:
 
     std::string_view text_;
     const vm::Program* program_;
+    ConditionNames names_;
+    std::vector<std::string> strings_;
     std::size_t pos_ = 0;
     Token token_;
     ConditionError error_;
@@ -402,6 +448,20 @@ double readMemory(const vm::Machine& m, Op op, double address) {
     }
 }
 
+// The text at `address`, ended by a zero byte (or by the end of memory), is `expected`.
+bool textAt(const vm::Machine& m, double address, const std::string& expected) {
+    if (!(address >= 0.0) || address != std::floor(address) ||
+        address + static_cast<double>(expected.size()) > vm::kMemorySize)
+        return false;
+    const auto a = static_cast<std::size_t>(address);
+    const auto memory = m.memory();
+    if (!std::equal(expected.begin(), expected.end(), memory.begin() + a,
+                    [](char c, std::uint8_t b) { return static_cast<std::uint8_t>(c) == b; }))
+        return false;
+    const std::size_t end = a + expected.size();
+    return end == memory.size() || memory[end] == 0;
+}
+
 } // namespace
 
 std::string ConditionError::text() const {
@@ -411,16 +471,23 @@ std::string ConditionError::text() const {
 }
 
 std::optional<Condition> Condition::compile(std::string_view text, ConditionError* error,
-                                            const vm::Program* program) {
-    auto code = Compiler(text, program).compile(error);
+                                            const vm::Program* program, ConditionNames names) {
+    Compiler compiler(text, program, names);
+    auto code = compiler.compile(error);
     if (!code) return std::nullopt;
     Condition c;
     c.text_ = std::string(vm::text::trim(text));
     c.code_ = std::move(*code);
+    c.strings_ = compiler.takeStrings();
     return c;
 }
 
-double Condition::evaluate(const vm::Machine& m) const {
+bool Condition::readsTelemetry() const {
+    return std::any_of(code_.begin(), code_.end(),
+                       [](const Instruction& i) { return i.op == Op::Telemetry; });
+}
+
+double Condition::evaluate(const vm::Machine& m, const ConditionContext* context) const {
     if (code_.empty()) return 1.0;
     // One switch per instruction, operands in place on the stack: a breakpoint on a hot loop
     // asks this at every pass.
@@ -452,7 +519,18 @@ double Condition::evaluate(const vm::Machine& m) const {
             *top++ = regs.cf ? 1.0 : 0.0;
             break;
         case Op::Telemetry:
-            *top++ = m.readDouble(i.index) * i.value;
+            *top++ = (context && context->telemetry ? context->telemetry->read(i.index)
+                                                    : m.readDouble(i.index)) *
+                     i.value;
+            break;
+        case Op::TextEquals:
+            top[-1] = textAt(m, top[-1], strings_[i.index]) ? 1.0 : 0.0;
+            break;
+        case Op::Impacted:
+            *top++ = context && context->impacted ? 1.0 : 0.0;
+            break;
+        case Op::Halted:
+            *top++ = context && context->halted ? 1.0 : 0.0;
             break;
         case Op::ReadByte:
         case Op::ReadWord:
@@ -506,8 +584,8 @@ double Condition::evaluate(const vm::Machine& m) const {
     return stack[0];
 }
 
-bool Condition::holds(const vm::Machine& machine) const {
-    return truthy(evaluate(machine));
+bool Condition::holds(const vm::Machine& machine, const ConditionContext* context) const {
+    return truthy(evaluate(machine, context));
 }
 
 std::string nearestConditionName(std::string_view word, const vm::Program* program) {

@@ -17,9 +17,15 @@
 // `byte[message]`), case-sensitive as in the assembler. `[a]` and `word[a]` read a signed 32-bit
 // word, `byte[a]` an unsigned byte, `double[a]` a double; an address outside memory reads NaN,
 // which makes comparisons false. Arithmetic is in doubles; a comparison gives 1 or 0; true is
-// nonzero and not NaN.
+// nonzero and not NaN. `text(a) == "Hello world"` (or `!=`) compares the zero-terminated text
+// at address a with a string in double quotes.
+//
+// Mission conditions (engine/mission.h) also know `impacted` (1 once the rocket has hit the
+// ground) and `halted` (1 once the program has halted), and read the telemetry names from the
+// block the bus computed, never from memory the program could overwrite.
 #pragma once
 
+#include "engine/bus.h"
 #include "vm/assembler.h"
 #include "vm/machine.h"
 
@@ -39,16 +45,33 @@ struct ConditionError {
     [[nodiscard]] std::string text() const;
 };
 
+// What a mission condition reads besides the machine.
+struct ConditionContext {
+    const TelemetryBlock* telemetry = nullptr; // the telemetry names read here when given
+    bool impacted = false;
+    bool halted = false;
+};
+
+enum class ConditionNames {
+    Debugger, // breakpoints, watchpoints, --stop-when
+    Mission,  // also `impacted` and `halted`
+};
+
 class Condition {
 public:
     Condition() = default; // empty: always holds (an unconditional breakpoint)
     // Compiles `text` once into stack code; nullopt (and `error`, when given) if it is no
     // condition. `program` gives the names of its labels and constants (their values now).
     static std::optional<Condition> compile(std::string_view text, ConditionError* error = nullptr,
-                                            const vm::Program* program = nullptr);
+                                            const vm::Program* program = nullptr,
+                                            ConditionNames names = ConditionNames::Debugger);
 
-    [[nodiscard]] double evaluate(const vm::Machine& machine) const;
-    [[nodiscard]] bool holds(const vm::Machine& machine) const;
+    [[nodiscard]] double evaluate(const vm::Machine& machine,
+                                  const ConditionContext* context = nullptr) const;
+    [[nodiscard]] bool holds(const vm::Machine& machine,
+                             const ConditionContext* context = nullptr) const;
+    // Whether it reads a telemetry name (a mission then needs the block computed).
+    [[nodiscard]] bool readsTelemetry() const;
     [[nodiscard]] const std::string& text() const { return text_; }
 
     enum class Op : std::uint8_t {
@@ -76,6 +99,9 @@ public:
         NotEqual,
         And,
         Or,
+        TextEquals, // pops an address; 1 when the text there is strings()[index]
+        Impacted,
+        Halted,
     };
     struct Instruction {
         Op op = Op::Constant;
@@ -85,10 +111,12 @@ public:
     static constexpr int kMaxStack = 32;
 
     [[nodiscard]] const std::vector<Instruction>& code() const { return code_; }
+    [[nodiscard]] const std::vector<std::string>& strings() const { return strings_; }
 
 private:
     std::string text_;
     std::vector<Instruction> code_;
+    std::vector<std::string> strings_;
 };
 
 // The nearest name the language knows, for "did you mean" hints; empty when none is close.

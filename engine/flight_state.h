@@ -9,6 +9,7 @@
 
 #include "engine/atmosphere.h"
 #include "engine/bus.h"
+#include "engine/mission_state.h"
 #include "engine/physics_model.h"
 #include "engine/rocket.h"
 #include "vm/assembler.h"
@@ -95,6 +96,7 @@ struct FlightState {
     LoopState loop;
     HostStops host;
     HistoryMark history;
+    MissionProgress mission; // untouched (Flying, nothing met) in a flight without a mission
 };
 
 // --- The field lists --------------------------------------------------------------------------
@@ -120,6 +122,9 @@ OFS_VISIT_FIELDS(HistoryMark, samples, events, commandLog, hostInputs)
 OFS_VISIT_FIELDS(vm::Registers, r, f, zf, cf, pc)
 OFS_VISIT_FIELDS(vm::Fault, kind, pc, value)
 OFS_VISIT_FIELDS(Command, code, value)
+OFS_VISIT_FIELDS(ObjectiveProgress, met, metTick, holding, holdSince)
+OFS_VISIT_FIELDS(MissionProgress, status, failure, failureIndex, decidedTick, objectives,
+                 propellantLeft_kg, instructions)
 
 #undef OFS_VISIT_FIELDS
 

@@ -45,6 +45,8 @@ std::string_view outcomeName(Outcome outcome) {
         return "watch";
     case Outcome::Invalid:
         return "invalid";
+    case Outcome::Mission:
+        return "mission";
     }
     return "?";
 }
@@ -106,6 +108,10 @@ Outcome fly(Simulation& simulation, const FlightOptions& options, FlightObserver
         }
         if (vm == vm::MachineState::Faulted && options.until != StopAt::TMax) {
             outcome = Outcome::Fault;
+            break;
+        }
+        if (options.stopAtMissionEnd && simulation.missionDecided()) {
+            outcome = Outcome::Mission;
             break;
         }
         if (vm == vm::MachineState::Halted && options.until == StopAt::Halt) {

@@ -21,8 +21,9 @@ std::optional<StopAt> stopAtFromName(std::string_view name); // nullopt for any 
 
 // Invalid: the rocket's state stopped being finite (EventKind::StateInvalid); the flight
 // ended there, without an impact.
-enum class Outcome { Impact, TMax, Halt, Fault, Watch, Invalid };
-// "impact", "t-max", "halt", "fault", "watch", "invalid"
+// Mission: the simulation's mission passed or failed (FlightOptions::stopAtMissionEnd).
+enum class Outcome { Impact, TMax, Halt, Fault, Watch, Invalid, Mission };
+// "impact", "t-max", "halt", "fault", "watch", "invalid", "mission"
 std::string_view outcomeName(Outcome outcome);
 
 // The tick a flight limited to `tMax_s` ends at: the first at or after it, with `tMax_s` taken
@@ -44,6 +45,8 @@ struct FlightOptions {
     // The exact last tick, instead of tMax_s's (a replay ends where its recording did: a tick
     // count turned into seconds and back is one tick off past some 36 hours of flight).
     std::optional<std::uint64_t> endTick;
+    // End the flight once the simulation's mission is decided (grading needs no more of it).
+    bool stopAtMissionEnd = false;
 
     // The tick the flight ends at, at the latest.
     [[nodiscard]] std::uint64_t lastTick() const { return endTick.value_or(endTickOf(tMax_s)); }

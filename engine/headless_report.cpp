@@ -56,7 +56,87 @@ std::string placeOf(const glm::dvec3& position_m) {
     return place(at.latitude_deg, at.longitude_deg);
 }
 
+std::string_view failureKindName(MissionFailureKind kind) {
+    switch (kind) {
+    case MissionFailureKind::None:
+        return "none";
+    case MissionFailureKind::Condition:
+        return "condition";
+    case MissionFailureKind::Impact:
+        return "impact";
+    case MissionFailureKind::Fault:
+        return "fault";
+    case MissionFailureKind::Deadline:
+        return "deadline";
+    case MissionFailureKind::TimeUp:
+        return "t-max";
+    case MissionFailureKind::Stopped:
+        return "stopped";
+    }
+    return "?";
+}
+
+std::string faultText(const Simulation& sim) {
+    return sim.machine().state() == vm::MachineState::Faulted ? sim.machine().fault().message()
+                                                              : std::string();
+}
+
 } // namespace
+
+json missionJson(const Simulation& sim) {
+    const Mission* mission = sim.mission();
+    if (!mission) return nullptr;
+    const MissionProgress& p = sim.missionProgress();
+    const bool decided = p.status != MissionStatus::Flying;
+    json out;
+    out["id"] = mission->id;
+    out["title"] = mission->title;
+    out["status"] = std::string(missionStatusName(p.status));
+    out["reason"] = missionReason(*mission, p, faultText(sim));
+    out["t_s"] = decided ? json(ticksToSeconds(p.decidedTick)) : json(nullptr);
+    json objectives = json::array();
+    for (std::size_t i = 0; i < mission->objectives.size(); ++i)
+        objectives.push_back(
+            {{"id", mission->objectives[i].id},
+             {"text", mission->objectives[i].text},
+             {"met_s", p.objectives[i].met ? json(ticksToSeconds(p.objectives[i].metTick))
+                                           : json(nullptr)}});
+    out["objectives"] = objectives;
+    if (p.status == MissionStatus::Failed) {
+        json failure{{"kind", std::string(failureKindName(p.failure))},
+                     {"t_s", ticksToSeconds(p.decidedTick)}};
+        if (p.failure == MissionFailureKind::Condition)
+            failure["id"] = mission->failures[p.failureIndex].id;
+        else if (p.failure == MissionFailureKind::Deadline)
+            failure["id"] = mission->objectives[p.failureIndex].id;
+        out["failure"] = failure;
+    } else {
+        out["failure"] = nullptr;
+    }
+    json scores = json::object();
+    const std::size_t bytes = sim.program() ? sim.program()->image.size() : 0;
+    for (const MissionScore& score : mission->scores) {
+        const auto value = scoreValue(score, p, bytes);
+        scores[std::string(scoreMeasureName(score.measure))] = value ? json(*value) : json(nullptr);
+    }
+    out["scores"] = scores;
+    return out;
+}
+
+std::string missionLine(const Simulation& sim) {
+    const Mission* mission = sim.mission();
+    if (!mission) return {};
+    const MissionProgress& p = sim.missionProgress();
+    switch (p.status) {
+    case MissionStatus::Passed:
+        return "passed at " + printf1("%.3f s", ticksToSeconds(p.decidedTick));
+    case MissionStatus::Failed:
+        return "FAILED: " + missionReason(*mission, p, faultText(sim));
+    case MissionStatus::Flying:
+        break;
+    }
+    return "not decided when the flight ended";
+}
 
 json summaryJson(const Simulation& sim, const FlightReport& report) {
     const vm::Machine& machine = sim.machine();
@@ -119,6 +199,7 @@ json summaryJson(const Simulation& sim, const FlightReport& report) {
     } else {
         summary["impact"] = nullptr;
     }
+    if (sim.mission()) summary["mission"] = missionJson(sim);
     return summary;
 }
 
@@ -184,6 +265,9 @@ std::string summaryText(const Simulation& sim, const FlightReport& report) {
         ending = "the state stopped being finite at " + printf1("%.3f s", sim.time_s()) +
                  ": the simulation stopped";
         break;
+    case Outcome::Mission:
+        ending = "the mission was decided at " + printf1("%.3f s", sim.time_s());
+        break;
     }
     out += "Flight of " + report.programName + " in scenario " + scenario + ": " + ending + "\n\n";
 
@@ -199,6 +283,8 @@ std::string summaryText(const Simulation& sim, const FlightReport& report) {
     }
     program += ", " + grouped(machine.instructionCount()) + " instructions executed";
     out += "  Program       " + program + "\n";
+    if (sim.mission())
+        out += "  Mission       " + sim.mission()->id + ": " + missionLine(sim) + "\n";
     out += "  Highest       " + printf1("%.3f km", km(sim.maxAltitude_m())) + "\n";
     // A state no longer finite has no place, orbit, speed or mass to print ("nan km").
     out += sim.stateFinite()

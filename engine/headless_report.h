@@ -17,6 +17,13 @@ struct FlightReport {
     std::string stoppedBy = {}; // Outcome::Watch: the flight watchpoint, as written
 };
 
+// The simulation's mission as its result: id, title, status ("flying", "passed", "failed"),
+// reason (empty unless failed), t_s (when decided, or null), objectives [{id, text, met_s or
+// null}], failure ({kind, id, t_s} or null) and scores {name: value or null}. Null without one.
+nlohmann::json missionJson(const Simulation& simulation);
+// "passed at 123.456 s" or "failed: impact at …" (empty without a mission).
+std::string missionLine(const Simulation& simulation);
+
 nlohmann::json summaryJson(const Simulation& simulation, const FlightReport& report);
 std::string summaryText(const Simulation& simulation, const FlightReport& report);
 

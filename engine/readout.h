@@ -27,7 +27,10 @@ struct Readout {
     double dynamicPressure_Pa = 0.0;
     double mach = 0.0;
     double nonGravitationalAccel_mps2 =
-        0.0; // thrust and drag over mass: what an accelerometer reads
+        0.0;                    // thrust and drag over mass: what an accelerometer reads
+    double latitude_deg = 0.0;  // of the point below the rocket
+    double longitude_deg = 0.0; // east positive, -180..180
+    double downrange_m = 0.0;   // along the surface from the launch site (the start's ground point)
 };
 
 } // namespace ofs

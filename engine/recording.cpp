@@ -117,6 +117,7 @@ std::string toJson(const Recording& r) {
         checkpoints.push_back(hex(d));
     doc["checkpoints"] = checkpoints;
     doc["end"] = {{"tick", r.endTick}, {"digest", hex(r.endDigest)}};
+    if (!r.mission.empty()) doc["mission"] = r.mission;
     // A file name that is not UTF-8 must not abort the save: such bytes become U+FFFD.
     return doc.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
@@ -231,6 +232,7 @@ Recording parseDocument(const json& doc, const Reader& in) {
     parsePrograms(doc, in, r.programs);
     parseInputs(doc, in, r.inputs);
     parseEnd(doc, in, r);
+    if (doc.contains("mission")) r.mission = in.string(doc, "mission", "mission");
     if (!r.inputs.empty() && r.inputs.back().tick > r.endTick)
         in.fail("inputs", "an input after the end of the flight");
     if (r.programs.back().fromTick > r.endTick)
@@ -269,9 +271,12 @@ Recording readRecording(const std::filesystem::path& path) {
 
 Scenario recordedScenario(const RecordedScenario& recorded,
                           const std::filesystem::path& presetDir) {
-    Scenario scenario = recorded.fileText.empty()
-                            ? loadPreset(recorded.source, presetDir)
-                            : parseScenario(recorded.fileText, recorded.source, presetDir);
+    // "vm-only" names the computer-only scenario (no preset file: it has no rocket).
+    const Scenario vmOnly = computerOnlyScenario();
+    Scenario scenario = !recorded.fileText.empty()
+                            ? parseScenario(recorded.fileText, recorded.source, presetDir)
+                        : recorded.source == vmOnly.name ? vmOnly
+                                                         : loadPreset(recorded.source, presetDir);
     if (recorded.clock_Hz < kMinClock_Hz || recorded.clock_Hz > kMaxClock_Hz)
         throw ScenarioError(recorded.source + ": clock_hz: expected 1000 to 100000000");
     if (!(recorded.tMax_s > 0.0 && recorded.tMax_s <= kMaxFlightTime_s))
@@ -329,12 +334,12 @@ void RecordingObserver::beforeTick(Simulation& simulation) {
     const std::uint64_t tick = simulation.tickCount();
     if (tick % recording_.checkpointTicks == 0 &&
         tick / recording_.checkpointTicks == recording_.checkpoints.size())
-        recording_.checkpoints.push_back(simulation.digest());
+        recording_.checkpoints.push_back(simulation.digest(!recording_.mission.empty()));
 }
 
 void RecordingObserver::finish(const Simulation& simulation) {
     recording_.endTick = simulation.tickCount();
-    recording_.endDigest = simulation.digest();
+    recording_.endDigest = simulation.digest(!recording_.mission.empty());
 }
 
 // --- Replaying ------------------------------------------------------------------------------
@@ -370,7 +375,7 @@ void ReplayObserver::beforeTick(Simulation& simulation) {
     if (next_) next_->beforeTick(simulation);
     const std::uint64_t every = recording_.checkpointTicks;
     if (firstBad_ || tick % every != 0 || tick / every >= recording_.checkpoints.size()) return;
-    if (simulation.digest() == recording_.checkpoints[tick / every])
+    if (simulation.digest(!recording_.mission.empty()) == recording_.checkpoints[tick / every])
         lastGood_ = tick;
     else
         firstBad_ = tick;
@@ -381,7 +386,8 @@ ReplayCheck ReplayObserver::finish(const Simulation& simulation) const {
     check.lastAgreeingTick = lastGood_;
     check.firstDivergentTick = firstBad_;
     const std::uint64_t end = simulation.tickCount();
-    if (!firstBad_ && (end != recording_.endTick || simulation.digest() != recording_.endDigest))
+    if (!firstBad_ && (end != recording_.endTick ||
+                       simulation.digest(!recording_.mission.empty()) != recording_.endDigest))
         check.firstDivergentTick = std::min(end, recording_.endTick);
     check.reproduced = !check.firstDivergentTick;
     if (check.reproduced) {

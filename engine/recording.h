@@ -72,6 +72,10 @@ struct Recording {
     std::vector<std::uint64_t> checkpoints; // the digest at tick i * checkpointTicks
     std::uint64_t endTick = 0;
     std::uint64_t endDigest = 0;
+    // The mission flown with it (engine/mission.h), whose progress the digests then cover;
+    // empty for none. A flight recorded without one can still be graded: its digests are
+    // checked without the mission's part.
+    std::string mission;
 };
 
 std::string toJson(const Recording& recording);

@@ -210,6 +210,7 @@ TickStatus Simulation::advance(std::uint64_t maxInstructions) {
     advancePhysics();
     ++loop_.tick;
     recordEvents();
+    if (mission_) evaluateMission();
     return loop_.finished ? TickStatus::Finished : TickStatus::Done;
 }
 
@@ -448,7 +449,7 @@ HistoryMark Simulation::historyMark() const {
 
 FlightState Simulation::state() const {
     return FlightState{program_, machine_.snapshot(), bus_.queuedCommands(), loop_,
-                       host_,    historyMark()};
+                       host_,    historyMark(),       missionProgress_};
 }
 
 void Simulation::restore(const FlightState& s, const Simulation* history) {
@@ -457,6 +458,7 @@ void Simulation::restore(const FlightState& s, const Simulation* history) {
     bus_.restoreQueue(s.queued);
     loop_ = s.loop;
     host_ = s.host;
+    missionProgress_ = s.mission;
     notes_ = {};
     history_.restorePrefix(history ? &history->history_ : nullptr, s.history.samples,
                            s.history.events);
@@ -500,7 +502,35 @@ bool Simulation::reprogram(std::shared_ptr<const vm::Program> program) {
     return true;
 }
 
-std::uint64_t Simulation::digest() const {
+void Simulation::setMission(std::shared_ptr<const Mission> mission) {
+    mission_ = std::move(mission);
+    missionProgress_ = {};
+}
+
+void Simulation::evaluateMission() {
+    if (missionProgress_.status != MissionStatus::Flying) return;
+    MissionTick now;
+    now.tick = loop_.tick;
+    now.machine = &machine_;
+    now.finished = loop_.finished;
+    now.propellant_kg = loop_.rocket.propellant_kg;
+    now.context.impacted = loop_.impact.has_value();
+    now.context.halted = machine_.state() == vm::MachineState::Halted;
+    // The conditions read the instruments as the bus computes them for this moment, not the
+    // program's memory (which it may have written over).
+    TelemetryBlock block;
+    if (mission_->needsTelemetry) {
+        if (scenario_.computerOnly)
+            block.write(static_cast<std::uint32_t>(vm::TelemetryAddress::TM_TIMESTAMP),
+                        static_cast<double>(loop_.tick) * kMillisecondsPerTick);
+        else
+            block = Bus::telemetryBlock(readout());
+    }
+    now.context.telemetry = &block;
+    advanceMission(*mission_, missionProgress_, now);
+}
+
+std::uint64_t Simulation::digest(bool withMission) const {
     Digest d;
     d.add(machine_.registers());
     d.add(machine_.state());
@@ -512,6 +542,7 @@ std::uint64_t Simulation::digest() const {
     d.add(bus_.queued());
     d.add(loop_);
     d.add(historyMark());
+    if (mission_ && withMission) d.add(missionProgress_);
     return d.value();
 }
 
@@ -554,6 +585,13 @@ Readout Simulation::makeReadout(const Surroundings& air) const {
     r.mach = air.mach;
     r.nonGravitationalAccel_mps2 =
         glm::length(r.thrustAxis * loop_.rocket.thrust_N + air.drag_N) / r.mass_kg;
+    const LatLon place = latLonOf(loop_.rocket.position_m);
+    r.latitude_deg = place.latitude_deg;
+    r.longitude_deg = place.longitude_deg;
+    // The angle from the start's ground point by atan2 of sine and cosine: exact near zero too.
+    const glm::dvec3 up = glm::normalize(loop_.rocket.position_m);
+    r.downrange_m = scenario_.planet.radius_m *
+                    std::atan2(glm::length(glm::cross(loop_.padUp, up)), glm::dot(loop_.padUp, up));
     return r;
 }
 

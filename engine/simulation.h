@@ -8,6 +8,7 @@
 #include "engine/events.h"
 #include "engine/flight_state.h"
 #include "engine/history.h"
+#include "engine/mission.h"
 #include "engine/orbit.h"
 #include "engine/physics_model.h"
 #include "engine/physics_world.h"
@@ -46,6 +47,8 @@ struct FlightCore {
     LoopState loop_;
     HostStops host_;
     std::vector<HostInput> hostInputs_;
+    std::shared_ptr<const Mission> mission_; // none: no mission is evaluated
+    MissionProgress missionProgress_;
 
     // What steps 2 to 4 saw, for step 5 to record.
     struct TickNotes {
@@ -124,6 +127,15 @@ public:
     // a flight nobody plots need not hold them. The flight is the same either way.
     void keepHistorySamples(bool keep);
 
+    // The mission evaluated after every tick (engine/mission.h), from the start of the flight:
+    // set it before the first tick. Its progress is flight state (state(), restore(), digest()).
+    void setMission(std::shared_ptr<const Mission> mission);
+    [[nodiscard]] const Mission* mission() const { return mission_.get(); }
+    [[nodiscard]] const MissionProgress& missionProgress() const { return missionProgress_; }
+    [[nodiscard]] bool missionDecided() const {
+        return mission_ && missionProgress_.status != MissionStatus::Flying;
+    }
+
     // Time travel (engine/timeline.h builds on these).
     [[nodiscard]] TimePoint position() const;
     [[nodiscard]] HistoryMark historyMark() const;
@@ -147,7 +159,9 @@ public:
     // bus queue, rocket, tick, the slice and every scalar the next tick reads, and the history
     // marks. The host's stop bookkeeping (lastStop, where the host last saw the VM stopped) and
     // breakpoints are not flight state and are left out. Equal digests: the same flight.
-    [[nodiscard]] std::uint64_t digest() const;
+    // With a mission, its progress too, unless `withMission` is false (a recording flown
+    // without the mission checked while it is graded).
+    [[nodiscard]] std::uint64_t digest(bool withMission = true) const;
 
 private:
     Simulation(const Simulation& other, const History& history);
@@ -161,9 +175,10 @@ private:
     void writeTelemetry();                          // (1)
     bool runVmSlice(std::uint64_t maxInstructions); // (2) false: stopped mid-slice
     void openSlice();
-    void deliverCommand(); // (3)
-    void advancePhysics(); // (4)
-    void recordEvents();   // (5)
+    void deliverCommand();  // (3)
+    void advancePhysics();  // (4)
+    void recordEvents();    // (5)
+    void evaluateMission(); // after (5), on the state at the tick's end
 
     [[nodiscard]] bool breakpointAhead() const;
     [[nodiscard]] std::string nonFiniteParts() const;

@@ -43,7 +43,10 @@ inline constexpr std::uint32_t kTelemetryEnd = kMemorySize;
     X(TM_DIR_Y, 65336, "", "thrust axis unit vector Y")                                            \
     X(TM_DIR_Z, 65328, "", "thrust axis unit vector Z")                                            \
     X(TM_MACH, 65320, "", "Mach number")                                                           \
-    X(TM_ACCEL, 65312, "m/s^2", "magnitude of non-gravitational acceleration")
+    X(TM_ACCEL, 65312, "m/s^2", "magnitude of non-gravitational acceleration")                     \
+    X(TM_LAT, 65304, "deg", "latitude of the point below the rocket, north positive")              \
+    X(TM_LON, 65296, "deg", "longitude of the point below the rocket, east positive, -180..180")   \
+    X(TM_DOWNRANGE, 65288, "km", "great-circle distance along the surface from the launch site")
 
 enum class TelemetryAddress : std::uint32_t {
 #define OFS_TM_ENUM(name, address, unit, desc) name = address,

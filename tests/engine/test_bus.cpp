@@ -40,6 +40,9 @@ Readout sampleReadout() {
     r.dynamicPressure_Pa = 35000.0;
     r.mach = 3.5;
     r.nonGravitationalAccel_mps2 = 39.2;
+    r.latitude_deg = 28.5;
+    r.longitude_deg = -80.5;
+    r.downrange_m = 512000.0;
     return r;
 }
 
@@ -89,6 +92,9 @@ private slots:
         QCOMPARE(telemetry(m, TelemetryAddress::TM_DIR_Z), 0.8);
         QCOMPARE(telemetry(m, TelemetryAddress::TM_MACH), 3.5);
         QCOMPARE(telemetry(m, TelemetryAddress::TM_ACCEL), 39.2); // m/s²
+        QCOMPARE(telemetry(m, TelemetryAddress::TM_LAT), 28.5);   // degrees
+        QCOMPARE(telemetry(m, TelemetryAddress::TM_LON), -80.5);
+        QCOMPARE(telemetry(m, TelemetryAddress::TM_DOWNRANGE), 512.0); // km
     }
 
     void anUnboundOrbitReadsApogeeOneBillionKilometres() {
@@ -102,7 +108,7 @@ private slots:
     void theReservedBlockStaysZero() {
         vm::Machine m;
         Bus::writeTelemetry(m, sampleReadout());
-        for (std::uint32_t a = 65232; a < 65312; ++a)
+        for (std::uint32_t a = 65232; a < 65288; ++a)
             QCOMPARE(m.memory()[a], std::uint8_t{0});
     }
 
@@ -139,8 +145,10 @@ private slots:
         RocketState rocket;
         bus.deliver({1, 0.7}, 2.0, rocket, 0.5e6, true);
         QCOMPARE(rocket.thrust_N, 0.5e6);
-        QCOMPARE(QString::fromStdString(bus.log().back().text),
-                 QString("2.000s: change of the thrust magnitude: 0.700000 MN (clamped to 0.500000 MN)"));
+        QCOMPARE(
+            QString::fromStdString(bus.log().back().text),
+            QString(
+                "2.000s: change of the thrust magnitude: 0.700000 MN (clamped to 0.500000 MN)"));
     }
 
     void negativeThrustIsClampedToZero() {
@@ -166,10 +174,9 @@ private slots:
         RocketState rocket;
         bus.deliver({1, 0.3}, 5.0, rocket, 0.5e6, false);
         QCOMPARE(rocket.thrust_N, 0.0);
-        QCOMPARE(
-            QString::fromStdString(bus.log().back().text),
-            QString(
-                "5.000s: change of the thrust magnitude: 0.300000 MN (rejected: no propellant left)"));
+        QCOMPARE(QString::fromStdString(bus.log().back().text),
+                 QString("5.000s: change of the thrust magnitude: 0.300000 MN (rejected: no "
+                         "propellant left)"));
     }
 
     void aRotationTurnsTheThrustAxisAndAddsUp() {
