@@ -4,7 +4,8 @@
 // with the flight, into a MissionProgress that is part of the flight's state
 // (engine/mission_state.h).
 //
-// Evaluation, after tick N (the state at N × 4 ms), once the mission is undecided:
+// Evaluation, when the mission is set (tick 0) and after every tick N (the state at N × 4 ms),
+// while the mission is undecided:
 //   1. a program fault fails it; so does any failure whose condition holds;
 //   2. each objective not yet met is met when its condition holds, with a hold_s when it has
 //      held at every tick from tick K to tick N and (N − K) × 4 ms ≥ hold_s; a false tick

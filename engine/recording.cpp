@@ -439,6 +439,14 @@ ReplayCheck replayRecording(const Recording& recording, const std::filesystem::p
     const Scenario scenario = recordedScenario(recording.scenario, presetDir);
     const auto programs = assemblePrograms(recording);
     Simulation simulation(scenario, programs.front());
+    if (!recording.mission.empty()) {
+        try {
+            simulation.setMission(
+                std::make_shared<const Mission>(loadMission(recording.mission, presetDir)));
+        } catch (const MissionError& e) {
+            throw RecordingError("mission: " + std::string(e.what()));
+        }
+    }
     ReplayObserver replay(recording, programs, nullptr);
     fly(simulation, recordedOptions(recording), &replay);
     return replay.finish(simulation);

@@ -505,6 +505,9 @@ bool Simulation::reprogram(std::shared_ptr<const vm::Program> program) {
 void Simulation::setMission(std::shared_ptr<const Mission> mission) {
     mission_ = std::move(mission);
     missionProgress_ = {};
+    // The state it is set in counts as the first evaluated: a hold from the start of the
+    // flight lasts from t = 0.
+    if (mission_) evaluateMission();
 }
 
 void Simulation::evaluateMission() {

@@ -128,7 +128,8 @@ public:
     void keepHistorySamples(bool keep);
 
     // The mission evaluated after every tick (engine/mission.h), from the start of the flight:
-    // set it before the first tick. Its progress is flight state (state(), restore(), digest()).
+    // set it before the first tick (it evaluates the state it is set in, too). Its progress is
+    // flight state (state(), restore(), digest()).
     void setMission(std::shared_ptr<const Mission> mission);
     [[nodiscard]] const Mission* mission() const { return mission_.get(); }
     [[nodiscard]] const MissionProgress& missionProgress() const { return missionProgress_; }

@@ -17,6 +17,8 @@ foreach(name
     recording
     prediction
     headless_report
+    mission
+    missions
     accuracy
     programs)
   ofs_add_qtest(test_engine_${name} SOURCES test_${name}.cpp LIBS ofs_engine)
