@@ -20,6 +20,8 @@ add_library(ofs_ide STATIC
   debugger/breakpoint_condition.cpp
   debugger/breakpoints_dock.cpp
   debugger/breakpoints_model.cpp
+  debugger/call_stack.cpp
+  debugger/call_stack_model.cpp
   debugger/debug_session.cpp
   debugger/time_travel_controls.cpp
   sim/engine_backend.cpp

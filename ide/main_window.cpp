@@ -94,6 +94,7 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
     setCentralWidget(flightView_);
     createDocks();
     timeTravel_ = new TimeTravelControls(session_, editors_, this);
+    session_->setEditors(editors_);
     createActions();
     createMenus();
     createStatusBar();
@@ -105,9 +106,8 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
     connect(editors_, &EditorTabs::editorAssembled, this, [this](CodeEditor* e) {
         if (e == editors_->currentEditor()) updateProblems(e);
     });
-    connect(editors_, &EditorTabs::editorBreakpointsChanged, this, [this](CodeEditor* e) {
-        if (e == session_->editor()) session_->syncBreakpoints();
-    });
+    connect(editors_, &EditorTabs::editorBreakpointsChanged, this,
+            [this](CodeEditor* e) { session_->editorBreakpointsChanged(e); });
     connectBreakpointsDock();
     connect(editors_, &EditorTabs::recentFilesChanged, this, &MainWindow::updateRecentMenu);
     connect(editors_, &EditorTabs::fileError, this,
@@ -171,7 +171,7 @@ void MainWindow::createDocks() {
     editorDock_->setObjectName(QStringLiteral("editorDock"));
     editorDock_->setWidget(editors_);
     problemsDock_ = new ProblemsDock(problemsModel_, this);
-    registersDock_ = new RegistersDock(session_->registers(), this);
+    registersDock_ = new RegistersDock(session_->registers(), session_->callStack(), this);
     memoryDock_ = new MemoryDock(session_->memory(), session_->telemetryBlock(), this);
     telemetryDock_ = new TelemetryDock(session_->telemetry(), this);
     plotsDock_ = new PlotsDock(session_->plotSeries(), this);
@@ -333,6 +333,19 @@ void MainWindow::createActions() {
     stepTickAction_->setToolTip(tr("Run to the end of the current 4 ms tick (F10)"));
     connect(stepTickAction_, &QAction::triggered, this,
             [this] { session_->stepTick(editors_->currentEditor()); });
+    // F11 is the instruction key: alone it steps into, with Ctrl over a call, with Ctrl+Shift
+    // out of the subroutine; Shift alone goes back (Shift+F11, Shift+F10, Ctrl+Shift+F5).
+    stepOverAction_ = new QAction(tr("Step &Over"), this);
+    stepOverAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_F11));
+    stepOverAction_->setToolTip(
+        tr("On a call, run the whole subroutine; else one instruction (Ctrl+F11)"));
+    connect(stepOverAction_, &QAction::triggered, this,
+            [this] { session_->stepOver(editors_->currentEditor()); });
+    stepOutAction_ = new QAction(tr("Step O&ut"), this);
+    stepOutAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F11));
+    stepOutAction_->setToolTip(tr("Run to the return of this subroutine (Ctrl+Shift+F11)"));
+    connect(stepOutAction_, &QAction::triggered, this,
+            [this] { session_->stepOut(editors_->currentEditor()); });
     runToCursorAction_ = new QAction(tr("Run to &Cursor"), this);
     runToCursorAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_F10));
     connect(runToCursorAction_, &QAction::triggered, this, [this] {
@@ -419,6 +432,8 @@ void MainWindow::createMenus() {
     debug->addAction(stopAction_);
     debug->addSeparator();
     debug->addAction(stepInstructionAction_);
+    debug->addAction(stepOverAction_);
+    debug->addAction(stepOutAction_);
     debug->addAction(stepTickAction_);
     debug->addAction(runToCursorAction_);
     debug->addSeparator();
@@ -581,6 +596,8 @@ void MainWindow::updateActions() {
     stopAction_->setEnabled(state != RunState::NoProgram);
     stepInstructionAction_->setEnabled(haveEditor && state != RunState::Running);
     stepTickAction_->setEnabled(haveEditor && state != RunState::Running);
+    stepOverAction_->setEnabled(haveEditor && state != RunState::Running);
+    stepOutAction_->setEnabled(haveEditor && state != RunState::Running);
     runToCursorAction_->setEnabled(haveEditor && state != RunState::Running);
     saveAction_->setEnabled(haveEditor);
     saveAsAction_->setEnabled(haveEditor);

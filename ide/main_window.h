@@ -86,6 +86,8 @@ public:
     QAction* stopAction() const { return stopAction_; }
     QAction* stepInstructionAction() const { return stepInstructionAction_; }
     QAction* stepTickAction() const { return stepTickAction_; }
+    QAction* stepOverAction() const { return stepOverAction_; }
+    QAction* stepOutAction() const { return stepOutAction_; }
     QAction* runToCursorAction() const { return runToCursorAction_; }
     QAction* toggleBreakpointAction() const { return toggleBreakpointAction_; }
     QAction* manualFlightAction() const { return manualFlightAction_; }
@@ -157,6 +159,8 @@ private:
     QAction* stopAction_ = nullptr;
     QAction* stepInstructionAction_ = nullptr;
     QAction* stepTickAction_ = nullptr;
+    QAction* stepOverAction_ = nullptr;
+    QAction* stepOutAction_ = nullptr;
     QAction* runToCursorAction_ = nullptr;
     QAction* manualFlightAction_ = nullptr;
     QAction* toggleBreakpointAction_ = nullptr;

@@ -1,7 +1,9 @@
 #include "ide/debugger/debug_session.h"
 
 #include "ide/debugger/breakpoints_model.h"
+#include "ide/debugger/call_stack_model.h"
 #include "ide/editor/code_editor.h"
+#include "ide/editor/editor_tabs.h"
 #include "ide/manual_flight.h"
 #include "ide/panels/commands/log_model.h"
 #include "ide/panels/memory/memory_model.h"
@@ -21,7 +23,7 @@ DebugSession::DebugSession(SimController* sim, QObject* parent)
       memory_(new MemoryModel(this)), telemetryBlock_(new TelemetryBlockModel(this)),
       telemetry_(new TelemetryModel(this)), commands_(new LogModel(this)),
       events_(new LogModel(this)), plotSeries_(new PlotSeries(this)),
-      breakpoints_(new BreakpointsModel(this)) {
+      breakpoints_(new BreakpointsModel(this)), callStack_(new CallStackModel(this)) {
     connect(sim_, &SimController::snapshot, this, &DebugSession::onSnapshot);
     connect(breakpoints_, &BreakpointsModel::watchpointsChanged, this,
             &DebugSession::syncWatchpoints);
@@ -56,7 +58,62 @@ QList<quint32> DebugSession::breakpointAddresses() const {
     for (int line : editor_->breakpointLines())
         if (const auto a = addressForLine(*program_, line); a && !addresses.contains(*a))
             addresses << *a;
+    // Breakpoints in the tabs of included files: their lines in the program's source map.
+    if (!editors_) return addresses;
+    for (CodeEditor* e : editors_->editors()) {
+        const auto file = e == editor_ || e->filePath().isEmpty()
+                              ? std::nullopt
+                              : program_->fileIndexOf(e->filePath().toStdString());
+        if (!file || *file == 0) continue;
+        for (int line : e->breakpointLines())
+            if (const auto a = program_->addressOfLine(*file, line); a && !addresses.contains(*a))
+                addresses << *a;
+    }
     return addresses;
+}
+
+void DebugSession::editorBreakpointsChanged(CodeEditor* editor) {
+    if (!program_ || !editor) return;
+    if (editor == editor_ ||
+        (!editor->filePath().isEmpty() &&
+         program_->fileIndexOf(editor->filePath().toStdString()).value_or(0) != 0))
+        syncBreakpoints();
+}
+
+void DebugSession::setEditors(EditorTabs* editors) {
+    editors_ = editors;
+}
+
+CodeEditor* DebugSession::debuggedEditor(CodeEditor* editor) const {
+    if (!editor || !editor_ || !program_ || editor == editor_ || editor->filePath().isEmpty())
+        return editor;
+    const auto file = program_->fileIndexOf(editor->filePath().toStdString());
+    return file && *file != 0 ? editor_.data() : editor;
+}
+
+CodeEditor* DebugSession::editorForFile(int file, bool open) {
+    if (file == 0) return editor_;
+    if (!program_ || !editors_) return nullptr;
+    const QString path = QString::fromStdString(program_->fileNameOf(file));
+    for (CodeEditor* e : editors_->editors())
+        if (e->filePath() == path) return e;
+    if (!open) return nullptr;
+    // Opening a tab makes it current: the session's own editor stays the one it debugs.
+    return editors_->openFile(path);
+}
+
+void DebugSession::showExecution(const SimSnapshot& s) {
+    const bool showArrow = s.runState != RunState::Running && s.vmState == vm::MachineState::Ready;
+    const vm::SourceSpan* span = showArrow ? program_->spanAt(s.registers.pc) : nullptr;
+    CodeEditor* target = span ? editorForFile(span->file, true) : nullptr;
+    if (arrowEditor_ && arrowEditor_ != target) arrowEditor_->setExecutionLine(0);
+    arrowEditor_ = target != editor_ ? target : nullptr;
+    if (editor_) editor_->setExecutionLine(target == editor_ ? span->line : 0);
+    if (target && target != editor_) target->setExecutionLine(span->line);
+    // Follow execution into an included file's tab and back, while a tab of this program shows.
+    CodeEditor* current = editors_ ? editors_->currentEditor() : nullptr;
+    if (target && current && current != target && debuggedEditor(current) == editor_)
+        editors_->setCurrentWidget(target);
 }
 
 bool DebugSession::takeProgram(CodeEditor* editor) {
@@ -204,6 +261,7 @@ void DebugSession::run(CodeEditor* editor) {
         sim_->run();
         return;
     }
+    editor = debuggedEditor(editor);
     if (!ensureStarted(editor)) return;
     // Edited in mid-flight: F5 flies on with the program as loaded; say how to take the edit.
     if (canTravel() && editor_ && latest().runState == RunState::Paused && latest().ticks > 0 &&
@@ -232,18 +290,34 @@ void DebugSession::stop() {
 }
 
 void DebugSession::stepInstruction(CodeEditor* editor) {
-    if (!manual_ && !ensureStarted(editor)) return;
+    if (!manual_ && !ensureStarted(debuggedEditor(editor))) return;
     sim_->stepInstruction();
 }
 
 void DebugSession::stepTick(CodeEditor* editor) {
-    if (!manual_ && !ensureStarted(editor)) return;
+    if (!manual_ && !ensureStarted(debuggedEditor(editor))) return;
     sim_->stepTick();
 }
 
+void DebugSession::stepOver(CodeEditor* editor) {
+    if (!manual_ && !ensureStarted(debuggedEditor(editor))) return;
+    sim_->stepOver();
+}
+
+void DebugSession::stepOut(CodeEditor* editor) {
+    if (!manual_ && !ensureStarted(debuggedEditor(editor))) return;
+    sim_->stepOut();
+}
+
 void DebugSession::runToLine(CodeEditor* editor, int line) {
-    if (!ensureStarted(editor)) return;
-    const auto address = addressForLine(*program_, line);
+    CodeEditor* debugged = debuggedEditor(editor);
+    if (!ensureStarted(debugged)) return;
+    // In an included file's tab: that file's line.
+    const auto address =
+        debugged != editor
+            ? program_->addressOfLine(
+                  program_->fileIndexOf(editor->filePath().toStdString()).value_or(0), line)
+            : addressForLine(*program_, line);
     if (!address) {
         emit message(tr("No code at or after line %1").arg(line));
         return;
@@ -309,6 +383,9 @@ void DebugSession::onSnapshot(const SimSnapshot& s) {
         plotSeries_->clear();
     }
     registers_->setRegisters(s.registers, !fresh);
+    const auto* bytes = reinterpret_cast<const std::uint8_t*>(s.memory.constData());
+    callStack_->setStack(program_, {bytes, static_cast<std::size_t>(s.memory.size())},
+                         s.registers.sp);
     memory_->setMemory(s.memory, s.registers.pc, !fresh);
     telemetryBlock_->setMemory(s.memory);
     telemetry_->setSnapshot(s);
@@ -318,16 +395,15 @@ void DebugSession::onSnapshot(const SimSnapshot& s) {
     plotSeries_->setPresent(s.t_s);
 
     if (editor_ && program_) {
-        const bool showArrow =
-            s.runState != RunState::Running && s.vmState == vm::MachineState::Ready;
-        editor_->setExecutionLine(showArrow ? lineForAddress(*program_, s.registers.pc) : 0);
+        showExecution(s);
         if (s.vmState == vm::MachineState::Faulted && !faultShown_) {
             faultShown_ = true;
             const std::string name = editor_->displayName().toStdString();
             const QString report =
                 QString::fromStdString(vm::formatFault(name, s.fault, program_.get()));
             const vm::FaultLocation where = vm::locateFault(s.fault, program_.get());
-            editor_->setFaultLine(where.line, QString::fromStdString(s.fault.message()));
+            if (CodeEditor* at = editorForFile(where.file, true))
+                at->setFaultLine(where.line, QString::fromStdString(s.fault.message()));
             emit faulted(report);
             emit message(report.section(QLatin1Char('\n'), 0, 0));
         }

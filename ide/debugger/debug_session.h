@@ -17,7 +17,9 @@
 namespace ofs::ide {
 
 class BreakpointsModel;
+class CallStackModel;
 class CodeEditor;
+class EditorTabs;
 class PlotSeries;
 class LogModel;
 class MemoryModel;
@@ -39,6 +41,12 @@ public:
     LogModel* events() const { return events_; }
     PlotSeries* plotSeries() const { return plotSeries_; }
     BreakpointsModel* breakpoints() const { return breakpoints_; }
+    CallStackModel* callStack() const { return callStack_; }
+    // The tabs where the files a program includes are opened when execution enters them, and
+    // whose breakpoints count when they show one of those files.
+    void setEditors(EditorTabs* editors);
+    // A change of `editor`'s breakpoints: synced when it shows the program or one it includes.
+    void editorBreakpointsChanged(CodeEditor* editor);
     SimController* simulation() const { return sim_; }
 
     // Assembles `editor` now and loads its program at t = 0. False (and assemblyFailed) when
@@ -55,6 +63,10 @@ public:
     void stop();
     void stepInstruction(CodeEditor* editor);
     void stepTick(CodeEditor* editor);
+    // On a `call`, the whole subroutine as one step (else one instruction); and to the return
+    // of the subroutine the PC is in.
+    void stepOver(CodeEditor* editor);
+    void stepOut(CodeEditor* editor);
     // Ctrl+F10: run until the VM reaches `line` (the next line with code).
     void runToLine(CodeEditor* editor, int line);
     void setWarp(double warp);
@@ -107,6 +119,14 @@ private:
     void onSnapshot(const SimSnapshot& snapshot);
     void syncWatchpoints();
     void reportStop(const SimSnapshot& snapshot);
+    // The editor showing file `file` of the program (0: editor_, else an included file's tab,
+    // opened when `open`), or nullptr.
+    CodeEditor* editorForFile(int file, bool open);
+    // The editor a command from `editor`'s tab debugs: the session's own when `editor` shows
+    // a file its program includes (the tab execution entered), else `editor`.
+    CodeEditor* debuggedEditor(CodeEditor* editor) const;
+    // Where the execution arrow goes: the line of `pc`, in its file's tab.
+    void showExecution(const SimSnapshot& snapshot);
 
     SimController* sim_;
     RegistersModel* registers_;
@@ -117,6 +137,9 @@ private:
     LogModel* events_;
     PlotSeries* plotSeries_;
     BreakpointsModel* breakpoints_;
+    CallStackModel* callStack_;
+    QPointer<EditorTabs> editors_;
+    QPointer<CodeEditor> arrowEditor_; // an included file's tab showing the arrow
     QPointer<CodeEditor> editor_;
     std::shared_ptr<const vm::Program> program_;
     bool faultShown_ = false;

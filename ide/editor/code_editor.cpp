@@ -1,5 +1,7 @@
 #include "ide/editor/code_editor.h"
 
+#include "vm/include_files.h"
+
 #include "ide/debugger/breakpoint_condition.h"
 #include "ide/editor/asm_lexer.h"
 #include "vm/isa.h"
@@ -221,7 +223,11 @@ void CodeEditor::assembleNow() {
 }
 
 void CodeEditor::runAssembler() {
-    program_ = vm::assemble(text().toStdString());
+    // Includes are found beside the file (a new buffer has no folder: only the library's).
+    vm::AssembleOptions options =
+        filePath_.isEmpty() ? vm::AssembleOptions{} : vm::fileOptions(filePath_.toStdString());
+    if (filePath_.isEmpty()) options.resolver = vm::diskIncludes({vm::shippedLibraryDir()});
+    program_ = vm::assemble(text().toStdString(), options);
     applyDiagnostics();
     emit assembled();
 }
@@ -244,9 +250,11 @@ void CodeEditor::applyDiagnostics() {
     markerDeleteAll(WarningMarker);
     for (const vm::Diagnostic& d : program_.diagnostics) {
         const bool error = d.severity == vm::Diagnostic::Severity::Error;
-        const int line = std::clamp(d.line, 1, std::max(1, lines()));
-        int from = positionAt(line, d.column);
-        int to = d.endColumn > d.column ? positionAt(line, d.endColumn) : from;
+        // A problem in an included file is marked on the include that brought it in.
+        const int own = d.file.empty() ? d.line : includeLineOf(d.file);
+        const int line = std::clamp(own, 1, std::max(1, lines()));
+        int from = positionAt(line, d.file.empty() ? d.column : 1);
+        int to = d.file.empty() && d.endColumn > d.column ? positionAt(line, d.endColumn) : from;
         if (to <= from) {
             // No range given (or at the line's end): underline the whole statement instead.
             from = positionAt(line, 1);
@@ -263,6 +271,19 @@ void CodeEditor::applyDiagnostics() {
             markerAdd(line - 1, WarningMarker);
         }
     }
+}
+
+int CodeEditor::includeLineOf(const std::string& path) const {
+    std::optional<int> file = program_.fileIndexOf(path);
+    // Up the chain of includes (at most kMaxIncludeDepth) to the one in this file.
+    for (int hops = 0; file && *file != 0 && hops <= vm::kMaxIncludeDepth; ++hops) {
+        const auto it = std::find_if(program_.inclusions.begin(), program_.inclusions.end(),
+                                     [&](const vm::Inclusion& i) { return i.included == *file; });
+        if (it == program_.inclusions.end()) return 1;
+        if (it->file == 0) return it->line;
+        file = it->file;
+    }
+    return 1;
 }
 
 void CodeEditor::toggleBreakpoint(int line) {

@@ -88,6 +88,8 @@ signals:
     void breakpointsChanged();
 
 private:
+    // The line of the include in this file that (maybe through others) reads `path`.
+    int includeLineOf(const std::string& path) const;
     void dropDestructiveKeys();
     void runAssembler();
     void applyDiagnostics();

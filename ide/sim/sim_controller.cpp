@@ -83,6 +83,14 @@ void SimController::setBackendFactory(SimWorker::BackendFactory factory) {
 void SimController::setGhostSpan(double seconds) {
     post([w = worker_, seconds] { w->setGhostSpan(seconds); });
 }
+void SimController::stepOver() {
+    post([w = worker_] { w->stepOver(); });
+}
+
+void SimController::stepOut() {
+    post([w = worker_] { w->stepOut(); });
+}
+
 void SimController::runTo(std::uint32_t address) {
     post([w = worker_, address] { w->runTo(address); });
 }

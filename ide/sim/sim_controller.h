@@ -32,6 +32,8 @@ public:
     void manualCommand(std::uint32_t code, double value);
     void runUntil(double t_s);
     void runTo(std::uint32_t address);
+    void stepOver();
+    void stepOut();
     void setBackendFactory(SimWorker::BackendFactory factory);
     // Time travel (see SimWorker).
     void jumpToTime(double t_s);

@@ -1,5 +1,8 @@
 #include "ide/sim/sim_worker.h"
 
+#include "ide/debugger/call_stack.h"
+#include "vm/isa.h"
+
 #include <algorithm>
 #include <cstring>
 #include <utility>
@@ -157,8 +160,16 @@ void SimWorker::stepTick() {
     publish(stop);
 }
 
+bool SimWorker::cursorStops(const vm::Machine& machine) const {
+    return cursorTarget_ == machine.registers().pc && machine.registers().sp >= cursorMinSp_;
+}
+
 bool SimWorker::breakpointStops(std::uint32_t pc) const {
-    return cursorTarget_ == pc || conditionHolds(backend_->machine());
+    const vm::Machine& m = backend_->machine();
+    if (cursorStops(m)) return true;
+    // Only the cursor's, and its stack condition does not hold (a deeper return): run on.
+    if (cursorTarget_ == pc && !breakpoints_.contains(pc)) return false;
+    return conditionHolds(m);
 }
 
 bool SimWorker::conditionHolds(const vm::Machine& machine) const {
@@ -169,7 +180,10 @@ bool SimWorker::conditionHolds(const vm::Machine& machine) const {
 bool SimWorker::stopsAt(const vm::Machine& machine) {
     // Asked at every hit, so a hot loop's breakpoint keeps its condition at hand.
     const std::uint32_t pc = machine.registers().pc;
-    if (cursorTarget_ == pc) return true;
+    if (cursorTarget_ == pc) {
+        if (machine.registers().sp >= cursorMinSp_) return true;
+        if (!breakpoints_.contains(pc)) return false;
+    }
     if (pc != cachedPc_) {
         const auto it = conditions_.constFind(pc);
         cachedPc_ = pc;
@@ -179,7 +193,8 @@ bool SimWorker::stopsAt(const vm::Machine& machine) {
 }
 
 PauseReason SimWorker::breakpointReason(std::uint32_t pc) const {
-    return cursorTarget_ == pc ? PauseReason::Cursor : PauseReason::Breakpoint;
+    return cursorTarget_ == pc && cursorStops(backend_->machine()) ? cursorReason_
+                                                                   : PauseReason::Breakpoint;
 }
 
 void SimWorker::setWatchpoints(const QList<vm::WatchRange>& ranges) {
@@ -352,14 +367,50 @@ void SimWorker::clearCursorTarget() {
     if (!breakpoints_.contains(*cursorTarget_))
         backend_->machine().setBreakpoint(*cursorTarget_, false);
     cursorTarget_.reset();
+    cursorMinSp_ = 0;
+    cursorReason_ = PauseReason::Cursor;
 }
 
 void SimWorker::runTo(std::uint32_t address) {
+    runToTarget(address, 0, PauseReason::Cursor);
+}
+
+void SimWorker::runToTarget(std::uint32_t address, std::uint32_t minSp, PauseReason reason) {
     if (!backend_ || state_ == RunState::Running || state_ == RunState::Finished) return;
     clearCursorTarget();
     cursorTarget_ = address;
+    cursorMinSp_ = minSp;
+    cursorReason_ = reason;
     backend_->machine().setBreakpoint(address);
     run();
+}
+
+void SimWorker::stepOver() {
+    if (!backend_ || state_ == RunState::Running || state_ == RunState::Finished) return;
+    const vm::Machine& m = backend_->machine();
+    const vm::Registers& regs = m.registers();
+    const auto callSize = static_cast<std::uint32_t>(
+        vm::instructionByOpcode(static_cast<std::uint8_t>(vm::Opcode::Call))->size());
+    if (m.state() != vm::MachineState::Ready || regs.pc + callSize > vm::kMemorySize ||
+        m.memory()[regs.pc] != static_cast<std::uint8_t>(vm::Opcode::Call)) {
+        stepInstruction();
+        return;
+    }
+    runToTarget(regs.pc + callSize, regs.sp, PauseReason::Step);
+}
+
+void SimWorker::stepOut() {
+    if (!backend_ || !program_ || state_ == RunState::Running || state_ == RunState::Finished)
+        return;
+    const vm::Machine& m = backend_->machine();
+    const auto frames = callStack(*program_, m.memory(), m.registers().sp);
+    if (frames.empty() || m.state() != vm::MachineState::Ready) {
+        emit notice(tr("Step Out: the program is not in a subroutine (no return address on the "
+                       "stack)"));
+        publish(stop_);
+        return;
+    }
+    runToTarget(frames.front().returnAddress, frames.front().slot + 4, PauseReason::Step);
 }
 
 void SimWorker::jumpToTime(double t_s) {

@@ -58,6 +58,12 @@ public:
     void runUntil(double t_s);
     // Runs until the VM reaches `address` (or anything else stops it): Run to Cursor.
     void runTo(std::uint32_t address);
+    // On a `call`: runs the whole subroutine, to the instruction after the call with the stack
+    // as it was (a recursive call's returns to the same address run on). Elsewhere: one step.
+    void stepOver();
+    // Runs to the return of the subroutine the PC is in: the innermost return address on the
+    // stack (ide/debugger/call_stack.h), reached with that address popped.
+    void stepOut();
 
     // Time travel (a backend with canTravel()): each pauses the run and publishes the moment
     // it lands on.
@@ -99,6 +105,9 @@ private:
     void publish(PauseReason reason);
     void offerManualCommands();
     void clearCursorTarget();
+    void runToTarget(std::uint32_t address, std::uint32_t minSp, PauseReason reason);
+    // The cursor target is at `machine`'s PC and its stack condition holds.
+    bool cursorStops(const vm::Machine& machine) const;
     // Why the VM's stop inside the tick stands, or nullopt when the run goes on over it.
     std::optional<PauseReason> standingStop();
     // At a breakpoint: does it stop here (its condition holds, or it has none)?
@@ -130,6 +139,8 @@ private:
     double ticksOwed_ = 0.0;
     std::optional<double> until_s_;
     std::optional<std::uint32_t> cursorTarget_; // a one-shot breakpoint for runTo()
+    std::uint32_t cursorMinSp_ = 0;             // … that stops only with sp at least this
+    PauseReason cursorReason_ = PauseReason::Cursor;
     QHash<quint32, BreakpointCondition> conditions_;
     std::uint32_t cachedPc_ = vm::kMemorySize;             // stopsAt()'s last lookup …
     const BreakpointCondition* cachedCondition_ = nullptr; // … and what it found

@@ -281,6 +281,23 @@ private slots:
             assemble("include \"../prog/self.asm\"\nhalt\n", fileOptions(self, {lib}));
         QVERIFY2(findError(s, "cannot include itself"), allDiagnostics(s).c_str());
     }
+    void theShippedLibraryIsFoundInTheSourceTreeOrWhereTheEnvironmentSays() {
+        // A build run where it was built (no share/ofs/programs beside the executable).
+        qunsetenv("OFS_PROGRAMS_DIR");
+        QCOMPARE(QString::fromStdString(shippedLibraryDir().string()),
+                 QStringLiteral(OFS_SOURCE_DIR "/programs/lib"));
+        QTemporaryDir dir;
+        QVERIFY(QDir(dir.path()).mkpath("lib"));
+        writeFile(dir.path() + "/lib/shared.asm", "shared: dw 5\n");
+        qputenv("OFS_PROGRAMS_DIR", dir.path().toUtf8());
+        QCOMPARE(QString::fromStdString(shippedLibraryDir().string()), dir.path() + "/lib");
+        // fileOptions() looks there by default, after the program's own folder.
+        const std::filesystem::path main = (dir.path() + "/mine/main.asm").toStdString();
+        const Program p = assemble("include \"shared.asm\"\nhalt\n", fileOptions(main));
+        qunsetenv("OFS_PROGRAMS_DIR");
+        REQUIRE_OK(p);
+        QCOMPARE(QString::fromStdString(p.includes[0].path), dir.path() + "/lib/shared.asm");
+    }
 };
 
 QTEST_GUILESS_MAIN(TestInclude)

@@ -61,6 +61,9 @@ QVariant ProblemsModel::data(const QModelIndex& index, int role) const {
         if (role == Qt::DisplayRole) {
             QString text = QString::fromStdString(d.message);
             if (!d.hint.empty()) text += QStringLiteral(" — ") + QString::fromStdString(d.hint);
+            if (!d.file.empty())
+                text = QStringLiteral("%1:%2: ").arg(QString::fromStdString(d.file)).arg(d.line) +
+                       text;
             return text;
         }
         break;

@@ -29,6 +29,7 @@ void RegistersModel::setRegisters(const vm::Registers& registers, bool markChang
         changed[kZfRow] = registers.zf != regs_.zf;
         changed[kCfRow] = registers.cf != regs_.cf;
         changed[kPcRow] = registers.pc != regs_.pc;
+        changed[kSpRow] = registers.sp != regs_.sp;
     }
     regs_ = registers;
     changed_ = changed;
@@ -81,6 +82,13 @@ QString RegistersModel::text(int row, int column) const {
         if (column == NameColumn) return QStringLiteral("PC");
         if (column == ValueColumn) return QString::number(regs_.pc);
         if (column == HexColumn) return hex(regs_.pc, 4);
+    } else if (row == kSpRow) {
+        if (column == NameColumn) return QStringLiteral("SP");
+        if (column == ValueColumn) return QString::number(regs_.sp);
+        if (column == HexColumn) return hex(regs_.sp, 4);
+        // How many bytes the stack holds: what a push or a call added, in the unit they use.
+        if (column == SignedColumn && regs_.sp <= vm::kStackTop)
+            return tr("%n byte(s) used", nullptr, static_cast<int>(vm::kStackTop - regs_.sp));
     }
     return {};
 }
@@ -108,7 +116,9 @@ QVariant RegistersModel::data(const QModelIndex& index, int role) const {
         if (row < kZfRow) return tr("64-bit floating-point register f%1").arg(row - kFloatRow);
         if (row == kZfRow) return tr("zero flag: the last cmp/fcmp found equal values");
         if (row == kCfRow) return tr("carry flag: the last cmp/fcmp found a < b");
-        return tr("program counter: the address of the next instruction");
+        if (row == kPcRow) return tr("program counter: the address of the next instruction");
+        return tr("stack pointer: the last value pushed; %1 when the stack is empty")
+            .arg(vm::kStackTop);
     }
     return {};
 }

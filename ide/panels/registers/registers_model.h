@@ -1,4 +1,4 @@
-// r0–r15, f0–f15, ZF, CF and PC as a table; what the last step changed is highlighted.
+// r0–r15, f0–f15, ZF, CF, PC and SP as a table; what the last step changed is highlighted.
 #pragma once
 
 #include "ide/theme.h"
@@ -18,7 +18,8 @@ public:
     static constexpr int kZfRow = 32;
     static constexpr int kCfRow = 33;
     static constexpr int kPcRow = 34;
-    static constexpr int kRowCount = 35;
+    static constexpr int kSpRow = 35;
+    static constexpr int kRowCount = 36;
 
     explicit RegistersModel(QObject* parent = nullptr);
 

@@ -1,4 +1,5 @@
 // The debugger as a user drives it: breakpoints from the margin, F5, F11, faults, stop.
+#include "ide/debugger/call_stack_model.h"
 #include "ide/debugger/debug_session.h"
 #include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
@@ -6,12 +7,16 @@
 #include "ide/panels/commands/log_model.h"
 #include "ide/panels/memory/memory_model.h"
 #include "ide/panels/problems/problems_dock.h"
+#include "ide/panels/registers/registers_dock.h"
 #include "ide/panels/registers/registers_model.h"
 #include "ide/sim/sim_controller.h"
 #include "tests/ide/ide_test_support.h"
 
 #include <QAction>
 #include <QDockWidget>
+#include <QFileInfo>
+#include <QTableView>
+#include <QTemporaryDir>
 #include <QtTest>
 
 using namespace ofs::ide;
@@ -31,6 +36,14 @@ QPoint breakpointMarginPoint(CodeEditor& e, int line) {
                   e.textHeight(line - 1) / 2;
     return {x, y};
 }
+
+// r0 = 2, doubled by a subroutine.
+const QString kCallProgram = QStringLiteral("        set r0, 2\n"   // 0
+                                            "        call double\n" // 6: 5 bytes
+                                            "        set r1, 1\n"   // 11
+                                            "        halt\n"        // 17
+                                            "double: add r0, r0\n"  // 18
+                                            "        ret\n");       // 21
 
 } // namespace
 
@@ -235,6 +248,193 @@ private slots:
         QCOMPARE(m->regionAt(65440), MemoryModel::Region::Telemetry);
         QCOMPARE(m->byteAt(0), std::uint8_t(0x03)); // set
         QCOMPARE(m->data(m->index(0, 6), Qt::DisplayRole).toString(), QStringLiteral("03"));
+    }
+
+    // ---- subroutines: Step Over (Ctrl+F11), Step Out (Ctrl+Shift+F11), the call stack ------
+
+    void ctrlF11StepsOverACallAsOneStep() {
+        openProgram(kCallProgram);
+        editor_->setFocus();
+        QTest::keyClick(editor_, Qt::Key_F11); // set r0, 2
+        QTRY_COMPARE(latest().registers.pc, 6u);
+        QTest::keyClick(editor_, Qt::Key_F11, Qt::ControlModifier); // over `call double`
+        QTRY_COMPARE(latest().pauseReason, PauseReason::Step);
+        QTRY_COMPARE(latest().registers.pc, 11u);
+        QCOMPARE(latest().runState, RunState::Paused);
+        QCOMPARE(latest().registers.r[0], 4u); // the subroutine ran
+        QCOMPARE(latest().registers.sp, 65232u);
+        QCOMPARE(latest().instructions, 4u);
+        QCOMPARE(editor_->executionLine(), 3);
+        // Not on a call: one instruction.
+        QTest::keyClick(editor_, Qt::Key_F11, Qt::ControlModifier);
+        QTRY_COMPARE(latest().registers.pc, 17u);
+        QCOMPARE(latest().instructions, 5u);
+        QCOMPARE(window_->stepOverAction()->shortcut(), QKeySequence(Qt::CTRL | Qt::Key_F11));
+    }
+
+    void stepOverRunsARecursionToTheMatchingReturn() {
+        // fact calls itself: the inner returns reach the same address with a deeper stack.
+        openProgram(QStringLiteral("        set r0, 5\n"
+                                   "        call fact\n" // 6
+                                   "        halt\n"      // 11
+                                   "fact:   set r2, 1\n"
+                                   "        cmp r0, r2\n"
+                                   "        jnc deeper\n"
+                                   "        set r1, 1\n"
+                                   "        ret\n"
+                                   "deeper: push r0\n"
+                                   "        sub r0, r2\n"
+                                   "        call fact\n"
+                                   "        pop r0\n"
+                                   "        mul r1, r0\n"
+                                   "        ret\n"));
+        editor_->setFocus();
+        QTest::keyClick(editor_, Qt::Key_F11);
+        QTRY_COMPARE(latest().registers.pc, 6u);
+        QTest::keyClick(editor_, Qt::Key_F11, Qt::ControlModifier);
+        QTRY_COMPARE(latest().pauseReason, PauseReason::Step);
+        QTRY_COMPARE(latest().registers.pc, 11u);
+        QCOMPARE(latest().registers.r[1], 120u);
+        QCOMPARE(latest().registers.sp, 65232u);
+    }
+
+    void ctrlShiftF11StepsOutOfTheSubroutine() {
+        openProgram(kCallProgram);
+        editor_->setFocus();
+        QTest::keyClick(editor_, Qt::Key_F11);
+        QTest::keyClick(editor_, Qt::Key_F11); // into the call
+        QTRY_COMPARE(latest().registers.pc, 18u);
+        CallStackModel* stack = window_->session()->callStack();
+        QTRY_COMPARE(stack->rowCount(), 1);
+        QCOMPARE(
+            stack->data(stack->index(0, CallStackModel::RoutineColumn), Qt::DisplayRole).toString(),
+            QStringLiteral("double"));
+        QCOMPARE(stack->frames()[0].returnAddress, 11u);
+        QCOMPARE(stack->frames()[0].slot, 65228u);
+        QTest::keyClick(editor_, Qt::Key_F11, Qt::ControlModifier | Qt::ShiftModifier);
+        QTRY_COMPARE(latest().pauseReason, PauseReason::Step);
+        QTRY_COMPARE(latest().registers.pc, 11u);
+        QCOMPARE(latest().registers.r[0], 4u);
+        QCOMPARE(latest().registers.sp, 65232u);
+        QCOMPARE(stack->rowCount(), 0);
+        QCOMPARE(editor_->executionLine(), 3);
+        // Outside any subroutine, Step Out says so and does nothing.
+        const std::uint64_t instructions = latest().instructions;
+        QTest::keyClick(editor_, Qt::Key_F11, Qt::ControlModifier | Qt::ShiftModifier);
+        QTest::qWait(100);
+        QCOMPARE(latest().instructions, instructions);
+        QCOMPARE(window_->stepOutAction()->shortcut(),
+                 QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F11));
+    }
+
+    void theCallStackListsEveryReturnAddressWithItsLabel() {
+        openProgram(QStringLiteral("        call outer\n" // 0
+                                   "        halt\n"       // 5
+                                   "outer:  push r1\n"    // 6
+                                   "        call inner\n" // 8
+                                   "        pop r1\n"     // 13
+                                   "        ret\n"
+                                   "inner:  set r0, 1\n" // 16
+                                   "        ret\n"));
+        editor_->setFocus();
+        for (int i = 0; i < 3; ++i)
+            QTest::keyClick(editor_, Qt::Key_F11);
+        QTRY_COMPARE(latest().registers.pc, 16u);
+        CallStackModel* stack = window_->session()->callStack();
+        QTRY_COMPARE(stack->rowCount(), 2); // the pushed r1 (0) is no return address
+        const auto cell = [&](int row, int column) {
+            return stack->data(stack->index(row, column), Qt::DisplayRole).toString();
+        };
+        QCOMPARE(cell(0, CallStackModel::RoutineColumn), QStringLiteral("inner"));
+        QCOMPARE(cell(0, CallStackModel::ReturnColumn), QStringLiteral("outer+7 (line 4)"));
+        QCOMPARE(cell(1, CallStackModel::RoutineColumn), QStringLiteral("outer"));
+        QCOMPARE(cell(1, CallStackModel::ReturnColumn), QStringLiteral("0x0005 (line 1)"));
+        QCOMPARE(cell(1, CallStackModel::SlotColumn), QStringLiteral("0xFECC"));
+        // The view in the Registers dock shows it.
+        QCOMPARE(window_->registersDock()->callStackView()->model(), stack);
+    }
+
+    void theStackPointerIsShownAndHighlightedWhenItChanges() {
+        openProgram(QStringLiteral("        set r0, 9\n        push r0\n        pop r1\n"
+                                   "        halt\n"));
+        editor_->setFocus();
+        RegistersModel* regs = window_->session()->registers();
+        const auto sp = [&](int column) {
+            return regs->data(regs->index(RegistersModel::kSpRow, column), Qt::DisplayRole)
+                .toString();
+        };
+        QTest::keyClick(editor_, Qt::Key_F11);
+        QTRY_COMPARE(latest().registers.pc, 6u);
+        QCOMPARE(sp(RegistersModel::NameColumn), QStringLiteral("SP"));
+        QCOMPARE(sp(RegistersModel::ValueColumn), QStringLiteral("65232"));
+        QVERIFY(!regs->isChanged(RegistersModel::kSpRow));
+        QTest::keyClick(editor_, Qt::Key_F11); // push
+        QTRY_COMPARE(latest().registers.pc, 8u);
+        QVERIFY(regs->isChanged(RegistersModel::kSpRow));
+        QCOMPARE(sp(RegistersModel::ValueColumn), QStringLiteral("65228"));
+        QCOMPARE(sp(RegistersModel::HexColumn), QStringLiteral("0xFECC"));
+        QCOMPARE(sp(RegistersModel::SignedColumn), QStringLiteral("4 byte(s) used"));
+        QVERIFY(regs->data(regs->index(RegistersModel::kSpRow, RegistersModel::ValueColumn),
+                           Qt::BackgroundRole)
+                    .isValid());
+    }
+
+    void executionEntersAnIncludedFileInItsTabWhereBreakpointsStop() {
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const auto write = [&](const QString& name, const QByteArray& text) {
+            QFile f(dir.filePath(name));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(text);
+        };
+        write(QStringLiteral("util.asm"), "; doubles r0\n"
+                                          "double: add r0, r0\n"
+                                          "        ret\n");
+        write(QStringLiteral("main.asm"), "        set r0, 2\n"
+                                          "        call double\n"
+                                          "        call double\n"
+                                          "        halt\n"
+                                          "        include \"util.asm\"\n");
+        window_ = std::make_unique<MainWindow>(test::vmWindowOptions());
+        window_->resize(1280, 800);
+        window_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+        EditorTabs* tabs = window_->editors();
+        editor_ = tabs->openFile(dir.filePath(QStringLiteral("main.asm")));
+        QVERIFY(editor_);
+        QVERIFY2(editor_->program().ok(), editor_->program().diagnostics.empty()
+                                              ? ""
+                                              : editor_->program().diagnostics[0].message.c_str());
+        editor_->setFocus();
+        QTest::keyClick(editor_, Qt::Key_F11);
+        QTest::keyClick(editor_, Qt::Key_F11); // into `double`, in util.asm
+        QTRY_COMPARE(latest().registers.pc, 17u);
+        QTRY_VERIFY(tabs->currentEditor() != editor_);
+        CodeEditor* util = tabs->currentEditor();
+        QCOMPARE(QFileInfo(util->filePath()).fileName(), QStringLiteral("util.asm"));
+        QCOMPARE(util->executionLine(), 2);
+        QCOMPARE(editor_->executionLine(), 0);
+        // Stepping on from the included file's tab goes on with the same program.
+        util->setFocus();
+        QTest::keyClick(util, Qt::Key_F11); // add
+        QTRY_COMPARE(latest().registers.pc, 20u);
+        QCOMPARE(util->executionLine(), 3);
+        QCOMPARE(window_->session()->editor(), editor_);
+        // A breakpoint set there with F9 stops the second call inside util.asm.
+        util->setCursorPosition(1, 0);
+        QTest::keyClick(util, Qt::Key_F9);
+        QCOMPARE(util->breakpointLines(), QList<int>{2});
+        QTest::keyClick(util, Qt::Key_F11); // ret: back in main.asm
+        QTRY_COMPARE(latest().registers.pc, 11u);
+        QTRY_COMPARE(tabs->currentEditor(), editor_);
+        QCOMPARE(editor_->executionLine(), 3);
+        QCOMPARE(util->executionLine(), 0);
+        window_->runAction()->trigger();
+        QTRY_COMPARE(latest().pauseReason, PauseReason::Breakpoint);
+        QCOMPARE(latest().registers.pc, 17u);
+        QCOMPARE(latest().registers.r[0], 4u);
+        QTRY_COMPARE(tabs->currentEditor(), util);
+        QCOMPARE(util->executionLine(), 2);
     }
 };
 

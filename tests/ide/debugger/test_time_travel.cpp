@@ -1,6 +1,7 @@
 // Time travel in the IDE (engine/'s Timeline behind the flight backend): stepping back, the
 // timeline slider, a click on a plot, reverse-continue and re-fly from here, as a user drives
 // them through the window's actions and widgets.
+#include "ide/debugger/call_stack_model.h"
 #include "ide/debugger/debug_session.h"
 #include "ide/debugger/time_travel_controls.h"
 #include "ide/editor/code_editor.h"
@@ -107,6 +108,50 @@ private slots:
         w.timeTravel()->stepBackTickAction()->trigger();
         QVERIFY(settles(w, serial));
         QCOMPARE(w.session()->latest().ticks, ticks - 1);
+    }
+
+    void stepsBackAcrossCallsAndReturnsWithTheStack() {
+        // A loop that calls a subroutine saving a register: F11 through calls, pushes, pops
+        // and returns, then Shift+F11 back; each moment comes back whole, sp and stack included.
+        MainWindow w(flightOptions());
+        w.show();
+        CodeEditor* e = w.editors()->newFile();
+        e->setText(QStringLiteral("        set r2, 1\n"
+                                  "loop:   call inc\n"
+                                  "        jmp loop\n"
+                                  "inc:    push r3\n"
+                                  "        add r1, r2\n"
+                                  "        call leaf\n"
+                                  "        pop r3\n"
+                                  "        ret\n"
+                                  "leaf:   ret\n"));
+        QVERIFY(w.session()->runUntil(e, 0.5));
+        QTRY_VERIFY_WITH_TIMEOUT(w.session()->latest().pauseReason == PauseReason::TimeReached,
+                                 20000);
+        e->setFocus();
+        CallStackModel* stack = w.session()->callStack();
+        std::vector<SimSnapshot> seen{w.session()->latest()};
+        std::vector<int> depths{stack->rowCount()};
+        constexpr int kSteps = 40; // five trips round the loop
+        for (int i = 0; i < kSteps; ++i) {
+            const std::uint64_t serial = w.session()->latest().serial;
+            QTest::keyClick(e, Qt::Key_F11);
+            QVERIFY(settles(w, serial));
+            seen.push_back(w.session()->latest());
+            depths.push_back(stack->rowCount());
+        }
+        QVERIFY(std::find(depths.begin(), depths.end(), 2) != depths.end()); // inside leaf
+        for (int i = kSteps - 1; i >= 0; --i) {
+            const std::uint64_t serial = w.session()->latest().serial;
+            QTest::keyClick(e, Qt::Key_F11, Qt::ShiftModifier);
+            QVERIFY(settles(w, serial));
+            const SimSnapshot& now = w.session()->latest();
+            const SimSnapshot& then = seen[static_cast<std::size_t>(i)];
+            QVERIFY2(now.registers == then.registers, qPrintable(QString::number(i)));
+            QCOMPARE(now.registers.sp, then.registers.sp);
+            QCOMPARE(now.memory, then.memory);
+            QCOMPARE(stack->rowCount(), depths[static_cast<std::size_t>(i)]);
+        }
     }
 
     void theTimelineSliderJumpsAndKeepsTheKnownFlight() {
