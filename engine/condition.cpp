@@ -45,7 +45,7 @@ bool isNameChar(char c) {
 // Every name the language accepts, as a user would write it: for hints.
 const std::vector<std::string>& knownNames() {
     static const std::vector<std::string> names = [] {
-        std::vector<std::string> out{"pc", "zf", "cf", "time", "byte", "word", "double"};
+        std::vector<std::string> out{"pc", "sp", "zf", "cf", "time", "byte", "word", "double"};
         for (int i = 0; i < 16; ++i) {
             out.push_back("r" + std::to_string(i));
             out.push_back("f" + std::to_string(i));
@@ -190,6 +190,7 @@ private:
         case Op::IntReg:
         case Op::FloatReg:
         case Op::Pc:
+        case Op::Sp:
         case Op::Zf:
         case Op::Cf:
         case Op::Telemetry:
@@ -329,9 +330,10 @@ private:
         }
         if (emitName(low, name.text)) return checkDepth();
         std::string hint = nearestConditionName(name.text, program_);
-        hint = hint.empty() ? "names are r0-r15, f0-f15, pc, zf, cf, time and telemetry such as "
-                              "altitude or TM_VSPEED"
-                            : "did you mean '" + hint + "'?";
+        hint = hint.empty()
+                   ? "names are r0-r15, f0-f15, pc, sp, zf, cf, time and telemetry such as "
+                     "altitude or TM_VSPEED"
+                   : "did you mean '" + hint + "'?";
         return setError(name.column, "unknown name '" + std::string(name.text) + "'", hint);
     }
 
@@ -342,8 +344,8 @@ private:
                  static_cast<std::uint32_t>(reg->number));
             return true;
         }
-        if (low == "pc" || low == "zf" || low == "cf") {
-            emit(low == "pc" ? Op::Pc : low == "zf" ? Op::Zf : Op::Cf);
+        if (low == "pc" || low == "sp" || low == "zf" || low == "cf") {
+            emit(low == "pc" ? Op::Pc : low == "sp" ? Op::Sp : low == "zf" ? Op::Zf : Op::Cf);
             return true;
         }
         if (low == "time") {
@@ -444,6 +446,9 @@ double Condition::evaluate(const vm::Machine& m) const {
             break;
         case Op::Pc:
             *top++ = regs.pc;
+            break;
+        case Op::Sp:
+            *top++ = regs.sp;
             break;
         case Op::Zf:
             *top++ = regs.zf ? 1.0 : 0.0;

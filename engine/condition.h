@@ -56,6 +56,7 @@ public:
         IntReg,   // r[index], signed
         FloatReg, // f[index]
         Pc,
+        Sp,
         Zf,
         Cf,
         Telemetry, // the double at address, times value (`time` reads ms as s)

@@ -61,12 +61,12 @@ QList<quint32> DebugSession::breakpointAddresses() const {
     // Breakpoints in the tabs of included files: their lines in the program's source map.
     if (!editors_) return addresses;
     for (CodeEditor* e : editors_->editors()) {
-        const auto file = e == editor_ || e->filePath().isEmpty()
-                              ? std::nullopt
-                              : program_->fileIndexOf(e->filePath().toStdString());
-        if (!file || *file == 0) continue;
+        const int file = e == editor_ || e->filePath().isEmpty()
+                             ? 0
+                             : program_->fileIndexOf(e->filePath().toStdString()).value_or(0);
+        if (file == 0) continue;
         for (int line : e->breakpointLines())
-            if (const auto a = program_->addressOfLine(*file, line); a && !addresses.contains(*a))
+            if (const auto a = program_->addressOfLine(file, line); a && !addresses.contains(*a))
                 addresses << *a;
     }
     return addresses;

@@ -95,6 +95,8 @@ private slots:
         QVERIFY(holds("F3 == 0"));
         QVERIFY(holds("zf && !cf"));
         QCOMPARE(value("pc"), 64.0);
+        QCOMPARE(value("sp"), 65232.0); // the stack pointer, empty stack
+        QVERIFY(holds("SP > 65000 && pc == 64"));
     }
 
     void telemetryNamesReadInTheirUnitsInFullAndShortForm() {
