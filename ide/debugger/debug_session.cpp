@@ -14,6 +14,8 @@
 #include "ide/sim/sim_controller.h"
 #include "vm/fault_report.h"
 
+#include <QFileInfo>
+
 #include <algorithm>
 
 namespace ofs::ide {
@@ -416,7 +418,13 @@ void DebugSession::reportStop(const SimSnapshot& s) {
     breakpoints_->noteStop(s, editor_);
     if (!program_) return;
     const int line = lineForAddress(*program_, s.registers.pc);
-    if (s.pauseReason == PauseReason::Breakpoint)
+    const vm::SourceSpan* span = program_->spanAt(s.registers.pc);
+    if (s.pauseReason == PauseReason::Breakpoint && span && span->file != 0)
+        emit message(tr("Breakpoint at line %1 of %2")
+                         .arg(line)
+                         .arg(QFileInfo(QString::fromStdString(program_->fileNameOf(span->file)))
+                                  .fileName()));
+    else if (s.pauseReason == PauseReason::Breakpoint)
         emit message(tr("Breakpoint at line %1").arg(line));
     if (s.pauseReason == PauseReason::Watchpoint)
         emit message(tr("Watchpoint: the program wrote 0x%1; next is line %2")

@@ -15,6 +15,7 @@
 #include <QAction>
 #include <QDockWidget>
 #include <QFileInfo>
+#include <QStatusBar>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -435,6 +436,8 @@ private slots:
         QCOMPARE(latest().registers.r[0], 4u);
         QTRY_COMPARE(tabs->currentEditor(), util);
         QCOMPARE(util->executionLine(), 2);
+        QCOMPARE(window_->statusBar()->currentMessage(),
+                 QStringLiteral("Breakpoint at line 2 of util.asm"));
     }
 };
 
