@@ -101,6 +101,8 @@ protected:
     void contextMenuEvent(QContextMenuEvent* event) override;
 
 private:
+    // The line of the include in this file that (maybe through others) reads `path`.
+    int includeLineOf(const std::string& path) const;
     void dropDestructiveKeys();
     // Scintilla's bindings for keys the window's menus use (Ctrl+/ moves by word part).
     void freeMenuKeys();
