@@ -151,8 +151,7 @@ sqrt.cmp:
 ; one. tan: f0 = tan(f0) = sin/cos, same range.
 ; How: Cody-Waite reduction x = n*pi/2 + r with pi/2 in three 33-bit parts (exact products for
 ; |n| < 2^20), r carried as r + rlo; fdlibm's kernels on [-pi/4, pi/4]; the quadrant n mod 4.
-sin:    call sincos
-        ret
+sin:    jmp sincos                  ; sincos leaves sin in f0
 cos:    call sincos
         fmov f0, f1
         ret

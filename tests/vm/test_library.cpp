@@ -179,6 +179,13 @@ double anyPositive() {
     return value;
 }
 
+// Appends `count` values of `next()`.
+template <typename Next>
+void draw(std::vector<double>& xs, int count, Next next) {
+    for (int i = 0; i < count; ++i)
+        xs.push_back(next());
+}
+
 const std::vector<std::string> kMathRoutines{"sqrt", "sin", "cos", "tan", "atan", "atan2", "asin",
                                              "acos", "exp", "ln",  "pow", "abs",  "min",   "max"};
 
@@ -229,10 +236,8 @@ std::vector<double> trigInputs() {
                            kNan,
                            2e6,
                            1e300};
-    for (int i = 0; i < 4000; ++i)
-        xs.push_back(uniform(-10.0, 10.0));
-    for (int i = 0; i < 4000; ++i)
-        xs.push_back(logUniform(1e-10, 1.6e6, true));
+    draw(xs, 4000, [] { return uniform(-10.0, 10.0); });
+    draw(xs, 4000, [] { return logUniform(1e-10, 1.6e6, true); });
     // The nearest doubles to multiples of pi/2, where the reduction cancels most digits.
     for (int i = 0; i < 2000; ++i) {
         const long double k = std::floor(logUniform(1.0, 1e6));
@@ -274,8 +279,9 @@ Vec randomVec() {
     return {uniform(-1e4, 1e4), uniform(-1e4, 1e4), uniform(-1e4, 1e4)};
 }
 
-const std::vector<std::string> kGuideRoutines{"guide_up",    "guide_set_plane", "guide_ahead",
-                                              "guide_pitch", "guide_point",     "guide_throttle"};
+const std::vector<std::string> kGuideRoutines{
+    "guide_up",    "guide_set_plane", "guide_ahead",       "guide_pitch",
+    "guide_point", "guide_throttle",  "guide.ascent_cycle"};
 
 Bench& guideBench() {
     static Bench bench(kGuideRoutines, {"guidance.asm"});
@@ -313,10 +319,8 @@ private slots:
                                2.0,
                                4.0,
                                0x1.fffffffffffffp1};
-        for (int i = 0; i < 12'000; ++i)
-            xs.push_back(anyPositive());
-        for (int i = 0; i < 3000; ++i)
-            xs.push_back(uniform(1.0, 4.0));
+        draw(xs, 12'000, [] { return anyPositive(); });
+        draw(xs, 3000, [] { return uniform(1.0, 4.0); });
         Bench& bench = mathBench();
         Score score{"sqrt"};
         int wrongBits = 0;
@@ -349,10 +353,8 @@ private slots:
     void atanOverAllDoubles() {
         std::vector<double> xs{0.0,    -0.0,   kInf,   -kInf, kNan, 5e-324, 1e-300, 0.4375,
                                0.6875, 1.1875, 2.4375, 1.0,   -1.0, 0x1p66, 1e300};
-        for (int i = 0; i < 5000; ++i)
-            xs.push_back(uniform(-5.0, 5.0));
-        for (int i = 0; i < 5000; ++i)
-            xs.push_back(logUniform(1e-300, 1e300, true));
+        draw(xs, 5000, [] { return uniform(-5.0, 5.0); });
+        draw(xs, 5000, [] { return logUniform(1e-300, 1e300, true); });
         expectPass(scoreUnary("atan", xs, [](long double x) { return std::atan(x); }));
     }
 
@@ -381,8 +383,7 @@ private slots:
     void asinAcos() {
         std::vector<double> xs{0.0,    -0.0, 1.0,  -1.0,         0.5, -0.5,
                                1e-300, kNan, kInf, 1.0000000001, -2.0};
-        for (int i = 0; i < 7000; ++i)
-            xs.push_back(uniform(-1.0, 1.0));
+        draw(xs, 7000, [] { return uniform(-1.0, 1.0); });
         for (int i = 0; i < 3000; ++i) {
             const double d = logUniform(1e-16, 0.5);
             xs.push_back(1.0 - d);
@@ -396,10 +397,8 @@ private slots:
         std::vector<double> xs{0.0,    -0.0,   1.0,    -1.0,   kInf,   -kInf,  kNan,
                                709.78, 709.79, -745.1, -745.2, 1e-300, -1e-20, 0.34657359027997264,
                                88.0,   -708.0};
-        for (int i = 0; i < 8000; ++i)
-            xs.push_back(uniform(-745.0, 709.7));
-        for (int i = 0; i < 3000; ++i)
-            xs.push_back(logUniform(1e-20, 1.0, true));
+        draw(xs, 8000, [] { return uniform(-745.0, 709.7); });
+        draw(xs, 3000, [] { return logUniform(1e-20, 1.0, true); });
         expectPass(scoreUnary("exp", xs, [](long double x) { return std::exp(x); }));
     }
 
@@ -417,10 +416,8 @@ private slots:
                                1.7976931348623157e308,
                                1.4142135623730951,
                                0.7071067811865476};
-        for (int i = 0; i < 6000; ++i)
-            xs.push_back(anyPositive());
-        for (int i = 0; i < 4000; ++i)
-            xs.push_back(1.0 + logUniform(1e-15, 0.5, true));
+        draw(xs, 6000, [] { return anyPositive(); });
+        draw(xs, 4000, [] { return 1.0 + logUniform(1e-15, 0.5, true); });
         expectPass(scoreUnary("ln", xs, [](long double x) { return std::log(x); }));
     }
 
@@ -562,6 +559,11 @@ private slots:
         qInfo("guide_point     cost %llu", static_cast<unsigned long long>(bench.cost()));
         QVERIFY(bench.call("guide_throttle", 39.2266));
         qInfo("guide_throttle  cost %llu", static_cast<unsigned long long>(bench.cost()));
+        // One cycle of the gravity turn, 40 km up (its pow is the dear one below 80 km).
+        bench.machine().writeTelemetryDouble(65440, 40.0);
+        QVERIFY(bench.call("guide.ascent_cycle", 0.0));
+        qInfo("a cycle of guide_ascent at 40 km: cost %llu",
+              static_cast<unsigned long long>(bench.cost()));
     }
 };
 
