@@ -147,7 +147,7 @@ sqrt.cmp:
 ; ---------------------------------------------------------------------------------------------
 ; sin: f0 = sin(f0). cos: f0 = cos(f0). Within tolerance for |x| <= 1.6e6 (2^20 * pi/2);
 ; NaN beyond that, and for +-inf and NaN. sin(-0) = -0. Clobbers r0-r7, f1-f7.
-; Cost at most 128 (cos, tan 129). sincos: f0 = sin, f1 = cos of the same f0, for the cost of
+; Cost at most 127 (cos, tan 129). sincos: f0 = sin, f1 = cos of the same f0, for the cost of
 ; one. tan: f0 = tan(f0) = sin/cos, same range.
 ; How: Cody-Waite reduction x = n*pi/2 + r with pi/2 in three 33-bit parts (exact products for
 ; |n| < 2^20), r carried as r + rlo; fdlibm's kernels on [-pi/4, pi/4]; the quadrant n mod 4.
