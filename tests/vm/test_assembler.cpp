@@ -1,6 +1,7 @@
 // The assembly language, one behaviour per test: what each statement emits, what
 // each mistake reports (message, line, column, hint), the source map, symbols and listing.
 #include "vm/assembler.h"
+#include "vm/include_files.h"
 #include "vm/isa.h"
 #include "vm/machine.h"
 #include "vm/memory_map.h"
@@ -829,13 +830,19 @@ private slots:
         QCOMPARE(program.symbols.at(".end").kind, Symbol::Kind::Label);
     }
 
+    // The programs and the library files, each as ofs-cli assembles it (its includes found).
     void everyShippedProgramAssemblesWithoutErrors() {
-        const QDir dir(OFS_SOURCE_DIR "/programs");
-        const QStringList files = dir.entryList({"*.asm"}, QDir::Files);
-        QVERIFY(!files.isEmpty());
-        for (const QString& file : files) {
-            const Program program = assemble(readFile(dir.filePath(file)));
-            QVERIFY2(program.ok(), (file.toStdString() + "\n" + allDiagnostics(program)).c_str());
+        const std::filesystem::path lib = OFS_SOURCE_DIR "/programs/lib";
+        for (const char* folder : {OFS_SOURCE_DIR "/programs", OFS_SOURCE_DIR "/programs/lib"}) {
+            const QDir dir(folder);
+            const QStringList files = dir.entryList({"*.asm"}, QDir::Files);
+            QVERIFY(!files.isEmpty());
+            for (const QString& file : files) {
+                const std::string path = dir.filePath(file).toStdString();
+                const Program program = assemble(readFile(path.c_str()), fileOptions(path, {lib}));
+                QVERIFY2(program.ok(),
+                         (file.toStdString() + "\n" + allDiagnostics(program)).c_str());
+            }
         }
     }
 

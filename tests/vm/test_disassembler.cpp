@@ -2,6 +2,7 @@
 // back into exactly the same bytes — for every instruction, the shipped programs and random bytes.
 #include "vm/assembler.h"
 #include "vm/disassembler.h"
+#include "vm/include_files.h"
 #include "vm/isa.h"
 #include "vm/machine.h"
 #include "vm/memory_map.h"
@@ -258,7 +259,9 @@ private slots:
         for (const QString& file : files) {
             QFile f(dir.filePath(file));
             QVERIFY(f.open(QIODevice::ReadOnly));
-            const Program program = assemble(f.readAll().toStdString());
+            const std::string path = dir.filePath(file).toStdString();
+            const Program program = assemble(f.readAll().toStdString(),
+                                             fileOptions(path, {OFS_SOURCE_DIR "/programs/lib"}));
             QVERIFY2(program.ok(), qPrintable(file));
             REQUIRE_ROUND_TRIP(program.image);
         }
