@@ -250,7 +250,8 @@ private slots:
     }
 
     // The walk-through: leo.asm to orbit, back to the pitch-over, backwards through the
-    // instructions that commanded it, a conditional breakpoint, and a re-fly from there.
+    // instructions that commanded it (in the library it includes), a conditional breakpoint,
+    // and a re-fly from there.
     void backToThePitchOverAndReflyFromThere() {
         MainWindow w(flightOptions());
         w.show();
@@ -262,28 +263,45 @@ private slots:
         QVERIFY(w.session()->plotSeries()->values(PlotSeries::Altitude).last() > 150.0);
         w.session()->jumpToTime(30.0);
         QTRY_COMPARE(w.session()->latest().t_s, 30.0);
+        // The steering commands come from the library leo.asm includes: a breakpoint in the tab
+        // of guidance.asm, on the cmd that turns the rocket.
+        const ofs::vm::Program& program = *w.session()->program();
+        int library = 0;
+        for (std::size_t i = 0; i < program.includes.size(); ++i)
+            if (QString::fromStdString(program.includes[i].path).endsWith("/guidance.asm"))
+                library = static_cast<int>(i) + 1;
+        QVERIFY(library > 0);
+        CodeEditor* g = w.openFile(QString::fromStdString(program.fileNameOf(library)));
+        QVERIFY(g);
         const int cmdLine =
-            e->text().split(QLatin1Char('\n')).indexOf(QStringLiteral("        cmd r2, f9")) + 1;
+            g->text().split(QLatin1Char('\n')).indexOf(QStringLiteral("        cmd r2, f0")) + 1;
         QVERIFY(cmdLine > 0);
-        e->setBreakpoint(cmdLine, true);
+        g->setBreakpoint(cmdLine, true);
         w.timeTravel()->reverseContinueAction()->trigger();
         QTRY_COMPARE(w.session()->latest().pauseReason, PauseReason::Breakpoint);
         const SimSnapshot hit = w.session()->latest();
-        QCOMPARE(hit.registers.pc, *DebugSession::addressForLine(*w.session()->program(), cmdLine));
+        QCOMPARE(hit.registers.pc, *program.addressOfLine(library, cmdLine));
         QVERIFY(hit.t_s < 30.0 && hit.t_s > 29.0);
-        QCOMPARE(e->executionLine(), cmdLine);
+        QCOMPARE(g->executionLine(), cmdLine);
         for (int i = 0; i < 40; ++i) {
             const std::uint64_t serial = w.session()->latest().serial;
             w.timeTravel()->stepBackAction()->trigger();
             QVERIFY(settles(w, serial));
         }
         QCOMPARE(w.session()->latest().instructions, hit.instructions - 40);
-        QVERIFY(e->executionLine() != cmdLine);
+        QVERIFY(g->executionLine() != cmdLine);
+        g->setBreakpoint(cmdLine, false);
 
-        // A conditional breakpoint, an edit, and the new branch from this moment.
+        // A conditional breakpoint in the program's own file, an edit, and the new branch from
+        // this moment: it stops when the ascent is over and the coast begins.
         e->append(QStringLiteral("; re-flown from the pitch-over\n"));
-        e->setBreakpoint(cmdLine, true);
-        e->setBreakpointCondition(cmdLine, QStringLiteral("time > 40"));
+        const int coastLine = e->text()
+                                  .split(QLatin1Char('\n'))
+                                  .indexOf(QStringLiteral("        call guide_coast_to_apoapsis")) +
+                              1;
+        QVERIFY(coastLine > 0);
+        e->setBreakpoint(coastLine, true);
+        e->setBreakpointCondition(coastLine, QStringLiteral("time > 40"));
         w.timeTravel()->reflyAction()->trigger();
         QTRY_VERIFY(w.session()->latest().knownEnd_s < 30.0);
         w.session()->setWarp(100);
@@ -292,7 +310,8 @@ private slots:
                                  30000);
         QVERIFY2(w.session()->latest().t_s > 40.0,
                  qPrintable(QString::number(w.session()->latest().t_s)));
-        QCOMPARE(w.session()->latest().registers.pc, hit.registers.pc);
+        QCOMPARE(w.session()->latest().registers.pc,
+                 *DebugSession::addressForLine(*w.session()->program(), coastLine));
     }
 
     // Save Flight… then Open Flight… in another window: the same flight, known to its end.
