@@ -821,7 +821,14 @@ void MainWindow::updateRecentMenu() {
 
 CodeEditor* MainWindow::openFile(const QString& path) {
     CodeEditor* e = editors_->openFile(path);
-    if (e) statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
+    if (!e) return nullptr;
+    if (EditorTabs::isProtected(e->filePath()))
+        statusBar()->showMessage(
+            tr("%1 is a shipped program: change it freely; Ctrl+S saves your version in %2")
+                .arg(e->displayName(), QDir::toNativeSeparators(ProgramsModel::userDir())),
+            10000);
+    else
+        statusBar()->showMessage(tr("Opened %1").arg(QDir::toNativeSeparators(path)), 5000);
     return e;
 }
 

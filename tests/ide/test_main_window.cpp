@@ -65,7 +65,7 @@ class TestMainWindow : public QObject {
             for (QWidget* top : QApplication::topLevelWidgets())
                 if (qobject_cast<MainWindow*>(top) && top->isVisible()) {
                     top->activateWindow();
-                    QTest::qWaitForWindowActive(top, 1000);
+                    (void)QTest::qWaitForWindowActive(top, 1000);
                 }
         return QApplication::focusWidget();
     }

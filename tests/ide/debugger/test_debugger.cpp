@@ -9,6 +9,10 @@
 #include "ide/panels/registers/registers_model.h"
 #include "ide/sim/sim_controller.h"
 #include "tests/ide/ide_test_support.h"
+#include "tests/ide/modal_dialogs.h"
+
+#include <QMessageBox>
+#include <QPushButton>
 
 #include <QAction>
 #include <QDockWidget>
@@ -221,7 +225,12 @@ private slots:
         QVERIFY2(window_->session()->commands()->text(0).contains(QLatin1String("0.500000")),
                  qPrintable(window_->session()->commands()->text(0)));
         QCOMPARE(editor_->text(), before); // the key flew the rocket, it did not type
+        // Off ends the flight in progress: asked first.
+        const auto asked = test::answerNextDialog([](QWidget* dialog) {
+            qobject_cast<QMessageBox*>(dialog)->button(QMessageBox::Yes)->click();
+        });
         window_->manualFlightAction()->trigger();
+        QVERIFY(*asked);
         QVERIFY(!window_->session()->isManual());
     }
 
