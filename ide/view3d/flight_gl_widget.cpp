@@ -44,7 +44,8 @@ QString formatAltitude(double metres) {
 FlightGlWidget::FlightGlWidget(FlightScene& scene, QWidget* parent)
     : QOpenGLWidget(parent), scene_(scene), animation_(this) {
     setObjectName(QStringLiteral("flightGlWidget"));
-    setFocusPolicy(Qt::StrongFocus);
+    // The keys only after a click on it (never by Tab): a click on the editor takes them back.
+    setFocusPolicy(Qt::ClickFocus);
     setMouseTracking(false);
     animation_.setInterval(kFrameMs);
     connect(&animation_, &QTimer::timeout, this, qOverload<>(&QWidget::update));
