@@ -126,8 +126,21 @@ public:
         // show all of it with the present marked.
         const Simulation* sim = &timeline_->known();
         const auto& recorded = sim->history().samples();
-        for (; samplesTaken_ < recorded.size(); ++samplesTaken_)
-            samples.push_back(toFlightSample(recorded[samplesTaken_]));
+        std::optional<LogLine> insertion;
+        for (; samplesTaken_ < recorded.size(); ++samplesTaken_) {
+            const Readout& r = recorded[samplesTaken_];
+            samples.push_back(toFlightSample(r));
+            // Orbit insertion has no engine event: named here, as the 3D view marks it.
+            if (samplesTaken_ == 0) insertionNoted_ = inOrbit(r); // started in orbit: none
+            if (!insertionNoted_ && inOrbit(r)) {
+                insertionNoted_ = true;
+                insertion = LogLine{r.time_s, QObject::tr("%1s: orbit insertion (perigee %2 km, "
+                                                          "apogee %3 km)")
+                                                  .arg(r.time_s, 0, 'f', 3)
+                                                  .arg(r.periapsisAltitude_m / 1000.0, 0, 'f', 1)
+                                                  .arg(r.apoapsisAltitude_m / 1000.0, 0, 'f', 1)};
+            }
+        }
         const auto& log = sim->bus().log();
         for (; commandsTaken_ < log.size(); ++commandsTaken_)
             commands.push_back(
@@ -146,6 +159,12 @@ public:
             events.push_back({e.time_s, QStringLiteral("%1s: %2")
                                             .arg(e.time_s, 0, 'f', 3)
                                             .arg(QString::fromStdString(e.text))});
+        }
+        if (insertion) {
+            // In time order among this call's events.
+            const auto at = std::find_if(events.begin(), events.end(),
+                                         [&](const LogLine& l) { return l.t_s > insertion->t_s; });
+            events.insert(at, *insertion);
         }
     }
 
@@ -254,6 +273,7 @@ private:
     std::size_t samplesTaken_ = 0;
     std::size_t commandsTaken_ = 0;
     bool droppedNoted_ = false;
+    bool insertionNoted_ = false; // set from the first sample taken on
     std::size_t eventsTaken_ = 0;
     TickFacts facts_;
 };

@@ -185,6 +185,7 @@ void FlightGlWidget::paintLabels(const CameraPose& pose) {
         mark(prediction->apoapsis, tr("Ap"));
         mark(prediction->periapsis, tr("Pe"));
     }
+    if (!moonDemo) paintMarkers(p, pose, shadowed);
     const QFontMetrics fm(font);
     QString hud = tr("%1 camera").arg(cameraModeName(camera_.mode()));
     if (camera_.mode() == CameraMode::Free) hud += tr(" · W S A D E Q, drag to look");
@@ -205,6 +206,35 @@ void FlightGlWidget::paintLabels(const CameraPose& pose) {
     for (int i = 0; i < legend.size(); ++i)
         shadowed(QPointF(8, height() - 8 - (legend.size() - 1 - i) * fm.height()), legend[i],
                  colours[i]);
+}
+
+void FlightGlWidget::paintMarkers(QPainter& p, const CameraPose& pose,
+                                  const std::function<void(QPointF, QString, QColor)>& label) {
+    const FlightViewState& s = scene_.state();
+    for (const FlightMarker& m : s.markers) {
+        glm::dvec2 px;
+        // Lifted a little, so that the planet's own depth does not hide a point on its surface.
+        const glm::dvec3 at_m = m.position_m + glm::normalize(m.position_m) * 50.0;
+        if (hiddenByPlanet(pose.eye, at_m, s.planetRadius_m) ||
+            !projectToScreen(pose, at_m, width(), height(), px))
+            continue;
+        const QPointF at(px.x, px.y);
+        if (!rect().contains(at.toPoint())) continue;
+        const bool impact = m.kind == FlightMarker::Impact;
+        const QColor colour = impact ? QColor(255, 70, 50) : QColor(80, 220, 255);
+        p.setPen(QPen(colour, 2.5));
+        p.setBrush(Qt::NoBrush);
+        p.drawEllipse(at, 9, 9);
+        if (impact) {
+            p.drawLine(at + QPointF(-6, -6), at + QPointF(6, 6));
+            p.drawLine(at + QPointF(-6, 6), at + QPointF(6, -6));
+        } else {
+            p.setBrush(colour);
+            p.drawEllipse(at, 3, 3);
+        }
+        const QString text = impact ? tr("impact T+%1 s") : tr("orbit insertion T+%1 s");
+        label(at + QPointF(13, 5), text.arg(m.time_s, 0, 'f', 1), colour.lighter(130));
+    }
 }
 
 void FlightGlWidget::mousePressEvent(QMouseEvent* event) {

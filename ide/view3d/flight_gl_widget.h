@@ -11,7 +11,11 @@
 #include <QOpenGLWidget>
 #include <QTimer>
 
+#include <functional>
+
 #include <optional>
+
+class QPainter;
 
 namespace ofs::ide::view3d {
 
@@ -48,6 +52,9 @@ protected:
 private:
     void syncRenderer();
     void paintLabels(const CameraPose& pose);
+    // The impact and the orbit insertion where they happened, with `label` for their text.
+    void paintMarkers(QPainter& p, const CameraPose& pose,
+                      const std::function<void(QPointF, QString, QColor)>& label);
     void updateFreeMotion();
     void releaseGl();
 

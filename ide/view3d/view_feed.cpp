@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <thread>
 
 namespace ofs::ide {
@@ -15,7 +16,7 @@ namespace {
 
 // Below this periapsis the conic is not where the rocket goes: the air (or the ground) takes
 // it first, so the run-out with drag is drawn instead.
-constexpr double kConicPeriapsisFloor_m = 100.0e3;
+constexpr double kConicPeriapsisFloor_m = kOrbitPeriapsisFloor_m;
 constexpr double kRunOutMax_s = 2.0 * 3600.0;
 constexpr double kRunOutSampleInterval_s = 2.0;
 constexpr int kConicPoints = 256;
@@ -61,6 +62,11 @@ FlightSample toFlightSample(const Readout& r) {
             r.nonGravitationalAccel_mps2};
 }
 
+bool inOrbit(const Readout& r) {
+    return r.eccentricity < 1.0 && std::isfinite(r.apoapsisAltitude_m) &&
+           r.periapsisAltitude_m > kOrbitPeriapsisFloor_m;
+}
+
 struct ViewFeed::GhostJob {
     std::atomic<bool> cancel{false};
     std::atomic<bool> done{false};
@@ -76,6 +82,7 @@ ViewFeed::~ViewFeed() {
 
 void ViewFeed::reset() {
     pathTaken_ = 0;
+    markers_.clear();
     resetPredictions();
 }
 
@@ -135,8 +142,11 @@ void ViewFeed::fill(const Simulation& simulation, FlightViewState& view, bool se
     pathTaken_ = std::min(pathTaken_, samples.size());
     view.pathStart = pathTaken_;
     if (pathTaken_ > 0) view.pathBefore_m = samples[pathTaken_ - 1].position_m;
+    const std::size_t firstNew = pathTaken_;
     for (; pathTaken_ < samples.size(); ++pathTaken_)
         view.newPath_m.push_back(samples[pathTaken_].position_m);
+    updateMarkers(simulation, firstNew);
+    view.markers = markers_;
 
     // A few times a second while flying; at once when the flight stands still (a step, a
     // pause, the end of a run), so that what is shown then is exact.
@@ -152,6 +162,27 @@ void ViewFeed::fill(const Simulation& simulation, FlightViewState& view, bool se
     lastSettled_ = settled;
     updateGhost(simulation, settled);
     view.ghost = ghost_;
+}
+
+void ViewFeed::updateMarkers(const Simulation& simulation, std::size_t firstNew) {
+    const double now = simulation.time_s();
+    std::erase_if(markers_, [now](const FlightMarker& m) { return m.time_s > now + 1e-9; });
+    const auto& samples = simulation.history().samples();
+    const bool inserted = std::any_of(markers_.begin(), markers_.end(), [](const auto& m) {
+        return m.kind == FlightMarker::OrbitInsertion;
+    });
+    // A flight that starts in orbit (a scenario's initial state) has no insertion to mark.
+    if (!inserted && !samples.empty() && !inOrbit(samples.front()))
+        for (std::size_t i = std::max<std::size_t>(firstNew, 1); i < samples.size(); ++i)
+            if (inOrbit(samples[i])) {
+                markers_.push_back(
+                    {FlightMarker::OrbitInsertion, samples[i].time_s, samples[i].position_m});
+                break;
+            }
+    const bool impacted = std::any_of(markers_.begin(), markers_.end(),
+                                      [](const auto& m) { return m.kind == FlightMarker::Impact; });
+    if (const auto& impact = simulation.impact(); impact && !impacted)
+        markers_.push_back({FlightMarker::Impact, impact->time_s, simulation.rocket().position_m});
 }
 
 bool ViewFeed::pending() const {

@@ -24,6 +24,12 @@ namespace ofs::ide {
 // A history sample in the units the plots show.
 FlightSample toFlightSample(const Readout& readout);
 
+// In orbit: bound, with the periapsis above the air (100 km). Orbit insertion is the first
+// sample of a flight that started below it where this holds (the view marks it, the events
+// list names it).
+bool inOrbit(const Readout& readout);
+inline constexpr double kOrbitPeriapsisFloor_m = 100.0e3;
+
 class ViewFeed {
 public:
     static constexpr int kPredictionIntervalMs = 200;
@@ -58,7 +64,11 @@ private:
     // Stops the run under way, if any, and waits for its thread: quick, the run checks.
     void cancelGhost();
 
+    // The markers so far, from the samples and the impact; cut back when time goes back.
+    void updateMarkers(const Simulation& simulation, std::size_t firstNewSample);
+
     std::size_t pathTaken_ = 0;
+    std::vector<FlightMarker> markers_;
     std::shared_ptr<const PredictedPath> prediction_;
     QElapsedTimer predictionClock_;
     double ghostSpan_s_ = 0.0;

@@ -42,6 +42,14 @@ struct GhostPath {
     bool impacts = false;
 };
 
+// A moment the view marks where it happened: the impact, the orbit insertion.
+struct FlightMarker {
+    enum Kind { Impact, OrbitInsertion };
+    Kind kind = Impact;
+    double time_s = 0.0;
+    glm::dvec3 position_m{0.0};
+};
+
 struct FlightViewState {
     bool hasRocket = false; // false: the VM alone; the view shows the pad at the default site
     double planetRadius_m = 6371.0e3;
@@ -61,6 +69,7 @@ struct FlightViewState {
     glm::dvec3 pathBefore_m{0.0};
     std::shared_ptr<const PredictedPath> prediction;
     std::shared_ptr<const GhostPath> ghost;
+    std::vector<FlightMarker> markers; // those of the flight up to now, in time order
 };
 
 } // namespace ofs::ide

@@ -5,10 +5,13 @@
 #include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
 #include "ide/main_window.h"
+#include "ide/panels/commands/log_model.h"
 #include "ide/panels/plots/plot_decimation.h"
 #include "ide/panels/plots/plot_series.h"
 #include "ide/panels/plots/plots_dock.h"
 #include "ide/panels/telemetry/telemetry_model.h"
+#include "ide/view3d/flight_scene.h"
+#include "ide/view3d/flight_view.h"
 #include "tests/ide/ide_test_support.h"
 
 #include <QApplication>
@@ -208,6 +211,47 @@ private slots:
         QVERIFY(dock.compareName().isEmpty());
         QVERIFY(!dock.plot()->legend->visible());
         QCOMPARE(dock.compareGraph()->dataCount(), 0);
+    }
+
+    void impactAndOrbitInsertionAreMarkedAndNamed() {
+        auto options = test::vmWindowOptions();
+        options.backend = [] { return makeFlightBackend(); };
+        MainWindow w(options);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        const auto markers = [&](FlightMarker::Kind kind) {
+            int n = 0;
+            for (const FlightMarker& m : w.flightView()->scene().state().markers)
+                n += m.kind == kind;
+            return n;
+        };
+        const auto eventsNaming = [&](const QString& word) {
+            int n = 0;
+            LogModel* events = w.session()->events();
+            for (int row = 0; row < events->rowCount(); ++row)
+                n += events->text(row).contains(word);
+            return n;
+        };
+        CodeEditor* e = w.openFile(QStringLiteral(OFS_SOURCE_DIR "/programs/leo.asm"));
+        QVERIFY(e);
+        QVERIFY(w.session()->runUntil(e, 1500.0));
+        QTRY_VERIFY_WITH_TIMEOUT(w.session()->latest().pauseReason == PauseReason::TimeReached,
+                                 60000);
+        QTRY_COMPARE(markers(FlightMarker::OrbitInsertion), 1);
+        QCOMPARE(markers(FlightMarker::Impact), 0);
+        QCOMPARE(eventsNaming(QStringLiteral("orbit insertion")), 1);
+        // Back before it: the marker goes (the event stays: the known flight has it).
+        w.session()->jumpToTime(100.0);
+        QTRY_COMPARE(markers(FlightMarker::OrbitInsertion), 0);
+
+        CodeEditor* b = w.openFile(QStringLiteral(OFS_SOURCE_DIR "/programs/ballistic.asm"));
+        QVERIFY(b);
+        QVERIFY(w.session()->runUntil(b, 3000.0));
+        QTRY_VERIFY_WITH_TIMEOUT(w.session()->latest().runState == RunState::Finished, 60000);
+        QTRY_COMPARE(markers(FlightMarker::Impact), 1);
+        QCOMPARE(markers(FlightMarker::OrbitInsertion), 0);
+        QCOMPARE(eventsNaming(QStringLiteral("impact")), 1);
+        QCOMPARE(eventsNaming(QStringLiteral("orbit insertion")), 0);
     }
 
     void comparesWithARecordingFlownAgain() {
