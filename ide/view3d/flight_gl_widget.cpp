@@ -233,7 +233,8 @@ void FlightGlWidget::paintMarkers(QPainter& p, const CameraPose& pose,
             p.drawEllipse(at, 3, 3);
         }
         const QString text = impact ? tr("impact T+%1 s") : tr("orbit insertion T+%1 s");
-        label(at + QPointF(13, 5), text.arg(m.time_s, 0, 'f', 1), colour.lighter(130));
+        // Below the mark: the rocket, Ap and Pe labels sit to its right.
+        label(at + QPointF(-24, 26), text.arg(m.time_s, 0, 'f', 1), colour.lighter(130));
     }
 }
 
