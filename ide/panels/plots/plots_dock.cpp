@@ -76,6 +76,10 @@ PlotsDock::PlotsDock(PlotSeries* history, QWidget* parent)
     ghostGraph_ = plot_->addGraph();
     ghostGraph_->setName(tr("ghost run"));
     compareGraph_ = plot_->addGraph();
+    // The other flight under this one's line: where they agree, this flight's colour shows.
+    plot_->addLayer(QStringLiteral("compare"), plot_->layer(QStringLiteral("main")),
+                    QCustomPlot::limBelow);
+    compareGraph_->setLayer(QStringLiteral("compare"));
     plot_->legend->setVisible(false);
     plot_->axisRect(0)->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
     plot_->xAxis->setLabel(tr("time (s)"));
@@ -180,6 +184,7 @@ void PlotsDock::setSecondSeries(PlotSeries::Series series) {
         secondRect_->axis(QCPAxis::atLeft)->ticker()->setTickCount(3);
         secondGraph_ = plot_->addGraph(x2, secondRect_->axis(QCPAxis::atLeft));
         compareSecondGraph_ = plot_->addGraph(x2, secondRect_->axis(QCPAxis::atLeft));
+        compareSecondGraph_->setLayer(QStringLiteral("compare"));
         setTheme(theme_);
     }
     followLatest_ = true;

@@ -323,6 +323,27 @@ private slots:
         QCOMPARE(renderer_->flownPath().pointCount(), std::size_t(0));
     }
 
+    void aJumpBackCutsThePathInsteadOfSendingItAgain() {
+        // A jump back used to make the view resend the whole path from the launch.
+        renderer_->clearPath();
+        std::vector<glm::dvec3> points;
+        for (int i = 0; i < 10000; ++i)
+            points.push_back(padInput().launchSite_m + glm::dvec3(0, i * 10.0, 0));
+        renderer_->appendPath(points);
+        const std::size_t chunks = renderer_->flownPath().chunkCount();
+        renderer_->cutPath(5000, points[4999]);
+        QCOMPARE(renderer_->flownPath().pointCount(), std::size_t(5000));
+        QVERIFY(renderer_->flownPath().chunkCount() < chunks);
+        QCOMPARE(renderer_->flownPath().lastUploadBytes(), std::size_t(0));
+        QCOMPARE(renderer_->flownPath().last(), points[4999]);
+        // Flying on from there sends only the new points, and the line stays whole.
+        renderer_->appendPath({points[5000], points[5001]});
+        QCOMPARE(renderer_->flownPath().pointCount(), std::size_t(5002));
+        QCOMPARE(renderer_->flownPath().lastUploadBytes(), 2 * 3 * sizeof(float));
+        renderer_->cutPath(0, {});
+        QCOMPARE(renderer_->flownPath().pointCount(), std::size_t(0));
+    }
+
     void aLongFlightsPathCostsWhatTheScreenShows() {
         // Three hours at 10 Hz, seen whole from afar: a few thousand vertices are drawn,
         // not 108,000, and the line still reaches its last point.
