@@ -1,7 +1,7 @@
 # libFuzzer targets (clang). Built by scripts/fuzz.sh in build-fuzz/ with OFS_BUILD_FUZZERS=ON;
 # the engine's targets need OFS_HEADLESS (or a full build), the VM's only vm/.
 set(OFS_FUZZ_VM_TARGETS fuzz_assembler fuzz_interpreter fuzz_roundtrip)
-set(OFS_FUZZ_ENGINE_TARGETS fuzz_condition fuzz_scenario fuzz_recording fuzz_flight)
+set(OFS_FUZZ_ENGINE_TARGETS fuzz_condition fuzz_scenario fuzz_recording fuzz_flight fuzz_mission)
 
 foreach(target ${OFS_FUZZ_VM_TARGETS})
   add_executable(${target} ${target}.cpp)

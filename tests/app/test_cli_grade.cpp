@@ -1,0 +1,174 @@
+// ofs-cli grade, missions and run --mission, run as a teacher and a student would: a class
+// folder with a file for every status, the table, CSV and JSON, the same rows whatever the
+// number of threads, and the progress file.
+#include "cli_test_support.h"
+
+#include <QDir>
+#include <QJsonArray>
+#include <QProcessEnvironment>
+#include <QTest>
+
+namespace {
+
+// ofs-cli with its user data in `dataHome` (so the progress file is the test's own).
+CliResult cliWithData(const QStringList& args, const QString& dataHome) {
+    QProcess p;
+    p.setWorkingDirectory(OFS_SOURCE_DIR);
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("XDG_DATA_HOME", dataHome);
+    p.setProcessEnvironment(env);
+    p.start(OFS_CLI_PATH, args);
+    if (!p.waitForFinished(120'000)) qFatal("ofs-cli did not finish");
+    return {p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError()};
+}
+
+const char* kReference = "tests/data/missions/lift-off.asm";
+
+} // namespace
+
+class TestCliGrade : public QObject {
+    Q_OBJECT
+
+    QTemporaryDir dir_;
+    QString data_;
+    QStringList class_; // the fixture class, one file per case
+    QStringList statuses_;
+
+private slots:
+    void initTestCase() {
+        QVERIFY(dir_.isValid());
+        data_ = dir_.filePath("data");
+        const QString ref = QString(OFS_SOURCE_DIR) + "/" + kReference;
+        const auto add = [this](const QString& path, const char* status) {
+            class_ << path;
+            statuses_ << status;
+        };
+        add(ref, "passed");
+        add(QString(OFS_SOURCE_DIR) + "/resources/missions/lift-off.asm", "failed");
+        add(writeTemp(dir_, "typo.asm", "set r0\nhalt\n"), "assembly-error");
+        add(writeTemp(dir_, "fault.asm", "set r0, 1\nset r1, 0\ndiv r0, r1\nhalt\n"), "fault");
+        add(writeTemp(dir_, "forever.asm", "spin: jmp spin\n"), "failed");
+        add(writeTemp(dir_, "binary.asm",
+                      QByteArray("\x7f"
+                                 "ELF\0\0\x01\x02",
+                                 8)),
+            "assembly-error");
+        add(dir_.filePath("missing.asm"), "file-error");
+        QDir(dir_.path()).mkdir("folder.asm");
+        add(dir_.filePath("folder.asm"), "file-error");
+        // Recordings: with the mission, without one, of another mission, and tampered with.
+        const QString good = dir_.filePath("good.ofsflight");
+        QCOMPARE(
+            cliWithData({"run", ref, "--mission", "lift-off", "--record", good}, data_).exitCode,
+            0);
+        add(good, "passed");
+        const QString plain = dir_.filePath("plain.ofsflight");
+        QCOMPARE(cli({"run", ref, "--t-max", "30", "--record", plain}).exitCode, 0);
+        add(plain, "passed");
+        const QString other = dir_.filePath("other.ofsflight");
+        QCOMPARE(cliWithData({"run", "programs/ballistic.asm", "--mission", "karman-line",
+                              "--record", other},
+                             data_)
+                     .exitCode,
+                 0);
+        add(other, "failed");
+        QByteArray text = readAll(good);
+        QVERIFY(text.contains("fset f2, 0.3"));
+        text.replace("fset f2, 0.3", "fset f2, 0.4");
+        add(writeTemp(dir_, "tampered.ofsflight", text), "replay-diverged");
+        QVERIFY(class_.size() >= 8);
+    }
+
+    void everyFileGetsARowWithItsStatus() {
+        const CliResult r = cli(QStringList{"grade", "lift-off", "--json", "-"} + class_);
+        QCOMPARE(r.exitCode, 0);
+        const QJsonArray rows = QJsonDocument::fromJson(r.out).array();
+        QCOMPARE(rows.size(), class_.size());
+        for (int i = 0; i < rows.size(); ++i) {
+            const QJsonObject row = rows[i].toObject();
+            QCOMPARE(row["file"].toString(), class_[i]);
+            QCOMPARE(row["status"].toString(), statuses_[i]);
+            QCOMPARE(row["mission"].toString(), QString("lift-off"));
+            QCOMPARE(row["reason"].toString().isEmpty(), statuses_[i] == "passed");
+            QCOMPARE(row["objectives"].toObject()["climb"].isDouble(), statuses_[i] == "passed");
+        }
+        QVERIFY(rows[4].toObject()["reason"].toString().contains("was not met by 60.000 s"));
+        QVERIFY(rows[10].toObject()["reason"].toString().contains("mission 'karman-line'"));
+        QVERIFY(rows[3].toObject()["reason"].toString().contains("line 3"));
+    }
+
+    void theCsvHasAColumnPerObjectiveAndScore() {
+        const CliResult r = cli({"grade", "frugal-orbit", "--csv", "-", kReference,
+                                 "resources/missions/frugal-orbit.asm"});
+        QCOMPARE(r.exitCode, 0);
+        const QList<QByteArray> lines = r.out.trimmed().split('\n');
+        QCOMPARE(lines.size(), 3);
+        QCOMPARE(lines[0], QByteArray("file,status,reason,orbit_s,propellant_t,program_bytes"));
+        // Straight up is no orbit: no time, no scores.
+        QVERIFY(lines[1].startsWith("tests/data/missions/lift-off.asm,failed,"));
+        QVERIFY(lines[1].endsWith(",,,"));
+    }
+
+    void theRowsAreTheSameOnOneThreadOrMany() {
+        const CliResult one =
+            cli(QStringList{"grade", "lift-off", "--csv", "-", "--jobs", "1"} + class_);
+        const CliResult many =
+            cli(QStringList{"grade", "lift-off", "--csv", "-", "--jobs", "5"} + class_);
+        QCOMPARE(one.exitCode, 0);
+        QCOMPARE(many.out, one.out);
+    }
+
+    void aTerminalGetsATable() {
+        const CliResult r = cli({"grade", "lift-off", kReference, "missing.asm"});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY(r.out.startsWith("Mission lift-off: Lift-off\n"));
+        QVERIFY(r.out.contains("passed"));
+        QVERIFY(r.out.contains("file-error"));
+    }
+
+    void aBadMissionIsExitFiveAndAMissingOneFour() {
+        const QString bad = writeTemp(dir_, "bad.json",
+                                      R"({"id": "b", "title": "B", "briefing": "x",
+                                          "objectives": [{"id": "a", "text": "t",
+                                          "when": "altitud > 1"}]})");
+        const CliResult r = cli({"grade", bad, kReference});
+        QCOMPARE(r.exitCode, 5);
+        QVERIFY(r.err.contains("bad.json: objectives[0].when: column 1: unknown name 'altitud'"));
+        QCOMPARE(cli({"grade", "no-such-mission", kReference}).exitCode, 4);
+        QCOMPARE(cli({"grade", "lift-off"}).exitCode, 3);
+    }
+
+    void runWithAMissionReportsItAndKeepsThePass() {
+        const QString home = dir_.filePath("student");
+        const CliResult before = cliWithData({"missions"}, home);
+        QCOMPARE(before.exitCode, 0);
+        QVERIFY(before.out.contains(" 1  [ ]  hello-world     Hello world"));
+        QVERIFY(before.out.contains("10  [ ]  frugal-orbit"));
+        const CliResult run =
+            cliWithData({"run", kReference, "--mission", "lift-off", "--json", "-"}, home);
+        QCOMPARE(run.exitCode, 0);
+        const QJsonObject mission = parseJson(run.out)["mission"].toObject();
+        QCOMPARE(mission["status"].toString(), QString("passed"));
+        QCOMPARE(mission["objectives"].toArray()[0].toObject()["id"].toString(), QString("climb"));
+        QVERIFY(mission["objectives"].toArray()[0].toObject()["met_s"].toDouble() > 1.0);
+        QCOMPARE(parseJson(run.out)["outcome"].toString(), QString("mission"));
+        const CliResult text = cliWithData({"run", kReference, "--mission", "lift-off"}, home);
+        QVERIFY(text.out.contains("Mission       lift-off: passed at "));
+        const CliResult after = cliWithData({"missions"}, home);
+        QVERIFY(after.out.contains(" 2  [x]  lift-off"));
+        QVERIFY(after.out.contains(" 3  [ ]  karman-line"));
+        QVERIFY(QFile::exists(home + "/ofs/progress.json"));
+    }
+
+    void aFailedRunIsNotKept() {
+        const QString home = dir_.filePath("other-student");
+        const CliResult run =
+            cliWithData({"run", "resources/missions/lift-off.asm", "--mission", "lift-off"}, home);
+        QCOMPARE(run.exitCode, 0);
+        QVERIFY(run.out.contains("FAILED: 'Climb above 1 km' was not met by 60.000 s"));
+        QVERIFY(!QFile::exists(home + "/ofs/progress.json"));
+    }
+};
+
+QTEST_GUILESS_MAIN(TestCliGrade)
+#include "test_cli_grade.moc"
