@@ -108,6 +108,48 @@ private slots:
         QCOMPARE(value("timestamp"), 3000.0);
     }
 
+    void whereTheRocketIsReadsLatLonAndDownrange() {
+        setTelemetry(m_, TelemetryAddress::TM_LAT, 28.5);
+        setTelemetry(m_, TelemetryAddress::TM_LON, -80.5);
+        setTelemetry(m_, TelemetryAddress::TM_DOWNRANGE, 512.0);
+        QVERIFY(holds("lat == 28.5 && lon == -80.5"));
+        QVERIFY(holds("downrange >= 400 && TM_DOWNRANGE <= 600"));
+    }
+
+    void textComparesTheZeroEndedTextAtAnAddress() {
+        const std::uint8_t hello[] = {'H', 'i', 0, 'H', 'i', '!', 0};
+        m_.writeBytes(0x300, hello);
+        QVERIFY(holds("text(0x300) == \"Hi\""));
+        QVERIFY(holds("text(768) = \"Hi\" && altitude > 100"));
+        QVERIFY(!holds("text(0x303) == \"Hi\"")); // "Hi!" goes on past the string
+        QVERIFY(holds("text(0x303) != \"Hi\""));
+        QVERIFY(holds("text(0x302) == \"\""));
+        QVERIFY(!holds("text(65535) == \"long\"")); // past the end of memory: false
+        QCOMPARE(errorOf("text(1) > \"a\"").message,
+                 std::string("text(…) is compared with a string"));
+        QCOMPARE(errorOf("text(1) == 5").message,
+                 std::string("expected a string in double quotes"));
+        QCOMPARE(errorOf("text(1) == \"open").message,
+                 std::string("the string has no closing '\"'"));
+    }
+
+    void missionNamesAndTheBlockAreTheMissionsOnly() {
+        QCOMPARE(errorOf("impacted").message, std::string("unknown name 'impacted'"));
+        const auto c = Condition::compile("impacted && !halted && altitude > 200", nullptr, nullptr,
+                                          ConditionNames::Mission);
+        QVERIFY(c);
+        // The telemetry comes from the block given, not from the memory (which says 120).
+        TelemetryBlock block;
+        block.write(static_cast<std::uint32_t>(TelemetryAddress::TM_ALTITUDE), 250.0);
+        ConditionContext context{&block, true, false};
+        QVERIFY(c->holds(m_, &context));
+        context.halted = true;
+        QVERIFY(!c->holds(m_, &context));
+        QVERIFY(!c->holds(m_));
+        QVERIFY(c->readsTelemetry());
+        QVERIFY(!Condition::compile("r3 == 1")->readsTelemetry());
+    }
+
     void timeIsTheClockInSeconds() {
         QCOMPARE(value("time"), 3.0);
         QVERIFY(holds("time >= 3"));

@@ -165,6 +165,21 @@ private slots:
         QVERIFY(!hasEvent(sim, EventKind::LiftOff));
     }
 
+    void theGroundPointAndTheDownrangeFollowTheRocket() {
+        Simulation pad(preset("earth"), test::haltProgram());
+        QVERIFY(std::abs(pad.readout().latitude_deg - 30.0) < 1e-9);
+        QVERIFY(std::abs(pad.readout().longitude_deg - 30.0) < 1e-9);
+        QCOMPARE(pad.readout().downrange_m, 0.0);
+        // In the 400 km orbit the ground point runs at v·R/r along the equator.
+        Simulation orbit(preset("leo-400"), test::haltProgram());
+        orbit.run(100 * 250);
+        const Readout r = orbit.readout();
+        const double expected = 7672.6 * 100.0 * 6371.0 / 6771.0;
+        QVERIFY(std::abs(r.downrange_m - expected) < 100.0);
+        QVERIFY(std::abs(r.latitude_deg) < 1e-9);
+        QVERIFY(r.longitude_deg > 0.0); // prograde is east
+    }
+
     void thrustBelowTheWeightLeavesItOnThePad() {
         // 0.05 MN against a weight of about 0.098 MN.
         Simulation sim(preset("earth"), assembleOrDie(igniteAt1s("0.05")));
