@@ -26,13 +26,13 @@ namespace ofs {
 // a program writing over its own telemetry cannot fool them.
 struct TelemetryBlock {
     static constexpr std::size_t kSlots = (vm::kTelemetryEnd - vm::kTelemetryBase) / 8;
-    std::array<double, kSlots> slots{};
+    std::array<double, kSlots> values{};
     // `address` must lie in the block (a telemetry name's address).
     [[nodiscard]] double read(std::uint32_t address) const {
-        return slots[(address - vm::kTelemetryBase) / 8];
+        return values[(address - vm::kTelemetryBase) / 8];
     }
     void write(std::uint32_t address, double value) {
-        slots[(address - vm::kTelemetryBase) / 8] = value;
+        values[(address - vm::kTelemetryBase) / 8] = value;
     }
 };
 
