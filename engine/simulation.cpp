@@ -546,7 +546,18 @@ std::uint64_t Simulation::digest(DigestForm form, bool withMission) const {
     d.add(machine_.state());
     d.add(machine_.fault());
     d.add(machine_.instructionCount());
-    d.words(machine_.memory());
+    if (form == DigestForm::Current) {
+        d.words(machine_.memory());
+    } else {
+        // Those builds also had no latitude, longitude or downrange: their telemetry started
+        // at TM_ACCEL and the words below it read zero, as they are hashed here.
+        std::vector<std::uint8_t> memory(machine_.memory().begin(), machine_.memory().end());
+        const auto from = static_cast<std::size_t>(vm::TelemetryAddress::TM_DOWNRANGE);
+        const auto to = static_cast<std::size_t>(vm::TelemetryAddress::TM_ACCEL);
+        std::fill(memory.begin() + static_cast<std::ptrdiff_t>(from),
+                  memory.begin() + static_cast<std::ptrdiff_t>(to), std::uint8_t{0});
+        d.words(memory);
+    }
     for (const Command& c : bus_.queuedCommands())
         d.add(c);
     d.add(bus_.queued());

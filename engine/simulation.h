@@ -163,7 +163,8 @@ public:
     // marks. The host's stop bookkeeping (lastStop, where the host last saw the VM stopped) and
     // breakpoints are not flight state and are left out. Equal digests: the same flight.
     // DigestForm::BeforeStack is the digest as builds before the stack pointer computed it
-    // (the same fields without sp), so that their recordings still check (engine/recording.h).
+    // (the same fields without sp, and without the latitude, longitude and downrange words
+    // those builds did not have), so that their recordings still check (engine/recording.h).
     // With a mission, its progress too, unless `withMission` is false (a recording flown
     // without the mission checked while it is graded).
     [[nodiscard]] std::uint64_t digest(DigestForm form = DigestForm::Current,

@@ -14,6 +14,7 @@ add_library(ofs_ide STATIC
   icons.cpp
   editor/asm_lexer.cpp
   editor/code_editor.cpp
+  editor/pl0_lexer.cpp
   editor/editor_tabs.cpp
   editor/file_io.cpp
   editor/find_bar.cpp

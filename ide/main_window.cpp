@@ -322,6 +322,21 @@ void MainWindow::createActions() {
     newAction_ = new QAction(s->standardIcon(QStyle::SP_FileIcon), tr("&New"), this);
     newAction_->setShortcuts(keysFor(QKeySequence::New, QKeySequence(QStringLiteral("Ctrl+N"))));
     connect(newAction_, &QAction::triggered, this, [this] { editors_->newFile(); });
+    newPl0Action_ = new QAction(tr("New Flight &PL/0 Program"), this);
+    newPl0Action_->setObjectName(QStringLiteral("newPl0Action"));
+    newPl0Action_->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+N")));
+    newPl0Action_->setToolTip(tr("A new program in Flight PL/0, the language above assembly "
+                                 "(Help ▸ Flight PL/0 Reference)"));
+    connect(newPl0Action_, &QAction::triggered, this, [this] {
+        CodeEditor* editor = editors_->newFile();
+        editor->setUntitledPl0(true);
+        editor->setText(QStringLiteral("{ A Flight PL/0 program: Help > Flight PL/0 Reference }\n"
+                                       "var h: real;\n"
+                                       "begin\n"
+                                       "  h := altitude\n"
+                                       "end.\n"));
+        editor->setModified(false);
+    });
     openAction_ = new QAction(s->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open…"), this);
     openAction_->setShortcuts(keysFor(QKeySequence::Open, QKeySequence(QStringLiteral("Ctrl+O"))));
     connect(openAction_, &QAction::triggered, this, &MainWindow::openWithDialog);
@@ -464,6 +479,7 @@ void MainWindow::createActions() {
 void MainWindow::createMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->addAction(newAction_);
+    file->addAction(newPl0Action_);
     file->addAction(openAction_);
     recentMenu_ = file->addMenu(tr("Open &Recent"));
     file->addSeparator();
@@ -704,6 +720,10 @@ void MainWindow::createHelpMenu() {
         ->addAction(tr("&Instruction Reference"), this,
                     [this] { ensureHelpWindow()->showPage(HelpWindow::Page::Reference); })
         ->setObjectName(QStringLiteral("referenceAction"));
+    helpMenu_
+        ->addAction(tr("Flight &PL/0 Reference"), this,
+                    [this] { ensureHelpWindow()->showPage(HelpWindow::Page::Language); })
+        ->setObjectName(QStringLiteral("pl0ReferenceAction"));
     helpMenu_->addSeparator();
     QAction* about = helpMenu_->addAction(
         tr("&About OFS"), this, [this] { QMessageBox::about(this, tr("About OFS"), aboutText()); });
@@ -879,7 +899,7 @@ void MainWindow::openWithDialog() {
     dir = QStringLiteral(OFS_IDE_PROGRAMS_DIR);
 #endif
     const QStringList paths = QFileDialog::getOpenFileNames(
-        this, tr("Open program"), dir, tr("Assembly programs (*.asm);;All files (*)"));
+        this, tr("Open program"), dir, tr("Programs (*.asm *.pl0);;Assembly programs (*.asm);;Flight PL/0 programs (*.pl0);;All files (*)"));
     for (const QString& p : paths)
         openFile(p);
 }

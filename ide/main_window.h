@@ -173,6 +173,7 @@ private:
     QList<QAction*> editActions_;
     QMenu* recentMenu_ = nullptr;
     QAction* newAction_ = nullptr;
+    QAction* newPl0Action_ = nullptr;
     QAction* openAction_ = nullptr;
     QAction* saveAction_ = nullptr;
     QAction* saveAsAction_ = nullptr;

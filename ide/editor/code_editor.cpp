@@ -4,6 +4,8 @@
 
 #include "ide/debugger/breakpoint_condition.h"
 #include "ide/editor/asm_lexer.h"
+#include "ide/editor/pl0_lexer.h"
+#include "pl0/compiler.h"
 #include "vm/isa.h"
 #include "vm/memory_map.h"
 
@@ -95,6 +97,7 @@ QString operandSignature(const vm::InstructionInfo& info) {
 
 CodeEditor::CodeEditor(QWidget* parent) : QsciScintilla(parent) {
     lexer_ = new AsmLexer(this);
+    pl0Lexer_ = new Pl0Lexer(this);
     setLexer(lexer_);
     setUtf8(true);
     setEolMode(EolUnix);
@@ -213,6 +216,25 @@ void CodeEditor::contextMenuEvent(QContextMenuEvent* event) {
 
 void CodeEditor::setFilePath(const QString& path) {
     filePath_ = path;
+    useLexerForLanguage();
+}
+
+bool CodeEditor::isPl0() const {
+    return filePath_.isEmpty() ? untitledPl0_ : pl0::isPl0File(filePath_.toStdString());
+}
+
+void CodeEditor::setUntitledPl0(bool pl0) {
+    untitledPl0_ = pl0;
+    useLexerForLanguage();
+}
+
+// Swapping lexers drops Scintilla's styles, so the theme is applied again.
+void CodeEditor::useLexerForLanguage() {
+    QsciLexer* wanted = isPl0() ? static_cast<QsciLexer*>(pl0Lexer_) : lexer_;
+    if (lexer() == wanted) return;
+    setLexer(wanted);
+    setTheme(theme_);
+    assembleTimer_.start();
 }
 
 QString CodeEditor::displayName() const {
@@ -223,6 +245,7 @@ void CodeEditor::setTheme(Theme theme) {
     theme_ = theme;
     const ThemeColors& c = themeColors(theme);
     lexer_->setTheme(theme);
+    pl0Lexer_->setTheme(theme);
     setPaper(c.paper);
     setColor(c.text);
     setCaretForegroundColor(c.text);
@@ -265,7 +288,9 @@ void CodeEditor::runAssembler() {
     vm::AssembleOptions options =
         filePath_.isEmpty() ? vm::AssembleOptions{} : vm::fileOptions(filePath_.toStdString());
     if (filePath_.isEmpty()) options.resolver = vm::diskIncludes({vm::shippedLibraryDir()});
-    program_ = vm::assemble(text().toStdString(), options);
+    // A new PL/0 buffer is compiled as PL/0: the compiler is chosen by the name.
+    if (filePath_.isEmpty() && untitledPl0_) options.fileName = "untitled.pl0";
+    program_ = pl0::assembleProgram(text().toStdString(), options);
     applyDiagnostics();
     emit assembled();
 }
@@ -479,6 +504,7 @@ QString CodeEditor::hoverTextAt(int position) const {
         problems << text.toHtmlEscaped();
     }
     if (!problems.isEmpty()) return problems.join(QStringLiteral("<br>"));
+    if (isPl0()) return {}; // the hover help below is the assembly language's
 
     const int lineEnd = static_cast<int>(SendScintilla(SCI_GETLINEENDPOSITION, line0));
     const QByteArray lineText = bytes(lineStart, lineEnd).chopped(1); // bytes() adds a NUL
@@ -652,6 +678,7 @@ void CodeEditor::showCompletions() {
 }
 
 void CodeEditor::onCharAdded(int ch) {
+    if (isPl0()) return; // the completion list knows the assembly language's words
     const bool wordChar = std::isalnum(ch) || ch == '_' || ch == '.';
     if (!wordChar) return;
     const QString word = wordBeforeCursor();

@@ -16,6 +16,7 @@
 namespace ofs::ide {
 
 class AsmLexer;
+class Pl0Lexer;
 
 class CodeEditor : public QsciScintilla {
     Q_OBJECT
@@ -41,6 +42,9 @@ public:
     // The file's name, or the untitled name given by whoever created the editor.
     QString displayName() const;
     void setUntitledName(const QString& name) { untitledName_ = name; }
+    // Flight PL/0 rather than assembly: a .pl0 file, or a new buffer made as one.
+    bool isPl0() const;
+    void setUntitledPl0(bool pl0);
 
     void setTheme(Theme theme);
     AsmLexer* asmLexer() const { return lexer_; }
@@ -119,7 +123,10 @@ private:
     void onDwellStart(int position, int x, int y);
     QString wordBeforeCursor() const;
 
+    void useLexerForLanguage();
     AsmLexer* lexer_ = nullptr;
+    Pl0Lexer* pl0Lexer_ = nullptr;
+    bool untitledPl0_ = false;
     Theme theme_ = Theme::Light;
     QString filePath_;
     QString untitledName_;

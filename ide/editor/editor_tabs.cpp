@@ -56,7 +56,7 @@ EditorTabs::EditorTabs(QWidget* parent) : QTabWidget(parent) {
                                           ? editor->displayName() + QStringLiteral(".asm")
                                           : QFileInfo(editor->filePath()).fileName());
         return QFileDialog::getSaveFileName(this, tr("Save program as"), suggested,
-                                            tr("Assembly programs (*.asm);;All files (*)"));
+                                            tr("Programs (*.asm *.pl0);;Assembly programs (*.asm);;Flight PL/0 programs (*.pl0);;All files (*)"));
     };
     errorReport_ = [this](const QString& message) {
         QMessageBox::warning(this, tr("Cannot save"), message);

@@ -58,8 +58,9 @@ void addHeadingAnchors(QTextDocument* document) {
 
 QTextBrowser* makeBrowser(HelpWindow::Page page) {
     auto* browser = new QTextBrowser;
-    browser->setObjectName(page == HelpWindow::Page::Guide ? QStringLiteral("guideBrowser")
-                                                           : QStringLiteral("referenceBrowser"));
+    browser->setObjectName(page == HelpWindow::Page::Guide       ? QStringLiteral("guideBrowser")
+                           : page == HelpWindow::Page::Reference ? QStringLiteral("referenceBrowser")
+                                                                 : QStringLiteral("languageBrowser"));
     browser->setOpenExternalLinks(true);
     browser->setSearchPaths(docsFolders());
     browser->setMarkdown(HelpWindow::markdown(page));
@@ -71,11 +72,12 @@ QTextBrowser* makeBrowser(HelpWindow::Page page) {
 
 HelpWindow::HelpWindow(QWidget* parent)
     : QWidget(parent, Qt::Window), tabs_(new QTabWidget), guide_(makeBrowser(Page::Guide)),
-      reference_(makeBrowser(Page::Reference)) {
+      reference_(makeBrowser(Page::Reference)), language_(makeBrowser(Page::Language)) {
     setObjectName(QStringLiteral("helpWindow"));
     setWindowTitle(tr("OFS Help"));
     tabs_->addTab(guide_, tr("User Guide"));
     tabs_->addTab(reference_, tr("Instruction Reference"));
+    tabs_->addTab(language_, tr("Flight PL/0 Reference"));
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(tabs_);
@@ -85,8 +87,9 @@ HelpWindow::HelpWindow(QWidget* parent)
 QString HelpWindow::markdown(Page page) {
     static const bool registered = (initHelpResources(), true);
     (void)registered;
-    QFile file(page == Page::Guide ? QStringLiteral(":/ofs/help/user-guide.md")
-                                   : QStringLiteral(":/ofs/help/isa.md"));
+    QFile file(page == Page::Guide       ? QStringLiteral(":/ofs/help/user-guide.md")
+               : page == Page::Reference ? QStringLiteral(":/ofs/help/isa.md")
+                                         : QStringLiteral(":/ofs/help/pl0.md"));
     if (!file.open(QIODevice::ReadOnly)) return tr("The help text is missing from this build.");
     return QString::fromUtf8(file.readAll());
 }
@@ -100,7 +103,7 @@ QString HelpWindow::anchorFor(const QString& heading) {
 }
 
 QTextBrowser* HelpWindow::browser(Page page) const {
-    return page == Page::Guide ? guide_ : reference_;
+    return page == Page::Guide ? guide_ : page == Page::Reference ? reference_ : language_;
 }
 
 void HelpWindow::showPage(Page page) {

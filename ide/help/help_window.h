@@ -1,4 +1,5 @@
-// Help ▸ User Guide and Help ▸ Instruction Reference: docs/user-guide.md and docs/isa.md,
+// Help ▸ User Guide, Instruction Reference and Flight PL/0 Reference: docs/user-guide.md,
+// docs/isa.md and docs/pl0.md,
 // rendered from Markdown in the app (compiled in as Qt resources, so they are there in every
 // build). F1 on a word in the editor opens its entry in the reference.
 #pragma once
@@ -13,7 +14,7 @@ namespace ofs::ide {
 class HelpWindow : public QWidget {
     Q_OBJECT
 public:
-    enum class Page { Guide = 0, Reference = 1 };
+    enum class Page { Guide = 0, Reference = 1, Language = 2 };
 
     explicit HelpWindow(QWidget* parent = nullptr);
 
@@ -32,6 +33,7 @@ private:
     QTabWidget* tabs_;
     QTextBrowser* guide_;
     QTextBrowser* reference_;
+    QTextBrowser* language_; // docs/pl0.md
 };
 
 // The About box's text: the version, the commit it was built from and its date.

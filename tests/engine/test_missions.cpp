@@ -36,10 +36,10 @@ const Expected kLadder[] = {
     {"frugal-orbit", "programs/leo.asm", MissionFailureKind::Impact},
 };
 
-// Flies `source` against `mission` as grading does, to the decision.
-MissionProgress flyAgainst(const std::shared_ptr<const Mission>& mission, const std::string& source,
-                           const char* name) {
-    Simulation sim(mission->scenario, test::assembleOrDie(source, name));
+// Flies the program file `relative` (its includes looked up as ofs-cli does) against
+// `mission` as grading does, to the decision.
+MissionProgress flyAgainst(const std::shared_ptr<const Mission>& mission, const std::string& relative) {
+    Simulation sim(mission->scenario, test::assembleProgramFile(relative));
     sim.setMission(mission);
     FlightOptions options;
     options.tMax_s = mission->tMax_s;
@@ -86,11 +86,11 @@ private slots:
         const Expected& e = kLadder[index];
         const auto mission = load(e.id);
         const MissionProgress passed =
-            flyAgainst(mission, test::readSourceFile(e.reference), e.reference);
+            flyAgainst(mission, e.reference);
         QCOMPARE(passed.status, MissionStatus::Passed);
         const std::string starter = "resources/missions/" + mission->starter;
         const MissionProgress failed =
-            flyAgainst(mission, test::readSourceFile(starter), starter.c_str());
+            flyAgainst(mission, starter);
         QCOMPARE(failed.status, MissionStatus::Failed);
         QCOMPARE(failed.failure, e.starterFails);
     }

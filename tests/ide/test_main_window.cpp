@@ -552,6 +552,7 @@ private slots:
 
     void firstStartFillsMostOfTheScreenAndTheEditorShows80Columns() {
         MainWindow w(test::vmWindowOptions());
+
         const QRect screen = QGuiApplication::primaryScreen()->availableGeometry();
         QVERIFY2(w.width() >= screen.width() * 8 / 10 && w.width() <= screen.width(),
                  qPrintable(QString::number(w.width())));

@@ -46,7 +46,7 @@ PlotsDock::PlotsDock(PlotSeries* history, QWidget* parent)
     // Sized for "Altitude (km)", not the longest entry, so the dock leaves room to the editor.
     for (QComboBox* box : {seriesBox_, secondBox_}) {
         box->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
-        box->setMinimumContentsLength(11);
+        box->setMinimumContentsLength(7);
     }
     bar->addWidget(secondBox_);
     const auto button = [&](const QString& text, const QString& tip) {
@@ -58,8 +58,16 @@ PlotsDock::PlotsDock(PlotSeries* history, QWidget* parent)
     };
     QToolButton* fit =
         button(tr("Fit"), tr("Show all the data (zoom with the wheel, pan by dragging)"));
-    QToolButton* png = button(tr("PNG…"), tr("Export the plot as a PNG image"));
-    QToolButton* csv = button(tr("CSV…"), tr("Export every series as CSV"));
+    // One Export button with a menu keeps the bar narrow enough for the dock to share a small
+    // screen with the editor and the machine's docks.
+    QToolButton* exportButton = button(tr("Export"), tr("Save the plot as a PNG image or every "
+                                                       "series as CSV"));
+    exportButton->setObjectName(QStringLiteral("plotsExportButton"));
+    exportButton->setPopupMode(QToolButton::InstantPopup);
+    auto* exportMenu = new QMenu(exportButton);
+    QAction* png = exportMenu->addAction(tr("Plot as &PNG…"));
+    QAction* csv = exportMenu->addAction(tr("Series as &CSV…"));
+    exportButton->setMenu(exportMenu);
     compareButton_ = makeCompareButton();
     bar->addWidget(compareButton_);
     compareNote_ = new QLabel;
@@ -128,12 +136,12 @@ PlotsDock::PlotsDock(PlotSeries* history, QWidget* parent)
     presentLine_->setPen(QPen(QColor(220, 60, 60), 1, Qt::DashLine));
     presentLine_->setVisible(false);
     connect(history_, &PlotSeries::presentChanged, this, &PlotsDock::scheduleRefresh);
-    connect(png, &QToolButton::clicked, this, [this] {
+    connect(png, &QAction::triggered, this, [this] {
         const QString path = QFileDialog::getSaveFileName(
             this, tr("Export plot"), QStringLiteral("plot.png"), tr("PNG images (*.png)"));
         if (!path.isEmpty()) exportPng(path);
     });
-    connect(csv, &QToolButton::clicked, this, [this] {
+    connect(csv, &QAction::triggered, this, [this] {
         const QString path = QFileDialog::getSaveFileName(
             this, tr("Export data"), QStringLiteral("flight.csv"), tr("CSV files (*.csv)"));
         if (!path.isEmpty()) exportCsv(path);

@@ -1,0 +1,19 @@
+// Highlighting for Flight PL/0: QScintilla's Pascal lexer (PL/0 is Pascal's ancestor) with
+// PL/0's keywords and the built-in telemetry, command and function names, in the theme's colours.
+#pragma once
+
+#include "ide/theme.h"
+
+#include <Qsci/qscilexerpascal.h>
+
+namespace ofs::ide {
+
+class Pl0Lexer : public QsciLexerPascal {
+    Q_OBJECT
+public:
+    explicit Pl0Lexer(QObject* parent = nullptr);
+    const char* keywords(int set) const override;
+    void setTheme(Theme theme);
+};
+
+} // namespace ofs::ide
