@@ -419,7 +419,8 @@ void RecordingObserver::beforeTick(Simulation& simulation) {
     const std::uint64_t tick = simulation.tickCount();
     if (tick % recording_.checkpointTicks == 0 &&
         tick / recording_.checkpointTicks == recording_.checkpoints.size())
-        recording_.checkpoints.push_back(simulation.digest(DigestForm::Current, !recording_.mission.empty()));
+        recording_.checkpoints.push_back(
+            simulation.digest(DigestForm::Current, !recording_.mission.empty()));
 }
 
 void RecordingObserver::finish(const Simulation& simulation) {

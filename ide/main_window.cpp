@@ -898,8 +898,10 @@ void MainWindow::openWithDialog() {
 #ifdef OFS_IDE_PROGRAMS_DIR
     dir = QStringLiteral(OFS_IDE_PROGRAMS_DIR);
 #endif
-    const QStringList paths = QFileDialog::getOpenFileNames(
-        this, tr("Open program"), dir, tr("Programs (*.asm *.pl0);;Assembly programs (*.asm);;Flight PL/0 programs (*.pl0);;All files (*)"));
+    const QStringList paths =
+        QFileDialog::getOpenFileNames(this, tr("Open program"), dir,
+                                      tr("Programs (*.asm *.pl0);;Assembly programs "
+                                         "(*.asm);;Flight PL/0 programs (*.pl0);;All files (*)"));
     for (const QString& p : paths)
         openFile(p);
 }

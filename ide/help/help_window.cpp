@@ -58,9 +58,10 @@ void addHeadingAnchors(QTextDocument* document) {
 
 QTextBrowser* makeBrowser(HelpWindow::Page page) {
     auto* browser = new QTextBrowser;
-    browser->setObjectName(page == HelpWindow::Page::Guide       ? QStringLiteral("guideBrowser")
-                           : page == HelpWindow::Page::Reference ? QStringLiteral("referenceBrowser")
-                                                                 : QStringLiteral("languageBrowser"));
+    browser->setObjectName(page == HelpWindow::Page::Guide ? QStringLiteral("guideBrowser")
+                           : page == HelpWindow::Page::Reference
+                               ? QStringLiteral("referenceBrowser")
+                               : QStringLiteral("languageBrowser"));
     browser->setOpenExternalLinks(true);
     browser->setSearchPaths(docsFolders());
     browser->setMarkdown(HelpWindow::markdown(page));

@@ -38,7 +38,8 @@ const Expected kLadder[] = {
 
 // Flies the program file `relative` (its includes looked up as ofs-cli does) against
 // `mission` as grading does, to the decision.
-MissionProgress flyAgainst(const std::shared_ptr<const Mission>& mission, const std::string& relative) {
+MissionProgress flyAgainst(const std::shared_ptr<const Mission>& mission,
+                           const std::string& relative) {
     Simulation sim(mission->scenario, test::assembleProgramFile(relative));
     sim.setMission(mission);
     FlightOptions options;
@@ -85,12 +86,10 @@ private slots:
         QFETCH(int, index);
         const Expected& e = kLadder[index];
         const auto mission = load(e.id);
-        const MissionProgress passed =
-            flyAgainst(mission, e.reference);
+        const MissionProgress passed = flyAgainst(mission, e.reference);
         QCOMPARE(passed.status, MissionStatus::Passed);
         const std::string starter = "resources/missions/" + mission->starter;
-        const MissionProgress failed =
-            flyAgainst(mission, starter);
+        const MissionProgress failed = flyAgainst(mission, starter);
         QCOMPARE(failed.status, MissionStatus::Failed);
         QCOMPARE(failed.failure, e.starterFails);
     }

@@ -61,7 +61,7 @@ PlotsDock::PlotsDock(PlotSeries* history, QWidget* parent)
     // One Export button with a menu keeps the bar narrow enough for the dock to share a small
     // screen with the editor and the machine's docks.
     QToolButton* exportButton = button(tr("Export"), tr("Save the plot as a PNG image or every "
-                                                       "series as CSV"));
+                                                        "series as CSV"));
     exportButton->setObjectName(QStringLiteral("plotsExportButton"));
     exportButton->setPopupMode(QToolButton::InstantPopup);
     auto* exportMenu = new QMenu(exportButton);

@@ -3,6 +3,7 @@
 #include "ide/debugger/debug_session.h"
 #include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
+#include "ide/editor/pl0_lexer.h"
 #include "ide/main_window.h"
 #include "ide/panels/commands/log_model.h"
 #include "ide/panels/memory/memory_model.h"
@@ -387,6 +388,50 @@ private slots:
         QVERIFY(regs->data(regs->index(RegistersModel::kSpRow, RegistersModel::ValueColumn),
                            Qt::BackgroundRole)
                     .isValid());
+    }
+
+    // Flight PL/0 in the window: a new PL/0 program from its key, errors in PL/0's words on
+    // its lines, and the debugger stopping at and marking PL/0 lines.
+    void aFlightPl0ProgramIsEditedAndDebuggedByItsOwnLines() {
+        openProgram(QStringLiteral("halt\n"));
+        window_->editorDock()->raise();
+        editor_->setFocus();
+        QTest::keyClick(editor_, Qt::Key_N, Qt::ControlModifier | Qt::ShiftModifier);
+        CodeEditor* pl0 = window_->editors()->currentEditor();
+        QVERIFY(pl0 != editor_);
+        QVERIFY(pl0->isPl0());
+        QVERIFY(qobject_cast<Pl0Lexer*>(pl0->lexer()));
+        pl0->selectAll();
+        pl0->setFocus();
+        for (const char* line : {"var n;", "begin", "  n := 1;", "  n := nn + 1", "end."}) {
+            QTest::keyClicks(pl0, QString::fromLatin1(line));
+            QTest::keyClick(pl0, Qt::Key_Return);
+            QTest::keyClick(pl0, Qt::Key_Home); // past the auto-indent
+            QTest::keyClick(pl0, Qt::Key_End, Qt::ShiftModifier);
+            QTest::keyClick(pl0, Qt::Key_Delete);
+        }
+        pl0->assembleNow();
+        QVERIFY(!pl0->program().ok());
+        QCOMPARE(pl0->program().diagnostics.front().line, 4);
+        QVERIFY(pl0->program().diagnostics.front().hint.find("'n'") != std::string::npos);
+        // Fix it as a student would: delete the extra n.
+        pl0->setCursorPosition(3, 8);
+        QTest::keyClick(pl0, Qt::Key_Backspace);
+        pl0->assembleNow();
+        QVERIFY2(pl0->program().ok(), pl0->program().diagnostics.empty()
+                                          ? ""
+                                          : pl0->program().diagnostics[0].message.c_str());
+        pl0->setCursorPosition(3, 0);
+        QTest::keyClick(pl0, Qt::Key_F9);
+        QCOMPARE(pl0->breakpointLines(), QList<int>{4});
+        QTest::keyClick(pl0, Qt::Key_F5);
+        QTRY_COMPARE(latest().pauseReason, PauseReason::Breakpoint);
+        QCOMPARE(pl0->executionLine(), 4);
+        QTest::keyClick(pl0, Qt::Key_F5);
+        QTRY_COMPARE(latest().vmState, ofs::vm::MachineState::Halted);
+        const auto& symbols = pl0->program().symbols;
+        QVERIFY(symbols.count("v.n"));
+        QCOMPARE(latest().memory.at(static_cast<int>(symbols.at("v.n").value)), char(2));
     }
 
     void executionEntersAnIncludedFileInItsTabWhereBreakpointsStop() {
