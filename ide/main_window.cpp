@@ -400,6 +400,15 @@ void MainWindow::createActions() {
         tr("On a call, run the whole subroutine; else one instruction (Ctrl+F11)"));
     connect(stepOverAction_, &QAction::triggered, this,
             [this] { session_->stepOver(editors_->currentEditor()); });
+    // F8 steps by source line: what a Flight PL/0 program is read in (a line is several
+    // instructions), and in assembly a step that runs through calls.
+    stepLineAction_ = new QAction(tr("Step &Line"), this);
+    stepLineAction_->setObjectName(QStringLiteral("stepLineAction"));
+    stepLineAction_->setShortcut(QKeySequence(Qt::Key_F8));
+    stepLineAction_->setToolTip(
+        tr("Run to the next source line, through any call (F8): a Flight PL/0 line at a time"));
+    connect(stepLineAction_, &QAction::triggered, this,
+            [this] { session_->stepLine(editors_->currentEditor()); });
     stepOutAction_ = new QAction(tr("Step O&ut"), this);
     stepOutAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_F11));
     stepOutAction_->setToolTip(tr("Run to the return of this subroutine (Ctrl+Shift+F11)"));
@@ -504,6 +513,7 @@ void MainWindow::createMenus() {
     debug->addSeparator();
     debug->addAction(stepInstructionAction_);
     debug->addAction(stepOverAction_);
+    debug->addAction(stepLineAction_);
     debug->addAction(stepOutAction_);
     debug->addAction(stepTickAction_);
     debug->addAction(runToCursorAction_);
@@ -852,6 +862,7 @@ void MainWindow::updateActions() {
     stepInstructionAction_->setEnabled(haveEditor && state != RunState::Running);
     stepTickAction_->setEnabled(haveEditor && state != RunState::Running);
     stepOverAction_->setEnabled(haveEditor && state != RunState::Running);
+    stepLineAction_->setEnabled(haveEditor && state != RunState::Running);
     stepOutAction_->setEnabled(haveEditor && state != RunState::Running);
     runToCursorAction_->setEnabled(haveEditor && state != RunState::Running);
     saveAction_->setEnabled(haveEditor);

@@ -185,6 +185,7 @@ private:
     QAction* stepInstructionAction_ = nullptr;
     QAction* stepTickAction_ = nullptr;
     QAction* stepOverAction_ = nullptr;
+    QAction* stepLineAction_ = nullptr;
     QAction* stepOutAction_ = nullptr;
     QAction* runToCursorAction_ = nullptr;
     QAction* manualFlightAction_ = nullptr;

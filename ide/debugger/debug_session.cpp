@@ -306,6 +306,11 @@ void DebugSession::stepOver(CodeEditor* editor) {
     sim_->stepOver();
 }
 
+void DebugSession::stepLine(CodeEditor* editor) {
+    if (!manual_ && !ensureStarted(debuggedEditor(editor))) return;
+    sim_->stepLine();
+}
+
 void DebugSession::stepOut(CodeEditor* editor) {
     if (!manual_ && !ensureStarted(debuggedEditor(editor))) return;
     sim_->stepOut();

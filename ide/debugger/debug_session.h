@@ -66,6 +66,7 @@ public:
     // On a `call`, the whole subroutine as one step (else one instruction); and to the return
     // of the subroutine the PC is in.
     void stepOver(CodeEditor* editor);
+    void stepLine(CodeEditor* editor);
     void stepOut(CodeEditor* editor);
     // Ctrl+F10: run until the VM reaches `line` (the next line with code).
     void runToLine(CodeEditor* editor, int line);

@@ -86,6 +86,9 @@ void SimController::setBackendFactory(SimWorker::BackendFactory factory) {
 void SimController::setGhostSpan(double seconds) {
     post([w = worker_, seconds] { w->setGhostSpan(seconds); });
 }
+void SimController::stepLine() {
+    post([w = worker_] { w->stepLine(); });
+}
 void SimController::stepOver() {
     post([w = worker_] { w->stepOver(); });
 }

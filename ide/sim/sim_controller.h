@@ -33,6 +33,7 @@ public:
     void runUntil(double t_s);
     void runTo(std::uint32_t address);
     void stepOver();
+    void stepLine();
     void stepOut();
     void setBackendFactory(SimWorker::BackendFactory factory);
     // Time travel (see SimWorker).

@@ -117,7 +117,8 @@ void SimWorker::setBreakpoints(const QList<quint32>& addresses) {
     m.clearBreakpoints();
     for (quint32 a : addresses)
         m.setBreakpoint(a);
-    if (cursorTarget_) m.setBreakpoint(*cursorTarget_);
+    for (quint32 t : cursorTargets_)
+        m.setBreakpoint(t);
 }
 
 void SimWorker::setWarp(double warp) {
@@ -181,14 +182,15 @@ void SimWorker::stepTick() {
 }
 
 bool SimWorker::cursorStops(const vm::Machine& machine) const {
-    return cursorTarget_ == machine.registers().pc && machine.registers().sp >= cursorMinSp_;
+    return cursorTargets_.contains(machine.registers().pc) &&
+           machine.registers().sp >= cursorMinSp_;
 }
 
 bool SimWorker::breakpointStops(std::uint32_t pc) const {
     const vm::Machine& m = backend_->machine();
     if (cursorStops(m)) return true;
     // Only the cursor's, and its stack condition does not hold (a deeper return): run on.
-    if (cursorTarget_ == pc && !breakpoints_.contains(pc)) return false;
+    if (cursorTargets_.contains(pc) && !breakpoints_.contains(pc)) return false;
     return conditionHolds(m);
 }
 
@@ -200,7 +202,7 @@ bool SimWorker::conditionHolds(const vm::Machine& machine) const {
 bool SimWorker::stopsAt(const vm::Machine& machine) {
     // Asked at every hit, so a hot loop's breakpoint keeps its condition at hand.
     const std::uint32_t pc = machine.registers().pc;
-    if (cursorTarget_ == pc) {
+    if (cursorTargets_.contains(pc)) {
         if (machine.registers().sp >= cursorMinSp_) return true;
         if (!breakpoints_.contains(pc)) return false;
     }
@@ -213,8 +215,9 @@ bool SimWorker::stopsAt(const vm::Machine& machine) {
 }
 
 PauseReason SimWorker::breakpointReason(std::uint32_t pc) const {
-    return cursorTarget_ == pc && cursorStops(backend_->machine()) ? cursorReason_
-                                                                   : PauseReason::Breakpoint;
+    return cursorTargets_.contains(pc) && cursorStops(backend_->machine())
+               ? cursorReason_
+               : PauseReason::Breakpoint;
 }
 
 void SimWorker::setWatchpoints(const QList<vm::WatchRange>& ranges) {
@@ -393,10 +396,10 @@ void SimWorker::stopRunning(RunState state, PauseReason reason) {
 }
 
 void SimWorker::clearCursorTarget() {
-    if (!cursorTarget_ || !backend_) return;
-    if (!breakpoints_.contains(*cursorTarget_))
-        backend_->machine().setBreakpoint(*cursorTarget_, false);
-    cursorTarget_.reset();
+    if (cursorTargets_.isEmpty() || !backend_) return;
+    for (quint32 t : cursorTargets_)
+        if (!breakpoints_.contains(t)) backend_->machine().setBreakpoint(t, false);
+    cursorTargets_.clear();
     cursorMinSp_ = 0;
     cursorReason_ = PauseReason::Cursor;
 }
@@ -406,13 +409,39 @@ void SimWorker::runTo(std::uint32_t address) {
 }
 
 void SimWorker::runToTarget(std::uint32_t address, std::uint32_t minSp, PauseReason reason) {
+    runToTargets({address}, minSp, reason);
+}
+
+void SimWorker::runToTargets(const QSet<quint32>& addresses, std::uint32_t minSp,
+                             PauseReason reason) {
     if (!backend_ || state_ == RunState::Running || state_ == RunState::Finished) return;
     clearCursorTarget();
-    cursorTarget_ = address;
+    cursorTargets_ = addresses;
     cursorMinSp_ = minSp;
     cursorReason_ = reason;
-    backend_->machine().setBreakpoint(address);
+    for (quint32 a : addresses)
+        backend_->machine().setBreakpoint(a);
     run();
+}
+
+// The next source line at this depth or shallower: every instruction of another line is a
+// one-shot target that counts only with sp at least where it is now, so a call runs through
+// and a return stops in the caller. For Flight PL/0 the lines are the PL/0 file's.
+void SimWorker::stepLine() {
+    if (!backend_ || !program_ || state_ == RunState::Running || state_ == RunState::Finished)
+        return;
+    const vm::Machine& m = backend_->machine();
+    const vm::SourceSpan* here = program_->spanAt(m.registers().pc);
+    QSet<quint32> targets;
+    if (here && m.state() == vm::MachineState::Ready)
+        for (const vm::SourceSpan& s : program_->spans)
+            if (s.isCode && s.line > 0 && (s.file != here->file || s.line != here->line))
+                targets.insert(s.address);
+    if (targets.isEmpty()) {
+        stepInstruction();
+        return;
+    }
+    runToTargets(targets, m.registers().sp, PauseReason::Step);
 }
 
 void SimWorker::stepOver() {

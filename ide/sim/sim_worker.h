@@ -13,6 +13,7 @@
 #include <QElapsedTimer>
 #include <QHash>
 #include <QObject>
+#include <QSet>
 #include <QTimer>
 
 #include <deque>
@@ -65,6 +66,8 @@ public:
     // Runs to the return of the subroutine the PC is in: the innermost return address on the
     // stack (ide/debugger/call_stack.h), reached with that address popped.
     void stepOut();
+    // Runs to the next source line, over calls (Step Line).
+    void stepLine();
 
     // Time travel (a backend with canTravel()): each pauses the run and publishes the moment
     // it lands on.
@@ -111,6 +114,7 @@ private:
     void offerManualCommands();
     void clearCursorTarget();
     void runToTarget(std::uint32_t address, std::uint32_t minSp, PauseReason reason);
+    void runToTargets(const QSet<quint32>& addresses, std::uint32_t minSp, PauseReason reason);
     // The cursor target is at `machine`'s PC and its stack condition holds.
     bool cursorStops(const vm::Machine& machine) const;
     // Why the VM's stop inside the tick stands, or nullopt when the run goes on over it.
@@ -146,8 +150,8 @@ private:
     double achievedFrom_s_ = 0.0; // simulated time when achievedClock_ started
     double achievedWarp_ = 0.0;
     std::optional<double> until_s_;
-    std::optional<std::uint32_t> cursorTarget_; // a one-shot breakpoint for runTo()
-    std::uint32_t cursorMinSp_ = 0;             // … that stops only with sp at least this
+    QSet<quint32> cursorTargets_;   // one-shot breakpoints for runTo(), steps over/out/line
+    std::uint32_t cursorMinSp_ = 0; // … that stops only with sp at least this
     PauseReason cursorReason_ = PauseReason::Cursor;
     QHash<quint32, BreakpointCondition> conditions_;
     std::uint32_t cachedPc_ = vm::kMemorySize;             // stopsAt()'s last lookup …

@@ -434,6 +434,43 @@ private slots:
         QCOMPARE(latest().memory.at(static_cast<int>(symbols.at("v.n").value)), char(2));
     }
 
+    // F8 steps a source line at a time: through a call, to the next PL/0 line.
+    void f8StepsAFlightPl0LineAtATimeThroughCalls() {
+        openProgram(QStringLiteral("halt\n"));
+        window_->editorDock()->raise();
+        editor_->setFocus();
+        QTest::keyClick(editor_, Qt::Key_N, Qt::ControlModifier | Qt::ShiftModifier);
+        CodeEditor* pl0 = window_->editors()->currentEditor();
+        QVERIFY(pl0->isPl0());
+        pl0->setText(QStringLiteral("var a, b;\n"
+                                    "function sq(n: integer): integer;\n"
+                                    "begin\n"
+                                    "  return n * n\n"
+                                    "end;\n"
+                                    "begin\n"
+                                    "  a := sq(3);\n"
+                                    "  b := a + 1\n"
+                                    "end.\n"));
+        pl0->assembleNow();
+        QVERIFY(pl0->program().ok());
+        const auto& symbols = pl0->program().symbols;
+        const auto word = [&](const char* name) {
+            const auto at = static_cast<int>(symbols.at(name).value);
+            return static_cast<unsigned char>(latest().memory.at(at));
+        };
+        pl0->setFocus();
+        QTest::keyClick(pl0, Qt::Key_F11); // start: the first instruction, on line 7
+        QTRY_COMPARE(pl0->executionLine(), 7);
+        QTest::keyClick(pl0, Qt::Key_F8); // the whole of line 7, the call included
+        QTRY_COMPARE(pl0->executionLine(), 8);
+        QCOMPARE(latest().pauseReason, PauseReason::Step);
+        QCOMPARE(word("v.a"), 9);
+        QCOMPARE(word("v.b"), 0);
+        QTest::keyClick(pl0, Qt::Key_F8); // line 8 and the program's end
+        QTRY_COMPARE(latest().vmState, ofs::vm::MachineState::Halted);
+        QCOMPARE(word("v.b"), 10);
+    }
+
     void executionEntersAnIncludedFileInItsTabWhereBreakpointsStop() {
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
