@@ -5,7 +5,9 @@
 #include "engine/resources.h"
 #include "engine/simulation.h"
 #include "engine/units.h"
+#include "pl0/compiler.h"
 #include "vm/assembler.h"
+#include "vm/include_files.h"
 
 #include <atomic>
 #include <cstdio>
@@ -71,7 +73,9 @@ void fillResult(GradeRow& row, const Mission& mission, const Simulation& sim) {
 GradeRow gradeProgram(const std::shared_ptr<const Mission>& mission, const std::string& file,
                       const std::string& source) {
     GradeRow row{file, "", "", {}, {}};
-    auto program = std::make_shared<vm::Program>(vm::assemble(source));
+    // As ofs-cli run reads it: a .pl0 compiled, includes beside the file, then the library.
+    auto program =
+        std::make_shared<vm::Program>(pl0::assembleProgram(source, vm::fileOptions(file)));
     if (!program->ok()) {
         row.status = "assembly-error";
         for (const vm::Diagnostic& d : program->diagnostics)

@@ -35,6 +35,18 @@ class TestCliGrade : public QObject {
     QStringList statuses_;
 
 private slots:
+    // Programs are read as ofs-cli run reads them: leo.asm includes the guidance library, and
+    // a .pl0 is compiled (ballistic.pl0 is ballistic.asm's flight).
+    void gradesProgramsWithIncludesAndFlightPl0() {
+        const CliResult r = cli({"grade", "karman-line", "programs/ballistic.pl0",
+                                 "programs/ballistic.asm", "--csv", "-"});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY2(r.out.contains("programs/ballistic.pl0,passed"), r.out.constData());
+        QVERIFY2(r.out.contains("programs/ballistic.asm,passed"), r.out.constData());
+        const CliResult leo = cli({"grade", "lift-off", "programs/leo.asm", "--csv", "-"});
+        QCOMPARE(leo.exitCode, 0);
+        QVERIFY2(leo.out.contains("programs/leo.asm,passed"), leo.out.constData());
+    }
     void initTestCase() {
         QVERIFY(dir_.isValid());
         data_ = dir_.filePath("data");
