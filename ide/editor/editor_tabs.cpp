@@ -55,8 +55,10 @@ EditorTabs::EditorTabs(QWidget* parent) : QTabWidget(parent) {
                             .filePath(editor->filePath().isEmpty()
                                           ? editor->displayName() + QStringLiteral(".asm")
                                           : QFileInfo(editor->filePath()).fileName());
-        return QFileDialog::getSaveFileName(this, tr("Save program as"), suggested,
-                                            tr("Programs (*.asm *.pl0);;Assembly programs (*.asm);;Flight PL/0 programs (*.pl0);;All files (*)"));
+        return QFileDialog::getSaveFileName(
+            this, tr("Save program as"), suggested,
+            tr("Programs (*.asm *.pl0);;Assembly programs (*.asm);;Flight PL/0 programs "
+               "(*.pl0);;All files (*)"));
     };
     errorReport_ = [this](const QString& message) {
         QMessageBox::warning(this, tr("Cannot save"), message);

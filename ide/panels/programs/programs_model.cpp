@@ -61,7 +61,8 @@ void ProgramsModel::refresh() {
         const QFileInfoList files =
             dir.isEmpty()
                 ? QFileInfoList{}
-                : QDir(dir).entryInfoList({QStringLiteral("*.asm"), QStringLiteral("*.pl0")}, QDir::Files, QDir::Name);
+                : QDir(dir).entryInfoList({QStringLiteral("*.asm"), QStringLiteral("*.pl0")},
+                                          QDir::Files, QDir::Name);
         for (const QFileInfo& file : files) {
             auto* name = new QStandardItem(file.fileName());
             name->setData(file.absoluteFilePath(), PathRole);
