@@ -5,9 +5,15 @@
 #pragma once
 
 #include <functional>
+#include <memory>
+#include <string>
 
 namespace CLI {
 class App;
+}
+
+namespace ofs {
+struct Mission;
 }
 
 namespace ofs::cli {
@@ -34,5 +40,9 @@ Subcommand addExecCommand(CLI::App& root);
 Subcommand addRunCommand(CLI::App& root);      // cli_run.cpp (engine)
 Subcommand addGradeCommand(CLI::App& root);    // cli_grade.cpp (engine)
 Subcommand addMissionsCommand(CLI::App& root); // cli_grade.cpp (engine)
+
+// The mission `idOrFile` names (a ladder id or a mission file) into `out`, or the exit code
+// after saying why not: 4 for a file that cannot be read, 5 for a bad mission (cli_grade.cpp).
+int loadCliMission(const std::string& idOrFile, std::shared_ptr<const Mission>& out);
 
 } // namespace ofs::cli

@@ -170,7 +170,8 @@ std::string tableText(const Mission& m, const std::vector<GradeRow>& rows) {
     return out;
 }
 
-// The mission of `idOrFile`, or an exit code after saying why not.
+} // namespace
+
 int loadCliMission(const std::string& idOrFile, std::shared_ptr<const Mission>& out) {
     try {
         out = std::make_shared<const Mission>(loadMission(idOrFile, scenariosDir()));
@@ -183,6 +184,8 @@ int loadCliMission(const std::string& idOrFile, std::shared_ptr<const Mission>& 
     }
     return kOk;
 }
+
+namespace {
 
 int gradeCommand(const CLI::App& app, const GradeArgs& a) {
     if (a.files.empty()) return usageError(app, "no files to grade");

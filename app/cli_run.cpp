@@ -128,20 +128,6 @@ int loadRunScenario(const std::string& nameOrFile, Scenario& scenario, std::stri
     return kOk;
 }
 
-// The mission of --mission, or an exit code after saying why not.
-int loadRunMission(const std::string& idOrFile, std::shared_ptr<const Mission>& out) {
-    try {
-        out = std::make_shared<const Mission>(loadMission(idOrFile, scenariosDir()));
-    } catch (const MissionFileError& e) {
-        std::cerr << "ofs-cli: " << printable(e.what()) << "\n";
-        return kFileError;
-    } catch (const MissionError& e) {
-        std::cerr << printable(e.what()) << "\n";
-        return kBadScenario;
-    }
-    return kOk;
-}
-
 // A passed mission goes into the user's progress file, with its best scores.
 void recordMissionPass(const Mission& mission, const Simulation& simulation) {
     const MissionProgress& progress = simulation.missionProgress();
@@ -244,7 +230,7 @@ int replayCommand(const RunArgs& a) {
     // A flight recorded with a mission replays with it: its digests cover the mission's part.
     if (!recording.mission.empty()) {
         std::shared_ptr<const Mission> mission;
-        if (const int code = loadRunMission(recording.mission, mission)) return code;
+        if (const int code = loadCliMission(recording.mission, mission)) return code;
         simulation.setMission(mission);
     }
     FlightOptions options = recordedOptions(recording);
@@ -331,7 +317,7 @@ int flyCommand(const CLI::App& app, const RunArgs& a) {
     std::string scenarioText;
     std::shared_ptr<const Mission> mission;
     if (!a.mission.empty()) {
-        if (const int code = loadRunMission(a.mission, mission)) return code;
+        if (const int code = loadCliMission(a.mission, mission)) return code;
         scenario = mission->scenario;
     } else if (const int code = loadRunScenario(a.scenario, scenario, scenarioText)) {
         return code;
