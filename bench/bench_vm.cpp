@@ -22,9 +22,8 @@ std::vector<std::uint8_t> countingLoop(std::uint32_t iterations) {
     return code;
 }
 
-void BM_CountingLoop(benchmark::State& state) {
-    const auto iterations = static_cast<std::uint32_t>(state.range(0));
-    const auto image = countingLoop(iterations);
+// Loads and runs `image` to its halt once per benchmark iteration; reports instr/s.
+void runToHalt(benchmark::State& state, const std::vector<std::uint8_t>& image) {
     Machine machine;
     std::uint64_t instructions = 0;
     for (auto _ : state) {
@@ -35,6 +34,10 @@ void BM_CountingLoop(benchmark::State& state) {
     }
     state.counters["instr/s"] =
         benchmark::Counter(static_cast<double>(instructions), benchmark::Counter::kIsRate);
+}
+
+void BM_CountingLoop(benchmark::State& state) {
+    runToHalt(state, countingLoop(static_cast<std::uint32_t>(state.range(0))));
 }
 BENCHMARK(BM_CountingLoop)->Arg(100'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
@@ -56,17 +59,7 @@ std::vector<std::uint8_t> callingLoop(std::uint32_t iterations) {
 
 void BM_CallingLoop(benchmark::State& state) {
     const auto iterations = static_cast<std::uint32_t>(state.range(0));
-    const auto image = callingLoop(iterations);
-    Machine machine;
-    std::uint64_t instructions = 0;
-    for (auto _ : state) {
-        machine.load(image);
-        const auto result = machine.run(~std::uint64_t{0});
-        instructions += result.executed;
-        benchmark::DoNotOptimize(machine.registers().r[0]);
-    }
-    state.counters["instr/s"] =
-        benchmark::Counter(static_cast<double>(instructions), benchmark::Counter::kIsRate);
+    runToHalt(state, callingLoop(iterations));
     state.counters["calls/s"] = benchmark::Counter(
         static_cast<double>(state.iterations()) * iterations, benchmark::Counter::kIsRate);
 }
