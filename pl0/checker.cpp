@@ -60,7 +60,6 @@ private:
             return;
         }
         scope.names[d.name] = &d;
-        all_.push_back(&d);
     }
 
     Declaration* lookup(const std::string& name) {
@@ -123,7 +122,6 @@ private:
             }
         }
         b.frameBytes = frame;
-        level_ = level;
         routine_ = owner;
         if (b.body) statement(*b.body);
         warnUnused(scopes_.back());
@@ -498,10 +496,8 @@ private:
 
     Diagnostics& diagnostics_;
     std::vector<Scope> scopes_;
-    std::vector<Declaration*> all_;
     std::set<std::string> labels_;
     Declaration* routine_ = nullptr;
-    int level_ = 0;
 };
 
 } // namespace

@@ -197,7 +197,7 @@ private:
 
     void routine(Block& b) {
         const bool function = at("function");
-        const Token& keyword = next();
+        next(); // procedure or function
         auto d = std::make_unique<Declaration>();
         d->kind = function ? Declaration::Kind::Function : Declaration::Kind::Procedure;
         d->at = where(peek());
@@ -224,7 +224,6 @@ private:
             synchronize();
             accept(";");
         }
-        (void)keyword;
         b.declarations.push_back(std::move(d));
     }
 
