@@ -336,6 +336,9 @@ void MainWindow::createActions() {
                                        "  h := altitude\n"
                                        "end.\n"));
         editor->setModified(false);
+        // The student types next: into the new program, not the tab they came from.
+        editorDock_->raise();
+        editor->setFocus();
     });
     openAction_ = new QAction(s->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open…"), this);
     openAction_->setShortcuts(keysFor(QKeySequence::Open, QKeySequence(QStringLiteral("Ctrl+O"))));

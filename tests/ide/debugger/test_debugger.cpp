@@ -401,6 +401,7 @@ private slots:
         QVERIFY(pl0 != editor_);
         QVERIFY(pl0->isPl0());
         QVERIFY(qobject_cast<Pl0Lexer*>(pl0->lexer()));
+        QTRY_VERIFY(pl0->hasFocus()); // the keys go to the new program
         pl0->selectAll();
         pl0->setFocus();
         for (const char* line : {"var n;", "begin", "  n := 1;", "  n := nn + 1", "end."}) {
