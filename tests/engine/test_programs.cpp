@@ -106,6 +106,10 @@ private slots:
         for (const json* p : perigees)
             QVERIFY(kmInText(*p) < 100.0); // in the upper atmosphere
         QCOMPARE(QString::fromStdString(s["vm"]["state"].get<std::string>()), QString("halted"));
+        // It comes down at 17,006.6 s. The program before the library (its own sqrt and x^0.3)
+        // came down at 17,031.5 s with a first perigee 49 m higher (78.143 km against 78.094):
+        // the impact is that sensitive; one 4 ms tick more of burn moves it by about 16 s.
+        QVERIFY(std::abs(s["impact"]["t_s"].get<double>() - 17006.6) < 10.0);
     }
 
     void deorbitReachesOrbitTurnsRoundBrakesAndReenters() {

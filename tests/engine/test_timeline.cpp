@@ -17,6 +17,20 @@ using test::preset;
 
 namespace {
 
+// GCC says so with __SANITIZE_ADDRESS__; clang before 17 only through __has_feature.
+#if defined(__SANITIZE_ADDRESS__)
+#define OFS_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define OFS_UNDER_ASAN 1
+#endif
+#endif
+#ifdef OFS_UNDER_ASAN
+constexpr bool kUnderAddressSanitizer = true;
+#else
+constexpr bool kUnderAddressSanitizer = false;
+#endif
+
 std::shared_ptr<const vm::Program> orbital() {
     return test::assembleProgramFile("programs/orbital.asm");
 }
@@ -319,10 +333,10 @@ private slots:
         const std::size_t history =
             timeline.present().history().samples().capacity() * sizeof(Readout);
         qInfo("resident memory grew by %zu bytes (history %zu)", grown, history);
-#ifndef __SANITIZE_ADDRESS__ // AddressSanitizer's shadow memory and quarantine count too
-        if (residentBefore > 0)
+        // AddressSanitizer's shadow memory and quarantine count too, so the bound is only
+        // meaningful in a plain build.
+        if (residentBefore > 0 && !kUnderAddressSanitizer)
             QVERIFY(grown < timeline.options().memoryBudget_bytes + history + (16u << 20));
-#endif
         QCOMPARE(timeline.now().tick, std::uint64_t{3 * 3600 * kTicksPerSecond});
         const std::size_t budget = timeline.options().memoryBudget_bytes;
         qInfo("3 h of orbital.asm: %zu keyframes every %llu ticks, %zu bytes (budget %zu)",
