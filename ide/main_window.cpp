@@ -126,14 +126,18 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
     connect(editors_, &EditorTabs::fileSaved, this, [this](const QString& path) {
         statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(path)), 5000);
     });
-    connect(problemsDock_, &ProblemsDock::problemActivated, this, [this](int line, int column) {
-        if (CodeEditor* e = editors_->currentEditor()) {
-            e->setCursorPosition(std::max(0, line - 1), std::max(0, column - 1));
-            e->ensureLineVisible(std::max(0, line - 1));
-            editorDock_->raise();
-            e->setFocus();
-        }
-    });
+    connect(problemsDock_, &ProblemsDock::problemActivated, this,
+            [this](const QString& file, int line, int column) {
+                // A problem in an included file is fixed there: open (or show) that file's tab.
+                CodeEditor* e =
+                    file.isEmpty() ? editors_->currentEditor() : editors_->openFile(file);
+                if (e) {
+                    e->setCursorPosition(std::max(0, line - 1), std::max(0, column - 1));
+                    e->ensureLineVisible(std::max(0, line - 1));
+                    editorDock_->raise();
+                    e->setFocus();
+                }
+            });
     connect(session_, &DebugSession::message, this,
             [this](const QString& m) { statusBar()->showMessage(m, 8000); });
     connect(session_, &DebugSession::assemblyFailed, this, [this] {

@@ -25,7 +25,8 @@ ProblemsDock::ProblemsDock(ProblemsModel* model, QWidget* parent)
     view_->setShowGrid(false);
     setWidget(view_);
     connect(view_, &QAbstractItemView::activated, this, [this](const QModelIndex& index) {
-        emit problemActivated(index.data(ProblemsModel::LineRole).toInt(),
+        emit problemActivated(index.data(ProblemsModel::FileRole).toString(),
+                              index.data(ProblemsModel::LineRole).toInt(),
                               index.data(ProblemsModel::ColumnRole).toInt());
     });
     connect(model_, &QAbstractItemModel::modelReset, this, &ProblemsDock::updateTitle);

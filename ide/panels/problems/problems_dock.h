@@ -17,7 +17,8 @@ public:
     QTableView* view() const { return view_; }
 
 signals:
-    void problemActivated(int line, int column);
+    // `file` is empty for a problem in the current file, else the included file it is in.
+    void problemActivated(const QString& file, int line, int column);
 
 private:
     void updateTitle();

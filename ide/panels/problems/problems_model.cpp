@@ -48,6 +48,7 @@ QVariant ProblemsModel::data(const QModelIndex& index, int role) const {
     const bool error = d.severity == vm::Diagnostic::Severity::Error;
     if (role == LineRole) return d.line;
     if (role == ColumnRole) return d.column;
+    if (role == FileRole) return QString::fromStdString(d.file);
     if (role == Qt::ToolTipRole)
         return QString::fromStdString(formatDiagnostic(fileName_.toStdString(), d));
     switch (index.column()) {

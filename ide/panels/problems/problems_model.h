@@ -13,7 +13,8 @@ class ProblemsModel : public QAbstractTableModel {
     Q_OBJECT
 public:
     enum Column { SeverityColumn, MessageColumn, LineColumn, ColumnColumn, ColumnCount };
-    enum Role { LineRole = Qt::UserRole + 1, ColumnRole };
+    // FileRole: the included file the problem is in; empty for the file itself.
+    enum Role { LineRole = Qt::UserRole + 1, ColumnRole, FileRole };
 
     explicit ProblemsModel(QObject* parent = nullptr);
 

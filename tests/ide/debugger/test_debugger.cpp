@@ -531,6 +531,44 @@ private slots:
         QCOMPARE(window_->statusBar()->currentMessage(),
                  QStringLiteral("Breakpoint at line 2 of util.asm"));
     }
+
+    void aProblemInAnIncludedFileOpensThatFileAtItsLine() {
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const auto write = [&](const QString& name, const QByteArray& text) {
+            QFile f(dir.filePath(name));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(text);
+        };
+        write(QStringLiteral("util.asm"), "; doubles r0\n"
+                                          "double: add r0, r0\n"
+                                          "        rte\n");
+        write(QStringLiteral("main.asm"), "        call double\n"
+                                          "        halt\n"
+                                          "        include \"util.asm\"\n");
+        window_ = std::make_unique<MainWindow>(test::vmWindowOptions());
+        window_->resize(1280, 800);
+        window_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+        EditorTabs* tabs = window_->editors();
+        editor_ = tabs->openFile(dir.filePath(QStringLiteral("main.asm")));
+        QVERIFY(editor_);
+        QVERIFY(!editor_->program().ok());
+        window_->problemsDock()->show();
+        QTableView* view = window_->problemsDock()->view();
+        QTRY_VERIFY(view->model()->rowCount() >= 1);
+        QVERIFY(view->model()->index(0, 1).data().toString().contains(QLatin1String("util.asm")));
+        // Double-click the problem, as a student would.
+        const QRect cell = view->visualRect(view->model()->index(0, 1));
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, cell.center());
+        QTest::mouseDClick(view->viewport(), Qt::LeftButton, {}, cell.center());
+        QTRY_VERIFY(tabs->currentEditor() != editor_);
+        CodeEditor* util = tabs->currentEditor();
+        QCOMPARE(QFileInfo(util->filePath()).fileName(), QStringLiteral("util.asm"));
+        int line = 0, column = 0;
+        util->getCursorPosition(&line, &column);
+        QCOMPARE(line, 2); // 0-based: the third line, `rte`
+    }
 };
 
 QTEST_MAIN(TestDebugger)
