@@ -354,7 +354,8 @@ int flyCommand(const CLI::App& app, const RunArgs& a) {
         if (!writeRecording(a.recordPath, recording)) return kFileError;
     }
     if (mission) recordMissionPass(*mission, simulation);
-    return report(a, a.file, a.scenario, simulation, outcome, nullptr, observer.stoppedBy());
+    const std::string& scenarioName = mission ? mission->scenarioSource : a.scenario;
+    return report(a, a.file, scenarioName, simulation, outcome, nullptr, observer.stoppedBy());
 }
 
 // What the parser cannot say alone: a replay takes everything but its outputs from the

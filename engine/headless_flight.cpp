@@ -76,6 +76,17 @@ std::uint64_t endTickOf(double tMax_s) {
     return static_cast<std::uint64_t>(std::ceil(seconds * kTicksPerSecond - 1e-9));
 }
 
+namespace {
+// A computer-only flight finishes when its program has stopped: nothing hit the ground.
+Outcome finishedOutcome(const Simulation& simulation, const FlightOptions& options) {
+    if (!simulation.stateFinite()) return Outcome::Invalid;
+    if (!simulation.scenario().computerOnly) return Outcome::Impact;
+    if (options.stopAtMissionEnd && simulation.missionDecided()) return Outcome::Mission;
+    return simulation.machine().state() == vm::MachineState::Faulted ? Outcome::Fault
+                                                                     : Outcome::Halt;
+}
+} // namespace
+
 Outcome fly(Simulation& simulation, const FlightOptions& options, FlightObserver* observer) {
     constexpr std::uint64_t kProgressTicks = 10 * kTicksPerSecond;
     const std::uint64_t endTick = options.lastTick();
@@ -103,7 +114,7 @@ Outcome fly(Simulation& simulation, const FlightOptions& options, FlightObserver
         if (observer != nullptr && tick % kProgressTicks == 0) observer->progress(simulation);
         const vm::MachineState vm = std::as_const(simulation).machine().state();
         if (simulation.finished()) {
-            outcome = simulation.stateFinite() ? Outcome::Impact : Outcome::Invalid;
+            outcome = finishedOutcome(simulation, options);
             break;
         }
         if (vm == vm::MachineState::Faulted && options.until != StopAt::TMax) {

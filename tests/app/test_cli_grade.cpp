@@ -180,6 +180,17 @@ private slots:
         QVERIFY(run.out.contains("FAILED: 'Climb above 1 km' was not met by 60.000 s"));
         QVERIFY(!QFile::exists(home + "/ofs/progress.json"));
     }
+
+    void theComputerOnlyMissionSaysSoAndHitsNoGround() {
+        const CliResult run = cliWithData(
+            {"run", "programs/hello_world.asm", "--mission", "hello-world"}, dir_.filePath("vm"));
+        QCOMPARE(run.exitCode, 0);
+        QVERIFY2(run.out.startsWith("Flight of programs/hello_world.asm in scenario vm-only: the "
+                                    "mission was decided at 0.004 s"),
+                 qPrintable(run.out));
+        QVERIFY(run.out.contains("hello-world: passed at 0.004 s"));
+        QVERIFY(!run.out.contains("impact"));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCliGrade)
