@@ -12,6 +12,7 @@ add_library(ofs_engine STATIC
   condition.cpp
   events.cpp
   forces.cpp
+  moon.cpp
   headless_flight.cpp
   headless_report.cpp
   grading.cpp

@@ -197,6 +197,7 @@ void encodeTelemetry(Target& machine, const Readout& r) {
     put(machine, TelemetryAddress::TM_LAT, r.latitude_deg);
     put(machine, TelemetryAddress::TM_LON, r.longitude_deg);
     put(machine, TelemetryAddress::TM_DOWNRANGE, km(r.downrange_m));
+    put(machine, TelemetryAddress::TM_MOON_DIST, km(r.moonDistance_m));
 }
 
 } // namespace

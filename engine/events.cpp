@@ -16,6 +16,8 @@ std::string_view eventKindName(EventKind kind) {
         return "apogee";
     case EventKind::Perigee:
         return "perigee";
+    case EventKind::Perilune:
+        return "perilune";
     case EventKind::Impact:
         return "impact";
     case EventKind::VmHalt:

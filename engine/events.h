@@ -14,6 +14,7 @@ enum class EventKind {
     PropellantExhausted, // the tank ran dry; the engine stops
     Apogee,              // the radial speed turned from climbing to falling
     Perigee,             // … and from falling to climbing
+    Perilune,            // closest to the Moon: its distance turned from falling to growing
     Impact,              // altitude reached 0 after lift-off: the flight ends
     VmHalt,              // the program executed halt; the rocket flies on
     VmFault,             // the program faulted; the rocket flies on without it

@@ -60,6 +60,21 @@ struct HistoryMark {
     std::size_t hostInputs = 0;
 };
 
+// State that only some scenarios have, added after flights had digests that recordings keep:
+// absent, it adds nothing to the digest, so a flight without it keeps the digest it had before
+// the field existed; present, it is hashed as an optional is.
+template <typename T>
+struct LateField : std::optional<T> {
+    using std::optional<T>::optional;
+    using std::optional<T>::operator=;
+};
+
+// Near the Moon: how the distance to it changed over the last tick (closest approach).
+struct MoonTrack {
+    double lastRangeRate_mps = 0.0;
+    double lastDistance_m = 0.0;
+};
+
 // The rocket and every scalar the next tick reads: the tick loop's own state, besides the VM
 // and the bus queue (objects of their own) and the history (which HistoryMark marks).
 struct LoopState {
@@ -77,6 +92,7 @@ struct LoopState {
     vm::MachineState lastVmState = vm::MachineState::Ready;
     bool finished = false;
     std::optional<Impact> impact;
+    LateField<MoonTrack> moon; // a scenario with a Moon only
 };
 
 // Where the host last saw the VM stop. Not flight state (the digest leaves it out: two flights
@@ -117,7 +133,8 @@ OFS_VISIT_FIELDS(Surroundings, altitude_m, air, speed_mps, mach, dynamicPressure
 OFS_VISIT_FIELDS(Impact, time_s, speed_mps, latitude_deg, longitude_deg)
 OFS_VISIT_FIELDS(LoopState, rocket, tick, clockRemainder, sliceLeft, sliceOpen, surroundings,
                  gravityHere, padUp, lastRadialSpeed, lastAltitude_m, maxAltitude_m, lastVmState,
-                 finished, impact)
+                 finished, impact, moon)
+OFS_VISIT_FIELDS(MoonTrack, lastRangeRate_mps, lastDistance_m)
 OFS_VISIT_FIELDS(HistoryMark, samples, events, commandLog, hostInputs)
 OFS_VISIT_FIELDS(vm::Registers, r, f, zf, cf, pc, sp)
 OFS_VISIT_FIELDS(vm::Fault, kind, pc, value)

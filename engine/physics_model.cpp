@@ -8,12 +8,15 @@ namespace ofs {
 
 PhysicsModel::PhysicsModel(const Scenario& scenario)
     : planet_(scenario.planet), atmosphere_(scenario.atmosphere), rocket_(scenario.rocket),
-      orbitMu_(scenario.planet.orbitMu()), area_m2_(scenario.rocket.referenceArea_m2()) {}
+      moon_(scenario.moon), orbitMu_(scenario.planet.orbitMu()),
+      area_m2_(scenario.rocket.referenceArea_m2()) {}
 
-glm::dvec3 PhysicsModel::gravity(const glm::dvec3& position_m) const {
-    if (planet_.gravity == GravityModel::Constant)
-        return constantGravity(position_m, planet_.surfaceGravity_mps2);
-    return inverseSquareGravity(position_m, planet_.mu_m3ps2);
+glm::dvec3 PhysicsModel::gravity(const glm::dvec3& position_m, double time_s) const {
+    const glm::dvec3 planet = planet_.gravity == GravityModel::Constant
+                                  ? constantGravity(position_m, planet_.surfaceGravity_mps2)
+                                  : inverseSquareGravity(position_m, planet_.mu_m3ps2);
+    if (!moon_) return planet;
+    return planet + moonGravity(position_m, moonPosition(*moon_, time_s), moon_->mu_m3ps2);
 }
 
 double PhysicsModel::altitude(const glm::dvec3& position_m) const {

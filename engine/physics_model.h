@@ -6,6 +6,7 @@
 #include "engine/scenario.h"
 
 #include <glm/vec3.hpp>
+#include <optional>
 
 namespace ofs {
 
@@ -23,7 +24,9 @@ class PhysicsModel {
 public:
     explicit PhysicsModel(const Scenario& scenario);
 
-    [[nodiscard]] glm::dvec3 gravity(const glm::dvec3& position_m) const;
+    // The planet's pull, and the Moon's (engine/moon.h) in a scenario with one, at `time_s`.
+    [[nodiscard]] glm::dvec3 gravity(const glm::dvec3& position_m, double time_s) const;
+    [[nodiscard]] const std::optional<MoonSpec>& moon() const { return moon_; }
     [[nodiscard]] Surroundings surroundings(const glm::dvec3& position_m,
                                             const glm::dvec3& velocity_mps) const;
     // Propellant consumption of the engine at `thrust_N` in air at `pressure_Pa`.
@@ -38,6 +41,7 @@ private:
     PlanetSpec planet_;
     AtmosphereModel atmosphere_;
     RocketSpec rocket_;
+    std::optional<MoonSpec> moon_;
     double orbitMu_;
     double area_m2_;
 };

@@ -18,9 +18,9 @@ struct Derivative {
 };
 
 Derivative derivative(const PhysicsModel& model, const glm::dvec3& r, const glm::dvec3& v,
-                      double mass) {
+                      double mass, double t) {
     const Surroundings air = model.surroundings(r, v);
-    return {v, model.gravity(r) + air.drag_N / mass};
+    return {v, model.gravity(r, t) + air.drag_N / mass};
 }
 
 } // namespace
@@ -40,13 +40,14 @@ RunOut predictRunOut(const PhysicsModel& model, const StateVector& state, double
         }
         // Drag needs small steps; the vacuum does not.
         const double dt = std::min(altitude < 150e3 ? 0.25 : 2.0, maxSeconds - t);
-        const Derivative k1 = derivative(model, r, v, mass_kg);
-        const Derivative k2 =
-            derivative(model, r + 0.5 * dt * k1.velocity, v + 0.5 * dt * k1.acceleration, mass_kg);
-        const Derivative k3 =
-            derivative(model, r + 0.5 * dt * k2.velocity, v + 0.5 * dt * k2.acceleration, mass_kg);
+        const double now = time_s + t;
+        const Derivative k1 = derivative(model, r, v, mass_kg, now);
+        const Derivative k2 = derivative(model, r + 0.5 * dt * k1.velocity,
+                                         v + 0.5 * dt * k1.acceleration, mass_kg, now + 0.5 * dt);
+        const Derivative k3 = derivative(model, r + 0.5 * dt * k2.velocity,
+                                         v + 0.5 * dt * k2.acceleration, mass_kg, now + 0.5 * dt);
         const Derivative k4 =
-            derivative(model, r + dt * k3.velocity, v + dt * k3.acceleration, mass_kg);
+            derivative(model, r + dt * k3.velocity, v + dt * k3.acceleration, mass_kg, now + dt);
         const glm::dvec3 r1 =
             r + dt / 6.0 * (k1.velocity + 2.0 * k2.velocity + 2.0 * k3.velocity + k4.velocity);
         const glm::dvec3 v1 = v + dt / 6.0 *

@@ -31,6 +31,7 @@ struct Readout {
     double latitude_deg = 0.0;  // of the point below the rocket
     double longitude_deg = 0.0; // east positive, -180..180
     double downrange_m = 0.0;   // along the surface from the launch site (the start's ground point)
+    double moonDistance_m = 0.0; // from the Moon's centre; 0 without a Moon
 };
 
 } // namespace ofs

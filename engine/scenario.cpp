@@ -65,6 +65,14 @@ constexpr NumberRange kNumberRanges[] = {
     {"initial_state.position_km", -1.0e9, 1.0e9},   // each component: 6.7 au
     {"initial_state.velocity_kmps", -1.0e6, 1.0e6}, // each component: 3.3 times light
     {"initial_state.thrust_axis", -1.0e6, 1.0e6},   // each component, before normalising
+    {"moon.mu_m3ps2", 0.0, 1.0e21, true},
+    {"moon.radius_km", 1.0, 1.0e6},
+    {"moon.orbit_radius_km", 1.0, 1.0e9}, // outside the planet and the Moon: checkWhole
+    {"moon.period_d", 1.0e-3, 1.0e6},
+    {"moon.inclination_deg", -180.0, 180.0},
+    {"moon.node_deg", -360.0, 360.0},
+    {"moon.phase_deg", -360.0, 360.0},
+    {"substeps_per_tick", 1.0, 16.0},
     {"t_max_s", 0.0, kMaxFlightTime_s, true},
 };
 
@@ -199,7 +207,7 @@ public:
     void apply(const json& doc, Scenario& s) const {
         checkKeys(doc, "",
                   {"preset", "name", "description", "planet", "atmosphere", "rocket", "launch_site",
-                   "initial_state", "vm", "t_max_s"});
+                   "initial_state", "moon", "substeps_per_tick", "vm", "t_max_s"});
         text(doc, "", "name", s.name);
         text(doc, "", "description", s.description);
         if (const json* planet = section(doc, "planet")) {
@@ -277,6 +285,13 @@ public:
                 s.initialState = state;
             }
         }
+        applyMoon(doc, s);
+        if (const auto it = doc.find("substeps_per_tick"); it != doc.end()) {
+            double n = 0.0;
+            number(doc, rangeOf("substeps_per_tick"), n);
+            if (std::floor(n) != n) expected("substeps_per_tick", "an integer from 1 to 16", *it);
+            s.substepsPerTick = static_cast<int>(n);
+        }
         if (const json* vmSection = section(doc, "vm")) {
             checkKeys(*vmSection, "vm.", {"clock_hz"});
             if (const auto it = vmSection->find("clock_hz"); it != vmSection->end()) {
@@ -294,6 +309,29 @@ public:
         number(doc, rangeOf("t_max_s"), s.tMax_s);
     }
 
+    // "moon": an object (the real Moon, with any fields changed), or null (no Moon).
+    void applyMoon(const json& doc, Scenario& s) const {
+        const auto it = doc.find("moon");
+        if (it == doc.end()) return;
+        if (it->is_null()) {
+            s.moon.reset();
+            return;
+        }
+        if (!it->is_object()) expected("moon", "an object (the Moon's fields) or null", *it);
+        checkKeys(*it, "moon.",
+                  {"mu_m3ps2", "radius_km", "orbit_radius_km", "period_d", "inclination_deg",
+                   "node_deg", "phase_deg"});
+        MoonSpec moon = s.moon.value_or(MoonSpec{});
+        number(*it, rangeOf("moon.mu_m3ps2"), moon.mu_m3ps2);
+        number(*it, rangeOf("moon.radius_km"), moon.radius_m, kMetresPerKm);
+        number(*it, rangeOf("moon.orbit_radius_km"), moon.orbitRadius_m, kMetresPerKm);
+        number(*it, rangeOf("moon.period_d"), moon.period_s, kSecondsPerDay);
+        number(*it, rangeOf("moon.inclination_deg"), moon.inclination_deg);
+        number(*it, rangeOf("moon.node_deg"), moon.node_deg);
+        number(*it, rangeOf("moon.phase_deg"), moon.phase_deg);
+        s.moon = moon;
+    }
+
     // Checks that need the fields of every layer together.
     void checkWhole(const Scenario& s) const {
         if (s.initialState && glm::length(s.initialState->position_m) <= s.planet.radius_m) {
@@ -303,6 +341,11 @@ public:
                                                   " km from the centre), got " +
                                                   json::array({p.x, p.y, p.z}).dump());
         }
+        if (s.moon && s.moon->orbitRadius_m <= s.planet.radius_m + s.moon->radius_m)
+            fail("moon.orbit_radius_km",
+                 "expected more than the planet's and the Moon's radii together (" +
+                     std::to_string((s.planet.radius_m + s.moon->radius_m) / kMetresPerKm) +
+                     " km)");
         if (s.rocket.ispSeaLevel_s > s.rocket.ispVacuum_s)
             fail("rocket.isp_sea_level_s",
                  "expected at most isp_vacuum_s (" + std::to_string(s.rocket.ispVacuum_s) + ")");

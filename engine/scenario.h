@@ -5,6 +5,7 @@
 // expected; every number has a range (a table in scenario.cpp) that keeps the physics finite.
 #pragma once
 
+#include "engine/moon.h"
 #include "engine/rocket.h"
 
 #include <cstdint>
@@ -53,6 +54,10 @@ struct Scenario {
     RocketSpec rocket;
     LaunchSite launchSite;
     std::optional<InitialState> initialState;
+    std::optional<MoonSpec> moon; // none: only the planet pulls
+    // Physics substeps in each 4 ms tick (the VM still runs once a tick): 1, or more to check
+    // how far a flight depends on the step.
+    int substepsPerTick = 1;
     std::uint64_t clock_Hz = 100000;
     double tMax_s = 3600.0;
     // The flight computer alone: no rocket, no physics. The telemetry block reads zero but for

@@ -38,6 +38,10 @@ struct IsOptional : std::false_type {};
 template <typename T>
 struct IsOptional<std::optional<T>> : std::true_type {};
 template <typename T>
+struct IsLateField : std::false_type {};
+template <typename T>
+struct IsLateField<LateField<T>> : std::true_type {};
+template <typename T>
 struct IsArray : std::false_type {};
 template <typename T, std::size_t N>
 struct IsArray<std::array<T, N>> : std::true_type {};
@@ -69,6 +73,8 @@ public:
     void add(const T& value) {
         if constexpr (HasFields<T>) {
             visitFields(value, [this](const auto& field) { add(field); });
+        } else if constexpr (IsLateField<T>::value) {
+            if (value) add(static_cast<const std::optional<typename T::value_type>&>(value));
         } else if constexpr (IsOptional<T>::value) {
             add(value.has_value());
             if (value) add(*value);
@@ -151,10 +157,11 @@ void Simulation::start() {
         loop_.rocket.onPad = true;
     }
     loop_.padUp = glm::normalize(loop_.rocket.position_m);
-    loop_.gravityHere = model_.gravity(loop_.rocket.position_m);
+    loop_.gravityHere = model_.gravity(loop_.rocket.position_m, time_s());
     loop_.lastAltitude_m = model_.altitude(loop_.rocket.position_m);
     loop_.maxAltitude_m = loop_.lastAltitude_m;
     loop_.lastRadialSpeed = glm::dot(loop_.padUp, loop_.rocket.velocity_mps);
+    if (scenario_.moon) loop_.moon = moonTrackAt(0.0);
     // The instruments read true from t = 0, not only from the first tick's step (1): a debugger
     // looking at the memory before launch, or a program stepped into its first slice, sees the
     // pad. Not recorded: the first tick's step (1) writes and keeps the same readout. A copy or
@@ -310,18 +317,26 @@ void Simulation::advancePhysics() {
     }
     if (!held) {
         const glm::dvec3 nonGravity = (thrustVector + loop_.surroundings.drag_N) / midMass;
-        const glm::dvec3 accel = loop_.gravityHere + nonGravity;
-        // Bullet's velocity lags its position by half a step: hand it v - (h/2)a, read back
-        // v + (h/2)a with the gravity at the new position (velocity Verlet).
-        BodyState start;
-        start.position_m = loop_.rocket.position_m;
-        start.velocity_mps = loop_.rocket.velocity_mps - (0.5 * h) * accel;
-        start.orientation = loop_.rocket.orientation;
-        const BodyState end =
-            physics_.step(start, accel * midMass, midMass, spec.inertia(midMass), h);
-        loop_.gravityHere = model_.gravity(end.position_m);
-        loop_.rocket.position_m = end.position_m;
-        loop_.rocket.velocity_mps = end.velocity_mps + (0.5 * h) * (loop_.gravityHere + nonGravity);
+        // Thrust and drag hold over the tick; gravity is taken afresh at each substep.
+        const int substeps = scenario_.substepsPerTick;
+        const double hs = h / substeps;
+        for (int k = 0; k < substeps; ++k) {
+            const glm::dvec3 accel = loop_.gravityHere + nonGravity;
+            // Bullet's velocity lags its position by half a step: hand it v - (h/2)a, read back
+            // v + (h/2)a with the gravity at the new position (velocity Verlet).
+            BodyState start;
+            start.position_m = loop_.rocket.position_m;
+            start.velocity_mps = loop_.rocket.velocity_mps - (0.5 * hs) * accel;
+            start.orientation = loop_.rocket.orientation;
+            const BodyState end =
+                physics_.step(start, accel * midMass, midMass, spec.inertia(midMass), hs);
+            const double endTime = k + 1 == substeps ? ticksToSeconds(loop_.tick + 1)
+                                                     : ticksToSeconds(loop_.tick) + (k + 1) * hs;
+            loop_.gravityHere = model_.gravity(end.position_m, endTime);
+            loop_.rocket.position_m = end.position_m;
+            loop_.rocket.velocity_mps =
+                end.velocity_mps + (0.5 * hs) * (loop_.gravityHere + nonGravity);
+        }
     }
     loop_.rocket.propellant_kg -= burn;
     if (ranDry) {
@@ -368,7 +383,7 @@ void Simulation::recordEvents() {
         addEvent(EventKind::LiftOff, tickStart,
                  format("lift-off: thrust %.3f MN, weight %.3f MN",
                         loop_.rocket.thrust_N / kNewtonsPerMN,
-                        mass_kg() * glm::length(model_.gravity(loop_.rocket.position_m)) /
+                        mass_kg() * glm::length(model_.gravity(loop_.rocket.position_m, now)) /
                             kNewtonsPerMN));
     if (notes_.ranDry)
         addEvent(
@@ -393,6 +408,8 @@ void Simulation::recordEvents() {
     if (loop_.lastRadialSpeed < 0.0 && radialSpeed >= 0.0 && altitude > 0.0)
         addEvent(EventKind::Perigee, now, format("perigee at %.3f km", altitude / kMetresPerKm));
     loop_.lastRadialSpeed = radialSpeed;
+    if (scenario_.moon) trackMoon(tickStart, now);
+    if (loop_.finished) return;
 
     if (altitude <= 0.0) {
         // The surface was crossed inside this step: place the impact where, linearly.
@@ -415,6 +432,45 @@ void Simulation::recordEvents() {
         history_.record(readout());
     }
     loop_.lastAltitude_m = altitude;
+}
+
+MoonTrack Simulation::moonTrackAt(double time_s) const {
+    const MoonSpec& moon = *scenario_.moon;
+    const glm::dvec3 fromMoon = loop_.rocket.position_m - moonPosition(moon, time_s);
+    const glm::dvec3 relative = loop_.rocket.velocity_mps - moonVelocity(moon, time_s);
+    const double distance = glm::length(fromMoon);
+    return {glm::dot(fromMoon, relative) / distance, distance};
+}
+
+void Simulation::trackMoon(double tickStart, double now) {
+    const MoonSpec& moon = *scenario_.moon;
+    const MoonTrack track = moonTrackAt(now);
+    const std::optional<MoonTrack> last = loop_.moon;
+    loop_.moon = track;
+    if (last && last->lastRangeRate_mps < 0.0 && track.lastRangeRate_mps >= 0.0)
+        addEvent(EventKind::Perilune, now,
+                 format("perilune at %.3f km above the Moon",
+                        (track.lastDistance_m - moon.radius_m) / kMetresPerKm));
+    if (track.lastDistance_m > moon.radius_m) return;
+    // The Moon's surface was crossed inside this step: place the impact linearly, as below.
+    const double before = last ? last->lastDistance_m - moon.radius_m : 0.0;
+    const double after = track.lastDistance_m - moon.radius_m;
+    const double fraction = before > after ? before / (before - after) : 1.0;
+    const glm::dvec3 fromMoon =
+        loop_.rocket.position_m - moonPosition(moon, now) -
+        (1.0 - fraction) * kTickSeconds * (loop_.rocket.velocity_mps - moonVelocity(moon, now));
+    const LatLon place = latLonOf(fromMoon); // in the Moon's own non-rotating axes
+    Impact impact;
+    impact.time_s = tickStart + fraction * kTickSeconds;
+    impact.speed_mps = glm::length(loop_.rocket.velocity_mps - moonVelocity(moon, now));
+    impact.latitude_deg = place.latitude_deg;
+    impact.longitude_deg = place.longitude_deg;
+    loop_.impact = impact;
+    loop_.finished = true;
+    addEvent(EventKind::Impact, impact.time_s,
+             format("impact on the Moon at %.3f km/s, ", impact.speed_mps / kMetresPerKm) +
+                 formatLatLon(impact.latitude_deg, impact.longitude_deg));
+    history_.record(readout());
 }
 
 bool Simulation::stateFinite() const {
@@ -613,6 +669,9 @@ Readout Simulation::makeReadout(const Surroundings& air) const {
     const glm::dvec3 up = glm::normalize(loop_.rocket.position_m);
     r.downrange_m = scenario_.planet.radius_m *
                     std::atan2(glm::length(glm::cross(loop_.padUp, up)), glm::dot(loop_.padUp, up));
+    if (scenario_.moon)
+        r.moonDistance_m =
+            glm::length(loop_.rocket.position_m - moonPosition(*scenario_.moon, r.time_s));
     return r;
 }
 

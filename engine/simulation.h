@@ -186,6 +186,9 @@ private:
     void advancePhysics();  // (4)
     void recordEvents();    // (5)
     void evaluateMission(); // after (5), on the state at the tick's end
+    // In a scenario with a Moon: perilune and impact on the Moon, in step (5).
+    [[nodiscard]] MoonTrack moonTrackAt(double time_s) const;
+    void trackMoon(double tickStart, double now);
 
     [[nodiscard]] bool breakpointAhead() const;
     [[nodiscard]] std::string nonFiniteParts() const;

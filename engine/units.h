@@ -25,6 +25,7 @@ inline constexpr double kMetresPerKm = 1000.0;
 inline constexpr double kKgPerTonne = 1000.0;
 inline constexpr double kNewtonsPerMN = 1.0e6;
 inline constexpr double kPascalsPerKPa = 1000.0;
+inline constexpr double kSecondsPerDay = 86400.0;
 
 // Apoapsis readout of an unbound orbit, in km (TM_APOGEE).
 inline constexpr double kUnboundApoapsis_km = 1.0e9;

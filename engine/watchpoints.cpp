@@ -17,8 +17,9 @@ constexpr EventKind kEventKinds[] = {
     EventKind::Ignition,     EventKind::LiftOff,
     EventKind::EngineCutOff, EventKind::PropellantExhausted,
     EventKind::Apogee,       EventKind::Perigee,
-    EventKind::Impact,       EventKind::VmHalt,
-    EventKind::VmFault,      EventKind::StateInvalid,
+    EventKind::Perilune,     EventKind::Impact,
+    EventKind::VmHalt,       EventKind::VmFault,
+    EventKind::StateInvalid,
 };
 
 std::string lower(std::string_view s) {

@@ -48,7 +48,8 @@ inline constexpr std::uint32_t kStackTop = kTelemetryBase;
     X(TM_ACCEL, 65312, "m/s^2", "magnitude of non-gravitational acceleration")                     \
     X(TM_LAT, 65304, "deg", "latitude of the point below the rocket, north positive")              \
     X(TM_LON, 65296, "deg", "longitude of the point below the rocket, east positive, -180..180")   \
-    X(TM_DOWNRANGE, 65288, "km", "great-circle distance along the surface from the launch site")
+    X(TM_DOWNRANGE, 65288, "km", "great-circle distance along the surface from the launch site")   \
+    X(TM_MOON_DIST, 65280, "km", "distance from the Moon's centre (0 in a scenario without one)")
 
 enum class TelemetryAddress : std::uint32_t {
 #define OFS_TM_ENUM(name, address, unit, desc) name = address,

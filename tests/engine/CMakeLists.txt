@@ -18,6 +18,7 @@ foreach(name
     prediction
     headless_report
     mission
+    moon
     missions
     accuracy
     programs)

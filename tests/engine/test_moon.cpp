@@ -1,0 +1,168 @@
+// The Moon (engine/moon.h): its orbit, its pull, and flights in a scenario with it: perilune,
+// impact on the Moon, an orbit about the Moon against the two-body reference, and a lunar
+// flyby's dependence on the step.
+#include "engine/moon.h"
+#include "engine/orbit.h"
+#include "engine/simulation.h"
+#include "engine_test_support.h"
+#include "vm/memory_map.h"
+
+#include <QTest>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <glm/geometric.hpp>
+
+using namespace ofs;
+using test::preset;
+
+namespace {
+
+// The Moon of the earth-moon preset, and a rocket `height_m` above its surface on a circular
+// orbit about it at t = 0, in the planet-centred frame.
+Scenario aroundTheMoon(double height_m) {
+    Scenario s = preset("earth-moon");
+    const MoonSpec& moon = *s.moon;
+    const glm::dvec3 m = moonPosition(moon, 0.0);
+    const double r = moon.radius_m + height_m;
+    // Above the pole of the Moon's orbit, moving along the Moon's velocity: a polar orbit
+    // about the Moon, starting level (its position and velocity about the Moon at right angles).
+    const glm::dvec3 along = glm::normalize(moonVelocity(moon, 0.0));
+    const glm::dvec3 up = glm::normalize(glm::cross(m, along));
+    InitialState start;
+    start.position_m = m + r * up;
+    start.velocity_mps = moonVelocity(moon, 0.0) + std::sqrt(moon.mu_m3ps2 / r) * along;
+    s.initialState = start;
+    s.atmosphere = AtmosphereModel::None;
+    s.tMax_s = 1.0e6;
+    return s;
+}
+
+double telemetry(const Simulation& sim, vm::TelemetryAddress address) {
+    double value = 0.0;
+    std::memcpy(&value, sim.machine().memory().data() + static_cast<std::size_t>(address),
+                sizeof value);
+    return value;
+}
+
+bool hasEvent(const Simulation& sim, EventKind kind) {
+    for (const Event& e : sim.history().events())
+        if (e.kind == kind) return true;
+    return false;
+}
+
+} // namespace
+
+class TestMoon : public QObject {
+    Q_OBJECT
+private slots:
+    void theMoonGoesRoundOnItsTiltedOrbit() {
+        const MoonSpec moon;
+        const glm::dvec3 start = moonPosition(moon, 0.0);
+        QCOMPARE(glm::length(start), moon.orbitRadius_m);
+        // Back where it started after a sidereal month, half-way round after half of one.
+        QVERIFY(glm::length(moonPosition(moon, moon.period_s) - start) < 1.0);
+        QVERIFY(glm::length(moonPosition(moon, 0.5 * moon.period_s) + start) < 1.0);
+        // The orbit's normal is tilted 23.44° from the pole, and it turns prograde (about +Y).
+        const glm::dvec3 normal = glm::normalize(glm::cross(start, moonVelocity(moon, 0.0)));
+        QVERIFY(std::abs(std::acos(normal.y) * 180.0 / kPi - 23.44) < 1e-9);
+        // The velocity is the position's rate of change.
+        const double dt = 1.0;
+        const glm::dvec3 rate = (moonPosition(moon, dt) - moonPosition(moon, -dt)) / (2.0 * dt);
+        QVERIFY(glm::length(rate - moonVelocity(moon, 0.0)) < 1e-6);
+        QVERIFY(std::abs(glm::length(rate) - 1022.9) < 1.0); // m/s
+    }
+
+    void itsPullIsNewtonsLessThePlanetsFall() {
+        const MoonSpec moon;
+        const glm::dvec3 m = moonPosition(moon, 0.0);
+        // At the planet's centre the frame falls with the planet: nothing is left.
+        QVERIFY(glm::length(moonGravity(glm::dvec3(0.0), m, moon.mu_m3ps2)) < 1e-18);
+        // 2000 km from the Moon's centre, on the line to the planet: mu/d² towards the Moon,
+        // less the planet's fall, mu/R², which points the same way.
+        const glm::dvec3 toPlanet = -glm::normalize(m);
+        const double d = 2000e3;
+        const glm::dvec3 g = moonGravity(m + d * toPlanet, m, moon.mu_m3ps2);
+        const double expected =
+            moon.mu_m3ps2 / (d * d) - moon.mu_m3ps2 / (moon.orbitRadius_m * moon.orbitRadius_m);
+        QVERIFY(std::abs(glm::dot(g, -toPlanet) - expected) < 1e-12);
+        QVERIFY(glm::length(glm::cross(g, toPlanet)) < 1e-9);
+    }
+
+    void withoutAMoonTheTelemetryWordStaysZero() {
+        Simulation sim(preset("earth"), test::haltProgram());
+        sim.run(250);
+        QCOMPARE(telemetry(sim, vm::TelemetryAddress::TM_MOON_DIST), 0.0);
+        QVERIFY(!preset("earth").moon);
+    }
+
+    void anOrbitAboutTheMoonFollowsTheTwoBodyReference() {
+        // 100 km above the Moon: one lap, against Kepler about the Moon alone. What is left is
+        // the planet's tide on the orbit (some hundreds of metres in a lap) and the step's error.
+        const Scenario s = aroundTheMoon(100e3);
+        const MoonSpec& moon = *s.moon;
+        Simulation sim(s, test::haltProgram());
+        const StateVector start{s.initialState->position_m - moonPosition(moon, 0.0),
+                                s.initialState->velocity_mps - moonVelocity(moon, 0.0)};
+        const OrbitalElements lunar =
+            osculatingElements(start.position_m, start.velocity_mps, moon.mu_m3ps2, moon.radius_m);
+        const auto lap = static_cast<std::uint64_t>(std::llround(lunar.period_s * 250.0));
+        double worst = 0.0;
+        for (int quarter = 1; quarter <= 4; ++quarter) {
+            sim.run(lap / 4 * quarter + (quarter == 4 ? lap % 4 : 0) - sim.tickCount());
+            const double t = sim.time_s();
+            const StateVector expected = propagateKepler(start, moon.mu_m3ps2, t);
+            const glm::dvec3 flown = sim.rocket().position_m - moonPosition(moon, t);
+            worst = std::max(worst, glm::length(flown - expected.position_m));
+            const double distance = telemetry(sim, vm::TelemetryAddress::TM_MOON_DIST);
+            QVERIFY(std::abs(distance - glm::length(flown) / 1000.0) < 0.02); // a tick's motion
+        }
+        qInfo("a %.0f s lap 100 km above the Moon: at most %.1f m from the two-body orbit",
+              lunar.period_s, worst);
+        QVERIFY2(worst < 2000.0, qPrintable(QString("%1 m off").arg(worst)));
+        QVERIFY(!sim.finished());
+    }
+
+    void aRocketFallingOntoTheMoonHitsItAndTheFlightEnds() {
+        Scenario s = aroundTheMoon(100e3);
+        // No sideways speed about the Moon: it falls straight down.
+        s.initialState->velocity_mps = moonVelocity(*s.moon, 0.0);
+        Simulation sim(s, test::haltProgram());
+        sim.run(3600 * 250);
+        QVERIFY(sim.finished());
+        QVERIFY(sim.impact().has_value());
+        QVERIFY(hasEvent(sim, EventKind::Impact));
+        const Event& last = sim.history().events().back();
+        QVERIFY2(QString::fromStdString(last.text).startsWith("impact on the Moon at 0.5"),
+                 last.text.c_str()); // sqrt(2 mu (1/R - 1/(R + 100 km))) = 0.55 km/s
+        // Below the pole of the Moon's orbit, which is tilted 23.44° from the planet's axes.
+        QVERIFY(std::abs(sim.impact()->latitude_deg - (90.0 - 23.44)) < 0.5);
+    }
+
+    void aPassByTheMoonIsAPerilune() {
+        // Half a lap of an orbit about the Moon from its apoapsis: periapsis on the far side.
+        Scenario s = aroundTheMoon(2000e3);
+        s.initialState->velocity_mps =
+            moonVelocity(*s.moon, 0.0) +
+            0.9 * (s.initialState->velocity_mps - moonVelocity(*s.moon, 0.0));
+        Simulation sim(s, test::haltProgram());
+        sim.run(6 * 3600 * 250);
+        QVERIFY(!sim.finished());
+        // The ellipse's periapsis: r (0.9²) / (2 - 0.9²) from the Moon's centre, some 800 km up.
+        const double r = s.moon->radius_m + 2000e3;
+        const double periapsis_km = (r * 0.81 / (2.0 - 0.81) - s.moon->radius_m) / 1000.0;
+        int perilunes = 0;
+        for (const Event& e : sim.history().events()) {
+            if (e.kind != EventKind::Perilune) continue;
+            ++perilunes;
+            double height = 0.0;
+            QVERIFY(std::sscanf(e.text.c_str(), "perilune at %lf km above the Moon", &height) == 1);
+            QVERIFY2(std::abs(height - periapsis_km) < 20.0, e.text.c_str());
+        }
+        QVERIFY(perilunes >= 1);
+    }
+};
+
+QTEST_GUILESS_MAIN(TestMoon)
+#include "test_moon.moc"
