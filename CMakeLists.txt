@@ -64,7 +64,7 @@ if(OFS_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
 
-install(DIRECTORY programs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ofs/programs FILES_MATCHING PATTERN "*.asm")
+install(DIRECTORY programs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ofs/programs FILES_MATCHING PATTERN "*.asm" PATTERN "*.pl0")
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 # The desktop's menu entry, icon and the .asm file type, so OFS shows up and opens programs.
 install(FILES resources/desktop/ofs.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)

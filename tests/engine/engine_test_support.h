@@ -4,6 +4,7 @@
 
 #include "engine/scenario.h"
 #include "engine/simulation.h"
+#include "pl0/compiler.h"
 #include "vm/assembler.h"
 #include "vm/include_files.h"
 
@@ -44,11 +45,11 @@ inline std::shared_ptr<const vm::Program> assembleOrDie(const std::string& sourc
     return program;
 }
 
-// A shipped program (`programs/leo.asm`, …) assembled as ofs-cli does: its includes found
-// beside it, then in the source tree's programs/lib.
+// A shipped program (`programs/leo.asm`, `programs/leo.pl0`, …) assembled as ofs-cli does: a
+// .pl0 compiled first, its includes found beside it, then in the source tree's programs/lib.
 inline std::shared_ptr<const vm::Program> assembleProgramFile(const std::string& relative) {
     const std::filesystem::path path = std::filesystem::path(OFS_SOURCE_DIR) / relative;
-    auto program = std::make_shared<vm::Program>(vm::assemble(
+    auto program = std::make_shared<vm::Program>(pl0::assembleProgram(
         readSourceFile(relative),
         vm::fileOptions(path, {std::filesystem::path(OFS_SOURCE_DIR) / "programs" / "lib"})));
     if (!program->ok()) {

@@ -1,5 +1,5 @@
-// The shipped flight programs (programs/*.asm), each flown headless as `ofs-cli run` flies it
-// and judged from its run summary, as a teacher's grading script would.
+// The shipped flight programs (programs/*.asm, *.pl0), each flown headless as `ofs-cli run` flies
+// it and judged from its run summary, as a teacher's grading script would.
 #include "engine/headless_flight.h"
 #include "engine/headless_report.h"
 #include "engine_test_support.h"
@@ -7,6 +7,8 @@
 #include <QTest>
 
 #include <cmath>
+#include <numeric>
+#include <optional>
 
 using namespace ofs;
 using nlohmann::json;
@@ -47,6 +49,40 @@ std::string outcome(const json& summary) {
 double kmInText(const json& event) {
     const std::string text = event["text"].get<std::string>();
     return std::stod(text.substr(text.find(" at ") + 4));
+}
+
+// What each call of the routine at label `entry` costs in a flight of `program` up to
+// `tMax_s`: the instructions from its first one to the one its return lands on (calls inside
+// included). The flight stops at a breakpoint on each end and reads the VM's counter.
+std::vector<std::uint64_t> routineCosts(const char* program, const char* entry, double tMax_s) {
+    Simulation sim(test::preset("earth"), test::assembleProgramFile(program));
+    const auto begin = static_cast<std::uint32_t>(sim.program()->symbols.at(entry).value);
+    sim.machine().setBreakpoint(begin);
+    std::optional<std::uint32_t> back; // where its return lands: the same call every time
+    bool inside = false;
+    std::uint64_t startedAt = 0;
+    std::uint32_t sp = 0;
+    std::vector<std::uint64_t> costs;
+    while (!sim.finished() && sim.time_s() < tMax_s) {
+        if (sim.tick() != TickStatus::MidTick) continue;
+        const vm::Registers& regs = sim.machine().registers();
+        if (regs.pc == begin) {
+            inside = true;
+            startedAt = sim.machine().instructionCount();
+            sp = regs.sp;
+            if (!back) sim.machine().setBreakpoint(*(back = sim.machine().readWord(regs.sp)));
+        } else if (inside && regs.pc == back && regs.sp == sp + 4) {
+            costs.push_back(sim.machine().instructionCount() - startedAt);
+            inside = false;
+        }
+    }
+    return costs;
+}
+
+double mean(const std::vector<std::uint64_t>& v) {
+    return v.empty() ? 0.0
+                     : static_cast<double>(std::accumulate(v.begin(), v.end(), 0ull)) /
+                           static_cast<double>(v.size());
 }
 
 // The user guide's worked example (docs/user-guide.md, "Subroutines and the library"), as if
@@ -137,6 +173,40 @@ private slots:
         qInfo("leo: %.1f x %.1f km, e %.5f, %.3f t of propellant left",
               s["apogee_km"].get<double>(), s["perigee_km"].get<double>(),
               s["eccentricity"].get<double>(), s["propellant_t"].get<double>());
+    }
+
+    // leo.pl0 is leo.asm's flight with the library's guidance written out in Flight PL/0: the
+    // same orbit class.
+    void leoPl0ReachesTheSameOrbit() {
+        const Flown f = flyProgram("programs/leo.pl0", "earth", 7000.0);
+        const json& s = f.summary;
+        QCOMPARE(QString::fromStdString(outcome(s)), QString("t-max"));
+        QCOMPARE(QString::fromStdString(s["vm"]["state"].get<std::string>()), QString("halted"));
+        QVERIFY2(s["perigee_km"].get<double>() > 180.0, s.dump().substr(0, 400).c_str());
+        QVERIFY(s["eccentricity"].get<double>() < 0.02);
+        QVERIFY(s["apogee_km"].get<double>() > 240.0 && s["apogee_km"].get<double>() < 300.0);
+        QVERIFY(s["impact"].is_null());
+        qInfo("leo.pl0: %.1f x %.1f km, e %.5f, %.3f t of propellant left",
+              s["apogee_km"].get<double>(), s["perigee_km"].get<double>(),
+              s["eccentricity"].get<double>(), s["propellant_t"].get<double>());
+    }
+
+    // The compiler's code quality bar: a guidance cycle of the ascent (steer and throttle, once
+    // every 0.1 s) compiled from leo.pl0 executes at most twice the instructions of leo.asm's,
+    // hand-written in the library. Both are averaged over every cycle of the ascent.
+    void leoPl0sGuidanceCycleCostsAtMostTwiceLeoAsms() {
+        const auto hand = routineCosts("programs/leo.asm", "guide.ascent_cycle", 1000.0);
+        const auto compiled = routineCosts("programs/leo.pl0", "p.ascent_cycle", 1000.0);
+        QVERIFY(hand.size() > 1000 && compiled.size() > 1000);
+        const double ratio = mean(compiled) / mean(hand);
+        qInfo("ascent guidance cycle: leo.asm %.1f instructions (max %llu, %zu cycles), "
+              "leo.pl0 %.1f (max %llu, %zu cycles): %.2fx",
+              mean(hand),
+              static_cast<unsigned long long>(*std::max_element(hand.begin(), hand.end())),
+              hand.size(), mean(compiled),
+              static_cast<unsigned long long>(*std::max_element(compiled.begin(), compiled.end())),
+              compiled.size(), ratio);
+        QVERIFY2(ratio <= 2.0, std::to_string(ratio).c_str());
     }
 
     void theUserGuidesLibraryExampleLeansTheRocketOver() {
