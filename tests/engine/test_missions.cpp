@@ -1,6 +1,7 @@
 // The shipped ladder (resources/missions): every mission loads, in the ladder's order, with a
-// briefing, hints and a starter that assembles; every reference solution passes and every
-// starter fails, for the reason its briefing leads the student to fix.
+// briefing, hints and a starter that assembles; every reference solution (assembly, and
+// Flight PL/0 for some) passes and every starter fails, for the reason its briefing leads the
+// student to fix.
 #include "engine/headless_flight.h"
 #include "engine/mission.h"
 #include "engine/simulation.h"
@@ -34,6 +35,20 @@ const Expected kLadder[] = {
     {"deorbit", "tests/data/missions/deorbit.asm", MissionFailureKind::Deadline},
     {"hohmann-800", "tests/data/missions/hohmann-800.asm", MissionFailureKind::TimeUp},
     {"frugal-orbit", "programs/leo.asm", MissionFailureKind::Impact},
+};
+
+// Reference solutions in Flight PL/0: the same missions flown from the higher-level language,
+// graded exactly as the assembly ones.
+const struct {
+    const char* id;
+    const char* reference;
+} kPl0References[] = {
+    {"lift-off", "tests/data/missions/lift-off.pl0"},
+    {"karman-line", "tests/data/missions/karman-line.pl0"},
+    {"max-q", "tests/data/missions/max-q.pl0"},
+    {"splashdown", "tests/data/missions/splashdown.pl0"},
+    {"first-orbit", "programs/leo.pl0"},
+    {"frugal-orbit", "programs/leo.pl0"},
 };
 
 // Flies the program file `relative` (its includes looked up as ofs-cli does) against
@@ -92,6 +107,18 @@ private slots:
         const MissionProgress failed = flyAgainst(mission, starter);
         QCOMPARE(failed.status, MissionStatus::Failed);
         QCOMPARE(failed.failure, e.starterFails);
+    }
+
+    void thePl0ReferencesPass_data() {
+        QTest::addColumn<int>("index");
+        for (int i = 0; i < static_cast<int>(std::size(kPl0References)); ++i)
+            QTest::newRow(kPl0References[i].id) << i;
+    }
+    void thePl0ReferencesPass() {
+        QFETCH(int, index);
+        const auto mission = load(kPl0References[index].id);
+        const MissionProgress progress = flyAgainst(mission, kPl0References[index].reference);
+        QCOMPARE(progress.status, MissionStatus::Passed);
     }
 };
 
