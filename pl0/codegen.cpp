@@ -4,6 +4,7 @@
 #include "vm/assembler_text.h"
 
 #include <cassert>
+#include <optional>
 #include <stdexcept>
 
 namespace ofs::pl0 {
@@ -169,11 +170,50 @@ private:
         if (wanted == Type::Real) widen(0);
     }
 
+    // An integer the compiler knows: a literal, an integer constant, or - or + of one, with
+    // the value the generated code would compute (wrapping around at 32 bits).
+    static std::optional<std::int32_t> knownInteger(const Expression& e) {
+        if (e.type != Type::Integer) return std::nullopt;
+        if (e.kind == Expression::Kind::IntLiteral) return static_cast<std::int32_t>(e.intValue);
+        if (e.kind == Expression::Kind::Name && e.declaration &&
+            e.declaration->kind == Declaration::Kind::Constant)
+            return static_cast<std::int32_t>(e.declaration->intValue);
+        if (e.kind != Expression::Kind::Unary || (e.op != "-" && e.op != "+")) return std::nullopt;
+        const std::optional<std::int32_t> v = knownInteger(*e.operands[0]);
+        if (!v || e.op == "+") return v;
+        return static_cast<std::int32_t>(0u - static_cast<std::uint32_t>(*v));
+    }
+
+    // `e`'s value, as a `wanted` where it is an integer the compiler knows and a real is
+    // wanted: one fset, not the eleven instructions of widen() (the conversion is exact, so
+    // the value is the same).
+    void expressionAs(const Expression& e, Type wanted) {
+        const std::optional<std::int32_t> k = wanted == Type::Real ? knownInteger(e) : std::nullopt;
+        if (!k) {
+            expression(e);
+            return;
+        }
+        const int reg = allocate(true);
+        line("fset " + f(reg) + ", " + vm::text::formatDouble(static_cast<double>(*k)));
+        push(Type::Real, reg);
+    }
+    // The operands of a binary operator: reals when either is.
+    void operandsOf(const Expression& e) {
+        const bool real = e.operands[0]->type == Type::Real || e.operands[1]->type == Type::Real;
+        expressionAs(*e.operands[0], real ? Type::Real : Type::Integer);
+        expressionAs(*e.operands[1], real ? Type::Real : Type::Integer);
+    }
+
     // ---- variables ----------------------------------------------------------------------
     // r13 = the address of `d` (uses r15).
     void addressOf(const Declaration& d) {
         if (d.level == 0) {
             line("set r13, " + d.label);
+            return;
+        }
+        if (d.level == level_) { // in this routine's own frame
+            line("set r13, " + std::to_string(d.offset));
+            line("add r13, r14");
             return;
         }
         line("mov r13, r14");
@@ -306,8 +346,7 @@ private:
     }
 
     void binary(const Expression& e) {
-        expression(*e.operands[0]);
-        expression(*e.operands[1]);
+        operandsOf(e);
         ensureTopTwo();
         const Type l = top(1).type, rt = top(0).type;
         const bool real = l == Type::Real || rt == Type::Real;
@@ -404,7 +443,7 @@ private:
         const std::size_t base = stack_.size();
         int bytes = 4;
         for (std::size_t i = 0; i < args.size(); ++i) {
-            expression(*args[i]);
+            expressionAs(*args[i], d.parameters[i]->type);
             ensureTop();
             widenTo(d.parameters[i]->type);
             bytes += top().isReal() ? 8 : 4;
@@ -431,15 +470,20 @@ private:
     void builtinCall(const Builtin& b, const std::vector<std::unique_ptr<Expression>>& args) {
         switch (b.kind) {
         case Builtin::Kind::LibraryCall: {
+            // The arguments but the last on the machine stack, in order; the last stays in its
+            // register, the only one in use, and moves to its place.
             spillAll();
             const std::size_t base = stack_.size();
-            for (const auto& a : args) {
-                expression(*a);
+            for (std::size_t i = 0; i < args.size(); ++i) {
+                expressionAs(*args[i], Type::Real);
                 ensureTop();
                 widen(0);
-                spillAll();
+                if (i + 1 < args.size()) spillAll();
             }
-            for (int i = static_cast<int>(args.size()) - 1; i >= 0; --i)
+            const int lastArg = static_cast<int>(args.size()) - 1;
+            const Operand last = pop();
+            if (last.reg != lastArg) line("fmov " + f(lastArg) + ", " + name(last));
+            for (int i = lastArg - 1; i >= 0; --i)
                 line("fpop " + f(i));
             stack_.resize(base);
             line("call " + std::string(b.target));
@@ -457,7 +501,7 @@ private:
             minMax(args, b.kind == Builtin::Kind::Min);
             return;
         case Builtin::Kind::Trunc: {
-            expression(*args[0]);
+            expressionAs(*args[0], Type::Real);
             ensureTop();
             widen(0);
             const Operand x = pop();
@@ -493,8 +537,10 @@ private:
     }
 
     void minMax(const std::vector<std::unique_ptr<Expression>>& args, bool min) {
-        expression(*args[0]);
-        expression(*args[1]);
+        const Type want =
+            args[0]->type == Type::Real || args[1]->type == Type::Real ? Type::Real : Type::Integer;
+        expressionAs(*args[0], want);
+        expressionAs(*args[1], want);
         ensureTopTwo();
         if (top(0).isReal() || top(1).isReal()) {
             widen(1);
@@ -516,7 +562,7 @@ private:
         switch (s.kind) {
         case Statement::Kind::Assign: {
             const Declaration& d = *s.declaration;
-            expression(*s.expressions[0]);
+            expressionAs(*s.expressions[0], d.type);
             ensureTop();
             widenTo(d.type);
             addressOf(d);
@@ -560,7 +606,7 @@ private:
             break;
         case Statement::Kind::Return:
             if (!s.expressions.empty()) {
-                expression(*s.expressions[0]);
+                expressionAs(*s.expressions[0], routine_->type);
                 ensureTop();
                 widenTo(routine_->type);
                 const Operand v = pop();
@@ -586,8 +632,7 @@ private:
             return;
         }
         if (e.kind == Expression::Kind::Binary && isComparison(e.op)) {
-            expression(*e.operands[0]);
-            expression(*e.operands[1]);
+            operandsOf(e);
             ensureTopTwo();
             const bool real = top(0).isReal() || top(1).isReal();
             if (real) {
@@ -635,7 +680,7 @@ private:
         const Builtin& b = builtins()[static_cast<std::size_t>(s.builtin)];
         if (b.kind == Builtin::Kind::AnyCommand) {
             expression(*s.expressions[0]);
-            expression(*s.expressions[1]);
+            expressionAs(*s.expressions[1], Type::Real);
             ensureTopTwo();
             widen(0);
             line("cmd " + name(top(1)) + ", " + name(top(0)));
@@ -643,7 +688,7 @@ private:
             pop();
             return;
         }
-        expression(*s.expressions[0]);
+        expressionAs(*s.expressions[0], Type::Real);
         ensureTop();
         widen(0);
         line("set r13, " + std::string(b.target));
@@ -698,17 +743,11 @@ private:
         line("getsp r14");
         const Block& b = *d.block;
         if (b.frameBytes > 0) {
-            line("getsp r13");
-            line("set r15, " + std::to_string(b.frameBytes));
-            line("sub r13, r15");
-            line("setsp r13");
-            // Locals start at zero, as globals do.
+            // The locals' room, zeroed (they start at zero, as globals do): a zero pushed for
+            // each word, from r14 - 4 down.
             line("set r15, 0");
-            for (int offset = -b.frameBytes; offset < 0; offset += 4) {
-                line("set r13, " + std::to_string(offset));
-                line("add r13, r14");
-                line("st r13, r15");
-            }
+            for (int offset = -b.frameBytes; offset < 0; offset += 4)
+                line("push r15");
         }
         if (b.body) statement(*b.body);
         if (d.kind == Declaration::Kind::Function)

@@ -120,6 +120,21 @@ private slots:
         QCOMPARE(p->real("z"), 2147483647.0);
     }
 
+    // An integer the compiler knows (a literal, a constant, - of one) becomes a real when it
+    // compiles, to the value the run-time conversion would give; no conversion code is left.
+    void knownIntegersBecomeRealsAtCompileTime() {
+        RUN_OK(p, "const k = 7, big = 2147483647;\nvar x, y, z, w: real;\n"
+                  "procedure put(v: real); begin w := v end;\n"
+                  "begin x := 3; y := -k * 1.5 + big; z := min(x, -(-2)); put(-0) end.");
+        QCOMPARE(p->real("x"), 3.0);
+        QCOMPARE(p->real("y"), -10.5 + 2147483647.0);
+        QCOMPARE(p->real("z"), 2.0);
+        const double w = p->real("w"), zero = 0.0;
+        QVERIFY(std::memcmp(&w, &zero, sizeof w) == 0); // -0 is the integer 0: +0.0
+        QVERIFY2(p->built.compiled.assembly.find("pl0.cvt") == std::string::npos,
+                 p->built.compiled.assembly.c_str());
+    }
+
     void truncDropsTheFractionTowardZero() {
         RUN_OK(
             p,
@@ -269,6 +284,13 @@ private slots:
         QCOMPARE(p->real("a"), std::sqrt(2.0));
         QVERIFY(std::abs(p->real("b") - M_PI) < 1e-15);
         QCOMPARE(p->real("c"), 1024.0);
+        // Operands around the calls, and arguments that are themselves expressions and calls.
+        auto q = run("var a, b: real; n: integer;\nbegin n := 3; a := 1.5 + n * pow(n + 0.5, "
+                     "sqrt(4.0) + 1) * 2; b := 10 - atan2(n, pow(2, n)) end.");
+        QVERIFY2(q->built.ok(), q->errors.c_str());
+        QCOMPARE(q->machine.state(), vm::MachineState::Halted);
+        QVERIFY(std::abs(q->real("a") - (1.5 + 3 * std::pow(3.5, 3.0) * 2)) < 1e-12);
+        QVERIFY(std::abs(q->real("b") - (10 - std::atan2(3.0, 8.0))) < 1e-15);
     }
 
     void telemetryIsReadAndCommandsAreSent() {
