@@ -30,6 +30,7 @@ Timeline::Timeline(const Scenario& scenario, std::shared_ptr<const vm::Program> 
     : scenario_(scenario), options_(options),
       present_(std::make_unique<Simulation>(scenario, program)),
       interval_(std::max<std::uint64_t>(1, options.keyframeTicks)) {
+    if (options_.mission) present_->setMission(options_.mission);
     segments_.push_back(Segment{0, std::move(program)});
     capture(true);
 }
@@ -221,7 +222,11 @@ const Timeline::Segment& Timeline::segmentAt(std::uint64_t tick) const {
 // --- Seeking -------------------------------------------------------------------------------
 
 Simulation& Timeline::scratchAt(const FlightState& state) {
-    if (!scratch_) scratch_ = std::make_unique<Simulation>(scenario_, state.program);
+    if (!scratch_) {
+        scratch_ = std::make_unique<Simulation>(scenario_, state.program);
+        // Its progress comes with each state restored; the mission judges what it flies next.
+        if (options_.mission) scratch_->setMission(options_.mission);
+    }
     Simulation& sim = *scratch_;
     sim.machine().clearBreakpoints();
     sim.machine().clearWatchpoints();

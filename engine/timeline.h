@@ -42,6 +42,9 @@ public:
     struct Options {
         std::uint64_t keyframeTicks = 250;          // 1 s; doubled as the budget requires
         std::size_t memoryBudget_bytes = 16u << 20; // keyframes only (not the history)
+        // Evaluated by every flight the timeline flies (the present, the re-runs of a jump),
+        // so that its progress travels with the state (engine/mission.h).
+        std::shared_ptr<const Mission> mission;
     };
 
     // A program flown from `fromTick` on (the first from 0).

@@ -1,5 +1,6 @@
 // Time travel: keyframes, exact jumps back and forth, stepping back by instruction and
 // by tick, reverse-continue, re-fly from here, and the memory bound.
+#include "engine/mission.h"
 #include "engine/timeline.h"
 #include "engine_test_support.h"
 #include "vm/memory_map.h"
@@ -230,6 +231,35 @@ private slots:
         timeline.jumpTo(where[0]);
         QVERIFY(!timeline.reverseContinue({mark})); // nothing earlier: the launch
         QCOMPARE(timeline.now().tick, std::uint64_t{0});
+    }
+
+    // The mission's progress is flight state: a jump back un-meets an objective, and a jump
+    // forward over it (re-run from a keyframe before it) meets it at the same tick.
+    void aMissionTravelsWithTheFlight() {
+        const auto mission = std::make_shared<const Mission>(
+            loadMission("lift-off", test::presetDir(),
+                        std::filesystem::path(OFS_SOURCE_DIR) / "resources" / "missions"));
+        Timeline::Options options;
+        options.mission = mission;
+        Timeline timeline(mission->scenario,
+                          test::assembleProgramFile("tests/data/missions/lift-off.asm"), options);
+        timeline.run(12 * kTicksPerSecond);
+        const MissionProgress passed = timeline.present().missionProgress();
+        QCOMPARE(passed.status, MissionStatus::Passed);
+        const std::uint64_t metTick = passed.objectives[0].metTick;
+        QVERIFY(metTick > 5 * kTicksPerSecond);
+        QVERIFY(timeline.jumpToTick(metTick - 1));
+        QCOMPARE(timeline.present().missionProgress().status, MissionStatus::Flying);
+        QVERIFY(!timeline.present().missionProgress().objectives[0].met);
+        QVERIFY(timeline.jumpToTick(4 * kTicksPerSecond));
+        QVERIFY(timeline.jumpToTick(metTick + 10));
+        QCOMPARE(timeline.present().missionProgress().status, MissionStatus::Passed);
+        QCOMPARE(timeline.present().missionProgress().objectives[0].metTick, metTick);
+        Simulation straight(mission->scenario,
+                            test::assembleProgramFile("tests/data/missions/lift-off.asm"));
+        straight.setMission(mission);
+        straight.run(metTick + 10);
+        QCOMPARE(timeline.present().digest(), straight.digest());
     }
 
     void reflyFromHereKeepsTheRocketAndRestartsTheComputer() {
