@@ -1,11 +1,12 @@
-// `ofs [FILE.asm]` opens the IDE; `ofs --screenshot FILE.png [--run-for SECONDS] [PROGRAM.asm]`
-// renders the window after that much simulated time and exits.
+// `ofs [FILE.asm]` opens the IDE (`--mission ID` starts a mission); `ofs --screenshot FILE.png
+// [--run-for SECONDS] [PROGRAM.asm]` renders the window after that much simulated time and exits.
 #include "ide/debugger/breakpoint_condition.h"
 #include "ide/debugger/breakpoints_model.h"
 #include "ide/debugger/debug_session.h"
 #include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
 #include "ide/main_window.h"
+#include "ide/missions/mission_controller.h"
 #include "ide/panels/plots/plots_dock.h"
 #include "ide/sim/sim_backend.h"
 #include "ide/sim/sim_worker.h"
@@ -163,6 +164,11 @@ struct Cli {
         QStringLiteral("camera"),
         QStringLiteral("With --screenshot: the 3D view's camera, chase, free, map or moon."),
         QStringLiteral("MODE"), QStringLiteral("chase")};
+    QCommandLineOption mission{
+        QStringLiteral("mission"),
+        QStringLiteral("Start a mission (an id of ofs-cli missions): its scenario, evaluated "
+                       "every tick, and its starter in a new tab; a FILE given flies instead."),
+        QStringLiteral("ID")};
     QCommandLineOption plots{
         QStringLiteral("plots"),
         QStringLiteral("With --screenshot: the plotted series, one or two of %1 "
@@ -178,7 +184,7 @@ struct Cli {
                                      QStringLiteral("Assembly program(s) to open."),
                                      QStringLiteral("[FILE.asm...]"));
         parser.addOptions({shot, runFor, theme, size, vmOnly, raise, plots, breakAt, watch,
-                           flightWatch, camera, jumpTo, steps});
+                           flightWatch, camera, jumpTo, steps, mission});
     }
 };
 
@@ -263,6 +269,18 @@ int main(int argc, char** argv) {
             if (screenshotMode) return 4;
         }
         if (!first) first = e;
+    }
+    if (parser.isSet(cli.mission)) {
+        if (!window.missions()->start(parser.value(cli.mission))) {
+            std::fprintf(stderr, "ofs: no mission %s (ofs-cli missions lists them)\n",
+                         qPrintable(parser.value(cli.mission)));
+            return 3;
+        }
+        // A program given is the one flown against the mission; else its starter.
+        if (first)
+            window.editors()->setCurrentWidget(first);
+        else
+            first = window.missions()->missionEditor();
     }
     if (!first && screenshotMode) window.editors()->newFile();
     if (!addDebugPoints(window, first, cli)) return 3;

@@ -28,6 +28,12 @@ add_library(ofs_ide STATIC
   debugger/time_travel_controls.cpp
   help/help_window.cpp
   help/help.qrc
+  missions/mission_catalog.cpp
+  missions/mission_controller.cpp
+  missions/mission_result_dialog.cpp
+  missions/missions_window.cpp
+  missions/objectives_dock.cpp
+  missions/objectives_model.cpp
   sim/engine_backend.cpp
   sim/sim_controller.cpp
   sim/sim_worker.cpp

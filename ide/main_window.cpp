@@ -14,6 +14,8 @@
 #include "ide/editor/recovery_store.h"
 #include "ide/help/help_window.h"
 #include "ide/icons.h"
+#include "ide/missions/mission_controller.h"
+#include "ide/missions/objectives_dock.h"
 #include "ide/panels/commands/commands_dock.h"
 #include "ide/panels/memory/memory_dock.h"
 #include "ide/panels/memory/memory_model.h"
@@ -105,10 +107,16 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
     setCentralWidget(flightView_);
     createDocks();
     timeTravel_ = new TimeTravelControls(session_, editors_, this);
+    // Missions (ide/missions/): the Mission dock shares the right column with the registers.
+    missions_ = new MissionController(sim_, session_, editors_, timeTravel_, this);
+    addDockWidget(Qt::RightDockWidgetArea, missions_->dock());
+    tabifyDockWidget(registersDock_, missions_->dock());
+    registersDock_->raise();
     session_->setEditors(editors_);
     createActions();
     createMenus();
     createStatusBar();
+    connectMissions();
 
     connect(editors_, &EditorTabs::currentEditorChanged, this, [this](CodeEditor* e) {
         updateProblems(e);
@@ -279,8 +287,25 @@ void MainWindow::resizeEvent(QResizeEvent* event) {
 }
 
 QList<QDockWidget*> MainWindow::docks() const {
-    return {editorDock_, problemsDock_, registersDock_, memoryDock_,     telemetryDock_,
-            plotsDock_,  commandsDock_, programsDock_,  breakpointsDock_};
+    return {editorDock_, problemsDock_, registersDock_, memoryDock_,      telemetryDock_,
+            plotsDock_,  commandsDock_, programsDock_,  breakpointsDock_, missions_->dock()};
+}
+
+void MainWindow::connectMissions() {
+    connect(missions_, &MissionController::message, this,
+            [this](const QString& m) { statusBar()->showMessage(m, 8000); });
+    connect(missions_, &MissionController::started, this, [this](CodeEditor* e) {
+        editorDock_->raise();
+        e->setFocus();
+    });
+    // The scenario box shows the mission's scenario without choosing it again (which would
+    // fly without the mission).
+    connect(missions_, &MissionController::scenarioChosen, this, [this](const QString& preset) {
+        const int i = scenarioBox_ ? scenarioBox_->findData(preset) : -1;
+        if (i < 0) return;
+        const QSignalBlocker quiet(scenarioBox_);
+        scenarioBox_->setCurrentIndex(i);
+    });
 }
 
 void MainWindow::connectBreakpointsDock() {
@@ -540,6 +565,8 @@ void MainWindow::createMenus() {
     debug->addSeparator();
     debug->addAction(manualFlightAction_);
 
+    menuBar()->addMenu(tr("&Missions"))->addAction(missions_->missionsAction());
+
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     for (QDockWidget* d : docks()) {
         if (d != problemsDock_) {
@@ -580,6 +607,9 @@ void MainWindow::createMenus() {
     sim->addAction(runAction_);
     sim->addAction(pauseAction_);
     sim->addAction(stopAction_);
+    sim->addSeparator();
+    missions_->missionsAction()->setIcon(style()->standardIcon(QStyle::SP_FileDialogContentsView));
+    sim->addAction(missions_->missionsAction());
     sim->addSeparator();
     sim->addAction(stepInstructionAction_);
     sim->addAction(stepTickAction_);

@@ -31,6 +31,7 @@ class EditorTabs;
 class FindBar;
 class HelpWindow;
 class MemoryDock;
+class MissionController;
 class PlotsDock;
 class TimeTravelControls;
 class ProblemsDock;
@@ -88,6 +89,7 @@ public:
     TimeTravelControls* timeTravel() const { return timeTravel_; }
     view3d::FlightView* flightView() const { return flightView_; }
     QAction* ghostAction() const { return ghostAction_; }
+    MissionController* missions() const { return missions_; }
 
     QAction* runAction() const { return runAction_; }
     QAction* pauseAction() const { return pauseAction_; }
@@ -141,6 +143,7 @@ private:
     void openWithDialog();
     void toggleBreakpointAtCursor();
     void connectBreakpointsDock();
+    void connectMissions();
     void setManualFlight(bool on);
 
     Options options_;
@@ -148,6 +151,7 @@ private:
     SimController* sim_ = nullptr;
     DebugSession* session_ = nullptr;
     TimeTravelControls* timeTravel_ = nullptr;
+    MissionController* missions_ = nullptr;
     EditorTabs* editors_ = nullptr;
     ProblemsModel* problemsModel_ = nullptr;
 

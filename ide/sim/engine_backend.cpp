@@ -31,8 +31,10 @@ std::string programText(const vm::Program& program) {
 
 class FlightBackend final : public SimBackend {
 public:
-    FlightBackend(Scenario scenario, QString preset)
-        : scenario_(std::move(scenario)), preset_(std::move(preset)) {}
+    FlightBackend(Scenario scenario, QString preset,
+                  std::shared_ptr<const Mission> mission = nullptr)
+        : scenario_(std::move(scenario)), preset_(std::move(preset)), mission_(std::move(mission)) {
+    }
 
     QString name() const override {
         return scenario_.computerOnly ? QObject::tr("VM only")
@@ -41,7 +43,9 @@ public:
     bool hasRocket() const override { return !scenario_.computerOnly; }
 
     void load(std::shared_ptr<const vm::Program> program) override {
-        timeline_ = std::make_unique<Timeline>(scenario_, std::move(program));
+        Timeline::Options options;
+        options.mission = mission_;
+        timeline_ = std::make_unique<Timeline>(scenario_, std::move(program), options);
         samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
         droppedNoted_ = false;
         branchesSeen_ = 0;
@@ -212,7 +216,11 @@ public:
             scenario_ = std::move(scenario);
             recordedSource_ = QString::fromStdString(recording.scenario.source);
             recordedFileText_ = recording.scenario.fileText;
-            timeline_ = std::make_unique<Timeline>(scenario_, programs.front());
+            // Another mission's recording (or none) flies without this one.
+            if (mission_ && recording.mission != mission_->id) mission_.reset();
+            Timeline::Options options;
+            options.mission = mission_;
+            timeline_ = std::make_unique<Timeline>(scenario_, programs.front(), options);
             samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
             droppedNoted_ = false;
             branchesSeen_ = 0;
@@ -236,6 +244,11 @@ public:
     }
     void setGhostSpan(double seconds) override { view_.setGhostSpan(seconds); }
     bool viewPending() const override { return view_.pending(); }
+
+    std::shared_ptr<const Mission> mission() const override { return mission_; }
+    MissionProgress missionProgress() const override {
+        return timeline_ && mission_ ? timeline_->present().missionProgress() : MissionProgress{};
+    }
 
 private:
     // Runs one tick (or its rest, or one instruction) and, when a tick completed, keeps what it
@@ -263,6 +276,7 @@ private:
 
     Scenario scenario_;
     QString preset_;
+    std::shared_ptr<const Mission> mission_;
     // A loaded recording's scenario, to record it again as it came.
     QString recordedSource_;
     std::string recordedFileText_;
@@ -311,6 +325,12 @@ std::unique_ptr<SimBackend> makeFlightBackend(const QString& scenario) {
         s = Scenario{};
     }
     return std::make_unique<FlightBackend>(std::move(s), scenario);
+}
+
+std::unique_ptr<SimBackend> makeMissionBackend(std::shared_ptr<const Mission> mission) {
+    Scenario scenario = mission->scenario; // the mission's t_max_s is its tMax_s
+    const QString source = QString::fromStdString(mission->scenarioSource);
+    return std::make_unique<FlightBackend>(std::move(scenario), source, std::move(mission));
 }
 
 } // namespace ofs::ide

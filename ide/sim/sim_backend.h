@@ -107,6 +107,11 @@ public:
     virtual bool viewPending() const { return false; }
     // The ghost run's look-ahead in simulated seconds; 0 turns it off.
     virtual void setGhostSpan(double seconds) { (void)seconds; }
+
+    // The mission the flight evaluates after every tick (none: null), and how far it has come
+    // at the present moment: flight state, so time travel rewinds it.
+    virtual std::shared_ptr<const Mission> mission() const { return nullptr; }
+    virtual MissionProgress missionProgress() const { return {}; }
 };
 
 // A recording's flight flown again, in its own scenario, as history samples (to compare its
@@ -120,5 +125,9 @@ std::unique_ptr<SimBackend> makeComputerOnlyBackend(std::uint64_t clock_Hz = 100
 
 // The whole flight in the named scenario preset ("earth" by default).
 std::unique_ptr<SimBackend> makeFlightBackend(const QString& scenario = QStringLiteral("earth"));
+
+// A mission's flight: its scenario (the computer alone for a vm-only one) and time limit, the
+// mission evaluated after every tick (ide/missions/).
+std::unique_ptr<SimBackend> makeMissionBackend(std::shared_ptr<const Mission> mission);
 
 } // namespace ofs::ide

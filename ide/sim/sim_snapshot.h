@@ -3,6 +3,7 @@
 // "Threading in the IDE").
 #pragma once
 
+#include "engine/mission.h"
 #include "ide/view3d/view_state.h"
 #include "vm/machine.h"
 
@@ -12,6 +13,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace ofs::ide {
@@ -54,6 +56,7 @@ enum class PauseReason {
     // happened. (Watchpoint is a store into a watched range, its value reached if one was given.)
     FlightWatchpoint,
     Travelled, // a jump or a step back landed (time travel)
+    Mission,   // the mission was passed or failed by the tick just flown
 };
 
 QString runStateName(RunState state);
@@ -98,6 +101,10 @@ struct SimSnapshot {
     double knownEnd_s = 0;
     // The known future was discarded (a new branch): the history below starts from the launch.
     bool historyRestarts = false;
+
+    // The mission the flight evaluates (null: none) and how far it had come at t_s.
+    std::shared_ptr<const Mission> mission;
+    MissionProgress missionProgress;
 
     // Produced since the previous snapshot.
     std::vector<FlightSample> newSamples;

@@ -96,6 +96,7 @@ void SimWorker::adopt(std::unique_ptr<SimBackend> backend,
     setBreakpoints(QList<quint32>(breakpoints));
     setMemoryWatchpoints(memoryWatches_);
     primeFlightWatches();
+    missionSeen_ = backend_->missionProgress().status;
     until_s_.reset();
     ticksOwed_ = 0;
 }
@@ -166,7 +167,9 @@ void SimWorker::stepInstruction() {
     offerManualCommands();
     const TickStatus result = backend_->stepInstruction();
     state_ = result == TickStatus::Finished ? RunState::Finished : RunState::Paused;
-    publish(flightWatchFired() ? PauseReason::FlightWatchpoint : PauseReason::Step);
+    PauseReason stop = flightWatchFired() ? PauseReason::FlightWatchpoint : PauseReason::Step;
+    if (missionDecided()) stop = PauseReason::Mission;
+    publish(stop);
 }
 
 void SimWorker::stepTick() {
@@ -178,6 +181,7 @@ void SimWorker::stepTick() {
     const TickStatus result = tickThrough(stop);
     state_ = result == TickStatus::Finished ? RunState::Finished : RunState::Paused;
     if (result != TickStatus::MidTick && flightWatchFired()) stop = PauseReason::FlightWatchpoint;
+    if (result != TickStatus::MidTick && missionDecided()) stop = PauseReason::Mission;
     publish(stop);
 }
 
@@ -271,6 +275,14 @@ bool SimWorker::flightWatchFired() {
     return true;
 }
 
+bool SimWorker::missionDecided() {
+    if (!backend_ || !backend_->mission()) return false;
+    const MissionStatus now = backend_->missionProgress().status;
+    const bool decided = missionSeen_ == MissionStatus::Flying && now != MissionStatus::Flying;
+    missionSeen_ = now;
+    return decided;
+}
+
 void SimWorker::manualCommand(std::uint32_t code, double value) {
     manualQueue_.push_back({code, value});
     offerManualCommands();
@@ -328,6 +340,13 @@ bool SimWorker::advanceOneTick() {
     const TickStatus result = tickThrough(stop);
     if (result == TickStatus::MidTick) {
         stopRunning(RunState::Paused, stop);
+        return false;
+    }
+    // A decided mission pauses the flight there, as ofs-cli ends it: the result, or the
+    // failure to step back from, is what the student looks at next.
+    if (missionDecided()) {
+        stopRunning(result == TickStatus::Finished ? RunState::Finished : RunState::Paused,
+                    PauseReason::Mission);
         return false;
     }
     if (flightWatchFired()) {
@@ -550,8 +569,10 @@ void SimWorker::landed(bool ok, PauseReason reason) {
         const bool over =
             state_ == RunState::Finished && backend_->time_s() >= backend_->knownEnd_s();
         state_ = over ? RunState::Finished : RunState::Paused;
-        // A flight watchpoint fires on a change from here on, not on the jump itself.
+        // A flight watchpoint fires on a change from here on, not on the jump itself; so does
+        // the mission's decision.
         primeFlightWatches();
+        missionSeen_ = backend_->missionProgress().status;
     }
     publish(ok ? reason : PauseReason::None);
 }
@@ -584,6 +605,8 @@ void SimWorker::publish(PauseReason reason) {
         if (reason == PauseReason::Watchpoint || reason == PauseReason::FlightWatchpoint)
             s.watchId = firedWatch_;
         if (reason == PauseReason::FlightWatchpoint) s.stopDetail = stopDetail_;
+        s.mission = backend_->mission();
+        s.missionProgress = backend_->missionProgress();
         s.canTravel = backend_->canTravel();
         s.knownEnd_s = backend_->knownEnd_s();
         s.historyRestarts = backend_->takeHistoryRestart() || std::exchange(restartHistory_, false);

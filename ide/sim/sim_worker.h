@@ -134,6 +134,8 @@ private:
     // After a completed tick: the flight watchpoint that fired, if any.
     bool flightWatchFired();
     void primeFlightWatches();
+    // After a tick: it passed or failed the mission (true once, on the deciding tick).
+    bool missionDecided();
 
     BackendFactory factory_;
     std::unique_ptr<SimBackend> backend_;
@@ -160,6 +162,7 @@ private:
     QList<FlightWatchpoint> flightWatches_;
     FlightWatcher flightWatcher_;
     std::uint64_t watchedTick_ = 0; // the tick flight watchpoints were last checked after
+    MissionStatus missionSeen_ = MissionStatus::Flying; // where missionDecided() last looked
     int firedWatch_ = -1;
     QString stopDetail_;
     std::deque<ManualCommand> manualQueue_;

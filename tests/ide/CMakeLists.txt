@@ -12,6 +12,7 @@ foreach(test
     sim/test_sim_worker
     panels/test_panel_models
     panels/test_flight_feedback
+    missions/test_missions_ide
     test_main_window
     test_theme
     test_flight_ide)

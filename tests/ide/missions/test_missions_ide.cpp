@@ -1,0 +1,325 @@
+// Missions in the IDE, driven as a student drives them: the Missions window from the menu, the
+// toolbar or Ctrl+Shift+M, a mission picked with a click, Start; F5 flies; the Mission dock
+// ticks the objectives; a pass shows the result dialog and marks the mission done (in the
+// progress file ofs-cli reads too); a failure shows its banner, whose Step Back goes to just
+// before it and Re-fly from Here flies the edited program from there; time travel un-ticks.
+#include "ide/debugger/debug_session.h"
+#include "ide/editor/code_editor.h"
+#include "ide/editor/editor_tabs.h"
+#include "ide/main_window.h"
+#include "ide/missions/mission_controller.h"
+#include "ide/missions/mission_result_dialog.h"
+#include "ide/missions/missions_window.h"
+#include "ide/missions/objectives_dock.h"
+#include "ide/missions/objectives_model.h"
+#include "tests/ide/ide_test_support.h"
+
+#include "engine/grading.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QFile>
+#include <QFrame>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QPushButton>
+#include <QTableView>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTextBrowser>
+#include <QToolBar>
+#include <QToolButton>
+#include <QTreeWidget>
+#include <QtTest>
+
+using namespace ofs::ide;
+
+namespace {
+
+QString sourceFile(const QString& relative) {
+    QFile file(QStringLiteral(OFS_SOURCE_DIR "/") + relative);
+    if (!file.open(QIODevice::ReadOnly)) return {};
+    return QString::fromUtf8(file.readAll());
+}
+
+MainWindow::Options flightOptions() {
+    auto options = test::vmWindowOptions();
+    options.backend = {}; // the flight, with the scenario box, as ofs starts
+    return options;
+}
+
+QTreeWidgetItem* ladderItem(MissionsWindow* window, const QString& id) {
+    QTreeWidget* ladder = window->ladder();
+    for (int i = 0; i < ladder->topLevelItemCount(); ++i)
+        if (ladder->topLevelItem(i)->data(MissionsWindow::TitleColumn, Qt::UserRole) == id)
+            return ladder->topLevelItem(i);
+    return nullptr;
+}
+
+} // namespace
+
+class TestMissionsIde : public QObject {
+    Q_OBJECT
+
+    QTemporaryDir data_;
+
+    static MissionsWindow* openByKey(MainWindow& w) {
+        w.activateWindow(); // a closed dialog does not give it back on the offscreen platform
+        if (!QTest::qWaitForWindowActive(&w)) return nullptr;
+        QTest::keyClick(&w, Qt::Key_M, Qt::ControlModifier | Qt::ShiftModifier);
+        MissionsWindow* window = w.missions()->missionsWindow();
+        return window && QTest::qWaitForWindowExposed(window) ? window : nullptr;
+    }
+
+    // Picks `id` in the ladder with a click and presses Start.
+    static bool startByClicks(MainWindow& w, const QString& id) {
+        MissionsWindow* window = openByKey(w);
+        if (!window) return false;
+        QTreeWidgetItem* item = ladderItem(window, id);
+        if (!item) return false;
+        QTreeWidget* ladder = window->ladder();
+        ladder->scrollToItem(item);
+        QTest::mouseClick(ladder->viewport(), Qt::LeftButton, {},
+                          ladder->visualItemRect(item).center());
+        if (window->selectedId() != id) return false;
+        QTest::mouseClick(window->startButton(), Qt::LeftButton);
+        return QTest::qWaitFor(
+            [&] {
+                const auto& m = w.session()->latest().mission;
+                return m && m->id == id.toStdString() && w.session()->latest().ticks == 0;
+            },
+            10000);
+    }
+
+    // The warp box to its fastest, by keyboard.
+    static void fastest(MainWindow& w) {
+        for (QComboBox* box : w.findChildren<QComboBox*>())
+            if (box->findText(QStringLiteral("×1000")) >= 0) {
+                box->setFocus();
+                QTest::keyClick(box, Qt::Key_End);
+            }
+    }
+
+    static void typeProgram(MainWindow& w, const QString& text) {
+        CodeEditor* e = w.editors()->currentEditor();
+        e->setFocus();
+        QTest::keyClick(e, Qt::Key_A, Qt::ControlModifier);
+        QTest::keyClick(e, Qt::Key_Delete);
+        e->insert(text); // the reference solution, pasted
+        // As a student pauses before F5: the live assembly has caught up with the text.
+        QTest::qWait(2 * CodeEditor::kAssembleDelayMs);
+    }
+
+    static bool flyUntil(MainWindow& w, ofs::MissionStatus status) {
+        // Start gave the keys back to the window (the offscreen platform needs asking).
+        if (!QTest::qWaitForWindowActive(&w, 5000)) return false;
+        QTest::keyClick(w.editors()->currentEditor(), Qt::Key_F5);
+        return QTest::qWaitFor(
+                   [&] {
+                       const SimSnapshot& s = w.session()->latest();
+                       return s.missionProgress.status == status && s.runState != RunState::Running;
+                   },
+                   30000) ||
+               (qWarning() << "status" << int(w.session()->latest().missionProgress.status) << "t"
+                           << w.session()->latest().t_s << "state"
+                           << int(w.session()->latest().runState) << "text"
+                           << w.editors()->currentEditor()->text().left(300),
+                false);
+    }
+
+    static ObjectivesDock* dock(MainWindow& w) { return w.missions()->dock(); }
+    static QString cell(MainWindow& w, int row, int column) {
+        ObjectivesModel* m = dock(w)->model();
+        return m->data(m->index(row, column), Qt::DisplayRole).toString();
+    }
+
+private slots:
+    void initTestCase() {
+        test::isolateSettings();
+        QVERIFY(data_.isValid());
+        // The progress file (engine/grading's, which ofs-cli uses) goes here.
+        qputenv("XDG_DATA_HOME", data_.path().toUtf8());
+    }
+
+    void theMenuAndTheToolbarOpenTheWindow() {
+        MainWindow w(flightOptions());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QMenuBar* bar = w.menuBar();
+        QAction* menuAction = nullptr;
+        for (QAction* a : bar->actions())
+            if (a->text() == QStringLiteral("&Missions")) menuAction = a;
+        QVERIFY(menuAction);
+        QTimer::singleShot(200, [&w] {
+            auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+            if (!menu) return;
+            QTest::mouseClick(menu, Qt::LeftButton, {},
+                              menu->actionGeometry(w.missions()->missionsAction()).center());
+        });
+        QTest::mouseClick(bar, Qt::LeftButton, {}, bar->actionGeometry(menuAction).center());
+        QVERIFY(QTest::qWaitFor(
+            [&] {
+                return w.missions()->missionsWindow() &&
+                       w.missions()->missionsWindow()->isVisible();
+            },
+            5000));
+        w.missions()->missionsWindow()->close();
+        auto* toolbar = w.findChild<QToolBar*>(QStringLiteral("simulationToolBar"));
+        QWidget* button = toolbar->widgetForAction(w.missions()->missionsAction());
+        QVERIFY(button);
+        QTest::mouseClick(button, Qt::LeftButton);
+        QVERIFY(w.missions()->missionsWindow()->isVisible());
+        // The ladder in order, the briefing rendered, hints one at a time.
+        MissionsWindow* window = w.missions()->missionsWindow();
+        QCOMPARE(window->ladder()->topLevelItemCount(), 10);
+        QCOMPARE(window->ladder()->topLevelItem(0)->text(MissionsWindow::TitleColumn),
+                 QStringLiteral("Hello world"));
+        QTreeWidgetItem* lift = ladderItem(window, QStringLiteral("lift-off"));
+        QTest::mouseClick(window->ladder()->viewport(), Qt::LeftButton, {},
+                          window->ladder()->visualItemRect(lift).center());
+        QVERIFY(window->briefing()->toPlainText().contains(QStringLiteral("climb above 1 km")));
+        QVERIFY(window->hints()->toPlainText().isEmpty());
+        QTest::mouseClick(window->hintButton(), Qt::LeftButton);
+        QVERIFY(window->hints()->toPlainText().contains(QStringLiteral("engine stays off")));
+        QVERIFY(!window->hints()->toPlainText().contains(QStringLiteral("three times")));
+        QTest::mouseClick(window->hintButton(), Qt::LeftButton);
+        QVERIFY(window->hints()->toPlainText().contains(QStringLiteral("three times")));
+        QVERIFY(!window->hintButton()->isEnabled());
+    }
+
+    void startOpensTheStarterInTheMissionsScenario() {
+        MainWindow w(flightOptions());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(startByClicks(w, QStringLiteral("lift-off")));
+        CodeEditor* e = w.editors()->currentEditor();
+        QCOMPARE(e->displayName(), QStringLiteral("lift-off.asm"));
+        QCOMPARE(e->text(), sourceFile(QStringLiteral("resources/missions/lift-off.asm")));
+        QCOMPARE(w.scenarioBox()->currentData().toString(), QStringLiteral("earth"));
+        QCOMPARE(w.session()->latest().backendName, QStringLiteral("earth"));
+        QVERIFY(!w.missions()->missionsWindow()->isVisible());
+        QVERIFY(dock(w)->isVisible());
+        QCOMPARE(dock(w)->model()->rowCount(), 1);
+        QCOMPARE(cell(w, 0, ObjectivesModel::ObjectiveColumn), QStringLiteral("Climb above 1 km"));
+        QCOMPARE(cell(w, 0, ObjectivesModel::MetColumn), QStringLiteral("by T+60 s"));
+        QVERIFY(!dock(w)->banner()->isVisible());
+    }
+
+    void aReferenceSolutionPassesAndIsMarkedDone() {
+        MainWindow w(flightOptions());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(startByClicks(w, QStringLiteral("lift-off")));
+        typeProgram(w, sourceFile(QStringLiteral("tests/data/missions/lift-off.asm")));
+        fastest(w);
+        QVERIFY(flyUntil(w, ofs::MissionStatus::Passed));
+        QCOMPARE(cell(w, 0, ObjectivesModel::MarkColumn), QStringLiteral("✓"));
+        QCOMPARE(cell(w, 0, ObjectivesModel::MetColumn), QStringLiteral("met at T+9.792 s"));
+        QVERIFY(dock(w)->statusLabel()->text().contains(QStringLiteral("Passed")));
+        // Paused where it was decided.
+        QCOMPARE(w.session()->latest().pauseReason, PauseReason::Mission);
+        QCOMPARE(w.session()->latest().t_s, 9.792);
+        QPointer<MissionResultDialog> result = w.missions()->resultDialog();
+        QVERIFY(result);
+        QVERIFY(QTest::qWaitForWindowExposed(result));
+        QCOMPARE(result->table()->item(0, 1)->text(), QStringLiteral("met at T+9.792 s"));
+        // The CLI's progress file has it; the window's ladder shows it done.
+        QVERIFY(ofs::readProgress()["lift-off"].passed);
+        QTest::mouseClick(result->closeButton(), Qt::LeftButton);
+        QTRY_VERIFY(!result || !result->isVisible());
+        MissionsWindow* window = openByKey(w);
+        QVERIFY(window);
+        QCOMPARE(ladderItem(window, QStringLiteral("lift-off"))->text(MissionsWindow::DoneColumn),
+                 QStringLiteral("✓"));
+        QCOMPARE(
+            ladderItem(window, QStringLiteral("karman-line"))->text(MissionsWindow::DoneColumn),
+            QString());
+    }
+
+    void travellingBackUnticksTheObjective() {
+        MainWindow w(flightOptions());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(startByClicks(w, QStringLiteral("lift-off")));
+        typeProgram(w, sourceFile(QStringLiteral("tests/data/missions/lift-off.asm")));
+        fastest(w);
+        QVERIFY(flyUntil(w, ofs::MissionStatus::Passed));
+        QVERIFY(dock(w)->model()->isMet(0));
+        // The result dialog closed, the keys are the window's again.
+        QTRY_VERIFY(w.missions()->resultDialog());
+        QTest::mouseClick(w.missions()->resultDialog()->closeButton(), Qt::LeftButton);
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        // Shift+F10: one tick back, before the objective was met.
+        const std::uint64_t serial = w.session()->latest().serial;
+        QTest::keyClick(w.editors()->currentEditor(), Qt::Key_F10, Qt::ShiftModifier);
+        QVERIFY(QTest::qWaitFor([&] { return w.session()->latest().serial > serial; }, 10000));
+        QCOMPARE(w.session()->latest().pauseReason, PauseReason::Travelled);
+        QVERIFY(!dock(w)->model()->isMet(0));
+        QCOMPARE(cell(w, 0, ObjectivesModel::MarkColumn), QString());
+        QVERIFY(dock(w)->statusLabel()->text().contains(QStringLiteral("0 of 1")));
+        // F10 flies that tick again: met again, at the same moment.
+        QTest::keyClick(w.editors()->currentEditor(), Qt::Key_F10);
+        QVERIFY(QTest::qWaitFor([&] { return dock(w)->model()->isMet(0); }, 10000));
+        QCOMPARE(cell(w, 0, ObjectivesModel::MetColumn), QStringLiteral("met at T+9.792 s"));
+    }
+
+    void aFailureShowsTheBannerAndStepBackGoesBeforeIt() {
+        MainWindow w(flightOptions());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(startByClicks(w, QStringLiteral("lift-off")));
+        fastest(w);
+        QVERIFY(flyUntil(w, ofs::MissionStatus::Failed)); // the starter's 0 MN
+        QVERIFY(QTest::qWaitFor([&] { return dock(w)->banner()->isVisible(); }, 5000));
+        QVERIFY(dock(w)->bannerText()->text().contains(QStringLiteral("was not met by 60.000 s")));
+        QCOMPARE(cell(w, 0, ObjectivesModel::MarkColumn), QStringLiteral("✗"));
+        QVERIFY(!w.missions()->resultDialog());
+
+        QTest::mouseClick(dock(w)->stepBackButton(), Qt::LeftButton);
+        QVERIFY(QTest::qWaitFor([&] { return !dock(w)->banner()->isVisible(); }, 10000));
+        QCOMPARE(w.session()->latest().t_s, 59.996);
+        QCOMPARE(w.session()->latest().missionProgress.status, ofs::MissionStatus::Flying);
+        QCOMPARE(cell(w, 0, ObjectivesModel::MarkColumn), QString());
+
+        // Failing again, Re-fly from Here goes back before it and flies the edited program.
+        QVERIFY(flyUntil(w, ofs::MissionStatus::Failed));
+        QVERIFY(QTest::qWaitFor([&] { return dock(w)->banner()->isVisible(); }, 5000));
+        typeProgram(w, sourceFile(QStringLiteral("tests/data/missions/lift-off.asm")));
+        QTest::mouseClick(dock(w)->reflyButton(), Qt::LeftButton);
+        QVERIFY(QTest::qWaitFor(
+            [&] {
+                const SimSnapshot& s = w.session()->latest();
+                return s.missionProgress.status == ofs::MissionStatus::Flying &&
+                       s.instructions == 0 && s.ticks > 0;
+            },
+            10000));
+        QCOMPARE(w.session()->latest().t_s, 59.996);
+        QVERIFY(!dock(w)->banner()->isVisible());
+    }
+
+    void helloWorldFliesTheComputerAlone() {
+        MainWindow w(flightOptions());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(startByClicks(w, QStringLiteral("hello-world")));
+        QCOMPARE(w.scenarioBox()->currentData().toString(), QString());
+        QVERIFY(!w.session()->latest().hasRocket);
+        typeProgram(w, sourceFile(QStringLiteral("programs/hello_world.asm")));
+        QVERIFY(flyUntil(w, ofs::MissionStatus::Passed));
+        QVERIFY(dock(w)->model()->isMet(0));
+        QVERIFY(ofs::readProgress()["hello-world"].passed);
+        QTRY_VERIFY(w.missions()->resultDialog() && w.missions()->resultDialog()->isVisible());
+        // Next Mission: the window, on lift-off.
+        QTest::mouseClick(w.missions()->resultDialog()->nextButton(), Qt::LeftButton);
+        QVERIFY(w.missions()->missionsWindow()->isVisible());
+        QCOMPARE(w.missions()->missionsWindow()->selectedId(), QStringLiteral("lift-off"));
+        QCOMPARE(ladderItem(w.missions()->missionsWindow(), QStringLiteral("hello-world"))
+                     ->text(MissionsWindow::DoneColumn),
+                 QStringLiteral("✓"));
+    }
+};
+
+QTEST_MAIN(TestMissionsIde)
+#include "test_missions_ide.moc"
