@@ -39,3 +39,6 @@ shot breakpoints-dock light 1280x800 --run-for 60 --flight-watch "altitude > 10"
 shot time-travel-light-1280 light 1280x800 --run-for 500 --jump-to 60 programs/leo.asm
 shot time-travel-dark-1920 dark 1920x1080 --run-for 500 --jump-to 60 --plots altitude,speed \
   programs/leo.asm
+# The Mission dock mid-flight: first-orbit flown by leo.asm, its 6,000 s hold filling.
+shot mission-objectives light 1920x1080 --mission first-orbit --run-for 2500 --raise mission \
+  programs/leo.asm
