@@ -103,6 +103,7 @@ ObjectivesDock::ObjectivesDock(QWidget* parent)
     table_->setItemDelegateForColumn(ObjectivesModel::MetColumn, new HoldBarDelegate(table_));
     setUpCompactTable(*table_);
     table_->setSelectionMode(QAbstractItemView::NoSelection);
+    table_->setFocusPolicy(Qt::NoFocus); // nothing to select: the keys stay with the flight
     table_->horizontalHeader()->setSectionResizeMode(ObjectivesModel::MarkColumn,
                                                      QHeaderView::ResizeToContents);
     table_->horizontalHeader()->setSectionResizeMode(ObjectivesModel::ObjectiveColumn,
@@ -168,7 +169,7 @@ void ObjectivesDock::showStatus(const SimSnapshot& s) {
         status_->setText(tr("%1 of %2 objectives met · T+%3 s")
                              .arg(met)
                              .arg(model_->rowCount())
-                             .arg(s.t_s, 0, 'f', 1));
+                             .arg(s.t_s, 0, 'f', 3));
         break;
     case MissionStatus::Passed:
         status_->setText(tr("<b>Passed</b> at T+%1 s").arg(decided_s, 0, 'f', 3));

@@ -124,7 +124,7 @@ private slots:
             if (d == w.problemsDock()) continue;    // its own entry, see below
             QVERIFY2(actions.contains(d->toggleViewAction()), qPrintable(d->windowTitle()));
         }
-        QCOMPARE(w.docks().size(), 9);
+        QCOMPARE(w.docks().size(), 10); // with the Mission dock
     }
 
     void firstStartLaysTheDocksOutForTheSizeTheWindowGetsAfterShowing() {
