@@ -78,7 +78,12 @@ bool MissionController::start(const QString& id) {
     sim_->setBackendFactory([mission] { return makeMissionBackend(mission); });
     const QString source = QString::fromStdString(mission->scenarioSource);
     emit scenarioChosen(mission->scenario.computerOnly ? QString() : source);
-    CodeEditor* editor = editors_->newFile(id + QStringLiteral(".asm"));
+    // Starting the same mission again reuses its tab while it holds nothing of the student's.
+    const QString name = id + QStringLiteral(".asm");
+    CodeEditor* editor = editor_ && !editor_->isModified() && editor_->displayName() == name
+                             ? editor_.data()
+                             : editors_->newFile(name);
+    editors_->setCurrentWidget(editor);
     editor->setText(starter);
     editor->setModified(false);
     editor_ = editor;
@@ -98,9 +103,11 @@ void MissionController::onSnapshot(const SimSnapshot& s) {
     dock_->setSnapshot(s);
     if (!s.mission) return;
     const MissionStatus status = s.missionProgress.status;
-    if (reflyPending_ && s.pauseReason == PauseReason::Travelled) {
+    // The next snapshot answers the step back (the flight stands still, nothing else
+    // publishes): landed before the failure, or not moved at all; a later jump never re-flies.
+    if (reflyPending_) {
         reflyPending_ = false;
-        if (status == MissionStatus::Flying) refly();
+        if (s.pauseReason == PauseReason::Travelled && status == MissionStatus::Flying) refly();
     }
     if (s.pauseReason != PauseReason::Mission || s.serial == decidedSerial_) return;
     decidedSerial_ = s.serial;

@@ -204,6 +204,11 @@ private slots:
         QCOMPARE(cell(w, 0, ObjectivesModel::ObjectiveColumn), QStringLiteral("Climb above 1 km"));
         QCOMPARE(cell(w, 0, ObjectivesModel::MetColumn), QStringLiteral("by T+60 s"));
         QVERIFY(!dock(w)->banner()->isVisible());
+        // Start again: the same tab, it holds nothing of the student's yet.
+        const int tabs = w.editors()->count();
+        QVERIFY(startByClicks(w, QStringLiteral("lift-off")));
+        QCOMPARE(w.editors()->count(), tabs);
+        QCOMPARE(w.editors()->currentEditor(), e);
     }
 
     void aReferenceSolutionPassesAndIsMarkedDone() {
