@@ -7,6 +7,7 @@
 #include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
 #include "ide/main_window.h"
+#include "ide/missions/mission_catalog.h"
 #include "ide/missions/mission_controller.h"
 #include "ide/missions/mission_result_dialog.h"
 #include "ide/missions/missions_window.h"
@@ -302,6 +303,30 @@ private slots:
             10000));
         QCOMPARE(w.session()->latest().t_s, 59.996);
         QVERIFY(!dock(w)->banner()->isVisible());
+    }
+
+    // first-orbit's 6,000 s hold, half held (the model alone: a real hold takes 21 minutes of
+    // flight before it starts; docs/images/mission-objectives.png shows one flown).
+    void aHoldShowsHowFarItHasCome() {
+        MissionCatalog catalog;
+        ObjectivesModel model;
+        model.setMission(catalog.find(QStringLiteral("first-orbit")));
+        ofs::MissionProgress progress;
+        progress.objectives[0].holding = true;
+        progress.objectives[0].holdSince = 1000;
+        model.setProgress(progress, 1000 + 750000);
+        const QModelIndex met = model.index(0, ObjectivesModel::MetColumn);
+        QCOMPARE(met.data().toString(), QStringLiteral("held 3,000 of 6,000 s"));
+        QCOMPARE(met.data(ObjectivesModel::kHoldFractionRole).toDouble(), 0.5);
+        progress.objectives[0].holding = false; // a tick outside: the count starts again
+        model.setProgress(progress, 1000 + 750001);
+        QCOMPARE(met.data().toString(), QStringLiteral("held 0 of 6,000 s"));
+        progress.objectives[0].met = true;
+        progress.objectives[0].metTick = 1000 + 1500000;
+        model.setProgress(progress, 1000 + 1500000);
+        QVERIFY(!met.data(ObjectivesModel::kHoldFractionRole).isValid());
+        QCOMPARE(model.index(0, ObjectivesModel::MarkColumn).data().toString(),
+                 QStringLiteral("✓"));
     }
 
     void helloWorldFliesTheComputerAlone() {
