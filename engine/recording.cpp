@@ -501,8 +501,9 @@ ReplayCheck ReplayObserver::finish(const Simulation& simulation) const {
 
 Recording recordFlight(const Scenario& scenario, const RecordedScenario& recorded,
                        std::vector<RecordedProgram> programs, std::vector<HostInput> inputs,
-                       std::uint64_t endTick) {
+                       std::uint64_t endTick, std::shared_ptr<const Mission> mission) {
     Recording recording;
+    if (mission) recording.mission = mission->id;
     recording.scenario = recorded;
     // A debugger's flight may go on past the scenario's time limit: the recording's limit then
     // covers its end, or it would be refused as a flight that cannot be.
@@ -514,6 +515,7 @@ Recording recordFlight(const Scenario& scenario, const RecordedScenario& recorde
     recording.endTick = endTick;
     const auto assembled = assemblePrograms(recording);
     Simulation simulation(scenario, assembled.front());
+    if (mission) simulation.setMission(std::move(mission));
     // The replay observer puts the inputs back (it has no checkpoints to compare yet), the
     // recording observer takes the checkpoints after it.
     ReplayObserver inputs_(recording, assembled, nullptr);

@@ -181,11 +181,12 @@ FlightOptions recordedOptions(const Recording& recording);
 
 // A recording of a flight known by its parts (the IDE's flight, from its Timeline): flies it
 // once from the launch to `endTick` to take the checkpoints. `programs` are the texts of the
-// programs flown, each from its tick; `inputs` the host inputs. Throws RecordingError when a
-// program does not assemble.
+// programs flown, each from its tick; `inputs` the host inputs. With a `mission` (a shipped
+// one: the recording names it by id) its progress is in the digests, as ofs-cli records it.
+// Throws RecordingError when a program does not assemble.
 Recording recordFlight(const Scenario& scenario, const RecordedScenario& recorded,
                        std::vector<RecordedProgram> programs, std::vector<HostInput> inputs,
-                       std::uint64_t endTick);
+                       std::uint64_t endTick, std::shared_ptr<const Mission> mission = nullptr);
 
 // Flies `recording` again and checks it (what `ofs-cli run --replay` does, without output).
 // Throws RecordingError or ScenarioError as the parts do.

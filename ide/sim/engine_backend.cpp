@@ -193,8 +193,9 @@ public:
         const Simulation& known = timeline_->known();
         try {
             // The checkpoints come from flying it once more, from the launch to the end known.
-            const Recording recording = recordFlight(scenario_, recorded, std::move(programs),
-                                                     known.hostInputs(), known.tickCount());
+            const Recording recording =
+                recordFlight(scenario_, recorded, std::move(programs), known.hostInputs(),
+                             known.tickCount(), mission_);
             const std::string json = toJson(recording);
             QString why;
             if (!saveFileAtomically(path, QByteArray::fromStdString(json), &why)) {
@@ -216,8 +217,13 @@ public:
             scenario_ = std::move(scenario);
             recordedSource_ = QString::fromStdString(recording.scenario.source);
             recordedFileText_ = recording.scenario.fileText;
-            // Another mission's recording (or none) flies without this one.
-            if (mission_ && recording.mission != mission_->id) mission_.reset();
+            // A recording flies with the mission it was flown with (its digests cover it),
+            // whatever this backend's.
+            if (recording.mission.empty())
+                mission_.reset();
+            else if (!mission_ || recording.mission != mission_->id)
+                mission_ =
+                    std::make_shared<const Mission>(loadMission(recording.mission, scenariosDir()));
             Timeline::Options options;
             options.mission = mission_;
             timeline_ = std::make_unique<Timeline>(scenario_, programs.front(), options);

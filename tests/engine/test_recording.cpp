@@ -1,5 +1,6 @@
 // Recordings (.ofsflight): the JSON form, its errors, and replays of flights with host inputs
 // and a re-fly branch, as the IDE saves them.
+#include "engine/mission.h"
 #include "engine/recording.h"
 #include "engine/resources.h"
 #include "engine/timeline.h"
@@ -225,6 +226,27 @@ private slots:
         QCOMPARE(read.scenario.tMax_s, 2.4);
         const ReplayCheck check = replayRecording(read, test::presetDir());
         QVERIFY2(check.reproduced, check.message.c_str());
+    }
+
+    void aDebuggersMissionFlightRecordsItsMission() {
+        // The IDE's Save Flight during a mission: the mission in the file and its digests.
+        const auto mission =
+            std::make_shared<const Mission>(loadMission("lift-off", test::presetDir()));
+        RecordedScenario recorded;
+        recorded.source = mission->scenarioSource;
+        recorded.tMax_s = mission->tMax_s;
+        const Recording recording = recordFlight(
+            mission->scenario, recorded,
+            {RecordedProgram{0, "lift-off.asm",
+                             test::readSourceFile("tests/data/missions/lift-off.asm")}},
+            {}, 3000, mission);
+        const Recording read = parseRecording(toJson(recording), "t.ofsflight");
+        QCOMPARE(read.mission, std::string("lift-off"));
+        const ReplayCheck check = replayRecording(read, test::presetDir());
+        QVERIFY2(check.reproduced, check.message.c_str());
+        Recording without = read; // the same digests read without the mission: they differ
+        without.mission.clear();
+        QVERIFY(!replayRecording(without, test::presetDir()).reproduced);
     }
 
     void aReplayEndsAtTheRecordedTickExactly() {

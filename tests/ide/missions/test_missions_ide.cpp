@@ -4,6 +4,7 @@
 // progress file ofs-cli reads too); a failure shows its banner, whose Step Back goes to just
 // before it and Re-fly from Here flies the edited program from there; time travel un-ticks.
 #include "ide/debugger/debug_session.h"
+#include "ide/debugger/time_travel_controls.h"
 #include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
 #include "ide/main_window.h"
@@ -16,6 +17,8 @@
 #include "tests/ide/ide_test_support.h"
 
 #include "engine/grading.h"
+#include "engine/recording.h"
+#include "engine/resources.h"
 
 #include <QAction>
 #include <QComboBox>
@@ -303,6 +306,47 @@ private slots:
             10000));
         QCOMPARE(w.session()->latest().t_s, 59.996);
         QVERIFY(!dock(w)->banner()->isVisible());
+    }
+
+    // File > Save Flight during a mission keeps the mission (ofs-cli run --replay judges it
+    // again); File > Open Flight flies it with it, the Mission dock showing it. (The file
+    // dialogs are skipped: saveFlight/openFlight are what they call.)
+    void aSavedFlightKeepsItsMission() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("lift-off.ofsflight"));
+        {
+            MainWindow w(flightOptions());
+            w.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&w));
+            QVERIFY(startByClicks(w, QStringLiteral("lift-off")));
+            typeProgram(w, sourceFile(QStringLiteral("tests/data/missions/lift-off.asm")));
+            fastest(w);
+            QVERIFY(flyUntil(w, ofs::MissionStatus::Passed));
+            QStringList messages;
+            connect(w.session(), &DebugSession::message, this,
+                    [&](const QString& m) { messages << m; });
+            w.timeTravel()->saveFlight(path);
+            QTRY_VERIFY_WITH_TIMEOUT(!messages.isEmpty(), 20000);
+            QVERIFY2(messages.last().startsWith(QStringLiteral("Saved the flight")),
+                     qPrintable(messages.last()));
+        }
+        QCOMPARE(ofs::readRecording(path.toStdString()).mission, std::string("lift-off"));
+        QCOMPARE(ofs::replayRecording(ofs::readRecording(path.toStdString()), ofs::scenariosDir())
+                     .reproduced,
+                 true);
+        MainWindow w(flightOptions());
+        w.show();
+        QStringList messages;
+        connect(w.session(), &DebugSession::message, this,
+                [&](const QString& m) { messages << m; });
+        QVERIFY(w.timeTravel()->openFlight(path));
+        QTRY_VERIFY_WITH_TIMEOUT(
+            messages.join(QLatin1Char('\n')).contains(QStringLiteral("bit for bit")), 20000);
+        QTRY_VERIFY(w.session()->latest().mission);
+        QCOMPARE(dock(w)->model()->rowCount(), 1);
+        QVERIFY(!dock(w)->model()->isMet(0)); // at T+0
+        w.session()->jumpToTime(9.792);
+        QTRY_VERIFY(dock(w)->model()->isMet(0));
     }
 
     // first-orbit's 6,000 s hold, half held (the model alone: a real hold takes 21 minutes of
