@@ -349,6 +349,36 @@ private slots:
         QTRY_VERIFY(dock(w)->model()->isMet(0));
     }
 
+    // A scored mission's result: this flight's score beside the personal best before it.
+    void theResultComparesWithThePersonalBest() {
+        MissionCatalog catalog;
+        const auto mission = catalog.find(QStringLiteral("frugal-orbit"));
+        QVERIFY(mission && mission->scores.size() == 2); // propellant_t, program_bytes
+        ofs::MissionProgress progress;
+        progress.status = ofs::MissionStatus::Passed;
+        progress.decidedTick = 250 * 7000;
+        progress.objectives[0] = {true, 250 * 7000, true, 250 * 1000};
+        ofs::MissionRecord before;
+        before.passed = true;
+        before.best["propellant_t"] = 0.2;
+        before.best["program_bytes"] = 280;
+        MissionResultDialog better(*mission, progress, {0.25, 300}, before, true);
+        const int row = static_cast<int>(mission->objectives.size());
+        QCOMPARE(better.table()->item(row, 0)->text(), QStringLiteral("Propellant left"));
+        QCOMPARE(better.table()->item(row, 1)->text(), QStringLiteral("0.250 t"));
+        QCOMPARE(better.table()->item(row, 2)->text(), QStringLiteral("new best (was 0.200 t)"));
+        QCOMPARE(better.table()->item(row + 1, 1)->text(), QStringLiteral("300 bytes"));
+        QCOMPARE(better.table()->item(row + 1, 2)->text(), QStringLiteral("best 280 bytes"));
+        MissionResultDialog worse(*mission, progress, {0.1, 260}, before, true);
+        QCOMPARE(worse.table()->item(row, 2)->text(), QStringLiteral("best 0.200 t"));
+        QCOMPARE(worse.table()->item(row + 1, 2)->text(),
+                 QStringLiteral("new best (was 280 bytes)"));
+        MissionResultDialog first(*mission, progress, {0.1, 260}, std::nullopt, true);
+        QCOMPARE(first.table()->item(row, 2)->text(),
+                 QStringLiteral("first: 0.100 t is your best"));
+        QVERIFY(first.nextButton()->isVisibleTo(&first));
+    }
+
     // first-orbit's 6,000 s hold, half held (the model alone: a real hold takes 21 minutes of
     // flight before it starts; docs/images/mission-objectives.png shows one flown).
     void aHoldShowsHowFarItHasCome() {
