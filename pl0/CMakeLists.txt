@@ -8,6 +8,7 @@ add_library(ofs_pl0 STATIC
   checker.cpp
   codegen.cpp
   compiler.cpp
+  debug_info.cpp
 )
 target_link_libraries(ofs_pl0 PUBLIC ofs_vm)
 target_compile_features(ofs_pl0 PUBLIC cxx_std_20)

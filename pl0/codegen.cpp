@@ -710,6 +710,7 @@ private:
                 line("st r13, r15");
             }
         }
+        label(d.label + ".body"); // where a debugger's step into stops (pl0/debug_info.h)
         if (b.body) statement(*b.body);
         if (d.kind == Declaration::Kind::Function)
             line(d.type == Type::Real ? "fset f0, 0.0               ; no return: 0"

@@ -75,6 +75,7 @@ Compiled compile(std::string_view source) {
         Generated g = generate(program, splitLines(source));
         out.assembly = std::move(g.assembly);
         out.sourceLineOfAsmLine = std::move(g.sourceLineOfAsmLine);
+        out.debug = collectDebugInfo(program);
     }
     out.diagnostics = diagnostics.take();
     std::stable_sort(out.diagnostics.begin(), out.diagnostics.end(),
@@ -110,6 +111,7 @@ Pl0Program build(std::string_view source, const vm::AssembleOptions& options) {
         diagnostics.push_back(std::move(d));
     }
     out.program.diagnostics = std::move(diagnostics);
+    locate(out.compiled.debug, out.program);
     toSourceLines(out);
     return out;
 }

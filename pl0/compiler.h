@@ -2,6 +2,7 @@
 // the tests compile through here, and keep the map from each address back to its PL/0 line.
 #pragma once
 
+#include "pl0/debug_info.h"
 #include "pl0/diagnostics.h"
 #include "vm/assembler.h"
 
@@ -15,6 +16,7 @@ struct Compiled {
     std::vector<Diagnostic> diagnostics;  // the compiler's, all at once
     std::string assembly;                 // empty when there are errors
     std::vector<int> sourceLineOfAsmLine; // [assembly line - 1] -> PL/0 line, 0 for none
+    DebugInfo debug;                      // located by build()
     [[nodiscard]] bool ok() const;
 };
 
