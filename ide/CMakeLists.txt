@@ -15,6 +15,7 @@ add_library(ofs_ide STATIC
   editor/asm_lexer.cpp
   editor/code_editor.cpp
   editor/pl0_lexer.cpp
+  editor/generated_assembly.cpp
   editor/editor_tabs.cpp
   editor/file_io.cpp
   editor/find_bar.cpp
@@ -25,6 +26,7 @@ add_library(ofs_ide STATIC
   debugger/call_stack.cpp
   debugger/call_stack_model.cpp
   debugger/debug_session.cpp
+  debugger/pl0_debug_controls.cpp
   debugger/time_travel_controls.cpp
   help/help_window.cpp
   help/help.qrc
@@ -47,6 +49,8 @@ add_library(ofs_ide STATIC
   panels/registers/registers_model.cpp
   panels/telemetry/telemetry_dock.cpp
   panels/telemetry/telemetry_model.cpp
+  panels/variables/variables_dock.cpp
+  panels/variables/variables_model.cpp
   view3d/camera.cpp
   view3d/flight_gl_widget.cpp
   view3d/flight_scene.cpp

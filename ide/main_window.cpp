@@ -7,10 +7,12 @@
 #include "ide/debugger/breakpoints_dock.h"
 #include "ide/debugger/breakpoints_model.h"
 #include "ide/debugger/debug_session.h"
+#include "ide/debugger/pl0_debug_controls.h"
 #include "ide/debugger/time_travel_controls.h"
 #include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
 #include "ide/editor/find_bar.h"
+#include "ide/editor/generated_assembly.h"
 #include "ide/editor/recovery_store.h"
 #include "ide/help/help_window.h"
 #include "ide/icons.h"
@@ -25,6 +27,7 @@
 #include "ide/panels/registers/registers_dock.h"
 #include "ide/panels/registers/registers_model.h"
 #include "ide/panels/telemetry/telemetry_dock.h"
+#include "ide/panels/variables/variables_dock.h"
 #include "ide/sim/sim_backend.h"
 #include "ide/sim/sim_controller.h"
 #include "ide/view3d/flight_view.h"
@@ -215,14 +218,21 @@ void MainWindow::createDocks() {
     connect(programsDock_, &ProgramsDock::programActivated, this,
             [this](const QString& path) { openFile(path); });
     breakpointsDock_ = new BreakpointsDock(session_->breakpoints(), this);
+    pl0Debug_ = new Pl0DebugControls(session_, editors_, this);
 
     // Code on the left, the machine on the right, the flight below the 3D view in the centre.
     addDockWidget(Qt::LeftDockWidgetArea, editorDock_);
+    // The generated assembly beside the PL/0 source (split before the editor has tabs: a
+    // split of a tabbed dock would be one more tab); shown from the View menu.
+    splitDockWidget(editorDock_, pl0Debug_->assemblyDock(), Qt::Horizontal);
+    pl0Debug_->assemblyDock()->hide();
     addDockWidget(Qt::LeftDockWidgetArea, programsDock_);
     tabifyDockWidget(editorDock_, programsDock_);
     editorDock_->raise();
     addDockWidget(Qt::RightDockWidgetArea, registersDock_);
     addDockWidget(Qt::RightDockWidgetArea, telemetryDock_);
+    tabifyDockWidget(registersDock_, pl0Debug_->variablesDock());
+    registersDock_->raise();
     tabifyDockWidget(telemetryDock_, memoryDock_);
     addDockWidget(Qt::BottomDockWidgetArea, plotsDock_);
     tabifyDockWidget(plotsDock_, commandsDock_);
@@ -279,8 +289,17 @@ void MainWindow::resizeEvent(QResizeEvent* event) {
 }
 
 QList<QDockWidget*> MainWindow::docks() const {
-    return {editorDock_, problemsDock_, registersDock_, memoryDock_,     telemetryDock_,
-            plotsDock_,  commandsDock_, programsDock_,  breakpointsDock_};
+    return {editorDock_,
+            problemsDock_,
+            registersDock_,
+            memoryDock_,
+            telemetryDock_,
+            plotsDock_,
+            commandsDock_,
+            programsDock_,
+            breakpointsDock_,
+            pl0Debug_->variablesDock(),
+            pl0Debug_->assemblyDock()};
 }
 
 void MainWindow::connectBreakpointsDock() {
@@ -518,11 +537,14 @@ void MainWindow::createMenus() {
     debug->addAction(stepOverAction_);
     debug->addAction(stepLineAction_);
     debug->addAction(stepOutAction_);
+    debug->addAction(pl0Debug_->stepIntoLineAction());
+    debug->addAction(pl0Debug_->stepOutLineAction());
     debug->addAction(stepTickAction_);
     debug->addAction(runToCursorAction_);
     debug->addSeparator();
     debug->addAction(timeTravel_->stepBackAction());
     debug->addAction(timeTravel_->stepBackTickAction());
+    debug->addAction(pl0Debug_->stepBackLineAction());
     debug->addAction(timeTravel_->reverseContinueAction());
     debug->addAction(timeTravel_->reflyAction());
     debug->addSeparator();
@@ -853,6 +875,7 @@ void MainWindow::onSnapshot(const SimSnapshot& s) {
     if (s.runState != RunState::Running) memoryDock_->setPc(s.registers.pc);
     memoryDock_->setProgram(session_->program());
     timeTravel_->setSnapshot(s);
+    pl0Debug_->setSnapshot(s);
     updateActions();
 }
 
@@ -867,6 +890,7 @@ void MainWindow::updateActions() {
     stepOverAction_->setEnabled(haveEditor && state != RunState::Running);
     stepLineAction_->setEnabled(haveEditor && state != RunState::Running);
     stepOutAction_->setEnabled(haveEditor && state != RunState::Running);
+    pl0Debug_->setStepsEnabled(haveEditor && state != RunState::Running);
     runToCursorAction_->setEnabled(haveEditor && state != RunState::Running);
     saveAction_->setEnabled(haveEditor);
     saveAsAction_->setEnabled(haveEditor);
@@ -971,6 +995,7 @@ void MainWindow::setTheme(Theme theme) {
     applyApplicationTheme(theme);
     editors_->setTheme(theme);
     session_->registers()->setTheme(theme);
+    pl0Debug_->setTheme(theme);
     session_->memory()->setTheme(theme);
     memoryDock_->setTheme(theme);
     plotsDock_->setTheme(theme);

@@ -33,6 +33,7 @@ class HelpWindow;
 class MemoryDock;
 class PlotsDock;
 class TimeTravelControls;
+class Pl0DebugControls;
 class ProblemsDock;
 class ProblemsModel;
 class ProgramsDock;
@@ -86,6 +87,7 @@ public:
     // Null until Help is first opened.
     HelpWindow* helpWindow() const { return helpWindow_; }
     TimeTravelControls* timeTravel() const { return timeTravel_; }
+    Pl0DebugControls* pl0Debug() const { return pl0Debug_; }
     view3d::FlightView* flightView() const { return flightView_; }
     QAction* ghostAction() const { return ghostAction_; }
 
@@ -148,6 +150,7 @@ private:
     SimController* sim_ = nullptr;
     DebugSession* session_ = nullptr;
     TimeTravelControls* timeTravel_ = nullptr;
+    Pl0DebugControls* pl0Debug_ = nullptr;
     EditorTabs* editors_ = nullptr;
     ProblemsModel* problemsModel_ = nullptr;
 

@@ -1,6 +1,7 @@
 #include "ide/debugger/call_stack_model.h"
 
 #include "ide/theme.h"
+#include "pl0/compiler.h"
 
 #include <QFileInfo>
 
@@ -30,6 +31,10 @@ void CallStackModel::setStack(std::shared_ptr<const vm::Program> program,
     endResetModel();
 }
 
+void CallStackModel::setPl0Program(std::shared_ptr<const pl0::Pl0Program> program) {
+    pl0_ = std::move(program);
+}
+
 void CallStackModel::clear() {
     beginResetModel();
     frames_.clear();
@@ -46,6 +51,10 @@ int CallStackModel::columnCount(const QModelIndex& parent) const {
 
 QString CallStackModel::place(std::uint32_t address) const {
     if (!program_) return hex4(address);
+    if (pl0_)
+        for (const pl0::RoutineInfo& r : pl0_->compiled.debug.routines)
+            if (pl0_->compiled.debug.located && r.entry == address)
+                return QString::fromStdString(r.signature);
     if (const auto label = program_->labelAt(address)) return QString::fromStdString(*label);
     // The nearest label before it, and how far past it.
     const std::pair<const std::string, vm::Symbol>* best = nullptr;

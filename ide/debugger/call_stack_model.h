@@ -8,6 +8,10 @@
 
 #include <memory>
 
+namespace ofs::pl0 {
+struct Pl0Program;
+}
+
 namespace ofs::ide {
 
 class CallStackModel : public QAbstractTableModel {
@@ -20,6 +24,8 @@ public:
     void setStack(std::shared_ptr<const vm::Program> program, std::span<const std::uint8_t> memory,
                   std::uint32_t sp);
     void clear();
+    // A Flight PL/0 program's routines are named as in its source ("fact(n: integer)").
+    void setPl0Program(std::shared_ptr<const pl0::Pl0Program> program);
     const std::vector<CallFrame>& frames() const { return frames_; }
 
     int rowCount(const QModelIndex& parent = {}) const override;
@@ -35,6 +41,7 @@ private:
 
     std::shared_ptr<const vm::Program> program_;
     std::vector<CallFrame> frames_;
+    std::shared_ptr<const pl0::Pl0Program> pl0_;
 };
 
 } // namespace ofs::ide

@@ -11,7 +11,9 @@
 #include "ide/panels/plots/plot_series.h"
 #include "ide/panels/registers/registers_model.h"
 #include "ide/panels/telemetry/telemetry_model.h"
+#include "ide/panels/variables/variables_model.h"
 #include "ide/sim/sim_controller.h"
+#include "pl0/compiler.h"
 #include "vm/fault_report.h"
 
 #include <QFileInfo>
@@ -25,7 +27,8 @@ DebugSession::DebugSession(SimController* sim, QObject* parent)
       memory_(new MemoryModel(this)), telemetryBlock_(new TelemetryBlockModel(this)),
       telemetry_(new TelemetryModel(this)), commands_(new LogModel(this)),
       events_(new LogModel(this)), plotSeries_(new PlotSeries(this)),
-      breakpoints_(new BreakpointsModel(this)), callStack_(new CallStackModel(this)) {
+      breakpoints_(new BreakpointsModel(this)), callStack_(new CallStackModel(this)),
+      variables_(new VariablesModel(this)) {
     connect(sim_, &SimController::snapshot, this, &DebugSession::onSnapshot);
     connect(breakpoints_, &BreakpointsModel::watchpointsChanged, this,
             &DebugSession::syncWatchpoints);
@@ -128,6 +131,8 @@ bool DebugSession::takeProgram(CodeEditor* editor) {
     editor_->setFaultLine(0, {});
     faultShown_ = false;
     program_ = std::make_shared<const vm::Program>(editor->program());
+    pl0_ = editor->pl0Program();
+    callStack_->setPl0Program(pl0_);
     return true;
 }
 
@@ -211,7 +216,10 @@ void DebugSession::saveFlight(const QString& path) {
         emit message(tr("Fly a program with a rocket first: there is no flight to save"));
         return;
     }
-    sim_->saveRecording(path, editor_ ? editor_->displayName() : QStringLiteral("program.asm"));
+    // The name tells a replay which compiler the program needs: a new PL/0 buffer's is .pl0.
+    QString name = editor_ ? editor_->displayName() : QStringLiteral("program.asm");
+    if (editor_ && editor_->isPl0() && !name.endsWith(QStringLiteral(".pl0"))) name += ".pl0";
+    sim_->saveRecording(path, name);
 }
 
 bool DebugSession::openFlight(CodeEditor* editor, const QString& path) {
@@ -247,6 +255,8 @@ void DebugSession::startManual() {
     editor_ = nullptr;
     faultShown_ = false;
     program_ = std::make_shared<const vm::Program>(vm::assemble(manualIdleSource()));
+    pl0_.reset();
+    callStack_->setPl0Program(nullptr);
     loadedAfterSerial_ = sim_->latest().serial;
     memory_->setProgram(*program_);
     sim_->setBreakpointConditions({});
@@ -314,6 +324,38 @@ void DebugSession::stepLine(CodeEditor* editor) {
 void DebugSession::stepOut(CodeEditor* editor) {
     if (!manual_ && !ensureStarted(debuggedEditor(editor))) return;
     sim_->stepOut();
+}
+
+QList<quint32> DebugSession::lineStepCandidates(bool prologues) const {
+    QList<quint32> candidates;
+    if (!pl0_ || !program_) return candidates;
+    const pl0::DebugInfo& info = pl0_->compiled.debug;
+    for (const vm::SourceSpan& s : program_->spans) {
+        if (!s.isCode || s.file != 0 || s.line <= 0) continue;
+        const pl0::RoutineInfo* r = info.routineAt(s.address);
+        if (!prologues && r && s.address < r->body) continue;
+        candidates << s.address;
+    }
+    return candidates;
+}
+
+void DebugSession::stepIntoLine(CodeEditor* editor) {
+    if (manual_ || !ensureStarted(debuggedEditor(editor))) return;
+    sim_->stepIntoLine(lineStepCandidates(false));
+}
+
+void DebugSession::stepOutLine(CodeEditor* editor) {
+    if (manual_ || !ensureStarted(debuggedEditor(editor))) return;
+    sim_->stepOutLine(lineStepCandidates(false));
+}
+
+void DebugSession::stepBackLine() {
+    if (!canTravel()) {
+        emit message(tr("Step Back Line needs time travel: fly the program in a scenario with a "
+                        "rocket"));
+        return;
+    }
+    sim_->stepBackLine(lineStepCandidates(true));
 }
 
 void DebugSession::runToLine(CodeEditor* editor, int line) {
@@ -393,6 +435,7 @@ void DebugSession::onSnapshot(const SimSnapshot& s) {
     const auto* bytes = reinterpret_cast<const std::uint8_t*>(s.memory.constData());
     callStack_->setStack(program_, {bytes, static_cast<std::size_t>(s.memory.size())},
                          s.registers.sp);
+    variables_->setState(pl0_, s.memory, s.registers, !fresh);
     memory_->setMemory(s.memory, s.registers.pc, !fresh);
     telemetryBlock_->setMemory(s.memory);
     telemetry_->setSnapshot(s);

@@ -14,6 +14,10 @@
 #include <memory>
 #include <optional>
 
+namespace ofs::pl0 {
+struct Pl0Program;
+}
+
 namespace ofs::ide {
 
 class BreakpointsModel;
@@ -27,6 +31,7 @@ class RegistersModel;
 class SimController;
 class TelemetryBlockModel;
 class TelemetryModel;
+class VariablesModel;
 
 class DebugSession : public QObject {
     Q_OBJECT
@@ -42,6 +47,7 @@ public:
     PlotSeries* plotSeries() const { return plotSeries_; }
     BreakpointsModel* breakpoints() const { return breakpoints_; }
     CallStackModel* callStack() const { return callStack_; }
+    VariablesModel* variables() const { return variables_; }
     // The tabs where the files a program includes are opened when execution enters them, and
     // whose breakpoints count when they show one of those files.
     void setEditors(EditorTabs* editors);
@@ -54,6 +60,9 @@ public:
     bool start(CodeEditor* editor);
     CodeEditor* editor() const { return editor_; }
     const vm::Program* program() const { return program_.get(); }
+    // The Flight PL/0 program being debugged (its generated assembly and debug info), or
+    // nullptr for assembly.
+    std::shared_ptr<const pl0::Pl0Program> pl0Program() const { return pl0_; }
     const SimSnapshot& latest() const;
 
     // The debugger's commands on `editor` (the current tab); each starts a session first when
@@ -68,6 +77,12 @@ public:
     void stepOver(CodeEditor* editor);
     void stepLine(CodeEditor* editor);
     void stepOut(CodeEditor* editor);
+    // By source line at any depth (a Flight PL/0 line): into a call (to its routine's first
+    // line, past the prologue), out of one (to the caller's next line), and back (time travel:
+    // to where the line before began, with the values it had).
+    void stepIntoLine(CodeEditor* editor);
+    void stepOutLine(CodeEditor* editor);
+    void stepBackLine();
     // Ctrl+F10: run until the VM reaches `line` (the next line with code).
     void runToLine(CodeEditor* editor, int line);
     void setWarp(double warp);
@@ -115,6 +130,9 @@ private:
     // The editor's program becomes the one the debugger runs (false, and said, if it has errors).
     bool takeProgram(CodeEditor* editor);
     void startManual();
+    // Where a line step may stop: a PL/0 program's own code, without its routines' prologues
+    // unless `prologues`; empty (everything) for assembly.
+    QList<quint32> lineStepCandidates(bool prologues) const;
     QList<quint32> breakpointAddresses() const;
     QHash<quint32, BreakpointCondition> breakpointConditions() const;
     void onSnapshot(const SimSnapshot& snapshot);
@@ -139,10 +157,12 @@ private:
     PlotSeries* plotSeries_;
     BreakpointsModel* breakpoints_;
     CallStackModel* callStack_;
+    VariablesModel* variables_;
     QPointer<EditorTabs> editors_;
     QPointer<CodeEditor> arrowEditor_; // an included file's tab showing the arrow
     QPointer<CodeEditor> editor_;
     std::shared_ptr<const vm::Program> program_;
+    std::shared_ptr<const pl0::Pl0Program> pl0_;
     bool faultShown_ = false;
     bool manual_ = false;
     std::uint64_t loadedAfterSerial_ = 0; // the latest serial when we last asked for a load

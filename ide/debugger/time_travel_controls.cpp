@@ -1,5 +1,7 @@
 #include "ide/debugger/time_travel_controls.h"
 
+#include "pl0/compiler.h"
+
 #include "ide/debugger/debug_session.h"
 #include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
@@ -158,6 +160,8 @@ bool TimeTravelControls::openFlight(const QString& path) {
                 count == 1 ? base
                            : tr("%1 v%2 (from T+%3 s)").arg(base).arg(i + 1).arg(from_s, 0, 'f', 3);
             CodeEditor* editor = editors_->newFile(name);
+            // The recorded file's name says its language: a .pl0 program's tab compiles it so.
+            editor->setUntitledPl0(pl0::isPl0File(program.file));
             editor->setText(QString::fromStdString(program.text));
             editor->setModified(false);
             if (!first) first = editor;

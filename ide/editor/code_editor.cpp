@@ -6,12 +6,14 @@
 #include "ide/editor/asm_lexer.h"
 #include "ide/editor/pl0_lexer.h"
 #include "pl0/compiler.h"
+#include "pl0/lexer.h"
 #include "vm/isa.h"
 #include "vm/memory_map.h"
 
 #include <Qsci/qscistyle.h>
 
 #include <QContextMenuEvent>
+#include <QGuiApplication>
 #include <QFileInfo>
 #include <QImage>
 #include <QInputDialog>
@@ -91,6 +93,45 @@ QString operandSignature(const vm::InstructionInfo& info) {
         }
     }
     return parts.join(QStringLiteral(", "));
+}
+
+// The names a Flight PL/0 text declares (constants, variables, parameters, procedures and
+// functions), read from its tokens so that a program with errors, as one being typed has,
+// still offers them.
+QStringList declaredPl0Names(const std::string& source) {
+    pl0::Diagnostics ignored;
+    const std::vector<pl0::Token> tokens = pl0::tokenize(source, ignored);
+    enum class Section { None, Const, Var, Parameters } section = Section::None;
+    QStringList names;
+    const auto isName = [](const pl0::Token& t) { return t.kind == pl0::Token::Kind::Name; };
+    for (std::size_t i = 0; i < tokens.size(); ++i) {
+        const pl0::Token& t = tokens[i];
+        const pl0::Token* next = i + 1 < tokens.size() ? &tokens[i + 1] : nullptr;
+        if (isName(t) && (t.text == "procedure" || t.text == "function")) {
+            if (next && isName(*next)) names << QString::fromStdString(next->text);
+            section = Section::None;
+            if (i + 2 < tokens.size() && tokens[i + 2].text == "(") section = Section::Parameters;
+            i += 1;
+            continue;
+        }
+        if (isName(t) && t.text == "const")
+            section = Section::Const;
+        else if (isName(t) && t.text == "var")
+            section = Section::Var;
+        else if (isName(t) && t.text == "begin")
+            section = Section::None;
+        else if (t.text == ")" && section == Section::Parameters)
+            section = Section::None;
+        else if (isName(t) && section != Section::None && next &&
+                 (next->text == "," || next->text == ":" ||
+                  (section == Section::Const && next->text == "=") ||
+                  (section == Section::Var && next->text == ";")))
+            names << QString::fromStdString(t.text);
+    }
+    names.removeDuplicates();
+    const QStringList reserved = Pl0Lexer::words();
+    names.removeIf([&](const QString& n) { return reserved.contains(n); });
+    return names;
 }
 
 } // namespace
@@ -290,7 +331,13 @@ void CodeEditor::runAssembler() {
     if (filePath_.isEmpty()) options.resolver = vm::diskIncludes({vm::shippedLibraryDir()});
     // A new PL/0 buffer is compiled as PL/0: the compiler is chosen by the name.
     if (filePath_.isEmpty() && untitledPl0_) options.fileName = "untitled.pl0";
-    program_ = pl0::assembleProgram(text().toStdString(), options);
+    if (pl0::isPl0File(options.fileName)) {
+        pl0_ = std::make_shared<const pl0::Pl0Program>(pl0::build(text().toStdString(), options));
+        program_ = pl0_->program;
+    } else {
+        pl0_.reset();
+        program_ = pl0::assembleProgram(text().toStdString(), options);
+    }
     applyDiagnostics();
     emit assembled();
 }
@@ -572,6 +619,7 @@ void CodeEditor::onDwellStart(int position, int x, int y) {
 }
 
 QStringList CodeEditor::allNames() const {
+    if (isPl0()) return Pl0Lexer::words() + declaredPl0Names(text().toStdString());
     QStringList all;
     for (const vm::InstructionInfo& info : vm::instructions())
         all << QString::fromUtf8(info.mnemonic.data(), info.mnemonic.size());
@@ -659,11 +707,16 @@ QString CodeEditor::wordBeforeCursor() const {
     const long lineStart =
         SendScintilla(SCI_POSITIONFROMLINE, SendScintilla(SCI_LINEFROMPOSITION, pos));
     const QByteArray before = bytes(static_cast<int>(lineStart), static_cast<int>(pos)).chopped(1);
-    if (before.contains(';')) return {}; // in a comment
+    // In a comment: after an assembly `;`, a PL/0 `//` or inside a PL/0 `{ … }` on the line.
+    const bool pl0 = isPl0();
+    if (pl0 ? before.contains("//") || before.lastIndexOf('{') > before.lastIndexOf('}')
+            : before.contains(';'))
+        return {};
     int i = static_cast<int>(before.size());
     while (i > 0) {
         const char c = before[i - 1];
-        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.')) break;
+        // A PL/0 name has no dots (`end.` ends the program).
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || (c == '.' && !pl0))) break;
         --i;
     }
     return QString::fromLatin1(before.mid(i));
@@ -673,13 +726,19 @@ void CodeEditor::showCompletions() {
     const QString prefix = wordBeforeCursor();
     const QStringList list = completionsFor(prefix);
     if (list.isEmpty()) return;
+    // Scintilla places the list on the screen under the caret and reads that screen without
+    // asking whether there is one: with the caret beyond every screen (a window partly off
+    // them) there is none, and no list.
+    const long pos = SendScintilla(SCI_GETCURRENTPOS);
+    const QPoint caret(static_cast<int>(SendScintilla(SCI_POINTXFROMPOSITION, 0, pos)),
+                       static_cast<int>(SendScintilla(SCI_POINTYFROMPOSITION, 0, pos)));
+    if (!QGuiApplication::screenAt(viewport()->mapToGlobal(caret))) return;
     const QByteArray joined = list.join(QLatin1Char(' ')).toLatin1();
     SendScintilla(SCI_AUTOCSHOW, static_cast<unsigned long>(prefix.size()), joined.constData());
 }
 
 void CodeEditor::onCharAdded(int ch) {
-    if (isPl0()) return; // the completion list knows the assembly language's words
-    const bool wordChar = std::isalnum(ch) || ch == '_' || ch == '.';
+    const bool wordChar = std::isalnum(ch) || ch == '_' || (ch == '.' && !isPl0());
     if (!wordChar) return;
     const QString word = wordBeforeCursor();
     // A whole word (f1, fcmp) gets no list, even where longer ones start with it (f10…f15):

@@ -13,6 +13,12 @@
 #include <QHash>
 #include <QTimer>
 
+#include <memory>
+
+namespace ofs::pl0 {
+struct Pl0Program;
+}
+
 namespace ofs::ide {
 
 class AsmLexer;
@@ -52,6 +58,9 @@ public:
     // The latest assembly of the text. After an edit it is up to kAssembleDelayMs old;
     // assembleNow() brings it up to date at once.
     const vm::Program& program() const { return program_; }
+    // A Flight PL/0 tab's compiled program (its generated assembly and debug info), the same
+    // build as program(); nullptr for assembly.
+    std::shared_ptr<const pl0::Pl0Program> pl0Program() const { return pl0_; }
     void assembleNow();
     bool assemblyPending() const { return assembleTimer_.isActive(); }
 
@@ -132,6 +141,7 @@ private:
     QString untitledName_;
     QTimer assembleTimer_;
     vm::Program program_;
+    std::shared_ptr<const pl0::Pl0Program> pl0_;
     int executionLine_ = 0;
     int faultLine_ = 0;
     QHash<int, QString> conditions_; // by conditional-breakpoint marker handle

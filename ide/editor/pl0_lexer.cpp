@@ -31,6 +31,10 @@ const char* Pl0Lexer::keywords(int set) const {
     return set == 1 ? keywordList().c_str() : nullptr;
 }
 
+QStringList Pl0Lexer::words() {
+    return QString::fromStdString(keywordList()).split(QLatin1Char(' '), Qt::SkipEmptyParts);
+}
+
 void Pl0Lexer::setTheme(Theme theme) {
     const ThemeColors& c = themeColors(theme);
     const QFont font = monospaceFont();

@@ -13,6 +13,8 @@ class Pl0Lexer : public QsciLexerPascal {
 public:
     explicit Pl0Lexer(QObject* parent = nullptr);
     const char* keywords(int set) const override;
+    // The keywords and the built-in names, for completion.
+    static QStringList words();
     void setTheme(Theme theme);
 };
 

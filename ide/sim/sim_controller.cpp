@@ -93,6 +93,18 @@ void SimController::stepOver() {
     post([w = worker_] { w->stepOver(); });
 }
 
+void SimController::stepIntoLine(const QList<quint32>& candidates) {
+    post([w = worker_, candidates] { w->stepIntoLine(candidates); });
+}
+
+void SimController::stepOutLine(const QList<quint32>& candidates) {
+    post([w = worker_, candidates] { w->stepOutLine(candidates); });
+}
+
+void SimController::stepBackLine(const QList<quint32>& candidates) {
+    post([w = worker_, candidates] { w->stepBackLine(candidates); });
+}
+
 void SimController::stepOut() {
     post([w = worker_] { w->stepOut(); });
 }

@@ -35,6 +35,9 @@ public:
     void stepOver();
     void stepLine();
     void stepOut();
+    void stepIntoLine(const QList<quint32>& candidates);
+    void stepOutLine(const QList<quint32>& candidates);
+    void stepBackLine(const QList<quint32>& candidates);
     void setBackendFactory(SimWorker::BackendFactory factory);
     // Time travel (see SimWorker).
     void jumpToTime(double t_s);

@@ -444,6 +444,89 @@ void SimWorker::stepLine() {
     runToTargets(targets, m.registers().sp, PauseReason::Step);
 }
 
+QSet<quint32> SimWorker::otherLines(const QList<quint32>& candidates, std::uint32_t address) const {
+    const vm::SourceSpan* here = program_->spanAt(address);
+    const QSet<quint32> allowed(candidates.begin(), candidates.end());
+    QSet<quint32> targets;
+    for (const vm::SourceSpan& s : program_->spans)
+        if (s.isCode && s.line > 0 && (allowed.isEmpty() || allowed.contains(s.address)) &&
+            (!here || s.file != here->file || s.line != here->line))
+            targets.insert(s.address);
+    return targets;
+}
+
+void SimWorker::stepIntoLine(const QList<quint32>& candidates) {
+    if (!backend_ || !program_ || state_ == RunState::Running || state_ == RunState::Finished)
+        return;
+    const vm::Machine& m = backend_->machine();
+    const QSet<quint32> targets = m.state() == vm::MachineState::Ready
+                                      ? otherLines(candidates, m.registers().pc)
+                                      : QSet<quint32>{};
+    if (targets.isEmpty()) {
+        stepInstruction();
+        return;
+    }
+    runToTargets(targets, 0, PauseReason::Step);
+}
+
+void SimWorker::stepOutLine(const QList<quint32>& candidates) {
+    if (!backend_ || !program_ || state_ == RunState::Running || state_ == RunState::Finished)
+        return;
+    const vm::Machine& m = backend_->machine();
+    const auto frames = callStack(*program_, m.memory(), m.registers().sp);
+    if (frames.empty() || m.state() != vm::MachineState::Ready) {
+        emit notice(tr("Step Out Line: the program is not in a subroutine (no return address on "
+                       "the stack)"));
+        publish(stop_);
+        return;
+    }
+    // The caller's line goes on after the return: its next line is where this stops.
+    QSet<quint32> targets = otherLines(candidates, frames.front().callAddress);
+    if (targets.isEmpty()) targets.insert(frames.front().returnAddress);
+    runToTargets(targets, frames.front().slot + 4, PauseReason::Step);
+}
+
+void SimWorker::stepBackLine(const QList<quint32>& candidates) {
+    if (!backend_ || !program_ || !backend_->canTravel()) return;
+    frameTimer_.stop();
+    const std::uint32_t sp = backend_->machine().registers().sp;
+    std::vector<std::uint32_t> addresses;
+    QSet<quint32> lineStarts; // the first instruction of each line
+    QSet<QPair<int, int>> seen;
+    const QSet<quint32> allowed(candidates.begin(), candidates.end());
+    for (const vm::SourceSpan& s : program_->spans) {
+        if (!s.isCode || s.line <= 0 || (!allowed.isEmpty() && !allowed.contains(s.address)))
+            continue;
+        addresses.push_back(s.address);
+        if (!seen.contains({s.file, s.line})) lineStarts.insert(s.address);
+        seen.insert({s.file, s.line});
+    }
+    // Every candidate is a breakpoint, so the filter sees them all in the order they ran and
+    // knows the line before each: a hit is an instruction of another line than the one before
+    // it (a line's entry), at this depth or shallower. The search replays the history one
+    // keyframe interval at a time, each from its start: there the line before is not known,
+    // and a line's first instruction counts as its entry.
+    struct Seen {
+        std::uint64_t count = 0;
+        const vm::SourceSpan* line = nullptr;
+    };
+    auto last = std::make_shared<Seen>();
+    const std::shared_ptr<const vm::Program> program = program_;
+    const auto accept = [program, last, lineStarts, sp](const vm::Machine& m) {
+        const std::uint64_t count = m.instructionCount();
+        const vm::SourceSpan* span = program->spanAt(m.registers().pc);
+        const bool known = last->line && count > last->count;
+        const bool entry =
+            known ? span && (span->file != last->line->file || span->line != last->line->line)
+                  : lineStarts.contains(m.registers().pc);
+        last->count = count;
+        last->line = span;
+        return entry && m.registers().sp >= sp;
+    };
+    const bool hit = backend_->reverseContinue(addresses, accept);
+    landed(true, hit ? PauseReason::Step : PauseReason::Travelled);
+}
+
 void SimWorker::stepOver() {
     if (!backend_ || state_ == RunState::Running || state_ == RunState::Finished) return;
     const vm::Machine& m = backend_->machine();

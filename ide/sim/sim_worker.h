@@ -68,6 +68,15 @@ public:
     void stepOut();
     // Runs to the next source line, over calls (Step Line).
     void stepLine();
+    // Source-line stepping at any depth. `candidates` are the addresses a line step may stop
+    // at (a Flight PL/0 program's own code without its routines' prologues); empty: every
+    // instruction with a line. Into: to the next line, entering calls. Out: to the return of
+    // the subroutine the PC is in, then on to the caller's next line.
+    void stepIntoLine(const QList<quint32>& candidates);
+    void stepOutLine(const QList<quint32>& candidates);
+    // Time travel: back to the moment the line before began, at this depth or shallower (the
+    // current line's start when the PC is inside it); calls in between are gone through.
+    void stepBackLine(const QList<quint32>& candidates);
 
     // Time travel (a backend with canTravel()): each pauses the run and publishes the moment
     // it lands on.
@@ -113,6 +122,9 @@ private:
     void publish(PauseReason reason);
     void offerManualCommands();
     void clearCursorTarget();
+    // The code addresses among `candidates` (all with a line, when empty) whose line is not
+    // that of `address`.
+    QSet<quint32> otherLines(const QList<quint32>& candidates, std::uint32_t address) const;
     void runToTarget(std::uint32_t address, std::uint32_t minSp, PauseReason reason);
     void runToTargets(const QSet<quint32>& addresses, std::uint32_t minSp, PauseReason reason);
     // The cursor target is at `machine`'s PC and its stack condition holds.

@@ -9,6 +9,7 @@ foreach(test
     debugger/test_debugger
     debugger/test_breakpoints
     debugger/test_time_travel
+    debugger/test_pl0_debugging
     sim/test_sim_worker
     panels/test_panel_models
     panels/test_flight_feedback

@@ -1,0 +1,70 @@
+#include "ide/panels/variables/variables_dock.h"
+
+#include "ide/panels/variables/variables_model.h"
+#include "ide/theme.h"
+
+#include <QHeaderView>
+#include <QLabel>
+#include <QListWidget>
+#include <QSignalBlocker>
+#include <QSplitter>
+#include <QTableView>
+#include <QVBoxLayout>
+
+namespace ofs::ide {
+
+VariablesDock::VariablesDock(VariablesModel* model, QWidget* parent)
+    : QDockWidget(tr("Variables"), parent), model_(model), note_(new QLabel(this)),
+      view_(new QTableView(this)), calls_(new QListWidget(this)) {
+    setObjectName(QStringLiteral("variablesDock"));
+    view_->setObjectName(QStringLiteral("variablesView"));
+    view_->setModel(model);
+    setUpCompactTable(*view_);
+    auto* header = view_->horizontalHeader();
+    header->setSectionResizeMode(VariablesModel::NameColumn, QHeaderView::ResizeToContents);
+    header->setSectionResizeMode(VariablesModel::TypeColumn, QHeaderView::ResizeToContents);
+    header->setSectionResizeMode(VariablesModel::ValueColumn, QHeaderView::Stretch);
+    calls_->setObjectName(QStringLiteral("pl0CallStackList"));
+    calls_->setFont(monospaceFont(9));
+    note_->setWordWrap(true);
+    connect(model, &VariablesModel::framesChanged, this, &VariablesDock::refreshCalls);
+    connect(calls_, &QListWidget::currentRowChanged, model, &VariablesModel::selectFrame);
+
+    auto* upper = new QWidget(this);
+    auto* upperLayout = new QVBoxLayout(upper);
+    upperLayout->setContentsMargins(0, 0, 0, 0);
+    upperLayout->setSpacing(2);
+    upperLayout->addWidget(note_);
+    upperLayout->addWidget(view_);
+    auto* lower = new QWidget(this);
+    auto* layout = new QVBoxLayout(lower);
+    layout->setContentsMargins(0, 2, 0, 0);
+    layout->setSpacing(2);
+    layout->addWidget(new QLabel(tr("Call stack (click a call to see its variables):"), this));
+    layout->addWidget(calls_);
+    auto* split = new QSplitter(Qt::Vertical, this);
+    split->addWidget(upper);
+    split->addWidget(lower);
+    split->setStretchFactor(0, 3);
+    split->setStretchFactor(1, 1);
+    setWidget(split);
+    refreshCalls();
+}
+
+void VariablesDock::refreshCalls() {
+    note_->setText(model_->hasProgram()
+                       ? QString()
+                       : tr("Debug a Flight PL/0 program (.pl0) to see its variables here."));
+    note_->setVisible(!model_->hasProgram());
+    const QSignalBlocker quiet(calls_);
+    const int count = static_cast<int>(model_->frames().size());
+    while (calls_->count() > count)
+        delete calls_->takeItem(calls_->count() - 1);
+    for (int i = 0; i < count; ++i) {
+        if (i >= calls_->count()) calls_->addItem(QString());
+        calls_->item(i)->setText(model_->frameText(i));
+    }
+    calls_->setCurrentRow(count > 0 ? model_->selectedFrame() : -1);
+}
+
+} // namespace ofs::ide
