@@ -48,7 +48,8 @@ std::optional<view3d::CameraMode> cameraModeFromName(const QString& name) {
 }
 
 int screenshot(MainWindow& window, const QString& png, double runFor_s, CodeEditor* editor,
-               view3d::CameraMode camera, std::optional<double> jumpTo_s, int steps) {
+               view3d::CameraMode camera, std::optional<double> jumpTo_s, int steps,
+               int lineSteps) {
     settle(200);
     if (editor) {
         DebugSession* session = window.session();
@@ -61,7 +62,8 @@ int screenshot(MainWindow& window, const QString& png, double runFor_s, CodeEdit
             settle(50);
             const SimSnapshot& s = session->latest();
             if (s.runState != RunState::Running && s.runState != RunState::NoProgram &&
-                (runFor_s <= 0 || s.ticks > 0 || s.runState == RunState::Finished))
+                (runFor_s <= 0 || s.ticks > 0 || s.runState == RunState::Finished ||
+                 s.pauseReason == PauseReason::Breakpoint))
                 break;
         }
         // Time travel: back (or forward) to a moment of the flight just flown.
@@ -78,6 +80,15 @@ int screenshot(MainWindow& window, const QString& png, double runFor_s, CodeEdit
             session->stepInstruction(editor);
             wall.restart();
             while (wall.elapsed() < 10000 && session->latest().serial == serial)
+                settle(20);
+        }
+        // Source lines (F8) from there, each run to its end.
+        for (int i = 0; started && i < lineSteps; ++i) {
+            const std::uint64_t serial = session->latest().serial;
+            session->stepLine(editor);
+            wall.restart();
+            while (wall.elapsed() < 30000 && (session->latest().serial == serial ||
+                                              session->latest().runState == RunState::Running))
                 settle(20);
         }
         window.plotsDock()->refresh();
@@ -159,6 +170,10 @@ struct Cli {
         QStringLiteral("steps"),
         QStringLiteral("With --screenshot: single-step this many instructions (F11) at the end."),
         QStringLiteral("N"), QStringLiteral("0")};
+    QCommandLineOption lineSteps{
+        QStringLiteral("line-steps"),
+        QStringLiteral("With --screenshot: step this many source lines (F8) at the end."),
+        QStringLiteral("N"), QStringLiteral("0")};
     QCommandLineOption camera{
         QStringLiteral("camera"),
         QStringLiteral("With --screenshot: the 3D view's camera, chase, free, map or moon."),
@@ -178,7 +193,7 @@ struct Cli {
                                      QStringLiteral("Assembly program(s) to open."),
                                      QStringLiteral("[FILE.asm...]"));
         parser.addOptions({shot, runFor, theme, size, vmOnly, raise, plots, breakAt, watch,
-                           flightWatch, camera, jumpTo, steps});
+                           flightWatch, camera, jumpTo, steps, lineSteps});
     }
 };
 
@@ -323,7 +338,13 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "ofs: --steps needs a number of instructions\n");
             return 3;
         }
-        return screenshot(window, parser.value(cli.shot), seconds, first, *mode, jumpTo, steps);
+        const int lineSteps = parser.value(cli.lineSteps).toInt(&ok);
+        if (!ok || lineSteps < 0) {
+            std::fprintf(stderr, "ofs: --line-steps needs a number of lines\n");
+            return 3;
+        }
+        return screenshot(window, parser.value(cli.shot), seconds, first, *mode, jumpTo, steps,
+                          lineSteps);
     }
     window.show();
     window.offerRecovery();

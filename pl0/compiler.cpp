@@ -72,10 +72,11 @@ Compiled compile(std::string_view source) {
     Program program = parse(tokens, diagnostics);
     if (!diagnostics.hasErrors()) check(program, diagnostics);
     if (!diagnostics.hasErrors()) {
-        Generated g = generate(program, splitLines(source));
+        const std::vector<std::string> lines = splitLines(source);
+        Generated g = generate(program, lines);
         out.assembly = std::move(g.assembly);
         out.sourceLineOfAsmLine = std::move(g.sourceLineOfAsmLine);
-        out.debug = collectDebugInfo(program);
+        out.debug = collectDebugInfo(program, lines);
     }
     out.diagnostics = diagnostics.take();
     std::stable_sort(out.diagnostics.begin(), out.diagnostics.end(),

@@ -3,6 +3,7 @@
 #include "vm/isa.h"
 #include "vm/memory_map.h"
 
+#include <cctype>
 #include <cstdio>
 #include <cstring>
 
@@ -12,10 +13,24 @@ namespace {
 
 constexpr std::size_t kMaxFrames = 4096; // a runaway recursion overflows the stack long before
 
-VariableInfo variable(const Declaration& d, VariableInfo::Kind kind) {
+// The name as the student wrote it (`burnTo`, not the tree's `burnto`).
+std::string written(const Declaration& d, const std::vector<std::string>& lines) {
+    const auto line = static_cast<std::size_t>(d.at.line - 1);
+    const auto column = static_cast<std::size_t>(d.at.column - 1);
+    if (d.at.line < 1 || d.at.column < 1 || line >= lines.size() ||
+        column + d.name.size() > lines[line].size())
+        return d.name;
+    std::string text = lines[line].substr(column, d.name.size());
+    for (std::size_t i = 0; i < text.size(); ++i)
+        if (std::tolower(static_cast<unsigned char>(text[i])) != d.name[i]) return d.name;
+    return text;
+}
+
+VariableInfo variable(const Declaration& d, VariableInfo::Kind kind,
+                      const std::vector<std::string>& lines) {
     VariableInfo v;
     v.kind = kind;
-    v.name = d.name;
+    v.name = written(d, lines);
     v.type = d.type == Type::Real ? Type::Real : Type::Integer;
     v.line = d.at.line;
     v.label = d.label;
@@ -23,13 +38,13 @@ VariableInfo variable(const Declaration& d, VariableInfo::Kind kind) {
     return v;
 }
 
-std::string signature(const Declaration& d) {
-    std::string s = d.name;
+std::string signature(const Declaration& d, const std::vector<std::string>& lines) {
+    std::string s = written(d, lines);
     if (!d.parameters.empty()) {
         s += "(";
         for (std::size_t i = 0; i < d.parameters.size(); ++i) {
             if (i) s += "; ";
-            s += d.parameters[i]->name + ": " + typeName(d.parameters[i]->type);
+            s += written(*d.parameters[i], lines) + ": " + typeName(d.parameters[i]->type);
         }
         s += ")";
     }
@@ -38,28 +53,28 @@ std::string signature(const Declaration& d) {
 }
 
 // The routines of `block` and, after each, those nested in it: the code generator's order.
-void collect(const Block& block, DebugInfo& info) {
+void collect(const Block& block, DebugInfo& info, const std::vector<std::string>& lines) {
     for (const auto& d : block.declarations) {
-        info.names.push_back(d->name);
+        info.names.push_back(written(*d, lines));
         if (d->kind != Declaration::Kind::Procedure && d->kind != Declaration::Kind::Function)
             continue;
         RoutineInfo r;
-        r.name = d->name;
+        r.name = written(*d, lines);
         r.function = d->kind == Declaration::Kind::Function;
         r.result = r.function ? d->type : Type::None;
         r.line = d->at.line;
         r.label = d->label;
-        r.signature = signature(*d);
+        r.signature = signature(*d, lines);
         for (const auto& p : d->parameters) {
-            r.parameters.push_back(variable(*p, VariableInfo::Kind::Parameter));
-            info.names.push_back(p->name);
+            r.parameters.push_back(variable(*p, VariableInfo::Kind::Parameter, lines));
+            info.names.push_back(r.parameters.back().name);
         }
         if (d->block)
             for (const auto& local : d->block->declarations)
                 if (local->kind == Declaration::Kind::Variable)
-                    r.locals.push_back(variable(*local, VariableInfo::Kind::Local));
+                    r.locals.push_back(variable(*local, VariableInfo::Kind::Local, lines));
         info.routines.push_back(std::move(r));
-        if (d->block) collect(*d->block, info);
+        if (d->block) collect(*d->block, info, lines);
     }
 }
 
@@ -113,13 +128,13 @@ const RoutineInfo* DebugInfo::routineAt(std::uint32_t pc) const {
     return nullptr;
 }
 
-DebugInfo collectDebugInfo(const Program& program) {
+DebugInfo collectDebugInfo(const Program& program, const std::vector<std::string>& sourceLines) {
     DebugInfo info;
     if (!program.block) return info;
     for (const auto& d : program.block->declarations)
         if (d->kind == Declaration::Kind::Variable)
-            info.globals.push_back(variable(*d, VariableInfo::Kind::Global));
-    collect(*program.block, info);
+            info.globals.push_back(variable(*d, VariableInfo::Kind::Global, sourceLines));
+    collect(*program.block, info, sourceLines);
     return info;
 }
 

@@ -61,8 +61,9 @@ struct DebugInfo {
     [[nodiscard]] const RoutineInfo* routineAt(std::uint32_t pc) const;
 };
 
-// Names, types, offsets and labels from a checked program.
-DebugInfo collectDebugInfo(const Program& program);
+// Names, types, offsets and labels from a checked program; the names spelt as in `sourceLines`
+// (the tree keeps them in lower case).
+DebugInfo collectDebugInfo(const Program& program, const std::vector<std::string>& sourceLines);
 // Fills in the addresses from the assembled `program` (its symbols and source map, before
 // they are rewritten to PL/0 lines). Leaves `info.located` false when a label is missing.
 void locate(DebugInfo& info, const vm::Program& program);

@@ -351,8 +351,8 @@ void DebugSession::stepOutLine(CodeEditor* editor) {
 
 void DebugSession::stepBackLine() {
     if (!canTravel()) {
-        emit message(tr("Step Back Line needs time travel: fly the program in a scenario with a "
-                        "rocket"));
+        emit message(tr("Step Back Line: there is no flight to go back in (run the program "
+                        "first)"));
         return;
     }
     sim_->stepBackLine(lineStepCandidates(true));

@@ -55,7 +55,8 @@ void Pl0DebugControls::setSnapshot(const SimSnapshot& s) {
     stepBackLine_->setEnabled(s.canTravel && s.runState != RunState::Running);
     // A PL/0 program's variables are what its student wants to see once it is debugged.
     const bool pl0 = session_->pl0Program() != nullptr;
-    if (pl0 && !wasPl0_ && !variablesDock_->isHidden()) variablesDock_->raise();
+    // (Unless the user closed the dock.)
+    if (pl0 && !wasPl0_ && variablesDock_->toggleViewAction()->isChecked()) variablesDock_->raise();
     wasPl0_ = pl0;
 }
 

@@ -13,8 +13,8 @@
 #include <Qsci/qscistyle.h>
 
 #include <QContextMenuEvent>
-#include <QGuiApplication>
 #include <QFileInfo>
+#include <QGuiApplication>
 #include <QImage>
 #include <QInputDialog>
 #include <QKeyEvent>
@@ -103,12 +103,21 @@ QStringList declaredPl0Names(const std::string& source) {
     const std::vector<pl0::Token> tokens = pl0::tokenize(source, ignored);
     enum class Section { None, Const, Var, Parameters } section = Section::None;
     QStringList names;
+    const QStringList lines = QString::fromStdString(source).split(QLatin1Char('\n'));
+    // As written: the tokens keep names in lower case.
+    const auto spelt = [&](const pl0::Token& t) {
+        const QString line = lines.value(t.line - 1);
+        const QString text = line.mid(t.column - 1, t.length);
+        return text.compare(QString::fromStdString(t.text), Qt::CaseInsensitive) == 0
+                   ? text
+                   : QString::fromStdString(t.text);
+    };
     const auto isName = [](const pl0::Token& t) { return t.kind == pl0::Token::Kind::Name; };
     for (std::size_t i = 0; i < tokens.size(); ++i) {
         const pl0::Token& t = tokens[i];
         const pl0::Token* next = i + 1 < tokens.size() ? &tokens[i + 1] : nullptr;
         if (isName(t) && (t.text == "procedure" || t.text == "function")) {
-            if (next && isName(*next)) names << QString::fromStdString(next->text);
+            if (next && isName(*next)) names << spelt(*next);
             section = Section::None;
             if (i + 2 < tokens.size() && tokens[i + 2].text == "(") section = Section::Parameters;
             i += 1;
@@ -126,11 +135,11 @@ QStringList declaredPl0Names(const std::string& source) {
                  (next->text == "," || next->text == ":" ||
                   (section == Section::Const && next->text == "=") ||
                   (section == Section::Var && next->text == ";")))
-            names << QString::fromStdString(t.text);
+            names << spelt(t);
     }
     names.removeDuplicates();
     const QStringList reserved = Pl0Lexer::words();
-    names.removeIf([&](const QString& n) { return reserved.contains(n); });
+    names.removeIf([&](const QString& n) { return reserved.contains(n, Qt::CaseInsensitive); });
     return names;
 }
 

@@ -4,6 +4,8 @@
 #include "ide/editor/code_editor.h"
 #include "pl0/compiler.h"
 
+#include <QFontMetrics>
+
 #include <algorithm>
 
 namespace ofs::ide {
@@ -26,6 +28,8 @@ GeneratedAssemblyView::GeneratedAssemblyView(QWidget* parent)
     markerDefine(Background, SourceLineMarker);
     SendScintilla(SCI_SETSCROLLWIDTH, 1);
     SendScintilla(SCI_SETSCROLLWIDTHTRACKING, 1);
+    // Wide enough for an instruction and its operands, and most of a PL/0 line's comment.
+    setMinimumWidth(QFontMetrics(monospaceFont()).horizontalAdvance(QString(40, u'0')));
     setTheme(Theme::Light);
 }
 

@@ -124,7 +124,7 @@ private slots:
             if (d == w.problemsDock()) continue;    // its own entry, see below
             QVERIFY2(actions.contains(d->toggleViewAction()), qPrintable(d->windowTitle()));
         }
-        QCOMPARE(w.docks().size(), 9);
+        QCOMPARE(w.docks().size(), 11); // with Variables and Generated Assembly
     }
 
     void firstStartLaysTheDocksOutForTheSizeTheWindowGetsAfterShowing() {

@@ -27,7 +27,7 @@ begin
   below := fact(n - 1);
   return n * below
 end;
-procedure spread(k: integer; x: real);
+procedure Spread(K: integer; x: real);
   var half: real;
 begin
   half := x / 2;
@@ -74,7 +74,8 @@ private slots:
         QCOMPARE(fact.line, 3);
         QCOMPARE(fact.parameters.size(), std::size_t(1));
         QCOMPARE(fact.locals.size(), std::size_t(1));
-        QCOMPARE(info.routines[1].signature, std::string("spread(k: integer; x: real)"));
+        // As written, though names are the same in any case.
+        QCOMPARE(info.routines[1].signature, std::string("Spread(K: integer; x: real)"));
         QVERIFY(fact.entry < fact.frameReady && fact.frameReady <= fact.body &&
                 fact.body < fact.exit && fact.exit < fact.ret && fact.ret < fact.end);
         QCOMPARE(info.routineAt(fact.entry), &fact);
@@ -82,7 +83,7 @@ private slots:
         QVERIFY(info.routineAt(0) == nullptr);
         // The body starts at its first statement's line.
         QCOMPARE(p.sourceLineAt(fact.body), 6);
-        for (const char* name : {"total", "scale", "fact", "n", "below", "spread", "k", "x"})
+        for (const char* name : {"total", "scale", "fact", "n", "below", "Spread", "K", "x"})
             QVERIFY2(std::find(info.names.begin(), info.names.end(), name) != info.names.end(),
                      name);
     }
@@ -111,7 +112,7 @@ private slots:
                 QCOMPARE(n, expected == 0 ? 4 : expected - 1);
                 expected = n;
             }
-            if (frames.front().routine && frames.front().routine->name == "spread") {
+            if (frames.front().routine && frames.front().routine->name == "Spread") {
                 const auto& f = frames.front();
                 QCOMPARE(pl0::formatValue(f.routine->parameters[0], f, m.memory()),
                          std::string("3"));

@@ -88,7 +88,7 @@ void VariablesModel::addVariables(const std::vector<pl0::VariableInfo>& vars,
 }
 
 void VariablesModel::rebuild(bool markChanges) {
-    beginResetModel();
+    std::vector<Row> before = std::move(rows_);
     rows_.clear();
     if (program_) {
         const pl0::DebugInfo& info = program_->compiled.debug;
@@ -121,6 +121,20 @@ void VariablesModel::rebuild(bool markChanges) {
     if (markChanges) previous_.clear();
     for (auto it = now.constBegin(); it != now.constEnd(); ++it)
         previous_.insert(it.key(), it.value());
+    // The same rows with new values (a step, a running flight) keep the view's scroll and
+    // selection; other rows (a call, a return) are a new table.
+    const bool sameRows = std::equal(
+        before.begin(), before.end(), rows_.begin(), rows_.end(), [](const Row& a, const Row& b) {
+            return a.header == b.header && a.key == b.key && a.name == b.name;
+        });
+    if (sameRows) {
+        if (!rows_.empty()) emit dataChanged(index(0, 0), index(rowCount() - 1, ColumnCount - 1));
+        return;
+    }
+    std::vector<Row> fresh = std::move(rows_);
+    rows_ = std::move(before); // what the views still show until the reset begins
+    beginResetModel();
+    rows_ = std::move(fresh);
     endResetModel();
 }
 

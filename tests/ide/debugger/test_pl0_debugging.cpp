@@ -163,6 +163,8 @@ private slots:
         QTRY_COMPARE(e->executionLine(), 10);
         QTRY_COMPARE(value("a"), QStringLiteral("0"));
         QCOMPARE(value("x"), QStringLiteral("0"));
+        // Brought to the front of its tabs, over Registers.
+        QTRY_VERIFY(window_->pl0Debug()->variablesDock()->view()->isVisible());
         QCOMPARE(variables()->data(
                      variables()->index(variables()->rowOf("x"), VariablesModel::TypeColumn),
                      Qt::DisplayRole),
