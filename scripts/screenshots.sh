@@ -39,3 +39,5 @@ shot breakpoints-dock light 1280x800 --run-for 60 --flight-watch "altitude > 10"
 shot time-travel-light-1280 light 1280x800 --run-for 500 --jump-to 60 programs/leo.asm
 shot time-travel-dark-1920 dark 1920x1080 --run-for 500 --jump-to 60 --plots altitude,speed \
   programs/leo.asm
+shot pl0-debugging light 1920x1080 --run-for 400 --break 21 --line-steps 1 \
+  --raise variables,generatedAssembly programs/climb.pl0
