@@ -31,6 +31,17 @@ GeneratedAssemblyView::GeneratedAssemblyView(QWidget* parent)
     // Wide enough for an instruction and its operands, and most of a PL/0 line's comment.
     setMinimumWidth(QFontMetrics(monospaceFont()).horizontalAdvance(QString(40, u'0')));
     setTheme(Theme::Light);
+    setText(textFor(nullptr));
+}
+
+QString GeneratedAssemblyView::textFor(const pl0::Pl0Program* program) {
+    if (!program)
+        return tr("; The assembly a Flight PL/0 tab (.pl0) compiles to shows here.\n"
+                  "; File > New Flight PL/0 Program (Ctrl+Shift+N) makes one.\n");
+    if (program->compiled.assembly.empty())
+        return tr("; The program has errors (see Problems): its assembly shows once they are "
+                  "fixed.\n");
+    return QString::fromStdString(program->compiled.assembly);
 }
 
 void GeneratedAssemblyView::setTheme(Theme theme) {
@@ -51,9 +62,9 @@ void GeneratedAssemblyView::setTheme(Theme theme) {
 
 void GeneratedAssemblyView::setProgram(std::shared_ptr<const pl0::Pl0Program> program) {
     if (program == program_) return;
-    const QString before = program_ ? QString::fromStdString(program_->compiled.assembly) : "";
+    const QString before = text();
     program_ = std::move(program);
-    const QString now = program_ ? QString::fromStdString(program_->compiled.assembly) : "";
+    const QString now = textFor(program_.get());
     if (now != before) {
         // Where the reader was stays in view when the program is rebuilt after an edit.
         const int first = firstVisibleLine();

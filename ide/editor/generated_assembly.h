@@ -45,6 +45,7 @@ public:
 
 private:
     void keepInView(int line); // 0-based
+    static QString textFor(const pl0::Pl0Program* program);
     AsmLexer* lexer_;
     std::shared_ptr<const pl0::Pl0Program> program_;
     int executionLine_ = 0;
