@@ -29,7 +29,7 @@ GeneratedAssemblyView::GeneratedAssemblyView(QWidget* parent)
     SendScintilla(SCI_SETSCROLLWIDTH, 1);
     SendScintilla(SCI_SETSCROLLWIDTHTRACKING, 1);
     // Wide enough for an instruction and its operands, and most of a PL/0 line's comment.
-    setMinimumWidth(QFontMetrics(monospaceFont()).horizontalAdvance(QString(40, u'0')));
+    setMinimumWidth(QFontMetrics(monospaceFont()).horizontalAdvance(QString(34, u'0')));
     setTheme(Theme::Light);
     setText(textFor(nullptr));
 }

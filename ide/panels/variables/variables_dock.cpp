@@ -3,6 +3,7 @@
 #include "ide/panels/variables/variables_model.h"
 #include "ide/theme.h"
 
+#include <QFontMetrics>
 #include <QHeaderView>
 #include <QLabel>
 #include <QListWidget>
@@ -10,6 +11,8 @@
 #include <QSplitter>
 #include <QTableView>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace ofs::ide {
 
@@ -21,13 +24,14 @@ VariablesDock::VariablesDock(VariablesModel* model, QWidget* parent)
     view_->setModel(model);
     setUpCompactTable(*view_);
     auto* header = view_->horizontalHeader();
-    header->setSectionResizeMode(VariablesModel::NameColumn, QHeaderView::ResizeToContents);
+    header->setSectionResizeMode(VariablesModel::NameColumn, QHeaderView::Interactive);
     header->setSectionResizeMode(VariablesModel::TypeColumn, QHeaderView::ResizeToContents);
     header->setSectionResizeMode(VariablesModel::ValueColumn, QHeaderView::Stretch);
     calls_->setObjectName(QStringLiteral("pl0CallStackList"));
     calls_->setFont(monospaceFont(9));
     note_->setWordWrap(true);
     connect(model, &VariablesModel::framesChanged, this, &VariablesDock::refreshCalls);
+    connect(model, &QAbstractItemModel::modelReset, this, &VariablesDock::layOutRows);
     connect(calls_, &QListWidget::currentRowChanged, model, &VariablesModel::selectFrame);
 
     auto* upper = new QWidget(this);
@@ -49,6 +53,28 @@ VariablesDock::VariablesDock(VariablesModel* model, QWidget* parent)
     split->setStretchFactor(1, 1);
     setWidget(split);
     refreshCalls();
+    layOutRows();
+}
+
+// A header row ("fact(n: integer): integer, line 6", "Globals") spans the table; the names'
+// column is as wide as the longest name, so the values keep the room.
+void VariablesDock::layOutRows() {
+    view_->clearSpans();
+    QFont bold = monospaceFont(9);
+    bold.setBold(true);
+    const QFontMetrics metrics(bold);
+    int widest = metrics.horizontalAdvance(tr("Name"));
+    for (int row = 0; row < model_->rowCount(); ++row) {
+        if (model_->isHeader(row)) {
+            view_->setSpan(row, 0, 1, VariablesModel::ColumnCount);
+            continue;
+        }
+        const QString name =
+            model_->data(model_->index(row, VariablesModel::NameColumn), Qt::DisplayRole)
+                .toString();
+        widest = std::max(widest, metrics.horizontalAdvance(name));
+    }
+    view_->setColumnWidth(VariablesModel::NameColumn, widest + 16);
 }
 
 void VariablesDock::refreshCalls() {

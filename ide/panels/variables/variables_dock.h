@@ -21,6 +21,7 @@ public:
 
 private:
     void refreshCalls();
+    void layOutRows();
 
     VariablesModel* model_;
     QLabel* note_;
