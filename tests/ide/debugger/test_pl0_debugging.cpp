@@ -50,6 +50,14 @@ const char* const kThreeLines[] = {
     "end.",          // 6
 };
 
+const char* const kLibraryCall[] = {
+    "var x: real;",       // 1
+    "begin",              // 2
+    "  x := sqrt(16.0);", // 3
+    "  x := x + 1",       // 4
+    "end.",               // 5
+};
+
 } // namespace
 
 class TestPl0Debugging : public QObject {
@@ -215,6 +223,22 @@ private slots:
         QTRY_COMPARE(latest().vmState, ofs::vm::MachineState::Halted);
         QTRY_COMPARE(value("x"), QStringLiteral("4.5"));
         QVERIFY(changed("x"));
+    }
+
+    // F7 enters the program's own routines, not the library's: sqrt runs through.
+    void stepIntoLineRunsThroughALibraryCall() {
+        CodeEditor* e = typeProgram(kLibraryCall);
+        QVERIFY(e);
+        const int tabs = window_->editors()->count();
+        e->setCursorPosition(2, 0);
+        QTest::keyClick(e, Qt::Key_F9);
+        QTest::keyClick(e, Qt::Key_F5);
+        QTRY_COMPARE(e->executionLine(), 3);
+        QTest::keyClick(e, Qt::Key_F7);
+        QTRY_COMPARE(e->executionLine(), 4);
+        QTRY_COMPARE(value("x"), QStringLiteral("4"));
+        QCOMPARE(window_->editors()->count(), tabs); // math.asm was not opened
+        QCOMPARE(window_->editors()->currentEditor(), e);
     }
 
     // The Call Stack view of the Registers dock names a PL/0 routine as the source does.
