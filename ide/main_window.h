@@ -34,6 +34,7 @@ class MemoryDock;
 class MissionController;
 class PlotsDock;
 class TimeTravelControls;
+class Pl0DebugControls;
 class ProblemsDock;
 class ProblemsModel;
 class ProgramsDock;
@@ -87,6 +88,7 @@ public:
     // Null until Help is first opened.
     HelpWindow* helpWindow() const { return helpWindow_; }
     TimeTravelControls* timeTravel() const { return timeTravel_; }
+    Pl0DebugControls* pl0Debug() const { return pl0Debug_; }
     view3d::FlightView* flightView() const { return flightView_; }
     QAction* ghostAction() const { return ghostAction_; }
     MissionController* missions() const { return missions_; }
@@ -152,6 +154,7 @@ private:
     DebugSession* session_ = nullptr;
     TimeTravelControls* timeTravel_ = nullptr;
     MissionController* missions_ = nullptr;
+    Pl0DebugControls* pl0Debug_ = nullptr;
     EditorTabs* editors_ = nullptr;
     ProblemsModel* problemsModel_ = nullptr;
 

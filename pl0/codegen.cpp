@@ -749,6 +749,7 @@ private:
             for (int offset = -b.frameBytes; offset < 0; offset += 4)
                 line("push r15");
         }
+        label(d.label + ".body"); // where a debugger's step into stops (pl0/debug_info.h)
         if (b.body) statement(*b.body);
         if (d.kind == Declaration::Kind::Function)
             line(d.type == Type::Real ? "fset f0, 0.0               ; no return: 0"

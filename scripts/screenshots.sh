@@ -42,3 +42,5 @@ shot time-travel-dark-1920 dark 1920x1080 --run-for 500 --jump-to 60 --plots alt
 # The Mission dock mid-flight: first-orbit flown by leo.asm, its 6,000 s hold filling.
 shot mission-objectives light 1920x1080 --mission first-orbit --run-for 2500 --raise mission \
   programs/leo.asm
+shot pl0-debugging light 1920x1080 --run-for 400 --break 21 --line-steps 1 \
+  --raise variables,generatedAssembly programs/climb.pl0

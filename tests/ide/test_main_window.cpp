@@ -124,7 +124,7 @@ private slots:
             if (d == w.problemsDock()) continue;    // its own entry, see below
             QVERIFY2(actions.contains(d->toggleViewAction()), qPrintable(d->windowTitle()));
         }
-        QCOMPARE(w.docks().size(), 10); // with the Mission dock
+        QCOMPARE(w.docks().size(), 12); // with Mission, Variables and Generated Assembly
     }
 
     void firstStartLaysTheDocksOutForTheSizeTheWindowGetsAfterShowing() {
