@@ -8,7 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 TARGETS=(fuzz_assembler fuzz_interpreter fuzz_roundtrip fuzz_condition fuzz_scenario fuzz_recording
-  fuzz_flight fuzz_cli_values fuzz_pl0)
+  fuzz_flight fuzz_cli_values fuzz_pl0 fuzz_mission)
 if [[ ${1:-} == --list ]]; then printf '%s\n' "${TARGETS[@]}"; exit 0; fi
 if [[ $# -ne 2 ]]; then echo "usage: scripts/fuzz.sh --list | TARGET SECONDS" >&2; exit 3; fi
 target=$1 seconds=$2
@@ -28,8 +28,10 @@ cp -n fuzz/corpus/"$corpus_name"/* "$work"/ 2>/dev/null || true
 # The shipped programs and the test listings are the assembler's best seeds.
 [[ $corpus_name == assembler ]] && cp -n programs/*.asm tests/data/*.asm "$work"/
 [[ $corpus_name == pl0 ]] && cp -n programs/*.pl0 "$work"/
+[[ $corpus_name == mission ]] && cp -n resources/missions/*.json "$work"/
 # A recording holds a checkpoint a second: a real one runs to tens of kilobytes.
 max_len=4096
 [[ $corpus_name == recording ]] && max_len=131072
+[[ $corpus_name == mission ]] && max_len=16384 # a briefing runs to some kilobytes
 "$BUILD_DIR/fuzz/$target" -max_total_time="$seconds" -max_len="$max_len" -timeout=10 -rss_limit_mb=2048 \
   -print_final_stats=1 -artifact_prefix="fuzz-corpus-work/$target-" "$work"

@@ -162,6 +162,53 @@ private slots:
         }
         QVERIFY(perilunes >= 1);
     }
+
+    void theFlybyOfMoonAsmAgreesAtFourAndTwoMillisecondSteps() {
+        // moon.asm's coast in the moon-flyby scenario, 12 h before its perilune: the state its
+        // flight had at t = 355,000 s (ofs-cli run programs/moon.asm --scenario moon-flyby
+        // --csv - --sample-hz 0.01), the Moon moved on to where it was then.
+        Scenario s = preset("moon-flyby");
+        s.moon->phase_deg += 360.0 * (355000.0 / s.moon->period_s);
+        InitialState start;
+        start.position_m =
+            glm::dvec3(-372116.00851175742, 5539.2995670690598, -12776.087375037148) * 1000.0;
+        start.velocity_mps =
+            glm::dvec3(-0.1849749421852934, -0.036316303839739002, 0.083761541576957449) * 1000.0;
+        s.initialState = start;
+        struct Pass {
+            double time_s = 0.0;
+            glm::dvec3 fromMoon{0.0};
+            std::string text;
+        };
+        const auto fly = [&](int substeps) {
+            Scenario flown = s;
+            flown.substepsPerTick = substeps;
+            Simulation sim(flown, test::haltProgram());
+            Pass pass;
+            while (pass.text.empty() && sim.time_s() < 86400.0 && !sim.finished()) {
+                const std::size_t seen = sim.history().events().size();
+                sim.run(250);
+                for (std::size_t k = seen; k < sim.history().events().size(); ++k) {
+                    const Event& e = sim.history().events()[k];
+                    if (e.kind != EventKind::Perilune) continue;
+                    pass.time_s = e.time_s;
+                    pass.text = e.text;
+                }
+            }
+            pass.fromMoon = sim.rocket().position_m - moonPosition(*flown.moon, sim.time_s());
+            return pass;
+        };
+        const Pass four = fly(1);
+        const Pass two = fly(2);
+        QVERIFY(!four.text.empty() && !two.text.empty());
+        // Where each flight stood a second after its perilune, against the other.
+        const double apart = glm::length(four.fromMoon - two.fromMoon);
+        qInfo("4 ms: %s at %.3f s; 2 ms: %s at %.3f s; %.4f m apart", four.text.c_str(),
+              four.time_s, two.text.c_str(), two.time_s, apart);
+        QVERIFY2(apart < 1000.0, qPrintable(QString("%1 m apart").arg(apart)));
+        QVERIFY(apart > 0.0); // the substeps did change the integration
+        QVERIFY(std::abs(four.time_s - two.time_s) < 1.0);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestMoon)
