@@ -14,6 +14,7 @@
 #include "ide/view3d/flight_view.h"
 
 #include <QApplication>
+#include <QComboBox>
 #include <QCommandLineParser>
 #include <QDockWidget>
 #include <QElapsedTimer>
@@ -179,6 +180,11 @@ struct Cli {
         QStringLiteral("camera"),
         QStringLiteral("With --screenshot: the 3D view's camera, chase, free, map or moon."),
         QStringLiteral("MODE"), QStringLiteral("chase")};
+    QCommandLineOption scenario{
+        QStringLiteral("scenario"),
+        QStringLiteral("Fly in this scenario preset (the toolbar's Scenario box: earth, "
+                       "earth-moon, moon-flyby, leo-400, ...)."),
+        QStringLiteral("NAME")};
     QCommandLineOption mission{
         QStringLiteral("mission"),
         QStringLiteral("Start a mission (an id of ofs-cli missions): its scenario, evaluated "
@@ -199,7 +205,7 @@ struct Cli {
                                      QStringLiteral("Assembly program(s) to open."),
                                      QStringLiteral("[FILE.asm...]"));
         parser.addOptions({shot, runFor, theme, size, vmOnly, raise, plots, breakAt, watch,
-                           flightWatch, camera, jumpTo, steps, lineSteps, mission});
+                           flightWatch, camera, jumpTo, steps, lineSteps, scenario, mission});
     }
 };
 
@@ -275,6 +281,16 @@ int main(int argc, char** argv) {
     if (parser.isSet(cli.vmOnly)) options.backend = [] { return makeComputerOnlyBackend(); };
     MainWindow window(options);
     if (parser.isSet(cli.theme)) window.setTheme(themeFromName(parser.value(cli.theme)));
+    if (parser.isSet(cli.scenario)) {
+        QComboBox* box = window.scenarioBox();
+        const int i = box ? box->findData(parser.value(cli.scenario)) : -1;
+        if (i < 0) {
+            std::fprintf(stderr, "ofs: no scenario preset %s\n",
+                         qPrintable(parser.value(cli.scenario)));
+            return 3;
+        }
+        box->setCurrentIndex(i); // as if chosen in the toolbar
+    }
 
     CodeEditor* first = nullptr;
     for (const QString& path : parser.positionalArguments()) {

@@ -206,7 +206,7 @@ CameraPose CameraRig::mapPose(const CameraScene& scene) const {
 }
 
 CameraPose CameraRig::moonPose(const CameraScene& scene) const {
-    const glm::dvec3 moon = moonPosition();
+    const glm::dvec3 moon = scene.moon_m;
     const glm::dvec3 centre = scene.rocket_m + scene.rocketAxis * kRocketHalfLength_m;
     const LocalFrame f = localFrame(centre);
     const glm::dvec3 toMoon = glm::normalize(moon - centre);

@@ -4,6 +4,8 @@
 // eye is always kept above the ground.
 #pragma once
 
+#include "ide/view3d/sky.h"
+
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
@@ -31,6 +33,7 @@ struct CameraScene {
     double planetRadius_m = 6371.0e3;
     double pathExtent_m = 0.0;   // the farthest point of the path and prediction from the centre
     glm::dvec3 orbitNormal{0.0}; // zero when there is no orbit yet
+    glm::dvec3 moon_m = moonPosition();
 };
 
 // The rotation part of the view matrix (world to camera), for drawing relative to the eye.

@@ -127,6 +127,7 @@ void FlightGlWidget::paintGL() {
     input.rocket_m = s.position_m;
     input.rocketOrientation = s.orientation;
     input.velocity_mps = s.velocity_mps;
+    input.moon_m = s.moon_m;
     input.thrustFraction = scene_.thrustFraction();
     input.altitude_m = s.altitude_m;
     input.showGhost = showGhost_;

@@ -103,6 +103,7 @@ CameraScene FlightScene::cameraScene() const {
     c.rocket_m = state_.position_m;
     c.rocketAxis = rocketAxis();
     c.planetRadius_m = state_.planetRadius_m;
+    c.moon_m = state_.moon_m;
     double extent = std::max(pathExtent_m_, glm::length(state_.position_m));
     if (prediction_)
         for (const glm::dvec3& p : prediction_->points_m)

@@ -445,7 +445,7 @@ void SceneRenderer::drawBodies(const SceneInput& scene, const CameraPose& pose, 
         glDisable(GL_SCISSOR_TEST);
     };
     body(glm::dvec3(0.0), scene.planetRadius_m, kAtmosphere_m, 0);
-    body(moonPosition(), kMoonRadius_m, 0.0, 1);
+    body(scene.moon_m, kMoonRadius_m, 0.0, 1);
 
     // Onto the frame, over the stars, with the bodies' depth for what is drawn next.
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target_));

@@ -28,6 +28,7 @@ struct SceneInput {
     glm::dvec3 rocket_m{0.0};
     glm::dquat rocketOrientation{1.0, 0.0, 0.0, 0.0};
     glm::dvec3 velocity_mps{0.0};
+    glm::dvec3 moon_m = moonPosition();
     double thrustFraction = 0.0; // of the engine's maximum
     double altitude_m = 0.0;
     double arrowLength_m = 14.0;

@@ -1,10 +1,12 @@
 // Where things are in the 3D view's world: the engine's planet-centred inertial frame (+Y the
 // north pole, longitude 0 on +X, east toward -Z; engine/README.md), metres. The Moon and the
-// Sun are drawn at their distances in fixed directions; they do not pull.
+// Sun are drawn at their distances in fixed directions, where they do not pull; in a scenario
+// with a Moon (engine/moon.h) the view draws it where the physics has it instead.
 //  - Sun: along -Z (longitude 90° E, on the equator: an equinox). The default launch site
 //    (30° N, 30° E) sees it 26° above its eastern horizon: a morning launch, with the
 //    terminator in view from orbit.
-//  - Moon: toward (0.8, 0.6, 0), at right angles to the Sun, so it shows half lit, 25° from
+//  - Moon (without one in the scenario): toward (0.8, 0.6, 0), at right angles to the Sun, so it
+//  shows half lit, 25° from
 //    the launch site's zenith.
 #pragma once
 

@@ -137,6 +137,8 @@ void ViewFeed::fill(const Simulation& simulation, FlightViewState& view, bool se
     view.maxThrust_N = scenario.rocket.maxThrust_N;
     view.altitude_m = simulation.model().altitude(rocket.position_m);
     view.onPad = rocket.onPad;
+    view.moon_m = scenario.moon ? ofs::moonPosition(*scenario.moon, simulation.time_s())
+                                : view3d::moonPosition();
 
     const auto& samples = simulation.history().samples();
     pathTaken_ = std::min(pathTaken_, samples.size());

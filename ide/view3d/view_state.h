@@ -4,6 +4,8 @@
 // a whole when the simulation thread recomputes them (a few times a second at most).
 #pragma once
 
+#include "ide/view3d/sky.h"
+
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
@@ -70,6 +72,8 @@ struct FlightViewState {
     std::shared_ptr<const PredictedPath> prediction;
     std::shared_ptr<const GhostPath> ghost;
     std::vector<FlightMarker> markers; // those of the flight up to now, in time order
+    glm::dvec3 moon_m =
+        view3d::moonPosition(); // where the physics has it; the sky's place without one
 };
 
 } // namespace ofs::ide

@@ -148,6 +148,19 @@ private slots:
         QVERIFY(std::abs(s["impact"]["t_s"].get<double>() - 17006.6) < 10.0);
     }
 
+    void moonBurnsOnceTowardsTheMoon() {
+        // The burn only: the five-day coast and the perilune are test_engine_moon's.
+        const Flown f = flyProgram("programs/moon.asm", "moon-flyby", 120.0);
+        const json& s = f.summary;
+        QCOMPARE(eventsOf(s, "ignition").size(), std::size_t{1});
+        const double cutOff = eventsOf(s, "engine-cut-off").at(0)->at("t_s").get<double>();
+        QVERIFY(cutOff > 40.0 && cutOff < 50.0); // some 3 km/s in 45 s at full thrust
+        QVERIFY(s["apogee_km"].get<double>() >= 370000.0);
+        QVERIFY(s["apogee_km"].get<double>() < 372000.0);
+        QCOMPARE(QString::fromStdString(s["vm"]["state"].get<std::string>()), QString("halted"));
+        QVERIFY(s["propellant_t"].get<double>() > 3.5);
+    }
+
     void deorbitReachesOrbitTurnsRoundBrakesAndReenters() {
         const Flown f = flyProgram("programs/deorbit.asm", "earth", 8000.0);
         const json& s = f.summary;

@@ -333,6 +333,23 @@ private slots:
         QVERIFY(!p->periapsis.valid); // under the ground: not marked
     }
 
+    void theViewDrawsTheMoonWhereThePhysicsHasIt() {
+        auto program = std::make_shared<const ofs::vm::Program>(ofs::vm::assemble("halt\n"));
+        ofs::Simulation sim(ofs::loadScenario("earth-moon", ofs::scenariosDir()), program);
+        sim.run(3600 * 250);
+        ofs::ide::ViewFeed feed;
+        ofs::ide::FlightViewState view;
+        feed.fill(sim, view, false);
+        const glm::dvec3 expected = ofs::moonPosition(*sim.scenario().moon, 3600.0);
+        QVERIFY(glm::length(view.moon_m - expected) < 1e-6);
+        QVERIFY(glm::length(view.moon_m - ofs::ide::view3d::moonPosition()) > 1e6);
+        // Without a Moon in the scenario, the sky's fixed place.
+        ofs::Simulation plain(ofs::loadScenario("earth", ofs::scenariosDir()), program);
+        feed.reset();
+        feed.fill(plain, view, false);
+        QCOMPARE(view.moon_m, ofs::ide::view3d::moonPosition());
+    }
+
     void aShortGhostRunLandsInTheView() {
         ofs::Simulation sim = orbitingSimulation();
         ofs::ide::ViewFeed feed;
