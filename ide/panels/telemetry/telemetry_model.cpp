@@ -81,6 +81,16 @@ QString TelemetryModel::valueText(int row) const {
         const double v = tm(at(TA::TM_PERIOD));
         return v <= 0 ? tr("—") : num(v, 1);
     }
+    case LatitudeRow:
+        return num(tm(at(TA::TM_LAT)), 3);
+    case LongitudeRow:
+        return num(tm(at(TA::TM_LON)), 3);
+    case DownrangeRow:
+        return num(tm(at(TA::TM_DOWNRANGE)), 3);
+    case MoonDistanceRow: {
+        const double v = tm(at(TA::TM_MOON_DIST));
+        return v <= 0 ? tr("—") : num(v, 3);
+    }
     }
     return {};
 }
@@ -111,7 +121,11 @@ QVariant TelemetryModel::data(const QModelIndex& index, int role) const {
                                                    {"Perigee", "km"},
                                                    {"Eccentricity", ""},
                                                    {"Inclination", "deg"},
-                                                   {"Period", "s"}};
+                                                   {"Period", "s"},
+                                                   {"Latitude", "deg"},
+                                                   {"Longitude", "deg"},
+                                                   {"Downrange", "km"},
+                                                   {"Moon distance", "km"}};
     if (role == Qt::TextAlignmentRole && index.column() == ValueColumn)
         return QVariant(Qt::AlignRight | Qt::AlignVCenter);
     if (role == Qt::FontRole && index.column() == ValueColumn) return monospaceFont(9);

@@ -33,6 +33,10 @@ public:
         EccentricityRow,
         InclinationRow,
         PeriodRow,
+        LatitudeRow,
+        LongitudeRow,
+        DownrangeRow,
+        MoonDistanceRow, // "—" in a scenario without the Moon
         RowCount
     };
 

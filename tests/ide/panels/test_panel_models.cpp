@@ -91,6 +91,14 @@ private slots:
         s.memory = memoryWith(65432, 1500.0);
         m.setSnapshot(s);
         QCOMPARE(m.valueText(TelemetryModel::TimeRow), QStringLiteral("1.500"));
+        // Where the rocket is over the ground, and the Moon only where there is one.
+        QCOMPARE(m.valueText(TelemetryModel::MoonDistanceRow), QStringLiteral("—"));
+        s.memory = memoryWith(65288, 512.25);
+        m.setSnapshot(s);
+        QCOMPARE(m.valueText(TelemetryModel::DownrangeRow), QStringLiteral("512.250"));
+        s.memory = memoryWith(65280, 384400.0);
+        m.setSnapshot(s);
+        QCOMPARE(m.valueText(TelemetryModel::MoonDistanceRow), QStringLiteral("384400.000"));
     }
 
     void commandsAreListedNewestFirst() {
