@@ -6,6 +6,8 @@
 #include <QHeaderView>
 #include <QTableView>
 
+#include <algorithm>
+
 namespace ofs::ide {
 
 TelemetryDock::TelemetryDock(TelemetryModel* model, QWidget* parent)
@@ -23,7 +25,9 @@ TelemetryDock::TelemetryDock(TelemetryModel* model, QWidget* parent)
 }
 
 int TelemetryDock::missingHeight() const {
-    const int rows = view_->model()->rowCount();
+    // Down to Period: the flight and its orbit. The place rows below it (latitude, longitude,
+    // downrange, the Moon) may scroll on a small screen.
+    const int rows = std::min(view_->model()->rowCount(), TelemetryModel::PeriodRow + 1);
     const int needed = view_->horizontalHeader()->sizeHint().height() +
                        rows * view_->verticalHeader()->defaultSectionSize() +
                        2 * view_->frameWidth();

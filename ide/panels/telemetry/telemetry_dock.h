@@ -14,7 +14,8 @@ class TelemetryDock : public QDockWidget {
 public:
     explicit TelemetryDock(TelemetryModel* model, QWidget* parent = nullptr);
     QTableView* view() const { return view_; }
-    // Pixels the view lacks to show every row without scrolling (negative: to spare).
+    // Pixels the view lacks to show the rows down to Period without scrolling (negative: to
+    // spare).
     int missingHeight() const;
 
 private:
