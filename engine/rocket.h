@@ -2,9 +2,11 @@
 // Its attitude is the body's orientation; the thrust axis is the body's +Y (its long axis).
 #pragma once
 
+#include <cstddef>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 #include <string>
+#include <vector>
 
 namespace ofs {
 
@@ -12,6 +14,28 @@ enum class EngineModel {
     SpecificImpulse, // ṁ = F / (Isp(p) g0), Isp linear in ambient pressure
     ConstantFlow,    // ofs-classic's: a fixed ṁ while the thrust exceeds a threshold
 };
+
+// One stage of a stacked rocket (bottom first in RocketSpec::stages). Its engine is always the
+// specific-impulse model. Lengths are along the stage from its base.
+struct StageSpec {
+    double dryMass_kg = 1000.0;
+    double propellant_kg = 9000.0;
+    double maxThrust_N = 0.5e6;
+    double ispVacuum_s = 450.0;
+    double ispSeaLevel_s = 380.0;
+    double gimbalRange_deg = 0.0; // the engine's deflection either way
+    double length_m = 12.0;
+    double diameter_m = 1.2;
+    // The tank spans these heights; the propellant lies at its bottom, so its centre of mass
+    // sinks as it drains. The dry mass is taken to sit at mid-length.
+    double tankBottom_m = 0.0;
+    double tankTop_m = 12.0;
+
+    // The stage's centre of mass above its base, with `left_kg` of propellant in the tank.
+    [[nodiscard]] double centreOfMass_m(double left_kg) const;
+};
+
+inline constexpr std::size_t kMaxStages = 8;
 
 struct RocketSpec {
     std::string name = "ofs-1";
@@ -25,6 +49,17 @@ struct RocketSpec {
     double minFlowThrust_N = 0.01e6; // ConstantFlow: no flow at or below this thrust
     double diameter_m = 1.2;
     double length_m = 12.0;
+    // Bottom first; empty: one stage, the fields above. With stages, the fields above describe
+    // the whole stack at lift-off (stackFrom(0)).
+    std::vector<StageSpec> stages;
+
+    // The stack from stage `lowest` up, as one stage would fly: the engine, Isp and tank of stage
+    // `lowest`, the upper stages' propellant counted as dry mass, their lengths summed and the
+    // widest diameter. `lowest` must be below stages.size().
+    [[nodiscard]] RocketSpec stackFrom(std::size_t lowest) const;
+    // The stack's centre of mass above the base of stage `lowest`, with `propellant_kg` in that
+    // stage's tank and the upper tanks full.
+    [[nodiscard]] double stackCentreOfMass_m(std::size_t lowest, double propellant_kg) const;
 
     [[nodiscard]] double referenceArea_m2() const;
     // Principal moments of a uniform cylinder of this size and `mass_kg`, about the body axes

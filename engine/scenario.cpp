@@ -60,6 +60,16 @@ constexpr NumberRange kNumberRanges[] = {
     {"rocket.min_flow_thrust_mn", 0.0, 1.0e6},
     {"rocket.diameter_m", 1.0e-3, 1.0e4},
     {"rocket.length_m", 1.0e-3, 1.0e4},
+    {"rocket.stages.dry_mass_t", 1.0e-6, 1.0e9}, // each stage's, as the rocket's own
+    {"rocket.stages.propellant_t", 0.0, 1.0e9},
+    {"rocket.stages.max_thrust_mn", 0.0, 1.0e6, true},
+    {"rocket.stages.isp_vacuum_s", 1.0, 1.0e5},
+    {"rocket.stages.isp_sea_level_s", 1.0, 1.0e5},
+    {"rocket.stages.gimbal_deg", 0.0, 45.0},
+    {"rocket.stages.length_m", 1.0e-3, 1.0e4},
+    {"rocket.stages.diameter_m", 1.0e-3, 1.0e4},
+    {"rocket.stages.tank_bottom_m", 0.0, 1.0e4}, // within the stage's length: stage()
+    {"rocket.stages.tank_top_m", 0.0, 1.0e4},
     {"launch_site.lat_deg", -90.0, 90.0},
     {"launch_site.lon_deg", -180.0, 360.0},
     {"initial_state.position_km", -1.0e9, 1.0e9},   // each component: 6.7 au
@@ -157,14 +167,16 @@ public:
         out = it->get<std::string>();
     }
 
-    // A number within its range (kNumberRanges), times `scale` into SI.
-    void number(const json& object, const NumberRange& range, double& out,
-                double scale = 1.0) const {
+    // A number within its range (kNumberRanges), times `scale` into SI. `field` names it in an
+    // error when the range's own name does not (an element of an array).
+    bool number(const json& object, const NumberRange& range, double& out, double scale = 1.0,
+                const std::string& field = {}) const {
         const auto it = object.find(range.key());
-        if (it == object.end()) return;
+        if (it == object.end()) return false;
         if (!it->is_number() || !range.holds(it->get<double>()))
-            expected(std::string(range.field), range.form(), *it);
+            expected(field.empty() ? std::string(range.field) : field, range.form(), *it);
         out = it->get<double>() * scale;
+        return true;
     }
 
     template <typename Enum>
@@ -232,7 +244,7 @@ public:
             checkKeys(*rocket, p,
                       {"name", "dry_mass_t", "propellant_t", "max_thrust_mn", "engine",
                        "isp_vacuum_s", "isp_sea_level_s", "mass_flow_kgps", "min_flow_thrust_mn",
-                       "diameter_m", "length_m"});
+                       "diameter_m", "length_m", "stages"});
             text(*rocket, p, "name", r.name);
             number(*rocket, rangeOf("rocket.dry_mass_t"), r.dryMass_kg, kKgPerTonne);
             number(*rocket, rangeOf("rocket.propellant_t"), r.propellant_kg, kKgPerTonne);
@@ -246,6 +258,7 @@ public:
             number(*rocket, rangeOf("rocket.min_flow_thrust_mn"), r.minFlowThrust_N, kNewtonsPerMN);
             number(*rocket, rangeOf("rocket.diameter_m"), r.diameter_m);
             number(*rocket, rangeOf("rocket.length_m"), r.length_m);
+            applyStages(*rocket, r);
         }
         if (const json* site = section(doc, "launch_site")) {
             const std::string p = "launch_site.";
@@ -307,6 +320,80 @@ public:
             }
         }
         number(doc, rangeOf("t_max_s"), s.tMax_s);
+    }
+
+    // "stages": a list of stage objects, bottom first (each complete: a stage is not layered
+    // over a preset's), or null (one stage again, the stack as it was at lift-off). With
+    // stages, the rocket's own engine and size fields are the stack's, derived, not set.
+    void applyStages(const json& rocket, RocketSpec& r) const {
+        const auto it = rocket.find("stages");
+        if (it != rocket.end()) {
+            if (it->is_null()) {
+                r.stages.clear();
+            } else {
+                if (!it->is_array() || it->empty() || it->size() > kMaxStages)
+                    expected("rocket.stages",
+                             "an array of 1 to " + std::to_string(kMaxStages) +
+                                 " stage objects (bottom first) or null",
+                             *it);
+                std::vector<StageSpec> stages;
+                for (std::size_t i = 0; i < it->size(); ++i)
+                    stages.push_back(stage((*it)[i], "rocket.stages[" + std::to_string(i) + "]."));
+                r.stages = std::move(stages);
+            }
+        }
+        if (r.stages.empty()) return;
+        for (const char* key :
+             {"dry_mass_t", "propellant_t", "max_thrust_mn", "engine", "isp_vacuum_s",
+              "isp_sea_level_s", "mass_flow_kgps", "min_flow_thrust_mn", "diameter_m", "length_m"})
+            if (rocket.contains(key))
+                fail(std::string("rocket.") + key,
+                     "not with rocket.stages (each stage has its own; \"stages\": null first "
+                     "for one stage)");
+        const std::string name = r.name;
+        r = r.stackFrom(0);
+        r.name = name;
+    }
+
+    StageSpec stage(const json& object, const std::string& p) const {
+        if (!object.is_object()) expected(p.substr(0, p.size() - 1), "a stage object", object);
+        checkKeys(object, p,
+                  {"dry_mass_t", "propellant_t", "max_thrust_mn", "isp_vacuum_s", "isp_sea_level_s",
+                   "gimbal_deg", "length_m", "diameter_m", "tank_bottom_m", "tank_top_m"});
+        StageSpec st;
+        const auto required = [&](const char* key, double& out, double scale) {
+            const std::string field = "rocket.stages." + std::string(key);
+            bool found = false;
+            for (const NumberRange& range : kNumberRanges)
+                if (range.field == field) found = number(object, range, out, scale, p + key);
+            if (!found) fail(p + key, "missing (every stage needs it)");
+        };
+        required("dry_mass_t", st.dryMass_kg, kKgPerTonne);
+        required("propellant_t", st.propellant_kg, kKgPerTonne);
+        required("max_thrust_mn", st.maxThrust_N, kNewtonsPerMN);
+        required("isp_vacuum_s", st.ispVacuum_s, 1.0);
+        required("length_m", st.length_m, 1.0);
+        required("diameter_m", st.diameter_m, 1.0);
+        st.ispSeaLevel_s = st.ispVacuum_s;
+        number(object, rangeOf("rocket.stages.isp_sea_level_s"), st.ispSeaLevel_s, 1.0,
+               p + "isp_sea_level_s");
+        number(object, rangeOf("rocket.stages.gimbal_deg"), st.gimbalRange_deg, 1.0,
+               p + "gimbal_deg");
+        st.tankBottom_m = 0.0;
+        st.tankTop_m = st.length_m;
+        number(object, rangeOf("rocket.stages.tank_bottom_m"), st.tankBottom_m, 1.0,
+               p + "tank_bottom_m");
+        number(object, rangeOf("rocket.stages.tank_top_m"), st.tankTop_m, 1.0, p + "tank_top_m");
+        if (st.ispSeaLevel_s > st.ispVacuum_s)
+            fail(p + "isp_sea_level_s",
+                 "expected at most isp_vacuum_s (" + std::to_string(st.ispVacuum_s) + ")");
+        if (st.tankTop_m > st.length_m)
+            fail(p + "tank_top_m",
+                 "expected at most the stage's length_m (" + std::to_string(st.length_m) + ")");
+        if (st.tankBottom_m >= st.tankTop_m)
+            fail(p + "tank_bottom_m",
+                 "expected below tank_top_m (" + std::to_string(st.tankTop_m) + ")");
+        return st;
     }
 
     // "moon": an object (the real Moon, with any fields changed), or null (no Moon).

@@ -353,6 +353,125 @@ private slots:
         QCOMPARE(loadScenario(file.string(), presetDir()).planet.radius_m, 3185e3);
     }
 
+    void aRocketMayBeAListOfStagesBottomFirst() {
+        const Scenario s = parse(R"({"rocket": {"name": "two", "stages": [
+            {"dry_mass_t": 4, "propellant_t": 40, "max_thrust_mn": 1.0, "isp_vacuum_s": 320,
+             "isp_sea_level_s": 290, "gimbal_deg": 5, "length_m": 20, "diameter_m": 2.5,
+             "tank_bottom_m": 2, "tank_top_m": 18},
+            {"dry_mass_t": 1, "propellant_t": 8, "max_thrust_mn": 0.1, "isp_vacuum_s": 450,
+             "length_m": 8, "diameter_m": 2}]}})");
+        QCOMPARE(s.rocket.stages.size(), std::size_t{2});
+        const StageSpec& bottom = s.rocket.stages[0];
+        QCOMPARE(bottom.dryMass_kg, 4000.0);
+        QCOMPARE(bottom.propellant_kg, 40000.0);
+        QCOMPARE(bottom.maxThrust_N, 1.0e6);
+        QCOMPARE(bottom.ispSeaLevel_s, 290.0);
+        QCOMPARE(bottom.gimbalRange_deg, 5.0);
+        QCOMPARE(bottom.tankBottom_m, 2.0);
+        QCOMPARE(bottom.tankTop_m, 18.0);
+        // Defaults: sea-level Isp as in vacuum, the tank the whole stage, no gimbal.
+        const StageSpec& top = s.rocket.stages[1];
+        QCOMPARE(top.ispSeaLevel_s, 450.0);
+        QCOMPARE(top.tankBottom_m, 0.0);
+        QCOMPARE(top.tankTop_m, 8.0);
+        QCOMPARE(top.gimbalRange_deg, 0.0);
+        // The rocket's own fields are the whole stack at lift-off, flying on stage 1's engine.
+        QCOMPARE(QString::fromStdString(s.rocket.name), QString("two"));
+        QCOMPARE(s.rocket.dryMass_kg, 4000.0 + 1000.0 + 8000.0);
+        QCOMPARE(s.rocket.propellant_kg, 40000.0);
+        QCOMPARE(s.rocket.maxThrust_N, 1.0e6);
+        QCOMPARE(s.rocket.ispVacuum_s, 320.0);
+        QCOMPARE(s.rocket.length_m, 28.0);
+        QCOMPARE(s.rocket.diameter_m, 2.5);
+        QVERIFY(s.rocket.engine == EngineModel::SpecificImpulse);
+        // The upper stack on its own.
+        const RocketSpec upper = s.rocket.stackFrom(1);
+        QCOMPARE(upper.dryMass_kg, 1000.0);
+        QCOMPARE(upper.propellant_kg, 8000.0);
+        QCOMPARE(upper.ispSeaLevel_s, 450.0);
+        QCOMPARE(upper.length_m, 8.0);
+    }
+
+    void theDefaultRocketStaysOneStage() {
+        QVERIFY(test::preset("earth").rocket.stages.empty());
+        // null goes back to one stage: the stack as it stood at lift-off.
+        const Scenario s = parse(R"({"rocket": {"stages": [{"dry_mass_t": 2, "propellant_t": 3,
+            "max_thrust_mn": 0.2, "isp_vacuum_s": 300, "length_m": 5, "diameter_m": 1}]}})");
+        QCOMPARE(s.rocket.stages.size(), std::size_t{1});
+        QCOMPARE(s.rocket.dryMass_kg, 2000.0);
+    }
+
+    void aStagesCentreOfMassSinksAsItsTankDrains() {
+        StageSpec stage;
+        stage.dryMass_kg = 1000.0;
+        stage.propellant_kg = 9000.0;
+        stage.length_m = 10.0;
+        stage.tankBottom_m = 0.0;
+        stage.tankTop_m = 10.0;
+        QCOMPARE(stage.centreOfMass_m(9000.0), 5.0); // full: all at mid-length
+        QCOMPARE(stage.centreOfMass_m(0.0), 5.0);    // empty: the dry mass alone
+        // Half full: 4500 kg at 2.5 m, 1000 kg at 5 m.
+        QCOMPARE(stage.centreOfMass_m(4500.0), (4500.0 * 2.5 + 1000.0 * 5.0) / 5500.0);
+        QVERIFY(stage.centreOfMass_m(1000.0) < stage.centreOfMass_m(8000.0));
+        RocketSpec rocket;
+        rocket.stages = {stage, stage};
+        // The second stage sits on the first: two full stages balance at the joint.
+        QCOMPARE(rocket.stackCentreOfMass_m(0, 9000.0), 10.0);
+        QVERIFY(rocket.stackCentreOfMass_m(0, 1000.0) > 10.0);
+        QCOMPARE(rocket.stackCentreOfMass_m(1, 9000.0), 5.0);
+    }
+
+    void stageErrorsNameTheStageAndField_data() {
+        QTest::addColumn<QString>("json");
+        QTest::addColumn<QString>("error");
+        const QString good = R"("propellant_t": 3, "max_thrust_mn": 0.2, "isp_vacuum_s": 300,
+            "length_m": 5, "diameter_m": 1)";
+        QTest::newRow("not a list") << R"({"rocket": {"stages": 5}})"
+                                    << "rocket.stages: expected an array of 1 to 8 stage objects "
+                                       "(bottom first) or null, got 5";
+        QTest::newRow("empty") << R"({"rocket": {"stages": []}})"
+                               << "rocket.stages: expected an array of 1 to 8 stage objects "
+                                  "(bottom first) or null, got []";
+        QTest::newRow("not an object") << R"({"rocket": {"stages": [1]}})"
+                                       << "rocket.stages[0]: expected a stage object, got 1";
+        QTest::newRow("missing") << R"({"rocket": {"stages": [{"dry_mass_t": 1, )" + good +
+                                        R"(}, {"dry_mass_t": 1}]}})"
+                                 << "rocket.stages[1].propellant_t: missing (every stage needs it)";
+        QTest::newRow("range")
+            << R"({"rocket": {"stages": [{"dry_mass_t": -1, )" + good + "}]}}"
+            << "rocket.stages[0].dry_mass_t: expected a number from 1e-06 to 1e+09, got -1";
+        QTest::newRow("gimbal")
+            << R"({"rocket": {"stages": [{"dry_mass_t": 1, "gimbal_deg": 90, )" + good + "}]}}"
+            << "rocket.stages[0].gimbal_deg: expected a number from 0 to 45, got 90";
+        QTest::newRow("misspelt")
+            << R"({"rocket": {"stages": [{"dry_mass_t": 1, "tank_tpo_m": 2, )" + good + "}]}}"
+            << R"(rocket.stages[0].tank_tpo_m: unknown field (did you mean "tank_top_m"?))";
+        QTest::newRow("tank beyond the stage")
+            << R"({"rocket": {"stages": [{"dry_mass_t": 1, "tank_top_m": 6, )" + good + "}]}}"
+            << "rocket.stages[0].tank_top_m: expected at most the stage's length_m (5.000000)";
+        QTest::newRow("tank upside down")
+            << R"({"rocket": {"stages": [{"dry_mass_t": 1, "tank_bottom_m": 4, "tank_top_m": 3, )" +
+                   good + "}]}}"
+            << "rocket.stages[0].tank_bottom_m: expected below tank_top_m (3.000000)";
+        QTest::newRow("isp")
+            << R"({"rocket": {"stages": [{"dry_mass_t": 1, "isp_sea_level_s": 400, )" + good +
+                   "}]}}"
+            << "rocket.stages[0].isp_sea_level_s: expected at most isp_vacuum_s (300.000000)";
+        QTest::newRow("rocket field with stages")
+            << R"({"rocket": {"dry_mass_t": 2, "stages": [{"dry_mass_t": 1, )" + good + "}]}}"
+            << R"(rocket.dry_mass_t: not with rocket.stages (each stage has its own; "stages": )"
+               R"(null first for one stage))";
+        QTest::newRow("too many")
+            << R"({"rocket": {"stages": [{},{},{},{},{},{},{},{},{}]}})"
+            << "rocket.stages: expected an array of 1 to 8 stage objects (bottom first) or null, "
+               "got [{},{},{},{},{},{},{},{},{}]";
+    }
+    void stageErrorsNameTheStageAndField() {
+        QFETCH(QString, json);
+        QFETCH(QString, error);
+        QCOMPARE(errorOf(json.toStdString()), "scenario.json: " + error);
+    }
+
     void theLaunchSiteIsOnTheSurfaceWithNorthUp() {
         const glm::dvec3 p = surfacePoint(6371e3, 30.0, 30.0);
         QVERIFY(std::abs(glm::length(p) - 6371e3) < 1e-6);
