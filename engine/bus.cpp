@@ -143,6 +143,11 @@ void Bus::deliver(const Command& command, double time_s, RocketState& rocket, do
     append(CommandLogEntry{time_s, code, v, std::move(text)});
 }
 
+void Bus::logCarriedOut(const Command& command, double time_s, const std::string& text) {
+    append(
+        CommandLogEntry{time_s, command.code, command.value, formatLogTime(time_s) + ": " + text});
+}
+
 void Bus::logWithoutRocket(const Command& command, double time_s) {
     std::string name = "unknown command " + std::to_string(command.code);
     for (const vm::PredefinedName& p : vm::predefinedNames())
@@ -198,6 +203,7 @@ void encodeTelemetry(Target& machine, const Readout& r) {
     put(machine, TelemetryAddress::TM_LON, r.longitude_deg);
     put(machine, TelemetryAddress::TM_DOWNRANGE, km(r.downrange_m));
     put(machine, TelemetryAddress::TM_MOON_DIST, km(r.moonDistance_m));
+    put(machine, TelemetryAddress::TM_STAGE, static_cast<double>(r.stage));
 }
 
 } // namespace

@@ -65,6 +65,9 @@ public:
     // `canBurn` is false once the tank is dry (a thrust command is then rejected).
     void deliver(const Command& command, double time_s, RocketState& rocket, double maxThrust_N,
                  bool canBurn);
+    // A command the simulation carried out itself (CMD_STAGE), logged with `text` after its
+    // time: "12.000s: stage separation: …".
+    void logCarriedOut(const Command& command, double time_s, const std::string& text);
     // With no rocket (a computer-only flight) a command acts on nothing: it is only logged,
     // by its predefined name ("0.004s: CMD_THRUST: 0.300000 (no rocket: the VM runs alone)").
     void logWithoutRocket(const Command& command, double time_s);

@@ -26,6 +26,10 @@ std::string_view eventKindName(EventKind kind) {
         return "vm-fault";
     case EventKind::StateInvalid:
         return "state-invalid";
+    case EventKind::StageSeparation:
+        return "stage-separation";
+    case EventKind::StageImpact:
+        return "stage-impact";
     }
     return "unknown";
 }

@@ -19,6 +19,8 @@ enum class EventKind {
     VmHalt,              // the program executed halt; the rocket flies on
     VmFault,             // the program faulted; the rocket flies on without it
     StateInvalid,        // the rocket's position, velocity or mass is no longer finite: the end
+    StageSeparation,     // CMD_STAGE released the lowest stage; the stack flies on
+    StageImpact,         // a released stage reached the ground (the flight goes on)
 };
 
 // Stable identifiers for JSON and CSV: "ignition", "lift-off", "engine-cut-off", …

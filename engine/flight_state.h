@@ -75,6 +75,23 @@ struct MoonTrack {
     double lastDistance_m = 0.0;
 };
 
+// A stage CMD_STAGE released: a point mass of its own under gravity and drag until it lands.
+struct SpentStage {
+    std::uint32_t number = 0; // 1 = the bottom stage
+    glm::dvec3 position_m{0.0};
+    glm::dvec3 velocity_mps{0.0};
+    glm::dvec3 gravityHere{0.0}; // at its position, for the velocity hand-over
+    double mass_kg = 0.0;        // dry, and the propellant left when it was released
+    double lastAltitude_m = 0.0;
+    std::optional<Impact> impact; // where and when it landed; none: still flying
+};
+
+// A staged rocket's stack: which stages are still attached, and those released.
+struct StackState {
+    std::uint32_t active = 0;      // index of the lowest attached stage (bottom = 0)
+    std::vector<SpentStage> spent; // in the order released
+};
+
 // The rocket and every scalar the next tick reads: the tick loop's own state, besides the VM
 // and the bus queue (objects of their own) and the history (which HistoryMark marks).
 struct LoopState {
@@ -92,7 +109,8 @@ struct LoopState {
     vm::MachineState lastVmState = vm::MachineState::Ready;
     bool finished = false;
     std::optional<Impact> impact;
-    LateField<MoonTrack> moon; // a scenario with a Moon only
+    LateField<MoonTrack> moon;   // a scenario with a Moon only
+    LateField<StackState> stack; // a rocket of stages only
 };
 
 // Where the host last saw the VM stop. Not flight state (the digest leaves it out: two flights
@@ -133,8 +151,11 @@ OFS_VISIT_FIELDS(Surroundings, altitude_m, air, speed_mps, mach, dynamicPressure
 OFS_VISIT_FIELDS(Impact, time_s, speed_mps, latitude_deg, longitude_deg)
 OFS_VISIT_FIELDS(LoopState, rocket, tick, clockRemainder, sliceLeft, sliceOpen, surroundings,
                  gravityHere, padUp, lastRadialSpeed, lastAltitude_m, maxAltitude_m, lastVmState,
-                 finished, impact, moon)
+                 finished, impact, moon, stack)
 OFS_VISIT_FIELDS(MoonTrack, lastRangeRate_mps, lastDistance_m)
+OFS_VISIT_FIELDS(SpentStage, number, position_m, velocity_mps, gravityHere, mass_kg, lastAltitude_m,
+                 impact)
+OFS_VISIT_FIELDS(StackState, active, spent)
 OFS_VISIT_FIELDS(HistoryMark, samples, events, commandLog, hostInputs)
 OFS_VISIT_FIELDS(vm::Registers, r, f, zf, cf, pc, sp)
 OFS_VISIT_FIELDS(vm::Fault, kind, pc, value)

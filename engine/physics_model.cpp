@@ -6,10 +6,12 @@
 
 namespace ofs {
 
-PhysicsModel::PhysicsModel(const Scenario& scenario)
-    : planet_(scenario.planet), atmosphere_(scenario.atmosphere), rocket_(scenario.rocket),
+PhysicsModel::PhysicsModel(const Scenario& scenario) : PhysicsModel(scenario, scenario.rocket) {}
+
+PhysicsModel::PhysicsModel(const Scenario& scenario, const RocketSpec& rocket)
+    : planet_(scenario.planet), atmosphere_(scenario.atmosphere), rocket_(rocket),
       moon_(scenario.moon), orbitMu_(scenario.planet.orbitMu()),
-      area_m2_(scenario.rocket.referenceArea_m2()) {}
+      area_m2_(rocket.referenceArea_m2()) {}
 
 glm::dvec3 PhysicsModel::gravity(const glm::dvec3& position_m, double time_s) const {
     const glm::dvec3 planet = planet_.gravity == GravityModel::Constant
@@ -25,6 +27,11 @@ double PhysicsModel::altitude(const glm::dvec3& position_m) const {
 
 Surroundings PhysicsModel::surroundings(const glm::dvec3& position_m,
                                         const glm::dvec3& velocity_mps) const {
+    return surroundings(position_m, velocity_mps, area_m2_);
+}
+
+Surroundings PhysicsModel::surroundings(const glm::dvec3& position_m,
+                                        const glm::dvec3& velocity_mps, double area_m2) const {
     Surroundings s;
     s.altitude_m = altitude(position_m);
     s.speed_mps = glm::length(velocity_mps);
@@ -38,7 +45,7 @@ Surroundings PhysicsModel::surroundings(const glm::dvec3& position_m,
         s.drag_N = classicDrag(velocity_mps, s.altitude_m);
     else if (s.air.density_kgpm3 > 0.0)
         s.drag_N =
-            aerodynamicDrag(velocity_mps, s.air.density_kgpm3, dragCoefficient(s.mach), area_m2_);
+            aerodynamicDrag(velocity_mps, s.air.density_kgpm3, dragCoefficient(s.mach), area_m2);
     return s;
 }
 

@@ -23,12 +23,17 @@ struct Surroundings {
 class PhysicsModel {
 public:
     explicit PhysicsModel(const Scenario& scenario);
+    // The scenario's world with `rocket` in place of its own (a staged rocket's upper stack).
+    PhysicsModel(const Scenario& scenario, const RocketSpec& rocket);
 
     // The planet's pull, and the Moon's (engine/moon.h) in a scenario with one, at `time_s`.
     [[nodiscard]] glm::dvec3 gravity(const glm::dvec3& position_m, double time_s) const;
     [[nodiscard]] const std::optional<MoonSpec>& moon() const { return moon_; }
     [[nodiscard]] Surroundings surroundings(const glm::dvec3& position_m,
                                             const glm::dvec3& velocity_mps) const;
+    // The same for a body of another reference area (a released stage).
+    [[nodiscard]] Surroundings surroundings(const glm::dvec3& position_m,
+                                            const glm::dvec3& velocity_mps, double area_m2) const;
     // Propellant consumption of the engine at `thrust_N` in air at `pressure_Pa`.
     [[nodiscard]] double massFlow(double thrust_N, double pressure_Pa) const;
 

@@ -32,6 +32,7 @@ struct Readout {
     double longitude_deg = 0.0; // east positive, -180..180
     double downrange_m = 0.0;   // along the surface from the launch site (the start's ground point)
     double moonDistance_m = 0.0; // from the Moon's centre; 0 without a Moon
+    int stage = 0;               // the active (lowest) stage, 1 = bottom; 0: a one-stage rocket
 };
 
 } // namespace ofs

@@ -24,6 +24,9 @@ bool isFinite(const glm::dvec3& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
+// CMD_STAGE's springs: the speed at which the released stage and the stack part.
+constexpr double kSeparationSpeed_mps = 1.0;
+
 // stepInstruction()'s budget: a debugger's step rather than a tick, wherever the two differ.
 constexpr std::uint64_t kSingleStep = 1;
 
@@ -41,6 +44,10 @@ template <typename T>
 struct IsLateField : std::false_type {};
 template <typename T>
 struct IsLateField<LateField<T>> : std::true_type {};
+template <typename T>
+struct IsVector : std::false_type {};
+template <typename T>
+struct IsVector<std::vector<T>> : std::true_type {};
 template <typename T>
 struct IsArray : std::false_type {};
 template <typename T, std::size_t N>
@@ -81,6 +88,10 @@ public:
         } else if constexpr (IsArray<T>::value) {
             for (const auto& element : value)
                 add(element);
+        } else if constexpr (IsVector<T>::value) {
+            add(value.size());
+            for (const auto& element : value)
+                add(element);
         } else {
             static_assert(std::is_arithmetic_v<T> || std::is_enum_v<T>,
                           "a state field the digest cannot read: give its type a field list");
@@ -116,7 +127,8 @@ namespace detail {
 
 FlightCore::FlightCore(const Scenario& scenario, std::shared_ptr<const vm::Program> program)
     : scenario_(scenario), model_(scenario), program_(std::move(program)),
-      physics_(0.5 * scenario.rocket.diameter_m, scenario.rocket.length_m) {}
+      physics_(0.5 * scenario.rocket.diameter_m, scenario.rocket.length_m),
+      stack_(scenario.rocket) {}
 
 } // namespace detail
 
@@ -139,7 +151,11 @@ Simulation Simulation::fork() const {
 
 void Simulation::start() {
     machine_.load(program_->image);
-    loop_.rocket.propellant_kg = scenario_.rocket.propellant_kg;
+    if (!scenario_.rocket.stages.empty()) {
+        loop_.stack = StackState{};
+        adoptStack();
+    }
+    loop_.rocket.propellant_kg = stack_.propellant_kg;
     if (scenario_.initialState) {
         const InitialState& initial = *scenario_.initialState;
         loop_.rocket.position_m = initial.position_m;
@@ -281,8 +297,12 @@ void Simulation::deliverCommand() {
         bus_.logWithoutRocket(*command, time_s());
         return;
     }
+    if (command->code == static_cast<std::uint32_t>(vm::CommandCode::CMD_STAGE)) {
+        separateStage(*command);
+        return;
+    }
     const double before = loop_.rocket.thrust_N;
-    bus_.deliver(*command, time_s(), loop_.rocket, scenario_.rocket.maxThrust_N,
+    bus_.deliver(*command, time_s(), loop_.rocket, stack_.maxThrust_N,
                  loop_.rocket.propellant_kg > 0.0);
     if (before == 0.0 && loop_.rocket.thrust_N > 0.0) notes_.ignition = true;
     if (before > 0.0 && loop_.rocket.thrust_N == 0.0) notes_.cutOff = true;
@@ -291,7 +311,7 @@ void Simulation::deliverCommand() {
 void Simulation::advancePhysics() {
     if (scenario_.computerOnly) return;
     constexpr double h = kTickSeconds;
-    const RocketSpec& spec = scenario_.rocket;
+    const RocketSpec& spec = stack_;
 
     // The engine over this step: if the tank runs dry inside it, burn what is left and count
     // the thrust as its average over the step.
@@ -317,32 +337,134 @@ void Simulation::advancePhysics() {
     }
     if (!held) {
         const glm::dvec3 nonGravity = (thrustVector + loop_.surroundings.drag_N) / midMass;
-        // Thrust and drag hold over the tick; gravity is taken afresh at each substep.
-        const int substeps = scenario_.substepsPerTick;
-        const double hs = h / substeps;
-        for (int k = 0; k < substeps; ++k) {
-            const glm::dvec3 accel = loop_.gravityHere + nonGravity;
-            // Bullet's velocity lags its position by half a step: hand it v - (h/2)a, read back
-            // v + (h/2)a with the gravity at the new position (velocity Verlet).
-            BodyState start;
-            start.position_m = loop_.rocket.position_m;
-            start.velocity_mps = loop_.rocket.velocity_mps - (0.5 * hs) * accel;
-            start.orientation = loop_.rocket.orientation;
-            const BodyState end =
-                physics_.step(start, accel * midMass, midMass, spec.inertia(midMass), hs);
-            const double endTime = k + 1 == substeps ? ticksToSeconds(loop_.tick + 1)
-                                                     : ticksToSeconds(loop_.tick) + (k + 1) * hs;
-            loop_.gravityHere = model_.gravity(end.position_m, endTime);
-            loop_.rocket.position_m = end.position_m;
-            loop_.rocket.velocity_mps =
-                end.velocity_mps + (0.5 * hs) * (loop_.gravityHere + nonGravity);
-        }
+        integrate(loop_.rocket.position_m, loop_.rocket.velocity_mps, loop_.gravityHere, nonGravity,
+                  midMass, spec.inertia(midMass), loop_.rocket.orientation);
     }
+    advanceSpentStages();
     loop_.rocket.propellant_kg -= burn;
     if (ranDry) {
         loop_.rocket.propellant_kg = 0.0;
         loop_.rocket.thrust_N = 0.0;
         notes_.ranDry = true;
+    }
+}
+
+// Thrust and drag hold over the tick; gravity is taken afresh at each substep.
+void Simulation::integrate(glm::dvec3& position_m, glm::dvec3& velocity_mps,
+                           glm::dvec3& gravityHere, const glm::dvec3& nonGravity, double mass_kg,
+                           const glm::dvec3& inertia, const glm::dquat& orientation) {
+    const int substeps = scenario_.substepsPerTick;
+    const double hs = kTickSeconds / substeps;
+    for (int k = 0; k < substeps; ++k) {
+        const glm::dvec3 accel = gravityHere + nonGravity;
+        // Bullet's velocity lags its position by half a step: hand it v - (h/2)a, read back
+        // v + (h/2)a with the gravity at the new position (velocity Verlet).
+        BodyState start;
+        start.position_m = position_m;
+        start.velocity_mps = velocity_mps - (0.5 * hs) * accel;
+        start.orientation = orientation;
+        const BodyState end = physics_.step(start, accel * mass_kg, mass_kg, inertia, hs);
+        const double endTime = k + 1 == substeps ? ticksToSeconds(loop_.tick + 1)
+                                                 : ticksToSeconds(loop_.tick) + (k + 1) * hs;
+        gravityHere = model_.gravity(end.position_m, endTime);
+        position_m = end.position_m;
+        velocity_mps = end.velocity_mps + (0.5 * hs) * (gravityHere + nonGravity);
+    }
+}
+
+void Simulation::adoptStack() {
+    // A state restored from elsewhere may name stages this scenario lacks: the scenario's own
+    // rocket then, never an index out of range.
+    if (!loop_.stack || loop_.stack->active >= scenario_.rocket.stages.size()) {
+        stack_ = scenario_.rocket;
+        model_ = PhysicsModel(scenario_);
+        return;
+    }
+    stack_ = scenario_.rocket.stackFrom(loop_.stack->active);
+    model_ = PhysicsModel(scenario_, stack_);
+}
+
+void Simulation::separateStage(const Command& command) {
+    const std::size_t stages = scenario_.rocket.stages.size();
+    std::string text = "stage separation";
+    if (!loop_.stack || loop_.stack->active + 1 >= stages) {
+        bus_.logCarriedOut(command, time_s(),
+                           text + (loop_.stack ? " (rejected: the top stage is the last)"
+                                               : " (rejected: a rocket of one stage)"));
+        return;
+    }
+    if (loop_.rocket.onPad) {
+        bus_.logCarriedOut(command, time_s(), text + " (rejected: on the pad)");
+        return;
+    }
+    StackState& stack = *loop_.stack;
+    const StageSpec& released = scenario_.rocket.stages[stack.active];
+    const double spentMass = released.dryMass_kg + loop_.rocket.propellant_kg;
+    const double upperMass = mass_kg() - spentMass;
+    // The springs push the two apart at kSeparationSpeed_mps along the axis; the momentum
+    // stays what it was.
+    const glm::dvec3 push = loop_.rocket.thrustAxis() * kSeparationSpeed_mps;
+    SpentStage spent;
+    spent.number = stack.active + 1;
+    spent.position_m = loop_.rocket.position_m;
+    spent.velocity_mps = loop_.rocket.velocity_mps - push * (upperMass / (spentMass + upperMass));
+    spent.gravityHere = loop_.gravityHere;
+    spent.mass_kg = spentMass;
+    spent.lastAltitude_m = model_.altitude(spent.position_m);
+    loop_.rocket.velocity_mps += push * (spentMass / (spentMass + upperMass));
+    stack.spent.push_back(spent);
+    ++stack.active;
+    adoptStack();
+    // The next stage's engine starts off: the program lights it with CMD_THRUST.
+    loop_.rocket.propellant_kg = stack_.propellant_kg;
+    loop_.rocket.thrust_N = 0.0;
+    notes_.separated = spent.number;
+    bus_.logCarriedOut(command, time_s(),
+                       text + ": stage " + std::to_string(spent.number) + " released, stage " +
+                           std::to_string(spent.number + 1) + " active");
+}
+
+void Simulation::advanceSpentStages() {
+    if (!loop_.stack) return;
+    for (SpentStage& spent : loop_.stack->spent) {
+        if (spent.impact || spent.number == 0 || spent.number > scenario_.rocket.stages.size() ||
+            !(spent.mass_kg > 0.0))
+            continue;
+        RocketSpec shape;
+        shape.diameter_m = scenario_.rocket.stages[spent.number - 1].diameter_m;
+        shape.length_m = scenario_.rocket.stages[spent.number - 1].length_m;
+        const Surroundings air =
+            model_.surroundings(spent.position_m, spent.velocity_mps, shape.referenceArea_m2());
+        integrate(spent.position_m, spent.velocity_mps, spent.gravityHere,
+                  air.drag_N / spent.mass_kg, spent.mass_kg, shape.inertia(spent.mass_kg),
+                  glm::dquat(1.0, 0.0, 0.0, 0.0));
+    }
+}
+
+void Simulation::recordStageImpacts(double tickStart) {
+    if (!loop_.stack) return;
+    for (SpentStage& spent : loop_.stack->spent) {
+        if (spent.impact) continue;
+        const double altitude = model_.altitude(spent.position_m);
+        if (altitude <= 0.0) {
+            const double fraction = spent.lastAltitude_m > altitude
+                                        ? spent.lastAltitude_m / (spent.lastAltitude_m - altitude)
+                                        : 1.0;
+            const glm::dvec3 where =
+                spent.position_m - (1.0 - fraction) * kTickSeconds * spent.velocity_mps;
+            const LatLon place = latLonOf(where);
+            Impact impact;
+            impact.time_s = tickStart + fraction * kTickSeconds;
+            impact.speed_mps = glm::length(spent.velocity_mps);
+            impact.latitude_deg = place.latitude_deg;
+            impact.longitude_deg = place.longitude_deg;
+            spent.impact = impact;
+            addEvent(EventKind::StageImpact, impact.time_s,
+                     "stage " + std::to_string(spent.number) +
+                         format(" impact at %.3f km/s, ", impact.speed_mps / kMetresPerKm) +
+                         formatLatLon(impact.latitude_deg, impact.longitude_deg));
+        }
+        spent.lastAltitude_m = altitude;
     }
 }
 
@@ -389,7 +511,13 @@ void Simulation::recordEvents() {
         addEvent(
             EventKind::PropellantExhausted, now,
             format("propellant exhausted at %.3f km; the engine stops", altitude / kMetresPerKm));
+    if (notes_.separated != 0)
+        addEvent(EventKind::StageSeparation, tickStart,
+                 "stage " + std::to_string(notes_.separated) +
+                     format(" separation at %.3f km; stage ", loop_.lastAltitude_m / kMetresPerKm) +
+                     std::to_string(notes_.separated + 1) + " flies on");
     notes_ = {};
+    recordStageImpacts(tickStart);
 
     if (!stateFinite()) {
         // Nothing after this can be computed: the flight ends here, saying why.
@@ -516,6 +644,7 @@ void Simulation::restore(const FlightState& s, const Simulation* history) {
     host_ = s.host;
     missionProgress_ = s.mission;
     notes_ = {};
+    if (loop_.stack || !scenario_.rocket.stages.empty()) adoptStack();
     history_.restorePrefix(history ? &history->history_ : nullptr, s.history.samples,
                            s.history.events);
     bus_.restoreLog(history ? &history->bus_ : nullptr, s.history.commandLog);
@@ -669,6 +798,7 @@ Readout Simulation::makeReadout(const Surroundings& air) const {
     const glm::dvec3 up = glm::normalize(loop_.rocket.position_m);
     r.downrange_m = scenario_.planet.radius_m *
                     std::atan2(glm::length(glm::cross(loop_.padUp, up)), glm::dot(loop_.padUp, up));
+    if (loop_.stack) r.stage = static_cast<int>(loop_.stack->active + 1);
     if (scenario_.moon)
         r.moonDistance_m =
             glm::length(loop_.rocket.position_m - moonPosition(*scenario_.moon, r.time_s));

@@ -44,6 +44,9 @@ struct FlightCore {
     vm::Machine machine_;
     Bus bus_;
     PhysicsWorld physics_;
+    // The rocket as it flies now: the scenario's, or a staged rocket's attached stack
+    // (RocketSpec::stackFrom). Derived from loop_.stack, never state of its own.
+    RocketSpec stack_;
     LoopState loop_;
     HostStops host_;
     std::vector<HostInput> hostInputs_;
@@ -56,6 +59,7 @@ struct FlightCore {
         bool cutOff = false;
         bool liftOff = false;
         bool ranDry = false;
+        std::uint32_t separated = 0; // the number of the stage released, 0: none
     } notes_;
 
     FlightCore(const Scenario& scenario, std::shared_ptr<const vm::Program> program);
@@ -115,7 +119,12 @@ public:
     // The osculating orbit now, with the true anomaly and the times to the apsides.
     [[nodiscard]] OrbitalElements elements() const;
     [[nodiscard]] const RocketState& rocket() const { return loop_.rocket; }
-    [[nodiscard]] double mass_kg() const { return totalMass(scenario_.rocket, loop_.rocket); }
+    [[nodiscard]] double mass_kg() const { return totalMass(stack_, loop_.rocket); }
+    // The rocket as it flies now: a staged rocket's attached stack, else the scenario's.
+    [[nodiscard]] const RocketSpec& activeRocket() const { return stack_; }
+    // A staged rocket's stages (which is attached, those released and their fates); nullptr
+    // for a rocket of one stage.
+    [[nodiscard]] const StackState* stack() const { return loop_.stack ? &*loop_.stack : nullptr; }
     [[nodiscard]] double maxAltitude_m() const { return loop_.maxAltitude_m; }
     [[nodiscard]] const Scenario& scenario() const { return scenario_; }
     [[nodiscard]] const PhysicsModel& model() const { return model_; }
@@ -182,10 +191,21 @@ private:
     void writeTelemetry();                          // (1)
     bool runVmSlice(std::uint64_t maxInstructions); // (2) false: stopped mid-slice
     void openSlice();
-    void deliverCommand();  // (3)
-    void advancePhysics();  // (4)
-    void recordEvents();    // (5)
-    void evaluateMission(); // after (5), on the state at the tick's end
+    void deliverCommand(); // (3)
+    void advancePhysics(); // (4)
+    // CMD_STAGE, in step (3): releases the lowest stage, or logs why not.
+    void separateStage(const Command& command);
+    // The rocket and model for loop_.stack (after a separation or a restore).
+    void adoptStack();
+    // Velocity Verlet through Bullet over one tick for a body of `mass_kg` with a
+    // non-gravitational acceleration held over the tick; `gravityHere` is updated.
+    void integrate(glm::dvec3& position_m, glm::dvec3& velocity_mps, glm::dvec3& gravityHere,
+                   const glm::dvec3& nonGravity, double mass_kg, const glm::dvec3& inertia,
+                   const glm::dquat& orientation);
+    void advanceSpentStages();                 // in step (4)
+    void recordStageImpacts(double tickStart); // in step (5)
+    void recordEvents();                       // (5)
+    void evaluateMission();                    // after (5), on the state at the tick's end
     // In a scenario with a Moon: perilune and impact on the Moon, in step (5).
     [[nodiscard]] MoonTrack moonTrackAt(double time_s) const;
     void trackMoon(double tickStart, double now);

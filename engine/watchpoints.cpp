@@ -19,7 +19,8 @@ constexpr EventKind kEventKinds[] = {
     EventKind::Apogee,       EventKind::Perigee,
     EventKind::Perilune,     EventKind::Impact,
     EventKind::VmHalt,       EventKind::VmFault,
-    EventKind::StateInvalid,
+    EventKind::StateInvalid, EventKind::StageSeparation,
+    EventKind::StageImpact,
 };
 
 std::string lower(std::string_view s) {

@@ -49,7 +49,9 @@ inline constexpr std::uint32_t kStackTop = kTelemetryBase;
     X(TM_LAT, 65304, "deg", "latitude of the point below the rocket, north positive")              \
     X(TM_LON, 65296, "deg", "longitude of the point below the rocket, east positive, -180..180")   \
     X(TM_DOWNRANGE, 65288, "km", "great-circle distance along the surface from the launch site")   \
-    X(TM_MOON_DIST, 65280, "km", "distance from the Moon's centre (0 in a scenario without one)")
+    X(TM_MOON_DIST, 65280, "km", "distance from the Moon's centre (0 in a scenario without one)")  \
+    X(TM_STAGE, 65272, "",                                                                         \
+      "number of the active (lowest) stage, 1 = bottom (0 for a one-stage rocket)")
 
 enum class TelemetryAddress : std::uint32_t {
 #define OFS_TM_ENUM(name, address, unit, desc) name = address,
@@ -65,7 +67,8 @@ enum class TelemetryAddress : std::uint32_t {
     X(CMD_ROT_Z, 4, "rotate the rocket about the inertial Z axis by V degrees")                    \
     X(CMD_GYRO_X, 5, "gyroscope: rotate about X by V degrees (same as CMD_ROT_X)")                 \
     X(CMD_GYRO_Y, 6, "gyroscope: rotate about Y by V degrees (same as CMD_ROT_Y)")                 \
-    X(CMD_GYRO_Z, 7, "gyroscope: rotate about Z by V degrees (same as CMD_ROT_Z)")
+    X(CMD_GYRO_Z, 7, "gyroscope: rotate about Z by V degrees (same as CMD_ROT_Z)")                 \
+    X(CMD_STAGE, 8, "release the lowest stage (V is ignored); the next stage's engine starts off")
 
 enum class CommandCode : std::uint32_t {
 #define OFS_CMD_ENUM(name, code, desc) name = code,

@@ -19,6 +19,7 @@ foreach(name
     headless_report
     mission
     moon
+    staging
     missions
     accuracy
     programs)
