@@ -138,6 +138,34 @@ std::string missionLine(const Simulation& sim) {
     return "not decided when the flight ended";
 }
 
+namespace {
+
+// Every stage's fate, bottom first: [{stage, fate: "impact" | "flying" (released) | "active"
+// | "attached", altitude_km (now), impact: {t_s, speed_kmps, lat_deg, lon_deg} or null}].
+json stagesJson(const Simulation& sim, const StackState& stack) {
+    json stages = json::array();
+    for (const SpentStage& spent : stack.spent) {
+        json impact = nullptr;
+        if (spent.impact)
+            impact = {{"t_s", spent.impact->time_s},
+                      {"speed_kmps", km(spent.impact->speed_mps)},
+                      {"lat_deg", spent.impact->latitude_deg},
+                      {"lon_deg", spent.impact->longitude_deg}};
+        stages.push_back({{"stage", spent.number},
+                          {"fate", spent.impact ? "impact" : "flying"},
+                          {"altitude_km", km(sim.model().altitude(spent.position_m))},
+                          {"impact", impact}});
+    }
+    for (std::size_t i = stack.active; i < sim.scenario().rocket.stages.size(); ++i)
+        stages.push_back({{"stage", i + 1},
+                          {"fate", i == stack.active ? "active" : "attached"},
+                          {"altitude_km", km(sim.readout().altitude_m)},
+                          {"impact", nullptr}});
+    return stages;
+}
+
+} // namespace
+
 json summaryJson(const Simulation& sim, const FlightReport& report) {
     const vm::Machine& machine = sim.machine();
     const Readout end = sim.readout();
@@ -199,11 +227,32 @@ json summaryJson(const Simulation& sim, const FlightReport& report) {
     } else {
         summary["impact"] = nullptr;
     }
+    // Only a staged rocket has the key, so that the JSON of other flights stays as it was.
+    if (const StackState* stack = sim.stack()) summary["stages"] = stagesJson(sim, *stack);
     if (sim.mission()) summary["mission"] = missionJson(sim);
     return summary;
 }
 
 namespace {
+
+// A staged rocket: where each released stage came down (or is still), then the stack.
+std::string stageLines(const Simulation& sim, const StackState& stack) {
+    std::string out;
+    for (const SpentStage& spent : stack.spent) {
+        out += "  Stage " + std::to_string(spent.number) + "       ";
+        if (spent.impact)
+            out += printf1("impact at %.3f s, ", spent.impact->time_s) +
+                   printf1("%.3f km/s, ", km(spent.impact->speed_mps)) +
+                   place(spent.impact->latitude_deg, spent.impact->longitude_deg) + "\n";
+        else
+            out += printf1("released, still flying at %.3f km\n",
+                           km(sim.model().altitude(spent.position_m)));
+    }
+    const std::size_t stages = sim.scenario().rocket.stages.size();
+    out += "  Stack         stage " + std::to_string(stack.active + 1) + " of " +
+           std::to_string(stages) + " active\n";
+    return out;
+}
 
 // Where the rocket ended and how: impact or position, orbit, speed, mass.
 std::string rocketLines(const Simulation& sim, const Readout& end) {
@@ -230,6 +279,7 @@ std::string rocketLines(const Simulation& sim, const Readout& end) {
     if (!orbit.empty() && end.periapsisAltitude_m < 0.0 && std::isfinite(end.apoapsisAltitude_m))
         orbit += "  (perigee below ground: no orbit)";
     if (!orbit.empty()) out += "  Orbit at end  " + orbit + "\n";
+    if (const StackState* stack = sim.stack()) out += stageLines(sim, *stack);
     out += "  Speed         " + printf1("%.4f km/s", km(end.speed_mps)) + "\n";
     out += "  Mass          " + printf1("%.4f t, ", end.mass_kg / kKgPerTonne) +
            printf1("of which propellant %.4f t", end.propellant_kg / kKgPerTonne) + "\n";

@@ -192,6 +192,39 @@ private slots:
               s["eccentricity"].get<double>(), s["propellant_t"].get<double>());
     }
 
+    // The two-stage ofs-2 (scenario earth-2stage): leo.asm's ascent with CMD_STAGE when the
+    // first stage is dry, to 200 km, with more than 1.5 km/s left in the upper stage.
+    void leo2StagesIntoA200kmOrbitWithDeltaVToSpare() {
+        const Flown f = flyProgram("programs/leo2.asm", "earth-2stage", 7000.0);
+        const json& s = f.summary;
+        QCOMPARE(QString::fromStdString(outcome(s)), QString("t-max"));
+        QCOMPARE(QString::fromStdString(s["vm"]["state"].get<std::string>()), QString("halted"));
+        QVERIFY2(s["perigee_km"].get<double>() > 175.0, s.dump().substr(0, 400).c_str());
+        QVERIFY(s["apogee_km"].get<double>() < 230.0);
+        QVERIFY(s["eccentricity"].get<double>() < 0.01);
+        QVERIFY(s["impact"].is_null());
+        // The upper stage's Δv left: Isp g0 ln(m / (m - propellant)).
+        const Scenario scenario = test::preset("earth-2stage");
+        QCOMPARE(scenario.rocket.stages.size(), std::size_t{2});
+        const double mass = s["mass_t"].get<double>();
+        const double left = s["propellant_t"].get<double>();
+        const double deltaV =
+            scenario.rocket.stages[1].ispVacuum_s * 9.80665 * std::log(mass / (mass - left));
+        QVERIFY2(deltaV >= 1500.0, std::to_string(deltaV).c_str());
+        // Both stages' fates: the first came down on its own, the second is in orbit.
+        const json& stages = s["stages"];
+        QCOMPARE(stages.size(), std::size_t{2});
+        QCOMPARE(QString::fromStdString(stages[0]["fate"].get<std::string>()), QString("impact"));
+        QVERIFY(stages[0]["impact"]["t_s"].get<double>() > 100.0);
+        QCOMPARE(QString::fromStdString(stages[1]["fate"].get<std::string>()), QString("active"));
+        QCOMPARE(eventsOf(s, "stage-separation").size(), std::size_t{1});
+        QCOMPARE(eventsOf(s, "stage-impact").size(), std::size_t{1});
+        qInfo("leo2: %.1f x %.1f km, %.3f t of propellant left, %.0f m/s to spare; stage 1 "
+              "down at %.1f s",
+              s["apogee_km"].get<double>(), s["perigee_km"].get<double>(), left, deltaV,
+              stages[0]["impact"]["t_s"].get<double>());
+    }
+
     // leo.pl0 is leo.asm's flight with the library's guidance written out in Flight PL/0: the
     // same orbit class.
     void leoPl0ReachesTheSameOrbit() {

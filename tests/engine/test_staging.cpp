@@ -1,5 +1,6 @@
 // Staged rockets: CMD_STAGE releases the lowest stage, which flies on as a body of its own
 // (gravity and drag) until it lands; the stack flies on with the next stage's engine.
+#include "engine/headless_report.h"
 #include "engine/simulation.h"
 #include "engine_test_support.h"
 #include "vm/memory_map.h"
@@ -52,7 +53,6 @@ const Event* findEvent(const Simulation& sim, EventKind kind) {
 double telemetry(const Simulation& sim, vm::TelemetryAddress address) {
     return sim.machine().readDouble(static_cast<std::uint32_t>(address));
 }
-
 
 } // namespace
 
@@ -172,6 +172,30 @@ spin:   jmp spin
                  log.c_str());
         QVERIFY2(log.find("(rejected: the top stage is the last)") != std::string::npos,
                  log.c_str());
+    }
+
+    void theSummaryListsEveryStagesFate() {
+        Simulation sim(twoStages(), assembleOrDie(kStageAt20s));
+        while (!findEvent(sim, EventKind::StageImpact) && sim.time_s() < 1000.0)
+            sim.run(kTicksPerSecond);
+        const FlightReport report{"stage.asm", "test", Outcome::TMax};
+        const nlohmann::json s = summaryJson(sim, report);
+        QCOMPARE(s["stages"].size(), std::size_t{2});
+        QCOMPARE(s["stages"][0]["stage"].get<int>(), 1);
+        QCOMPARE(QString::fromStdString(s["stages"][0]["fate"].get<std::string>()),
+                 QString("impact"));
+        QCOMPARE(s["stages"][0]["impact"]["t_s"].get<double>(),
+                 sim.stack()->spent[0].impact->time_s);
+        QCOMPARE(QString::fromStdString(s["stages"][1]["fate"].get<std::string>()),
+                 QString("active"));
+        const QString text = QString::fromStdString(summaryText(sim, report));
+        QVERIFY2(text.contains("  Stage 1       impact at "), qPrintable(text));
+        QVERIFY2(text.contains("  Stack         stage 2 of 2 active"), qPrintable(text));
+        QVERIFY(text.contains("stage-impact"));
+        // A one-stage flight's JSON has no "stages" (it stays as it was).
+        Simulation single(preset("earth"), assembleOrDie("halt\n"));
+        single.run(10);
+        QVERIFY(!summaryJson(single, report).contains("stages"));
     }
 
     void aStagedFlightIsDeterministicAndRestores() {
