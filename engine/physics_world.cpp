@@ -2,6 +2,8 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <vector>
+
 namespace ofs {
 
 namespace {
@@ -53,13 +55,42 @@ struct PhysicsWorld::Impl {
 
     ~Impl() { world.removeRigidBody(body.get()); }
 
+    // A body for stepJoined: no damping, no sleep, no contacts, like the one above.
+    std::unique_ptr<btRigidBody> joinedBody(const JoinedBody& spec) {
+        btRigidBody::btRigidBodyConstructionInfo info(spec.mass_kg, nullptr, &shape,
+                                                      toBt(spec.inertia_kgm2));
+        auto made = std::make_unique<btRigidBody>(info);
+        made->setDamping(0.0, 0.0);
+        made->setActivationState(DISABLE_DEACTIVATION);
+        made->setFlags(made->getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
+        made->setCollisionFlags(made->getCollisionFlags() |
+                                btCollisionObject::CF_NO_CONTACT_RESPONSE);
+        btTransform transform;
+        transform.setOrigin(toBt(spec.state.position_m));
+        const glm::dquat& q = spec.state.orientation;
+        transform.setRotation(btQuaternion(q.x, q.y, q.z, q.w));
+        made->setWorldTransform(transform);
+        made->setLinearVelocity(toBt(spec.state.velocity_mps));
+        made->setAngularVelocity(btVector3(0, 0, 0));
+        return made;
+    }
+
     // Bullet calls this before integrating each substep. Its world gravity has already been
     // added to the body's force accumulator, so clear it before applying ours.
     static void preTick(btDynamicsWorld* world, btScalar /*step*/) {
         auto* self = static_cast<Impl*>(world->getWorldUserInfo());
         world->clearForces();
-        self->body->applyCentralForce(self->pendingForce);
+        if (self->joined.empty()) {
+            self->body->applyCentralForce(self->pendingForce);
+            return;
+        }
+        for (std::size_t i = 0; i < self->joined.size(); ++i)
+            self->joined[i]->applyCentralForce(self->joinedForces[i]);
     }
+
+    // stepJoined's bodies and their forces while it steps (empty otherwise).
+    std::vector<btRigidBody*> joined;
+    std::vector<btVector3> joinedForces;
 };
 
 PhysicsWorld::PhysicsWorld(double radius_m, double length_m)
@@ -100,6 +131,48 @@ BodyState PhysicsWorld::step(const BodyState& start, const glm::dvec3& force_N, 
     end.position_m = fromBt(body.getWorldTransform().getOrigin());
     end.velocity_mps = fromBt(body.getLinearVelocity());
     end.orientation = start.orientation; // attitude is ours: commands turn it, Bullet does not
+    return end;
+}
+
+std::vector<BodyState> PhysicsWorld::stepJoined(std::span<const JoinedBody> bodies, double step_s) {
+    Impl& w = *impl_;
+    // The single body sits out: only the stack's bodies are in the world for this substep.
+    w.world.removeRigidBody(w.body.get());
+    std::vector<std::unique_ptr<btRigidBody>> made;
+    std::vector<std::unique_ptr<btFixedConstraint>> joints;
+    for (const JoinedBody& spec : bodies) {
+        made.push_back(w.joinedBody(spec));
+        w.world.addRigidBody(made.back().get());
+        w.joined.push_back(made.back().get());
+        w.joinedForces.push_back(toBt(spec.force_N));
+    }
+    for (std::size_t i = 1; i < made.size(); ++i) {
+        // The joint at the upper body's centre, in each body's frame: it holds them as they are.
+        btRigidBody& below = *made[i - 1];
+        btRigidBody& above = *made[i];
+        const btTransform joint = above.getWorldTransform();
+        joints.push_back(std::make_unique<btFixedConstraint>(
+            below, above, below.getWorldTransform().inverse() * joint,
+            above.getWorldTransform().inverse() * joint));
+        w.world.addConstraint(joints.back().get(), /*disableCollisionsBetweenLinkedBodies=*/true);
+    }
+    w.world.stepSimulation(step_s, 1, step_s);
+
+    std::vector<BodyState> end;
+    for (std::size_t i = 0; i < made.size(); ++i) {
+        BodyState state;
+        state.position_m = fromBt(made[i]->getWorldTransform().getOrigin());
+        state.velocity_mps = fromBt(made[i]->getLinearVelocity());
+        state.orientation = bodies[i].state.orientation; // attitude is ours, as in step()
+        end.push_back(state);
+    }
+    for (auto& joint : joints)
+        w.world.removeConstraint(joint.get());
+    for (auto& body : made)
+        w.world.removeRigidBody(body.get());
+    w.joined.clear();
+    w.joinedForces.clear();
+    w.world.addRigidBody(w.body.get());
     return end;
 }
 

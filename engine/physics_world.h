@@ -9,6 +9,8 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 #include <memory>
+#include <span>
+#include <vector>
 
 namespace ofs {
 
@@ -16,6 +18,15 @@ struct BodyState {
     glm::dvec3 position_m{0.0};
     glm::dvec3 velocity_mps{0.0}; // Bullet's own: half a step behind the position
     glm::dquat orientation{1.0, 0.0, 0.0, 0.0};
+};
+
+// One stage of a stack for PhysicsWorld::stepJoined: its state, its mass properties and the
+// force on it (its weight, and the thrust on the lowest).
+struct JoinedBody {
+    BodyState state;
+    double mass_kg = 1.0;
+    glm::dvec3 inertia_kgm2{1.0};
+    glm::dvec3 force_N{0.0};
 };
 
 class PhysicsWorld {
@@ -32,6 +43,12 @@ public:
     // inertia as given, and `force_N` applied at its centre of mass by the pre-tick callback.
     BodyState step(const BodyState& start, const glm::dvec3& force_N, double mass_kg,
                    const glm::dvec3& inertia_kgm2, double step_s);
+
+    // One substep of a stack: each body a btRigidBody, each joined to the one below by a
+    // btFixedConstraint that holds them as they stand at the start, so the stack moves as one
+    // under the sum of the forces. Bodies are bottom first; the result is in the same order.
+    // Like step(), nothing persists: the bodies and joints are made for this substep alone.
+    std::vector<BodyState> stepJoined(std::span<const JoinedBody> bodies, double step_s);
 
 private:
     struct Impl;

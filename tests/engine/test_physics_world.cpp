@@ -5,6 +5,11 @@
 
 #include <QTest>
 
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <string>
+
 using namespace ofs;
 
 namespace {
@@ -96,6 +101,53 @@ private slots:
         QCOMPARE(sa.position_m.x, sb.position_m.x);
         QCOMPARE(sa.position_m.z, sb.position_m.z);
         QCOMPARE(sa.velocity_mps.z, sb.velocity_mps.z);
+    }
+
+    void aJoinedStackOfOneIsTheSingleBody() {
+        PhysicsWorld world(0.6, 12.0);
+        JoinedBody body;
+        body.state.position_m = {7e6, 1e3, -2e3};
+        body.state.velocity_mps = {10.0, -20.0, 7500.0};
+        body.mass_kg = 1e4;
+        body.force_N = {-8e4, 2e3, 5e2};
+        const BodyState single = world.step(body.state, body.force_N, body.mass_kg, {1, 1, 1}, h);
+        const std::vector<BodyState> joined = world.stepJoined({&body, 1}, h);
+        QCOMPARE(joined.size(), std::size_t{1});
+        QVERIFY(glm::length(joined[0].velocity_mps - single.velocity_mps) < 1e-12);
+        QVERIFY(glm::length(joined[0].position_m - single.position_m) < 1e-9);
+        // And the single body is back in its world afterwards.
+        const BodyState again = world.step(body.state, body.force_N, body.mass_kg, {1, 1, 1}, h);
+        QVERIFY(glm::length(again.position_m - single.position_m) < 1e-9);
+    }
+
+    void fixedJointsCarryTheUpperStagesWithTheThrust() {
+        // A 3 t stage pushed by 60 kN with a 1 t stage fixed 10 m above it: both accelerate at
+        // 60 kN / 4 t = 15 m/s², and the joint keeps them 10 m apart.
+        PhysicsWorld world(0.6, 12.0);
+        JoinedBody stack[2];
+        stack[0].state.position_m = {7e6, 0.0, 0.0};
+        stack[1].state.position_m = {7e6 + 10.0, 0.0, 0.0};
+        for (JoinedBody& body : stack) {
+            body.state.velocity_mps = {0.0, 0.0, 7500.0};
+            body.state.orientation = glm::angleAxis(-1.5707963267948966, glm::dvec3(0, 0, 1));
+            body.inertia_kgm2 = {1e4, 1e3, 1e4};
+        }
+        stack[0].mass_kg = 3000.0;
+        stack[1].mass_kg = 1000.0;
+        stack[0].force_N = {6e4, 0.0, 0.0};
+        for (int i = 0; i < 250; ++i) {
+            const std::vector<BodyState> end = world.stepJoined(stack, h);
+            stack[0].state = end[0];
+            stack[1].state = end[1];
+        }
+        const double expected = 15.0 * 1.0; // m/s after a second
+        for (const JoinedBody& body : stack)
+            QVERIFY2(std::abs(body.state.velocity_mps.x - expected) < 1e-6,
+                     std::to_string(body.state.velocity_mps.x).c_str());
+        const double apart = glm::length(stack[1].state.position_m - stack[0].state.position_m);
+        qInfo("joined: velocities %.9f and %.9f m/s (15 expected), %.9f m apart",
+              stack[0].state.velocity_mps.x, stack[1].state.velocity_mps.x, apart);
+        QVERIFY2(std::abs(apart - 10.0) < 1e-6, std::to_string(apart).c_str());
     }
 };
 
