@@ -337,8 +337,12 @@ void Simulation::advancePhysics() {
     }
     if (!held) {
         const glm::dvec3 nonGravity = (thrustVector + loop_.surroundings.drag_N) / midMass;
-        integrate(loop_.rocket.position_m, loop_.rocket.velocity_mps, loop_.gravityHere, nonGravity,
-                  midMass, spec.inertia(midMass), loop_.rocket.orientation);
+        if (loop_.stack && loop_.stack->active + 1 < scenario_.rocket.stages.size())
+            integrateJoined(thrustVector + loop_.surroundings.drag_N,
+                            loop_.rocket.propellant_kg - 0.5 * burn);
+        else
+            integrate(loop_.rocket.position_m, loop_.rocket.velocity_mps, loop_.gravityHere,
+                      nonGravity, midMass, spec.inertia(midMass), loop_.rocket.orientation);
     }
     advanceSpentStages();
     loop_.rocket.propellant_kg -= burn;
@@ -369,6 +373,59 @@ void Simulation::integrate(glm::dvec3& position_m, glm::dvec3& velocity_mps,
         gravityHere = model_.gravity(end.position_m, endTime);
         position_m = end.position_m;
         velocity_mps = end.velocity_mps + (0.5 * hs) * (gravityHere + nonGravity);
+    }
+}
+
+// The attached stages as Bullet bodies joined by fixed constraints (PhysicsWorld::stepJoined):
+// thrust and drag act on the lowest, gravity on each; the rocket's state is their centre of
+// mass, handed over as in integrate().
+void Simulation::integrateJoined(const glm::dvec3& pushOnLowest_N, double midPropellant_kg) {
+    const RocketSpec& rocket = scenario_.rocket;
+    const std::size_t lowest = loop_.stack->active;
+    const double centre = rocket.stackCentreOfMass_m(lowest, midPropellant_kg);
+    const glm::dvec3 axis = loop_.rocket.thrustAxis();
+    std::vector<JoinedBody> bodies;
+    std::vector<glm::dvec3> offsets;
+    double mass = 0.0;
+    double base = 0.0;
+    for (std::size_t i = lowest; i < rocket.stages.size(); ++i) {
+        const StageSpec& stage = rocket.stages[i];
+        const double left = i == lowest ? midPropellant_kg : stage.propellant_kg;
+        JoinedBody body;
+        body.mass_kg = stage.dryMass_kg + left;
+        RocketSpec shape;
+        shape.diameter_m = stage.diameter_m;
+        shape.length_m = stage.length_m;
+        body.inertia_kgm2 = shape.inertia(body.mass_kg);
+        body.state.orientation = loop_.rocket.orientation;
+        offsets.push_back(axis * (base + stage.centreOfMass_m(left) - centre));
+        bodies.push_back(body);
+        mass += body.mass_kg;
+        base += stage.length_m;
+    }
+    const glm::dvec3 nonGravity = pushOnLowest_N / mass;
+    const int substeps = scenario_.substepsPerTick;
+    const double hs = kTickSeconds / substeps;
+    for (int k = 0; k < substeps; ++k) {
+        const glm::dvec3 accel = loop_.gravityHere + nonGravity;
+        for (std::size_t i = 0; i < bodies.size(); ++i) {
+            bodies[i].state.position_m = loop_.rocket.position_m + offsets[i];
+            bodies[i].state.velocity_mps = loop_.rocket.velocity_mps - (0.5 * hs) * accel;
+            bodies[i].force_N = bodies[i].mass_kg * loop_.gravityHere;
+        }
+        bodies.front().force_N += pushOnLowest_N;
+        const std::vector<BodyState> end = physics_.stepJoined(bodies, hs);
+        glm::dvec3 position(0.0);
+        glm::dvec3 velocity(0.0);
+        for (std::size_t i = 0; i < bodies.size(); ++i) {
+            position += bodies[i].mass_kg * (end[i].position_m - offsets[i]);
+            velocity += bodies[i].mass_kg * end[i].velocity_mps;
+        }
+        const double endTime = k + 1 == substeps ? ticksToSeconds(loop_.tick + 1)
+                                                 : ticksToSeconds(loop_.tick) + (k + 1) * hs;
+        loop_.rocket.position_m = position / mass;
+        loop_.gravityHere = model_.gravity(loop_.rocket.position_m, endTime);
+        loop_.rocket.velocity_mps = velocity / mass + (0.5 * hs) * (loop_.gravityHere + nonGravity);
     }
 }
 

@@ -202,6 +202,8 @@ private:
     void integrate(glm::dvec3& position_m, glm::dvec3& velocity_mps, glm::dvec3& gravityHere,
                    const glm::dvec3& nonGravity, double mass_kg, const glm::dvec3& inertia,
                    const glm::dquat& orientation);
+    // The same for a staged rocket's attached stages, each a body, joined (two or more).
+    void integrateJoined(const glm::dvec3& pushOnLowest_N, double midPropellant_kg);
     void advanceSpentStages();                 // in step (4)
     void recordStageImpacts(double tickStart); // in step (5)
     void recordEvents();                       // (5)

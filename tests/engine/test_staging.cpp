@@ -69,6 +69,24 @@ private slots:
         QCOMPARE(sim.readout().stage, 1);
     }
 
+    void theJoinedStagesFlyAsTheOneBodyTheyMake() {
+        // Before the separation the stages are Bullet bodies held by fixed joints; they must
+        // fly as the same stack flown as one body would.
+        Scenario single = twoStages();
+        single.rocket.stages.clear(); // the stack's own fields: the same rocket, one body
+        Simulation joined(twoStages(), assembleOrDie(kStageAt20s));
+        Simulation one(single, assembleOrDie(kStageAt20s));
+        joined.run(19 * kTicksPerSecond);
+        one.run(19 * kTicksPerSecond);
+        QVERIFY(joined.readout().altitude_m > 1000.0);
+        const double apart = glm::length(joined.rocket().position_m - one.rocket().position_m);
+        const double faster = glm::length(joined.rocket().velocity_mps - one.rocket().velocity_mps);
+        qInfo("after 19 s: %.3g m and %.3g m/s from the one-body flight", apart, faster);
+        QVERIFY2(apart < 1e-3, std::to_string(apart).c_str());
+        QVERIFY2(faster < 1e-6, std::to_string(faster).c_str());
+        QCOMPARE(joined.rocket().propellant_kg, one.rocket().propellant_kg);
+    }
+
     void cmdStageReleasesTheLowestStage() {
         Simulation sim(twoStages(), assembleOrDie(kStageAt20s));
         sim.run(20 * kTicksPerSecond + 10);
