@@ -1,6 +1,7 @@
 // Staged rockets: CMD_STAGE releases the lowest stage, which flies on as a body of its own
 // (gravity and drag) until it lands; the stack flies on with the next stage's engine.
 #include "engine/headless_report.h"
+#include "engine/recording.h"
 #include "engine/simulation.h"
 #include "engine_test_support.h"
 #include "vm/memory_map.h"
@@ -214,6 +215,21 @@ spin:   jmp spin
         Simulation single(preset("earth"), assembleOrDie("halt\n"));
         single.run(10);
         QVERIFY(!summaryJson(single, report).contains("stages"));
+    }
+
+    void aStagedFlightReplaysFromItsRecording() {
+        // leo2.asm on earth-2stage through the separation and the first stage's fall: the
+        // recording's checkpoints hold the spent stage, and the replay reproduces them.
+        RecordedScenario recorded;
+        recorded.source = "earth-2stage";
+        const auto program = test::assembleProgramFile("programs/leo2.asm");
+        const Recording recording = recordFlight(
+            preset("earth-2stage"), recorded,
+            {recordedProgram(0, "leo2.asm", test::readSourceFile("programs/leo2.asm"), *program)},
+            {}, 420 * kTicksPerSecond);
+        const Recording read = parseRecording(toJson(recording), "t.ofsflight");
+        const ReplayCheck check = replayRecording(read, test::presetDir());
+        QVERIFY2(check.reproduced, check.message.c_str());
     }
 
     void aStagedFlightIsDeterministicAndRestores() {
