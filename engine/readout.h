@@ -4,6 +4,8 @@
 
 #include <glm/vec3.hpp>
 
+#include <cstdint>
+
 namespace ofs {
 
 struct Readout {
@@ -32,7 +34,9 @@ struct Readout {
     double longitude_deg = 0.0; // east positive, -180..180
     double downrange_m = 0.0;   // along the surface from the launch site (the start's ground point)
     double moonDistance_m = 0.0; // from the Moon's centre; 0 without a Moon
-    int stage = 0;               // the active (lowest) stage, 1 = bottom; 0: a one-stage rocket
+    // The active (lowest) stage, 1 = bottom; 0: a one-stage rocket. A whole 8-byte word: tests
+    // and the ghost run compare readouts byte for byte, and an int would leave padding.
+    std::int64_t stage = 0;
 };
 
 } // namespace ofs

@@ -855,7 +855,7 @@ Readout Simulation::makeReadout(const Surroundings& air) const {
     const glm::dvec3 up = glm::normalize(loop_.rocket.position_m);
     r.downrange_m = scenario_.planet.radius_m *
                     std::atan2(glm::length(glm::cross(loop_.padUp, up)), glm::dot(loop_.padUp, up));
-    if (loop_.stack) r.stage = static_cast<int>(loop_.stack->active + 1);
+    if (loop_.stack) r.stage = static_cast<std::int64_t>(loop_.stack->active + 1);
     if (scenario_.moon)
         r.moonDistance_m =
             glm::length(loop_.rocket.position_m - moonPosition(*scenario_.moon, r.time_s));

@@ -67,7 +67,7 @@ private slots:
         QCOMPARE(sim.mass_kg(), 30000.0);
         QCOMPARE(sim.activeRocket().maxThrust_N, 0.6e6);
         QCOMPARE(telemetry(sim, vm::TelemetryAddress::TM_STAGE), 1.0);
-        QCOMPARE(sim.readout().stage, 1);
+        QCOMPARE(sim.readout().stage, std::int64_t{1});
     }
 
     void theJoinedStagesFlyAsTheOneBodyTheyMake() {
