@@ -121,6 +121,23 @@ private:
     std::uint64_t hash_ = 0xcbf29ce484222325ULL;
 };
 
+// Where and when a body crossed a surface inside the last step, linearly between its heights
+// above it at the step's start and end. `position` and `velocity` are relative to the body hit.
+Impact impactInStep(double tickStart, double heightBefore, double heightAfter,
+                    const glm::dvec3& position, const glm::dvec3& velocity) {
+    const double fraction =
+        heightBefore > heightAfter ? heightBefore / (heightBefore - heightAfter) : 1.0;
+    const LatLon place = latLonOf(position - (1.0 - fraction) * kTickSeconds * velocity);
+    return {tickStart + fraction * kTickSeconds, glm::length(velocity), place.latitude_deg,
+            place.longitude_deg};
+}
+
+// "0.244 km/s, 29.580°N 40.533°E"
+std::string impactText(const Impact& impact) {
+    return format("%.3f km/s, ", impact.speed_mps / kMetresPerKm) +
+           formatLatLon(impact.latitude_deg, impact.longitude_deg);
+}
+
 } // namespace
 
 namespace detail {
@@ -504,22 +521,11 @@ void Simulation::recordStageImpacts(double tickStart) {
         if (spent.impact) continue;
         const double altitude = model_.altitude(spent.position_m);
         if (altitude <= 0.0) {
-            const double fraction = spent.lastAltitude_m > altitude
-                                        ? spent.lastAltitude_m / (spent.lastAltitude_m - altitude)
-                                        : 1.0;
-            const glm::dvec3 where =
-                spent.position_m - (1.0 - fraction) * kTickSeconds * spent.velocity_mps;
-            const LatLon place = latLonOf(where);
-            Impact impact;
-            impact.time_s = tickStart + fraction * kTickSeconds;
-            impact.speed_mps = glm::length(spent.velocity_mps);
-            impact.latitude_deg = place.latitude_deg;
-            impact.longitude_deg = place.longitude_deg;
+            const Impact impact = impactInStep(tickStart, spent.lastAltitude_m, altitude,
+                                               spent.position_m, spent.velocity_mps);
             spent.impact = impact;
             addEvent(EventKind::StageImpact, impact.time_s,
-                     "stage " + std::to_string(spent.number) +
-                         format(" impact at %.3f km/s, ", impact.speed_mps / kMetresPerKm) +
-                         formatLatLon(impact.latitude_deg, impact.longitude_deg));
+                     "stage " + std::to_string(spent.number) + " impact at " + impactText(impact));
         }
         spent.lastAltitude_m = altitude;
     }
@@ -598,23 +604,9 @@ void Simulation::recordEvents() {
 
     if (altitude <= 0.0) {
         // The surface was crossed inside this step: place the impact where, linearly.
-        const double fraction = loop_.lastAltitude_m > altitude
-                                    ? loop_.lastAltitude_m / (loop_.lastAltitude_m - altitude)
-                                    : 1.0;
-        const glm::dvec3 where =
-            loop_.rocket.position_m - (1.0 - fraction) * kTickSeconds * loop_.rocket.velocity_mps;
-        const LatLon place = latLonOf(where);
-        Impact impact;
-        impact.time_s = tickStart + fraction * kTickSeconds;
-        impact.speed_mps = glm::length(loop_.rocket.velocity_mps);
-        impact.latitude_deg = place.latitude_deg;
-        impact.longitude_deg = place.longitude_deg;
-        loop_.impact = impact;
-        loop_.finished = true;
-        addEvent(EventKind::Impact, impact.time_s,
-                 format("impact at %.3f km/s, ", impact.speed_mps / kMetresPerKm) +
-                     formatLatLon(impact.latitude_deg, impact.longitude_deg));
-        history_.record(readout());
+        endInImpact(impactInStep(tickStart, loop_.lastAltitude_m, altitude, loop_.rocket.position_m,
+                                 loop_.rocket.velocity_mps),
+                    "impact at ");
     }
     loop_.lastAltitude_m = altitude;
 }
@@ -637,24 +629,19 @@ void Simulation::trackMoon(double tickStart, double now) {
                  format("perilune at %.3f km above the Moon",
                         (track.lastDistance_m - moon.radius_m) / kMetresPerKm));
     if (track.lastDistance_m > moon.radius_m) return;
-    // The Moon's surface was crossed inside this step: place the impact linearly, as below.
+    // The Moon's surface was crossed inside this step; its place in the Moon's own
+    // non-rotating axes.
     const double before = last ? last->lastDistance_m - moon.radius_m : 0.0;
-    const double after = track.lastDistance_m - moon.radius_m;
-    const double fraction = before > after ? before / (before - after) : 1.0;
-    const glm::dvec3 fromMoon =
-        loop_.rocket.position_m - moonPosition(moon, now) -
-        (1.0 - fraction) * kTickSeconds * (loop_.rocket.velocity_mps - moonVelocity(moon, now));
-    const LatLon place = latLonOf(fromMoon); // in the Moon's own non-rotating axes
-    Impact impact;
-    impact.time_s = tickStart + fraction * kTickSeconds;
-    impact.speed_mps = glm::length(loop_.rocket.velocity_mps - moonVelocity(moon, now));
-    impact.latitude_deg = place.latitude_deg;
-    impact.longitude_deg = place.longitude_deg;
+    endInImpact(impactInStep(tickStart, before, track.lastDistance_m - moon.radius_m,
+                             loop_.rocket.position_m - moonPosition(moon, now),
+                             loop_.rocket.velocity_mps - moonVelocity(moon, now)),
+                "impact on the Moon at ");
+}
+
+void Simulation::endInImpact(const Impact& impact, const char* what) {
     loop_.impact = impact;
     loop_.finished = true;
-    addEvent(EventKind::Impact, impact.time_s,
-             format("impact on the Moon at %.3f km/s, ", impact.speed_mps / kMetresPerKm) +
-                 formatLatLon(impact.latitude_deg, impact.longitude_deg));
+    addEvent(EventKind::Impact, impact.time_s, what + impactText(impact));
     history_.record(readout());
 }
 

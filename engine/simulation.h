@@ -211,6 +211,8 @@ private:
     // In a scenario with a Moon: perilune and impact on the Moon, in step (5).
     [[nodiscard]] MoonTrack moonTrackAt(double time_s) const;
     void trackMoon(double tickStart, double now);
+    // The flight ends in `impact` (step 5): the event "WHAT 0.244 km/s, 29.58°N 40.53°E".
+    void endInImpact(const Impact& impact, const char* what);
 
     [[nodiscard]] bool breakpointAhead() const;
     [[nodiscard]] std::string nonFiniteParts() const;
