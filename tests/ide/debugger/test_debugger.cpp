@@ -61,6 +61,23 @@ class TestDebugger : public QObject {
 
     const SimSnapshot& latest() const { return window_->session()->latest(); }
 
+    // main.asm and the util.asm it includes, written to `dir`; main.asm opened in a new window.
+    void openMainIncludingUtil(const QTemporaryDir& dir, const QByteArray& util,
+                               const QByteArray& main) {
+        QVERIFY(dir.isValid());
+        for (const auto& [name, text] : {std::pair{QStringLiteral("util.asm"), util},
+                                         std::pair{QStringLiteral("main.asm"), main}}) {
+            QFile f(dir.filePath(name));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(text);
+        }
+        window_ = std::make_unique<MainWindow>(test::vmWindowOptions());
+        window_->resize(1280, 800);
+        window_->show();
+        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
+        editor_ = window_->editors()->openFile(dir.filePath(QStringLiteral("main.asm")));
+    }
+
     void openProgram(const QString& text) {
         window_ = std::make_unique<MainWindow>(test::vmWindowOptions());
         window_->resize(1280, 800);
@@ -474,27 +491,17 @@ private slots:
 
     void executionEntersAnIncludedFileInItsTabWhereBreakpointsStop() {
         QTemporaryDir dir;
-        QVERIFY(dir.isValid());
-        const auto write = [&](const QString& name, const QByteArray& text) {
-            QFile f(dir.filePath(name));
-            QVERIFY(f.open(QIODevice::WriteOnly));
-            f.write(text);
-        };
-        write(QStringLiteral("util.asm"), "; doubles r0\n"
-                                          "double: add r0, r0\n"
-                                          "        ret\n");
-        write(QStringLiteral("main.asm"), "        set r0, 2\n"
-                                          "        call double\n"
-                                          "        call double\n"
-                                          "        halt\n"
-                                          "        include \"util.asm\"\n");
-        window_ = std::make_unique<MainWindow>(test::vmWindowOptions());
-        window_->resize(1280, 800);
-        window_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-        EditorTabs* tabs = window_->editors();
-        editor_ = tabs->openFile(dir.filePath(QStringLiteral("main.asm")));
+        openMainIncludingUtil(dir,
+                              "; doubles r0\n"
+                              "double: add r0, r0\n"
+                              "        ret\n",
+                              "        set r0, 2\n"
+                              "        call double\n"
+                              "        call double\n"
+                              "        halt\n"
+                              "        include \"util.asm\"\n");
         QVERIFY(editor_);
+        EditorTabs* tabs = window_->editors();
         QVERIFY2(editor_->program().ok(), editor_->program().diagnostics.empty()
                                               ? ""
                                               : editor_->program().diagnostics[0].message.c_str());
@@ -534,25 +541,15 @@ private slots:
 
     void aProblemInAnIncludedFileOpensThatFileAtItsLine() {
         QTemporaryDir dir;
-        QVERIFY(dir.isValid());
-        const auto write = [&](const QString& name, const QByteArray& text) {
-            QFile f(dir.filePath(name));
-            QVERIFY(f.open(QIODevice::WriteOnly));
-            f.write(text);
-        };
-        write(QStringLiteral("util.asm"), "; doubles r0\n"
-                                          "double: add r0, r0\n"
-                                          "        rte\n");
-        write(QStringLiteral("main.asm"), "        call double\n"
-                                          "        halt\n"
-                                          "        include \"util.asm\"\n");
-        window_ = std::make_unique<MainWindow>(test::vmWindowOptions());
-        window_->resize(1280, 800);
-        window_->show();
-        QVERIFY(QTest::qWaitForWindowExposed(window_.get()));
-        EditorTabs* tabs = window_->editors();
-        editor_ = tabs->openFile(dir.filePath(QStringLiteral("main.asm")));
+        openMainIncludingUtil(dir,
+                              "; doubles r0\n"
+                              "double: add r0, r0\n"
+                              "        rte\n",
+                              "        call double\n"
+                              "        halt\n"
+                              "        include \"util.asm\"\n");
         QVERIFY(editor_);
+        EditorTabs* tabs = window_->editors();
         QVERIFY(!editor_->program().ok());
         window_->problemsDock()->show();
         QTableView* view = window_->problemsDock()->view();
