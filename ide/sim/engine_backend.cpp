@@ -110,17 +110,35 @@ public:
                           static_cast<qsizetype>(vm::kMemorySize - vm::kTelemetryBase));
     }
 
-    double maxThrust_MN() const override { return scenario_.rocket.maxThrust_N / kNewtonsPerMN; }
+    // The attached stack's engine: after a separation, the upper stage's.
+    double maxThrust_MN() const override {
+        if (!timeline_) return scenario_.rocket.maxThrust_N / kNewtonsPerMN;
+        return timeline_->present().activeRocket().maxThrust_N / kNewtonsPerMN;
+    }
 
     double deltaVLeft_kmps() const override {
         if (!timeline_ || scenario_.computerOnly) return std::nan("");
-        const Simulation* sim = &timeline_->present();
-        // Tsiolkovsky with the vacuum exhaust speed: what the tank could still give.
-        const RocketSpec& spec = scenario_.rocket;
-        const double mass = sim->mass_kg();
-        const double ve = spec.ispVacuum_s * kStandardGravity;
-        if (spec.dryMass_kg <= 0 || mass <= spec.dryMass_kg) return 0.0;
-        return ve * std::log(mass / spec.dryMass_kg) / kMetresPerKm;
+        const Simulation& sim = timeline_->present();
+        // Tsiolkovsky with the vacuum exhaust speed: what the tanks could still give, the
+        // attached stack's engine first (the upper tanks count as its dry mass), then each
+        // upper stage on its own tank.
+        const RocketSpec& active = sim.activeRocket();
+        double deltaV = burnDeltaV(active.ispVacuum_s, sim.mass_kg(), active.dryMass_kg);
+        if (const StackState* stack = sim.stack()) {
+            const auto& stages = scenario_.rocket.stages;
+            for (std::size_t i = stack->active + 1; i < stages.size(); ++i) {
+                double mass = 0.0;
+                for (std::size_t j = i; j < stages.size(); ++j)
+                    mass += stages[j].dryMass_kg + stages[j].propellant_kg;
+                deltaV += burnDeltaV(stages[i].ispVacuum_s, mass, mass - stages[i].propellant_kg);
+            }
+        }
+        return deltaV / kMetresPerKm;
+    }
+
+    static double burnDeltaV(double ispVacuum_s, double mass_kg, double dryMass_kg) {
+        if (dryMass_kg <= 0 || mass_kg <= dryMass_kg) return 0.0;
+        return ispVacuum_s * kStandardGravity * std::log(mass_kg / dryMass_kg);
     }
 
     void takeOutput(std::vector<FlightSample>& samples, std::vector<LogLine>& commands,

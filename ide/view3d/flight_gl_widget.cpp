@@ -126,6 +126,10 @@ void FlightGlWidget::paintGL() {
     input.launchSite_m = s.launchSite_m;
     input.rocket_m = s.position_m;
     input.rocketOrientation = s.orientation;
+    input.rocketScale =
+        glm::dvec3(s.rocketDiameter_m / kModelDiameter_m, s.rocketLength_m / kModelLength_m,
+                   s.rocketDiameter_m / kModelDiameter_m);
+    input.spentStages = &s.spentStages;
     input.velocity_mps = s.velocity_mps;
     input.moon_m = s.moon_m;
     input.thrustFraction = scene_.thrustFraction();

@@ -122,4 +122,13 @@ MeshData makeFlame() {
     return mesh;
 }
 
+MeshData makeStageBody() {
+    MeshData mesh;
+    constexpr float grey = 0.78f, dark = 0.22f;
+    revolve(mesh, {{0.0f, -0.06f}, {0.36f, -0.06f}, {0.18f, 0.0f}}, 20, dark, dark, dark);
+    revolve(mesh, {{0.0f, 0.0f}, {0.5f, 0.0f}, {0.5f, 0.93f}}, 24, grey, grey, grey);
+    revolve(mesh, {{0.5f, 0.93f}, {0.5f, 1.0f}, {0.0f, 1.0f}}, 24, dark, dark, dark);
+    return mesh;
+}
+
 } // namespace ofs::ide::view3d

@@ -32,5 +32,8 @@ MeshData loadObjFile(const QString& path, QString* error = nullptr);
 MeshData makeArrow(float r, float g, float b);
 // A cone with its base (radius 1) at y = 0 and its tip at y = -1: the engine's flame.
 MeshData makeFlame();
+// A spent stage, one unit long along +Y from its base and one unit across: a grey tank with a
+// dark engine bell below and the interstage's dark band at its top.
+MeshData makeStageBody();
 
 } // namespace ofs::ide::view3d

@@ -196,6 +196,7 @@ bool SceneRenderer::loadMeshes(QString* error) {
     velocityArrow_.upload(*this, makeArrow(0.25f, 0.85f, 1.0f));
     thrustArrow_.upload(*this, makeArrow(1.0f, 0.55f, 0.1f));
     flame_.upload(*this, makeFlame());
+    stageBody_.upload(*this, makeStageBody());
     return true;
 }
 
@@ -232,7 +233,7 @@ void SceneRenderer::loadStars() {
 
 void SceneRenderer::release() {
     if (!initialized_) return;
-    for (GpuMesh* m : {&rocket_, &pad_, &velocityArrow_, &thrustArrow_, &flame_})
+    for (GpuMesh* m : {&rocket_, &pad_, &velocityArrow_, &thrustArrow_, &flame_, &stageBody_})
         m->release(*this);
     for (PathBuffer* p : {&flown_, &predicted_, &ghost_, &live_})
         p->clear(*this);
@@ -514,11 +515,20 @@ void SceneRenderer::drawMeshes(const SceneInput& scene, const CameraPose& pose,
     drawMesh(pad_, modelView(pose, scene.launchSite_m, padFrame(scene.launchSite_m)), white, 0.0f,
              1.0f);
     const glm::dmat3 attitude = glm::mat3_cast(scene.rocketOrientation);
+    const glm::dmat3 stretch(glm::scale(glm::dmat4(1.0), scene.rocketScale));
     if (scene.showRocket)
-        drawMesh(rocket_, modelView(pose, scene.rocket_m, attitude), white, 0.0f, 1.0f);
+        drawMesh(rocket_, modelView(pose, scene.rocket_m, attitude * stretch), white, 0.0f, 1.0f);
+    if (scene.spentStages)
+        for (const StageBody& stage : *scene.spentStages) {
+            const glm::dmat3 size(glm::scale(
+                glm::dmat4(1.0), glm::dvec3(stage.diameter_m, stage.length_m, stage.diameter_m)));
+            drawMesh(stageBody_,
+                     modelView(pose, stage.position_m, glm::mat3_cast(stage.orientation) * size),
+                     white, 0.0f, 1.0f);
+        }
 
     const glm::dvec3 axis = attitude * glm::dvec3(0, 1, 0);
-    const glm::dvec3 centre = scene.rocket_m + axis * 6.0;
+    const glm::dvec3 centre = scene.rocket_m + axis * (0.5 * kModelLength_m * scene.rocketScale.y);
     if (scene.showArrows) {
         const double speed = glm::length(scene.velocity_mps);
         if (speed > 1.0)
@@ -536,9 +546,9 @@ void SceneRenderer::drawMeshes(const SceneInput& scene, const CameraPose& pose,
         glDepthMask(GL_FALSE);
         const double thin = std::clamp(scene.altitude_m / 40e3, 0.0, 1.0);
         const double length = (3.0 + 6.0 * scene.thrustFraction) * (1.0 + 1.5 * thin);
+        const double width = (0.45 + 0.5 * thin) * scene.rocketScale.x;
         glm::dmat3 shape =
-            attitude * glm::dmat3(glm::scale(glm::dmat4(1.0), glm::dvec3(0.45 + 0.5 * thin, length,
-                                                                         0.45 + 0.5 * thin)));
+            attitude * glm::dmat3(glm::scale(glm::dmat4(1.0), glm::dvec3(width, length, width)));
         drawMesh(flame_, modelView(pose, scene.rocket_m, shape), white, 1.0f, 1.0f);
         glDepthMask(GL_TRUE);
         glDisable(GL_BLEND);

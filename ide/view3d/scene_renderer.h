@@ -22,6 +22,10 @@ class QOpenGLShaderProgram;
 namespace ofs::ide::view3d {
 
 // What one frame shows, besides the camera and the paths the renderer keeps.
+// The rocket model's size (resources/models/rocket.obj: the ofs-1 rocket).
+inline constexpr double kModelLength_m = 12.0;
+inline constexpr double kModelDiameter_m = 1.2;
+
 struct SceneInput {
     double planetRadius_m = 6371.0e3;
     glm::dvec3 launchSite_m{0.0};
@@ -29,7 +33,11 @@ struct SceneInput {
     glm::dquat rocketOrientation{1.0, 0.0, 0.0, 0.0};
     glm::dvec3 velocity_mps{0.0};
     glm::dvec3 moon_m = moonPosition();
-    double thrustFraction = 0.0; // of the engine's maximum
+    // The model's stretch to the attached stack (its length and diameter over the model's
+    // 12 m by 1.2 m).
+    glm::dvec3 rocketScale{1.0};
+    const std::vector<StageBody>* spentStages = nullptr; // the released stages
+    double thrustFraction = 0.0;                         // of the engine's maximum
     double altitude_m = 0.0;
     double arrowLength_m = 14.0;
     bool showRocket = true;
@@ -116,7 +124,7 @@ private:
     GLuint starVao_ = 0, starVbo_ = 0;
     std::size_t starCount_ = 0;
     GLuint spriteVao_ = 0, spriteVbo_ = 0;
-    GpuMesh rocket_, pad_, velocityArrow_, thrustArrow_, flame_;
+    GpuMesh rocket_, pad_, velocityArrow_, thrustArrow_, flame_, stageBody_;
     PathBuffer flown_, predicted_, ghost_, live_;
     bool predictionClosed_ = false;
     bool predictionImpacts_ = false;

@@ -134,7 +134,12 @@ void ViewFeed::fill(const Simulation& simulation, FlightViewState& view, bool se
     view.velocity_mps = rocket.velocity_mps;
     view.orientation = rocket.orientation;
     view.thrust_N = rocket.thrust_N;
-    view.maxThrust_N = scenario.rocket.maxThrust_N;
+    // The attached stack's engine and size: after a separation, the upper stage's.
+    const RocketSpec& active = simulation.activeRocket();
+    view.maxThrust_N = active.maxThrust_N;
+    view.rocketLength_m = active.length_m;
+    view.rocketDiameter_m = active.diameter_m;
+    fillSpentStages(simulation, view);
     view.altitude_m = simulation.model().altitude(rocket.position_m);
     view.onPad = rocket.onPad;
     view.moon_m = scenario.moon ? ofs::moonPosition(*scenario.moon, simulation.time_s())
@@ -164,6 +169,35 @@ void ViewFeed::fill(const Simulation& simulation, FlightViewState& view, bool se
     lastSettled_ = settled;
     updateGhost(simulation, settled);
     view.ghost = ghost_;
+}
+
+void ViewFeed::fillSpentStages(const Simulation& simulation, FlightViewState& view) {
+    view.spentStages.clear();
+    const StackState* stack = simulation.stack();
+    if (!stack) return;
+    const auto& stages = simulation.scenario().rocket.stages;
+    const double radius = simulation.scenario().planet.radius_m;
+    for (const SpentStage& spent : stack->spent) {
+        if (spent.number == 0 || spent.number > stages.size()) continue;
+        StageBody body;
+        body.length_m = stages[spent.number - 1].length_m;
+        body.diameter_m = stages[spent.number - 1].diameter_m;
+        const glm::dvec3 up = glm::normalize(spent.position_m);
+        if (spent.impact) {
+            // Fallen: it lies on the ground where it came down, along its last course.
+            body.position_m = up * radius;
+            glm::dvec3 along = spent.velocity_mps - glm::dot(spent.velocity_mps, up) * up;
+            if (glm::length(along) < 1e-6) along = glm::cross(up, glm::dvec3(0, 0, 1));
+            body.orientation = view3d::rotationBetween(glm::dvec3(0, 1, 0), glm::normalize(along));
+            body.position_m += up * (0.5 * body.diameter_m);
+        } else {
+            body.position_m = spent.position_m;
+            const double speed = glm::length(spent.velocity_mps);
+            const glm::dvec3 tailFirst = speed > 1e-6 ? -spent.velocity_mps / speed : up;
+            body.orientation = view3d::rotationBetween(glm::dvec3(0, 1, 0), tailFirst);
+        }
+        view.spentStages.push_back(body);
+    }
 }
 
 void ViewFeed::updateMarkers(const Simulation& simulation, std::size_t firstNew) {

@@ -66,6 +66,7 @@ private:
 
     // The markers so far, from the samples and the impact; cut back when time goes back.
     void updateMarkers(const Simulation& simulation, std::size_t firstNewSample);
+    static void fillSpentStages(const Simulation& simulation, FlightViewState& view);
 
     std::size_t pathTaken_ = 0;
     std::vector<FlightMarker> markers_;

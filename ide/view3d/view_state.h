@@ -52,6 +52,15 @@ struct FlightMarker {
     glm::dvec3 position_m{0.0};
 };
 
+// A released stage, drawn where the physics has it. Spent stages carry no attitude in the
+// physics (they fly as point masses): the view lays one along its velocity, tail first.
+struct StageBody {
+    glm::dvec3 position_m{0.0};
+    glm::dquat orientation{1.0, 0.0, 0.0, 0.0}; // body to inertial, body +Y its long axis
+    double length_m = 12.0;
+    double diameter_m = 1.2;
+};
+
 struct FlightViewState {
     bool hasRocket = false; // false: the VM alone; the view shows the pad at the default site
     double planetRadius_m = 6371.0e3;
@@ -63,7 +72,11 @@ struct FlightViewState {
     double maxThrust_N = 0.5e6;
     double altitude_m = 0.0;
     bool onPad = true;
-    std::vector<glm::dvec3> newPath_m; // recorder positions (10 Hz) since the previous snapshot
+    // The attached stack's size: the rocket's model is stretched to it.
+    double rocketLength_m = 12.0;
+    double rocketDiameter_m = 1.2;
+    std::vector<StageBody> spentStages; // every stage released so far, flying or fallen
+    std::vector<glm::dvec3> newPath_m;  // recorder positions (10 Hz) since the previous snapshot
     // Where newPath_m goes in the flight's path: its first point's index. After a jump back it
     // is below what the view holds, which cuts its path back to it (no resend from the launch);
     // pathBefore_m is then the point before it, where the cut path ends.

@@ -350,6 +350,45 @@ private slots:
         QCOMPARE(view.moon_m, ofs::ide::view3d::moonPosition());
     }
 
+    // earth-2stage: full thrust, CMD_STAGE at 20 s. After it the view draws the upper stage's
+    // size and engine, and the released stage where the physics has it, tail first.
+    void theViewDrawsTheReleasedStageAndTheUpperStack() {
+        auto program = std::make_shared<const ofs::vm::Program>(ofs::vm::assemble(R"(
+        set r1, CMD_THRUST
+        fset f1, 1000.0
+        cmd r1, f1
+        set r0, TM_TIMESTAMP
+        fset f2, 20000.0
+wait:   fld f0, r0
+        fcmp f0, f2
+        jc wait
+        set r1, CMD_STAGE
+        cmd r1, f1
+spin:   jmp spin
+)"));
+        ofs::Simulation sim(ofs::loadScenario("earth-2stage", ofs::scenariosDir()), program);
+        ofs::ide::ViewFeed feed;
+        ofs::ide::FlightViewState view;
+        feed.fill(sim, view, false);
+        QCOMPARE(view.rocketLength_m, 26.0); // both stages: 18 m + 8 m
+        QCOMPARE(view.maxThrust_N, 1.5e6);
+        QVERIFY(view.spentStages.empty());
+        sim.run(25 * 250);
+        QVERIFY(sim.stack() && sim.stack()->spent.size() == 1);
+        feed.fill(sim, view, false);
+        QCOMPARE(view.rocketLength_m, 8.0);
+        QCOMPARE(view.rocketDiameter_m, 1.8);
+        QCOMPARE(view.maxThrust_N, 0.35e6);
+        QCOMPARE(view.spentStages.size(), std::size_t{1});
+        const ofs::ide::StageBody& stage = view.spentStages.front();
+        QCOMPARE(stage.length_m, 18.0);
+        QCOMPARE(stage.diameter_m, 2.4);
+        const ofs::SpentStage& spent = sim.stack()->spent.front();
+        QVERIFY(glm::length(stage.position_m - spent.position_m) < 1e-9);
+        const glm::dvec3 nose = stage.orientation * glm::dvec3(0, 1, 0);
+        QVERIFY(glm::dot(nose, glm::normalize(spent.velocity_mps)) < -0.999);
+    }
+
     void aShortGhostRunLandsInTheView() {
         ofs::Simulation sim = orbitingSimulation();
         ofs::ide::ViewFeed feed;
