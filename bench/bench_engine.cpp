@@ -2,6 +2,8 @@
 //  - one full tick (telemetry, a 400-instruction VM slice at 100 kHz, bus, Bullet substep,
 //    history) against one bare Bullet substep for the same body: target <= 2x;
 //  - orbital.asm headless, simulated seconds per wall second: target >= 2,000x (an hour < 2 s);
+//  - a 600 s ascent (BM_Ascent600s), one stage and two (joined bodies, then a spent stage
+//    falling beside the upper one): the real-time factor and the wall time per tick;
 //  - time travel: a jump to a random moment of a one-hour flight of orbital.asm: target < 200 ms
 //    (median and worst of the jumps are the counters median_ms and max_ms).
 // Memory is measured on the real CLI: /usr/bin/time -v ofs-cli run programs/orbital.asm
@@ -153,6 +155,36 @@ void BM_OrbitalFlight(benchmark::State& state) {
 BENCHMARK(BM_OrbitalFlight)->Arg(3600)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
 BENCHMARK(BM_OrbitalFlight)
     ->Arg(30000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
+
+// A 600 s ascent of `programPath` in preset `scenarioName`, as ofs-cli flies it: simulated s per
+// wall s, and the wall time per tick (against BM_BareBulletSubstep's one body). leo2.asm on
+// earth-2stage: the joined stack of two bodies for 105 s, then the upper stage with the spent
+// first stage falling beside it.
+void BM_Ascent600s(benchmark::State& state, const char* scenarioName, const char* programPath) {
+    const auto program = assembleFile(programPath);
+    const Scenario scenario = loadPreset(scenarioName, presetDir());
+    double simulated = 0.0;
+    double ticks = 0.0;
+    for (auto _ : state) {
+        Simulation sim(scenario, program);
+        FlightOptions options;
+        options.tMax_s = 600.0;
+        fly(sim, options);
+        simulated += sim.time_s();
+        ticks += static_cast<double>(sim.tickCount());
+    }
+    state.counters["sim_s_per_wall_s"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+    state.counters["tick"] =
+        benchmark::Counter(ticks, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK_CAPTURE(BM_Ascent600s, leo_one_stage, "earth", "programs/leo.asm")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_Ascent600s, leo2_two_stages, "earth-2stage", "programs/leo2.asm")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2)
     ->UseRealTime();
