@@ -1,6 +1,10 @@
 #include "engine/prediction.h"
 
+#include "engine/moon.h"
+
 #include <glm/geometric.hpp>
+
+#include <algorithm>
 
 namespace ofs {
 
@@ -23,6 +27,19 @@ Derivative derivative(const PhysicsModel& model, const glm::dvec3& r, const glm:
     return {v, model.gravity(r, t) + air.drag_N / mass};
 }
 
+// The vacuum step with a Moon: a small share of the shorter of the two bodies' time scales
+// (distance over relative speed), so that a coast of days to the Moon takes thousands of
+// steps, not hundreds of thousands, and a close pass still gets 2 s ones.
+double vacuumStepWithMoon(const MoonSpec& moon, const glm::dvec3& r, const glm::dvec3& v,
+                          double time_s) {
+    constexpr double kShare = 0.005;
+    const glm::dvec3 fromMoon = r - moonPosition(moon, time_s);
+    const double relative = glm::length(v - moonVelocity(moon, time_s));
+    const double scale = std::min(glm::length(r) / std::max(glm::length(v), 1.0),
+                                  glm::length(fromMoon) / std::max(relative, 1.0));
+    return std::clamp(kShare * scale, 2.0, 300.0);
+}
+
 } // namespace
 
 RunOut predictRunOut(const PhysicsModel& model, const StateVector& state, double mass_kg,
@@ -39,8 +56,9 @@ RunOut predictRunOut(const PhysicsModel& model, const StateVector& state, double
             nextSample += sampleInterval_s;
         }
         // Drag needs small steps; the vacuum does not.
-        const double dt = std::min(altitude < 150e3 ? 0.25 : 2.0, maxSeconds - t);
         const double now = time_s + t;
+        const double vacuum = model.moon() ? vacuumStepWithMoon(*model.moon(), r, v, now) : 2.0;
+        const double dt = std::min(altitude < 150e3 ? 0.25 : vacuum, maxSeconds - t);
         const Derivative k1 = derivative(model, r, v, mass_kg, now);
         const Derivative k2 = derivative(model, r + 0.5 * dt * k1.velocity,
                                          v + 0.5 * dt * k1.acceleration, mass_kg, now + 0.5 * dt);
@@ -63,6 +81,14 @@ RunOut predictRunOut(const PhysicsModel& model, const StateVector& state, double
                                 place.latitude_deg, place.longitude_deg};
             out.path.push_back({out.impact->time_s, where});
             out.final = {where, velocity};
+            return out;
+        }
+        if (model.moon() &&
+            glm::length(r1 - moonPosition(*model.moon(), now + dt)) <= model.moon()->radius_m) {
+            // Into the Moon: the path ends on it (the flight's own events place the impact).
+            out.path.push_back({now + dt, r1});
+            out.final = {r1, v1};
+            out.endsOnMoon = true;
             return out;
         }
         r = r1;

@@ -23,11 +23,13 @@ struct PathPoint {
 struct RunOut {
     std::vector<PathPoint> path; // every `sampleInterval_s`, and the last point
     std::optional<Impact> impact;
+    bool endsOnMoon = false; // it ran into the Moon (no impact: that is on the planet)
     StateVector final;
 };
 
 // Coast with the engine off from `state` (mass `mass_kg`, at `time_s`) for at most
-// `maxSeconds`, stopping at impact. Fourth-order Runge-Kutta, finer steps in the air.
+// `maxSeconds`, stopping at impact on the planet or on the Moon. Fourth-order Runge-Kutta, finer
+// steps in the air; with a Moon, longer ones far from both bodies.
 RunOut predictRunOut(const PhysicsModel& model, const StateVector& state, double mass_kg,
                      double time_s, double maxSeconds, double sampleInterval_s = 10.0);
 RunOut predictRunOut(const Simulation& simulation, double maxSeconds,

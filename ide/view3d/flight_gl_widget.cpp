@@ -172,6 +172,19 @@ void FlightGlWidget::paintLabels(const CameraPose& pose) {
         p.drawEllipse(at, 6, 6);
         shadowed(at + QPointF(9, -6), tr("rocket"), QColor(235, 240, 255));
     }
+    // The map of a flight to the Moon spans 400,000 km: the Moon is a few pixels, so a ring
+    // says which they are.
+    glm::dvec2 moonPx;
+    if (camera_.mode() == CameraMode::Map &&
+        !hiddenByPlanet(pose.eye, s.moon_m, s.planetRadius_m) &&
+        projectToScreen(pose, s.moon_m, width(), height(), moonPx) &&
+        rect().contains(QPoint(static_cast<int>(moonPx.x), static_cast<int>(moonPx.y)))) {
+        const QPointF at(moonPx.x, moonPx.y);
+        p.setPen(QPen(QColor(210, 210, 220), 1.5));
+        p.setBrush(Qt::NoBrush);
+        p.drawEllipse(at, 9, 9);
+        shadowed(at + QPointF(12, -8), tr("Moon"), QColor(225, 225, 235));
+    }
     if (const auto& prediction = moonDemo ? nullptr : scene_.prediction()) {
         auto mark = [&](const ApsisMark& m, const QString& name) {
             glm::dvec2 px;

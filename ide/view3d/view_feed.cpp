@@ -20,6 +20,11 @@ constexpr double kConicPeriapsisFloor_m = kOrbitPeriapsisFloor_m;
 constexpr double kRunOutMax_s = 2.0 * 3600.0;
 constexpr double kRunOutSampleInterval_s = 2.0;
 constexpr int kConicPoints = 256;
+// With a Moon, an orbit that reaches this high is bent by it: the run-out, Moon included,
+// over kMoonRunOut_s replaces the conic, with about kMoonRunOutPoints points.
+constexpr double kMoonRunOutFrom_m = 100.0e6;
+constexpr double kMoonRunOut_s = 20.0 * 86400.0;
+constexpr double kMoonRunOutPoints = 4000.0;
 
 ApsisMark apsis(const glm::dvec3& direction, double radius_m, double planetRadius_m) {
     return {true, direction * radius_m, radius_m - planetRadius_m};
@@ -104,7 +109,16 @@ std::shared_ptr<const PredictedPath> ViewFeed::predict(const Simulation& simulat
     const double radius = simulation.scenario().planet.radius_m;
     const OrbitalElements e =
         osculatingElements(rocket.position_m, rocket.velocity_mps, mu, radius);
-    if (e.periapsisAltitude_m > kConicPeriapsisFloor_m) {
+    const bool reachesMoon =
+        simulation.scenario().moon && (!e.bound || e.apoapsisAltitude_m > kMoonRunOutFrom_m);
+    if (reachesMoon) {
+        const RunOut runOut =
+            predictRunOut(simulation, kMoonRunOut_s, kMoonRunOut_s / kMoonRunOutPoints);
+        path->points_m.reserve(runOut.path.size());
+        for (const PathPoint& p : runOut.path)
+            path->points_m.push_back(p.position_m);
+        path->impacts = runOut.impact.has_value() || runOut.endsOnMoon;
+    } else if (e.periapsisAltitude_m > kConicPeriapsisFloor_m) {
         path->points_m = predictConic(simulation, kConicPoints);
         path->closed = e.bound;
     } else {

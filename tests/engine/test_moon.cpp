@@ -3,6 +3,7 @@
 // flyby's dependence on the step.
 #include "engine/moon.h"
 #include "engine/orbit.h"
+#include "engine/prediction.h"
 #include "engine/simulation.h"
 #include "engine_test_support.h"
 #include "vm/memory_map.h"
@@ -161,6 +162,48 @@ private slots:
             QVERIFY2(std::abs(height - periapsis_km) < 20.0, e.text.c_str());
         }
         QVERIFY(perilunes >= 1);
+    }
+
+    // The run-out (what the 3D view draws of a flight to the Moon) bends round the Moon as the
+    // flight does: from moon.asm's coast 12 h out, its closest point is the flight's perilune
+    // (1,368.8 km up) to within 2 km, and a coast of 20 days takes a few thousand steps.
+    void theRunOutPassesTheMoonWhereTheFlightDoes() {
+        Scenario s = preset("moon-flyby");
+        s.moon->phase_deg += 360.0 * (355000.0 / s.moon->period_s);
+        const StateVector start{
+            glm::dvec3(-372116.00851175742, 5539.2995670690598, -12776.087375037148) * 1000.0,
+            glm::dvec3(-0.1849749421852934, -0.036316303839739002, 0.083761541576957449) * 1000.0};
+        const PhysicsModel model(s);
+        const RunOut pass = predictRunOut(model, start, 1000.0, 0.0, 86400.0, 1.0);
+        QVERIFY(!pass.impact && !pass.endsOnMoon);
+        double closest = 1e30;
+        for (const PathPoint& p : pass.path)
+            closest =
+                std::min(closest, glm::length(p.position_m - moonPosition(*s.moon, p.time_s)));
+        const double height_km = (closest - s.moon->radius_m) / 1000.0;
+        qInfo("run-out: closest %.3f km above the Moon, %zu points", height_km, pass.path.size());
+        QVERIFY2(std::abs(height_km - 1368.8) < 2.0, qPrintable(QString::number(height_km)));
+
+        const RunOut long_ = predictRunOut(model, start, 1000.0, 0.0, 20.0 * 86400.0, 1.0);
+        qInfo("20 days: %zu points", long_.path.size());
+        QVERIFY(long_.path.size() < 20000);
+        // Without a Moon the same coast keeps its fixed 2 s steps: nothing else changed.
+        Scenario plain = s;
+        plain.moon.reset();
+        const RunOut noMoon = predictRunOut(PhysicsModel(plain), start, 1000.0, 0.0, 600.0, 1.0);
+        QCOMPARE(noMoon.path.size(), std::size_t{301}); // 300 steps and the end
+    }
+
+    void aRunOutIntoTheMoonEndsOnIt() {
+        Scenario s = aroundTheMoon(100e3);
+        s.initialState->velocity_mps = moonVelocity(*s.moon, 0.0); // at rest by the Moon: falls
+        const RunOut fall = predictRunOut(
+            PhysicsModel(s), {s.initialState->position_m, s.initialState->velocity_mps}, 1000.0,
+            0.0, 86400.0, 10.0);
+        QVERIFY(fall.endsOnMoon && !fall.impact);
+        const double distance =
+            glm::length(fall.final.position_m - moonPosition(*s.moon, fall.path.back().time_s));
+        QVERIFY(distance <= s.moon->radius_m && distance > s.moon->radius_m - 5000.0);
     }
 
     void theFlybyOfMoonAsmAgreesAtFourAndTwoMillisecondSteps() {
