@@ -209,15 +209,50 @@ private slots:
     void theFlybyOfMoonAsmAgreesAtFourAndTwoMillisecondSteps() {
         // moon.asm's coast in the moon-flyby scenario, 12 h before its perilune: the state its
         // flight had at t = 355,000 s (ofs-cli run programs/moon.asm --scenario moon-flyby
-        // --csv - --sample-hz 0.01), the Moon moved on to where it was then.
-        Scenario s = preset("moon-flyby");
-        s.moon->phase_deg += 360.0 * (355000.0 / s.moon->period_s);
-        InitialState start;
-        start.position_m =
-            glm::dvec3(-372116.00851175742, 5539.2995670690598, -12776.087375037148) * 1000.0;
-        start.velocity_mps =
-            glm::dvec3(-0.1849749421852934, -0.036316303839739002, 0.083761541576957449) * 1000.0;
-        s.initialState = start;
+        // --csv - --sample-hz 0.01).
+        checkStepIndependence(
+            "moon-flyby", 355000.0,
+            {glm::dvec3(-372116.00851175742, 5539.2995670690598, -12776.087375037148) * 1000.0,
+             glm::dvec3(-0.1849749421852934, -0.036316303839739002, 0.083761541576957449) *
+                 1000.0});
+    }
+
+    void theFreeReturnAgreesAtFourAndTwoMillisecondSteps() {
+        // free_return.asm's coast in moon-free-return, 12 h before its perilune: its state at
+        // t = 329,000 s (ofs-cli run programs/free_return.asm --scenario moon-free-return
+        // --csv - --sample-hz 0.01).
+        checkStepIndependence(
+            "moon-free-return", 329000.0,
+            {glm::dvec3(-390025.01462661882, 11147.97872780845, -25712.194936730768) * 1000.0,
+             glm::dvec3(-0.36749635429101007, -0.02533617425094788, 0.05843648137443349) * 1000.0});
+    }
+
+    // Round the Moon and back: the run-out from the same state comes down in the Earth's air
+    // where the flight does (its impact at 747,434.3 s, ofs-cli run as above), with no burn.
+    void theFreeReturnComesBackToTheEarth() {
+        Scenario s = preset("moon-free-return");
+        s.moon->phase_deg += 360.0 * (329000.0 / s.moon->period_s);
+        const StateVector start{
+            glm::dvec3(-390025.01462661882, 11147.97872780845, -25712.194936730768) * 1000.0,
+            glm::dvec3(-0.36749635429101007, -0.02533617425094788, 0.05843648137443349) * 1000.0};
+        const RunOut back = predictRunOut(PhysicsModel(s), start, 4906.4, 0.0, 6.0 * 86400.0, 60.0);
+        QVERIFY(back.impact);
+        qInfo("run-out: impact at %.1f s", 329000.0 + back.impact->time_s);
+        QVERIFY(std::abs(329000.0 + back.impact->time_s - 747434.3) < 60.0);
+    }
+
+private:
+    // Flies the coast from `start` (the flight's state at `t0_s`, the Moon moved on to where it
+    // was then) to its perilune with 4 ms and with 2 ms steps: the two perilunes come within
+    // the same second, and the positions a second after them within 1 km.
+    static void checkStepIndependence(const char* presetName, double t0_s,
+                                      const StateVector& start) {
+        Scenario s = preset(presetName);
+        s.moon->phase_deg += 360.0 * (t0_s / s.moon->period_s);
+        InitialState initial;
+        initial.position_m = start.position_m;
+        initial.velocity_mps = start.velocity_mps;
+        s.initialState = initial;
         struct Pass {
             double time_s = 0.0;
             glm::dvec3 fromMoon{0.0};
@@ -246,8 +281,8 @@ private slots:
         QVERIFY(!four.text.empty() && !two.text.empty());
         // Where each flight stood a second after its perilune, against the other.
         const double apart = glm::length(four.fromMoon - two.fromMoon);
-        qInfo("4 ms: %s at %.3f s; 2 ms: %s at %.3f s; %.4f m apart", four.text.c_str(),
-              four.time_s, two.text.c_str(), two.time_s, apart);
+        qInfo("%s: 4 ms: %s at %.3f s; 2 ms: %s at %.3f s; %.4f m apart", presetName,
+              four.text.c_str(), t0_s + four.time_s, two.text.c_str(), t0_s + two.time_s, apart);
         QVERIFY2(apart < 1000.0, qPrintable(QString("%1 m apart").arg(apart)));
         QVERIFY(apart > 0.0); // the substeps did change the integration
         QVERIFY(std::abs(four.time_s - two.time_s) < 1.0);

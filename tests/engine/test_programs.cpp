@@ -161,6 +161,16 @@ private slots:
         QVERIFY(s["propellant_t"].get<double>() > 3.5);
     }
 
+    void freeReturnBurnsOnceToBeyondTheMoon() {
+        // The burn only: the coast round the Moon and back is test_engine_moon's.
+        const Flown f = flyProgram("programs/free_return.asm", "moon-free-return", 120.0);
+        const json& s = f.summary;
+        QCOMPARE(eventsOf(s, "ignition").size(), std::size_t{1});
+        QVERIFY(s["apogee_km"].get<double>() >= 412000.0);
+        QVERIFY(s["apogee_km"].get<double>() < 414000.0);
+        QCOMPARE(QString::fromStdString(s["vm"]["state"].get<std::string>()), QString("halted"));
+    }
+
     void deorbitReachesOrbitTurnsRoundBrakesAndReenters() {
         const Flown f = flyProgram("programs/deorbit.asm", "earth", 8000.0);
         const json& s = f.summary;
