@@ -22,6 +22,7 @@ add_library(ofs_engine STATIC
   physics_model.cpp
   physics_world.cpp
   place_text.cpp
+  ground_contact.cpp
   prediction.cpp
   recording.cpp
   resources.cpp

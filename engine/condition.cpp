@@ -221,6 +221,7 @@ private:
             break;
         case Op::Impacted:
         case Op::Halted:
+        case Op::Landed:
             ++depth_;
             break;
         default:
@@ -379,8 +380,9 @@ private:
     }
 
     bool emitName(const std::string& low, std::string_view original) {
-        if (names_ == ConditionNames::Mission && (low == "impacted" || low == "halted")) {
-            emit(low == "impacted" ? Op::Impacted : Op::Halted);
+        if (names_ == ConditionNames::Mission &&
+            (low == "impacted" || low == "halted" || low == "landed")) {
+            emit(low == "impacted" ? Op::Impacted : low == "halted" ? Op::Halted : Op::Landed);
             return true;
         }
         if (const auto reg = vm::text::parseRegister(low);
@@ -537,6 +539,9 @@ double Condition::evaluate(const vm::Machine& m, const ConditionContext* context
             break;
         case Op::Halted:
             *top++ = context && context->halted ? 1.0 : 0.0;
+            break;
+        case Op::Landed:
+            *top++ = context && context->landed ? 1.0 : 0.0;
             break;
         case Op::ReadByte:
         case Op::ReadWord:

@@ -21,8 +21,9 @@
 // at address a with a string in double quotes.
 //
 // Mission conditions (engine/mission.h) also know `impacted` (1 once the rocket has hit the
-// ground) and `halted` (1 once the program has halted), and read the telemetry names from the
-// block the bus computed, never from memory the program could overwrite.
+// ground), `halted` (1 once the program has halted) and `landed` (1 while the rocket rests on
+// the ground after a landing, in a scenario with "ground": "contact"), and read the telemetry names
+// from the block the bus computed, never from memory the program could overwrite.
 #pragma once
 
 #include "engine/bus.h"
@@ -50,11 +51,12 @@ struct ConditionContext {
     const TelemetryBlock* telemetry = nullptr; // the telemetry names read here when given
     bool impacted = false;
     bool halted = false;
+    bool landed = false; // contact mode: at rest on the ground after a landing
 };
 
 enum class ConditionNames {
     Debugger, // breakpoints, watchpoints, --stop-when
-    Mission,  // also `impacted` and `halted`
+    Mission,  // also `impacted`, `halted` and `landed`
 };
 
 class Condition {
@@ -103,6 +105,7 @@ public:
         TextEquals, // pops an address; 1 when the text there is strings()[index]
         Impacted,
         Halted,
+        Landed,
     };
     struct Instruction {
         Op op = Op::Constant;

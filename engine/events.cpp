@@ -30,6 +30,8 @@ std::string_view eventKindName(EventKind kind) {
         return "stage-separation";
     case EventKind::StageImpact:
         return "stage-impact";
+    case EventKind::Landed:
+        return "landed";
     }
     return "unknown";
 }

@@ -21,6 +21,7 @@ enum class EventKind {
     StateInvalid,        // the rocket's position, velocity or mass is no longer finite: the end
     StageSeparation,     // CMD_STAGE released the lowest stage; the stack flies on
     StageImpact,         // a released stage reached the ground (the flight goes on)
+    Landed,              // contact mode: a touchdown under the limits; the ground holds it
 };
 
 // Stable identifiers for JSON and CSV: "ignition", "lift-off", "engine-cut-off", …

@@ -75,6 +75,24 @@ struct MoonTrack {
     double lastDistance_m = 0.0;
 };
 
+// A touchdown that was a landing (GroundModel::Contact): the rocket's motion when the ground
+// first pushed on it, relative to the ground, and where.
+struct Landing {
+    double time_s = 0.0;
+    double verticalSpeed_mps = 0.0;   // downward
+    double horizontalSpeed_mps = 0.0; // along the ground
+    double tilt_deg = 0.0;            // between the thrust axis and the local up
+    double latitude_deg = 0.0;
+    double longitude_deg = 0.0;
+};
+
+// The ground of a contact-mode flight (engine/ground_contact.h).
+struct GroundState {
+    bool resting = false;       // landed and held by the ground (RocketState::onPad too)
+    std::uint32_t landings = 0; // touchdowns classified as landings so far
+    std::optional<Landing> lastLanding;
+};
+
 // A stage CMD_STAGE released: a point mass of its own under gravity and drag until it lands.
 struct SpentStage {
     std::uint32_t number = 0; // 1 = the bottom stage
@@ -109,8 +127,9 @@ struct LoopState {
     vm::MachineState lastVmState = vm::MachineState::Ready;
     bool finished = false;
     std::optional<Impact> impact;
-    LateField<MoonTrack> moon;   // a scenario with a Moon only
-    LateField<StackState> stack; // a rocket of stages only
+    LateField<MoonTrack> moon;     // a scenario with a Moon only
+    LateField<StackState> stack;   // a rocket of stages only
+    LateField<GroundState> ground; // a scenario with "ground": "contact" only
 };
 
 // Where the host last saw the VM stop. Not flight state (the digest leaves it out: two flights
@@ -151,11 +170,14 @@ OFS_VISIT_FIELDS(Surroundings, altitude_m, air, speed_mps, mach, dynamicPressure
 OFS_VISIT_FIELDS(Impact, time_s, speed_mps, latitude_deg, longitude_deg)
 OFS_VISIT_FIELDS(LoopState, rocket, tick, clockRemainder, sliceLeft, sliceOpen, surroundings,
                  gravityHere, padUp, lastRadialSpeed, lastAltitude_m, maxAltitude_m, lastVmState,
-                 finished, impact, moon, stack)
+                 finished, impact, moon, stack, ground)
 OFS_VISIT_FIELDS(MoonTrack, lastRangeRate_mps, lastDistance_m)
 OFS_VISIT_FIELDS(SpentStage, number, position_m, velocity_mps, gravityHere, mass_kg, lastAltitude_m,
                  impact)
 OFS_VISIT_FIELDS(StackState, active, spent)
+OFS_VISIT_FIELDS(Landing, time_s, verticalSpeed_mps, horizontalSpeed_mps, tilt_deg, latitude_deg,
+                 longitude_deg)
+OFS_VISIT_FIELDS(GroundState, resting, landings, lastLanding)
 OFS_VISIT_FIELDS(HistoryMark, samples, events, commandLog, hostInputs)
 OFS_VISIT_FIELDS(vm::Registers, r, f, zf, cf, pc, sp)
 OFS_VISIT_FIELDS(vm::Fault, kind, pc, value)

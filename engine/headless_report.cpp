@@ -227,6 +227,20 @@ json summaryJson(const Simulation& sim, const FlightReport& report) {
     } else {
         summary["impact"] = nullptr;
     }
+    // Only a contact-mode flight has the key: {landings, resting, last: {t_s, vertical_mps,
+    // horizontal_mps, tilt_deg, lat_deg, lon_deg} or null}.
+    if (const GroundState* ground = sim.ground()) {
+        json last = nullptr;
+        if (const auto& l = ground->lastLanding)
+            last = {{"t_s", l->time_s},
+                    {"vertical_mps", l->verticalSpeed_mps},
+                    {"horizontal_mps", l->horizontalSpeed_mps},
+                    {"tilt_deg", l->tilt_deg},
+                    {"lat_deg", l->latitude_deg},
+                    {"lon_deg", l->longitude_deg}};
+        summary["landing"] = {
+            {"landings", ground->landings}, {"resting", ground->resting}, {"last", last}};
+    }
     // Only a staged rocket has the key, so that the JSON of other flights stays as it was.
     if (const StackState* stack = sim.stack()) summary["stages"] = stagesJson(sim, *stack);
     if (sim.mission()) summary["mission"] = missionJson(sim);
@@ -264,9 +278,18 @@ std::string rocketLines(const Simulation& sim, const Readout& end) {
     else
         out += "  Position      " + printf1("altitude %.3f km, ", km(end.altitude_m)) +
                placeOf(end.position_m) + "\n";
+    if (const GroundState* ground = sim.ground(); ground && ground->lastLanding) {
+        const Landing& l = *ground->lastLanding;
+        out += "  Landed        " + printf1("at %.3f s, ", l.time_s) +
+               printf1("%.2f m/s down, ", l.verticalSpeed_mps) +
+               printf1("%.2f m/s across, ", l.horizontalSpeed_mps) +
+               printf1("tilt %.1f°, ", l.tilt_deg) + place(l.latitude_deg, l.longitude_deg) +
+               (ground->resting ? ", on the ground" : ", lifted off again") + "\n";
+    }
     std::string orbit;
-    if (sim.impact())
-        orbit.clear(); // on the ground: the osculating orbit of the wreck means nothing
+    if (sim.impact() || (sim.ground() && sim.ground()->resting))
+        orbit.clear(); // on the ground: the osculating orbit of the wreck (or of the standing
+                       // rocket) means nothing
     else if (std::isfinite(end.apoapsisAltitude_m))
         orbit = printf1("apogee %.3f km, ", km(end.apoapsisAltitude_m)) +
                 printf1("perigee %.3f km, ", km(end.periapsisAltitude_m)) +
@@ -300,7 +323,10 @@ std::string summaryText(const Simulation& sim, const FlightReport& report) {
         ending = "impact after " + printf1("%.1f s", sim.impact()->time_s);
         break;
     case Outcome::TMax:
-        ending = "still flying at the time limit, " + printf1("%.1f s", sim.time_s());
+        ending =
+            (sim.ground() && sim.ground()->resting ? "landed, on the ground at the time limit, "
+                                                   : "still flying at the time limit, ") +
+            printf1("%.1f s", sim.time_s());
         break;
     case Outcome::Halt:
         ending = "program halted at " + printf1("%.1f s", sim.time_s());

@@ -134,6 +134,59 @@ BodyState PhysicsWorld::step(const BodyState& start, const glm::dvec3& force_N, 
     return end;
 }
 
+GroundStep PhysicsWorld::stepOnGround(const BodyState& start, const glm::dvec3& force_N,
+                                      double mass_kg, const glm::dvec3& inertia_kgm2, double step_s,
+                                      const GroundPlane& ground, double radius_m, double length_m) {
+    Impl& w = *impl_;
+    // The single body sits out, as in stepJoined: this one collides.
+    w.world.removeRigidBody(w.body.get());
+    btCylinderShape cylinder(btVector3(radius_m, 0.5 * length_m, radius_m));
+    btCompoundShape shape(/*enableDynamicAabbTree=*/false, 1);
+    btTransform base;
+    base.setIdentity();
+    base.setOrigin(btVector3(0, 0.5 * length_m, 0)); // the cylinder stands on the origin
+    shape.addChildShape(base, &cylinder);
+    btRigidBody rocket(
+        btRigidBody::btRigidBodyConstructionInfo(mass_kg, nullptr, &shape, toBt(inertia_kgm2)));
+    rocket.setDamping(0.0, 0.0);
+    rocket.setActivationState(DISABLE_DEACTIVATION);
+    rocket.setFlags(rocket.getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
+    rocket.setAngularFactor(0.0); // the contact pushes, it does not turn: attitude is ours
+    btTransform transform;
+    transform.setOrigin(toBt(start.position_m));
+    transform.setRotation(btQuaternion(start.orientation.x, start.orientation.y,
+                                       start.orientation.z, start.orientation.w));
+    rocket.setWorldTransform(transform);
+    rocket.setLinearVelocity(toBt(start.velocity_mps));
+    rocket.setAngularVelocity(btVector3(0, 0, 0));
+
+    const btVector3 normal = toBt(ground.normal);
+    btStaticPlaneShape planeShape(normal, normal.dot(toBt(ground.point)));
+    btRigidBody plane(btRigidBody::btRigidBodyConstructionInfo(0.0, nullptr, &planeShape));
+    w.world.addRigidBody(&plane);
+    w.world.addRigidBody(&rocket);
+    w.joined.push_back(&rocket);
+    w.joinedForces.push_back(toBt(force_N));
+    w.world.stepSimulation(step_s, 1, step_s);
+
+    GroundStep result;
+    for (int i = 0; i < w.dispatcher.getNumManifolds(); ++i) {
+        const btPersistentManifold* manifold = w.dispatcher.getManifoldByIndexInternal(i);
+        for (int j = 0; j < manifold->getNumContacts(); ++j)
+            if (manifold->getContactPoint(j).getAppliedImpulse() > 0.0) result.pushed = true;
+    }
+    result.end.position_m = fromBt(rocket.getWorldTransform().getOrigin());
+    result.end.velocity_mps = fromBt(rocket.getLinearVelocity());
+    result.end.orientation = start.orientation;
+
+    w.world.removeRigidBody(&rocket);
+    w.world.removeRigidBody(&plane);
+    w.joined.clear();
+    w.joinedForces.clear();
+    w.world.addRigidBody(w.body.get());
+    return result;
+}
+
 std::vector<BodyState> PhysicsWorld::stepJoined(std::span<const JoinedBody> bodies, double step_s) {
     Impl& w = *impl_;
     // The single body sits out: only the stack's bodies are in the world for this substep.

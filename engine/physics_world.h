@@ -29,6 +29,18 @@ struct JoinedBody {
     glm::dvec3 force_N{0.0};
 };
 
+// The ground for PhysicsWorld::stepOnGround: the plane through `point` with the outward unit
+// `normal`, planet-centred like the body.
+struct GroundPlane {
+    glm::dvec3 point{0.0};
+    glm::dvec3 normal{0.0, 1.0, 0.0};
+};
+
+struct GroundStep {
+    BodyState end;
+    bool pushed = false; // the ground pushed on the body in this substep
+};
+
 class PhysicsWorld {
 public:
     PhysicsWorld(double radius_m, double length_m);
@@ -43,6 +55,14 @@ public:
     // inertia as given, and `force_N` applied at its centre of mass by the pre-tick callback.
     BodyState step(const BodyState& start, const glm::dvec3& force_N, double mass_kg,
                    const glm::dvec3& inertia_kgm2, double step_s);
+
+    // step() with the ground: the body a cylinder of `radius_m` and `length_m` standing on its
+    // base (the body's position is the base's centre) and a static plane, and Bullet resolves
+    // the contact. The body does not turn (attitude is ours); the two exist for this substep
+    // alone, like everything else in the world.
+    GroundStep stepOnGround(const BodyState& start, const glm::dvec3& force_N, double mass_kg,
+                            const glm::dvec3& inertia_kgm2, double step_s,
+                            const GroundPlane& ground, double radius_m, double length_m);
 
     // One substep of a stack: each body a btRigidBody, each joined to the one below by a
     // btFixedConstraint that holds them as they stand at the start, so the stack moves as one

@@ -72,9 +72,16 @@ constexpr NumberRange kNumberRanges[] = {
     {"rocket.stages.tank_top_m", 0.0, 1.0e4},
     {"launch_site.lat_deg", -90.0, 90.0},
     {"launch_site.lon_deg", -180.0, 360.0},
-    {"initial_state.position_km", -1.0e9, 1.0e9},   // each component: 6.7 au
-    {"initial_state.velocity_kmps", -1.0e6, 1.0e6}, // each component: 3.3 times light
-    {"initial_state.thrust_axis", -1.0e6, 1.0e6},   // each component, before normalising
+    {"initial_state.position_km", -1.0e9, 1.0e9},    // each component: 6.7 au
+    {"initial_state.velocity_kmps", -1.0e6, 1.0e6},  // each component: 3.3 times light
+    {"initial_state.thrust_axis", -1.0e6, 1.0e6},    // each component, before normalising
+    {"air_start.altitude_m", 0.0, 1.0e9},            // above the launch site
+    {"air_start.vertical_speed_mps", -1.0e6, 1.0e6}, // as initial_state's velocity
+    {"air_start.east_speed_mps", -1.0e6, 1.0e6},
+    {"air_start.north_speed_mps", -1.0e6, 1.0e6},
+    {"touchdown.max_vertical_speed_mps", 0.0, 1.0e4}, // 0: every touchdown is an impact
+    {"touchdown.max_horizontal_speed_mps", 0.0, 1.0e4},
+    {"touchdown.max_tilt_deg", 0.0, 90.0},
     {"moon.mu_m3ps2", 0.0, 1.0e21, true},
     {"moon.radius_km", 1.0, 1.0e6},
     {"moon.orbit_radius_km", 1.0, 1.0e9}, // outside the planet and the Moon: checkWhole
@@ -219,7 +226,8 @@ public:
     void apply(const json& doc, Scenario& s) const {
         checkKeys(doc, "",
                   {"preset", "name", "description", "planet", "atmosphere", "rocket", "launch_site",
-                   "initial_state", "moon", "substeps_per_tick", "vm", "t_max_s"});
+                   "initial_state", "air_start", "ground", "touchdown", "moon", "substeps_per_tick",
+                   "vm", "t_max_s"});
         text(doc, "", "name", s.name);
         text(doc, "", "description", s.description);
         if (const json* planet = section(doc, "planet")) {
@@ -296,7 +304,20 @@ public:
                     state.thrustAxis = glm::normalize(axis);
                 }
                 s.initialState = state;
+                s.airStart.reset(); // a start replaces the start of the layers below
             }
+        }
+        applyAirStart(doc, s);
+        choice(doc, "", "ground", s.ground,
+               {{"altitude", GroundModel::Altitude}, {"contact", GroundModel::Contact}});
+        if (const json* limits = section(doc, "touchdown")) {
+            checkKeys(*limits, "touchdown.",
+                      {"max_vertical_speed_mps", "max_horizontal_speed_mps", "max_tilt_deg"});
+            number(*limits, rangeOf("touchdown.max_vertical_speed_mps"),
+                   s.touchdown.maxVerticalSpeed_mps);
+            number(*limits, rangeOf("touchdown.max_horizontal_speed_mps"),
+                   s.touchdown.maxHorizontalSpeed_mps);
+            number(*limits, rangeOf("touchdown.max_tilt_deg"), s.touchdown.maxTilt_deg);
         }
         applyMoon(doc, s);
         if (const auto it = doc.find("substeps_per_tick"); it != doc.end()) {
@@ -394,6 +415,34 @@ public:
             fail(p + "tank_bottom_m",
                  "expected below tank_top_m (" + std::to_string(st.tankTop_m) + ")");
         return st;
+    }
+
+    // "air_start": an object (a start above the launch site; fields not given are 0 or the
+    // layer below's), or null (back to the pad). Not in the same document as initial_state.
+    void applyAirStart(const json& doc, Scenario& s) const {
+        const auto it = doc.find("air_start");
+        if (it == doc.end()) return;
+        if (it->is_null()) {
+            s.airStart.reset();
+            return;
+        }
+        if (!it->is_object())
+            expected("air_start",
+                     "an object {\"altitude_m\": …, \"vertical_speed_mps\": …, "
+                     "\"east_speed_mps\": …, \"north_speed_mps\": …} or null",
+                     *it);
+        if (const auto initial = doc.find("initial_state");
+            initial != doc.end() && !initial->is_null())
+            fail("air_start", "not with initial_state (a flight has one start)");
+        checkKeys(*it, "air_start.",
+                  {"altitude_m", "vertical_speed_mps", "east_speed_mps", "north_speed_mps"});
+        AirStart start = s.airStart.value_or(AirStart{});
+        number(*it, rangeOf("air_start.altitude_m"), start.altitude_m);
+        number(*it, rangeOf("air_start.vertical_speed_mps"), start.verticalSpeed_mps);
+        number(*it, rangeOf("air_start.east_speed_mps"), start.eastSpeed_mps);
+        number(*it, rangeOf("air_start.north_speed_mps"), start.northSpeed_mps);
+        s.airStart = start;
+        s.initialState.reset();
     }
 
     // "moon": an object (the real Moon, with any fields changed), or null (no Moon).
@@ -610,6 +659,29 @@ std::string_view atmosphereModelName(AtmosphereModel model) {
 
 std::string_view engineModelName(EngineModel model) {
     return model == EngineModel::ConstantFlow ? "constant-flow" : "isp";
+}
+
+std::string_view groundModelName(GroundModel model) {
+    return model == GroundModel::Contact ? "contact" : "altitude";
+}
+
+std::optional<InitialState> startInAir(const Scenario& scenario) {
+    if (scenario.initialState) return scenario.initialState;
+    if (!scenario.airStart) return std::nullopt;
+    const AirStart& air = *scenario.airStart;
+    const LaunchSite& site = scenario.launchSite;
+    const glm::dvec3 up = glm::normalize(
+        surfacePoint(scenario.planet.radius_m, site.latitude_deg, site.longitude_deg));
+    // East is a prograde turn about the pole (+Y); at a pole, longitude 0's east (-Z).
+    glm::dvec3 east = glm::cross(glm::dvec3(0.0, 1.0, 0.0), up);
+    east = glm::length(east) > 1e-12 ? glm::normalize(east) : glm::dvec3(0.0, 0.0, -1.0);
+    const glm::dvec3 north = glm::cross(up, east);
+    InitialState state;
+    state.position_m = (scenario.planet.radius_m + air.altitude_m) * up;
+    state.velocity_mps =
+        air.verticalSpeed_mps * up + air.eastSpeed_mps * east + air.northSpeed_mps * north;
+    state.thrustAxis = up;
+    return state;
 }
 
 } // namespace ofs

@@ -43,6 +43,28 @@ struct InitialState {
     std::optional<glm::dvec3> thrustAxis; // unit vector; along the velocity when absent
 };
 
+// A flight that starts in the air above the launch site: its height, and its velocity in the
+// local frame there (up, east, north). The thrust axis points up.
+struct AirStart {
+    double altitude_m = 0.0;
+    double verticalSpeed_mps = 0.0; // positive: climbing
+    double eastSpeed_mps = 0.0;
+    double northSpeed_mps = 0.0;
+};
+
+// How the rocket meets the planet's surface.
+enum class GroundModel {
+    Altitude, // the flight ends in an impact when the altitude reaches 0
+    Contact,  // the surface is a Bullet collision shape: a touchdown lands or crashes
+};
+
+// Contact mode: a touchdown under all three limits is a landing, else an impact.
+struct TouchdownLimits {
+    double maxVerticalSpeed_mps = 5.0;
+    double maxHorizontalSpeed_mps = 2.0;
+    double maxTilt_deg = 10.0; // between the thrust axis and the local up
+};
+
 inline constexpr std::uint64_t kMinClock_Hz = 1000;
 inline constexpr std::uint64_t kMaxClock_Hz = 100000000;
 
@@ -54,6 +76,9 @@ struct Scenario {
     RocketSpec rocket;
     LaunchSite launchSite;
     std::optional<InitialState> initialState;
+    std::optional<AirStart> airStart; // never with initialState
+    GroundModel ground = GroundModel::Altitude;
+    TouchdownLimits touchdown;    // GroundModel::Contact only
     std::optional<MoonSpec> moon; // none: only the planet pulls
     // Physics substeps in each 4 ms tick (the VM still runs once a tick): 1, or more to check
     // how far a flight depends on the step.
@@ -102,6 +127,10 @@ Scenario loadPreset(std::string_view name, const std::filesystem::path& presetDi
 [[nodiscard]] bool namesScenarioFile(std::string_view nameOrFile);
 Scenario loadScenario(std::string_view nameOrFile, const std::filesystem::path& presetDir);
 
+// Where the flight starts when not on the pad: the initial state, or the air start resolved
+// above the launch site; none: on the pad.
+std::optional<InitialState> startInAir(const Scenario& scenario);
+
 // Point of the planet's surface at a latitude and longitude (the +Y axis is the north pole,
 // longitude 0 on +X, east toward -Z so that eastward is a prograde rotation about +Y).
 glm::dvec3 surfacePoint(double radius_m, double latitude_deg, double longitude_deg);
@@ -114,5 +143,6 @@ LatLon latLonOf(const glm::dvec3& position_m);
 std::string_view gravityModelName(GravityModel model);
 std::string_view atmosphereModelName(AtmosphereModel model);
 std::string_view engineModelName(EngineModel model);
+std::string_view groundModelName(GroundModel model);
 
 } // namespace ofs

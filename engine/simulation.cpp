@@ -173,8 +173,8 @@ void Simulation::start() {
         adoptStack();
     }
     loop_.rocket.propellant_kg = stack_.propellant_kg;
-    if (scenario_.initialState) {
-        const InitialState& initial = *scenario_.initialState;
+    if (const std::optional<InitialState> inAir = startInAir(scenario_)) {
+        const InitialState& initial = *inAir;
         loop_.rocket.position_m = initial.position_m;
         loop_.rocket.velocity_mps = initial.velocity_mps;
         glm::dvec3 axis = initial.thrustAxis.value_or(initial.velocity_mps);
@@ -190,6 +190,7 @@ void Simulation::start() {
         loop_.rocket.onPad = true;
     }
     loop_.padUp = glm::normalize(loop_.rocket.position_m);
+    if (scenario_.ground == GroundModel::Contact) loop_.ground = GroundState{};
     loop_.gravityHere = model_.gravity(loop_.rocket.position_m, time_s());
     loop_.lastAltitude_m = model_.altitude(loop_.rocket.position_m);
     loop_.maxAltitude_m = loop_.lastAltitude_m;
@@ -346,7 +347,9 @@ void Simulation::advancePhysics() {
     bool held = false;
     if (loop_.rocket.onPad) {
         // The pad pushes back until the thrust's upward part exceeds the weight.
-        held = glm::dot(thrustVector, loop_.padUp) <= midMass * glm::length(loop_.gravityHere);
+        // (Where it landed, in contact mode, the local up.)
+        const glm::dvec3 up = loop_.ground ? glm::normalize(loop_.rocket.position_m) : loop_.padUp;
+        held = glm::dot(thrustVector, up) <= midMass * glm::length(loop_.gravityHere);
         if (!held) {
             loop_.rocket.onPad = false;
             notes_.liftOff = true;
@@ -357,6 +360,14 @@ void Simulation::advancePhysics() {
         if (loop_.stack && loop_.stack->active + 1 < scenario_.rocket.stages.size())
             integrateJoined(thrustVector + loop_.surroundings.drag_N,
                             loop_.rocket.propellant_kg - 0.5 * burn);
+        else if (loop_.ground && groundNear(model_.altitude(loop_.rocket.position_m),
+                                            glm::dot(glm::normalize(loop_.rocket.position_m),
+                                                     loop_.rocket.velocity_mps)))
+            notes_.touchdown = integrateNearGround(
+                physics_, model_, scenario_.planet.radius_m, scenario_.substepsPerTick, loop_.tick,
+                GroundBody{loop_.rocket.position_m, loop_.rocket.velocity_mps, loop_.gravityHere,
+                           nonGravity, midMass, spec.inertia(midMass), loop_.rocket.orientation,
+                           0.5 * spec.diameter_m, spec.length_m});
         else
             integrate(loop_.rocket.position_m, loop_.rocket.velocity_mps, loop_.gravityHere,
                       nonGravity, midMass, spec.inertia(midMass), loop_.rocket.orientation);
@@ -579,6 +590,8 @@ void Simulation::recordEvents() {
                  "stage " + std::to_string(notes_.separated) +
                      format(" separation at %.3f km; stage ", loop_.lastAltitude_m / kMetresPerKm) +
                      std::to_string(notes_.separated + 1) + " flies on");
+    if (notes_.liftOff && loop_.ground) loop_.ground->resting = false;
+    const std::optional<TouchdownMotion> touchdown = notes_.touchdown;
     notes_ = {};
     recordStageImpacts(tickStart);
 
@@ -590,7 +603,8 @@ void Simulation::recordEvents() {
         loop_.finished = true;
         return;
     }
-    if (loop_.rocket.onPad) return;
+    if (touchdown) touchDown(*touchdown);
+    if (loop_.finished || loop_.rocket.onPad) return;
     loop_.maxAltitude_m = std::max(loop_.maxAltitude_m, altitude);
     const double radialSpeed = glm::dot(loop_.rocket.position_m, loop_.rocket.velocity_mps) /
                                glm::length(loop_.rocket.position_m);
@@ -602,7 +616,8 @@ void Simulation::recordEvents() {
     if (scenario_.moon) trackMoon(tickStart, now);
     if (loop_.finished) return;
 
-    if (altitude <= 0.0) {
+    // In contact mode the ground stops the rocket itself; this is the backstop.
+    if (altitude <= (loop_.ground ? -kGroundBackstop_m : 0.0)) {
         // The surface was crossed inside this step: place the impact where, linearly.
         endInImpact(impactInStep(tickStart, loop_.lastAltitude_m, altitude, loop_.rocket.position_m,
                                  loop_.rocket.velocity_mps),
@@ -643,6 +658,27 @@ void Simulation::endInImpact(const Impact& impact, const char* what) {
     loop_.finished = true;
     addEvent(EventKind::Impact, impact.time_s, what + impactText(impact));
     history_.record(readout());
+}
+
+void Simulation::touchDown(const TouchdownMotion& motion) {
+    const Landing touchdown = measureTouchdown(motion);
+    const TouchdownVerdict verdict = classifyTouchdown(touchdown, scenario_.touchdown);
+    if (verdict != TouchdownVerdict::Landed) {
+        endInImpact(Impact{touchdown.time_s, glm::length(motion.velocity_mps),
+                           touchdown.latitude_deg, touchdown.longitude_deg},
+                    crashText(touchdown, verdict, scenario_.touchdown).c_str());
+        return;
+    }
+    // Held like on the pad: at rest where Bullet stopped it, until the thrust lifts it again.
+    GroundState& ground = *loop_.ground;
+    ground.resting = true;
+    ++ground.landings;
+    ground.lastLanding = touchdown;
+    loop_.rocket.onPad = true;
+    loop_.rocket.velocity_mps = glm::dvec3(0.0);
+    loop_.lastRadialSpeed = 0.0;
+    loop_.lastAltitude_m = model_.altitude(loop_.rocket.position_m);
+    addEvent(EventKind::Landed, touchdown.time_s, landedText(touchdown));
 }
 
 bool Simulation::stateFinite() const {
@@ -748,6 +784,7 @@ void Simulation::evaluateMission() {
     now.propellant_kg = loop_.rocket.propellant_kg;
     now.context.impacted = loop_.impact.has_value();
     now.context.halted = machine_.state() == vm::MachineState::Halted;
+    now.context.landed = loop_.ground && loop_.ground->resting;
     // The conditions read the instruments as the bus computes them for this moment, not the
     // program's memory (which it may have written over).
     TelemetryBlock block;

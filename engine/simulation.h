@@ -7,6 +7,7 @@
 #include "engine/bus.h"
 #include "engine/events.h"
 #include "engine/flight_state.h"
+#include "engine/ground_contact.h"
 #include "engine/history.h"
 #include "engine/mission.h"
 #include "engine/orbit.h"
@@ -59,7 +60,8 @@ struct FlightCore {
         bool cutOff = false;
         bool liftOff = false;
         bool ranDry = false;
-        std::uint32_t separated = 0; // the number of the stage released, 0: none
+        std::uint32_t separated = 0;              // the number of the stage released, 0: none
+        std::optional<TouchdownMotion> touchdown; // contact mode: the ground first pushed
     } notes_;
 
     FlightCore(const Scenario& scenario, std::shared_ptr<const vm::Program> program);
@@ -125,6 +127,10 @@ public:
     // A staged rocket's stages (which is attached, those released and their fates); nullptr
     // for a rocket of one stage.
     [[nodiscard]] const StackState* stack() const { return loop_.stack ? &*loop_.stack : nullptr; }
+    // A contact-mode flight's ground (landings, resting); nullptr in the altitude mode.
+    [[nodiscard]] const GroundState* ground() const {
+        return loop_.ground ? &*loop_.ground : nullptr;
+    }
     [[nodiscard]] double maxAltitude_m() const { return loop_.maxAltitude_m; }
     [[nodiscard]] const Scenario& scenario() const { return scenario_; }
     [[nodiscard]] const PhysicsModel& model() const { return model_; }
@@ -213,6 +219,8 @@ private:
     void trackMoon(double tickStart, double now);
     // The flight ends in `impact` (step 5): the event "WHAT 0.244 km/s, 29.58°N 40.53°E".
     void endInImpact(const Impact& impact, const char* what);
+    // Contact mode, in step (5): the touchdown lands (the ground holds the rocket) or crashes.
+    void touchDown(const TouchdownMotion& motion);
 
     [[nodiscard]] bool breakpointAhead() const;
     [[nodiscard]] std::string nonFiniteParts() const;

@@ -20,7 +20,7 @@ constexpr EventKind kEventKinds[] = {
     EventKind::Perilune,     EventKind::Impact,
     EventKind::VmHalt,       EventKind::VmFault,
     EventKind::StateInvalid, EventKind::StageSeparation,
-    EventKind::StageImpact,
+    EventKind::StageImpact,  EventKind::Landed,
 };
 
 std::string lower(std::string_view s) {

@@ -20,6 +20,7 @@ foreach(name
     mission
     moon
     staging
+    ground_contact
     missions
     accuracy
     programs)
