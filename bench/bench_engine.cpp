@@ -134,6 +134,81 @@ loop:   fld f0, r0
 }
 BENCHMARK(BM_FullTickComputingVm);
 
+// Contact mode near the ground: a booster hovering 10 m up (a PD hold on TM_ALTITUDE and
+// TM_VSPEED, a command every 20 ms, an Isp so high that the tank lasts the run), its ground
+// "contact" (a Bullet plane and a collision shape every substep) or "altitude" (the default
+// test alone): the difference is what the ground patch costs a tick.
+void tickNearGround(benchmark::State& state, const char* ground) {
+    const Scenario scenario =
+        parseScenario(std::string(R"({"preset": "booster-landing", "ground": ")") + ground +
+                          R"(", "rocket": {"isp_vacuum_s": 1e5, "isp_sea_level_s": 1e5},
+               "air_start": {"altitude_m": 10, "vertical_speed_mps": 0, "east_speed_mps": 0}})",
+                      "bench.json", presetDir());
+    const auto program = std::make_shared<vm::Program>(vm::assemble(R"(
+loop:   set r0, TM_ALTITUDE
+        fld f0, r0
+        fset f1, -1000.0
+        fmul f0, f1
+        fset f1, 10.0
+        fadd f1, f0             ; 10 m - h
+        set r0, TM_VSPEED
+        fld f2, r0
+        fset f3, 2000.0
+        fmul f2, f3
+        fsub f1, f2             ; - 2 s × v
+        fset f3, 9.8
+        fadd f1, f3             ; m/s² wanted
+        set r0, TM_MASS
+        fld f3, r0
+        fmul f1, f3
+        fset f3, 0.001
+        fmul f1, f3             ; MN
+        set r1, CMD_THRUST
+        cmd r1, f1
+        set r0, TM_TIMESTAMP
+        fld f4, r0
+        fset f5, 20.0
+        fadd f4, f5
+wait:   fld f5, r0
+        fcmp f5, f4
+        jc wait
+        jmp loop
+)"));
+    Simulation sim(scenario, program);
+    sim.keepHistorySamples(false);
+    for (auto _ : state)
+        sim.tick();
+    state.counters["altitude_m"] = sim.readout().altitude_m;
+    if (sim.finished()) state.SkipWithError("the hover came down");
+}
+void BM_FullTickNearGroundContact(benchmark::State& state) {
+    tickNearGround(state, "contact");
+}
+BENCHMARK(BM_FullTickNearGroundContact);
+void BM_FullTickNearGroundAltitude(benchmark::State& state) {
+    tickNearGround(state, "altitude");
+}
+BENCHMARK(BM_FullTickNearGroundAltitude);
+
+// The substep itself: PhysicsWorld::stepOnGround (the plane, the cylinder, the contact test)
+// against step() for the same body, 5 m above the ground, handed the same start every time.
+void BM_PhysicsWorldStepOnGround(benchmark::State& state) {
+    PhysicsWorld world(0.9, 15.0);
+    BodyState start;
+    start.position_m = {6371e3 + 5.0, 0, 0};
+    start.velocity_mps = {-1.0, 0, 0};
+    start.orientation = glm::dquat(glm::dvec3(0, 0, -0.5 * 3.141592653589793)); // +Y to +X
+    GroundPlane ground;
+    ground.normal = {1, 0, 0};
+    ground.point = {6371e3, 0, 0};
+    GroundStep step;
+    for (auto _ : state)
+        step = world.stepOnGround(start, {-3.4e4, 0, 0}, 3.5e3, {6e4, 1.4e3, 6e4}, 0.004, ground,
+                                  0.9, 15.0);
+    benchmark::DoNotOptimize(step.end.position_m.x);
+}
+BENCHMARK(BM_PhysicsWorldStepOnGround);
+
 // orbital.asm headless to its impact, as `ofs-cli run` flies it: simulated s per wall s.
 void BM_OrbitalFlight(benchmark::State& state) {
     const auto program = assembleFile("programs/orbital.asm");

@@ -33,6 +33,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)ofs::gravityModelName(scenario.planet.gravity);
     (void)ofs::atmosphereModelName(scenario.atmosphere);
     (void)ofs::engineModelName(scenario.rocket.engine);
+    (void)ofs::groundModelName(scenario.ground);
+    if (scenario.initialState && scenario.airStart) std::abort(); // one start at most
+    if (const auto start = ofs::startInAir(scenario);
+        start && (!std::isfinite(start->position_m.x) || !std::isfinite(start->velocity_mps.x)))
+        std::abort();
     (void)ofs::surfacePoint(scenario.planet.radius_m, scenario.launchSite.latitude_deg,
                             scenario.launchSite.longitude_deg);
     return 0;
