@@ -156,6 +156,7 @@ private slots:
         QCOMPARE(before.exitCode, 0);
         QVERIFY(before.out.contains(" 1  [ ]  hello-world     Hello world"));
         QVERIFY(before.out.contains("10  [ ]  frugal-orbit"));
+        QVERIFY(before.out.contains("11  [ ]  booster-landing"));
         const CliResult run =
             cliWithData({"run", kReference, "--mission", "lift-off", "--json", "-"}, home);
         QCOMPARE(run.exitCode, 0);
