@@ -616,11 +616,12 @@ void Simulation::recordEvents() {
     if (scenario_.moon) trackMoon(tickStart, now);
     if (loop_.finished) return;
 
-    // In contact mode the ground stops the rocket itself; this is the backstop.
-    if (altitude <= (loop_.ground ? -kGroundBackstop_m : 0.0)) {
+    // In contact mode the ground stops the rocket itself; this is the backstop below it.
+    const double floor = loop_.ground ? -kGroundBackstop_m : 0.0;
+    if (altitude <= floor) {
         // The surface was crossed inside this step: place the impact where, linearly.
-        endInImpact(impactInStep(tickStart, loop_.lastAltitude_m, altitude, loop_.rocket.position_m,
-                                 loop_.rocket.velocity_mps),
+        endInImpact(impactInStep(tickStart, loop_.lastAltitude_m - floor, altitude - floor,
+                                 loop_.rocket.position_m, loop_.rocket.velocity_mps),
                     "impact at ");
     }
     loop_.lastAltitude_m = altitude;

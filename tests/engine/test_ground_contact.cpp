@@ -257,6 +257,29 @@ private slots:
                     .contains("over the 3.00 m/s limit"));
     }
 
+    void anAttachedStackMeetsTheBackstop() {
+        // Two stages attached have no collision shape: the altitude test ends the flight, 5 m
+        // under the surface in contact mode, the impact placed inside the step as usual.
+        Simulation sim(parseScenario(R"({"preset": "earth-2stage", "ground": "contact",
+                                         "air_start": {"altitude_m": 100,
+                                                       "vertical_speed_mps": -50}})",
+                                     "t.json", test::presetDir()),
+                       test::haltProgram());
+        runUntil(sim, EventKind::Impact, 10.0);
+        QVERIFY(sim.impact().has_value());
+        QVERIFY(!findEvent(sim, EventKind::Landed));
+        const double depth = sim.model().altitude(sim.rocket().position_m);
+        QVERIFY2(depth <= -kGroundBackstop_m && depth > -kGroundBackstop_m - 0.3,
+                 qPrintable(QString::number(depth)));
+        QVERIFY(QString::fromStdString(findEvent(sim, EventKind::Impact)->text)
+                    .startsWith("impact at 0.06"));
+        // 105 m from 50 m/s down: t = (-50 + sqrt(2500 + 2 g 105)) / g, about 1.71 s.
+        const double g = 9.80;
+        const double expected = (-50.0 + std::sqrt(2500.0 + 2.0 * g * 105.0)) / g;
+        QVERIFY2(std::abs(sim.impact()->time_s - expected) < 0.01,
+                 qPrintable(QString::number(sim.impact()->time_s)));
+    }
+
     void itLiftsOffAgainAfterLanding() {
         // 0.1 MN against a weight of 3.5 t × 9.8 m/s² = 0.034 MN.
         Simulation sim(boosterFrom(0.3, -3), assembleOrDie(liftOffAfterLanding("0.1")));
