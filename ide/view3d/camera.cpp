@@ -2,6 +2,7 @@
 
 #include "ide/view3d/sky.h"
 
+#include <glm/common.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
@@ -196,11 +197,20 @@ CameraPose CameraRig::mapPose(const CameraScene& scene) const {
     const glm::dvec3 dir =
         std::cos(mapPitch_) * (std::cos(mapYaw_) * ref + std::sin(mapYaw_) * side) +
         std::sin(mapPitch_) * n;
-    const double extent = std::max(scene.pathExtent_m, 1.3 * scene.planetRadius_m);
+    // The centre of the box round the path and the planet: an orbit is framed round the planet
+    // as before, a flight out to the Moon round the middle of the trip, not with half the
+    // picture empty. Every point lies within both bounds of `extent` from that centre.
+    const glm::dvec3 planet(1.3 * scene.planetRadius_m);
+    const glm::dvec3 low = glm::min(scene.pathLow_m, -planet);
+    const glm::dvec3 high = glm::max(scene.pathHigh_m, planet);
+    const glm::dvec3 centre = 0.5 * (low + high);
+    const double extent =
+        std::min(0.5 * glm::length(high - low),
+                 glm::length(centre) + std::max(scene.pathExtent_m, 1.3 * scene.planetRadius_m));
     CameraPose p;
-    p.eye = dir * (extent / std::tan(fovY_ / 2.0) * 1.1 * mapZoom_);
+    p.eye = centre + dir * (extent / std::tan(fovY_ / 2.0) * 1.1 * mapZoom_);
     p.eye = keepAboveGround(p.eye, scene.planetRadius_m, 1000.0);
-    p.orientation = lookAt(p.eye, glm::dvec3(0.0), n);
+    p.orientation = lookAt(p.eye, centre, n);
     p.fovY_rad = fovY_;
     return p;
 }

@@ -31,7 +31,10 @@ struct CameraScene {
     glm::dvec3 rocket_m{0.0};       // the rocket's base
     glm::dvec3 rocketAxis{0, 1, 0}; // its thrust axis
     double planetRadius_m = 6371.0e3;
-    double pathExtent_m = 0.0;   // the farthest point of the path and prediction from the centre
+    double pathExtent_m = 0.0; // the farthest point of the path and prediction from the centre
+    // The box round the path and the prediction (the map frames it with the planet).
+    glm::dvec3 pathLow_m{0.0};
+    glm::dvec3 pathHigh_m{0.0};
     glm::dvec3 orbitNormal{0.0}; // zero when there is no orbit yet
     glm::dvec3 moon_m = moonPosition();
 };

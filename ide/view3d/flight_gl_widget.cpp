@@ -172,18 +172,27 @@ void FlightGlWidget::paintLabels(const CameraPose& pose) {
         p.drawEllipse(at, 6, 6);
         shadowed(at + QPointF(9, -6), tr("rocket"), QColor(235, 240, 255));
     }
-    // The map of a flight to the Moon spans 400,000 km: the Moon is a few pixels, so a ring
-    // says which they are.
-    glm::dvec2 moonPx;
-    if (camera_.mode() == CameraMode::Map &&
-        !hiddenByPlanet(pose.eye, s.moon_m, s.planetRadius_m) &&
-        projectToScreen(pose, s.moon_m, width(), height(), moonPx) &&
-        rect().contains(QPoint(static_cast<int>(moonPx.x), static_cast<int>(moonPx.y)))) {
-        const QPointF at(moonPx.x, moonPx.y);
+    // The map of a flight to the Moon spans 400,000 km: the Earth and the Moon are a few
+    // pixels there, so a ring says which they are (only while they are that small).
+    auto ringBody = [&](const glm::dvec3& centre, double radius_m, const QString& name,
+                        bool hideBehindPlanet) {
+        glm::dvec2 px;
+        const double distance = glm::length(centre - pose.eye);
+        const double discPx = radius_m / distance / std::tan(0.5 * pose.fovY_rad) * height() * 0.5;
+        if (discPx > 6.0 ||
+            (hideBehindPlanet && hiddenByPlanet(pose.eye, centre, s.planetRadius_m)) ||
+            !projectToScreen(pose, centre, width(), height(), px))
+            return;
+        const QPointF at(px.x, px.y);
+        if (!rect().contains(at.toPoint())) return;
         p.setPen(QPen(QColor(210, 210, 220), 1.5));
         p.setBrush(Qt::NoBrush);
         p.drawEllipse(at, 9, 9);
-        shadowed(at + QPointF(12, -8), tr("Moon"), QColor(225, 225, 235));
+        shadowed(at + QPointF(12, -8), name, QColor(225, 225, 235));
+    };
+    if (camera_.mode() == CameraMode::Map && s.hasRocket) {
+        ringBody(glm::dvec3(0.0), s.planetRadius_m, tr("Earth"), false);
+        ringBody(s.moon_m, kMoonRadius_m, tr("Moon"), true);
     }
     if (const auto& prediction = moonDemo ? nullptr : scene_.prediction()) {
         auto mark = [&](const ApsisMark& m, const QString& name) {

@@ -3,6 +3,7 @@
 #include "ide/sim/sim_snapshot.h"
 #include "ide/view3d/sky.h"
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -34,6 +35,7 @@ void FlightScene::reset() {
     pathCut_.reset();
     pathPoints_ = 0;
     pathExtent_m_ = 0.0;
+    pathLow_m_ = pathHigh_m_ = glm::dvec3(0.0);
     prediction_.reset();
     ghost_.reset();
     predictionChanged_ = ghostChanged_ = true;
@@ -70,8 +72,11 @@ void FlightScene::apply(const SimSnapshot& s) {
     updateSmoke(std::min(dt, 10.0));
     state_.newPath_m.clear();
     if (s.view.pathStart < pathPoints_) cutPath(s.view.pathStart, s.view.pathBefore_m);
-    for (const glm::dvec3& p : s.view.newPath_m)
+    for (const glm::dvec3& p : s.view.newPath_m) {
         pathExtent_m_ = std::max(pathExtent_m_, glm::length(p));
+        pathLow_m_ = glm::min(pathLow_m_, p);
+        pathHigh_m_ = glm::max(pathHigh_m_, p);
+    }
     newPath_.insert(newPath_.end(), s.view.newPath_m.begin(), s.view.newPath_m.end());
     pathPoints_ += s.view.newPath_m.size();
     applyPredictions(s.view);
@@ -105,10 +110,17 @@ CameraScene FlightScene::cameraScene() const {
     c.planetRadius_m = state_.planetRadius_m;
     c.moon_m = state_.moon_m;
     double extent = std::max(pathExtent_m_, glm::length(state_.position_m));
+    glm::dvec3 low = glm::min(pathLow_m_, state_.position_m);
+    glm::dvec3 high = glm::max(pathHigh_m_, state_.position_m);
     if (prediction_)
-        for (const glm::dvec3& p : prediction_->points_m)
+        for (const glm::dvec3& p : prediction_->points_m) {
             extent = std::max(extent, glm::length(p));
+            low = glm::min(low, p);
+            high = glm::max(high, p);
+        }
     c.pathExtent_m = extent;
+    c.pathLow_m = low;
+    c.pathHigh_m = high;
     if (!state_.onPad && glm::length(state_.velocity_mps) > 1.0) {
         const glm::dvec3 n = glm::cross(state_.position_m, state_.velocity_mps);
         if (glm::length(n) > 0) c.orbitNormal = glm::normalize(n);

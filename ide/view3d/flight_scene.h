@@ -59,6 +59,8 @@ private:
     std::optional<std::pair<std::size_t, glm::dvec3>> pathCut_;
     std::size_t pathPoints_ = 0;
     double pathExtent_m_ = 0.0;
+    glm::dvec3 pathLow_m_{0.0}; // the box round the path received so far
+    glm::dvec3 pathHigh_m_{0.0};
     std::shared_ptr<const PredictedPath> prediction_;
     std::shared_ptr<const GhostPath> ghost_;
     bool resetPending_ = true;

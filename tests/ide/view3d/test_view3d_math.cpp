@@ -129,6 +129,30 @@ private slots:
         }
     }
 
+    // A trip to the Moon: the path runs 400,000 km one way from the planet. The map frames the
+    // middle of the trip, so both ends are in the picture and they fill most of its height.
+    void mapCameraFramesATripToTheMoonFromEndToEnd() {
+        CameraRig rig;
+        CameraScene s = orbitScene();
+        const glm::dvec3 moon(400.0e6, 0.0, -30.0e6);
+        s.rocket_m = 0.9 * moon;
+        s.pathExtent_m = glm::length(moon);
+        s.pathLow_m = glm::dvec3(-kR, 0.0, -30.0e6);
+        s.pathHigh_m = glm::dvec3(400.0e6, 0.0, 10.0e6);
+        rig.setMode(CameraMode::Map);
+        const CameraPose p = rig.update(CameraRig::kTransition_s, s);
+        glm::dvec2 earth, far;
+        QVERIFY(projectToScreen(p, glm::dvec3(0.0), 1280, 720, earth));
+        QVERIFY(projectToScreen(p, moon, 1280, 720, far));
+        for (const glm::dvec2& px : {earth, far})
+            QVERIFY2(px.x > 0 && px.x < 1280 && px.y > 0 && px.y < 720,
+                     qPrintable(QStringLiteral("%1 %2").arg(px.x).arg(px.y)));
+        // Centred on the planet, the Moon's end would be at the edge and the planet in the
+        // middle: now they are both well inside, far apart.
+        QVERIFY2(glm::length(far - earth) > 0.6 * 720,
+                 qPrintable(QString::number(glm::length(far - earth))));
+    }
+
     void switchingModesIsSmoothAndEndsInTheNewMode() {
         CameraRig rig;
         rig.setAutoOrbit(false);
