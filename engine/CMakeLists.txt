@@ -8,6 +8,7 @@ find_package(nlohmann_json REQUIRED)
 
 add_library(ofs_engine STATIC
   atmosphere.cpp
+  attitude_dynamics.cpp
   bus.cpp
   condition.cpp
   events.cpp
@@ -17,6 +18,7 @@ add_library(ofs_engine STATIC
   headless_report.cpp
   grading.cpp
   history.cpp
+  mass_properties.cpp
   mission.cpp
   orbit.cpp
   physics_model.cpp

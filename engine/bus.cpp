@@ -143,6 +143,37 @@ void Bus::deliver(const Command& command, double time_s, RocketState& rocket, do
     append(CommandLogEntry{time_s, code, v, std::move(text)});
 }
 
+void Bus::deliverDynamic(const Command& command, double time_s, RocketState& rocket,
+                         AttitudeState& attitude, double maxThrust_N, bool canBurn,
+                         double gimbalRange_deg, double rcsTorque_Nm) {
+    const auto code = command.code;
+    if (code < static_cast<std::uint32_t>(CommandCode::CMD_ROT_X) ||
+        code > static_cast<std::uint32_t>(CommandCode::CMD_GYRO_Z)) {
+        deliver(command, time_s, rocket, maxThrust_N, canBurn);
+        return;
+    }
+    const double v = command.value;
+    const bool gyro = code >= static_cast<std::uint32_t>(CommandCode::CMD_GYRO_X);
+    const int axis = static_cast<int>(
+        code - static_cast<std::uint32_t>(gyro ? CommandCode::CMD_GYRO_X : CommandCode::CMD_ROT_X));
+    std::string text = formatLogTime(time_s) + ": ";
+    text += gyro ? "reaction control torque about the body " : "engine gimbal about the body ";
+    text += axisName(axis);
+    text += " axis: " + formatValue(v) + (gyro ? " N*m" : " deg");
+    const double limit = gyro ? rcsTorque_Nm : gimbalRange_deg;
+    if (!std::isfinite(v)) {
+        text += gyro ? " (rejected: not a finite torque)" : " (rejected: not a finite angle)";
+    } else if (!gyro && axis == 1) {
+        text += " (rejected: one engine cannot roll the rocket; CMD_GYRO_Y does)";
+    } else {
+        const double applied = std::clamp(v, -limit, limit);
+        if (applied != v)
+            text += " (clamped to " + formatValue(applied) + (gyro ? " N*m)" : " deg)");
+        (gyro ? attitude.rcsTorque_Nm : attitude.gimbal_deg)[axis] = applied;
+    }
+    append(CommandLogEntry{time_s, code, v, std::move(text)});
+}
+
 void Bus::logCarriedOut(const Command& command, double time_s, const std::string& text) {
     append(
         CommandLogEntry{time_s, command.code, command.value, formatLogTime(time_s) + ": " + text});
@@ -204,6 +235,9 @@ void encodeTelemetry(Target& machine, const Readout& r) {
     put(machine, TelemetryAddress::TM_DOWNRANGE, km(r.downrange_m));
     put(machine, TelemetryAddress::TM_MOON_DIST, km(r.moonDistance_m));
     put(machine, TelemetryAddress::TM_STAGE, static_cast<double>(r.stage));
+    put(machine, TelemetryAddress::TM_RATE_X, r.bodyRates_degps.x);
+    put(machine, TelemetryAddress::TM_RATE_Y, r.bodyRates_degps.y);
+    put(machine, TelemetryAddress::TM_RATE_Z, r.bodyRates_degps.z);
 }
 
 } // namespace

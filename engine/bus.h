@@ -10,6 +10,7 @@
 // entries kept are not.
 #pragma once
 
+#include "engine/attitude_dynamics.h"
 #include "engine/readout.h"
 #include "engine/rocket.h"
 #include "vm/machine.h"
@@ -65,6 +66,13 @@ public:
     // `canBurn` is false once the tank is dry (a thrust command is then rejected).
     void deliver(const Command& command, double time_s, RocketState& rocket, double maxThrust_N,
                  bool canBurn);
+    // Attitude that obeys torques: CMD_ROT_X / CMD_ROT_Z steer the engine to V degrees about
+    // body X / Z (clamped to ±gimbalRange_deg), CMD_ROT_Y is rejected (one engine cannot roll
+    // the rocket), CMD_GYRO_X/Y/Z set the reaction control's torque about that body axis to V
+    // N·m (clamped to ±rcsTorque_Nm). Any other command goes to deliver(). Logged like it.
+    void deliverDynamic(const Command& command, double time_s, RocketState& rocket,
+                        AttitudeState& attitude, double maxThrust_N, bool canBurn,
+                        double gimbalRange_deg, double rcsTorque_Nm);
     // A command the simulation carried out itself (CMD_STAGE), logged with `text` after its
     // time: "12.000s: stage separation: …".
     void logCarriedOut(const Command& command, double time_s, const std::string& text);

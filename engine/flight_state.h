@@ -8,6 +8,7 @@
 #pragma once
 
 #include "engine/atmosphere.h"
+#include "engine/attitude_dynamics.h"
 #include "engine/bus.h"
 #include "engine/mission_state.h"
 #include "engine/physics_model.h"
@@ -109,8 +110,9 @@ struct LoopState {
     vm::MachineState lastVmState = vm::MachineState::Ready;
     bool finished = false;
     std::optional<Impact> impact;
-    LateField<MoonTrack> moon;   // a scenario with a Moon only
-    LateField<StackState> stack; // a rocket of stages only
+    LateField<MoonTrack> moon;         // a scenario with a Moon only
+    LateField<StackState> stack;       // a rocket of stages only
+    LateField<AttitudeState> attitude; // attitude that obeys torques only (Scenario::attitude)
 };
 
 // Where the host last saw the VM stop. Not flight state (the digest leaves it out: two flights
@@ -151,11 +153,12 @@ OFS_VISIT_FIELDS(Surroundings, altitude_m, air, speed_mps, mach, dynamicPressure
 OFS_VISIT_FIELDS(Impact, time_s, speed_mps, latitude_deg, longitude_deg)
 OFS_VISIT_FIELDS(LoopState, rocket, tick, clockRemainder, sliceLeft, sliceOpen, surroundings,
                  gravityHere, padUp, lastRadialSpeed, lastAltitude_m, maxAltitude_m, lastVmState,
-                 finished, impact, moon, stack)
+                 finished, impact, moon, stack, attitude)
 OFS_VISIT_FIELDS(MoonTrack, lastRangeRate_mps, lastDistance_m)
 OFS_VISIT_FIELDS(SpentStage, number, position_m, velocity_mps, gravityHere, mass_kg, lastAltitude_m,
                  impact)
 OFS_VISIT_FIELDS(StackState, active, spent)
+OFS_VISIT_FIELDS(AttitudeState, angularVelocity_radps, gimbal_deg, rcsTorque_Nm)
 OFS_VISIT_FIELDS(HistoryMark, samples, events, commandLog, hostInputs)
 OFS_VISIT_FIELDS(vm::Registers, r, f, zf, cf, pc, sp)
 OFS_VISIT_FIELDS(vm::Fault, kind, pc, value)

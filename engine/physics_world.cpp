@@ -28,6 +28,7 @@ struct PhysicsWorld::Impl {
     btCylinderShape shape;
     std::unique_ptr<btRigidBody> body;
     btVector3 pendingForce{0, 0, 0};
+    const btVector3* pendingTorque = nullptr; // a free attitude's, while step() steps
     double mass_kg = 0.0;
     btVector3 inertia{0, 0, 0};
 
@@ -71,7 +72,7 @@ struct PhysicsWorld::Impl {
         transform.setRotation(btQuaternion(q.x, q.y, q.z, q.w));
         made->setWorldTransform(transform);
         made->setLinearVelocity(toBt(spec.state.velocity_mps));
-        made->setAngularVelocity(btVector3(0, 0, 0));
+        made->setAngularVelocity(toBt(spec.state.angularVelocity_radps));
         return made;
     }
 
@@ -82,6 +83,7 @@ struct PhysicsWorld::Impl {
         world->clearForces();
         if (self->joined.empty()) {
             self->body->applyCentralForce(self->pendingForce);
+            if (self->pendingTorque != nullptr) self->body->applyTorque(*self->pendingTorque);
             return;
         }
         for (std::size_t i = 0; i < self->joined.size(); ++i)
@@ -107,7 +109,8 @@ PhysicsWorld::PhysicsWorld(PhysicsWorld&&) noexcept = default;
 PhysicsWorld& PhysicsWorld::operator=(PhysicsWorld&&) noexcept = default;
 
 BodyState PhysicsWorld::step(const BodyState& start, const glm::dvec3& force_N, double mass_kg,
-                             const glm::dvec3& inertia_kgm2, double step_s) {
+                             const glm::dvec3& inertia_kgm2, double step_s,
+                             const glm::dvec3* torque_Nm) {
     Impl& w = *impl_;
     btRigidBody& body = *w.body;
     const btVector3 inertia = toBt(inertia_kgm2);
@@ -123,6 +126,7 @@ BodyState PhysicsWorld::step(const BodyState& start, const glm::dvec3& force_N, 
                                        start.orientation.z, start.orientation.w));
     body.setWorldTransform(transform);
     body.setLinearVelocity(toBt(start.velocity_mps));
+    if (torque_Nm != nullptr) return stepFree(start, force_N, *torque_Nm, step_s);
     body.setAngularVelocity(btVector3(0, 0, 0));
     w.pendingForce = toBt(force_N);
     w.world.stepSimulation(step_s, 1, step_s);
@@ -131,6 +135,32 @@ BodyState PhysicsWorld::step(const BodyState& start, const glm::dvec3& force_N, 
     end.position_m = fromBt(body.getWorldTransform().getOrigin());
     end.velocity_mps = fromBt(body.getLinearVelocity());
     end.orientation = start.orientation; // attitude is ours: commands turn it, Bullet does not
+    return end;
+}
+
+// step() with the attitude free: the body placed and its mass set, it turns under the torque.
+BodyState PhysicsWorld::stepFree(const BodyState& start, const glm::dvec3& force_N,
+                                 const glm::dvec3& torque_Nm, double step_s) {
+    Impl& w = *impl_;
+    btRigidBody& body = *w.body;
+    // The world-frame inverse inertia follows the orientation just set (Bullet updates it only
+    // when it moves the body itself).
+    body.updateInertiaTensor();
+    body.setAngularVelocity(toBt(start.angularVelocity_radps));
+    body.setFlags(body.getFlags() | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
+    const btVector3 torque = toBt(torque_Nm);
+    w.pendingForce = toBt(force_N);
+    w.pendingTorque = &torque;
+    w.world.stepSimulation(step_s, 1, step_s);
+    w.pendingTorque = nullptr;
+    body.setFlags(body.getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
+
+    BodyState end;
+    end.position_m = fromBt(body.getWorldTransform().getOrigin());
+    end.velocity_mps = fromBt(body.getLinearVelocity());
+    const btQuaternion q = body.getWorldTransform().getRotation();
+    end.orientation = glm::normalize(glm::dquat(q.w(), q.x(), q.y(), q.z()));
+    end.angularVelocity_radps = fromBt(body.getAngularVelocity());
     return end;
 }
 
@@ -164,6 +194,7 @@ std::vector<BodyState> PhysicsWorld::stepJoined(std::span<const JoinedBody> bodi
         state.position_m = fromBt(made[i]->getWorldTransform().getOrigin());
         state.velocity_mps = fromBt(made[i]->getLinearVelocity());
         state.orientation = bodies[i].state.orientation; // attitude is ours, as in step()
+        state.angularVelocity_radps = fromBt(made[i]->getAngularVelocity());
         end.push_back(state);
     }
     for (auto& joint : joints)

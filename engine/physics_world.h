@@ -18,6 +18,8 @@ struct BodyState {
     glm::dvec3 position_m{0.0};
     glm::dvec3 velocity_mps{0.0}; // Bullet's own: half a step behind the position
     glm::dquat orientation{1.0, 0.0, 0.0, 0.0};
+    // Inertial frame. Only a step with a torque (a free attitude) reads and changes it.
+    glm::dvec3 angularVelocity_radps{0.0};
 };
 
 // One stage of a stack for PhysicsWorld::stepJoined: its state, its mass properties and the
@@ -41,8 +43,14 @@ public:
 
     // One fixed substep of `step_s`: the body starts at `start`, with mass and principal
     // inertia as given, and `force_N` applied at its centre of mass by the pre-tick callback.
+    // Without `torque_Nm` the attitude is the caller's: the body does not turn, and the end
+    // state keeps the start's orientation. With it (inertial frame, about the centre of mass)
+    // the attitude is free: the body starts turning at start.angularVelocity_radps, Bullet's
+    // implicit gyroscopic term is on, and the end state has the orientation and angular
+    // velocity Bullet integrated.
     BodyState step(const BodyState& start, const glm::dvec3& force_N, double mass_kg,
-                   const glm::dvec3& inertia_kgm2, double step_s);
+                   const glm::dvec3& inertia_kgm2, double step_s,
+                   const glm::dvec3* torque_Nm = nullptr);
 
     // One substep of a stack: each body a btRigidBody, each joined to the one below by a
     // btFixedConstraint that holds them as they stand at the start, so the stack moves as one
@@ -51,6 +59,9 @@ public:
     std::vector<BodyState> stepJoined(std::span<const JoinedBody> bodies, double step_s);
 
 private:
+    BodyState stepFree(const BodyState& start, const glm::dvec3& force_N,
+                       const glm::dvec3& torque_Nm, double step_s);
+
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -37,6 +37,8 @@ struct Readout {
     // The active (lowest) stage, 1 = bottom; 0: a one-stage rocket. A whole 8-byte word: tests
     // and the ghost run compare readouts byte for byte, and an int would leave padding.
     std::int64_t stage = 0;
+    // Attitude that obeys torques: the angular velocity about the body axes; 0 when commanded.
+    glm::dvec3 bodyRates_degps{0.0};
 };
 
 } // namespace ofs

@@ -24,6 +24,7 @@ RocketSpec RocketSpec::stackFrom(std::size_t lowest) const {
     RocketSpec stack;
     stack.name = name;
     stack.stages = stages;
+    stack.rcsTorque_Nm = rcsTorque_Nm;
     const StageSpec& bottom = stages.at(lowest);
     stack.engine = EngineModel::SpecificImpulse;
     stack.propellant_kg = bottom.propellant_kg;

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,12 +31,21 @@ struct StageSpec {
     // sinks as it drains. The dry mass is taken to sit at mid-length.
     double tankBottom_m = 0.0;
     double tankTop_m = 12.0;
+    // Attitude that obeys torques (Scenario::attitude): the centre of pressure of the stack
+    // whose lowest stage this is, above this stage's base; none: kDefaultCentreOfPressure of the
+    // stack's length.
+    std::optional<double> cpFromBase_m;
 
     // The stage's centre of mass above its base, with `left_kg` of propellant in the tank.
     [[nodiscard]] double centreOfMass_m(double left_kg) const;
 };
 
 inline constexpr std::size_t kMaxStages = 8;
+
+// Where the centre of pressure lies when a scenario does not say, as a fraction of the stack's
+// length above its base: below the centre of mass of a rocket like ofs-1 all through its burn
+// (2.9 m at the lowest, at 12 m long), so that it is mildly stable.
+inline constexpr double kDefaultCentreOfPressure = 0.2;
 
 struct RocketSpec {
     std::string name = "ofs-1";
@@ -49,6 +59,15 @@ struct RocketSpec {
     double minFlowThrust_N = 0.01e6; // ConstantFlow: no flow at or below this thrust
     double diameter_m = 1.2;
     double length_m = 12.0;
+    // For attitude that obeys torques (Scenario::attitude; commanded attitude reads none of
+    // these). A one-stage rocket's engine gimbal, tank and centre of pressure, as a stage's
+    // (StageSpec); a staged rocket's are its stages' own. The tank's top, none: the rocket's top.
+    double gimbalRange_deg = 0.0;
+    double tankBottom_m = 0.0;
+    std::optional<double> tankTop_m;
+    std::optional<double> cpFromBase_m;
+    // The reaction control's most torque about each body axis, N·m (any number of stages).
+    double rcsTorque_Nm = 0.0;
     // Bottom first; empty: one stage, the fields above. With stages, the fields above describe
     // the whole stack at lift-off (stackFrom(0)).
     std::vector<StageSpec> stages;

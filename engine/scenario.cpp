@@ -60,6 +60,11 @@ constexpr NumberRange kNumberRanges[] = {
     {"rocket.min_flow_thrust_mn", 0.0, 1.0e6},
     {"rocket.diameter_m", 1.0e-3, 1.0e4},
     {"rocket.length_m", 1.0e-3, 1.0e4},
+    {"rocket.gimbal_deg", 0.0, 45.0},     // attitude that obeys torques reads these five
+    {"rocket.tank_bottom_m", 0.0, 1.0e4}, // within the rocket's length: checkWhole
+    {"rocket.tank_top_m", 0.0, 1.0e4},
+    {"rocket.cp_from_base_m", 0.0, 1.0e4},       // within the rocket's length: checkWhole
+    {"rocket.rcs_torque_nm", 0.0, 1.0e12},       // N·m about each body axis
     {"rocket.stages.dry_mass_t", 1.0e-6, 1.0e9}, // each stage's, as the rocket's own
     {"rocket.stages.propellant_t", 0.0, 1.0e9},
     {"rocket.stages.max_thrust_mn", 0.0, 1.0e6, true},
@@ -70,6 +75,7 @@ constexpr NumberRange kNumberRanges[] = {
     {"rocket.stages.diameter_m", 1.0e-3, 1.0e4},
     {"rocket.stages.tank_bottom_m", 0.0, 1.0e4}, // within the stage's length: stage()
     {"rocket.stages.tank_top_m", 0.0, 1.0e4},
+    {"rocket.stages.cp_from_base_m", 0.0, 1.0e4}, // within the stack above the stage: applyStages
     {"launch_site.lat_deg", -90.0, 90.0},
     {"launch_site.lon_deg", -180.0, 360.0},
     {"initial_state.position_km", -1.0e9, 1.0e9},   // each component: 6.7 au
@@ -219,7 +225,7 @@ public:
     void apply(const json& doc, Scenario& s) const {
         checkKeys(doc, "",
                   {"preset", "name", "description", "planet", "atmosphere", "rocket", "launch_site",
-                   "initial_state", "moon", "substeps_per_tick", "vm", "t_max_s"});
+                   "initial_state", "moon", "substeps_per_tick", "vm", "t_max_s", "attitude"});
         text(doc, "", "name", s.name);
         text(doc, "", "description", s.description);
         if (const json* planet = section(doc, "planet")) {
@@ -238,13 +244,16 @@ public:
                {{"ussa76", AtmosphereModel::Ussa76},
                 {"classic", AtmosphereModel::Classic},
                 {"none", AtmosphereModel::None}});
+        choice(doc, "", "attitude", s.attitude,
+               {{"commanded", AttitudeModel::Commanded}, {"dynamic", AttitudeModel::Dynamic}});
         if (const json* rocket = section(doc, "rocket")) {
             const std::string p = "rocket.";
             RocketSpec& r = s.rocket;
             checkKeys(*rocket, p,
                       {"name", "dry_mass_t", "propellant_t", "max_thrust_mn", "engine",
                        "isp_vacuum_s", "isp_sea_level_s", "mass_flow_kgps", "min_flow_thrust_mn",
-                       "diameter_m", "length_m", "stages"});
+                       "diameter_m", "length_m", "gimbal_deg", "tank_bottom_m", "tank_top_m",
+                       "cp_from_base_m", "rcs_torque_nm", "stages"});
             text(*rocket, p, "name", r.name);
             number(*rocket, rangeOf("rocket.dry_mass_t"), r.dryMass_kg, kKgPerTonne);
             number(*rocket, rangeOf("rocket.propellant_t"), r.propellant_kg, kKgPerTonne);
@@ -258,6 +267,12 @@ public:
             number(*rocket, rangeOf("rocket.min_flow_thrust_mn"), r.minFlowThrust_N, kNewtonsPerMN);
             number(*rocket, rangeOf("rocket.diameter_m"), r.diameter_m);
             number(*rocket, rangeOf("rocket.length_m"), r.length_m);
+            number(*rocket, rangeOf("rocket.gimbal_deg"), r.gimbalRange_deg);
+            number(*rocket, rangeOf("rocket.tank_bottom_m"), r.tankBottom_m);
+            double height = 0.0;
+            if (number(*rocket, rangeOf("rocket.tank_top_m"), height)) r.tankTop_m = height;
+            if (number(*rocket, rangeOf("rocket.cp_from_base_m"), height)) r.cpFromBase_m = height;
+            number(*rocket, rangeOf("rocket.rcs_torque_nm"), r.rcsTorque_Nm);
             applyStages(*rocket, r);
         }
         if (const json* site = section(doc, "launch_site")) {
@@ -345,11 +360,21 @@ public:
         if (r.stages.empty()) return;
         for (const char* key :
              {"dry_mass_t", "propellant_t", "max_thrust_mn", "engine", "isp_vacuum_s",
-              "isp_sea_level_s", "mass_flow_kgps", "min_flow_thrust_mn", "diameter_m", "length_m"})
+              "isp_sea_level_s", "mass_flow_kgps", "min_flow_thrust_mn", "diameter_m", "length_m",
+              "gimbal_deg", "tank_bottom_m", "tank_top_m", "cp_from_base_m"})
             if (rocket.contains(key))
                 fail(std::string("rocket.") + key,
                      "not with rocket.stages (each stage has its own; \"stages\": null first "
                      "for one stage)");
+        // A stage's centre of pressure lies within the stack above its base.
+        double above = 0.0;
+        for (std::size_t i = r.stages.size(); i-- > 0;) {
+            above += r.stages[i].length_m;
+            if (r.stages[i].cpFromBase_m && *r.stages[i].cpFromBase_m > above)
+                fail("rocket.stages[" + std::to_string(i) + "].cp_from_base_m",
+                     "expected at most the length of the stack from this stage up (" +
+                         std::to_string(above) + ")");
+        }
         const std::string name = r.name;
         r = r.stackFrom(0);
         r.name = name;
@@ -359,7 +384,8 @@ public:
         if (!object.is_object()) expected(p.substr(0, p.size() - 1), "a stage object", object);
         checkKeys(object, p,
                   {"dry_mass_t", "propellant_t", "max_thrust_mn", "isp_vacuum_s", "isp_sea_level_s",
-                   "gimbal_deg", "length_m", "diameter_m", "tank_bottom_m", "tank_top_m"});
+                   "gimbal_deg", "length_m", "diameter_m", "tank_bottom_m", "tank_top_m",
+                   "cp_from_base_m"});
         StageSpec st;
         const auto required = [&](const char* key, double& out, double scale) {
             const std::string field = "rocket.stages." + std::string(key);
@@ -384,6 +410,9 @@ public:
         number(object, rangeOf("rocket.stages.tank_bottom_m"), st.tankBottom_m, 1.0,
                p + "tank_bottom_m");
         number(object, rangeOf("rocket.stages.tank_top_m"), st.tankTop_m, 1.0, p + "tank_top_m");
+        double cp = 0.0;
+        if (number(object, rangeOf("rocket.stages.cp_from_base_m"), cp, 1.0, p + "cp_from_base_m"))
+            st.cpFromBase_m = cp;
         if (st.ispSeaLevel_s > st.ispVacuum_s)
             fail(p + "isp_sea_level_s",
                  "expected at most isp_vacuum_s (" + std::to_string(st.ispVacuum_s) + ")");
@@ -436,6 +465,18 @@ public:
         if (s.rocket.ispSeaLevel_s > s.rocket.ispVacuum_s)
             fail("rocket.isp_sea_level_s",
                  "expected at most isp_vacuum_s (" + std::to_string(s.rocket.ispVacuum_s) + ")");
+        if (s.rocket.stages.empty()) {
+            const RocketSpec& r = s.rocket;
+            const std::string length = " (" + std::to_string(r.length_m) + ")";
+            if (r.tankTop_m && *r.tankTop_m > r.length_m)
+                fail("rocket.tank_top_m", "expected at most the rocket's length_m" + length);
+            if (r.tankBottom_m >= r.tankTop_m.value_or(r.length_m))
+                fail("rocket.tank_bottom_m", "expected below tank_top_m (" +
+                                                 std::to_string(r.tankTop_m.value_or(r.length_m)) +
+                                                 ")");
+            if (r.cpFromBase_m && *r.cpFromBase_m > r.length_m)
+                fail("rocket.cp_from_base_m", "expected at most the rocket's length_m" + length);
+        }
     }
 
 private:
@@ -606,6 +647,10 @@ std::string_view atmosphereModelName(AtmosphereModel model) {
         return "none";
     }
     return "?";
+}
+
+std::string_view attitudeModelName(AttitudeModel model) {
+    return model == AttitudeModel::Dynamic ? "dynamic" : "commanded";
 }
 
 std::string_view engineModelName(EngineModel model) {

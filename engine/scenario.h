@@ -19,6 +19,10 @@ namespace ofs {
 
 enum class GravityModel { InverseSquare, Constant };
 enum class AtmosphereModel { Ussa76, Classic, None };
+// Commanded: the attitude is the program's (CMD_ROT_* turn the rocket at once). Dynamic: it obeys
+// torques (engine/attitude_dynamics.h): CMD_ROT_X/Z steer the engine, CMD_GYRO_* the reaction
+// control.
+enum class AttitudeModel { Commanded, Dynamic };
 
 struct PlanetSpec {
     std::string name = "earth";
@@ -51,6 +55,7 @@ struct Scenario {
     std::string description;
     PlanetSpec planet;
     AtmosphereModel atmosphere = AtmosphereModel::Ussa76;
+    AttitudeModel attitude = AttitudeModel::Commanded;
     RocketSpec rocket;
     LaunchSite launchSite;
     std::optional<InitialState> initialState;
@@ -114,5 +119,6 @@ LatLon latLonOf(const glm::dvec3& position_m);
 std::string_view gravityModelName(GravityModel model);
 std::string_view atmosphereModelName(AtmosphereModel model);
 std::string_view engineModelName(EngineModel model);
+std::string_view attitudeModelName(AttitudeModel model);
 
 } // namespace ofs

@@ -1,5 +1,7 @@
 #include "engine/simulation.h"
 
+#include "engine/attitude_dynamics.h"
+#include "engine/mass_properties.h"
 #include "engine/place_text.h"
 
 #include <array>
@@ -144,8 +146,8 @@ namespace detail {
 
 FlightCore::FlightCore(const Scenario& scenario, std::shared_ptr<const vm::Program> program)
     : scenario_(scenario), model_(scenario), program_(std::move(program)),
-      physics_(0.5 * scenario.rocket.diameter_m, scenario.rocket.length_m),
-      stack_(scenario.rocket) {}
+      physics_(0.5 * scenario.rocket.diameter_m, scenario.rocket.length_m), stack_(scenario.rocket),
+      stages_(stagesOf(scenario.rocket)) {}
 
 } // namespace detail
 
@@ -173,6 +175,7 @@ void Simulation::start() {
         adoptStack();
     }
     loop_.rocket.propellant_kg = stack_.propellant_kg;
+    if (scenario_.attitude == AttitudeModel::Dynamic) loop_.attitude = AttitudeState{};
     if (scenario_.initialState) {
         const InitialState& initial = *scenario_.initialState;
         loop_.rocket.position_m = initial.position_m;
@@ -319,8 +322,14 @@ void Simulation::deliverCommand() {
         return;
     }
     const double before = loop_.rocket.thrust_N;
-    bus_.deliver(*command, time_s(), loop_.rocket, stack_.maxThrust_N,
-                 loop_.rocket.propellant_kg > 0.0);
+    if (loop_.attitude)
+        bus_.deliverDynamic(*command, time_s(), loop_.rocket, *loop_.attitude, stack_.maxThrust_N,
+                            loop_.rocket.propellant_kg > 0.0,
+                            stages_[loop_.stack ? loop_.stack->active : 0].gimbalRange_deg,
+                            scenario_.rocket.rcsTorque_Nm);
+    else
+        bus_.deliver(*command, time_s(), loop_.rocket, stack_.maxThrust_N,
+                     loop_.rocket.propellant_kg > 0.0);
     if (before == 0.0 && loop_.rocket.thrust_N > 0.0) notes_.ignition = true;
     if (before > 0.0 && loop_.rocket.thrust_N == 0.0) notes_.cutOff = true;
 }
@@ -341,7 +350,10 @@ void Simulation::advancePhysics() {
     }
     // The mid-step mass makes the burn's Δv exact to second order.
     const double midMass = spec.dryMass_kg + loop_.rocket.propellant_kg - 0.5 * burn;
-    const glm::dvec3 thrustVector = loop_.rocket.thrustAxis() * thrust;
+    const glm::dvec3 thrustVector =
+        loop_.attitude ? loop_.rocket.orientation *
+                             gimballedThrustDirection(loop_.attitude->gimbal_deg) * thrust
+                       : loop_.rocket.thrustAxis() * thrust;
 
     bool held = false;
     if (loop_.rocket.onPad) {
@@ -354,7 +366,9 @@ void Simulation::advancePhysics() {
     }
     if (!held) {
         const glm::dvec3 nonGravity = (thrustVector + loop_.surroundings.drag_N) / midMass;
-        if (loop_.stack && loop_.stack->active + 1 < scenario_.rocket.stages.size())
+        if (loop_.attitude)
+            integrateTurning(thrust, loop_.rocket.propellant_kg - 0.5 * burn, midMass);
+        else if (loop_.stack && loop_.stack->active + 1 < scenario_.rocket.stages.size())
             integrateJoined(thrustVector + loop_.surroundings.drag_N,
                             loop_.rocket.propellant_kg - 0.5 * burn);
         else
@@ -373,7 +387,8 @@ void Simulation::advancePhysics() {
 // Thrust and drag hold over the tick; gravity is taken afresh at each substep.
 void Simulation::integrate(glm::dvec3& position_m, glm::dvec3& velocity_mps,
                            glm::dvec3& gravityHere, const glm::dvec3& nonGravity, double mass_kg,
-                           const glm::dvec3& inertia, const glm::dquat& orientation) {
+                           const glm::dvec3& inertia, const glm::dquat& orientation,
+                           Turning* turning) {
     const int substeps = scenario_.substepsPerTick;
     const double hs = kTickSeconds / substeps;
     for (int k = 0; k < substeps; ++k) {
@@ -383,14 +398,34 @@ void Simulation::integrate(glm::dvec3& position_m, glm::dvec3& velocity_mps,
         BodyState start;
         start.position_m = position_m;
         start.velocity_mps = velocity_mps - (0.5 * hs) * accel;
-        start.orientation = orientation;
-        const BodyState end = physics_.step(start, accel * mass_kg, mass_kg, inertia, hs);
+        start.orientation = turning ? turning->orientation : orientation;
+        if (turning) start.angularVelocity_radps = turning->angularVelocity_radps;
+        const BodyState end = physics_.step(start, accel * mass_kg, mass_kg, inertia, hs,
+                                            turning ? &turning->torque_Nm : nullptr);
+        if (turning) {
+            turning->orientation = end.orientation;
+            turning->angularVelocity_radps = end.angularVelocity_radps;
+        }
         const double endTime = k + 1 == substeps ? ticksToSeconds(loop_.tick + 1)
                                                  : ticksToSeconds(loop_.tick) + (k + 1) * hs;
         gravityHere = model_.gravity(end.position_m, endTime);
         position_m = end.position_m;
         velocity_mps = end.velocity_mps + (0.5 * hs) * (gravityHere + nonGravity);
     }
+}
+
+void Simulation::integrateTurning(double thrust_N, double midPropellant_kg, double mass_kg) {
+    AttitudeState& attitude = *loop_.attitude;
+    const MassProperties mass =
+        massProperties(stages_, loop_.stack ? loop_.stack->active : 0, midPropellant_kg);
+    const Loads loads = attitudeLoads(loop_.rocket.orientation, thrust_N, attitude,
+                                      loop_.surroundings.drag_N, mass);
+    Turning turning{loads.torque_Nm, loop_.rocket.orientation, attitude.angularVelocity_radps};
+    integrate(loop_.rocket.position_m, loop_.rocket.velocity_mps, loop_.gravityHere,
+              (loads.thrust_N + loop_.surroundings.drag_N) / mass_kg, mass_kg, mass.inertia_kgm2,
+              loop_.rocket.orientation, &turning);
+    loop_.rocket.orientation = turning.orientation;
+    attitude.angularVelocity_radps = turning.angularVelocity_radps;
 }
 
 // The attached stages as Bullet bodies joined by fixed constraints (PhysicsWorld::stepJoined):
@@ -833,8 +868,13 @@ Readout Simulation::makeReadout(const Surroundings& air) const {
     r.period_s = orbit.period_s;
     r.dynamicPressure_Pa = air.dynamicPressure_Pa;
     r.mach = air.mach;
+    // The thrust along the axis, or where the engine is steered when the attitude obeys torques.
+    const glm::dvec3 thrustDirection =
+        loop_.attitude
+            ? loop_.rocket.orientation * gimballedThrustDirection(loop_.attitude->gimbal_deg)
+            : r.thrustAxis;
     r.nonGravitationalAccel_mps2 =
-        glm::length(r.thrustAxis * loop_.rocket.thrust_N + air.drag_N) / r.mass_kg;
+        glm::length(thrustDirection * loop_.rocket.thrust_N + air.drag_N) / r.mass_kg;
     const LatLon place = latLonOf(loop_.rocket.position_m);
     r.latitude_deg = place.latitude_deg;
     r.longitude_deg = place.longitude_deg;
@@ -843,6 +883,9 @@ Readout Simulation::makeReadout(const Surroundings& air) const {
     r.downrange_m = scenario_.planet.radius_m *
                     std::atan2(glm::length(glm::cross(loop_.padUp, up)), glm::dot(loop_.padUp, up));
     if (loop_.stack) r.stage = static_cast<std::int64_t>(loop_.stack->active + 1);
+    if (loop_.attitude)
+        r.bodyRates_degps =
+            bodyRates_degps(loop_.rocket.orientation, loop_.attitude->angularVelocity_radps);
     if (scenario_.moon)
         r.moonDistance_m =
             glm::length(loop_.rocket.position_m - moonPosition(*scenario_.moon, r.time_s));

@@ -47,6 +47,8 @@ struct FlightCore {
     // The rocket as it flies now: the scenario's, or a staged rocket's attached stack
     // (RocketSpec::stackFrom). Derived from loop_.stack, never state of its own.
     RocketSpec stack_;
+    // The rocket's stages as attitude that obeys torques weighs them (mass_properties.h).
+    std::vector<StageSpec> stages_;
     LoopState loop_;
     HostStops host_;
     std::vector<HostInput> hostInputs_;
@@ -199,9 +201,20 @@ private:
     void adoptStack();
     // Velocity Verlet through Bullet over one tick for a body of `mass_kg` with a
     // non-gravitational acceleration held over the tick; `gravityHere` is updated.
+    // With `turning`, the attitude is free (Scenario::attitude dynamic): the body turns under
+    // its torque, held over the tick like the thrust, from its orientation and angular velocity,
+    // which are updated.
+    struct Turning {
+        glm::dvec3 torque_Nm{0.0};
+        glm::dquat orientation{1.0, 0.0, 0.0, 0.0};
+        glm::dvec3 angularVelocity_radps{0.0};
+    };
     void integrate(glm::dvec3& position_m, glm::dvec3& velocity_mps, glm::dvec3& gravityHere,
                    const glm::dvec3& nonGravity, double mass_kg, const glm::dvec3& inertia,
-                   const glm::dquat& orientation);
+                   const glm::dquat& orientation, Turning* turning = nullptr);
+    // Attitude that obeys torques, in step (4): the attached stack as one rigid body under the
+    // gimballed thrust, the air at the centre of pressure and the reaction control.
+    void integrateTurning(double thrust_N, double midPropellant_kg, double mass_kg);
     // The same for a staged rocket's attached stages, each a body, joined (two or more).
     void integrateJoined(const glm::dvec3& pushOnLowest_N, double midPropellant_kg);
     void advanceSpentStages();                 // in step (4)

@@ -33,6 +33,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)ofs::gravityModelName(scenario.planet.gravity);
     (void)ofs::atmosphereModelName(scenario.atmosphere);
     (void)ofs::engineModelName(scenario.rocket.engine);
+    (void)ofs::attitudeModelName(scenario.attitude);
     (void)ofs::surfacePoint(scenario.planet.radius_m, scenario.launchSite.latitude_deg,
                             scenario.launchSite.longitude_deg);
     return 0;

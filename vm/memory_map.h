@@ -51,7 +51,11 @@ inline constexpr std::uint32_t kStackTop = kTelemetryBase;
     X(TM_DOWNRANGE, 65288, "km", "great-circle distance along the surface from the launch site")   \
     X(TM_MOON_DIST, 65280, "km", "distance from the Moon's centre (0 in a scenario without one)")  \
     X(TM_STAGE, 65272, "",                                                                         \
-      "number of the active (lowest) stage, 1 = bottom (0 for a one-stage rocket)")
+      "number of the active (lowest) stage, 1 = bottom (0 for a one-stage rocket)")                \
+    X(TM_RATE_X, 65264, "deg/s",                                                                   \
+      "angular velocity about the body X axis (attitude \"dynamic\"; 0 when commanded)")           \
+    X(TM_RATE_Y, 65256, "deg/s", "angular velocity about the body Y (thrust) axis: the roll rate") \
+    X(TM_RATE_Z, 65248, "deg/s", "angular velocity about the body Z axis")
 
 enum class TelemetryAddress : std::uint32_t {
 #define OFS_TM_ENUM(name, address, unit, desc) name = address,
@@ -62,12 +66,23 @@ enum class TelemetryAddress : std::uint32_t {
 // X(NAME, code, description)
 #define OFS_COMMAND_TABLE(X)                                                                       \
     X(CMD_THRUST, 1, "set thrust magnitude to V MN, clamped to [0, maximum]; 0 shuts down")        \
-    X(CMD_ROT_X, 2, "rotate the rocket about the inertial X axis by V degrees")                    \
-    X(CMD_ROT_Y, 3, "rotate the rocket about the inertial Y axis by V degrees")                    \
-    X(CMD_ROT_Z, 4, "rotate the rocket about the inertial Z axis by V degrees")                    \
-    X(CMD_GYRO_X, 5, "gyroscope: rotate about X by V degrees (same as CMD_ROT_X)")                 \
-    X(CMD_GYRO_Y, 6, "gyroscope: rotate about Y by V degrees (same as CMD_ROT_Y)")                 \
-    X(CMD_GYRO_Z, 7, "gyroscope: rotate about Z by V degrees (same as CMD_ROT_Z)")                 \
+    X(CMD_ROT_X, 2,                                                                                \
+      "rotate the rocket about the inertial X axis by V degrees (attitude \"dynamic\": steer the " \
+      "engine V degrees about body X)")                                                            \
+    X(CMD_ROT_Y, 3,                                                                                \
+      "rotate the rocket about the inertial Y axis by V degrees (attitude \"dynamic\": rejected)") \
+    X(CMD_ROT_Z, 4,                                                                                \
+      "rotate the rocket about the inertial Z axis by V degrees (attitude \"dynamic\": steer the " \
+      "engine V degrees about body Z)")                                                            \
+    X(CMD_GYRO_X, 5,                                                                               \
+      "gyroscope: rotate about X by V degrees, as CMD_ROT_X (attitude \"dynamic\": reaction "      \
+      "control torque V N*m about body X)")                                                        \
+    X(CMD_GYRO_Y, 6,                                                                               \
+      "gyroscope: rotate about Y by V degrees, as CMD_ROT_Y (attitude \"dynamic\": reaction "      \
+      "control torque V N*m about body Y)")                                                        \
+    X(CMD_GYRO_Z, 7,                                                                               \
+      "gyroscope: rotate about Z by V degrees, as CMD_ROT_Z (attitude \"dynamic\": reaction "      \
+      "control torque V N*m about body Z)")                                                        \
     X(CMD_STAGE, 8, "release the lowest stage (V is ignored); the next stage's engine starts off")
 
 enum class CommandCode : std::uint32_t {
