@@ -20,6 +20,7 @@ foreach(name
     mission
     moon
     staging
+    attitude
     missions
     accuracy
     programs)

@@ -225,6 +225,19 @@ private slots:
               stages[0]["impact"]["t_s"].get<double>());
     }
 
+    // attitude_hold.asm on earth-dynamic (the attitude obeys torques, the rocket is unstable in
+    // the air): it steers with the gimbal up to a 250 km apoapsis, then halts; the attitude
+    // itself is checked against its programme in tests/engine/test_attitude.cpp.
+    void attitudeHoldClimbsToItsApoapsis() {
+        const Flown f = flyProgram("programs/attitude_hold.asm", "earth-dynamic", 300.0);
+        const json& s = f.summary;
+        QCOMPARE(QString::fromStdString(outcome(s)), QString("t-max"));
+        QCOMPARE(QString::fromStdString(s["vm"]["state"].get<std::string>()), QString("halted"));
+        QVERIFY2(s["apogee_km"].get<double>() >= 250.0, s.dump().substr(0, 400).c_str());
+        QVERIFY(s["impact"].is_null());
+        QVERIFY(altitudeAt(f.samples, 200.0) > 100.0);
+    }
+
     // leo.pl0 is leo.asm's flight with the library's guidance written out in Flight PL/0: the
     // same orbit class.
     void leoPl0ReachesTheSameOrbit() {
