@@ -97,9 +97,10 @@ BENCHMARK(BM_PhysicsWorldStep);
 
 // Ticks of `source` in orbit at 400 km: telemetry written, a VM slice of 400 instructions,
 // the bus, the substep, events, the history every 25th tick.
-void tickCost(benchmark::State& state, const char* source) {
+void tickCost(benchmark::State& state, const char* source,
+              const char* scenario = R"({"preset": "leo-400"})") {
     const auto program = std::make_shared<vm::Program>(vm::assemble(source));
-    Simulation sim(loadPreset("leo-400", presetDir()), program);
+    Simulation sim(parseScenario(scenario, "bench", presetDir()), program);
     for (auto _ : state)
         sim.tick();
     state.counters["instructions/tick"] = static_cast<double>(sim.machine().instructionCount()) /
@@ -119,6 +120,24 @@ loop:   fld f0, r0
 )");
 }
 BENCHMARK(BM_FullTick);
+
+// The same with attitude that obeys torques: the mass properties, the torques, and Bullet
+// turning the body with its gyroscopic term (a slow tumble from a reaction-control kick).
+void BM_FullTickDynamic(benchmark::State& state) {
+    tickCost(state, R"(
+        set r0, CMD_GYRO_X
+        fset f0, 100.0
+        cmd r0, f0
+        set r0, TM_ALTITUDE
+        fset f1, 1.0e9
+loop:   fld f0, r0
+        fcmp f0, f1
+        jc loop
+        halt
+)",
+             R"({"preset": "leo-400", "attitude": "dynamic", "rocket": {"rcs_torque_nm": 100}})");
+}
+BENCHMARK(BM_FullTickDynamic);
 
 // A VM that computes all 400 instructions (nothing to count instead of run): the worst case.
 void BM_FullTickComputingVm(benchmark::State& state) {
