@@ -52,7 +52,12 @@ double angleBetween_deg(const glm::dvec3& a, const glm::dvec3& b) {
 // A flight up to 150 s (or its end), and through max-Q (every tick while the dynamic pressure
 // is at least half the flight's peak): the largest angle of attack and the largest angle from
 // attitude_hold's programme.
+struct Sample {
+    double time_s, q_Pa, angleOfAttack_deg, programmeError_deg;
+};
+
 struct ThroughMaxQ {
+    std::vector<Sample> samples; // every tick
     double maxQ_Pa = 0.0;
     double maxQTime_s = 0.0;
     double windowStart_s = -1.0;
@@ -63,11 +68,8 @@ struct ThroughMaxQ {
 };
 
 ThroughMaxQ flyThroughMaxQ(Simulation& sim) {
-    struct Sample {
-        double time_s, q_Pa, angleOfAttack_deg, programmeError_deg;
-    };
-    std::vector<Sample> samples;
     ThroughMaxQ r;
+    std::vector<Sample>& samples = r.samples;
     const glm::dvec3 padUp = glm::normalize(sim.rocket().position_m);
     while (!sim.finished() && sim.time_s() < 150.0) {
         sim.tick();
@@ -302,6 +304,16 @@ private slots:
               r.maxProgrammeError_deg, r.maxAngleOfAttack_deg);
         QVERIFY(r.windowEnd_s > r.maxQTime_s);
         QVERIFY(r.maxProgrammeError_deg < 2.0);
+        // Without control (the kick of (d)), the same rocket's angle of attack over the same
+        // span of time.
+        Simulation loose(test::preset("earth-dynamic"), kickOnly());
+        double loose_deg = 0.0;
+        for (const Sample& s : flyThroughMaxQ(loose).samples)
+            if (s.time_s >= r.windowStart_s && s.time_s <= r.windowEnd_s)
+                loose_deg = std::max(loose_deg, s.angleOfAttack_deg);
+        qInfo("without control, %.1f s to %.1f s: angle of attack up to %.1f°", r.windowStart_s,
+              r.windowEnd_s, loose_deg);
+        QVERIFY(loose_deg > 20.0);
     }
 
     // (f) The reaction control's torque about body Y (the long axis) rolls the rocket at τ/I,
