@@ -23,7 +23,7 @@ Loads attitudeLoads(const glm::dquat& orientation, double thrust_N, const Attitu
     const glm::dvec3 aeroBody = glm::conjugate(orientation) * aero_N;
     const glm::dvec3 torqueBody =
         glm::cross(toEngine, thrustBody) + glm::cross(toPressure, aeroBody) + attitude.rcsTorque_Nm;
-    return {orientation * thrustBody, orientation * torqueBody};
+    return {orientation * thrustBody, torqueBody};
 }
 
 glm::dvec3 bodyRates_degps(const glm::dquat& orientation, const glm::dvec3& angularVelocity_radps) {

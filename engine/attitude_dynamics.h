@@ -32,7 +32,7 @@ glm::dvec3 gimballedThrustDirection(const glm::dvec3& gimbal_deg);
 
 struct Loads {
     glm::dvec3 thrust_N{0.0};  // inertial frame
-    glm::dvec3 torque_Nm{0.0}; // about the centre of mass, inertial frame
+    glm::dvec3 torque_Nm{0.0}; // about the centre of mass, body frame
 };
 
 // The thrust at the engine (the base of the stack) along the gimballed direction, the air's

@@ -399,9 +399,13 @@ void Simulation::integrate(glm::dvec3& position_m, glm::dvec3& velocity_mps,
         start.position_m = position_m;
         start.velocity_mps = velocity_mps - (0.5 * hs) * accel;
         start.orientation = turning ? turning->orientation : orientation;
-        if (turning) start.angularVelocity_radps = turning->angularVelocity_radps;
+        glm::dvec3 torque(0.0); // inertial frame, for Bullet
+        if (turning) {
+            start.angularVelocity_radps = turning->angularVelocity_radps;
+            torque = turning->orientation * turning->torque_Nm;
+        }
         const BodyState end = physics_.step(start, accel * mass_kg, mass_kg, inertia, hs,
-                                            turning ? &turning->torque_Nm : nullptr);
+                                            turning ? &torque : nullptr);
         if (turning) {
             turning->orientation = end.orientation;
             turning->angularVelocity_radps = end.angularVelocity_radps;

@@ -202,8 +202,8 @@ private:
     // Velocity Verlet through Bullet over one tick for a body of `mass_kg` with a
     // non-gravitational acceleration held over the tick; `gravityHere` is updated.
     // With `turning`, the attitude is free (Scenario::attitude dynamic): the body turns under
-    // its torque, held over the tick like the thrust, from its orientation and angular velocity,
-    // which are updated.
+    // its torque (body frame, held over the tick as the thrust is), from its orientation and
+    // angular velocity, which are updated.
     struct Turning {
         glm::dvec3 torque_Nm{0.0};
         glm::dquat orientation{1.0, 0.0, 0.0, 0.0};

@@ -6,7 +6,8 @@
 ; local vertical toward the east (straight up on the pad), through max-Q, until the apoapsis
 ; reaches 250 km; then the engine is off and the program halts.
 ;
-; How: a PD controller on the attitude, as often as the VM allows (about every 8 ms):
+; How: a PD controller on the attitude, every 12 ms (three ticks: its two commands, and the
+; occasional thrust command, leave the bus as fast as they come, so none waits in its queue):
 ;   - the error is e = d x t, the thrust axis d (TM_DIR_*) to the programme's direction t: a
 ;     rotation about e by about |e| radians takes d onto t;
 ;   - the gimbal turns the rocket about its body X and Z axes, so e is taken along them:
@@ -27,9 +28,19 @@ att.loop:
         set r1, att.next
         fld f1, r1
         fcmp f0, f1
-        jc att.hold                 ; not yet time for the programme
+        jc att.pace                 ; not yet time for the programme
         call att_guide
-att.hold:
+att.pace:
+        set r0, TM_TIMESTAMP
+        fld f0, r0
+        set r1, att.step_next
+        fld f1, r1
+        fcmp f0, f1
+        jc att.loop                 ; not yet time for a step
+        set r2, att.period
+        fld f1, r2
+        fadd f0, f1
+        fst r1, f0
         call att_step
         set r0, TM_APOGEE
         set r1, att.goal
@@ -41,7 +52,7 @@ att.hold:
         halt                        ; the apoapsis is 250 km; the rocket coasts on
 
 ; att_guide: the programme's direction at this altitude into att.target, the thrust for 4 g,
-; and the time of the next update. Cost about 900.
+; and the time of the next update. Cost about 1,470 (pow is most of it).
 att_guide:
         set r0, TM_TIMESTAMP
         fld f0, r0
@@ -85,7 +96,8 @@ att_init:
         call att.copy
         jmp att.carry               ; tail call: from (0, 1, 0) to d
 
-; att_step: one cycle of the PD controller. Cost about 900 with its two commands.
+; att_step: one cycle of the PD controller. Cost 737 with its two commands: it fits its 12 ms
+; (1,200 instructions at 100 kHz).
 att_step:
         set r0, att.last
         set r1, att.d
@@ -197,6 +209,8 @@ att.carry:
 att.kp:     dd 1.2                  ; gimbal degrees per degree of error
 att.kd:     dd 0.45                 ; gimbal degrees per degree a second of rate
 att.goal:   dd 250.0                ; km: the apoapsis that ends the climb
+att.period: dd 12.0                 ; ms between steps
+att.step_next: dd 0.0               ; TM_TIMESTAMP of the next step
 att.next:   dd 0.0                  ; TM_TIMESTAMP of the next programme update
 att.tmp:    dd 0.0
 att.x_axis: dd 1.0, 0.0, 0.0

@@ -304,6 +304,25 @@ private slots:
               r.maxProgrammeError_deg, r.maxAngleOfAttack_deg);
         QVERIFY(r.windowEnd_s > r.maxQTime_s);
         QVERIFY(r.maxProgrammeError_deg < 2.0);
+        // From the pad to 150 s (the first seconds pitch over from the vertical), and after
+        // max-Q, where the thrust falls with the mass and the air no longer helps or hinders.
+        double all_deg = 0.0;
+        double after_deg = 0.0;
+        for (const Sample& s : r.samples) {
+            all_deg = std::max(all_deg, s.programmeError_deg);
+            if (s.time_s > r.windowEnd_s) after_deg = std::max(after_deg, s.programmeError_deg);
+        }
+        qInfo("attitude_hold: within %.3f° of the programme from the pad to 150 s, %.3f° after "
+              "max-Q",
+              all_deg, after_deg);
+        QVERIFY(after_deg < 0.5);
+        // Four physics substeps a tick: the same flight, near enough.
+        Simulation fine(scenarioText(R"({"preset": "earth-dynamic", "substeps_per_tick": 4})"),
+                        test::assembleProgramFile("programs/attitude_hold.asm"));
+        const ThroughMaxQ f = flyThroughMaxQ(fine);
+        qInfo("attitude_hold, 4 substeps: within %.3f° of the programme through max-Q",
+              f.maxProgrammeError_deg);
+        QVERIFY(f.maxProgrammeError_deg < 2.0);
         // Without control (the kick of (d)), the same rocket's angle of attack over the same
         // span of time.
         Simulation loose(test::preset("earth-dynamic"), kickOnly());

@@ -6,6 +6,7 @@
 
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <optional>
@@ -54,8 +55,9 @@ double kmInText(const json& event) {
 // What each call of the routine at label `entry` costs in a flight of `program` up to
 // `tMax_s`: the instructions from its first one to the one its return lands on (calls inside
 // included). The flight stops at a breakpoint on each end and reads the VM's counter.
-std::vector<std::uint64_t> routineCosts(const char* program, const char* entry, double tMax_s) {
-    Simulation sim(test::preset("earth"), test::assembleProgramFile(program));
+std::vector<std::uint64_t> routineCosts(const char* program, const char* entry, double tMax_s,
+                                        const char* scenario = "earth") {
+    Simulation sim(test::preset(scenario), test::assembleProgramFile(program));
     const auto begin = static_cast<std::uint32_t>(sim.program()->symbols.at(entry).value);
     sim.machine().setBreakpoint(begin);
     std::optional<std::uint32_t> back; // where its return lands: the same call every time
@@ -236,6 +238,22 @@ private slots:
         QVERIFY2(s["apogee_km"].get<double>() >= 250.0, s.dump().substr(0, 400).c_str());
         QVERIFY(s["impact"].is_null());
         QVERIFY(altitudeAt(f.samples, 200.0) > 100.0);
+        // A step fits in its period (12 ms, 1,200 instructions at 100 kHz), so that its two
+        // commands leave the bus before the next step's come (the update every 0.1 s only
+        // delays the step after it).
+        const auto steps =
+            routineCosts("programs/attitude_hold.asm", "att_step", 60.0, "earth-dynamic");
+        const auto guides =
+            routineCosts("programs/attitude_hold.asm", "att_guide", 60.0, "earth-dynamic");
+        QVERIFY(!steps.empty() && !guides.empty());
+        const std::uint64_t step = *std::max_element(steps.begin(), steps.end());
+        const std::uint64_t guide = *std::max_element(guides.begin(), guides.end());
+        qInfo("attitude_hold: a step costs %.1f instructions (max %llu, %zu steps), the "
+              "programme's update %.1f (max %llu)",
+              mean(steps), static_cast<unsigned long long>(step), steps.size(), mean(guides),
+              static_cast<unsigned long long>(guide));
+        QVERIFY(step <= 1200);
+        QVERIFY(guide < 2000);
     }
 
     // leo.pl0 is leo.asm's flight with the library's guidance written out in Flight PL/0: the
