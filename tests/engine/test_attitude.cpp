@@ -405,6 +405,42 @@ private slots:
         QCOMPARE(timeline.present().digest(), reference.digest());
     }
 
+    // A staged rocket: the attached stack turns as one body; after CMD_STAGE the upper stage
+    // alone, with its own gimbal range (ofs-2's upper stage: 4°) and centre of mass. In vacuum,
+    // the upper stage steered 9° (clamped to 4°) turns at F sin 4° · h / I, from hand figures:
+    // 1.2 t dry over 8 m, 8 t in its tank from 0.8 m to 7 m (centre 3.9 m), diameter 1.8 m.
+    void stagedRocketTurnsAsOneBody() {
+        Simulation sim(
+            scenarioText(R"({"preset": "earth-2stage", "attitude": "dynamic", "atmosphere": "none",
+                "initial_state": {"position_km": [6771.0, 0.0, 0.0],
+                                  "velocity_kmps": [0.0, 0.0, -7.6726]}})"),
+            test::assembleOrDie("        set r0, CMD_STAGE\n"
+                                "        cmd r0, f0\n"
+                                "        set r0, CMD_ROT_X\n"
+                                "        fset f0, 9.0\n"
+                                "        cmd r0, f0\n"
+                                "        set r0, CMD_THRUST\n"
+                                "        fset f0, 0.35\n"
+                                "        cmd r0, f0\n"
+                                "        halt\n"));
+        sim.run(2); // released, then steered
+        QCOMPARE(sim.stack()->active, 1u);
+        QCOMPARE(attitudeOf(sim).gimbal_deg.x, 4.0);
+        sim.run(50); // the thrust, from this tick's step on: 0.2 s of it
+        const double h = (1200.0 * 4.0 + 8000.0 * 3.9) / 9200.0;
+        const double r2 = 0.81;
+        const double inertia = 1200.0 * (3.0 * r2 + 64.0) / 12.0 + 1200.0 * (4.0 - h) * (4.0 - h) +
+                               8000.0 * (3.0 * r2 + 6.2 * 6.2) / 12.0 +
+                               8000.0 * (3.9 - h) * (3.9 - h);
+        const double predicted = toDegrees(0.35e6 * std::sin(toRadians(4.0)) * h / inertia * 0.2);
+        const double rate = sim.readout().bodyRates_degps.x;
+        qInfo("ofs-2's upper stage, 4°: %.6f deg/s after 0.2 s, predicted %.6f (h %.4f m, I %.1f "
+              "kg·m²)",
+              rate, predicted, h, inertia);
+        QVERIFY(std::abs(rate / predicted - 1.0) < 0.01);
+        QVERIFY(sim.stack()->spent.size() == 1);
+    }
+
     // The scenario's fields: ranges, and errors that name the field.
     void scenarioFieldsAreChecked() {
         const Scenario s = test::preset("earth-dynamic");
