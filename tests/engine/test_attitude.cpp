@@ -11,8 +11,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <glm/geometric.hpp>
+#include <string>
+#include <vector>
 
 using namespace ofs;
 
@@ -148,8 +149,7 @@ Spin spinTorqueFree(double torqueX_Nm, double torqueY_Nm) {
                                 "        halt\n";
     Simulation sim(inVacuum(), test::assembleOrDie(program));
     sim.run(1000);
-    QTest::qVerify(glm::length(attitudeOf(sim).rcsTorque_Nm) == 0.0, "torque off", "", __FILE__,
-                   __LINE__);
+    if (glm::length(attitudeOf(sim).rcsTorque_Nm) != 0.0) qFatal("the torque is still on");
     const glm::dvec3 inertia =
         massProperties(stagesOf(sim.scenario().rocket), 0, sim.rocket().propellant_kg).inertia_kgm2;
     const auto momentum = [&] {
