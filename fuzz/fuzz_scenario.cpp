@@ -38,6 +38,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (const auto start = ofs::startInAir(scenario);
         start && (!std::isfinite(start->position_m.x) || !std::isfinite(start->velocity_mps.x)))
         std::abort();
+    (void)ofs::attitudeModelName(scenario.attitude);
     (void)ofs::surfacePoint(scenario.planet.radius_m, scenario.launchSite.latitude_deg,
                             scenario.launchSite.longitude_deg);
     return 0;

@@ -21,6 +21,7 @@ foreach(name
     moon
     staging
     ground_contact
+    attitude
     missions
     accuracy
     programs)
