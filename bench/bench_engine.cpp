@@ -253,13 +253,10 @@ BENCHMARK(BM_OrbitalFlight)
     ->Iterations(2)
     ->UseRealTime();
 
-// A 600 s ascent of `programPath` in preset `scenarioName`, as ofs-cli flies it: simulated s per
-// wall s, and the wall time per tick (against BM_BareBulletSubstep's one body). leo2.asm on
-// earth-2stage: the joined stack of two bodies for 105 s, then the upper stage with the spent
-// first stage falling beside it.
-void BM_Ascent600s(benchmark::State& state, const char* scenarioName, const char* programPath) {
-    const auto program = assembleFile(programPath);
-    const Scenario scenario = loadPreset(scenarioName, presetDir());
+// A 600 s ascent in `scenario`, as ofs-cli flies it: simulated s per wall s, and the wall time
+// per tick (against BM_BareBulletSubstep's one body).
+void flyAscent(benchmark::State& state, const Scenario& scenario,
+               const std::shared_ptr<const vm::Program>& program) {
     double simulated = 0.0;
     double ticks = 0.0;
     for (auto _ : state) {
@@ -274,11 +271,69 @@ void BM_Ascent600s(benchmark::State& state, const char* scenarioName, const char
     state.counters["tick"] =
         benchmark::Counter(ticks, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
+
+// leo.asm on earth (one stage), leo2.asm on earth-2stage: the joined stack of two bodies for
+// 105 s, then the upper stage with the spent first stage falling beside it.
+void BM_Ascent600s(benchmark::State& state, const char* scenarioName, const char* programPath) {
+    flyAscent(state, loadPreset(scenarioName, presetDir()), assembleFile(programPath));
+}
 BENCHMARK_CAPTURE(BM_Ascent600s, leo_one_stage, "earth", "programs/leo.asm")
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2)
     ->UseRealTime();
 BENCHMARK_CAPTURE(BM_Ascent600s, leo2_two_stages, "earth-2stage", "programs/leo2.asm")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2)
+    ->UseRealTime();
+
+// Everything at once: ofs-2 with its attitude obeying torques and the ground a surface, flown
+// by attitude_hold.asm's PD controller on the gimbal, which here also drops the first stage
+// when its tank is dry (the check below, put in at the top of its loop) and relights on the
+// second. The spent stage falls for the rest of the 600 s.
+constexpr const char* kStageWhenDry = R"(att.loop:
+        set r3, TM_PROPELLANT
+        fld f0, r3
+        fset f1, 0.0
+        fcmp f0, f1
+        jnz bench.fuelled
+        set r3, TM_STAGE
+        fld f0, r3
+        fset f1, 1.0
+        fcmp f0, f1
+        jnz bench.fuelled
+        set r3, CMD_STAGE
+        cmd r3, f1
+        set r3, TM_STAGE
+bench.wait:
+        fld f0, r3
+        fcmp f0, f1
+        jz bench.wait
+        call att_guide
+bench.fuelled:
+)";
+
+void BM_AscentStagedDynamicContact(benchmark::State& state) {
+    const std::filesystem::path path =
+        std::filesystem::path(OFS_SOURCE_DIR) / "programs" / "attitude_hold.asm";
+    std::ifstream in(path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    std::string source = text.str();
+    const std::size_t loop = source.find("att.loop:\n");
+    if (loop == std::string::npos) {
+        state.SkipWithError("attitude_hold.asm has no att.loop");
+        return;
+    }
+    source.replace(loop, std::string_view("att.loop:\n").size(), kStageWhenDry);
+    const auto program = std::make_shared<vm::Program>(vm::assemble(
+        source,
+        vm::fileOptions(path, {std::filesystem::path(OFS_SOURCE_DIR) / "programs" / "lib"})));
+    const Scenario scenario =
+        parseScenario(R"({"preset": "earth-2stage", "attitude": "dynamic", "ground": "contact"})",
+                      "bench.json", presetDir());
+    flyAscent(state, scenario, program);
+}
+BENCHMARK(BM_AscentStagedDynamicContact)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(2)
     ->UseRealTime();
