@@ -44,3 +44,15 @@ shot mission-objectives light 1920x1080 --mission first-orbit --run-for 2500 --r
   programs/leo.asm
 shot pl0-debugging light 1920x1080 --run-for 400 --break 21 --line-steps 1 \
   --raise variables,generatedAssembly programs/climb.pl0
+# The physics sandbox: ofs-2 just after its first stage is released (the spent stage falls
+# beside the upper one), the free return's map at its perilune, the booster standing where it
+# landed, and the unstable ofs-1 held through max-Q by attitude_hold.asm (the turning rates in
+# the Telemetry dock).
+shot staging-light-1920 light 1920x1080 --scenario earth-2stage --run-for 107.5 --camera chase \
+  programs/leo2.asm
+shot free-return-map-light-1920 light 1920x1080 --scenario moon-free-return --run-for 372000 \
+  --camera map programs/free_return.asm
+shot booster-landed-light-1280 light 1280x800 --scenario booster-landing --run-for 36 \
+  --camera chase programs/booster_landing.asm
+shot attitude-hold-light-1280 light 1280x800 --scenario earth-dynamic --run-for 30 \
+  --raise telemetry --camera chase programs/attitude_hold.asm

@@ -91,6 +91,14 @@ QString TelemetryModel::valueText(int row) const {
         const double v = tm(at(TA::TM_MOON_DIST));
         return v <= 0 ? tr("—") : num(v, 3);
     }
+    case StageRow: {
+        const double v = tm(at(TA::TM_STAGE));
+        return v <= 0 ? tr("—") : num(v, 0);
+    }
+    case RateRow:
+        return QStringLiteral("%1, %2, %3")
+            .arg(num(tm(at(TA::TM_RATE_X)), 2), num(tm(at(TA::TM_RATE_Y)), 2),
+                 num(tm(at(TA::TM_RATE_Z)), 2));
     }
     return {};
 }
@@ -114,6 +122,7 @@ QVariant TelemetryModel::data(const QModelIndex& index, int role) const {
                                                    {"Thrust", "MN"},
                                                    {"Thrust axis", "x, y, z"},
                                                    {"Commanded rotation", "deg"},
+                                                   {"Turning rate", "deg/s"},
                                                    {"Dynamic pressure", "kPa"},
                                                    {"Mach", ""},
                                                    {"Acceleration", "m/s²"},
@@ -125,7 +134,8 @@ QVariant TelemetryModel::data(const QModelIndex& index, int role) const {
                                                    {"Latitude", "deg"},
                                                    {"Longitude", "deg"},
                                                    {"Downrange", "km"},
-                                                   {"Moon distance", "km"}};
+                                                   {"Moon distance", "km"},
+                                                   {"Stage", ""}};
     if (role == Qt::TextAlignmentRole && index.column() == ValueColumn)
         return QVariant(Qt::AlignRight | Qt::AlignVCenter);
     if (role == Qt::FontRole && index.column() == ValueColumn) return monospaceFont(9);

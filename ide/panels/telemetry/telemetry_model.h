@@ -20,11 +20,12 @@ public:
         SpeedRow,
         VerticalSpeedRow,
         MassRow,
-        PropellantRow,
+        PropellantRow, // the attached stage's tank
         DeltaVRow,
         ThrustRow,
         AttitudeRow,
         RotationRow,
+        RateRow, // the turning rates about the body axes (0 unless the attitude is dynamic)
         QbarRow,
         MachRow,
         AccelRow,
@@ -37,6 +38,7 @@ public:
         LongitudeRow,
         DownrangeRow,
         MoonDistanceRow, // "—" in a scenario without the Moon
+        StageRow,        // "—" for a rocket of one stage
         RowCount
     };
 

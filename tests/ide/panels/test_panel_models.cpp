@@ -99,6 +99,14 @@ private slots:
         s.memory = memoryWith(65280, 384400.0);
         m.setSnapshot(s);
         QCOMPARE(m.valueText(TelemetryModel::MoonDistanceRow), QStringLiteral("384400.000"));
+        // The stage only for a staged rocket; the turning rates about the body axes.
+        QCOMPARE(m.valueText(TelemetryModel::StageRow), QStringLiteral("—"));
+        s.memory = memoryWith(65272, 2.0);
+        m.setSnapshot(s);
+        QCOMPARE(m.valueText(TelemetryModel::StageRow), QStringLiteral("2"));
+        s.memory = memoryWith(65256, -1.5); // TM_RATE_Y, the roll rate
+        m.setSnapshot(s);
+        QCOMPARE(m.valueText(TelemetryModel::RateRow), QStringLiteral("0.00, -1.50, 0.00"));
     }
 
     void commandsAreListedNewestFirst() {
