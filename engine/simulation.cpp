@@ -369,19 +369,33 @@ void Simulation::advancePhysics() {
     }
     if (!held) {
         const glm::dvec3 nonGravity = (thrustVector + loop_.surroundings.drag_N) / midMass;
-        if (loop_.attitude)
-            integrateTurning(thrust, loop_.rocket.propellant_kg - 0.5 * burn, midMass);
-        else if (loop_.stack && loop_.stack->active + 1 < scenario_.rocket.stages.size())
-            integrateJoined(thrustVector + loop_.surroundings.drag_N,
-                            loop_.rocket.propellant_kg - 0.5 * burn);
-        else if (loop_.ground && groundNear(model_.altitude(loop_.rocket.position_m),
-                                            glm::dot(glm::normalize(loop_.rocket.position_m),
-                                                     loop_.rocket.velocity_mps)))
+        const double midPropellant = loop_.rocket.propellant_kg - 0.5 * burn;
+        const bool nearGround = loop_.ground &&
+                                (loop_.attitude || !loop_.stack ||
+                                 loop_.stack->active + 1 >= scenario_.rocket.stages.size()) &&
+                                groundNear(model_.altitude(loop_.rocket.position_m),
+                                           glm::dot(glm::normalize(loop_.rocket.position_m),
+                                                    loop_.rocket.velocity_mps));
+        if (nearGround) {
+            // The contact moves the rocket; with a dynamic attitude the torques still turn it
+            // (on a copy of its motion, then dropped): the ground pushes, it does not twist.
+            const glm::dquat start = loop_.rocket.orientation;
+            if (loop_.attitude) {
+                glm::dvec3 position = loop_.rocket.position_m;
+                glm::dvec3 velocity = loop_.rocket.velocity_mps;
+                glm::dvec3 gravity = loop_.gravityHere;
+                integrateTurning(thrust, midPropellant, midMass, position, velocity, gravity);
+            }
             notes_.touchdown = integrateNearGround(
                 physics_, model_, scenario_.planet.radius_m, scenario_.substepsPerTick, loop_.tick,
                 GroundBody{loop_.rocket.position_m, loop_.rocket.velocity_mps, loop_.gravityHere,
-                           nonGravity, midMass, spec.inertia(midMass), loop_.rocket.orientation,
-                           0.5 * spec.diameter_m, spec.length_m});
+                           nonGravity, midMass, spec.inertia(midMass), start, 0.5 * spec.diameter_m,
+                           spec.length_m});
+        } else if (loop_.attitude)
+            integrateTurning(thrust, midPropellant, midMass, loop_.rocket.position_m,
+                             loop_.rocket.velocity_mps, loop_.gravityHere);
+        else if (loop_.stack && loop_.stack->active + 1 < scenario_.rocket.stages.size())
+            integrateJoined(thrustVector + loop_.surroundings.drag_N, midPropellant);
         else
             integrate(loop_.rocket.position_m, loop_.rocket.velocity_mps, loop_.gravityHere,
                       nonGravity, midMass, spec.inertia(midMass), loop_.rocket.orientation);
@@ -429,14 +443,16 @@ void Simulation::integrate(glm::dvec3& position_m, glm::dvec3& velocity_mps,
     }
 }
 
-void Simulation::integrateTurning(double thrust_N, double midPropellant_kg, double mass_kg) {
+void Simulation::integrateTurning(double thrust_N, double midPropellant_kg, double mass_kg,
+                                  glm::dvec3& position_m, glm::dvec3& velocity_mps,
+                                  glm::dvec3& gravityHere) {
     AttitudeState& attitude = *loop_.attitude;
     const MassProperties mass =
         massProperties(stages_, loop_.stack ? loop_.stack->active : 0, midPropellant_kg);
     const Loads loads = attitudeLoads(loop_.rocket.orientation, thrust_N, attitude,
                                       loop_.surroundings.drag_N, mass);
     Turning turning{loads.torque_Nm, loop_.rocket.orientation, attitude.angularVelocity_radps};
-    integrate(loop_.rocket.position_m, loop_.rocket.velocity_mps, loop_.gravityHere,
+    integrate(position_m, velocity_mps, gravityHere,
               (loads.thrust_N + loop_.surroundings.drag_N) / mass_kg, mass_kg, mass.inertia_kgm2,
               loop_.rocket.orientation, &turning);
     loop_.rocket.orientation = turning.orientation;
@@ -716,6 +732,7 @@ void Simulation::touchDown(const TouchdownMotion& motion) {
     ground.lastLanding = touchdown;
     loop_.rocket.onPad = true;
     loop_.rocket.velocity_mps = glm::dvec3(0.0);
+    if (loop_.attitude) loop_.attitude->angularVelocity_radps = glm::dvec3(0.0); // it stands
     loop_.lastRadialSpeed = 0.0;
     loop_.lastAltitude_m = model_.altitude(loop_.rocket.position_m);
     addEvent(EventKind::Landed, touchdown.time_s, landedText(touchdown));

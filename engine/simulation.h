@@ -220,7 +220,9 @@ private:
                    const glm::dquat& orientation, Turning* turning = nullptr);
     // Attitude that obeys torques, in step (4): the attached stack as one rigid body under the
     // gimballed thrust, the air at the centre of pressure and the reaction control.
-    void integrateTurning(double thrust_N, double midPropellant_kg, double mass_kg);
+    void integrateTurning(double thrust_N, double midPropellant_kg, double mass_kg,
+                          glm::dvec3& position_m, glm::dvec3& velocity_mps,
+                          glm::dvec3& gravityHere);
     // The same for a staged rocket's attached stages, each a body, joined (two or more).
     void integrateJoined(const glm::dvec3& pushOnLowest_N, double midPropellant_kg);
     void advanceSpentStages();                 // in step (4)

@@ -247,6 +247,36 @@ private slots:
         QVERIFY(std::abs(tiltOf(upright) - 7.9) < 0.1);
     }
 
+    // Attitude that obeys torques in contact mode: near the ground the contact moves the rocket
+    // and the torques still turn it. A rocket falling upright lands and then stands still; the
+    // reaction control, twisting it all the way down, tips it past 10° and it crashes.
+    void aDynamicRocketLandsAndTurnsNearTheGround() {
+        const std::string dynamic = R"(, "attitude": "dynamic")";
+        Simulation sim(boosterFrom(0.3, -3, 0.0, dynamic), test::haltProgram());
+        runUntil(sim, EventKind::Landed, 10.0);
+        QVERIFY(findEvent(sim, EventKind::Landed));
+        QVERIFY(sim.rocket().onPad);
+        QVERIFY(sim.ground()->lastLanding->tilt_deg < 1e-6);
+        sim.run(250);
+        QCOMPARE(sim.readout().speed_mps, 0.0);
+
+        // 1 MN·m about body X from half a metre up (the contact step's domain), falling at
+        // 1 m/s: some 15°/s² on the booster, 17° by the touchdown.
+        Simulation twisted(
+            boosterFrom(0.5, -1, 0.0,
+                        R"(, "attitude": "dynamic", "rocket": {"rcs_torque_nm": 1.0e6})"),
+            assembleOrDie("set r1, CMD_GYRO_X\nfset f1, 1.0e6\ncmd r1, f1\nhalt\n"));
+        twisted.run(25);
+        const double early = tiltOf(twisted);
+        QVERIFY2(early > 1.0, qPrintable(QString::number(early)));
+        runUntil(twisted, EventKind::Impact, 20.0);
+        const Event* impact = findEvent(twisted, EventKind::Impact);
+        QVERIFY(impact);
+        QVERIFY(!findEvent(twisted, EventKind::Landed));
+        QVERIFY2(QString::fromStdString(impact->text).contains("tipped over"),
+                 impact->text.c_str());
+    }
+
     void theLimitsAreTheScenarios() {
         // A 3.8 m/s touchdown crashes under a 3 m/s limit.
         Simulation sim(boosterFrom(0.3, -3, 0.0, R"(, "touchdown": {"max_vertical_speed_mps": 3})"),
