@@ -608,7 +608,9 @@ void Simulation::recordEvents() {
             addEvent(EventKind::VmHalt, tickStart,
                      "program halted after " + std::to_string(machine_.instructionCount()) +
                          (scenario_.computerOnly ? " instructions"
-                                                 : " instructions; the rocket flies on"));
+                          : loop_.ground && loop_.ground->resting
+                              ? " instructions; the rocket stands where it landed"
+                              : " instructions; the rocket flies on"));
         } else if (vmState == vm::MachineState::Faulted) {
             std::string text = "program fault: " + machine_.fault().message();
             const std::string line = program_->sourceLineText(machine_.fault().pc);
