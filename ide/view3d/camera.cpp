@@ -167,10 +167,14 @@ void CameraRig::setMoonProgress(double progress) {
 }
 
 CameraPose CameraRig::chasePose(const CameraScene& scene) const {
-    const glm::dvec3 centre = scene.rocket_m + scene.rocketAxis * kRocketHalfLength_m;
+    // The distance is set for the 12 m ofs-1: a longer stack is seen from as much farther, so
+    // that it fills the picture as ofs-1 does.
+    const double scale = std::max(1.0, scene.rocketLength_m / (2.0 * kRocketHalfLength_m));
+    const glm::dvec3 centre = scene.rocket_m + scene.rocketAxis * (kRocketHalfLength_m * scale);
     const LocalFrame f = localFrame(centre);
     CameraPose p;
-    p.eye = keepAboveGround(centre + horizonDirection(f, chaseYaw_, chasePitch_) * chaseDistance_,
+    p.eye = keepAboveGround(centre + horizonDirection(f, chaseYaw_, chasePitch_) *
+                                         (chaseDistance_ * scale),
                             scene.planetRadius_m, kMinAltitude_m);
     p.orientation = lookAt(p.eye, centre, f.up);
     p.fovY_rad = fovY_;

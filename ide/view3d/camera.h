@@ -30,6 +30,7 @@ struct CameraPose {
 struct CameraScene {
     glm::dvec3 rocket_m{0.0};       // the rocket's base
     glm::dvec3 rocketAxis{0, 1, 0}; // its thrust axis
+    double rocketLength_m = 12.0;   // the attached stack's: the chase camera keeps its size
     double planetRadius_m = 6371.0e3;
     double pathExtent_m = 0.0; // the farthest point of the path and prediction from the centre
     // The box round the path and the prediction (the map frames it with the planet).

@@ -65,6 +65,18 @@ private slots:
         QVERIFY(glm::dot(p.up(), glm::normalize(s.rocket_m)) > 0.9); // the horizon is level
     }
 
+    void chaseCameraStandsBackFromALongerStack() {
+        CameraRig rig;
+        rig.setAutoOrbit(false);
+        CameraScene s = padScene();
+        s.rocketLength_m = 26.0; // ofs-2 on the pad
+        const CameraPose p = rig.update(0.0, s);
+        const glm::dvec3 centre = s.rocket_m + s.rocketAxis * 13.0;
+        QVERIFY(glm::dot(p.forward(), glm::normalize(centre - p.eye)) > 0.999999);
+        QVERIFY(std::abs(glm::length(centre - p.eye) - CameraRig::kChaseDistance_m * 26.0 / 12.0) <
+                1e-6);
+    }
+
     void chaseCameraNeverGoesUnderground() {
         CameraRig rig;
         rig.setAutoOrbit(false);
