@@ -10,16 +10,6 @@
 
 namespace ofs {
 
-namespace {
-
-std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0) {
-    char text[160];
-    std::snprintf(text, sizeof text, pattern, a, b, c);
-    return text;
-}
-
-} // namespace
-
 bool groundNear(double altitude_m, double verticalSpeed_mps) {
     return altitude_m < kGroundNear_m + std::max(0.0, -verticalSpeed_mps) * kTickSeconds;
 }
@@ -83,9 +73,9 @@ TouchdownVerdict classifyTouchdown(const Landing& touchdown, const TouchdownLimi
 }
 
 std::string landedText(const Landing& landing) {
-    return format("landed at %.2f m/s down, %.2f m/s across, ", landing.verticalSpeed_mps,
-                  landing.horizontalSpeed_mps) +
-           format("tilt %.1f°, ", landing.tilt_deg) +
+    return formatFigures("landed at %.2f m/s down, %.2f m/s across, ", landing.verticalSpeed_mps,
+                         landing.horizontalSpeed_mps) +
+           formatFigures("tilt %.1f°, ", landing.tilt_deg) +
            formatLatLon(landing.latitude_deg, landing.longitude_deg);
 }
 
@@ -93,14 +83,14 @@ std::string crashText(const Landing& touchdown, TouchdownVerdict verdict,
                       const TouchdownLimits& limits) {
     switch (verdict) {
     case TouchdownVerdict::TooFastDown:
-        return format("impact (%.2f m/s down, over the %.2f m/s limit) at ",
-                      touchdown.verticalSpeed_mps, limits.maxVerticalSpeed_mps);
+        return formatFigures("impact (%.2f m/s down, over the %.2f m/s limit) at ",
+                             touchdown.verticalSpeed_mps, limits.maxVerticalSpeed_mps);
     case TouchdownVerdict::TooFastAcross:
-        return format("impact (%.2f m/s across, over the %.2f m/s limit) at ",
-                      touchdown.horizontalSpeed_mps, limits.maxHorizontalSpeed_mps);
+        return formatFigures("impact (%.2f m/s across, over the %.2f m/s limit) at ",
+                             touchdown.horizontalSpeed_mps, limits.maxHorizontalSpeed_mps);
     case TouchdownVerdict::TippedOver:
-        return format("impact (tipped over: tilt %.1f°, the limit is under %.1f°) at ",
-                      touchdown.tilt_deg, limits.maxTilt_deg);
+        return formatFigures("impact (tipped over: tilt %.1f°, the limit is under %.1f°) at ",
+                             touchdown.tilt_deg, limits.maxTilt_deg);
     case TouchdownVerdict::Landed:
         break;
     }

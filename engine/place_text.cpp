@@ -13,4 +13,10 @@ std::string formatLatLon(double latitude_deg, double longitude_deg, int decimals
     return text;
 }
 
+std::string formatFigures(const char* pattern, double a, double b, double c) {
+    char text[160];
+    std::snprintf(text, sizeof text, pattern, a, b, c);
+    return text;
+}
+
 } // namespace ofs

@@ -16,12 +16,6 @@ namespace ofs {
 
 namespace {
 
-std::string format(const char* pattern, double a, double b = 0.0, double c = 0.0) {
-    char text[160];
-    std::snprintf(text, sizeof text, pattern, a, b, c);
-    return text;
-}
-
 bool isFinite(const glm::dvec3& v) {
     return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
@@ -136,7 +130,7 @@ Impact impactInStep(double tickStart, double heightBefore, double heightAfter,
 
 // "0.244 km/s, 29.580°N 40.533°E"
 std::string impactText(const Impact& impact) {
-    return format("%.3f km/s, ", impact.speed_mps / kMetresPerKm) +
+    return formatFigures("%.3f km/s, ", impact.speed_mps / kMetresPerKm) +
            formatLatLon(impact.latitude_deg, impact.longitude_deg);
 }
 
@@ -626,26 +620,29 @@ void Simulation::recordEvents() {
     }
     if (notes_.ignition)
         addEvent(EventKind::Ignition, tickStart,
-                 format("engine ignition: thrust %.3f MN", loop_.rocket.thrust_N / kNewtonsPerMN));
+                 formatFigures("engine ignition: thrust %.3f MN",
+                               loop_.rocket.thrust_N / kNewtonsPerMN));
     if (notes_.cutOff)
         addEvent(EventKind::EngineCutOff, tickStart,
-                 format("engine cut-off at %.3f km, %.3f t of propellant left",
-                        loop_.lastAltitude_m / kMetresPerKm,
-                        loop_.rocket.propellant_kg / kKgPerTonne));
+                 formatFigures("engine cut-off at %.3f km, %.3f t of propellant left",
+                               loop_.lastAltitude_m / kMetresPerKm,
+                               loop_.rocket.propellant_kg / kKgPerTonne));
     if (notes_.liftOff)
-        addEvent(EventKind::LiftOff, tickStart,
-                 format("lift-off: thrust %.3f MN, weight %.3f MN",
-                        loop_.rocket.thrust_N / kNewtonsPerMN,
-                        mass_kg() * glm::length(model_.gravity(loop_.rocket.position_m, now)) /
-                            kNewtonsPerMN));
-    if (notes_.ranDry)
         addEvent(
-            EventKind::PropellantExhausted, now,
-            format("propellant exhausted at %.3f km; the engine stops", altitude / kMetresPerKm));
+            EventKind::LiftOff, tickStart,
+            formatFigures("lift-off: thrust %.3f MN, weight %.3f MN",
+                          loop_.rocket.thrust_N / kNewtonsPerMN,
+                          mass_kg() * glm::length(model_.gravity(loop_.rocket.position_m, now)) /
+                              kNewtonsPerMN));
+    if (notes_.ranDry)
+        addEvent(EventKind::PropellantExhausted, now,
+                 formatFigures("propellant exhausted at %.3f km; the engine stops",
+                               altitude / kMetresPerKm));
     if (notes_.separated != 0)
         addEvent(EventKind::StageSeparation, tickStart,
                  "stage " + std::to_string(notes_.separated) +
-                     format(" separation at %.3f km; stage ", loop_.lastAltitude_m / kMetresPerKm) +
+                     formatFigures(" separation at %.3f km; stage ",
+                                   loop_.lastAltitude_m / kMetresPerKm) +
                      std::to_string(notes_.separated + 1) + " flies on");
     if (notes_.liftOff && loop_.ground) loop_.ground->resting = false;
     const std::optional<TouchdownMotion> touchdown = notes_.touchdown;
@@ -666,9 +663,11 @@ void Simulation::recordEvents() {
     const double radialSpeed = glm::dot(loop_.rocket.position_m, loop_.rocket.velocity_mps) /
                                glm::length(loop_.rocket.position_m);
     if (loop_.lastRadialSpeed > 0.0 && radialSpeed <= 0.0)
-        addEvent(EventKind::Apogee, now, format("apogee at %.3f km", altitude / kMetresPerKm));
+        addEvent(EventKind::Apogee, now,
+                 formatFigures("apogee at %.3f km", altitude / kMetresPerKm));
     if (loop_.lastRadialSpeed < 0.0 && radialSpeed >= 0.0 && altitude > 0.0)
-        addEvent(EventKind::Perigee, now, format("perigee at %.3f km", altitude / kMetresPerKm));
+        addEvent(EventKind::Perigee, now,
+                 formatFigures("perigee at %.3f km", altitude / kMetresPerKm));
     loop_.lastRadialSpeed = radialSpeed;
     if (scenario_.moon) trackMoon(tickStart, now);
     if (loop_.finished) return;
@@ -699,8 +698,8 @@ void Simulation::trackMoon(double tickStart, double now) {
     loop_.moon = track;
     if (last && last->lastRangeRate_mps < 0.0 && track.lastRangeRate_mps >= 0.0)
         addEvent(EventKind::Perilune, now,
-                 format("perilune at %.3f km above the Moon",
-                        (track.lastDistance_m - moon.radius_m) / kMetresPerKm));
+                 formatFigures("perilune at %.3f km above the Moon",
+                               (track.lastDistance_m - moon.radius_m) / kMetresPerKm));
     if (track.lastDistance_m > moon.radius_m) return;
     // The Moon's surface was crossed inside this step; its place in the Moon's own
     // non-rotating axes.
