@@ -25,6 +25,11 @@ using namespace ofs::ide;
 
 namespace {
 
+// How long a step may take before the test gives up: the line steps run thousands of
+// instructions on the simulation thread, and a CI machine busy with other suites can take
+// seconds where an idle one takes milliseconds (QTRY's default of 5 s was once too short).
+constexpr int kSlowMachine_ms = 30000;
+
 const char* const kSquares[] = {
     "var a, b: integer;",                // 1
     "    x: real;",                      // 2
@@ -72,6 +77,14 @@ class TestPl0Debugging : public QObject {
         auto options = test::vmWindowOptions();
         options.backend = [] { return makeFlightBackend(); };
         return options;
+    }
+
+    // A step key does nothing while its action is disabled (the session enables the line
+    // steps once the pause has reached it): wait for that, as a user waits for the button.
+    bool lineStepsReady() const {
+        return QTest::qWaitFor(
+            [this] { return window_->pl0Debug()->stepIntoLineAction()->isEnabled(); },
+            kSlowMachine_ms);
     }
 
     // A window with a new Flight PL/0 tab (from its key) holding `lines`, typed.
@@ -130,7 +143,7 @@ class TestPl0Debugging : public QObject {
     // The instruction the assembly pane marks is the one at the PC.
     void checkAssemblyMarksThePc() {
         GeneratedAssemblyView* view = window_->pl0Debug()->assemblyDock()->view();
-        QTRY_VERIFY(view->executionLine() > 0);
+        QTRY_VERIFY_WITH_TIMEOUT(view->executionLine() > 0, kSlowMachine_ms);
         const auto pl0 = window_->session()->pl0Program();
         int expected = 0;
         for (const auto& s : pl0->assemblySpans)
@@ -154,7 +167,7 @@ private slots:
         QAction* asmToggle = window_->pl0Debug()->assemblyDock()->toggleViewAction();
         QVERIFY(window_->pl0Debug()->assemblyDock()->isHidden());
         QTest::keyClick(e, Qt::Key_A, Qt::ControlModifier | Qt::ShiftModifier);
-        QTRY_VERIFY(!window_->pl0Debug()->assemblyDock()->isHidden());
+        QTRY_VERIFY_WITH_TIMEOUT(!window_->pl0Debug()->assemblyDock()->isHidden(), kSlowMachine_ms);
         QVERIFY(asmToggle->isChecked());
         GeneratedAssemblyView* view = window_->pl0Debug()->assemblyDock()->view();
         QVERIFY(view->text().contains(QStringLiteral("; 11: b := sq(a);")));
@@ -167,12 +180,13 @@ private slots:
         // The cursor's line tints its instructions in the assembly.
         QVERIFY(!view->sourceLineHighlights().isEmpty());
         QTest::keyClick(e, Qt::Key_F5);
-        QTRY_COMPARE(latest().pauseReason, PauseReason::Breakpoint);
-        QTRY_COMPARE(e->executionLine(), 10);
-        QTRY_COMPARE(value("a"), QStringLiteral("0"));
+        QTRY_COMPARE_WITH_TIMEOUT(latest().pauseReason, PauseReason::Breakpoint, kSlowMachine_ms);
+        QTRY_COMPARE_WITH_TIMEOUT(e->executionLine(), 10, kSlowMachine_ms);
+        QTRY_COMPARE_WITH_TIMEOUT(value("a"), QStringLiteral("0"), kSlowMachine_ms);
         QCOMPARE(value("x"), QStringLiteral("0"));
         // Brought to the front of its tabs, over Registers.
-        QTRY_VERIFY(window_->pl0Debug()->variablesDock()->view()->isVisible());
+        QTRY_VERIFY_WITH_TIMEOUT(window_->pl0Debug()->variablesDock()->view()->isVisible(),
+                                 kSlowMachine_ms);
         QCOMPARE(variables()->data(
                      variables()->index(variables()->rowOf("x"), VariablesModel::TypeColumn),
                      Qt::DisplayRole),
@@ -180,9 +194,10 @@ private slots:
         QCOMPARE(calls(), QStringList{QStringLiteral("main program, line 10")});
         checkAssemblyMarksThePc();
 
+        QVERIFY(lineStepsReady());
         QTest::keyClick(e, Qt::Key_F8); // a := 3
-        QTRY_COMPARE(e->executionLine(), 11);
-        QTRY_COMPARE(value("a"), QStringLiteral("3"));
+        QTRY_COMPARE_WITH_TIMEOUT(e->executionLine(), 11, kSlowMachine_ms);
+        QTRY_COMPARE_WITH_TIMEOUT(value("a"), QStringLiteral("3"), kSlowMachine_ms);
         QVERIFY(changed("a"));
         QVERIFY(!changed("b"));
         QVERIFY(variables()
@@ -190,38 +205,42 @@ private slots:
                            Qt::BackgroundRole)
                     .isValid());
         checkAssemblyMarksThePc();
+        QVERIFY(lineStepsReady());
         QTest::keyClick(e, Qt::Key_F7); // into sq: its first line, past the prologue
-        QTRY_COMPARE(e->executionLine(), 6);
-        QTRY_COMPARE(value("n"), QStringLiteral("3"));
+        QTRY_COMPARE_WITH_TIMEOUT(e->executionLine(), 6, kSlowMachine_ms);
+        QTRY_COMPARE_WITH_TIMEOUT(value("n"), QStringLiteral("3"), kSlowMachine_ms);
         QCOMPARE(value("t"), QStringLiteral("0"));
         QCOMPARE(calls(), (QStringList{QStringLiteral("sq(n: integer): integer, line 6"),
                                        QStringLiteral("main program, line 11")}));
         checkAssemblyMarksThePc();
 
+        QVERIFY(lineStepsReady());
         QTest::keyClick(e, Qt::Key_F8); // t := n * n
-        QTRY_COMPARE(e->executionLine(), 7);
-        QTRY_COMPARE(value("t"), QStringLiteral("9"));
+        QTRY_COMPARE_WITH_TIMEOUT(e->executionLine(), 7, kSlowMachine_ms);
+        QTRY_COMPARE_WITH_TIMEOUT(value("t"), QStringLiteral("9"), kSlowMachine_ms);
         QVERIFY(changed("t"));
         QVERIFY(!changed("n"));
         // A click on the caller in the call stack shows the main program's variables.
         QListWidget* list = window_->pl0Debug()->variablesDock()->callStackList();
         QTest::mouseClick(list->viewport(), Qt::LeftButton, {},
                           list->visualItemRect(list->item(1)).center());
-        QTRY_COMPARE(variables()->selectedFrame(), 1);
+        QTRY_COMPARE_WITH_TIMEOUT(variables()->selectedFrame(), 1, kSlowMachine_ms);
         QCOMPARE(variables()->rowOf("t"), -1);
         QCOMPARE(value("a"), QStringLiteral("3"));
 
         e->setFocus();
+        QVERIFY(lineStepsReady());
         QTest::keyClick(e, Qt::Key_F8, Qt::ControlModifier | Qt::ShiftModifier); // out
-        QTRY_COMPARE(e->executionLine(), 12);
-        QTRY_COMPARE(value("b"), QStringLiteral("9"));
+        QTRY_COMPARE_WITH_TIMEOUT(e->executionLine(), 12, kSlowMachine_ms);
+        QTRY_COMPARE_WITH_TIMEOUT(value("b"), QStringLiteral("9"), kSlowMachine_ms);
         QVERIFY(changed("b"));
         QCOMPARE(calls(), QStringList{QStringLiteral("main program, line 12")});
         checkAssemblyMarksThePc();
 
+        QVERIFY(lineStepsReady());
         QTest::keyClick(e, Qt::Key_F8);
-        QTRY_COMPARE(latest().vmState, ofs::vm::MachineState::Halted);
-        QTRY_COMPARE(value("x"), QStringLiteral("4.5"));
+        QTRY_COMPARE_WITH_TIMEOUT(latest().vmState, ofs::vm::MachineState::Halted, kSlowMachine_ms);
+        QTRY_COMPARE_WITH_TIMEOUT(value("x"), QStringLiteral("4.5"), kSlowMachine_ms);
         QVERIFY(changed("x"));
     }
 
@@ -233,10 +252,11 @@ private slots:
         e->setCursorPosition(2, 0);
         QTest::keyClick(e, Qt::Key_F9);
         QTest::keyClick(e, Qt::Key_F5);
-        QTRY_COMPARE(e->executionLine(), 3);
+        QTRY_COMPARE_WITH_TIMEOUT(e->executionLine(), 3, kSlowMachine_ms);
+        QVERIFY(lineStepsReady());
         QTest::keyClick(e, Qt::Key_F7);
-        QTRY_COMPARE(e->executionLine(), 4);
-        QTRY_COMPARE(value("x"), QStringLiteral("4"));
+        QTRY_COMPARE_WITH_TIMEOUT(e->executionLine(), 4, kSlowMachine_ms);
+        QTRY_COMPARE_WITH_TIMEOUT(value("x"), QStringLiteral("4"), kSlowMachine_ms);
         QCOMPARE(window_->editors()->count(), tabs); // math.asm was not opened
         QCOMPARE(window_->editors()->currentEditor(), e);
     }
@@ -248,9 +268,9 @@ private slots:
         e->setCursorPosition(5, 0);
         QTest::keyClick(e, Qt::Key_F9);
         QTest::keyClick(e, Qt::Key_F5);
-        QTRY_COMPARE(e->executionLine(), 6);
+        QTRY_COMPARE_WITH_TIMEOUT(e->executionLine(), 6, kSlowMachine_ms);
         auto* callStack = window_->session()->callStack();
-        QTRY_COMPARE(callStack->rowCount(), 1);
+        QTRY_COMPARE_WITH_TIMEOUT(callStack->rowCount(), 1, kSlowMachine_ms);
         QCOMPARE(callStack->data(callStack->index(0, 0), Qt::DisplayRole).toString(),
                  QStringLiteral("sq(n: integer): integer"));
     }
@@ -263,24 +283,27 @@ private slots:
         QTest::keyClick(e, Qt::Key_F5);
         QTRY_COMPARE_WITH_TIMEOUT(latest().pauseReason, PauseReason::Breakpoint, 20000);
         QCOMPARE(e->executionLine(), 4);
+        QVERIFY(lineStepsReady());
         QTest::keyClick(e, Qt::Key_F8);
-        QTRY_COMPARE(e->executionLine(), 5);
-        QTRY_COMPARE(value("b"), QStringLiteral("2"));
-        QTRY_VERIFY(window_->pl0Debug()->stepBackLineAction()->isEnabled());
+        QTRY_COMPARE_WITH_TIMEOUT(e->executionLine(), 5, kSlowMachine_ms);
+        QTRY_COMPARE_WITH_TIMEOUT(value("b"), QStringLiteral("2"), kSlowMachine_ms);
+        QTRY_VERIFY_WITH_TIMEOUT(window_->pl0Debug()->stepBackLineAction()->isEnabled(),
+                                 kSlowMachine_ms);
         const auto before = latest().instructions;
         QTest::keyClick(e, Qt::Key_F8, Qt::ShiftModifier);
-        QTRY_VERIFY(latest().instructions < before);
-        QTRY_COMPARE(e->executionLine(), 4);
+        QTRY_VERIFY_WITH_TIMEOUT(latest().instructions < before, kSlowMachine_ms);
+        QTRY_COMPARE_WITH_TIMEOUT(e->executionLine(), 4, kSlowMachine_ms);
         QCOMPARE(latest().registers.pc, *window_->session()->pl0Program()->addressOfSourceLine(4));
-        QTRY_COMPARE(value("b"), QStringLiteral("0"));
+        QTRY_COMPARE_WITH_TIMEOUT(value("b"), QStringLiteral("0"), kSlowMachine_ms);
         QCOMPARE(value("a"), QStringLiteral("1"));
         QTest::keyClick(e, Qt::Key_F8, Qt::ShiftModifier);
-        QTRY_COMPARE(e->executionLine(), 3);
-        QTRY_COMPARE(value("a"), QStringLiteral("0"));
+        QTRY_COMPARE_WITH_TIMEOUT(e->executionLine(), 3, kSlowMachine_ms);
+        QTRY_COMPARE_WITH_TIMEOUT(value("a"), QStringLiteral("0"), kSlowMachine_ms);
         // And forward again, as before.
+        QVERIFY(lineStepsReady());
         QTest::keyClick(e, Qt::Key_F8);
-        QTRY_COMPARE(e->executionLine(), 4);
-        QTRY_COMPARE(value("a"), QStringLiteral("1"));
+        QTRY_COMPARE_WITH_TIMEOUT(e->executionLine(), 4, kSlowMachine_ms);
+        QTRY_COMPARE_WITH_TIMEOUT(value("a"), QStringLiteral("1"), kSlowMachine_ms);
     }
 
     void completionOffersKeywordsBuiltinsAndTheProgramsNames() {
@@ -296,7 +319,7 @@ private slots:
         e->setCursorPosition(9, 9); // after "  a := 3;"
         QTest::keyClick(e, Qt::Key_Return);
         QTest::keyClicks(e, QStringLiteral("x := tr"));
-        QTRY_VERIFY(e->isListActive());
+        QTRY_VERIFY_WITH_TIMEOUT(e->isListActive(), kSlowMachine_ms);
         QCOMPARE(e->SendScintilla(QsciScintilla::SCI_AUTOCGETCURRENT), 0L);
         QTest::keyClick(e, Qt::Key_Tab); // takes "trunc"
         QVERIFY2(e->text(10).contains(QStringLiteral("x := trunc")), qPrintable(e->text()));
@@ -329,8 +352,8 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(latest().knownEnd_s, 1.0, 20000);
         QVERIFY(window_->session()->pl0Program());
         window_->session()->jumpToTime(1.0);
-        QTRY_COMPARE(latest().t_s, 1.0);
-        QTRY_COMPARE(value("b"), QStringLiteral("9"));
+        QTRY_COMPARE_WITH_TIMEOUT(latest().t_s, 1.0, kSlowMachine_ms);
+        QTRY_COMPARE_WITH_TIMEOUT(value("b"), QStringLiteral("9"), kSlowMachine_ms);
     }
 };
 
