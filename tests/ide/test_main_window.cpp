@@ -269,17 +269,26 @@ private slots:
         type(QStringLiteral("; mine"));
         press(Qt::Key_Return);
         QString startedIn, suggested;
+        const QString expected = QDir(mine).absoluteFilePath(QStringLiteral("ballistic.asm"));
         const auto answered = test::answerNextDialog([&](QWidget* dialog) {
             auto* files = qobject_cast<QFileDialog*>(dialog);
             QVERIFY(files);
             startedIn = files->directory().absolutePath();
+            // The dialog settles its directory and selection as it loads the folder: under load
+            // Return could come first, with the name still taken in the shipped program's
+            // folder (where the file exists, so Qt asks to replace it and the test hangs).
+            QTest::qWaitFor([&] { return files->selectedFiles().value(0) == expected; }, 10000);
             suggested = files->selectedFiles().value(0);
+            if (suggested != expected) {
+                files->reject(); // never answer yes to replacing the shipped program
+                return;
+            }
             QTest::keyClick(dialog->focusWidget(), Qt::Key_Return);
         });
         press(Qt::Key_S, Qt::ControlModifier);
         QTRY_VERIFY(*answered);
         QCOMPARE(startedIn, QDir(mine).absolutePath()); // made, and where Save As starts
-        QCOMPARE(QFileInfo(suggested).fileName(), QStringLiteral("ballistic.asm"));
+        QCOMPARE(suggested, expected);
         QTRY_COMPARE(e->filePath(), QDir(mine).absoluteFilePath(QStringLiteral("ballistic.asm")));
         QVERIFY(!e->isModified());
         QFile copy(e->filePath());

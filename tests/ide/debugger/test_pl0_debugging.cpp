@@ -252,7 +252,10 @@ private slots:
         e->setCursorPosition(2, 0);
         QTest::keyClick(e, Qt::Key_F9);
         QTest::keyClick(e, Qt::Key_F5);
-        QTRY_COMPARE_WITH_TIMEOUT(e->executionLine(), 3, kSlowMachine_ms);
+        // Line 3 is the program's first: the execution line reads 3 as soon as it is loaded,
+        // before the run reaches the breakpoint, and F7 while it runs does nothing.
+        QTRY_COMPARE_WITH_TIMEOUT(latest().pauseReason, PauseReason::Breakpoint, kSlowMachine_ms);
+        QCOMPARE(e->executionLine(), 3);
         QVERIFY(lineStepsReady());
         QTest::keyClick(e, Qt::Key_F7);
         QTRY_COMPARE_WITH_TIMEOUT(e->executionLine(), 4, kSlowMachine_ms);
