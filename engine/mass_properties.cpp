@@ -21,12 +21,6 @@ std::vector<StageSpec> stagesOf(const RocketSpec& rocket) {
     return {stage};
 }
 
-glm::dvec3 cylinderInertia(double mass_kg, double radius_m, double height_m) {
-    const double axial = 0.5 * mass_kg * radius_m * radius_m;
-    const double transverse = mass_kg * (3.0 * radius_m * radius_m + height_m * height_m) / 12.0;
-    return {transverse, axial, transverse};
-}
-
 MassProperties massProperties(std::span<const StageSpec> stages, std::size_t lowest,
                               double propellant_kg) {
     // Each piece: its mass, its centre's height above the stack's base, its own moments.

@@ -35,7 +35,4 @@ std::vector<StageSpec> stagesOf(const RocketSpec& rocket);
 MassProperties massProperties(std::span<const StageSpec> stages, std::size_t lowest,
                               double propellant_kg);
 
-// A solid cylinder's principal moments about its own centre (X, Y = its axis, Z).
-glm::dvec3 cylinderInertia(double mass_kg, double radius_m, double height_m);
-
 } // namespace ofs

@@ -15,6 +15,17 @@ glm::dvec3 fromBt(const btVector3& v) {
     return {v.x(), v.y(), v.z()};
 }
 
+// Puts `body` where `state` has it, moving and turning as it does.
+void place(btRigidBody& body, const BodyState& state) {
+    btTransform transform;
+    transform.setOrigin(toBt(state.position_m));
+    const glm::dquat& q = state.orientation;
+    transform.setRotation(btQuaternion(q.x, q.y, q.z, q.w));
+    body.setWorldTransform(transform);
+    body.setLinearVelocity(toBt(state.velocity_mps));
+    body.setAngularVelocity(toBt(state.angularVelocity_radps));
+}
+
 } // namespace
 
 struct PhysicsWorld::Impl {
@@ -66,13 +77,7 @@ struct PhysicsWorld::Impl {
         made->setFlags(made->getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
         made->setCollisionFlags(made->getCollisionFlags() |
                                 btCollisionObject::CF_NO_CONTACT_RESPONSE);
-        btTransform transform;
-        transform.setOrigin(toBt(spec.state.position_m));
-        const glm::dquat& q = spec.state.orientation;
-        transform.setRotation(btQuaternion(q.x, q.y, q.z, q.w));
-        made->setWorldTransform(transform);
-        made->setLinearVelocity(toBt(spec.state.velocity_mps));
-        made->setAngularVelocity(toBt(spec.state.angularVelocity_radps));
+        place(*made, spec.state);
         return made;
     }
 
@@ -120,14 +125,9 @@ BodyState PhysicsWorld::step(const BodyState& start, const glm::dvec3& force_N, 
         w.mass_kg = mass_kg;
         w.inertia = inertia;
     }
-    btTransform transform;
-    transform.setOrigin(toBt(start.position_m));
-    transform.setRotation(btQuaternion(start.orientation.x, start.orientation.y,
-                                       start.orientation.z, start.orientation.w));
-    body.setWorldTransform(transform);
-    body.setLinearVelocity(toBt(start.velocity_mps));
-    if (torque_Nm != nullptr) return stepFree(start, force_N, *torque_Nm, step_s);
-    body.setAngularVelocity(btVector3(0, 0, 0));
+    place(body, start);
+    if (torque_Nm != nullptr) return stepFree(force_N, *torque_Nm, step_s);
+    body.setAngularVelocity(btVector3(0, 0, 0)); // the attitude is the caller's: no turning
     w.pendingForce = toBt(force_N);
     w.world.stepSimulation(step_s, 1, step_s);
 
@@ -156,12 +156,7 @@ GroundStep PhysicsWorld::stepOnGround(const BodyState& start, const glm::dvec3& 
     rocket.setActivationState(DISABLE_DEACTIVATION);
     rocket.setFlags(rocket.getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
     rocket.setAngularFactor(0.0); // the contact pushes, it does not turn: attitude is ours
-    btTransform transform;
-    transform.setOrigin(toBt(start.position_m));
-    transform.setRotation(btQuaternion(start.orientation.x, start.orientation.y,
-                                       start.orientation.z, start.orientation.w));
-    rocket.setWorldTransform(transform);
-    rocket.setLinearVelocity(toBt(start.velocity_mps));
+    place(rocket, start);
     rocket.setAngularVelocity(btVector3(0, 0, 0));
 
     const btVector3 normal = toBt(ground.normal);
@@ -191,15 +186,15 @@ GroundStep PhysicsWorld::stepOnGround(const BodyState& start, const glm::dvec3& 
     return result;
 }
 
-// step() with the attitude free: the body placed and its mass set, it turns under the torque.
-BodyState PhysicsWorld::stepFree(const BodyState& start, const glm::dvec3& force_N,
-                                 const glm::dvec3& torque_Nm, double step_s) {
+// step() with the attitude free: the body placed (turning as it was) and its mass set, it turns
+// under the torque.
+BodyState PhysicsWorld::stepFree(const glm::dvec3& force_N, const glm::dvec3& torque_Nm,
+                                 double step_s) {
     Impl& w = *impl_;
     btRigidBody& body = *w.body;
     // The world-frame inverse inertia follows the orientation just set (Bullet updates it only
     // when it moves the body itself).
     body.updateInertiaTensor();
-    body.setAngularVelocity(toBt(start.angularVelocity_radps));
     body.setFlags(body.getFlags() | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
     const btVector3 torque = toBt(torque_Nm);
     w.pendingForce = toBt(force_N);

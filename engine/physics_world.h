@@ -79,8 +79,7 @@ public:
     std::vector<BodyState> stepJoined(std::span<const JoinedBody> bodies, double step_s);
 
 private:
-    BodyState stepFree(const BodyState& start, const glm::dvec3& force_N,
-                       const glm::dvec3& torque_Nm, double step_s);
+    BodyState stepFree(const glm::dvec3& force_N, const glm::dvec3& torque_Nm, double step_s);
 
     struct Impl;
     std::unique_ptr<Impl> impl_;

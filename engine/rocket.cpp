@@ -62,11 +62,14 @@ double RocketSpec::referenceArea_m2() const {
     return kPi * radius * radius;
 }
 
-glm::dvec3 RocketSpec::inertia(double mass_kg) const {
-    const double r = 0.5 * diameter_m;
-    const double axial = 0.5 * mass_kg * r * r;
-    const double transverse = mass_kg * (3.0 * r * r + length_m * length_m) / 12.0;
+glm::dvec3 cylinderInertia(double mass_kg, double radius_m, double height_m) {
+    const double axial = 0.5 * mass_kg * radius_m * radius_m;
+    const double transverse = mass_kg * (3.0 * radius_m * radius_m + height_m * height_m) / 12.0;
     return {transverse, axial, transverse};
+}
+
+glm::dvec3 RocketSpec::inertia(double mass_kg) const {
+    return cylinderInertia(mass_kg, 0.5 * diameter_m, length_m);
 }
 
 glm::dvec3 RocketState::thrustAxis() const {

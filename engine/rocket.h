@@ -99,6 +99,9 @@ struct RocketState {
     [[nodiscard]] glm::dvec3 thrustAxis() const;
 };
 
+// A solid cylinder's principal moments about its own centre (X, Y = its axis, Z).
+glm::dvec3 cylinderInertia(double mass_kg, double radius_m, double height_m);
+
 inline double totalMass(const RocketSpec& spec, const RocketState& state) {
     return spec.dryMass_kg + state.propellant_kg;
 }
