@@ -2,6 +2,7 @@
 
 #include "engine/place_text.h"
 #include "engine/units.h"
+#include "engine/verlet.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,34 +18,28 @@ bool groundNear(double altitude_m, double verticalSpeed_mps) {
 std::optional<TouchdownMotion> integrateNearGround(PhysicsWorld& physics, const PhysicsModel& model,
                                                    double planetRadius_m, int substeps,
                                                    std::uint64_t tick, GroundBody body) {
-    const double hs = kTickSeconds / substeps;
     std::optional<TouchdownMotion> touchdown;
-    for (int k = 0; k < substeps; ++k) {
-        const glm::dvec3 accel = body.gravityHere + body.nonGravity;
-        // The patch: the plane tangent to the sphere right below the body, for this substep.
-        GroundPlane ground;
-        ground.normal = glm::normalize(body.position_m);
-        ground.point = planetRadius_m * ground.normal;
-        // As in Simulation::integrate: Bullet's velocity lags its position by half a step.
-        BodyState start;
-        start.position_m = body.position_m;
-        start.velocity_mps = body.velocity_mps - (0.5 * hs) * accel;
-        start.orientation = body.orientation;
-        const GroundStep step =
-            physics.stepOnGround(start, accel * body.mass_kg, body.mass_kg, body.inertia_kgm2, hs,
-                                 ground, body.radius_m, body.length_m);
-        // A touchdown is the ground stopping a body that comes down or slides; a tilted body
-        // lifting off, its rim under the plane, is only pushed clear.
-        if (step.pushed && !touchdown && glm::dot(body.velocity_mps, ground.normal) <= 0.0)
-            touchdown = TouchdownMotion{ticksToSeconds(tick) + k * hs, body.position_m,
-                                        body.velocity_mps, body.orientation * glm::dvec3(0, 1, 0)};
-        const double endTime =
-            k + 1 == substeps ? ticksToSeconds(tick + 1) : ticksToSeconds(tick) + (k + 1) * hs;
-        body.gravityHere = model.gravity(step.end.position_m, endTime);
-        body.position_m = step.end.position_m;
-        body.velocity_mps =
-            step.end.velocity_mps + (0.5 * hs) * (body.gravityHere + body.nonGravity);
-    }
+    verletTick(
+        model, substeps, tick, body.position_m, body.velocity_mps, body.gravityHere,
+        body.nonGravity, [&](BodyState start, const glm::dvec3& accel, double hs, int k) {
+            // The patch: the plane tangent to the sphere right below the body, for this
+            // substep.
+            GroundPlane ground;
+            ground.normal = glm::normalize(body.position_m);
+            ground.point = planetRadius_m * ground.normal;
+            start.orientation = body.orientation;
+            const GroundStep step =
+                physics.stepOnGround(start, accel * body.mass_kg, body.mass_kg, body.inertia_kgm2,
+                                     hs, ground, body.radius_m, body.length_m);
+            // A touchdown is the ground stopping a body that comes down or slides; a
+            // tilted body lifting off, its rim under the plane, is only pushed clear.
+            // (body's position and velocity are still the substep's start.)
+            if (step.pushed && !touchdown && glm::dot(body.velocity_mps, ground.normal) <= 0.0)
+                touchdown =
+                    TouchdownMotion{ticksToSeconds(tick) + k * hs, body.position_m,
+                                    body.velocity_mps, body.orientation * glm::dvec3(0, 1, 0)};
+            return step.end;
+        });
     return touchdown;
 }
 

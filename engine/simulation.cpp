@@ -3,6 +3,7 @@
 #include "engine/attitude_dynamics.h"
 #include "engine/mass_properties.h"
 #include "engine/place_text.h"
+#include "engine/verlet.h"
 
 #include <array>
 #include <cmath>
@@ -320,8 +321,7 @@ void Simulation::deliverCommand() {
     if (loop_.attitude)
         bus_.deliverDynamic(*command, time_s(), loop_.rocket, *loop_.attitude, stack_.maxThrust_N,
                             loop_.rocket.propellant_kg > 0.0,
-                            stages_[loop_.stack ? loop_.stack->active : 0].gimbalRange_deg,
-                            scenario_.rocket.rcsTorque_Nm);
+                            stages_[activeStage()].gimbalRange_deg, scenario_.rocket.rcsTorque_Nm);
     else
         bus_.deliver(*command, time_s(), loop_.rocket, stack_.maxThrust_N,
                      loop_.rocket.propellant_kg > 0.0);
@@ -345,10 +345,7 @@ void Simulation::advancePhysics() {
     }
     // The mid-step mass makes the burn's Δv exact to second order.
     const double midMass = spec.dryMass_kg + loop_.rocket.propellant_kg - 0.5 * burn;
-    const glm::dvec3 thrustVector =
-        loop_.attitude ? loop_.rocket.orientation *
-                             gimballedThrustDirection(loop_.attitude->gimbal_deg) * thrust
-                       : loop_.rocket.thrustAxis() * thrust;
+    const glm::dvec3 thrustVector = thrustDirection() * thrust;
 
     bool held = false;
     if (loop_.rocket.onPad) {
@@ -364,9 +361,7 @@ void Simulation::advancePhysics() {
     if (!held) {
         const glm::dvec3 nonGravity = (thrustVector + loop_.surroundings.drag_N) / midMass;
         const double midPropellant = loop_.rocket.propellant_kg - 0.5 * burn;
-        const bool nearGround = loop_.ground &&
-                                (loop_.attitude || !loop_.stack ||
-                                 loop_.stack->active + 1 >= scenario_.rocket.stages.size()) &&
+        const bool nearGround = loop_.ground && (loop_.attitude || !stagesJoined()) &&
                                 groundNear(model_.altitude(loop_.rocket.position_m),
                                            glm::dot(glm::normalize(loop_.rocket.position_m),
                                                     loop_.rocket.velocity_mps));
@@ -388,7 +383,7 @@ void Simulation::advancePhysics() {
         } else if (loop_.attitude)
             integrateTurning(thrust, midPropellant, midMass, loop_.rocket.position_m,
                              loop_.rocket.velocity_mps, loop_.gravityHere);
-        else if (loop_.stack && loop_.stack->active + 1 < scenario_.rocket.stages.size())
+        else if (stagesJoined())
             integrateJoined(thrustVector + loop_.surroundings.drag_N, midPropellant);
         else
             integrate(loop_.rocket.position_m, loop_.rocket.velocity_mps, loop_.gravityHere,
@@ -403,46 +398,34 @@ void Simulation::advancePhysics() {
     }
 }
 
-// Thrust and drag hold over the tick; gravity is taken afresh at each substep.
+// One tick of verletTick through PhysicsWorld::step, turning under a torque with `turning`.
 void Simulation::integrate(glm::dvec3& position_m, glm::dvec3& velocity_mps,
                            glm::dvec3& gravityHere, const glm::dvec3& nonGravity, double mass_kg,
                            const glm::dvec3& inertia, const glm::dquat& orientation,
                            Turning* turning) {
-    const int substeps = scenario_.substepsPerTick;
-    const double hs = kTickSeconds / substeps;
-    for (int k = 0; k < substeps; ++k) {
-        const glm::dvec3 accel = gravityHere + nonGravity;
-        // Bullet's velocity lags its position by half a step: hand it v - (h/2)a, read back
-        // v + (h/2)a with the gravity at the new position (velocity Verlet).
-        BodyState start;
-        start.position_m = position_m;
-        start.velocity_mps = velocity_mps - (0.5 * hs) * accel;
-        start.orientation = turning ? turning->orientation : orientation;
-        glm::dvec3 torque(0.0); // inertial frame, for Bullet
-        if (turning) {
-            start.angularVelocity_radps = turning->angularVelocity_radps;
-            torque = turning->orientation * turning->torque_Nm;
-        }
-        const BodyState end = physics_.step(start, accel * mass_kg, mass_kg, inertia, hs,
-                                            turning ? &torque : nullptr);
-        if (turning) {
-            turning->orientation = end.orientation;
-            turning->angularVelocity_radps = end.angularVelocity_radps;
-        }
-        const double endTime = k + 1 == substeps ? ticksToSeconds(loop_.tick + 1)
-                                                 : ticksToSeconds(loop_.tick) + (k + 1) * hs;
-        gravityHere = model_.gravity(end.position_m, endTime);
-        position_m = end.position_m;
-        velocity_mps = end.velocity_mps + (0.5 * hs) * (gravityHere + nonGravity);
-    }
+    verletTick(model_, scenario_.substepsPerTick, loop_.tick, position_m, velocity_mps, gravityHere,
+               nonGravity, [&](BodyState start, const glm::dvec3& accel, double hs, int) {
+                   start.orientation = turning ? turning->orientation : orientation;
+                   glm::dvec3 torque(0.0); // inertial frame, for Bullet
+                   if (turning) {
+                       start.angularVelocity_radps = turning->angularVelocity_radps;
+                       torque = turning->orientation * turning->torque_Nm;
+                   }
+                   const BodyState end = physics_.step(start, accel * mass_kg, mass_kg, inertia, hs,
+                                                       turning ? &torque : nullptr);
+                   if (turning) {
+                       turning->orientation = end.orientation;
+                       turning->angularVelocity_radps = end.angularVelocity_radps;
+                   }
+                   return end;
+               });
 }
 
 void Simulation::integrateTurning(double thrust_N, double midPropellant_kg, double mass_kg,
                                   glm::dvec3& position_m, glm::dvec3& velocity_mps,
                                   glm::dvec3& gravityHere) {
     AttitudeState& attitude = *loop_.attitude;
-    const MassProperties mass =
-        massProperties(stages_, loop_.stack ? loop_.stack->active : 0, midPropellant_kg);
+    const MassProperties mass = massProperties(stages_, activeStage(), midPropellant_kg);
     const Loads loads = attitudeLoads(loop_.rocket.orientation, thrust_N, attitude,
                                       loop_.surroundings.drag_N, mass);
     Turning turning{loads.torque_Nm, loop_.rocket.orientation, attitude.angularVelocity_radps};
@@ -518,10 +501,19 @@ void Simulation::adoptStack() {
     model_ = PhysicsModel(scenario_, stack_);
 }
 
+glm::dvec3 Simulation::thrustDirection() const {
+    return loop_.attitude
+               ? loop_.rocket.orientation * gimballedThrustDirection(loop_.attitude->gimbal_deg)
+               : loop_.rocket.thrustAxis();
+}
+
+bool Simulation::stagesJoined() const {
+    return loop_.stack && loop_.stack->active + 1 < scenario_.rocket.stages.size();
+}
+
 void Simulation::separateStage(const Command& command) {
-    const std::size_t stages = scenario_.rocket.stages.size();
     std::string text = "stage separation";
-    if (!loop_.stack || loop_.stack->active + 1 >= stages) {
+    if (!stagesJoined()) {
         bus_.logCarriedOut(command, time_s(),
                            text + (loop_.stack ? " (rejected: the top stage is the last)"
                                                : " (rejected: a rocket of one stage)"));
@@ -928,13 +920,8 @@ Readout Simulation::makeReadout(const Surroundings& air) const {
     r.period_s = orbit.period_s;
     r.dynamicPressure_Pa = air.dynamicPressure_Pa;
     r.mach = air.mach;
-    // The thrust along the axis, or where the engine is steered when the attitude obeys torques.
-    const glm::dvec3 thrustDirection =
-        loop_.attitude
-            ? loop_.rocket.orientation * gimballedThrustDirection(loop_.attitude->gimbal_deg)
-            : r.thrustAxis;
     r.nonGravitationalAccel_mps2 =
-        glm::length(thrustDirection * loop_.rocket.thrust_N + air.drag_N) / r.mass_kg;
+        glm::length(thrustDirection() * loop_.rocket.thrust_N + air.drag_N) / r.mass_kg;
     const LatLon place = latLonOf(loop_.rocket.position_m);
     r.latitude_deg = place.latitude_deg;
     r.longitude_deg = place.longitude_deg;

@@ -201,6 +201,13 @@ private:
     void openSlice();
     void deliverCommand(); // (3)
     void advancePhysics(); // (4)
+    // Where the engine pushes: the rocket's axis, or with a dynamic attitude where the gimbal
+    // steers it.
+    [[nodiscard]] glm::dvec3 thrustDirection() const;
+    // Two or more stages still attached: they fly as joined bodies and one can be released.
+    [[nodiscard]] bool stagesJoined() const;
+    // The lowest attached stage's index in stages_ (0 for a rocket of one stage).
+    [[nodiscard]] std::size_t activeStage() const { return loop_.stack ? loop_.stack->active : 0; }
     // CMD_STAGE, in step (3): releases the lowest stage, or logs why not.
     void separateStage(const Command& command);
     // The rocket and model for loop_.stack (after a separation or a restore).
