@@ -15,7 +15,7 @@ add_executable(ofs-cli ${OFS_CLI_SOURCES})
 target_link_libraries(ofs-cli PRIVATE ofs_vm ofs_pl0 ofs_cli_values nlohmann_json::nlohmann_json
                                       CLI11::CLI11)
 if(NOT OFS_VM_ONLY)
-  target_link_libraries(ofs-cli PRIVATE ofs_engine)
+  target_link_libraries(ofs-cli PRIVATE ofs_engine_io)
   target_compile_definitions(ofs-cli PRIVATE OFS_HAVE_ENGINE=1)
 endif()
 install(TARGETS ofs-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

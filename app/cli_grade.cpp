@@ -1,13 +1,14 @@
 // ofs-cli grade and ofs-cli missions: a class's files graded against one mission, and the
-// ladder with the user's done marks. The grading itself is engine/grading.h.
+// ladder with the user's done marks. The grading itself is engine/io/grading.h.
 #include "app/cli.h"
 #include "app/cli_common.h"
 #include "app/output_file.h"
 #include "app/printable.h"
 
-#include "engine/grading.h"
-#include "engine/mission.h"
-#include "engine/resources.h"
+#include "engine/io/mission_file.h"
+#include "engine/io/grading.h"
+#include "engine/conditions/mission.h"
+#include "engine/io/resources.h"
 
 #include <sched.h>
 #include <unistd.h>

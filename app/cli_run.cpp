@@ -1,20 +1,21 @@
 // ofs-cli run: a headless flight. Only argument parsing and output lives here; the
-// flight and its report are engine/headless_flight.h and engine/headless_report.h.
+// flight and its report are engine/flight/headless_flight.h and engine/io/headless_report.h.
 #include "app/cli.h"
 #include "app/cli_common.h"
 #include "app/cli_values.h"
 #include "app/output_file.h"
 #include "app/printable.h"
 
-#include "engine/grading.h"
-#include "engine/headless_flight.h"
-#include "engine/headless_report.h"
-#include "engine/mission.h"
-#include "engine/recording.h"
-#include "engine/resources.h"
-#include "engine/scenario.h"
-#include "engine/simulation.h"
-#include "engine/units.h"
+#include "engine/io/scenario_file.h"
+#include "engine/io/grading.h"
+#include "engine/flight/headless_flight.h"
+#include "engine/io/headless_report.h"
+#include "engine/conditions/mission.h"
+#include "engine/io/recording.h"
+#include "engine/io/resources.h"
+#include "engine/physics/scenario.h"
+#include "engine/flight/simulation.h"
+#include "engine/physics/units.h"
 #include "vm/assembler.h"
 #include "vm/fault_report.h"
 

@@ -5,7 +5,7 @@
 // constant tables, so a fuzzer can link this file alone.
 #pragma once
 
-#include "engine/units.h"
+#include "engine/physics/units.h"
 #include "vm/memory_map.h"
 
 #include <cstdint>
@@ -15,7 +15,7 @@
 
 namespace ofs::cli {
 
-// The engine's kMinClock_Hz and kMaxClock_Hz (engine/scenario.h, which needs GLM and is not
+// The engine's kMinClock_Hz and kMaxClock_Hz (engine/physics/scenario.h, which needs GLM and is not
 // built for the VM-only CLI); cli_run.cpp checks that they agree.
 inline constexpr std::uint64_t kClockMin_Hz = 1000;
 inline constexpr std::uint64_t kClockMax_Hz = 100'000'000;

@@ -6,7 +6,7 @@ target_link_libraries(bench_vm PRIVATE ofs_vm benchmark::benchmark)
 
 if(NOT OFS_VM_ONLY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_engine.cpp)
   add_executable(bench_engine bench_engine.cpp)
-  target_link_libraries(bench_engine PRIVATE ofs_engine benchmark::benchmark)
+  target_link_libraries(bench_engine PRIVATE ofs_engine_io benchmark::benchmark)
   target_compile_definitions(bench_engine PRIVATE OFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 

@@ -10,11 +10,12 @@
 // --t-max 10800 (see engine/README.md).
 //
 // The bare substep uses Bullet directly: it is the baseline the engine's tick is compared with.
-#include "engine/headless_flight.h"
-#include "engine/physics_world.h"
-#include "engine/scenario.h"
-#include "engine/simulation.h"
-#include "engine/timeline.h"
+#include "engine/io/scenario_file.h"
+#include "engine/flight/headless_flight.h"
+#include "engine/physics/physics_world.h"
+#include "engine/physics/scenario.h"
+#include "engine/flight/simulation.h"
+#include "engine/flight/timeline.h"
 #include "vm/assembler.h"
 #include "vm/include_files.h"
 

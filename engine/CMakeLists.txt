@@ -6,38 +6,48 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(glm REQUIRED)
 find_package(nlohmann_json REQUIRED)
 
+# The engine by feature: physics/ (the world and its laws), flight/ (the tick, the bus, time
+# travel), conditions/ (the expression language, watchpoints, missions judged). io/ (files:
+# scenarios, recordings, missions, grading, reports) is a library of its own above them, the
+# only one that reads JSON or compiles PL/0.
 add_library(ofs_engine STATIC
-  atmosphere.cpp
-  attitude_dynamics.cpp
-  bus.cpp
-  condition.cpp
-  events.cpp
-  forces.cpp
-  moon.cpp
-  headless_flight.cpp
-  headless_report.cpp
-  grading.cpp
-  history.cpp
-  mass_properties.cpp
-  mission.cpp
-  orbit.cpp
-  physics_model.cpp
-  physics_world.cpp
-  place_text.cpp
-  ground_contact.cpp
-  prediction.cpp
-  recording.cpp
-  resources.cpp
-  rocket.cpp
-  scenario.cpp
-  simulation.cpp
-  timeline.cpp
-  watchpoints.cpp
+  physics/atmosphere.cpp
+  physics/attitude_dynamics.cpp
+  physics/forces.cpp
+  physics/ground_contact.cpp
+  physics/mass_properties.cpp
+  physics/moon.cpp
+  physics/orbit.cpp
+  physics/physics_model.cpp
+  physics/physics_world.cpp
+  physics/place_text.cpp
+  physics/rocket.cpp
+  physics/scenario.cpp
+  flight/bus.cpp
+  flight/events.cpp
+  flight/headless_flight.cpp
+  flight/history.cpp
+  flight/prediction.cpp
+  flight/simulation.cpp
+  flight/timeline.cpp
+  conditions/condition.cpp
+  conditions/mission.cpp
+  conditions/watchpoints.cpp
 )
 target_include_directories(ofs_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(ofs_engine PUBLIC cxx_std_20)
-target_link_libraries(ofs_engine PUBLIC ofs_vm ofs_pl0 PkgConfig::BULLET glm::glm nlohmann_json::nlohmann_json)
-# The build a recording names (engine/recording.h): the project version and `git describe`,
+target_link_libraries(ofs_engine PUBLIC ofs_vm PkgConfig::BULLET glm::glm)
+
+add_library(ofs_engine_io STATIC
+  io/grading.cpp
+  io/headless_report.cpp
+  io/mission_file.cpp
+  io/recording.cpp
+  io/resources.cpp
+  io/scenario_file.cpp
+)
+target_link_libraries(ofs_engine_io PUBLIC ofs_engine ofs_pl0 nlohmann_json::nlohmann_json)
+# The build a recording names (engine/io/recording.h): the project version and `git describe`,
 # fixed at configure time.
 find_package(Git QUIET)
 set(OFS_GIT_DESCRIBE "")
@@ -52,10 +62,10 @@ if(OFS_GIT_DESCRIBE)
 else()
   set(OFS_BUILD_VERSION "${PROJECT_VERSION}")
 endif()
-set_source_files_properties(recording.cpp PROPERTIES
+set_source_files_properties(io/recording.cpp PROPERTIES
   COMPILE_DEFINITIONS "OFS_BUILD_VERSION=\"${OFS_BUILD_VERSION}\"")
 
 # The last place resources.cpp looks for scenarios: the source tree (a build that is not installed).
-target_compile_definitions(ofs_engine PRIVATE OFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(ofs_engine_io PRIVATE OFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/resources/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ofs/resources)

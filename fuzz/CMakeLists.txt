@@ -12,7 +12,7 @@ endforeach()
 if(TARGET ofs_engine)
   foreach(target ${OFS_FUZZ_ENGINE_TARGETS})
     add_executable(${target} ${target}.cpp)
-    target_link_libraries(${target} PRIVATE ofs_engine)
+    target_link_libraries(${target} PRIVATE ofs_engine_io)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)
     # "preset": NAME in a fuzzed scenario reads the shipped presets, as a user's file does.
     target_compile_definitions(${target} PRIVATE

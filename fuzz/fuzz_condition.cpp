@@ -5,8 +5,8 @@
 // Input: TEXT [ '\0' STATE ], where STATE fills the registers and flags and then places bytes in
 // memory as (address: 2 bytes, length: 1 byte, bytes) runs, so telemetry and labels read
 // fuzzed values too. Without STATE the machine is all zeros.
-#include "engine/condition.h"
-#include "engine/watchpoints.h"
+#include "engine/conditions/condition.h"
+#include "engine/conditions/watchpoints.h"
 #include "vm/assembler.h"
 #include "vm/machine.h"
 #include "vm/memory_map.h"

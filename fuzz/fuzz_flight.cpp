@@ -7,8 +7,9 @@
 // Input: LENGTH (2 bytes, little-endian; its top bit also checks a full copy) SCENARIO (LENGTH
 // bytes of JSON) IMAGE (the rest). A scenario that does not parse is replaced by the default
 // one, so a program alone still flies.
-#include "engine/scenario.h"
-#include "engine/simulation.h"
+#include "engine/io/scenario_file.h"
+#include "engine/physics/scenario.h"
+#include "engine/flight/simulation.h"
 
 #include <algorithm>
 #include <cstdint>

@@ -3,7 +3,8 @@
 // ScenarioError). What parses must write back to JSON that parses to the same recording, and
 // the start of its flight (a few hundred ticks, inputs and re-flies at their ticks) must run
 // without harm; the whole flight is not flown, since a recording may be hours long.
-#include "engine/recording.h"
+#include "engine/io/scenario_file.h"
+#include "engine/io/recording.h"
 
 #include <algorithm>
 #include <cstdint>

@@ -1,7 +1,8 @@
 // Arbitrary text as a scenario file: parseScenario either returns a scenario the engine can
 // fly or throws ScenarioError naming the field. Any other exception, a crash, a hang or a leak
 // is a finding. The shipped presets are reachable through "preset", as for a user's file.
-#include "engine/scenario.h"
+#include "engine/io/scenario_file.h"
+#include "engine/physics/scenario.h"
 
 #include <cmath>
 #include <cstdint>
@@ -18,7 +19,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (std::string_view(e.what()).substr(0, 9) != "fuzz.json") std::abort();
         return 0;
     }
-    // What the engine relies on of an accepted scenario (engine/scenario.h).
+    // What the engine relies on of an accepted scenario (engine/physics/scenario.h).
     if (scenario.clock_Hz < ofs::kMinClock_Hz || scenario.clock_Hz > ofs::kMaxClock_Hz)
         std::abort();
     if (!(scenario.planet.radius_m > 0.0) || !std::isfinite(scenario.planet.radius_m)) std::abort();

@@ -73,7 +73,7 @@ set_target_properties(ofs_ide PROPERTIES AUTOMOC ON AUTORCC ON)
 target_include_directories(ofs_ide PUBLIC ${PROJECT_SOURCE_DIR} ${OFS_QSCINTILLA_INCLUDE_DIR})
 target_compile_features(ofs_ide PUBLIC cxx_std_20)
 # engine/ flies the simulation and gives the debugger its expression language and watchpoints.
-target_link_libraries(ofs_ide PUBLIC ofs_vm ofs_engine Qt6::Widgets Qt6::PrintSupport Qt6::OpenGL
+target_link_libraries(ofs_ide PUBLIC ofs_vm ofs_engine_io Qt6::Widgets Qt6::PrintSupport Qt6::OpenGL
                                      Qt6::OpenGLWidgets QCustomPlotQt6::QCustomPlotQt6
                                      ${OFS_QSCINTILLA_LIBRARY} assimp::assimp)
 # The 3D view's shaders, textures, models and stars are compiled in (credits in

@@ -34,7 +34,7 @@
 #include "ide/sim/sim_controller.h"
 #include "ide/view3d/flight_view.h"
 
-#include "engine/resources.h"
+#include "engine/io/resources.h"
 
 #include <QActionGroup>
 #include <QApplication>

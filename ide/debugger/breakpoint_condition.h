@@ -1,8 +1,8 @@
 // Conditional breakpoints: the IDE's side of engine/'s expression language
-// (engine/condition.h), e.g. `altitude > 100 && f3 == 0` or `TM_VSPEED < 0`.
+// (engine/conditions/condition.h), e.g. `altitude > 100 && f3 == 0` or `TM_VSPEED < 0`.
 #pragma once
 
-#include "engine/condition.h"
+#include "engine/conditions/condition.h"
 
 #include <QString>
 

@@ -2,7 +2,7 @@
 // gave it, so that a stop can say which one fired.
 #pragma once
 
-#include "engine/watchpoints.h"
+#include "engine/conditions/watchpoints.h"
 
 #include <QList>
 

@@ -8,7 +8,7 @@
 #include "ide/icons.h"
 #include "ide/sim/sim_worker.h"
 
-#include "engine/recording.h"
+#include "engine/io/recording.h"
 
 #include <QAction>
 #include <QFileDialog>

@@ -1,6 +1,6 @@
 #include "ide/help/help_window.h"
 
-#include "engine/recording.h"
+#include "engine/io/recording.h"
 
 #include <QCoreApplication>
 #include <QDir>

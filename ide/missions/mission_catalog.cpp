@@ -1,6 +1,7 @@
 #include "ide/missions/mission_catalog.h"
 
-#include "engine/resources.h"
+#include "engine/io/mission_file.h"
+#include "engine/io/resources.h"
 
 #include <QCoreApplication>
 #include <QFile>

@@ -4,8 +4,9 @@
 // show the same done marks and best scores.
 #pragma once
 
-#include "engine/grading.h"
-#include "engine/mission.h"
+#include "engine/io/mission_file.h"
+#include "engine/io/grading.h"
+#include "engine/conditions/mission.h"
 
 #include <QList>
 #include <QString>

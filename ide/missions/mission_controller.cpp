@@ -11,7 +11,7 @@
 #include "ide/sim/sim_backend.h"
 #include "ide/sim/sim_controller.h"
 
-#include "engine/units.h"
+#include "engine/physics/units.h"
 
 #include <QAction>
 #include <QTreeWidget>

@@ -2,7 +2,8 @@
 
 #include "ide/missions/mission_catalog.h"
 
-#include "engine/units.h"
+#include "engine/io/mission_file.h"
+#include "engine/physics/units.h"
 
 #include <QHBoxLayout>
 #include <QHeaderView>

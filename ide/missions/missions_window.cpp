@@ -1,5 +1,7 @@
 #include "ide/missions/missions_window.h"
 
+#include "engine/io/mission_file.h"
+
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QKeySequence>

@@ -3,7 +3,7 @@
 #include "ide/missions/objectives_model.h"
 #include "ide/theme.h"
 
-#include "engine/units.h"
+#include "engine/physics/units.h"
 
 #include <QApplication>
 #include <QFrame>

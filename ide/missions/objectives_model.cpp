@@ -1,6 +1,7 @@
 #include "ide/missions/objectives_model.h"
 
-#include "engine/units.h"
+#include "engine/io/mission_file.h"
+#include "engine/physics/units.h"
 
 #include <QBrush>
 #include <QColor>

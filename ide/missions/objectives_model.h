@@ -1,9 +1,9 @@
 // The objectives of the flight's mission as rows: met or not, with the moment it was met, a
 // hold's progress so far, a deadline. Fed from every snapshot, so a jump back in time un-ticks
-// what was met after it (the progress is flight state, engine/mission_state.h).
+// what was met after it (the progress is flight state, engine/conditions/mission_state.h).
 #pragma once
 
-#include "engine/mission.h"
+#include "engine/conditions/mission.h"
 
 #include <QAbstractTableModel>
 

@@ -5,13 +5,15 @@
 #include "ide/editor/file_io.h"
 #include "ide/view3d/view_feed.h"
 
-#include "engine/bus.h"
-#include "engine/recording.h"
-#include "engine/resources.h"
-#include "engine/scenario.h"
-#include "engine/simulation.h"
-#include "engine/timeline.h"
-#include "engine/units.h"
+#include "engine/io/mission_file.h"
+#include "engine/io/scenario_file.h"
+#include "engine/flight/bus.h"
+#include "engine/io/recording.h"
+#include "engine/io/resources.h"
+#include "engine/physics/scenario.h"
+#include "engine/flight/simulation.h"
+#include "engine/flight/timeline.h"
+#include "engine/physics/units.h"
 
 #include <algorithm>
 #include <cmath>

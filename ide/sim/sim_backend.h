@@ -4,8 +4,8 @@
 // inside a tick's VM slice.
 #pragma once
 
-#include "engine/simulation.h"
-#include "engine/watchpoints.h"
+#include "engine/flight/simulation.h"
+#include "engine/conditions/watchpoints.h"
 #include "ide/sim/sim_snapshot.h"
 
 #include "vm/assembler.h"
@@ -62,7 +62,7 @@ public:
     virtual void takeOutput(std::vector<FlightSample>& samples, std::vector<LogLine>& commands,
                             std::vector<LogLine>& events) = 0;
 
-    // Time travel (engine/timeline.h). Each returns false when it
+    // Time travel (engine/flight/timeline.h). Each returns false when it
     // cannot go anywhere and leaves the state as it was.
     virtual bool canTravel() const { return false; }
     // The furthest moment known (the end of the timeline slider).
@@ -82,7 +82,7 @@ public:
     // takeOutput() gives next starts from the launch again.
     virtual bool takeHistoryRestart() { return false; }
 
-    // Recordings (.ofsflight, engine/recording.h) of the known flight. `programFile` names its
+    // Recordings (.ofsflight, engine/io/recording.h) of the known flight. `programFile` names its
     // program. False with `error` set when it cannot.
     virtual bool writeRecording(const QString& /*path*/, const QString& /*programFile*/,
                                 QString* error) {

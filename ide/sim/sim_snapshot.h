@@ -3,7 +3,7 @@
 // "Threading in the IDE").
 #pragma once
 
-#include "engine/mission.h"
+#include "engine/conditions/mission.h"
 #include "ide/view3d/view_state.h"
 #include "vm/machine.h"
 

@@ -3,7 +3,7 @@
 // is meant to be called through a queued connection from the UI thread (see SimController).
 #pragma once
 
-#include "engine/units.h"
+#include "engine/physics/units.h"
 #include "ide/debugger/breakpoint_condition.h"
 #include "ide/debugger/debug_points.h"
 #include "ide/manual_flight.h"

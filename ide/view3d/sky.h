@@ -1,7 +1,7 @@
 // Where things are in the 3D view's world: the engine's planet-centred inertial frame (+Y the
 // north pole, longitude 0 on +X, east toward -Z; engine/README.md), metres. The Moon and the
 // Sun are drawn at their distances in fixed directions, where they do not pull; in a scenario
-// with a Moon (engine/moon.h) the view draws it where the physics has it instead.
+// with a Moon (engine/physics/moon.h) the view draws it where the physics has it instead.
 //  - Sun: along -Z (longitude 90° E, on the equator: an equinox). The default launch site
 //    (30° N, 30° E) sees it 26° above its eastern horizon: a morning launch, with the
 //    terminator in view from orbit.
@@ -10,7 +10,7 @@
 //    the launch site's zenith.
 #pragma once
 
-#include "engine/scenario.h"
+#include "engine/physics/scenario.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -55,7 +55,7 @@ inline LocalFrame localFrame(const glm::dvec3& position) {
 }
 
 // The shortest rotation turning unit vector `from` onto unit vector `to` (the half-angle
-// quaternion, as engine/rocket.cpp's orientationPointing).
+// quaternion, as engine/physics/rocket.cpp's orientationPointing).
 inline glm::dquat rotationBetween(const glm::dvec3& from, const glm::dvec3& to) {
     const double c = glm::dot(from, to);
     if (c < -1.0 + 1e-12) {

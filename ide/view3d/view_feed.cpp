@@ -1,8 +1,8 @@
 #include "ide/view3d/view_feed.h"
 
-#include "engine/prediction.h"
-#include "engine/simulation.h"
-#include "engine/units.h"
+#include "engine/flight/prediction.h"
+#include "engine/flight/simulation.h"
+#include "engine/physics/units.h"
 
 #include <glm/geometric.hpp>
 
@@ -265,7 +265,7 @@ void ViewFeed::startGhost(const Simulation& simulation) {
     ghostTick_ = simulation.tickCount();
     ghostClock_.start();
     // The fork is taken here, on the simulation thread, and flown on its own thread: a copy
-    // shares nothing mutable with the flight (engine/simulation.h), so neither waits.
+    // shares nothing mutable with the flight (engine/flight/simulation.h), so neither waits.
     auto job = std::make_unique<GhostJob>();
     auto fork = std::make_unique<const Simulation>(simulation.fork());
     job->thread = std::thread([job = job.get(), fork = std::move(fork), span = ghostSpan_s_] {

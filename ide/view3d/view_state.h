@@ -35,7 +35,7 @@ struct PredictedPath {
     ApsisMark periapsis;
 };
 
-// The ghost run (engine/prediction.h): the whole flight, program included, flown ahead.
+// The ghost run (engine/flight/prediction.h): the whole flight, program included, flown ahead.
 struct GhostPath {
     double startTime_s = 0.0;
     double span_s = 0.0;

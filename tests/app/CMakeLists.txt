@@ -1,13 +1,13 @@
 # ofs-cli tested as a user runs it: the real binary through QProcess.
-ofs_add_qtest(test_cli SOURCES test_cli.cpp)
+ofs_add_qtest(test_cli LAYER app SOURCES test_cli.cpp)
 target_compile_definitions(test_cli PRIVATE OFS_CLI_PATH="$<TARGET_FILE:ofs-cli>")
 add_dependencies(test_cli ofs-cli)
 
 if(NOT OFS_VM_ONLY)
-  ofs_add_qtest(test_cli_run SOURCES test_cli_run.cpp)
+  ofs_add_qtest(test_cli_run LAYER app SOURCES test_cli_run.cpp)
   target_compile_definitions(test_cli_run PRIVATE OFS_CLI_PATH="$<TARGET_FILE:ofs-cli>")
   add_dependencies(test_cli_run ofs-cli)
-  ofs_add_qtest(test_cli_grade SOURCES test_cli_grade.cpp)
+  ofs_add_qtest(test_cli_grade LAYER app SOURCES test_cli_grade.cpp)
   target_compile_definitions(test_cli_grade PRIVATE OFS_CLI_PATH="$<TARGET_FILE:ofs-cli>")
   add_dependencies(test_cli_grade ofs-cli)
 endif()

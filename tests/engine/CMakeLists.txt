@@ -1,29 +1,34 @@
-# The flight engine's suites: one per engine file they specify (test_bus.cpp <-> bus.cpp, …),
-# plus the accuracy targets (docs/design.md, "Accuracy") and the shipped programs. CTest names
-# start with test_engine_ so that `ctest -R engine` runs exactly these.
-foreach(name
-    atmosphere
-    forces
-    rocket
-    physics_world
-    bus
-    condition
-    watchpoints
-    orbit
-    scenario
-    resources
-    simulation
-    timeline
-    recording
-    prediction
-    headless_report
-    mission
-    moon
-    staging
-    ground_contact
-    attitude
-    missions
-    accuracy
-    programs)
-  ofs_add_qtest(test_engine_${name} SOURCES test_${name}.cpp LIBS ofs_engine)
+# The flight engine's suites, in the folders of what they specify (physics/test_forces.cpp <->
+# engine/physics/forces.cpp, …), plus the accuracy targets (docs/design.md, "Accuracy") and the
+# shipped programs. CTest names start with engine_, so `ctest -R '^engine_'` runs exactly these.
+set(OFS_ENGINE_TESTS
+    physics/atmosphere
+    physics/forces
+    physics/rocket
+    physics/physics_world
+    physics/orbit
+    physics/moon
+    physics/staging
+    physics/ground_contact
+    physics/attitude
+    physics/accuracy
+    flight/bus
+    flight/simulation
+    flight/timeline
+    flight/prediction
+    conditions/condition
+    conditions/watchpoints
+    conditions/mission
+    io/scenario
+    io/resources
+    io/recording
+    io/headless_report
+    io/missions
+    io/programs)
+foreach(test ${OFS_ENGINE_TESTS})
+  get_filename_component(folder ${test} DIRECTORY)
+  get_filename_component(name ${test} NAME)
+  ofs_add_qtest(test_engine_${name} LAYER engine SOURCES ${folder}/test_${name}.cpp
+                LIBS ofs_engine_io)
+  target_include_directories(test_engine_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()

@@ -18,11 +18,11 @@ foreach(test
     test_theme
     test_flight_ide)
   get_filename_component(name ${test} NAME)
-  ofs_add_qtest(${name} SOURCES ${test}.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
+  ofs_add_qtest(${name} LAYER ide SOURCES ${test}.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
 endforeach()
 
 # The 3D view's math without a GPU.
-ofs_add_qtest(test_view3d_math SOURCES view3d/test_view3d_math.cpp LIBS ofs_ide)
+ofs_add_qtest(test_view3d_math LAYER ide SOURCES view3d/test_view3d_math.cpp LIBS ofs_ide)
 
 find_program(OFS_XVFB_RUN xvfb-run)
 if(OFS_XVFB_RUN)
@@ -30,7 +30,8 @@ if(OFS_XVFB_RUN)
   target_link_libraries(test_flight_view PRIVATE ofs_ide Qt6::Test)
   target_compile_definitions(test_flight_view PRIVATE OFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(test_flight_view PROPERTIES AUTOMOC ON)
-  add_test(NAME test_flight_view
+  ofs_test_name(flight_view_test ide test_flight_view)
+  add_test(NAME ${flight_view_test}
            COMMAND ${OFS_XVFB_RUN} -a -s "-screen 0 1920x1080x24"
                    $<TARGET_FILE:test_flight_view> -platform xcb)
 else()

@@ -17,7 +17,7 @@
 #include "tests/ide/ide_test_support.h"
 #include "tests/ide/modal_dialogs.h"
 
-#include "engine/recording.h"
+#include "engine/io/recording.h"
 
 #include <QAction>
 #include <QDockWidget>

@@ -1,2 +1,2 @@
-ofs_add_qtest(test_pl0 SOURCES test_pl0.cpp LIBS ofs_pl0)
-ofs_add_qtest(test_pl0_debug_info SOURCES test_pl0_debug_info.cpp LIBS ofs_pl0)
+ofs_add_qtest(test_pl0 LAYER pl0 SOURCES test_pl0.cpp LIBS ofs_pl0)
+ofs_add_qtest(test_pl0_debug_info LAYER pl0 SOURCES test_pl0_debug_info.cpp LIBS ofs_pl0)

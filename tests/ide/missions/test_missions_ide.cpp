@@ -16,9 +16,9 @@
 #include "ide/missions/objectives_model.h"
 #include "tests/ide/ide_test_support.h"
 
-#include "engine/grading.h"
-#include "engine/recording.h"
-#include "engine/resources.h"
+#include "engine/io/grading.h"
+#include "engine/io/recording.h"
+#include "engine/io/resources.h"
 
 #include <QAction>
 #include <QComboBox>

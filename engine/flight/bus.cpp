@@ -1,0 +1,255 @@
+#include "engine/flight/bus.h"
+
+#include "engine/physics/units.h"
+#include "vm/memory_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace ofs {
+
+namespace {
+
+using vm::CommandCode;
+using vm::TelemetryAddress;
+
+std::string formatValue(double value) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%f", value);
+    return text;
+}
+
+const char* axisName(int axis) {
+    return axis == 0 ? "X" : axis == 1 ? "Y" : "Z";
+}
+
+glm::dvec3 unitAxis(int axis) {
+    glm::dvec3 a(0.0);
+    a[axis] = 1.0;
+    return a;
+}
+
+void put(vm::Machine& machine, TelemetryAddress address, double value) {
+    machine.writeTelemetryDouble(static_cast<std::uint32_t>(address), value);
+}
+
+void put(TelemetryBlock& block, TelemetryAddress address, double value) {
+    block.write(static_cast<std::uint32_t>(address), value);
+}
+
+} // namespace
+
+std::string formatLogTime(double time_s) {
+    char text[48];
+    std::snprintf(text, sizeof text, "%.3fs", time_s);
+    return text;
+}
+
+bool Bus::offer(std::uint32_t code, double value) {
+    if (count_ == kQueueCapacity) return false;
+    queue_[(head_ + count_) % kQueueCapacity] = Command{code, value};
+    ++count_;
+    return true;
+}
+
+std::optional<Command> Bus::take() {
+    if (count_ == 0) return std::nullopt;
+    const Command command = queue_[head_];
+    head_ = (head_ + 1) % kQueueCapacity;
+    --count_;
+    return command;
+}
+
+std::vector<Command> Bus::queuedCommands() const {
+    std::vector<Command> commands;
+    commands.reserve(count_);
+    for (std::size_t i = 0; i < count_; ++i)
+        commands.push_back(queue_[(head_ + i) % kQueueCapacity]);
+    return commands;
+}
+
+void Bus::restoreQueue(const std::vector<Command>& commands) {
+    head_ = 0;
+    count_ = std::min(commands.size(), kQueueCapacity);
+    std::copy_n(commands.begin(), count_, queue_.begin());
+}
+
+void Bus::restoreLog(const Bus* source, std::size_t length) {
+    const std::size_t kept = std::min(length, kMaxLoggedCommands);
+    if (log_.size() > kept) log_.resize(kept);
+    if (source != nullptr && source != this) {
+        const std::size_t end = std::min(kept, source->log_.size());
+        for (std::size_t i = log_.size(); i < end; ++i)
+            log_.push_back(source->log_[i]);
+    }
+    // The last delivery is known where it was kept, or where the source stands right there.
+    if (length == 0)
+        last_.reset();
+    else if (length <= log_.size())
+        last_ = log_[length - 1];
+    else if (source != nullptr && source->total_ == length)
+        last_ = source->last_;
+    else
+        last_.reset();
+    total_ = length;
+}
+
+void Bus::append(CommandLogEntry entry) {
+    ++total_;
+    if (log_.size() < kMaxLoggedCommands) log_.push_back(entry);
+    last_ = std::move(entry);
+}
+
+void Bus::deliver(const Command& command, double time_s, RocketState& rocket, double maxThrust_N,
+                  bool canBurn) {
+    std::string text = formatLogTime(time_s) + ": ";
+    const double v = command.value;
+    const auto code = command.code;
+    if (code == static_cast<std::uint32_t>(CommandCode::CMD_THRUST)) {
+        text += "change of the thrust magnitude: " + formatValue(v) + " MN";
+        if (std::isnan(v)) {
+            text += " (rejected: not a number)";
+        } else if (v > 0.0 && !canBurn) {
+            text += " (rejected: no propellant left)";
+            rocket.thrust_N = 0.0;
+        } else {
+            const double max_MN = maxThrust_N / kNewtonsPerMN;
+            double applied_MN = v;
+            if (v < 0.0) applied_MN = 0.0;
+            if (v > max_MN) applied_MN = max_MN;
+            if (applied_MN != v) text += " (clamped to " + formatValue(applied_MN) + " MN)";
+            rocket.thrust_N = applied_MN * kNewtonsPerMN;
+        }
+    } else if (code >= static_cast<std::uint32_t>(CommandCode::CMD_ROT_X) &&
+               code <= static_cast<std::uint32_t>(CommandCode::CMD_GYRO_Z)) {
+        const bool gyro = code >= static_cast<std::uint32_t>(CommandCode::CMD_GYRO_X);
+        const int axis =
+            static_cast<int>(code - static_cast<std::uint32_t>(gyro ? CommandCode::CMD_GYRO_X
+                                                                    : CommandCode::CMD_ROT_X));
+        text += gyro ? "gyroscope rotation about the " : "rotation of the thrust vector about the ";
+        text += axisName(axis);
+        text += " axis: " + formatValue(v) + " deg";
+        if (!std::isfinite(v)) {
+            text += " (rejected: not a finite angle)";
+        } else {
+            rotateAboutInertialAxis(rocket, unitAxis(axis), v);
+            rocket.commandedRotation_deg[axis] += v;
+        }
+    } else {
+        text += "unknown command " + std::to_string(code);
+    }
+    append(CommandLogEntry{time_s, code, v, std::move(text)});
+}
+
+void Bus::deliverDynamic(const Command& command, double time_s, RocketState& rocket,
+                         AttitudeState& attitude, double maxThrust_N, bool canBurn,
+                         double gimbalRange_deg, double rcsTorque_Nm) {
+    const auto code = command.code;
+    if (code < static_cast<std::uint32_t>(CommandCode::CMD_ROT_X) ||
+        code > static_cast<std::uint32_t>(CommandCode::CMD_GYRO_Z)) {
+        deliver(command, time_s, rocket, maxThrust_N, canBurn);
+        return;
+    }
+    const double v = command.value;
+    const bool gyro = code >= static_cast<std::uint32_t>(CommandCode::CMD_GYRO_X);
+    const int axis = static_cast<int>(
+        code - static_cast<std::uint32_t>(gyro ? CommandCode::CMD_GYRO_X : CommandCode::CMD_ROT_X));
+    std::string text = formatLogTime(time_s) + ": ";
+    text += gyro ? "reaction control torque about the body " : "engine gimbal about the body ";
+    text += axisName(axis);
+    text += " axis: " + formatValue(v) + (gyro ? " N*m" : " deg");
+    const double limit = gyro ? rcsTorque_Nm : gimbalRange_deg;
+    if (!std::isfinite(v)) {
+        text += gyro ? " (rejected: not a finite torque)" : " (rejected: not a finite angle)";
+    } else if (!gyro && axis == 1) {
+        text += " (rejected: one engine cannot roll the rocket; CMD_GYRO_Y does)";
+    } else {
+        const double applied = std::clamp(v, -limit, limit);
+        if (applied != v)
+            text += " (clamped to " + formatValue(applied) + (gyro ? " N*m)" : " deg)");
+        (gyro ? attitude.rcsTorque_Nm : attitude.gimbal_deg)[axis] = applied;
+    }
+    append(CommandLogEntry{time_s, code, v, std::move(text)});
+}
+
+void Bus::logCarriedOut(const Command& command, double time_s, const std::string& text) {
+    append(
+        CommandLogEntry{time_s, command.code, command.value, formatLogTime(time_s) + ": " + text});
+}
+
+void Bus::logWithoutRocket(const Command& command, double time_s) {
+    std::string name = "unknown command " + std::to_string(command.code);
+    for (const vm::PredefinedName& p : vm::predefinedNames())
+        if (p.kind == vm::PredefinedName::Kind::Command && p.value == command.code)
+            name = std::string(p.name);
+    append(CommandLogEntry{time_s, command.code, command.value,
+                           formatLogTime(time_s) + ": " + name + ": " + formatValue(command.value) +
+                               " (no rocket: the VM runs alone)"});
+}
+
+void Bus::writeClockOnly(vm::Machine& machine, std::uint64_t tick) {
+    // tick * 4 ms exactly: a product of integers in a double, not ticks / 250 * 1000.
+    machine.writeTelemetryDouble(static_cast<std::uint32_t>(vm::TelemetryAddress::TM_TIMESTAMP),
+                                 static_cast<double>(tick) * kMillisecondsPerTick);
+}
+
+namespace {
+
+// The one encoding of a readout into telemetry units, into the VM's memory or a block.
+template <typename Target>
+void encodeTelemetry(Target& machine, const Readout& r) {
+    const auto km = [](double metres) { return metres / kMetresPerKm; };
+    put(machine, TelemetryAddress::TM_TIMESTAMP, std::round(r.time_s * 1000.0));
+    put(machine, TelemetryAddress::TM_ALTITUDE, km(r.altitude_m));
+    put(machine, TelemetryAddress::TM_THRUST, r.thrust_N / kNewtonsPerMN);
+    put(machine, TelemetryAddress::TM_MASS, r.mass_kg / kKgPerTonne);
+    put(machine, TelemetryAddress::TM_POS_X, km(r.position_m.x));
+    put(machine, TelemetryAddress::TM_POS_Y, km(r.position_m.y));
+    put(machine, TelemetryAddress::TM_POS_Z, km(r.position_m.z));
+    put(machine, TelemetryAddress::TM_VEL_X, km(r.velocity_mps.x));
+    put(machine, TelemetryAddress::TM_VEL_Y, km(r.velocity_mps.y));
+    put(machine, TelemetryAddress::TM_VEL_Z, km(r.velocity_mps.z));
+    put(machine, TelemetryAddress::TM_ROT_X, r.commandedRotation_deg.x);
+    put(machine, TelemetryAddress::TM_ROT_Y, r.commandedRotation_deg.y);
+    put(machine, TelemetryAddress::TM_ROT_Z, r.commandedRotation_deg.z);
+    put(machine, TelemetryAddress::TM_SPEED, km(r.speed_mps));
+    put(machine, TelemetryAddress::TM_VSPEED, km(r.verticalSpeed_mps));
+    put(machine, TelemetryAddress::TM_APOGEE,
+        std::isfinite(r.apoapsisAltitude_m) ? km(r.apoapsisAltitude_m) : kUnboundApoapsis_km);
+    put(machine, TelemetryAddress::TM_PERIGEE, km(r.periapsisAltitude_m));
+    put(machine, TelemetryAddress::TM_ECC, r.eccentricity);
+    put(machine, TelemetryAddress::TM_INCL, toDegrees(r.inclination_rad));
+    put(machine, TelemetryAddress::TM_SMA, km(r.semiMajorAxis_m));
+    put(machine, TelemetryAddress::TM_PERIOD, r.period_s);
+    put(machine, TelemetryAddress::TM_PROPELLANT, r.propellant_kg / kKgPerTonne);
+    put(machine, TelemetryAddress::TM_QBAR, r.dynamicPressure_Pa / kPascalsPerKPa);
+    put(machine, TelemetryAddress::TM_DIR_X, r.thrustAxis.x);
+    put(machine, TelemetryAddress::TM_DIR_Y, r.thrustAxis.y);
+    put(machine, TelemetryAddress::TM_DIR_Z, r.thrustAxis.z);
+    put(machine, TelemetryAddress::TM_MACH, r.mach);
+    put(machine, TelemetryAddress::TM_ACCEL, r.nonGravitationalAccel_mps2);
+    put(machine, TelemetryAddress::TM_LAT, r.latitude_deg);
+    put(machine, TelemetryAddress::TM_LON, r.longitude_deg);
+    put(machine, TelemetryAddress::TM_DOWNRANGE, km(r.downrange_m));
+    put(machine, TelemetryAddress::TM_MOON_DIST, km(r.moonDistance_m));
+    put(machine, TelemetryAddress::TM_STAGE, static_cast<double>(r.stage));
+    put(machine, TelemetryAddress::TM_RATE_X, r.bodyRates_degps.x);
+    put(machine, TelemetryAddress::TM_RATE_Y, r.bodyRates_degps.y);
+    put(machine, TelemetryAddress::TM_RATE_Z, r.bodyRates_degps.z);
+}
+
+} // namespace
+
+void Bus::writeTelemetry(vm::Machine& machine, const Readout& r) {
+    encodeTelemetry(machine, r);
+}
+
+TelemetryBlock Bus::telemetryBlock(const Readout& r) {
+    TelemetryBlock block;
+    encodeTelemetry(block, r);
+    return block;
+}
+
+} // namespace ofs

@@ -1,0 +1,256 @@
+// The simulation loop (docs/design.md, "The tick loop"): the flight computer, the bus and the
+// rocket advance together in 4 ms ticks. A Simulation is a value: copy it and the copy flies on,
+// program included, bit for bit as the original would (the ghost run of prediction.h does
+// exactly that).
+#pragma once
+
+#include "engine/flight/bus.h"
+#include "engine/flight/events.h"
+#include "engine/flight/flight_state.h"
+#include "engine/physics/ground_contact.h"
+#include "engine/flight/history.h"
+#include "engine/conditions/mission.h"
+#include "engine/physics/orbit.h"
+#include "engine/physics/physics_model.h"
+#include "engine/physics/physics_world.h"
+#include "engine/flight/readout.h"
+#include "engine/physics/rocket.h"
+#include "engine/physics/scenario.h"
+#include "engine/physics/units.h"
+#include "vm/assembler.h"
+#include "vm/machine.h"
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace ofs {
+
+enum class TickStatus {
+    Done,     // the tick ran to its end
+    MidTick,  // the VM stopped inside its slice (breakpoint, watchpoint, single step); the next
+              // tick() or stepInstruction() resumes it
+    Finished, // the flight is over (impact, or a state no longer finite): nothing more happens
+};
+
+namespace detail {
+
+// Everything a flight is, except its recorded history (see Simulation::fork).
+struct FlightCore {
+    Scenario scenario_;
+    PhysicsModel model_;
+    std::shared_ptr<const vm::Program> program_;
+    vm::Machine machine_;
+    Bus bus_;
+    PhysicsWorld physics_;
+    // The rocket as it flies now: the scenario's, or a staged rocket's attached stack
+    // (RocketSpec::stackFrom). Derived from loop_.stack, never state of its own.
+    RocketSpec stack_;
+    // The rocket's stages as attitude that obeys torques weighs them (mass_properties.h).
+    std::vector<StageSpec> stages_;
+    LoopState loop_;
+    HostStops host_;
+    std::vector<HostInput> hostInputs_;
+    std::shared_ptr<const Mission> mission_; // none: no mission is evaluated
+    MissionProgress missionProgress_;
+
+    // What steps 2 to 4 saw, for step 5 to record.
+    struct TickNotes {
+        bool ignition = false;
+        bool cutOff = false;
+        bool liftOff = false;
+        bool ranDry = false;
+        std::uint32_t separated = 0;              // the number of the stage released, 0: none
+        std::optional<TouchdownMotion> touchdown; // contact mode: the ground first pushed
+    } notes_;
+
+    FlightCore(const Scenario& scenario, std::shared_ptr<const vm::Program> program);
+};
+
+} // namespace detail
+
+enum class DigestForm : std::uint8_t { Current, BeforeStack };
+
+class Simulation : private detail::FlightCore {
+public:
+    // The program's source map lets fault events name the source line.
+    Simulation(const Scenario& scenario, std::shared_ptr<const vm::Program> program);
+    // A bare image (no source map).
+    Simulation(const Scenario& scenario, std::span<const std::uint8_t> image);
+
+    // One tick, or the rest of one the VM paused in.
+    TickStatus tick();
+    // The debugger's single step: one instruction of the VM's slice; when the slice is spent
+    // (or the VM is not running) the tick's remaining steps follow.
+    TickStatus stepInstruction();
+    // Time warp: up to `ticks` ticks, fewer if the flight ends or the VM pauses. Returns how
+    // many completed. Any split of the same ticks gives the same flight, bit for bit.
+    std::uint64_t run(std::uint64_t ticks);
+
+    // The host's side of the bus (manual flight): queues a command behind those already
+    // queued, delivered one per tick and logged exactly like the program's. False
+    // when the queue is full, when the VM is stopped inside a tick (an input is placed by its
+    // tick alone, so it must land between ticks for a replay to put it back in the same place)
+    // or when the flight is over.
+    bool offerCommand(std::uint32_t code, double value);
+    // Every accepted host command, with its tick: offering the same ones at the same ticks
+    // flies the same flight, bit for bit.
+    [[nodiscard]] const std::vector<HostInput>& hostInputs() const { return hostInputs_; }
+
+    // Why the VM last stopped running inside a tick: after a MidTick, Breakpoint or Watchpoint
+    // (with its address) or Budget (a single step); otherwise how the slice ended (Budget,
+    // CommandBusFull, Halted, Fault).
+    [[nodiscard]] const vm::RunResult& lastStop() const { return host_.lastStop; }
+
+    // A copy without the recorded history (the host inputs stay, being part of what the flight
+    // is): for ghost runs and look-ahead.
+    [[nodiscard]] Simulation fork() const;
+
+    [[nodiscard]] std::uint64_t tickCount() const { return loop_.tick; }
+    [[nodiscard]] double time_s() const { return ticksToSeconds(loop_.tick); }
+    [[nodiscard]] bool finished() const { return loop_.finished; }
+    [[nodiscard]] bool midTick() const { return loop_.sliceOpen; }
+    [[nodiscard]] const std::optional<Impact>& impact() const { return loop_.impact; }
+    // Whether the rocket's position, velocity and mass are all finite numbers. A tick that
+    // leaves them otherwise (a scenario at the edge of its ranges, a restored state) records
+    // EventKind::StateInvalid and ends the flight: finished() with no impact.
+    [[nodiscard]] bool stateFinite() const;
+
+    // The instruments now: what the next tick writes to the bus.
+    [[nodiscard]] Readout readout() const;
+    // The osculating orbit now, with the true anomaly and the times to the apsides.
+    [[nodiscard]] OrbitalElements elements() const;
+    [[nodiscard]] const RocketState& rocket() const { return loop_.rocket; }
+    [[nodiscard]] double mass_kg() const { return totalMass(stack_, loop_.rocket); }
+    // The rocket as it flies now: a staged rocket's attached stack, else the scenario's.
+    [[nodiscard]] const RocketSpec& activeRocket() const { return stack_; }
+    // A staged rocket's stages (which is attached, those released and their fates); nullptr
+    // for a rocket of one stage.
+    [[nodiscard]] const StackState* stack() const { return loop_.stack ? &*loop_.stack : nullptr; }
+    // A contact-mode flight's ground (landings, resting); nullptr in the altitude mode.
+    [[nodiscard]] const GroundState* ground() const {
+        return loop_.ground ? &*loop_.ground : nullptr;
+    }
+    [[nodiscard]] double maxAltitude_m() const { return loop_.maxAltitude_m; }
+    [[nodiscard]] const Scenario& scenario() const { return scenario_; }
+    [[nodiscard]] const PhysicsModel& model() const { return model_; }
+    [[nodiscard]] const vm::Machine& machine() const { return machine_; }
+    // For the debugger's breakpoints and watchpoints.
+    vm::Machine& machine() { return machine_; }
+    [[nodiscard]] const vm::Program* program() const { return program_.get(); }
+    [[nodiscard]] const Bus& bus() const { return bus_; }
+    [[nodiscard]] const History& history() const { return history_; }
+    // Whether the history keeps its 10 Hz readouts or only counts them (History::keepSamples):
+    // a flight nobody plots need not hold them. The flight is the same either way.
+    void keepHistorySamples(bool keep);
+
+    // The mission evaluated after every tick (engine/conditions/mission.h), from the start of the flight:
+    // set it before the first tick (it evaluates the state it is set in, too). Its progress is
+    // flight state (state(), restore(), digest()).
+    void setMission(std::shared_ptr<const Mission> mission);
+    [[nodiscard]] const Mission* mission() const { return mission_.get(); }
+    [[nodiscard]] const MissionProgress& missionProgress() const { return missionProgress_; }
+    [[nodiscard]] bool missionDecided() const {
+        return mission_ && missionProgress_.status != MissionStatus::Flying;
+    }
+
+    // Time travel (engine/flight/timeline.h builds on these).
+    [[nodiscard]] TimePoint position() const;
+    [[nodiscard]] HistoryMark historyMark() const;
+    [[nodiscard]] FlightState state() const;
+    // Puts the flight at `state` (which must come from a flight of the same scenario). The
+    // history is cut to the state's marks, or extended to them from `history`: the same flight
+    // flown at least that far (nullptr: only cut). Breakpoints and watchpoints stay.
+    void restore(const FlightState& state, const Simulation* history);
+    // Empties the history (samples and events, command log, host inputs): a scratch flight of time
+    // travel then holds only what it records after the moment it was restored to.
+    void forgetHistory();
+    // Inside the current tick's VM slice (opening it, with its telemetry, if needed), runs
+    // until the VM has executed `instructionCount` instructions in all; the tick stays open
+    // even when that spends the slice. Breakpoints are not honoured: a seek, not a run.
+    void advanceInSlice(std::uint64_t instructionCount);
+    // Re-fly from here: at a tick boundary, the VM restarts with `program` (PC 0, fresh
+    // registers and memory, the telemetry block written); the rocket, the time, the bus queue
+    // and log, the host inputs and the history stay. False mid-tick or after the flight.
+    bool reprogram(std::shared_ptr<const vm::Program> program);
+    // A 64-bit digest of the state: VM (registers, flags, state, fault, count, all memory),
+    // bus queue, rocket, tick, the slice and every scalar the next tick reads, and the history
+    // marks. The host's stop bookkeeping (lastStop, where the host last saw the VM stopped) and
+    // breakpoints are not flight state and are left out. Equal digests: the same flight.
+    // DigestForm::BeforeStack is the digest as builds before the stack pointer computed it
+    // (the same fields without sp, and without the latitude, longitude and downrange words
+    // those builds did not have), so that their recordings still check (engine/io/recording.h).
+    // With a mission, its progress too, unless `withMission` is false (a recording flown
+    // without the mission checked while it is graded).
+    [[nodiscard]] std::uint64_t digest(DigestForm form = DigestForm::Current,
+                                       bool withMission = true) const;
+
+private:
+    Simulation(const Simulation& other, const History& history);
+    void start();
+    TickStatus advance(std::uint64_t maxInstructions);
+
+    // The block as it reads between ticks (at the start, after a re-fly): the instruments, or
+    // for a computer-only flight the clock alone.
+    void writeTelemetryBlock();
+    // The five steps of a tick.
+    void writeTelemetry();                          // (1)
+    bool runVmSlice(std::uint64_t maxInstructions); // (2) false: stopped mid-slice
+    void openSlice();
+    void deliverCommand(); // (3)
+    void advancePhysics(); // (4)
+    // Where the engine pushes: the rocket's axis, or with a dynamic attitude where the gimbal
+    // steers it.
+    [[nodiscard]] glm::dvec3 thrustDirection() const;
+    // Two or more stages still attached: they fly as joined bodies and one can be released.
+    [[nodiscard]] bool stagesJoined() const;
+    // The lowest attached stage's index in stages_ (0 for a rocket of one stage).
+    [[nodiscard]] std::size_t activeStage() const { return loop_.stack ? loop_.stack->active : 0; }
+    // CMD_STAGE, in step (3): releases the lowest stage, or logs why not.
+    void separateStage(const Command& command);
+    // The rocket and model for loop_.stack (after a separation or a restore).
+    void adoptStack();
+    // Velocity Verlet through Bullet over one tick for a body of `mass_kg` with a
+    // non-gravitational acceleration held over the tick; `gravityHere` is updated.
+    // With `turning`, the attitude is free (Scenario::attitude dynamic): the body turns under
+    // its torque (body frame, held over the tick as the thrust is), from its orientation and
+    // angular velocity, which are updated.
+    struct Turning {
+        glm::dvec3 torque_Nm{0.0};
+        glm::dquat orientation{1.0, 0.0, 0.0, 0.0};
+        glm::dvec3 angularVelocity_radps{0.0};
+    };
+    void integrate(glm::dvec3& position_m, glm::dvec3& velocity_mps, glm::dvec3& gravityHere,
+                   const glm::dvec3& nonGravity, double mass_kg, const glm::dvec3& inertia,
+                   const glm::dquat& orientation, Turning* turning = nullptr);
+    // Attitude that obeys torques, in step (4): the attached stack as one rigid body under the
+    // gimballed thrust, the air at the centre of pressure and the reaction control.
+    void integrateTurning(double thrust_N, double midPropellant_kg, double mass_kg,
+                          glm::dvec3& position_m, glm::dvec3& velocity_mps,
+                          glm::dvec3& gravityHere);
+    // The same for a staged rocket's attached stages, each a body, joined (two or more).
+    void integrateJoined(const glm::dvec3& pushOnLowest_N, double midPropellant_kg);
+    void advanceSpentStages();                 // in step (4)
+    void recordStageImpacts(double tickStart); // in step (5)
+    void recordEvents();                       // (5)
+    void evaluateMission();                    // after (5), on the state at the tick's end
+    // In a scenario with a Moon: perilune and impact on the Moon, in step (5).
+    [[nodiscard]] MoonTrack moonTrackAt(double time_s) const;
+    void trackMoon(double tickStart, double now);
+    // The flight ends in `impact` (step 5): the event "WHAT 0.244 km/s, 29.58°N 40.53°E".
+    void endInImpact(const Impact& impact, const char* what);
+    // Contact mode, in step (5): the touchdown lands (the ground holds the rocket) or crashes.
+    void touchDown(const TouchdownMotion& motion);
+
+    [[nodiscard]] bool breakpointAhead() const;
+    [[nodiscard]] std::string nonFiniteParts() const;
+
+    void addEvent(EventKind kind, double time_s, std::string text);
+    [[nodiscard]] Readout makeReadout(const Surroundings& air) const;
+
+    History history_;
+};
+
+} // namespace ofs

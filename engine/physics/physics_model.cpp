@@ -1,0 +1,60 @@
+#include "engine/physics/physics_model.h"
+
+#include "engine/physics/forces.h"
+
+#include <glm/geometric.hpp>
+
+namespace ofs {
+
+PhysicsModel::PhysicsModel(const Scenario& scenario) : PhysicsModel(scenario, scenario.rocket) {}
+
+PhysicsModel::PhysicsModel(const Scenario& scenario, const RocketSpec& rocket)
+    : planet_(scenario.planet), atmosphere_(scenario.atmosphere), rocket_(rocket),
+      moon_(scenario.moon), orbitMu_(scenario.planet.orbitMu()),
+      area_m2_(rocket.referenceArea_m2()) {}
+
+glm::dvec3 PhysicsModel::gravity(const glm::dvec3& position_m, double time_s) const {
+    const glm::dvec3 planet = planet_.gravity == GravityModel::Constant
+                                  ? constantGravity(position_m, planet_.surfaceGravity_mps2)
+                                  : inverseSquareGravity(position_m, planet_.mu_m3ps2);
+    if (!moon_) return planet;
+    return planet + moonGravity(position_m, moonPosition(*moon_, time_s), moon_->mu_m3ps2);
+}
+
+double PhysicsModel::altitude(const glm::dvec3& position_m) const {
+    return glm::length(position_m) - planet_.radius_m;
+}
+
+Surroundings PhysicsModel::surroundings(const glm::dvec3& position_m,
+                                        const glm::dvec3& velocity_mps) const {
+    return surroundings(position_m, velocity_mps, area_m2_);
+}
+
+Surroundings PhysicsModel::surroundings(const glm::dvec3& position_m,
+                                        const glm::dvec3& velocity_mps, double area_m2) const {
+    Surroundings s;
+    s.altitude_m = altitude(position_m);
+    s.speed_mps = glm::length(velocity_mps);
+    if (atmosphere_ == AtmosphereModel::None) return s;
+    // The classic scenario keeps the paper's drag law but still shows the standard air's
+    // Mach number and dynamic pressure, so its readouts mean the same as elsewhere.
+    s.air = ussa76(s.altitude_m);
+    if (s.air.speedOfSound_mps > 0.0) s.mach = s.speed_mps / s.air.speedOfSound_mps;
+    s.dynamicPressure_Pa = dynamicPressure(s.air.density_kgpm3, s.speed_mps);
+    if (atmosphere_ == AtmosphereModel::Classic)
+        s.drag_N = classicDrag(velocity_mps, s.altitude_m);
+    else if (s.air.density_kgpm3 > 0.0)
+        s.drag_N =
+            aerodynamicDrag(velocity_mps, s.air.density_kgpm3, dragCoefficient(s.mach), area_m2);
+    return s;
+}
+
+double PhysicsModel::massFlow(double thrust_N, double pressure_Pa) const {
+    if (thrust_N <= 0.0) return 0.0;
+    if (rocket_.engine == EngineModel::ConstantFlow)
+        return thrust_N > rocket_.minFlowThrust_N ? rocket_.massFlow_kgps : 0.0;
+    return massFlowRate(thrust_N,
+                        specificImpulse(rocket_.ispVacuum_s, rocket_.ispSeaLevel_s, pressure_Pa));
+}
+
+} // namespace ofs

@@ -1,0 +1,54 @@
+// The physics a scenario chooses: which gravity, which atmosphere and drag law, which engine.
+// It only picks and sums the pure force laws of forces.h; it holds no flight state.
+#pragma once
+
+#include "engine/physics/atmosphere.h"
+#include "engine/physics/scenario.h"
+
+#include <glm/vec3.hpp>
+#include <optional>
+
+namespace ofs {
+
+// The air around the rocket at one state.
+struct Surroundings {
+    double altitude_m = 0.0;
+    AtmosphereSample air;
+    double speed_mps = 0.0;
+    double mach = 0.0;
+    double dynamicPressure_Pa = 0.0;
+    glm::dvec3 drag_N{0.0};
+};
+
+class PhysicsModel {
+public:
+    explicit PhysicsModel(const Scenario& scenario);
+    // The scenario's world with `rocket` in place of its own (a staged rocket's upper stack).
+    PhysicsModel(const Scenario& scenario, const RocketSpec& rocket);
+
+    // The planet's pull, and the Moon's (engine/physics/moon.h) in a scenario with one, at `time_s`.
+    [[nodiscard]] glm::dvec3 gravity(const glm::dvec3& position_m, double time_s) const;
+    [[nodiscard]] const std::optional<MoonSpec>& moon() const { return moon_; }
+    [[nodiscard]] Surroundings surroundings(const glm::dvec3& position_m,
+                                            const glm::dvec3& velocity_mps) const;
+    // The same for a body of another reference area (a released stage).
+    [[nodiscard]] Surroundings surroundings(const glm::dvec3& position_m,
+                                            const glm::dvec3& velocity_mps, double area_m2) const;
+    // Propellant consumption of the engine at `thrust_N` in air at `pressure_Pa`.
+    [[nodiscard]] double massFlow(double thrust_N, double pressure_Pa) const;
+
+    [[nodiscard]] double altitude(const glm::dvec3& position_m) const;
+    [[nodiscard]] const PlanetSpec& planet() const { return planet_; }
+    [[nodiscard]] const RocketSpec& rocket() const { return rocket_; }
+    [[nodiscard]] double orbitMu() const { return orbitMu_; }
+
+private:
+    PlanetSpec planet_;
+    AtmosphereModel atmosphere_;
+    RocketSpec rocket_;
+    std::optional<MoonSpec> moon_;
+    double orbitMu_;
+    double area_m2_;
+};
+
+} // namespace ofs
