@@ -66,6 +66,9 @@ endif()
 
 install(DIRECTORY programs/ DESTINATION ${CMAKE_INSTALL_DATADIR}/ofs/programs FILES_MATCHING PATTERN "*.asm" PATTERN "*.pl0")
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# The licence and the credits travel with every installed copy (GPL-3.0, section 4).
+install(FILES LICENSE README.md resources/CREDITS.md resources/CREDITS-xplanet-copyright.txt
+        DESTINATION ${CMAKE_INSTALL_DOCDIR})
 # The desktop's menu entry, icon and the .asm file type, so OFS shows up and opens programs.
 install(FILES resources/desktop/ofs.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES resources/desktop/ofs.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
