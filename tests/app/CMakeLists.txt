@@ -11,3 +11,6 @@ if(NOT OFS_VM_ONLY)
   target_compile_definitions(test_cli_grade PRIVATE OFS_CLI_PATH="$<TARGET_FILE:ofs-cli>")
   add_dependencies(test_cli_grade ofs-cli)
 endif()
+
+# The licence's text and every source file's SPDX line (scripts/spdx.sh writes them).
+ofs_add_qtest(test_licence LAYER app SOURCES test_licence.cpp)
