@@ -32,3 +32,7 @@ foreach(test ${OFS_ENGINE_TESTS})
                 LIBS ofs_engine_io)
   target_include_directories(test_engine_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
+
+# The folder READMEs against the files they describe (vm/, pl0/, engine/, ide/, app/): reads
+# only the source tree.
+ofs_add_qtest(test_readmes LAYER engine SOURCES test_readmes.cpp)

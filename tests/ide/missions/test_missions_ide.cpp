@@ -142,7 +142,7 @@ private slots:
     void initTestCase() {
         test::isolateSettings();
         QVERIFY(data_.isValid());
-        // The progress file (engine/grading's, which ofs-cli uses) goes here.
+        // The progress file (engine/io/grading's, which ofs-cli uses) goes here.
         qputenv("XDG_DATA_HOME", data_.path().toUtf8());
     }
 
