@@ -10,20 +10,22 @@
 //   product  := unary { ("*" | "/") unary }
 //   unary    := ("!" | "-" | "+") unary | primary
 //   primary  := NUMBER | NAME | "(" or ")" | [ "byte" | "word" | "double" ] "[" or "]"
-// Numbers: 42, 0x2A, 2.5, .5, 1e3. Names (case-insensitive): r0-r15 (signed 32-bit, as `cmp`
-// reads them), f0-f15, pc, zf, cf, every TM_* telemetry name and its short form (`altitude`
-// for TM_ALTITUDE) in the telemetry's units, `time` (TM_TIMESTAMP in seconds), and the CMD_*
-// command codes; with a program, its labels and equ constants too (`[counter] == 10`,
+//             | "text" "(" or ")" ("==" | "=" | "!=") STRING
+// Numbers: 42, 0x2A, 2.5, .5, 1e3. Names (case-insensitive): r0-r15 (signed 32-bit, as `cmp` reads
+// them), f0-f15, pc, sp (the stack pointer), zf, cf, every TM_* telemetry name and its short form
+// (`altitude` for TM_ALTITUDE) in the telemetry's units, `time` (TM_TIMESTAMP in seconds), and the
+// CMD_* command codes; with a program, its labels and equ constants too (`[counter] == 10`,
 // `byte[message]`), case-sensitive as in the assembler. `[a]` and `word[a]` read a signed 32-bit
 // word, `byte[a]` an unsigned byte, `double[a]` a double; an address outside memory reads NaN,
 // which makes comparisons false. Arithmetic is in doubles; a comparison gives 1 or 0; true is
-// nonzero and not NaN. `text(a) == "Hello world"` (or `!=`) compares the zero-terminated text
-// at address a with a string in double quotes.
+// nonzero and not NaN. `text(a) == "Hello world"` (or `!=`) compares the zero-terminated text at
+// address a with a string in double quotes.
 //
-// Mission conditions (engine/conditions/mission.h) also know `impacted` (1 once the rocket has hit the
-// ground), `halted` (1 once the program has halted) and `landed` (1 while the rocket rests on
-// the ground after a landing, in a scenario with "ground": "contact"), and read the telemetry names
-// from the block the bus computed, never from memory the program could overwrite.
+// Mission conditions (engine/conditions/mission.h) also know `impacted` (1 once the rocket has
+// hit the ground), `halted` (1 once the program has halted) and `landed` (1 while the rocket
+// rests on the ground after a landing, in a scenario with "ground": "contact"), and read the
+// telemetry names from the block the bus computed, never from memory the program could
+// overwrite.
 #pragma once
 
 #include "engine/flight/bus.h"
