@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Builds everything that reads outside input with clang's AddressSanitizer and UBSan (with
-# float-cast-overflow, which "undefined" leaves out) and runs its tests: vm/, engine/ (scenarios,
-# recordings, conditions, the flight), ofs-cli, and tests/vm, tests/engine, tests/app. The IDE is
-# left out (OFS_HEADLESS): Qt Widgets is not instrumented, and the IDE reads its input through
-# these same parsers.
+# float-cast-overflow, which "undefined" leaves out) and runs its tests: vm/, pl0/, engine/
+# (scenarios, recordings, conditions, the flight), ofs-cli, and tests/vm, tests/pl0,
+# tests/engine, tests/app (CTest's vm_, pl0_, engine_ and app_ tests). The IDE is left out
+# (OFS_HEADLESS): Qt Widgets is not instrumented, and the IDE reads its input through these same
+# parsers. Arguments go to ctest (`scripts/sanitize.sh -R '^engine_'`).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/deps.sh
@@ -20,4 +21,4 @@ CC=clang CXX=clang++ cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debu
 cmake --build "$BUILD_DIR" --parallel "$(nproc)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir "$BUILD_DIR" --output-on-failure --parallel "$(nproc)"
+ctest --test-dir "$BUILD_DIR" --output-on-failure --parallel "$(nproc)" "$@"
