@@ -24,7 +24,8 @@ std::vector<std::string> firstLines(const fs::path& file, int count) {
     std::ifstream in(file, std::ios::binary);
     std::vector<std::string> lines;
     std::string line;
-    while (static_cast<int>(lines.size()) < count && std::getline(in, line)) lines.push_back(line);
+    while (static_cast<int>(lines.size()) < count && std::getline(in, line))
+        lines.push_back(line);
     return lines;
 }
 
@@ -32,7 +33,9 @@ bool startsWith(const std::string& text, const std::string& prefix) {
     return text.compare(0, prefix.size(), prefix) == 0;
 }
 
-std::string rel(const fs::path& path) { return path.lexically_relative(kRoot).generic_string(); }
+std::string rel(const fs::path& path) {
+    return path.lexically_relative(kRoot).generic_string();
+}
 
 // Every regular file under `dir`, sorted; build folders never lie inside the ones walked.
 std::vector<fs::path> filesUnder(const fs::path& dir) {
@@ -83,9 +86,8 @@ private slots:
         QStringList problems;
         std::vector<fs::path> cmake{kRoot / "CMakeLists.txt"};
         std::vector<fs::path> scripts;
-        for (const char* folder :
-             {"vm", "pl0", "engine", "ide", "app", "tests", "bench", "fuzz", "scripts", ".ci",
-              "resources", "programs", "docs"})
+        for (const char* folder : {"vm", "pl0", "engine", "ide", "app", "tests", "bench", "fuzz",
+                                   "scripts", ".ci", "resources", "programs", "docs"})
             for (const fs::path& file : filesUnder(kRoot / folder)) {
                 if (file.filename() == "CMakeLists.txt" || file.extension() == ".cmake") {
                     cmake.push_back(file);
@@ -97,7 +99,8 @@ private slots:
             }
         for (const fs::path& file : cmake) {
             const std::vector<std::string> head = firstLines(file, 1);
-            if (head.empty() || head[0] != "# " + kId) problems << QString::fromStdString(rel(file));
+            if (head.empty() || head[0] != "# " + kId)
+                problems << QString::fromStdString(rel(file));
         }
         for (const fs::path& file : scripts) {
             const std::vector<std::string> head = firstLines(file, 2);

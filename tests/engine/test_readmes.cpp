@@ -31,7 +31,9 @@ std::string readText(const fs::path& file) {
     return text.str();
 }
 
-std::string rel(const fs::path& path) { return path.lexically_relative(kRoot).generic_string(); }
+std::string rel(const fs::path& path) {
+    return path.lexically_relative(kRoot).generic_string();
+}
 
 bool isSource(const fs::path& file) {
     return file.extension() == ".h" || file.extension() == ".cpp";
@@ -92,8 +94,7 @@ std::vector<Named> namedFiles(const std::string& markdown) {
 bool names(const Named& named, const fs::path& file, const fs::path& readmeDir) {
     if (file.stem().string() != named.stem) return false;
     const std::string ext = file.extension().string().substr(1);
-    if (std::find(named.extensions.begin(), named.extensions.end(), ext) ==
-        named.extensions.end())
+    if (std::find(named.extensions.begin(), named.extensions.end(), ext) == named.extensions.end())
         return false;
     if (named.prefix.empty()) return true;
     const fs::path dir = file.parent_path();
@@ -114,7 +115,9 @@ std::string layerOf(const fs::path& path) {
     return *path.lexically_relative(kRoot).begin();
 }
 
-QString report(const QStringList& problems) { return problems.join(QStringLiteral("\n")); }
+QString report(const QStringList& problems) {
+    return problems.join(QStringLiteral("\n"));
+}
 
 } // namespace
 
@@ -137,7 +140,8 @@ private slots:
             if (dir == kRoot / "engine") {
                 for (const fs::path& file : sourcesIn(dir))
                     problems << QString::fromStdString(
-                        rel(file) + ": engine's sources live in its folders (physics/, flight/, …)");
+                        rel(file) +
+                        ": engine's sources live in its folders (physics/, flight/, …)");
                 continue;
             }
             if (!fs::exists(dir / "README.md"))
@@ -157,8 +161,8 @@ private slots:
             const std::optional<fs::path> above = coveringReadme(dir.parent_path(), layer);
             if (!above) continue; // everyLayerHasAReadme says so
             const std::string link =
-                "(" + (dir / "README.md").lexically_relative(above->parent_path()).generic_string() +
-                ")";
+                "(" +
+                (dir / "README.md").lexically_relative(above->parent_path()).generic_string() + ")";
             if (readText(*above).find(link) == std::string::npos)
                 problems << QString::fromStdString(rel(*above) + " does not link " + link);
             ++checked;
@@ -186,14 +190,13 @@ private slots:
                         if (fs::exists(header)) continue; // the pair is named by its header
                     }
                     ++checked;
-                    const bool found =
-                        std::any_of(named.begin(), named.end(), [&](const Named& n) {
-                            return names(n, file, readme->parent_path());
-                        });
+                    const bool found = std::any_of(named.begin(), named.end(), [&](const Named& n) {
+                        return names(n, file, readme->parent_path());
+                    });
                     if (!found) {
                         const std::string stem = file.stem().string();
-                        const std::string form =
-                            file.extension() == ".h" ? "`" + stem + ".h` or `" + stem + ".{h,cpp}`"
+                        const std::string form = file.extension() == ".h"
+                                                     ? "`" + stem + ".h` or `" + stem + ".{h,cpp}`"
                                                      : "`" + stem + ".cpp`";
                         problems << QString::fromStdString(rel(file) + " is not named in " +
                                                            rel(*readme) + " (as " + form + ")");
@@ -220,7 +223,8 @@ private slots:
                 ++checked;
                 std::vector<fs::path> candidates;
                 if (named.prefix.empty()) {
-                    for (const fs::path& d : directories(layer)) candidates.push_back(d);
+                    for (const fs::path& d : directories(layer))
+                        candidates.push_back(d);
                 } else {
                     candidates = {dir / named.prefix, dir.parent_path() / named.prefix,
                                   kRoot / named.prefix};
@@ -229,8 +233,8 @@ private slots:
                     std::any_of(candidates.begin(), candidates.end(), [&](const fs::path& d) {
                         return std::all_of(named.extensions.begin(), named.extensions.end(),
                                            [&](const std::string& ext) {
-                                               return fs::is_regular_file(
-                                                   d / (named.stem + "." + ext));
+                                               return fs::is_regular_file(d /
+                                                                          (named.stem + "." + ext));
                                            });
                     });
                 if (!exists)
