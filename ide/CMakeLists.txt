@@ -9,11 +9,15 @@ find_path(OFS_QSCINTILLA_INCLUDE_DIR Qsci/qsciscintilla.h
 
 add_library(ofs_ide STATIC
   main_window.cpp
+  window_docks.cpp
+  window_actions.cpp
+  status_fields.cpp
   manual_flight.cpp
   theme.cpp
   icons.cpp
   editor/asm_lexer.cpp
   editor/code_editor.cpp
+  editor/editor_dock.cpp
   editor/pl0_lexer.cpp
   editor/generated_assembly.cpp
   editor/editor_tabs.cpp
@@ -21,6 +25,7 @@ add_library(ofs_ide STATIC
   editor/find_bar.cpp
   editor/recovery_store.cpp
   debugger/breakpoint_condition.cpp
+  debugger/breakpoints_controller.cpp
   debugger/breakpoints_dock.cpp
   debugger/breakpoints_model.cpp
   debugger/call_stack.cpp
@@ -28,6 +33,7 @@ add_library(ofs_ide STATIC
   debugger/debug_session.cpp
   debugger/pl0_debug_controls.cpp
   debugger/time_travel_controls.cpp
+  help/help_menu.cpp
   help/help_window.cpp
   help/help.qrc
   missions/mission_catalog.cpp
@@ -46,9 +52,12 @@ add_library(ofs_ide STATIC
   panels/memory/telemetry_block_model.cpp
   panels/plots/plot_decimation.cpp
   panels/plots/plot_series.cpp
+  panels/plots/plots_controller.cpp
   panels/plots/plots_dock.cpp
+  panels/problems/problems_controller.cpp
   panels/problems/problems_dock.cpp
   panels/problems/problems_model.cpp
+  panels/programs/programs_controller.cpp
   panels/programs/programs_dock.cpp
   panels/programs/programs_model.cpp
   panels/registers/registers_dock.cpp

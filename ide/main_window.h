@@ -1,11 +1,13 @@
-// The IDE's main window: the central area (the 3D view's place), the docks around it, the
-// menus and toolbar, and the status bar. It wires views to models and actions to the
-// DebugSession; what happens lives in those, not here.
+// The IDE's main window: the central area (the 3D view's place), the docks around it
+// (window_docks: the one place a dock joins), the menus and toolbars (window_actions) and the
+// status bar (status_fields). It holds the shared objects and hands them to those; what
+// happens lives in the session and the docks' controllers, not here.
 #pragma once
 
 #include "ide/editor/recovery_store.h"
 #include "ide/sim/sim_worker.h"
 #include "ide/theme.h"
+#include "ide/window_actions.h"
 
 #include <QElapsedTimer>
 #include <QMainWindow>
@@ -14,10 +16,7 @@
 #include <memory>
 
 class QAction;
-class QActionGroup;
 class QComboBox;
-class QLabel;
-class QProgressBar;
 class QMenu;
 class QDockWidget;
 
@@ -41,7 +40,9 @@ class ProgramsDock;
 class ProgramsModel;
 class RegistersDock;
 class SimController;
+class StatusFields;
 class TelemetryDock;
+class WindowDocks;
 struct SimSnapshot;
 namespace view3d {
 class FlightView;
@@ -59,7 +60,7 @@ public:
         QString recoveryDir;               // empty: the default place for them
     };
     static constexpr int kLayoutVersion = 1;
-    static constexpr int kDefaultGhostSpan_s = 120;
+    static constexpr int kDefaultGhostSpan_s = WindowActions::kDefaultGhostSpan_s;
 
     explicit MainWindow(Options options);
     MainWindow() : MainWindow(Options{}) {}
@@ -69,41 +70,43 @@ public:
     // Null when crash recovery is off (Options::crashRecovery).
     RecoveryStore* recoveryStore() const { return recovery_.get(); }
     DebugSession* session() const { return session_; }
-    ProblemsModel* problems() const { return problemsModel_; }
+    WindowDocks* windowDocks() const { return docks_; }
+    WindowActions* windowActions() const { return actions_; }
+    ProblemsModel* problems() const;
     QList<QDockWidget*> docks() const;
-    QDockWidget* editorDock() const { return editorDock_; }
-    ProblemsDock* problemsDock() const { return problemsDock_; }
-    RegistersDock* registersDock() const { return registersDock_; }
-    MemoryDock* memoryDock() const { return memoryDock_; }
-    TelemetryDock* telemetryDock() const { return telemetryDock_; }
-    PlotsDock* plotsDock() const { return plotsDock_; }
-    CommandsDock* commandsDock() const { return commandsDock_; }
-    ProgramsDock* programsDock() const { return programsDock_; }
-    BreakpointsDock* breakpointsDock() const { return breakpointsDock_; }
-    ProgramsModel* programs() const { return programsModel_; }
-    QMenu* viewMenu() const { return viewMenu_; }
-    QMenu* editMenu() const { return editMenu_; }
-    QMenu* helpMenu() const { return helpMenu_; }
-    FindBar* findBar() const { return findBar_; }
+    QDockWidget* editorDock() const;
+    ProblemsDock* problemsDock() const;
+    RegistersDock* registersDock() const;
+    MemoryDock* memoryDock() const;
+    TelemetryDock* telemetryDock() const;
+    PlotsDock* plotsDock() const;
+    CommandsDock* commandsDock() const;
+    ProgramsDock* programsDock() const;
+    BreakpointsDock* breakpointsDock() const;
+    ProgramsModel* programs() const;
+    QMenu* viewMenu() const { return actions_->viewMenu(); }
+    QMenu* editMenu() const { return actions_->editMenu(); }
+    QMenu* helpMenu() const;
+    FindBar* findBar() const;
     // Null until Help is first opened.
-    HelpWindow* helpWindow() const { return helpWindow_; }
+    HelpWindow* helpWindow() const;
     TimeTravelControls* timeTravel() const { return timeTravel_; }
-    Pl0DebugControls* pl0Debug() const { return pl0Debug_; }
+    Pl0DebugControls* pl0Debug() const;
     view3d::FlightView* flightView() const { return flightView_; }
-    QAction* ghostAction() const { return ghostAction_; }
-    MissionController* missions() const { return missions_; }
+    QAction* ghostAction() const { return actions_->ghostAction(); }
+    MissionController* missions() const;
 
-    QAction* runAction() const { return runAction_; }
-    QAction* pauseAction() const { return pauseAction_; }
-    QAction* stopAction() const { return stopAction_; }
-    QAction* stepInstructionAction() const { return stepInstructionAction_; }
-    QAction* stepTickAction() const { return stepTickAction_; }
-    QAction* stepOverAction() const { return stepOverAction_; }
-    QAction* stepOutAction() const { return stepOutAction_; }
-    QAction* runToCursorAction() const { return runToCursorAction_; }
-    QAction* toggleBreakpointAction() const { return toggleBreakpointAction_; }
-    QAction* manualFlightAction() const { return manualFlightAction_; }
-    QComboBox* scenarioBox() const { return scenarioBox_; }
+    QAction* runAction() const { return actions_->runAction(); }
+    QAction* pauseAction() const { return actions_->pauseAction(); }
+    QAction* stopAction() const { return actions_->stopAction(); }
+    QAction* stepInstructionAction() const { return actions_->stepInstructionAction(); }
+    QAction* stepTickAction() const { return actions_->stepTickAction(); }
+    QAction* stepOverAction() const { return actions_->stepOverAction(); }
+    QAction* stepOutAction() const { return actions_->stepOutAction(); }
+    QAction* runToCursorAction() const { return actions_->runToCursorAction(); }
+    QAction* toggleBreakpointAction() const;
+    QAction* manualFlightAction() const { return actions_->manualFlightAction(); }
+    QComboBox* scenarioBox() const { return actions_->scenarioBox(); }
 
     CodeEditor* openFile(const QString& path);
     // After a crash: asks (through `prompt`, given the number of buffers) whether to reopen
@@ -123,91 +126,24 @@ protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
-    void createDocks();
+    WindowContext makeContext();
     void applyDefaultDockSizes();
-    void createActions();
-    void createEditActions();
-    void createMenus();
-    void createEditMenu();
-    void createHelpMenu();
     // The first start's size: most of the screen, not Qt's guess from the docks' hints.
     void fitToScreen();
-    HelpWindow* ensureHelpWindow();
-    void contextHelp();
-    void goToLine();
-    // Manual flight on or off ends the flight in progress: asked first. False: keep flying.
-    bool confirmManualSwitch(bool on);
-    void createStatusBar();
-    void updateProblems(CodeEditor* editor);
-    void updateRecentMenu();
-    void updateActions();
     void onSnapshot(const SimSnapshot& snapshot);
-    void openWithDialog();
-    void toggleBreakpointAtCursor();
-    void connectBreakpointsDock();
-    void connectMissions();
     void setManualFlight(bool on);
 
     Options options_;
     Theme theme_ = Theme::Light;
     SimController* sim_ = nullptr;
     DebugSession* session_ = nullptr;
-    TimeTravelControls* timeTravel_ = nullptr;
-    MissionController* missions_ = nullptr;
-    Pl0DebugControls* pl0Debug_ = nullptr;
     EditorTabs* editors_ = nullptr;
-    ProblemsModel* problemsModel_ = nullptr;
-
-    QDockWidget* editorDock_ = nullptr;
-    ProblemsDock* problemsDock_ = nullptr;
-    RegistersDock* registersDock_ = nullptr;
-    MemoryDock* memoryDock_ = nullptr;
-    TelemetryDock* telemetryDock_ = nullptr;
-    PlotsDock* plotsDock_ = nullptr;
-    CommandsDock* commandsDock_ = nullptr;
-    ProgramsDock* programsDock_ = nullptr;
-    BreakpointsDock* breakpointsDock_ = nullptr;
-    ProgramsModel* programsModel_ = nullptr;
-
+    TimeTravelControls* timeTravel_ = nullptr;
     view3d::FlightView* flightView_ = nullptr;
-    QAction* ghostAction_ = nullptr;
-    QActionGroup* ghostSpans_ = nullptr;
-    QMenu* viewMenu_ = nullptr;
-    QMenu* editMenu_ = nullptr;
-    QMenu* helpMenu_ = nullptr;
-    FindBar* findBar_ = nullptr;
-    HelpWindow* helpWindow_ = nullptr;
-    QList<QAction*> editActions_;
-    QMenu* recentMenu_ = nullptr;
-    QAction* newAction_ = nullptr;
-    QAction* newPl0Action_ = nullptr;
-    QAction* openAction_ = nullptr;
-    QAction* saveAction_ = nullptr;
-    QAction* saveAsAction_ = nullptr;
-    QAction* closeAction_ = nullptr;
-    QAction* reloadAction_ = nullptr;
-    QAction* runAction_ = nullptr;
-    QAction* pauseAction_ = nullptr;
-    QAction* stopAction_ = nullptr;
-    QAction* stepInstructionAction_ = nullptr;
-    QAction* stepTickAction_ = nullptr;
-    QAction* stepOverAction_ = nullptr;
-    QAction* stepLineAction_ = nullptr;
-    QAction* stepOutAction_ = nullptr;
-    QAction* runToCursorAction_ = nullptr;
-    QAction* manualFlightAction_ = nullptr;
-    QAction* toggleBreakpointAction_ = nullptr;
-    QAction* lightThemeAction_ = nullptr;
-    QAction* darkThemeAction_ = nullptr;
-    QComboBox* warpBox_ = nullptr;
-    QComboBox* scenarioBox_ = nullptr; // only when the flight (engine/) is built in
+    WindowDocks* docks_ = nullptr;
+    WindowActions* actions_ = nullptr;
+    StatusFields* status_ = nullptr;
 
-    QLabel* timeLabel_ = nullptr;
-    QLabel* warpLabel_ = nullptr;
-    QLabel* vmLabel_ = nullptr;
-    QLabel* instructionsLabel_ = nullptr;
-    QLabel* backendLabel_ = nullptr;
-    QProgressBar* busyBar_ = nullptr;
     QByteArray defaultState_;
     std::unique_ptr<RecoveryStore> recovery_;
     QList<RecoveryStore::Entry> pendingRecovery_;

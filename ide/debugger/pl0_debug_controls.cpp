@@ -47,6 +47,10 @@ Pl0DebugControls::Pl0DebugControls(DebugSession* session, EditorTabs* editors, Q
     setStepsEnabled(false);
 }
 
+QList<QDockWidget*> Pl0DebugControls::docks() const {
+    return {variablesDock_, assemblyDock_};
+}
+
 void Pl0DebugControls::setSnapshot(const SimSnapshot& s) {
     const bool stopped = s.runState != RunState::Running && s.vmState == vm::MachineState::Ready;
     assemblyDock_->setExecution(session_->editor(), session_->pl0Program(),

@@ -6,6 +6,7 @@
 // the docks and actions and hands in snapshots.
 #pragma once
 
+#include "ide/dock_controller.h"
 #include "ide/sim/sim_snapshot.h"
 #include "ide/theme.h"
 
@@ -21,7 +22,7 @@ class EditorTabs;
 class GeneratedAssemblyDock;
 class VariablesDock;
 
-class Pl0DebugControls : public QObject {
+class Pl0DebugControls : public QObject, public DockController {
     Q_OBJECT
 public:
     Pl0DebugControls(DebugSession* session, EditorTabs* editors, QMainWindow* window);
@@ -32,10 +33,12 @@ public:
     QAction* stepOutLineAction() const { return stepOutLine_; }
     QAction* stepBackLineAction() const { return stepBackLine_; }
 
-    void setSnapshot(const SimSnapshot& snapshot);
+    // Variables, then Generated Assembly.
+    [[nodiscard]] QList<QDockWidget*> docks() const override;
+    void setSnapshot(const SimSnapshot& snapshot) override;
     // The forward steps work with a tab to debug and while nothing runs.
     void setStepsEnabled(bool enabled);
-    void setTheme(Theme theme);
+    void setTheme(Theme theme) override;
 
 private:
     DebugSession* session_;

@@ -49,6 +49,10 @@ CodeEditor* MissionController::missionEditor() const {
     return editor_.data();
 }
 
+QList<QDockWidget*> MissionController::docks() const {
+    return {dock_};
+}
+
 void MissionController::showMissionsWindow(const QString& id) {
     if (!window_) {
         window_ = new MissionsWindow(catalog_.get(), window_parent_);

@@ -5,6 +5,7 @@
 // from Here go to just before it with the debugger's time travel.
 #pragma once
 
+#include "ide/dock_controller.h"
 #include "ide/sim/sim_snapshot.h"
 
 #include <QObject>
@@ -27,7 +28,7 @@ class ObjectivesDock;
 class SimController;
 class TimeTravelControls;
 
-class MissionController : public QObject {
+class MissionController : public QObject, public DockController {
     Q_OBJECT
 public:
     MissionController(SimController* sim, DebugSession* session, EditorTabs* editors,
@@ -37,6 +38,8 @@ public:
     // Missions ▸ Missions… (Ctrl+Shift+M): opens the window.
     [[nodiscard]] QAction* missionsAction() const { return missionsAction_; }
     [[nodiscard]] ObjectivesDock* dock() const { return dock_; }
+    // The Mission dock (it follows the snapshots itself).
+    [[nodiscard]] QList<QDockWidget*> docks() const override;
     // Null until first opened.
     [[nodiscard]] MissionsWindow* missionsWindow() const { return window_; }
     // The latest pass's dialog (null before one).
