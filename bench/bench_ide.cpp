@@ -66,10 +66,10 @@ bool spinUntil(Predicate done) {
 void BM_PauseLatencyAtWarp1000(benchmark::State& state) {
     SimController controller([] { return makeFlightBackend(QStringLiteral("earth")); });
     auto program = std::make_shared<ofs::vm::Program>(ofs::vm::assemble("loop: jmp loop\n"));
-    controller.load(program, {});
-    controller.setWarp(1000);
+    controller.post(&SimWorker::load, program, {});
+    controller.post(&SimWorker::setWarp, 1000);
     for (auto _ : state) {
-        controller.run();
+        controller.post(&SimWorker::run);
         spinUntil([&] { return controller.latest().runState == RunState::Running; });
         // Let it run a while, as a user would before pressing Pause.
         QElapsedTimer warm;
@@ -77,7 +77,7 @@ void BM_PauseLatencyAtWarp1000(benchmark::State& state) {
         while (warm.elapsed() < 200)
             QCoreApplication::processEvents(QEventLoop::AllEvents, 1);
         const auto start = std::chrono::steady_clock::now();
-        controller.pause();
+        controller.post(&SimWorker::pause);
         if (!spinUntil([&] { return controller.latest().runState == RunState::Paused; }))
             state.SkipWithError("the simulation did not pause within 2 s");
         const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;

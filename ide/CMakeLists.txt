@@ -43,8 +43,11 @@ add_library(ofs_ide STATIC
   missions/objectives_dock.cpp
   missions/objectives_model.cpp
   sim/engine_backend.cpp
+  sim/line_targets.cpp
   sim/sim_controller.cpp
+  sim/sim_snapshot.cpp
   sim/sim_worker.cpp
+  sim/stop_filter.cpp
   panels/commands/commands_dock.cpp
   panels/commands/log_model.cpp
   panels/memory/memory_dock.cpp

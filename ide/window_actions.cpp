@@ -224,7 +224,7 @@ void WindowActions::createViewActions() {
     auto applyGhost = [this] {
         const QAction* span = ghostSpans_->checkedAction();
         const double seconds = span ? span->data().toDouble() : kDefaultGhostSpan_s;
-        context_.sim->setGhostSpan(ghost_->isChecked() ? seconds : 0.0);
+        context_.sim->post(&SimWorker::setGhostSpan, ghost_->isChecked() ? seconds : 0.0);
         flightView_->setGhostVisible(ghost_->isChecked());
         docks_->plots()->dock()->setGhostVisible(ghost_->isChecked());
     };
@@ -362,9 +362,11 @@ void WindowActions::createToolBars() {
         connect(scenarioBox_, &QComboBox::currentIndexChanged, this, [this](int i) {
             const QString name = scenarioBox_->itemData(i).toString();
             if (name.isEmpty())
-                context_.sim->setBackendFactory([] { return makeComputerOnlyBackend(); });
+                context_.sim->post(&SimWorker::setBackendFactory,
+                                   [] { return makeComputerOnlyBackend(); });
             else
-                context_.sim->setBackendFactory([name] { return makeFlightBackend(name); });
+                context_.sim->post(&SimWorker::setBackendFactory,
+                                   [name] { return makeFlightBackend(name); });
             context_.showMessage(tr("Scenario: %1").arg(scenarioBox_->itemText(i)), 5000);
         });
         sim->addSeparator();

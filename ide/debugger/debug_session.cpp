@@ -36,8 +36,8 @@ DebugSession::DebugSession(SimController* sim, QObject* parent)
 }
 
 void DebugSession::syncWatchpoints() {
-    sim_->setMemoryWatchpoints(breakpoints_->activeMemoryWatches());
-    sim_->setFlightWatchpoints(breakpoints_->activeFlightWatches());
+    sim_->post(&SimWorker::setMemoryWatchpoints, breakpoints_->activeMemoryWatches());
+    sim_->post(&SimWorker::setFlightWatchpoints, breakpoints_->activeFlightWatches());
 }
 
 const SimSnapshot& DebugSession::latest() const {
@@ -142,8 +142,8 @@ bool DebugSession::start(CodeEditor* editor) {
     if (!takeProgram(editor)) return false;
     loadedAfterSerial_ = sim_->latest().serial;
     memory_->setProgram(*program_);
-    sim_->setBreakpointConditions(breakpointConditions());
-    sim_->load(program_, breakpointAddresses());
+    sim_->post(&SimWorker::setBreakpointConditions, breakpointConditions());
+    sim_->post(&SimWorker::load, program_, breakpointAddresses());
     emit message(tr("Loaded %1: %2 bytes").arg(editor->displayName()).arg(program_->image.size()));
     return true;
 }
@@ -181,21 +181,21 @@ bool DebugSession::canTravel() const {
 }
 
 void DebugSession::stepBackInstruction() {
-    if (canTravel()) sim_->stepBackInstruction();
+    if (canTravel()) sim_->post(&SimWorker::stepBackInstruction);
 }
 
 void DebugSession::stepBackTick() {
-    if (canTravel()) sim_->stepBackTick();
+    if (canTravel()) sim_->post(&SimWorker::stepBackTick);
 }
 
 void DebugSession::reverseContinue() {
     if (!canTravel()) return;
     syncBreakpoints();
-    sim_->reverseContinue();
+    sim_->post(&SimWorker::reverseContinue);
 }
 
 void DebugSession::jumpToTime(double t_s) {
-    if (canTravel()) sim_->jumpToTime(t_s);
+    if (canTravel()) sim_->post(&SimWorker::jumpToTime, t_s);
 }
 
 bool DebugSession::reflyFromHere(CodeEditor* editor) {
@@ -203,8 +203,8 @@ bool DebugSession::reflyFromHere(CodeEditor* editor) {
     editor->assembleNow();
     if (!takeProgram(editor)) return false;
     memory_->setProgram(*program_);
-    sim_->setBreakpointConditions(breakpointConditions());
-    sim_->reflyFrom(program_, breakpointAddresses());
+    sim_->post(&SimWorker::setBreakpointConditions, breakpointConditions());
+    sim_->post(&SimWorker::reflyFrom, program_, breakpointAddresses());
     emit message(tr("Re-flying from %1 with %2: the computer restarts, the rocket flies on")
                      .arg(QString::number(latest().t_s, 'f', 3) + QStringLiteral(" s"),
                           editor->displayName()));
@@ -228,7 +228,7 @@ bool DebugSession::openFlight(CodeEditor* editor, const QString& path) {
     if (!takeProgram(editor)) return false;
     loadedAfterSerial_ = sim_->latest().serial;
     memory_->setProgram(*program_);
-    sim_->setBreakpointConditions(breakpointConditions());
+    sim_->post(&SimWorker::setBreakpointConditions, breakpointConditions());
     sim_->loadRecording(path, program_, breakpointAddresses());
     return true;
 }
@@ -243,7 +243,7 @@ void DebugSession::setManual(bool manual) {
         start(editor_);
     } else {
         program_.reset();
-        sim_->stop();
+        sim_->post(&SimWorker::stop);
     }
 }
 
@@ -259,18 +259,18 @@ void DebugSession::startManual() {
     callStack_->setPl0Program(nullptr);
     loadedAfterSerial_ = sim_->latest().serial;
     memory_->setProgram(*program_);
-    sim_->setBreakpointConditions({});
-    sim_->load(program_, {});
+    sim_->post(&SimWorker::setBreakpointConditions, {});
+    sim_->post(&SimWorker::load, program_, {});
 }
 
 void DebugSession::manualCommand(std::uint32_t code, double value) {
-    if (manual_) sim_->manualCommand(code, value);
+    if (manual_) sim_->post(&SimWorker::manualCommand, code, value);
 }
 
 void DebugSession::run(CodeEditor* editor) {
     if (manual_) {
         if (sim_->latest().runState == RunState::Finished) startManual();
-        sim_->run();
+        sim_->post(&SimWorker::run);
         return;
     }
     editor = debuggedEditor(editor);
@@ -280,17 +280,17 @@ void DebugSession::run(CodeEditor* editor) {
         editor_->program().ok() && editor_->program().image != program_->image)
         emit message(tr("The program was edited: it flies on as loaded. Re-fly from Here "
                         "(Ctrl+Shift+R) flies the edited one from this moment"));
-    sim_->run();
+    sim_->post(&SimWorker::run);
 }
 
 void DebugSession::pause() {
-    sim_->pause();
+    sim_->post(&SimWorker::pause);
 }
 
 void DebugSession::stop() {
     if (!program_) return;
     if (manual_) {
-        sim_->stop();
+        sim_->post(&SimWorker::stop);
         return;
     }
     // Stop also picks up edits: the next run starts from the program as it now reads.
@@ -298,32 +298,32 @@ void DebugSession::stop() {
         start(editor_);
         return;
     }
-    sim_->stop();
+    sim_->post(&SimWorker::stop);
 }
 
 void DebugSession::stepInstruction(CodeEditor* editor) {
     if (!manual_ && !ensureStarted(debuggedEditor(editor))) return;
-    sim_->stepInstruction();
+    sim_->post(&SimWorker::stepInstruction);
 }
 
 void DebugSession::stepTick(CodeEditor* editor) {
     if (!manual_ && !ensureStarted(debuggedEditor(editor))) return;
-    sim_->stepTick();
+    sim_->post(&SimWorker::stepTick);
 }
 
 void DebugSession::stepOver(CodeEditor* editor) {
     if (!manual_ && !ensureStarted(debuggedEditor(editor))) return;
-    sim_->stepOver();
+    sim_->post(&SimWorker::stepOver);
 }
 
 void DebugSession::stepLine(CodeEditor* editor) {
     if (!manual_ && !ensureStarted(debuggedEditor(editor))) return;
-    sim_->stepLine();
+    sim_->post(&SimWorker::stepLine);
 }
 
 void DebugSession::stepOut(CodeEditor* editor) {
     if (!manual_ && !ensureStarted(debuggedEditor(editor))) return;
-    sim_->stepOut();
+    sim_->post(&SimWorker::stepOut);
 }
 
 QList<quint32> DebugSession::lineStepCandidates(bool prologues) const {
@@ -341,12 +341,12 @@ QList<quint32> DebugSession::lineStepCandidates(bool prologues) const {
 
 void DebugSession::stepIntoLine(CodeEditor* editor) {
     if (manual_ || !ensureStarted(debuggedEditor(editor))) return;
-    sim_->stepIntoLine(lineStepCandidates(false));
+    sim_->post(&SimWorker::stepIntoLine, lineStepCandidates(false));
 }
 
 void DebugSession::stepOutLine(CodeEditor* editor) {
     if (manual_ || !ensureStarted(debuggedEditor(editor))) return;
-    sim_->stepOutLine(lineStepCandidates(false));
+    sim_->post(&SimWorker::stepOutLine, lineStepCandidates(false));
 }
 
 void DebugSession::stepBackLine() {
@@ -355,7 +355,7 @@ void DebugSession::stepBackLine() {
                         "first)"));
         return;
     }
-    sim_->stepBackLine(lineStepCandidates(true));
+    sim_->post(&SimWorker::stepBackLine, lineStepCandidates(true));
 }
 
 void DebugSession::runToLine(CodeEditor* editor, int line) {
@@ -371,16 +371,16 @@ void DebugSession::runToLine(CodeEditor* editor, int line) {
         emit message(tr("No code at or after line %1").arg(line));
         return;
     }
-    sim_->runTo(*address);
+    sim_->post(&SimWorker::runTo, *address);
 }
 
 void DebugSession::setWarp(double warp) {
-    sim_->setWarp(warp);
+    sim_->post(&SimWorker::setWarp, warp);
 }
 
 bool DebugSession::runUntil(CodeEditor* editor, double t_s) {
     if (!ensureStarted(editor)) return false;
-    sim_->runUntil(t_s);
+    sim_->post(&SimWorker::runUntil, t_s);
     return true;
 }
 
@@ -398,8 +398,8 @@ void DebugSession::clearWatchpoints() {
 
 void DebugSession::syncBreakpoints() {
     if (!program_) return;
-    sim_->setBreakpointConditions(breakpointConditions());
-    sim_->setBreakpoints(breakpointAddresses());
+    sim_->post(&SimWorker::setBreakpointConditions, breakpointConditions());
+    sim_->post(&SimWorker::setBreakpoints, breakpointAddresses());
 }
 
 QHash<quint32, BreakpointCondition> DebugSession::breakpointConditions() const {

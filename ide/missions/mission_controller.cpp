@@ -79,7 +79,7 @@ bool MissionController::start(const QString& id) {
         return false;
     }
     // The flight first: the program loaded below goes into the mission's scenario.
-    sim_->setBackendFactory([mission] { return makeMissionBackend(mission); });
+    sim_->post(&SimWorker::setBackendFactory, [mission] { return makeMissionBackend(mission); });
     const QString source = QString::fromStdString(mission->scenarioSource);
     emit scenarioChosen(mission->scenario.computerOnly ? QString() : source);
     // Starting the same mission again reuses its tab while it holds nothing of the student's.

@@ -1,6 +1,6 @@
 // The UI thread's handle on the simulation thread: it owns the QThread and the SimWorker,
-// forwards commands to it as queued calls and hands out the latest snapshot. Nothing here
-// blocks on the simulation.
+// forwards commands to it as queued calls (post(), one for every SimWorker method) and hands
+// out the latest snapshot. Nothing here blocks on the simulation.
 #pragma once
 
 #include "ide/sim/sim_snapshot.h"
@@ -8,6 +8,9 @@
 
 #include <QObject>
 #include <QThread>
+
+#include <type_traits>
+#include <utility>
 
 namespace ofs::ide {
 
@@ -17,38 +20,24 @@ public:
     explicit SimController(SimWorker::BackendFactory factory, QObject* parent = nullptr);
     ~SimController() override;
 
-    void load(std::shared_ptr<const vm::Program> program, const QList<quint32>& breakpoints);
-    void run();
-    void pause();
-    void stepInstruction();
-    void stepTick();
-    void stop();
-    void setWarp(double warp);
-    void setBreakpoints(const QList<quint32>& addresses);
-    void setBreakpointConditions(const QHash<quint32, BreakpointCondition>& conditions);
-    void setWatchpoints(const QList<vm::WatchRange>& ranges);
-    void setMemoryWatchpoints(const QList<MemoryWatchpoint>& watches);
-    void setFlightWatchpoints(const QList<FlightWatchpoint>& watches);
-    void manualCommand(std::uint32_t code, double value);
-    void runUntil(double t_s);
-    void runTo(std::uint32_t address);
-    void stepOver();
-    void stepLine();
-    void stepOut();
-    void stepIntoLine(const QList<quint32>& candidates);
-    void stepOutLine(const QList<quint32>& candidates);
-    void stepBackLine(const QList<quint32>& candidates);
-    void setBackendFactory(SimWorker::BackendFactory factory);
-    // Time travel (see SimWorker).
-    void jumpToTime(double t_s);
-    void stepBackInstruction();
-    void stepBackTick();
-    void reverseContinue();
-    void reflyFrom(std::shared_ptr<const vm::Program> program, const QList<quint32>& breakpoints);
+    // Every command to the simulation: `method` called on the worker, on the simulation
+    // thread, with copies of `args` (converted to the method's parameters here, so `{}` works):
+    // `sim->post(&SimWorker::stepOver)`, `sim->post(&SimWorker::setWarp, 4.0)`.
+    template <typename... Params>
+    void post(void (SimWorker::*method)(Params...), std::type_identity_t<Params>... args) {
+        QMetaObject::invokeMethod(
+            worker_,
+            [w = worker_, method,
+             ... copies = std::decay_t<Params>(std::forward<Params>(args))]() mutable {
+                (w->*method)(std::move(copies)...);
+            },
+            Qt::QueuedConnection);
+    }
+    // Saving or opening a flight: post()ed, and fileWorkStarted first (a replay can take
+    // seconds).
     void saveRecording(const QString& path, const QString& programFile);
     void loadRecording(const QString& path, std::shared_ptr<const vm::Program> program,
                        const QList<quint32>& breakpoints);
-    void setGhostSpan(double seconds);
 
     const SimSnapshot& latest() const { return latest_; }
 
@@ -62,11 +51,6 @@ signals:
     void fileWorkFinished();
 
 private:
-    template <typename F>
-    void post(F&& f) {
-        QMetaObject::invokeMethod(worker_, std::forward<F>(f), Qt::QueuedConnection);
-    }
-
     QThread thread_;
     SimWorker* worker_;
     SimSnapshot latest_;

@@ -1,61 +1,12 @@
 #include "ide/sim/sim_worker.h"
 
 #include "ide/debugger/call_stack.h"
-#include "vm/isa.h"
+#include "ide/sim/line_targets.h"
 
 #include <algorithm>
-#include <cmath>
-#include <cstring>
 #include <utility>
 
 namespace ofs::ide {
-
-QString runStateName(RunState state) {
-    switch (state) {
-    case RunState::NoProgram:
-        return QObject::tr("not started");
-    case RunState::Stopped:
-        return QObject::tr("stopped");
-    case RunState::Running:
-        return QObject::tr("running");
-    case RunState::Paused:
-        return QObject::tr("paused");
-    case RunState::Finished:
-        return QObject::tr("finished");
-    }
-    return {};
-}
-
-QString vmStateName(vm::MachineState state) {
-    switch (state) {
-    case vm::MachineState::Ready:
-        return QObject::tr("ready");
-    case vm::MachineState::Halted:
-        return QObject::tr("halted");
-    case vm::MachineState::Faulted:
-        return QObject::tr("fault");
-    }
-    return {};
-}
-
-QString warpText(const SimSnapshot& s) {
-    const auto factor = [](double w) {
-        if (w < 1) return QStringLiteral("×1/%1").arg(1 / w);
-        return QStringLiteral("×%1").arg(w, 0, 'f', w < 10 && w != std::floor(w) ? 1 : 0);
-    };
-    QString text =
-        QObject::tr("warp %1").arg(s.warp < 1 ? factor(s.warp) : QStringLiteral("×%1").arg(s.warp));
-    if (s.achievedWarp > 0 && s.achievedWarp < 0.95 * s.warp)
-        text += QObject::tr(" (%1 achieved)").arg(factor(s.achievedWarp));
-    return text;
-}
-
-double readMemoryDouble(const QByteArray& memory, std::uint32_t address) {
-    double value = 0;
-    if (address + sizeof value <= static_cast<std::uint32_t>(memory.size()))
-        std::memcpy(&value, memory.constData() + address, sizeof value); // little-endian host
-    return value;
-}
 
 SimWorker::SimWorker(BackendFactory factory, QObject* parent)
     : QObject(parent), factory_(std::move(factory)), frameTimer_(this), viewPoll_(this) {
@@ -91,10 +42,9 @@ void SimWorker::adopt(std::unique_ptr<SimBackend> backend,
     program_ = std::move(program);
     manualQueue_.clear();
     backend_->setGhostSpan(ghostSpan_s_);
-    backend_->machine().setBreakpointFilter(this);
-    // A copy: stop() and setBackendFactory() pass breakpoints_ itself.
+    // A copy: stop() and setBackendFactory() pass the filter's breakpoints themselves.
     setBreakpoints(QList<quint32>(breakpoints));
-    setMemoryWatchpoints(memoryWatches_);
+    filter_.installWatches(backend_->machine());
     primeFlightWatches();
     missionSeen_ = backend_->missionProgress().status;
     until_s_.reset();
@@ -103,7 +53,7 @@ void SimWorker::adopt(std::unique_ptr<SimBackend> backend,
 
 void SimWorker::setBackendFactory(BackendFactory factory) {
     factory_ = std::move(factory);
-    if (program_) load(program_, breakpoints_);
+    if (program_) load(program_, filter_.breakpoints());
 }
 
 void SimWorker::setGhostSpan(double seconds) {
@@ -112,14 +62,8 @@ void SimWorker::setGhostSpan(double seconds) {
 }
 
 void SimWorker::setBreakpoints(const QList<quint32>& addresses) {
-    breakpoints_ = addresses;
-    if (!backend_) return;
-    vm::Machine& m = backend_->machine();
-    m.clearBreakpoints();
-    for (quint32 a : addresses)
-        m.setBreakpoint(a);
-    for (quint32 t : cursorTargets_)
-        m.setBreakpoint(t);
+    filter_.setBreakpoints(addresses);
+    if (backend_) filter_.installBreakpoints(backend_->machine());
 }
 
 void SimWorker::setWarp(double warp) {
@@ -158,7 +102,7 @@ void SimWorker::pause() {
 
 void SimWorker::stop() {
     if (!program_) return;
-    load(program_, breakpoints_);
+    load(program_, filter_.breakpoints());
 }
 
 void SimWorker::stepInstruction() {
@@ -185,45 +129,6 @@ void SimWorker::stepTick() {
     publish(stop);
 }
 
-bool SimWorker::cursorStops(const vm::Machine& machine) const {
-    return cursorTargets_.contains(machine.registers().pc) &&
-           machine.registers().sp >= cursorMinSp_;
-}
-
-bool SimWorker::breakpointStops(std::uint32_t pc) const {
-    const vm::Machine& m = backend_->machine();
-    if (cursorStops(m)) return true;
-    // Only the cursor's, and its stack condition does not hold (a deeper return): run on.
-    if (cursorTargets_.contains(pc) && !breakpoints_.contains(pc)) return false;
-    return conditionHolds(m);
-}
-
-bool SimWorker::conditionHolds(const vm::Machine& machine) const {
-    const auto it = conditions_.constFind(machine.registers().pc);
-    return it == conditions_.constEnd() || it->holds(machine);
-}
-
-bool SimWorker::stopsAt(const vm::Machine& machine) {
-    // Asked at every hit, so a hot loop's breakpoint keeps its condition at hand.
-    const std::uint32_t pc = machine.registers().pc;
-    if (cursorTargets_.contains(pc)) {
-        if (machine.registers().sp >= cursorMinSp_) return true;
-        if (!breakpoints_.contains(pc)) return false;
-    }
-    if (pc != cachedPc_) {
-        const auto it = conditions_.constFind(pc);
-        cachedPc_ = pc;
-        cachedCondition_ = it == conditions_.constEnd() ? nullptr : &*it;
-    }
-    return !cachedCondition_ || cachedCondition_->holds(machine);
-}
-
-PauseReason SimWorker::breakpointReason(std::uint32_t pc) const {
-    return cursorTargets_.contains(pc) && cursorStops(backend_->machine())
-               ? cursorReason_
-               : PauseReason::Breakpoint;
-}
-
 void SimWorker::setWatchpoints(const QList<vm::WatchRange>& ranges) {
     QList<MemoryWatchpoint> watches;
     for (const vm::WatchRange& r : ranges)
@@ -232,21 +137,8 @@ void SimWorker::setWatchpoints(const QList<vm::WatchRange>& ranges) {
 }
 
 void SimWorker::setMemoryWatchpoints(const QList<MemoryWatchpoint>& watches) {
-    memoryWatches_ = watches;
-    if (!backend_) return;
-    vm::Machine& m = backend_->machine();
-    m.clearWatchpoints();
-    for (const MemoryWatchpoint& w : watches)
-        m.addWatchpoint(w.watch.range());
-}
-
-bool SimWorker::memoryWatchStops(const vm::RunResult& stop) {
-    for (const MemoryWatchpoint& w : memoryWatches_)
-        if (w.watch.stops(backend_->machine(), stop.watchAddress, stop.watchSize)) {
-            firedWatch_ = w.id;
-            return true;
-        }
-    return false;
+    filter_.setMemoryWatches(watches);
+    if (backend_) filter_.installWatches(backend_->machine());
 }
 
 void SimWorker::setFlightWatchpoints(const QList<FlightWatchpoint>& watches) {
@@ -297,9 +189,7 @@ void SimWorker::offerManualCommands() {
 }
 
 void SimWorker::setBreakpointConditions(const QHash<quint32, BreakpointCondition>& conditions) {
-    conditions_ = conditions;
-    cachedPc_ = vm::kMemorySize; // no address: look up afresh
-    cachedCondition_ = nullptr;
+    filter_.setConditions(conditions);
 }
 
 TickStatus SimWorker::tickThrough(PauseReason& stop) {
@@ -307,31 +197,14 @@ TickStatus SimWorker::tickThrough(PauseReason& stop) {
     // breakpoint or store it just stopped at).
     TickStatus result = backend_->tick();
     while (result == TickStatus::MidTick) {
-        if (const auto reason = standingStop()) {
+        if (const auto reason =
+                filter_.standingStop(backend_->machine(), backend_->lastStop(), firedWatch_)) {
             stop = *reason;
             return result;
         }
         result = backend_->tick();
     }
     return result;
-}
-
-std::optional<PauseReason> SimWorker::standingStop() {
-    const vm::RunResult stop = backend_->lastStop();
-    const std::uint32_t pc = backend_->machine().registers().pc;
-    switch (stop.reason) {
-    case vm::StopReason::Breakpoint:
-        if (breakpointStops(pc)) return breakpointReason(pc);
-        return std::nullopt;
-    case vm::StopReason::Watchpoint:
-        if (memoryWatchStops(stop)) return PauseReason::Watchpoint;
-        // Resuming would step over a breakpoint on the instruction after the store.
-        if (backend_->machine().hasBreakpoint(pc) && breakpointStops(pc))
-            return breakpointReason(pc);
-        return std::nullopt;
-    default:
-        return PauseReason::Step;
-    }
 }
 
 bool SimWorker::advanceOneTick() {
@@ -415,12 +288,7 @@ void SimWorker::stopRunning(RunState state, PauseReason reason) {
 }
 
 void SimWorker::clearCursorTarget() {
-    if (cursorTargets_.isEmpty() || !backend_) return;
-    for (quint32 t : cursorTargets_)
-        if (!breakpoints_.contains(t)) backend_->machine().setBreakpoint(t, false);
-    cursorTargets_.clear();
-    cursorMinSp_ = 0;
-    cursorReason_ = PauseReason::Cursor;
+    if (backend_) filter_.clearTargets(&backend_->machine());
 }
 
 void SimWorker::runTo(std::uint32_t address) {
@@ -434,12 +302,7 @@ void SimWorker::runToTarget(std::uint32_t address, std::uint32_t minSp, PauseRea
 void SimWorker::runToTargets(const QSet<quint32>& addresses, std::uint32_t minSp,
                              PauseReason reason) {
     if (!backend_ || state_ == RunState::Running || state_ == RunState::Finished) return;
-    clearCursorTarget();
-    cursorTargets_ = addresses;
-    cursorMinSp_ = minSp;
-    cursorReason_ = reason;
-    for (quint32 a : addresses)
-        backend_->machine().setBreakpoint(a);
+    filter_.setTargets(backend_->machine(), addresses, minSp, reason);
     run();
 }
 
@@ -450,12 +313,9 @@ void SimWorker::stepLine() {
     if (!backend_ || !program_ || state_ == RunState::Running || state_ == RunState::Finished)
         return;
     const vm::Machine& m = backend_->machine();
-    const vm::SourceSpan* here = program_->spanAt(m.registers().pc);
-    QSet<quint32> targets;
-    if (here && m.state() == vm::MachineState::Ready)
-        for (const vm::SourceSpan& s : program_->spans)
-            if (s.isCode && s.line > 0 && (s.file != here->file || s.line != here->line))
-                targets.insert(s.address);
+    const QSet<quint32> targets = m.state() == vm::MachineState::Ready
+                                      ? nextLineTargets(*program_, m.registers().pc)
+                                      : QSet<quint32>{};
     if (targets.isEmpty()) {
         stepInstruction();
         return;
@@ -463,23 +323,12 @@ void SimWorker::stepLine() {
     runToTargets(targets, m.registers().sp, PauseReason::Step);
 }
 
-QSet<quint32> SimWorker::otherLines(const QList<quint32>& candidates, std::uint32_t address) const {
-    const vm::SourceSpan* here = program_->spanAt(address);
-    const QSet<quint32> allowed(candidates.begin(), candidates.end());
-    QSet<quint32> targets;
-    for (const vm::SourceSpan& s : program_->spans)
-        if (s.isCode && s.line > 0 && (allowed.isEmpty() || allowed.contains(s.address)) &&
-            (!here || s.file != here->file || s.line != here->line))
-            targets.insert(s.address);
-    return targets;
-}
-
 void SimWorker::stepIntoLine(const QList<quint32>& candidates) {
     if (!backend_ || !program_ || state_ == RunState::Running || state_ == RunState::Finished)
         return;
     const vm::Machine& m = backend_->machine();
     const QSet<quint32> targets = m.state() == vm::MachineState::Ready
-                                      ? otherLines(candidates, m.registers().pc)
+                                      ? otherLineTargets(*program_, candidates, m.registers().pc)
                                       : QSet<quint32>{};
     if (targets.isEmpty()) {
         stepInstruction();
@@ -500,7 +349,7 @@ void SimWorker::stepOutLine(const QList<quint32>& candidates) {
         return;
     }
     // The caller's line goes on after the return: its next line is where this stops.
-    QSet<quint32> targets = otherLines(candidates, frames.front().callAddress);
+    QSet<quint32> targets = otherLineTargets(*program_, candidates, frames.front().callAddress);
     if (targets.isEmpty()) targets.insert(frames.front().returnAddress);
     runToTargets(targets, frames.front().slot + 4, PauseReason::Step);
 }
@@ -508,56 +357,19 @@ void SimWorker::stepOutLine(const QList<quint32>& candidates) {
 void SimWorker::stepBackLine(const QList<quint32>& candidates) {
     if (!backend_ || !program_ || !backend_->canTravel()) return;
     frameTimer_.stop();
-    const std::uint32_t sp = backend_->machine().registers().sp;
-    std::vector<std::uint32_t> addresses;
-    QSet<quint32> lineStarts; // the first instruction of each line
-    QSet<QPair<int, int>> seen;
-    const QSet<quint32> allowed(candidates.begin(), candidates.end());
-    for (const vm::SourceSpan& s : program_->spans) {
-        if (!s.isCode || s.line <= 0 || (!allowed.isEmpty() && !allowed.contains(s.address)))
-            continue;
-        addresses.push_back(s.address);
-        if (!seen.contains({s.file, s.line})) lineStarts.insert(s.address);
-        seen.insert({s.file, s.line});
-    }
-    // Every candidate is a breakpoint, so the filter sees them all in the order they ran and
-    // knows the line before each: a hit is an instruction of another line than the one before
-    // it (a line's entry), at this depth or shallower. The search replays the history one
-    // keyframe interval at a time, each from its start: there the line before is not known,
-    // and a line's first instruction counts as its entry.
-    struct Seen {
-        std::uint64_t count = 0;
-        const vm::SourceSpan* line = nullptr;
-    };
-    auto last = std::make_shared<Seen>();
-    const std::shared_ptr<const vm::Program> program = program_;
-    const auto accept = [program, last, lineStarts, sp](const vm::Machine& m) {
-        const std::uint64_t count = m.instructionCount();
-        const vm::SourceSpan* span = program->spanAt(m.registers().pc);
-        const bool known = last->line && count > last->count;
-        const bool entry =
-            known ? span && (span->file != last->line->file || span->line != last->line->line)
-                  : lineStarts.contains(m.registers().pc);
-        last->count = count;
-        last->line = span;
-        return entry && m.registers().sp >= sp;
-    };
-    const bool hit = backend_->reverseContinue(addresses, accept);
+    const LineEntrySearch search =
+        lineEntrySearch(program_, candidates, backend_->machine().registers().sp);
+    const bool hit = backend_->reverseContinue(search.addresses, search.accept);
     landed(true, hit ? PauseReason::Step : PauseReason::Travelled);
 }
 
 void SimWorker::stepOver() {
     if (!backend_ || state_ == RunState::Running || state_ == RunState::Finished) return;
     const vm::Machine& m = backend_->machine();
-    const vm::Registers& regs = m.registers();
-    const auto callSize = static_cast<std::uint32_t>(
-        vm::instructionByOpcode(static_cast<std::uint8_t>(vm::Opcode::Call))->size());
-    if (m.state() != vm::MachineState::Ready || regs.pc + callSize > vm::kMemorySize ||
-        m.memory()[regs.pc] != static_cast<std::uint8_t>(vm::Opcode::Call)) {
+    if (const auto after = stepOverTarget(m))
+        runToTarget(*after, m.registers().sp, PauseReason::Step);
+    else
         stepInstruction();
-        return;
-    }
-    runToTarget(regs.pc + callSize, regs.sp, PauseReason::Step);
 }
 
 void SimWorker::stepOut() {
@@ -595,9 +407,10 @@ void SimWorker::stepBackTick() {
 void SimWorker::reverseContinue() {
     if (!backend_ || !backend_->canTravel()) return;
     frameTimer_.stop();
-    const std::vector<std::uint32_t> addresses(breakpoints_.begin(), breakpoints_.end());
+    const QList<quint32>& breakpoints = filter_.breakpoints();
+    const std::vector<std::uint32_t> addresses(breakpoints.begin(), breakpoints.end());
     const bool hit = backend_->reverseContinue(
-        addresses, [this](const vm::Machine& m) { return conditionHolds(m); });
+        addresses, [this](const vm::Machine& m) { return filter_.conditionHolds(m); });
     landed(true, hit ? PauseReason::Breakpoint : PauseReason::Travelled);
 }
 

@@ -9,6 +9,7 @@
 #include "ide/manual_flight.h"
 #include "ide/sim/sim_backend.h"
 #include "ide/sim/sim_snapshot.h"
+#include "ide/sim/stop_filter.h"
 
 #include <QElapsedTimer>
 #include <QHash>
@@ -23,9 +24,9 @@
 
 namespace ofs::ide {
 
-// The worker is also the VM's breakpoint filter: a conditional breakpoint whose condition is
-// false lets the VM run on inside its slice, without stopping the tick.
-class SimWorker : public QObject, private vm::BreakpointFilter {
+// Whether a stop inside a tick stands is its StopFilter's (stop_filter.h); where a step by line
+// goes, line_targets.h's.
+class SimWorker : public QObject {
     Q_OBJECT
 public:
     using BackendFactory = std::function<std::unique_ptr<SimBackend>()>;
@@ -122,27 +123,12 @@ private:
     void publish(PauseReason reason);
     void offerManualCommands();
     void clearCursorTarget();
-    // The code addresses among `candidates` (all with a line, when empty) whose line is not
-    // that of `address`.
-    QSet<quint32> otherLines(const QList<quint32>& candidates, std::uint32_t address) const;
     void runToTarget(std::uint32_t address, std::uint32_t minSp, PauseReason reason);
     void runToTargets(const QSet<quint32>& addresses, std::uint32_t minSp, PauseReason reason);
-    // The cursor target is at `machine`'s PC and its stack condition holds.
-    bool cursorStops(const vm::Machine& machine) const;
-    // Why the VM's stop inside the tick stands, or nullopt when the run goes on over it.
-    std::optional<PauseReason> standingStop();
-    // At a breakpoint: does it stop here (its condition holds, or it has none)?
-    bool breakpointStops(std::uint32_t pc) const;
-    // The condition on the breakpoint at `machine`'s PC holds, or it has none.
-    bool conditionHolds(const vm::Machine& machine) const;
     // `backend` (loaded) becomes the one simulated, with this worker's breakpoints, watchpoints
     // and ghost-run span.
     void adopt(std::unique_ptr<SimBackend> backend, std::shared_ptr<const vm::Program> program,
                const QList<quint32>& breakpoints);
-    bool stopsAt(const vm::Machine& machine) override;    // vm::BreakpointFilter
-    PauseReason breakpointReason(std::uint32_t pc) const; // Breakpoint or Cursor
-    // After a watched store: does one of the memory watchpoints stop (and which)?
-    bool memoryWatchStops(const vm::RunResult& stop);
     // After a completed tick: the flight watchpoint that fired, if any.
     bool flightWatchFired();
     void primeFlightWatches();
@@ -152,7 +138,6 @@ private:
     BackendFactory factory_;
     std::unique_ptr<SimBackend> backend_;
     std::shared_ptr<const vm::Program> program_;
-    QList<quint32> breakpoints_;
     QTimer frameTimer_;
     QTimer viewPoll_; // while stopped, until the backend's predictions are in
     QElapsedTimer frameClock_;
@@ -164,13 +149,7 @@ private:
     double achievedFrom_s_ = 0.0; // simulated time when achievedClock_ started
     double achievedWarp_ = 0.0;
     std::optional<double> until_s_;
-    QSet<quint32> cursorTargets_;   // one-shot breakpoints for runTo(), steps over/out/line
-    std::uint32_t cursorMinSp_ = 0; // … that stops only with sp at least this
-    PauseReason cursorReason_ = PauseReason::Cursor;
-    QHash<quint32, BreakpointCondition> conditions_;
-    std::uint32_t cachedPc_ = vm::kMemorySize;             // stopsAt()'s last lookup …
-    const BreakpointCondition* cachedCondition_ = nullptr; // … and what it found
-    QList<MemoryWatchpoint> memoryWatches_;
+    StopFilter filter_; // breakpoints, their conditions, the steps' targets, memory watches
     QList<FlightWatchpoint> flightWatches_;
     FlightWatcher flightWatcher_;
     std::uint64_t watchedTick_ = 0; // the tick flight watchpoints were last checked after

@@ -232,10 +232,10 @@ private slots:
     void controllerRunsTheWorkerOnItsOwnThread() {
         SimController sim([] { return makeComputerOnlyBackend(); });
         QSignalSpy spy(&sim, &SimController::snapshot);
-        sim.load(assembled("loop: jmp loop\n"), {});
-        sim.run();
+        sim.post(&SimWorker::load, assembled("loop: jmp loop\n"), {});
+        sim.post(&SimWorker::run);
         QTRY_VERIFY(sim.latest().ticks > 10);
-        sim.pause();
+        sim.post(&SimWorker::pause);
         QTRY_COMPARE(sim.latest().runState, RunState::Paused);
     }
 
