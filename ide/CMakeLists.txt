@@ -17,9 +17,11 @@ add_library(ofs_ide STATIC
   icons.cpp
   editor/asm_lexer.cpp
   editor/code_editor.cpp
+  editor/completion.cpp
   editor/editor_dock.cpp
   editor/pl0_lexer.cpp
   editor/generated_assembly.cpp
+  editor/hover_text.cpp
   editor/editor_tabs.cpp
   editor/file_io.cpp
   editor/find_bar.cpp

@@ -4,11 +4,10 @@
 
 #include "ide/debugger/breakpoint_condition.h"
 #include "ide/editor/asm_lexer.h"
+#include "ide/editor/completion.h"
+#include "ide/editor/hover_text.h"
 #include "ide/editor/pl0_lexer.h"
 #include "pl0/compiler.h"
-#include "pl0/lexer.h"
-#include "vm/isa.h"
-#include "vm/memory_map.h"
 
 #include <Qsci/qscistyle.h>
 
@@ -20,7 +19,6 @@
 #include <QKeyEvent>
 #include <QMessageBox>
 #include <QPainter>
-#include <QRegularExpression>
 #include <QShortcut>
 #include <QToolTip>
 #include <Qsci/qscicommand.h>
@@ -55,92 +53,6 @@ QImage markerImage(const QColor& fill, QChar glyph, bool triangle) {
     p.setPen(triangle ? Qt::black : Qt::white);
     p.drawText(QRectF(0, triangle ? 2 : 0, 14, 14), Qt::AlignCenter, QString(glyph));
     return image;
-}
-
-QString htmlEscape(std::string_view s) {
-    return QString::fromUtf8(s.data(), s.size()).toHtmlEscaped();
-}
-
-// The operands named with the role letters the description uses ("fld fD, rA" for
-// "fD = double at address rA"), so the signature and the description read alike. The letters
-// of each register kind are taken in the order they first appear; an operand the description
-// names no letter for keeps its kind's name (rN, fN, value, label|address).
-QString operandSignature(const vm::InstructionInfo& info) {
-    const QString description =
-        QString::fromUtf8(info.description.data(), static_cast<qsizetype>(info.description.size()));
-    QStringList intRoles, floatRoles;
-    static const QRegularExpression role(QStringLiteral("\\b([rf])([A-Z])\\b"));
-    for (auto it = role.globalMatch(description); it.hasNext();) {
-        const QString name = it.next().captured(0);
-        QStringList& roles = name.startsWith(QLatin1Char('r')) ? intRoles : floatRoles;
-        if (!roles.contains(name)) roles << name;
-    }
-    const bool namesValue = description.contains(QLatin1String("value"));
-    QStringList parts;
-    int nextInt = 0, nextFloat = 0;
-    for (int i = 0; i < info.operandCount; ++i) {
-        const vm::OperandKind kind = info.operands[i];
-        if (kind == vm::OperandKind::IntReg && nextInt < intRoles.size()) {
-            parts << intRoles[nextInt++];
-        } else if (kind == vm::OperandKind::FloatReg && nextFloat < floatRoles.size()) {
-            parts << floatRoles[nextFloat++];
-        } else if ((kind == vm::OperandKind::Imm32 || kind == vm::OperandKind::Float64) &&
-                   namesValue) {
-            parts << QStringLiteral("value");
-        } else {
-            const auto name = vm::operandKindName(kind);
-            parts << QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size()));
-        }
-    }
-    return parts.join(QStringLiteral(", "));
-}
-
-// The names a Flight PL/0 text declares (constants, variables, parameters, procedures and
-// functions), read from its tokens so that a program with errors, as one being typed has,
-// still offers them.
-QStringList declaredPl0Names(const std::string& source) {
-    pl0::Diagnostics ignored;
-    const std::vector<pl0::Token> tokens = pl0::tokenize(source, ignored);
-    enum class Section { None, Const, Var, Parameters } section = Section::None;
-    QStringList names;
-    const QStringList lines = QString::fromStdString(source).split(QLatin1Char('\n'));
-    // As written: the tokens keep names in lower case.
-    const auto spelt = [&](const pl0::Token& t) {
-        const QString line = lines.value(t.line - 1);
-        const QString text = line.mid(t.column - 1, t.length);
-        return text.compare(QString::fromStdString(t.text), Qt::CaseInsensitive) == 0
-                   ? text
-                   : QString::fromStdString(t.text);
-    };
-    const auto isName = [](const pl0::Token& t) { return t.kind == pl0::Token::Kind::Name; };
-    for (std::size_t i = 0; i < tokens.size(); ++i) {
-        const pl0::Token& t = tokens[i];
-        const pl0::Token* next = i + 1 < tokens.size() ? &tokens[i + 1] : nullptr;
-        if (isName(t) && (t.text == "procedure" || t.text == "function")) {
-            if (next && isName(*next)) names << spelt(*next);
-            section = Section::None;
-            if (i + 2 < tokens.size() && tokens[i + 2].text == "(") section = Section::Parameters;
-            i += 1;
-            continue;
-        }
-        if (isName(t) && t.text == "const")
-            section = Section::Const;
-        else if (isName(t) && t.text == "var")
-            section = Section::Var;
-        else if (isName(t) && t.text == "begin")
-            section = Section::None;
-        else if (t.text == ")" && section == Section::Parameters)
-            section = Section::None;
-        else if (isName(t) && section != Section::None && next &&
-                 (next->text == "," || next->text == ":" ||
-                  (section == Section::Const && next->text == "=") ||
-                  (section == Section::Var && next->text == ";")))
-            names << spelt(t);
-    }
-    names.removeDuplicates();
-    const QStringList reserved = Pl0Lexer::words();
-    names.removeIf([&](const QString& n) { return reserved.contains(n, Qt::CaseInsensitive); });
-    return names;
 }
 
 } // namespace
@@ -544,81 +456,9 @@ QString CodeEditor::hoverTextAt(int position) const {
     if (position < 0) return {};
     const int line0 = static_cast<int>(SendScintilla(SCI_LINEFROMPOSITION, position));
     const int lineStart = static_cast<int>(SendScintilla(SCI_POSITIONFROMLINE, line0));
-    const int column = position - lineStart + 1;
-
-    QStringList problems;
-    for (const vm::Diagnostic& d : program_.diagnostics) {
-        if (d.line != line0 + 1) continue;
-        const bool covers =
-            d.endColumn > d.column ? (column >= d.column && column < d.endColumn) : true;
-        if (!covers) continue;
-        QString text =
-            (d.severity == vm::Diagnostic::Severity::Error ? tr("error: ") : tr("warning: ")) +
-            QString::fromStdString(d.message);
-        if (!d.hint.empty())
-            text += QStringLiteral(" (") + QString::fromStdString(d.hint) + QLatin1Char(')');
-        problems << text.toHtmlEscaped();
-    }
-    if (!problems.isEmpty()) return problems.join(QStringLiteral("<br>"));
-    if (isPl0()) return {}; // the hover help below is the assembly language's
-
     const int lineEnd = static_cast<int>(SendScintilla(SCI_GETLINEENDPOSITION, line0));
     const QByteArray lineText = bytes(lineStart, lineEnd).chopped(1); // bytes() adds a NUL
-    for (const AsmLexer::Token& t : AsmLexer::tokenizeLine(lineText)) {
-        if (column - 1 < t.start || column - 1 >= t.start + t.length) continue;
-        const QByteArray word = lineText.mid(t.start, t.length);
-        const std::string_view name(word.constData(), word.size());
-        switch (t.style) {
-        case AsmLexer::Mnemonic:
-            if (const vm::InstructionInfo* info = vm::instructionByMnemonic(name)) {
-                return QStringLiteral("<b>%1</b> %2<br>%3<br><i>e.g.</i> <code>%4</code>")
-                    .arg(htmlEscape(info->mnemonic), operandSignature(*info).toHtmlEscaped(),
-                         htmlEscape(info->description), htmlEscape(info->example));
-            }
-            break;
-        case AsmLexer::Predefined:
-            if (const vm::PredefinedName* p = vm::findPredefinedName(name)) {
-                if (p->kind == vm::PredefinedName::Kind::Telemetry) {
-                    const QString unit = p->unit.empty() ? tr("no unit") : htmlEscape(p->unit);
-                    return tr("<b>%1</b>: telemetry at address %2 (0x%3), a double in %4<br>%5")
-                        .arg(htmlEscape(p->name))
-                        .arg(p->value)
-                        .arg(p->value, 4, 16, QLatin1Char('0'))
-                        .arg(unit, htmlEscape(p->description));
-                }
-                return tr("<b>%1</b> = %2: command code<br>%3")
-                    .arg(htmlEscape(p->name))
-                    .arg(p->value)
-                    .arg(htmlEscape(p->description));
-            }
-            break;
-        case AsmLexer::Register:
-            return word.toLower().startsWith('f')
-                       ? tr("<b>%1</b>: 64-bit floating-point register")
-                             .arg(QString::fromLatin1(word))
-                       : tr("<b>%1</b>: 32-bit integer register").arg(QString::fromLatin1(word));
-        case AsmLexer::Label:
-        case AsmLexer::Identifier: {
-            QByteArray symbolName = word;
-            if (symbolName.endsWith(':')) symbolName.chop(1);
-            const auto it = program_.symbols.find(symbolName.toStdString());
-            if (it == program_.symbols.end()) break;
-            if (it->second.kind == vm::Symbol::Kind::Constant)
-                return tr("<b>%1</b>: constant = %2 (line %3)")
-                    .arg(QString::fromLatin1(symbolName))
-                    .arg(it->second.value)
-                    .arg(it->second.line);
-            return tr("<b>%1</b>: label at address %2 (0x%3), line %4")
-                .arg(QString::fromLatin1(symbolName))
-                .arg(it->second.value)
-                .arg(it->second.value, 4, 16, QLatin1Char('0'))
-                .arg(it->second.line);
-        }
-        default:
-            break;
-        }
-    }
-    return {};
+    return hoverText(program_, lineText, line0 + 1, position - lineStart + 1, isPl0());
 }
 
 void CodeEditor::onDwellStart(int position, int x, int y) {
@@ -628,40 +468,15 @@ void CodeEditor::onDwellStart(int position, int x, int y) {
 }
 
 QStringList CodeEditor::allNames() const {
-    if (isPl0()) return Pl0Lexer::words() + declaredPl0Names(text().toStdString());
-    QStringList all;
-    for (const vm::InstructionInfo& info : vm::instructions())
-        all << QString::fromUtf8(info.mnemonic.data(), info.mnemonic.size());
-    for (const char* d : {"db", "dw", "dd", "byte", "equ", "org"})
-        all << QString::fromLatin1(d);
-    for (int i = 0; i < 16; ++i)
-        all << QStringLiteral("r%1").arg(i) << QStringLiteral("f%1").arg(i);
-    for (const vm::PredefinedName& p : vm::predefinedNames())
-        all << QString::fromUtf8(p.name.data(), p.name.size());
-    for (const auto& [name, symbol] : program_.symbols)
-        all << QString::fromStdString(name);
-    return all;
+    return isPl0() ? pl0Names(text().toStdString()) : assemblyNames(program_);
 }
 
 bool CodeEditor::isCompleteWord(const QString& word) const {
-    if (word.isEmpty()) return false;
-    const QStringList all = allNames();
-    return std::any_of(all.begin(), all.end(), [&word](const QString& name) {
-        return name.compare(word, Qt::CaseInsensitive) == 0;
-    });
+    return ofs::ide::isCompleteWord(allNames(), word);
 }
 
 QStringList CodeEditor::completionsFor(const QString& prefix) const {
-    QStringList result;
-    for (const QString& word : allNames())
-        if (word.startsWith(prefix, Qt::CaseInsensitive) &&
-            word.compare(prefix, Qt::CaseInsensitive) != 0)
-            result << word;
-    std::sort(result.begin(), result.end(), [](const QString& a, const QString& b) {
-        return a.compare(b, Qt::CaseInsensitive) < 0;
-    });
-    result.erase(std::unique(result.begin(), result.end()), result.end());
-    return result;
+    return completions(allNames(), prefix);
 }
 
 QString CodeEditor::wordAtCursor() const {
@@ -715,20 +530,8 @@ QString CodeEditor::wordBeforeCursor() const {
     const long pos = SendScintilla(SCI_GETCURRENTPOS);
     const long lineStart =
         SendScintilla(SCI_POSITIONFROMLINE, SendScintilla(SCI_LINEFROMPOSITION, pos));
-    const QByteArray before = bytes(static_cast<int>(lineStart), static_cast<int>(pos)).chopped(1);
-    // In a comment: after an assembly `;`, a PL/0 `//` or inside a PL/0 `{ … }` on the line.
-    const bool pl0 = isPl0();
-    if (pl0 ? before.contains("//") || before.lastIndexOf('{') > before.lastIndexOf('}')
-            : before.contains(';'))
-        return {};
-    int i = static_cast<int>(before.size());
-    while (i > 0) {
-        const char c = before[i - 1];
-        // A PL/0 name has no dots (`end.` ends the program).
-        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || (c == '.' && !pl0))) break;
-        --i;
-    }
-    return QString::fromLatin1(before.mid(i));
+    return completionPrefix(bytes(static_cast<int>(lineStart), static_cast<int>(pos)).chopped(1),
+                            isPl0());
 }
 
 void CodeEditor::showCompletions() {

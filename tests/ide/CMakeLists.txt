@@ -21,6 +21,9 @@ foreach(test
   ofs_add_qtest(${name} LAYER ide SOURCES ${test}.cpp LIBS ofs_ide ARGS ${OFS_IDE_TEST_ARGS})
 endforeach()
 
+# The editor's hover text and completion list, as functions without a widget.
+ofs_add_qtest(test_hover_completion LAYER ide SOURCES editor/test_hover_completion.cpp LIBS ofs_ide)
+
 # The 3D view's math without a GPU.
 ofs_add_qtest(test_view3d_math LAYER ide SOURCES view3d/test_view3d_math.cpp LIBS ofs_ide)
 
