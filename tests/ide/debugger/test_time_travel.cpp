@@ -324,10 +324,10 @@ private slots:
             w.show();
             w.session()->setManual(true); // flown by hand: the inputs are in the recording
             w.session()->manualCommand(1, 0.45);
-            w.session()->simulation()->runUntil(3.0);
+            w.session()->simulation()->post(&SimWorker::runUntil, 3.0);
             QTRY_COMPARE_WITH_TIMEOUT(w.session()->latest().t_s, 3.0, 20000);
             w.session()->manualCommand(4, 2.0);
-            w.session()->simulation()->runUntil(8.0);
+            w.session()->simulation()->post(&SimWorker::runUntil, 8.0);
             QTRY_COMPARE_WITH_TIMEOUT(w.session()->latest().t_s, 8.0, 20000);
             end = w.session()->latest();
             QStringList messages;
