@@ -9,18 +9,25 @@ find_path(OFS_QSCINTILLA_INCLUDE_DIR Qsci/qsciscintilla.h
 
 add_library(ofs_ide STATIC
   main_window.cpp
+  window_docks.cpp
+  window_actions.cpp
+  status_fields.cpp
   manual_flight.cpp
   theme.cpp
   icons.cpp
   editor/asm_lexer.cpp
   editor/code_editor.cpp
+  editor/completion.cpp
+  editor/editor_dock.cpp
   editor/pl0_lexer.cpp
   editor/generated_assembly.cpp
+  editor/hover_text.cpp
   editor/editor_tabs.cpp
   editor/file_io.cpp
   editor/find_bar.cpp
   editor/recovery_store.cpp
   debugger/breakpoint_condition.cpp
+  debugger/breakpoints_controller.cpp
   debugger/breakpoints_dock.cpp
   debugger/breakpoints_model.cpp
   debugger/call_stack.cpp
@@ -28,6 +35,7 @@ add_library(ofs_ide STATIC
   debugger/debug_session.cpp
   debugger/pl0_debug_controls.cpp
   debugger/time_travel_controls.cpp
+  help/help_menu.cpp
   help/help_window.cpp
   help/help.qrc
   missions/mission_catalog.cpp
@@ -37,8 +45,11 @@ add_library(ofs_ide STATIC
   missions/objectives_dock.cpp
   missions/objectives_model.cpp
   sim/engine_backend.cpp
+  sim/line_targets.cpp
   sim/sim_controller.cpp
+  sim/sim_snapshot.cpp
   sim/sim_worker.cpp
+  sim/stop_filter.cpp
   panels/commands/commands_dock.cpp
   panels/commands/log_model.cpp
   panels/memory/memory_dock.cpp
@@ -46,9 +57,12 @@ add_library(ofs_ide STATIC
   panels/memory/telemetry_block_model.cpp
   panels/plots/plot_decimation.cpp
   panels/plots/plot_series.cpp
+  panels/plots/plots_controller.cpp
   panels/plots/plots_dock.cpp
+  panels/problems/problems_controller.cpp
   panels/problems/problems_dock.cpp
   panels/problems/problems_model.cpp
+  panels/programs/programs_controller.cpp
   panels/programs/programs_dock.cpp
   panels/programs/programs_model.cpp
   panels/registers/registers_dock.cpp
