@@ -24,11 +24,16 @@ add_library(ofs_engine STATIC
   physics/rocket.cpp
   physics/scenario.cpp
   flight/bus.cpp
+  flight/digest.cpp
   flight/events.cpp
+  flight/flight_events.cpp
   flight/headless_flight.cpp
   flight/history.cpp
+  flight/integration.cpp
   flight/prediction.cpp
+  flight/readout.cpp
   flight/simulation.cpp
+  flight/staging.cpp
   flight/timeline.cpp
   conditions/condition.cpp
   conditions/mission.cpp

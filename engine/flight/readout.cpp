@@ -1,0 +1,65 @@
+// The instruments: the readout the bus writes, the history keeps and the CSV prints, and the
+// osculating orbit.
+#include "engine/flight/simulation.h"
+
+#include "engine/physics/attitude_dynamics.h"
+#include "engine/physics/place_text.h"
+
+#include <cmath>
+#include <glm/geometric.hpp>
+
+namespace ofs {
+
+OrbitalElements Simulation::elements() const {
+    return osculatingElements(loop_.rocket.position_m, loop_.rocket.velocity_mps, model_.orbitMu(),
+                              scenario_.planet.radius_m);
+}
+
+Readout Simulation::readout() const {
+    return makeReadout(model_.surroundings(loop_.rocket.position_m, loop_.rocket.velocity_mps));
+}
+
+Readout Simulation::makeReadout(const Surroundings& air) const {
+    Readout r;
+    r.time_s = time_s();
+    r.position_m = loop_.rocket.position_m;
+    r.velocity_mps = loop_.rocket.velocity_mps;
+    r.thrustAxis = loop_.rocket.thrustAxis();
+    r.commandedRotation_deg = loop_.rocket.commandedRotation_deg;
+    r.altitude_m = air.altitude_m;
+    r.speed_mps = air.speed_mps;
+    r.verticalSpeed_mps = glm::dot(loop_.rocket.position_m, loop_.rocket.velocity_mps) /
+                          glm::length(loop_.rocket.position_m);
+    r.mass_kg = mass_kg();
+    r.propellant_kg = loop_.rocket.propellant_kg;
+    r.thrust_N = loop_.rocket.thrust_N;
+    const OrbitalElements orbit = shapeElements(loop_.rocket.position_m, loop_.rocket.velocity_mps,
+                                                model_.orbitMu(), scenario_.planet.radius_m);
+    r.apoapsisAltitude_m = orbit.apoapsisAltitude_m;
+    r.periapsisAltitude_m = orbit.periapsisAltitude_m;
+    r.eccentricity = orbit.eccentricity;
+    r.inclination_rad = orbit.inclination_rad;
+    r.semiMajorAxis_m = orbit.semiMajorAxis_m;
+    r.period_s = orbit.period_s;
+    r.dynamicPressure_Pa = air.dynamicPressure_Pa;
+    r.mach = air.mach;
+    r.nonGravitationalAccel_mps2 =
+        glm::length(thrustDirection() * loop_.rocket.thrust_N + air.drag_N) / r.mass_kg;
+    const LatLon place = latLonOf(loop_.rocket.position_m);
+    r.latitude_deg = place.latitude_deg;
+    r.longitude_deg = place.longitude_deg;
+    // The angle from the start's ground point by atan2 of sine and cosine: exact near zero too.
+    const glm::dvec3 up = glm::normalize(loop_.rocket.position_m);
+    r.downrange_m = scenario_.planet.radius_m *
+                    std::atan2(glm::length(glm::cross(loop_.padUp, up)), glm::dot(loop_.padUp, up));
+    if (loop_.stack) r.stage = static_cast<std::int64_t>(loop_.stack->active + 1);
+    if (loop_.attitude)
+        r.bodyRates_degps =
+            bodyRates_degps(loop_.rocket.orientation, loop_.attitude->angularVelocity_radps);
+    if (scenario_.moon)
+        r.moonDistance_m =
+            glm::length(loop_.rocket.position_m - moonPosition(*scenario_.moon, r.time_s));
+    return r;
+}
+
+} // namespace ofs
