@@ -24,16 +24,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         std::abort();
     if (!(scenario.planet.radius_m > 0.0) || !std::isfinite(scenario.planet.radius_m)) std::abort();
     if (!(scenario.tMax_s > 0.0) || !std::isfinite(scenario.tMax_s)) std::abort();
-    if (scenario.rocket.stages.size() > ofs::kMaxStages) std::abort();
+    if (scenario.rocket.stages.empty() || scenario.rocket.stages.size() > ofs::kMaxStages)
+        std::abort();
     for (const ofs::StageSpec& stage : scenario.rocket.stages)
-        if (!(stage.tankBottom_m < stage.tankTop_m) || stage.tankTop_m > stage.length_m ||
+        if (!(stage.tankBottom_m < stage.tankTop()) || stage.tankTop() > stage.length_m ||
             !(stage.dryMass_kg > 0.0) || stage.ispSeaLevel_s > stage.ispVacuum_s)
             std::abort();
-    if (!scenario.rocket.stages.empty())
+    if (scenario.rocket.staged)
         (void)scenario.rocket.stackCentreOfMass_m(0, scenario.rocket.stages[0].propellant_kg);
     (void)ofs::gravityModelName(scenario.planet.gravity);
     (void)ofs::atmosphereModelName(scenario.atmosphere);
-    (void)ofs::engineModelName(scenario.rocket.engine);
+    (void)ofs::engineModelName(scenario.rocket.stages.front().engine);
     (void)ofs::groundModelName(scenario.ground);
     if (scenario.initialState && scenario.airStart) std::abort(); // one start at most
     if (const auto start = ofs::startInAir(scenario);

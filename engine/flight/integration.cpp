@@ -15,7 +15,7 @@ namespace ofs {
 void Simulation::advancePhysics() {
     if (scenario_.computerOnly) return;
     constexpr double h = kTickSeconds;
-    const RocketSpec& spec = stack_;
+    const StageSpec& spec = stack_;
 
     // The engine over this step: if the tank runs dry inside it, burn what is left and count
     // the thrust as its average over the step.
@@ -108,7 +108,8 @@ void Simulation::integrateTurning(double thrust_N, double midPropellant_kg, doub
                                   glm::dvec3& position_m, glm::dvec3& velocity_mps,
                                   glm::dvec3& gravityHere) {
     AttitudeState& attitude = *loop_.attitude;
-    const MassProperties mass = massProperties(stages_, activeStage(), midPropellant_kg);
+    const MassProperties mass =
+        massProperties(scenario_.rocket.stages, activeStage(), midPropellant_kg);
     const Loads loads = attitudeLoads(loop_.rocket.orientation, thrust_N, attitude,
                                       loop_.surroundings.drag_N, mass);
     Turning turning{loads.torque_Nm, loop_.rocket.orientation, attitude.angularVelocity_radps};
@@ -136,10 +137,7 @@ void Simulation::integrateJoined(const glm::dvec3& pushOnLowest_N, double midPro
         const double left = i == lowest ? midPropellant_kg : stage.propellant_kg;
         JoinedBody body;
         body.mass_kg = stage.dryMass_kg + left;
-        RocketSpec shape;
-        shape.diameter_m = stage.diameter_m;
-        shape.length_m = stage.length_m;
-        body.inertia_kgm2 = shape.inertia(body.mass_kg);
+        body.inertia_kgm2 = stage.inertia(body.mass_kg);
         body.state.orientation = loop_.rocket.orientation;
         offsets.push_back(axis * (base + stage.centreOfMass_m(left) - centre));
         bodies.push_back(body);

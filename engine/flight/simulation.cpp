@@ -26,8 +26,9 @@ namespace detail {
 
 FlightCore::FlightCore(const Scenario& scenario, std::shared_ptr<const vm::Program> program)
     : scenario_(scenario), model_(scenario), program_(std::move(program)),
-      physics_(0.5 * scenario.rocket.diameter_m, scenario.rocket.length_m), stack_(scenario.rocket),
-      stages_(stagesOf(scenario.rocket)) {}
+      physics_(0.5 * scenario.rocket.stackFrom(0).diameter_m,
+               scenario.rocket.stackFrom(0).length_m),
+      stack_(scenario.rocket.stackFrom(0)) {}
 
 } // namespace detail
 
@@ -50,7 +51,7 @@ Simulation Simulation::fork() const {
 
 void Simulation::start() {
     machine_.load(program_->image);
-    if (!scenario_.rocket.stages.empty()) {
+    if (scenario_.rocket.staged) {
         loop_.stack = StackState{};
         adoptStack();
     }
@@ -206,7 +207,8 @@ void Simulation::deliverCommand() {
     if (loop_.attitude)
         bus_.deliverDynamic(*command, time_s(), loop_.rocket, *loop_.attitude, stack_.maxThrust_N,
                             loop_.rocket.propellant_kg > 0.0,
-                            stages_[activeStage()].gimbalRange_deg, scenario_.rocket.rcsTorque_Nm);
+                            scenario_.rocket.stages[activeStage()].gimbalRange_deg,
+                            scenario_.rocket.rcsTorque_Nm);
     else
         bus_.deliver(*command, time_s(), loop_.rocket, stack_.maxThrust_N,
                      loop_.rocket.propellant_kg > 0.0);
@@ -240,7 +242,7 @@ void Simulation::restore(const FlightState& s, const Simulation* history) {
     host_ = s.host;
     missionProgress_ = s.mission;
     notes_ = {};
-    if (loop_.stack || !scenario_.rocket.stages.empty()) adoptStack();
+    if (loop_.stack || scenario_.rocket.staged) adoptStack();
     history_.restorePrefix(history ? &history->history_ : nullptr, s.history.samples,
                            s.history.events);
     bus_.restoreLog(history ? &history->bus_ : nullptr, s.history.commandLog);

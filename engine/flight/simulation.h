@@ -4,16 +4,16 @@
 // exactly that).
 #pragma once
 
+#include "engine/conditions/mission.h"
 #include "engine/flight/bus.h"
 #include "engine/flight/events.h"
 #include "engine/flight/flight_state.h"
-#include "engine/physics/ground_contact.h"
 #include "engine/flight/history.h"
-#include "engine/conditions/mission.h"
+#include "engine/flight/readout.h"
+#include "engine/physics/ground_contact.h"
 #include "engine/physics/orbit.h"
 #include "engine/physics/physics_model.h"
 #include "engine/physics/physics_world.h"
-#include "engine/flight/readout.h"
 #include "engine/physics/rocket.h"
 #include "engine/physics/scenario.h"
 #include "engine/physics/units.h"
@@ -45,11 +45,9 @@ struct FlightCore {
     vm::Machine machine_;
     Bus bus_;
     PhysicsWorld physics_;
-    // The rocket as it flies now: the scenario's, or a staged rocket's attached stack
-    // (RocketSpec::stackFrom). Derived from loop_.stack, never state of its own.
-    RocketSpec stack_;
-    // The rocket's stages as attitude that obeys torques weighs them (mass_properties.h).
-    std::vector<StageSpec> stages_;
+    // The rocket as it flies now, as one stage: the attached stack (RocketSpec::stackFrom),
+    // stages[0] for a rocket of one stage. Derived from loop_.stack, never state of its own.
+    StageSpec stack_;
     LoopState loop_;
     HostStops host_;
     std::vector<HostInput> hostInputs_;
@@ -124,8 +122,9 @@ public:
     [[nodiscard]] OrbitalElements elements() const;
     [[nodiscard]] const RocketState& rocket() const { return loop_.rocket; }
     [[nodiscard]] double mass_kg() const { return totalMass(stack_, loop_.rocket); }
-    // The rocket as it flies now: a staged rocket's attached stack, else the scenario's.
-    [[nodiscard]] const RocketSpec& activeRocket() const { return stack_; }
+    // The rocket as it flies now, as one stage: a staged rocket's attached stack, else the
+    // scenario's one stage.
+    [[nodiscard]] const StageSpec& activeRocket() const { return stack_; }
     // A staged rocket's stages (which is attached, those released and their fates); nullptr
     // for a rocket of one stage.
     [[nodiscard]] const StackState* stack() const { return loop_.stack ? &*loop_.stack : nullptr; }
@@ -146,9 +145,9 @@ public:
     // a flight nobody plots need not hold them. The flight is the same either way.
     void keepHistorySamples(bool keep);
 
-    // The mission evaluated after every tick (engine/conditions/mission.h), from the start of the flight:
-    // set it before the first tick (it evaluates the state it is set in, too). Its progress is
-    // flight state (state(), restore(), digest()).
+    // The mission evaluated after every tick (engine/conditions/mission.h), from the start of the
+    // flight: set it before the first tick (it evaluates the state it is set in, too). Its progress
+    // is flight state (state(), restore(), digest()).
     void setMission(std::shared_ptr<const Mission> mission);
     [[nodiscard]] const Mission* mission() const { return mission_.get(); }
     [[nodiscard]] const MissionProgress& missionProgress() const { return missionProgress_; }
@@ -206,7 +205,7 @@ private:
     [[nodiscard]] glm::dvec3 thrustDirection() const;
     // Two or more stages still attached: they fly as joined bodies and one can be released.
     [[nodiscard]] bool stagesJoined() const;
-    // The lowest attached stage's index in stages_ (0 for a rocket of one stage).
+    // The lowest attached stage's index in the scenario's stages (0 for a rocket of one stage).
     [[nodiscard]] std::size_t activeStage() const { return loop_.stack ? loop_.stack->active : 0; }
     // CMD_STAGE, in step (3): releases the lowest stage, or logs why not.
     void separateStage(const Command& command);

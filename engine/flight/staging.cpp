@@ -18,7 +18,7 @@ void Simulation::adoptStack() {
     // A state restored from elsewhere may name stages this scenario lacks: the scenario's own
     // rocket then, never an index out of range.
     if (!loop_.stack || loop_.stack->active >= scenario_.rocket.stages.size()) {
-        stack_ = scenario_.rocket;
+        stack_ = scenario_.rocket.stackFrom(0);
         model_ = PhysicsModel(scenario_);
         return;
     }
@@ -75,9 +75,7 @@ void Simulation::advanceSpentStages() {
         if (spent.impact || spent.number == 0 || spent.number > scenario_.rocket.stages.size() ||
             !(spent.mass_kg > 0.0))
             continue;
-        RocketSpec shape;
-        shape.diameter_m = scenario_.rocket.stages[spent.number - 1].diameter_m;
-        shape.length_m = scenario_.rocket.stages[spent.number - 1].length_m;
+        const StageSpec& shape = scenario_.rocket.stages[spent.number - 1];
         const Surroundings air =
             model_.surroundings(spent.position_m, spent.velocity_mps, shape.referenceArea_m2());
         integrate(spent.position_m, spent.velocity_mps, spent.gravityHere,

@@ -263,25 +263,30 @@ public:
                        "diameter_m", "length_m", "gimbal_deg", "tank_bottom_m", "tank_top_m",
                        "cp_from_base_m", "rcs_torque_nm", "stages"});
             text(*rocket, p, "name", r.name);
-            number(*rocket, rangeOf("rocket.dry_mass_t"), r.dryMass_kg, kKgPerTonne);
-            number(*rocket, rangeOf("rocket.propellant_t"), r.propellant_kg, kKgPerTonne);
-            number(*rocket, rangeOf("rocket.max_thrust_mn"), r.maxThrust_N, kNewtonsPerMN);
-            choice(*rocket, p, "engine", r.engine,
+            // The one-stage fields, over the rocket's one stage (a staged rocket's whole stack
+            // as one, should "stages": null make it one: applyStages).
+            StageSpec one = r.staged ? r.asOneStage().stages.front() : r.stages.front();
+            number(*rocket, rangeOf("rocket.dry_mass_t"), one.dryMass_kg, kKgPerTonne);
+            number(*rocket, rangeOf("rocket.propellant_t"), one.propellant_kg, kKgPerTonne);
+            number(*rocket, rangeOf("rocket.max_thrust_mn"), one.maxThrust_N, kNewtonsPerMN);
+            choice(*rocket, p, "engine", one.engine,
                    {{"isp", EngineModel::SpecificImpulse},
                     {"constant-flow", EngineModel::ConstantFlow}});
-            number(*rocket, rangeOf("rocket.isp_vacuum_s"), r.ispVacuum_s);
-            number(*rocket, rangeOf("rocket.isp_sea_level_s"), r.ispSeaLevel_s);
-            number(*rocket, rangeOf("rocket.mass_flow_kgps"), r.massFlow_kgps);
-            number(*rocket, rangeOf("rocket.min_flow_thrust_mn"), r.minFlowThrust_N, kNewtonsPerMN);
-            number(*rocket, rangeOf("rocket.diameter_m"), r.diameter_m);
-            number(*rocket, rangeOf("rocket.length_m"), r.length_m);
-            number(*rocket, rangeOf("rocket.gimbal_deg"), r.gimbalRange_deg);
-            number(*rocket, rangeOf("rocket.tank_bottom_m"), r.tankBottom_m);
+            number(*rocket, rangeOf("rocket.isp_vacuum_s"), one.ispVacuum_s);
+            number(*rocket, rangeOf("rocket.isp_sea_level_s"), one.ispSeaLevel_s);
+            number(*rocket, rangeOf("rocket.mass_flow_kgps"), one.massFlow_kgps);
+            number(*rocket, rangeOf("rocket.min_flow_thrust_mn"), one.minFlowThrust_N,
+                   kNewtonsPerMN);
+            number(*rocket, rangeOf("rocket.diameter_m"), one.diameter_m);
+            number(*rocket, rangeOf("rocket.length_m"), one.length_m);
+            number(*rocket, rangeOf("rocket.gimbal_deg"), one.gimbalRange_deg);
+            number(*rocket, rangeOf("rocket.tank_bottom_m"), one.tankBottom_m);
             double height = 0.0;
-            if (number(*rocket, rangeOf("rocket.tank_top_m"), height)) r.tankTop_m = height;
-            if (number(*rocket, rangeOf("rocket.cp_from_base_m"), height)) r.cpFromBase_m = height;
+            if (number(*rocket, rangeOf("rocket.tank_top_m"), height)) one.tankTop_m = height;
+            if (number(*rocket, rangeOf("rocket.cp_from_base_m"), height))
+                one.cpFromBase_m = height;
             number(*rocket, rangeOf("rocket.rcs_torque_nm"), r.rcsTorque_Nm);
-            applyStages(*rocket, r);
+            applyStages(*rocket, r, one);
         }
         if (const json* site = section(doc, "launch_site")) {
             const std::string p = "launch_site.";
@@ -360,12 +365,12 @@ public:
 
     // "stages": a list of stage objects, bottom first (each complete: a stage is not layered
     // over a preset's), or null (one stage again, the stack as it was at lift-off). With
-    // stages, the rocket's own engine and size fields are the stack's, derived, not set.
-    void applyStages(const json& rocket, RocketSpec& r) const {
+    // stages, the one-stage fields are not set; without, `one` (read from them) is the rocket.
+    void applyStages(const json& rocket, RocketSpec& r, const StageSpec& one) const {
         const auto it = rocket.find("stages");
         if (it != rocket.end()) {
             if (it->is_null()) {
-                r.stages.clear();
+                r.staged = false;
             } else {
                 if (!it->is_array() || it->empty() || it->size() > kMaxStages)
                     expected("rocket.stages",
@@ -376,9 +381,13 @@ public:
                 for (std::size_t i = 0; i < it->size(); ++i)
                     stages.push_back(stage((*it)[i], "rocket.stages[" + std::to_string(i) + "]."));
                 r.stages = std::move(stages);
+                r.staged = true;
             }
         }
-        if (r.stages.empty()) return;
+        if (!r.staged) {
+            r.stages = {one};
+            return;
+        }
         for (const char* key :
              {"dry_mass_t", "propellant_t", "max_thrust_mn", "engine", "isp_vacuum_s",
               "isp_sea_level_s", "mass_flow_kgps", "min_flow_thrust_mn", "diameter_m", "length_m",
@@ -396,9 +405,6 @@ public:
                      "expected at most the length of the stack from this stage up (" +
                          std::to_string(above) + ")");
         }
-        const std::string name = r.name;
-        r = r.stackFrom(0);
-        r.name = name;
     }
 
     StageSpec stage(const json& object, const std::string& p) const {
@@ -427,22 +433,23 @@ public:
         number(object, rangeOf("rocket.stages.gimbal_deg"), st.gimbalRange_deg, 1.0,
                p + "gimbal_deg");
         st.tankBottom_m = 0.0;
-        st.tankTop_m = st.length_m;
         number(object, rangeOf("rocket.stages.tank_bottom_m"), st.tankBottom_m, 1.0,
                p + "tank_bottom_m");
-        number(object, rangeOf("rocket.stages.tank_top_m"), st.tankTop_m, 1.0, p + "tank_top_m");
+        double top = st.length_m;
+        number(object, rangeOf("rocket.stages.tank_top_m"), top, 1.0, p + "tank_top_m");
+        st.tankTop_m = top;
         double cp = 0.0;
         if (number(object, rangeOf("rocket.stages.cp_from_base_m"), cp, 1.0, p + "cp_from_base_m"))
             st.cpFromBase_m = cp;
         if (st.ispSeaLevel_s > st.ispVacuum_s)
             fail(p + "isp_sea_level_s",
                  "expected at most isp_vacuum_s (" + std::to_string(st.ispVacuum_s) + ")");
-        if (st.tankTop_m > st.length_m)
+        if (st.tankTop() > st.length_m)
             fail(p + "tank_top_m",
                  "expected at most the stage's length_m (" + std::to_string(st.length_m) + ")");
-        if (st.tankBottom_m >= st.tankTop_m)
+        if (st.tankBottom_m >= st.tankTop())
             fail(p + "tank_bottom_m",
-                 "expected below tank_top_m (" + std::to_string(st.tankTop_m) + ")");
+                 "expected below tank_top_m (" + std::to_string(st.tankTop()) + ")");
         return st;
     }
 
@@ -511,18 +518,18 @@ public:
                  "expected more than the planet's and the Moon's radii together (" +
                      std::to_string((s.planet.radius_m + s.moon->radius_m) / kMetresPerKm) +
                      " km)");
-        if (s.rocket.ispSeaLevel_s > s.rocket.ispVacuum_s)
+        const StageSpec& bottom = s.rocket.stages.front();
+        if (bottom.ispSeaLevel_s > bottom.ispVacuum_s)
             fail("rocket.isp_sea_level_s",
-                 "expected at most isp_vacuum_s (" + std::to_string(s.rocket.ispVacuum_s) + ")");
-        if (s.rocket.stages.empty()) {
-            const RocketSpec& r = s.rocket;
+                 "expected at most isp_vacuum_s (" + std::to_string(bottom.ispVacuum_s) + ")");
+        if (!s.rocket.staged) {
+            const StageSpec& r = bottom;
             const std::string length = " (" + std::to_string(r.length_m) + ")";
             if (r.tankTop_m && *r.tankTop_m > r.length_m)
                 fail("rocket.tank_top_m", "expected at most the rocket's length_m" + length);
-            if (r.tankBottom_m >= r.tankTop_m.value_or(r.length_m))
-                fail("rocket.tank_bottom_m", "expected below tank_top_m (" +
-                                                 std::to_string(r.tankTop_m.value_or(r.length_m)) +
-                                                 ")");
+            if (r.tankBottom_m >= r.tankTop())
+                fail("rocket.tank_bottom_m",
+                     "expected below tank_top_m (" + std::to_string(r.tankTop()) + ")");
             if (r.cpFromBase_m && *r.cpFromBase_m > r.length_m)
                 fail("rocket.cp_from_base_m", "expected at most the rocket's length_m" + length);
         }

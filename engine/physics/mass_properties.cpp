@@ -1,25 +1,9 @@
 #include "engine/physics/mass_properties.h"
 
 #include <algorithm>
+#include <vector>
 
 namespace ofs {
-
-std::vector<StageSpec> stagesOf(const RocketSpec& rocket) {
-    if (!rocket.stages.empty()) return rocket.stages;
-    StageSpec stage;
-    stage.dryMass_kg = rocket.dryMass_kg;
-    stage.propellant_kg = rocket.propellant_kg;
-    stage.maxThrust_N = rocket.maxThrust_N;
-    stage.ispVacuum_s = rocket.ispVacuum_s;
-    stage.ispSeaLevel_s = rocket.ispSeaLevel_s;
-    stage.gimbalRange_deg = rocket.gimbalRange_deg;
-    stage.length_m = rocket.length_m;
-    stage.diameter_m = rocket.diameter_m;
-    stage.tankBottom_m = rocket.tankBottom_m;
-    stage.tankTop_m = rocket.tankTop_m.value_or(rocket.length_m);
-    stage.cpFromBase_m = rocket.cpFromBase_m;
-    return {stage};
-}
 
 MassProperties massProperties(std::span<const StageSpec> stages, std::size_t lowest,
                               double propellant_kg) {
@@ -42,7 +26,7 @@ MassProperties massProperties(std::span<const StageSpec> stages, std::size_t low
             // The fill as StageSpec::centreOfMass_m takes it: the same centre of mass.
             const double fill =
                 stage.propellant_kg > 0.0 ? std::min(1.0, left / stage.propellant_kg) : 0.0;
-            const double height = fill * (stage.tankTop_m - stage.tankBottom_m);
+            const double height = fill * (stage.tankTop() - stage.tankBottom_m);
             pieces.push_back({left, base + stage.tankBottom_m + 0.5 * height,
                               cylinderInertia(left, radius, height)});
         }

@@ -13,7 +13,6 @@
 #include <cstddef>
 #include <glm/vec3.hpp>
 #include <span>
-#include <vector>
 
 namespace ofs {
 
@@ -25,10 +24,6 @@ struct MassProperties {
     // Principal moments about the centre of mass, body axes: X, Y (the long axis), Z.
     glm::dvec3 inertia_kgm2{0.0};
 };
-
-// The stages a rocket flies as, bottom first: a staged rocket's own, or a one-stage rocket as a
-// stage of its size, mass, gimbal, tank and centre of pressure.
-std::vector<StageSpec> stagesOf(const RocketSpec& rocket);
 
 // The stack of `stages` from `lowest` up, with `propellant_kg` in the lowest stage's tank and
 // the upper tanks full. `lowest` must be below stages.size().

@@ -6,9 +6,10 @@
 
 namespace ofs {
 
-PhysicsModel::PhysicsModel(const Scenario& scenario) : PhysicsModel(scenario, scenario.rocket) {}
+PhysicsModel::PhysicsModel(const Scenario& scenario)
+    : PhysicsModel(scenario, scenario.rocket.stackFrom(0)) {}
 
-PhysicsModel::PhysicsModel(const Scenario& scenario, const RocketSpec& rocket)
+PhysicsModel::PhysicsModel(const Scenario& scenario, const StageSpec& rocket)
     : planet_(scenario.planet), atmosphere_(scenario.atmosphere), rocket_(rocket),
       moon_(scenario.moon), orbitMu_(scenario.planet.orbitMu()),
       area_m2_(rocket.referenceArea_m2()) {}

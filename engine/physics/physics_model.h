@@ -23,10 +23,12 @@ struct Surroundings {
 class PhysicsModel {
 public:
     explicit PhysicsModel(const Scenario& scenario);
-    // The scenario's world with `rocket` in place of its own (a staged rocket's upper stack).
-    PhysicsModel(const Scenario& scenario, const RocketSpec& rocket);
+    // The scenario's world with `rocket` in place of its own whole stack (a staged rocket's
+    // upper stack, RocketSpec::stackFrom).
+    PhysicsModel(const Scenario& scenario, const StageSpec& rocket);
 
-    // The planet's pull, and the Moon's (engine/physics/moon.h) in a scenario with one, at `time_s`.
+    // The planet's pull, and the Moon's (engine/physics/moon.h) in a scenario with one, at
+    // `time_s`.
     [[nodiscard]] glm::dvec3 gravity(const glm::dvec3& position_m, double time_s) const;
     [[nodiscard]] const std::optional<MoonSpec>& moon() const { return moon_; }
     [[nodiscard]] Surroundings surroundings(const glm::dvec3& position_m,
@@ -39,13 +41,13 @@ public:
 
     [[nodiscard]] double altitude(const glm::dvec3& position_m) const;
     [[nodiscard]] const PlanetSpec& planet() const { return planet_; }
-    [[nodiscard]] const RocketSpec& rocket() const { return rocket_; }
+    [[nodiscard]] const StageSpec& rocket() const { return rocket_; }
     [[nodiscard]] double orbitMu() const { return orbitMu_; }
 
 private:
     PlanetSpec planet_;
     AtmosphereModel atmosphere_;
-    RocketSpec rocket_;
+    StageSpec rocket_;
     std::optional<MoonSpec> moon_;
     double orbitMu_;
     double area_m2_;

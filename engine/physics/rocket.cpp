@@ -16,21 +16,12 @@ double StageSpec::centreOfMass_m(double left_kg) const {
     // The fraction of the tank's height the propellant fills.
     const double fill =
         left_kg > 0.0 && propellant_kg > 0.0 ? std::min(1.0, left_kg / propellant_kg) : 0.0;
-    const double propellantCentre = tankBottom_m + 0.5 * fill * (tankTop_m - tankBottom_m);
+    const double propellantCentre = tankBottom_m + 0.5 * fill * (tankTop() - tankBottom_m);
     return (dryMass_kg * 0.5 * length_m + left_kg * propellantCentre) / (dryMass_kg + left_kg);
 }
 
-RocketSpec RocketSpec::stackFrom(std::size_t lowest) const {
-    RocketSpec stack;
-    stack.name = name;
-    stack.stages = stages;
-    stack.rcsTorque_Nm = rcsTorque_Nm;
-    const StageSpec& bottom = stages.at(lowest);
-    stack.engine = EngineModel::SpecificImpulse;
-    stack.propellant_kg = bottom.propellant_kg;
-    stack.maxThrust_N = bottom.maxThrust_N;
-    stack.ispVacuum_s = bottom.ispVacuum_s;
-    stack.ispSeaLevel_s = bottom.ispSeaLevel_s;
+StageSpec RocketSpec::stackFrom(std::size_t lowest) const {
+    StageSpec stack = stages.at(lowest);
     stack.dryMass_kg = 0.0;
     stack.length_m = 0.0;
     stack.diameter_m = 0.0;
@@ -40,6 +31,18 @@ RocketSpec RocketSpec::stackFrom(std::size_t lowest) const {
         stack.diameter_m = std::max(stack.diameter_m, stages[i].diameter_m);
     }
     return stack;
+}
+
+RocketSpec RocketSpec::asOneStage() const {
+    RocketSpec one = *this;
+    StageSpec stage = stackFrom(0);
+    stage.gimbalRange_deg = 0.0;
+    stage.tankBottom_m = 0.0;
+    stage.tankTop_m.reset();
+    stage.cpFromBase_m.reset();
+    one.stages = {stage};
+    one.staged = false;
+    return one;
 }
 
 double RocketSpec::stackCentreOfMass_m(std::size_t lowest, double propellant_kg) const {
@@ -57,7 +60,7 @@ double RocketSpec::stackCentreOfMass_m(std::size_t lowest, double propellant_kg)
     return moment / mass;
 }
 
-double RocketSpec::referenceArea_m2() const {
+double StageSpec::referenceArea_m2() const {
     const double radius = 0.5 * diameter_m;
     return kPi * radius * radius;
 }
@@ -68,7 +71,7 @@ glm::dvec3 cylinderInertia(double mass_kg, double radius_m, double height_m) {
     return {transverse, axial, transverse};
 }
 
-glm::dvec3 RocketSpec::inertia(double mass_kg) const {
+glm::dvec3 StageSpec::inertia(double mass_kg) const {
     return cylinderInertia(mass_kg, 0.5 * diameter_m, length_m);
 }
 

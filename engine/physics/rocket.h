@@ -16,28 +16,39 @@ enum class EngineModel {
     ConstantFlow,    // ofs-classic's: a fixed ṁ while the thrust exceeds a threshold
 };
 
-// One stage of a stacked rocket (bottom first in RocketSpec::stages). Its engine is always the
-// specific-impulse model. Lengths are along the stage from its base.
+// One stage of a rocket (bottom first in RocketSpec::stages; a rocket of one stage is
+// stages[0]). Lengths are along the stage from its base.
 struct StageSpec {
     double dryMass_kg = 1000.0;
-    double propellant_kg = 9000.0;
+    double propellant_kg = 9000.0; // full tank at the start
     double maxThrust_N = 0.5e6;
+    // A stage of a staged rocket always has the specific-impulse engine; a rocket of one stage
+    // may have ofs-classic's constant flow.
+    EngineModel engine = EngineModel::SpecificImpulse;
     double ispVacuum_s = 450.0;
     double ispSeaLevel_s = 380.0;
-    double gimbalRange_deg = 0.0; // the engine's deflection either way
+    double massFlow_kgps = 33.3;     // ConstantFlow only
+    double minFlowThrust_N = 0.01e6; // ConstantFlow: no flow at or below this thrust
+    double gimbalRange_deg = 0.0;    // the engine's deflection either way
     double length_m = 12.0;
     double diameter_m = 1.2;
     // The tank spans these heights; the propellant lies at its bottom, so its centre of mass
-    // sinks as it drains. The dry mass is taken to sit at mid-length.
+    // sinks as it drains. The dry mass is taken to sit at mid-length. The tank's top, none: the
+    // stage's top (tankTop()).
     double tankBottom_m = 0.0;
-    double tankTop_m = 12.0;
+    std::optional<double> tankTop_m;
     // Attitude that obeys torques (Scenario::attitude): the centre of pressure of the stack
     // whose lowest stage this is, above this stage's base; none: kDefaultCentreOfPressure of the
     // stack's length.
     std::optional<double> cpFromBase_m;
 
+    [[nodiscard]] double tankTop() const { return tankTop_m.value_or(length_m); }
     // The stage's centre of mass above its base, with `left_kg` of propellant in the tank.
     [[nodiscard]] double centreOfMass_m(double left_kg) const;
+    [[nodiscard]] double referenceArea_m2() const;
+    // Principal moments of a uniform cylinder of this size and `mass_kg`, about the body axes
+    // (X, Y = long axis, Z).
+    [[nodiscard]] glm::dvec3 inertia(double mass_kg) const;
 };
 
 inline constexpr std::size_t kMaxStages = 8;
@@ -49,41 +60,27 @@ inline constexpr double kDefaultCentreOfPressure = 0.2;
 
 struct RocketSpec {
     std::string name = "ofs-1";
-    double dryMass_kg = 1000.0;
-    double propellant_kg = 9000.0; // full tank at the start
-    double maxThrust_N = 0.5e6;
-    EngineModel engine = EngineModel::SpecificImpulse;
-    double ispVacuum_s = 450.0;
-    double ispSeaLevel_s = 380.0;
-    double massFlow_kgps = 33.3;     // ConstantFlow only
-    double minFlowThrust_N = 0.01e6; // ConstantFlow: no flow at or below this thrust
-    double diameter_m = 1.2;
-    double length_m = 12.0;
-    // For attitude that obeys torques (Scenario::attitude; commanded attitude reads none of
-    // these). A one-stage rocket's engine gimbal, tank and centre of pressure, as a stage's
-    // (StageSpec); a staged rocket's are its stages' own. The tank's top, none: the rocket's top.
-    double gimbalRange_deg = 0.0;
-    double tankBottom_m = 0.0;
-    std::optional<double> tankTop_m;
-    std::optional<double> cpFromBase_m;
     // The reaction control's most torque about each body axis, N·m (any number of stages).
     double rcsTorque_Nm = 0.0;
-    // Bottom first; empty: one stage, the fields above. With stages, the fields above describe
-    // the whole stack at lift-off (stackFrom(0)).
-    std::vector<StageSpec> stages;
+    // Bottom first, never empty: ofs-1 alone by default.
+    std::vector<StageSpec> stages{StageSpec{}};
+    // Given as stages (a scenario's "stages", even of one): the flight tracks which is attached
+    // (StackState, TM_STAGE) and CMD_STAGE releases the lowest. False: a rocket of one stage,
+    // stages[0], flown as one body.
+    bool staged = false;
 
-    // The stack from stage `lowest` up, as one stage would fly: the engine, Isp and tank of stage
-    // `lowest`, the upper stages' propellant counted as dry mass, their lengths summed and the
-    // widest diameter. `lowest` must be below stages.size().
-    [[nodiscard]] RocketSpec stackFrom(std::size_t lowest) const;
+    // The stack from stage `lowest` up, as one stage would fly: stage `lowest` (its engine, Isp,
+    // tank, gimbal, centre of pressure) with the upper stages' whole mass counted as dry mass,
+    // their lengths summed and the widest diameter. `lowest` must be below stages.size(). For a
+    // rocket of one stage, stackFrom(0) is stages[0].
+    [[nodiscard]] StageSpec stackFrom(std::size_t lowest) const;
     // The stack's centre of mass above the base of stage `lowest`, with `propellant_kg` in that
     // stage's tank and the upper tanks full.
     [[nodiscard]] double stackCentreOfMass_m(std::size_t lowest, double propellant_kg) const;
-
-    [[nodiscard]] double referenceArea_m2() const;
-    // Principal moments of a uniform cylinder of this size and `mass_kg`, about the body axes
-    // (X, Y = long axis, Z).
-    [[nodiscard]] glm::dvec3 inertia(double mass_kg) const;
+    // The whole stack at lift-off as a rocket of one stage (what a scenario's "stages": null
+    // makes of a staged rocket): stackFrom(0)'s engine, mass and size, with no gimbal, the tank
+    // the whole length and the default centre of pressure.
+    [[nodiscard]] RocketSpec asOneStage() const;
 };
 
 struct RocketState {
@@ -102,7 +99,7 @@ struct RocketState {
 // A solid cylinder's principal moments about its own centre (X, Y = its axis, Z).
 glm::dvec3 cylinderInertia(double mass_kg, double radius_m, double height_m);
 
-inline double totalMass(const RocketSpec& spec, const RocketState& state) {
+inline double totalMass(const StageSpec& spec, const RocketState& state) {
     return spec.dryMass_kg + state.propellant_kg;
 }
 

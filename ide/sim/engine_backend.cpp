@@ -114,7 +114,7 @@ public:
 
     // The attached stack's engine: after a separation, the upper stage's.
     double maxThrust_MN() const override {
-        if (!timeline_) return scenario_.rocket.maxThrust_N / kNewtonsPerMN;
+        if (!timeline_) return scenario_.rocket.stackFrom(0).maxThrust_N / kNewtonsPerMN;
         return timeline_->present().activeRocket().maxThrust_N / kNewtonsPerMN;
     }
 
@@ -124,7 +124,7 @@ public:
         // Tsiolkovsky with the vacuum exhaust speed: what the tanks could still give, the
         // attached stack's engine first (the upper tanks count as its dry mass), then each
         // upper stage on its own tank.
-        const RocketSpec& active = sim.activeRocket();
+        const StageSpec& active = sim.activeRocket();
         double deltaV = burnDeltaV(active.ispVacuum_s, sim.mass_kg(), active.dryMass_kg);
         if (const StackState* stack = sim.stack()) {
             const auto& stages = scenario_.rocket.stages;

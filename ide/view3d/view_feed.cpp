@@ -149,7 +149,7 @@ void ViewFeed::fill(const Simulation& simulation, FlightViewState& view, bool se
     view.orientation = rocket.orientation;
     view.thrust_N = rocket.thrust_N;
     // The attached stack's engine and size: after a separation, the upper stage's.
-    const RocketSpec& active = simulation.activeRocket();
+    const StageSpec& active = simulation.activeRocket();
     view.maxThrust_N = active.maxThrust_N;
     view.rocketLength_m = active.length_m;
     view.rocketDiameter_m = active.diameter_m;

@@ -111,7 +111,8 @@ void perturb(T& value) {
     }
 }
 
-// Calls `f` with each leaf of a state struct, through its field list (engine/flight/flight_state.h).
+// Calls `f` with each leaf of a state struct, through its field list
+// (engine/flight/flight_state.h).
 template <typename T, typename F>
 void forEachLeaf(T& value, F& f) {
     if constexpr (HasFields<T>)
@@ -305,7 +306,7 @@ loop:       cmd r1, f1
 
     void theEngineStopsWhenThePropellantRunsOut() {
         Scenario s = preset("earth");
-        s.rocket.propellant_kg = 500.0;
+        s.rocket.stages[0].propellant_kg = 500.0;
         Simulation sim(s, assembleOrDie(igniteAt1s("0.5")));
         sim.run(60 * 250);
         QVERIFY(hasEvent(sim, EventKind::PropellantExhausted));
@@ -316,7 +317,7 @@ loop:       cmd r1, f1
 
     void anImpactEndsTheFlight() {
         Scenario s = preset("earth");
-        s.rocket.propellant_kg = 500.0;
+        s.rocket.stages[0].propellant_kg = 500.0;
         Simulation sim(s, assembleOrDie(igniteAt1s("0.5")));
         sim.run(3600 * 250);
         QVERIFY(sim.finished());
@@ -332,7 +333,7 @@ loop:       cmd r1, f1
 
     void aFlightRecordsItsEventsInOrder() {
         Scenario s = preset("earth");
-        s.rocket.propellant_kg = 1500.0;
+        s.rocket.stages[0].propellant_kg = 1500.0;
         Simulation sim(s, assembleOrDie(std::string(R"(
             set r0, TM_ALTITUDE
             set r2, CMD_THRUST

@@ -1,6 +1,6 @@
 // Scenarios: presets, overrides of named fields only, errors that name the field.
-#include "engine/io/scenario_file.h"
 #include "engine/io/resources.h"
+#include "engine/io/scenario_file.h"
 #include "engine/physics/scenario.h"
 #include "engine_test_support.h"
 
@@ -57,13 +57,13 @@ private slots:
         QCOMPARE(s.planet.mu_m3ps2, 3.986004418e14);
         QVERIFY(s.planet.gravity == GravityModel::InverseSquare);
         QVERIFY(s.atmosphere == AtmosphereModel::Ussa76);
-        QCOMPARE(s.rocket.dryMass_kg, 1000.0);
-        QCOMPARE(s.rocket.propellant_kg, 9000.0);
-        QCOMPARE(s.rocket.maxThrust_N, 0.5e6);
-        QCOMPARE(s.rocket.ispVacuum_s, 450.0);
-        QCOMPARE(s.rocket.ispSeaLevel_s, 380.0);
-        QCOMPARE(s.rocket.diameter_m, 1.2);
-        QCOMPARE(s.rocket.length_m, 12.0);
+        QCOMPARE(s.rocket.stages[0].dryMass_kg, 1000.0);
+        QCOMPARE(s.rocket.stages[0].propellant_kg, 9000.0);
+        QCOMPARE(s.rocket.stages[0].maxThrust_N, 0.5e6);
+        QCOMPARE(s.rocket.stages[0].ispVacuum_s, 450.0);
+        QCOMPARE(s.rocket.stages[0].ispSeaLevel_s, 380.0);
+        QCOMPARE(s.rocket.stages[0].diameter_m, 1.2);
+        QCOMPARE(s.rocket.stages[0].length_m, 12.0);
         QCOMPARE(s.launchSite.latitude_deg, 30.0);
         QCOMPARE(s.launchSite.longitude_deg, 30.0);
         QVERIFY(!s.initialState);
@@ -76,8 +76,8 @@ private slots:
         QVERIFY(s.initialState);
         QCOMPARE(s.initialState->position_m.x, 6771e3);
         QCOMPARE(s.initialState->velocity_mps.z, -7672.5994);
-        QCOMPARE(s.rocket.propellant_kg, 9000.0); // tank full
-        QCOMPARE(s.planet.radius_m, 6371e3);      // everything else is earth
+        QCOMPARE(s.rocket.stages[0].propellant_kg, 9000.0); // tank full
+        QCOMPARE(s.planet.radius_m, 6371e3);                // everything else is earth
     }
 
     void ofsClassicIsASmallPlanetWithConstantGravityAndFlow() {
@@ -86,18 +86,18 @@ private slots:
         QVERIFY(s.planet.gravity == GravityModel::Constant);
         QCOMPARE(s.planet.surfaceGravity_mps2, 9.81);
         QVERIFY(s.atmosphere == AtmosphereModel::Classic);
-        QCOMPARE(s.rocket.dryMass_kg + s.rocket.propellant_kg, 10000.0);
-        QCOMPARE(s.rocket.dryMass_kg, 3000.0);
-        QVERIFY(s.rocket.engine == EngineModel::ConstantFlow);
-        QCOMPARE(s.rocket.massFlow_kgps, 33.3);
-        QCOMPARE(s.rocket.minFlowThrust_N, 0.01e6);
+        QCOMPARE(s.rocket.stages[0].dryMass_kg + s.rocket.stages[0].propellant_kg, 10000.0);
+        QCOMPARE(s.rocket.stages[0].dryMass_kg, 3000.0);
+        QVERIFY(s.rocket.stages[0].engine == EngineModel::ConstantFlow);
+        QCOMPARE(s.rocket.stages[0].massFlow_kgps, 33.3);
+        QCOMPARE(s.rocket.stages[0].minFlowThrust_N, 0.01e6);
     }
 
     void aFileWithoutAPresetStartsFromEarth() {
         const Scenario s = parse(R"({"t_max_s": 100})");
         QCOMPARE(s.tMax_s, 100.0);
         QCOMPARE(s.planet.radius_m, 6371e3);
-        QCOMPARE(s.rocket.propellant_kg, 9000.0);
+        QCOMPARE(s.rocket.stages[0].propellant_kg, 9000.0);
     }
 
     void aFileOverridesOnlyTheFieldsItNames() {
@@ -110,9 +110,9 @@ private slots:
 
     void nestedFieldsOverrideOneByOne() {
         const Scenario s = parse(R"({"rocket": {"dry_mass_t": 2.5}})");
-        QCOMPARE(s.rocket.dryMass_kg, 2500.0);
-        QCOMPARE(s.rocket.propellant_kg, 9000.0);
-        QCOMPARE(s.rocket.maxThrust_N, 0.5e6);
+        QCOMPARE(s.rocket.stages[0].dryMass_kg, 2500.0);
+        QCOMPARE(s.rocket.stages[0].propellant_kg, 9000.0);
+        QCOMPARE(s.rocket.stages[0].maxThrust_N, 0.5e6);
     }
 
     void aNullInitialStatePutsTheRocketBackOnThePad() {
@@ -369,24 +369,26 @@ private slots:
         QCOMPARE(bottom.ispSeaLevel_s, 290.0);
         QCOMPARE(bottom.gimbalRange_deg, 5.0);
         QCOMPARE(bottom.tankBottom_m, 2.0);
-        QCOMPARE(bottom.tankTop_m, 18.0);
+        QCOMPARE(bottom.tankTop(), 18.0);
         // Defaults: sea-level Isp as in vacuum, the tank the whole stage, no gimbal.
         const StageSpec& top = s.rocket.stages[1];
         QCOMPARE(top.ispSeaLevel_s, 450.0);
         QCOMPARE(top.tankBottom_m, 0.0);
-        QCOMPARE(top.tankTop_m, 8.0);
+        QCOMPARE(top.tankTop(), 8.0);
         QCOMPARE(top.gimbalRange_deg, 0.0);
-        // The rocket's own fields are the whole stack at lift-off, flying on stage 1's engine.
+        // The whole stack at lift-off, flying on stage 1's engine.
         QCOMPARE(QString::fromStdString(s.rocket.name), QString("two"));
-        QCOMPARE(s.rocket.dryMass_kg, 4000.0 + 1000.0 + 8000.0);
-        QCOMPARE(s.rocket.propellant_kg, 40000.0);
-        QCOMPARE(s.rocket.maxThrust_N, 1.0e6);
-        QCOMPARE(s.rocket.ispVacuum_s, 320.0);
-        QCOMPARE(s.rocket.length_m, 28.0);
-        QCOMPARE(s.rocket.diameter_m, 2.5);
-        QVERIFY(s.rocket.engine == EngineModel::SpecificImpulse);
+        QVERIFY(s.rocket.staged);
+        const StageSpec whole = s.rocket.stackFrom(0);
+        QCOMPARE(whole.dryMass_kg, 4000.0 + 1000.0 + 8000.0);
+        QCOMPARE(whole.propellant_kg, 40000.0);
+        QCOMPARE(whole.maxThrust_N, 1.0e6);
+        QCOMPARE(whole.ispVacuum_s, 320.0);
+        QCOMPARE(whole.length_m, 28.0);
+        QCOMPARE(whole.diameter_m, 2.5);
+        QVERIFY(whole.engine == EngineModel::SpecificImpulse);
         // The upper stack on its own.
-        const RocketSpec upper = s.rocket.stackFrom(1);
+        const StageSpec upper = s.rocket.stackFrom(1);
         QCOMPARE(upper.dryMass_kg, 1000.0);
         QCOMPARE(upper.propellant_kg, 8000.0);
         QCOMPARE(upper.ispSeaLevel_s, 450.0);
@@ -394,12 +396,13 @@ private slots:
     }
 
     void theDefaultRocketStaysOneStage() {
-        QVERIFY(test::preset("earth").rocket.stages.empty());
+        QVERIFY(!test::preset("earth").rocket.staged);
+        QCOMPARE(test::preset("earth").rocket.stages.size(), std::size_t{1});
         // null goes back to one stage: the stack as it stood at lift-off.
         const Scenario s = parse(R"({"rocket": {"stages": [{"dry_mass_t": 2, "propellant_t": 3,
             "max_thrust_mn": 0.2, "isp_vacuum_s": 300, "length_m": 5, "diameter_m": 1}]}})");
         QCOMPARE(s.rocket.stages.size(), std::size_t{1});
-        QCOMPARE(s.rocket.dryMass_kg, 2000.0);
+        QCOMPARE(s.rocket.stackFrom(0).dryMass_kg, 2000.0);
     }
 
     void aStagesCentreOfMassSinksAsItsTankDrains() {

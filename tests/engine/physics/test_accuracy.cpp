@@ -1,7 +1,7 @@
 // The accuracy targets of docs/design.md ("Accuracy"), on the numbers it gives, and the classic
 // force laws of the ofs-classic scenario ("Scenarios and presets") through the whole simulation.
-#include "engine/physics/orbit.h"
 #include "engine/flight/simulation.h"
+#include "engine/physics/orbit.h"
 #include "engine_test_support.h"
 
 #include <QTest>
@@ -73,9 +73,10 @@ private slots:
         )"));
         while (sim.rocket().propellant_kg > 0.0 || sim.tickCount() < 10)
             sim.tick();
-        const double ve = s.rocket.ispVacuum_s * 9.80665;
-        const double m0 = s.rocket.dryMass_kg + s.rocket.propellant_kg;
-        const double expected = ve * std::log(m0 / s.rocket.dryMass_kg);
+        const StageSpec& rocket = s.rocket.stages[0];
+        const double ve = rocket.ispVacuum_s * 9.80665;
+        const double m0 = rocket.dryMass_kg + rocket.propellant_kg;
+        const double expected = ve * std::log(m0 / rocket.dryMass_kg);
         const double dv = glm::length(sim.rocket().velocity_mps);
         const double error = std::abs(dv / expected - 1.0);
         QVERIFY2(

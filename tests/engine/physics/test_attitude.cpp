@@ -2,10 +2,10 @@
 // engine/physics/mass_properties.h): commanded flights unchanged, the gimbal's and the reaction
 // control's torques against τ/I, the centre of mass as the tank drains, aerodynamic
 // (in)stability, attitude_hold.asm through max-Q, angular momentum, determinism and time travel.
+#include "engine/flight/timeline.h"
 #include "engine/io/scenario_file.h"
 #include "engine/physics/attitude_dynamics.h"
 #include "engine/physics/mass_properties.h"
-#include "engine/flight/timeline.h"
 #include "engine_test_support.h"
 
 #include <QTest>
@@ -152,7 +152,7 @@ Spin spinTorqueFree(double torqueX_Nm, double torqueY_Nm) {
     sim.run(1000);
     if (glm::length(attitudeOf(sim).rcsTorque_Nm) != 0.0) qFatal("the torque is still on");
     const glm::dvec3 inertia =
-        massProperties(stagesOf(sim.scenario().rocket), 0, sim.rocket().propellant_kg).inertia_kgm2;
+        massProperties(sim.scenario().rocket.stages, 0, sim.rocket().propellant_kg).inertia_kgm2;
     const auto momentum = [&] {
         return angularMomentum(sim.rocket().orientation, inertia,
                                attitudeOf(sim).angularVelocity_radps);
@@ -233,7 +233,7 @@ private slots:
     // (c) The centre of mass as the tank drains, against the hand computation: ofs-1 (1 t dry
     // spread over 12 m, 9 t of propellant in a tank of the whole length) and ofs-2.
     void centreOfMassTravelsAsTheTankDrains() {
-        const std::vector<StageSpec> one = stagesOf(test::preset("earth").rocket);
+        const std::vector<StageSpec> one = test::preset("earth").rocket.stages;
         // Full: both pieces centred at 6 m. I = 1000 (3 · 0.6² + 12²) / 12 + 9000 (same) / 12.
         const MassProperties full = massProperties(one, 0, 9000.0);
         QCOMPARE(full.mass_kg, 10000.0);
@@ -446,9 +446,9 @@ private slots:
     void scenarioFieldsAreChecked() {
         const Scenario s = test::preset("earth-dynamic");
         QCOMPARE(s.attitude, AttitudeModel::Dynamic);
-        QCOMPARE(s.rocket.gimbalRange_deg, 5.0);
+        QCOMPARE(s.rocket.stages[0].gimbalRange_deg, 5.0);
         QCOMPARE(s.rocket.rcsTorque_Nm, 5000.0);
-        QCOMPARE(*s.rocket.cpFromBase_m, 9.0);
+        QCOMPARE(*s.rocket.stages[0].cpFromBase_m, 9.0);
         QCOMPARE(test::preset("earth").attitude, AttitudeModel::Commanded);
         const auto fails = [](const char* json, const char* words) {
             try {

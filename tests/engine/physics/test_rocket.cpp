@@ -19,7 +19,7 @@ class TestRocket : public QObject {
     Q_OBJECT
 private slots:
     void defaultsAreTheOfs1() {
-        const RocketSpec spec;
+        const StageSpec spec = RocketSpec{}.stages[0];
         QCOMPARE(spec.dryMass_kg, 1000.0);
         QCOMPARE(spec.propellant_kg, 9000.0);
         QCOMPARE(spec.maxThrust_N, 0.5e6);
@@ -28,14 +28,14 @@ private slots:
     }
 
     void fullTankVacuumDeltaVIsAboutTenKilometresASecond() {
-        const RocketSpec spec;
+        const StageSpec spec = RocketSpec{}.stages[0];
         const double dv = spec.ispVacuum_s * 9.80665 *
                           std::log((spec.dryMass_kg + spec.propellant_kg) / spec.dryMass_kg);
         QVERIFY(std::abs(dv - 10161.0) < 5.0);
     }
 
     void inertiaIsThatOfAUniformCylinder() {
-        const RocketSpec spec; // r = 0.6 m, L = 12 m
+        const StageSpec spec = RocketSpec{}.stages[0]; // r = 0.6 m, L = 12 m
         const glm::dvec3 i = spec.inertia(10000.0);
         QVERIFY(std::abs(i.y - 0.5 * 10000.0 * 0.36) < 1e-9);
         QVERIFY(std::abs(i.x - 10000.0 * (3.0 * 0.36 + 144.0) / 12.0) < 1e-9);
@@ -43,7 +43,8 @@ private slots:
     }
 
     void referenceAreaIsTheCrossSection() {
-        QVERIFY(std::abs(RocketSpec{}.referenceArea_m2() - 3.14159265358979 * 0.36) < 1e-9);
+        QVERIFY(std::abs(RocketSpec{}.stages[0].referenceArea_m2() - 3.14159265358979 * 0.36) <
+                1e-9);
     }
 
     void theThrustAxisIsTheBodyYAxis() {

@@ -1,9 +1,9 @@
 // Staged rockets: CMD_STAGE releases the lowest stage, which flies on as a body of its own
 // (gravity and drag) until it lands; the stack flies on with the next stage's engine.
-#include "engine/io/scenario_file.h"
+#include "engine/flight/simulation.h"
 #include "engine/io/headless_report.h"
 #include "engine/io/recording.h"
-#include "engine/flight/simulation.h"
+#include "engine/io/scenario_file.h"
 #include "engine_test_support.h"
 #include "vm/memory_map.h"
 
@@ -75,7 +75,7 @@ private slots:
         // Before the separation the stages are Bullet bodies held by fixed joints; they must
         // fly as the same stack flown as one body would.
         Scenario single = twoStages();
-        single.rocket.stages.clear(); // the stack's own fields: the same rocket, one body
+        single.rocket = single.rocket.asOneStage(); // the stack's own fields: one body
         Simulation joined(twoStages(), assembleOrDie(kStageAt20s));
         Simulation one(single, assembleOrDie(kStageAt20s));
         joined.run(19 * kTicksPerSecond);
