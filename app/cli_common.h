@@ -3,7 +3,7 @@
 // the same usage errors (exit code 3).
 #pragma once
 
-#include "vm/assembler.h"
+#include "vm/program.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>

@@ -15,8 +15,8 @@
 #include "engine/scenario.h"
 #include "engine/simulation.h"
 #include "engine/units.h"
-#include "vm/assembler.h"
 #include "vm/fault_report.h"
+#include "vm/program.h"
 
 #include <chrono>
 #include <cstdio>

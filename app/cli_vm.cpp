@@ -10,6 +10,7 @@
 #include "vm/disassembler.h"
 #include "vm/fault_report.h"
 #include "vm/include_files.h"
+#include "vm/listing.h"
 #include "vm/machine.h"
 
 #include <nlohmann/json.hpp>

@@ -27,8 +27,8 @@
 #pragma once
 
 #include "engine/bus.h"
-#include "vm/assembler.h"
 #include "vm/machine.h"
+#include "vm/program.h"
 
 #include <cstdint>
 #include <optional>

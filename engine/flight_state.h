@@ -13,8 +13,8 @@
 #include "engine/mission_state.h"
 #include "engine/physics_model.h"
 #include "engine/rocket.h"
-#include "vm/assembler.h"
 #include "vm/machine.h"
+#include "vm/program.h"
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>

@@ -6,8 +6,8 @@
 #include "engine/simulation.h"
 #include "engine/units.h"
 #include "pl0/compiler.h"
-#include "vm/assembler.h"
 #include "vm/include_files.h"
+#include "vm/program.h"
 
 #include <atomic>
 #include <cstdio>

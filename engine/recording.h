@@ -21,6 +21,7 @@
 #include "engine/scenario.h"
 #include "engine/simulation.h"
 #include "engine/timeline.h"
+#include "vm/assembler.h"
 
 #include <cstdint>
 #include <filesystem>

@@ -17,8 +17,8 @@
 #include "engine/rocket.h"
 #include "engine/scenario.h"
 #include "engine/units.h"
-#include "vm/assembler.h"
 #include "vm/machine.h"
+#include "vm/program.h"
 
 #include <cstdint>
 #include <memory>

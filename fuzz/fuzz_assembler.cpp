@@ -7,6 +7,7 @@
 #include "vm/assembler.h"
 #include "vm/disassembler.h"
 #include "vm/include_files.h"
+#include "vm/listing.h"
 #include "vm/machine.h"
 
 #include <cstdint>

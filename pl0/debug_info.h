@@ -11,8 +11,8 @@
 #pragma once
 
 #include "pl0/ast.h"
-#include "vm/assembler.h"
 #include "vm/machine.h"
+#include "vm/program.h"
 
 #include <cstdint>
 #include <optional>

@@ -1,7 +1,7 @@
 // What the compiler says about a program: errors and warnings in the assembler's format.
 #pragma once
 
-#include "vm/assembler.h"
+#include "vm/program.h"
 
 #include <string>
 #include <vector>

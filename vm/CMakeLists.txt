@@ -3,8 +3,12 @@ add_library(ofs_vm STATIC
   isa.cpp
   memory_map.cpp
   machine.cpp
+  interpreter.cpp
   fault_report.cpp
+  program.cpp
   assembler.cpp
+  assembler_lexer.cpp
+  listing.cpp
   assembler_text.cpp
   disassembler.cpp
   include_files.cpp

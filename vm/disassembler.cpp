@@ -12,7 +12,7 @@
 //     byte.
 // An instruction whose text would not read back to the same bits (a NaN with a payload) is data.
 #include "vm/disassembler.h"
-#include "vm/assembler.h"
+#include "vm/program.h"
 
 #include "vm/assembler_text.h"
 #include "vm/isa.h"

@@ -1,8 +1,8 @@
 // A VM fault told the way every front end shows it: kind, PC, the source line and the value.
 #pragma once
 
-#include "vm/assembler.h"
 #include "vm/machine.h"
+#include "vm/program.h"
 
 #include <string>
 #include <string_view>

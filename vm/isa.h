@@ -2,7 +2,7 @@
 // the disassembler, the IDE's highlighter and completion, and docs/isa.md all read.
 //
 // Adding an instruction: one row in OFS_INSTRUCTION_TABLE plus its handler, the label
-// `op<EnumName>` in Machine::execute (machine.cpp), which the dispatch table requires.
+// `op<EnumName>` in Machine::execute (interpreter.cpp), which the dispatch table requires.
 #pragma once
 
 #include <array>

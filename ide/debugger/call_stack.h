@@ -5,7 +5,7 @@
 // address looks like one too; everything else on the stack is saved data.
 #pragma once
 
-#include "vm/assembler.h"
+#include "vm/program.h"
 
 #include <cstdint>
 #include <span>

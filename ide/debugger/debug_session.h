@@ -5,7 +5,7 @@
 
 #include "ide/debugger/breakpoint_condition.h"
 #include "ide/sim/sim_snapshot.h"
-#include "vm/assembler.h"
+#include "vm/program.h"
 
 #include <QHash>
 #include <QObject>

@@ -6,7 +6,7 @@
 #pragma once
 
 #include "ide/theme.h"
-#include "vm/assembler.h"
+#include "vm/program.h"
 
 #include <Qsci/qsciscintilla.h>
 

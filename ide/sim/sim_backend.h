@@ -8,8 +8,8 @@
 #include "engine/watchpoints.h"
 #include "ide/sim/sim_snapshot.h"
 
-#include "vm/assembler.h"
 #include "vm/machine.h"
+#include "vm/program.h"
 #include <QObject>
 
 #include <functional>

@@ -3,6 +3,7 @@
 #include "vm/assembler.h"
 #include "vm/include_files.h"
 #include "vm/isa.h"
+#include "vm/listing.h"
 #include "vm/machine.h"
 #include "vm/memory_map.h"
 

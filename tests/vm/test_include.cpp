@@ -5,6 +5,7 @@
 #include "vm/assembler.h"
 #include "vm/fault_report.h"
 #include "vm/include_files.h"
+#include "vm/listing.h"
 #include "vm/machine.h"
 
 #include <QDir>

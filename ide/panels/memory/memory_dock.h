@@ -3,7 +3,7 @@
 #pragma once
 
 #include "ide/theme.h"
-#include "vm/assembler.h"
+#include "vm/program.h"
 
 #include <QDockWidget>
 

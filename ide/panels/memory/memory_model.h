@@ -4,7 +4,7 @@
 #pragma once
 
 #include "ide/theme.h"
-#include "vm/assembler.h"
+#include "vm/program.h"
 
 #include <QAbstractTableModel>
 #include <QByteArray>

@@ -1,7 +1,7 @@
 // The assembler's errors and warnings for the current file, as a table.
 #pragma once
 
-#include "vm/assembler.h"
+#include "vm/program.h"
 
 #include <QAbstractTableModel>
 

@@ -7,6 +7,7 @@
 #include "ide/panels/plots/plot_series.h"
 #include "ide/panels/registers/registers_model.h"
 #include "ide/panels/telemetry/telemetry_model.h"
+#include "vm/assembler.h"
 #include "vm/memory_map.h"
 
 #include <QtTest>
