@@ -3,7 +3,7 @@
 // Code is found by following it from address 0: fall-through, and the targets of jz..jmp (jmpr's
 // target is not known, so what only jmpr reaches reads as data). Where two paths decode overlapping
 // instructions the lower address wins and the other jump keeps its numeric target. Everything else
-// is data, written so that it round-trips for ANY image of at most 65,232 bytes (what fits below
+// is data, written so that it round-trips for ANY image of at most 64,512 bytes (what fits below
 // the telemetry block):
 //   - a run of at least 3 printable characters ending in a zero byte becomes `db "text"`
 //     (db appends that zero);

@@ -8,7 +8,7 @@
 
 namespace ofs::vm {
 
-// Text that `assemble` turns back into exactly `image` (any image of at most 65,232 bytes, the
+// Text that `assemble` turns back into exactly `image` (any image of at most 64,512 bytes, the
 // most that fits below the telemetry block). Code is followed from address 0 through fall-through
 // and jump targets (labelled `L_XXXX`); everything else is data: `db "..."` for printable text
 // ending in a zero byte, `byte 0x.., ...` lines (the one directive added for this: db always

@@ -18,7 +18,7 @@ using namespace detail;
 bool Machine::decodeAt(std::uint32_t pc) {
     static_assert(sizeof(Decoded) == 16, "four entries to a cache line");
     auto raise = [&](FaultKind kind, std::uint32_t value) {
-        fault_ = Fault{kind, pc, value};
+        fault_ = Fault{kind, pc, value, telemetryBase_};
         state_ = MachineState::Faulted;
         return false;
     };
@@ -50,7 +50,7 @@ bool Machine::decodeAt(std::uint32_t pc) {
     // An entry may depend on up to kMaxDecodedSpan bytes from pc (a fused jump, a polling
     // loop), not only on its own instruction: once any of those lie in the telemetry block, the
     // bus's writes there must invalidate, exactly as invalidate() assumes for stores.
-    if (pc + kMaxDecodedSpan > kTelemetryBase) telemetryDecoded_ = true;
+    if (pc + kMaxDecodedSpan > telemetryBase_) telemetryDecoded_ = true;
     return true;
 }
 
@@ -141,6 +141,9 @@ RunResult Machine::execute(const std::uint64_t budget, CommandSink* const bus) {
     std::uint8_t* const mem = memory_.data();
     Decoded* const code = decoded_.get();
     const std::uint32_t startPc = pc;
+    // The telemetry block's first byte and the stack's top, in a register: stores and the stack
+    // compare with it as they compared with a constant.
+    const std::uint32_t top = telemetryBase_;
     // Signed, so one decrement-and-branch per instruction does the budget check.
     std::int64_t remaining = static_cast<std::int64_t>(budget);
     const Decoded* ins = nullptr;
@@ -178,7 +181,7 @@ RunResult Machine::execute(const std::uint64_t budget, CommandSink* const bus) {
 // The faulting instruction did not execute: give its budget unit back.
 #define OFS_FAULT(kind, value)                                                                     \
     do {                                                                                           \
-        fault_ = Fault{kind, pc, static_cast<std::uint32_t>(value)};                               \
+        fault_ = Fault{kind, pc, static_cast<std::uint32_t>(value), top};                          \
         state_ = MachineState::Faulted;                                                            \
         ++remaining;                                                                               \
         result.reason = StopReason::Fault;                                                         \
@@ -197,7 +200,7 @@ RunResult Machine::execute(const std::uint64_t budget, CommandSink* const bus) {
     do {                                                                                           \
         const std::uint32_t address = r[ins->a];                                                   \
         if (address > kMemorySize - (size)) OFS_FAULT(FaultKind::MemoryOutOfRange, address);       \
-        if (address + (size) > kTelemetryBase) OFS_FAULT(FaultKind::TelemetryWrite, address);      \
+        if (address + (size) > top) OFS_FAULT(FaultKind::TelemetryWrite, address);                 \
         std::memcpy(mem + address, (valuePtr), (size));                                            \
         invalidate(address, (size));                                                               \
         pc = ins->next;                                                                            \
@@ -213,10 +216,10 @@ RunResult Machine::execute(const std::uint64_t budget, CommandSink* const bus) {
 // sp (setRegisters), so one above the stack's top is refused too, before memory is touched.
 #define OFS_PUSH(size, valuePtr, target)                                                           \
     do {                                                                                           \
-        const std::uint32_t top = regs_.sp;                                                        \
-        if (top > kStackTop) OFS_FAULT(FaultKind::StackUnderflow, top);                            \
-        if (top < stackLimit_ + (size)) OFS_FAULT(FaultKind::StackOverflow, top - (size));         \
-        const std::uint32_t address = top - (size);                                                \
+        const std::uint32_t sp = regs_.sp;                                                         \
+        if (sp > top) OFS_FAULT(FaultKind::StackUnderflow, sp);                                    \
+        if (sp < stackLimit_ + (size)) OFS_FAULT(FaultKind::StackOverflow, sp - (size));           \
+        const std::uint32_t address = sp - (size);                                                 \
         std::memcpy(mem + address, (valuePtr), (size));                                            \
         regs_.sp = address;                                                                        \
         invalidate(address, (size));                                                               \
@@ -231,8 +234,8 @@ RunResult Machine::execute(const std::uint64_t budget, CommandSink* const bus) {
     } while (0)
 // A pop or ret reads `size` bytes at sp, all below the stack's top.
 #define OFS_POP_CHECK(size)                                                                        \
-    const std::uint32_t top = regs_.sp;                                                            \
-    if (top > kStackTop - (size)) OFS_FAULT(FaultKind::StackUnderflow, top)
+    const std::uint32_t sp = regs_.sp;                                                             \
+    if (sp > top - (size)) OFS_FAULT(FaultKind::StackUnderflow, sp)
 #define OFS_LOAD_CHECK(size)                                                                       \
     const std::uint32_t address = r[ins->b];                                                       \
     if (address > kMemorySize - (size)) OFS_FAULT(FaultKind::MemoryOutOfRange, address)
@@ -421,9 +424,9 @@ opCall : {
 }
 opRet : {
     OFS_POP_CHECK(4);
-    const std::uint32_t target = loadWord(mem + top);
+    const std::uint32_t target = loadWord(mem + sp);
     if (target >= kMemorySize) OFS_FAULT(FaultKind::PcOutOfRange, target);
-    regs_.sp = top + 4;
+    regs_.sp = sp + 4;
     pc = target;
     OFS_DISPATCH();
 }
@@ -433,8 +436,8 @@ opPush : {
 }
 opPop : {
     OFS_POP_CHECK(4);
-    r[ins->a] = loadWord(mem + top);
-    regs_.sp = top + 4;
+    r[ins->a] = loadWord(mem + sp);
+    regs_.sp = sp + 4;
     OFS_NEXT();
 }
 opFpush : {
@@ -443,8 +446,8 @@ opFpush : {
 }
 opFpop : {
     OFS_POP_CHECK(8);
-    f[ins->a] = loadDouble(mem + top);
-    regs_.sp = top + 8;
+    f[ins->a] = loadDouble(mem + sp);
+    regs_.sp = sp + 8;
     OFS_NEXT();
 }
 opGetsp:
@@ -452,7 +455,7 @@ opGetsp:
     OFS_NEXT();
 opSetsp : {
     const std::uint32_t value = r[ins->a];
-    if (value > kStackTop) OFS_FAULT(FaultKind::StackUnderflow, value);
+    if (value > top) OFS_FAULT(FaultKind::StackUnderflow, value);
     if (value < stackLimit_) OFS_FAULT(FaultKind::StackOverflow, value);
     regs_.sp = value;
     OFS_NEXT();

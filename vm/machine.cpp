@@ -49,7 +49,7 @@ std::string Fault::message() const {
         return "memory access out of range: address " + v + " runs past the end of memory (" +
                std::to_string(kMemorySize) + ")";
     case FaultKind::TelemetryWrite:
-        return "store into the read-only telemetry block (" + std::to_string(kTelemetryBase) + "-" +
+        return "store into the read-only telemetry block (" + std::to_string(telemetryBase) + "-" +
                std::to_string(kTelemetryEnd - 1) + ") at address " + v;
     case FaultKind::DivisionByZero:
         return "integer division by zero (dividend " + v + ")";
@@ -68,11 +68,12 @@ std::string Fault::message() const {
                ", below the end of the program's bytes (too deep a recursion, or a push "
                "without its pop?)";
     case FaultKind::StackUnderflow:
-        if (value > kStackTop)
+        if (value > telemetryBase)
             return "stack underflow: sp would become " + v + ", above the top of the stack (" +
-                   std::to_string(kStackTop) + ")";
+                   std::to_string(telemetryBase) + ")";
         return "stack underflow: sp " + v + ": a pop or ret would read at or above " +
-               std::to_string(kStackTop) + " (a ret without its call, or a pop without its push?)";
+               std::to_string(telemetryBase) +
+               " (a ret without its call, or a pop without its push?)";
     }
     return "fault";
 }
@@ -104,7 +105,7 @@ Machine::Machine(const Machine& other)
       instructionCount_(other.instructionCount_), memory_(other.memory_),
       decoded_(new Decoded[kDecodedEntries]), breakpoints_(other.breakpoints_),
       watchpoints_(other.watchpoints_), telemetryDecoded_(other.telemetryDecoded_),
-      stackLimit_(other.stackLimit_) {
+      stackLimit_(other.stackLimit_), telemetryBase_(other.telemetryBase_) {
     std::copy_n(other.decoded_.get(), kDecodedEntries, decoded_.get());
 }
 
@@ -120,12 +121,14 @@ Machine& Machine::operator=(const Machine& other) {
     watchpoints_ = other.watchpoints_;
     telemetryDecoded_ = other.telemetryDecoded_;
     stackLimit_ = other.stackLimit_;
+    telemetryBase_ = other.telemetryBase_;
     // The breakpoint filter belongs to whoever owns this machine: an assignment keeps it.
     return *this;
 }
 
 void Machine::reset() {
     regs_ = Registers{};
+    regs_.sp = telemetryBase_;
     state_ = MachineState::Ready;
     fault_ = Fault{};
     instructionCount_ = 0;
@@ -139,6 +142,11 @@ void Machine::load(std::span<const std::uint8_t> image) {
     const std::size_t n = std::min<std::size_t>(image.size(), kMemorySize);
     std::copy_n(image.begin(), n, memory_.begin());
     stackLimit_ = static_cast<std::uint32_t>(n);
+}
+
+void Machine::setTelemetryBase(std::uint32_t base) {
+    telemetryBase_ = std::clamp<std::uint32_t>(base, 8, kMemorySize);
+    invalidateAll(); // which entries reach the block has changed
 }
 
 void Machine::invalidateAll() {
@@ -167,8 +175,9 @@ void Machine::writeBytes(std::uint32_t address, std::span<const std::uint8_t> by
 void Machine::writeTelemetryDouble(std::uint32_t address, double value) {
     if (address > kMemorySize - 8) return;
     std::memcpy(memory_.data() + address, &value, 8);
-    // The bus writes ~30 doubles a tick; only pay for invalidation if code ever ran up there.
-    if (telemetryDecoded_) invalidate(address, 8);
+    // The bus writes ~30 doubles a tick; only pay for invalidation if code ever ran up there
+    // (or, for a write below the block, always).
+    if (telemetryDecoded_ || address < telemetryBase_) invalidate(address, 8);
 }
 
 double Machine::readDouble(std::uint32_t address) const {

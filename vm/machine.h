@@ -36,6 +36,9 @@ struct Fault {
     // The offending value: address, opcode byte, register byte; for the stack faults the sp
     // the instruction would have set (overflow, setsp) or found (pop, ret).
     std::uint32_t value = 0;
+    // The first byte of the telemetry block of the machine that raised it (the stack's top),
+    // for the message.
+    std::uint32_t telemetryBase = kTelemetryBase;
     [[nodiscard]] std::string message() const; // without source information
 };
 
@@ -114,8 +117,8 @@ public:
     Machine(const Machine& other);
     Machine& operator=(const Machine& other);
 
-    // Reset registers, flags, memory and counters to zero (sp to kStackTop), then copy `image`
-    // to address 0; the stack may grow down to the image's end.
+    // Reset registers, flags, memory and counters to zero (sp to telemetryBase()), then copy
+    // `image` to address 0; the stack may grow down to the image's end.
     void load(std::span<const std::uint8_t> image);
     void reset();
 
@@ -126,6 +129,16 @@ public:
     // machine (a fork of a flight) cannot post into the original's bus.
     RunResult run(std::uint64_t budget, CommandSink* bus = nullptr);
     RunResult step(CommandSink* bus = nullptr) { return run(1, bus); }
+
+    // The first byte of the read-only telemetry block, which is also the stack's top: a store
+    // at or above it faults, a pop or ret reading there underflows, load() and reset() set sp
+    // to it. kTelemetryBase unless the host says otherwise (kLegacyTelemetryBase for a recording
+    // made before the block grew); set it before load(). It is host configuration, like the bus,
+    // not machine state: snapshots leave it out, so restoring one keeps the map the host chose
+    // (every snapshot of a flight has the same), and their format does not change. A copy of
+    // the machine has it. It is kept within [8, kMemorySize].
+    void setTelemetryBase(std::uint32_t base);
+    [[nodiscard]] std::uint32_t telemetryBase() const { return telemetryBase_; }
 
     // It belongs to this machine's owner: a copy starts without one.
     void setBreakpointFilter(BreakpointFilter* filter) { breakpointFilter_ = filter; }
@@ -179,6 +192,7 @@ private:
     BreakpointFilter* breakpointFilter_ = nullptr;
     bool telemetryDecoded_ = false; // a cache entry depends on bytes in the telemetry block
     std::uint32_t stackLimit_ = 0;
+    std::uint32_t telemetryBase_ = kTelemetryBase;
 };
 
 } // namespace ofs::vm

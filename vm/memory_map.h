@@ -11,9 +11,14 @@
 namespace ofs::vm {
 
 inline constexpr std::uint32_t kMemorySize = 65536;
-inline constexpr std::uint32_t kTelemetryBase = 65232; // first byte of the read-only block
+// The read-only block the bus writes: 64,512-65,535 (1 KiB, 128 doubles).
+inline constexpr std::uint32_t kTelemetryBase = 64512; // first byte of the read-only block
+// The block's first byte before it grew (65,232-65,535): what recordings made before use. The
+// engine tells a machine which one a flight uses (Machine::setTelemetryBase) before load.
+inline constexpr std::uint32_t kLegacyTelemetryBase = 65232;
 inline constexpr std::uint32_t kTelemetryEnd = kMemorySize;
-// The stack grows down from just below the telemetry block.
+// The stack grows down from just below the telemetry block (a machine's own base: see
+// Machine::telemetryBase(); this is the default).
 inline constexpr std::uint32_t kStackTop = kTelemetryBase;
 
 // X(NAME, address, unit, description)

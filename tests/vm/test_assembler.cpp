@@ -382,8 +382,9 @@ private slots:
     }
 
     void emittingIntoTheTelemetryBlockIsAnError() {
-        const Program program = assemble("org 65230\ndw 1\n");
-        REQUIRE_DIAGNOSTIC(program, Severity::Error, "read-only telemetry block", 2, 1);
+        const Program program = assemble("org 64510\ndw 1\n");
+        REQUIRE_DIAGNOSTIC(program, Severity::Error, "read-only telemetry block (64512-65535)", 2,
+                           1);
     }
 
     void emittingBeyondMemoryIsAnError() {
@@ -393,7 +394,7 @@ private slots:
     }
 
     void codeEndingJustBelowTelemetryIsAccepted() {
-        const Program program = assemble("org 65231\nhalt\n");
+        const Program program = assemble("org 64511\nhalt\n");
         REQUIRE_OK(program);
         QCOMPARE(program.image.size(), std::size_t(kTelemetryBase));
     }

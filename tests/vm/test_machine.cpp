@@ -640,9 +640,9 @@ private slots:
         QCOMPARE(m.registers().f[0], 65536.0);
     }
     void telemetryWriteIntoAFusedJumpJustBelowTheBlockIsSeen() {
-        // cmp at 65226, jz at 65229: the jump's address bytes 65230-65233 straddle the
-        // telemetry block (65232). Fused, the jz is never decoded on its own, yet a host
-        // write at 65232 changes its target and must be seen: it now lies past memory.
+        // cmp at 64506, jz at 64509: the jump's address bytes 64510-64513 straddle the
+        // telemetry block (64512). Fused, the jz is never decoded on its own, yet a host
+        // write at 64512 changes its target and must be seen: it now lies past memory.
         constexpr std::uint32_t kCmp = kTelemetryBase - 6, kJz = kCmp + 3, kBack = 0x100;
         std::vector<std::uint8_t> image(kMemorySize, 0);
         const std::uint8_t cmp[] = {0x1A, 1, 2};
@@ -724,8 +724,67 @@ private slots:
         QCOMPARE(t.machine.state(), MachineState::Faulted);
     }
     void faultStoreStraddlingTelemetryBase() {
-        Run t("set r0, 65230\nst r0, r0\nhalt");
+        Run t("set r0, 64510\nst r0, r0\nhalt");
         QCOMPARE(t.machine.fault().kind, FaultKind::TelemetryWrite);
+    }
+    // The block is 64512-65535: its first byte faults, the byte below it does not.
+    void faultStoreAtTheTelemetryBase() {
+        QCOMPARE(kTelemetryBase, std::uint32_t{64512});
+        Run t("set r0, 64512\nbst r0, r0\nhalt");
+        QCOMPARE(t.machine.fault().kind, FaultKind::TelemetryWrite);
+        QCOMPARE(t.machine.fault().value, 64512u);
+        QCOMPARE(t.machine.fault().pc, 6u);
+        const std::string message = t.machine.fault().message();
+        QVERIFY2(message.find("(64512-65535)") != std::string::npos, message.c_str());
+        Run below("set r0, 64511\nbst r0, r0\nhalt");
+        QCOMPARE(below.result.reason, StopReason::Halted);
+        QCOMPARE(below.machine.memory()[64511], std::uint8_t{0xFF});
+    }
+    // A recording made before the block grew runs with the old map: sp starts at 65232, the
+    // stack and stores may use 64512-65231, and 65232 on is read-only.
+    void legacyTelemetryBase() {
+        const Program p = assembleOrFail("set r0, 64512\nst r0, r0\npush r0\ngetsp r1\n"
+                                         "set r2, 65232\nbst r2, r0\nhalt");
+        Machine m;
+        QCOMPARE(m.telemetryBase(), kTelemetryBase);
+        m.setTelemetryBase(kLegacyTelemetryBase);
+        QCOMPARE(m.telemetryBase(), std::uint32_t{65232});
+        m.load(p.image);
+        QCOMPARE(m.registers().sp, 65232u);
+        QCOMPARE(m.run(100).reason, StopReason::Fault);
+        QCOMPARE(m.readWord(64512), 64512u); // the st ran
+        QCOMPARE(m.registers().r[1], 65228u);
+        QCOMPARE(m.fault().kind, FaultKind::TelemetryWrite);
+        QCOMPARE(m.fault().value, 65232u);
+        QCOMPARE(m.fault().pc, 19u);
+        const std::string message = m.fault().message();
+        QVERIFY2(message.find("(65232-65535)") != std::string::npos, message.c_str());
+        // reset() keeps the host's base; so do a copy and a restored snapshot.
+        m.reset();
+        QCOMPARE(m.registers().sp, 65232u);
+        Machine copy(m);
+        QCOMPARE(copy.telemetryBase(), kLegacyTelemetryBase);
+        m.load(p.image);
+        m.run(3);
+        const MachineSnapshot s = m.snapshot();
+        m.restore(s);
+        QCOMPARE(m.telemetryBase(), kLegacyTelemetryBase);
+        QCOMPARE(m.registers().sp, 65228u);
+        // Underflow is judged against the machine's base: two pops from one push.
+        const Program pops = assembleOrFail("push r0\npop r1\npop r1\nhalt");
+        m.load(pops.image);
+        QCOMPARE(m.run(100).reason, StopReason::Fault);
+        QCOMPARE(m.fault().kind, FaultKind::StackUnderflow);
+        QCOMPARE(m.fault().value, 65232u);
+        const std::string underflow = m.fault().message();
+        QVERIFY2(underflow.find("at or above 65232") != std::string::npos, underflow.c_str());
+        // Back to the default: 64512 is read-only again.
+        m.setTelemetryBase(kTelemetryBase);
+        m.load(p.image);
+        QCOMPARE(m.registers().sp, 64512u);
+        QCOMPARE(m.run(100).reason, StopReason::Fault);
+        QCOMPARE(m.fault().value, 64512u);
+        QCOMPARE(m.fault().pc, 6u);
     }
     void faultDivisionByZero() {
         Run t("set r0, 5\ndiv r0, r1\nhalt");
@@ -796,25 +855,25 @@ private slots:
     void stackPointerStartsAtTheTopOfTheStack() {
         Machine m;
         QCOMPARE(m.registers().sp, kStackTop);
-        QCOMPARE(kStackTop, std::uint32_t{65232});
+        QCOMPARE(kStackTop, std::uint32_t{64512});
         const std::uint8_t image[] = {0x24};
         m.load(image);
-        QCOMPARE(m.registers().sp, 65232u);
+        QCOMPARE(m.registers().sp, 64512u);
         QCOMPARE(m.stackLimit(), 1u);
     }
     void callPushesTheReturnAddressAndJumps() {
         Run t("call sub\nhalt\nsub: getsp r0\nhalt");
         QCOMPARE(t.result.reason, StopReason::Halted);
-        QCOMPARE(t.r(0), 65228u);
-        QCOMPARE(t.machine.readWord(65228), 5u); // call is 5 bytes: back to the halt at 5
-        QCOMPARE(t.machine.registers().sp, 65228u);
+        QCOMPARE(t.r(0), 64508u);
+        QCOMPARE(t.machine.readWord(64508), 5u); // call is 5 bytes: back to the halt at 5
+        QCOMPARE(t.machine.registers().sp, 64508u);
     }
     void retReturnsToTheInstructionAfterTheCall() {
         Run t("set r1, 0\ncall sub\nset r2, 7\nhalt\nsub: set r1, 3\nret");
         QCOMPARE(t.result.reason, StopReason::Halted);
         QCOMPARE(t.r(1), 3u);
         QCOMPARE(t.r(2), 7u);
-        QCOMPARE(t.machine.registers().sp, 65232u);
+        QCOMPARE(t.machine.registers().sp, 64512u);
         QCOMPARE(t.machine.instructionCount(), std::uint64_t{6});
     }
     void nestedCallsReturnInOrder() {
@@ -832,7 +891,7 @@ private slots:
         QCOMPARE(t.r(3), 1u);
         QCOMPARE(t.r(4), 2u);
         QCOMPARE(t.r(5), 3u);
-        QCOMPARE(t.machine.registers().sp, 65232u);
+        QCOMPARE(t.machine.registers().sp, 64512u);
     }
     void recursionComputesFactorial() {
         Run t(R"(
@@ -854,34 +913,34 @@ private slots:
         )");
         QCOMPARE(t.result.reason, StopReason::Halted);
         QCOMPARE(t.r(1), 3628800u);
-        QCOMPARE(t.machine.registers().sp, 65232u);
+        QCOMPARE(t.machine.registers().sp, 64512u);
     }
     void pushAndPopAreLastInFirstOut() {
         Run t("set r0, 11\nset r1, 22\npush r0\npush r1\ngetsp r5\npop r2\npop r3\nhalt");
         QCOMPARE(t.r(2), 22u);
         QCOMPARE(t.r(3), 11u);
-        QCOMPARE(t.r(5), 65224u);
-        QCOMPARE(t.machine.readWord(65228), 11u); // little-endian words below the top
-        QCOMPARE(t.machine.registers().sp, 65232u);
+        QCOMPARE(t.r(5), 64504u);
+        QCOMPARE(t.machine.readWord(64508), 11u); // little-endian words below the top
+        QCOMPARE(t.machine.registers().sp, 64512u);
     }
     void fpushAndFpopMoveDoubles() {
         Run t("fset f0, -2.5\nfset f1, 1e300\nfpush f0\nfpush f1\ngetsp r0\nfpop f2\nfpop f3\n"
               "halt");
         QCOMPARE(t.f(2), 1e300);
         QCOMPARE(t.f(3), -2.5);
-        QCOMPARE(t.r(0), 65216u);
-        QCOMPARE(t.machine.readDouble(65224), -2.5);
-        QCOMPARE(t.machine.registers().sp, 65232u);
+        QCOMPARE(t.r(0), 64496u);
+        QCOMPARE(t.machine.readDouble(64504), -2.5);
+        QCOMPARE(t.machine.registers().sp, 64512u);
     }
     void getspAndSetspMoveTheStackPointer() {
         Run t("getsp r0\nset r1, 16\nsub r0, r1\nsetsp r0\ngetsp r2\nhalt");
         QCOMPARE(t.result.reason, StopReason::Halted);
-        QCOMPARE(t.r(2), 65216u);
-        QCOMPARE(t.machine.registers().sp, 65216u);
+        QCOMPARE(t.r(2), 64496u);
+        QCOMPARE(t.machine.registers().sp, 64496u);
     }
     void setspAcceptsTheWholeStack() {
         // From one past the program's last byte up to the top of the stack (empty).
-        Run t("set r0, end\nsetsp r0\nset r0, 65232\nsetsp r0\nhalt\nend:");
+        Run t("set r0, end\nsetsp r0\nset r0, 64512\nsetsp r0\nhalt\nend:");
         QCOMPARE(t.result.reason, StopReason::Halted);
         QCOMPARE(t.machine.stackLimit(), 17u);
         Run low("set r0, 9\nsetsp r0\nhalt\nend:");
@@ -916,7 +975,7 @@ private slots:
         QCOMPARE(t.machine.fault().kind, FaultKind::StackOverflow);
         QCOMPARE(t.machine.fault().value, 0u);
         QCOMPARE(t.machine.fault().pc, 6u);
-        QCOMPARE(t.machine.registers().sp, 65232u); // unchanged: the setsp did not run
+        QCOMPARE(t.machine.registers().sp, 64512u); // unchanged: the setsp did not run
         QCOMPARE(locateFault(t.machine.fault(), &t.program).line, 2);
         const std::string report = formatFault("prog.asm", t.machine.fault(), &t.program);
         QVERIFY2(report.find("prog.asm:2:") == 0, report.c_str());
@@ -927,12 +986,12 @@ private slots:
         Run t("set r0, 70000\nsetsp r0\nhalt");
         QCOMPARE(t.machine.fault().kind, FaultKind::StackUnderflow);
         QCOMPARE(t.machine.fault().value, 70000u);
-        QCOMPARE(t.machine.registers().sp, 65232u);
+        QCOMPARE(t.machine.registers().sp, 64512u);
         const std::string message = t.machine.fault().message();
         QVERIFY2(message.find("70000") != std::string::npos, message.c_str());
-        QVERIFY2(message.find("above the top of the stack (65232)") != std::string::npos,
+        QVERIFY2(message.find("above the top of the stack (64512)") != std::string::npos,
                  message.c_str());
-        Run one("set r0, 65233\nsetsp r0\nhalt");
+        Run one("set r0, 64513\nsetsp r0\nhalt");
         QCOMPARE(one.machine.fault().kind, FaultKind::StackUnderflow);
     }
     void faultStackUnderflowByRetOnAnEmptyStack() {
@@ -940,11 +999,11 @@ private slots:
         QCOMPARE(t.result.reason, StopReason::Fault);
         QCOMPARE(t.machine.fault().kind, FaultKind::StackUnderflow);
         QCOMPARE(t.machine.fault().pc, 6u);
-        QCOMPARE(t.machine.fault().value, 65232u);
+        QCOMPARE(t.machine.fault().value, 64512u);
         QCOMPARE(t.machine.registers().pc, 6u);
         QCOMPARE(locateFault(t.machine.fault(), &t.program).line, 2);
         const std::string message = t.machine.fault().message();
-        QVERIFY2(message.find("sp 65232") != std::string::npos, message.c_str());
+        QVERIFY2(message.find("sp 64512") != std::string::npos, message.c_str());
     }
     void faultStackUnderflowByPopOnAnEmptyStack() {
         Run t("pop r0");
@@ -954,14 +1013,14 @@ private slots:
         // Four bytes on the stack are not a double.
         Run half("push r0\nfpop f0");
         QCOMPARE(half.machine.fault().kind, FaultKind::StackUnderflow);
-        QCOMPARE(half.machine.fault().value, 65228u);
+        QCOMPARE(half.machine.fault().value, 64508u);
         QCOMPARE(half.machine.fault().pc, 2u);
     }
     void faultRetToAnAddressOutsideMemory() {
         Run t("set r0, 70000\npush r0\nret");
         QCOMPARE(t.machine.fault().kind, FaultKind::PcOutOfRange);
         QCOMPARE(t.machine.fault().value, 70000u);
-        QCOMPARE(t.machine.registers().sp, 65228u);
+        QCOMPARE(t.machine.registers().sp, 64508u);
     }
     void stackFaultsOnAHostSetStackPointer() {
         // A debugger may set any sp: the stack instructions refuse one above the top, never
@@ -984,10 +1043,10 @@ private slots:
         Program p = assembleOrFail("set r0, 9\npush r0\nhalt");
         Machine m;
         m.load(p.image);
-        m.addWatchpoint({65228, 65232});
+        m.addWatchpoint({64508, 64512});
         const RunResult stop = m.run(100);
         QCOMPARE(stop.reason, StopReason::Watchpoint);
-        QCOMPARE(stop.watchAddress, 65228u);
+        QCOMPARE(stop.watchAddress, 64508u);
         QCOMPARE(stop.watchSize, 4u);
         QCOMPARE(m.registers().pc, 8u);
     }
@@ -997,12 +1056,12 @@ private slots:
         m.load(p.image);
         m.run(3);
         const MachineSnapshot s = m.snapshot();
-        QCOMPARE(s.registers.sp, 65220u);
+        QCOMPARE(s.registers.sp, 64500u);
         m.run(100);
-        QCOMPARE(m.registers().sp, 65232u);
+        QCOMPARE(m.registers().sp, 64512u);
         Machine other;
         other.restore(s);
-        QCOMPARE(other.registers().sp, 65220u);
+        QCOMPARE(other.registers().sp, 64500u);
         QCOMPARE(other.stackLimit(), m.stackLimit());
         QCOMPARE(other.run(100).reason, StopReason::Halted);
         QCOMPARE(other.registers(), m.registers());
