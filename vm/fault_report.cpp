@@ -23,7 +23,8 @@ FaultLocation locateFault(const Fault& fault, const Program* program) {
     return where;
 }
 
-std::string formatFault(std::string_view fileName, const Fault& fault, const Program* program) {
+std::string formatFault(std::string_view fileName, const Fault& fault, const Program* program,
+                        std::uint32_t telemetryBase) {
     const FaultLocation where = locateFault(fault, program);
     char pc[16];
     std::snprintf(pc, sizeof pc, "0x%04X", static_cast<unsigned>(fault.pc));
@@ -31,7 +32,7 @@ std::string formatFault(std::string_view fileName, const Fault& fault, const Pro
     if (where.line > 0)
         out += ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
     out += ": error: VM fault (" + std::string(faultKindName(fault.kind)) + ") at pc " + pc + ": " +
-           fault.message();
+           fault.message(telemetryBase);
     if (where.line > 0) {
         char gutter[16];
         std::snprintf(gutter, sizeof gutter, "%5d | ", where.line);

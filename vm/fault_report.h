@@ -20,7 +20,9 @@ FaultLocation locateFault(const Fault& fault, const Program* program);
 
 // "FILE:LINE:COL: error: VM fault (division-by-zero) at pc 0x0012: integer division by zero
 // (dividend 5)\n   12 | div r0, r1" — the first line in the assembler's diagnostic format (FILE
-// is the included file's path when the faulting line is in one).
-std::string formatFault(std::string_view fileName, const Fault& fault, const Program* program);
+// is the included file's path when the faulting line is in one). `telemetryBase`: that of the
+// machine that faulted (Machine::telemetryBase()), which the message names.
+std::string formatFault(std::string_view fileName, const Fault& fault, const Program* program,
+                        std::uint32_t telemetryBase = kTelemetryBase);
 
 } // namespace ofs::vm

@@ -18,7 +18,7 @@ using namespace detail;
 bool Machine::decodeAt(std::uint32_t pc) {
     static_assert(sizeof(Decoded) == 16, "four entries to a cache line");
     auto raise = [&](FaultKind kind, std::uint32_t value) {
-        fault_ = Fault{kind, pc, value, telemetryBase_};
+        fault_ = Fault{kind, pc, value};
         state_ = MachineState::Faulted;
         return false;
     };
@@ -181,7 +181,7 @@ RunResult Machine::execute(const std::uint64_t budget, CommandSink* const bus) {
 // The faulting instruction did not execute: give its budget unit back.
 #define OFS_FAULT(kind, value)                                                                     \
     do {                                                                                           \
-        fault_ = Fault{kind, pc, static_cast<std::uint32_t>(value), top};                          \
+        fault_ = Fault{kind, pc, static_cast<std::uint32_t>(value)};                               \
         state_ = MachineState::Faulted;                                                            \
         ++remaining;                                                                               \
         result.reason = StopReason::Fault;                                                         \

@@ -40,7 +40,7 @@ std::string_view faultKindName(FaultKind kind) {
     return "unknown";
 }
 
-std::string Fault::message() const {
+std::string Fault::message(std::uint32_t telemetryBase) const {
     const std::string v = std::to_string(value);
     switch (kind) {
     case FaultKind::None:

@@ -36,10 +36,10 @@ struct Fault {
     // The offending value: address, opcode byte, register byte; for the stack faults the sp
     // the instruction would have set (overflow, setsp) or found (pop, ret).
     std::uint32_t value = 0;
-    // The first byte of the telemetry block of the machine that raised it (the stack's top),
-    // for the message.
-    std::uint32_t telemetryBase = kTelemetryBase;
-    [[nodiscard]] std::string message() const; // without source information
+    // Without source information. The telemetry-write and stack-underflow messages name the
+    // telemetry block and the stack's top: those of a machine whose telemetry base is
+    // `telemetryBase` (Machine::telemetryBase()).
+    [[nodiscard]] std::string message(std::uint32_t telemetryBase = kTelemetryBase) const;
 };
 
 enum class MachineState : std::uint8_t { Ready, Halted, Faulted };

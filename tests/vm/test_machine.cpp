@@ -757,7 +757,7 @@ private slots:
         QCOMPARE(m.fault().kind, FaultKind::TelemetryWrite);
         QCOMPARE(m.fault().value, 65232u);
         QCOMPARE(m.fault().pc, 19u);
-        const std::string message = m.fault().message();
+        const std::string message = m.fault().message(m.telemetryBase());
         QVERIFY2(message.find("(65232-65535)") != std::string::npos, message.c_str());
         // reset() keeps the host's base; so do a copy and a restored snapshot.
         m.reset();
@@ -776,7 +776,7 @@ private slots:
         QCOMPARE(m.run(100).reason, StopReason::Fault);
         QCOMPARE(m.fault().kind, FaultKind::StackUnderflow);
         QCOMPARE(m.fault().value, 65232u);
-        const std::string underflow = m.fault().message();
+        const std::string underflow = m.fault().message(m.telemetryBase());
         QVERIFY2(underflow.find("at or above 65232") != std::string::npos, underflow.c_str());
         // Back to the default: 64512 is read-only again.
         m.setTelemetryBase(kTelemetryBase);
