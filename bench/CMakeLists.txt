@@ -3,6 +3,7 @@ find_package(benchmark REQUIRED)
 
 add_executable(bench_vm bench_vm.cpp)
 target_link_libraries(bench_vm PRIVATE ofs_vm benchmark::benchmark)
+target_compile_definitions(bench_vm PRIVATE OFS_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 if(NOT OFS_VM_ONLY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_engine.cpp)
   add_executable(bench_engine bench_engine.cpp)

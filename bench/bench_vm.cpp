@@ -1,11 +1,14 @@
 // Interpreter speed inside one process. The loop below is bench/counting_loop.asm, which
-// scripts/bench_vm.sh runs through `ofs-cli exec` against lua5.4 and luajit -joff running
+// bench/vm_vs_lua.sh runs through `ofs-cli exec` against lua5.4 and luajit -joff running
 // `local s,i,n=0,0,100000000 while i<n do s=s+i i=i+1 end`: the VM must keep up with lua5.4.
+#include "vm/assembler.h"
 #include "vm/machine.h"
 
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
+#include <fstream>
+#include <sstream>
 #include <vector>
 
 namespace {
@@ -64,6 +67,21 @@ void BM_CallingLoop(benchmark::State& state) {
         static_cast<double>(state.iterations()) * iterations, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_CallingLoop)->Arg(10'000'000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// bench/fib.asm (bench/vm_vs_lua.sh runs it against bench/fib.lua): recursive fib(27), 635,621
+// calls through call/ret/push/pop; the interpreter's own share of that script's figure.
+void BM_Fib(benchmark::State& state) {
+    std::ifstream file(OFS_BENCH_DIR "/fib.asm");
+    std::stringstream text;
+    text << file.rdbuf();
+    const ofs::vm::Program program = ofs::vm::assemble(text.str());
+    if (!program.ok()) {
+        state.SkipWithError("bench/fib.asm does not assemble");
+        return;
+    }
+    runToHalt(state, program.image);
+}
+BENCHMARK(BM_Fib)->Unit(benchmark::kMillisecond)->Iterations(20);
 
 // The engine's pattern: many short slices (400 instructions = one 4 ms tick at 100 kHz).
 void BM_TickSlices(benchmark::State& state) {

@@ -1,4 +1,4 @@
-; The interpreter speed figure (scripts/bench_vm.sh): 10^8 iterations, 4*10^8 instructions,
+; The interpreter speed figure (bench/vm_vs_lua.sh): 10^8 iterations, 4*10^8 instructions,
 ; the same loop as lua5.4 -e 'local s,i,n=0,0,100000000 while i<n do s=s+i i=i+1 end'.
         set r2, 1
         set r3, 100000000

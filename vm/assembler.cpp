@@ -62,7 +62,6 @@ public:
     }
 
     Program run() {
-        owner_.assign(kMemorySize, 0);
         statements_.reserve(program_.lines.size());
         std::vector<int> chain{0};
         readFile(0, chain);
@@ -300,6 +299,10 @@ private:
             }
             return;
         }
+        // Grown to the highest byte placed, not to all of memory up front: a short program
+        // costs no 256 KiB to clear.
+        if (owner_.size() < static_cast<std::size_t>(end))
+            owner_.resize(static_cast<std::size_t>(end), 0);
         for (std::int64_t a = st.address; a < end; ++a) {
             if (const int other = owner_[static_cast<std::size_t>(a)]) {
                 error(st.line, at, "overlaps bytes emitted at " + lineText(other),

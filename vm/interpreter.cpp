@@ -35,7 +35,7 @@ bool Machine::decodeAt(std::uint32_t pc) {
         return raise(FaultKind::BadRegister, in.badRegister);
     }
 
-    Decoded d;
+    Decoded d{};
     d.a = in.registers[0];
     d.b = in.registers[1];
     d.next = pc + static_cast<std::uint32_t>(in.size);
@@ -47,6 +47,7 @@ bool Machine::decodeAt(std::uint32_t pc) {
         d.imm = in.word;
     d.op = hasBreakpoint(pc) ? kBreak : fusedOpcode(pc, d);
     decoded_[pc] = d;
+    codePages_[pc >> kCodePageBits] = 1;
     // An entry may depend on up to kMaxDecodedSpan bytes from pc (a fused jump, a polling
     // loop), not only on its own instruction: once any of those lie in the telemetry block, the
     // bus's writes there must invalidate, exactly as invalidate() assumes for stores.
@@ -62,13 +63,13 @@ std::uint16_t Machine::fusedOpcode(std::uint32_t pc, Decoded& d) const {
     if (opcode == static_cast<std::uint8_t>(Opcode::Fld)) return pollOpcode(pc, d);
     if (opcode != static_cast<std::uint8_t>(Opcode::Cmp) &&
         opcode != static_cast<std::uint8_t>(Opcode::Fcmp))
-        return opcode;
+        return dispatchOf(opcode);
     const std::uint32_t jumpPc = d.next;
-    if (hasBreakpoint(jumpPc)) return opcode;
+    if (hasBreakpoint(jumpPc)) return dispatchOf(opcode);
     const DecodedInstruction jump =
         decodeInstruction(memory_.data() + jumpPc, kMemorySize - jumpPc);
     const int kind = jump.ok() ? conditionalJumpKind(memory_[jumpPc]) : -1;
-    if (kind < 0 || jump.word >= kMemorySize) return opcode; // let the jump itself fault
+    if (kind < 0 || jump.word >= kMemorySize) return dispatchOf(opcode); // the jump faults
     d.imm = jump.word;
     const std::uint16_t base =
         opcode == static_cast<std::uint8_t>(Opcode::Cmp) ? kFusedCmp : kFusedFcmp;
@@ -78,7 +79,7 @@ std::uint16_t Machine::fusedOpcode(std::uint32_t pc, Decoded& d) const {
 // For `pc: fld / fcmp / jcc pc` with no breakpoint inside, kPoll with fcmp's registers and the
 // jump's opcode packed in d.imm; otherwise plain fld.
 std::uint16_t Machine::pollOpcode(std::uint32_t pc, Decoded& d) const {
-    const std::uint8_t fld = static_cast<std::uint8_t>(Opcode::Fld);
+    const std::uint16_t fld = dispatchOf(static_cast<std::uint8_t>(Opcode::Fld));
     const std::uint32_t cmpPc = pc + kFldSize, jumpPc = cmpPc + kFcmpSize;
     if (pc + kPollSize > kMemorySize || hasBreakpoint(cmpPc) || hasBreakpoint(jumpPc)) return fld;
     const std::uint8_t* m = memory_.data();
@@ -107,15 +108,15 @@ namespace {
 
 using DispatchTable = std::array<void*, kDispatchValues>;
 
-// Every opcode byte to its row's handler (`byRow`, in table order) or to `invalid`, then the
-// markers from kOpcodeValues on. The array sizes are checked by the parameter types.
+// The markers from 0, then every opcode byte at dispatchOf(byte) to its row's handler (`byRow`,
+// in table order) or to `invalid`. The array sizes are checked by the parameter types.
 DispatchTable makeDispatchTable(void* const (&byRow)[std::size(kInstructions)], void* invalid,
-                                void* const (&markers)[kDispatchValues - kOpcodeValues]) {
+                                void* const (&markers)[kMarkers]) {
     DispatchTable table;
     table.fill(invalid);
+    std::copy(std::begin(markers), std::end(markers), table.begin());
     for (std::size_t row = 0; row < std::size(kInstructions); ++row)
-        table[static_cast<std::uint8_t>(kInstructions[row].opcode)] = byRow[row];
-    std::copy(std::begin(markers), std::end(markers), table.begin() + kOpcodeValues);
+        table[dispatchOf(static_cast<std::uint8_t>(kInstructions[row].opcode))] = byRow[row];
     return table;
 }
 
@@ -137,17 +138,30 @@ RunResult Machine::execute(const std::uint64_t budget, CommandSink* const bus) {
     std::copy(regs_.f.begin(), regs_.f.end(), f);
     bool zf = regs_.zf;
     bool cf = regs_.cf;
-    std::uint32_t pc = regs_.pc;
     std::uint8_t* const mem = memory_.data();
     Decoded* const code = decoded_.get();
-    const std::uint32_t startPc = pc;
+    // The PC is `ins`, the entry of the instruction about to run: pc = ins - code. A host may
+    // have set any PC; past the end it is the entry one past memory, which faults.
+    const Decoded* ins = code + std::min(regs_.pc, kMemorySize);
+    const Decoded* const startIns = ins;
+    // The stack pointer in a local too: call/ret/push/pop chain through it.
+    std::uint32_t sp = regs_.sp;
+    // Neither changes while the loop runs: no instruction sets them, and the bus cannot reach
+    // the machine (a breakpoint filter is asked again below, in case it could).
+    bool watching = !watchpoints_.empty();
+    const std::uint32_t stackLimit = stackLimit_;
     // The telemetry block's first byte and the stack's top, in a register: stores and the stack
     // compare with it as they compared with a constant.
     const std::uint32_t top = telemetryBase_;
     // Signed, so one decrement-and-branch per instruction does the budget check.
     std::int64_t remaining = static_cast<std::int64_t>(budget);
-    const Decoded* ins = nullptr;
     RunResult result;
+    if (regs_.pc > kMemorySize) {
+        fault_ = Fault{FaultKind::PcOutOfRange, regs_.pc, regs_.pc};
+        state_ = MachineState::Faulted;
+        result.reason = StopReason::Fault;
+        return result;
+    }
 
     // GCC/Clang "labels as values": one indirect jump per handler predicts far better than a
     // single switch. Each row's handler is the label `op` + its enum name, so a row without a
@@ -167,44 +181,55 @@ RunResult Machine::execute(const std::uint64_t budget, CommandSink* const bus) {
     static const DispatchTable kTargets =
         makeDispatchTable(kInstructionHandlers, &&opInvalid, kMarkerHandlers);
 
+#define OFS_PC() static_cast<std::uint32_t>(ins - code)
 #define OFS_DISPATCH()                                                                             \
     do {                                                                                           \
         if (--remaining < 0) goto stopBudget;                                                      \
-        ins = &code[pc];                                                                           \
         goto* kTargets[ins->op];                                                                   \
     } while (0)
-#define OFS_NEXT()                                                                                 \
+// The next instruction of the handler for `name`: its entry is kSizeOf<name> entries on.
+#define OFS_NEXT(name)                                                                             \
     do {                                                                                           \
-        pc = ins->next;                                                                            \
+        ins += kSizeOf<Opcode::name>;                                                              \
         OFS_DISPATCH();                                                                            \
     } while (0)
 // The faulting instruction did not execute: give its budget unit back.
 #define OFS_FAULT(kind, value)                                                                     \
     do {                                                                                           \
-        fault_ = Fault{kind, pc, static_cast<std::uint32_t>(value)};                               \
+        fault_ = Fault{kind, OFS_PC(), static_cast<std::uint32_t>(value)};                         \
         state_ = MachineState::Faulted;                                                            \
         ++remaining;                                                                               \
         result.reason = StopReason::Fault;                                                         \
         goto stop;                                                                                 \
     } while (0)
-#define OFS_JUMP_IF(condition)                                                                     \
+#define OFS_JUMP_IF(name, condition)                                                               \
     do {                                                                                           \
         if (condition) {                                                                           \
             if (ins->imm >= kMemorySize) OFS_FAULT(FaultKind::PcOutOfRange, ins->imm);             \
-            pc = ins->imm;                                                                         \
+            ins = code + ins->imm;                                                                 \
             OFS_DISPATCH();                                                                        \
         }                                                                                          \
-        OFS_NEXT();                                                                                \
+        OFS_NEXT(name);                                                                            \
     } while (0)
-#define OFS_STORE(size, valuePtr)                                                                  \
+// A store's bytes at [address, address+size): only entries in pages that hold code need
+// invalidating, which for the stack and most data is none.
+#define OFS_INVALIDATE(address, size)                                                              \
+    do {                                                                                           \
+        const std::uint32_t low =                                                                  \
+            (address) >= kMaxDecodedSpan - 1 ? (address) - (kMaxDecodedSpan - 1) : 0;              \
+        if (codePages_[low >> kCodePageBits] |                                                     \
+            codePages_[((address) + (size)-1) >> kCodePageBits])                                   \
+            invalidate((address), (size));                                                         \
+    } while (0)
+#define OFS_STORE(name, size, valuePtr)                                                            \
     do {                                                                                           \
         const std::uint32_t address = r[ins->a];                                                   \
         if (address > kMemorySize - (size)) OFS_FAULT(FaultKind::MemoryOutOfRange, address);       \
         if (address + (size) > top) OFS_FAULT(FaultKind::TelemetryWrite, address);                 \
         std::memcpy(mem + address, (valuePtr), (size));                                            \
-        invalidate(address, (size));                                                               \
-        pc = ins->next;                                                                            \
-        if (!watchpoints_.empty() && watched(address, (size))) {                                   \
+        OFS_INVALIDATE(address, (size));                                                           \
+        ins += kSizeOf<Opcode::name>;                                                              \
+        if (watching && watched(address, (size))) {                                                \
             result.reason = StopReason::Watchpoint;                                                \
             result.watchAddress = address;                                                         \
             result.watchSize = (size);                                                             \
@@ -216,15 +241,14 @@ RunResult Machine::execute(const std::uint64_t budget, CommandSink* const bus) {
 // sp (setRegisters), so one above the stack's top is refused too, before memory is touched.
 #define OFS_PUSH(size, valuePtr, target)                                                           \
     do {                                                                                           \
-        const std::uint32_t sp = regs_.sp;                                                         \
         if (sp > top) OFS_FAULT(FaultKind::StackUnderflow, sp);                                    \
-        if (sp < stackLimit_ + (size)) OFS_FAULT(FaultKind::StackOverflow, sp - (size));           \
+        if (sp < stackLimit + (size)) OFS_FAULT(FaultKind::StackOverflow, sp - (size));            \
         const std::uint32_t address = sp - (size);                                                 \
         std::memcpy(mem + address, (valuePtr), (size));                                            \
-        regs_.sp = address;                                                                        \
-        invalidate(address, (size));                                                               \
-        pc = (target);                                                                             \
-        if (!watchpoints_.empty() && watched(address, (size))) {                                   \
+        sp = address;                                                                              \
+        OFS_INVALIDATE(address, (size));                                                           \
+        ins = (target);                                                                            \
+        if (watching && watched(address, (size))) {                                                \
             result.reason = StopReason::Watchpoint;                                                \
             result.watchAddress = address;                                                         \
             result.watchSize = (size);                                                             \
@@ -234,7 +258,6 @@ RunResult Machine::execute(const std::uint64_t budget, CommandSink* const bus) {
     } while (0)
 // A pop or ret reads `size` bytes at sp, all below the stack's top.
 #define OFS_POP_CHECK(size)                                                                        \
-    const std::uint32_t sp = regs_.sp;                                                             \
     if (sp > top - (size)) OFS_FAULT(FaultKind::StackUnderflow, sp)
 #define OFS_LOAD_CHECK(size)                                                                       \
     const std::uint32_t address = r[ins->b];                                                       \
@@ -244,119 +267,119 @@ RunResult Machine::execute(const std::uint64_t budget, CommandSink* const bus) {
 
 opMov:
     r[ins->a] = r[ins->b];
-    OFS_NEXT();
+    OFS_NEXT(Mov);
 opFmov:
     f[ins->a] = f[ins->b];
-    OFS_NEXT();
+    OFS_NEXT(Fmov);
 opSet:
     r[ins->a] = ins->imm;
-    OFS_NEXT();
+    OFS_NEXT(Set);
 opFset:
     f[ins->a] = ins->fimm;
-    OFS_NEXT();
+    OFS_NEXT(Fset);
 opLd : {
     OFS_LOAD_CHECK(4);
     r[ins->a] = loadWord(mem + address);
-    OFS_NEXT();
+    OFS_NEXT(Ld);
 }
 opFld : {
     OFS_LOAD_CHECK(8);
     f[ins->a] = loadDouble(mem + address);
-    OFS_NEXT();
+    OFS_NEXT(Fld);
 }
 opBld : {
     OFS_LOAD_CHECK(1);
     r[ins->a] = mem[address];
-    OFS_NEXT();
+    OFS_NEXT(Bld);
 }
 opSt : {
     const std::uint32_t value = r[ins->b];
-    OFS_STORE(4, &value);
+    OFS_STORE(St, 4, &value);
 }
 opFst : {
     const double value = f[ins->b];
-    OFS_STORE(8, &value);
+    OFS_STORE(Fst, 8, &value);
 }
 opBst : {
     const std::uint8_t value = static_cast<std::uint8_t>(r[ins->b]);
-    OFS_STORE(1, &value);
+    OFS_STORE(Bst, 1, &value);
 }
 opAdd:
     r[ins->a] += r[ins->b];
-    OFS_NEXT();
+    OFS_NEXT(Add);
 opFadd:
     f[ins->a] += f[ins->b];
-    OFS_NEXT();
+    OFS_NEXT(Fadd);
 opSub:
     r[ins->a] -= r[ins->b];
-    OFS_NEXT();
+    OFS_NEXT(Sub);
 opFsub:
     f[ins->a] -= f[ins->b];
-    OFS_NEXT();
+    OFS_NEXT(Fsub);
 opMul:
     r[ins->a] *= r[ins->b];
-    OFS_NEXT();
+    OFS_NEXT(Mul);
 opFmul:
     f[ins->a] *= f[ins->b];
-    OFS_NEXT();
+    OFS_NEXT(Fmul);
 opDiv:
     if (r[ins->b] == 0) OFS_FAULT(FaultKind::DivisionByZero, r[ins->a]);
     r[ins->a] /= r[ins->b];
-    OFS_NEXT();
+    OFS_NEXT(Div);
 opFdiv:
     f[ins->a] /= f[ins->b];
-    OFS_NEXT();
+    OFS_NEXT(Fdiv);
 opMod:
     if (r[ins->b] == 0) OFS_FAULT(FaultKind::DivisionByZero, r[ins->a]);
     r[ins->a] %= r[ins->b];
-    OFS_NEXT();
+    OFS_NEXT(Mod);
 opVor:
     r[ins->a] |= r[ins->b];
-    OFS_NEXT();
+    OFS_NEXT(Vor);
 opVand:
     r[ins->a] &= r[ins->b];
-    OFS_NEXT();
+    OFS_NEXT(Vand);
 opVxor:
     r[ins->a] ^= r[ins->b];
-    OFS_NEXT();
+    OFS_NEXT(Vxor);
 opVnot:
     r[ins->a] = ~r[ins->a];
-    OFS_NEXT();
+    OFS_NEXT(Vnot);
 opVshl:
     r[ins->a] <<= (r[ins->b] & 31u);
-    OFS_NEXT();
+    OFS_NEXT(Vshl);
 opVshr:
     r[ins->a] >>= (r[ins->b] & 31u);
-    OFS_NEXT();
+    OFS_NEXT(Vshr);
 opCmp : {
     const auto a = static_cast<std::int32_t>(r[ins->a]);
     const auto b = static_cast<std::int32_t>(r[ins->b]);
     zf = a == b;
     cf = a < b;
-    OFS_NEXT();
+    OFS_NEXT(Cmp);
 }
 opFcmp : {
     const double a = f[ins->a];
     const double b = f[ins->b];
     zf = a == b; // both false when either is NaN
     cf = a < b;
-    OFS_NEXT();
+    OFS_NEXT(Fcmp);
 }
 // Fused pairs, cmp<Jump> and fcmp<Jump>. With budget for only one instruction left, run the
 // plain compare.
 #define OFS_FUSED(label, plain, compareType, regs, condition)                                      \
     label : {                                                                                      \
-        if (remaining == 0) goto plain;                                                            \
+        if (remaining == 0) goto op##plain;                                                        \
         --remaining;                                                                               \
         const auto a = static_cast<compareType>(regs[ins->a]);                                     \
         const auto b = static_cast<compareType>(regs[ins->b]);                                     \
         zf = a == b;                                                                               \
         cf = a < b;                                                                                \
-        pc = (condition) ? ins->imm : ins->next + kJumpSize;                                       \
+        ins = (condition) ? code + ins->imm : ins + (kSizeOf<Opcode::plain> + kJumpSize);          \
         OFS_DISPATCH();                                                                            \
     }
-#define OFS_FUSED_CMP(name, condition) OFS_FUSED(cmp##name, opCmp, std::int32_t, r, condition)
-#define OFS_FUSED_FCMP(name, condition) OFS_FUSED(fcmp##name, opFcmp, double, f, condition)
+#define OFS_FUSED_CMP(name, condition) OFS_FUSED(cmp##name, Cmp, std::int32_t, r, condition)
+#define OFS_FUSED_FCMP(name, condition) OFS_FUSED(fcmp##name, Fcmp, double, f, condition)
     OFS_CONDITIONAL_JUMPS(OFS_FUSED_CMP)
     OFS_CONDITIONAL_JUMPS(OFS_FUSED_FCMP)
 #undef OFS_FUSED_CMP
@@ -385,22 +408,22 @@ opPoll : {
         break; // pollOpcode() packs only conditional jumps
     }
     if (!taken) {
-        pc += kPollSize;
+        ins += kPollSize;
         OFS_DISPATCH();
     }
     // Back at pc with the same state: the whole iterations left in the budget change nothing.
     remaining -= (remaining / 3) * 3;
     OFS_DISPATCH();
 }
-#define OFS_CONDITIONAL_JUMP(name, condition) op##name : OFS_JUMP_IF(condition);
+#define OFS_CONDITIONAL_JUMP(name, condition) op##name : OFS_JUMP_IF(name, condition);
     OFS_CONDITIONAL_JUMPS(OFS_CONDITIONAL_JUMP)
 #undef OFS_CONDITIONAL_JUMP
 opJmp:
-    OFS_JUMP_IF(true);
+    OFS_JUMP_IF(Jmp, true);
 opJmpr : {
     const std::uint32_t target = r[ins->a];
     if (target >= kMemorySize) OFS_FAULT(FaultKind::PcOutOfRange, target);
-    pc = target;
+    ins = code + target;
     OFS_DISPATCH();
 }
 opHalt:
@@ -414,55 +437,53 @@ opCmd:
         result.reason = StopReason::CommandBusFull;
         goto stop;
     }
-    OFS_NEXT();
-// The stack lives in regs_.sp, not in a local: only these handlers touch it, and the loop's
-// other instructions keep their registers.
+    OFS_NEXT(Cmd);
 opCall : {
     if (ins->imm >= kMemorySize) OFS_FAULT(FaultKind::PcOutOfRange, ins->imm);
-    const std::uint32_t back = ins->next;
-    OFS_PUSH(4, &back, ins->imm);
+    const std::uint32_t back = OFS_PC() + kSizeOf<Opcode::Call>;
+    OFS_PUSH(4, &back, code + ins->imm);
 }
 opRet : {
     OFS_POP_CHECK(4);
     const std::uint32_t target = loadWord(mem + sp);
     if (target >= kMemorySize) OFS_FAULT(FaultKind::PcOutOfRange, target);
-    regs_.sp = sp + 4;
-    pc = target;
+    sp += 4;
+    ins = code + target;
     OFS_DISPATCH();
 }
 opPush : {
     const std::uint32_t value = r[ins->a];
-    OFS_PUSH(4, &value, ins->next);
+    OFS_PUSH(4, &value, ins + kSizeOf<Opcode::Push>);
 }
 opPop : {
     OFS_POP_CHECK(4);
     r[ins->a] = loadWord(mem + sp);
-    regs_.sp = sp + 4;
-    OFS_NEXT();
+    sp += 4;
+    OFS_NEXT(Pop);
 }
 opFpush : {
     const double value = f[ins->a];
-    OFS_PUSH(8, &value, ins->next);
+    OFS_PUSH(8, &value, ins + kSizeOf<Opcode::Fpush>);
 }
 opFpop : {
     OFS_POP_CHECK(8);
     f[ins->a] = loadDouble(mem + sp);
-    regs_.sp = sp + 8;
-    OFS_NEXT();
+    sp += 8;
+    OFS_NEXT(Fpop);
 }
 opGetsp:
-    r[ins->a] = regs_.sp;
-    OFS_NEXT();
+    r[ins->a] = sp;
+    OFS_NEXT(Getsp);
 opSetsp : {
     const std::uint32_t value = r[ins->a];
     if (value > top) OFS_FAULT(FaultKind::StackUnderflow, value);
-    if (value < stackLimit_) OFS_FAULT(FaultKind::StackOverflow, value);
-    regs_.sp = value;
-    OFS_NEXT();
+    if (value < stackLimit) OFS_FAULT(FaultKind::StackOverflow, value);
+    sp = value;
+    OFS_NEXT(Setsp);
 }
 opUndecoded:
     ++remaining; // decoding is not an instruction
-    if (!decodeAt(pc)) {
+    if (!decodeAt(OFS_PC())) {
         result.reason = StopReason::Fault;
         goto stop;
     }
@@ -471,21 +492,24 @@ opBreak:
     // The entry's operands are the plain instruction's; its opcode is the byte at pc (a store
     // there would have invalidated this entry). The breakpoint where this run started is
     // stepped over, so Continue makes progress.
-    if (pc == startPc && static_cast<std::uint64_t>(remaining) + 1 == budget)
-        goto* kTargets[mem[pc]];
+    if (ins == startIns && static_cast<std::uint64_t>(remaining) + 1 == budget)
+        goto* kTargets[dispatchOf(mem[OFS_PC()])];
     if (breakpointFilter_) {
         std::copy(r, r + kRegisterCount, regs_.r.begin());
         std::copy(f, f + kRegisterCount, regs_.f.begin());
         regs_.zf = zf;
         regs_.cf = cf;
-        regs_.pc = pc;
-        if (!breakpointFilter_->stopsAt(*this)) goto* kTargets[mem[pc]];
+        regs_.pc = OFS_PC();
+        regs_.sp = sp;
+        const bool stops = breakpointFilter_->stopsAt(*this);
+        watching = !watchpoints_.empty();
+        if (!stops) goto* kTargets[dispatchOf(mem[OFS_PC()])];
     }
     ++remaining;
     result.reason = StopReason::Breakpoint;
     goto stop;
 opInvalid:
-    OFS_FAULT(FaultKind::UnknownOpcode, mem[pc]);
+    OFS_FAULT(FaultKind::UnknownOpcode, mem[OFS_PC()]);
 
 stopBudget:
     remaining = 0; // the failed check decremented past zero
@@ -496,10 +520,13 @@ stop:
     std::copy(f, f + kRegisterCount, regs_.f.begin());
     regs_.zf = zf;
     regs_.cf = cf;
-    regs_.pc = pc;
+    regs_.pc = OFS_PC();
+    regs_.sp = sp;
     return result;
 
+#undef OFS_PC
 #undef OFS_DISPATCH
+#undef OFS_INVALIDATE
 #undef OFS_NEXT
 #undef OFS_FAULT
 #undef OFS_JUMP_IF

@@ -5,7 +5,10 @@
 #include <algorithm>
 #include <bit>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <new>
+#include <type_traits>
 
 namespace ofs::vm {
 
@@ -96,17 +99,30 @@ std::string_view stopReasonName(StopReason reason) {
     return "unknown";
 }
 
-Machine::Machine() : decoded_(new Decoded[kDecodedEntries]), breakpoints_(kMemorySize / 64, 0) {}
+Machine::Decoded* Machine::zeroedEntries() {
+    static_assert(std::is_trivially_copyable_v<Decoded> && kUndecoded == 0);
+    // Zero pages the kernel maps on first touch: a machine pays only for the pages its code
+    // occupies, not for the whole megabyte.
+    void* entries = std::calloc(kDecodedEntries, sizeof(Decoded));
+    if (!entries) throw std::bad_alloc();
+    return static_cast<Decoded*>(entries);
+}
+
+void Machine::FreeDecoded::operator()(Decoded* entries) const noexcept {
+    std::free(entries);
+}
+
+Machine::Machine() : decoded_(zeroedEntries()), breakpoints_(kMemorySize / 64, 0) {}
 
 Machine::~Machine() = default;
 
 Machine::Machine(const Machine& other)
     : regs_(other.regs_), state_(other.state_), fault_(other.fault_),
-      instructionCount_(other.instructionCount_), memory_(other.memory_),
-      decoded_(new Decoded[kDecodedEntries]), breakpoints_(other.breakpoints_),
-      watchpoints_(other.watchpoints_), telemetryDecoded_(other.telemetryDecoded_),
-      stackLimit_(other.stackLimit_), telemetryBase_(other.telemetryBase_) {
-    std::copy_n(other.decoded_.get(), kDecodedEntries, decoded_.get());
+      instructionCount_(other.instructionCount_), memory_(other.memory_), decoded_(zeroedEntries()),
+      breakpoints_(other.breakpoints_), watchpoints_(other.watchpoints_),
+      telemetryDecoded_(other.telemetryDecoded_), stackLimit_(other.stackLimit_),
+      telemetryBase_(other.telemetryBase_) {
+    copyDecoded(other);
 }
 
 Machine& Machine::operator=(const Machine& other) {
@@ -116,7 +132,8 @@ Machine& Machine::operator=(const Machine& other) {
     fault_ = other.fault_;
     instructionCount_ = other.instructionCount_;
     memory_ = other.memory_;
-    std::copy_n(other.decoded_.get(), kDecodedEntries, decoded_.get());
+    invalidateAll();
+    copyDecoded(other);
     breakpoints_ = other.breakpoints_;
     watchpoints_ = other.watchpoints_;
     telemetryDecoded_ = other.telemetryDecoded_;
@@ -124,6 +141,16 @@ Machine& Machine::operator=(const Machine& other) {
     telemetryBase_ = other.telemetryBase_;
     // The breakpoint filter belongs to whoever owns this machine: an assignment keeps it.
     return *this;
+}
+
+// Copies the pages of `other`'s cache that hold decoded entries into this one, all of whose
+// entries are undecoded.
+void Machine::copyDecoded(const Machine& other) {
+    codePages_ = other.codePages_;
+    for (std::uint32_t page = 0; page < kCodePages; ++page)
+        if (codePages_[page])
+            std::copy_n(other.decoded_.get() + page * kCodePageSize, kCodePageSize,
+                        decoded_.get() + page * kCodePageSize);
 }
 
 void Machine::reset() {
@@ -149,20 +176,15 @@ void Machine::setTelemetryBase(std::uint32_t base) {
     invalidateAll(); // which entries reach the block has changed
 }
 
+// Only the pages that hold decoded entries (the entry one past the end is never decoded).
 void Machine::invalidateAll() {
-    for (std::uint32_t i = 0; i < kDecodedEntries; ++i)
-        decoded_[i].op = kUndecoded;
+    for (std::uint32_t page = 0; page < kCodePages; ++page)
+        if (codePages_[page]) {
+            for (std::uint32_t i = page * kCodePageSize; i < (page + 1) * kCodePageSize; ++i)
+                decoded_[i].op = kUndecoded;
+            codePages_[page] = 0;
+        }
     telemetryDecoded_ = false;
-}
-
-// A cache entry depends on at most kMaxDecodedSpan bytes from its address, so a write to
-// [address, address+size) can change entries starting up to kMaxDecodedSpan - 1 bytes earlier.
-void Machine::invalidate(std::uint32_t address, std::uint32_t size) {
-    const std::uint32_t first =
-        address >= kMaxDecodedSpan - 1 ? address - (kMaxDecodedSpan - 1) : 0;
-    const std::uint32_t last = std::min(address + size, kMemorySize);
-    for (std::uint32_t i = first; i < last; ++i)
-        decoded_[i].op = kUndecoded;
 }
 
 void Machine::writeBytes(std::uint32_t address, std::span<const std::uint8_t> bytes) {

@@ -175,8 +175,10 @@ private:
     bool decodeAt(std::uint32_t pc);
     std::uint16_t fusedOpcode(std::uint32_t pc, Decoded& d) const;
     std::uint16_t pollOpcode(std::uint32_t pc, Decoded& d) const;
-    void invalidate(std::uint32_t address, std::uint32_t size);
+    void invalidate(std::uint32_t address, std::uint32_t size); // in vm/decode_cache.h
     void invalidateAll();
+    void copyDecoded(const Machine& other);
+    static Decoded* zeroedEntries();
     bool watched(std::uint32_t address, std::uint32_t size) const;
 
     Registers regs_;
@@ -186,7 +188,12 @@ private:
     std::array<std::uint8_t, kMemorySize> memory_{};
     // Decode cache: one entry per address, filled lazily, invalidated by stores (self-modifying
     // code keeps working) so the hot loop never decodes the same instruction twice.
-    std::unique_ptr<Decoded[]> decoded_;
+    struct FreeDecoded {
+        void operator()(Decoded* entries) const noexcept;
+    };
+    std::unique_ptr<Decoded[], FreeDecoded> decoded_; // calloc'd: zero is "undecoded"
+    // Which 256-byte pages of addresses have decoded entries (see vm/decode_cache.h).
+    std::array<std::uint8_t, kMemorySize / 256> codePages_{};
     std::vector<std::uint64_t> breakpoints_; // bitmap, kMemorySize bits
     std::vector<WatchRange> watchpoints_;
     BreakpointFilter* breakpointFilter_ = nullptr;

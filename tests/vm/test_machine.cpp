@@ -629,6 +629,55 @@ private slots:
         m.run(1000);
         QCOMPARE(m.registers().r[5], 9u);
     }
+    // The decode cache is invalidated by 256-byte pages that hold code: an instruction at 254
+    // whose immediate lies at 256-259, in the next page, is still re-decoded after a store
+    // there; so are copies of a machine, which copy only those pages.
+    void storeIntoAnInstructionAcrossAPageBoundaryIsSeen() {
+        Program q = assembleOrFail(R"(
+                set r2, 256
+                set r3, 7
+                set r5, 1
+                jmp code
+                org 254
+        code:   set r1, 1       ; its immediate is bytes 256-259
+                add r4, r5
+                cmp r4, r5
+                jnz done
+                bst r2, r3      ; now set r1, 7
+                jmp code
+        done:   halt
+        )");
+        Machine m;
+        m.load(q.image);
+        QCOMPARE(m.run(8).reason, StopReason::Budget); // up to the bst, the set decoded
+        Machine copy(m);
+        QCOMPARE(m.run(100).reason, StopReason::Halted);
+        QCOMPARE(m.registers().r[1], 7u);
+        QCOMPARE(copy.run(100).reason, StopReason::Halted);
+        QCOMPARE(copy.registers(), m.registers());
+        QCOMPARE(copy.instructionCount(), m.instructionCount());
+        Machine assigned;
+        assigned.load(q.image);
+        assigned.run(3);
+        assigned = copy;
+        QCOMPARE(assigned.registers(), m.registers());
+    }
+    // A host may set any PC: one past the end of memory faults without running anything.
+    void aHostSetPcOutsideMemoryFaults() {
+        for (const std::uint32_t pc : {kMemorySize, kMemorySize + 1, 0xFFFFFFFFu}) {
+            Machine m;
+            const std::uint8_t image[] = {0x24};
+            m.load(image);
+            Registers regs = m.registers();
+            regs.pc = pc;
+            m.setRegisters(regs);
+            const RunResult r = m.run(10);
+            QCOMPARE(r.reason, StopReason::Fault);
+            QCOMPARE(r.executed, std::uint64_t{0});
+            QCOMPARE(m.fault().kind, FaultKind::PcOutOfRange);
+            QCOMPARE(m.fault().value, pc);
+        }
+    }
     void storeIntoLastByteOfDecodedFsetIsSeen() {
         // fset is the longest instruction (10 bytes); its last byte is the double's top byte.
         // 1.0 = 0x3FF0000000000000; writing 0x40 there gives 0x40F0000000000000 = 65536.0.
