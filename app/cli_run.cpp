@@ -16,8 +16,8 @@
 #include "engine/physics/scenario.h"
 #include "engine/flight/simulation.h"
 #include "engine/physics/units.h"
-#include "vm/assembler.h"
 #include "vm/fault_report.h"
+#include "vm/program.h"
 
 #include <chrono>
 #include <cstdio>

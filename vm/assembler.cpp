@@ -3,6 +3,7 @@
 // passes keep going after an error so that the user sees every problem at once.
 #include "vm/assembler.h"
 
+#include "vm/assembler_lexer.h"
 #include "vm/assembler_text.h"
 #include "vm/isa.h"
 #include "vm/memory_map.h"
@@ -19,41 +20,7 @@ namespace ofs::vm {
 namespace {
 
 using namespace text;
-
-struct Token {
-    std::string_view text;
-    int column = 0;    // 1-based
-    int endColumn = 0; // one past the last character
-};
-
-enum class StatementKind { Empty, Instruction, Db, Dw, Dd, Byte, Equ, Org, Include, Invalid };
-
-struct Directive {
-    std::string_view name;
-    StatementKind kind;
-};
-
-// `byte` is our extension: the only way to write a lone arbitrary byte, which the disassembler
-// needs to reproduce any image exactly (db always appends a zero).
-constexpr Directive kDirectives[] = {
-    {"db", StatementKind::Db},           {"dw", StatementKind::Dw},   {"dd", StatementKind::Dd},
-    {"byte", StatementKind::Byte},       {"equ", StatementKind::Equ}, {"org", StatementKind::Org},
-    {"include", StatementKind::Include},
-};
-
-std::vector<std::string> splitLines(std::string_view source) {
-    std::vector<std::string> lines;
-    std::size_t start = 0;
-    while (start < source.size()) {
-        std::size_t end = source.find('\n', start);
-        if (end == std::string_view::npos) end = source.size();
-        std::string_view line = source.substr(start, end - start);
-        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-        lines.emplace_back(line);
-        start = end + 1;
-    }
-    return lines;
-}
+using namespace assembly;
 
 // Where a line of the assembled text comes from. Inside the assembler a line is numbered
 // across all files in the order they are read (so that sorting diagnostics sorts them as the
@@ -61,22 +28,6 @@ std::vector<std::string> splitLines(std::string_view source) {
 struct LineRef {
     int file = 0;
     int line = 0;
-};
-
-struct Statement {
-    int line = 0;
-    std::vector<Token> labels;
-    StatementKind kind = StatementKind::Empty;
-    Token word; // the mnemonic or directive as written
-    const InstructionInfo* info = nullptr;
-    std::vector<Token> operands;
-    std::string data; // db's bytes, without the terminating zero; include's path
-    int column = 0;
-    int endColumn = 0;
-    std::int64_t address = 0;
-    std::int64_t size = 0;
-    bool emits = false;  // placed in memory without overlap
-    bool broken = false; // a syntax error is already reported; encode zeros, say nothing more
 };
 
 struct Entry {
@@ -103,67 +54,6 @@ bool isTerminator(const InstructionInfo* info) {
                     info->opcode == Opcode::Jmpr || info->opcode == Opcode::Ret);
 }
 
-std::string quoted(std::string_view s) {
-    return "'" + std::string(s) + "'";
-}
-
-// Role names for operands ("rD, rS"), read from the table's description so they never drift;
-// instructions whose description names no registers (cmp) get rA, rB.
-std::string operandName(const InstructionInfo& info, int index) {
-    const OperandKind kind = info.operands[static_cast<std::size_t>(index)];
-    switch (kind) {
-    case OperandKind::Imm32:
-        return "imm32";
-    case OperandKind::Float64:
-        return "double";
-    case OperandKind::Address:
-        return "label";
-    case OperandKind::IntReg:
-    case OperandKind::FloatReg:
-        break;
-    }
-    std::vector<std::string> roles;
-    const std::string_view d = info.description;
-    for (std::size_t i = 0; i + 1 < d.size(); ++i) {
-        const bool startsWord = i == 0 || !std::isalnum(static_cast<unsigned char>(d[i - 1]));
-        const bool endsWord =
-            i + 2 >= d.size() || !std::isalnum(static_cast<unsigned char>(d[i + 2]));
-        if (startsWord && endsWord && (d[i] == 'r' || d[i] == 'f') && d[i + 1] >= 'A' &&
-            d[i + 1] <= 'Z') {
-            std::string role(d.substr(i, 2));
-            if (std::find(roles.begin(), roles.end(), role) == roles.end()) roles.push_back(role);
-        }
-    }
-    int registerIndex = 0;
-    for (int i = 0; i < index; ++i)
-        if (info.operands[static_cast<std::size_t>(i)] == OperandKind::IntReg ||
-            info.operands[static_cast<std::size_t>(i)] == OperandKind::FloatReg)
-            ++registerIndex;
-    const char letter = kind == OperandKind::IntReg ? 'r' : 'f';
-    if (registerIndex < static_cast<int>(roles.size()) && roles[registerIndex][0] == letter)
-        return roles[registerIndex];
-    return std::string{letter, static_cast<char>('A' + index)};
-}
-
-std::string signature(const InstructionInfo& info) {
-    std::string out;
-    for (int i = 0; i < info.operandCount; ++i) {
-        if (i) out += ", ";
-        out += operandName(info, i);
-    }
-    return out;
-}
-
-std::string didYouMean(const std::vector<std::string>& names) {
-    if (names.empty()) return {};
-    std::string out = "did you mean ";
-    for (std::size_t i = 0; i < names.size(); ++i) {
-        if (i) out += i + 1 == names.size() ? " or " : ", ";
-        out += quoted(names[i]);
-    }
-    return out + "?";
-}
-
 class Assembler {
 public:
     Assembler(std::string_view source, const AssembleOptions& options) : options_(options) {
@@ -172,7 +62,6 @@ public:
     }
 
     Program run() {
-        owner_.assign(kMemorySize, 0);
         statements_.reserve(program_.lines.size());
         std::vector<int> chain{0};
         readFile(0, chain);
@@ -231,7 +120,7 @@ private:
         for (std::size_t i = 0; i < program_.linesOf(file).size(); ++i) {
             lines_.push_back(LineRef{file, static_cast<int>(i) + 1});
             const int line = static_cast<int>(lines_.size());
-            statements_.push_back(parseLine(program_.linesOf(file)[i], line));
+            statements_.push_back(parseLine(program_.linesOf(file)[i], line, program_.diagnostics));
             placeStatement(statements_.back());
             if (statements_.back().kind == StatementKind::Include && !statements_.back().broken) {
                 const Statement st = statements_.back();
@@ -312,305 +201,6 @@ private:
         chain.push_back(index);
         readFile(index, chain);
         chain.pop_back();
-    }
-
-    // ---- pass 1: lexing ----------------------------------------------------------------------
-
-    Statement parseLine(std::string_view s, int lineNumber) {
-        Statement st;
-        st.line = lineNumber;
-        const std::size_t n = s.size();
-        std::size_t pos = 0;
-        const auto col = [](std::size_t p) { return static_cast<int>(p) + 1; };
-        const auto skip = [&] {
-            while (pos < n && isBlank(s[pos]))
-                ++pos;
-        };
-        const auto isStop = [](char c) {
-            return isBlank(c) || c == ';' || c == ':' || c == ',' || c == '"';
-        };
-
-        skip();
-        while (true) {
-            if (pos >= n || s[pos] == ';') return st;
-            const std::size_t start = pos;
-            while (pos < n && !isStop(s[pos]))
-                ++pos;
-            if (pos == start) {
-                const Token stray{s.substr(pos, 1), col(pos), col(pos + 1)};
-                error(lineNumber, stray, "unexpected " + quoted(stray.text));
-                st.kind = StatementKind::Invalid;
-                return st;
-            }
-            const Token word{s.substr(start, pos - start), col(start), col(pos)};
-            if (pos < n && s[pos] == ':') {
-                ++pos;
-                if (isLabelName(word.text))
-                    st.labels.push_back(word);
-                else
-                    error(lineNumber, word, "invalid label name " + quoted(word.text),
-                          "a label is letters, digits, '_' and '.', not starting with a digit");
-                skip();
-                continue;
-            }
-            st.word = word;
-            break;
-        }
-        st.column = st.word.column;
-        st.endColumn = st.word.endColumn;
-        classify(st);
-
-        if (st.kind == StatementKind::Db) {
-            parseDbText(s, pos, st);
-            return st;
-        }
-        if (st.kind == StatementKind::Include) {
-            parseIncludePath(s, pos, st);
-            return st;
-        }
-        std::size_t end = s.find(';', pos);
-        if (end == std::string_view::npos) end = n;
-        while (end > pos && isBlank(s[end - 1]))
-            --end;
-        if (end > pos) st.endColumn = col(end);
-        if (st.kind == StatementKind::Invalid) {
-            reportUnknownWord(st, trim(s.substr(pos, end - pos)));
-            return st;
-        }
-        splitOperands(s, pos, end, st);
-        return st;
-    }
-
-    void classify(Statement& st) {
-        const std::string lower = toLower(st.word.text);
-        for (const Directive& d : kDirectives)
-            if (lower == d.name) {
-                st.kind = d.kind;
-                return;
-            }
-        if (const InstructionInfo* info = instructionByMnemonic(lower)) {
-            st.kind = StatementKind::Instruction;
-            st.info = info;
-            return;
-        }
-        st.kind = StatementKind::Invalid;
-    }
-
-    void reportUnknownWord(const Statement& st, std::string_view rest) {
-        const std::string lower = toLower(st.word.text);
-        // The nearest mnemonic or directive; on a tie the longer common prefix wins (vxnz: vxor,
-        // not vand), then table order.
-        std::string best;
-        int bestDistance = 1 << 30;
-        int bestPrefix = -1;
-        const auto consider = [&](std::string_view candidate) {
-            const int distance = editDistance(lower, candidate);
-            const int prefix = commonPrefix(lower, candidate);
-            if (distance < bestDistance || (distance == bestDistance && prefix > bestPrefix)) {
-                best = candidate;
-                bestDistance = distance;
-                bestPrefix = prefix;
-            }
-        };
-        for (const InstructionInfo& info : instructions())
-            consider(info.mnemonic);
-        for (const Directive& d : kDirectives)
-            consider(d.name);
-        const bool directiveLike = !lower.empty() && lower.front() == '.';
-        const std::string candidate = directiveLike ? lower.substr(1) : lower;
-        std::string hint;
-        if (directiveLike) {
-            for (const Directive& d : kDirectives)
-                if (candidate == d.name) best = d.name, bestDistance = 1;
-        }
-        if (closeEnough(bestDistance, lower)) {
-            hint = didYouMean({best});
-        } else if (isLabelName(st.word.text)) {
-            const std::string_view next = rest.substr(0, rest.find_first_of(" \t,"));
-            if (rest.empty() || instructionByMnemonic(next))
-                hint = "a label needs a ':' after it: '" + std::string(st.word.text) + ":'";
-        }
-        error(st.line, st.word,
-              std::string(directiveLike ? "unknown directive " : "unknown instruction ") +
-                  quoted(st.word.text),
-              hint);
-    }
-
-    void splitOperands(std::string_view s, std::size_t pos, std::size_t end, Statement& st) {
-        while (pos < end && isBlank(s[pos]))
-            ++pos;
-        if (pos >= end) return;
-        const auto col = [](std::size_t p) { return static_cast<int>(p) + 1; };
-        std::size_t p = pos;
-        while (true) {
-            std::size_t comma = s.find(',', p);
-            if (comma == std::string_view::npos || comma > end) comma = end;
-            std::size_t a = p, b = comma;
-            while (a < b && isBlank(s[a]))
-                ++a;
-            while (b > a && isBlank(s[b - 1]))
-                --b;
-            if (a == b) {
-                error(st.line, Token{{}, col(a == end ? end : a), col(a) + 1}, "missing operand");
-                st.broken = true;
-            } else {
-                std::size_t blank = a;
-                while (blank < b && !isBlank(s[blank]))
-                    ++blank;
-                if (blank < b) {
-                    std::size_t next = blank;
-                    while (isBlank(s[next]))
-                        ++next;
-                    std::size_t nextEnd = next;
-                    while (nextEnd < b && !isBlank(s[nextEnd]))
-                        ++nextEnd;
-                    error(st.line, Token{s.substr(next, nextEnd - next), col(next), col(nextEnd)},
-                          "missing ',' before " + quoted(s.substr(next, nextEnd - next)));
-                    st.broken = true;
-                    b = blank;
-                }
-                st.operands.push_back(Token{s.substr(a, b - a), col(a), col(b)});
-            }
-            if (comma >= end) break;
-            p = comma + 1;
-        }
-    }
-
-    void parseDbText(std::string_view s, std::size_t pos, Statement& st) {
-        const std::size_t n = s.size();
-        const auto col = [](std::size_t p) { return static_cast<int>(p) + 1; };
-        while (pos < n && isBlank(s[pos]))
-            ++pos;
-        if (pos >= n || s[pos] != '"') {
-            // The original form: the rest of the line, trimmed, up to a comment.
-            std::size_t end = s.find(';', pos);
-            if (end == std::string_view::npos) end = n;
-            while (end > pos && isBlank(s[end - 1]))
-                --end;
-            st.data = std::string(s.substr(pos, end - pos));
-            if (end > pos) st.endColumn = col(end);
-            return;
-        }
-        const std::size_t open = pos;
-        std::size_t q = open + 1;
-        bool closed = false;
-        while (q < n) {
-            const char c = s[q];
-            if (c == '"') {
-                closed = true;
-                ++q;
-                break;
-            }
-            if (c != '\\') {
-                st.data += c;
-                ++q;
-                continue;
-            }
-            if (q + 1 >= n) break;
-            const char e = s[q + 1];
-            std::size_t length = 2;
-            switch (e) {
-            case 'n':
-                st.data += '\n';
-                break;
-            case 't':
-                st.data += '\t';
-                break;
-            case 'r':
-                st.data += '\r';
-                break;
-            case '0':
-                st.data += '\0';
-                break;
-            case '\\':
-                st.data += '\\';
-                break;
-            case '"':
-                st.data += '"';
-                break;
-            case '\'':
-                st.data += '\'';
-                break;
-            case 'x': {
-                const auto hex = [&](std::size_t i) {
-                    return i < n && std::isxdigit(static_cast<unsigned char>(s[i]));
-                };
-                if (hex(q + 2) && hex(q + 3)) {
-                    st.data +=
-                        static_cast<char>(std::stoi(std::string(s.substr(q + 2, 2)), nullptr, 16));
-                    length = 4;
-                } else {
-                    error(st.line, Token{s.substr(q, 2), col(q), col(q + 2)},
-                          "'\\x' needs two hex digits", "write a byte as \\x41");
-                    st.broken = true;
-                }
-                break;
-            }
-            default:
-                error(st.line, Token{s.substr(q, 2), col(q), col(q + 2)},
-                      "unknown escape " + quoted(s.substr(q, 2)),
-                      "use \\n \\t \\r \\0 \\\\ \\\" or \\xHH");
-                st.broken = true;
-            }
-            q += length;
-        }
-        if (!closed) {
-            std::size_t end = n;
-            while (end > open && isBlank(s[end - 1]))
-                --end;
-            error(st.line, Token{s.substr(open, end - open), col(open), col(end)},
-                  "unterminated string", "end it with '\"'");
-            st.broken = true;
-            st.endColumn = col(end);
-            return;
-        }
-        st.endColumn = col(q);
-        while (q < n && isBlank(s[q]))
-            ++q;
-        if (q < n && s[q] != ';') {
-            std::size_t end = s.find(';', q);
-            if (end == std::string_view::npos) end = n;
-            while (end > q && isBlank(s[end - 1]))
-                --end;
-            error(st.line, Token{s.substr(q, end - q), col(q), col(end)},
-                  "unexpected text after the string", "a comment starts with ';'");
-            st.broken = true;
-        }
-    }
-
-    // `include "PATH"`: the path between double quotes, nothing after it but a comment.
-    void parseIncludePath(std::string_view s, std::size_t pos, Statement& st) {
-        const std::size_t n = s.size();
-        const auto col = [](std::size_t p) { return static_cast<int>(p) + 1; };
-        while (pos < n && isBlank(s[pos]))
-            ++pos;
-        std::size_t end = s.find(';', pos);
-        if (end == std::string_view::npos) end = n;
-        while (end > pos && isBlank(s[end - 1]))
-            --end;
-        const Token all{s.substr(pos, end - pos), col(pos), col(end)};
-        st.broken = true;
-        if (end > pos) st.endColumn = col(end);
-        const std::size_t close = pos < n && s[pos] == '"' ? s.find('"', pos + 1) : s.npos;
-        if (close == s.npos || close >= end) {
-            error(st.line, pos < end ? all : st.word,
-                  pos < end && s[pos] == '"' ? "unterminated file name"
-                                             : "'include' takes a file name in double quotes",
-                  "write include \"lib/math.asm\"");
-            return;
-        }
-        if (close + 1 != end) {
-            error(st.line, Token{s.substr(close + 1, end - close - 1), col(close + 1), col(end)},
-                  "unexpected text after the file name", "a comment starts with ';'");
-            return;
-        }
-        st.data = std::string(s.substr(pos + 1, close - pos - 1));
-        if (st.data.empty()) {
-            error(st.line, all, "empty file name");
-            return;
-        }
-        st.operands.push_back(all);
-        st.broken = false;
     }
 
     // ---- pass 1: placing ---------------------------------------------------------------------
@@ -709,6 +299,10 @@ private:
             }
             return;
         }
+        // Grown to the highest byte placed, not to all of memory up front: a short program
+        // costs no 256 KiB to clear.
+        if (owner_.size() < static_cast<std::size_t>(end))
+            owner_.resize(static_cast<std::size_t>(end), 0);
         for (std::int64_t a = st.address; a < end; ++a) {
             if (const int other = owner_[static_cast<std::size_t>(a)]) {
                 error(st.line, at, "overlaps bytes emitted at " + lineText(other),
@@ -1160,212 +754,12 @@ private:
 
 } // namespace
 
-std::string formatDiagnostic(std::string_view fileName, const Diagnostic& diagnostic) {
-    std::string out(diagnostic.file.empty() ? fileName : std::string_view(diagnostic.file));
-    out += ':' + std::to_string(diagnostic.line) + ':' + std::to_string(diagnostic.column) + ": ";
-    out += diagnostic.severity == Diagnostic::Severity::Error ? "error: " : "warning: ";
-    out += diagnostic.message;
-    if (!diagnostic.hint.empty()) out += " (" + diagnostic.hint + ")";
-    return out;
-}
-
-bool Program::ok() const {
-    return errorCount() == 0;
-}
-
-int Program::errorCount() const {
-    return static_cast<int>(
-        std::count_if(diagnostics.begin(), diagnostics.end(), [](const Diagnostic& d) {
-            return d.severity == Diagnostic::Severity::Error;
-        }));
-}
-
-const SourceSpan* Program::spanAt(std::uint32_t address) const {
-    auto it =
-        std::upper_bound(spans.begin(), spans.end(), address,
-                         [](std::uint32_t a, const SourceSpan& span) { return a < span.address; });
-    if (it == spans.begin()) return nullptr;
-    --it;
-    return address - it->address < it->size ? &*it : nullptr;
-}
-
-std::optional<std::uint32_t> Program::addressOfLine(int line) const {
-    return addressOfLine(0, line);
-}
-
-std::optional<std::uint32_t> Program::addressOfLine(int file, int line) const {
-    std::optional<std::uint32_t> best;
-    for (const SourceSpan& span : spans)
-        if (span.isCode && span.file == file && span.line == line &&
-            (!best || span.address < *best))
-            best = span.address;
-    return best;
-}
-
-const std::vector<std::string>& Program::linesOf(int file) const {
-    static const std::vector<std::string> kNone;
-    if (file == 0) return lines;
-    if (file < 0 || static_cast<std::size_t>(file) > includes.size()) return kNone;
-    return includes[static_cast<std::size_t>(file) - 1].lines;
-}
-
-std::string Program::fileNameOf(int file, std::string_view mainName) const {
-    if (file == 0) return fileName.empty() ? std::string(mainName) : fileName;
-    if (file < 0 || static_cast<std::size_t>(file) > includes.size()) return {};
-    return includes[static_cast<std::size_t>(file) - 1].path;
-}
-
-std::optional<int> Program::fileIndexOf(std::string_view path) const {
-    if (path == fileName) return 0;
-    for (std::size_t i = 0; i < includes.size(); ++i)
-        if (includes[i].path == path) return static_cast<int>(i) + 1;
-    return std::nullopt;
-}
-
-std::optional<std::string> Program::labelAt(std::uint32_t address) const {
-    const std::pair<const std::string, Symbol>* best = nullptr;
-    for (const auto& entry : symbols)
-        if (entry.second.kind == Symbol::Kind::Label && entry.second.value == address &&
-            (!best || entry.second.line < best->second.line))
-            best = &entry;
-    if (!best) return std::nullopt;
-    return best->first;
-}
-
-std::string Program::sourceLineText(std::uint32_t address) const {
-    const SourceSpan* span = spanAt(address);
-    const std::vector<std::string>& text = span ? linesOf(span->file) : lines;
-    if (!span || span->line < 1 || span->line > static_cast<int>(text.size())) return {};
-    const std::string& line = text[static_cast<std::size_t>(span->line) - 1];
-    const std::size_t end =
-        std::min<std::size_t>(line.size(), static_cast<std::size_t>(span->endColumn - 1));
-    std::string_view code = trim(std::string_view(line).substr(0, end));
-    const std::string where = span->file == 0 ? "" : " of " + fileNameOf(span->file);
-    return "line " + std::to_string(span->line) + where + ": " + std::string(code);
-}
-
 Program assemble(std::string_view source) {
     return assemble(source, AssembleOptions{});
 }
 
 Program assemble(std::string_view source, const AssembleOptions& options) {
     return Assembler(source, options).run();
-}
-
-namespace {
-
-// The listing's rows of one file, an included file's rows after the include that read it.
-class Lister {
-public:
-    explicit Lister(const Program& program) : program_(program) {
-        const std::size_t files = program.includes.size() + 1;
-        spanOfLine_.resize(files);
-        prefixOfLine_.resize(files);
-        for (std::size_t f = 0; f < files; ++f) {
-            spanOfLine_[f].assign(program.linesOf(static_cast<int>(f)).size() + 1, nullptr);
-            prefixOfLine_[f].resize(spanOfLine_[f].size());
-        }
-        for (const SourceSpan& span : program.spans)
-            if (const SourceSpan** slot = at(spanOfLine_, span.file, span.line); slot && !*slot)
-                *slot = &span;
-        for (const auto& [name, symbol] : program.symbols) {
-            std::string* prefix = at(prefixOfLine_, symbol.file, symbol.line);
-            if (!prefix || !prefix->empty()) continue;
-            char buffer[40];
-            if (symbol.kind == Symbol::Kind::Label)
-                std::snprintf(buffer, sizeof buffer, "%04llX",
-                              static_cast<unsigned long long>(symbol.value));
-            else
-                std::snprintf(buffer, sizeof buffer, "      = %lld",
-                              static_cast<long long>(symbol.value));
-            *prefix = buffer;
-        }
-        for (std::size_t i = 0; i < program.inclusions.size(); ++i)
-            if (firstRead_.emplace(program.inclusions[i].included, i).second)
-                readAt_[{program.inclusions[i].file, program.inclusions[i].line}] =
-                    program.inclusions[i].included;
-    }
-
-    std::string run() {
-        file(0);
-        return std::move(out_);
-    }
-
-private:
-    static constexpr std::size_t kBytesPerLine = 10; // the longest instruction (fset) on one row
-
-    template <typename T>
-    static T* at(std::vector<std::vector<T>>& table, int file, int line) {
-        if (file < 0 || static_cast<std::size_t>(file) >= table.size()) return nullptr;
-        auto& lines = table[static_cast<std::size_t>(file)];
-        if (line < 1 || static_cast<std::size_t>(line) >= lines.size()) return nullptr;
-        return &lines[static_cast<std::size_t>(line)];
-    }
-
-    void file(int f) {
-        const std::vector<std::string>& lines = program_.linesOf(f);
-        for (std::size_t line = 1; line <= lines.size(); ++line) {
-            const int l = static_cast<int>(line);
-            row(f, l, lines[line - 1]);
-            if (const auto it = readAt_.find({f, l}); it != readAt_.end()) file(it->second);
-        }
-    }
-
-    void row(int f, int line, const std::string& text) {
-        // With includes, each source line says where it is from.
-        const std::string source =
-            program_.includes.empty()
-                ? text
-                : program_.fileNameOf(f, "program") + ":" + std::to_string(line) + "  " + text;
-        const SourceSpan* span = *at(spanOfLine_, f, line);
-        if (!span || span->address + span->size > program_.image.size()) {
-            emit(*at(prefixOfLine_, f, line), source);
-            return;
-        }
-        std::size_t done = std::min<std::size_t>(span->size, kBytesPerLine);
-        emit(bytes(span->address, done), source);
-        while (done < span->size) {
-            const std::size_t count = std::min<std::size_t>(span->size - done, kBytesPerLine);
-            emit(bytes(span->address + static_cast<std::uint32_t>(done), count), {});
-            done += count;
-        }
-    }
-
-    void emit(const std::string& left, std::string_view source) {
-        std::string row = left;
-        if (!source.empty()) {
-            row.resize(std::max<std::size_t>(row.size(), 4 + 2 + 3 * kBytesPerLine + 1), ' ');
-            row += source;
-        }
-        while (!row.empty() && row.back() == ' ')
-            row.pop_back();
-        out_ += row;
-        out_ += '\n';
-    }
-
-    std::string bytes(std::uint32_t address, std::size_t count) const {
-        char buffer[16];
-        std::snprintf(buffer, sizeof buffer, "%04X  ", address);
-        std::string row = buffer;
-        for (std::size_t i = 0; i < count; ++i) {
-            std::snprintf(buffer, sizeof buffer, "%02X ", program_.image[address + i]);
-            row += buffer;
-        }
-        return row;
-    }
-
-    const Program& program_;
-    std::vector<std::vector<const SourceSpan*>> spanOfLine_; // [file][line]
-    std::vector<std::vector<std::string>> prefixOfLine_;     // a label's address, a constant
-    std::map<int, std::size_t> firstRead_;                   // file -> its first inclusion
-    std::map<std::pair<int, int>, int> readAt_;              // (file, line) -> file read there
-    std::string out_;
-};
-
-} // namespace
-
-std::string listing(const Program& program) {
-    return Lister(program).run();
 }
 
 std::vector<std::string_view> directiveNames() {

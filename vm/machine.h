@@ -36,7 +36,10 @@ struct Fault {
     // The offending value: address, opcode byte, register byte; for the stack faults the sp
     // the instruction would have set (overflow, setsp) or found (pop, ret).
     std::uint32_t value = 0;
-    [[nodiscard]] std::string message() const; // without source information
+    // Without source information. The telemetry-write and stack-underflow messages name the
+    // telemetry block and the stack's top: those of a machine whose telemetry base is
+    // `telemetryBase` (Machine::telemetryBase()).
+    [[nodiscard]] std::string message(std::uint32_t telemetryBase = kTelemetryBase) const;
 };
 
 enum class MachineState : std::uint8_t { Ready, Halted, Faulted };
@@ -114,8 +117,8 @@ public:
     Machine(const Machine& other);
     Machine& operator=(const Machine& other);
 
-    // Reset registers, flags, memory and counters to zero (sp to kStackTop), then copy `image`
-    // to address 0; the stack may grow down to the image's end.
+    // Reset registers, flags, memory and counters to zero (sp to telemetryBase()), then copy
+    // `image` to address 0; the stack may grow down to the image's end.
     void load(std::span<const std::uint8_t> image);
     void reset();
 
@@ -126,6 +129,16 @@ public:
     // machine (a fork of a flight) cannot post into the original's bus.
     RunResult run(std::uint64_t budget, CommandSink* bus = nullptr);
     RunResult step(CommandSink* bus = nullptr) { return run(1, bus); }
+
+    // The first byte of the read-only telemetry block, which is also the stack's top: a store
+    // at or above it faults, a pop or ret reading there underflows, load() and reset() set sp
+    // to it. kTelemetryBase unless the host says otherwise (kLegacyTelemetryBase for a recording
+    // made before the block grew); set it before load(). It is host configuration, like the bus,
+    // not machine state: snapshots leave it out, so restoring one keeps the map the host chose
+    // (every snapshot of a flight has the same), and their format does not change. A copy of
+    // the machine has it. It is kept within [8, kMemorySize].
+    void setTelemetryBase(std::uint32_t base);
+    [[nodiscard]] std::uint32_t telemetryBase() const { return telemetryBase_; }
 
     // It belongs to this machine's owner: a copy starts without one.
     void setBreakpointFilter(BreakpointFilter* filter) { breakpointFilter_ = filter; }
@@ -162,8 +175,10 @@ private:
     bool decodeAt(std::uint32_t pc);
     std::uint16_t fusedOpcode(std::uint32_t pc, Decoded& d) const;
     std::uint16_t pollOpcode(std::uint32_t pc, Decoded& d) const;
-    void invalidate(std::uint32_t address, std::uint32_t size);
+    void invalidate(std::uint32_t address, std::uint32_t size); // in vm/decode_cache.h
     void invalidateAll();
+    void copyDecoded(const Machine& other);
+    static Decoded* zeroedEntries();
     bool watched(std::uint32_t address, std::uint32_t size) const;
 
     Registers regs_;
@@ -173,12 +188,18 @@ private:
     std::array<std::uint8_t, kMemorySize> memory_{};
     // Decode cache: one entry per address, filled lazily, invalidated by stores (self-modifying
     // code keeps working) so the hot loop never decodes the same instruction twice.
-    std::unique_ptr<Decoded[]> decoded_;
+    struct FreeDecoded {
+        void operator()(Decoded* entries) const noexcept;
+    };
+    std::unique_ptr<Decoded[], FreeDecoded> decoded_; // calloc'd: zero is "undecoded"
+    // Which 256-byte pages of addresses have decoded entries (see vm/decode_cache.h).
+    std::array<std::uint8_t, kMemorySize / 256> codePages_{};
     std::vector<std::uint64_t> breakpoints_; // bitmap, kMemorySize bits
     std::vector<WatchRange> watchpoints_;
     BreakpointFilter* breakpointFilter_ = nullptr;
     bool telemetryDecoded_ = false; // a cache entry depends on bytes in the telemetry block
     std::uint32_t stackLimit_ = 0;
+    std::uint32_t telemetryBase_ = kTelemetryBase;
 };
 
 } // namespace ofs::vm

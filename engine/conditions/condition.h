@@ -29,8 +29,8 @@
 #pragma once
 
 #include "engine/flight/bus.h"
-#include "vm/assembler.h"
 #include "vm/machine.h"
+#include "vm/program.h"
 
 #include <cstdint>
 #include <optional>

@@ -17,8 +17,8 @@
 #include "engine/physics/rocket.h"
 #include "engine/physics/scenario.h"
 #include "engine/physics/units.h"
-#include "vm/assembler.h"
 #include "vm/machine.h"
+#include "vm/program.h"
 
 #include <cstdint>
 #include <memory>

@@ -7,8 +7,8 @@
 #include "engine/flight/simulation.h"
 #include "engine/physics/units.h"
 #include "pl0/compiler.h"
-#include "vm/assembler.h"
 #include "vm/include_files.h"
+#include "vm/program.h"
 
 #include <atomic>
 #include <cstdio>

@@ -22,6 +22,7 @@
 #include "engine/physics/scenario.h"
 #include "engine/flight/simulation.h"
 #include "engine/flight/timeline.h"
+#include "vm/assembler.h"
 
 #include <cstdint>
 #include <filesystem>
