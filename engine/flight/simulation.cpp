@@ -711,11 +711,16 @@ void Simulation::endInImpact(const Impact& impact, const char* what) {
 
 void Simulation::touchDown(const TouchdownMotion& motion) {
     const Landing touchdown = measureTouchdown(motion);
-    const TouchdownVerdict verdict = classifyTouchdown(touchdown, scenario_.touchdown);
+    // It stands only while its centre of mass is over its base (the lowest attached stage's).
+    const MassProperties mass = massProperties(stages_, activeStage(), loop_.rocket.propellant_kg);
+    const TouchdownLimits limits =
+        standingLimits(scenario_.touchdown, tipOverTilt_deg(0.5 * stages_[activeStage()].diameter_m,
+                                                            mass.centreOfMass_m));
+    const TouchdownVerdict verdict = classifyTouchdown(touchdown, limits);
     if (verdict != TouchdownVerdict::Landed) {
         endInImpact(Impact{touchdown.time_s, glm::length(motion.velocity_mps),
                            touchdown.latitude_deg, touchdown.longitude_deg},
-                    crashText(touchdown, verdict, scenario_.touchdown).c_str());
+                    crashText(touchdown, verdict, limits).c_str());
         return;
     }
     // Held like on the pad: at rest where Bullet stopped it, until the thrust lifts it again.

@@ -58,6 +58,17 @@ Landing measureTouchdown(const TouchdownMotion& motion) {
     return touchdown;
 }
 
+double tipOverTilt_deg(double baseRadius_m, double centreOfMass_m) {
+    if (!(centreOfMass_m > 0.0)) return 90.0; // at or below the base: it cannot topple
+    return toDegrees(std::atan(baseRadius_m / centreOfMass_m));
+}
+
+TouchdownLimits standingLimits(const TouchdownLimits& limits, double tipOver_deg) {
+    TouchdownLimits out = limits;
+    out.maxTilt_deg = std::min(limits.maxTilt_deg, tipOver_deg);
+    return out;
+}
+
 TouchdownVerdict classifyTouchdown(const Landing& touchdown, const TouchdownLimits& limits) {
     if (touchdown.verticalSpeed_mps > limits.maxVerticalSpeed_mps)
         return TouchdownVerdict::TooFastDown;

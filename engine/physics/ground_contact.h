@@ -68,6 +68,12 @@ enum class TouchdownVerdict {
 [[nodiscard]] Landing measureTouchdown(const TouchdownMotion& motion);
 [[nodiscard]] TouchdownVerdict classifyTouchdown(const Landing& touchdown,
                                                  const TouchdownLimits& limits);
+// The tilt at which a standing rocket topples: its centre of mass, `centreOfMass_m` above
+// the base, passes over the edge of the base of radius `baseRadius_m`: atan(radius / height).
+[[nodiscard]] double tipOverTilt_deg(double baseRadius_m, double centreOfMass_m);
+// The scenario's limits, with the tilt no higher than the rocket's own tip-over angle: a
+// booster that would topple never stands, whatever the scenario allows.
+[[nodiscard]] TouchdownLimits standingLimits(const TouchdownLimits& limits, double tipOver_deg);
 // "landed at 1.23 m/s down, 0.45 m/s across, tilt 0.3°, 30.000°N 30.000°E"
 [[nodiscard]] std::string landedText(const Landing& landing);
 // What a crash's impact event says before its speed and place: "impact (8.20 m/s down, over

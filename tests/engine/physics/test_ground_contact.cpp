@@ -1,14 +1,15 @@
 // The ground as a surface to land on ("ground": "contact"): Bullet stops the rocket on a patch
 // of ground below it, a touchdown under the limits lands (the ground then holds the rocket as
 // the pad does), faster or tilted it crashes; the default altitude test stays as it was.
+#include "engine/conditions/mission.h"
+#include "engine/flight/headless_flight.h"
+#include "engine/flight/simulation.h"
+#include "engine/io/grading.h"
+#include "engine/io/headless_report.h"
 #include "engine/io/mission_file.h"
 #include "engine/io/scenario_file.h"
-#include "engine/io/grading.h"
 #include "engine/physics/ground_contact.h"
-#include "engine/flight/headless_flight.h"
-#include "engine/io/headless_report.h"
-#include "engine/conditions/mission.h"
-#include "engine/flight/simulation.h"
+#include "engine/physics/mass_properties.h"
 #include "engine_test_support.h"
 #include "vm/memory_map.h"
 
@@ -237,16 +238,48 @@ private slots:
         const double tilt = tiltOf(sim);
         QVERIFY2(std::abs(tilt - 16.5) < 0.1, qPrintable(QString::number(tilt)));
         QVERIFY2(QString::fromStdString(impact->text)
-                     .startsWith(QString("impact (tipped over: tilt %1°, the limit is under 10.0°)")
+                     .startsWith(QString("impact (tipped over: tilt %1°, the limit is under 6.8°)")
                                      .arg(tilt, 0, 'f', 1)),
                  impact->text.c_str());
-        // 12° about X, 7.9° from the up: within the limit.
+        // 12° about X, 7.9° from the up: within the scenario's 10°, but past the booster's own
+        // tip-over angle (6.8° full: its centre of mass 7.5 m over a 0.9 m radius). It topples.
+        Simulation toppling(boosterFrom(0.3, -1),
+                            assembleOrDie("set r1, CMD_ROT_X\nfset f1, 12.0\ncmd r1, f1\nhalt\n"));
+        runUntil(toppling, EventKind::Impact, 10.0);
+        QVERIFY(!findEvent(toppling, EventKind::Landed));
+        QVERIFY(std::abs(tiltOf(toppling) - 7.9) < 0.1);
+        QVERIFY2(QString::fromStdString(findEvent(toppling, EventKind::Impact)->text)
+                     .contains("tipped over: tilt 7.9°, the limit is under 6.8°"),
+                 findEvent(toppling, EventKind::Impact)->text.c_str());
+        // 9° about X, under 6.8° from the up: it stands.
         Simulation upright(boosterFrom(0.3, -1),
-                           assembleOrDie("set r1, CMD_ROT_X\nfset f1, 12.0\ncmd r1, f1\nhalt\n"));
+                           assembleOrDie("set r1, CMD_ROT_X\nfset f1, 9.0\ncmd r1, f1\nhalt\n"));
         runUntil(upright, EventKind::Landed, 10.0);
         QVERIFY(findEvent(upright, EventKind::Landed));
         QVERIFY(std::abs(upright.ground()->lastLanding->tilt_deg - tiltOf(upright)) < 1e-6);
-        QVERIFY(std::abs(tiltOf(upright) - 7.9) < 0.1);
+        QVERIFY2(tiltOf(upright) > 5.0 && tiltOf(upright) < 6.8,
+                 qPrintable(QString::number(tiltOf(upright))));
+    }
+
+    // The tip-over angle: the centre of mass over the edge of the base.
+    void theTiltLimitIsTheRocketsOwnTipOverAngle() {
+        const Scenario booster = test::preset("booster-landing");
+        const std::vector<StageSpec> stages = stagesOf(booster.rocket);
+        const double radius = 0.5 * stages[0].diameter_m;
+        const double full = tipOverTilt_deg(
+            radius, massProperties(stages, 0, booster.rocket.propellant_kg).centreOfMass_m);
+        QVERIFY2(std::abs(full - 6.84) < 0.01, qPrintable(QString::number(full)));
+        const double nearlyDry =
+            tipOverTilt_deg(radius, massProperties(stages, 0, 500.0).centreOfMass_m);
+        QVERIFY2(std::abs(nearlyDry - 7.88) < 0.01, qPrintable(QString::number(nearlyDry)));
+        QCOMPARE(standingLimits(booster.touchdown, full).maxTilt_deg, full);
+        // A squat rocket tips later than the scenario's limit: the scenario's stands.
+        QCOMPARE(standingLimits(booster.touchdown, tipOverTilt_deg(5.0, 2.0)).maxTilt_deg, 10.0);
+        Landing tilted;
+        tilted.tilt_deg = 7.0;
+        QVERIFY(classifyTouchdown(tilted, booster.touchdown) == TouchdownVerdict::Landed);
+        QVERIFY(classifyTouchdown(tilted, standingLimits(booster.touchdown, full)) ==
+                TouchdownVerdict::TippedOver);
     }
 
     // Attitude that obeys torques in contact mode: near the ground the contact moves the rocket
