@@ -15,9 +15,11 @@ namespace {
 using vm::CommandCode;
 using vm::TelemetryAddress;
 
+// "0.500000" as a program's figures are written; from a billion on "1e+308", never a row of
+// digits cut at the buffer's end.
 std::string formatValue(double value) {
     char text[64];
-    std::snprintf(text, sizeof text, "%f", value);
+    std::snprintf(text, sizeof text, std::abs(value) < 1e9 ? "%f" : "%.6g", value);
     return text;
 }
 

@@ -361,11 +361,14 @@ std::string summaryText(const Simulation& sim, const FlightReport& report) {
     out += "  Program       " + program + "\n";
     if (sim.mission())
         out += "  Mission       " + sim.mission()->id + ": " + missionLine(sim) + "\n";
-    out += "  Highest       " + printf1("%.3f km", km(sim.maxAltitude_m())) + "\n";
-    // A state no longer finite has no place, orbit, speed or mass to print ("nan km").
-    out += sim.stateFinite()
-               ? rocketLines(sim, end)
-               : "  State         no longer finite: the simulation stopped (see the events)\n";
+    // The computer alone has no rocket: no height, place, orbit, speed or mass to print.
+    if (!sim.scenario().computerOnly) {
+        out += "  Highest       " + printf1("%.3f km", km(sim.maxAltitude_m())) + "\n";
+        // A state no longer finite has no place, orbit, speed or mass to print ("nan km").
+        out += sim.stateFinite()
+                   ? rocketLines(sim, end)
+                   : "  State         no longer finite: the simulation stopped (see the events)\n";
+    }
     std::string commands = grouped(sim.bus().loggedTotal()) + " executed";
     if (sim.bus().logDropped() > 0)
         commands += " (the log keeps the first " + grouped(sim.bus().log().size()) + ")";

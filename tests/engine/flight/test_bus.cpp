@@ -169,6 +169,21 @@ private slots:
         QVERIFY(bus.log().back().text.find("rejected") != std::string::npos);
     }
 
+    // Not a row of digits cut at the buffer's end: 1e308 MN reads as such.
+    void aHugeThrustIsLoggedWithItsExponent() {
+        Bus bus;
+        RocketState rocket;
+        rocket.propellant_kg = 100.0;
+        bus.deliver({1, 1e308}, 2.0, rocket, 1e12, true);
+        QCOMPARE(QString::fromStdString(bus.log().back().text),
+                 QString("2.000s: change of the thrust magnitude: 1e+308 MN (clamped to "
+                         "1000000.000000 MN)"));
+        bus.deliver({1, -1e300}, 3.0, rocket, 1e12, true);
+        QCOMPARE(QString::fromStdString(bus.log().back().text),
+                 QString("3.000s: change of the thrust magnitude: -1e+300 MN (clamped to 0.000000 "
+                         "MN)"));
+    }
+
     void thrustWithAnEmptyTankIsRejected() {
         Bus bus;
         RocketState rocket;
