@@ -5,9 +5,9 @@
 #include "app/output_file.h"
 #include "app/printable.h"
 
-#include "engine/io/mission_file.h"
-#include "engine/io/grading.h"
 #include "engine/conditions/mission.h"
+#include "engine/io/grading.h"
+#include "engine/io/mission_file.h"
 #include "engine/io/resources.h"
 
 #include <sched.h>
@@ -26,8 +26,9 @@ constexpr const char* kGradeAbout = R"(grade a class's programs or recordings ag
 Flies every FILE (a program, or a .ofsflight recording, which is replayed and checked) against
 MISSION (an id such as first-orbit, or a mission file), in parallel on every core, and writes
 one row per file: its status (passed, failed, assembly-error, fault, replay-diverged,
-file-error), the reason, when each objective was met and the scores. A table on the terminal;
---csv and --json for scripts. Exit 0 when every file was graded, whatever the grades.)";
+wrong-conditions, file-error), the reason, when each objective was met and the scores. A
+table on the terminal; --csv and --json for scripts. Exit 0 when every file was graded,
+whatever the grades.)";
 
 constexpr const char* kGradeExitCodes =
     R"(Exit codes: 0 every file graded, 3 bad usage, 4 the mission file cannot be read or an

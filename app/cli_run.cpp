@@ -6,15 +6,15 @@
 #include "app/output_file.h"
 #include "app/printable.h"
 
-#include "engine/io/scenario_file.h"
-#include "engine/io/grading.h"
-#include "engine/flight/headless_flight.h"
-#include "engine/io/headless_report.h"
 #include "engine/conditions/mission.h"
+#include "engine/flight/headless_flight.h"
+#include "engine/flight/simulation.h"
+#include "engine/io/grading.h"
+#include "engine/io/headless_report.h"
 #include "engine/io/recording.h"
 #include "engine/io/resources.h"
+#include "engine/io/scenario_file.h"
 #include "engine/physics/scenario.h"
-#include "engine/flight/simulation.h"
 #include "engine/physics/units.h"
 #include "vm/assembler.h"
 #include "vm/fault_report.h"
@@ -229,9 +229,19 @@ int replayCommand(const RunArgs& a) {
     if (!openCsv(a.csvPath, csv)) return kFileError;
     Simulation simulation(replayed.scenario, replayed.programs.front());
     // A flight recorded with a mission replays with it: its digests cover the mission's part.
+    // It carries the mission's text (older recordings only its id, a shipped mission).
     if (!recording.mission.empty()) {
         std::shared_ptr<const Mission> mission;
-        if (const int code = loadCliMission(recording.mission, mission)) return code;
+        if (recording.missionText.empty()) {
+            if (const int code = loadCliMission(recording.mission, mission)) return code;
+        } else {
+            try {
+                mission = recordedMission(recording, scenariosDir());
+            } catch (const RecordingError& e) {
+                std::cerr << printable(a.replayPath + ": " + e.what()) << "\n";
+                return kBadScenario;
+            }
+        }
         simulation.setMission(mission);
     }
     FlightOptions options = recordedOptions(recording);
@@ -341,7 +351,10 @@ int flyCommand(const CLI::App& app, const RunArgs& a) {
     Recording recording = recordingOf(a, flight, scenario, std::move(scenarioText), options.until);
     if (mission) {
         recording.mission = mission->id;
-        recording.scenario.source = mission->scenarioSource;
+        recording.missionText = mission->sourceText;
+        const double tMax_s = recording.scenario.tMax_s;
+        recording.scenario = missionScenario(*mission);
+        recording.scenario.tMax_s = tMax_s;
     }
     RecordingObserver recorder(recording, &observer);
     const bool recorded = !a.recordPath.empty();
@@ -365,6 +378,10 @@ int runCommand(const CLI::App& app, RunArgs& a) {
     a.scenarioGiven = app.count("--scenario") > 0;
     if (!a.mission.empty() && a.scenarioGiven)
         return usageError(app, "--mission flies in the mission's own scenario (no --scenario)");
+    // The clock is part of the mission's conditions: ten times the instructions a second is
+    // another, easier mission (grade refuses such a recording as wrong-conditions).
+    if (!a.mission.empty() && a.clock)
+        return usageError(app, "--mission flies at the mission's own clock (no --clock)");
     if (a.replayPath.empty())
         return a.file.empty() ? usageError(app, "no program given") : flyCommand(app, a);
     if (!a.file.empty())

@@ -1,7 +1,7 @@
 // Missions (docs/missions.md): a goal to fly, a briefing and a scoring rule, read from
 // resources/missions/ID.json. Objectives and failures are conditions in the debugger's
-// language (engine/conditions/condition.h); the simulation evaluates them after every tick, in lockstep
-// with the flight, into a MissionProgress that is part of the flight's state
+// language (engine/conditions/condition.h); the simulation evaluates them after every tick, in
+// lockstep with the flight, into a MissionProgress that is part of the flight's state
 // (engine/conditions/mission_state.h).
 //
 // Evaluation, when the mission is set (tick 0) and after every tick N (the state at N × 4 ms),
@@ -59,6 +59,7 @@ struct Mission {
     std::string title;
     std::string briefing;                 // Markdown
     std::string scenarioSource = "earth"; // the preset's name, or "inline"
+    std::string scenarioText;             // "inline": the scenario object's JSON
     Scenario scenario;                    // its tMax_s is t_max_s
     std::string starter;                  // a program file beside the mission file
     double tMax_s = 600.0;
@@ -67,6 +68,9 @@ struct Mission {
     std::vector<MissionScore> scores;
     std::vector<std::string> hints;
     bool needsTelemetry = false; // some condition reads a telemetry name
+    // The mission file's text as read (empty for a mission built in code): a recording keeps
+    // it, so that it replays with the very mission it was flown against.
+    std::string sourceText;
 
     [[nodiscard]] std::uint64_t endTick() const; // t_max_s's tick
 };

@@ -1,16 +1,17 @@
-#include "engine/io/mission_file.h"
 #include "engine/io/grading.h"
+#include "engine/io/mission_file.h"
 
 #include "engine/flight/headless_flight.h"
+#include "engine/flight/simulation.h"
 #include "engine/io/recording.h"
 #include "engine/io/resources.h"
-#include "engine/flight/simulation.h"
 #include "engine/physics/units.h"
 #include "pl0/compiler.h"
 #include "vm/assembler.h"
 #include "vm/include_files.h"
 
 #include <atomic>
+#include <cinttypes>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -98,6 +99,28 @@ GradeRow gradeProgram(const std::shared_ptr<const Mission>& mission, const std::
     return row;
 }
 
+// The recording flown again in `scenario` with `mission` (none: without one), its digests
+// checked into `check`.
+std::unique_ptr<Simulation>
+replayWith(const Recording& recording, const Scenario& scenario,
+           const std::vector<std::shared_ptr<const vm::Program>>& programs,
+           std::shared_ptr<const Mission> mission, ReplayCheck& check) {
+    auto sim = std::make_unique<Simulation>(scenario, programs.front());
+    if (mission) sim->setMission(std::move(mission));
+    FlightOptions options = recordedOptions(recording);
+    options.keepHistory = false;
+    ReplayObserver replay(recording, programs, nullptr);
+    fly(*sim, options, &replay);
+    check = replay.finish(*sim);
+    return sim;
+}
+
+std::string clockText(std::uint64_t hz) {
+    char text[48];
+    std::snprintf(text, sizeof text, "%" PRIu64 " Hz", hz);
+    return text;
+}
+
 GradeRow gradeRecording(const std::shared_ptr<const Mission>& mission, const std::string& file,
                         const std::string& text, const std::filesystem::path& presetDir) {
     GradeRow row{file, "", "", {}, {}};
@@ -114,15 +137,23 @@ GradeRow gradeRecording(const std::shared_ptr<const Mission>& mission, const std
     }
     if (!recording.mission.empty() && recording.mission != mission->id) {
         row.status = "failed";
-        row.reason =
-            "a recording of mission '" + recording.mission + "', not '" + mission->id + "'";
+        row.reason = oneLine("a recording of mission '" + recording.mission + "', not '" +
+                             mission->id + "'");
         return row;
     }
-    if (mission->scenarioSource != "inline" &&
-        recording.scenario.source != mission->scenarioSource) {
-        row.status = "failed";
-        row.reason = oneLine("flown in scenario '" + recording.scenario.source +
-                             "'; the mission flies in '" + mission->scenarioSource + "'");
+    // The conditions are the mission's: its scenario by content (a name in the file proves
+    // nothing) and its clock. The time limit is the mission's own t_max_s whatever the file's.
+    if (scenario.clock_Hz != mission->scenario.clock_Hz) {
+        row.status = "wrong-conditions";
+        row.reason = oneLine("flown with the computer at " + clockText(scenario.clock_Hz) +
+                             "; the mission's clock is " + clockText(mission->scenario.clock_Hz));
+        return row;
+    }
+    if (const std::string field = scenarioDifference(scenario, mission->scenario); !field.empty()) {
+        row.status = "wrong-conditions";
+        row.reason = oneLine(
+            "flown in a scenario other than the mission's '" + mission->scenarioSource + "': its " +
+            field + " differs (the recording calls it '" + recording.scenario.source + "')");
         return row;
     }
     try {
@@ -132,19 +163,45 @@ GradeRow gradeRecording(const std::shared_ptr<const Mission>& mission, const std
         row.reason = oneLine(e.what());
         return row;
     }
-    Simulation sim(scenario, programs.front());
-    sim.setMission(mission);
-    FlightOptions options = recordedOptions(recording);
-    options.keepHistory = false;
-    ReplayObserver replay(recording, programs, nullptr);
-    fly(sim, options, &replay);
-    const ReplayCheck check = replay.finish(sim);
+    // The digests are checked with the mission the recording was flown against (its text in
+    // the file; an older file names only its id, a shipped mission, or this one), the verdict
+    // is this mission's: an edited mission of the same id re-judges the same flight.
+    std::shared_ptr<const Mission> flown = mission;
+    if (!recording.missionText.empty() && recording.missionText != mission->sourceText) {
+        try {
+            flown = recordedMission(recording, presetDir);
+        } catch (const std::exception& e) {
+            row.status = "file-error";
+            row.reason = oneLine(e.what());
+            return row;
+        }
+    }
+    ReplayCheck check;
+    std::unique_ptr<Simulation> sim = replayWith(recording, scenario, programs, flown, check);
+    if (!check.reproduced && !recording.mission.empty() && recording.missionText.empty()) {
+        std::shared_ptr<const Mission> shipped;
+        try {
+            shipped = std::make_shared<const Mission>(loadMission(recording.mission, presetDir));
+        } catch (const std::exception&) {
+            // Not shipped: the divergence stands.
+        }
+        ReplayCheck again;
+        if (shipped && shipped->sourceText != mission->sourceText &&
+            (replayWith(recording, scenario, programs, shipped, again), again.reproduced)) {
+            flown = shipped;
+            check = again;
+        }
+    }
     if (!check.reproduced) {
         row.status = "replay-diverged";
         row.reason = oneLine(check.message);
         return row;
     }
-    fillResult(row, *mission, sim);
+    if (flown != mission) {
+        ReplayCheck unused; // the digests cover the other mission's progress
+        sim = replayWith(recording, scenario, programs, mission, unused);
+    }
+    fillResult(row, *mission, *sim);
     return row;
 }
 
@@ -153,6 +210,11 @@ bool endsWith(const std::string& s, std::string_view tail) {
 }
 
 } // namespace
+
+GradeRow gradeSource(const std::shared_ptr<const Mission>& mission, const std::string& file,
+                     const std::string& source) {
+    return gradeProgram(mission, file, source);
+}
 
 GradeRow gradeFile(const std::shared_ptr<const Mission>& mission, const std::string& file,
                    const std::filesystem::path& presetDir) {

@@ -17,7 +17,8 @@ namespace ofs {
 
 struct GradeRow {
     std::string file;
-    // "passed", "failed", "assembly-error", "fault", "replay-diverged", "file-error"
+    // "passed", "failed", "assembly-error", "fault", "replay-diverged", "wrong-conditions"
+    // (a recording flown in another scenario or at another clock), "file-error"
     std::string status;
     std::string reason;                                  // one line; empty when passed
     std::vector<std::optional<double>> objectiveTimes_s; // per objective, when met
@@ -28,6 +29,10 @@ struct GradeRow {
 // with or without the mission's part as it was recorded), else a program's source.
 GradeRow gradeFile(const std::shared_ptr<const Mission>& mission, const std::string& file,
                    const std::filesystem::path& presetDir);
+// A program's source, as if read from `file` (its includes beside it), flown against the
+// mission: `ofs-cli missions --check` flies a do-nothing program with it.
+GradeRow gradeSource(const std::shared_ptr<const Mission>& mission, const std::string& file,
+                     const std::string& source);
 // Every file, on up to `threads` threads; rows in the order of `files`.
 std::vector<GradeRow> gradeFiles(const std::shared_ptr<const Mission>& mission,
                                  const std::vector<std::string>& files,

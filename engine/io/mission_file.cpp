@@ -1,5 +1,5 @@
-#include "engine/io/scenario_file.h"
 #include "engine/io/mission_file.h"
+#include "engine/io/scenario_file.h"
 
 #include "engine/flight/headless_flight.h"
 #include "engine/io/resources.h"
@@ -149,7 +149,8 @@ private:
                                  : loadPreset(m.scenarioSource, presetDir_);
             } else if (it->is_object()) {
                 m.scenarioSource = "inline";
-                m.scenario = parseScenario(it->dump(), source_ + ": scenario", presetDir_);
+                m.scenarioText = it->dump();
+                m.scenario = parseScenario(m.scenarioText, source_ + ": scenario", presetDir_);
             } else {
                 expected("scenario", "a preset name or a scenario object", *it);
             }
@@ -296,7 +297,9 @@ Mission parseMission(std::string_view jsonText, std::string_view sourceName,
         throw MissionError(source + ": invalid JSON: " + e.what());
     }
     try {
-        return Reader(source, presetDir).read(doc);
+        Mission mission = Reader(source, presetDir).read(doc);
+        mission.sourceText = std::string(jsonText);
+        return mission;
     } catch (const json::exception& e) {
         // Every read checks its type first; this only keeps the promise of MissionError alone.
         throw MissionError(source + ": " + clipText(e.what(), 200));

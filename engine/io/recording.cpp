@@ -1,6 +1,6 @@
+#include "engine/io/recording.h"
 #include "engine/io/mission_file.h"
 #include "engine/io/scenario_file.h"
-#include "engine/io/recording.h"
 
 #include "pl0/compiler.h"
 
@@ -133,6 +133,7 @@ std::string toJson(const Recording& r) {
     doc["checkpoints"] = checkpoints;
     doc["end"] = {{"tick", r.endTick}, {"digest", hex(r.endDigest)}};
     if (!r.mission.empty()) doc["mission"] = r.mission;
+    if (!r.missionText.empty()) doc["mission_text"] = r.missionText;
     // A file name that is not UTF-8 must not abort the save: such bytes become U+FFFD.
     return doc.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
@@ -278,6 +279,10 @@ Recording parseDocument(const json& doc, const Reader& in) {
     parseInputs(doc, in, r.inputs);
     parseEnd(doc, in, r);
     if (doc.contains("mission")) r.mission = in.string(doc, "mission", "mission");
+    if (doc.contains("mission_text")) {
+        if (r.mission.empty()) in.fail("mission_text", "a mission's text without its id (mission)");
+        r.missionText = in.string(doc, "mission_text", "mission_text");
+    }
     if (!r.inputs.empty() && r.inputs.back().tick > r.endTick)
         in.fail("inputs", "an input after the end of the flight");
     if (r.programs.back().fromTick > r.endTick)
@@ -505,8 +510,15 @@ Recording recordFlight(const Scenario& scenario, const RecordedScenario& recorde
                        std::vector<RecordedProgram> programs, std::vector<HostInput> inputs,
                        std::uint64_t endTick, std::shared_ptr<const Mission> mission) {
     Recording recording;
-    if (mission) recording.mission = mission->id;
     recording.scenario = recorded;
+    if (mission) {
+        recording.mission = mission->id;
+        recording.missionText = mission->sourceText;
+        // An inline scenario travels as its text: "inline" names no preset to load.
+        if (mission->scenarioSource == "inline" && recording.scenario.fileText.empty())
+            recording.scenario = RecordedScenario{"inline", mission->scenarioText,
+                                                  recorded.clock_Hz, recorded.tMax_s};
+    }
     // A debugger's flight may go on past the scenario's time limit: the recording's limit then
     // covers its end, or it would be refused as a flight that cannot be.
     if (endTick > endTickOf(recording.scenario.tMax_s))
@@ -527,18 +539,38 @@ Recording recordFlight(const Scenario& scenario, const RecordedScenario& recorde
     return recording;
 }
 
+std::shared_ptr<const Mission> recordedMission(const Recording& recording,
+                                               const std::filesystem::path& presetDir) {
+    if (recording.mission.empty()) return nullptr;
+    try {
+        auto mission = std::make_shared<const Mission>(
+            recording.missionText.empty()
+                ? loadMission(recording.mission, presetDir)
+                : parseMission(recording.missionText, "mission_text", presetDir));
+        if (mission->id != recording.mission)
+            throw RecordingError("mission_text: the mission '" + clipText(mission->id) +
+                                 "', not '" + clipText(recording.mission) + "' (mission)");
+        return mission;
+    } catch (const MissionError& e) {
+        throw RecordingError("mission: " + std::string(e.what()));
+    }
+}
+
+RecordedScenario missionScenario(const Mission& mission) {
+    RecordedScenario recorded;
+    recorded.source = mission.scenarioSource;
+    if (mission.scenarioSource == "inline") recorded.fileText = mission.scenarioText;
+    recorded.clock_Hz = mission.scenario.clock_Hz;
+    recorded.tMax_s = mission.scenario.tMax_s;
+    return recorded;
+}
+
 ReplayCheck replayRecording(const Recording& recording, const std::filesystem::path& presetDir) {
     const Scenario scenario = recordedScenario(recording.scenario, presetDir);
     const auto programs = assemblePrograms(recording);
     Simulation simulation(scenario, programs.front());
-    if (!recording.mission.empty()) {
-        try {
-            simulation.setMission(
-                std::make_shared<const Mission>(loadMission(recording.mission, presetDir)));
-        } catch (const MissionError& e) {
-            throw RecordingError("mission: " + std::string(e.what()));
-        }
-    }
+    if (auto mission = recordedMission(recording, presetDir))
+        simulation.setMission(std::move(mission));
     ReplayObserver replay(recording, programs, nullptr);
     fly(simulation, recordedOptions(recording), &replay);
     return replay.finish(simulation);

@@ -17,11 +17,11 @@
 // exact as the digests allow without keeping every tick's state.
 #pragma once
 
-#include "engine/io/scenario_file.h"
 #include "engine/flight/headless_flight.h"
-#include "engine/physics/scenario.h"
 #include "engine/flight/simulation.h"
 #include "engine/flight/timeline.h"
+#include "engine/io/scenario_file.h"
+#include "engine/physics/scenario.h"
 
 #include <cstdint>
 #include <filesystem>
@@ -81,8 +81,8 @@ RecordedProgram recordedProgram(std::uint64_t fromTick, std::string file, std::s
 vm::AssembleOptions assembleOptionsOf(const RecordedProgram& program);
 
 struct RecordedScenario {
-    std::string source = "earth"; // a preset name, or the scenario file's name
-    std::string fileText;         // the scenario file's JSON when `source` is a file
+    std::string source = "earth"; // a preset name, the scenario file's name, or "inline"
+    std::string fileText;         // the scenario's JSON when `source` is a file or "inline"
     std::uint64_t clock_Hz = 100000;
     double tMax_s = 3600.0;
 };
@@ -102,10 +102,14 @@ struct Recording {
     std::vector<std::uint64_t> checkpoints; // the digest at tick i * checkpointTicks
     std::uint64_t endTick = 0;
     std::uint64_t endDigest = 0;
-    // The mission flown with it (engine/conditions/mission.h), whose progress the digests then cover;
-    // empty for none. A flight recorded without one can still be graded: its digests are
+    // The mission flown with it (engine/conditions/mission.h), whose progress the digests then
+    // cover; empty for none. A flight recorded without one can still be graded: its digests are
     // checked without the mission's part.
     std::string mission;
+    // The mission file's text as flown (Mission::sourceText; "mission_text", absent in older
+    // files): a replay flies with it, so that a teacher's mission file need not be at hand and
+    // an edited mission of the same id still checks the recording it did not fly.
+    std::string missionText;
 };
 
 std::string toJson(const Recording& recording);
@@ -188,6 +192,14 @@ FlightOptions recordedOptions(const Recording& recording);
 Recording recordFlight(const Scenario& scenario, const RecordedScenario& recorded,
                        std::vector<RecordedProgram> programs, std::vector<HostInput> inputs,
                        std::uint64_t endTick, std::shared_ptr<const Mission> mission = nullptr);
+
+// The mission a recording was flown against: its recorded text, else the shipped mission of
+// its id; none without one. Throws RecordingError when it cannot be had.
+std::shared_ptr<const Mission> recordedMission(const Recording& recording,
+                                               const std::filesystem::path& presetDir);
+
+// The recorded scenario of a flight in `mission`: its preset, or its inline scenario's JSON.
+RecordedScenario missionScenario(const Mission& mission);
 
 // Flies `recording` again and checks it (what `ofs-cli run --replay` does, without output).
 // Throws RecordingError or ScenarioError as the parts do.

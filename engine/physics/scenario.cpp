@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <glm/geometric.hpp>
+#include <type_traits>
 
 namespace ofs {
 
@@ -32,6 +34,121 @@ glm::dvec3 surfacePoint(double radius_m, double latitude_deg, double longitude_d
 LatLon latLonOf(const glm::dvec3& p) {
     const double r = glm::length(p);
     return {toDegrees(std::asin(std::clamp(p.y / r, -1.0, 1.0))), toDegrees(std::atan2(-p.z, p.x))};
+}
+
+namespace {
+
+// Compares field by field, keeping the first that differs. Doubles bit for bit (a flight is a
+// function of the bits), so that -0 and 0 or two NaNs are told apart as the physics would.
+class Differ {
+public:
+    [[nodiscard]] const std::string& first() const { return first_; }
+    void operator()(const char* name, double a, double b) {
+        if (first_.empty() && std::memcmp(&a, &b, sizeof a) != 0) first_ = name;
+    }
+    template <typename T>
+    requires(std::is_integral_v<T> || std::is_enum_v<T>) void operator()(const char* name, T a,
+                                                                         T b) {
+        if (first_.empty() && a != b) first_ = name;
+    }
+    void operator()(const char* name, const glm::dvec3& a, const glm::dvec3& b) {
+        for (int i = 0; i < 3; ++i)
+            (*this)(name, a[i], b[i]);
+    }
+    template <typename T>
+    void operator()(const char* name, const std::optional<T>& a, const std::optional<T>& b) {
+        if (!first_.empty()) return;
+        if (a.has_value() != b.has_value())
+            first_ = name;
+        else if (a)
+            (*this)(name, *a, *b);
+    }
+    void operator()(const char* name, const InitialState& a, const InitialState& b) {
+        (*this)(name, a.position_m, b.position_m);
+        (*this)(name, a.velocity_mps, b.velocity_mps);
+        (*this)(name, a.thrustAxis, b.thrustAxis);
+    }
+    void operator()(const char* name, const AirStart& a, const AirStart& b) {
+        (*this)(name, a.altitude_m, b.altitude_m);
+        (*this)(name, a.verticalSpeed_mps, b.verticalSpeed_mps);
+        (*this)(name, a.eastSpeed_mps, b.eastSpeed_mps);
+        (*this)(name, a.northSpeed_mps, b.northSpeed_mps);
+    }
+    void operator()(const char* name, const MoonSpec& a, const MoonSpec& b) {
+        (*this)(name, a.mu_m3ps2, b.mu_m3ps2);
+        (*this)(name, a.radius_m, b.radius_m);
+        (*this)(name, a.orbitRadius_m, b.orbitRadius_m);
+        (*this)(name, a.period_s, b.period_s);
+        (*this)(name, a.inclination_deg, b.inclination_deg);
+        (*this)(name, a.node_deg, b.node_deg);
+        (*this)(name, a.phase_deg, b.phase_deg);
+    }
+
+private:
+    std::string first_;
+};
+
+void compareStage(Differ& d, const StageSpec& a, const StageSpec& b) {
+    d("rocket.stages.dry_mass_t", a.dryMass_kg, b.dryMass_kg);
+    d("rocket.stages.propellant_t", a.propellant_kg, b.propellant_kg);
+    d("rocket.stages.max_thrust_mn", a.maxThrust_N, b.maxThrust_N);
+    d("rocket.stages.isp_vacuum_s", a.ispVacuum_s, b.ispVacuum_s);
+    d("rocket.stages.isp_sea_level_s", a.ispSeaLevel_s, b.ispSeaLevel_s);
+    d("rocket.stages.gimbal_deg", a.gimbalRange_deg, b.gimbalRange_deg);
+    d("rocket.stages.length_m", a.length_m, b.length_m);
+    d("rocket.stages.diameter_m", a.diameter_m, b.diameter_m);
+    d("rocket.stages.tank_bottom_m", a.tankBottom_m, b.tankBottom_m);
+    d("rocket.stages.tank_top_m", a.tankTop_m, b.tankTop_m);
+    d("rocket.stages.cp_from_base_m", a.cpFromBase_m, b.cpFromBase_m);
+}
+
+void compareRocket(Differ& d, const RocketSpec& a, const RocketSpec& b) {
+    d("rocket.dry_mass_t", a.dryMass_kg, b.dryMass_kg);
+    d("rocket.propellant_t", a.propellant_kg, b.propellant_kg);
+    d("rocket.max_thrust_mn", a.maxThrust_N, b.maxThrust_N);
+    d("rocket.engine", a.engine, b.engine);
+    d("rocket.isp_vacuum_s", a.ispVacuum_s, b.ispVacuum_s);
+    d("rocket.isp_sea_level_s", a.ispSeaLevel_s, b.ispSeaLevel_s);
+    d("rocket.mass_flow_kgps", a.massFlow_kgps, b.massFlow_kgps);
+    d("rocket.min_flow_thrust_mn", a.minFlowThrust_N, b.minFlowThrust_N);
+    d("rocket.diameter_m", a.diameter_m, b.diameter_m);
+    d("rocket.length_m", a.length_m, b.length_m);
+    d("rocket.gimbal_deg", a.gimbalRange_deg, b.gimbalRange_deg);
+    d("rocket.tank_bottom_m", a.tankBottom_m, b.tankBottom_m);
+    d("rocket.tank_top_m", a.tankTop_m, b.tankTop_m);
+    d("rocket.cp_from_base_m", a.cpFromBase_m, b.cpFromBase_m);
+    d("rocket.rcs_torque_nm", a.rcsTorque_Nm, b.rcsTorque_Nm);
+    d("rocket.stages", a.stages.size(), b.stages.size());
+    for (std::size_t i = 0; i < a.stages.size() && i < b.stages.size(); ++i)
+        compareStage(d, a.stages[i], b.stages[i]);
+}
+
+} // namespace
+
+std::string scenarioDifference(const Scenario& a, const Scenario& b) {
+    Differ d;
+    d("clock_hz", a.clock_Hz, b.clock_Hz);
+    d("planet.radius_km", a.planet.radius_m, b.planet.radius_m);
+    d("planet.gravity", a.planet.gravity, b.planet.gravity);
+    d("planet.mu_m3ps2", a.planet.mu_m3ps2, b.planet.mu_m3ps2);
+    d("planet.surface_gravity_mps2", a.planet.surfaceGravity_mps2, b.planet.surfaceGravity_mps2);
+    d("atmosphere", a.atmosphere, b.atmosphere);
+    d("attitude", a.attitude, b.attitude);
+    compareRocket(d, a.rocket, b.rocket);
+    d("launch_site.lat_deg", a.launchSite.latitude_deg, b.launchSite.latitude_deg);
+    d("launch_site.lon_deg", a.launchSite.longitude_deg, b.launchSite.longitude_deg);
+    d("initial_state", a.initialState, b.initialState);
+    d("air_start", a.airStart, b.airStart);
+    d("ground", a.ground, b.ground);
+    d("touchdown.max_vertical_speed_mps", a.touchdown.maxVerticalSpeed_mps,
+      b.touchdown.maxVerticalSpeed_mps);
+    d("touchdown.max_horizontal_speed_mps", a.touchdown.maxHorizontalSpeed_mps,
+      b.touchdown.maxHorizontalSpeed_mps);
+    d("touchdown.max_tilt_deg", a.touchdown.maxTilt_deg, b.touchdown.maxTilt_deg);
+    d("moon", a.moon, b.moon);
+    d("substeps_per_tick", a.substepsPerTick, b.substepsPerTick);
+    d("computer_only", a.computerOnly, b.computerOnly);
+    return d.first();
 }
 
 std::string_view gravityModelName(GravityModel model) {

@@ -16,8 +16,8 @@ namespace ofs {
 enum class GravityModel { InverseSquare, Constant };
 enum class AtmosphereModel { Ussa76, Classic, None };
 // Commanded: the attitude is the program's (CMD_ROT_* turn the rocket at once). Dynamic: it obeys
-// torques (engine/physics/attitude_dynamics.h): CMD_ROT_X/Z steer the engine, CMD_GYRO_* the reaction
-// control.
+// torques (engine/physics/attitude_dynamics.h): CMD_ROT_X/Z steer the engine, CMD_GYRO_* the
+// reaction control.
 enum class AttitudeModel { Commanded, Dynamic };
 
 struct PlanetSpec {
@@ -95,6 +95,13 @@ struct Scenario {
 
 // A computer-only scenario (see Scenario::computerOnly) at `clock_Hz` instructions a second.
 Scenario computerOnlyScenario(std::uint64_t clock_Hz = 100000);
+
+// The first field in which two scenarios would fly differently ("rocket.max_thrust_mn",
+// "clock_hz", …; a scenario file's names), or empty when they fly the same: every figure of the
+// physics and the clock, bit for bit. The name, the description and the time limit (a mission sets
+// its own) are not compared. What grading checks a recording's scenario with: its content, never
+// its name.
+std::string scenarioDifference(const Scenario& a, const Scenario& b);
 
 // Where the flight starts when not on the pad: the initial state, or the air start resolved
 // above the launch site; none: on the pad.

@@ -182,6 +182,133 @@ private slots:
         QVERIFY(!QFile::exists(home + "/ofs/progress.json"));
     }
 
+    // issue 24.1: the scenario is compared by its content; the name in the file proves nothing.
+    void aRecordingsScenarioIsComparedByContentNotName() {
+        const QString scenario =
+            writeTemp(dir_, "earth.json", R"({"preset":"earth","rocket":{"max_thrust_mn":5}})");
+        const QString easy = dir_.filePath("easy.ofsflight");
+        QCOMPARE(cli({"run", kReference, "--scenario", scenario, "--t-max", "60", "--record", easy})
+                     .exitCode,
+                 0);
+        QByteArray text = readAll(easy);
+        const QByteArray source = "\"source\": \"" + scenario.toUtf8() + "\"";
+        QVERIFY(text.contains(source));
+        text.replace(source, "\"source\": \"earth\"");
+        const QString renamed = writeTemp(dir_, "renamed.ofsflight", text);
+        const CliResult r = cli({"grade", "lift-off", "--json", "-", easy, renamed});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonArray rows = QJsonDocument::fromJson(r.out).array();
+        QCOMPARE(rows.size(), 2);
+        for (const QJsonValue& row : rows) {
+            QCOMPARE(row["status"].toString(), QString("wrong-conditions"));
+            QVERIFY2(row["reason"].toString().contains("rocket.max_thrust_mn differs"),
+                     qPrintable(row["reason"].toString()));
+        }
+        // The same content under another name is the mission's scenario.
+        const QString same = writeTemp(dir_, "same-earth.json", R"({"preset":"earth"})");
+        const QString honest = dir_.filePath("same-earth.ofsflight");
+        QCOMPARE(cli({"run", kReference, "--scenario", same, "--t-max", "60", "--record", honest})
+                     .exitCode,
+                 0);
+        const CliResult ok = cli({"grade", "lift-off", "--csv", "-", honest});
+        QVERIFY2(ok.out.contains(",passed,"), ok.out.constData());
+    }
+
+    // issue 24.2: the clock is the mission's.
+    void aFasterClockIsRefusedAndGradedWrongConditions() {
+        const QString slow = writeTemp(dir_, "slow.pl0",
+                                       "var i;\nbegin\n  i := 0;\n  while i < 2000000 do i := i + "
+                                       "1;\n  thrust(0.3)\nend.\n");
+        const QString home = dir_.filePath("fast-student");
+        const QString fast = dir_.filePath("fast.ofsflight");
+        const CliResult run = cliWithData(
+            {"run", slow, "--clock", "100000000", "--mission", "lift-off", "--record", fast}, home);
+        QCOMPARE(run.exitCode, 3);
+        QVERIFY2(run.err.contains("--clock"), run.err.constData());
+        QVERIFY(!QFile::exists(fast));
+        QVERIFY(!QFile::exists(home + "/ofs/progress.json"));
+        // Without --mission it flies; grading then refuses the clock.
+        QCOMPARE(
+            cli({"run", slow, "--clock", "100000000", "--t-max", "60", "--record", fast}).exitCode,
+            0);
+        // And the clock of a mission's own recording edited to the fast one.
+        QByteArray text = readAll(dir_.filePath("good.ofsflight")); // flown with --mission lift-off
+        QVERIFY(text.contains("\"clock_hz\": 100000,"));
+        text.replace("\"clock_hz\": 100000,", "\"clock_hz\": 100000000,");
+        const QString edited = writeTemp(dir_, "fast-edited.ofsflight", text);
+        const CliResult r = cli({"grade", "lift-off", "--json", "-", fast, edited});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonArray rows = QJsonDocument::fromJson(r.out).array();
+        QCOMPARE(rows.size(), 2);
+        for (const QJsonValue& row : rows) {
+            QCOMPARE(row["status"].toString(), QString("wrong-conditions"));
+            QVERIFY2(row["reason"].toString().contains("100000000 Hz"),
+                     qPrintable(row["reason"].toString()));
+        }
+        // The slow program at the mission's clock simply fails.
+        QVERIFY(cli({"grade", "lift-off", "--csv", "-", slow}).out.contains(",failed,"));
+    }
+
+    // issue 24.3: a mission whose scenario is its own object grades as a preset mission does.
+    void aMissionWithAnInlineScenarioGradesItsOwnRecordings() {
+        const QString mission = writeTemp(dir_, "south.json", R"({"id": "south", "title": "S",
+            "briefing": "x", "scenario": {"preset": "earth", "launch_site": {"lat_deg": -10}},
+            "t_max_s": 60, "objectives": [{"id": "climb", "text": "Climb above 1 km",
+            "when": "altitude > 1"}]})");
+        const QString home = dir_.filePath("south-student");
+        const QString flown = dir_.filePath("south.ofsflight");
+        QCOMPARE(cliWithData({"run", kReference, "--mission", mission, "--record", flown}, home)
+                     .exitCode,
+                 0);
+        const CliResult replay = cli({"run", "--replay", flown});
+        QVERIFY2(replay.exitCode == 0, replay.err.constData());
+        const CliResult r = cli({"grade", mission, "--json", "-", flown,
+                                 dir_.filePath("plain.ofsflight") /* in earth */});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonArray rows = QJsonDocument::fromJson(r.out).array();
+        QCOMPARE(rows.size(), 2);
+        QCOMPARE(rows[0]["status"].toString(), QString("passed"));
+        QCOMPARE(rows[1]["status"].toString(), QString("wrong-conditions"));
+        QVERIFY2(rows[1]["reason"].toString().contains("launch_site.lat_deg"),
+                 qPrintable(rows[1]["reason"].toString()));
+    }
+
+    // issue 24.4: an edited mission of the same id judges the honest flight again.
+    void anEditedMissionRejudgesTheSameFlight() {
+        QByteArray shipped = readAll(QString(OFS_SOURCE_DIR) + "/resources/missions/lift-off.json");
+        QVERIFY(shipped.contains("\"by_s\": 60"));
+        QDir(dir_.path()).mkpath("strict");
+        QDir(dir_.path()).mkpath("lenient");
+        QByteArray strict = shipped, lenient = shipped;
+        strict.replace("\"by_s\": 60", "\"by_s\": 5");
+        lenient.replace("\"by_s\": 60", "\"by_s\": 30");
+        const QString strictFile = writeTemp(dir_, "strict/lift-off.json", strict);
+        const QString lenientFile = writeTemp(dir_, "lenient/lift-off.json", lenient);
+        const QString good = dir_.filePath("good.ofsflight");
+        const CliResult s = cli({"grade", strictFile, "--json", "-", good});
+        const QJsonObject strictRow = QJsonDocument::fromJson(s.out).array()[0].toObject();
+        QCOMPARE(strictRow["status"].toString(), QString("failed"));
+        QVERIFY2(strictRow["reason"].toString().contains("by 5.000 s"),
+                 qPrintable(strictRow["reason"].toString()));
+        const CliResult l = cli({"grade", lenientFile, "--json", "-", good});
+        QCOMPARE(QJsonDocument::fromJson(l.out).array()[0].toObject()["status"].toString(),
+                 QString("passed"));
+        // The tampered one stays what it is.
+        const CliResult t =
+            cli({"grade", lenientFile, "--json", "-", dir_.filePath("tampered.ofsflight")});
+        QCOMPARE(QJsonDocument::fromJson(t.out).array()[0].toObject()["status"].toString(),
+                 QString("replay-diverged"));
+    }
+
+    void aComputerOnlySummaryHasNoRocket() {
+        const CliResult run = cliWithData(
+            {"run", "programs/hello_world.asm", "--mission", "hello-world"}, dir_.filePath("vm2"));
+        QCOMPARE(run.exitCode, 0);
+        QVERIFY2(!run.out.contains("Mass") && !run.out.contains("Orbit") &&
+                     !run.out.contains("Highest"),
+                 run.out.constData());
+    }
+
     void theComputerOnlyMissionSaysSoAndHitsNoGround() {
         const CliResult run = cliWithData(
             {"run", "programs/hello_world.asm", "--mission", "hello-world"}, dir_.filePath("vm"));

@@ -1,13 +1,17 @@
 // engine/mission: the file format's checks, evaluation at tick resolution, and the mission's
 // progress as flight state (restore, digest, recording).
-#include "engine/io/mission_file.h"
-#include "engine/flight/headless_flight.h"
 #include "engine/conditions/mission.h"
-#include "engine/io/recording.h"
+#include "engine/flight/headless_flight.h"
 #include "engine/flight/simulation.h"
+#include "engine/io/grading.h"
+#include "engine/io/mission_file.h"
+#include "engine/io/recording.h"
 #include "engine_test_support.h"
 
+#include <QTemporaryDir>
 #include <QTest>
+
+#include <fstream>
 
 #include <string>
 
@@ -68,6 +72,7 @@ private slots:
     void textReadsTheMemoryOfAComputerOnlyFlight();
     void theProgressIsFlightState();
     void aRecordingReproducesTheMission();
+    void aRecordingKeepsItsMissionAndAnEditedOneRejudgesIt();
 };
 void TestMission::aCompleteMissionParses() {
     const Mission m = parse(R"({"id": "k", "title": "K", "briefing": ["# K", "go"],
@@ -278,6 +283,49 @@ void TestMission::aRecordingReproducesTheMission() {
     QCOMPARE(back.mission, std::string("lift-off"));
     qputenv("OFS_RESOURCES_DIR", QByteArray(OFS_SOURCE_DIR) + "/resources");
     QVERIFY(replayRecording(back, presetDir()).reproduced);
+}
+
+// issue 24.3 and 24.4: a recording keeps the mission it flew (its text, an inline scenario's
+// text), replays with it, and grading judges it under the mission given.
+void TestMission::aRecordingKeepsItsMissionAndAnEditedOneRejudgesIt() {
+    const std::string text = R"({"id": "t", "title": "T", "briefing": "b",
+        "scenario": {"preset": "earth", "launch_site": {"lat_deg": 5}}, "t_max_s": 60,
+        "objectives": [{"id": "climb", "text": "climb", "when": "altitude > 1", "by_s": 50}]})";
+    const auto mission = std::make_shared<const Mission>(parse(text));
+    QCOMPARE(mission->sourceText, text);
+    const std::string source = test::readSourceFile("tests/data/missions/lift-off.asm");
+    Recording recording =
+        recordFlight(mission->scenario, missionScenario(*mission),
+                     {RecordedProgram{0, "lift-off.asm", source, {}, {}}}, {}, 3000, mission);
+    QCOMPARE(recording.scenario.source, std::string("inline"));
+    QVERIFY(!recording.scenario.fileText.empty());
+    const Recording back = parseRecording(toJson(recording), "r.ofsflight");
+    QCOMPARE(back.missionText, text);
+    const ReplayCheck check = replayRecording(back, presetDir());
+    QVERIFY2(check.reproduced, check.message.c_str());
+
+    QTemporaryDir dir;
+    const auto write = [&](const char* name, const Recording& r) {
+        const std::string path = dir.filePath(name).toStdString();
+        std::ofstream(path) << toJson(r);
+        return path;
+    };
+    const std::string file = write("r.ofsflight", back);
+    QCOMPARE(gradeFile(mission, file, presetDir()).status, std::string("passed"));
+    std::string strict = text;
+    strict.replace(strict.find("\"by_s\": 50"), 10, "\"by_s\":  5");
+    const auto edited = std::make_shared<const Mission>(parse(strict));
+    const GradeRow row = gradeFile(edited, file, presetDir());
+    QCOMPARE(row.status, std::string("failed"));
+    QVERIFY(contains(row.reason, "by 5.000 s"));
+    // A recording without the mission's text (before mission_text) of a mission that is not
+    // shipped: the digests cannot be checked with the edited one.
+    Recording bare = back;
+    bare.missionText.clear();
+    QCOMPARE(gradeFile(mission, write("bare.ofsflight", bare), presetDir()).status,
+             std::string("passed"));
+    QCOMPARE(gradeFile(edited, write("bare2.ofsflight", bare), presetDir()).status,
+             std::string("replay-diverged"));
 }
 
 QTEST_GUILESS_MAIN(TestMission)

@@ -1,6 +1,6 @@
 // Scenarios: presets, overrides of named fields only, errors that name the field.
-#include "engine/io/scenario_file.h"
 #include "engine/io/resources.h"
+#include "engine/io/scenario_file.h"
 #include "engine/physics/scenario.h"
 #include "engine_test_support.h"
 
@@ -50,6 +50,28 @@ void writeFile(const std::filesystem::path& file, const std::string& text) {
 class TestScenario : public QObject {
     Q_OBJECT
 private slots:
+    // issue 24.1: what grading compares a recording's scenario with.
+    void aScenarioDiffersByItsFiguresNotItsName() {
+        const auto read = [](const char* text) {
+            return parseScenario(text, "s.json", test::presetDir());
+        };
+        const Scenario earth = test::preset("earth");
+        QCOMPARE(scenarioDifference(earth, read(R"({"preset": "earth"})")), std::string());
+        QCOMPARE(scenarioDifference(earth, read(R"({"name": "x", "description": "y",
+                                                    "t_max_s": 10})")),
+                 std::string());
+        QCOMPARE(scenarioDifference(earth, read(R"({"rocket": {"max_thrust_mn": 5}})")),
+                 std::string("rocket.max_thrust_mn"));
+        QCOMPARE(scenarioDifference(earth, read(R"({"launch_site": {"lon_deg": 31}})")),
+                 std::string("launch_site.lon_deg"));
+        QCOMPARE(scenarioDifference(earth, test::preset("earth-moon")), std::string("moon"));
+        QCOMPARE(scenarioDifference(earth, test::preset("earth-2stage")).rfind("rocket.", 0), 0u);
+        Scenario fast = earth;
+        fast.clock_Hz = 100000000;
+        QCOMPARE(scenarioDifference(earth, fast), std::string("clock_hz"));
+        QCOMPARE(scenarioDifference(earth, computerOnlyScenario()).empty(), false);
+    }
+
     void theEarthPresetIsSpecSection41And42() {
         const Scenario s = test::preset("earth");
         QCOMPARE(QString::fromStdString(s.name), QString("earth"));
