@@ -38,6 +38,10 @@ constexpr const char* kMissionsAbout = R"(list the missions, in the order of the
 Each mission's id, title and whether you have passed it (from your progress file, which
 `ofs-cli run --mission ID` updates).)";
 
+constexpr const char* kMissionsExitCodes =
+    R"(Exit codes: 0 done, 4 a mission file cannot be read, 5 a bad mission file (with --check:
+also one that a program doing nothing passes).)";
+
 struct GradeArgs {
     std::string mission;
     std::vector<std::string> files;
@@ -211,6 +215,40 @@ int gradeCommand(const CLI::App& app, const GradeArgs& a) {
     return kOk;
 }
 
+// A mission that a program doing nothing passes grades nothing: refused, naming what it met.
+int checkMissions(const std::vector<std::string>& files) {
+    int result = kOk;
+    for (const std::string& file : files) {
+        std::shared_ptr<const Mission> mission;
+        if (const int code = loadCliMission(file, mission)) {
+            result = std::max(result, code);
+            continue;
+        }
+        const GradeRow row = gradeSource(mission, "halt.asm", "halt\n");
+        if (row.status != "passed") {
+            std::cout << printable(file) << ": ok: a program that does nothing (halt) does not "
+                      << "pass it (" << printable(row.reason) << ")\n";
+            continue;
+        }
+        std::string met;
+        for (std::size_t i = 0; i < mission->objectives.size(); ++i) {
+            char at[48];
+            std::snprintf(at, sizeof at, " at %.3f s",
+                          i < row.objectiveTimes_s.size() && row.objectiveTimes_s[i]
+                              ? *row.objectiveTimes_s[i]
+                              : 0.0);
+            met += std::string(met.empty() ? "" : "; ") + "objectives[" + std::to_string(i) +
+                   "] '" + mission->objectives[i].id + "' (" + mission->objectives[i].when.text() +
+                   ") is met" + at;
+        }
+        std::cerr << printable(file +
+                               ": a program that does nothing (halt) passes the mission: " + met)
+                  << "\n";
+        result = std::max(result, static_cast<int>(kBadScenario));
+    }
+    return result;
+}
+
 int missionsCommand() {
     std::vector<std::string> ids;
     try {
@@ -263,8 +301,14 @@ Subcommand addGradeCommand(CLI::App& root) {
 }
 
 Subcommand addMissionsCommand(CLI::App& root) {
+    auto check = std::make_shared<std::vector<std::string>>();
     CLI::App* app = root.add_subcommand("missions", kMissionsAbout);
-    return {app, [] { return missionsCommand(); }};
+    app->footer(kMissionsExitCodes);
+    app->add_option("--check", *check,
+                    "check a mission file instead (repeatable): it loads, and a\n"
+                    "program that does nothing (halt) does not pass it")
+        ->type_name("FILE");
+    return {app, [check] { return check->empty() ? missionsCommand() : checkMissions(*check); }};
 }
 
 } // namespace ofs::cli

@@ -4,8 +4,10 @@
 #include "engine/flight/headless_flight.h"
 #include "engine/io/resources.h"
 #include "engine/physics/units.h"
+#include "vm/memory_map.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -162,12 +164,61 @@ private:
         m.scenario.tMax_s = m.tMax_s;
     }
 
-    Condition condition(const json& object, const std::string& prefix) const {
+    // A condition on a quantity the mission's scenario does not have reads a constant (0 for
+    // the Moon's distance without a Moon, the rates with commanded attitude, everything but
+    // the clock without a rocket) or can never hold (`landed` without a surface to land on):
+    // a mission that means nothing, refused.
+    Condition condition(const json& object, const std::string& prefix, const Mission& m) const {
         const std::string when = requiredText(object, "when", prefix);
         ConditionError error;
         auto c = Condition::compile(when, &error, nullptr, ConditionNames::Mission);
         if (!c) fail(prefix + "when", error.text());
+        if (const std::string why = missingQuantity(*c, m); !why.empty())
+            fail(prefix + "when", why);
         return std::move(*c);
+    }
+
+    static std::string missingQuantity(const Condition& c, const Mission& m) {
+        const Scenario& s = m.scenario;
+        const std::string in = "scenario '" + m.scenarioSource + "'";
+        for (const Condition::Instruction& i : c.code()) {
+            using Op = Condition::Op;
+            if (i.op == Op::Landed && (s.computerOnly || s.ground != GroundModel::Contact))
+                return "'landed' can never hold: " + in +
+                       " has no ground to land on (it needs \"ground\": \"contact\")";
+            if (i.op == Op::Impacted && s.computerOnly)
+                return "'impacted' can never hold: " + in + " is the computer alone, no rocket";
+            if (i.op != Op::Telemetry) continue;
+            const auto address = static_cast<vm::TelemetryAddress>(i.index);
+            const std::string name = telemetryShortName(i.index);
+            if (s.computerOnly && address != vm::TelemetryAddress::TM_TIMESTAMP)
+                return "'" + name + "' is the rocket's, and " + in +
+                       " is the computer alone (no rocket: only `time` reads)";
+            if (address == vm::TelemetryAddress::TM_MOON_DIST && !s.moon)
+                return "'" + name + "' reads 0: " + in + " has no Moon (\"moon\")";
+            if ((address == vm::TelemetryAddress::TM_RATE_X ||
+                 address == vm::TelemetryAddress::TM_RATE_Y ||
+                 address == vm::TelemetryAddress::TM_RATE_Z) &&
+                s.attitude != AttitudeModel::Dynamic)
+                return "'" + name + "' reads 0: the attitude of " + in +
+                       " is commanded (rates need \"attitude\": \"dynamic\")";
+            if (address == vm::TelemetryAddress::TM_STAGE && s.rocket.stages.empty())
+                return "'" + name + "' reads 0: the rocket of " + in +
+                       " has one stage (no \"stages\")";
+        }
+        return {};
+    }
+
+    // "moon_dist" for TM_MOON_DIST: the short name a condition writes.
+    static std::string telemetryShortName(std::uint32_t address) {
+        std::string name = "telemetry";
+#define OFS_TM_NAME(tm, at, unit, desc)                                                            \
+    if (address == (at)) name = std::string(#tm).substr(3);
+        OFS_TELEMETRY_TABLE(OFS_TM_NAME)
+#undef OFS_TM_NAME
+        for (char& ch : name)
+            ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+        return name;
     }
 
     const json* array(const json& doc, const std::string& key, std::size_t most,
@@ -202,7 +253,7 @@ private:
             objective.id = requiredText(o, "id", prefix);
             checkId(m.objectives, objective.id, prefix + "id");
             objective.text = requiredText(o, "text", prefix);
-            objective.when = condition(o, prefix);
+            objective.when = condition(o, prefix, m);
             objective.hold_s = number(o, "hold_s", 0.0, kMaxFlightTime_s, prefix);
             objective.holdTicks = endTickOf(objective.hold_s);
             if (o.contains("by_s")) {
@@ -235,7 +286,7 @@ private:
             failure.id = requiredText(f, "id", prefix);
             checkId(m.failures, failure.id, prefix + "id");
             failure.text = requiredText(f, "text", prefix);
-            failure.when = condition(f, prefix);
+            failure.when = condition(f, prefix, m);
             m.needsTelemetry = m.needsTelemetry || failure.when.readsTelemetry();
             m.failures.push_back(std::move(failure));
         }

@@ -300,6 +300,28 @@ private slots:
                  QString("replay-diverged"));
     }
 
+    // issue 24.13: a mission that a program doing nothing passes is no mission.
+    void missionsCheckFailsAMissionThatHaltPasses() {
+        const QString empty = writeTemp(dir_, "empty.json", R"({"id": "empty", "title": "E",
+            "briefing": "x", "objectives": [{"id": "low", "text": "Stay low",
+            "when": "altitude < 1"}]})");
+        const CliResult r = cli({"missions", "--check", empty});
+        QCOMPARE(r.exitCode, 5);
+        QVERIFY2(r.err.contains("empty.json: a program that does nothing (halt) passes the "
+                                "mission: objectives[0] 'low' (altitude < 1) is met at 0.000 s"),
+                 r.err.constData());
+        const CliResult ok = cli({"missions", "--check", "resources/missions/lift-off.json"});
+        QCOMPARE(ok.exitCode, 0);
+        QVERIFY(ok.out.contains("resources/missions/lift-off.json: ok"));
+        const QString moon = writeTemp(dir_, "moon.json", R"({"id": "moon", "title": "M",
+            "briefing": "x", "objectives": [{"id": "near", "text": "Near the Moon",
+            "when": "moon_dist < 100"}]})");
+        const CliResult m = cli({"missions", "--check", moon});
+        QCOMPARE(m.exitCode, 5);
+        QVERIFY2(m.err.contains("moon.json: objectives[0].when: 'moon_dist' reads 0"),
+                 m.err.constData());
+    }
+
     void aComputerOnlySummaryHasNoRocket() {
         const CliResult run = cliWithData(
             {"run", "programs/hello_world.asm", "--mission", "hello-world"}, dir_.filePath("vm2"));

@@ -72,6 +72,7 @@ private slots:
     void textReadsTheMemoryOfAComputerOnlyFlight();
     void theProgressIsFlightState();
     void aRecordingReproducesTheMission();
+    void aConditionOnAQuantityTheScenarioLacksIsRefused();
     void aRecordingKeepsItsMissionAndAnEditedOneRejudgesIt();
 };
 void TestMission::aCompleteMissionParses() {
@@ -283,6 +284,41 @@ void TestMission::aRecordingReproducesTheMission() {
     QCOMPARE(back.mission, std::string("lift-off"));
     qputenv("OFS_RESOURCES_DIR", QByteArray(OFS_SOURCE_DIR) + "/resources");
     QVERIFY(replayRecording(back, presetDir()).reproduced);
+}
+
+// issue 24.13: a condition that reads a constant (or can never hold) in the mission's scenario.
+void TestMission::aConditionOnAQuantityTheScenarioLacksIsRefused() {
+    const auto mission = [](const std::string& scenario, const std::string& when,
+                            const char* list = "objectives") {
+        return R"({"id": "x", "title": "X", "briefing": "b", "scenario": )" + scenario + ", \"" +
+               list + R"(": [{"id": "a", "text": "t", "when": ")" + when + R"("}]})";
+    };
+    QVERIFY(contains(errorOf(mission(R"("earth")", "moon_dist < 100")),
+                     "m.json: objectives[0].when: 'moon_dist' reads 0: scenario 'earth' has no "
+                     "Moon"));
+    QVERIFY(contains(errorOf(mission(R"("earth")", "rate_x == 0")),
+                     "objectives[0].when: 'rate_x' reads 0: the attitude of scenario 'earth' is "
+                     "commanded"));
+    QVERIFY(contains(errorOf(mission(R"("earth")", "altitude > 1 && stage == 0")),
+                     "objectives[0].when: 'stage' reads 0: the rocket of scenario 'earth' has one "
+                     "stage"));
+    QVERIFY(contains(errorOf(mission(R"("vm-only")", "altitude < 1")),
+                     "objectives[0].when: 'altitude' is the rocket's, and scenario 'vm-only' is "
+                     "the computer alone"));
+    QVERIFY(
+        contains(errorOf(mission(R"("earth")", "landed")),
+                 "objectives[0].when: 'landed' can never hold: scenario 'earth' has no ground"));
+    // Failures too (a failure that can never hold is no failure).
+    const std::string withFailure =
+        R"({"id": "x", "title": "X", "briefing": "b", "objectives": [{"id": "a", "text": "t",
+            "when": "altitude > 1"}], "failures": [{"id": "f", "text": "t", "when": "TM_RATE_Z > 9"}]})";
+    QVERIFY(contains(errorOf(withFailure), "failures[0].when: 'rate_z' reads 0"));
+    // Where the scenario has them, they are fine.
+    QVERIFY(errorOf(mission(R"("earth-moon")", "moon_dist < 100")).empty());
+    QVERIFY(errorOf(mission(R"("earth-dynamic")", "rate_x == 0")).empty());
+    QVERIFY(errorOf(mission(R"("earth-2stage")", "stage == 2")).empty());
+    QVERIFY(errorOf(mission(R"("booster-landing")", "landed")).empty());
+    QVERIFY(errorOf(mission(R"("vm-only")", "time > 1")).empty());
 }
 
 // issue 24.3 and 24.4: a recording keeps the mission it flew (its text, an inline scenario's
