@@ -2,6 +2,7 @@
 // running dry, separation, apogee and perigee, the Moon (perilune, impact), touchdown (landed or
 // crashed), impact with the ground, released stages' impacts, and a state no longer finite.
 #include "engine/flight/simulation.h"
+#include "engine/physics/mass_properties.h"
 
 #include "engine/physics/place_text.h"
 
@@ -180,11 +181,17 @@ void Simulation::endInImpact(const Impact& impact, const char* what) {
 
 void Simulation::touchDown(const TouchdownMotion& motion) {
     const Landing touchdown = measureTouchdown(motion);
-    const TouchdownVerdict verdict = classifyTouchdown(touchdown, scenario_.touchdown);
+    // It stands only while its centre of mass is over its base (the lowest attached stage's).
+    const std::vector<StageSpec>& stages = scenario_.rocket.stages;
+    const MassProperties mass = massProperties(stages, activeStage(), loop_.rocket.propellant_kg);
+    const TouchdownLimits limits = standingLimits(
+        scenario_.touchdown,
+        tipOverTilt_deg(0.5 * stages[activeStage()].diameter_m, mass.centreOfMass_m));
+    const TouchdownVerdict verdict = classifyTouchdown(touchdown, limits);
     if (verdict != TouchdownVerdict::Landed) {
         endInImpact(Impact{touchdown.time_s, glm::length(motion.velocity_mps),
                            touchdown.latitude_deg, touchdown.longitude_deg},
-                    crashText(touchdown, verdict, scenario_.touchdown).c_str());
+                    crashText(touchdown, verdict, limits).c_str());
         return;
     }
     // Held like on the pad: at rest where Bullet stopped it, until the thrust lifts it again.

@@ -1,13 +1,17 @@
 // engine/mission: the file format's checks, evaluation at tick resolution, and the mission's
 // progress as flight state (restore, digest, recording).
-#include "engine/io/mission_file.h"
-#include "engine/flight/headless_flight.h"
 #include "engine/conditions/mission.h"
-#include "engine/io/recording.h"
+#include "engine/flight/headless_flight.h"
 #include "engine/flight/simulation.h"
+#include "engine/io/grading.h"
+#include "engine/io/mission_file.h"
+#include "engine/io/recording.h"
 #include "engine_test_support.h"
 
+#include <QTemporaryDir>
 #include <QTest>
+
+#include <fstream>
 
 #include <string>
 
@@ -68,6 +72,8 @@ private slots:
     void textReadsTheMemoryOfAComputerOnlyFlight();
     void theProgressIsFlightState();
     void aRecordingReproducesTheMission();
+    void aConditionOnAQuantityTheScenarioLacksIsRefused();
+    void aRecordingKeepsItsMissionAndAnEditedOneRejudgesIt();
 };
 void TestMission::aCompleteMissionParses() {
     const Mission m = parse(R"({"id": "k", "title": "K", "briefing": ["# K", "go"],
@@ -278,6 +284,84 @@ void TestMission::aRecordingReproducesTheMission() {
     QCOMPARE(back.mission, std::string("lift-off"));
     qputenv("OFS_RESOURCES_DIR", QByteArray(OFS_SOURCE_DIR) + "/resources");
     QVERIFY(replayRecording(back, presetDir()).reproduced);
+}
+
+// issue 24.13: a condition that reads a constant (or can never hold) in the mission's scenario.
+void TestMission::aConditionOnAQuantityTheScenarioLacksIsRefused() {
+    const auto mission = [](const std::string& scenario, const std::string& when,
+                            const char* list = "objectives") {
+        return R"({"id": "x", "title": "X", "briefing": "b", "scenario": )" + scenario + ", \"" +
+               list + R"(": [{"id": "a", "text": "t", "when": ")" + when + R"("}]})";
+    };
+    QVERIFY(contains(errorOf(mission(R"("earth")", "moon_dist < 100")),
+                     "m.json: objectives[0].when: 'moon_dist' reads 0: scenario 'earth' has no "
+                     "Moon"));
+    QVERIFY(contains(errorOf(mission(R"("earth")", "rate_x == 0")),
+                     "objectives[0].when: 'rate_x' reads 0: the attitude of scenario 'earth' is "
+                     "commanded"));
+    QVERIFY(contains(errorOf(mission(R"("earth")", "altitude > 1 && stage == 0")),
+                     "objectives[0].when: 'stage' reads 0: the rocket of scenario 'earth' has one "
+                     "stage"));
+    QVERIFY(contains(errorOf(mission(R"("vm-only")", "altitude < 1")),
+                     "objectives[0].when: 'altitude' is the rocket's, and scenario 'vm-only' is "
+                     "the computer alone"));
+    QVERIFY(
+        contains(errorOf(mission(R"("earth")", "landed")),
+                 "objectives[0].when: 'landed' can never hold: scenario 'earth' has no ground"));
+    // Failures too (a failure that can never hold is no failure).
+    const std::string withFailure =
+        R"({"id": "x", "title": "X", "briefing": "b", "objectives": [{"id": "a", "text": "t",
+            "when": "altitude > 1"}], "failures": [{"id": "f", "text": "t", "when": "TM_RATE_Z > 9"}]})";
+    QVERIFY(contains(errorOf(withFailure), "failures[0].when: 'rate_z' reads 0"));
+    // Where the scenario has them, they are fine.
+    QVERIFY(errorOf(mission(R"("earth-moon")", "moon_dist < 100")).empty());
+    QVERIFY(errorOf(mission(R"("earth-dynamic")", "rate_x == 0")).empty());
+    QVERIFY(errorOf(mission(R"("earth-2stage")", "stage == 2")).empty());
+    QVERIFY(errorOf(mission(R"("booster-landing")", "landed")).empty());
+    QVERIFY(errorOf(mission(R"("vm-only")", "time > 1")).empty());
+}
+
+// issue 24.3 and 24.4: a recording keeps the mission it flew (its text, an inline scenario's
+// text), replays with it, and grading judges it under the mission given.
+void TestMission::aRecordingKeepsItsMissionAndAnEditedOneRejudgesIt() {
+    const std::string text = R"({"id": "t", "title": "T", "briefing": "b",
+        "scenario": {"preset": "earth", "launch_site": {"lat_deg": 5}}, "t_max_s": 60,
+        "objectives": [{"id": "climb", "text": "climb", "when": "altitude > 1", "by_s": 50}]})";
+    const auto mission = std::make_shared<const Mission>(parse(text));
+    QCOMPARE(mission->sourceText, text);
+    const std::string source = test::readSourceFile("tests/data/missions/lift-off.asm");
+    Recording recording =
+        recordFlight(mission->scenario, missionScenario(*mission),
+                     {RecordedProgram{0, "lift-off.asm", source, {}, {}}}, {}, 3000, mission);
+    QCOMPARE(recording.scenario.source, std::string("inline"));
+    QVERIFY(!recording.scenario.fileText.empty());
+    const Recording back = parseRecording(toJson(recording), "r.ofsflight");
+    QCOMPARE(back.missionText, text);
+    const ReplayCheck check = replayRecording(back, presetDir());
+    QVERIFY2(check.reproduced, check.message.c_str());
+
+    QTemporaryDir dir;
+    const auto write = [&](const char* name, const Recording& r) {
+        const std::string path = dir.filePath(name).toStdString();
+        std::ofstream(path) << toJson(r);
+        return path;
+    };
+    const std::string file = write("r.ofsflight", back);
+    QCOMPARE(gradeFile(mission, file, presetDir()).status, std::string("passed"));
+    std::string strict = text;
+    strict.replace(strict.find("\"by_s\": 50"), 10, "\"by_s\":  5");
+    const auto edited = std::make_shared<const Mission>(parse(strict));
+    const GradeRow row = gradeFile(edited, file, presetDir());
+    QCOMPARE(row.status, std::string("failed"));
+    QVERIFY(contains(row.reason, "by 5.000 s"));
+    // A recording without the mission's text (before mission_text) of a mission that is not
+    // shipped: the digests cannot be checked with the edited one.
+    Recording bare = back;
+    bare.missionText.clear();
+    QCOMPARE(gradeFile(mission, write("bare.ofsflight", bare), presetDir()).status,
+             std::string("passed"));
+    QCOMPARE(gradeFile(edited, write("bare2.ofsflight", bare), presetDir()).status,
+             std::string("replay-diverged"));
 }
 
 QTEST_GUILESS_MAIN(TestMission)
