@@ -5,9 +5,10 @@
 #include "app/output_file.h"
 #include "app/printable.h"
 
-#include "engine/io/mission_file.h"
-#include "engine/io/grading.h"
 #include "engine/conditions/mission.h"
+#include "engine/io/grading.h"
+#include "engine/io/mission_file.h"
+#include "engine/io/progress.h"
 #include "engine/io/resources.h"
 
 #include <sched.h>

@@ -42,6 +42,7 @@ add_library(ofs_engine_io STATIC
   io/grading.cpp
   io/headless_report.cpp
   io/mission_file.cpp
+  io/progress.cpp
   io/recording.cpp
   io/resources.cpp
   io/scenario_file.cpp

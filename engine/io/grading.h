@@ -1,13 +1,12 @@
 // Grading a class (`ofs-cli grade`, docs/missions.md): each file, a program or a recording,
 // flown against one mission into one row, in parallel on every core given, each row the same
 // whatever the number of cores (every flight is its own deterministic Simulation).
-// Also the student's progress: which missions they have passed, in their data folder.
+// The student's progress (which missions they have passed) is engine/io/progress.h.
 #pragma once
 
 #include "engine/conditions/mission.h"
 
 #include <filesystem>
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -32,19 +31,5 @@ GradeRow gradeFile(const std::shared_ptr<const Mission>& mission, const std::str
 std::vector<GradeRow> gradeFiles(const std::shared_ptr<const Mission>& mission,
                                  const std::vector<std::string>& files,
                                  const std::filesystem::path& presetDir, unsigned threads);
-
-// $XDG_DATA_HOME/ofs/progress.json, or ~/.local/share/ofs/progress.json.
-std::filesystem::path progressFile();
-struct MissionRecord {
-    bool passed = false;
-    std::map<std::string, double> best; // per score name, the best value so far
-};
-// The progress file's missions (none when it is missing or unreadable).
-std::map<std::string, MissionRecord>
-readProgress(const std::filesystem::path& file = progressFile());
-// Marks `mission` passed with these scores, keeping each score's best. False when the file
-// cannot be written.
-bool recordPass(const Mission& mission, const std::vector<std::optional<double>>& scores,
-                const std::filesystem::path& file = progressFile());
 
 } // namespace ofs

@@ -1,12 +1,12 @@
 // The shipped missions in the ladder's order (resources/missions/), and the student's
-// progress: engine/grading's progress file ($XDG_DATA_HOME/ofs/progress.json), the very file
+// progress: engine/io/progress.h's file ($XDG_DATA_HOME/ofs/progress.json), the very file
 // `ofs-cli missions` reads and `ofs-cli run --mission` writes, so that the IDE and the CLI
 // show the same done marks and best scores.
 #pragma once
 
-#include "engine/io/mission_file.h"
-#include "engine/io/grading.h"
 #include "engine/conditions/mission.h"
+#include "engine/io/mission_file.h"
+#include "engine/io/progress.h"
 
 #include <QList>
 #include <QString>

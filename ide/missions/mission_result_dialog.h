@@ -3,8 +3,8 @@
 // be looked at; Next Mission opens the Missions window on the next rung of the ladder.
 #pragma once
 
-#include "engine/io/grading.h"
 #include "engine/conditions/mission.h"
+#include "engine/io/progress.h"
 
 #include <QDialog>
 

@@ -16,7 +16,7 @@
 #include "ide/missions/objectives_model.h"
 #include "tests/ide/ide_test_support.h"
 
-#include "engine/io/grading.h"
+#include "engine/io/progress.h"
 #include "engine/io/recording.h"
 #include "engine/io/resources.h"
 
