@@ -78,13 +78,19 @@ public:
 } // namespace
 
 std::optional<std::string> readFile(const std::string& path, std::size_t maxBytes) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    // O_NONBLOCK: a FIFO with no writer would block the open for ever.
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
     if (fd < 0) return cannotRead(path, std::strerror(errno));
     const FdCloser closer(fd);
     struct stat status {};
     if (::fstat(fd, &status) != 0) return cannotRead(path, std::strerror(errno));
     // A directory opens and reads as empty: it would assemble to nothing and "succeed".
     if (S_ISDIR(status.st_mode)) return cannotRead(path, "it is a directory");
+    // A FIFO or a socket may wait for ever; a device (/dev/zero) is read up to the cap.
+    if (S_ISFIFO(status.st_mode) || S_ISSOCK(status.st_mode))
+        return cannotRead(path, S_ISFIFO(status.st_mode)
+                                    ? "it is a FIFO (a named pipe), not a regular file"
+                                    : "it is a socket, not a regular file");
     if (S_ISREG(status.st_mode) && static_cast<std::uint64_t>(status.st_size) > maxBytes)
         return cannotRead(path, tooLarge(maxBytes));
     std::string text;
@@ -92,6 +98,8 @@ std::optional<std::string> readFile(const std::string& path, std::size_t maxByte
     for (;;) {
         const ssize_t n = ::read(fd, chunk, sizeof chunk);
         if (n < 0 && errno == EINTR) continue;
+        if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK))
+            return cannotRead(path, "it has nothing to read yet (a file that waits for data)");
         if (n < 0) return cannotRead(path, std::strerror(errno));
         if (n == 0) return text;
         // A stream (/dev/zero, a pipe) may never end: stop at the cap.

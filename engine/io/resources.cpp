@@ -3,11 +3,16 @@
 #include <nlohmann/json.hpp>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <memory>
 #include <vector>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace ofs {
 
@@ -20,8 +25,9 @@ bool hasScenarios(const std::filesystem::path& dir) {
     return !dir.empty() && std::filesystem::is_directory(dir / "scenarios", error);
 }
 
-struct FileCloser {
-    void operator()(std::FILE* file) const { std::fclose(file); }
+struct FdCloser {
+    int fd;
+    ~FdCloser() { ::close(fd); }
 };
 
 [[noreturn]] void cannotRead(const std::filesystem::path& file, const std::string& why) {
@@ -225,25 +231,41 @@ std::string byteSizeText(std::size_t bytes) {
     return std::to_string(bytes) + (bytes == 1 ? " byte" : " bytes");
 }
 
+std::string specialFileKind(unsigned mode) {
+    if (S_ISDIR(mode)) return "it is a directory";
+    if (S_ISFIFO(mode)) return "it is a FIFO (a named pipe), not a regular file";
+    if (S_ISSOCK(mode)) return "it is a socket, not a regular file";
+    if (S_ISCHR(mode) || S_ISBLK(mode)) return "it is a device, not a regular file";
+    return "it is not a regular file";
+}
+
 std::string readFileText(const std::filesystem::path& file, std::size_t maxBytes) {
-    std::error_code error;
-    // fopen() opens a directory for reading on Linux and only the read fails: say so plainly.
-    if (std::filesystem::is_directory(file, error)) cannotRead(file, "it is a directory");
-    errno = 0;
-    const std::unique_ptr<std::FILE, FileCloser> in(std::fopen(file.c_str(), "rb"));
-    if (!in) cannotRead(file, errno ? std::strerror(errno) : "cannot open it");
+    // O_NONBLOCK: opening a FIFO with no writer, or reading a file that never ends (/proc/kmsg),
+    // must not wait forever. A regular file ignores the flag.
+    const int fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+    if (fd < 0) cannotRead(file, std::strerror(errno));
+    const FdCloser closer{fd};
+    struct stat status {};
+    if (::fstat(fd, &status) != 0) cannotRead(file, std::strerror(errno));
+    if (!S_ISREG(status.st_mode)) cannotRead(file, specialFileKind(status.st_mode));
+    if (static_cast<std::uint64_t>(status.st_size) > maxBytes)
+        throw FileReadError(file.string() + " is larger than " + byteSizeText(maxBytes));
     std::string text;
     std::vector<char> chunk(64 * 1024);
     for (;;) {
-        // One byte more than allowed tells a file of exactly `maxBytes` from a longer one.
+        // One byte more than allowed tells a file of exactly `maxBytes` from a longer one (a
+        // file in /proc says it is 0 bytes long and may have more).
         const std::size_t room = maxBytes - text.size() + 1;
-        const std::size_t got = std::fread(chunk.data(), 1, std::min(chunk.size(), room), in.get());
-        if (text.size() + got > maxBytes)
+        const ssize_t got = ::read(fd, chunk.data(), std::min(chunk.size(), room));
+        if (got < 0 && errno == EINTR) continue;
+        if (got < 0 && (errno == EAGAIN || errno == EWOULDBLOCK))
+            cannotRead(file, "it has nothing to read yet (a file that waits for data)");
+        if (got < 0) cannotRead(file, std::strerror(errno));
+        if (got == 0) break;
+        if (text.size() + static_cast<std::size_t>(got) > maxBytes)
             throw FileReadError(file.string() + " is larger than " + byteSizeText(maxBytes));
-        text.append(chunk.data(), got);
-        if (got == 0 || std::feof(in.get()) || std::ferror(in.get())) break;
+        text.append(chunk.data(), static_cast<std::size_t>(got));
     }
-    if (std::ferror(in.get())) cannotRead(file, errno ? std::strerror(errno) : "read error");
     return text;
 }
 

@@ -26,16 +26,22 @@ inline constexpr std::size_t kMaxRecordingBytes = std::size_t{256} << 20;
 inline constexpr std::size_t kMaxProgramBytes = std::size_t{16} << 20;
 
 // A whole file that could not be read; the message names it and why: "cannot read x.json: No
-// such file or directory", "cannot read dir: it is a directory", "/dev/zero is larger than
+// such file or directory", "cannot read dir: it is a directory", "big.json is larger than
 // 4 MiB".
 class FileReadError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
 
-// The whole file, bytes as they are (possibly none), read in chunks up to `maxBytes`: an
-// endless stream such as /dev/zero stops at the cap. Throws FileReadError.
+// The whole file, bytes as they are (possibly none), read in chunks up to `maxBytes`. Only a
+// regular file: a directory, a FIFO, a socket or a device (/dev/zero) is refused without
+// waiting on it (it is opened with O_NONBLOCK and checked before a byte is read), and so is a
+// file that has nothing to read yet (/proc/kmsg). Throws FileReadError.
 std::string readFileText(const std::filesystem::path& file, std::size_t maxBytes);
+
+// Why a file of this type (st_mode) is not read: "it is a FIFO (a named pipe), not a regular
+// file", "it is a directory", …
+std::string specialFileKind(unsigned mode);
 
 // "4 MiB", "512 KiB", "100 bytes": a size as the messages say it.
 std::string byteSizeText(std::size_t bytes);

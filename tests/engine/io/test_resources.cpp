@@ -2,11 +2,13 @@
 // to a nesting depth, and what a message may echo of either.
 #include "engine/io/resources.h"
 
+#include <QElapsedTimer>
 #include <QTemporaryDir>
 #include <QTest>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sys/stat.h>
 
 using namespace ofs;
 
@@ -47,10 +49,23 @@ private slots:
         QCOMPARE(readFileText(file, 10), std::string());
     }
 
-    void anEndlessStreamStopsAtTheCap() {
-        // /dev/zero was read for ever.
+    void anEndlessStreamIsNoFile() {
+        // /dev/zero was read up to the cap: a device is not a file a command reads whole.
         QCOMPARE(readError("/dev/zero", std::size_t{1} << 20),
-                 std::string("/dev/zero is larger than 1 MiB"));
+                 std::string("cannot read /dev/zero: it is a device, not a regular file"));
+    }
+
+    // A FIFO with no writer blocked open() for ever (a FIFO in a class folder hung `grade`, as
+    // a mission, scenario, recording or progress file did every command reading it).
+    void aFifoIsRefusedWithoutWaiting() {
+        QTemporaryDir dir;
+        const std::string fifo = dir.path().toStdString() + "/pipe.json";
+        QCOMPARE(::mkfifo(fifo.c_str(), 0600), 0);
+        QElapsedTimer timer;
+        timer.start();
+        QCOMPARE(readError(fifo, 100),
+                 "cannot read " + fifo + ": it is a FIFO (a named pipe), not a regular file");
+        QVERIFY(timer.elapsed() < 5000);
     }
 
     void whatCannotBeReadSaysWhy() {

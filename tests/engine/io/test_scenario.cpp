@@ -1,6 +1,6 @@
 // Scenarios: presets, overrides of named fields only, errors that name the field.
-#include "engine/io/scenario_file.h"
 #include "engine/io/resources.h"
+#include "engine/io/scenario_file.h"
 #include "engine/physics/scenario.h"
 #include "engine_test_support.h"
 
@@ -335,7 +335,8 @@ private slots:
                      ": it is empty");
         QVERIFY(
             fileErrorOf(root / "missing.json").endsWith("missing.json: No such file or directory"));
-        QCOMPARE(fileErrorOf("/dev/zero"), QString("/dev/zero is larger than 4 MiB"));
+        QCOMPARE(fileErrorOf("/dev/zero"),
+                 QString("cannot read /dev/zero: it is a device, not a regular file"));
         QVERIFY(fileErrorOf(root / "big.json").endsWith("big.json is larger than 4 MiB"));
         // A scenario's own text is held to the same size, wherever it comes from.
         QCOMPARE(errorOf(std::string(kMaxScenarioBytes + 1, ' ')),
