@@ -1,9 +1,14 @@
 #include "vm/include_files.h"
 
+#include <cerrno>
 #include <cstdlib>
-#include <fstream>
+#include <cstring>
 #include <iterator>
 #include <system_error>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #ifndef OFS_SOURCE_DIR
 #define OFS_SOURCE_DIR "."
@@ -12,6 +17,10 @@
 namespace ofs::vm {
 
 namespace fs = std::filesystem;
+
+const std::string_view kOutsideFolders =
+    "it is outside the program's folder and the library, where a graded program's includes "
+    "must be";
 
 namespace {
 
@@ -43,15 +52,30 @@ IncludeLookup failed(std::string error) {
     return lookup;
 }
 
-// Reads a regular file whole, at most kMaxIncludeBytes.
+// Reads a regular file whole, at most kMaxIncludeBytes. O_NONBLOCK and the fstat() before
+// reading: what the path names may have changed since it was looked at (a FIFO would block the
+// open, /proc/kmsg the read).
 IncludeLookup readFile(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return failed("cannot read " + path.string());
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+    if (fd < 0) return failed("cannot read " + path.string() + ": " + std::strerror(errno));
+    struct Closer {
+        int fd;
+        ~Closer() { ::close(fd); }
+    } closer{fd};
+    struct stat status {};
+    if (::fstat(fd, &status) != 0 || !S_ISREG(status.st_mode))
+        return failed(path.string() + " is not a regular file");
     IncludeLookup lookup;
     std::string& text = lookup.text;
     char chunk[65536];
-    while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
-        text.append(chunk, static_cast<std::size_t>(in.gcount()));
+    for (;;) {
+        const ssize_t n = ::read(fd, chunk, sizeof chunk);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK))
+            return failed("cannot read " + path.string() + ": it has nothing to read yet");
+        if (n < 0) return failed("cannot read " + path.string() + ": " + std::strerror(errno));
+        if (n == 0) break;
+        text.append(chunk, static_cast<std::size_t>(n));
         if (text.size() > kMaxIncludeBytes)
             return failed(path.string() + " is larger than " +
                           std::to_string(kMaxIncludeBytes >> 20) + " MiB");
@@ -99,7 +123,61 @@ IncludeLookup lookInMemory(std::string_view name, std::string_view from,
     return failed(problem.empty() ? notFound(from, libraryDirs) : problem);
 }
 
+// True when `path` is `root` or inside it (both canonical).
+bool within(const fs::path& path, const fs::path& root) {
+    const fs::path relative = path.lexically_relative(root);
+    return !relative.empty() && *relative.begin() != "..";
+}
+
+fs::path canonicalOr(const fs::path& path) {
+    std::error_code error;
+    fs::path canonical = fs::weakly_canonical(fs::absolute(path, error), error);
+    return error ? fs::absolute(path, error).lexically_normal() : canonical;
+}
+
+IncludeLookup lookConfined(std::string_view name, std::string_view from,
+                           const std::vector<fs::path>& roots,
+                           const std::vector<fs::path>& libraryDirs) {
+    const fs::path wanted{std::string(name)};
+    const auto outside = [&] { return failed(std::string(kOutsideFolders)); };
+    if (wanted.is_absolute()) return outside();
+    for (const fs::path& part : wanted)
+        if (part == "..") return outside();
+    std::string problem;
+    for (const fs::path& path : candidates(name, from, libraryDirs)) {
+        std::error_code error;
+        const fs::file_status status = fs::status(path, error);
+        if (error || !fs::exists(status)) continue;
+        const fs::path real = canonicalOr(path);
+        bool inside = false;
+        for (const fs::path& root : roots)
+            inside = inside || within(real, root);
+        if (!inside) return outside(); // a symlink out of the folder
+        if (fs::is_regular_file(status)) return readFile(path);
+        if (problem.empty())
+            problem = path.string() +
+                      (fs::is_directory(status) ? " is a directory" : " is not a regular file");
+    }
+    return failed(problem.empty() ? notFound(from, libraryDirs) : problem);
+}
+
 } // namespace
+
+IncludeResolver confinedDiskIncludes(const fs::path& folder, std::vector<fs::path> libraryDirs) {
+    std::vector<fs::path> roots{canonicalOr(folder.empty() ? fs::path(".") : folder)};
+    for (const fs::path& dir : libraryDirs)
+        roots.push_back(canonicalOr(dir));
+    return [roots = std::move(roots), dirs = std::move(libraryDirs)](std::string_view name,
+                                                                     std::string_view from) {
+        return lookConfined(name, from, roots, dirs);
+    };
+}
+
+AssembleOptions confinedFileOptions(const fs::path& path, std::vector<fs::path> libraryDirs) {
+    AssembleOptions options = fileOptions(path, {});
+    options.resolver = confinedDiskIncludes(path.parent_path(), std::move(libraryDirs));
+    return options;
+}
 
 IncludeResolver diskIncludes(std::vector<fs::path> libraryDirs) {
     return [dirs = std::move(libraryDirs)](std::string_view name, std::string_view from) {

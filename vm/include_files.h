@@ -30,8 +30,21 @@ IncludeResolver memoryIncludes(std::map<std::string, std::string> files,
 // (an installed build), then the source tree's programs/lib.
 std::filesystem::path shippedLibraryDir();
 
+// The lookup of a program being graded: only files inside `folder` (the submission's) and the
+// library folders, after following symlinks. A name that is absolute or has a ".." part, or
+// that leads out of them, is an error naming the include, and the file is never read: a grade
+// must not show the first line of /etc/passwd as an "unknown instruction".
+// Its error then is exactly kOutsideFolders.
+extern const std::string_view kOutsideFolders;
+IncludeResolver confinedDiskIncludes(const std::filesystem::path& folder,
+                                     std::vector<std::filesystem::path> libraryDirs);
+
 // Options for the program file at `path`: its name, its identity on disk, the disk lookup.
 AssembleOptions fileOptions(const std::filesystem::path& path,
                             std::vector<std::filesystem::path> libraryDirs = {shippedLibraryDir()});
+// The same with the confined lookup (confinedDiskIncludes, the folder the file is in).
+AssembleOptions confinedFileOptions(const std::filesystem::path& path,
+                                    std::vector<std::filesystem::path> libraryDirs = {
+                                        shippedLibraryDir()});
 
 } // namespace ofs::vm
