@@ -72,15 +72,32 @@ void fillResult(GradeRow& row, const Mission& mission, const Simulation& sim) {
 GradeRow gradeProgram(const std::shared_ptr<const Mission>& mission, const std::string& file,
                       const std::string& source) {
     GradeRow row{file, "", "", {}, {}};
-    // As ofs-cli run reads it: a .pl0 compiled, includes beside the file, then the library.
-    auto program =
-        std::make_shared<vm::Program>(pl0::assembleProgram(source, vm::fileOptions(file)));
+    // As ofs-cli run reads it: a .pl0 compiled, includes beside the file, then the library;
+    // but only there: an include of any other file is refused unread (its first line would
+    // be the reason shown).
+    vm::AssembleOptions assembly = vm::confinedFileOptions(file);
+    std::string outside;
+    assembly.resolver = [&outside, inner = assembly.resolver](std::string_view name,
+                                                              std::string_view from) {
+        vm::IncludeLookup found = inner(name, from);
+        if (!found.found && found.error == vm::kOutsideFolders && outside.empty())
+            outside = std::string(name);
+        return found;
+    };
+    auto program = std::make_shared<vm::Program>(pl0::assembleProgram(source, assembly));
+    for (const vm::SourceFile& included : program->includes)
+        row.inputs.push_back(included.path);
+    if (!outside.empty()) {
+        row.status = "file-error";
+        row.reason = oneLine("include \"" + clipText(outside, 80) +
+                             "\": " + std::string(vm::kOutsideFolders));
+        return row;
+    }
     if (!program->ok()) {
         row.status = "assembly-error";
         for (const vm::Diagnostic& d : program->diagnostics)
             if (d.severity == vm::Diagnostic::Severity::Error) {
-                row.reason = oneLine(file + ":" + std::to_string(d.line) + ":" +
-                                     std::to_string(d.column) + ": error: " + d.message);
+                row.reason = oneLine(vm::formatDiagnostic(file, d)); // the hint kept
                 break;
             }
         return row;
@@ -163,6 +180,9 @@ GradeRow gradeFile(const std::shared_ptr<const Mission>& mission, const std::str
     }
     if (text.empty())
         return GradeRow{file, "file-error", "cannot read " + file + ": it is empty", {}, {}};
+    // Source text and recordings hold no NUL byte: this is byte-code, an image, an archive.
+    if (text.find('\0') != std::string::npos)
+        return GradeRow{file, "file-error", "not a program: " + file + " is a binary file", {}, {}};
     try {
         return recording ? gradeRecording(mission, file, text, presetDir)
                          : gradeProgram(mission, file, text);

@@ -21,6 +21,7 @@ struct GradeRow {
     std::string reason;                                  // one line; empty when passed
     std::vector<std::optional<double>> objectiveTimes_s; // per objective, when met
     std::vector<std::optional<double>> scores;           // per score, when passed
+    std::vector<std::string> inputs{}; // the files it read besides `file` (its includes)
 };
 
 // One file: a recording when its name ends in .ofsflight (replayed and checked, its digests
