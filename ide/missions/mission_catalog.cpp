@@ -63,7 +63,7 @@ std::map<std::string, MissionRecord> MissionCatalog::progress() {
 
 bool MissionCatalog::recordPass(const Mission& mission,
                                 const std::vector<std::optional<double>>& scores) {
-    return ofs::recordPass(mission, scores);
+    return ofs::recordPass(mission, scores).ok();
 }
 
 QString scoreText(ScoreMeasure measure, double value) {

@@ -24,6 +24,7 @@ set(OFS_ENGINE_TESTS
     io/recording
     io/headless_report
     io/missions
+    io/progress
     io/programs)
 foreach(test ${OFS_ENGINE_TESTS})
   get_filename_component(folder ${test} DIRECTORY)
