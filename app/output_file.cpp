@@ -2,6 +2,7 @@
 
 #include "app/cli.h"
 #include "app/printable.h"
+#include "vm/assembler.h"
 
 #include <cerrno>
 #include <climits>
@@ -24,7 +25,10 @@ namespace {
 // A signal handler may only touch what is async-signal-safe: fixed buffers and unlink().
 
 constexpr int kPendingSlots = 8;
-constexpr int kCleanupSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE};
+// Every signal whose default action ends the process, but the faults (SIGSEGV, SIGBUS, …,
+// which a sanitizer reports) and SIGKILL, which nothing can catch.
+constexpr int kCleanupSignals[] = {SIGINT,  SIGTERM, SIGHUP,  SIGPIPE, SIGQUIT,   SIGUSR1, SIGUSR2,
+                                   SIGALRM, SIGXCPU, SIGXFSZ, SIGPROF, SIGVTALRM, SIGABRT};
 
 struct PendingTemp {
     char path[PATH_MAX];
@@ -53,7 +57,8 @@ void installCleanup() {
     for (int s : kCleanupSignals) {
         struct sigaction old {};
         ::sigaction(s, nullptr, &old);
-        if (old.sa_handler == SIG_IGN) continue; // run under nohup: stays ignored
+        // Ignored (nohup) stays ignored; a handler of someone else's stays theirs.
+        if ((old.sa_flags & SA_SIGINFO) || old.sa_handler != SIG_DFL) continue;
         ::sigaction(s, &action, nullptr);
     }
 }
@@ -243,6 +248,11 @@ void syncFolder(const std::string& path) {
 
 void OutputCheck::input(std::string path) {
     inputs_.push_back(std::move(path));
+}
+
+void OutputCheck::inputs(const vm::Program& program) {
+    for (const vm::SourceFile& file : program.includes)
+        inputs_.push_back(file.path);
 }
 
 void OutputCheck::output(std::string option, std::string path) {

@@ -6,8 +6,9 @@
 //   standard output, and each must be writable (not a directory, its folder there and writable).
 // - OutputFile writes a unique temporary file beside the target, fsyncs it and renames it over
 //   the target only when everything is written: a reader sees the old file or the new one, never
-//   half of one, and two runs writing the same file cannot mix their bytes. An interrupted run
-//   (SIGINT, SIGTERM, SIGHUP) removes its temporary files.
+//   half of one, and two runs writing the same file cannot mix their bytes. A run ended by a
+//   signal (SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGUSR1, SIGXCPU, … every one whose
+//   default action ends the process, but the faults and SIGKILL) removes its temporary files.
 // - A symlink is written through: the temporary file goes beside the link's final target and
 //   replaces that, so the link stays a link. Paths under /dev and /proc (/dev/null, /dev/stdout)
 //   and targets that are no regular file (a FIFO) are written directly, never replaced.
@@ -18,12 +19,18 @@
 #include <string_view>
 #include <vector>
 
+namespace ofs::vm {
+struct Program;
+}
+
 namespace ofs::cli {
 
 class OutputCheck {
 public:
     // A file the command reads. One that does not exist cannot be overwritten and is skipped.
     void input(std::string path);
+    // Every file the program's includes read.
+    void inputs(const vm::Program& program);
     // An output, named by its option ("-o", "--csv") for messages; "-" is standard output.
     void output(std::string option, std::string path);
     // 0 when every output may be written; otherwise, after saying why on stderr, kUsage (an
