@@ -10,6 +10,7 @@
 #include "engine/flight/headless_flight.h"
 #include "engine/flight/simulation.h"
 #include "engine/io/headless_report.h"
+#include "engine/io/mission_file.h"
 #include "engine/io/progress.h"
 #include "engine/io/recording.h"
 #include "engine/io/resources.h"
@@ -129,16 +130,19 @@ int loadRunScenario(const std::string& nameOrFile, Scenario& scenario, std::stri
     return kOk;
 }
 
-// A passed mission goes into the user's progress file, with its best scores.
-void recordMissionPass(const Mission& mission, const Simulation& simulation) {
+// A passed mission goes into the user's progress file, with its best scores. False, after
+// saying why, when it could not be kept.
+bool recordMissionPass(const Mission& mission, const Simulation& simulation) {
     const MissionProgress& progress = simulation.missionProgress();
-    if (progress.status != MissionStatus::Passed) return;
+    if (progress.status != MissionStatus::Passed) return true;
     std::vector<std::optional<double>> scores;
     const std::size_t bytes = simulation.program() ? simulation.program()->image.size() : 0;
     for (const MissionScore& score : mission.scores)
         scores.push_back(scoreValue(score, progress, bytes));
-    if (!recordPass(mission, scores))
-        std::cerr << "ofs-cli: cannot write " << printable(progressFile().string()) << "\n";
+    const PassRecorded recorded = recordPass(mission, scores);
+    if (!recorded.notice.empty()) std::cerr << "ofs-cli: " << printable(recorded.notice) << "\n";
+    if (!recorded.ok()) std::cerr << "ofs-cli: " << printable(recorded.error) << "\n";
+    return recorded.ok();
 }
 
 // What a flight was, for the summary and the exit code.
@@ -257,11 +261,14 @@ struct FlightProgram {
     std::vector<FlightWatch> stopWhen;
 };
 
-int loadProgram(const CLI::App& app, const RunArgs& a, FlightProgram& out) {
+// `outputs` checked again once the program's includes are known: they are inputs too.
+int loadProgram(const CLI::App& app, const RunArgs& a, FlightProgram& out, OutputCheck& outputs) {
     std::optional<std::string> source = readFile(a.file);
     if (!source) return kFileError;
     out.source = std::move(*source);
     auto program = std::make_shared<vm::Program>(assembleSource(a.file, out.source));
+    outputs.inputs(*program);
+    if (const int code = outputs.check()) return code;
     if (!program->ok()) {
         // A grading script reading --json learns why there is no flight.
         if (!a.jsonPath.empty())
@@ -272,7 +279,9 @@ int loadProgram(const CLI::App& app, const RunArgs& a, FlightProgram& out) {
     for (const std::string& text : a.stopWhen) {
         ConditionError error;
         auto watch = parseFlightWatch(text, &error, program.get());
-        if (!watch) return usageError(app, "--stop-when '" + text + "': " + error.text());
+        if (!watch)
+            return usageError(app, "--stop-when '" + clipText(text) +
+                                       "': " + clipText(error.text(), 200));
         out.stopWhen.push_back(std::move(*watch));
     }
     return kOk;
@@ -308,12 +317,17 @@ int flyCommand(const CLI::App& app, const RunArgs& a) {
     OutputCheck outputs;
     outputs.input(a.file);
     if (namesScenarioFile(a.scenario)) outputs.input(a.scenario);
+    if (!a.mission.empty()) {
+        outputs.input(missionFilePath(a.mission).string());
+        outputs.input(progressFile().string());
+        outputs.input(progressFile().string() + ".lock");
+    }
     outputs.output("--csv", a.csvPath);
     outputs.output("--json", a.jsonPath);
     outputs.output("--record", a.recordPath);
     if (const int code = outputs.check()) return code;
     FlightProgram flight;
-    if (const int code = loadProgram(app, a, flight)) return code;
+    if (const int code = loadProgram(app, a, flight, outputs)) return code;
     Scenario scenario;
     std::string scenarioText;
     std::shared_ptr<const Mission> mission;
@@ -354,9 +368,11 @@ int flyCommand(const CLI::App& app, const RunArgs& a) {
         recorder.finish(simulation);
         if (!writeRecording(a.recordPath, recording)) return kFileError;
     }
-    if (mission) recordMissionPass(*mission, simulation);
+    const bool kept = !mission || recordMissionPass(*mission, simulation);
     const std::string& scenarioName = mission ? mission->scenarioSource : a.scenario;
-    return report(a, a.file, scenarioName, simulation, outcome, nullptr, observer.stoppedBy());
+    const int code =
+        report(a, a.file, scenarioName, simulation, outcome, nullptr, observer.stoppedBy());
+    return code == kOk && !kept ? kFileError : code; // a pass that was lost is no success
 }
 
 // What the parser cannot say alone: a replay takes everything but its outputs from the

@@ -210,6 +210,8 @@ int runAsm(const AsmArgs& a) {
 
     auto program = assembleFile(a.input);
     if (!program) return kFileError;
+    outputs.inputs(*program); // the files it includes are inputs too
+    if (const int code = outputs.check()) return code;
     if (!program->ok()) {
         std::cerr << printable(a.input) << ": " << program->errorCount()
                   << " error(s); nothing written\n";
@@ -305,6 +307,8 @@ int runExec(const ExecArgs& a) {
     } else {
         program = assembleFile(a.input);
         if (!program) return kFileError;
+        outputs.inputs(*program); // the files it includes are inputs too
+        if (const int code = outputs.check()) return code;
         if (!program->ok()) {
             if (!a.jsonPath.empty())
                 writeOutput(a.jsonPath, jsonText(assemblyErrorsJson(a.input, *program)));

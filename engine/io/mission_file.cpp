@@ -1,5 +1,5 @@
-#include "engine/io/scenario_file.h"
 #include "engine/io/mission_file.h"
+#include "engine/io/scenario_file.h"
 
 #include "engine/flight/headless_flight.h"
 #include "engine/io/resources.h"
@@ -348,6 +348,12 @@ Mission loadMission(std::string_view idOrFile, const std::filesystem::path& pres
         return loadMissionFile(file, presetDir);
     }
     return loadMissionFile(std::filesystem::path(idOrFile), presetDir);
+}
+
+std::filesystem::path missionFilePath(std::string_view idOrFile, const std::filesystem::path& dir) {
+    if (isMissionId(idOrFile) && !idOrFile.ends_with(".json"))
+        return dir / (std::string(idOrFile) + ".json");
+    return std::filesystem::path(idOrFile);
 }
 
 } // namespace ofs

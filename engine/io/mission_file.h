@@ -44,5 +44,8 @@ std::vector<std::string> missionLadder(const std::filesystem::path& dir = missio
 // file.
 Mission loadMission(std::string_view idOrFile, const std::filesystem::path& presetDir,
                     const std::filesystem::path& dir = missionsDir());
+// The file loadMission reads for `idOrFile` (an input no output may overwrite).
+std::filesystem::path missionFilePath(std::string_view idOrFile,
+                                      const std::filesystem::path& dir = missionsDir());
 
 } // namespace ofs
