@@ -8,6 +8,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 
@@ -137,7 +138,22 @@ private:
         if (c == '&' || c == '|')
             return setError(token_.column, std::string("'") + c + "' alone is no operator",
                             std::string("write ") + c + c);
-        return setError(token_.column, std::string("unexpected character '") + c + "'");
+        return setError(token_.column, "unexpected character " + characterAt(pos_));
+    }
+
+    // The character at `at` as a message shows it: a whole UTF-8 sequence ('ü', not a lone
+    // byte), a control byte or a stray continuation byte as its code ('\x00'), never raw.
+    [[nodiscard]] std::string characterAt(std::size_t at) const {
+        const auto byte = static_cast<unsigned char>(text_[at]);
+        std::size_t length = byte >= 0xF0 ? 4 : byte >= 0xE0 ? 3 : byte >= 0xC0 ? 2 : 1;
+        bool whole = byte >= 0x20 && byte != 0x7F && !(byte >= 0x80 && byte < 0xC0) &&
+                     at + length <= text_.size();
+        for (std::size_t i = 1; whole && i < length; ++i)
+            whole = (static_cast<unsigned char>(text_[at + i]) & 0xC0) == 0x80;
+        if (whole) return "'" + std::string(text_.substr(at, length)) + "'";
+        char code[16];
+        std::snprintf(code, sizeof code, "byte 0x%02X", byte);
+        return code;
     }
 
     // "…": no escapes; a text to compare with has no use for a quote or a control character.
