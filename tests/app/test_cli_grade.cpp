@@ -64,7 +64,7 @@ private slots:
                       QByteArray("\x7f"
                                  "ELF\0\0\x01\x02",
                                  8)),
-            "assembly-error");
+            "file-error"); // not a program
         add(dir_.filePath("missing.asm"), "file-error");
         QDir(dir_.path()).mkdir("folder.asm");
         add(dir_.filePath("folder.asm"), "file-error");
@@ -115,10 +115,11 @@ private slots:
         QCOMPARE(r.exitCode, 0);
         const QList<QByteArray> lines = r.out.trimmed().split('\n');
         QCOMPARE(lines.size(), 3);
-        QCOMPARE(lines[0], QByteArray("file,status,reason,orbit_s,propellant_t,program_bytes"));
+        QCOMPARE(lines[0],
+                 QByteArray("file,status,reason,orbit_s,propellant_t,program_bytes,student"));
         // Straight up is no orbit: no time, no scores.
         QVERIFY(lines[1].startsWith("tests/data/missions/lift-off.asm,failed,"));
-        QVERIFY(lines[1].endsWith(",,,"));
+        QVERIFY(lines[1].endsWith(",,,,lift-off"));
     }
 
     void theRowsAreTheSameOnOneThreadOrMany() {
