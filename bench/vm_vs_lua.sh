@@ -5,6 +5,8 @@
 #                  `local s,i,n=0,0,100000000 while i<n do s=s+i i=i+1 end`
 #   fib:           bench/fib.asm (recursive fib(27): call/ret/push/pop, 635,621 calls) against
 #                  bench/fib.lua, the same function
+#   fib x20:       bench/fib_loop.asm, the call-heavy loop: the same fib(27) 20 times in one
+#                  process (12.7 million calls), against bench/fib_loop.lua
 #   start-up:      bench/halt.asm against an empty chunk: what each process costs before it
 #                  runs anything. fib is short enough for that to weigh, so its ratios are also
 #                  printed with each one's start-up taken off (the interpreters alone).
@@ -71,13 +73,14 @@ run_all() {
 
 run_all "counting loop" counting_loop.asm -e "$LUA_LOOP"
 run_all "fib" fib.asm bench/fib.lua ""
+run_all "fib x20" fib_loop.asm bench/fib_loop.lua ""
 run_all "start-up" halt.asm -e ""
 
 echo "median of $RUNS, CPU time (user + system):"
 for k in "${!clis[@]}"; do
   echo "  ofs$k: ${clis[k]}"
 done
-for bench in "counting loop" "fib" "start-up"; do
+for bench in "counting loop" "fib" "fib x20" "start-up"; do
   # shellcheck disable=SC2086
   lua=$(median ${times[$bench,lua]})
   # shellcheck disable=SC2086

@@ -13,8 +13,6 @@
 #include <atomic>
 #include <cinttypes>
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -75,15 +73,32 @@ void fillResult(GradeRow& row, const Mission& mission, const Simulation& sim) {
 GradeRow gradeProgram(const std::shared_ptr<const Mission>& mission, const std::string& file,
                       const std::string& source) {
     GradeRow row{file, "", "", {}, {}};
-    // As ofs-cli run reads it: a .pl0 compiled, includes beside the file, then the library.
-    auto program =
-        std::make_shared<vm::Program>(pl0::assembleProgram(source, vm::fileOptions(file)));
+    // As ofs-cli run reads it: a .pl0 compiled, includes beside the file, then the library;
+    // but only there: an include of any other file is refused unread (its first line would
+    // be the reason shown).
+    vm::AssembleOptions assembly = vm::confinedFileOptions(file);
+    std::string outside;
+    assembly.resolver = [&outside, inner = assembly.resolver](std::string_view name,
+                                                              std::string_view from) {
+        vm::IncludeLookup found = inner(name, from);
+        if (!found.found && found.error == vm::kOutsideFolders && outside.empty())
+            outside = std::string(name);
+        return found;
+    };
+    auto program = std::make_shared<vm::Program>(pl0::assembleProgram(source, assembly));
+    for (const vm::SourceFile& included : program->includes)
+        row.inputs.push_back(included.path);
+    if (!outside.empty()) {
+        row.status = "file-error";
+        row.reason = oneLine("include \"" + clipText(outside, 80) +
+                             "\": " + std::string(vm::kOutsideFolders));
+        return row;
+    }
     if (!program->ok()) {
         row.status = "assembly-error";
         for (const vm::Diagnostic& d : program->diagnostics)
             if (d.severity == vm::Diagnostic::Severity::Error) {
-                row.reason = oneLine(file + ":" + std::to_string(d.line) + ":" +
-                                     std::to_string(d.column) + ": error: " + d.message);
+                row.reason = oneLine(vm::formatDiagnostic(file, d)); // the hint kept
                 break;
             }
         return row;
@@ -227,6 +242,9 @@ GradeRow gradeFile(const std::shared_ptr<const Mission>& mission, const std::str
     }
     if (text.empty())
         return GradeRow{file, "file-error", "cannot read " + file + ": it is empty", {}, {}};
+    // Source text and recordings hold no NUL byte: this is byte-code, an image, an archive.
+    if (text.find('\0') != std::string::npos)
+        return GradeRow{file, "file-error", "not a program: " + file + " is a binary file", {}, {}};
     try {
         return recording ? gradeRecording(mission, file, text, presetDir)
                          : gradeProgram(mission, file, text);
@@ -254,68 +272,6 @@ std::vector<GradeRow> gradeFiles(const std::shared_ptr<const Mission>& mission,
     for (std::thread& t : pool)
         t.join();
     return rows;
-}
-
-std::filesystem::path progressFile() {
-    const char* xdg = std::getenv("XDG_DATA_HOME");
-    if (xdg && *xdg) return std::filesystem::path(xdg) / "ofs" / "progress.json";
-    const char* home = std::getenv("HOME");
-    return std::filesystem::path(home && *home ? home : ".") / ".local" / "share" / "ofs" /
-           "progress.json";
-}
-
-std::map<std::string, MissionRecord> readProgress(const std::filesystem::path& file) {
-    std::map<std::string, MissionRecord> out;
-    try {
-        const json doc = parseJsonText(readFileText(file, kMaxMissionBytes), 8);
-        if (!doc.is_object() || !doc.contains("missions") || !doc["missions"].is_object())
-            return out;
-        for (const auto& [id, entry] : doc["missions"].items()) {
-            if (!entry.is_object()) continue;
-            MissionRecord record;
-            record.passed = entry.value("passed", false);
-            if (entry.contains("best") && entry["best"].is_object())
-                for (const auto& [name, value] : entry["best"].items())
-                    if (value.is_number()) record.best[name] = value.get<double>();
-            out[id] = record;
-        }
-    } catch (const std::exception&) {
-        // A missing or damaged file is no progress yet, not an error.
-    }
-    return out;
-}
-
-bool recordPass(const Mission& mission, const std::vector<std::optional<double>>& scores,
-                const std::filesystem::path& file) {
-    std::map<std::string, MissionRecord> all = readProgress(file);
-    MissionRecord& record = all[mission.id];
-    record.passed = true;
-    for (std::size_t i = 0; i < mission.scores.size() && i < scores.size(); ++i) {
-        if (!scores[i]) continue;
-        const std::string name(scoreMeasureName(mission.scores[i].measure));
-        const auto old = record.best.find(name);
-        const bool better = old == record.best.end() ||
-                            (mission.scores[i].higherIsBetter ? *scores[i] > old->second
-                                                              : *scores[i] < old->second);
-        if (better) record.best[name] = *scores[i];
-    }
-    json missions = json::object();
-    for (const auto& [id, r] : all) {
-        json best = json::object();
-        for (const auto& [name, value] : r.best)
-            best[name] = value;
-        missions[id] = {{"passed", r.passed}, {"best", best}};
-    }
-    std::error_code error;
-    std::filesystem::create_directories(file.parent_path(), error);
-    const std::filesystem::path temporary = file.string() + ".tmp";
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        out << json{{"missions", missions}}.dump(1) << "\n";
-        if (!out) return false;
-    }
-    std::filesystem::rename(temporary, file, error);
-    return !error;
 }
 
 } // namespace ofs

@@ -404,4 +404,10 @@ Mission loadMission(std::string_view idOrFile, const std::filesystem::path& pres
     return loadMissionFile(std::filesystem::path(idOrFile), presetDir);
 }
 
+std::filesystem::path missionFilePath(std::string_view idOrFile, const std::filesystem::path& dir) {
+    if (isMissionId(idOrFile) && !idOrFile.ends_with(".json"))
+        return dir / (std::string(idOrFile) + ".json");
+    return std::filesystem::path(idOrFile);
+}
+
 } // namespace ofs

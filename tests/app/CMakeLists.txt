@@ -10,6 +10,9 @@ if(NOT OFS_VM_ONLY)
   ofs_add_qtest(test_cli_grade LAYER app SOURCES test_cli_grade.cpp)
   target_compile_definitions(test_cli_grade PRIVATE OFS_CLI_PATH="$<TARGET_FILE:ofs-cli>")
   add_dependencies(test_cli_grade ofs-cli)
+  ofs_add_qtest(test_cli_files LAYER app SOURCES test_cli_files.cpp)
+  target_compile_definitions(test_cli_files PRIVATE OFS_CLI_PATH="$<TARGET_FILE:ofs-cli>")
+  add_dependencies(test_cli_files ofs-cli)
 endif()
 
 # The licence's text and every source file's SPDX line (scripts/spdx.sh writes them).
