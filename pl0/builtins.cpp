@@ -1,8 +1,8 @@
 #include "pl0/builtins.h"
 
-#include "vm/assembler_text.h"
-#include "vm/memory_map.h"
+#include "vm/telemetry_table.h"
 
+#include <string_view>
 #include <vector>
 
 namespace ofs::pl0 {
@@ -11,17 +11,14 @@ namespace {
 
 std::vector<Builtin> makeBuiltins() {
     using K = Builtin::Kind;
-    // The names outlive the table: the telemetry ones are kept in a static list of strings.
-    static std::vector<std::string> telemetryNames;
     std::vector<Builtin> out;
     out.push_back({K::Telemetry, "time", 0, "TM_TIMESTAMP", 1e-3});
-    for (const vm::PredefinedName& p : vm::predefinedNames())
-        if (p.kind == vm::PredefinedName::Kind::Telemetry && p.name != "TM_TIMESTAMP")
-            telemetryNames.push_back(vm::text::toLower(p.name.substr(3)));
-    std::size_t k = 0;
-    for (const vm::PredefinedName& p : vm::predefinedNames())
-        if (p.kind == vm::PredefinedName::Kind::Telemetry && p.name != "TM_TIMESTAMP")
-            out.push_back({K::Telemetry, telemetryNames[k++], 0, p.name});
+    // Every other word by its condition name (vm/telemetry_table.h): altitude reads TM_ALTITUDE.
+#define OFS_TM_BUILTIN(name, address, unit, desc, readout, conversion, condition, ...)             \
+    if (std::string_view(#name) != "TM_TIMESTAMP")                                                 \
+        out.push_back({K::Telemetry, condition, 0, #name});
+    OFS_TELEMETRY_TABLE(OFS_TM_BUILTIN)
+#undef OFS_TM_BUILTIN
     for (std::string_view f : {"sqrt", "sin", "cos", "tan", "atan", "asin", "acos", "exp", "ln"})
         out.push_back({K::LibraryCall, f, 1, f});
     out.push_back({K::LibraryCall, "atan2", 2, "atan2"});

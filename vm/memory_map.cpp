@@ -5,7 +5,7 @@ namespace ofs::vm {
 namespace {
 
 constexpr PredefinedName kNames[] = {
-#define OFS_TM_ENTRY(name, address, unit, desc)                                                    \
+#define OFS_TM_ENTRY(name, address, unit, desc, ...)                                               \
     {PredefinedName::Kind::Telemetry, #name, address, unit, desc},
     OFS_TELEMETRY_TABLE(OFS_TM_ENTRY)
 #undef OFS_TM_ENTRY

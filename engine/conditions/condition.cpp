@@ -42,6 +42,28 @@ bool isNameChar(char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
 }
 
+// A telemetry word as the language names it: its condition name (altitude) and its
+// predefined name (TM_ALTITUDE), from the telemetry table.
+struct TelemetryWord {
+    std::string_view condition;
+    std::string_view name;
+    std::uint32_t address;
+};
+
+constexpr TelemetryWord kTelemetryWords[] = {
+#define OFS_TM_WORD(name, address, unit, desc, readout, conversion, condition, ...)                \
+    {condition, #name, address},
+    OFS_TELEMETRY_TABLE(OFS_TM_WORD)
+#undef OFS_TM_WORD
+};
+
+// The word a condition name (any case) names, or nullptr.
+const TelemetryWord* telemetryWord(std::string_view lowered) {
+    for (const TelemetryWord& word : kTelemetryWords)
+        if (word.condition == lowered) return &word;
+    return nullptr;
+}
+
 // Every name the language accepts, as a user would write it: for hints.
 const std::vector<std::string>& knownNames() {
     static const std::vector<std::string> names = [] {
@@ -51,11 +73,12 @@ const std::vector<std::string>& knownNames() {
             out.push_back("r" + std::to_string(i));
             out.push_back("f" + std::to_string(i));
         }
-        for (const vm::PredefinedName& p : vm::predefinedNames()) {
-            out.emplace_back(p.name);
-            if (p.kind == vm::PredefinedName::Kind::Telemetry)
-                out.push_back(lower(p.name.substr(3))); // TM_ALTITUDE -> altitude
+        for (const TelemetryWord& word : kTelemetryWords) {
+            out.emplace_back(word.name);
+            out.emplace_back(word.condition);
         }
+        for (const vm::PredefinedName& p : vm::predefinedNames())
+            if (p.kind == vm::PredefinedName::Kind::Command) out.emplace_back(p.name);
         return out;
     }();
     return names;
@@ -400,9 +423,11 @@ private:
                  1e-3);
             return true;
         }
-        const std::string full = upper(original);
-        const vm::PredefinedName* p = vm::findPredefinedName(full);
-        if (!p && full.rfind("CMD_", 0) != 0) p = vm::findPredefinedName("TM_" + full);
+        if (const TelemetryWord* word = telemetryWord(low)) {
+            emit(Op::Telemetry, word->address, 1.0);
+            return true;
+        }
+        const vm::PredefinedName* p = vm::findPredefinedName(upper(original));
         if (!p) return emitSymbol(original);
         if (p->kind == vm::PredefinedName::Kind::Telemetry)
             emit(Op::Telemetry, p->value, 1.0);

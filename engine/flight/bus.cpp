@@ -197,47 +197,46 @@ void Bus::writeClockOnly(vm::Machine& machine, std::uint64_t tick) {
 
 namespace {
 
-// The one encoding of a readout into telemetry units, into the VM's memory or a block.
+// How a Readout's SI value becomes a telemetry word: the conversion column of
+// OFS_TELEMETRY_TABLE (vm/telemetry_table.h).
+namespace convert {
+double Same(double v) {
+    return v;
+}
+double Km(double metres) {
+    return metres / kMetresPerKm;
+}
+double Tonnes(double kg) {
+    return kg / kKgPerTonne;
+}
+double MN(double newtons) {
+    return newtons / kNewtonsPerMN;
+}
+double KPa(double pascals) {
+    return pascals / kPascalsPerKPa;
+}
+double Degrees(double radians) {
+    return toDegrees(radians);
+}
+double WholeMs(double seconds) {
+    return std::round(seconds * 1000.0);
+}
+double ApoapsisKm(double metres) {
+    return std::isfinite(metres) ? Km(metres) : kUnboundApoapsis_km;
+}
+double Count(std::int64_t n) {
+    return static_cast<double>(n);
+}
+} // namespace convert
+
+// The one encoding of a readout into telemetry units, into the VM's memory or a block: every
+// row of the table, its readout converted.
 template <typename Target>
-void encodeTelemetry(Target& machine, const Readout& r) {
-    const auto km = [](double metres) { return metres / kMetresPerKm; };
-    put(machine, TelemetryAddress::TM_TIMESTAMP, std::round(r.time_s * 1000.0));
-    put(machine, TelemetryAddress::TM_ALTITUDE, km(r.altitude_m));
-    put(machine, TelemetryAddress::TM_THRUST, r.thrust_N / kNewtonsPerMN);
-    put(machine, TelemetryAddress::TM_MASS, r.mass_kg / kKgPerTonne);
-    put(machine, TelemetryAddress::TM_POS_X, km(r.position_m.x));
-    put(machine, TelemetryAddress::TM_POS_Y, km(r.position_m.y));
-    put(machine, TelemetryAddress::TM_POS_Z, km(r.position_m.z));
-    put(machine, TelemetryAddress::TM_VEL_X, km(r.velocity_mps.x));
-    put(machine, TelemetryAddress::TM_VEL_Y, km(r.velocity_mps.y));
-    put(machine, TelemetryAddress::TM_VEL_Z, km(r.velocity_mps.z));
-    put(machine, TelemetryAddress::TM_ROT_X, r.commandedRotation_deg.x);
-    put(machine, TelemetryAddress::TM_ROT_Y, r.commandedRotation_deg.y);
-    put(machine, TelemetryAddress::TM_ROT_Z, r.commandedRotation_deg.z);
-    put(machine, TelemetryAddress::TM_SPEED, km(r.speed_mps));
-    put(machine, TelemetryAddress::TM_VSPEED, km(r.verticalSpeed_mps));
-    put(machine, TelemetryAddress::TM_APOGEE,
-        std::isfinite(r.apoapsisAltitude_m) ? km(r.apoapsisAltitude_m) : kUnboundApoapsis_km);
-    put(machine, TelemetryAddress::TM_PERIGEE, km(r.periapsisAltitude_m));
-    put(machine, TelemetryAddress::TM_ECC, r.eccentricity);
-    put(machine, TelemetryAddress::TM_INCL, toDegrees(r.inclination_rad));
-    put(machine, TelemetryAddress::TM_SMA, km(r.semiMajorAxis_m));
-    put(machine, TelemetryAddress::TM_PERIOD, r.period_s);
-    put(machine, TelemetryAddress::TM_PROPELLANT, r.propellant_kg / kKgPerTonne);
-    put(machine, TelemetryAddress::TM_QBAR, r.dynamicPressure_Pa / kPascalsPerKPa);
-    put(machine, TelemetryAddress::TM_DIR_X, r.thrustAxis.x);
-    put(machine, TelemetryAddress::TM_DIR_Y, r.thrustAxis.y);
-    put(machine, TelemetryAddress::TM_DIR_Z, r.thrustAxis.z);
-    put(machine, TelemetryAddress::TM_MACH, r.mach);
-    put(machine, TelemetryAddress::TM_ACCEL, r.nonGravitationalAccel_mps2);
-    put(machine, TelemetryAddress::TM_LAT, r.latitude_deg);
-    put(machine, TelemetryAddress::TM_LON, r.longitude_deg);
-    put(machine, TelemetryAddress::TM_DOWNRANGE, km(r.downrange_m));
-    put(machine, TelemetryAddress::TM_MOON_DIST, km(r.moonDistance_m));
-    put(machine, TelemetryAddress::TM_STAGE, static_cast<double>(r.stage));
-    put(machine, TelemetryAddress::TM_RATE_X, r.bodyRates_degps.x);
-    put(machine, TelemetryAddress::TM_RATE_Y, r.bodyRates_degps.y);
-    put(machine, TelemetryAddress::TM_RATE_Z, r.bodyRates_degps.z);
+void encodeTelemetry(Target& target, const Readout& r) {
+#define OFS_TM_ENCODE(name, address, unit, desc, readout, conversion, ...)                         \
+    put(target, TelemetryAddress::name, convert::conversion(readout));
+    OFS_TELEMETRY_TABLE(OFS_TM_ENCODE)
+#undef OFS_TM_ENCODE
 }
 
 } // namespace

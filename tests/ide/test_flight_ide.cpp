@@ -53,7 +53,8 @@ private slots:
         TelemetryBlockModel* block = w.session()->telemetryBlock();
         QVERIFY(block->value(block->rowOf(QStringLiteral("TM_ALTITUDE"))) > 0.5);
         QVERIFY(block->value(block->rowOf(QStringLiteral("TM_THRUST"))) > 0.29);
-        QCOMPARE(w.session()->telemetry()->valueText(TelemetryModel::ThrustRow),
+        QCOMPARE(w.session()->telemetry()->valueText(
+                     TelemetryModel::rowOf(ofs::vm::TelemetryAddress::TM_THRUST)),
                  QStringLiteral("0.3000"));
         QVERIFY(w.session()->commands()->rowCount() >= 1);
         QTemporaryDir dir;

@@ -4,6 +4,7 @@
 #include "vm/assembler.h"
 #include "vm/isa.h"
 #include "vm/memory_map.h"
+#include "vm/telemetry_table.h"
 
 #include <QFile>
 #include <QRegularExpression>
@@ -94,6 +95,51 @@ Program assembleExample(const QString& example) {
             source += m.captured(1).toStdString() + ":\n";
     return assemble(source);
 }
+
+// A row of the telemetry table in docs/isa.md: | address | `TM_NAME` | unit | meaning |.
+struct TelemetryDocRow {
+    QString address, name, unit, meaning;
+    int lineNumber = 0;
+};
+
+// The rows of the "### Telemetry" section's table.
+QList<TelemetryDocRow> telemetryRows(const QString& doc) {
+    QList<TelemetryDocRow> rows;
+    const QStringList lines = doc.split('\n');
+    bool inSection = false;
+    for (int i = 0; i < lines.size(); ++i) {
+        const QString line = lines[i].trimmed();
+        if (line.startsWith(QLatin1String("###"))) {
+            inSection = line.startsWith(QLatin1String("### Telemetry"));
+            continue;
+        }
+        if (!inSection || !line.startsWith('|')) continue;
+        const QStringList cells = line.mid(1, line.size() - 2).split('|');
+        if (cells.size() != 4 || !unquote(cells[1]).startsWith(QLatin1String("TM_"))) continue;
+        TelemetryDocRow row;
+        row.address = cells[0].trimmed();
+        row.name = unquote(cells[1]);
+        row.unit = cells[2].trimmed();
+        if (row.unit == QStringLiteral("—")) row.unit.clear();
+        row.meaning = cells[3].trimmed();
+        row.lineNumber = i + 1;
+        rows << row;
+    }
+    return rows;
+}
+
+struct TelemetryTableRow {
+    const char* name;
+    std::uint32_t address;
+    const char* unit;
+    const char* description;
+};
+
+constexpr TelemetryTableRow kTelemetryTable[] = {
+#define OFS_TM_ROW(name, address, unit, desc, ...) {#name, address, unit, desc},
+    OFS_TELEMETRY_TABLE(OFS_TM_ROW)
+#undef OFS_TM_ROW
+};
 
 QString where(const DocRow& row) {
     return QString("docs/isa.md:%1: %2").arg(row.lineNumber).arg(row.mnemonic);
@@ -202,6 +248,37 @@ private slots:
                      qPrintable(QString("docs/isa.md lacks the row for %1 = %2")
                                     .arg(QLatin1String(name.name.data(), name.name.size()))
                                     .arg(name.value)));
+        }
+    }
+
+    // docs/isa.md's telemetry table is the table's rows: each once, with its address, unit and
+    // meaning, and none the table lacks.
+    void theTelemetryTableIsTheTable() {
+        const QList<TelemetryDocRow> rows = telemetryRows(doc_);
+        QVERIFY2(!rows.isEmpty(), "docs/isa.md has no telemetry table");
+        for (const TelemetryTableRow& word : kTelemetryTable) {
+            QList<TelemetryDocRow> found;
+            for (const TelemetryDocRow& row : rows)
+                if (row.name == QLatin1String(word.name)) found << row;
+            QVERIFY2(found.size() == 1, qPrintable(QString("%1 is documented %2 times")
+                                                       .arg(QLatin1String(word.name))
+                                                       .arg(found.size())));
+            const TelemetryDocRow& row = found.front();
+            const QString at = QString("docs/isa.md:%1: %2: ").arg(row.lineNumber).arg(row.name);
+            QVERIFY2(row.address == QString::number(word.address),
+                     qPrintable(at + "address " + row.address));
+            QVERIFY2(row.unit == QString::fromUtf8(word.unit), qPrintable(at + "unit " + row.unit));
+            QVERIFY2(row.meaning == QString::fromUtf8(word.description),
+                     qPrintable(at + "meaning '" + row.meaning + "' is not the table's '" +
+                                QString::fromUtf8(word.description) + "'"));
+        }
+        for (const TelemetryDocRow& row : rows) {
+            bool known = false;
+            for (const TelemetryTableRow& word : kTelemetryTable)
+                known = known || row.name == QLatin1String(word.name);
+            QVERIFY2(known, qPrintable(QString("docs/isa.md:%1: %2 is not in the table")
+                                           .arg(row.lineNumber)
+                                           .arg(row.name)));
         }
     }
 

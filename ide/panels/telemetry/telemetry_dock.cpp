@@ -27,7 +27,8 @@ TelemetryDock::TelemetryDock(TelemetryModel* model, QWidget* parent)
 int TelemetryDock::missingHeight() const {
     // Down to Period: the flight and its orbit. The place rows below it (latitude, longitude,
     // downrange, the Moon) may scroll on a small screen.
-    const int rows = std::min(view_->model()->rowCount(), TelemetryModel::PeriodRow + 1);
+    const int rows = std::min(view_->model()->rowCount(),
+                              TelemetryModel::rowOf(vm::TelemetryAddress::TM_PERIOD) + 1);
     const int needed = view_->horizontalHeader()->sizeHint().height() +
                        rows * view_->verticalHeader()->defaultSectionSize() +
                        2 * view_->frameWidth();

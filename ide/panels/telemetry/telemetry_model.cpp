@@ -3,17 +3,75 @@
 #include "ide/theme.h"
 #include "vm/memory_map.h"
 
+#include <QStringList>
+
+#include <algorithm>
+#include <cmath>
+
 namespace ofs::ide {
 
 namespace {
-using TA = vm::TelemetryAddress;
-constexpr std::uint32_t at(TA a) {
-    return static_cast<std::uint32_t>(a);
-}
+
 QString num(double v, int decimals) {
     return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("—");
 }
+
+// Δv left is no telemetry word (the snapshot computes it): its row sits between the
+// propellant's (60) and the thrust's (70).
+constexpr int kDeltaVOrder = 65;
+
 } // namespace
+
+const std::vector<TelemetryModel::DockRow>& TelemetryModel::dockRows() {
+    static const std::vector<DockRow> rows = [] {
+        struct Word {
+            std::uint32_t address;
+            int order;
+            const char* label;
+            const char* unit;
+            int decimals;
+            Style style;
+        };
+#define OFS_TM_DOCK(order, label, unit, decimals, style) order, label, unit, decimals, Style::style
+#define OFS_TM_NO_DOCK -1, "", "", 0, Style::Plain
+#define OFS_TM_DOCK_WORD(name, address, unit, desc, readout, conversion, condition, dock, ...)     \
+    Word{address, dock},
+        const Word words[] = {OFS_TELEMETRY_TABLE(OFS_TM_DOCK_WORD)};
+#undef OFS_TM_DOCK_WORD
+#undef OFS_TM_NO_DOCK
+#undef OFS_TM_DOCK
+        std::vector<DockRow> out{
+            DockRow{kDeltaVOrder, "Δv left (vacuum)", "km/s", 3, Style::DeltaV, {}}};
+        for (const Word& w : words) {
+            if (w.order < 0) continue;
+            const auto same = std::find_if(
+                out.begin(), out.end(), [&](const DockRow& row) { return row.order == w.order; });
+            if (same != out.end())
+                same->addresses.push_back(w.address);
+            else
+                out.push_back(DockRow{w.order, w.label, w.unit, w.decimals, w.style, {w.address}});
+        }
+        std::stable_sort(out.begin(), out.end(),
+                         [](const DockRow& a, const DockRow& b) { return a.order < b.order; });
+        return out;
+    }();
+    return rows;
+}
+
+int TelemetryModel::rowOf(vm::TelemetryAddress address) {
+    const auto& rows = dockRows();
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        for (const std::uint32_t a : rows[i].addresses)
+            if (a == static_cast<std::uint32_t>(address)) return static_cast<int>(i);
+    return -1;
+}
+
+int TelemetryModel::deltaVRow() {
+    const auto& rows = dockRows();
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        if (rows[i].style == Style::DeltaV) return static_cast<int>(i);
+    return -1;
+}
 
 TelemetryModel::TelemetryModel(QObject* parent)
     : QAbstractTableModel(parent), memory_(static_cast<qsizetype>(vm::kMemorySize), '\0') {}
@@ -28,7 +86,7 @@ void TelemetryModel::setSnapshot(const SimSnapshot& snapshot) {
         memory_.replace(vm::kTelemetryBase, kBlock, snapshot.presentTelemetry);
     deltaV_kmps_ = snapshot.deltaVLeft_kmps;
     hasRocket_ = snapshot.hasRocket;
-    emit dataChanged(index(0, ValueColumn), index(RowCount - 1, ValueColumn));
+    emit dataChanged(index(0, ValueColumn), index(rowCount() - 1, ValueColumn));
 }
 
 double TelemetryModel::tm(std::uint32_t address) const {
@@ -36,117 +94,53 @@ double TelemetryModel::tm(std::uint32_t address) const {
 }
 
 QString TelemetryModel::valueText(int row) const {
-    switch (row) {
-    case TimeRow:
-        return num(tm(at(TA::TM_TIMESTAMP)) / 1000.0, 3);
-    case AltitudeRow:
-        return num(tm(at(TA::TM_ALTITUDE)), 3);
-    case SpeedRow:
-        return num(tm(at(TA::TM_SPEED)), 4);
-    case VerticalSpeedRow:
-        return num(tm(at(TA::TM_VSPEED)), 4);
-    case MassRow:
-        return num(tm(at(TA::TM_MASS)), 3);
-    case PropellantRow:
-        return num(tm(at(TA::TM_PROPELLANT)), 3);
-    case DeltaVRow:
-        return num(deltaV_kmps_, 3);
-    case ThrustRow:
-        return num(tm(at(TA::TM_THRUST)), 4);
-    case AttitudeRow:
-        return QStringLiteral("%1, %2, %3")
-            .arg(num(tm(at(TA::TM_DIR_X)), 3), num(tm(at(TA::TM_DIR_Y)), 3),
-                 num(tm(at(TA::TM_DIR_Z)), 3));
-    case RotationRow:
-        return QStringLiteral("%1, %2, %3")
-            .arg(num(tm(at(TA::TM_ROT_X)), 1), num(tm(at(TA::TM_ROT_Y)), 1),
-                 num(tm(at(TA::TM_ROT_Z)), 1));
-    case QbarRow:
-        return num(tm(at(TA::TM_QBAR)), 3);
-    case MachRow:
-        return num(tm(at(TA::TM_MACH)), 2);
-    case AccelRow:
-        return num(tm(at(TA::TM_ACCEL)), 2);
-    case ApogeeRow: {
-        const double v = tm(at(TA::TM_APOGEE));
-        return v >= 1e9 ? tr("unbound") : num(v, 3);
+    const auto& rows = dockRows();
+    if (row < 0 || row >= static_cast<int>(rows.size())) return {};
+    const DockRow& r = rows[static_cast<std::size_t>(row)];
+    if (r.style == Style::DeltaV) return num(deltaV_kmps_, r.decimals);
+    QStringList values;
+    for (const std::uint32_t address : r.addresses) {
+        const double v = tm(address);
+        switch (r.style) {
+        case Style::Seconds:
+            values << num(v / 1000.0, r.decimals);
+            break;
+        case Style::Unbound:
+            values << (v >= 1e9 ? tr("unbound") : num(v, r.decimals));
+            break;
+        case Style::DashUnlessPositive:
+            values << (v <= 0 ? tr("—") : num(v, r.decimals));
+            break;
+        case Style::Plain:
+        case Style::DeltaV:
+            values << num(v, r.decimals);
+            break;
+        }
     }
-    case PerigeeRow:
-        return num(tm(at(TA::TM_PERIGEE)), 3);
-    case EccentricityRow:
-        return num(tm(at(TA::TM_ECC)), 5);
-    case InclinationRow:
-        return num(tm(at(TA::TM_INCL)), 3);
-    case PeriodRow: {
-        const double v = tm(at(TA::TM_PERIOD));
-        return v <= 0 ? tr("—") : num(v, 1);
-    }
-    case LatitudeRow:
-        return num(tm(at(TA::TM_LAT)), 3);
-    case LongitudeRow:
-        return num(tm(at(TA::TM_LON)), 3);
-    case DownrangeRow:
-        return num(tm(at(TA::TM_DOWNRANGE)), 3);
-    case MoonDistanceRow: {
-        const double v = tm(at(TA::TM_MOON_DIST));
-        return v <= 0 ? tr("—") : num(v, 3);
-    }
-    case StageRow: {
-        const double v = tm(at(TA::TM_STAGE));
-        return v <= 0 ? tr("—") : num(v, 0);
-    }
-    case RateRow:
-        return QStringLiteral("%1, %2, %3")
-            .arg(num(tm(at(TA::TM_RATE_X)), 2), num(tm(at(TA::TM_RATE_Y)), 2),
-                 num(tm(at(TA::TM_RATE_Z)), 2));
-    }
-    return {};
+    return values.join(QStringLiteral(", "));
 }
 
 int TelemetryModel::rowCount(const QModelIndex& parent) const {
-    return parent.isValid() ? 0 : RowCount;
+    return parent.isValid() ? 0 : static_cast<int>(dockRows().size());
 }
 int TelemetryModel::columnCount(const QModelIndex& parent) const {
     return parent.isValid() ? 0 : ColumnCount;
 }
 
 QVariant TelemetryModel::data(const QModelIndex& index, int role) const {
-    if (!index.isValid() || index.row() >= RowCount) return {};
-    static const char* const names[RowCount][2] = {{"Time", "s"},
-                                                   {"Altitude", "km"},
-                                                   {"Speed", "km/s"},
-                                                   {"Vertical speed", "km/s"},
-                                                   {"Mass", "t"},
-                                                   {"Propellant", "t"},
-                                                   {"Δv left (vacuum)", "km/s"},
-                                                   {"Thrust", "MN"},
-                                                   {"Thrust axis", "x, y, z"},
-                                                   {"Commanded rotation", "deg"},
-                                                   {"Turning rate", "deg/s"},
-                                                   {"Dynamic pressure", "kPa"},
-                                                   {"Mach", ""},
-                                                   {"Acceleration", "m/s²"},
-                                                   {"Apogee", "km"},
-                                                   {"Perigee", "km"},
-                                                   {"Eccentricity", ""},
-                                                   {"Inclination", "deg"},
-                                                   {"Period", "s"},
-                                                   {"Latitude", "deg"},
-                                                   {"Longitude", "deg"},
-                                                   {"Downrange", "km"},
-                                                   {"Moon distance", "km"},
-                                                   {"Stage", ""}};
+    if (!index.isValid() || index.row() >= rowCount()) return {};
+    const DockRow& row = dockRows()[static_cast<std::size_t>(index.row())];
     if (role == Qt::TextAlignmentRole && index.column() == ValueColumn)
         return QVariant(Qt::AlignRight | Qt::AlignVCenter);
     if (role == Qt::FontRole && index.column() == ValueColumn) return monospaceFont(9);
     if (role != Qt::DisplayRole) return {};
     switch (index.column()) {
     case QuantityColumn:
-        return tr(names[index.row()][0]);
+        return tr(row.label);
     case ValueColumn:
         return valueText(index.row());
     case UnitColumn:
-        return QString::fromUtf8(names[index.row()][1]);
+        return QString::fromUtf8(row.unit);
     }
     return {};
 }

@@ -1,12 +1,17 @@
 // The Telemetry dock's table: the flight's quantities in readable units, read from the
 // telemetry block the program sees (so the dock and the program never disagree), as it reads
 // at the moment shown: between ticks, the block the next slice will read (the memory's own is a
-// tick old then), so the dock's time is the status bar's.
+// tick old then), so the dock's time is the status bar's. Its rows are the telemetry table's
+// dock rows (vm/telemetry_table.h).
 #pragma once
 
 #include "ide/sim/sim_snapshot.h"
+#include "vm/memory_map.h"
 
 #include <QAbstractTableModel>
+
+#include <cstdint>
+#include <vector>
 
 namespace ofs::ide {
 
@@ -14,33 +19,24 @@ class TelemetryModel : public QAbstractTableModel {
     Q_OBJECT
 public:
     enum Column { QuantityColumn, ValueColumn, UnitColumn, ColumnCount };
-    enum Row {
-        TimeRow,
-        AltitudeRow,
-        SpeedRow,
-        VerticalSpeedRow,
-        MassRow,
-        PropellantRow, // the attached stage's tank
-        DeltaVRow,
-        ThrustRow,
-        AttitudeRow,
-        RotationRow,
-        RateRow, // the turning rates about the body axes (0 unless the attitude is dynamic)
-        QbarRow,
-        MachRow,
-        AccelRow,
-        ApogeeRow,
-        PerigeeRow,
-        EccentricityRow,
-        InclinationRow,
-        PeriodRow,
-        LatitudeRow,
-        LongitudeRow,
-        DownrangeRow,
-        MoonDistanceRow, // "—" in a scenario without the Moon
-        StageRow,        // "—" for a rocket of one stage
-        RowCount
+
+    // How a row's value reads (the style column of vm/telemetry_table.h's dock rows).
+    enum class Style { Plain, Seconds, Unbound, DashUnlessPositive, DeltaV };
+    // One row of the dock: the words of the telemetry table that name it (several, joined by
+    // ", ", when they share it: the thrust axis x, y, z), or Δv left, which no word holds.
+    struct DockRow {
+        int order = 0;
+        const char* label = "";
+        const char* unit = "";
+        int decimals = 0;
+        Style style = Style::Plain;
+        std::vector<std::uint32_t> addresses; // in table order
     };
+    // The rows, by the table's dock order: generated from OFS_TELEMETRY_TABLE.
+    static const std::vector<DockRow>& dockRows();
+    // The row showing the word at `address` (-1: none), and the Δv row.
+    static int rowOf(vm::TelemetryAddress address);
+    static int deltaVRow();
 
     explicit TelemetryModel(QObject* parent = nullptr);
     void setSnapshot(const SimSnapshot& snapshot);

@@ -81,7 +81,8 @@ private slots:
         for (int step = 1; step <= 3; ++step) {
             QTest::keyClick(&w, Qt::Key_F10);
             QTRY_COMPARE(w.session()->latest().ticks, std::uint64_t(step));
-            const QString time = telemetry->valueText(TelemetryModel::TimeRow);
+            const QString time = telemetry->valueText(
+                TelemetryModel::rowOf(ofs::vm::TelemetryAddress::TM_TIMESTAMP));
             QCOMPARE(time, QString::number(0.004 * step, 'f', 3));
             QVERIFY2(w.statusText().contains(QStringLiteral("T+00:00:0%1").arg(time)),
                      qPrintable(w.statusText() + QStringLiteral(" / ") + time));

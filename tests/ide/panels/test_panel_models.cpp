@@ -87,26 +87,77 @@ private slots:
         SimSnapshot s;
         s.memory = memoryWith(65408, 1e9); // unbound apoapsis
         m.setSnapshot(s);
-        QCOMPARE(m.valueText(TelemetryModel::ApogeeRow), QStringLiteral("unbound"));
+        QCOMPARE(m.valueText(TelemetryModel::rowOf(ofs::vm::TelemetryAddress::TM_APOGEE)),
+                 QStringLiteral("unbound"));
         s.memory = memoryWith(65432, 1500.0);
         m.setSnapshot(s);
-        QCOMPARE(m.valueText(TelemetryModel::TimeRow), QStringLiteral("1.500"));
+        QCOMPARE(m.valueText(TelemetryModel::rowOf(ofs::vm::TelemetryAddress::TM_TIMESTAMP)),
+                 QStringLiteral("1.500"));
         // Where the rocket is over the ground, and the Moon only where there is one.
-        QCOMPARE(m.valueText(TelemetryModel::MoonDistanceRow), QStringLiteral("—"));
+        QCOMPARE(m.valueText(TelemetryModel::rowOf(ofs::vm::TelemetryAddress::TM_MOON_DIST)),
+                 QStringLiteral("—"));
         s.memory = memoryWith(65288, 512.25);
         m.setSnapshot(s);
-        QCOMPARE(m.valueText(TelemetryModel::DownrangeRow), QStringLiteral("512.250"));
+        QCOMPARE(m.valueText(TelemetryModel::rowOf(ofs::vm::TelemetryAddress::TM_DOWNRANGE)),
+                 QStringLiteral("512.250"));
         s.memory = memoryWith(65280, 384400.0);
         m.setSnapshot(s);
-        QCOMPARE(m.valueText(TelemetryModel::MoonDistanceRow), QStringLiteral("384400.000"));
+        QCOMPARE(m.valueText(TelemetryModel::rowOf(ofs::vm::TelemetryAddress::TM_MOON_DIST)),
+                 QStringLiteral("384400.000"));
         // The stage only for a staged rocket; the turning rates about the body axes.
-        QCOMPARE(m.valueText(TelemetryModel::StageRow), QStringLiteral("—"));
+        QCOMPARE(m.valueText(TelemetryModel::rowOf(ofs::vm::TelemetryAddress::TM_STAGE)),
+                 QStringLiteral("—"));
         s.memory = memoryWith(65272, 2.0);
         m.setSnapshot(s);
-        QCOMPARE(m.valueText(TelemetryModel::StageRow), QStringLiteral("2"));
+        QCOMPARE(m.valueText(TelemetryModel::rowOf(ofs::vm::TelemetryAddress::TM_STAGE)),
+                 QStringLiteral("2"));
         s.memory = memoryWith(65256, -1.5); // TM_RATE_Y, the roll rate
         m.setSnapshot(s);
-        QCOMPARE(m.valueText(TelemetryModel::RateRow), QStringLiteral("0.00, -1.50, 0.00"));
+        QCOMPARE(m.valueText(TelemetryModel::rowOf(ofs::vm::TelemetryAddress::TM_RATE_X)),
+                 QStringLiteral("0.00, -1.50, 0.00"));
+    }
+
+    // The dock's rows come from the telemetry table (vm/telemetry_table.h), in its dock order,
+    // the words shown together in one row each, and Δv left, which no word holds.
+    void telemetryDockRowsComeFromTheTable() {
+        TelemetryModel m;
+        QStringList labels;
+        for (int row = 0; row < m.rowCount(); ++row)
+            labels
+                << m.data(m.index(row, TelemetryModel::QuantityColumn), Qt::DisplayRole).toString();
+        const QStringList expected{"Time",
+                                   "Altitude",
+                                   "Speed",
+                                   "Vertical speed",
+                                   "Mass",
+                                   "Propellant",
+                                   "Δv left (vacuum)",
+                                   "Thrust",
+                                   "Thrust axis",
+                                   "Commanded rotation",
+                                   "Turning rate",
+                                   "Dynamic pressure",
+                                   "Mach",
+                                   "Acceleration",
+                                   "Apogee",
+                                   "Perigee",
+                                   "Eccentricity",
+                                   "Inclination",
+                                   "Period",
+                                   "Latitude",
+                                   "Longitude",
+                                   "Downrange",
+                                   "Moon distance",
+                                   "Stage"};
+        QCOMPARE(labels, expected);
+        using TA = ofs::vm::TelemetryAddress;
+        QCOMPARE(TelemetryModel::rowOf(TA::TM_DIR_Y), TelemetryModel::rowOf(TA::TM_DIR_X));
+        QCOMPARE(TelemetryModel::rowOf(TA::TM_POS_X), -1);
+        QCOMPARE(TelemetryModel::deltaVRow(), 6);
+        QCOMPARE(m.data(m.index(TelemetryModel::rowOf(TA::TM_ACCEL), TelemetryModel::UnitColumn),
+                        Qt::DisplayRole)
+                     .toString(),
+                 QStringLiteral("m/s²"));
     }
 
     void commandsAreListedNewestFirst() {
