@@ -13,8 +13,8 @@
 #include "engine/conditions/mission_state.h"
 #include "engine/physics/physics_model.h"
 #include "engine/physics/rocket.h"
-#include "vm/assembler.h"
 #include "vm/machine.h"
+#include "vm/program.h"
 
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
