@@ -6,15 +6,15 @@
 #include "app/output_file.h"
 #include "app/printable.h"
 
-#include "engine/io/scenario_file.h"
-#include "engine/io/grading.h"
-#include "engine/flight/headless_flight.h"
-#include "engine/io/headless_report.h"
 #include "engine/conditions/mission.h"
+#include "engine/flight/headless_flight.h"
+#include "engine/flight/simulation.h"
+#include "engine/io/grading.h"
+#include "engine/io/headless_report.h"
 #include "engine/io/recording.h"
 #include "engine/io/resources.h"
+#include "engine/io/scenario_file.h"
 #include "engine/physics/scenario.h"
-#include "engine/flight/simulation.h"
 #include "engine/physics/units.h"
 #include "vm/fault_report.h"
 #include "vm/program.h"
@@ -227,7 +227,8 @@ int replayCommand(const RunArgs& a) {
 
     std::optional<OutputFile> csv;
     if (!openCsv(a.csvPath, csv)) return kFileError;
-    Simulation simulation(replayed.scenario, replayed.programs.front());
+    Simulation simulation(replayed.scenario, replayed.programs.front(),
+                          recordedTelemetryBase(recording));
     // A flight recorded with a mission replays with it: its digests cover the mission's part.
     if (!recording.mission.empty()) {
         std::shared_ptr<const Mission> mission;

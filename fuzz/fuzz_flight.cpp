@@ -6,10 +6,12 @@
 //
 // Input: LENGTH (2 bytes, little-endian; its top bit also checks a full copy) SCENARIO (LENGTH
 // bytes of JSON) IMAGE (the rest). A scenario that does not parse is replaced by the default
-// one, so a program alone still flies.
+// one, so a program alone still flies. An image of odd length flies with the legacy memory map
+// (vm::kLegacyTelemetryBase, the recordings made before the telemetry block grew), so that its
+// copies and forks are checked to keep it.
+#include "engine/flight/simulation.h"
 #include "engine/io/scenario_file.h"
 #include "engine/physics/scenario.h"
-#include "engine/flight/simulation.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -31,6 +33,7 @@ bool sameVector(const glm::dvec3& a, const glm::dvec3& b) {
 
 bool sameFlight(const ofs::Simulation& a, const ofs::Simulation& b) {
     return a.tickCount() == b.tickCount() && a.finished() == b.finished() &&
+           a.telemetryBase() == b.telemetryBase() &&
            a.machine().registers() == b.machine().registers() &&
            a.machine().state() == b.machine().state() &&
            a.machine().instructionCount() == b.machine().instructionCount() &&
@@ -63,7 +66,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     scenario.clock_Hz = std::clamp(scenario.clock_Hz, ofs::kMinClock_Hz, kMaxClock_Hz);
     scenario.tMax_s = std::min(scenario.tMax_s, kMaxTime_s);
 
-    ofs::Simulation simulation(scenario, image);
+    ofs::Simulation simulation(scenario, image,
+                               image.size() % 2 ? ofs::vm::kLegacyTelemetryBase
+                                                : ofs::vm::kTelemetryBase);
     const std::uint64_t half = kTicks / 2;
     if (checkCopy) {
         ofs::Simulation copy = simulation;

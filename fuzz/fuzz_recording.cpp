@@ -3,8 +3,8 @@
 // ScenarioError). What parses must write back to JSON that parses to the same recording, and
 // the start of its flight (a few hundred ticks, inputs and re-flies at their ticks) must run
 // without harm; the whole flight is not flown, since a recording may be hours long.
-#include "engine/io/scenario_file.h"
 #include "engine/io/recording.h"
+#include "engine/io/scenario_file.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -73,7 +73,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (programs.size() != recording.programs.size()) std::abort();
 
     scenario.clock_Hz = std::min(scenario.clock_Hz, kMaxClock_Hz);
-    ofs::Simulation simulation(scenario, programs.front());
+    ofs::Simulation simulation(scenario, programs.front(), ofs::recordedTelemetryBase(recording));
     ofs::ReplayObserver replay(recording, programs, nullptr);
     const std::uint64_t ticks = std::min(kMaxTicks, recording.endTick);
     while (simulation.tickCount() < ticks && !simulation.finished()) {

@@ -31,8 +31,11 @@ glm::dvec3 unitAxis(int axis) {
     return a;
 }
 
+// A machine of the legacy map (a recording made before the block grew) has no words below its
+// block: there the program's own memory lies, which the bus must not touch.
 void put(vm::Machine& machine, TelemetryAddress address, double value) {
-    machine.writeTelemetryDouble(static_cast<std::uint32_t>(address), value);
+    if (static_cast<std::uint32_t>(address) >= machine.telemetryBase())
+        machine.writeTelemetryDouble(static_cast<std::uint32_t>(address), value);
 }
 
 void put(TelemetryBlock& block, TelemetryAddress address, double value) {

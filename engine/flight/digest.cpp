@@ -1,17 +1,37 @@
 // Simulation::digest: what of the flight's state the digest reads, and in which order.
 #include "engine/flight/digest.h"
 #include "engine/flight/simulation.h"
+#include "vm/telemetry_table.h"
 
 #include <algorithm>
 #include <cstddef>
+#include <iterator>
 #include <vector>
 
 namespace ofs {
 
+namespace {
+
+// Each telemetry word's address and the recording version that introduced it
+// (vm/telemetry_table.h).
+struct TableWord {
+    std::uint32_t address;
+    int version;
+};
+
+constexpr TableWord kTableWords[] = {
+#define OFS_TM_VERSION(name, address, unit, desc, readout, conversion, condition, dock, version)   \
+    {address, version},
+    OFS_TELEMETRY_TABLE(OFS_TM_VERSION)
+#undef OFS_TM_VERSION
+};
+
+} // namespace
+
 std::uint64_t Simulation::digest(DigestForm form, bool withMission) const {
     Digest d;
     const vm::Registers& regs = machine_.registers();
-    if (form == DigestForm::Current) {
+    if (form.version > DigestForm::BeforeStack.version) {
         d.add(regs);
     } else {
         visitFields(regs, [&](const auto& field) {
@@ -21,16 +41,19 @@ std::uint64_t Simulation::digest(DigestForm form, bool withMission) const {
     d.add(machine_.state());
     d.add(machine_.fault());
     d.add(machine_.instructionCount());
-    if (form == DigestForm::Current) {
+    // The telemetry words the form's builds did not have read as zero, as they did there; only
+    // those in this machine's block (below a legacy block the memory is the program's).
+    const auto newer = [&](const TableWord& w) {
+        return w.version > form.version && w.address >= machine_.telemetryBase();
+    };
+    if (std::none_of(std::begin(kTableWords), std::end(kTableWords), newer)) {
         d.words(machine_.memory());
     } else {
-        // Those builds also had no latitude, longitude or downrange: their telemetry started
-        // at TM_ACCEL and the words below it read zero, as they are hashed here.
         std::vector<std::uint8_t> memory(machine_.memory().begin(), machine_.memory().end());
-        const auto from = static_cast<std::size_t>(vm::TelemetryAddress::TM_DOWNRANGE);
-        const auto to = static_cast<std::size_t>(vm::TelemetryAddress::TM_ACCEL);
-        std::fill(memory.begin() + static_cast<std::ptrdiff_t>(from),
-                  memory.begin() + static_cast<std::ptrdiff_t>(to), std::uint8_t{0});
+        for (const TableWord& w : kTableWords)
+            if (newer(w))
+                std::fill_n(memory.begin() + static_cast<std::ptrdiff_t>(w.address), 8,
+                            std::uint8_t{0});
         d.words(memory);
     }
     for (const Command& c : bus_.queuedCommands())

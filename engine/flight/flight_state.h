@@ -7,10 +7,10 @@
 // changes every leaf in turn and checks that the digest sees it).
 #pragma once
 
+#include "engine/conditions/mission_state.h"
+#include "engine/flight/bus.h"
 #include "engine/physics/atmosphere.h"
 #include "engine/physics/attitude_dynamics.h"
-#include "engine/flight/bus.h"
-#include "engine/conditions/mission_state.h"
 #include "engine/physics/physics_model.h"
 #include "engine/physics/rocket.h"
 #include "vm/machine.h"
@@ -152,6 +152,9 @@ struct FlightState {
     HostStops host;
     HistoryMark history;
     MissionProgress mission; // untouched (Flying, nothing met) in a flight without a mission
+    // The flight's memory map (Simulation's telemetryBase): the machine's snapshot leaves it
+    // out, being host configuration, yet a state means its flight only with it.
+    std::uint32_t telemetryBase = vm::kTelemetryBase;
 };
 
 // --- The field lists --------------------------------------------------------------------------

@@ -31,13 +31,17 @@ FlightCore::FlightCore(const Scenario& scenario, std::shared_ptr<const vm::Progr
 
 } // namespace detail
 
-Simulation::Simulation(const Scenario& scenario, std::shared_ptr<const vm::Program> program)
+Simulation::Simulation(const Scenario& scenario, std::shared_ptr<const vm::Program> program,
+                       std::uint32_t telemetryBase)
     : FlightCore(scenario, std::move(program)) {
+    machine_.setTelemetryBase(telemetryBase); // before the load: sp starts there
     start();
 }
 
-Simulation::Simulation(const Scenario& scenario, std::span<const std::uint8_t> image)
+Simulation::Simulation(const Scenario& scenario, std::span<const std::uint8_t> image,
+                       std::uint32_t telemetryBase)
     : FlightCore(scenario, programFromImage(image)) {
+    machine_.setTelemetryBase(telemetryBase);
     start();
 }
 
@@ -228,12 +232,14 @@ HistoryMark Simulation::historyMark() const {
 }
 
 FlightState Simulation::state() const {
-    return FlightState{program_, machine_.snapshot(), bus_.queuedCommands(), loop_,
-                       host_,    historyMark(),       missionProgress_};
+    return FlightState{program_,      machine_.snapshot(), bus_.queuedCommands(),   loop_, host_,
+                       historyMark(), missionProgress_,    machine_.telemetryBase()};
 }
 
 void Simulation::restore(const FlightState& s, const Simulation* history) {
     program_ = s.program;
+    // The machine's snapshot leaves the map out: the state's says where its block lies.
+    if (machine_.telemetryBase() != s.telemetryBase) machine_.setTelemetryBase(s.telemetryBase);
     machine_.restore(s.machine);
     bus_.restoreQueue(s.queued);
     loop_ = s.loop;

@@ -4,16 +4,16 @@
 // exactly that).
 #pragma once
 
+#include "engine/conditions/mission.h"
 #include "engine/flight/bus.h"
 #include "engine/flight/events.h"
 #include "engine/flight/flight_state.h"
-#include "engine/physics/ground_contact.h"
 #include "engine/flight/history.h"
-#include "engine/conditions/mission.h"
+#include "engine/flight/readout.h"
+#include "engine/physics/ground_contact.h"
 #include "engine/physics/orbit.h"
 #include "engine/physics/physics_model.h"
 #include "engine/physics/physics_world.h"
-#include "engine/flight/readout.h"
 #include "engine/physics/rocket.h"
 #include "engine/physics/scenario.h"
 #include "engine/physics/units.h"
@@ -21,6 +21,7 @@
 #include "vm/program.h"
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <span>
@@ -71,14 +72,33 @@ struct FlightCore {
 
 } // namespace detail
 
-enum class DigestForm : std::uint8_t { Current, BeforeStack };
+// Whose digest: the form the builds of a recording version (engine/io/recording.h) computed,
+// so that their recordings still check. Version 1, the builds before the stack pointer, left sp
+// out; every version hashes the telemetry words newer than itself (the version column of
+// vm/telemetry_table.h) as zero, as its builds had no such words. Current: this build's, all of
+// it.
+struct DigestForm {
+    static constexpr int kThisBuild = std::numeric_limits<int>::max();
+    int version = kThisBuild;
+    static const DigestForm Current;
+    static const DigestForm BeforeStack; // version 1
+    friend bool operator==(const DigestForm&, const DigestForm&) = default;
+};
+inline constexpr DigestForm DigestForm::Current{};
+inline constexpr DigestForm DigestForm::BeforeStack{1};
 
 class Simulation : private detail::FlightCore {
 public:
-    // The program's source map lets fault events name the source line.
-    Simulation(const Scenario& scenario, std::shared_ptr<const vm::Program> program);
+    // The program's source map lets fault events name the source line. `telemetryBase` is the
+    // memory map the flight uses (vm::Machine::setTelemetryBase): the block 64,512-65,535 of
+    // this build, or vm::kLegacyTelemetryBase for a recording made before the block grew
+    // (recordedTelemetryBase, engine/io/recording.h). It is fixed for the flight: a re-fly, a
+    // fork and a restored state keep it (FlightState::telemetryBase).
+    Simulation(const Scenario& scenario, std::shared_ptr<const vm::Program> program,
+               std::uint32_t telemetryBase = vm::kTelemetryBase);
     // A bare image (no source map).
-    Simulation(const Scenario& scenario, std::span<const std::uint8_t> image);
+    Simulation(const Scenario& scenario, std::span<const std::uint8_t> image,
+               std::uint32_t telemetryBase = vm::kTelemetryBase);
 
     // One tick, or the rest of one the VM paused in.
     TickStatus tick();
@@ -137,6 +157,8 @@ public:
     [[nodiscard]] const Scenario& scenario() const { return scenario_; }
     [[nodiscard]] const PhysicsModel& model() const { return model_; }
     [[nodiscard]] const vm::Machine& machine() const { return machine_; }
+    // The first byte of the flight's telemetry block (the constructor's telemetryBase).
+    [[nodiscard]] std::uint32_t telemetryBase() const { return machine_.telemetryBase(); }
     // For the debugger's breakpoints and watchpoints.
     vm::Machine& machine() { return machine_; }
     [[nodiscard]] const vm::Program* program() const { return program_.get(); }
@@ -146,9 +168,9 @@ public:
     // a flight nobody plots need not hold them. The flight is the same either way.
     void keepHistorySamples(bool keep);
 
-    // The mission evaluated after every tick (engine/conditions/mission.h), from the start of the flight:
-    // set it before the first tick (it evaluates the state it is set in, too). Its progress is
-    // flight state (state(), restore(), digest()).
+    // The mission evaluated after every tick (engine/conditions/mission.h), from the start of the
+    // flight: set it before the first tick (it evaluates the state it is set in, too). Its progress
+    // is flight state (state(), restore(), digest()).
     void setMission(std::shared_ptr<const Mission> mission);
     [[nodiscard]] const Mission* mission() const { return mission_.get(); }
     [[nodiscard]] const MissionProgress& missionProgress() const { return missionProgress_; }
@@ -179,9 +201,9 @@ public:
     // bus queue, rocket, tick, the slice and every scalar the next tick reads, and the history
     // marks. The host's stop bookkeeping (lastStop, where the host last saw the VM stopped) and
     // breakpoints are not flight state and are left out. Equal digests: the same flight.
-    // DigestForm::BeforeStack is the digest as builds before the stack pointer computed it
-    // (the same fields without sp, and without the latitude, longitude and downrange words
-    // those builds did not have), so that their recordings still check (engine/io/recording.h).
+    // Another DigestForm is the digest as the builds of an older recording version computed it
+    // (DigestForm::BeforeStack: the same fields without sp, and without the words those builds
+    // did not have), so that their recordings still check (engine/io/recording.h).
     // With a mission, its progress too, unless `withMission` is false (a recording flown
     // without the mission checked while it is graded).
     [[nodiscard]] std::uint64_t digest(DigestForm form = DigestForm::Current,

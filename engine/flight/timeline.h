@@ -45,6 +45,9 @@ public:
         // Evaluated by every flight the timeline flies (the present, the re-runs of a jump),
         // so that its progress travels with the state (engine/conditions/mission.h).
         std::shared_ptr<const Mission> mission;
+        // The memory map of every flight it flies (Simulation's telemetryBase): a recording
+        // made before the block grew replays with vm::kLegacyTelemetryBase.
+        std::uint32_t telemetryBase = vm::kTelemetryBase;
     };
 
     // A program flown from `fromTick` on (the first from 0).

@@ -1,10 +1,10 @@
-#include "engine/io/mission_file.h"
 #include "engine/io/grading.h"
+#include "engine/io/mission_file.h"
 
 #include "engine/flight/headless_flight.h"
+#include "engine/flight/simulation.h"
 #include "engine/io/recording.h"
 #include "engine/io/resources.h"
-#include "engine/flight/simulation.h"
 #include "engine/physics/units.h"
 #include "pl0/compiler.h"
 #include "vm/include_files.h"
@@ -132,7 +132,7 @@ GradeRow gradeRecording(const std::shared_ptr<const Mission>& mission, const std
         row.reason = oneLine(e.what());
         return row;
     }
-    Simulation sim(scenario, programs.front());
+    Simulation sim(scenario, programs.front(), recordedTelemetryBase(recording));
     sim.setMission(mission);
     FlightOptions options = recordedOptions(recording);
     options.keepHistory = false;

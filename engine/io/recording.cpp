@@ -1,6 +1,6 @@
+#include "engine/io/recording.h"
 #include "engine/io/mission_file.h"
 #include "engine/io/scenario_file.h"
-#include "engine/io/recording.h"
 
 #include "pl0/compiler.h"
 
@@ -386,7 +386,12 @@ vm::AssembleOptions assembleOptionsOf(const RecordedProgram& program) {
 }
 
 DigestForm recordedDigest(const Recording& recording) {
-    return recording.version >= 2 ? DigestForm::Current : DigestForm::BeforeStack;
+    return DigestForm{recording.version};
+}
+
+std::uint32_t recordedTelemetryBase(const Recording& recording) {
+    return recording.version >= Recording::kGrownTelemetryVersion ? vm::kTelemetryBase
+                                                                  : vm::kLegacyTelemetryBase;
 }
 
 FlightOptions recordedOptions(const Recording& recording) {
@@ -530,7 +535,7 @@ Recording recordFlight(const Scenario& scenario, const RecordedScenario& recorde
 ReplayCheck replayRecording(const Recording& recording, const std::filesystem::path& presetDir) {
     const Scenario scenario = recordedScenario(recording.scenario, presetDir);
     const auto programs = assemblePrograms(recording);
-    Simulation simulation(scenario, programs.front());
+    Simulation simulation(scenario, programs.front(), recordedTelemetryBase(recording));
     if (!recording.mission.empty()) {
         try {
             simulation.setMission(
@@ -546,6 +551,8 @@ ReplayCheck replayRecording(const Recording& recording, const std::filesystem::p
 
 bool flyRecording(Timeline& timeline, const Recording& recording,
                   const std::vector<std::shared_ptr<const vm::Program>>& programs) {
+    // Flown with another memory map, it cannot be the recorded flight.
+    if (timeline.present().telemetryBase() != recordedTelemetryBase(recording)) return false;
     std::size_t nextInput = 0;
     std::size_t nextProgram = 1; // programs are in tick order, the first from the launch
     while (!timeline.present().finished() && timeline.now().tick < recording.endTick) {

@@ -9,7 +9,11 @@
 //
 // Version 1 is the format of builds before the stack pointer: the same fields without included
 // files, checked with the digest of those builds (DigestForm::BeforeStack), so that such
-// recordings still replay and check. A build writes the current version.
+// recordings still replay and check. Version 2 has the same fields as 3; both were flown with
+// the telemetry block at 65,232-65,535 (vm::kLegacyTelemetryBase: sp started there, and the
+// memory below it was the program's), version 3 with the block grown to 64,512-65,535. Each
+// replays with the map it was flown with (recordedTelemetryBase) and is checked with the digest
+// of its version (recordedDigest). A build writes the current version.
 //
 // A replay compares its own digests at the same ticks: the first checkpoint that differs
 // names the first tick known to diverge; the flights were identical up to the checkpoint
@@ -17,11 +21,11 @@
 // exact as the digests allow without keeping every tick's state.
 #pragma once
 
-#include "engine/io/scenario_file.h"
 #include "engine/flight/headless_flight.h"
-#include "engine/physics/scenario.h"
 #include "engine/flight/simulation.h"
 #include "engine/flight/timeline.h"
+#include "engine/io/scenario_file.h"
+#include "engine/physics/scenario.h"
 #include "vm/assembler.h"
 
 #include <cstdint>
@@ -90,7 +94,9 @@ struct RecordedScenario {
 
 struct Recording {
     static constexpr std::string_view kFormat = "ofsflight";
-    static constexpr int kVersion = 2;
+    static constexpr int kVersion = 3;
+    // The first version flown with the grown telemetry block (vm::kTelemetryBase).
+    static constexpr int kGrownTelemetryVersion = 3;
     static constexpr int kOldestVersion = 1;
 
     int version = kVersion; // the one it was read in; toJson() writes kVersion
@@ -103,8 +109,8 @@ struct Recording {
     std::vector<std::uint64_t> checkpoints; // the digest at tick i * checkpointTicks
     std::uint64_t endTick = 0;
     std::uint64_t endDigest = 0;
-    // The mission flown with it (engine/conditions/mission.h), whose progress the digests then cover;
-    // empty for none. A flight recorded without one can still be graded: its digests are
+    // The mission flown with it (engine/conditions/mission.h), whose progress the digests then
+    // cover; empty for none. A flight recorded without one can still be graded: its digests are
     // checked without the mission's part.
     std::string mission;
 };
@@ -177,6 +183,9 @@ private:
 
 // The digest a recording's checkpoints were taken with.
 DigestForm recordedDigest(const Recording& recording);
+// The memory map it was flown with: vm::kTelemetryBase from version 3, before it
+// vm::kLegacyTelemetryBase. Pass it to the Simulation (or Timeline::Options) that replays it.
+std::uint32_t recordedTelemetryBase(const Recording& recording);
 
 // The FlightOptions a recording was flown with.
 FlightOptions recordedOptions(const Recording& recording);
@@ -194,7 +203,8 @@ Recording recordFlight(const Scenario& scenario, const RecordedScenario& recorde
 // Throws RecordingError or ScenarioError as the parts do.
 ReplayCheck replayRecording(const Recording& recording, const std::filesystem::path& presetDir);
 
-// Flies `recording` into `timeline`, which stands at its launch with `programs.front()`: the
+// Flies `recording` into `timeline`, which stands at its launch with `programs.front()` and
+// flies with the recording's map (Options::telemetryBase = recordedTelemetryBase): the
 // program changes and host inputs at their ticks, to the recorded end, so that the whole
 // flight is known for time travel. True when the end is the recorded one, bit for bit.
 bool flyRecording(Timeline& timeline, const Recording& recording,

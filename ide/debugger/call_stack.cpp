@@ -18,12 +18,12 @@ std::uint32_t wordAt(std::span<const std::uint8_t> memory, std::uint32_t address
 } // namespace
 
 std::vector<CallFrame> callStack(const vm::Program& program, std::span<const std::uint8_t> memory,
-                                 std::uint32_t sp) {
+                                 std::uint32_t sp, std::uint32_t top) {
     std::vector<CallFrame> frames;
     if (memory.size() < vm::kMemorySize) return frames;
     const auto callSize = static_cast<std::uint32_t>(
         vm::instructionByOpcode(static_cast<std::uint8_t>(vm::Opcode::Call))->size());
-    for (std::uint32_t slot = sp; slot + 4 <= vm::kStackTop; slot += 4) {
+    for (std::uint32_t slot = sp; slot + 4 <= top && slot + 4 <= vm::kMemorySize; slot += 4) {
         const std::uint32_t back = wordAt(memory, slot);
         if (back < callSize || back > program.image.size()) continue;
         const std::uint32_t call = back - callSize;

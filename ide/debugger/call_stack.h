@@ -5,6 +5,7 @@
 // address looks like one too; everything else on the stack is saved data.
 #pragma once
 
+#include "vm/memory_map.h"
 #include "vm/program.h"
 
 #include <cstdint>
@@ -20,8 +21,9 @@ struct CallFrame {
     std::uint32_t target = 0;        // the subroutine it called
 };
 
-// Innermost first. `memory` is the whole memory (kMemorySize bytes).
+// Innermost first. `memory` is the whole memory (kMemorySize bytes); `top` the stack's top, the
+// flight's telemetry base (a legacy recording's is kLegacyTelemetryBase).
 std::vector<CallFrame> callStack(const vm::Program& program, std::span<const std::uint8_t> memory,
-                                 std::uint32_t sp);
+                                 std::uint32_t sp, std::uint32_t top = vm::kStackTop);
 
 } // namespace ofs::ide

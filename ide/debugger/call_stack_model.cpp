@@ -16,9 +16,10 @@ QString hex4(std::uint32_t v) {
 CallStackModel::CallStackModel(QObject* parent) : QAbstractTableModel(parent) {}
 
 void CallStackModel::setStack(std::shared_ptr<const vm::Program> program,
-                              std::span<const std::uint8_t> memory, std::uint32_t sp) {
+                              std::span<const std::uint8_t> memory, std::uint32_t sp,
+                              std::uint32_t top) {
     std::vector<CallFrame> frames =
-        program ? callStack(*program, memory, sp) : std::vector<CallFrame>{};
+        program ? callStack(*program, memory, sp, top) : std::vector<CallFrame>{};
     const bool same = program == program_ && frames.size() == frames_.size();
     program_ = std::move(program);
     if (same) {

@@ -21,8 +21,9 @@ public:
 
     explicit CallStackModel(QObject* parent = nullptr);
 
+    // `top`: the stack's top, the flight's telemetry base.
     void setStack(std::shared_ptr<const vm::Program> program, std::span<const std::uint8_t> memory,
-                  std::uint32_t sp);
+                  std::uint32_t sp, std::uint32_t top = vm::kStackTop);
     void clear();
     // A Flight PL/0 program's routines are named as in its source ("fact(n: integer)").
     void setPl0Program(std::shared_ptr<const pl0::Pl0Program> program);

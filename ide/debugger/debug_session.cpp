@@ -431,10 +431,11 @@ void DebugSession::onSnapshot(const SimSnapshot& s) {
         events_->clear();
         plotSeries_->clear();
     }
+    registers_->setStackTop(s.telemetryBase);
     registers_->setRegisters(s.registers, !fresh);
     const auto* bytes = reinterpret_cast<const std::uint8_t*>(s.memory.constData());
     callStack_->setStack(program_, {bytes, static_cast<std::size_t>(s.memory.size())},
-                         s.registers.sp);
+                         s.registers.sp, s.telemetryBase);
     variables_->setState(pl0_, s.memory, s.registers, !fresh);
     memory_->setMemory(s.memory, s.registers.pc, !fresh);
     telemetryBlock_->setMemory(s.memory);

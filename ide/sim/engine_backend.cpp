@@ -5,14 +5,14 @@
 #include "ide/editor/file_io.h"
 #include "ide/view3d/view_feed.h"
 
-#include "engine/io/mission_file.h"
-#include "engine/io/scenario_file.h"
 #include "engine/flight/bus.h"
-#include "engine/io/recording.h"
-#include "engine/io/resources.h"
-#include "engine/physics/scenario.h"
 #include "engine/flight/simulation.h"
 #include "engine/flight/timeline.h"
+#include "engine/io/mission_file.h"
+#include "engine/io/recording.h"
+#include "engine/io/resources.h"
+#include "engine/io/scenario_file.h"
+#include "engine/physics/scenario.h"
 #include "engine/physics/units.h"
 
 #include <algorithm>
@@ -246,6 +246,7 @@ public:
                     std::make_shared<const Mission>(loadMission(recording.mission, scenariosDir()));
             Timeline::Options options;
             options.mission = mission_;
+            options.telemetryBase = recordedTelemetryBase(recording); // the map it was flown with
             timeline_ = std::make_unique<Timeline>(scenario_, programs.front(), options);
             samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
             droppedNoted_ = false;
@@ -326,7 +327,9 @@ std::vector<FlightSample> recordedFlightSamples(const QString& path, QString* er
         const Recording recording = readRecording(path.toStdString());
         const Scenario scenario = recordedScenario(recording.scenario, scenariosDir());
         const auto programs = assemblePrograms(recording);
-        Timeline timeline(scenario, programs.front());
+        Timeline::Options options;
+        options.telemetryBase = recordedTelemetryBase(recording);
+        Timeline timeline(scenario, programs.front(), options);
         flyRecording(timeline, recording, programs);
         for (const Readout& r : timeline.known().history().samples())
             samples.push_back(toFlightSample(r));

@@ -82,6 +82,9 @@ struct SimSnapshot {
     vm::Fault fault;
     std::uint64_t instructions = 0;
     QByteArray memory; // all kMemorySize bytes
+    // The first byte of the flight's telemetry block, the stack's top: kTelemetryBase, or
+    // kLegacyTelemetryBase in a recording made before the block grew.
+    std::uint32_t telemetryBase = vm::kTelemetryBase;
     // The telemetry block at t_s (SimBackend::presentTelemetry): between ticks the next slice
     // reads it; the memory's block above is then a tick older. Empty inside a slice.
     QByteArray presentTelemetry;

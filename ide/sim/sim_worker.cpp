@@ -673,6 +673,7 @@ void SimWorker::publish(PauseReason reason) {
         s.hasRocket = backend_->hasRocket();
         s.backendName = backend_->name();
         s.registers = m.registers();
+        s.telemetryBase = m.telemetryBase();
         s.vmState = m.state();
         s.fault = m.fault();
         s.instructions = m.instructionCount();

@@ -76,7 +76,7 @@ private slots:
         const QString path = writeTemp(dir, "s.asm", "set r0, 7\npush r0\npush r0\nhalt\n");
         const CliResult r = cli({"exec", path, "--json", "-"});
         QCOMPARE(r.exitCode, 0);
-        QCOMPARE(parseJson(r.out)["sp"].toInt(), 65224);
+        QCOMPARE(parseJson(r.out)["sp"].toInt(), 64504); // two pushes below the block, 64512
     }
     void aStackFaultExitsTwoWithLineAndSp() {
         QTemporaryDir dir;
@@ -229,8 +229,13 @@ private slots:
         const CliResult r = cli({"exec", big});
         QCOMPARE(r.exitCode, 4);
         QVERIFY2(r.err.contains("70000 bytes of byte-code do not fit"), r.err.constData());
-        QCOMPARE(cli({"exec", writeTemp(dir, "over.bin", QByteArray(65'233, '\0'))}).exitCode, 4);
-        const CliResult fits = cli({"exec", writeTemp(dir, "fits.bin", QByteArray(65'232, '\0')),
+        // The block starts at 64512 (it grew from 65232): an image must end below it.
+        const CliResult over = cli({"exec", writeTemp(dir, "over.bin", QByteArray(64'513, '\0'))});
+        QCOMPARE(over.exitCode, 4);
+        QVERIFY2(over.err.contains("below the telemetry block at address 64512"),
+                 over.err.constData());
+        QCOMPARE(cli({"exec", writeTemp(dir, "old.bin", QByteArray(65'232, '\0'))}).exitCode, 4);
+        const CliResult fits = cli({"exec", writeTemp(dir, "fits.bin", QByteArray(64'512, '\0')),
                                     "--max-instructions", "3", "--json", "-"});
         QCOMPARE(fits.exitCode, 0);
         QCOMPARE(parseJson(fits.out)["instructions"].toInt(), 3);

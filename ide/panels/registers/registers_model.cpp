@@ -87,8 +87,8 @@ QString RegistersModel::text(int row, int column) const {
         if (column == ValueColumn) return QString::number(regs_.sp);
         if (column == HexColumn) return hex(regs_.sp, 4);
         // How many bytes the stack holds: what a push or a call added, in the unit they use.
-        if (column == SignedColumn && regs_.sp <= vm::kStackTop)
-            return tr("%n byte(s) used", nullptr, static_cast<int>(vm::kStackTop - regs_.sp));
+        if (column == SignedColumn && regs_.sp <= stackTop_)
+            return tr("%n byte(s) used", nullptr, static_cast<int>(stackTop_ - regs_.sp));
     }
     return {};
 }

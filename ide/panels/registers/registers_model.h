@@ -25,6 +25,9 @@ public:
 
     // `markChanges` false (a fresh load): nothing is highlighted.
     void setRegisters(const vm::Registers& registers, bool markChanges = true);
+    // The stack's top, for SP's "bytes used": the flight's telemetry base (a legacy
+    // recording's is kLegacyTelemetryBase).
+    void setStackTop(std::uint32_t top) { stackTop_ = top; }
     const vm::Registers& registers() const { return regs_; }
     bool isChanged(int row) const {
         return row >= 0 && row < kRowCount && changed_[static_cast<std::size_t>(row)];
@@ -40,6 +43,7 @@ private:
     QString text(int row, int column) const;
 
     vm::Registers regs_;
+    std::uint32_t stackTop_ = vm::kStackTop;
     std::bitset<kRowCount> changed_;
     Theme theme_ = Theme::Light;
 };

@@ -1,5 +1,5 @@
-// The debugger's expression language (engine/conditions/condition.h): precedence, every kind of name,
-// memory reads, and errors that give a column and a hint.
+// The debugger's expression language (engine/conditions/condition.h): precedence, every kind of
+// name, memory reads, and errors that give a column and a hint.
 #include "engine/conditions/condition.h"
 #include "vm/assembler.h"
 #include "vm/memory_map.h"
@@ -95,8 +95,9 @@ private slots:
         QVERIFY(holds("F3 == 0"));
         QVERIFY(holds("zf && !cf"));
         QCOMPARE(value("pc"), 64.0);
-        QCOMPARE(value("sp"), 65232.0); // the stack pointer, empty stack
-        QVERIFY(holds("SP > 65000 && pc == 64"));
+        // The stack pointer, empty stack: the telemetry block's first byte.
+        QCOMPARE(value("sp"), static_cast<double>(vm::kTelemetryBase));
+        QVERIFY(holds("SP > 64000 && pc == 64"));
     }
 
     void telemetryNamesReadInTheirUnitsInFullAndShortForm() {

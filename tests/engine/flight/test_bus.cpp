@@ -5,6 +5,7 @@
 
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <limits>
@@ -105,11 +106,31 @@ private slots:
         QCOMPARE(telemetry(m, TelemetryAddress::TM_APOGEE), 1e9);
     }
 
+    // The bus writes only the table's words: every other byte of the block (64,512-65,535)
+    // reads zero, and so does a TelemetryBlock's.
     void theReservedBlockStaysZero() {
         vm::Machine m;
         Bus::writeTelemetry(m, sampleReadout());
-        for (std::uint32_t a = 65232; a < 65288; ++a)
+        const TelemetryBlock block = Bus::telemetryBlock(sampleReadout());
+        QCOMPARE(TelemetryBlock::kSlots, std::size_t{128});
+        for (std::uint32_t a = vm::kTelemetryBase; a < vm::kTelemetryEnd; ++a)
+            if (!vm::telemetryAt(a)) QCOMPARE(m.memory()[a], std::uint8_t{0});
+        for (std::uint32_t a = vm::kTelemetryBase; a < vm::kTelemetryEnd; a += 8)
+            if (!vm::telemetryAt(a)) QCOMPARE(block.read(a), 0.0);
+        for (std::uint32_t a = 65232; a < 65248; ++a)
             QCOMPARE(m.memory()[a], std::uint8_t{0});
+    }
+
+    // A machine of the legacy map (recordings before the block grew): the same words, and not
+    // a byte below its block, where the program's memory lies.
+    void aLegacyMachineGetsTheSameWordsAndNothingBelowItsBlock() {
+        vm::Machine now, legacy;
+        legacy.setTelemetryBase(vm::kLegacyTelemetryBase);
+        Bus::writeTelemetry(now, sampleReadout());
+        Bus::writeTelemetry(legacy, sampleReadout());
+        QVERIFY(std::equal(now.memory().begin(), now.memory().end(), legacy.memory().begin()));
+        for (std::uint32_t a = 0; a < vm::kLegacyTelemetryBase; ++a)
+            QCOMPARE(legacy.memory()[a], std::uint8_t{0});
     }
 
     void theQueueHoldsSixtyFourCommands() {

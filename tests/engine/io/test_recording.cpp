@@ -1,11 +1,11 @@
 // Recordings (.ofsflight): the JSON form, its errors, and replays of flights with host inputs
 // and a re-fly branch, as the IDE saves them.
-#include "engine/io/mission_file.h"
-#include "engine/io/scenario_file.h"
 #include "engine/conditions/mission.h"
+#include "engine/flight/timeline.h"
+#include "engine/io/mission_file.h"
 #include "engine/io/recording.h"
 #include "engine/io/resources.h"
-#include "engine/flight/timeline.h"
+#include "engine/io/scenario_file.h"
 #include "engine_test_support.h"
 #include "vm/include_files.h"
 #include "vm/memory_map.h"
@@ -317,10 +317,55 @@ private slots:
         Recording r = sample();
         r.version = 1;
         QCOMPARE(parseRecording(toJson(r), "x").version, Recording::kVersion);
-        QCOMPARE(errorOf(replaced(toJson(r), "\"version\": 2", "\"version\": 3")),
-                 std::string("f.ofsflight: version: version 3 is not known to this build (") +
+        QCOMPARE(Recording::kVersion, 3);
+        QCOMPARE(errorOf(replaced(toJson(r), "\"version\": 3", "\"version\": 4")),
+                 std::string("f.ofsflight: version: version 4 is not known to this build (") +
                      std::string(buildVersion()) + ")");
-        QVERIFY(errorOf(replaced(toJson(r), "\"version\": 2", "\"version\": 0")) != "no error");
+        QVERIFY(errorOf(replaced(toJson(r), "\"version\": 3", "\"version\": 0")) != "no error");
+    }
+
+    // Flown by the build before the telemetry block grew (ofs-cli run programs/leo2.asm
+    // --scenario earth-2stage --t-max 40 --record): its stack started at 65232, and the
+    // replay flies it so, bit for bit, with its version's digest.
+    void aRecordingOfTheLegacyMapReplaysWithIt() {
+        const Recording old = readRecording(OFS_SOURCE_DIR "/tests/data/leo2_40s_v2.ofsflight");
+        QCOMPARE(old.version, 2);
+        QCOMPARE(recordedTelemetryBase(old), vm::kLegacyTelemetryBase);
+        QCOMPARE(recordedDigest(old), DigestForm{2});
+        const ReplayCheck check = replayRecording(old, test::presetDir());
+        QVERIFY2(check.reproduced, check.message.c_str());
+        // Claiming the grown map, it diverges from the start: sp and memory differ.
+        Recording relabelled = old;
+        relabelled.version = Recording::kVersion;
+        const ReplayCheck grown = replayRecording(relabelled, test::presetDir());
+        QVERIFY(!grown.reproduced);
+        QCOMPARE(*grown.firstDivergentTick, std::uint64_t{0});
+        // Into a timeline, for time travel: only with its map.
+        const Scenario scenario = recordedScenario(old.scenario, test::presetDir());
+        const auto programs = assemblePrograms(old);
+        Timeline::Options options;
+        options.telemetryBase = recordedTelemetryBase(old);
+        Timeline legacy(scenario, programs.front(), options);
+        QVERIFY(flyRecording(legacy, old, programs));
+        QCOMPARE(legacy.present().machine().telemetryBase(), vm::kLegacyTelemetryBase);
+        legacy.jumpToTick(5000);
+        QCOMPARE(legacy.present().state().telemetryBase, vm::kLegacyTelemetryBase);
+        QCOMPARE(legacy.present().digest(recordedDigest(old)), old.checkpoints[20]);
+        Timeline wrong(scenario, programs.front());
+        QVERIFY(!flyRecording(wrong, old, programs));
+    }
+
+    // A new recording is flown with the grown block: sp from 64512, and it replays so.
+    void aNewRecordingFliesTheGrownMap() {
+        const std::string text = "loop: call f\njmp loop\nf: push r0\ngetsp r1\npop r0\nret\n";
+        const Recording recording =
+            recordFlight(preset("earth"), RecordedScenario{},
+                         {RecordedProgram{0, "f.asm", text, {}, {}}}, {}, 2500);
+        QCOMPARE(recording.version, Recording::kVersion);
+        QCOMPARE(recordedTelemetryBase(recording), vm::kTelemetryBase);
+        const Recording read = parseRecording(toJson(recording), "t.ofsflight");
+        const ReplayCheck check = replayRecording(read, test::presetDir());
+        QVERIFY2(check.reproduced, check.message.c_str());
     }
 
     void aRecordingCarriesTheFilesItsProgramIncluded() {

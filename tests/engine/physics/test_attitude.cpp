@@ -2,16 +2,17 @@
 // engine/physics/mass_properties.h): commanded flights unchanged, the gimbal's and the reaction
 // control's torques against τ/I, the centre of mass as the tank drains, aerodynamic
 // (in)stability, attitude_hold.asm through max-Q, angular momentum, determinism and time travel.
+#include "engine/flight/timeline.h"
 #include "engine/io/scenario_file.h"
 #include "engine/physics/attitude_dynamics.h"
 #include "engine/physics/mass_properties.h"
-#include "engine/flight/timeline.h"
 #include "engine_test_support.h"
 
 #include <QTest>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <glm/geometric.hpp>
 #include <string>
 #include <vector>
@@ -174,6 +175,20 @@ Spin spinTorqueFree(double torqueX_Nm, double torqueY_Nm) {
     return spin;
 }
 
+// The same flight under two memory maps: the same ticks, rocket, readout (byte for byte), bus
+// log and events; only where the stack lies differs.
+bool sameFlight(const Simulation& a, const Simulation& b) {
+    const Readout ra = a.readout(), rb = b.readout();
+    return a.tickCount() == b.tickCount() && std::memcmp(&ra, &rb, sizeof ra) == 0 &&
+           a.rocket().position_m == b.rocket().position_m &&
+           a.rocket().velocity_mps == b.rocket().velocity_mps &&
+           a.rocket().propellant_kg == b.rocket().propellant_kg &&
+           a.bus().loggedTotal() == b.bus().loggedTotal() &&
+           a.history().events().size() == b.history().events().size() &&
+           a.machine().instructionCount() == b.machine().instructionCount() &&
+           a.machine().state() == b.machine().state();
+}
+
 } // namespace
 
 class TestAttitude : public QObject {
@@ -181,11 +196,15 @@ class TestAttitude : public QObject {
 private slots:
     // (a) A scenario that does not name the attitude, or names it "commanded", flies as before
     // this mode existed: the digests are those of the build before it (taken with its ofs-cli:
-    // `ofs-cli run programs/leo.asm --t-max 200 --record …`, the recording's end digest).
+    // `ofs-cli run programs/leo.asm --t-max 200 --record …`, the recording's end digest). Those
+    // builds had the telemetry block of the legacy map (sp started at 65232): so flown, the
+    // digests are theirs; under this build's map (sp from 64512) the flight is the same one,
+    // its rocket and readout bit for bit.
     void commandedFlightsAreUnchanged() {
         const auto leo = test::assembleProgramFile("programs/leo.asm");
-        Simulation plain(test::preset("earth"), leo);
-        Simulation named(scenarioText(R"({"attitude": "commanded"})"), leo);
+        Simulation plain(test::preset("earth"), leo, vm::kLegacyTelemetryBase);
+        Simulation named(scenarioText(R"({"attitude": "commanded"})"), leo,
+                         vm::kLegacyTelemetryBase);
         plain.run(50000);
         named.run(50000);
         QCOMPARE(plain.digest(), std::uint64_t{0x65f92ebabef65ad3});
@@ -193,11 +212,17 @@ private slots:
         QVERIFY(!plain.state().loop.attitude.has_value());
         const Readout r = plain.readout();
         QCOMPARE(r.bodyRates_degps, glm::dvec3(0.0));
+        Simulation grown(test::preset("earth"), leo);
+        grown.run(50000);
+        QVERIFY(sameFlight(grown, plain));
 
-        Simulation staged(test::preset("earth-2stage"),
-                          test::assembleProgramFile("programs/leo2.asm"));
+        const auto leo2 = test::assembleProgramFile("programs/leo2.asm");
+        Simulation staged(test::preset("earth-2stage"), leo2, vm::kLegacyTelemetryBase);
         staged.run(50000);
         QCOMPARE(staged.digest(), std::uint64_t{0x67600275eedd7a4a});
+        Simulation stagedGrown(test::preset("earth-2stage"), leo2);
+        stagedGrown.run(50000);
+        QVERIFY(sameFlight(stagedGrown, staged));
     }
 
     // (b) In vacuum, the engine steered 2° about body X turns the rocket about body X at

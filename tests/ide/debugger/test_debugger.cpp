@@ -289,8 +289,8 @@ private slots:
         QTRY_COMPARE(latest().pauseReason, PauseReason::Step);
         QTRY_COMPARE(latest().registers.pc, 11u);
         QCOMPARE(latest().runState, RunState::Paused);
-        QCOMPARE(latest().registers.r[0], 4u); // the subroutine ran
-        QCOMPARE(latest().registers.sp, 65232u);
+        QCOMPARE(latest().registers.r[0], 4u);                    // the subroutine ran
+        QCOMPARE(latest().registers.sp, ofs::vm::kTelemetryBase); // the block's first byte
         QCOMPARE(latest().instructions, 4u);
         QCOMPARE(editor_->executionLine(), 3);
         // Not on a call: one instruction.
@@ -323,7 +323,7 @@ private slots:
         QTRY_COMPARE(latest().pauseReason, PauseReason::Step);
         QTRY_COMPARE(latest().registers.pc, 11u);
         QCOMPARE(latest().registers.r[1], 120u);
-        QCOMPARE(latest().registers.sp, 65232u);
+        QCOMPARE(latest().registers.sp, ofs::vm::kTelemetryBase); // the block's first byte
     }
 
     void ctrlShiftF11StepsOutOfTheSubroutine() {
@@ -343,7 +343,7 @@ private slots:
         QTRY_COMPARE(latest().pauseReason, PauseReason::Step);
         QTRY_COMPARE(latest().registers.pc, 11u);
         QCOMPARE(latest().registers.r[0], 4u);
-        QCOMPARE(latest().registers.sp, 65232u);
+        QCOMPARE(latest().registers.sp, ofs::vm::kTelemetryBase); // the block's first byte
         QCOMPARE(stack->rowCount(), 0);
         QCOMPARE(editor_->executionLine(), 3);
         // Outside any subroutine, Step Out says so and does nothing.
@@ -377,7 +377,7 @@ private slots:
         QCOMPARE(cell(0, CallStackModel::ReturnColumn), QStringLiteral("outer+7 (line 4)"));
         QCOMPARE(cell(1, CallStackModel::RoutineColumn), QStringLiteral("outer"));
         QCOMPARE(cell(1, CallStackModel::ReturnColumn), QStringLiteral("0x0005 (line 1)"));
-        QCOMPARE(cell(1, CallStackModel::SlotColumn), QStringLiteral("0xFECC"));
+        QCOMPARE(cell(1, CallStackModel::SlotColumn), QStringLiteral("0xFBFC"));
         // The view in the Registers dock shows it.
         QCOMPARE(window_->registersDock()->callStackView()->model(), stack);
     }
@@ -394,13 +394,13 @@ private slots:
         QTest::keyClick(editor_, Qt::Key_F11);
         QTRY_COMPARE(latest().registers.pc, 6u);
         QCOMPARE(sp(RegistersModel::NameColumn), QStringLiteral("SP"));
-        QCOMPARE(sp(RegistersModel::ValueColumn), QStringLiteral("65232"));
+        QCOMPARE(sp(RegistersModel::ValueColumn), QStringLiteral("64512")); // the block's start
         QVERIFY(!regs->isChanged(RegistersModel::kSpRow));
         QTest::keyClick(editor_, Qt::Key_F11); // push
         QTRY_COMPARE(latest().registers.pc, 8u);
         QVERIFY(regs->isChanged(RegistersModel::kSpRow));
-        QCOMPARE(sp(RegistersModel::ValueColumn), QStringLiteral("65228"));
-        QCOMPARE(sp(RegistersModel::HexColumn), QStringLiteral("0xFECC"));
+        QCOMPARE(sp(RegistersModel::ValueColumn), QStringLiteral("64508"));
+        QCOMPARE(sp(RegistersModel::HexColumn), QStringLiteral("0xFBFC"));
         QCOMPARE(sp(RegistersModel::SignedColumn), QStringLiteral("4 byte(s) used"));
         QVERIFY(regs->data(regs->index(RegistersModel::kSpRow, RegistersModel::ValueColumn),
                            Qt::BackgroundRole)
