@@ -7,6 +7,7 @@
 #include "engine/io/resources.h"
 #include "engine/physics/units.h"
 #include "vm/assembler.h"
+#include "vm/telemetry_table.h"
 
 #include <algorithm>
 #include <cinttypes>
@@ -384,6 +385,15 @@ vm::AssembleOptions assembleOptionsOf(const RecordedProgram& program) {
     };
     return options;
 }
+
+// A word of the telemetry table is introduced by a recording version this build writes or an
+// older one: a newer one would be zeroed in the digests of this build's own recordings.
+#define OFS_TM_VERSION_CHECK(name, address, unit, desc, readout, conversion, condition, dock,      \
+                             version)                                                              \
+    static_assert(version >= Recording::kOldestVersion && version <= Recording::kVersion,          \
+                  #name ": its version must be a recording version of this build");
+OFS_TELEMETRY_TABLE(OFS_TM_VERSION_CHECK)
+#undef OFS_TM_VERSION_CHECK
 
 DigestForm recordedDigest(const Recording& recording) {
     return DigestForm{recording.version};

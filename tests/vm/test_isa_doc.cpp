@@ -251,6 +251,21 @@ private slots:
         }
     }
 
+    // The table's words lie in the block as whole doubles (8-aligned), each at its own address,
+    // and each is a predefined name of the assembler.
+    void theTelemetryTableIsWellFormed() {
+        std::map<std::uint32_t, const char*> byAddress;
+        for (const TelemetryTableRow& word : kTelemetryTable) {
+            QVERIFY2(word.address >= kTelemetryBase && word.address + 8 <= kTelemetryEnd,
+                     word.name);
+            QVERIFY2(word.address % 8 == 0, word.name);
+            QVERIFY2(byAddress.emplace(word.address, word.name).second, word.name);
+            QVERIFY2(QByteArray(word.name).startsWith("TM_"), word.name);
+            QVERIFY2(findPredefinedName(word.name), word.name);
+        }
+        QCOMPARE(byAddress.size(), std::size(kTelemetryTable));
+    }
+
     // docs/isa.md's telemetry table is the table's rows: each once, with its address, unit and
     // meaning, and none the table lacks.
     void theTelemetryTableIsTheTable() {

@@ -100,6 +100,23 @@ private slots:
         QVERIFY(holds("SP > 64000 && pc == 64"));
     }
 
+    // Every word of the telemetry table by its condition name and its predefined name, in any
+    // case: each reads its own word.
+    void everyTelemetryWordHasItsConditionName() {
+        int words = 0;
+#define OFS_TM_CHECK(name, address, unit, desc, readout, conversion, condition, ...)               \
+    ++words;                                                                                       \
+    m_.writeTelemetryDouble(address, 1000.0 + address);                                            \
+    QCOMPARE(value(condition), 1000.0 + address);                                                  \
+    QCOMPARE(value(#name), 1000.0 + address);                                                      \
+    QCOMPARE(value(QByteArray(condition).toUpper().constData()), 1000.0 + address);
+        OFS_TELEMETRY_TABLE(OFS_TM_CHECK)
+#undef OFS_TM_CHECK
+        QCOMPARE(words, 36);
+        QCOMPARE(value("vspeed"), 1000.0 + 65416);
+        QCOMPARE(value("moon_dist"), 1000.0 + 65280);
+    }
+
     void telemetryNamesReadInTheirUnitsInFullAndShortForm() {
         QVERIFY(holds("altitude > 100"));
         QVERIFY(holds("TM_ALTITUDE > 100"));
@@ -209,7 +226,9 @@ private slots:
         QVERIFY(!holds("0 / 0 == 0 / 0"));
     }
 
-    void anEmptyConditionAlwaysHolds() { QVERIFY(Condition{}.holds(m_)); }
+    void anEmptyConditionAlwaysHolds() {
+        QVERIFY(Condition{}.holds(m_));
+    }
 
     void theTextIsKeptTrimmed() {
         QCOMPARE(Condition::compile("  r3 == 0  ")->text(), std::string("r3 == 0"));
