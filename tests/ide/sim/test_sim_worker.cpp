@@ -229,6 +229,28 @@ private slots:
         QTRY_VERIFY(!rec.snapshots.empty() && rec.last().ticks == 1);
     }
 
+    // A recording flown before the telemetry block grew opens with its map: it reproduces, and
+    // the snapshots say where its stack starts (65232), for the Registers dock and the call
+    // stack. A program loaded after it flies the grown block again.
+    void aLegacyRecordingOpensWithItsMemoryMap() {
+        SimWorker worker([] { return makeFlightBackend(); });
+        QStringList notices;
+        QObject::connect(&worker, &SimWorker::notice, [&](const QString& n) { notices << n; });
+        SnapshotLog rec;
+        rec.attach(&worker);
+        worker.loadRecording(QStringLiteral(OFS_SOURCE_DIR "/tests/data/leo2_40s_v2.ofsflight"),
+                             assembled("halt\n"), {});
+        QTRY_VERIFY_WITH_TIMEOUT(!notices.isEmpty(), 60000);
+        QVERIFY2(notices.last().contains(QStringLiteral("reproduces bit for bit")),
+                 qPrintable(notices.last()));
+        QTRY_VERIFY(!rec.snapshots.empty());
+        QCOMPARE(rec.last().telemetryBase, ofs::vm::kLegacyTelemetryBase);
+        QCOMPARE(rec.last().registers.sp, ofs::vm::kLegacyTelemetryBase); // at the launch
+        worker.load(assembled("halt\n"), {});
+        QTRY_COMPARE(rec.last().telemetryBase, ofs::vm::kTelemetryBase);
+        QCOMPARE(rec.last().registers.sp, ofs::vm::kTelemetryBase);
+    }
+
     void controllerRunsTheWorkerOnItsOwnThread() {
         SimController sim([] { return makeComputerOnlyBackend(); });
         QSignalSpy spy(&sim, &SimController::snapshot);
