@@ -232,7 +232,8 @@ int replayCommand(const RunArgs& a) {
 
     std::optional<OutputFile> csv;
     if (!openCsv(a.csvPath, csv)) return kFileError;
-    Simulation simulation(replayed.scenario, replayed.programs.front());
+    Simulation simulation(replayed.scenario, replayed.programs.front(),
+                          recordedTelemetryBase(recording));
     // A flight recorded with a mission replays with it: its digests cover the mission's part.
     // It carries the mission's text (older recordings only its id, a shipped mission).
     if (!recording.mission.empty()) {

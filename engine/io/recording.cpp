@@ -7,6 +7,7 @@
 #include "engine/io/resources.h"
 #include "engine/physics/units.h"
 #include "vm/assembler.h"
+#include "vm/telemetry_table.h"
 
 #include <algorithm>
 #include <cinttypes>
@@ -390,8 +391,22 @@ vm::AssembleOptions assembleOptionsOf(const RecordedProgram& program) {
     return options;
 }
 
+// A word of the telemetry table is introduced by a recording version this build writes or an
+// older one: a newer one would be zeroed in the digests of this build's own recordings.
+#define OFS_TM_VERSION_CHECK(name, address, unit, desc, readout, conversion, condition, dock,      \
+                             version)                                                              \
+    static_assert(version >= Recording::kOldestVersion && version <= Recording::kVersion,          \
+                  #name ": its version must be a recording version of this build");
+OFS_TELEMETRY_TABLE(OFS_TM_VERSION_CHECK)
+#undef OFS_TM_VERSION_CHECK
+
 DigestForm recordedDigest(const Recording& recording) {
-    return recording.version >= 2 ? DigestForm::Current : DigestForm::BeforeStack;
+    return DigestForm{recording.version};
+}
+
+std::uint32_t recordedTelemetryBase(const Recording& recording) {
+    return recording.version >= Recording::kGrownTelemetryVersion ? vm::kTelemetryBase
+                                                                  : vm::kLegacyTelemetryBase;
 }
 
 FlightOptions recordedOptions(const Recording& recording) {
@@ -568,7 +583,7 @@ RecordedScenario missionScenario(const Mission& mission) {
 ReplayCheck replayRecording(const Recording& recording, const std::filesystem::path& presetDir) {
     const Scenario scenario = recordedScenario(recording.scenario, presetDir);
     const auto programs = assemblePrograms(recording);
-    Simulation simulation(scenario, programs.front());
+    Simulation simulation(scenario, programs.front(), recordedTelemetryBase(recording));
     if (auto mission = recordedMission(recording, presetDir))
         simulation.setMission(std::move(mission));
     ReplayObserver replay(recording, programs, nullptr);
@@ -578,6 +593,8 @@ ReplayCheck replayRecording(const Recording& recording, const std::filesystem::p
 
 bool flyRecording(Timeline& timeline, const Recording& recording,
                   const std::vector<std::shared_ptr<const vm::Program>>& programs) {
+    // Flown with another memory map, it cannot be the recorded flight.
+    if (timeline.present().telemetryBase() != recordedTelemetryBase(recording)) return false;
     std::size_t nextInput = 0;
     std::size_t nextProgram = 1; // programs are in tick order, the first from the launch
     while (!timeline.present().finished() && timeline.now().tick < recording.endTick) {

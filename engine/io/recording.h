@@ -9,7 +9,11 @@
 //
 // Version 1 is the format of builds before the stack pointer: the same fields without included
 // files, checked with the digest of those builds (DigestForm::BeforeStack), so that such
-// recordings still replay and check. A build writes the current version.
+// recordings still replay and check. Version 2 has the same fields as 3; both were flown with
+// the telemetry block at 65,232-65,535 (vm::kLegacyTelemetryBase: sp started there, and the
+// memory below it was the program's), version 3 with the block grown to 64,512-65,535. Each
+// replays with the map it was flown with (recordedTelemetryBase) and is checked with the digest
+// of its version (recordedDigest). A build writes the current version.
 //
 // A replay compares its own digests at the same ticks: the first checkpoint that differs
 // names the first tick known to diverge; the flights were identical up to the checkpoint
@@ -90,7 +94,9 @@ struct RecordedScenario {
 
 struct Recording {
     static constexpr std::string_view kFormat = "ofsflight";
-    static constexpr int kVersion = 2;
+    static constexpr int kVersion = 3;
+    // The first version flown with the grown telemetry block (vm::kTelemetryBase).
+    static constexpr int kGrownTelemetryVersion = 3;
     static constexpr int kOldestVersion = 1;
 
     int version = kVersion; // the one it was read in; toJson() writes kVersion
@@ -181,6 +187,9 @@ private:
 
 // The digest a recording's checkpoints were taken with.
 DigestForm recordedDigest(const Recording& recording);
+// The memory map it was flown with: vm::kTelemetryBase from version 3, before it
+// vm::kLegacyTelemetryBase. Pass it to the Simulation (or Timeline::Options) that replays it.
+std::uint32_t recordedTelemetryBase(const Recording& recording);
 
 // The FlightOptions a recording was flown with.
 FlightOptions recordedOptions(const Recording& recording);
@@ -206,7 +215,8 @@ RecordedScenario missionScenario(const Mission& mission);
 // Throws RecordingError or ScenarioError as the parts do.
 ReplayCheck replayRecording(const Recording& recording, const std::filesystem::path& presetDir);
 
-// Flies `recording` into `timeline`, which stands at its launch with `programs.front()`: the
+// Flies `recording` into `timeline`, which stands at its launch with `programs.front()` and
+// flies with the recording's map (Options::telemetryBase = recordedTelemetryBase): the
 // program changes and host inputs at their ticks, to the recorded end, so that the whole
 // flight is known for time travel. True when the end is the recorded one, bit for bit.
 bool flyRecording(Timeline& timeline, const Recording& recording,

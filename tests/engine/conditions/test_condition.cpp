@@ -1,5 +1,5 @@
-// The debugger's expression language (engine/conditions/condition.h): precedence, every kind of name,
-// memory reads, and errors that give a column and a hint.
+// The debugger's expression language (engine/conditions/condition.h): precedence, every kind of
+// name, memory reads, and errors that give a column and a hint.
 #include "engine/conditions/condition.h"
 #include "vm/assembler.h"
 #include "vm/memory_map.h"
@@ -95,8 +95,26 @@ private slots:
         QVERIFY(holds("F3 == 0"));
         QVERIFY(holds("zf && !cf"));
         QCOMPARE(value("pc"), 64.0);
-        QCOMPARE(value("sp"), 65232.0); // the stack pointer, empty stack
-        QVERIFY(holds("SP > 65000 && pc == 64"));
+        // The stack pointer, empty stack: the telemetry block's first byte.
+        QCOMPARE(value("sp"), static_cast<double>(vm::kTelemetryBase));
+        QVERIFY(holds("SP > 64000 && pc == 64"));
+    }
+
+    // Every word of the telemetry table by its condition name and its predefined name, in any
+    // case: each reads its own word.
+    void everyTelemetryWordHasItsConditionName() {
+        int words = 0;
+#define OFS_TM_CHECK(name, address, unit, desc, readout, conversion, condition, ...)               \
+    ++words;                                                                                       \
+    m_.writeTelemetryDouble(address, 1000.0 + address);                                            \
+    QCOMPARE(value(condition), 1000.0 + address);                                                  \
+    QCOMPARE(value(#name), 1000.0 + address);                                                      \
+    QCOMPARE(value(QByteArray(condition).toUpper().constData()), 1000.0 + address);
+        OFS_TELEMETRY_TABLE(OFS_TM_CHECK)
+#undef OFS_TM_CHECK
+        QCOMPARE(words, 36);
+        QCOMPARE(value("vspeed"), 1000.0 + 65416);
+        QCOMPARE(value("moon_dist"), 1000.0 + 65280);
     }
 
     void telemetryNamesReadInTheirUnitsInFullAndShortForm() {
@@ -208,7 +226,9 @@ private slots:
         QVERIFY(!holds("0 / 0 == 0 / 0"));
     }
 
-    void anEmptyConditionAlwaysHolds() { QVERIFY(Condition{}.holds(m_)); }
+    void anEmptyConditionAlwaysHolds() {
+        QVERIFY(Condition{}.holds(m_));
+    }
 
     void theTextIsKeptTrimmed() {
         QCOMPARE(Condition::compile("  r3 == 0  ")->text(), std::string("r3 == 0"));
