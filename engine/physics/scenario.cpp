@@ -43,38 +43,38 @@ namespace {
 class Differ {
 public:
     [[nodiscard]] const std::string& first() const { return first_; }
-    void operator()(const char* name, double a, double b) {
-        if (first_.empty() && std::memcmp(&a, &b, sizeof a) != 0) first_ = name;
+    void operator()(std::string_view name, double a, double b) {
+        if (first_.empty() && std::memcmp(&a, &b, sizeof a) != 0) first_ = std::string(name);
     }
     template <typename T>
-    requires(std::is_integral_v<T> || std::is_enum_v<T>) void operator()(const char* name, T a,
+    requires(std::is_integral_v<T> || std::is_enum_v<T>) void operator()(std::string_view name, T a,
                                                                          T b) {
-        if (first_.empty() && a != b) first_ = name;
+        if (first_.empty() && a != b) first_ = std::string(name);
     }
-    void operator()(const char* name, const glm::dvec3& a, const glm::dvec3& b) {
+    void operator()(std::string_view name, const glm::dvec3& a, const glm::dvec3& b) {
         for (int i = 0; i < 3; ++i)
             (*this)(name, a[i], b[i]);
     }
     template <typename T>
-    void operator()(const char* name, const std::optional<T>& a, const std::optional<T>& b) {
+    void operator()(std::string_view name, const std::optional<T>& a, const std::optional<T>& b) {
         if (!first_.empty()) return;
         if (a.has_value() != b.has_value())
-            first_ = name;
+            first_ = std::string(name);
         else if (a)
             (*this)(name, *a, *b);
     }
-    void operator()(const char* name, const InitialState& a, const InitialState& b) {
+    void operator()(std::string_view name, const InitialState& a, const InitialState& b) {
         (*this)(name, a.position_m, b.position_m);
         (*this)(name, a.velocity_mps, b.velocity_mps);
         (*this)(name, a.thrustAxis, b.thrustAxis);
     }
-    void operator()(const char* name, const AirStart& a, const AirStart& b) {
+    void operator()(std::string_view name, const AirStart& a, const AirStart& b) {
         (*this)(name, a.altitude_m, b.altitude_m);
         (*this)(name, a.verticalSpeed_mps, b.verticalSpeed_mps);
         (*this)(name, a.eastSpeed_mps, b.eastSpeed_mps);
         (*this)(name, a.northSpeed_mps, b.northSpeed_mps);
     }
-    void operator()(const char* name, const MoonSpec& a, const MoonSpec& b) {
+    void operator()(std::string_view name, const MoonSpec& a, const MoonSpec& b) {
         (*this)(name, a.mu_m3ps2, b.mu_m3ps2);
         (*this)(name, a.radius_m, b.radius_m);
         (*this)(name, a.orbitRadius_m, b.orbitRadius_m);
@@ -88,39 +88,32 @@ private:
     std::string first_;
 };
 
-void compareStage(Differ& d, const StageSpec& a, const StageSpec& b) {
-    d("rocket.stages.dry_mass_t", a.dryMass_kg, b.dryMass_kg);
-    d("rocket.stages.propellant_t", a.propellant_kg, b.propellant_kg);
-    d("rocket.stages.max_thrust_mn", a.maxThrust_N, b.maxThrust_N);
-    d("rocket.stages.isp_vacuum_s", a.ispVacuum_s, b.ispVacuum_s);
-    d("rocket.stages.isp_sea_level_s", a.ispSeaLevel_s, b.ispSeaLevel_s);
-    d("rocket.stages.gimbal_deg", a.gimbalRange_deg, b.gimbalRange_deg);
-    d("rocket.stages.length_m", a.length_m, b.length_m);
-    d("rocket.stages.diameter_m", a.diameter_m, b.diameter_m);
-    d("rocket.stages.tank_bottom_m", a.tankBottom_m, b.tankBottom_m);
-    d("rocket.stages.tank_top_m", a.tankTop_m, b.tankTop_m);
-    d("rocket.stages.cp_from_base_m", a.cpFromBase_m, b.cpFromBase_m);
+// Every figure of a stage; `prefix` names it as the file does ("rocket." for a rocket of one
+// stage, "rocket.stages." for a stack).
+void compareStage(Differ& d, const std::string& prefix, const StageSpec& a, const StageSpec& b) {
+    d(prefix + "dry_mass_t", a.dryMass_kg, b.dryMass_kg);
+    d(prefix + "propellant_t", a.propellant_kg, b.propellant_kg);
+    d(prefix + "max_thrust_mn", a.maxThrust_N, b.maxThrust_N);
+    d(prefix + "engine", a.engine, b.engine);
+    d(prefix + "isp_vacuum_s", a.ispVacuum_s, b.ispVacuum_s);
+    d(prefix + "isp_sea_level_s", a.ispSeaLevel_s, b.ispSeaLevel_s);
+    d(prefix + "mass_flow_kgps", a.massFlow_kgps, b.massFlow_kgps);
+    d(prefix + "min_flow_thrust_mn", a.minFlowThrust_N, b.minFlowThrust_N);
+    d(prefix + "gimbal_deg", a.gimbalRange_deg, b.gimbalRange_deg);
+    d(prefix + "length_m", a.length_m, b.length_m);
+    d(prefix + "diameter_m", a.diameter_m, b.diameter_m);
+    d(prefix + "tank_bottom_m", a.tankBottom_m, b.tankBottom_m);
+    d(prefix + "tank_top_m", a.tankTop(), b.tankTop());
+    d(prefix + "cp_from_base_m", a.cpFromBase_m, b.cpFromBase_m);
 }
 
 void compareRocket(Differ& d, const RocketSpec& a, const RocketSpec& b) {
-    d("rocket.dry_mass_t", a.dryMass_kg, b.dryMass_kg);
-    d("rocket.propellant_t", a.propellant_kg, b.propellant_kg);
-    d("rocket.max_thrust_mn", a.maxThrust_N, b.maxThrust_N);
-    d("rocket.engine", a.engine, b.engine);
-    d("rocket.isp_vacuum_s", a.ispVacuum_s, b.ispVacuum_s);
-    d("rocket.isp_sea_level_s", a.ispSeaLevel_s, b.ispSeaLevel_s);
-    d("rocket.mass_flow_kgps", a.massFlow_kgps, b.massFlow_kgps);
-    d("rocket.min_flow_thrust_mn", a.minFlowThrust_N, b.minFlowThrust_N);
-    d("rocket.diameter_m", a.diameter_m, b.diameter_m);
-    d("rocket.length_m", a.length_m, b.length_m);
-    d("rocket.gimbal_deg", a.gimbalRange_deg, b.gimbalRange_deg);
-    d("rocket.tank_bottom_m", a.tankBottom_m, b.tankBottom_m);
-    d("rocket.tank_top_m", a.tankTop_m, b.tankTop_m);
-    d("rocket.cp_from_base_m", a.cpFromBase_m, b.cpFromBase_m);
     d("rocket.rcs_torque_nm", a.rcsTorque_Nm, b.rcsTorque_Nm);
+    d("rocket.stages", a.staged, b.staged);
     d("rocket.stages", a.stages.size(), b.stages.size());
+    const std::string prefix = a.staged ? "rocket.stages." : "rocket.";
     for (std::size_t i = 0; i < a.stages.size() && i < b.stages.size(); ++i)
-        compareStage(d, a.stages[i], b.stages[i]);
+        compareStage(d, prefix, a.stages[i], b.stages[i]);
 }
 
 } // namespace
