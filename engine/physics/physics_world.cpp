@@ -2,6 +2,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <atomic>
 #include <vector>
 
 namespace ofs {
@@ -26,7 +27,48 @@ void place(btRigidBody& body, const BodyState& state) {
     body.setAngularVelocity(toBt(state.angularVelocity_radps));
 }
 
+std::atomic<bool> fullPipeline{false};
+
+// btDiscreteDynamicsWorld, but a substep of a world that holds one rigid body and nothing else
+// (no constraint, no action: step() and its free attitude) skips what only matters between two
+// objects: the AABB update, the broadphase and narrowphase, predictive contacts and the islands.
+// What is left is what Bullet 3.24's internalSingleStepSimulation does to a lone body, in its
+// order: the pre-tick callback, predictUnconstraintMotion (damping, none here), the solver's
+// group for the body alone (the same solveGroup that solveConstraints reaches through its island
+// callback: it adds force and torque impulses, and the implicit gyroscopic term, to the
+// velocities), integrateTransforms, updateActivationState, the post-tick callback. The bits are
+// the same as the whole pipeline's (engine_physics_world holds the two to it over long flights).
+class LoneBodyWorld : public btDiscreteDynamicsWorld {
+public:
+    using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
+
+protected:
+    void internalSingleStepSimulation(btScalar timeStep) override {
+        if (fullPipeline.load(std::memory_order_relaxed) || m_collisionObjects.size() != 1 ||
+            m_nonStaticRigidBodies.size() != 1 || m_constraints.size() != 0 ||
+            m_actions.size() != 0) {
+            btDiscreteDynamicsWorld::internalSingleStepSimulation(timeStep);
+            return;
+        }
+        if (m_internalPreTickCallback != nullptr) (*m_internalPreTickCallback)(this, timeStep);
+        predictUnconstraintMotion(timeStep);
+        getSolverInfo().m_timeStep = timeStep;
+        btCollisionObject* body = m_nonStaticRigidBodies[0];
+        m_constraintSolver->prepareSolve(1, 0);
+        m_constraintSolver->solveGroup(&body, 1, nullptr, 0, nullptr, 0, getSolverInfo(),
+                                       m_debugDrawer, m_dispatcher1);
+        m_constraintSolver->allSolved(getSolverInfo(), m_debugDrawer);
+        integrateTransforms(timeStep);
+        updateActivationState(timeStep);
+        if (m_internalTickCallback != nullptr) (*m_internalTickCallback)(this, timeStep);
+    }
+};
+
 } // namespace
+
+void setFullBulletPipeline(bool on) {
+    fullPipeline.store(on, std::memory_order_relaxed);
+}
 
 struct PhysicsWorld::Impl {
     double radius_m;
@@ -35,7 +77,7 @@ struct PhysicsWorld::Impl {
     btCollisionDispatcher dispatcher{&collisionConfiguration};
     btDbvtBroadphase broadphase;
     btSequentialImpulseConstraintSolver solver;
-    btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &collisionConfiguration};
+    LoneBodyWorld world{&dispatcher, &broadphase, &solver, &collisionConfiguration};
     btCylinderShape shape;
     std::unique_ptr<btRigidBody> body;
     btVector3 pendingForce{0, 0, 0};

@@ -43,6 +43,12 @@ struct GroundStep {
     bool pushed = false; // the ground pushed on the body in this substep
 };
 
+// A substep of a world holding the lone body (step(), in free flight) skips Bullet's collision
+// detection, which one body never needs, for the same bits. With this on (process-wide; off by
+// default) every substep runs Bullet's whole pipeline: for the tests that hold the two paths to
+// the same bits.
+void setFullBulletPipeline(bool on);
+
 class PhysicsWorld {
 public:
     PhysicsWorld(double radius_m, double length_m);

@@ -152,6 +152,48 @@ void checkEveryLeafMovesTheDigest(const Simulation& source, const FlightState& b
     }
 }
 
+// Bullet's whole pipeline for every substep while it lives (setFullBulletPipeline), whatever
+// a check in between returns by.
+struct FullBulletPipeline {
+    FullBulletPipeline() { setFullBulletPipeline(true); }
+    ~FullBulletPipeline() { setFullBulletPipeline(false); }
+    FullBulletPipeline(const FullBulletPipeline&) = delete;
+    FullBulletPipeline& operator=(const FullBulletPipeline&) = delete;
+};
+
+bool sameRocketBits(const RocketState& a, const RocketState& b) {
+    for (int i = 0; i < 3; ++i)
+        if (!sameBits(a.position_m[i], b.position_m[i]) ||
+            !sameBits(a.velocity_mps[i], b.velocity_mps[i]))
+            return false;
+    for (int i = 0; i < 4; ++i)
+        if (!sameBits(a.orientation[i], b.orientation[i])) return false;
+    return sameBits(a.propellant_kg, b.propellant_kg) && sameBits(a.thrust_N, b.thrust_N);
+}
+
+// Flies `scenario` with `program` twice, tick by tick: once as always (a lone body skips
+// Bullet's collision detection) and once through Bullet's whole pipeline. The rocket's bits
+// must agree after every tick, and the digest (every leaf of the state, the angular velocity
+// and the spent stages with them) every simulated second and at the end.
+void flyBothPipelines(const Scenario& scenario, const std::shared_ptr<const vm::Program>& program,
+                      int ticks) {
+    Simulation light(scenario, program);
+    Simulation full(scenario, program);
+    for (int i = 0; i < ticks; ++i) {
+        const TickStatus status = light.tick();
+        {
+            const FullBulletPipeline whole;
+            QCOMPARE(full.tick(), status);
+        }
+        if (!sameRocketBits(light.rocket(), full.rocket()))
+            QFAIL(qPrintable(QStringLiteral("the rocket differs after tick %1").arg(i + 1)));
+        if ((i + 1) % 250 == 0 || i + 1 == ticks || status != TickStatus::Done)
+            QCOMPARE(light.digest(), full.digest());
+        if (status != TickStatus::Done) break;
+    }
+    QCOMPARE(light.tickCount(), full.tickCount());
+}
+
 } // namespace
 
 class TestSimulation : public QObject {
@@ -861,6 +903,41 @@ loop:       add r0, r1
         for (int i = 0; i < 7; ++i)
             b.run(100);
         QCOMPARE(a.digest(), b.digest());
+    }
+
+    // The light substep of a lone body (no collision detection) against Bullet's whole
+    // pipeline: the same bits, in an ascent to orbit, a tumble in orbit with the gyroscopic
+    // term, an ascent turning under torques and a staged flight (joined, then the upper stage
+    // alone beside the spent one falling).
+    void aLoneBodyStepsToTheSameBitsAsBulletsWholePipeline() {
+        flyBothPipelines(preset("earth"), test::assembleProgramFile("programs/leo.asm"), 75000);
+    }
+
+    void aTumbleInOrbitStepsToTheSameBitsAsBulletsWholePipeline() {
+        const Scenario scenario = parseScenario(
+            R"({"preset": "leo-400", "attitude": "dynamic", "rocket": {"rcs_torque_nm": 100}})",
+            "test.json", test::presetDir());
+        flyBothPipelines(scenario, assembleOrDie(R"(
+        set r0, CMD_GYRO_X
+        fset f0, 100.0
+        cmd r0, f0
+        set r0, CMD_GYRO_Z
+        fset f0, -30.0
+        cmd r0, f0
+spin:   jmp spin
+)"),
+                         10000);
+    }
+
+    void aTurningAscentStepsToTheSameBitsAsBulletsWholePipeline() {
+        const Scenario scenario = parseScenario(R"({"preset": "earth", "attitude": "dynamic"})",
+                                                "test.json", test::presetDir());
+        flyBothPipelines(scenario, test::assembleProgramFile("programs/attitude_hold.asm"), 50000);
+    }
+
+    void aStagedFlightStepsToTheSameBitsAsBulletsWholePipeline() {
+        flyBothPipelines(preset("earth-2stage"), test::assembleProgramFile("programs/leo2.asm"),
+                         50000);
     }
 };
 

@@ -6,6 +6,7 @@
 #include <QTest>
 
 #include <cmath>
+#include <cstring>
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <string>
@@ -14,7 +15,50 @@ using namespace ofs;
 
 namespace {
 constexpr double h = 0.004;
+
+bool sameBits(double a, double b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
 }
+
+bool sameState(const BodyState& a, const BodyState& b) {
+    for (int i = 0; i < 3; ++i)
+        if (!sameBits(a.position_m[i], b.position_m[i]) ||
+            !sameBits(a.velocity_mps[i], b.velocity_mps[i]) ||
+            !sameBits(a.angularVelocity_radps[i], b.angularVelocity_radps[i]))
+            return false;
+    for (int i = 0; i < 4; ++i)
+        if (!sameBits(a.orientation[i], b.orientation[i])) return false;
+    return true;
+}
+
+// 10,000 substeps of an orbit at 400 km, in two worlds: one as always (the lone body skips
+// collision detection), one through Bullet's whole pipeline (setFullBulletPipeline). With
+// `torque`, the attitude is free and turns under it (the gyroscopic term on), its sign
+// flipping every 500 steps. Every bit of every state must agree.
+void flyBothPipelines(bool torque) {
+    PhysicsWorld light(0.6, 12.0);
+    PhysicsWorld full(0.6, 12.0);
+    BodyState a;
+    a.position_m = {6771e3, 0.0, 0.0};
+    a.velocity_mps = {0.0, 0.0, -7672.6};
+    a.orientation = glm::normalize(glm::dquat(0.9, 0.1, -0.3, 0.2));
+    a.angularVelocity_radps = {0.01, -0.002, 0.0};
+    BodyState b = a;
+    const glm::dvec3 inertia{1.2e5, 1.8e3, 1.2e5};
+    for (int i = 0; i < 10000; ++i) {
+        const double mass = 1e4 - 0.1 * i; // a burn: the mass properties change every step
+        const glm::dvec3 r = a.position_m;
+        const glm::dvec3 force = r * (-3.986004418e14 * mass / (glm::dot(r, r) * glm::length(r))) +
+                                 glm::dvec3(50.0, -20.0, 3e3);
+        const glm::dvec3 kick = ((i / 500) % 2 == 0 ? 1.0 : -1.0) * glm::dvec3(30.0, -5.0, 12.0);
+        a = light.step(a, force, mass, inertia * (mass / 1e4), h, torque ? &kick : nullptr);
+        setFullBulletPipeline(true);
+        b = full.step(b, force, mass, inertia * (mass / 1e4), h, torque ? &kick : nullptr);
+        setFullBulletPipeline(false);
+        if (!sameState(a, b)) QFAIL(("the states differ after step " + std::to_string(i)).c_str());
+    }
+}
+} // namespace
 
 class TestPhysicsWorld : public QObject {
     Q_OBJECT
@@ -102,6 +146,10 @@ private slots:
         QCOMPARE(sa.position_m.z, sb.position_m.z);
         QCOMPARE(sa.velocity_mps.z, sb.velocity_mps.z);
     }
+
+    void aLoneBodyStepsToTheSameBitsAsBulletsWholePipeline() { flyBothPipelines(false); }
+
+    void aTurningLoneBodyStepsToTheSameBitsAsBulletsWholePipeline() { flyBothPipelines(true); }
 
     void aJoinedStackOfOneIsTheSingleBody() {
         PhysicsWorld world(0.6, 12.0);
