@@ -1,6 +1,6 @@
 // Engine speed (issue targets):
 //  - one full tick (telemetry, a 400-instruction VM slice at 100 kHz, bus, Bullet substep,
-//    history) against one bare Bullet substep for the same body: target <= 2x;
+//    history) against one bare Bullet substep for the same body: target <= 1.5x;
 //  - orbital.asm headless, simulated seconds per wall second: target >= 2,000x (an hour < 2 s);
 //  - a 600 s ascent (BM_Ascent600s), one stage and two (joined bodies, then a spent stage
 //    falling beside the upper one): the real-time factor and the wall time per tick;
@@ -10,12 +10,12 @@
 // --t-max 10800 (see engine/README.md).
 //
 // The bare substep uses Bullet directly: it is the baseline the engine's tick is compared with.
-#include "engine/io/scenario_file.h"
 #include "engine/flight/headless_flight.h"
-#include "engine/physics/physics_world.h"
-#include "engine/physics/scenario.h"
 #include "engine/flight/simulation.h"
 #include "engine/flight/timeline.h"
+#include "engine/io/scenario_file.h"
+#include "engine/physics/physics_world.h"
+#include "engine/physics/scenario.h"
 #include "vm/assembler.h"
 #include "vm/include_files.h"
 
