@@ -338,7 +338,7 @@ private slots:
             stack->data(stack->index(0, CallStackModel::RoutineColumn), Qt::DisplayRole).toString(),
             QStringLiteral("double"));
         QCOMPARE(stack->frames()[0].returnAddress, 11u);
-        QCOMPARE(stack->frames()[0].slot, 65228u);
+        QCOMPARE(stack->frames()[0].slot, ofs::vm::kTelemetryBase - 4); // just below the block
         QTest::keyClick(editor_, Qt::Key_F11, Qt::ControlModifier | Qt::ShiftModifier);
         QTRY_COMPARE(latest().pauseReason, PauseReason::Step);
         QTRY_COMPARE(latest().registers.pc, 11u);
