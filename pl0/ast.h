@@ -35,6 +35,7 @@ struct Expression {
     std::int64_t intValue = 0;
     double realValue = 0.0;
     std::vector<std::unique_ptr<Expression>> operands; // Unary 1, Binary 2, Call its arguments
+    int height = 1; // the levels of the tree from here down (set by the parser, which bounds it)
     // Set by the checker.
     Type type = Type::None;
     const Declaration* declaration = nullptr; // a Name or Call that resolved to the program

@@ -1,5 +1,6 @@
 #include "pl0/parser.h"
 
+#include <algorithm>
 #include <array>
 
 namespace ofs::pl0 {
@@ -229,6 +230,7 @@ private:
 
     // ---- statements ---------------------------------------------------------------------
     std::unique_ptr<Statement> statement() {
+        heightReported_ = false; // one "expression too long" per statement
         auto s = std::make_unique<Statement>();
         const Token& t = peek();
         s->at = where(t);
@@ -326,7 +328,27 @@ private:
         e->op = op.text == "<>" ? "#" : op.text;
         e->operands.push_back(std::move(l));
         e->operands.push_back(std::move(r));
-        return e;
+        return bounded(op, std::move(e));
+    }
+
+    // `e` with its height, or, past kMaxExpressionHeight, an error at `at` and a leaf in its
+    // place: a chain of 60,000 terms is parsed to its end in a loop but never becomes a tree
+    // deeper than the limit, which the passes over it (and its destructor) recurse through.
+    std::unique_ptr<Expression> bounded(const Token& at, std::unique_ptr<Expression> e) {
+        for (const auto& operand : e->operands)
+            e->height = std::max(e->height, operand->height + 1);
+        if (e->height <= kMaxExpressionHeight) return e;
+        if (!heightReported_) {
+            heightReported_ = true;
+            error(at,
+                  "expression too long: more than " + std::to_string(kMaxExpressionHeight) +
+                      " levels of operators",
+                  "split the expression with a variable: t := a + b + …; x := t + …");
+        }
+        auto leaf = std::make_unique<Expression>();
+        leaf->kind = Expression::Kind::IntLiteral;
+        leaf->at = e->at;
+        return leaf;
     }
 
     std::unique_ptr<Expression> orExpression() {
@@ -393,7 +415,7 @@ private:
         e->at = where(op);
         e->op = op.text;
         e->operands.push_back(std::move(operand));
-        return e;
+        return bounded(op, std::move(e));
     }
     std::unique_ptr<Expression> literal0() {
         auto e = std::make_unique<Expression>();
@@ -428,6 +450,7 @@ private:
             if (at("(")) {
                 e->kind = Expression::Kind::Call;
                 arguments(e->operands);
+                e = bounded(t, std::move(e));
             } else {
                 e->kind = Expression::Kind::Name;
             }
@@ -447,6 +470,7 @@ private:
     std::size_t pos_ = 0;
     int depth_ = 0;
     bool failed_ = false;
+    bool heightReported_ = false;
     int lastLine_ = 0, lastColumn_ = 0;
 };
 

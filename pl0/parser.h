@@ -10,6 +10,10 @@ namespace ofs::pl0 {
 
 // Blocks, statements and expressions nest at most this deep.
 inline constexpr int kMaxNesting = 200;
+// An expression's tree is at most this many levels high: `1+1+…+1` with this many terms. Every
+// pass over the tree (the checker, the code generator, the debug information) recurses once a
+// level, so this bounds their stack (also under a sanitizer's larger frames).
+inline constexpr int kMaxExpressionHeight = 1000;
 
 Program parse(const std::vector<Token>& tokens, Diagnostics& diagnostics);
 

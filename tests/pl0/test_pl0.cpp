@@ -2,6 +2,7 @@
 // with the values it computes checked (not the text of the generated code); the errors a
 // student sees; and a differential test against a reference evaluator.
 #include "pl0/compiler.h"
+#include "pl0/parser.h"
 #include "vm/include_files.h"
 #include "vm/machine.h"
 #include "vm/memory_map.h"
@@ -396,6 +397,54 @@ private slots:
         std::string deep(5000, '(');
         const std::string e = compileErrors("var a;\nbegin a := " + deep + "1 end.");
         QVERIFY2(e.find("nested too deeply") != std::string::npos, e.c_str());
+    }
+
+    // `x := 1+1+…+1`: every pass over the tree recurses once a level, so a long flat chain
+    // crashed the compiler (and with it asm, run, grade and the IDE) from 17,500 terms.
+    static std::string chain(int terms, const std::string& op, const std::string& term) {
+        std::string out = term;
+        out.reserve(static_cast<std::size_t>(terms) * (op.size() + term.size()));
+        for (int i = 1; i < terms; ++i)
+            out += op + term;
+        return out;
+    }
+
+    void longChainsAreAnErrorNotACrash() {
+        struct Case {
+            int terms;
+            std::string declarations, target, op, term;
+        };
+        const Case cases[] = {
+            {20000, "var x;", "x", "+", "1"},          {60000, "var x;", "x", "+", "1"},
+            {60000, "var x: real;", "x", "*", "1.5"},  {50000, "var b;", "b", " and ", "(1 = 1)"},
+            {50000, "var b;", "b", " or ", "(1 = 1)"}, {50000, "var b;", "b", " and not ", "b"},
+        };
+        for (const Case& c : cases) {
+            const std::string source = c.declarations + "\nbegin\n  " + c.target +
+                                       " := " + chain(c.terms, c.op, c.term) + "\nend.";
+            const std::string e = compileErrors(source);
+            QVERIFY2(e.find("test.pl0:3:") != std::string::npos, e.substr(0, 300).c_str());
+            QVERIFY2(e.find("error: expression too long: more than " +
+                            std::to_string(pl0::kMaxExpressionHeight) + " levels of operators") !=
+                         std::string::npos,
+                     e.substr(0, 300).c_str());
+            QVERIFY2(e.find("split the expression with a variable") != std::string::npos,
+                     e.c_str());
+            QCOMPARE(std::count(e.begin(), e.end(), '\n'), 1); // one error, not one a term
+        }
+        // In a condition, an argument, a nested statement: the same.
+        const std::string sum = chain(30000, "+", "1");
+        for (const std::string& source :
+             {"var x;\nbegin if " + sum + " > 0 then x := 1 end.",
+              "var x;\nbegin while 0 < " + sum + " do x := 1 end.",
+              "var x;\nbegin x := abs(" + sum + ") end.",
+              "var x;\nbegin if 1 = 1 then begin x := -(" + sum + ") end end."}) {
+            const std::string e = compileErrors(source);
+            QVERIFY2(e.find("expression too long") != std::string::npos, e.substr(0, 300).c_str());
+        }
+        // Up to the limit a chain compiles, and computes what it says.
+        RUN_OK(p, "var x;\nbegin x := " + chain(pl0::kMaxExpressionHeight, "+", "1") + " end.");
+        QCOMPARE(p->integer("x"), pl0::kMaxExpressionHeight);
     }
 
     void everyLineMapsToItsCode() {
