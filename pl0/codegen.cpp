@@ -786,6 +786,9 @@ private:
             out_.push_back("include \"math.asm\"");
             map_.push_back(0);
         }
+        // The address after the last byte: build() tells a program too large by it.
+        out_.push_back(std::string(kEndLabel) + ":");
+        map_.push_back(0);
     }
 
     // r15 = trunc(f15) toward zero; NaN gives 0, beyond 32 bits the nearest end. Integer work

@@ -10,6 +10,7 @@
 #include "pl0/ast.h"
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace ofs::pl0 {
@@ -18,6 +19,9 @@ struct Generated {
     std::string assembly;
     std::vector<int> sourceLineOfAsmLine; // [asm line - 1] -> PL/0 line, 0 for none
 };
+
+// The label the generated code ends with: its address is the program's size in bytes.
+inline constexpr std::string_view kEndLabel = "pl0.end";
 
 Generated generate(const Program& program, const std::vector<std::string>& sourceLines);
 

@@ -4,6 +4,7 @@
 #include "pl0/codegen.h"
 #include "pl0/lexer.h"
 #include "pl0/parser.h"
+#include "vm/memory_map.h"
 
 #include <algorithm>
 
@@ -101,8 +102,28 @@ Pl0Program build(std::string_view source, const vm::AssembleOptions& options) {
     // never wrote; the generated code assembles unless the compiler has a bug or an include
     // is missing, and those errors say so.
     std::vector<vm::Diagnostic> diagnostics = out.compiled.diagnostics;
+    // Too large for the memory below the telemetry block: said as the program's size, not as
+    // the generated line the assembler stopped at.
+    const auto end = out.program.symbols.find(std::string(kEndLabel));
+    const bool tooLarge =
+        end != out.program.symbols.end() && end->second.value > vm::kTelemetryBase;
+    if (tooLarge) {
+        vm::Diagnostic d;
+        d.line = 1;
+        d.column = 1;
+        d.endColumn = 2;
+        d.message = "the program is " + std::to_string(end->second.value) + " bytes, the most is " +
+                    std::to_string(vm::kTelemetryBase);
+        d.hint = "code and variables must end below the telemetry block at address " +
+                 std::to_string(vm::kTelemetryBase);
+        diagnostics.push_back(std::move(d));
+    }
     for (vm::Diagnostic& d : out.program.diagnostics) {
         if (d.severity != vm::Diagnostic::Severity::Error) continue;
+        if (tooLarge && d.file.empty() &&
+            (d.message.starts_with("emits into the read-only") ||
+             d.message.starts_with("does not fit in memory")))
+            continue; // said above
         if (d.file.empty()) {
             d.message =
                 "in the generated assembly, line " + std::to_string(d.line) + ": " + d.message;

@@ -447,6 +447,22 @@ private slots:
         QCOMPARE(p->integer("x"), pl0::kMaxExpressionHeight);
     }
 
+    // A program over the memory below the telemetry block is told its size, not "emits into the
+    // read-only telemetry block" at a line of the generated assembly.
+    void aProgramTooLargeIsToldItsSize() {
+        std::string body;
+        for (int i = 0; i < 7000; ++i)
+            body += "  x := x + 1;\n";
+        const std::string e = compileErrors("var x;\nbegin\n" + body + "  x := 0\nend.");
+        QVERIFY2(e.find("test.pl0:1:1: error: the program is ") != std::string::npos,
+                 e.substr(0, 400).c_str());
+        QVERIFY2(e.find(" bytes, the most is " + std::to_string(vm::kTelemetryBase)) !=
+                     std::string::npos,
+                 e.substr(0, 400).c_str());
+        QVERIFY2(e.find("telemetry block (") == std::string::npos, e.substr(0, 400).c_str());
+        QVERIFY2(e.find("generated assembly") == std::string::npos, e.substr(0, 400).c_str());
+    }
+
     void everyLineMapsToItsCode() {
         RUN_OK(p, "var a;\nbegin\n  a := 1;\n  a := a + 1\nend.");
         QVERIFY(p->built.addressOfSourceLine(3).has_value());
