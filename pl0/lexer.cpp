@@ -126,14 +126,27 @@ private:
             return;
         }
         t.kind = Token::Kind::Integer;
-        // Integers are 32-bit; 2147483648 is allowed so that -2147483648 can be written.
-        if (text.size() > 10 || std::strtoll(text.c_str(), nullptr, 10) > 2147483648LL) {
+        // Integers are 32-bit. 2147483648 becomes a token so that the parser can take
+        // -2147483648 and refuse it anywhere else (parser.cpp, kMaxIntegerHint).
+        const std::size_t digits = text.find_first_not_of('0');
+        const std::string_view value = digits == std::string::npos
+                                           ? std::string_view("0")
+                                           : std::string_view(text).substr(digits);
+        if (value.size() > 10 ||
+            std::strtoll(std::string(value).c_str(), nullptr, 10) > 2147483648LL) {
+            const std::string shown = clipped(text);
             diagnostics_.error(t.line, t.column, static_cast<int>(text.size()),
-                               "integer " + text + " does not fit in 32 bits",
-                               "write it as a real (" + text + ".0) or use a smaller number");
+                               "integer " + shown + " does not fit in 32 bits",
+                               std::string(kMaxIntegerHint));
             return;
         }
-        t.intValue = std::strtoll(text.c_str(), nullptr, 10);
+        t.intValue = std::strtoll(std::string(value).c_str(), nullptr, 10);
+    }
+
+    // A number as a message echoes it: at most 80 bytes (a million digits are one line).
+    static std::string clipped(const std::string& text) {
+        constexpr std::size_t kMaxEcho = 80;
+        return text.size() <= kMaxEcho ? text : text.substr(0, kMaxEcho) + "…";
     }
 
     void symbol(Token& t) {

@@ -25,6 +25,9 @@ struct Token {
 // Longest source the compiler reads, and the longest name or number it keeps.
 inline constexpr std::size_t kMaxSourceBytes = 4 * 1024 * 1024;
 inline constexpr std::size_t kMaxTokenLength = 256;
+// The hint of every "does not fit in 32 bits".
+inline constexpr std::string_view kMaxIntegerHint =
+    "the largest integer is 2147483647; write 2147483648.0 for a real";
 
 std::vector<Token> tokenize(std::string_view source, Diagnostics& diagnostics);
 

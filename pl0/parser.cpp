@@ -142,7 +142,8 @@ private:
                 d->type = Type::Integer;
                 d->intValue = negative ? -v.intValue : v.intValue;
                 if (!negative && v.intValue > 2147483647)
-                    error(v, "integer does not fit in 32 bits");
+                    error(v, "integer " + v.text + " does not fit in 32 bits",
+                          std::string(kMaxIntegerHint));
                 next();
             } else if (v.kind == Token::Kind::Real) {
                 d->type = Type::Real;
@@ -423,7 +424,8 @@ private:
         e->at = where(peek());
         return e;
     }
-    std::unique_ptr<Expression> factor() {
+    // `negated`: right after a unary '-', where 2147483648 may stand (for -2147483648).
+    std::unique_ptr<Expression> factor(bool negated = false) {
         const Token& t = peek();
         if (at("-") || at("+")) {
             next();
@@ -431,7 +433,7 @@ private:
                 leave();
                 return literal0();
             }
-            auto e = unary(t, factor());
+            auto e = unary(t, factor(t.text == "-"));
             leave();
             return e;
         }
@@ -440,6 +442,9 @@ private:
         if (t.kind == Token::Kind::Integer) {
             e->kind = Expression::Kind::IntLiteral;
             e->intValue = t.intValue;
+            if (!negated && t.intValue > 2147483647)
+                error(t, "integer " + t.text + " does not fit in 32 bits",
+                      std::string(kMaxIntegerHint));
             next();
         } else if (t.kind == Token::Kind::Real) {
             e->kind = Expression::Kind::RealLiteral;

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <random>
 
 using namespace ofs;
@@ -445,6 +446,38 @@ private slots:
         // Up to the limit a chain compiles, and computes what it says.
         RUN_OK(p, "var x;\nbegin x := " + chain(pl0::kMaxExpressionHeight, "+", "1") + " end.");
         QCOMPARE(p->integer("x"), pl0::kMaxExpressionHeight);
+    }
+
+    // 2147483648 was stored as -2147483648 (and -2147483648.0 in a real): only -2147483648
+    // may be written, the rest is refused with the way out.
+    void integersBeyond32BitsAreRefused() {
+        for (const std::string& source :
+             {std::string("var x;\nbegin x := 2147483648 end."),
+              std::string("var x: real;\nbegin x := 2147483648 end."),
+              std::string("var x;\nbegin x := 1 - 2147483648 end."),
+              std::string("const c = 2147483648;\nvar x;\nbegin x := c end."),
+              std::string("var x;\nbegin x := 99999999999 end.")}) {
+            const std::string e = compileErrors(source);
+            QVERIFY2(e.find("does not fit in 32 bits (the largest integer is 2147483647; write "
+                            "2147483648.0 for a real)") != std::string::npos,
+                     (source + "\n" + e).c_str());
+        }
+        RUN_OK(p, "const c = -2147483648;\nvar x, y; z: real;\n"
+                  "begin x := -2147483648; y := c; z := -2147483648 end.");
+        QCOMPARE(p->integer("x"), std::numeric_limits<std::int32_t>::min());
+        QCOMPARE(p->integer("y"), std::numeric_limits<std::int32_t>::min());
+        QCOMPARE(p->real("z"), -2147483648.0);
+        RUN_OK(q, "var x: real;\nbegin x := 2147483648.0 end.");
+        QCOMPARE(q->real("x"), 2147483648.0);
+    }
+
+    // A million digits made a 2 MB message: a value is echoed at most 80 bytes.
+    void aHugeNumberIsEchoedClipped() {
+        const std::string digits(1'000'000, '7');
+        const std::string e = compileErrors("var x;\nbegin x := " + digits + " end.");
+        QVERIFY2(e.find("does not fit in 32 bits") != std::string::npos, e.substr(0, 300).c_str());
+        QVERIFY2(e.find(std::string(80, '7') + "…") != std::string::npos, e.substr(0, 300).c_str());
+        QVERIFY2(e.size() < 1000, e.substr(0, 300).c_str());
     }
 
     // A program over the memory below the telemetry block is told its size, not "emits into the
