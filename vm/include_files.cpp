@@ -70,6 +70,11 @@ IncludeLookup lookOnDisk(std::string_view name, std::string_view from,
     for (const fs::path& path : candidates(name, from, libraryDirs)) {
         std::error_code error;
         const fs::file_status status = fs::status(path, error);
+        if (error == std::errc::too_many_symbolic_link_levels) {
+            if (problem.empty())
+                problem = path.string() + " is a loop of symbolic links (too many levels of links)";
+            continue;
+        }
         if (error || !fs::exists(status)) continue;
         if (fs::is_regular_file(status)) return readFile(path);
         if (problem.empty())

@@ -281,6 +281,26 @@ private slots:
             assemble("include \"../prog/self.asm\"\nhalt\n", fileOptions(self, {lib}));
         QVERIFY2(findError(s, "cannot include itself"), allDiagnostics(s).c_str());
     }
+    // A symbolic link loop said "no such file": it is a loop.
+    void aSymbolicLinkLoopIsSaidToBeOne() {
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        const std::filesystem::path root = dir.path().toStdString();
+        std::filesystem::create_symlink(root / "a.asm", root / "b.asm");
+        std::filesystem::create_symlink(root / "b.asm", root / "a.asm");
+        std::filesystem::create_symlink(root / "self.asm", root / "self.asm");
+        const IncludeResolver find = diskIncludes({});
+        const std::string from = (root / "main.asm").string();
+        for (const char* name : {"a.asm", "self.asm"}) {
+            const IncludeLookup found = find(name, from);
+            QVERIFY(!found.found);
+            QVERIFY2(found.error == (root / name).string() +
+                                        " is a loop of symbolic links (too many levels of links)",
+                     found.error.c_str());
+        }
+        const Program p = assemble("include \"a.asm\"\nhalt\n", fileOptions(root / "main.asm"));
+        QVERIFY2(findError(p, "is a loop of symbolic links"), allDiagnostics(p).c_str());
+    }
     void theShippedLibraryIsFoundInTheSourceTreeOrWhereTheEnvironmentSays() {
         // A build run where it was built (no share/ofs/programs beside the executable).
         qunsetenv("OFS_PROGRAMS_DIR");
