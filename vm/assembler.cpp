@@ -43,6 +43,8 @@ constexpr Directive kDirectives[] = {
 
 std::vector<std::string> splitLines(std::string_view source) {
     std::vector<std::string> lines;
+    // Exactly: growing by doubling would hold up to three times the table while it moves.
+    lines.reserve(static_cast<std::size_t>(std::count(source.begin(), source.end(), '\n')) + 1);
     std::size_t start = 0;
     while (start < source.size()) {
         std::size_t end = source.find('\n', start);
@@ -173,7 +175,6 @@ public:
 
     Program run() {
         owner_.assign(kMemorySize, 0);
-        statements_.reserve(program_.lines.size());
         std::vector<int> chain{0};
         readFile(0, chain);
         resolveConstants();
@@ -193,6 +194,11 @@ private:
 
     void report(Diagnostic::Severity severity, int line, int column, int endColumn,
                 std::string message, std::string hint = {}) {
+        if (full()) {
+            if (omitted_++ == 0) firstOmitted_ = {line, column};
+            omittedErrors_ = omittedErrors_ || severity == Diagnostic::Severity::Error;
+            return;
+        }
         Diagnostic d;
         d.severity = severity;
         d.line = line;
@@ -202,6 +208,21 @@ private:
         d.hint = std::move(hint);
         program_.diagnostics.push_back(std::move(d));
     }
+    // kMaxDiagnostics are kept; the rest are counted, and told in one last diagnostic.
+    bool full() const { return program_.diagnostics.size() >= kMaxDiagnostics; }
+    void reportOmitted() {
+        if (omitted_ == 0) return;
+        Diagnostic d;
+        d.severity = omittedErrors_ ? Diagnostic::Severity::Error : Diagnostic::Severity::Warning;
+        d.line = firstOmitted_.first;
+        d.column = firstOmitted_.second;
+        d.endColumn = d.column + 1;
+        d.message = "too many errors and warnings: " + std::to_string(omitted_) +
+                    " more from here on are not shown";
+        d.hint = "fix the first ones and assemble again";
+        program_.diagnostics.push_back(std::move(d));
+    }
+
     void error(int line, const Token& at, std::string message, std::string hint = {}) {
         report(Diagnostic::Severity::Error, line, at.column, at.endColumn, std::move(message),
                std::move(hint));
@@ -213,13 +234,23 @@ private:
 
     // "line 7", or "line 7 of lib/math.asm" for an included line: a line named in a message.
     std::string lineText(int line) const {
-        const LineRef ref = lines_[static_cast<std::size_t>(line) - 1];
+        const LineRef ref = refOf(line);
         std::string out = "line " + std::to_string(ref.line);
         if (ref.file != 0) out += " of " + fileName(ref.file);
         return out;
     }
     std::string fileName(int file) const { return program_.fileNameOf(file, "the program"); }
-    int fileOfLine(int line) const { return lines_[static_cast<std::size_t>(line) - 1].file; }
+    int fileOfLine(int line) const { return refOf(line).file; }
+
+    // The file and line of line `line` (numbered across all files): a run a file's stretch of
+    // lines read without an include between, so that a line costs no memory of its own.
+    LineRef refOf(int line) const {
+        const auto run = std::upper_bound(runs_.begin(), runs_.end(), line,
+                                          [](int l, const LineRun& r) { return l < r.first; });
+        if (run == runs_.begin()) return {};
+        const LineRun& r = *(run - 1);
+        return LineRef{r.file, r.firstLocal + (line - r.first)};
+    }
 
     // ---- includes ----------------------------------------------------------------------------
 
@@ -228,15 +259,36 @@ private:
     void readFile(int file, std::vector<int>& chain) {
         // Looked up again each time: an include adds files, which may move the lists (the lines'
         // own characters stay where they are, so the statements' tokens do too).
+        bool runOpen = false;
         for (std::size_t i = 0; i < program_.linesOf(file).size(); ++i) {
-            lines_.push_back(LineRef{file, static_cast<int>(i) + 1});
-            const int line = static_cast<int>(lines_.size());
-            statements_.push_back(parseLine(program_.linesOf(file)[i], line));
-            placeStatement(statements_.back());
-            if (statements_.back().kind == StatementKind::Include && !statements_.back().broken) {
-                const Statement st = statements_.back();
+            const int line = ++lineCount_;
+            if (!runOpen) runs_.push_back(LineRun{line, file, static_cast<int>(i) + 1});
+            runOpen = true;
+            Statement st = parseLine(program_.linesOf(file)[i], line);
+            placeStatement(st);
+            if (st.kind == StatementKind::Include && !st.broken) {
                 include(st, file, static_cast<int>(i) + 1, chain);
+                runOpen = false;
+            } else if (keep(st)) {
+                statements_.push_back(std::move(st));
             }
+        }
+    }
+
+    // Whether pass 2 needs the statement: one that emits bytes, or may say something about its
+    // operands. Once the memory is full (or the diagnostics are), a statement that does not
+    // emit has nothing left to say that would be shown, so a 16 MiB file keeps at most what
+    // fits in the memory (not a statement a line).
+    bool keep(const Statement& st) const {
+        switch (st.kind) {
+        case StatementKind::Instruction:
+        case StatementKind::Db:
+        case StatementKind::Dw:
+        case StatementKind::Dd:
+        case StatementKind::Byte:
+            return st.emits || (!memoryFull_ && !full());
+        default:
+            return false;
         }
     }
 
@@ -397,6 +449,10 @@ private:
     }
 
     void reportUnknownWord(const Statement& st, std::string_view rest) {
+        if (full()) { // not shown: no hint to look for
+            error(st.line, st.word, {});
+            return;
+        }
         const std::string lower = toLower(st.word.text);
         // The nearest mnemonic or directive; on a tie the longer common prefix wins (vxnz: vxor,
         // not vand), then table order.
@@ -695,6 +751,7 @@ private:
         if (st.size <= 0) return;
         const Token at{st.word.text, st.column, st.endColumn};
         if (end > kTelemetryBase) {
+            memoryFull_ = true;
             if (!overflowReported_) {
                 overflowReported_ = true;
                 if (end > kMemorySize)
@@ -735,7 +792,7 @@ private:
                   "first defined at " + lineText(it->second.symbol.line));
             return false;
         }
-        order_.push_back(name);
+        order_.push_back(&*it);
         if (const PredefinedName* predefined = findPredefinedName(name))
             warning(line, token,
                     std::string(what) + " " + quoted(name) + " shadows the predefined name (" +
@@ -822,9 +879,9 @@ private:
     // ---- names -------------------------------------------------------------------------------
 
     void resolveConstants() {
-        for (const std::string& name : order_) {
-            Entry& entry = symbols_.at(name);
-            if (!entry.resolved) resolveConstant(entry, name, 0);
+        for (SymbolNode* node : order_) {
+            Entry& entry = node->second;
+            if (!entry.resolved) resolveConstant(entry, node->first, 0);
         }
     }
 
@@ -985,7 +1042,7 @@ private:
         SourceSpan span;
         span.address = static_cast<std::uint32_t>(st.address);
         span.size = static_cast<std::uint32_t>(st.size);
-        const LineRef ref = lines_[static_cast<std::size_t>(st.line) - 1];
+        const LineRef ref = refOf(st.line);
         span.line = ref.line;
         span.file = ref.file;
         span.column = st.column;
@@ -1110,8 +1167,9 @@ private:
     // ---- results -----------------------------------------------------------------------------
 
     void reportUnusedLabels() {
-        for (const std::string& name : order_) {
-            const Entry& entry = symbols_.at(name);
+        for (const SymbolNode* node : order_) {
+            const std::string& name = node->first;
+            const Entry& entry = node->second;
             // A library's routines are there to be picked from: only the program's own count.
             if (entry.symbol.kind == Symbol::Kind::Label && !entry.used &&
                 fileOfLine(entry.symbol.line) == 0)
@@ -1123,13 +1181,16 @@ private:
     }
 
     void finish() {
-        for (const std::string& name : order_) {
-            Symbol symbol = symbols_.at(name).symbol;
-            const LineRef ref = lines_[static_cast<std::size_t>(symbol.line) - 1];
+        // Moved, not copied, into the program's table: a file of labels holds one table at a time.
+        for (const SymbolNode* node : order_) {
+            Symbol symbol = node->second.symbol;
+            const LineRef ref = refOf(symbol.line);
             symbol.line = ref.line;
             symbol.file = ref.file;
-            program_.symbols.emplace(name, symbol);
+            auto handle = symbols_.extract(node->first);
+            program_.symbols.emplace(std::move(handle.key()), symbol);
         }
+        order_.clear();
         std::stable_sort(
             program_.spans.begin(), program_.spans.end(),
             [](const SourceSpan& a, const SourceSpan& b) { return a.address < b.address; });
@@ -1137,8 +1198,9 @@ private:
                          [](const Diagnostic& a, const Diagnostic& b) {
                              return a.line != b.line ? a.line < b.line : a.column < b.column;
                          });
+        reportOmitted(); // last, after the ones it follows
         for (Diagnostic& d : program_.diagnostics) {
-            const LineRef ref = lines_[static_cast<std::size_t>(d.line) - 1];
+            const LineRef ref = refOf(d.line);
             d.line = ref.line;
             if (ref.file != 0) d.file = fileName(ref.file);
         }
@@ -1146,16 +1208,27 @@ private:
 
     const AssembleOptions& options_;
     Program program_;
-    std::vector<LineRef> lines_;          // every line read, numbered from 1 across all files
+    struct LineRun {
+        int first = 0; // the first line of the run, numbered from 1 across all files
+        int file = 0;
+        int firstLocal = 0; // its number in its file
+    };
+    std::vector<LineRun> runs_;           // sorted by first
+    int lineCount_ = 0;                   // every line read, across all files
     std::vector<std::string> identities_; // of program_.includes, index for index
     std::vector<Statement> statements_;
     std::unordered_map<std::string, Entry> symbols_;
-    std::vector<std::string> order_; // symbol names in definition order
+    using SymbolNode = std::unordered_map<std::string, Entry>::value_type;
+    std::vector<SymbolNode*> order_; // symbols_'s entries in definition order (nodes stay put)
     std::unordered_map<std::string, std::string> hintCache_;
     std::vector<int> owner_; // the line that emitted each byte, 0 for none
     std::int64_t location_ = 0;
     bool overflowReported_ = false;
-    std::string afterTerminator_; // the halt/jmp/jmpr just placed, as written; empty otherwise
+    bool memoryFull_ = false; // a statement went past the memory below the telemetry block
+    std::size_t omitted_ = 0; // diagnostics past kMaxDiagnostics
+    bool omittedErrors_ = false;
+    std::pair<int, int> firstOmitted_; // its line and column
+    std::string afterTerminator_;      // the halt/jmp/jmpr just placed, as written; empty otherwise
 };
 
 } // namespace

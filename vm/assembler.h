@@ -89,6 +89,9 @@ struct AssembleOptions {
 // kMaxIncludedFiles files besides its own.
 inline constexpr int kMaxIncludeDepth = 64;
 inline constexpr int kMaxIncludedFiles = 1024;
+// At most this many diagnostics are kept (a last one says how many more there were): a
+// 16 MiB file of typos would otherwise keep a message a line.
+inline constexpr std::size_t kMaxDiagnostics = 1000;
 
 struct Program {
     std::vector<std::uint8_t> image; // from address 0 up to the highest byte emitted

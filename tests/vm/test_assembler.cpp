@@ -871,8 +871,50 @@ private slots:
         QElapsedTimer timer;
         timer.start();
         const Program program = assemble(source);
-        QCOMPARE(program.errorCount(), 3'000);
+        // kMaxDiagnostics of them, and one that counts the rest.
+        QCOMPARE(program.errorCount(), static_cast<int>(kMaxDiagnostics) + 1);
+        // (the rest of the errors, and the 3,000 unused labels' warnings)
+        QCOMPARE(program.diagnostics.back().message,
+                 "too many errors and warnings: " + std::to_string(6'000 - kMaxDiagnostics) +
+                     " more from here on are not shown");
         QVERIFY2(timer.elapsed() < 3000, qPrintable(QString("took %1 ms").arg(timer.elapsed())));
+    }
+
+    // A 16 MiB file of typos kept a message a line (1.6 GB): at most kMaxDiagnostics are kept,
+    // sorted by line, the last saying how many more there were and where they begin.
+    void diagnosticsStopAtTheLimit() {
+        std::string source;
+        for (int i = 0; i < 5'000; ++i)
+            source += "nop\n";
+        const Program program = assemble(source);
+        QCOMPARE(program.diagnostics.size(), kMaxDiagnostics + 1);
+        QCOMPARE(program.diagnostics.front().line, 1);
+        QCOMPARE(program.diagnostics.back().line, static_cast<int>(kMaxDiagnostics) + 1);
+        QCOMPARE(program.diagnostics.back().message,
+                 std::string("too many errors and warnings: 4000 more from here on are not shown"));
+        QVERIFY(!program.ok());
+    }
+
+    // Comment lines, labels and lines past the end of the memory keep no statement for pass 2;
+    // what is left still assembles to the same bytes, source map and diagnostics.
+    void linesThatEmitNothingAreNotKept() {
+        std::string source = "start: set r0, 1\n";
+        for (int i = 0; i < 20'000; ++i)
+            source += "; a comment\n\nl" + std::to_string(i) + ":\n";
+        source += "  add r0, r0\n  jmp start\n";
+        const Program p = assemble(source);
+        QVERIFY2(p.ok(), p.diagnostics.empty() ? "" : p.diagnostics[0].message.c_str());
+        QCOMPARE(p.spans.size(), std::size_t{3});
+        QCOMPARE(p.spans[1].line, 3 * 20'000 + 2);
+        QCOMPARE(p.symbols.at("l19999").line, 3 * 20'000 + 1);
+        // Past the memory: one error for the overflow, and an undefined name before it is told.
+        std::string big = "jmp nowhere\n";
+        for (int i = 0; i < 40'000; ++i)
+            big += "add r0, r1\n";
+        const Program q = assemble(big);
+        QCOMPARE(q.errorCount(), 2);
+        QVERIFY(q.diagnostics[0].message.find("undefined label 'nowhere'") != std::string::npos);
+        QVERIFY(q.diagnostics.back().message.find("telemetry block") != std::string::npos);
     }
 };
 
