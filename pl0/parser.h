@@ -13,7 +13,7 @@ inline constexpr int kMaxNesting = 200;
 // An expression's tree is at most this many levels high: `1+1+…+1` with this many terms. Every
 // pass over the tree (the checker, the code generator, the debug information) recurses once a
 // level, so this bounds their stack (also under a sanitizer's larger frames).
-inline constexpr int kMaxExpressionHeight = 1000;
+inline constexpr int kMaxExpressionHeight = 500;
 
 Program parse(const std::vector<Token>& tokens, Diagnostics& diagnostics);
 

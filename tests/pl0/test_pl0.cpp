@@ -431,7 +431,10 @@ private slots:
                      e.substr(0, 300).c_str());
             QVERIFY2(e.find("split the expression with a variable") != std::string::npos,
                      e.c_str());
-            QCOMPARE(std::count(e.begin(), e.end(), '\n'), 1); // one error, not one a term
+            // One error, not one a term; first (past kMaxTokens, the lexer's comes after it).
+            QVERIFY2(e.substr(0, e.find('\n')).find("expression too long") != std::string::npos,
+                     e.substr(0, 300).c_str());
+            QVERIFY2(std::count(e.begin(), e.end(), '\n') <= 3, e.c_str());
         }
         // In a condition, an argument, a nested statement: the same.
         const std::string sum = chain(30000, "+", "1");
@@ -442,6 +445,22 @@ private slots:
               "var x;\nbegin if 1 = 1 then begin x := -(" + sum + ") end end."}) {
             const std::string e = compileErrors(source);
             QVERIFY2(e.find("expression too long") != std::string::npos, e.substr(0, 300).c_str());
+        }
+        // The deepest a program may be: statements nested to the limit around expressions as
+        // high as the limit, each pass recursing through both (this must hold under ASan too).
+        for (const std::string& op :
+             {std::string("+"), std::string(" and "), std::string(" or ")}) {
+            const int levels = pl0::kMaxNesting - 8;
+            std::string source = "var x;\nbegin\n";
+            for (int i = 0; i < levels; ++i)
+                source += "if x = 0 then\n";
+            const int height = pl0::kMaxExpressionHeight - 1; // and one for '>' or the '='
+            source += "if " +
+                      (op == "+" ? chain(height, op, "x") + " > 0" : chain(height, op, "(x = 0)")) +
+                      " then\n";
+            source += "x := " + chain(pl0::kMaxExpressionHeight, "+", "1") + "\nend.";
+            const pl0::Compiled c = pl0::compile(source);
+            QVERIFY2(c.ok(), c.diagnostics.empty() ? "" : c.diagnostics[0].message.c_str());
         }
         // Up to the limit a chain compiles, and computes what it says.
         RUN_OK(p, "var x;\nbegin x := " + chain(pl0::kMaxExpressionHeight, "+", "1") + " end.");
