@@ -69,8 +69,11 @@ Compiled compile(std::string_view source) {
         out.diagnostics = diagnostics.take();
         return out;
     }
-    const std::vector<Token> tokens = tokenize(source, diagnostics);
-    Program program = parse(tokens, diagnostics);
+    Program program;
+    { // the tokens go before the tree is checked and compiled: one of the two at a time
+        const std::vector<Token> tokens = tokenize(source, diagnostics);
+        program = parse(tokens, diagnostics);
+    }
     if (!diagnostics.hasErrors()) check(program, diagnostics);
     if (!diagnostics.hasErrors()) {
         const std::vector<std::string> lines = splitLines(source);

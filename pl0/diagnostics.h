@@ -16,10 +16,16 @@ public:
     void warning(int line, int column, int length, std::string message, std::string hint = {});
     [[nodiscard]] bool hasErrors() const;
     [[nodiscard]] const std::vector<Diagnostic>& all() const { return list_; }
-    std::vector<Diagnostic> take() { return std::move(list_); }
+    // All of them; past vm::kMaxDiagnostics, one last that counts the rest (a 4 MiB file of
+    // stray characters would otherwise keep a message a byte).
+    std::vector<Diagnostic> take();
 
 private:
+    void add(Diagnostic d);
     std::vector<Diagnostic> list_;
+    std::size_t omitted_ = 0;
+    bool omittedErrors_ = false;
+    int omittedLine_ = 0, omittedColumn_ = 0;
 };
 
 // The nearest of `candidates` to `name` (the assembler's rule: edit distance, then the longest

@@ -29,6 +29,14 @@ public:
     std::vector<Token> run() {
         std::vector<Token> tokens;
         while (skipBlanksAndComments()) {
+            if (tokens.size() >= kMaxTokens) {
+                diagnostics_.error(line_, column(), 1,
+                                   "the program has more than " + std::to_string(kMaxTokens) +
+                                       " names, numbers and symbols",
+                                   "a program that fits in the memory has far fewer; is this "
+                                   "file generated?");
+                break;
+            }
             Token t;
             t.line = line_;
             t.column = column();

@@ -25,6 +25,10 @@ struct Token {
 // Longest source the compiler reads, and the longest name or number it keeps.
 inline constexpr std::size_t kMaxSourceBytes = 4 * 1024 * 1024;
 inline constexpr std::size_t kMaxTokenLength = 256;
+// The most tokens a program may have. A program that fits in the flight computer's memory has
+// far fewer (every statement is bytes of code); the limit bounds the compiler's memory, which
+// grows with the tokens and the tree (`x:=1;` over 4 MiB needed 818 MB).
+inline constexpr std::size_t kMaxTokens = 262'144;
 // The hint of every "does not fit in 32 bits".
 inline constexpr std::string_view kMaxIntegerHint =
     "the largest integer is 2147483647; write 2147483648.0 for a real";

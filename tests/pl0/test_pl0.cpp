@@ -515,6 +515,27 @@ private slots:
         QVERIFY2(e.find("generated assembly") == std::string::npos, e.substr(0, 400).c_str());
     }
 
+    // `x:=1;` over 4 MiB needed 818 MB (64 bytes a token, a tree node a token, a line of
+    // generated assembly a node): past kMaxTokens the lexer stops, with an error.
+    void tooManyTokensIsAnError() {
+        std::string body;
+        for (std::size_t i = 0; i < pl0::kMaxTokens / 4 + 10; ++i)
+            body += "x:=1;";
+        const pl0::Compiled c = pl0::compile("var x;\nbegin\n" + body + "x := 1\nend.");
+        QVERIFY(!c.ok());
+        QCOMPARE(c.diagnostics.front().message, "the program has more than " +
+                                                    std::to_string(pl0::kMaxTokens) +
+                                                    " names, numbers and symbols");
+    }
+
+    // Past vm::kMaxDiagnostics the rest are counted in one last message.
+    void diagnosticsStopAtTheLimit() {
+        const pl0::Compiled c = pl0::compile("begin\n" + std::string(5000, '$') + "\nend.");
+        QCOMPARE(c.diagnostics.size(), vm::kMaxDiagnostics + 1);
+        QCOMPARE(c.diagnostics.back().message,
+                 std::string("too many errors and warnings: 4000 more from here on are not shown"));
+    }
+
     void everyLineMapsToItsCode() {
         RUN_OK(p, "var a;\nbegin\n  a := 1;\n  a := a + 1\nend.");
         QVERIFY(p->built.addressOfSourceLine(3).has_value());
