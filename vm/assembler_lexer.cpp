@@ -13,6 +13,8 @@ using namespace text;
 
 std::vector<std::string> splitLines(std::string_view source) {
     std::vector<std::string> lines;
+    // Exactly: growing by doubling would hold up to three times the table while it moves.
+    lines.reserve(static_cast<std::size_t>(std::count(source.begin(), source.end(), '\n')) + 1);
     std::size_t start = 0;
     while (start < source.size()) {
         std::size_t end = source.find('\n', start);

@@ -4,6 +4,7 @@
 // the engine need only this header, not the assembler's.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -12,6 +13,10 @@
 #include <vector>
 
 namespace ofs::vm {
+
+// At most this many diagnostics are kept (a last one says how many more there were): a
+// 16 MiB file of typos would otherwise keep a message a line.
+inline constexpr std::size_t kMaxDiagnostics = 1000;
 
 struct Diagnostic {
     enum class Severity { Error, Warning };

@@ -184,9 +184,9 @@ void Simulation::touchDown(const TouchdownMotion& motion) {
     // It stands only while its centre of mass is over its base (the lowest attached stage's).
     const std::vector<StageSpec>& stages = scenario_.rocket.stages;
     const MassProperties mass = massProperties(stages, activeStage(), loop_.rocket.propellant_kg);
-    const TouchdownLimits limits = standingLimits(
-        scenario_.touchdown,
-        tipOverTilt_deg(0.5 * stages[activeStage()].diameter_m, mass.centreOfMass_m));
+    const TouchdownLimits limits =
+        standingLimits(scenario_.touchdown, tipOverTilt_deg(0.5 * stages[activeStage()].diameter_m,
+                                                            mass.centreOfMass_m));
     const TouchdownVerdict verdict = classifyTouchdown(touchdown, limits);
     if (verdict != TouchdownVerdict::Landed) {
         endInImpact(Impact{touchdown.time_s, glm::length(motion.velocity_mps),

@@ -120,8 +120,8 @@ std::unique_ptr<Simulation>
 replayWith(const Recording& recording, const Scenario& scenario,
            const std::vector<std::shared_ptr<const vm::Program>>& programs,
            std::shared_ptr<const Mission> mission, ReplayCheck& check) {
-    auto sim = std::make_unique<Simulation>(scenario, programs.front(),
-                                            recordedTelemetryBase(recording));
+    auto sim =
+        std::make_unique<Simulation>(scenario, programs.front(), recordedTelemetryBase(recording));
     if (mission) sim->setMission(std::move(mission));
     FlightOptions options = recordedOptions(recording);
     options.keepHistory = false;

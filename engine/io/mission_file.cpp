@@ -202,22 +202,20 @@ private:
                 s.attitude != AttitudeModel::Dynamic)
                 return "'" + name + "' reads 0: the attitude of " + in +
                        " is commanded (rates need \"attitude\": \"dynamic\")";
-            if (address == vm::TelemetryAddress::TM_STAGE && s.rocket.stages.empty())
+            if (address == vm::TelemetryAddress::TM_STAGE && !s.rocket.staged)
                 return "'" + name + "' reads 0: the rocket of " + in +
                        " has one stage (no \"stages\")";
         }
         return {};
     }
 
-    // "moon_dist" for TM_MOON_DIST: the short name a condition writes.
+    // "moon_dist" for TM_MOON_DIST: the word's name in the condition language (the table's).
     static std::string telemetryShortName(std::uint32_t address) {
         std::string name = "telemetry";
-#define OFS_TM_NAME(tm, at, unit, desc)                                                            \
-    if (address == (at)) name = std::string(#tm).substr(3);
+#define OFS_TM_NAME(tm, at, unit, desc, readout, conversion, condition, dock, version)             \
+    if (address == (at)) name = condition;
         OFS_TELEMETRY_TABLE(OFS_TM_NAME)
 #undef OFS_TM_NAME
-        for (char& ch : name)
-            ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
         return name;
     }
 

@@ -2,6 +2,7 @@
 // with the values it computes checked (not the text of the generated code); the errors a
 // student sees; and a differential test against a reference evaluator.
 #include "pl0/compiler.h"
+#include "pl0/parser.h"
 #include "vm/include_files.h"
 #include "vm/machine.h"
 #include "vm/memory_map.h"
@@ -11,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <random>
 
 using namespace ofs;
@@ -396,6 +398,142 @@ private slots:
         std::string deep(5000, '(');
         const std::string e = compileErrors("var a;\nbegin a := " + deep + "1 end.");
         QVERIFY2(e.find("nested too deeply") != std::string::npos, e.c_str());
+    }
+
+    // `x := 1+1+…+1`: every pass over the tree recurses once a level, so a long flat chain
+    // crashed the compiler (and with it asm, run, grade and the IDE) from 17,500 terms.
+    static std::string chain(int terms, const std::string& op, const std::string& term) {
+        std::string out = term;
+        out.reserve(static_cast<std::size_t>(terms) * (op.size() + term.size()));
+        for (int i = 1; i < terms; ++i)
+            out += op + term;
+        return out;
+    }
+
+    void longChainsAreAnErrorNotACrash() {
+        struct Case {
+            int terms;
+            std::string declarations, target, op, term;
+        };
+        const Case cases[] = {
+            {20000, "var x;", "x", "+", "1"},          {60000, "var x;", "x", "+", "1"},
+            {60000, "var x: real;", "x", "*", "1.5"},  {50000, "var b;", "b", " and ", "(1 = 1)"},
+            {50000, "var b;", "b", " or ", "(1 = 1)"}, {50000, "var b;", "b", " and not ", "b"},
+        };
+        for (const Case& c : cases) {
+            const std::string source = c.declarations + "\nbegin\n  " + c.target +
+                                       " := " + chain(c.terms, c.op, c.term) + "\nend.";
+            const std::string e = compileErrors(source);
+            QVERIFY2(e.find("test.pl0:3:") != std::string::npos, e.substr(0, 300).c_str());
+            QVERIFY2(e.find("error: expression too long: more than " +
+                            std::to_string(pl0::kMaxExpressionHeight) + " levels of operators") !=
+                         std::string::npos,
+                     e.substr(0, 300).c_str());
+            QVERIFY2(e.find("split the expression with a variable") != std::string::npos,
+                     e.c_str());
+            // One error, not one a term; first (past kMaxTokens, the lexer's comes after it).
+            QVERIFY2(e.substr(0, e.find('\n')).find("expression too long") != std::string::npos,
+                     e.substr(0, 300).c_str());
+            QVERIFY2(std::count(e.begin(), e.end(), '\n') <= 3, e.c_str());
+        }
+        // In a condition, an argument, a nested statement: the same.
+        const std::string sum = chain(30000, "+", "1");
+        for (const std::string& source :
+             {"var x;\nbegin if " + sum + " > 0 then x := 1 end.",
+              "var x;\nbegin while 0 < " + sum + " do x := 1 end.",
+              "var x;\nbegin x := abs(" + sum + ") end.",
+              "var x;\nbegin if 1 = 1 then begin x := -(" + sum + ") end end."}) {
+            const std::string e = compileErrors(source);
+            QVERIFY2(e.find("expression too long") != std::string::npos, e.substr(0, 300).c_str());
+        }
+        // The deepest a program may be: statements nested to the limit around expressions as
+        // high as the limit, each pass recursing through both (this must hold under ASan too).
+        for (const std::string& op :
+             {std::string("+"), std::string(" and "), std::string(" or ")}) {
+            const int levels = pl0::kMaxNesting - 8;
+            std::string source = "var x;\nbegin\n";
+            for (int i = 0; i < levels; ++i)
+                source += "if x = 0 then\n";
+            const int height = pl0::kMaxExpressionHeight - 1; // and one for '>' or the '='
+            source += "if " +
+                      (op == "+" ? chain(height, op, "x") + " > 0" : chain(height, op, "(x = 0)")) +
+                      " then\n";
+            source += "x := " + chain(pl0::kMaxExpressionHeight, "+", "1") + "\nend.";
+            const pl0::Compiled c = pl0::compile(source);
+            QVERIFY2(c.ok(), c.diagnostics.empty() ? "" : c.diagnostics[0].message.c_str());
+        }
+        // Up to the limit a chain compiles, and computes what it says.
+        RUN_OK(p, "var x;\nbegin x := " + chain(pl0::kMaxExpressionHeight, "+", "1") + " end.");
+        QCOMPARE(p->integer("x"), pl0::kMaxExpressionHeight);
+    }
+
+    // 2147483648 was stored as -2147483648 (and -2147483648.0 in a real): only -2147483648
+    // may be written, the rest is refused with the way out.
+    void integersBeyond32BitsAreRefused() {
+        for (const std::string& source :
+             {std::string("var x;\nbegin x := 2147483648 end."),
+              std::string("var x: real;\nbegin x := 2147483648 end."),
+              std::string("var x;\nbegin x := 1 - 2147483648 end."),
+              std::string("const c = 2147483648;\nvar x;\nbegin x := c end."),
+              std::string("var x;\nbegin x := 99999999999 end.")}) {
+            const std::string e = compileErrors(source);
+            QVERIFY2(e.find("does not fit in 32 bits (the largest integer is 2147483647; write "
+                            "2147483648.0 for a real)") != std::string::npos,
+                     (source + "\n" + e).c_str());
+        }
+        RUN_OK(p, "const c = -2147483648;\nvar x, y; z: real;\n"
+                  "begin x := -2147483648; y := c; z := -2147483648 end.");
+        QCOMPARE(p->integer("x"), std::numeric_limits<std::int32_t>::min());
+        QCOMPARE(p->integer("y"), std::numeric_limits<std::int32_t>::min());
+        QCOMPARE(p->real("z"), -2147483648.0);
+        RUN_OK(q, "var x: real;\nbegin x := 2147483648.0 end.");
+        QCOMPARE(q->real("x"), 2147483648.0);
+    }
+
+    // A million digits made a 2 MB message: a value is echoed at most 80 bytes.
+    void aHugeNumberIsEchoedClipped() {
+        const std::string digits(1'000'000, '7');
+        const std::string e = compileErrors("var x;\nbegin x := " + digits + " end.");
+        QVERIFY2(e.find("does not fit in 32 bits") != std::string::npos, e.substr(0, 300).c_str());
+        QVERIFY2(e.find(std::string(80, '7') + "…") != std::string::npos, e.substr(0, 300).c_str());
+        QVERIFY2(e.size() < 1000, e.substr(0, 300).c_str());
+    }
+
+    // A program over the memory below the telemetry block is told its size, not "emits into the
+    // read-only telemetry block" at a line of the generated assembly.
+    void aProgramTooLargeIsToldItsSize() {
+        std::string body;
+        for (int i = 0; i < 7000; ++i)
+            body += "  x := x + 1;\n";
+        const std::string e = compileErrors("var x;\nbegin\n" + body + "  x := 0\nend.");
+        QVERIFY2(e.find("test.pl0:1:1: error: the program is ") != std::string::npos,
+                 e.substr(0, 400).c_str());
+        QVERIFY2(e.find(" bytes, the most is " + std::to_string(vm::kTelemetryBase)) !=
+                     std::string::npos,
+                 e.substr(0, 400).c_str());
+        QVERIFY2(e.find("telemetry block (") == std::string::npos, e.substr(0, 400).c_str());
+        QVERIFY2(e.find("generated assembly") == std::string::npos, e.substr(0, 400).c_str());
+    }
+
+    // `x:=1;` over 4 MiB needed 818 MB (64 bytes a token, a tree node a token, a line of
+    // generated assembly a node): past kMaxTokens the lexer stops, with an error.
+    void tooManyTokensIsAnError() {
+        std::string body;
+        for (std::size_t i = 0; i < pl0::kMaxTokens / 4 + 10; ++i)
+            body += "x:=1;";
+        const pl0::Compiled c = pl0::compile("var x;\nbegin\n" + body + "x := 1\nend.");
+        QVERIFY(!c.ok());
+        QCOMPARE(c.diagnostics.front().message, "the program has more than " +
+                                                    std::to_string(pl0::kMaxTokens) +
+                                                    " names, numbers and symbols");
+    }
+
+    // Past vm::kMaxDiagnostics the rest are counted in one last message.
+    void diagnosticsStopAtTheLimit() {
+        const pl0::Compiled c = pl0::compile("begin\n" + std::string(5000, '$') + "\nend.");
+        QCOMPARE(c.diagnostics.size(), vm::kMaxDiagnostics + 1);
+        QCOMPARE(c.diagnostics.back().message,
+                 std::string("too many errors and warnings: 4000 more from here on are not shown"));
     }
 
     void everyLineMapsToItsCode() {
