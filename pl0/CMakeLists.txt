@@ -7,6 +7,7 @@ add_library(ofs_pl0 STATIC
   builtins.cpp
   checker.cpp
   codegen.cpp
+  runtime.cpp
   compiler.cpp
   debug_info.cpp
 )
