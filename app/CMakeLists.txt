@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Only main()s and argument parsing live here (docs/design.md, "Layers").
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)

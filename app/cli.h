@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The subcommands of ofs-cli. Each adds itself, with its options, to the command line that
 // main() parses (CLI11), and runs once its options are parsed, returning the exit code of
 // ofs-cli: 0 done, 1 assembly errors, 2 VM fault, 3 bad usage, 4 file error, 5 bad scenario;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What the ofs-cli subcommands share: reading input files with clear errors and a size cap,
 // assembling a program, and the CLI11 setup that gives every command the same help layout and
 // the same usage errors (exit code 3).

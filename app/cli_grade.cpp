@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ofs-cli grade and ofs-cli missions: a class's files graded against one mission, and the
 // ladder with the user's done marks. The grading itself is engine/io/grading.h.
 #include "app/cli.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ofs-cli run: a headless flight. Only argument parsing and output lives here; the
 // flight and its report are engine/flight/headless_flight.h and engine/io/headless_report.h.
 #include "app/cli.h"

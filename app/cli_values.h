@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The parsers of ofs-cli's option values (`--dump 256:12`, `--t-max 600`, …). Each is a pure
 // function: it either stores the value in `out` and returns an empty string, or leaves `out`
 // alone and returns what is wrong with the text, for the user. No I/O, no exceptions, no

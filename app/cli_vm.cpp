@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ofs-cli asm / disasm / exec: the flight computer on its own.
 #include "app/cli.h"
 #include "app/cli_common.h"

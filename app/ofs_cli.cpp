@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ofs-cli: the headless front door: assemble, disassemble, execute, fly.
 #include "app/cli.h"
 #include "app/cli_common.h"

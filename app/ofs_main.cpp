@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `ofs [FILE.asm]` opens the IDE (`--mission ID` starts a mission); `ofs --screenshot FILE.png
 // [--run-for SECONDS] [PROGRAM.asm]` renders the window after that much simulated time and exits.
 #include "ide/debugger/breakpoint_condition.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Every file ofs-cli writes goes through here, so that an output never destroys the user's work:
 //
 // - Before a command starts working, OutputCheck looks at all its outputs at once: none may be

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Text from files (labels, source lines, JSON keys, file names) is echoed into ofs-cli's
 // messages; a raw control character in it would be obeyed by the terminal (an ESC sequence
 // can recolour, move the cursor, retitle the window). Everything ofs-cli prints as text goes

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Google Benchmark targets. Performance targets are checked here, never in unit tests.
 find_package(benchmark REQUIRED)
 

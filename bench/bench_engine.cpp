@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Engine speed (issue targets):
 //  - one full tick (telemetry, a 400-instruction VM slice at 100 kHz, bus, Bullet substep,
 //    history) against one bare Bullet substep for the same body: target <= 1.5x;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // How fast the IDE answers while the simulation runs flat out: the time from Pause on the UI
 // thread to the paused snapshot arriving back, with a program stuck in a tight loop at ×1000
 // warp (the IDE issue: input handled within 50 ms). Real flight backend.

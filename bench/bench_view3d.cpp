@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The 3D view's frame time (the 3D view issue: median ≤ 16.7 ms at 1280×720 with
 // everything on screen under Mesa llvmpipe). Run it under a display with OpenGL 3.3:
 //   xvfb-run -a -s "-screen 0 1920x1080x24" build/bench/bench_view3d

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Interpreter speed inside one process. The loop below is bench/counting_loop.asm, which
 // bench/vm_vs_lua.sh runs through `ofs-cli exec` against lua5.4 and luajit -joff running
 // `local s,i,n=0,0,100000000 while i<n do s=s+i i=i+1 end`: the VM must keep up with lua5.4.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Bytes of memory (peak resident set) per byte of source that `ofs-cli asm` needs, on generated
 # files at the size limits: a 16 MiB assembly file and a 4 MiB Flight PL/0 file of each shape
 # below. The goal is at most 25 (a class of 30 graded one at a time then never needs 1 GB).

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The interpreter's speed against lua5.4 and luajit with its JIT off (an interpreter against
 # interpreters), on two programs:
 #   counting loop: bench/counting_loop.asm (10^8 iterations, 4*10^8 instructions) against

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The flight engine: physics, the ODDMA bus, the simulation loop, scenarios (docs/design.md).
 # Uses vm/, Bullet (double precision), GLM and nlohmann_json; never Qt.
 find_package(PkgConfig REQUIRED)

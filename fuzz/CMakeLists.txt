@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # libFuzzer targets (clang). Built by scripts/fuzz.sh in build-fuzz/ with OFS_BUILD_FUZZERS=ON;
 # the engine's targets need OFS_HEADLESS (or a full build), the VM's only vm/.
 set(OFS_FUZZ_VM_TARGETS fuzz_assembler fuzz_interpreter fuzz_roundtrip)

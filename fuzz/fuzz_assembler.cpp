@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Arbitrary text into the assembler: it must never crash, hang or leak, and whatever it accepts
 // must disassemble back to the same bytes and run without harming the host.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Arbitrary text as the value of every ofs-cli option that takes one (`--dump 256:12`,
 // `--max-instructions`, `--t-max`, `--clock`, `--sample-hz`): each parser either accepts it
 // within its documented range or leaves its output alone and says why (app/cli_values.h).

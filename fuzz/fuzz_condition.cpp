@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The debugger's expression language on arbitrary text: compiling must never crash, and what
 // compiles must evaluate without harm on any machine state. The same text also goes through the
 // flight-watch and memory-watch parsers, which users type into the same dock and `--stop-when`.

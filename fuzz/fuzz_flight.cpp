@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A whole short flight from fuzzed parts: a scenario and a program image. Whatever the program
 // does to the rocket (any thrust, any attitude, in any scenario the parser accepts) the flight
 // must run without crashing or undefined behaviour, and stay deterministic: a copy flies on bit

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Arbitrary bytes as a program image, run for a bounded number of instructions: every outcome
 // must be a clean stop (budget, halt, fault), never a crash or undefined behaviour. Breakpoints,
 // watchpoints and snapshots are exercised on the way.

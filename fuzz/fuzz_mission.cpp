@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Arbitrary text as a mission file: parseMission either returns a mission the engine can
 // evaluate or throws MissionError naming the file and the field. Any other exception, a crash,
 // a hang or a leak is a finding. An accepted mission is evaluated over a short flight of a

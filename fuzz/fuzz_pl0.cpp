@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Flight PL/0 compiler on arbitrary text: no crash, no hang, and whatever compiles also
 // assembles (the generated code is the compiler's, so an assembly error there is a compiler
 // bug; a program too large for the memory is the one exception). What assembles then runs a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Arbitrary text as a `.ofsflight` recording: parseRecording, then the scenario and programs it
 // embeds, must each either succeed or throw their documented error (RecordingError,
 // ScenarioError). What parses must write back to JSON that parses to the same recording, and

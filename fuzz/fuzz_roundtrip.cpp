@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Any byte image disassembles to text that assembles back to exactly the same bytes.
 #include "vm/assembler.h"
 #include "vm/disassembler.h"

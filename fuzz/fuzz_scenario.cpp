@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Arbitrary text as a scenario file: parseScenario either returns a scenario the engine can
 // fly or throws ScenarioError naming the field. Any other exception, a crash, a hang or a leak
 // is a finding. The shipped presets are reachable through "preset", as for a user's file.

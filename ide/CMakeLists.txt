@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The IDE: Qt Widgets, QScintilla and QCustomPlot over vm/ and engine/.
 find_package(Qt6 REQUIRED COMPONENTS Widgets PrintSupport OpenGL OpenGLWidgets)
 find_package(assimp REQUIRED)

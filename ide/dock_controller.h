@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A dock's controller: what the window needs from a feature's docks. Each feature makes its
 // docks and wires them to the shared objects in its own folder (`WindowContext` hands those in);
 // window_docks.cpp, the one place a dock joins the window, makes the controller and puts its

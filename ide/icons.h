@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The debugger's toolbar icons, drawn in colours that read on light and dark toolbars alike
 // (the style's standard media icons are black and vanish on a dark theme).
 #pragma once

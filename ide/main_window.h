@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The IDE's main window: the central area (the 3D view's place), the docks around it
 // (window_docks: the one place a dock joins), the menus and toolbars (window_actions) and the
 // status bar (status_fields). It holds the shared objects and hands them to those; what

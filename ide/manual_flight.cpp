@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/manual_flight.h"
 
 #include "vm/memory_map.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Manual flight: the keyboard flies the rocket instead of a program, as a later version of the
 // original design allowed. The keys do not touch the rocket directly: each becomes a host
 // command that the simulation queues on the same command bus as a program's `cmd`

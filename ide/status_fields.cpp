@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/status_fields.h"
 
 #include "ide/sim/sim_controller.h"

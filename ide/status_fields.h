@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The status bar's permanent fields: the scenario, the flight's clock, the warp, the
 // program's and the flight's states, the instruction count; and the busy bar shown while a
 // flight is saved or opened (a replay that can take seconds).

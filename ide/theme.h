@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Light and dark looks for the whole window and the editor. One table of colours per theme, so
 // the lexer, the margins and the docks agree on what "error" or "current line" looks like.
 #pragma once

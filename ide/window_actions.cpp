@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/window_actions.h"
 
 #include "ide/debugger/breakpoints_controller.h"

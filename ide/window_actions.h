@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The window's actions, menus and toolbars: File (new, open, save, reload, close, the flight
 // recordings, quit), Edit (the Editor dock's actions), Debug (run, pause, stop, the steps
 // forward and back, breakpoints and watchpoints, manual flight), Missions, View (every dock,

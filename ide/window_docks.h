@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The one place a dock joins the window. Each feature's controller (its folder's
 // `*_controller`, or a BasicDockController for a dock that only shows the session's models)
 // is made here in the View menu's order, and its docks are put in the default layout: code on

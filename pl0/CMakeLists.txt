@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Flight PL/0: the compiler from the higher-level language to the flight computer's assembly.
 # Standard C++ only, on top of vm/ (the assembler turns its output into byte-code).
 add_library(ofs_pl0 STATIC

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The typed syntax tree of a Flight PL/0 program. The parser builds it, the checker resolves
 // every name and gives every expression its type, and the code generator walks it.
 #pragma once

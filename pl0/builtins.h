@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What a Flight PL/0 program can use without declaring it: telemetry values (read-only), the
 // math library's functions and the rocket's commands.
 #pragma once

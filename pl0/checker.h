@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The semantic checks: every name resolved (with the nearest declared one as a hint when it is
 // not), every expression typed with integer→real widening, frames laid out, labels chosen.
 #pragma once

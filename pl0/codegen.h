@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Code generation: the checked tree to readable assembly for the flight computer, each
 // statement introduced by its PL/0 line as a comment.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The code generator's output and its operand stack (internal to pl0/codegen.cpp): assembly
 // lines with the PL/0 line each came from, labels, the PL/0 line comments, and the expression
 // temporaries in registers, spilled to the machine's stack (oldest first) when they run out.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Flight PL/0 → assembly → byte-code. The one entry point for the tools: the CLI, the IDE and
 // the tests compile through here, and keep the map from each address back to its PL/0 line.
 #pragma once

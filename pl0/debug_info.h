@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What a debugger needs to show a Flight PL/0 program in its own words: where each variable
 // lives (a global's address, a local's or parameter's offset from the frame pointer), its type,
 // and each procedure's and function's code. It is read from the checked tree (names, types,

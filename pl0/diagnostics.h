@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What the compiler says about a program: errors and warnings in the assembler's format.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Flight PL/0's tokens: names (keywords are names the parser knows), numbers, punctuation.
 // Comments `{ … }` and `// …` are skipped; names are case-insensitive and kept in lower case.
 #pragma once

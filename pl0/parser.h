@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Recursive descent, as Wirth wrote it: one function per rule of the grammar (docs/pl0.md).
 // It reports every syntax error it can (resynchronising at `;`, `end` and `.`) and builds the
 // untyped tree; names and types are the checker's job.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "pl0/runtime.h"
 
 namespace ofs::pl0 {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The run-time routines the generated code may call, as assembly text: the code generator
 // appends those a program uses after its own code.
 #pragma once

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installs every Debian package OFS needs, only when something is missing (quick when all are
 # present). Works as root or through sudo. Later layers add to PACKAGES, never install by hand.
 set -euo pipefail

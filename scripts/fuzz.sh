@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fuzz what reads outside input with libFuzzer (clang, ASan + UBSan): the flight computer, the
 # engine's parsers (scenarios, recordings, conditions and watchpoints), ofs-cli's option values
 # and whole short flights.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installs what is missing, builds, and runs OFS: the IDE with the orbital demo where there is a
 # display; elsewhere it flies the same demo headless to its re-entry and prints the summary.
 set -euo pipefail

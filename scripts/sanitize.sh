@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Builds everything that reads outside input with clang's AddressSanitizer and UBSan (with
 # float-cast-overflow, which "undefined" leaves out) and runs its tests: vm/, pl0/, engine/
 # (scenarios, recordings, conditions, the flight), ofs-cli, and tests/vm, tests/pl0,

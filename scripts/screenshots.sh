@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Takes the user guide's window screenshots again (docs/images/), under xvfb-run, from a build
 # (default build/app/ofs). Each is `ofs --screenshot`: the window after that much simulated
 # time, so the pictures follow the code. Look at them before committing them.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The test command: install what is missing, build, run the whole suite through CTest.
 # GUI and OpenGL tests run under xvfb-run (they are registered that way in CMake).
 # Arguments go to ctest: each test's name starts with its layer, so `scripts/test.sh -R '^vm_'`

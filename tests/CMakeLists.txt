@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 find_package(Qt6 REQUIRED COMPONENTS Core Test)
 
 # ofs_add_qtest(NAME LAYER layer SOURCES a.cpp ... LIBS lib ... ARGS ...): one Qt Test

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The flight computer: standard C++ only. No Qt, Bullet or GLM here.
 add_library(ofs_vm STATIC
   isa.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The assembler: pass 1 splits every line into a statement, sizes it and places it (labels get
 // their addresses, `org` moves the location counter); pass 2 resolves names and encodes. Both
 // passes keep going after an error so that the user sees every problem at once.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The two-pass assembler for the flight computer's language.
 //
 // It never stops at the first problem: every error and warning is collected with its line and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Pass 1's lexing: one line into a Statement (vm/assembler_lexer.h).
 #include "vm/assembler_lexer.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Pass 1's lexing, inside the assembler (vm/assembler.cpp): one source line split into a
 // Statement (labels, the mnemonic or directive, operands, db's text, include's path) with the
 // errors it has, and the small helpers the assembler's messages share. Not a public interface.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The lexical rules of the assembly language, shared by the assembler and the disassembler so
 // that what one prints the other reads back bit for bit, and by engine/'s condition and
 // watchpoint parsers, so that a number or a "did you mean" reads the same in a breakpoint

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The decode cache's entry and the dispatch values, shared by the machine's state side
 // (vm/machine.cpp: invalidation, breakpoints) and the interpreter (vm/interpreter.cpp). Internal
 // to vm/: nothing outside the machine needs it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The disassembler: byte-code back to text that `assemble` turns into exactly the same bytes.
 //
 // Code is found by following it from address 0: fall-through, and the targets of jz..jmp (jmpr's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The disassembler: byte-code back to text that the assembler turns into the same bytes.
 #pragma once
 

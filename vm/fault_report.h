@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A VM fault told the way every front end shows it: kind, PC, the source line and the value.
 #pragma once
 

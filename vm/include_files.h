@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Where `include "NAME"` finds its file (the assembler only asks, through an IncludeResolver):
 // on disk, relative to the including file and then in the library folders; or in memory, for
 // tests, the fuzzer and a recording's own copies of the files.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The interpreter: the decode cache's filling (fused pairs, the polling loop) and the hot
 // loop, Machine::run/execute (docs/design.md, "The interpreter").
 #include "vm/decode_cache.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The instruction set of the flight computer: ONE table that the assembler, the interpreter,
 // the disassembler, the IDE's highlighter and completion, and docs/isa.md all read.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The listing writer (vm/listing.h).
 #include "vm/listing.h"
 

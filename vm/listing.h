@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The listing writer: a Program printed as address, bytes and source, one statement a row.
 #pragma once
 

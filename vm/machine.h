@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The flight computer: registers, 64 KiB of memory and the interpreter (docs/design.md).
 //
 // The machine knows nothing of rockets. The engine hands run() its command bus (a CommandSink)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "vm/memory_map.h"
 
 namespace ofs::vm {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The flight computer's memory map and the names the assembly language predefines for it:
 // telemetry addresses and command codes (docs/design.md, "The ODDMA bus"). The engine's bus writes
 // the telemetry block through these constants; the assembler, the IDE and docs/isa.md read the

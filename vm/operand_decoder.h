@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One instruction's operands read from its bytes, as OFS_INSTRUCTION_TABLE lays them out. The
 // interpreter's decode cache and the disassembler both call this, so what the VM runs and what
 // the disassembler prints cannot disagree about a byte.

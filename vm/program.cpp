@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The assembled program and what it knows of its source (vm/program.h).
 #include "vm/program.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The assembled program, "the chunk" the assembler produces and everything else reads: the
 // image, the source map (SourceSpan), the symbols and the diagnostics, and the source text with
 // every included file. The debugger, the disassembler, the listing, fault reports, the IDE and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The telemetry block's words: ONE table that the assembler's predefined names, the engine's
 // bus, the condition language, the IDE's Telemetry and Memory docks, docs/isa.md (checked by
 // tests/vm/test_isa_doc.cpp) and the digest of older recordings all read (docs/design.md,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The debugger's expression language: conditions over the flight computer's registers, its
 // memory and the telemetry block, such as `altitude > 100 && f3 == 0` or `TM_VSPEED < 0`.
 // Conditional breakpoints, flight watchpoints and the CLI share it.

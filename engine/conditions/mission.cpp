@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/conditions/mission.h"
 
 #include "engine/flight/headless_flight.h"

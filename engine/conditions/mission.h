@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Missions (docs/missions.md): a goal to fly, a briefing and a scoring rule, read from
 // resources/missions/ID.json. Objectives and failures are conditions in the debugger's
 // language (engine/conditions/condition.h); the simulation evaluates them after every tick, in

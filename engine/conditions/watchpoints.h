@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Watchpoints: when a write into memory or something in the flight stops the run.
 //
 // A memory watchpoint stops after the program writes into [address, address + size); with a

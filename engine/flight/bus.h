@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ODDMA, the bus between the flight computer and the rocket (docs/design.md, "The ODDMA bus").
 //
 // Down the bus: each tick, the telemetry block is written into the VM's memory before its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Simulation::digest: what of the flight's state the digest reads, and in which order.
 #include "engine/flight/digest.h"
 #include "engine/flight/simulation.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The digest's hasher: a 64-bit fingerprint of the flight's state, fed field by field through
 // the field lists of flight_state.h (Simulation::digest, in digest.cpp, says what goes in).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What happens during a flight, in the order it happens (step 5 of the tick: docs/design.md,
 // "The tick loop").
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Step (5) of the tick: the events. The VM's halt and fault, ignition, cut-off, lift-off,
 // running dry, separation, apogee and perigee, the Moon (perilune, impact), touchdown (landed or
 // crashed), impact with the ground, released stages' impacts, and a state no longer finite.

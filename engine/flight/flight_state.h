@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The state of a flight at one moment, as ONE list: what Simulation::state() exports, what
 // restore() puts back and what digest() hashes. A keyframe of time travel is a FlightState.
 //

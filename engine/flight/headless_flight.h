@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A headless flight from start to its end: what `ofs-cli run` and the program tests fly.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The flight's history: a readout every 0.1 s of simulated time plus every event,
 // enough for the plots, the CSV export and the 3D path. About 250 bytes a sample: a three-hour
 // flight keeps some 27 MB. A flight that needs no samples (a headless run: its CSV comes from

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Step (4) of the tick: the engine's burn over the step, the pad's hold, and the choice of how
 // the rocket moves (one body, joined stages, turning under torques, or near the ground), each
 // velocity Verlet through Bullet.

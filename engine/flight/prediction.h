@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Predictions for the IDE to draw (docs/design.md, "Predictions"), from cheapest to truest:
 //  - the conic: the two-body orbit through the current state (exact, instant);
 //  - the run-out: the engine off, gravity and drag integrated to the impact point;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The instruments: the readout the bus writes, the history keeps and the CSV prints, and the
 // osculating orbit.
 #include "engine/flight/simulation.h"

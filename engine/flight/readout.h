@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Everything the rocket's instruments show at one instant, in SI. The bus turns it into the
 // telemetry block (telemetry units), the history keeps it at 10 Hz, the CSV prints it.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The loop and its state: construction, the tick's five steps in order (telemetry, VM slice,
 // one command; the physics step is integration.cpp's, the events flight_events.cpp's), state()
 // and restore(), re-fly and the mission evaluated after each tick.

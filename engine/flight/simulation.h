@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The simulation loop (docs/design.md, "The tick loop"): the flight computer, the bus and the
 // rocket advance together in 4 ms ticks. A Simulation is a value: copy it and the copy flies on,
 // program included, bit for bit as the original would (the ghost run of prediction.h does

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Stages: the attached stack and its model, CMD_STAGE's separation, and the released stages
 // flying on under gravity and drag (their impacts are events: flight_events.cpp).
 #include "engine/flight/simulation.h"

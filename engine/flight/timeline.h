@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Time travel (docs/design.md, "Time travel"): a flight that can be rewound. The Timeline flies
 // the present moment and keeps keyframes of the full state as it goes; any earlier moment, back
 // to the launch, is reached by restoring the nearest keyframe at or before it and re-running

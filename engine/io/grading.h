@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Grading a class (`ofs-cli grade`, docs/missions.md): each file, a program or a recording,
 // flown against one mission into one row, in parallel on every core given, each row the same
 // whatever the number of cores (every flight is its own deterministic Simulation).

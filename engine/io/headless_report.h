@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What a headless flight reports: the JSON summary a grading script reads, the same
 // summary for a person, and the CSV telemetry.
 #pragma once

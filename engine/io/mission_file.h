@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Mission files (docs/missions.md): resources/missions/ID.json read and checked, every error
 // naming the field; the shipped ladder. What a mission is and how it is judged is
 // engine/conditions/mission.h.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The student's progress: which missions they have passed and their best scores, in their
 // data folder ($XDG_DATA_HOME/ofs/progress.json), written by `ofs-cli run --mission` and the IDE.
 //

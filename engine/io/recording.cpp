@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/io/recording.h"
 #include "engine/io/mission_file.h"
 #include "engine/io/scenario_file.h"

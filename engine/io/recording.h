@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Recordings (`.ofsflight`): one small JSON file that flies a flight again, exactly. It holds
 // what a flight is a function of (docs/design.md, "Determinism"): the program text (a program
 // per branch when the flight was re-flown from some moment), the scenario as the preset or file

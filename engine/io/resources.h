@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Where the shipped resources (scenario presets, …) are found, in this order:
 // the environment variable OFS_RESOURCES_DIR, <executable's dir>/../share/ofs/resources (an
 // installed build), then the source tree's resources/ (a build run from where it was built).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Scenarios from JSON (docs/design.md, "Scenarios and presets"): a file starts from a preset
 // (resources/scenarios/NAME.json; "earth" when it names none) and overrides only the fields it
 // names. Every error names the file, the field and the form expected; every number has a range

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // US Standard Atmosphere 1976: the layer formulas up to 86 km geometric altitude,
 // the standard's tabulated values log-interpolated from 86 km to 1,000 km, vacuum above.
 #pragma once

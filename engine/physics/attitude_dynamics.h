@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Attitude that obeys torques (Scenario::attitude = dynamic; docs/design.md, "Attitude that
 // obeys torques"): the rocket's turning state, and the torques about its centre of mass from
 // the gimballed engine, the air and the reaction control. Pure functions; the simulation sums

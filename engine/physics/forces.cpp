@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/physics/forces.h"
 
 #include "engine/physics/atmosphere.h"

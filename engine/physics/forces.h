@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The force laws, each a small pure function of the state (SI units), so each is unit-tested
 // on its own. PhysicsModel (physics_model.h) picks the laws a scenario names and sums them; the
 // physics world's pre-tick callback applies the sum.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/physics/ground_contact.h"
 
 #include "engine/physics/place_text.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The ground as a surface to land on (a scenario's "ground": "contact"; docs/design.md, "The
 // ground in contact mode"): when the rocket is near enough for the ground to matter, and what a
 // touchdown was. The contact itself is Bullet's (PhysicsWorld::stepOnGround): a plane tangent

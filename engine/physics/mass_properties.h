@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The rocket's mass distribution for attitude that obeys torques (docs/design.md, "Attitude
 // that obeys torques"): mass, centre of mass and principal moments of inertia of the attached
 // stack as its lowest tank drains.

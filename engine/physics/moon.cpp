@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/physics/moon.h"
 
 #include "engine/physics/units.h"

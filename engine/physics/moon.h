@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Moon as a second gravitating body (a scenario's "moon"). It moves on a circular orbit
 // about the planet's centre, fixed in advance (an ephemeris, not integrated): the rocket is
 // light, so it cannot move the Moon. The frame stays centred on the planet, which itself

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/physics/orbit.h"
 
 #include "engine/physics/units.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Osculating orbital elements and the two-body conic: what the rocket would do from
 // here with the engine off and no air. Planet-centred inertial frame, +Y the north pole, SI.
 #pragma once

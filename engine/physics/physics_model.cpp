@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/physics/physics_model.h"
 
 #include "engine/physics/forces.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The physics a scenario chooses: which gravity, which atmosphere and drag law, which engine.
 // It only picks and sums the pure force laws of forces.h; it holds no flight state.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The rocket's rigid body in Bullet (docs/design.md, "Bullet integration"). The only file that
 // includes Bullet headers.
 //

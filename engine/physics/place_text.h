@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The texts the events and the flight's summary share: a place on the planet
 // ("30.000°N 30.000°E"), and figures put into a printf pattern.
 #pragma once

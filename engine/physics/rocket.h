@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The rocket: what it is (RocketSpec, from the scenario) and where it is (RocketState).
 // Its attitude is the body's orientation; the thrust axis is the body's +Y (its long axis).
 #pragma once

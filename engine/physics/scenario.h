@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What a flight is flown in (docs/design.md, "Scenarios and presets"): the planet, its
 // atmosphere, the rocket, the launch site or an initial orbit, the VM clock and the time limit,
 // and the geometry of places on the planet. Read from JSON by engine/io/scenario_file.h.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Constants and unit conversions. The engine works in SI (metres, seconds, kilograms, newtons);
 // the telemetry's units (km, km/s, t, MN, ms) appear only at the telemetry boundary and in scenario
 // files, and every name that holds a non-SI value says so (altitude_km, thrust_MN).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One tick of velocity Verlet through Bullet (docs/design.md, "Bullet integration"): Bullet
 // integrates semi-implicit Euler, its velocity half a step behind its position, so each
 // substep hands it v - (h/2)a and reads back v + (h/2)a with the gravity at the new position.

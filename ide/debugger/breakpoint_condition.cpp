@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/debugger/breakpoint_condition.h"
 
 namespace ofs::ide {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Conditional breakpoints: the IDE's side of engine/'s expression language
 // (engine/conditions/condition.h), e.g. `altitude > 100 && f3 == 0` or `TM_VSPEED < 0`.
 #pragma once

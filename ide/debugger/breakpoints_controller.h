@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Breakpoints dock in the window: it lists the margins of every open editor (and follows
 // them), a row activated shows its line, and the Debug menu's Toggle Breakpoint (F9), Add
 // Watchpoint… and Add Flight Watchpoint… act on it.

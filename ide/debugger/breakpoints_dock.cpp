@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/debugger/breakpoints_dock.h"
 
 #include "ide/debugger/breakpoints_model.h"

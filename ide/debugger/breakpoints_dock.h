@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Breakpoints dock: line breakpoints, memory watchpoints and flight watchpoints in one
 // table (BreakpointsModel). The checkbox disables, the Condition cell edits, Delete removes;
 // double-clicking a line breakpoint goes to its line.

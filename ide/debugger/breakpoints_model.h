@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Everything that can stop a run, as one table (like Qt Creator's Breakpoints view): the line
 // breakpoints in the open editors' margins, memory watchpoints and flight watchpoints. Each
 // row can be enabled or disabled (its checkbox), its condition edited, and removed.

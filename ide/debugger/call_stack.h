@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The return addresses on the VM's stack, for the Call Stack view and Step Out. The machine
 // keeps no list of calls (a call is a push like any other), so the stack is read as a debugger
 // reads one: each word from sp up to the top that is the address just after one of the

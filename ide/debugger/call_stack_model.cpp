@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/debugger/call_stack_model.h"
 
 #include "ide/theme.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Call Stack view's rows: each frame on the VM's stack (ide/debugger/call_stack.h),
 // innermost first, with the subroutine's label and where it returns to.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The watchpoints the UI hands the simulation thread, each with the id the Breakpoints model
 // gave it, so that a stop can say which one fired.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The debugger on the UI thread: which editor's program is being run, breakpoints from its
 // margin turned into addresses, and each snapshot from the simulation thread fanned out to the
 // models behind the docks and to the editor's current-line and fault marks.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/debugger/pl0_debug_controls.h"
 
 #include "ide/debugger/debug_session.h"

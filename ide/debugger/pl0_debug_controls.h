@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Flight PL/0 debugger in the window: the Variables dock (globals, the current call's
 // parameters and locals, the call stack by PL/0 names), the Generated Assembly dock (View ▸
 // Generated Assembly, Ctrl+Shift+A) and stepping by source line beside F8's Step Line: Step

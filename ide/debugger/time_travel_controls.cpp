@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/debugger/time_travel_controls.h"
 
 #include "pl0/compiler.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Time travel in the window: the debugger's backward actions (Step Back Shift+F11, Step Back
 // Tick Shift+F10, Reverse Continue Ctrl+Shift+F5, Re-fly from Here Ctrl+Shift+R) and the
 // timeline slider (the window's Timeline toolbar), from the launch to the furthest moment known.

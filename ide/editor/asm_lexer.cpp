@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/editor/asm_lexer.h"
 
 #include "vm/isa.h"

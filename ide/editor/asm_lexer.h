@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Syntax highlighting for the flight computer's assembly language (docs/isa.md).
 //
 // Which words are mnemonics and predefined names comes from vm/'s tables, never from a list

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One assembly source file in a QScintilla editor: highlighting, live assembly with squiggles and
 // margin markers, hover help, completion, breakpoints and the debugger's current-line marks.
 //

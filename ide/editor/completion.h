@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What the editor's completion offers, from the program and the text alone (no widget): the
 // names of the language (assembly: mnemonics, directives, registers, the predefined TM_ and
 // CMD_ names and the program's own symbols; Flight PL/0: its words and the names the text

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Editor dock: the tabs with the Find/Replace bar under them, the Edit menu's actions on
 // the current editor (undo … zoom, Go to Line) and the focus rule: a click on the tabs or the
 // dock's title puts the keys in the editor.

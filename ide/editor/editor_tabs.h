@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The open source files, one CodeEditor per tab: new, open, save, save as, close with a prompt
 // for unsaved changes, and the recent-files list.
 //

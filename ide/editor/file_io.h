@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reading and writing source files. Saves are atomic (QSaveFile writes a temporary file and
 // renames it over the old one), so a crash or a full disk never leaves half a program behind.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Edit ▸ Find / Replace: a bar under the editor tabs, as in Qt Creator. It searches the current
 // editor with QScintilla's own find (findFirst/findNext), wraps around the file, and says when
 // nothing matches. Escape closes it and gives the keys back to the editor.

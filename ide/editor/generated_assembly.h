@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The generated assembly beside a Flight PL/0 program: a read-only view (the assembly
 // highlighter) of what the compiler made of the current PL/0 tab, each statement under its PL/0
 // line as a comment. While that program is debugged the instruction about to run is marked and

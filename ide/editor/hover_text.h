@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What a hover over the editor shows, as rich text, from the assembled program and the line's
 // text alone (no widget): the assembler's problems under the pointer first; then, in assembly,
 // the word there: an instruction's operands and its table description and example, a TM_

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/editor/pl0_lexer.h"
 
 #include "pl0/builtins.h"

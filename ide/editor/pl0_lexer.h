@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Highlighting for Flight PL/0: QScintilla's Pascal lexer (PL/0 is Pascal's ancestor) with
 // PL/0's keywords and the built-in telemetry, command and function names, in the theme's colours.
 #pragma once

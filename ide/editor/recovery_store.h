@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Unsaved edits kept on disk while the IDE runs, so a crash loses at most a few seconds of
 // typing. Each running IDE keeps its own session folder (<dir>/session-<id>/) holding one small
 // JSON file per modified editor, written atomically, and a lock file with its process id

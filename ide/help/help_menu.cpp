@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/help/help_menu.h"
 
 #include "ide/editor/code_editor.h"

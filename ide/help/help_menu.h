@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Help menu: Help on the Word at the Cursor (F1: the instruction reference's entry for a
 // mnemonic, a TM_ or CMD_ name or a directive, else the user guide), the User Guide, the two
 // references and About. The Help window is made when first asked for.

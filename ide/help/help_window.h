@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Help ▸ User Guide, Instruction Reference and Flight PL/0 Reference: docs/user-guide.md,
 // docs/isa.md and docs/pl0.md,
 // rendered from Markdown in the app (compiled in as Qt resources, so they are there in every

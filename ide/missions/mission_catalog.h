@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The shipped missions in the ladder's order (resources/missions/), and the student's
 // progress: engine/io/progress.h's file ($XDG_DATA_HOME/ofs/progress.json), the very file
 // `ofs-cli missions` reads and `ofs-cli run --mission` writes, so that the IDE and the CLI

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Missions in the IDE, wired together: the Missions action and window, Start (the mission's
 // scenario with the mission evaluated, its starter in a new tab named after it), the Mission
 // dock fed from every snapshot, and when a run decides the mission: a pass kept in the

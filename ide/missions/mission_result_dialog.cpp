@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/missions/mission_result_dialog.h"
 
 #include "ide/missions/mission_catalog.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The result of a mission passed: when, each objective's moment, each score with the personal
 // best before this flight and whether this one beats it. Not modal: the flight stays there to
 // be looked at; Next Mission opens the Missions window on the next rung of the ladder.

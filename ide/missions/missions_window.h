@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Missions window (Missions ▸ Missions…, Ctrl+Shift+M): the ladder with a done mark and the
 // best scores of each mission passed, the selected mission's briefing rendered, its hints
 // unlocked one at a time ("Show a Hint", remembered per mission), and Start, which asks for

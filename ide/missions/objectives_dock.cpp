@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/missions/objectives_dock.h"
 
 #include "ide/missions/objectives_model.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Mission dock: during a mission's flight, its objectives ticking as they are met (with
 // the moment, a hold's progress bar, a deadline), what fails it, and after a failure a banner
 // with the reason and the ways to try again from just before it: Step Back and Re-fly from

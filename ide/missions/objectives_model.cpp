@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/missions/objectives_model.h"
 
 #include "engine/io/mission_file.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The objectives of the flight's mission as rows: met or not, with the moment it was met, a
 // hold's progress so far, a deadline. Fed from every snapshot, so a jump back in time un-ticks
 // what was met after it (the progress is flight state, engine/conditions/mission_state.h).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // engine/'s Simulation, flown through a Timeline, behind the IDE's backend seam: the whole
 // flight, or the computer-only scenario (the IDE's "VM only").
 #include "ide/sim/sim_backend.h"

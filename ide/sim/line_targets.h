@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Where the steps by source line and by call may stop, read from a program's source spans and
 // the machine's state; no simulation is touched here. The worker runs to these targets (or,
 // for Step Back Line, runs backwards through them) with the stack conditions it gives them.

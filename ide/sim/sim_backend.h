@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The seam between the IDE's simulation thread and what it simulates: engine/'s Simulation,
 // flown through a Timeline, in a scenario with a rocket or in the computer-only one (no rocket;
 // the telemetry block reads zero but for the clock). It advances in 4 ms ticks and can stop

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/sim/sim_controller.h"
 
 namespace ofs::ide {

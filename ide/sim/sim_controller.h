@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The UI thread's handle on the simulation thread: it owns the QThread and the SimWorker,
 // forwards commands to it as queued calls (post(), one for every SimWorker method) and hands
 // out the latest snapshot. Nothing here blocks on the simulation.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What the simulation thread publishes to the UI at display rate, and what the UI may read.
 // A snapshot is a value: the UI never touches the simulation itself (docs/design.md,
 // "Threading in the IDE").

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/sim/sim_worker.h"
 
 #include "ide/debugger/call_stack.h"

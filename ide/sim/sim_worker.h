@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The simulation thread's object: it owns the backend (VM, bus and rocket), runs ticks in
 // lockstep at the chosen warp, and publishes a SimSnapshot at display rate. Every public slot
 // is meant to be called through a queued connection from the UI thread (see SimController).

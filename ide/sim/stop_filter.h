@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Whether a stop of the VM inside a tick stands: the user's breakpoints with their conditions,
 // the one-shot targets of Run to Cursor and the steps (each counting only with sp at least a
 // given depth, so a call runs through and a return stops in the caller), and the memory

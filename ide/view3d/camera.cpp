@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/view3d/camera.h"
 
 #include "ide/view3d/sky.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The 3D view's cameras, as double-precision math without any GL or Qt: the chase camera
 // orbiting the rocket, the free camera, the map (the original design's trajectory-prediction
 // mode) and the demo flight to the Moon. Switching modes blends the old pose into the new one; the

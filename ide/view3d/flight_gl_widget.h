@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The OpenGL widget behind FlightView: it owns the renderer and the camera rig, turns mouse
 // and keys into camera moves, animates at display rate and paints the labels (apsides, the
 // camera's name) over the GL frame with QPainter.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/view3d/flight_scene.h"
 
 #include "ide/sim/sim_snapshot.h"

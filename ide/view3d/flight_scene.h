@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What the 3D view keeps between snapshots, on the UI thread and without GL: the rocket's
 // latest pose, the path points not yet sent to the GPU, the predictions to draw, the smoke,
 // and what the cameras need (CameraScene). The GL widget drains it when it paints.

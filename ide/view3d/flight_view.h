@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The IDE's central area: the 3D view of the flight. A plain container that holds
 // the OpenGL view where OpenGL 3.3 core can be had (and a sentence saying why not elsewhere,
 // e.g. on the offscreen platform of the widget tests), and a note over it (the manual-flight

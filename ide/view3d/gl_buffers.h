@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // GPU-side buffers of the 3D view: meshes, and the paths that grow while the rocket flies.
 // All take the GL functions of the current context; none owns a context.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Meshes on the CPU side: the OBJ models read through assimp, and the few shapes the view
 // makes itself (arrows, the flame's cone). Interleaved position, normal, colour; triangles.
 #pragma once

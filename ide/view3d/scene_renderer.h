@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Draws the flight with OpenGL 3.3 core in the current context: the stars, the
 // Earth and its air, the Moon, the Sun, the pad and tower, the rocket, its flame and smoke, the
 // arrows and the paths. Everything is positioned relative to the eye in double precision and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Where things are in the 3D view's world: the engine's planet-centred inertial frame (+Y the
 // north pole, longitude 0 on +X, east toward -Z; engine/README.md), metres. The Moon and the
 // Sun are drawn at their distances in fixed directions, where they do not pull; in a scenario

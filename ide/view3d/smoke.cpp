@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/view3d/smoke.h"
 
 #include <glm/geometric.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The exhaust's smoke: puffs left behind the nozzle while the engine burns in the air, coming
 // to rest in the (non-rotating) air, growing and fading. It lives in simulated time (a pause
 // freezes it, a warp speeds it up) but is display only, with its own fixed random sequence.

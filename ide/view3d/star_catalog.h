@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The sky's stars from the Yale Bright Star Catalogue as xplanet ships it (resources/stars/BSC:
 // declination in degrees, right ascension in hours, visual magnitude, a quoted name, the
 // catalogue's HR number, HD and SAO). The equatorial frame is the engine's (+Y the celestial

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/view3d/view_feed.h"
 
 #include "engine/flight/prediction.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Builds the 3D view's FlightViewState from engine/'s Simulation, on the simulation thread:
 // the rocket's pose every snapshot, the new path points, the conic or run-out a few times a
 // second, and the ghost run, forked here and flown on a thread of its own so that neither the

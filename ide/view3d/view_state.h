@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What the 3D view needs from the flight, published with every SimSnapshot. Built on
 // the simulation thread; the UI only reads it. The path grows incrementally (only the points
 // recorded since the previous snapshot), the predictions are shared, immutable and replaced as

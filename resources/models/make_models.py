@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Writes the 3D view's models as Wavefront OBJ (python3, no extra packages):
 
   rocket.obj  the ofs-1 of docs/design.md, 7.2: 12 m long, 1.2 m across, engine bell, slender body,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # ofs-cli tested as a user runs it: the real binary through QProcess.
 ofs_add_qtest(test_cli LAYER app SOURCES test_cli.cpp)
 target_compile_definitions(test_cli PRIVATE OFS_CLI_PATH="$<TARGET_FILE:ofs-cli>")

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Runs the real ofs-cli binary the way a user would, for the CLI suites.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ofs-cli as a user runs it: the real binary, its exit codes, its JSON and its errors.
 #include <QDir>
 #include <QFileInfo>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What ofs-cli reads and writes, tried as a hostile class or a full disk would: special files
 // (FIFOs) refused without hanging, outputs never over an input (a mission, an included file,
 // the progress file), the progress file kept whole (parallel runs, damage, a full disk), no

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ofs-cli grade, missions and run --mission, run as a teacher and a student would: a class
 // folder with a file for every status, the table, CSV and JSON, the same rows whatever the
 // number of threads, and the progress file.

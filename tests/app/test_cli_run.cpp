@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `ofs-cli run` as a teacher uses it: summary JSON, CSV, exit codes, scenario errors.
 #include <QDir>
 #include <QFile>

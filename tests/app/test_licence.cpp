@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // OFS is GPL-3.0-or-later (LICENSE; resources/CREDITS.md says why): the licence's text is in
 // the repository, and every source file says so in its first line, as scripts/spdx.sh writes
 // it: `// SPDX-License-Identifier: GPL-3.0-or-later` in the C++ of vm/ pl0/ engine/ ide/ app/

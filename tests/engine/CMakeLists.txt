@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The flight engine's suites, in the folders of what they specify (physics/test_forces.cpp <->
 # engine/physics/forces.cpp, …), plus the accuracy targets (docs/design.md, "Accuracy") and the
 # shipped programs. CTest names start with engine_, so `ctest -R '^engine_'` runs exactly these.

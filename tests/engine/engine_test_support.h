@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Shared helpers of the engine suites: presets from the source tree, programs assembled or the
 // test fails loudly.
 #pragma once

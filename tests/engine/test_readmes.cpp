@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The folder READMEs are the map of the code (docs/design.md, "Where things live"), so they
 // must not drift from it: every C++ file under vm/, pl0/, engine/, ide/ and app/ is named in
 // the README of its folder (or of the nearest folder above it that has one) as `name.h`,

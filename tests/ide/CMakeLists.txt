@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The IDE's tests, in the folders of what they test. Widget tests run on the offscreen
 # platform; the 3D view's pictures need OpenGL and run under xvfb-run (Mesa llvmpipe gives
 # OpenGL 4.5 core there; the offscreen platform has no OpenGL at all).

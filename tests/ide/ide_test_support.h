@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Shared by the IDE's tests: settings kept out of the user's, and a window that debugs the VM
 // alone (fast, deterministic, no engine needed).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Answering the modal dialogs a real click or key opens: the code under test waits in exec(),
 // so the answer comes from a timer that looks for the dialog once it is up.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The IDE flying the real rocket (engine/): plots, telemetry and responsiveness at high warp.
 #include "ide/debugger/debug_session.h"
 #include "ide/editor/code_editor.h"

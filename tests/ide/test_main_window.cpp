@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The window's frame: the 3D view in the centre, the docks and their restoration, the layout
 // setting.
 #include "ide/debugger/debug_session.h"

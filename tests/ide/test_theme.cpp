@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The themes as a student sees them: every control stands out from the window behind it.
 #include "ide/theme.h"
 

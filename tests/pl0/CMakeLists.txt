@@ -1,2 +1,3 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 ofs_add_qtest(test_pl0 LAYER pl0 SOURCES test_pl0.cpp LIBS ofs_pl0)
 ofs_add_qtest(test_pl0_debug_info LAYER pl0 SOURCES test_pl0_debug_info.cpp LIBS ofs_pl0)

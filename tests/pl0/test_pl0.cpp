@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Flight PL/0 as a student meets it: each construct compiled and run on the flight computer,
 // with the values it computes checked (not the text of the generated code); the errors a
 // student sees; and a differential test against a reference evaluator.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The compiler's debug info (pl0/debug_info.h): each variable found where the program keeps it
 // and read back with the value the program gave it, at every instruction of a run, through
 // calls, recursion, prologues and epilogues; each frame named after its routine.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The flight computer's suites: the machine, the language, the disassembler, the docs table.
 ofs_add_qtest(test_assembler LAYER vm SOURCES test_assembler.cpp LIBS ofs_vm)
 ofs_add_qtest(test_disassembler LAYER vm SOURCES test_disassembler.cpp LIBS ofs_vm)

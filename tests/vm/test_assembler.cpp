@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The assembly language, one behaviour per test: what each statement emits, what
 // each mistake reports (message, line, column, hint), the source map, symbols and listing.
 #include "vm/assembler.h"

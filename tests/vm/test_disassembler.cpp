@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The disassembler: one instruction as text, and whole images as text that the assembler turns
 // back into exactly the same bytes — for every instruction, the shipped programs and random bytes.
 #include "vm/assembler.h"

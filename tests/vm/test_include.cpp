@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `include "PATH"`: the named file's statements in place, found relative to the including file
 // and then in the library; once per file; cycles, missing files, folders, binary files and deep
 // nesting as clear errors; every diagnostic, span, listing row and fault naming its file. The

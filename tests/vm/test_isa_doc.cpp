@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // docs/isa.md against the instruction table (one source of truth): every instruction is
 // documented with the opcode, operands and size the table gives, the doc names no instruction the
 // table lacks, and its examples and predefined names are real.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The standard library in programs/lib/ run on the flight computer: every math.asm routine
 // against the host's long double over more than 10,000 points (edge cases included), the
 // calling convention (r8-r15 and f8-f15 preserved, the stack balanced), the costs, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The flight computer's semantics (docs/design.md, "The flight computer"), one behaviour per test.
 #include "vm/assembler.h"
 #include "vm/fault_report.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Commands dock: the executed commands in the original design's wording, newest first, and the
 // flight's events beside them.
 #pragma once

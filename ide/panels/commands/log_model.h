@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A timestamped log (the executed commands, the flight's events), newest first.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Memory dock: the hex view with an address box and follow-PC, a legend of the regions,
 // and the telemetry block as named values.
 #pragma once

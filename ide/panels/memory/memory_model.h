@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The VM's 64 KiB as a hex table, 16 bytes a row, with the byte-code, data, free space and the
 // telemetry block told apart, the instruction at the PC marked and bytes the last step wrote
 // in bold.

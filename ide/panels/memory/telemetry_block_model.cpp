@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/panels/memory/telemetry_block_model.h"
 
 #include "ide/sim/sim_snapshot.h"

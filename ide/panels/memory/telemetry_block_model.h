@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The telemetry block of memory (docs/design.md, "Telemetry map") as named values in their
 // units: what the program reads at each TM_* address.
 #pragma once

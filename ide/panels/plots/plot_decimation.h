@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Plots of long flights, drawn at the cost of the screen rather than of the flight: a series
 // keeps, besides its samples, a pyramid of min/max buckets (2, 4, 8 … samples each, built as
 // the samples come), and a plot asks for the points of a time range at its width in pixels.

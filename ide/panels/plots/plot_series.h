@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The recorder's samples as the plots need them: one time axis and one column per series,
 // kept on the UI thread and appended to from each snapshot. Also writes them as CSV.
 #pragma once

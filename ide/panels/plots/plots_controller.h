@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Plots dock in the window: the session's history plotted, the ghost run's samples from
 // every snapshot and view update, a click on a plot a jump in time.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Plots dock: a series of the flight against time (QCustomPlot), optionally a second one
 // stacked below on the same time axis, with zoom and pan, fit, and export to PNG and CSV.
 // Replots are coalesced to 10 Hz however often samples come (the first after a quiet spell at

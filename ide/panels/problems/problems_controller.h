@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Problems dock in the window: it follows the current tab's diagnostics, a problem
 // activated opens its file (an included one too) at its line, and a failed assembly shows it.
 #pragma once

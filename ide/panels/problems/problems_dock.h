@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Problems dock: the current file's diagnostics; activating one jumps to its line.
 #pragma once
 

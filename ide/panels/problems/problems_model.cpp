@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/panels/problems/problems_model.h"
 
 #include <QApplication>

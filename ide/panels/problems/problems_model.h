@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The assembler's errors and warnings for the current file, as a table.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/panels/programs/programs_controller.h"
 
 #include "ide/panels/programs/programs_dock.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Programs dock in the window: the shipped and the user's programs; a double-click opens
 // one in a tab.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Programs dock: the shipped and the user's programs; double-click loads one.
 #pragma once
 

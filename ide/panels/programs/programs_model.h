@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The programs a user can load: the shipped ones (programs/) and the user's own folder, each
 // with the first line of its header comment as a description.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Registers dock: a table view of RegistersModel and, below it, the Call Stack: the return
 // addresses on the VM's stack (CallStackModel), innermost first.
 #pragma once

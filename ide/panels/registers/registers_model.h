@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // r0–r15, f0–f15, ZF, CF, PC and SP as a table; what the last step changed is highlighted.
 #pragma once
 

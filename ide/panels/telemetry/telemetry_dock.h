@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Telemetry dock: a table view of TelemetryModel.
 #pragma once
 

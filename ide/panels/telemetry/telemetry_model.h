@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Telemetry dock's table: the flight's quantities in readable units, read from the
 // telemetry block the program sees (so the dock and the program never disagree), as it reads
 // at the moment shown: between ticks, the block the next slice will read (the memory's own is a

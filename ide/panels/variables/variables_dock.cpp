@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/panels/variables/variables_dock.h"
 
 #include "ide/panels/variables/variables_model.h"

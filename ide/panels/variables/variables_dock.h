@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Variables dock: a Flight PL/0 program's variables (VariablesModel) and, below them, its
 // call stack by PL/0 names; a click on a call shows that call's parameters and locals.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Variables dock's rows: a Flight PL/0 program's globals and one frame's parameters and
 // locals (the innermost unless another is picked in the dock's call stack), each with its
 // type and value, read from the snapshot's memory through the compiler's debug info

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The debugger's expression language (engine/conditions/condition.h): precedence, every kind of
 // name, memory reads, and errors that give a column and a hint.
 #include "engine/conditions/condition.h"

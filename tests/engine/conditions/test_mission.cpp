@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // engine/mission: the file format's checks, evaluation at tick resolution, and the mission's
 // progress as flight state (restore, digest, recording).
 #include "engine/conditions/mission.h"

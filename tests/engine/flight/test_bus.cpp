@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ODDMA (docs/design.md, "The ODDMA bus"): the telemetry block in its units, the 64-command
 // queue with back-pressure, and the commands log in the original design's wording.
 #include "engine/flight/bus.h"

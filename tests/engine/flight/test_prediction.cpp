@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Predictions: the conic, the run-out with drag to the ground, the ghost run.
 #include "engine/flight/prediction.h"
 #include "engine_test_support.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The simulation loop: the tick's five steps, the pad, the clock, the
 // events, the history and determinism.
 #include "engine/flight/simulation.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What a headless flight reports: the JSON summary, the text, the CSV, and how fly()
 // ends a flight.
 #include "engine/flight/headless_flight.h"

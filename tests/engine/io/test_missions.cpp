@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The shipped ladder (resources/missions): every mission loads, in the ladder's order, with a
 // briefing, hints and a starter that assembles; every reference solution (assembly, and
 // Flight PL/0 for some) passes and every starter fails, for the reason its briefing leads the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The shipped flight programs (programs/*.asm, *.pl0), each flown headless as `ofs-cli run` flies
 // it and judged from its run summary, as a teacher's grading script would.
 #include "engine/flight/headless_flight.h"

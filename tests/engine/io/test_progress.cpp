@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The progress file (engine/io/progress.h): nothing lost, nothing silently dropped, never
 // written over what could not be read; a write that fails leaves the old file whole.
 #include "engine/io/progress.h"

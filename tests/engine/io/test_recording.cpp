@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Recordings (.ofsflight): the JSON form, its errors, and replays of flights with host inputs
 // and a re-fly branch, as the IDE saves them.
 #include "engine/conditions/mission.h"

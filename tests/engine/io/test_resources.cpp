@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The bounded readers every input goes through: whole files up to a size cap, JSON documents up
 // to a nesting depth, and what a message may echo of either.
 #include "engine/io/resources.h"

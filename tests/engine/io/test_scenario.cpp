@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Scenarios: presets, overrides of named fields only, errors that name the field.
 #include "engine/io/resources.h"
 #include "engine/io/scenario_file.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The accuracy targets of docs/design.md ("Accuracy"), on the numbers it gives, and the classic
 // force laws of the ofs-classic scenario ("Scenarios and presets") through the whole simulation.
 #include "engine/flight/simulation.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // US Standard Atmosphere 1976: layer formulas to 86 km, the standard's table above.
 #include "engine/physics/atmosphere.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Attitude that obeys torques (scenario "attitude": "dynamic"; engine/physics/attitude_dynamics.h,
 // engine/physics/mass_properties.h): commanded flights unchanged, the gimbal's and the reaction
 // control's torques against τ/I, the centre of mass as the tank drains, aerodynamic

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The force laws as pure functions (docs/design.md, "The physics model"), each term on its own.
 #include "engine/physics/forces.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The ground as a surface to land on ("ground": "contact"): Bullet stops the rocket on a patch
 // of ground below it, a touchdown under the limits lands (the ground then holds the rocket as
 // the pad does), faster or tilted it crashes; the default altitude test stays as it was.

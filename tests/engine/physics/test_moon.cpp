@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Moon (engine/physics/moon.h): its orbit, its pull, and flights in a scenario with it: perilune,
 // impact on the Moon, an orbit about the Moon against the two-body reference, and a lunar
 // flyby's dependence on the step.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Osculating elements, Kepler propagation and the conic.
 #include "engine/physics/orbit.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Bullet as measured (docs/design.md, "Bullet integration"): semi-implicit Euler, no damping,
 // no sleep, forces applied by the pre-tick callback and cleared each step, a world that copies
 // fresh.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The rocket's figures and attitude: a uniform cylinder whose thrust axis
 // turns about the inertial axes.
 #include "engine/physics/rocket.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Staged rockets: CMD_STAGE releases the lowest stage, which flies on as a body of its own
 // (gravity and drag) until it lands; the stack flies on with the next stage's engine.
 #include "engine/flight/simulation.h"

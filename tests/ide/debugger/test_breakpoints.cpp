@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Breakpoints that speak the user's language: compound conditions, disabled breakpoints, value
 // watchpoints, flight watchpoints on the real rocket, and the Breakpoints dock that lists,
 // disables, edits and removes them.

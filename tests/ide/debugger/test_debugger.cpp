@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The debugger as a user drives it: breakpoints from the margin, F5, F11, faults, stop.
 #include "ide/debugger/call_stack_model.h"
 #include "ide/debugger/debug_session.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Debugging a Flight PL/0 program as a student does: typed into a new PL/0 tab (Ctrl+Shift+N),
 // a breakpoint with F9, F5, then the line steps (F8 over, F7 into, Ctrl+Shift+F8 out,
 // Shift+F8 back), the Variables dock's names, values and highlights, the generated assembly's

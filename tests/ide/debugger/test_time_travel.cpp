@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Time travel in the IDE (engine/'s Timeline behind the flight backend): stepping back, the
 // timeline slider, a click on a plot, reverse-continue and re-fly from here, as a user drives
 // them through the window's actions and widgets.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The highlighter: which style each kind of token gets, in a real editor.
 #include "ide/editor/asm_lexer.h"
 #include "ide/editor/code_editor.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The editor as a user meets it: errors flagged while typing, hover help, completion, the
 // breakpoint margin.
 #include "ide/editor/code_editor.h"

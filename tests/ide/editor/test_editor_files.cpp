@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Files as a user handles them: open, save atomically, save as, prompts for unsaved changes.
 #include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"

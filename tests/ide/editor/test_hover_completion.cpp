@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The editor's hover text and completion list as the functions they are (hover_text.h,
 // completion.h): a program and a line in, text out; no editor widget.
 #include "ide/editor/completion.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Missions in the IDE, driven as a student drives them: the Missions window from the menu, the
 // toolbar or Ctrl+Shift+M, a mission picked with a click, Start; F5 flies; the Mission dock
 // ticks the objectives; a pass shows the result dialog and marks the mission done (in the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What the window tells about the flight: one time in the status bar and the Telemetry dock,
 // the warp achieved when the host cannot keep up, plots drawn at the screen's resolution
 // (exactly), another flight overlaid for comparison, and the events named at impact and orbit.

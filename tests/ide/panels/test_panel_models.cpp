@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The models behind the docks, without their views.
 #include "ide/debugger/breakpoint_condition.h"
 #include "ide/manual_flight.h"

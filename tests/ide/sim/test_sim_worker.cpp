@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The simulation thread's object on its own: pacing, breakpoints at slice boundaries, runUntil,
 // time travel, and the flight's telemetry and samples reaching the snapshots.
 #include "ide/editor/file_io.h"

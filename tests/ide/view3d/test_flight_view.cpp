@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The 3D view's pictures, checked as a person would look at them. OpenGL: run
 // under xvfb-run (Mesa llvmpipe); the renderer draws into an offscreen framebuffer with the
 // cameras and scenes set here, and the IDE's view draws a real flight.

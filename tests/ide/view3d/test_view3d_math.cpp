@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The 3D view's math and data, without a GPU: the cameras, camera-relative precision, the
 // logarithmic depth, the star catalogue, the models, the smoke and the predictions it draws.
 #include "ide/view3d/camera.h"
