@@ -3,6 +3,7 @@
 // bench/vm_vs_lua.sh runs through `ofs-cli exec` against lua5.4 and luajit -joff running
 // `local s,i,n=0,0,100000000 while i<n do s=s+i i=i+1 end`: the VM must keep up with lua5.4.
 #include "vm/assembler.h"
+#include "vm/include_files.h"
 #include "vm/machine.h"
 
 #include <benchmark/benchmark.h>
@@ -75,7 +76,9 @@ void BM_Fib(benchmark::State& state) {
     std::ifstream file(OFS_BENCH_DIR "/fib.asm");
     std::stringstream text;
     text << file.rdbuf();
-    const ofs::vm::Program program = ofs::vm::assemble(text.str());
+    // With a file name, so that its include of fib_routine.asm is found beside it.
+    const ofs::vm::Program program =
+        ofs::vm::assemble(text.str(), ofs::vm::fileOptions(OFS_BENCH_DIR "/fib.asm"));
     if (!program.ok()) {
         state.SkipWithError("bench/fib.asm does not assemble");
         return;

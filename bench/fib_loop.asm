@@ -11,17 +11,4 @@ again:  set r0, 27
         cmp r12, r13
         jc again                ; 0 < left: once more
         halt
-; r0 = fib(r0); clobbers r1, keeps r12-r15
-fib:    cmp r0, r15
-        jc done                 ; n < 2: fib(n) = n
-        push r0
-        sub r0, r14
-        call fib                ; r0 = fib(n-1)
-        pop r1                  ; n
-        push r0
-        mov r0, r1
-        sub r0, r15
-        call fib                ; r0 = fib(n-2)
-        pop r1                  ; fib(n-1)
-        add r0, r1
-done:   ret
+include "fib_routine.asm"
