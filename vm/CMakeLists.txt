@@ -9,6 +9,7 @@ add_library(ofs_vm STATIC
   program.cpp
   assembler.cpp
   assembler_lexer.cpp
+  diagnostic_log.cpp
   listing.cpp
   assembler_text.cpp
   disassembler.cpp

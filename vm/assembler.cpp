@@ -6,7 +6,9 @@
 
 #include "vm/assembler_lexer.h"
 #include "vm/assembler_text.h"
+#include "vm/diagnostic_log.h"
 #include "vm/isa.h"
+#include "vm/line_table.h"
 #include "vm/memory_map.h"
 
 #include <algorithm>
@@ -22,14 +24,6 @@ namespace {
 
 using namespace text;
 using namespace assembly;
-
-// Where a line of the assembled text comes from. Inside the assembler a line is numbered
-// across all files in the order they are read (so that sorting diagnostics sorts them as the
-// program reads); finish() turns every number back into a file and its own line.
-struct LineRef {
-    int file = 0;
-    int line = 0;
-};
 
 struct Entry {
     Symbol symbol;
@@ -80,44 +74,13 @@ public:
 private:
     // ---- diagnostics -------------------------------------------------------------------------
 
-    void report(Diagnostic::Severity severity, int line, int column, int endColumn,
-                std::string message, std::string hint = {}) {
-        if (full()) {
-            if (omitted_++ == 0) firstOmitted_ = {line, column};
-            omittedErrors_ = omittedErrors_ || severity == Diagnostic::Severity::Error;
-            return;
-        }
-        Diagnostic d;
-        d.severity = severity;
-        d.line = line;
-        d.column = column;
-        d.endColumn = std::max(endColumn, column + 1);
-        d.message = std::move(message);
-        d.hint = std::move(hint);
-        program_.diagnostics.push_back(std::move(d));
-    }
-    // kMaxDiagnostics are kept; the rest are counted, and told in one last diagnostic.
-    bool full() const { return program_.diagnostics.size() >= kMaxDiagnostics; }
-    void reportOmitted() {
-        if (omitted_ == 0) return;
-        Diagnostic d;
-        d.severity = omittedErrors_ ? Diagnostic::Severity::Error : Diagnostic::Severity::Warning;
-        d.line = firstOmitted_.first;
-        d.column = firstOmitted_.second;
-        d.endColumn = d.column + 1;
-        d.message = "too many errors and warnings: " + std::to_string(omitted_) +
-                    " more from here on are not shown";
-        d.hint = "fix the first ones and assemble again";
-        program_.diagnostics.push_back(std::move(d));
-    }
-
     void error(int line, const Token& at, std::string message, std::string hint = {}) {
-        report(Diagnostic::Severity::Error, line, at.column, at.endColumn, std::move(message),
-               std::move(hint));
+        log_.report(Diagnostic::Severity::Error, line, at.column, at.endColumn, std::move(message),
+                    std::move(hint));
     }
     void warning(int line, const Token& at, std::string message, std::string hint = {}) {
-        report(Diagnostic::Severity::Warning, line, at.column, at.endColumn, std::move(message),
-               std::move(hint));
+        log_.report(Diagnostic::Severity::Warning, line, at.column, at.endColumn,
+                    std::move(message), std::move(hint));
     }
 
     // "line 7", or "line 7 of lib/math.asm" for an included line: a line named in a message.
@@ -130,15 +93,7 @@ private:
     std::string fileName(int file) const { return program_.fileNameOf(file, "the program"); }
     int fileOfLine(int line) const { return refOf(line).file; }
 
-    // The file and line of line `line` (numbered across all files): a run a file's stretch of
-    // lines read without an include between, so that a line costs no memory of its own.
-    LineRef refOf(int line) const {
-        const auto run = std::upper_bound(runs_.begin(), runs_.end(), line,
-                                          [](int l, const LineRun& r) { return l < r.first; });
-        if (run == runs_.begin()) return {};
-        const LineRun& r = *(run - 1);
-        return LineRef{r.file, r.firstLocal + (line - r.first)};
-    }
+    LineRef refOf(int line) const { return lines_.refOf(line); }
 
     // ---- includes ----------------------------------------------------------------------------
 
@@ -147,21 +102,20 @@ private:
     void readFile(int file, std::vector<int>& chain) {
         // Looked up again each time: an include adds files, which may move the lists (the lines'
         // own characters stay where they are, so the statements' tokens do too).
-        bool runOpen = false;
+        bool afterInclude = true; // the file's first line starts a run too
         std::vector<Diagnostic> lexed;
         for (std::size_t i = 0; i < program_.linesOf(file).size(); ++i) {
-            const int line = ++lineCount_;
-            if (!runOpen) runs_.push_back(LineRun{line, file, static_cast<int>(i) + 1});
-            runOpen = true;
+            const int line = lines_.add(file, static_cast<int>(i) + 1, afterInclude);
+            afterInclude = false;
             lexed.clear();
             Statement st = parseLine(program_.linesOf(file)[i], line, lexed);
             for (Diagnostic& d : lexed) // through report(), which keeps kMaxDiagnostics
-                report(d.severity, d.line, d.column, d.endColumn, std::move(d.message),
-                       std::move(d.hint));
+                log_.report(d.severity, d.line, d.column, d.endColumn, std::move(d.message),
+                            std::move(d.hint));
             placeStatement(st);
             if (st.kind == StatementKind::Include && !st.broken) {
                 include(st, file, static_cast<int>(i) + 1, chain);
-                runOpen = false;
+                afterInclude = true;
             } else if (keep(st)) {
                 statements_.push_back(std::move(st));
             }
@@ -179,7 +133,7 @@ private:
         case StatementKind::Dw:
         case StatementKind::Dd:
         case StatementKind::Byte:
-            return st.emits || (!memoryFull_ && !full());
+            return st.emits || (!memoryFull_ && !log_.full());
         default:
             return false;
         }
@@ -342,7 +296,7 @@ private:
         const Token at{st.word.text, st.column, st.endColumn};
         if (end > kTelemetryBase) {
             if (!overflowReported_) {
-                if (full()) { // not shown: no hint to look for
+                if (log_.full()) { // not shown: no hint to look for
                     error(st.line, st.word, {});
                     return;
                 }
@@ -796,7 +750,7 @@ private:
                          [](const Diagnostic& a, const Diagnostic& b) {
                              return a.line != b.line ? a.line < b.line : a.column < b.column;
                          });
-        reportOmitted(); // last, after the ones it follows
+        log_.reportOmitted(); // last, after the ones it follows
         for (Diagnostic& d : program_.diagnostics) {
             const LineRef ref = refOf(d.line);
             d.line = ref.line;
@@ -806,13 +760,8 @@ private:
 
     const AssembleOptions& options_;
     Program program_;
-    struct LineRun {
-        int first = 0; // the first line of the run, numbered from 1 across all files
-        int file = 0;
-        int firstLocal = 0; // its number in its file
-    };
-    std::vector<LineRun> runs_;           // sorted by first
-    int lineCount_ = 0;                   // every line read, across all files
+    DiagnosticLog log_{program_.diagnostics};
+    LineTable lines_;                     // every line read, across all files
     std::vector<std::string> identities_; // of program_.includes, index for index
     std::vector<Statement> statements_;
     std::unordered_map<std::string, Entry> symbols_;
@@ -822,11 +771,8 @@ private:
     std::vector<int> owner_; // the line that emitted each byte, 0 for none
     std::int64_t location_ = 0;
     bool overflowReported_ = false;
-    bool memoryFull_ = false; // a statement went past the memory below the telemetry block
-    std::size_t omitted_ = 0; // diagnostics past kMaxDiagnostics
-    bool omittedErrors_ = false;
-    std::pair<int, int> firstOmitted_; // its line and column
-    std::string afterTerminator_;      // the halt/jmp/jmpr just placed, as written; empty otherwise
+    bool memoryFull_ = false;     // a statement went past the memory below the telemetry block
+    std::string afterTerminator_; // the halt/jmp/jmpr just placed, as written; empty otherwise
 };
 
 } // namespace
