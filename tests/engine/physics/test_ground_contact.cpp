@@ -265,10 +265,10 @@ private slots:
     // The tip-over angle: the centre of mass over the edge of the base.
     void theTiltLimitIsTheRocketsOwnTipOverAngle() {
         const Scenario booster = test::preset("booster-landing");
-        const std::vector<StageSpec> stages = stagesOf(booster.rocket);
+        const std::vector<StageSpec>& stages = booster.rocket.stages;
         const double radius = 0.5 * stages[0].diameter_m;
         const double full = tipOverTilt_deg(
-            radius, massProperties(stages, 0, booster.rocket.propellant_kg).centreOfMass_m);
+            radius, massProperties(stages, 0, stages[0].propellant_kg).centreOfMass_m);
         QVERIFY2(std::abs(full - 6.84) < 0.01, qPrintable(QString::number(full)));
         const double nearlyDry =
             tipOverTilt_deg(radius, massProperties(stages, 0, 500.0).centreOfMass_m);
