@@ -7,6 +7,8 @@
 #include <QSaveFile>
 #include <QStringDecoder>
 
+#include <sys/stat.h>
+
 namespace ofs::ide {
 
 bool saveFileAtomically(const QString& path, const QByteArray& contents, QString* error) {
@@ -33,6 +35,14 @@ bool readTextFile(const QString& path, QString* text, QString* error) {
         return false;
     };
     if (QFileInfo(path).isDir()) return fail(QObject::tr("it is a folder"));
+    // A FIFO or a socket would block the window until someone writes to it: refused before it
+    // is opened (a device is read up to the cap below, as ofs-cli does).
+    struct stat st {};
+    if (::stat(QFile::encodeName(path).constData(), &st) == 0 &&
+        (S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode)))
+        return fail(S_ISFIFO(st.st_mode)
+                        ? QObject::tr("it is a FIFO (a named pipe), not a regular file")
+                        : QObject::tr("it is a socket, not a regular file"));
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) return fail(file.errorString());
     // Read one byte past the cap: an endless or huge file (a device, a disk image) is refused

@@ -289,6 +289,20 @@ private slots:
         QVERIFY2(error.contains(QStringLiteral("folder")), qPrintable(error));
     }
 
+    // Opening a FIFO would wait for a writer forever: it is refused at once, saying what it is.
+    void aFifoIsRefusedAtOnce() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("pipe.asm"));
+        QCOMPARE(::mkfifo(QFile::encodeName(path).constData(), 0600), 0);
+        EditorTabs tabs;
+        QString error;
+        QElapsedTimer timer;
+        timer.start();
+        QVERIFY(!tabs.openFile(path, &error));
+        QVERIFY(timer.elapsed() < 5000);
+        QVERIFY2(error.contains(QStringLiteral("FIFO")), qPrintable(error));
+    }
+
     void ctrlShiftSSavesAsOnAnyDesktop() {
         // QKeySequence::SaveAs is empty on a plain X11 desktop (and on the offscreen platform):
         // the window gives Ctrl+Shift+S itself.
