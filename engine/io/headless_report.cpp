@@ -194,16 +194,19 @@ json summaryJson(const Simulation& sim, const FlightReport& report) {
     }
     summary["vm"] = vmJson;
 
-    summary["max_altitude_km"] = km(sim.maxAltitude_m());
-    summary["altitude_km"] = km(end.altitude_m);
-    summary["apogee_km"] = apoapsis_km(end.apoapsisAltitude_m);
-    summary["perigee_km"] = km(end.periapsisAltitude_m);
-    summary["eccentricity"] = end.eccentricity;
-    summary["inclination_deg"] = toDegrees(end.inclination_rad);
-    summary["period_s"] = end.period_s;
-    summary["speed_kmps"] = km(end.speed_mps);
-    summary["mass_t"] = end.mass_kg / kKgPerTonne;
-    summary["propellant_t"] = end.propellant_kg / kKgPerTonne;
+    // The computer alone has no rocket: no altitude, orbit, speed or mass to report.
+    if (!sim.scenario().computerOnly) {
+        summary["max_altitude_km"] = km(sim.maxAltitude_m());
+        summary["altitude_km"] = km(end.altitude_m);
+        summary["apogee_km"] = apoapsis_km(end.apoapsisAltitude_m);
+        summary["perigee_km"] = km(end.periapsisAltitude_m);
+        summary["eccentricity"] = end.eccentricity;
+        summary["inclination_deg"] = toDegrees(end.inclination_rad);
+        summary["period_s"] = end.period_s;
+        summary["speed_kmps"] = km(end.speed_mps);
+        summary["mass_t"] = end.mass_kg / kKgPerTonne;
+        summary["propellant_t"] = end.propellant_kg / kKgPerTonne;
+    }
     // All commands carried out; "commands" lists the first Bus::kMaxLoggedCommands of them.
     summary["commands_executed"] = sim.bus().loggedTotal();
     summary["commands_dropped"] = sim.bus().logDropped();

@@ -333,6 +333,20 @@ private slots:
                  run.out.constData());
     }
 
+    // The JSON summary of the computer alone has no rocket either: no mass, orbit or altitude.
+    void aComputerOnlyJsonSummaryHasNoRocket() {
+        const CliResult run = cliWithData(
+            {"run", "programs/hello_world.asm", "--mission", "hello-world", "--json", "-"},
+            dir_.filePath("vm3"));
+        QCOMPARE(run.exitCode, 0);
+        const QJsonObject summary = QJsonDocument::fromJson(run.out).object();
+        QVERIFY2(!summary.isEmpty(), run.out.constData());
+        for (const char* key : {"mass_t", "apogee_km", "altitude_km", "max_altitude_km",
+                                "propellant_t", "speed_kmps"})
+            QVERIFY2(!summary.contains(QLatin1String(key)), key);
+        QVERIFY(summary.contains(QStringLiteral("vm")));
+    }
+
     void theComputerOnlyMissionSaysSoAndHitsNoGround() {
         const CliResult run = cliWithData(
             {"run", "programs/hello_world.asm", "--mission", "hello-world"}, dir_.filePath("vm"));
