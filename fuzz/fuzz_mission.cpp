@@ -3,9 +3,9 @@
 // evaluate or throws MissionError naming the file and the field. Any other exception, a crash,
 // a hang or a leak is a finding. An accepted mission is evaluated over a short flight of a
 // program that does nothing, its reason and scores read out.
-#include "engine/io/mission_file.h"
 #include "engine/conditions/mission.h"
 #include "engine/flight/simulation.h"
+#include "engine/io/mission_file.h"
 #include "vm/assembler.h"
 
 #include <cstdint>

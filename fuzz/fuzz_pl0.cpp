@@ -26,7 +26,7 @@
 
 namespace {
 
-constexpr std::array<std::string_view, 8> kOps = {"+",      "-",     "*",        " mod ",
+constexpr std::array<std::string_view, 8> kOps = {"+",     "-",    "*",         " mod ",
                                                   " and ", " or ", " and not ", " = "};
 constexpr std::array<std::string_view, 4> kPlaces = {
     "var x, b; r: real;\nbegin x := @ end.", "var x, b; r: real;\nbegin if @ then x := 1 end.",
@@ -81,8 +81,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const ofs::pl0::Pl0Program built = ofs::pl0::build(text, options);
     if (built.compiled.ok() && !built.program.ok()) {
         const auto end = built.program.symbols.find(std::string(ofs::pl0::kEndLabel));
-        const bool tooLarge = end != built.program.symbols.end() &&
-                              end->second.value > ofs::vm::kTelemetryBase;
+        const bool tooLarge =
+            end != built.program.symbols.end() && end->second.value > ofs::vm::kTelemetryBase;
         if (!tooLarge) std::abort(); // generated code must assemble
     }
     if (!built.ok()) return 0;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// How far a flight has come with its mission (engine/conditions/mission.h): part of the flight's state, so
-// that time travel rewinds it, a keyframe holds it and the digest covers it. Plain values only
-// (engine/flight/flight_state.h walks them).
+// How far a flight has come with its mission (engine/conditions/mission.h): part of the flight's
+// state, so that time travel rewinds it, a keyframe holds it and the digest covers it. Plain values
+// only (engine/flight/flight_state.h walks them).
 #pragma once
 
 #include <array>

@@ -13,8 +13,8 @@
 //                   is carried out
 #pragma once
 
-#include "engine/flight/bus.h"
 #include "engine/conditions/condition.h"
+#include "engine/flight/bus.h"
 #include "engine/flight/events.h"
 #include "vm/machine.h"
 

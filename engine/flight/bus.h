@@ -11,8 +11,8 @@
 // entries kept are not.
 #pragma once
 
-#include "engine/physics/attitude_dynamics.h"
 #include "engine/flight/readout.h"
+#include "engine/physics/attitude_dynamics.h"
 #include "engine/physics/rocket.h"
 #include "vm/machine.h"
 

@@ -2,8 +2,8 @@
 // A headless flight from start to its end: what `ofs-cli run` and the program tests fly.
 #pragma once
 
-#include "engine/flight/simulation.h"
 #include "engine/conditions/watchpoints.h"
+#include "engine/flight/simulation.h"
 
 #include <optional>
 #include <string_view>
@@ -35,8 +35,8 @@ struct FlightOptions {
     StopAt until = StopAt::Impact;
     double tMax_s = 3600.0;
     double sampleHz = 0.0; // FlightObserver::sample calls a second; 0 for none
-    // Flight watchpoints (engine/conditions/watchpoints.h), checked after every tick: the first to fire
-    // ends the flight (Outcome::Watch) and is told to FlightObserver::stopped.
+    // Flight watchpoints (engine/conditions/watchpoints.h), checked after every tick: the first to
+    // fire ends the flight (Outcome::Watch) and is told to FlightObserver::stopped.
     std::vector<FlightWatch> stopWhen;
     // Whether the simulation's history keeps its 10 Hz readouts (Simulation::keepHistorySamples).
     // fly() itself never reads them, and FlightObserver::sample gets its own readouts: a

@@ -5,8 +5,8 @@
 //  - the ghost run: the whole simulation forked, program included, and flown ahead.
 #pragma once
 
-#include "engine/physics/orbit.h"
 #include "engine/flight/simulation.h"
+#include "engine/physics/orbit.h"
 
 #include <atomic>
 #include <optional>

@@ -47,7 +47,8 @@ public:
     void setEditors(const QList<CodeEditor*>& editors);
     void refreshLines();
 
-    // Watchpoints from text (see engine/conditions/watchpoints.h); false and `error` when it is not one.
+    // Watchpoints from text (see engine/conditions/watchpoints.h); false and `error` when it is not
+    // one.
     bool addMemoryWatch(const QString& text, QString* error = nullptr);
     bool addMemoryWatch(const MemoryWatch& watch, QString* error = nullptr);
     bool addFlightWatch(const QString& text, QString* error = nullptr);

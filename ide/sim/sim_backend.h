@@ -5,8 +5,8 @@
 // inside a tick's VM slice.
 #pragma once
 
-#include "engine/flight/simulation.h"
 #include "engine/conditions/watchpoints.h"
+#include "engine/flight/simulation.h"
 #include "ide/sim/sim_snapshot.h"
 
 #include "vm/machine.h"

@@ -3,9 +3,9 @@
 // test fails loudly.
 #pragma once
 
+#include "engine/flight/simulation.h"
 #include "engine/io/scenario_file.h"
 #include "engine/physics/scenario.h"
-#include "engine/flight/simulation.h"
 #include "pl0/compiler.h"
 #include "vm/assembler.h"
 #include "vm/include_files.h"

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Watchpoints (engine/conditions/watchpoints.h): memory watchpoints with a value in its size's type, and
-// flight watchpoints on a condition's rising edge, on an event and on a carried-out command,
-// checked after every tick of a real flight.
-#include "engine/flight/headless_flight.h"
+// Watchpoints (engine/conditions/watchpoints.h): memory watchpoints with a value in its size's
+// type, and flight watchpoints on a condition's rising edge, on an event and on a carried-out
+// command, checked after every tick of a real flight.
 #include "engine/conditions/watchpoints.h"
+#include "engine/flight/headless_flight.h"
 #include "engine_test_support.h"
 #include "vm/memory_map.h"
 

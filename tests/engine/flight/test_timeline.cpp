@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Time travel: keyframes, exact jumps back and forth, stepping back by instruction and
 // by tick, reverse-continue, re-fly from here, and the memory bound.
-#include "engine/io/mission_file.h"
 #include "engine/conditions/mission.h"
 #include "engine/flight/timeline.h"
+#include "engine/io/mission_file.h"
 #include "engine_test_support.h"
 #include "vm/memory_map.h"
 

@@ -3,10 +3,10 @@
 // briefing, hints and a starter that assembles; every reference solution (assembly, and
 // Flight PL/0 for some) passes and every starter fails, for the reason its briefing leads the
 // student to fix.
-#include "engine/io/mission_file.h"
-#include "engine/flight/headless_flight.h"
 #include "engine/conditions/mission.h"
+#include "engine/flight/headless_flight.h"
 #include "engine/flight/simulation.h"
+#include "engine/io/mission_file.h"
 #include "engine_test_support.h"
 
 #include <QTest>

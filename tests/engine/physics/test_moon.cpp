@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The Moon (engine/physics/moon.h): its orbit, its pull, and flights in a scenario with it: perilune,
-// impact on the Moon, an orbit about the Moon against the two-body reference, and a lunar
+// The Moon (engine/physics/moon.h): its orbit, its pull, and flights in a scenario with it:
+// perilune, impact on the Moon, an orbit about the Moon against the two-body reference, and a lunar
 // flyby's dependence on the step.
-#include "engine/physics/moon.h"
-#include "engine/physics/orbit.h"
 #include "engine/flight/prediction.h"
 #include "engine/flight/simulation.h"
+#include "engine/physics/moon.h"
+#include "engine/physics/orbit.h"
 #include "engine_test_support.h"
 #include "vm/memory_map.h"
 

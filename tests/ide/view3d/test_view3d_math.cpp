@@ -8,10 +8,10 @@
 #include "ide/view3d/smoke.h"
 #include "ide/view3d/star_catalog.h"
 
-#include "engine/io/scenario_file.h"
-#include "engine/io/resources.h"
-#include "engine/physics/scenario.h"
 #include "engine/flight/simulation.h"
+#include "engine/io/resources.h"
+#include "engine/io/scenario_file.h"
+#include "engine/physics/scenario.h"
 #include "ide/view3d/view_feed.h"
 #include "vm/assembler.h"
 
