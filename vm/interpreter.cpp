@@ -222,6 +222,14 @@ RunResult Machine::execute(const std::uint64_t budget, CommandSink* const bus) {
             codePages_[((address) + (size)-1) >> kCodePageBits])                                   \
             invalidate((address), (size));                                                         \
     } while (0)
+// After a store or a push: a watchpoint over the bytes just written stops the run there.
+#define OFS_STOP_IF_WATCHED(address, size)                                                         \
+    if (watching && watched((address), (size))) {                                                  \
+        result.reason = StopReason::Watchpoint;                                                    \
+        result.watchAddress = (address);                                                           \
+        result.watchSize = (size);                                                                 \
+        goto stop;                                                                                 \
+    }
 #define OFS_STORE(name, size, valuePtr)                                                            \
     do {                                                                                           \
         const std::uint32_t address = r[ins->a];                                                   \
@@ -230,12 +238,7 @@ RunResult Machine::execute(const std::uint64_t budget, CommandSink* const bus) {
         std::memcpy(mem + address, (valuePtr), (size));                                            \
         OFS_INVALIDATE(address, (size));                                                           \
         ins += kSizeOf<Opcode::name>;                                                              \
-        if (watching && watched(address, (size))) {                                                \
-            result.reason = StopReason::Watchpoint;                                                \
-            result.watchAddress = address;                                                         \
-            result.watchSize = (size);                                                             \
-            goto stop;                                                                             \
-        }                                                                                          \
+        OFS_STOP_IF_WATCHED(address, (size));                                                      \
         OFS_DISPATCH();                                                                            \
     } while (0)
 // A push: the new top must stay at or above the end of the program. A host may have set any
@@ -249,12 +252,7 @@ RunResult Machine::execute(const std::uint64_t budget, CommandSink* const bus) {
         sp = address;                                                                              \
         OFS_INVALIDATE(address, (size));                                                           \
         ins = (target);                                                                            \
-        if (watching && watched(address, (size))) {                                                \
-            result.reason = StopReason::Watchpoint;                                                \
-            result.watchAddress = address;                                                         \
-            result.watchSize = (size);                                                             \
-            goto stop;                                                                             \
-        }                                                                                          \
+        OFS_STOP_IF_WATCHED(address, (size));                                                      \
         OFS_DISPATCH();                                                                            \
     } while (0)
 // A pop or ret reads `size` bytes at sp, all below the stack's top.
@@ -532,6 +530,7 @@ stop:
 #undef OFS_FAULT
 #undef OFS_JUMP_IF
 #undef OFS_STORE
+#undef OFS_STOP_IF_WATCHED
 #undef OFS_LOAD_CHECK
 #undef OFS_PUSH
 #undef OFS_POP_CHECK
