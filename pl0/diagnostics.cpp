@@ -22,12 +22,7 @@ Diagnostic make(Diagnostic::Severity severity, int line, int column, int length,
 } // namespace
 
 void Diagnostics::add(Diagnostic d) {
-    if (list_.size() >= vm::kMaxDiagnostics) {
-        if (omitted_++ == 0) omittedLine_ = d.line, omittedColumn_ = d.column;
-        omittedErrors_ = omittedErrors_ || d.severity == Diagnostic::Severity::Error;
-        return;
-    }
-    list_.push_back(std::move(d));
+    log_.report(d.severity, d.line, d.column, d.endColumn, std::move(d.message), std::move(d.hint));
 }
 
 void Diagnostics::error(int line, int column, int length, std::string message, std::string hint) {
@@ -41,22 +36,14 @@ void Diagnostics::warning(int line, int column, int length, std::string message,
 }
 
 bool Diagnostics::hasErrors() const {
-    if (omittedErrors_) return true;
+    if (log_.omittedErrors()) return true;
     for (const Diagnostic& d : list_)
         if (d.severity == Diagnostic::Severity::Error) return true;
     return false;
 }
 
 std::vector<Diagnostic> Diagnostics::take() {
-    if (omitted_ > 0) {
-        list_.push_back(
-            make(omittedErrors_ ? Diagnostic::Severity::Error : Diagnostic::Severity::Warning,
-                 omittedLine_, omittedColumn_, 1,
-                 "too many errors and warnings: " + std::to_string(omitted_) +
-                     " more from here on are not shown",
-                 "fix the first ones and compile again"));
-        omitted_ = 0;
-    }
+    log_.reportOmitted("fix the first ones and compile again");
     return std::move(list_);
 }
 

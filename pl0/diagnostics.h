@@ -2,6 +2,7 @@
 // What the compiler says about a program: errors and warnings in the assembler's format.
 #pragma once
 
+#include "vm/diagnostic_log.h"
 #include "vm/program.h"
 
 #include <string>
@@ -13,6 +14,11 @@ using Diagnostic = vm::Diagnostic;
 
 class Diagnostics {
 public:
+    Diagnostics() = default;
+    // log_ refers to list_: a copy would write into the original's.
+    Diagnostics(const Diagnostics&) = delete;
+    Diagnostics& operator=(const Diagnostics&) = delete;
+
     void error(int line, int column, int length, std::string message, std::string hint = {});
     void warning(int line, int column, int length, std::string message, std::string hint = {});
     [[nodiscard]] bool hasErrors() const;
@@ -24,9 +30,7 @@ public:
 private:
     void add(Diagnostic d);
     std::vector<Diagnostic> list_;
-    std::size_t omitted_ = 0;
-    bool omittedErrors_ = false;
-    int omittedLine_ = 0, omittedColumn_ = 0;
+    vm::DiagnosticLog log_{list_}; // the assembler's cap: kMaxDiagnostics kept, the rest counted
 };
 
 // The nearest of `candidates` to `name` (the assembler's rule: edit distance, then the longest

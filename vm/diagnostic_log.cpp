@@ -22,7 +22,7 @@ void DiagnosticLog::report(Diagnostic::Severity severity, int line, int column, 
     out_.push_back(std::move(d));
 }
 
-void DiagnosticLog::reportOmitted() {
+void DiagnosticLog::reportOmitted(std::string hint) {
     if (omitted_ == 0) return;
     Diagnostic d;
     d.severity = omittedErrors_ ? Diagnostic::Severity::Error : Diagnostic::Severity::Warning;
@@ -31,8 +31,9 @@ void DiagnosticLog::reportOmitted() {
     d.endColumn = d.column + 1;
     d.message = "too many errors and warnings: " + std::to_string(omitted_) +
                 " more from here on are not shown";
-    d.hint = "fix the first ones and assemble again";
+    d.hint = std::move(hint);
     out_.push_back(std::move(d));
+    omitted_ = 0;
 }
 
 } // namespace ofs::vm

@@ -20,8 +20,10 @@ public:
     void report(Diagnostic::Severity severity, int line, int column, int endColumn,
                 std::string message, std::string hint = {});
     [[nodiscard]] bool full() const { return out_.size() >= kMaxDiagnostics; }
-    // The one diagnostic that says how many were left out (none when none were).
-    void reportOmitted();
+    // The one diagnostic that says how many were left out (none when none were), with `hint`.
+    void reportOmitted(std::string hint = "fix the first ones and assemble again");
+    // Whether an error was among those left out.
+    [[nodiscard]] bool omittedErrors() const { return omittedErrors_; }
 
 private:
     std::vector<Diagnostic>& out_;
