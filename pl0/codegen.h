@@ -9,6 +9,7 @@
 #pragma once
 
 #include "pl0/ast.h"
+#include "vm/source_lines.h"
 
 #include <string>
 #include <string_view>
@@ -24,6 +25,6 @@ struct Generated {
 // The label the generated code ends with: its address is the program's size in bytes.
 inline constexpr std::string_view kEndLabel = "pl0.end";
 
-Generated generate(const Program& program, const std::vector<std::string>& sourceLines);
+Generated generate(const Program& program, const vm::SourceLines& sourceLines);
 
 } // namespace ofs::pl0

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "pl0/ast.h"
+#include "vm/source_lines.h"
 #include "vm/assembler_text.h"
 
 #include <cassert>
@@ -38,7 +39,7 @@ inline bool isComparison(const std::string& op) {
 
 class Emitter {
 public:
-    explicit Emitter(const std::vector<std::string>& sourceLines) : source_(sourceLines) {}
+    explicit Emitter(const vm::SourceLines& sourceLines) : source_(sourceLines) {}
 
 protected:
     // ---- output -------------------------------------------------------------------------
@@ -174,7 +175,7 @@ protected:
     // `e`'s value, as a `wanted` where it is an integer the compiler knows and a real is
     // wanted: one fset, not the eleven instructions of widen() (the conversion is exact, so
     // the value is the same).
-    const std::vector<std::string>& source_;
+    const vm::SourceLines& source_;
     std::vector<std::string> out_;
     std::vector<int> map_;
     std::vector<Operand> stack_;

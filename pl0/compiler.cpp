@@ -13,18 +13,10 @@ namespace ofs::pl0 {
 
 namespace {
 
-std::vector<std::string> splitLines(std::string_view text) {
-    std::vector<std::string> lines;
-    std::size_t start = 0;
-    while (start <= text.size()) {
-        const std::size_t end = text.find('\n', start);
-        std::string_view l =
-            text.substr(start, end == std::string_view::npos ? text.size() - start : end - start);
-        if (!l.empty() && l.back() == '\r') l.remove_suffix(1);
-        lines.emplace_back(l);
-        if (end == std::string_view::npos) break;
-        start = end + 1;
-    }
+// The editor's lines: a text that ends with a newline (or is empty) has a last, empty line.
+vm::SourceLines splitLines(std::string_view text) {
+    vm::SourceLines lines = vm::SourceLines::split(text);
+    if (text.empty() || text.back() == '\n') lines.push_back({});
     return lines;
 }
 
@@ -77,7 +69,7 @@ Compiled compile(std::string_view source) {
     }
     if (!diagnostics.hasErrors()) check(program, diagnostics);
     if (!diagnostics.hasErrors()) {
-        const std::vector<std::string> lines = splitLines(source);
+        const vm::SourceLines lines = splitLines(source);
         Generated g = generate(program, lines);
         out.assembly = std::move(g.assembly);
         out.sourceLineOfAsmLine = std::move(g.sourceLineOfAsmLine);
@@ -160,7 +152,7 @@ std::optional<std::uint32_t> Pl0Program::addressOfSourceLine(int line) const {
 }
 
 std::string listing(const Pl0Program& p) {
-    std::vector<std::string> asmLines = splitLines(p.compiled.assembly);
+    const vm::SourceLines asmLines = splitLines(p.compiled.assembly);
     std::vector<const vm::SourceSpan*> spanOfLine(asmLines.size() + 1, nullptr);
     for (const vm::SourceSpan& span : p.assemblySpans)
         if (span.file == 0 && span.line > 0 &&
@@ -172,7 +164,7 @@ std::string listing(const Pl0Program& p) {
     for (std::size_t i = 0; i < asmLines.size(); ++i) {
         const vm::SourceSpan* span = spanOfLine[i + 1];
         if (!span) {
-            out += std::string(30, ' ') + asmLines[i] + "\n";
+            out.append(30, ' ').append(asmLines[i]).append("\n");
             continue;
         }
         std::snprintf(prefix, sizeof prefix, "%04X  ", span->address);
@@ -184,7 +176,7 @@ std::string listing(const Pl0Program& p) {
         }
         if (span->size > 8) bytes += "…";
         bytes.resize(std::max<std::size_t>(bytes.size(), 24), ' ');
-        out += prefix + bytes + asmLines[i] + "\n";
+        out.append(prefix).append(bytes).append(asmLines[i]).append("\n");
     }
     return out;
 }

@@ -28,7 +28,7 @@ Compiled compile(std::string_view source);
 struct Pl0Program {
     vm::Program program;
     Compiled compiled;
-    std::vector<std::string> sourceLines;
+    vm::SourceLines sourceLines;
     std::vector<vm::SourceSpan> assemblySpans; // the source map by generated assembly line
     [[nodiscard]] bool ok() const { return compiled.ok() && program.ok(); }
     [[nodiscard]] int sourceLineAt(std::uint32_t address) const;

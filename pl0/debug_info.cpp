@@ -15,20 +15,19 @@ namespace {
 constexpr std::size_t kMaxFrames = 4096; // a runaway recursion overflows the stack long before
 
 // The name as the student wrote it (`burnTo`, not the tree's `burnto`).
-std::string written(const Declaration& d, const std::vector<std::string>& lines) {
+std::string written(const Declaration& d, const vm::SourceLines& lines) {
     const auto line = static_cast<std::size_t>(d.at.line - 1);
     const auto column = static_cast<std::size_t>(d.at.column - 1);
     if (d.at.line < 1 || d.at.column < 1 || line >= lines.size() ||
         column + d.name.size() > lines[line].size())
         return d.name;
-    std::string text = lines[line].substr(column, d.name.size());
+    std::string text(lines[line].substr(column, d.name.size()));
     for (std::size_t i = 0; i < text.size(); ++i)
         if (std::tolower(static_cast<unsigned char>(text[i])) != d.name[i]) return d.name;
     return text;
 }
 
-VariableInfo variable(const Declaration& d, VariableInfo::Kind kind,
-                      const std::vector<std::string>& lines) {
+VariableInfo variable(const Declaration& d, VariableInfo::Kind kind, const vm::SourceLines& lines) {
     VariableInfo v;
     v.kind = kind;
     v.name = written(d, lines);
@@ -39,7 +38,7 @@ VariableInfo variable(const Declaration& d, VariableInfo::Kind kind,
     return v;
 }
 
-std::string signature(const Declaration& d, const std::vector<std::string>& lines) {
+std::string signature(const Declaration& d, const vm::SourceLines& lines) {
     std::string s = written(d, lines);
     if (!d.parameters.empty()) {
         s += "(";
@@ -54,7 +53,7 @@ std::string signature(const Declaration& d, const std::vector<std::string>& line
 }
 
 // The routines of `block` and, after each, those nested in it: the code generator's order.
-void collect(const Block& block, DebugInfo& info, const std::vector<std::string>& lines) {
+void collect(const Block& block, DebugInfo& info, const vm::SourceLines& lines) {
     for (const auto& d : block.declarations) {
         info.names.push_back(written(*d, lines));
         if (d->kind != Declaration::Kind::Procedure && d->kind != Declaration::Kind::Function)
@@ -129,7 +128,7 @@ const RoutineInfo* DebugInfo::routineAt(std::uint32_t pc) const {
     return nullptr;
 }
 
-DebugInfo collectDebugInfo(const Program& program, const std::vector<std::string>& sourceLines) {
+DebugInfo collectDebugInfo(const Program& program, const vm::SourceLines& sourceLines) {
     DebugInfo info;
     if (!program.block) return info;
     for (const auto& d : program.block->declarations)

@@ -64,7 +64,7 @@ struct DebugInfo {
 
 // Names, types, offsets and labels from a checked program; the names spelt as in `sourceLines`
 // (the tree keeps them in lower case).
-DebugInfo collectDebugInfo(const Program& program, const std::vector<std::string>& sourceLines);
+DebugInfo collectDebugInfo(const Program& program, const vm::SourceLines& sourceLines);
 // Fills in the addresses from the assembled `program` (its symbols and source map, before
 // they are rewritten to PL/0 lines). Leaves `info.located` false when a label is missing.
 void locate(DebugInfo& info, const vm::Program& program);

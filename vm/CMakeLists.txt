@@ -7,6 +7,7 @@ add_library(ofs_vm STATIC
   interpreter.cpp
   fault_report.cpp
   program.cpp
+  source_lines.cpp
   assembler.cpp
   assembler_lexer.cpp
   diagnostic_log.cpp

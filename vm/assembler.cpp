@@ -52,7 +52,7 @@ bool isTerminator(const InstructionInfo* info) {
 class Assembler {
 public:
     Assembler(std::string_view source, const AssembleOptions& options) : options_(options) {
-        program_.lines = splitLines(source);
+        program_.lines = SourceLines::split(source);
         program_.fileName = options.fileName;
     }
 
@@ -204,7 +204,7 @@ private:
                       " files");
             return;
         }
-        program_.includes.push_back(SourceFile{found.path, splitLines(found.text)});
+        program_.includes.push_back(SourceFile{found.path, SourceLines::split(found.text)});
         identities_.push_back(identity);
         const int index = static_cast<int>(program_.includes.size());
         program_.inclusions.push_back(Inclusion{file, localLine, name, index});
@@ -295,6 +295,7 @@ private:
         if (st.size <= 0) return;
         const Token at{st.word.text, st.column, st.endColumn};
         if (end > kTelemetryBase) {
+            memoryFull_ = true;
             if (!overflowReported_) {
                 if (log_.full()) { // not shown: no hint to look for
                     error(st.line, st.word, {});
@@ -598,7 +599,6 @@ private:
         span.file = ref.file;
         span.column = st.column;
         span.endColumn = st.endColumn;
-        memoryFull_ = true;
         span.isCode = st.kind == StatementKind::Instruction;
         program_.spans.push_back(span);
     }

@@ -12,22 +12,6 @@ namespace ofs::vm::assembly {
 
 using namespace text;
 
-std::vector<std::string> splitLines(std::string_view source) {
-    std::vector<std::string> lines;
-    // Exactly: growing by doubling would hold up to three times the table while it moves.
-    lines.reserve(static_cast<std::size_t>(std::count(source.begin(), source.end(), '\n')) + 1);
-    std::size_t start = 0;
-    while (start < source.size()) {
-        std::size_t end = source.find('\n', start);
-        if (end == std::string_view::npos) end = source.size();
-        std::string_view line = source.substr(start, end - start);
-        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
-        lines.emplace_back(line);
-        start = end + 1;
-    }
-    return lines;
-}
-
 std::string quoted(std::string_view s) {
     return "'" + std::string(s) + "'";
 }

@@ -35,9 +35,6 @@ inline constexpr Directive kDirectives[] = {
     {"include", StatementKind::Include},
 };
 
-// The source split at line ends (a trailing \r dropped from each).
-std::vector<std::string> splitLines(std::string_view source);
-
 struct Statement {
     int line = 0;
     std::vector<Token> labels;

@@ -12,9 +12,9 @@ FaultLocation locateFault(const Fault& fault, const Program* program) {
         where.line = span->line;
         where.column = span->column;
         where.file = span->file;
-        const std::vector<std::string>& lines = program->linesOf(span->file);
+        const SourceLines& lines = program->linesOf(span->file);
         if (span->line >= 1 && static_cast<std::size_t>(span->line) <= lines.size()) {
-            std::string text = lines[static_cast<std::size_t>(span->line) - 1];
+            const std::string text(lines[static_cast<std::size_t>(span->line) - 1]);
             const auto first = text.find_first_not_of(" \t");
             const auto last = text.find_last_not_of(" \t\r");
             where.sourceText =

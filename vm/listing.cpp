@@ -61,7 +61,7 @@ private:
     }
 
     void file(int f) {
-        const std::vector<std::string>& lines = program_.linesOf(f);
+        const SourceLines& lines = program_.linesOf(f);
         for (std::size_t line = 1; line <= lines.size(); ++line) {
             const int l = static_cast<int>(line);
             row(f, l, lines[line - 1]);
@@ -69,12 +69,12 @@ private:
         }
     }
 
-    void row(int f, int line, const std::string& text) {
+    void row(int f, int line, std::string_view text) {
         // With includes, each source line says where it is from.
-        const std::string source =
-            program_.includes.empty()
-                ? text
-                : program_.fileNameOf(f, "program") + ":" + std::to_string(line) + "  " + text;
+        const std::string source = program_.includes.empty()
+                                       ? std::string(text)
+                                       : program_.fileNameOf(f, "program") + ":" +
+                                             std::to_string(line) + "  " + std::string(text);
         const SourceSpan* span = *at(spanOfLine_, f, line);
         if (!span || span->address + span->size > program_.image.size()) {
             emit(*at(prefixOfLine_, f, line), source);

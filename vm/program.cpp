@@ -52,8 +52,8 @@ std::optional<std::uint32_t> Program::addressOfLine(int file, int line) const {
     return best;
 }
 
-const std::vector<std::string>& Program::linesOf(int file) const {
-    static const std::vector<std::string> kNone;
+const SourceLines& Program::linesOf(int file) const {
+    static const SourceLines kNone;
     if (file == 0) return lines;
     if (file < 0 || static_cast<std::size_t>(file) > includes.size()) return kNone;
     return includes[static_cast<std::size_t>(file) - 1].lines;
@@ -84,12 +84,12 @@ std::optional<std::string> Program::labelAt(std::uint32_t address) const {
 
 std::string Program::sourceLineText(std::uint32_t address) const {
     const SourceSpan* span = spanAt(address);
-    const std::vector<std::string>& text = span ? linesOf(span->file) : lines;
+    const SourceLines& text = span ? linesOf(span->file) : lines;
     if (!span || span->line < 1 || span->line > static_cast<int>(text.size())) return {};
-    const std::string& line = text[static_cast<std::size_t>(span->line) - 1];
+    const std::string_view line = text[static_cast<std::size_t>(span->line) - 1];
     const std::size_t end =
         std::min<std::size_t>(line.size(), static_cast<std::size_t>(span->endColumn - 1));
-    std::string_view code = trim(std::string_view(line).substr(0, end));
+    std::string_view code = trim(line.substr(0, end));
     const std::string where = span->file == 0 ? "" : " of " + fileNameOf(span->file);
     return "line " + std::to_string(span->line) + where + ": " + std::string(code);
 }

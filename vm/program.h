@@ -13,6 +13,8 @@
 #include <string_view>
 #include <vector>
 
+#include "vm/source_lines.h"
+
 namespace ofs::vm {
 
 // At most this many diagnostics are kept (a last one says how many more there were): a
@@ -57,7 +59,7 @@ struct Symbol {
 // A file an `include` read.
 struct SourceFile {
     std::string path; // as the include lookup found it: what diagnostics and the debugger show
-    std::vector<std::string> lines;
+    SourceLines lines;
 };
 
 // One `include "NAME"` statement and the file it named (also when that file was already
@@ -74,7 +76,7 @@ struct Program {
     std::vector<SourceSpan> spans;   // sorted by address
     std::map<std::string, Symbol> symbols;
     std::vector<Diagnostic> diagnostics;
-    std::vector<std::string> lines;    // the source, for listings and fault reports
+    SourceLines lines;                 // the source, for listings and fault reports
     std::string fileName;              // AssembleOptions::fileName
     std::vector<SourceFile> includes;  // every file an include read, in the order first read
     std::vector<Inclusion> inclusions; // every include statement, in the order assembled
@@ -87,7 +89,7 @@ struct Program {
     [[nodiscard]] std::optional<std::uint32_t> addressOfLine(int line) const;
     [[nodiscard]] std::optional<std::uint32_t> addressOfLine(int file, int line) const;
     // The lines of file `file` (an index as SourceSpan::file); none for an unknown index.
-    [[nodiscard]] const std::vector<std::string>& linesOf(int file) const;
+    [[nodiscard]] const SourceLines& linesOf(int file) const;
     // Its path: fileName for 0 (or `mainName` when fileName is empty), else the include's.
     [[nodiscard]] std::string fileNameOf(int file, std::string_view mainName = {}) const;
     // The index of the included file with this path, if any (0 for fileName).

@@ -359,10 +359,7 @@ RecordedProgram recordedProgram(std::uint64_t fromTick, std::string file, std::s
                                 const vm::Program& assembled) {
     RecordedProgram p{fromTick, std::move(file), std::move(text), {}, {}};
     for (const vm::SourceFile& included : assembled.includes) {
-        std::string body;
-        for (const std::string& line : included.lines)
-            body += line + "\n";
-        p.files.push_back(RecordedFile{included.path, std::move(body)});
+        p.files.push_back(RecordedFile{included.path, included.lines.joined()});
     }
     for (const vm::Inclusion& inclusion : assembled.inclusions)
         p.includes.push_back(

@@ -26,10 +26,7 @@ namespace {
 
 // The program's text as the assembler read it: its lines, joined again.
 std::string programText(const vm::Program& program) {
-    std::string text;
-    for (const std::string& line : program.lines)
-        text += line + "\n";
-    return text;
+    return program.lines.joined();
 }
 
 class FlightBackend final : public SimBackend {

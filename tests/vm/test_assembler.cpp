@@ -243,7 +243,7 @@ private slots:
         const Program program = assemble("loop: add r0, r1\r\njmp loop\r\n");
         REQUIRE_OK(program);
         QCOMPARE(program.lines.size(), std::size_t(2));
-        QCOMPARE(program.lines[0], std::string("loop: add r0, r1"));
+        QCOMPARE(std::string(program.lines[0]), std::string("loop: add r0, r1"));
     }
 
     void emptySourceGivesAnEmptyImage() {
@@ -761,7 +761,7 @@ private slots:
     void linesKeepTheSource() {
         const Program program = assemble("a: halt\n\n; end");
         QCOMPARE(program.lines.size(), std::size_t(3));
-        QCOMPARE(program.lines[2], std::string("; end"));
+        QCOMPARE(std::string(program.lines[2]), std::string("; end"));
     }
 
     void listingShowsAddressBytesAndSourceOfEachLine() {

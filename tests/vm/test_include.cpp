@@ -226,7 +226,7 @@ private slots:
         QCOMPARE(p.addressOfLine(2), std::nullopt); // the include itself emits nothing
         QCOMPARE(p.fileNameOf(1), std::string("prog/a.asm"));
         QCOMPARE(p.fileIndexOf("prog/a.asm"), std::optional<int>(1));
-        QCOMPARE(p.linesOf(1)[1], std::string("set r1, 2"));
+        QCOMPARE(std::string(p.linesOf(1)[1]), std::string("set r1, 2"));
         QCOMPARE(p.sourceLineText(6), std::string("line 2 of prog/a.asm: set r1, 2"));
     }
     void theListingNamesTheFileOfEachLine() {
