@@ -29,8 +29,11 @@ public:
 
     std::vector<Token> run() {
         std::vector<Token> tokens;
+        // A stray character counts as an item too: a file of three million of them stops at
+        // the limit instead of making (and counting) three million errors.
+        std::size_t items = 0;
         while (skipBlanksAndComments()) {
-            if (tokens.size() >= kMaxTokens) {
+            if (items++ >= kMaxTokens) {
                 diagnostics_.error(line_, column(), 1,
                                    "the program has more than " + std::to_string(kMaxTokens) +
                                        " names, numbers and symbols",

@@ -529,6 +529,18 @@ private slots:
                                                     " names, numbers and symbols");
     }
 
+    // Three million stray characters made three million errors (10 s under the sanitizers):
+    // each counts as an item, so the lexer stops at the limit there too.
+    void strayCharactersCountTowardTheItemLimit() {
+        const pl0::Compiled c =
+            pl0::compile("begin\n" + std::string(pl0::kMaxTokens + 5000, '$') + "\nend.");
+        QVERIFY(!c.ok());
+        // The stray characters up to the limit and the limit's own error: the rest unread.
+        const std::string omitted = std::to_string(pl0::kMaxTokens + 1 - vm::kMaxDiagnostics);
+        const std::string& last = c.diagnostics.back().message;
+        QVERIFY2(last.find(" " + omitted + " more") != std::string::npos, last.c_str());
+    }
+
     // Past vm::kMaxDiagnostics the rest are counted in one last message.
     void diagnosticsStopAtTheLimit() {
         const pl0::Compiled c = pl0::compile("begin\n" + std::string(5000, '$') + "\nend.");
