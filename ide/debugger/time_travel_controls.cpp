@@ -162,7 +162,7 @@ bool TimeTravelControls::openFlight(const QString& path) {
                            : tr("%1 v%2 (from T+%3 s)").arg(base).arg(i + 1).arg(from_s, 0, 'f', 3);
             CodeEditor* editor = editors_->newFile(name);
             // The recorded file's name says its language: a .pl0 program's tab compiles it so.
-            editor->setUntitledPl0(pl0::isPl0File(program.file));
+            editor->setPl0(pl0::isPl0File(program.file));
             editor->setText(QString::fromStdString(program.text));
             editor->setModified(false);
             if (!first) first = editor;

@@ -179,16 +179,15 @@ void CodeEditor::contextMenuEvent(QContextMenuEvent* event) {
 
 void CodeEditor::setFilePath(const QString& path) {
     filePath_ = path;
+}
+
+void CodeEditor::setPl0(bool pl0) {
+    pl0Language_ = pl0;
     useLexerForLanguage();
 }
 
-bool CodeEditor::isPl0() const {
-    return filePath_.isEmpty() ? untitledPl0_ : pl0::isPl0File(filePath_.toStdString());
-}
-
-void CodeEditor::setUntitledPl0(bool pl0) {
-    untitledPl0_ = pl0;
-    useLexerForLanguage();
+QString CodeEditor::languageSuffix() const {
+    return isPl0() ? QStringLiteral(".pl0") : QStringLiteral(".asm");
 }
 
 // Swapping lexers drops Scintilla's styles, so the theme is applied again.
@@ -251,9 +250,9 @@ void CodeEditor::runAssembler() {
     vm::AssembleOptions options =
         filePath_.isEmpty() ? vm::AssembleOptions{} : vm::fileOptions(filePath_.toStdString());
     if (filePath_.isEmpty()) options.resolver = vm::diskIncludes({vm::shippedLibraryDir()});
-    // A new PL/0 buffer is compiled as PL/0: the compiler is chosen by the name.
-    if (filePath_.isEmpty() && untitledPl0_) options.fileName = "untitled.pl0";
-    if (pl0::isPl0File(options.fileName)) {
+    // The tab's language chooses the compiler, not the file's name.
+    if (filePath_.isEmpty() && isPl0()) options.fileName = "untitled.pl0";
+    if (isPl0()) {
         pl0_ = std::make_shared<const pl0::Pl0Program>(pl0::build(text().toStdString(), options));
         program_ = pl0_->program;
     } else {

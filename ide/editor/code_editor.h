@@ -45,13 +45,17 @@ public:
     explicit CodeEditor(QWidget* parent = nullptr);
 
     QString filePath() const { return filePath_; }
+    // Where the text is saved; the language stays what it is (setPl0), whatever the name.
     void setFilePath(const QString& path);
     // The file's name, or the untitled name given by whoever created the editor.
     QString displayName() const;
     void setUntitledName(const QString& name) { untitledName_ = name; }
-    // Flight PL/0 rather than assembly: a .pl0 file, or a new buffer made as one.
-    bool isPl0() const;
-    void setUntitledPl0(bool pl0);
+    // Flight PL/0 rather than assembly: set when the tab is made (a .pl0 file opened, a new
+    // PL/0 program) and kept through Save As under any name.
+    bool isPl0() const { return pl0Language_; }
+    void setPl0(bool pl0);
+    // The extension a file of this tab's language has: ".pl0" or ".asm".
+    QString languageSuffix() const;
 
     void setTheme(Theme theme);
     AsmLexer* asmLexer() const { return lexer_; }
@@ -136,7 +140,7 @@ private:
     void useLexerForLanguage();
     AsmLexer* lexer_ = nullptr;
     Pl0Lexer* pl0Lexer_ = nullptr;
-    bool untitledPl0_ = false;
+    bool pl0Language_ = false;
     Theme theme_ = Theme::Light;
     QString filePath_;
     QString untitledName_;

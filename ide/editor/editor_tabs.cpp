@@ -4,7 +4,9 @@
 #include "ide/editor/code_editor.h"
 #include "ide/editor/file_io.h"
 #include "ide/panels/programs/programs_model.h"
+#include "pl0/compiler.h"
 
+#include <QAbstractButton>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -48,18 +50,38 @@ EditorTabs::EditorTabs(QWidget* parent) : QTabWidget(parent) {
         if (answer == QMessageBox::Discard) return UnsavedChoice::Discard;
         return UnsavedChoice::Cancel;
     };
+    unsavedListPrompt_ = [this](const QList<CodeEditor*>& unsaved) {
+        QStringList names;
+        for (CodeEditor* e : unsaved)
+            names << e->displayName();
+        QMessageBox box(
+            QMessageBox::Question, tr("Unsaved changes"),
+            tr("%1 programs have unsaved changes. Save them before closing?").arg(unsaved.size()),
+            QMessageBox::SaveAll | QMessageBox::Discard | QMessageBox::Cancel, this);
+        box.setInformativeText(names.join(QLatin1Char('\n')));
+        box.button(QMessageBox::Discard)->setText(tr("Discard All"));
+        box.setDefaultButton(QMessageBox::SaveAll);
+        const int answer = box.exec();
+        if (answer == QMessageBox::SaveAll) return UnsavedChoice::Save;
+        if (answer == QMessageBox::Discard) return UnsavedChoice::Discard;
+        return UnsavedChoice::Cancel;
+    };
     savePathPrompt_ = [this](CodeEditor* editor) {
         // The user's own folder, never the shipped programs: a copy there keeps the original.
         QString suggested = editor->filePath();
         if (suggested.isEmpty() || isProtected(suggested))
             suggested = QDir(userFolder())
                             .filePath(editor->filePath().isEmpty()
-                                          ? editor->displayName() + QStringLiteral(".asm")
+                                          ? editor->displayName() + editor->languageSuffix()
                                           : QFileInfo(editor->filePath()).fileName());
+        const QString assembly = tr("Assembly programs (*.asm)");
+        const QString pl0 = tr("Flight PL/0 programs (*.pl0)");
+        QString selected = editor->isPl0() ? pl0 : assembly;
         return QFileDialog::getSaveFileName(
             this, tr("Save program as"), suggested,
-            tr("Programs (*.asm *.pl0);;Assembly programs (*.asm);;Flight PL/0 programs "
-               "(*.pl0);;All files (*)"));
+            (editor->isPl0() ? pl0 + ";;" + assembly : assembly + ";;" + pl0) +
+                tr(";;All files (*)"),
+            &selected);
     };
     errorReport_ = [this](const QString& message) {
         QMessageBox::warning(this, tr("Cannot save"), message);
@@ -168,6 +190,7 @@ CodeEditor* EditorTabs::openFile(const QString& path, QString* error) {
         return nullptr;
     }
     auto* editor = new CodeEditor;
+    editor->setPl0(pl0::isPl0File(path.toStdString()));
     editor->setFilePath(QFileInfo(path).absoluteFilePath());
     editor->setText(text);
     editor->setModified(false);
@@ -207,8 +230,11 @@ bool EditorTabs::save(CodeEditor* editor) {
 
 bool EditorTabs::saveAs(CodeEditor* editor, const QString& path) {
     if (!editor) return false;
-    const QString target = path.isEmpty() ? savePathPrompt_(editor) : path;
+    QString target = path.isEmpty() ? savePathPrompt_(editor) : path;
     if (target.isEmpty()) return false;
+    // A name typed without an extension gets the tab's: a PL/0 program saved as "hello" is
+    // hello.pl0, which opens again as PL/0.
+    if (QFileInfo(target).suffix().isEmpty()) target += editor->languageSuffix();
     if (isProtected(target)) {
         errorReport_(
             tr("%1 is a program shipped with OFS (or a file you cannot write): save "
@@ -233,16 +259,33 @@ bool EditorTabs::closeEditor(CodeEditor* editor) {
             break;
         }
     }
+    removeEditor(editor);
+    return true;
+}
+
+void EditorTabs::removeEditor(CodeEditor* editor) {
     if (recovery_) recovery_->remove(recoveryId(editor));
     if (!editor->filePath().isEmpty()) watcher_.removePath(editor->filePath());
     removeTab(indexOf(editor));
     editor->deleteLater();
-    return true;
 }
 
 bool EditorTabs::closeAll() {
+    // Every answer comes before any tab goes: a Cancel leaves every tab (and its breakpoints).
+    QList<CodeEditor*> unsaved;
     for (CodeEditor* e : editors())
-        if (!closeEditor(e)) return false;
+        if (e->isModified()) unsaved << e;
+    if (!unsaved.isEmpty()) {
+        if (unsaved.size() == 1) setCurrentWidget(unsaved.front());
+        const UnsavedChoice choice =
+            unsaved.size() == 1 ? unsavedPrompt_(unsaved.front()) : unsavedListPrompt_(unsaved);
+        if (choice == UnsavedChoice::Cancel) return false;
+        if (choice == UnsavedChoice::Save)
+            for (CodeEditor* e : unsaved)
+                if (!save(e)) return false;
+    }
+    for (CodeEditor* e : editors())
+        removeEditor(e);
     return true;
 }
 
@@ -330,7 +373,8 @@ void EditorTabs::saveRecoveryNow() {
     if (!recovery_) return;
     for (CodeEditor* e : editors()) {
         if (e->isModified())
-            recovery_->save({recoveryId(e), e->filePath(), e->displayName(), e->text()});
+            recovery_->save(
+                {recoveryId(e), e->filePath(), e->displayName(), e->text(), e->isPl0()});
         else
             recovery_->remove(recoveryId(e));
     }
@@ -339,6 +383,7 @@ void EditorTabs::saveRecoveryNow() {
 void EditorTabs::recover(const QList<RecoveryStore::Entry>& entries) {
     for (const RecoveryStore::Entry& entry : entries) {
         auto* editor = new CodeEditor;
+        editor->setPl0(entry.pl0 || pl0::isPl0File(entry.originalPath.toStdString()));
         if (!entry.originalPath.isEmpty())
             editor->setFilePath(entry.originalPath);
         else

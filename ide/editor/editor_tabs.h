@@ -25,6 +25,9 @@ class EditorTabs : public QTabWidget {
     Q_OBJECT
 public:
     using UnsavedPrompt = std::function<UnsavedChoice(CodeEditor*)>;
+    // Closing several tabs with unsaved changes (quitting): one question for all of them,
+    // Save All / Discard All / Cancel.
+    using UnsavedListPrompt = std::function<UnsavedChoice(const QList<CodeEditor*>&)>;
     using SavePathPrompt = std::function<QString(CodeEditor*)>; // empty: the user cancelled
     // The file changed on disk while the editor has unsaved changes: reload (and lose them)?
     using ReloadPrompt = std::function<bool(CodeEditor*)>;
@@ -36,6 +39,7 @@ public:
     explicit EditorTabs(QWidget* parent = nullptr);
 
     void setUnsavedPrompt(UnsavedPrompt prompt) { unsavedPrompt_ = std::move(prompt); }
+    void setUnsavedListPrompt(UnsavedListPrompt prompt) { unsavedListPrompt_ = std::move(prompt); }
     void setSavePathPrompt(SavePathPrompt prompt) { savePathPrompt_ = std::move(prompt); }
     void setReloadPrompt(ReloadPrompt prompt) { reloadPrompt_ = std::move(prompt); }
     void setErrorReport(ErrorReport report) { errorReport_ = std::move(report); }
@@ -60,6 +64,8 @@ public:
     bool saveAs(CodeEditor* editor, const QString& path = {});
     // False when the user cancelled (the tab stays).
     bool closeEditor(CodeEditor* editor);
+    // Asks once (one tab unsaved: about it; more: the list), then closes every tab. False when
+    // the user cancelled or a save failed: then no tab was closed.
     bool closeAll();
     // Reads the file again; with unsaved changes only if the ReloadPrompt agrees.
     bool reload(CodeEditor* editor);
@@ -87,6 +93,8 @@ signals:
     void fileSaved(const QString& path);
 
 private:
+    // Closes the tab without asking.
+    void removeEditor(CodeEditor* editor);
     CodeEditor* addEditor(CodeEditor* editor);
     void updateTabTitle(CodeEditor* editor);
     void addRecentFile(const QString& path);
@@ -95,6 +103,7 @@ private:
     void onFileChanged(const QString& path);
 
     UnsavedPrompt unsavedPrompt_;
+    UnsavedListPrompt unsavedListPrompt_;
     SavePathPrompt savePathPrompt_;
     ReloadPrompt reloadPrompt_;
     ErrorReport errorReport_;

@@ -53,7 +53,8 @@ bool RecoveryStore::save(const Entry& entry) {
     if (!QDir().mkpath(sessionDir_)) return false;
     const QJsonObject o{{QStringLiteral("path"), entry.originalPath},
                         {QStringLiteral("name"), entry.untitledName},
-                        {QStringLiteral("text"), entry.text}};
+                        {QStringLiteral("text"), entry.text},
+                        {QStringLiteral("pl0"), entry.pl0}};
     return saveFileAtomically(fileFor(entry.id), QJsonDocument(o).toJson(QJsonDocument::Compact));
 }
 
@@ -72,7 +73,8 @@ QList<RecoveryStore::Entry> RecoveryStore::readEntries(const QString& folder) {
         if (!o.contains(QStringLiteral("text"))) continue; // not ours, or torn
         result.append({f.completeBaseName(), o.value(QStringLiteral("path")).toString(),
                        o.value(QStringLiteral("name")).toString(),
-                       o.value(QStringLiteral("text")).toString()});
+                       o.value(QStringLiteral("text")).toString(),
+                       o.value(QStringLiteral("pl0")).toBool()});
     }
     return result;
 }

@@ -23,6 +23,7 @@ public:
         QString originalPath; // empty for an untitled buffer
         QString untitledName;
         QString text;
+        bool pl0 = false; // the tab's language (an untitled buffer's name does not say it)
     };
 
     // `dir` empty: <AppDataLocation>/recovery. Takes this session's lock at once.
