@@ -24,7 +24,13 @@ MissionController::MissionController(SimController* sim, DebugSession* session, 
                                      TimeTravelControls* timeTravel, QWidget* window)
     : QObject(window), sim_(sim), session_(session), editors_(editors), timeTravel_(timeTravel),
       window_parent_(window), catalog_(std::make_unique<MissionCatalog>()),
-      missionsAction_(new QAction(tr("&Missions…"), this)), dock_(new ObjectivesDock(window)) {
+      missionsAction_(new QAction(tr("&Missions…"), this)),
+      leaveAction_(new QAction(tr("&Leave Mission"), this)), dock_(new ObjectivesDock(window)) {
+    leaveAction_->setObjectName(QStringLiteral("leaveMissionAction"));
+    leaveAction_->setToolTip(tr("Fly on in the mission's world without the mission"));
+    leaveAction_->setEnabled(false);
+    connect(leaveAction_, &QAction::triggered, this, &MissionController::leave);
+    connect(dock_, &ObjectivesDock::leaveRequested, this, &MissionController::leave);
     missionsAction_->setObjectName(QStringLiteral("missionsAction"));
     missionsAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_M));
     missionsAction_->setToolTip(
@@ -103,9 +109,27 @@ bool MissionController::start(const QString& id) {
     return true;
 }
 
+void MissionController::leave() {
+    const std::shared_ptr<const Mission> flying = latest_.mission;
+    if (!flying) return;
+    // The same world, the same program; only the judging goes (and the flight starts again,
+    // as choosing a scenario does).
+    const QString source =
+        flying->scenario.computerOnly ? QString() : QString::fromStdString(flying->scenarioSource);
+    sim_->post(&SimWorker::setBackendFactory, [scenario = flying->scenario, source] {
+        return makeScenarioBackend(scenario, source);
+    });
+    emit scenarioChosen(source);
+    leaveAction_->setEnabled(false);
+    dock_->hide();
+    emit message(tr("Left mission %1: the flight goes on in its world, nothing judged")
+                     .arg(QString::fromStdString(flying->title)));
+}
+
 void MissionController::onSnapshot(const SimSnapshot& s) {
     latest_ = s;
     dock_->setSnapshot(s);
+    leaveAction_->setEnabled(s.mission != nullptr);
     if (!s.mission) return;
     const MissionStatus status = s.missionProgress.status;
     // The next snapshot answers the step back (the flight stands still, nothing else

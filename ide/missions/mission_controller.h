@@ -38,6 +38,9 @@ public:
 
     // Missions ▸ Missions… (Ctrl+Shift+M): opens the window.
     [[nodiscard]] QAction* missionsAction() const { return missionsAction_; }
+    // Missions ▸ Leave Mission: the flight goes on in the mission's world without it; enabled
+    // while a mission is flown.
+    [[nodiscard]] QAction* leaveAction() const { return leaveAction_; }
     [[nodiscard]] ObjectivesDock* dock() const { return dock_; }
     // The Mission dock (it follows the snapshots itself).
     [[nodiscard]] QList<QDockWidget*> docks() const override;
@@ -51,6 +54,8 @@ public:
     void showMissionsWindow(const QString& id = {});
     // What Start does; false (and message) when the mission or its starter cannot be read.
     bool start(const QString& id);
+    // What Leave Mission does.
+    void leave();
 
 signals:
     // The flight now flies in this preset ("" for the computer alone, "inline" for a scenario
@@ -75,6 +80,7 @@ private:
     QWidget* window_parent_;
     std::unique_ptr<MissionCatalog> catalog_;
     QAction* missionsAction_;
+    QAction* leaveAction_;
     ObjectivesDock* dock_;
     MissionsWindow* window_ = nullptr;
     QPointer<MissionResultDialog> result_;

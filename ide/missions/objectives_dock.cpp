@@ -13,6 +13,7 @@
 #include <QLabel>
 #include <QPainter>
 #include <QPushButton>
+#include <QStyle>
 #include <QStyledItemDelegate>
 #include <QTableView>
 #include <QVBoxLayout>
@@ -60,8 +61,8 @@ ObjectivesDock::ObjectivesDock(QWidget* parent)
     : QDockWidget(tr("Mission"), parent), model_(new ObjectivesModel(this)), title_(new QLabel),
       status_(new QLabel), banner_(new QFrame), bannerText_(new QLabel),
       stepBack_(new QPushButton(tr("Step Back"))), refly_(new QPushButton(tr("Re-fly from Here"))),
-      briefing_(new QPushButton(tr("Briefing…"))), table_(new QTableView), failures_(new QLabel),
-      empty_(new QLabel), body_(new QWidget) {
+      briefing_(new QPushButton(tr("Briefing…"))), leave_(new QPushButton(tr("Leave"))),
+      table_(new QTableView), failures_(new QLabel), empty_(new QLabel), body_(new QWidget) {
     setObjectName(QStringLiteral("missionDock"));
     title_->setObjectName(QStringLiteral("missionTitle"));
     status_->setObjectName(QStringLiteral("missionStatus"));
@@ -70,6 +71,7 @@ ObjectivesDock::ObjectivesDock(QWidget* parent)
     stepBack_->setObjectName(QStringLiteral("missionStepBackButton"));
     refly_->setObjectName(QStringLiteral("missionReflyButton"));
     briefing_->setObjectName(QStringLiteral("missionBriefingButton"));
+    leave_->setObjectName(QStringLiteral("missionLeaveButton"));
     table_->setObjectName(QStringLiteral("missionObjectives"));
 
     QFont big = title_->font();
@@ -80,6 +82,10 @@ ObjectivesDock::ObjectivesDock(QWidget* parent)
     head->addWidget(title_, 1);
     head->addWidget(briefing_);
     briefing_->setToolTip(tr("The briefing and the hints (Missions window)"));
+    head->addWidget(leave_);
+    leave_->setIcon(style()->standardIcon(QStyle::SP_TitleBarCloseButton));
+    leave_->setToolTip(tr("Leave the mission: fly on in its world, nothing judged "
+                          "(Missions ▸ Leave Mission)"));
 
     // The failure banner: the reason, and the way back to just before it.
     banner_->setFrameShape(QFrame::StyledPanel);
@@ -139,6 +145,7 @@ ObjectivesDock::ObjectivesDock(QWidget* parent)
     connect(stepBack_, &QPushButton::clicked, this, &ObjectivesDock::stepBackRequested);
     connect(refly_, &QPushButton::clicked, this, &ObjectivesDock::reflyRequested);
     connect(briefing_, &QPushButton::clicked, this, &ObjectivesDock::briefingRequested);
+    connect(leave_, &QPushButton::clicked, this, &ObjectivesDock::leaveRequested);
 }
 
 void ObjectivesDock::showMission(const Mission* mission) {

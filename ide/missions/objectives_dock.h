@@ -33,11 +33,13 @@ public:
     [[nodiscard]] QPushButton* stepBackButton() const { return stepBack_; }
     [[nodiscard]] QPushButton* reflyButton() const { return refly_; }
     [[nodiscard]] QPushButton* briefingButton() const { return briefing_; }
+    [[nodiscard]] QPushButton* leaveButton() const { return leave_; }
 
 signals:
     void stepBackRequested();
     void reflyRequested();
     void briefingRequested();
+    void leaveRequested();
 
 private:
     void showMission(const Mission* mission);
@@ -51,6 +53,7 @@ private:
     QPushButton* stepBack_;
     QPushButton* refly_;
     QPushButton* briefing_;
+    QPushButton* leave_;
     QTableView* table_;
     QLabel* failures_;
     QLabel* empty_;

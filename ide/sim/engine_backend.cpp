@@ -354,6 +354,10 @@ std::unique_ptr<SimBackend> makeFlightBackend(const QString& scenario) {
     return std::make_unique<FlightBackend>(std::move(s), scenario);
 }
 
+std::unique_ptr<SimBackend> makeScenarioBackend(Scenario scenario, const QString& source) {
+    return std::make_unique<FlightBackend>(std::move(scenario), source);
+}
+
 std::unique_ptr<SimBackend> makeMissionBackend(std::shared_ptr<const Mission> mission) {
     Scenario scenario = mission->scenario; // the mission's t_max_s is its tMax_s
     const QString source = QString::fromStdString(mission->scenarioSource);

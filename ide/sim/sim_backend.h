@@ -127,6 +127,10 @@ std::unique_ptr<SimBackend> makeComputerOnlyBackend(std::uint64_t clock_Hz = 100
 // The whole flight in the named scenario preset ("earth" by default).
 std::unique_ptr<SimBackend> makeFlightBackend(const QString& scenario = QStringLiteral("earth"));
 
+// The flight in `scenario` as given (a mission's world once the student leaves the mission);
+// `source` is the name the window shows for it.
+std::unique_ptr<SimBackend> makeScenarioBackend(Scenario scenario, const QString& source);
+
 // A mission's flight: its scenario (the computer alone for a vm-only one) and time limit, the
 // mission evaluated after every tick (ide/missions/).
 std::unique_ptr<SimBackend> makeMissionBackend(std::shared_ptr<const Mission> mission);

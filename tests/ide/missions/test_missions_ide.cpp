@@ -216,6 +216,45 @@ private slots:
         QCOMPARE(w.editors()->currentEditor(), e);
     }
 
+    void leaveMissionFliesOnInItsWorldWithoutIt() {
+        MainWindow w(flightOptions());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(startByClicks(w, QStringLiteral("lift-off")));
+        QTRY_VERIFY(w.missions()->leaveAction()->isEnabled());
+        // The panel's own button.
+        QVERIFY(dock(w)->leaveButton()->isVisible());
+        QTest::mouseClick(dock(w)->leaveButton(), Qt::LeftButton);
+        QTRY_VERIFY(!w.session()->latest().mission);
+        QVERIFY(!dock(w)->isVisible());
+        QVERIFY(!w.missions()->leaveAction()->isEnabled());
+        QCOMPARE(w.session()->latest().backendName, QStringLiteral("earth"));
+        QCOMPARE(w.scenarioBox()->currentData().toString(), QStringLiteral("earth"));
+        // The starter still flies, judged by nothing.
+        QVERIFY(QTest::qWaitForWindowActive(&w, 5000));
+        QTest::keyClick(w.editors()->currentEditor(), Qt::Key_F5);
+        QTRY_VERIFY(w.session()->latest().ticks > 10);
+        QVERIFY(!w.session()->latest().mission);
+
+        // And from the menu: Missions ▸ Leave Mission.
+        QVERIFY(startByClicks(w, QStringLiteral("lift-off")));
+        QTRY_VERIFY(w.missions()->leaveAction()->isEnabled());
+        QMenuBar* bar = w.menuBar();
+        QAction* menuAction = nullptr;
+        for (QAction* a : bar->actions())
+            if (a->text() == QStringLiteral("&Missions")) menuAction = a;
+        QVERIFY(menuAction);
+        QTimer::singleShot(200, [&w] {
+            auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+            if (!menu) return;
+            QTest::mouseClick(menu, Qt::LeftButton, {},
+                              menu->actionGeometry(w.missions()->leaveAction()).center());
+        });
+        QTest::mouseClick(bar, Qt::LeftButton, {}, bar->actionGeometry(menuAction).center());
+        QTRY_VERIFY(!w.session()->latest().mission);
+        QVERIFY(!w.missions()->leaveAction()->isEnabled());
+    }
+
     void aReferenceSolutionPassesAndIsMarkedDone() {
         MainWindow w(flightOptions());
         w.show();
