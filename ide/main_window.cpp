@@ -28,6 +28,7 @@
 #include <QCloseEvent>
 #include <QDir>
 #include <QDockWidget>
+#include <QFileInfo>
 #include <QKeyEvent>
 #include <QMessageBox>
 #include <QScreen>
@@ -74,6 +75,16 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
     session_->setEditors(editors_);
     actions_ = new WindowActions(this, context, docks_, flightView_, !options_.backend);
     status_ = new StatusFields(this, sim_);
+    status_->setLineOfAddress([this](std::uint32_t pc) {
+        const vm::Program* program = session_->program();
+        const vm::SourceSpan* span = program ? program->spanAt(pc) : nullptr;
+        if (!span || span->line < 1) return QString();
+        const QString line = tr("line %1").arg(span->line);
+        if (span->file == 0) return line;
+        return tr("%1 of %2")
+            .arg(line,
+                 QFileInfo(QString::fromStdString(program->fileNameOf(span->file))).fileName());
+    });
     onSnapshot(SimSnapshot{});
     statusBar()->showMessage(tr("Open a program (Ctrl+O) or pick one from File ▸ Open Recent; "
                                 "F5 runs it, F6 pauses. F1: help."));

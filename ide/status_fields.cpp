@@ -21,6 +21,36 @@ QString formatFlightTime(double t_s) {
         .arg(t_s - total / 60 * 60, 6, 'f', 3, QLatin1Char('0'));
 }
 
+QString programStateText(const SimSnapshot& s, const LineOfAddress& lineOf) {
+    const QString where = lineOf ? lineOf(s.registers.pc) : QString();
+    const QString at = where.isEmpty() ? QString() : QObject::tr(" at %1").arg(where);
+    // After a halt or a fault the rocket may fly on: then the flight's state is said too.
+    const QString flight = s.runState == RunState::Running  ? QObject::tr(" · flight running")
+                           : s.runState == RunState::Paused ? QObject::tr(" · flight paused")
+                                                            : QString();
+    switch (s.vmState) {
+    case vm::MachineState::Faulted:
+        return QObject::tr("program faulted%1").arg(at) + flight;
+    case vm::MachineState::Halted:
+        return QObject::tr("program halted") + flight;
+    case vm::MachineState::Ready:
+        break;
+    }
+    switch (s.runState) {
+    case RunState::NoProgram:
+        return QObject::tr("no program");
+    case RunState::Stopped:
+        return QObject::tr("program ready");
+    case RunState::Running:
+        return QObject::tr("program running");
+    case RunState::Paused:
+        return QObject::tr("program paused%1").arg(at);
+    case RunState::Finished:
+        return QObject::tr("flight finished");
+    }
+    return {};
+}
+
 StatusFields::StatusFields(QMainWindow* window, SimController* sim)
     : QObject(window), timeLabel_(new QLabel), warpLabel_(new QLabel), vmLabel_(new QLabel),
       instructionsLabel_(new QLabel), backendLabel_(new QLabel), busyBar_(new QProgressBar) {
@@ -52,10 +82,7 @@ StatusFields::StatusFields(QMainWindow* window, SimController* sim)
 void StatusFields::setSnapshot(const SimSnapshot& s) {
     timeLabel_->setText(formatFlightTime(s.t_s));
     warpLabel_->setText(warpText(s));
-    // Two states in one line: the program's (ready/halted/fault) and the flight's. Naming each
-    // keeps "halted" and "running" from reading as a contradiction.
-    vmLabel_->setText(
-        tr("program %1 · flight %2").arg(vmStateName(s.vmState), runStateName(s.runState)));
+    vmLabel_->setText(programStateText(s, lineOf_));
     instructionsLabel_->setText(tr("%L1 instructions").arg(s.instructions));
     backendLabel_->setText(s.backendName.isEmpty() ? QString()
                                                    : tr("scenario: %1").arg(s.backendName));

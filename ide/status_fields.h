@@ -7,6 +7,9 @@
 #include <QObject>
 #include <QString>
 
+#include <cstdint>
+#include <functional>
+
 class QLabel;
 class QMainWindow;
 class QProgressBar;
@@ -20,12 +23,21 @@ struct SimSnapshot;
 // T+hh:mm:ss.sss
 QString formatFlightTime(double t_s);
 
+// Where the program is, for the status bar: "line 12", "line 3 of math.asm"; empty when the
+// address maps to no line.
+using LineOfAddress = std::function<QString(std::uint32_t address)>;
+
+// The program's state in words: "running", "paused at line 12", "halted · flight running",
+// "faulted at line 3", "ready" (loaded, at T+0), "no program".
+QString programStateText(const SimSnapshot& snapshot, const LineOfAddress& lineOf);
+
 class StatusFields : public QObject {
     Q_OBJECT
 public:
     StatusFields(QMainWindow* window, SimController* sim);
 
     void setSnapshot(const SimSnapshot& snapshot);
+    void setLineOfAddress(LineOfAddress lineOf) { lineOf_ = std::move(lineOf); }
     // The fields joined by " | ", for tests.
     [[nodiscard]] QString text() const;
     [[nodiscard]] QWidget* busyIndicator() const;
@@ -37,6 +49,7 @@ private:
     QLabel* instructionsLabel_;
     QLabel* backendLabel_;
     QProgressBar* busyBar_;
+    LineOfAddress lineOf_;
 };
 
 } // namespace ofs::ide

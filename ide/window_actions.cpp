@@ -86,7 +86,9 @@ void WindowActions::createFileActions() {
     QStyle* s = window_->style();
     new_ = new QAction(s->standardIcon(QStyle::SP_FileIcon), tr("&New"), this);
     new_->setShortcuts(keysFor(QKeySequence::New, QKeySequence(QStringLiteral("Ctrl+N"))));
-    connect(new_, &QAction::triggered, this, [editors] { editors->newFile(); });
+    // The student types next: into the new program, not the tab bar or the tab they came from.
+    connect(new_, &QAction::triggered, this,
+            [this, editors] { context_.focusEditor(editors->newFile()); });
     newPl0_ = new QAction(tr("New Flight &PL/0 Program"), this);
     newPl0_->setObjectName(QStringLiteral("newPl0Action"));
     newPl0_->setShortcut(QKeySequence(QStringLiteral("Ctrl+Shift+N")));
@@ -94,14 +96,13 @@ void WindowActions::createFileActions() {
                            "(Help ▸ Flight PL/0 Reference)"));
     connect(newPl0_, &QAction::triggered, this, [this, editors] {
         CodeEditor* editor = editors->newFile();
-        editor->setUntitledPl0(true);
+        editor->setPl0(true);
         editor->setText(QStringLiteral("{ A Flight PL/0 program: Help > Flight PL/0 Reference }\n"
                                        "var h: real;\n"
                                        "begin\n"
                                        "  h := altitude\n"
                                        "end.\n"));
         editor->setModified(false);
-        // The student types next: into the new program, not the tab they came from.
         context_.focusEditor(editor);
     });
     open_ = new QAction(s->standardIcon(QStyle::SP_DialogOpenButton), tr("&Open…"), this);
@@ -295,7 +296,9 @@ void WindowActions::createMenus() {
     debug->addSeparator();
     debug->addAction(manualFlight_);
 
-    bar->addMenu(tr("&Missions"))->addAction(docks_->missions()->missionsAction());
+    QMenu* missions = bar->addMenu(tr("&Missions"));
+    missions->addAction(docks_->missions()->missionsAction());
+    missions->addAction(docks_->missions()->leaveAction());
     createViewMenu();
     help_ = new HelpMenu(window_, context_.editors);
 }
@@ -427,8 +430,10 @@ void WindowActions::openWithDialog() {
         QFileDialog::getOpenFileNames(window_, tr("Open program"), dir,
                                       tr("Programs (*.asm *.pl0);;Assembly programs "
                                          "(*.asm);;Flight PL/0 programs (*.pl0);;All files (*)"));
+    CodeEditor* last = nullptr;
     for (const QString& p : paths)
-        context_.openFile(p);
+        if (CodeEditor* e = context_.openFile(p)) last = e;
+    if (last) context_.focusEditor(last);
 }
 
 bool WindowActions::confirmManualSwitch(bool on) {

@@ -16,6 +16,7 @@ foreach(test
     panels/test_flight_feedback
     missions/test_missions_ide
     test_main_window
+    test_student_window
     test_theme
     test_flight_ide)
   get_filename_component(name ${test} NAME)

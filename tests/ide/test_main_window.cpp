@@ -249,8 +249,8 @@ private slots:
         QVERIFY2(status.contains(QLatin1String("T+00:00:00.000")), qPrintable(status));
         QVERIFY2(status.contains(QStringLiteral("warp ×1")), qPrintable(status));
         QVERIFY2(status.contains(QLatin1String("instructions")), qPrintable(status));
-        // Each state says whose it is: the program's and the flight's.
-        QVERIFY2(status.contains(QStringLiteral("program ready · flight ")), qPrintable(status));
+        // The program's state in words (no program loaded yet in a new window).
+        QVERIFY2(status.contains(QStringLiteral("no program")), qPrintable(status));
     }
     void saveOnAShippedProgramSavesACopyInTheUsersFolder() {
         QTemporaryDir home;

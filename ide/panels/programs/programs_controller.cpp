@@ -11,8 +11,11 @@ namespace ofs::ide {
 ProgramsController::ProgramsController(const WindowContext& context)
     : QObject(context.window), model_(new ProgramsModel(this)),
       dock_(new ProgramsDock(model_, context.window)) {
+    // The program comes to the front with the keys in it: the Programs tab stays behind.
     connect(dock_, &ProgramsDock::programActivated, this,
-            [open = context.openFile](const QString& path) { open(path); });
+            [open = context.openFile, focus = context.focusEditor](const QString& path) {
+                if (CodeEditor* editor = open(path)) focus(editor);
+            });
 }
 
 QList<QDockWidget*> ProgramsController::docks() const {
