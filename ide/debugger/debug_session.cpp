@@ -443,6 +443,8 @@ void DebugSession::onSnapshot(const SimSnapshot& s) {
     telemetry_->setSnapshot(s);
     commands_->append(s.newCommands);
     events_->append(s.newEvents);
+    commands_->setPresent(s.t_s);
+    events_->setPresent(s.t_s);
     plotSeries_->append(s.newSamples);
     plotSeries_->setPresent(s.t_s);
 

@@ -33,6 +33,7 @@ CommandsDock::CommandsDock(LogModel* commands, LogModel* events, QWidget* parent
     };
     for (LogModel* m : {commands, events}) {
         connect(m, &QAbstractItemModel::rowsInserted, this, retitle);
+        connect(m, &QAbstractItemModel::rowsRemoved, this, retitle);
         connect(m, &QAbstractItemModel::modelReset, this, retitle);
     }
     retitle();

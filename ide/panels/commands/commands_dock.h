@@ -18,6 +18,7 @@ public:
     CommandsDock(LogModel* commands, LogModel* events, QWidget* parent = nullptr);
     QListView* commandsView() const { return commandsView_; }
     QListView* eventsView() const { return eventsView_; }
+    QTabWidget* tabs() const { return tabs_; }
 
 private:
     QTabWidget* tabs_;

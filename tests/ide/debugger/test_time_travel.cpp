@@ -8,6 +8,8 @@
 #include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
 #include "ide/main_window.h"
+#include "ide/panels/commands/commands_dock.h"
+#include "ide/panels/commands/log_model.h"
 #include "ide/panels/plots/plot_series.h"
 #include "ide/panels/plots/plots_dock.h"
 #include "ide/sim/sim_controller.h"
@@ -37,6 +39,20 @@ mark:   fadd f2, f3
         jmp wait
 )";
 constexpr int kMarkLine = 11;
+
+// Thrust at the start, cut-off at T+5 s: two commands, five seconds apart.
+constexpr const char* kTwoCommands = R"(        set r0, CMD_THRUST
+        fset f0, 0.3
+        cmd r0, f0
+        set r1, TM_TIMESTAMP
+        fset f2, 5000.0
+wait:   fld f1, r1
+        fcmp f1, f2
+        jc wait
+        fset f0, 0.0
+        cmd r0, f0
+idle:   jmp idle
+)";
 
 } // namespace
 
@@ -181,6 +197,36 @@ private slots:
         QCOMPARE(w.session()->latest().knownEnd_s, 12.0);
         QVERIFY(w.session()->plotSeries()->size() >= 120);
         QVERIFY(w.session()->plotSeries()->size() <= 122);
+    }
+
+    void goingBackInTimeCutsTheCommandsAtThePresent() {
+        MainWindow w(flightOptions());
+        w.show();
+        CodeEditor* e = w.editors()->newFile();
+        e->setText(QString::fromLatin1(kTwoCommands));
+        QVERIFY(w.session()->runUntil(e, 10.0));
+        QTRY_VERIFY_WITH_TIMEOUT(w.session()->latest().pauseReason == PauseReason::TimeReached,
+                                 20000);
+        LogModel* commands = w.session()->commands();
+        QTRY_COMPARE(commands->rowCount(), 2);
+        QTabWidget* tabs = w.commandsDock()->tabs();
+        QCOMPARE(tabs->tabText(0), QStringLiteral("Commands (2)"));
+        QSlider* slider = w.timeTravel()->timeline()->slider();
+        QTRY_VERIFY(slider->isEnabled());
+        slider->setPageStep(30);
+        slider->triggerAction(QAbstractSlider::SliderToMinimum);
+        QTRY_COMPARE(w.session()->latest().t_s, 0.0);
+        QCOMPARE(commands->rowCount(), 1); // the thrust, given at T+0
+        QCOMPARE(tabs->tabText(0), QStringLiteral("Commands (1)"));
+        slider->triggerAction(QAbstractSlider::SliderPageStepAdd);
+        QTRY_COMPARE(w.session()->latest().t_s, 3.0);
+        QCOMPARE(commands->rowCount(), 1); // the thrust, not yet the cut-off
+        QVERIFY2(commands->text(0).contains(QStringLiteral("0.300000")),
+                 qPrintable(commands->text(0)));
+        // Flying on brings the cut-off back once, not twice.
+        QVERIFY(w.session()->runUntil(e, 12.0));
+        QTRY_VERIFY_WITH_TIMEOUT(w.session()->latest().t_s == 12.0, 20000);
+        QCOMPARE(commands->rowCount(), 2);
     }
 
     void clickingAPlotJumpsToThatTime() {
