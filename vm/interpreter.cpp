@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The interpreter: the decode cache's filling (fused pairs, the polling loop) and the hot
 // loop, Machine::run/execute (docs/design.md, "The interpreter").
+#include "vm/console.h"
 #include "vm/decode_cache.h"
 #include "vm/machine.h"
 #include "vm/operand_decoder.h"
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cstring>
 #include <limits>
 
@@ -94,13 +96,13 @@ std::uint16_t Machine::pollOpcode(std::uint32_t pc, Decoded& d) const {
     return kPoll;
 }
 
-RunResult Machine::run(std::uint64_t budget, CommandSink* bus) {
+RunResult Machine::run(std::uint64_t budget, CommandSink* bus, ConsoleSink* console) {
     if (state_ == MachineState::Halted) return {StopReason::Halted, 0};
     if (state_ == MachineState::Faulted) return {StopReason::Fault, 0};
     if (budget == 0) return {StopReason::Budget, 0};
     // The hot loop counts down in a signed register; 2^63 instructions is centuries anyway.
     budget = std::min<std::uint64_t>(budget, std::numeric_limits<std::int64_t>::max());
-    RunResult result = execute(budget, bus);
+    RunResult result = execute(budget, bus, console);
     instructionCount_ += result.executed;
     return result;
 }
@@ -130,7 +132,8 @@ DispatchTable makeDispatchTable(void* const (&byRow)[std::size(kInstructions)], 
 
 // The hot loop (clox style): registers and PC in locals, one indirect jump per instruction,
 // nothing allocated, no lookups. Each handler ends by dispatching the next instruction.
-RunResult Machine::execute(const std::uint64_t budget, CommandSink* const bus) {
+RunResult Machine::execute(const std::uint64_t budget, CommandSink* const bus,
+                           ConsoleSink* const console) {
     static_assert(std::tuple_size_v<decltype(Registers::r)> == kRegisterCount &&
                   std::tuple_size_v<decltype(Registers::f)> == kRegisterCount);
     std::uint32_t r[kRegisterCount];
@@ -479,6 +482,41 @@ opSetsp : {
     if (value < stackLimit) OFS_FAULT(FaultKind::StackOverflow, value);
     sp = value;
     OFS_NEXT(Setsp);
+}
+opOut : {
+    // The text runs to its NUL, at most kMaxOutBytes bytes (a longer one is cut there); memory
+    // must hold it: an address past the end, or a text that reaches the end before its NUL and
+    // its limit, is a memory fault at the text's address.
+    const std::uint32_t address = r[ins->a];
+    if (address >= kMemorySize) OFS_FAULT(FaultKind::MemoryOutOfRange, address);
+    const std::uint32_t window = std::min<std::uint32_t>(kMaxOutBytes, kMemorySize - address);
+    const void* nul = std::memchr(mem + address, 0, window);
+    std::uint32_t length = window;
+    if (nul != nullptr)
+        length =
+            static_cast<std::uint32_t>(static_cast<const std::uint8_t*>(nul) - (mem + address));
+    else if (window < kMaxOutBytes)
+        OFS_FAULT(FaultKind::MemoryOutOfRange, address);
+    if (console)
+        console->print(std::string_view(reinterpret_cast<const char*>(mem + address), length));
+    OFS_NEXT(Out);
+}
+opOuti : {
+    if (console) {
+        char text[16];
+        const auto end =
+            std::to_chars(text, text + sizeof text, static_cast<std::int32_t>(r[ins->a]));
+        console->print(std::string_view(text, static_cast<std::size_t>(end.ptr - text)));
+    }
+    OFS_NEXT(Outi);
+}
+opOutf : {
+    if (console) {
+        char text[32];
+        const auto end = std::to_chars(text, text + sizeof text, f[ins->a]);
+        console->print(std::string_view(text, static_cast<std::size_t>(end.ptr - text)));
+    }
+    OFS_NEXT(Outf);
 }
 opUndecoded:
     ++remaining; // decoding is not an instruction

@@ -81,7 +81,13 @@ enum class OperandKind : std::uint8_t {
     X(Fpop, "fpop", 0x2B, 1, FloatReg, IntReg, "fD = double at sp; sp += 8", "fpop f4")            \
     X(Getsp, "getsp", 0x2C, 1, IntReg, IntReg, "rD = sp", "getsp r0")                              \
     X(Setsp, "setsp", 0x2D, 1, IntReg, IntReg,                                                     \
-      "sp = rS (from the end of the program to the top of the stack)", "setsp r0")
+      "sp = rS (from the end of the program to the top of the stack)", "setsp r0")                 \
+    X(Out, "out", 0x2F, 1, IntReg, IntReg,                                                         \
+      "print the NUL-terminated text at address rA (at most 256 bytes) on the console", "out r0")  \
+    X(Outi, "outi", 0x30, 1, IntReg, IntReg, "print rS as a signed decimal on the console",        \
+      "outi r1")                                                                                   \
+    X(Outf, "outf", 0x31, 1, FloatReg, IntReg,                                                     \
+      "print fS on the console, shortest text that reads back the same double", "outf f0")
 
 enum class Opcode : std::uint8_t {
 #define OFS_OPCODE_ENUM(name, mnemonic, code, count, k0, k1, desc, example) name = code,

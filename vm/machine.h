@@ -13,6 +13,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace ofs::vm {
@@ -71,6 +72,15 @@ public:
     virtual bool offer(std::uint32_t code, double value) = 0;
 };
 
+// Receives the text of each `out`, `outi` and `outf`, in the order the program prints it. The
+// machine keeps no console of its own: lines (a newline byte ends one), their times and their
+// bound are the host's (vm/console.h splits the text into lines).
+class ConsoleSink {
+public:
+    virtual ~ConsoleSink() = default;
+    virtual void print(std::string_view text) = 0;
+};
+
 class Machine;
 
 // Asked by run() at a breakpoint it reaches (not the one a run starts on, which it steps
@@ -127,9 +137,13 @@ public:
     // stepped over (so continue works); any other breakpoint stops before its instruction.
     // Each `cmd` is offered to `bus`; with none (the VM on its own, in tests) a cmd does nothing.
     // The bus is an argument, not a member: whoever runs the machine owns it, and a copy of the
-    // machine (a fork of a flight) cannot post into the original's bus.
-    RunResult run(std::uint64_t budget, CommandSink* bus = nullptr);
-    RunResult step(CommandSink* bus = nullptr) { return run(1, bus); }
+    // machine (a fork of a flight) cannot post into the original's bus. The same goes for the
+    // console: each out/outi/outf prints to `console`; with none the text goes nowhere (the
+    // instructions still run, and `out` still faults on a bad address).
+    RunResult run(std::uint64_t budget, CommandSink* bus = nullptr, ConsoleSink* console = nullptr);
+    RunResult step(CommandSink* bus = nullptr, ConsoleSink* console = nullptr) {
+        return run(1, bus, console);
+    }
 
     // The first byte of the read-only telemetry block, which is also the stack's top: a store
     // at or above it faults, a pop or ret reading there underflows, load() and reset() set sp
@@ -172,7 +186,7 @@ public:
 
 private:
     struct Decoded;
-    RunResult execute(std::uint64_t budget, CommandSink* bus);
+    RunResult execute(std::uint64_t budget, CommandSink* bus, ConsoleSink* console);
     bool decodeAt(std::uint32_t pc);
     std::uint16_t fusedOpcode(std::uint32_t pc, Decoded& d) const;
     std::uint16_t pollOpcode(std::uint32_t pc, Decoded& d) const;
