@@ -25,6 +25,7 @@ add_library(ofs_engine STATIC
   physics/rocket.cpp
   physics/scenario.cpp
   flight/bus.cpp
+  flight/console.cpp
   flight/digest.cpp
   flight/events.cpp
   flight/flight_events.cpp

@@ -13,6 +13,7 @@
 #include <glm/vec3.hpp>
 #include <optional>
 #include <span>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -59,7 +60,8 @@ public:
         }
         bytes(data.data() + i, data.size() - i);
     }
-    // Any field of the flight's state: numbers and enums by their bytes, vectors and quaternions
+    // Any field of the flight's state: numbers and enums by their bytes, a string by its length
+    // and bytes, vectors and quaternions
     // by their components, optionals by whether they hold a value and then the value, arrays
     // element by element, and structs through their field lists (engine/flight/flight_state.h).
     template <typename T>
@@ -74,6 +76,9 @@ public:
         } else if constexpr (detail::IsArray<T>::value) {
             for (const auto& element : value)
                 add(element);
+        } else if constexpr (std::is_same_v<T, std::string>) {
+            add(value.size());
+            bytes(value.data(), value.size());
         } else if constexpr (detail::IsVector<T>::value) {
             add(value.size());
             for (const auto& element : value)

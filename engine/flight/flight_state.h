@@ -10,6 +10,7 @@
 
 #include "engine/conditions/mission_state.h"
 #include "engine/flight/bus.h"
+#include "engine/flight/console.h"
 #include "engine/physics/atmosphere.h"
 #include "engine/physics/attitude_dynamics.h"
 #include "engine/physics/physics_model.h"
@@ -133,6 +134,7 @@ struct LoopState {
     LateField<StackState> stack;       // a rocket of stages only
     LateField<GroundState> ground;     // a scenario with "ground": "contact" only
     LateField<AttitudeState> attitude; // attitude that obeys torques only (Scenario::attitude)
+    LateField<ConsoleState> console;   // from the program's first print on
 };
 
 // Where the host last saw the VM stop. Not flight state (the digest leaves it out: two flights
@@ -176,7 +178,7 @@ OFS_VISIT_FIELDS(Surroundings, altitude_m, air, speed_mps, mach, dynamicPressure
 OFS_VISIT_FIELDS(Impact, time_s, speed_mps, latitude_deg, longitude_deg)
 OFS_VISIT_FIELDS(LoopState, rocket, tick, clockRemainder, sliceLeft, sliceOpen, surroundings,
                  gravityHere, padUp, lastRadialSpeed, lastAltitude_m, maxAltitude_m, lastVmState,
-                 finished, impact, moon, stack, ground, attitude)
+                 finished, impact, moon, stack, ground, attitude, console)
 OFS_VISIT_FIELDS(MoonTrack, lastRangeRate_mps, lastDistance_m)
 OFS_VISIT_FIELDS(SpentStage, number, position_m, velocity_mps, gravityHere, mass_kg, lastAltitude_m,
                  impact)
@@ -186,6 +188,7 @@ OFS_VISIT_FIELDS(Landing, time_s, verticalSpeed_mps, horizontalSpeed_mps, tilt_d
 OFS_VISIT_FIELDS(GroundState, resting, landings, lastLanding)
 OFS_VISIT_FIELDS(AttitudeState, angularVelocity_radps, gimbal_deg, rcsTorque_Nm)
 OFS_VISIT_FIELDS(HistoryMark, samples, events, commandLog, hostInputs)
+OFS_VISIT_FIELDS(ConsoleState, pending, lines)
 OFS_VISIT_FIELDS(vm::Registers, r, f, zf, cf, pc, sp)
 OFS_VISIT_FIELDS(vm::Fault, kind, pc, value)
 OFS_VISIT_FIELDS(Command, code, value)

@@ -165,7 +165,8 @@ bool Simulation::runVmSlice(std::uint64_t maxInstructions) {
     std::uint64_t allowed = maxInstructions;
     while (loop_.sliceLeft > 0) {
         if (allowed == 0) return false; // single-stepping: the slice goes on at the next step
-        host_.lastStop = machine_.run(std::min(loop_.sliceLeft, allowed), &bus_);
+        ConsoleWriter console(loop_.console, console_, time_s());
+        host_.lastStop = machine_.run(std::min(loop_.sliceLeft, allowed), &bus_, &console);
         loop_.sliceLeft -= host_.lastStop.executed;
         allowed -= host_.lastStop.executed;
         if (host_.lastStop.executed > 0) host_.resumeFrom.reset();
@@ -253,6 +254,8 @@ void Simulation::restore(const FlightState& s, const Simulation* history) {
     history_.restorePrefix(history ? &history->history_ : nullptr, s.history.samples,
                            s.history.events);
     bus_.restoreLog(history ? &history->bus_ : nullptr, s.history.commandLog);
+    console_.restorePrefix(history ? &history->console_ : nullptr,
+                           loop_.console ? loop_.console->lines : 0);
     if (hostInputs_.size() > s.history.hostInputs) hostInputs_.resize(s.history.hostInputs);
     if (history != nullptr && history != this)
         for (std::size_t i = hostInputs_.size();
@@ -263,6 +266,7 @@ void Simulation::restore(const FlightState& s, const Simulation* history) {
 void Simulation::forgetHistory() {
     history_.clear();
     bus_.restoreLog(nullptr, 0);
+    console_.clear();
     hostInputs_.clear();
 }
 
@@ -273,8 +277,10 @@ void Simulation::advanceInSlice(std::uint64_t instructionCount) {
         openSlice();
     }
     while (loop_.sliceLeft > 0 && machine_.instructionCount() < instructionCount) {
-        host_.lastStop = machine_.run(
-            std::min(loop_.sliceLeft, instructionCount - machine_.instructionCount()), &bus_);
+        ConsoleWriter console(loop_.console, console_, time_s());
+        host_.lastStop =
+            machine_.run(std::min(loop_.sliceLeft, instructionCount - machine_.instructionCount()),
+                         &bus_, &console);
         loop_.sliceLeft -= host_.lastStop.executed;
         if (host_.lastStop.reason != vm::StopReason::Budget || host_.lastStop.executed == 0) break;
     }
@@ -285,6 +291,8 @@ bool Simulation::reprogram(std::shared_ptr<const vm::Program> program) {
     if (loop_.finished || loop_.sliceOpen || !program) return false;
     program_ = std::move(program);
     machine_.load(program_->image);
+    // The old program's unfinished line goes with it; the lines it finished stay.
+    if (loop_.console) loop_.console->pending.clear();
     loop_.lastVmState = machine_.state();
     host_.lastStop = vm::RunResult{};
     host_.resumeFrom.reset();

@@ -26,6 +26,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 namespace ofs {
@@ -164,6 +165,16 @@ public:
     [[nodiscard]] const vm::Program* program() const { return program_.get(); }
     [[nodiscard]] const Bus& bus() const { return bus_; }
     [[nodiscard]] const History& history() const { return history_; }
+    // The lines the program printed: the first ConsoleLog::kMaxKeptLines, each with the time of
+    // the tick that finished it. How many it printed in all, and the line it is printing now,
+    // are flight state (consoleLineCount(), consolePending()).
+    [[nodiscard]] const std::vector<ConsoleLine>& consoleLines() const { return console_.lines(); }
+    [[nodiscard]] std::uint64_t consoleLineCount() const {
+        return loop_.console ? loop_.console->lines : 0;
+    }
+    [[nodiscard]] std::string_view consolePending() const {
+        return loop_.console ? std::string_view(loop_.console->pending) : std::string_view();
+    }
     // Whether the history keeps its 10 Hz readouts or only counts them (History::keepSamples):
     // a flight nobody plots need not hold them. The flight is the same either way.
     void keepHistorySamples(bool keep);
@@ -186,8 +197,8 @@ public:
     // history is cut to the state's marks, or extended to them from `history`: the same flight
     // flown at least that far (nullptr: only cut). Breakpoints and watchpoints stay.
     void restore(const FlightState& state, const Simulation* history);
-    // Empties the history (samples and events, command log, host inputs): a scratch flight of time
-    // travel then holds only what it records after the moment it was restored to.
+    // Empties the history (samples and events, command log, console lines, host inputs): a scratch
+    // flight of time travel then holds only what it records after the moment it was restored to.
     void forgetHistory();
     // Inside the current tick's VM slice (opening it, with its telemetry, if needed), runs
     // until the VM has executed `instructionCount` instructions in all; the tick stays open
@@ -273,6 +284,7 @@ private:
     [[nodiscard]] Readout makeReadout(const Surroundings& air) const;
 
     History history_;
+    ConsoleLog console_; // history too: a fork starts without it
 };
 
 } // namespace ofs
