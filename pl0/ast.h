@@ -28,11 +28,12 @@ struct Expression {
         Call,   // a function: declared or built in
         Unary,  // - + not odd
         Binary, // + - * / mod = # < <= > >= and or
+        String, // "text": only as an argument of print
     };
     Kind kind = Kind::IntLiteral;
     Position at;
     std::string op;   // Unary and Binary: the operator as written, in lower case
-    std::string name; // Name and Call
+    std::string name; // Name and Call; String: its bytes
     std::int64_t intValue = 0;
     double realValue = 0.0;
     std::vector<std::unique_ptr<Expression>> operands; // Unary 1, Binary 2, Call its arguments

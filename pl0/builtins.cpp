@@ -36,6 +36,7 @@ std::vector<Builtin> makeBuiltins() {
     out.push_back({K::Command, "gyro_y", 1, "CMD_GYRO_Y"});
     out.push_back({K::Command, "gyro_z", 1, "CMD_GYRO_Z"});
     out.push_back({K::AnyCommand, "cmd", 2, {}});
+    out.push_back({K::Print, "print", -1, {}});
     return out;
 }
 
@@ -57,7 +58,8 @@ int findBuiltinProcedure(std::string_view name) {
     const auto table = builtins();
     for (std::size_t i = 0; i < table.size(); ++i)
         if (table[i].name == name &&
-            (table[i].kind == Builtin::Kind::Command || table[i].kind == Builtin::Kind::AnyCommand))
+            (table[i].kind == Builtin::Kind::Command ||
+             table[i].kind == Builtin::Kind::AnyCommand || table[i].kind == Builtin::Kind::Print))
             return static_cast<int>(i);
     return findBuiltin(name);
 }

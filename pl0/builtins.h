@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // What a Flight PL/0 program can use without declaring it: telemetry values (read-only), the
-// math library's functions and the rocket's commands.
+// math library's functions, the rocket's commands and print.
 #pragma once
 
 #include "pl0/ast.h"
@@ -22,10 +22,11 @@ struct Builtin {
         Trunc,
         Command,    // a procedure that puts one command on the bus
         AnyCommand, // cmd(code, value)
+        Print,      // print(a, b, …): strings and numbers on the console, then the line ends
     };
     Kind kind;
     std::string_view name;
-    int arity = 0;
+    int arity = 0;           // print: any number
     std::string_view target; // the telemetry or command name, or the library routine
     double scale = 1.0;      // telemetry: time is kept in milliseconds, read in seconds
 };

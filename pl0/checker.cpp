@@ -230,11 +230,18 @@ private:
     }
 
     void call(Statement& s) {
-        for (auto& a : s.expressions)
-            expression(*a);
         Declaration* d = lookup(s.name);
         const int b = d ? -1 : findBuiltinProcedure(s.name);
+        const bool printing =
+            b >= 0 && builtins()[static_cast<std::size_t>(b)].kind == Builtin::Kind::Print;
+        for (auto& a : s.expressions)
+            if (!printing || a->kind != Expression::Kind::String) expression(*a);
         const int len = static_cast<int>(s.name.size());
+        if (printing) {
+            s.builtin = b;
+            printArguments(s.expressions);
+            return;
+        }
         if (b >= 0) {
             const Builtin& bi = builtins()[static_cast<std::size_t>(b)];
             if (bi.kind != Builtin::Kind::Command && bi.kind != Builtin::Kind::AnyCommand) {
@@ -264,6 +271,16 @@ private:
         }
         s.declaration = d;
         userArguments(*d, s.expressions, s.at);
+    }
+
+    // print's arguments: strings (taken as they are) and numbers; a condition has no value.
+    void printArguments(const std::vector<std::unique_ptr<Expression>>& args) {
+        for (const auto& a : args)
+            if (a->kind != Expression::Kind::String && a->type == Type::Boolean)
+                diagnostics_.error(a->at.line, a->at.column, 1,
+                                   "'print' takes strings and numbers, not boolean",
+                                   "a condition has no value to print: if c then print(\"yes\") "
+                                   "else print(\"no\")");
     }
 
     std::string signature(const Declaration& d) {
@@ -372,6 +389,11 @@ private:
             return unaryType(e);
         case Expression::Kind::Binary:
             return binaryType(e);
+        case Expression::Kind::String:
+            diagnostics_.error(e.at.line, e.at.column, 1, "a string can only be printed",
+                               "strings have no value in an expression; print one with "
+                               "print(\"text\", x)");
+            return Type::None;
         }
         return Type::None;
     }
@@ -435,7 +457,7 @@ private:
         }
         const Builtin& bi = builtins()[static_cast<std::size_t>(b)];
         if (bi.kind == Builtin::Kind::Telemetry || bi.kind == Builtin::Kind::Command ||
-            bi.kind == Builtin::Kind::AnyCommand) {
+            bi.kind == Builtin::Kind::AnyCommand || bi.kind == Builtin::Kind::Print) {
             diagnostics_.error(e.at.line, e.at.column, len,
                                bi.kind == Builtin::Kind::Telemetry
                                    ? "'" + e.name + "' is a telemetry value, not a function"

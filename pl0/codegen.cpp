@@ -17,6 +17,8 @@ namespace {
 using namespace codegen;
 
 class Generator : public Emitter {
+    std::vector<std::string> strings_; // print's texts, in the order first printed
+
 public:
     explicit Generator(const std::vector<std::string>& sourceLines) : Emitter(sourceLines) {}
 
@@ -122,6 +124,8 @@ private:
             else
                 binary(e);
             return;
+        case Expression::Kind::String: // print's only (the checker refuses it elsewhere)
+            throw std::logic_error("pl0: a string outside print");
         }
     }
 
@@ -528,6 +532,10 @@ private:
             return;
         }
         const Builtin& b = builtins()[static_cast<std::size_t>(s.builtin)];
+        if (b.kind == Builtin::Kind::Print) {
+            print(s.expressions);
+            return;
+        }
         if (b.kind == Builtin::Kind::AnyCommand) {
             expression(*s.expressions[0]);
             expressionAs(*s.expressions[1], Type::Real);
@@ -544,6 +552,32 @@ private:
         line("set r13, " + std::string(b.target));
         line("cmd r13, " + name(top()));
         pop();
+    }
+
+    // Each argument on the console in turn (a string from the data, a number by outi or
+    // outf), then the newline that ends the line. r13 holds a text's address.
+    void print(const std::vector<std::unique_ptr<Expression>>& args) {
+        for (const auto& a : args) {
+            if (a->kind == Expression::Kind::String) {
+                if (a->name.empty()) continue;
+                line("set r13, " + stringLabel(a->name));
+                line("out r13");
+                continue;
+            }
+            expression(*a);
+            ensureTop();
+            line((top().isReal() ? "outf " : "outi ") + name(top()));
+            pop();
+        }
+        line("set r13, " + stringLabel("\n"));
+        line("out r13");
+    }
+    // The label of `text` among the program's strings: one each, however often printed.
+    std::string stringLabel(const std::string& text) {
+        for (std::size_t i = 0; i < strings_.size(); ++i)
+            if (strings_[i] == text) return "pl0.str." + std::to_string(i + 1);
+        strings_.push_back(text);
+        return "pl0.str." + std::to_string(strings_.size());
     }
 
     // One check a tick: after a false check the loop sleeps until the clock moves (a polling
@@ -630,6 +664,11 @@ private:
             out_.push_back("pl0.cvt: dw 0");
             map_.push_back(0);
             out_.push_back("pl0.cvt_hi: dw 0");
+            map_.push_back(0);
+        }
+        for (std::size_t i = 0; i < strings_.size(); ++i) {
+            out_.push_back("pl0.str." + std::to_string(i + 1) + ": db \"" +
+                           vm::text::escapeString(strings_[i]) + "\"");
             map_.push_back(0);
         }
         if (usesMath_) {

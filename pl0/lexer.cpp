@@ -50,11 +50,13 @@ public:
                 t.text = vm::text::toLower(source_.substr(start, pos_ - start));
             } else if (isDigit(c)) {
                 number(t);
+            } else if (c == '"') {
+                string(t);
             } else {
                 symbol(t);
             }
             t.length = static_cast<int>(pos_ - start);
-            if (t.length > static_cast<int>(kMaxTokenLength)) {
+            if (t.kind != Token::Kind::String && t.length > static_cast<int>(kMaxTokenLength)) {
                 diagnostics_.error(t.line, t.column, t.length, "token too long");
                 t.text.resize(kMaxTokenLength);
             }
@@ -150,6 +152,53 @@ private:
             return;
         }
         t.intValue = std::strtoll(std::string(value).c_str(), nullptr, 10);
+    }
+
+    // "text": on one line, with the escapes \" \\ \n \t; at most kMaxStringBytes bytes.
+    void string(Token& t) {
+        t.kind = Token::Kind::String;
+        ++pos_;
+        bool tooLong = false;
+        while (pos_ < source_.size() && source_[pos_] != '"' && source_[pos_] != '\n') {
+            const char c = source_[pos_];
+            const int col = column();
+            ++pos_;
+            char byte = c;
+            if (c == '\\') {
+                const char e = pos_ < source_.size() ? source_[pos_] : '\0';
+                if (e == '"' || e == '\\')
+                    byte = e;
+                else if (e == 'n')
+                    byte = '\n';
+                else if (e == 't')
+                    byte = '\t';
+                else {
+                    diagnostics_.error(line_, col, 2,
+                                       "unknown escape '\\" + std::string(1, e) + "' in a string",
+                                       "a string knows \\\" \\\\ \\n and \\t");
+                    continue;
+                }
+                ++pos_;
+            } else if (static_cast<unsigned char>(c) < 0x20 && c != '\t') {
+                diagnostics_.error(line_, col, 1, "control character in a string",
+                                   "write a newline as \\n, a tab as \\t");
+                continue;
+            }
+            if (t.text.size() < kMaxStringBytes)
+                t.text += byte;
+            else
+                tooLong = true;
+        }
+        if (pos_ >= source_.size() || source_[pos_] != '"') {
+            diagnostics_.error(t.line, t.column, 1, "string not closed",
+                               "a string ends with '\"' on the line it starts");
+            return;
+        }
+        ++pos_;
+        if (tooLong)
+            diagnostics_.error(t.line, t.column, 1,
+                               "string longer than " + std::to_string(kMaxStringBytes) + " bytes",
+                               "print it in pieces: print(\"first part\", \"second part\")");
     }
 
     // A number as a message echoes it: at most 80 bytes (a million digits are one line).

@@ -71,6 +71,7 @@ private:
     }
     static std::string describe(const Token& t) {
         if (t.kind == Token::Kind::End) return "the end of the file";
+        if (t.kind == Token::Kind::String) return "a string";
         return "'" + t.text + "'";
     }
     void error(const Token& t, std::string message, std::string hint = {}) {
@@ -451,6 +452,9 @@ private:
             e->kind = Expression::Kind::RealLiteral;
             e->realValue = t.realValue;
             next();
+        } else if (t.kind == Token::Kind::String) {
+            e->kind = Expression::Kind::String; // the checker allows it in print only
+            e->name = next().text;
         } else if (t.kind == Token::Kind::Name && !isKeyword(t.text)) {
             e->name = next().text;
             if (at("(")) {
