@@ -39,7 +39,8 @@ namespace {
 
 constexpr const char* kRunAbout = R"(fly the program headless in a scenario
 The flight computer, the bus and the rocket in lockstep, 4 ms a tick, as fast as the host
-allows. Prints a summary of the flight (or JSON with --json -). With --replay FILE.ofsflight
+allows. Prints the lines the program printed ([T+12.345] text) and a summary of the flight
+(or JSON with --json -, its "console" the lines). With --replay FILE.ofsflight
 instead of FILE, flies a recording again and checks that it reproduces bit for bit.)";
 
 constexpr const char* kRunExitCodes =
@@ -147,6 +148,20 @@ bool recordMissionPass(const Mission& mission, const Simulation& simulation) {
     return recorded.ok();
 }
 
+// The lines the program printed, before the summary: "[T+12.345] text", an unfinished last
+// line at the time the flight ended.
+void printConsole(const Simulation& simulation) {
+    std::string out;
+    for (const ConsoleLine& line : simulation.consoleLines())
+        out += consoleLine(line.time_s, line.text);
+    if (const std::uint64_t more = simulation.consoleLineCount() - simulation.consoleLines().size())
+        out += "(the console keeps the first " + std::to_string(simulation.consoleLines().size()) +
+               " lines; " + std::to_string(more) + " more were printed)\n";
+    if (!simulation.consolePending().empty())
+        out += consoleLine(simulation.time_s(), simulation.consolePending());
+    if (!out.empty()) std::cout << out << "\n";
+}
+
 // What a flight was, for the summary and the exit code.
 int report(const RunArgs& a, const std::string& programName, const std::string& scenarioName,
            const Simulation& simulation, Outcome outcome, const ReplayCheck* replay,
@@ -167,8 +182,10 @@ int report(const RunArgs& a, const std::string& programName, const std::string& 
         }
         if (!writeOutput(a.jsonPath, jsonText(summary))) return kFileError;
     }
-    if (a.jsonPath != "-" && a.csvPath != "-")
+    if (a.jsonPath != "-" && a.csvPath != "-") {
+        printConsole(simulation);
         std::cout << printableLines(summaryText(simulation, report));
+    }
     if (replay) std::cerr << "ofs-cli: " << printable(replay->message) << "\n";
     if (replay && !replay->reproduced) return kReplayDiverged;
     if (outcome == Outcome::Invalid) {

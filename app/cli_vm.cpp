@@ -8,6 +8,7 @@
 #include "pl0/compiler.h"
 
 #include "vm/assembler.h"
+#include "vm/console.h"
 #include "vm/disassembler.h"
 #include "vm/fault_report.h"
 #include "vm/include_files.h"
@@ -16,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -45,8 +47,9 @@ constexpr const char* kDisasmExitCodes = "Exit codes: 0 done, 3 bad usage, 4 fil
 
 constexpr const char* kExecAbout = R"(run the flight computer alone, no rocket
 As fast as the host allows: telemetry reads zero and every cmd is only logged. Prints the
-registers, flags, PC, instruction count, final state (halted, budget, fault), the commands
-(the first 10000, and how many more) and the dumped memory.)";
+console's lines as [T+12.345] text (the time at the default clock: 400 instructions a 4 ms
+tick), the registers, flags, PC, instruction count, final state (halted, budget, fault), the
+commands (the first 10000, and how many more) and the dumped memory.)";
 constexpr const char* kExecExitCodes = "Exit codes: 0 done (halted or budget), 1 assembly errors, "
                                        "2 VM fault, 3 bad usage, 4 file error.";
 
@@ -76,6 +79,33 @@ public:
     std::vector<Entry> entries;
     std::uint64_t dropped = 0;
 };
+
+// The lines a program prints, stamped with the time it would have had at the default clock:
+// runExec() runs it in slices of one 4 ms tick's instructions, as a flight's computer does, and
+// sets `time_s` before each. The first kMaxKeptConsoleLines are kept, the rest counted.
+class ExecConsole : public vm::ConsoleSink {
+public:
+    struct Line {
+        double time_s;
+        std::string text;
+    };
+    void print(std::string_view text) override {
+        vm::splitConsoleText(pending, text, [this](std::string line) {
+            if (lines.size() < vm::kMaxKeptConsoleLines)
+                lines.push_back({time_s, std::move(line)});
+            else
+                ++dropped;
+        });
+    }
+    double time_s = 0.0;
+    std::vector<Line> lines;
+    std::string pending; // printed after the last newline
+    std::uint64_t dropped = 0;
+};
+
+// One tick's instructions at the default clock (100,000 a second, 250 ticks).
+constexpr std::uint64_t kInstructionsPerTick = 400;
+constexpr double kSecondsPerTick = 0.004;
 
 json jsonNumber(double v) {
     if (std::isnan(v)) return "nan";
@@ -116,7 +146,7 @@ std::string stateName(const vm::Machine& machine) {
 }
 
 json execJson(const vm::Machine& machine, const vm::Program* program, const CommandLog& log,
-              const std::optional<Dump>& dump) {
+              const ExecConsole& console, const std::optional<Dump>& dump) {
     const auto& regs = machine.registers();
     json out;
     out["r"] = json::array();
@@ -147,6 +177,11 @@ json execJson(const vm::Machine& machine, const vm::Program* program, const Comm
     for (const auto& c : log.entries)
         out["commands"].push_back({{"code", c.code}, {"value", jsonNumber(c.value)}});
     out["commands_dropped"] = log.dropped;
+    out["console"] = json::array();
+    for (const auto& line : console.lines)
+        out["console"].push_back({{"t_s", line.time_s}, {"text", line.text}});
+    out["console_dropped"] = console.dropped;
+    out["console_pending"] = console.pending;
     if (dump) {
         const auto bytes = machine.memory().subspan(dump->address, dump->length);
         out["memory"] = {
@@ -156,9 +191,17 @@ json execJson(const vm::Machine& machine, const vm::Program* program, const Comm
 }
 
 void printHuman(const vm::Machine& machine, const vm::Program* program, const CommandLog& log,
-                const std::optional<Dump>& dump) {
+                const ExecConsole& console, const std::optional<Dump>& dump) {
     const auto& regs = machine.registers();
     std::ostringstream out;
+    // What the program printed first, as a flight's console shows it; an unfinished last line
+    // at the time the run ended.
+    for (const auto& line : console.lines)
+        out << consoleLine(line.time_s, line.text);
+    if (console.dropped > 0)
+        out << "(the console keeps the first " << console.lines.size() << " lines; "
+            << console.dropped << " more were printed)\n";
+    if (!console.pending.empty()) out << consoleLine(console.time_s, console.pending);
     char buf[128];
     std::string where;
     if (program) where = printable(program->sourceLineText(regs.pc));
@@ -321,14 +364,22 @@ int runExec(const ExecArgs& a) {
 
     vm::Machine machine;
     CommandLog log;
+    ExecConsole console;
     machine.load(image);
-    machine.run(a.maxInstructions, &log);
+    // Tick by tick, so that each printed line has the time it would have in a flight.
+    for (std::uint64_t left = a.maxInstructions, tick = 0; left > 0; ++tick) {
+        console.time_s = static_cast<double>(tick) * kSecondsPerTick;
+        const vm::RunResult result =
+            machine.run(std::min(left, kInstructionsPerTick), &log, &console);
+        left -= result.executed;
+        if (result.reason != vm::StopReason::Budget) break;
+    }
 
     const vm::Program* source = program ? &*program : nullptr;
     if (!a.jsonPath.empty() &&
-        !writeOutput(a.jsonPath, jsonText(execJson(machine, source, log, a.dump))))
+        !writeOutput(a.jsonPath, jsonText(execJson(machine, source, log, console, a.dump))))
         return kFileError;
-    if (a.jsonPath != "-") printHuman(machine, source, log, a.dump);
+    if (a.jsonPath != "-") printHuman(machine, source, log, console, a.dump);
     if (machine.state() == vm::MachineState::Faulted) {
         std::cerr << printableLines(vm::formatFault(a.input, machine.fault(), source)) << "\n";
         return kVmFault;

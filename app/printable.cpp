@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "app/printable.h"
 
+#include <cstdio>
+
 namespace ofs::cli {
 
 namespace {
@@ -40,6 +42,12 @@ std::string printable(std::string_view text) {
 
 std::string printableLines(std::string_view text) {
     return escape(text, true);
+}
+
+std::string consoleLine(double t_s, std::string_view text) {
+    char stamp[48];
+    std::snprintf(stamp, sizeof stamp, "[T+%.3f] ", t_s);
+    return stamp + printable(text) + "\n";
 }
 
 } // namespace ofs::cli

@@ -15,5 +15,8 @@ namespace ofs::cli {
 std::string printable(std::string_view text);
 // The same, keeping the line breaks of a multi-line text (a listing, a summary).
 std::string printableLines(std::string_view text);
+// A line the flight computer printed, as ofs-cli shows it: "[T+12.345] text" and a newline,
+// the text made printable (it is the program's, any bytes at all).
+std::string consoleLine(double t_s, std::string_view text);
 
 } // namespace ofs::cli

@@ -53,6 +53,8 @@ add_library(ofs_ide STATIC
   sim/stop_filter.cpp
   panels/commands/commands_dock.cpp
   panels/commands/log_model.cpp
+  panels/console/console_dock.cpp
+  panels/console/console_model.cpp
   panels/memory/memory_dock.cpp
   panels/memory/memory_model.cpp
   panels/memory/telemetry_block_model.cpp

@@ -161,6 +161,10 @@ PlotsDock* MainWindow::plotsDock() const {
 CommandsDock* MainWindow::commandsDock() const {
     return docks_->commandsDock();
 }
+
+ConsoleDock* MainWindow::consoleDock() const {
+    return docks_->consoleDock();
+}
 ProgramsDock* MainWindow::programsDock() const {
     return docks_->programs()->dock();
 }

@@ -26,6 +26,7 @@ namespace ofs::ide {
 class BreakpointsDock;
 class CodeEditor;
 class CommandsDock;
+class ConsoleDock;
 class DebugSession;
 class EditorTabs;
 class FindBar;
@@ -82,6 +83,7 @@ public:
     TelemetryDock* telemetryDock() const;
     PlotsDock* plotsDock() const;
     CommandsDock* commandsDock() const;
+    ConsoleDock* consoleDock() const;
     ProgramsDock* programsDock() const;
     BreakpointsDock* breakpointsDock() const;
     ProgramsModel* programs() const;

@@ -11,6 +11,7 @@
 #include "ide/missions/mission_controller.h"
 #include "ide/missions/objectives_dock.h"
 #include "ide/panels/commands/commands_dock.h"
+#include "ide/panels/console/console_dock.h"
 #include "ide/panels/memory/memory_dock.h"
 #include "ide/panels/memory/memory_model.h"
 #include "ide/panels/plots/plots_controller.h"
@@ -60,6 +61,9 @@ WindowDocks::WindowDocks(const WindowContext& context)
     plots_ = add(new PlotsController(context));
     commands_ = new CommandsDock(session->commands(), session->events(), w);
     addBasic(std::make_unique<BasicDockController>(commands_));
+    console_ = new ConsoleDock(w);
+    addBasic(std::make_unique<BasicDockController>(
+        console_, [this](const SimSnapshot& s) { console_->setSnapshot(s); }));
     programs_ = add(new ProgramsController(context));
     breakpoints_ = add(new BreakpointsController(context));
     missions_ =
@@ -93,7 +97,8 @@ void WindowDocks::placeDefault() {
     registers_->raise();
     w->tabifyDockWidget(telemetry_, memory_);
     w->addDockWidget(Qt::BottomDockWidgetArea, plots_->dock());
-    w->tabifyDockWidget(plots_->dock(), commands_);
+    w->tabifyDockWidget(plots_->dock(), console_);
+    w->tabifyDockWidget(console_, commands_);
     w->tabifyDockWidget(commands_, problems_->dock());
     w->tabifyDockWidget(problems_->dock(), breakpoints_->dock());
     plots_->dock()->raise();

@@ -28,6 +28,7 @@ class ProgramsController;
 class RegistersDock;
 class TelemetryDock;
 class CommandsDock;
+class ConsoleDock;
 
 class WindowDocks : public QObject {
     Q_OBJECT
@@ -52,6 +53,7 @@ public:
     [[nodiscard]] TelemetryDock* telemetryDock() const { return telemetry_; }
     [[nodiscard]] PlotsController* plots() const { return plots_; }
     [[nodiscard]] CommandsDock* commandsDock() const { return commands_; }
+    [[nodiscard]] ConsoleDock* consoleDock() const { return console_; }
     [[nodiscard]] ProgramsController* programs() const { return programs_; }
     [[nodiscard]] BreakpointsController* breakpoints() const { return breakpoints_; }
     [[nodiscard]] MissionController* missions() const { return missions_; }
@@ -76,6 +78,7 @@ private:
     TelemetryDock* telemetry_ = nullptr;
     PlotsController* plots_ = nullptr;
     CommandsDock* commands_ = nullptr;
+    ConsoleDock* console_ = nullptr;
     ProgramsController* programs_ = nullptr;
     BreakpointsController* breakpoints_ = nullptr;
     MissionController* missions_ = nullptr;

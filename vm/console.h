@@ -17,6 +17,10 @@ inline constexpr std::uint32_t kMaxOutBytes = 256;
 // one: a program printing numbers in a loop with no newline cannot grow one line without bound.
 inline constexpr std::size_t kMaxConsoleLineBytes = 512;
 
+// A host keeps the first this many lines of a run and counts the rest (about 27 MB at the
+// longest lines; a program printing every 4 ms tick fills it in 200 s).
+inline constexpr std::size_t kMaxKeptConsoleLines = 50000;
+
 // Appends `text` to the line being printed, `pending`. Each line it completes (at a newline
 // byte, which is not part of the line, or at kMaxConsoleLineBytes) is handed to `complete` as a
 // std::string, in order; what follows the last newline stays in `pending`.

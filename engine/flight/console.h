@@ -9,6 +9,7 @@
 // counted, and time travel cuts or extends them to the count a state holds.
 #pragma once
 
+#include "vm/console.h"
 #include "vm/machine.h"
 
 #include <cstdint>
@@ -31,8 +32,7 @@ struct ConsoleState {
 
 class ConsoleLog {
 public:
-    // About 27 MB at the longest lines; a program printing every tick fills it in 200 s.
-    static constexpr std::size_t kMaxKeptLines = 50000;
+    static constexpr std::size_t kMaxKeptLines = vm::kMaxKeptConsoleLines;
 
     // The line numbered `index` (from 0): kept while the log holds every line before it and has
     // room. A log that forgot its history (a scratch flight of time travel) keeps nothing.

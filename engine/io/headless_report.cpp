@@ -223,6 +223,15 @@ json summaryJson(const Simulation& sim, const FlightReport& report) {
             {{"t_s", c.time_s}, {"code", c.code}, {"value", c.value}, {"text", c.text}});
     summary["commands"] = commands;
 
+    // The lines the program printed (the first ConsoleLog::kMaxKeptLines), how many more, and
+    // what it printed after its last newline.
+    json console = json::array();
+    for (const ConsoleLine& line : sim.consoleLines())
+        console.push_back({{"t_s", line.time_s}, {"text", line.text}});
+    summary["console"] = console;
+    summary["console_dropped"] = sim.consoleLineCount() - sim.consoleLines().size();
+    summary["console_pending"] = std::string(sim.consolePending());
+
     if (const auto& impact = sim.impact()) {
         summary["impact"] = {{"t_s", impact->time_s},
                              {"speed_kmps", km(impact->speed_mps)},

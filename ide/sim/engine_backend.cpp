@@ -49,7 +49,7 @@ public:
         Timeline::Options options;
         options.mission = mission_;
         timeline_ = std::make_unique<Timeline>(scenario_, std::move(program), options);
-        samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
+        samplesTaken_ = commandsTaken_ = eventsTaken_ = consoleTaken_ = 0;
         droppedNoted_ = false;
         branchesSeen_ = 0;
         facts_ = {};
@@ -94,7 +94,7 @@ public:
     bool takeHistoryRestart() override {
         if (!timeline_ || timeline_->branches() == branchesSeen_) return false;
         branchesSeen_ = timeline_->branches();
-        samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
+        samplesTaken_ = commandsTaken_ = eventsTaken_ = consoleTaken_ = 0;
         droppedNoted_ = false;
         return true;
     }
@@ -193,6 +193,22 @@ public:
         }
     }
 
+    void takeConsole(std::vector<LogLine>& lines) override {
+        if (!timeline_) return;
+        const auto& printed = timeline_->known().consoleLines();
+        for (; consoleTaken_ < printed.size(); ++consoleTaken_)
+            lines.push_back({printed[consoleTaken_].time_s,
+                             QString::fromStdString(printed[consoleTaken_].text)});
+    }
+    std::uint64_t consoleLines() const override {
+        return timeline_ ? timeline_->present().consoleLineCount() : 0;
+    }
+    QString consolePending() const override {
+        if (!timeline_) return {};
+        const std::string_view pending = timeline_->present().consolePending();
+        return QString::fromUtf8(pending.data(), static_cast<qsizetype>(pending.size()));
+    }
+
     bool writeRecording(const QString& path, const QString& programFile, QString* error) override {
         if (scenario_.computerOnly) {
             *error = QObject::tr("only a flight with a rocket can be recorded");
@@ -249,7 +265,7 @@ public:
             options.mission = mission_;
             options.telemetryBase = recordedTelemetryBase(recording); // the map it was flown with
             timeline_ = std::make_unique<Timeline>(scenario_, programs.front(), options);
-            samplesTaken_ = commandsTaken_ = eventsTaken_ = 0;
+            samplesTaken_ = commandsTaken_ = eventsTaken_ = consoleTaken_ = 0;
             droppedNoted_ = false;
             branchesSeen_ = 0;
             view_.reset();
@@ -317,6 +333,7 @@ private:
     bool droppedNoted_ = false;
     bool insertionNoted_ = false; // set from the first sample taken on
     std::size_t eventsTaken_ = 0;
+    std::size_t consoleTaken_ = 0;
     TickFacts facts_;
 };
 

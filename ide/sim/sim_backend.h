@@ -63,6 +63,13 @@ public:
     virtual void takeOutput(std::vector<FlightSample>& samples, std::vector<LogLine>& commands,
                             std::vector<LogLine>& events) = 0;
 
+    // The console's lines printed since the previous call, of the known flight like
+    // takeOutput()'s; and at the present moment, how many lines were printed and the line being
+    // printed.
+    virtual void takeConsole(std::vector<LogLine>& lines) { (void)lines; }
+    virtual std::uint64_t consoleLines() const { return 0; }
+    virtual QString consolePending() const { return {}; }
+
     // Time travel (engine/flight/timeline.h). Each returns false when it
     // cannot go anywhere and leaves the state as it was.
     virtual bool canTravel() const { return false; }

@@ -114,6 +114,12 @@ struct SimSnapshot {
     std::vector<FlightSample> newSamples;
     std::vector<LogLine> newCommands;
     std::vector<LogLine> newEvents;
+    // The console: the known flight's lines printed since the previous snapshot (after a jump
+    // back they run ahead of the present), how many lines the present has printed, and the
+    // line it is printing (not ended by a newline yet).
+    std::vector<LogLine> newConsole;
+    std::uint64_t consoleLines = 0;
+    QString consolePending;
 
     FlightViewState view; // what the 3D view draws
 };

@@ -509,6 +509,9 @@ void SimWorker::publish(PauseReason reason) {
         s.knownEnd_s = backend_->knownEnd_s();
         s.historyRestarts = backend_->takeHistoryRestart() || std::exchange(restartHistory_, false);
         backend_->takeOutput(s.newSamples, s.newCommands, s.newEvents);
+        backend_->takeConsole(s.newConsole);
+        s.consoleLines = backend_->consoleLines();
+        s.consolePending = backend_->consolePending();
         backend_->takeView(s.view, state_ != RunState::Running);
         if (state_ != RunState::Running && backend_->viewPending()) viewPoll_.start();
     }

@@ -14,6 +14,9 @@ if(NOT OFS_VM_ONLY)
   ofs_add_qtest(test_cli_files LAYER app SOURCES test_cli_files.cpp)
   target_compile_definitions(test_cli_files PRIVATE OFS_CLI_PATH="$<TARGET_FILE:ofs-cli>")
   add_dependencies(test_cli_files ofs-cli)
+  ofs_add_qtest(test_cli_console LAYER app SOURCES test_cli_console.cpp)
+  target_compile_definitions(test_cli_console PRIVATE OFS_CLI_PATH="$<TARGET_FILE:ofs-cli>")
+  add_dependencies(test_cli_console ofs-cli)
 endif()
 
 # The licence's text and every source file's SPDX line (scripts/spdx.sh writes them).

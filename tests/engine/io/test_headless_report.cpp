@@ -43,7 +43,8 @@ private slots:
         for (const char* key :
              {"outcome", "t_end_s", "vm", "max_altitude_km", "apogee_km", "perigee_km",
               "eccentricity", "inclination_deg", "period_s", "speed_kmps", "mass_t", "propellant_t",
-              "commands_executed", "commands_dropped", "events", "impact"})
+              "commands_executed", "commands_dropped", "events", "impact", "console",
+              "console_dropped", "console_pending"})
             QVERIFY2(j.contains(key), key);
         for (const char* key : {"state", "instructions", "fault"})
             QVERIFY2(j["vm"].contains(key), key);
