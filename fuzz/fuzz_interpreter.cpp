@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Arbitrary bytes as a program image, run for a bounded number of instructions: every outcome
 // must be a clean stop (budget, halt, fault), never a crash or undefined behaviour. Breakpoints,
-// watchpoints and snapshots are exercised on the way.
+// watchpoints, snapshots and the console are exercised on the way.
+#include "vm/console.h"
 #include "vm/machine.h"
 
 #include <cstdint>
@@ -14,6 +15,19 @@ public:
     bool offer(std::uint32_t code, double) override { return (++calls + code) % 3 != 0; }
     unsigned calls = 0;
 };
+// What out, outi and outf print, split into lines as a host does: no piece over the limit, no
+// line over its bound.
+class CheckedConsole : public ofs::vm::ConsoleSink {
+public:
+    void print(std::string_view text) override {
+        if (text.size() > ofs::vm::kMaxOutBytes) std::abort();
+        ofs::vm::splitConsoleText(pending, text, [](const std::string& line) {
+            if (line.size() > ofs::vm::kMaxConsoleLineBytes) std::abort();
+        });
+        if (pending.size() >= ofs::vm::kMaxConsoleLineBytes) std::abort();
+    }
+    std::string pending;
+};
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -21,6 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     static ofs::vm::Machine machine;
     static ofs::vm::Machine copy;
     FlakyBus bus;
+    CheckedConsole console;
     machine.load(std::span(data, size));
     machine.clearBreakpoints();
     machine.clearWatchpoints();
@@ -30,7 +45,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     std::uint64_t total = 0;
     for (int slice = 0; slice < 50 && machine.state() == ofs::vm::MachineState::Ready; ++slice) {
-        const auto result = machine.run(400, &bus);
+        const auto result = machine.run(400, &bus, &console);
         total += result.executed;
         if (result.executed > 400) std::abort();
     }

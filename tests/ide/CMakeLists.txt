@@ -14,6 +14,7 @@ foreach(test
     sim/test_sim_worker
     panels/test_panel_models
     panels/test_flight_feedback
+    panels/test_console_dock
     missions/test_missions_ide
     test_main_window
     test_theme

@@ -4,6 +4,7 @@
 #include "ide/panels/console/console_model.h"
 #include "ide/theme.h"
 
+#include <QFontMetrics>
 #include <QHeaderView>
 #include <QScrollBar>
 #include <QTableView>
@@ -19,8 +20,11 @@ ConsoleDock::ConsoleDock(QWidget* parent)
     view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     view_->setSelectionBehavior(QAbstractItemView::SelectRows);
     view_->setWordWrap(false);
-    view_->horizontalHeader()->setSectionResizeMode(ConsoleModel::Time,
-                                                    QHeaderView::ResizeToContents);
+    // Wide enough for a day's times (T+86400.000); the text takes the rest.
+    view_->horizontalHeader()->setSectionResizeMode(ConsoleModel::Time, QHeaderView::Interactive);
+    view_->setColumnWidth(
+        ConsoleModel::Time,
+        QFontMetrics(monospaceFont(9)).horizontalAdvance(QStringLiteral("T+000000.000")) + 16);
     view_->horizontalHeader()->setStretchLastSection(true);
     setWidget(view_);
     const auto retitle = [this] {

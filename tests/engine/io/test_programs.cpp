@@ -267,6 +267,25 @@ private slots:
         QVERIFY(guide < 2000);
     }
 
+    // hello_console.pl0 reports its sounding-rocket flight on the console: its lines with the
+    // times of the events they tell, the apogee's the event's.
+    void helloConsolePl0ReportsItsFlight() {
+        const Flown f = flyProgram("programs/hello_console.pl0", "earth", 3600.0);
+        const json& console = f.summary["console"];
+        QCOMPARE(console.size(), std::size_t{4});
+        QCOMPARE(QString::fromStdString(console[0]["text"]),
+                 QString("Hello from the flight computer"));
+        QCOMPARE(console[1]["t_s"].get<double>(), 1.0);
+        QVERIFY(console[2]["text"].get<std::string>().starts_with("cut-off at 100."));
+        const auto apogees = eventsOf(f.summary, "apogee");
+        QVERIFY(!apogees.empty());
+        const double apogee_s = (*apogees.front())["t_s"].get<double>();
+        QVERIFY(std::abs(console[3]["t_s"].get<double>() - apogee_s) < 0.01);
+        const std::string text = console[3]["text"];
+        QVERIFY2(std::abs(std::stod(text.substr(7)) - kmInText(*apogees.front())) < 0.01,
+                 text.c_str());
+    }
+
     // leo.pl0 is leo.asm's flight with the library's guidance written out in Flight PL/0: the
     // same orbit class.
     void leoPl0ReachesTheSameOrbit() {

@@ -143,6 +143,23 @@ private slots:
         QCOMPARE(list.size(), expected);
     }
 
+    void theConsoleInstructionsAndPrintAreOfferedAndExplained() {
+        // The editor reads the instruction table and PL/0's built-ins: nothing of its own to add.
+        const QStringList list = completions(assemblyNames(vm::Program{}), QStringLiteral("ou"));
+        QCOMPARE(list, (QStringList{"out", "outf", "outi"}));
+        for (const char* mnemonic : {"out", "outi", "outf"}) {
+            const vm::InstructionInfo* info = vm::instructionByMnemonic(mnemonic);
+            QVERIFY2(info, mnemonic);
+            const QString text =
+                hoverOver(QStringLiteral("        %1\n")
+                              .arg(QString::fromUtf8(info->example.data(), info->example.size())),
+                          1, QString::fromLatin1(mnemonic));
+            QVERIFY2(text.contains(QStringLiteral("console")), qPrintable(text));
+        }
+        QVERIFY(completions(pl0Names("begin end."), QStringLiteral("pri"))
+                    .contains(QStringLiteral("print")));
+    }
+
     void completionAfterAPrefixListsRegistersInOrder() {
         const QStringList list = completions(assemblyNames(vm::Program{}), QStringLiteral("r1"));
         QCOMPARE(list, (QStringList{"r10", "r11", "r12", "r13", "r14", "r15"}));
