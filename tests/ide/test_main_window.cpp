@@ -125,7 +125,7 @@ private slots:
             if (d == w.problemsDock()) continue;    // its own entry, see below
             QVERIFY2(actions.contains(d->toggleViewAction()), qPrintable(d->windowTitle()));
         }
-        QCOMPARE(w.docks().size(), 12); // with Mission, Variables and Generated Assembly
+        QCOMPARE(w.docks().size(), 13); // with Mission, Variables, Generated Assembly, Console
     }
 
     void firstStartLaysTheDocksOutForTheSizeTheWindowGetsAfterShowing() {

@@ -15,10 +15,7 @@ ConsoleDock::ConsoleDock(QWidget* parent)
     : QDockWidget(tr("Console"), parent), model_(new ConsoleModel(this)), view_(new QTableView) {
     setObjectName(QStringLiteral("consoleDock"));
     view_->setModel(model_);
-    setUpCompactTable(*view_);
-    view_->setAlternatingRowColors(true);
-    view_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    view_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    setUpCompactTable(*view_); // alternating rows, whole rows selected, read-only
     view_->setWordWrap(false);
     // Wide enough for a day's times (T+86400.000); the text takes the rest.
     view_->horizontalHeader()->setSectionResizeMode(ConsoleModel::Time, QHeaderView::Interactive);
@@ -27,19 +24,10 @@ ConsoleDock::ConsoleDock(QWidget* parent)
         QFontMetrics(monospaceFont(9)).horizontalAdvance(QStringLiteral("T+000000.000")) + 16);
     view_->horizontalHeader()->setStretchLastSection(true);
     setWidget(view_);
-    const auto retitle = [this] {
-        setWindowTitle(model_->rowCount() ? tr("Console (%1)").arg(model_->rowCount())
-                                          : tr("Console"));
-    };
-    // New lines at the bottom: follow them when the view was showing the end.
-    connect(model_, &QAbstractItemModel::rowsInserted, this, [this, retitle] {
-        retitle();
-        view_->scrollToBottom();
-    });
-    connect(model_, &QAbstractItemModel::modelReset, this, [this, retitle] {
-        retitle();
-        view_->scrollToBottom();
-    });
+    // New lines at the bottom: the view follows them. (The title stays "Console": the View
+    // menu's entry is the dock's title.)
+    connect(model_, &QAbstractItemModel::rowsInserted, view_, &QTableView::scrollToBottom);
+    connect(model_, &QAbstractItemModel::modelReset, view_, &QTableView::scrollToBottom);
 }
 
 void ConsoleDock::setSnapshot(const SimSnapshot& snapshot) {

@@ -95,7 +95,6 @@ private slots:
         QCOMPARE(cell(view, 3, ConsoleModel::Text), QStringLiteral("tick 3"));
         QCOMPARE(cell(view, lines - 1, ConsoleModel::Text),
                  QStringLiteral("tick %1").arg(lines - 1));
-        QCOMPARE(dock->windowTitle(), QStringLiteral("Console (%1)").arg(lines));
 
         // Back in time, tick by tick, to before the last line was printed: it goes.
         const double lastLine_s = 0.1 * (lines - 1);
@@ -129,6 +128,7 @@ private slots:
         QTRY_COMPARE(w.session()->latest().runState, RunState::Stopped);
         QTRY_COMPARE(view->model()->rowCount(), 0);
         QCOMPARE(dock->windowTitle(), QStringLiteral("Console"));
+        QCOMPARE(dock->toggleViewAction()->text(), QStringLiteral("Console"));
     }
 
     void aLineNotEndedYetIsShownLastAndControlBytesAreEscaped() {
