@@ -44,7 +44,30 @@ target_include_directories(ofs_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(ofs_engine PUBLIC cxx_std_20)
 target_link_libraries(ofs_engine PUBLIC ofs_vm PkgConfig::BULLET glm::glm)
 
+# The real sky (sky/): bodies, time scales, the n-body ephemeris and its integrators, and the
+# Swiss Ephemeris (libswe, AGPL-3.0: see resources/CREDITS.md) for the states at an epoch. A
+# library of its own, without Bullet; only sky/swiss_ephemeris.cpp includes libswe's header.
+pkg_check_modules(SWE REQUIRED IMPORTED_TARGET swe)
+pkg_get_variable(SWE_EPHE_DIR swe ephedir)
+add_library(ofs_engine_sky STATIC
+  sky/ephemeris.cpp
+  sky/n_body.cpp
+  sky/rotation.cpp
+  sky/solar_system.cpp
+  sky/srkn_integrator.cpp
+  sky/srkn_method.cpp
+  sky/swiss_ephemeris.cpp
+  sky/time_scale.cpp
+)
+target_include_directories(ofs_engine_sky PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_features(ofs_engine_sky PUBLIC cxx_std_20)
+target_link_libraries(ofs_engine_sky PUBLIC glm::glm PRIVATE PkgConfig::SWE)
+# Pure double arithmetic: no fused multiply-adds, whatever the compiler's default or -march.
+target_compile_options(ofs_engine_sky PRIVATE -ffp-contract=off)
+target_compile_definitions(ofs_engine_sky PRIVATE OFS_SWE_EPHE_DIR="${SWE_EPHE_DIR}")
+
 add_library(ofs_engine_io STATIC
+  io/bodies_file.cpp
   io/grading.cpp
   io/headless_report.cpp
   io/mission_file.cpp
@@ -53,7 +76,8 @@ add_library(ofs_engine_io STATIC
   io/resources.cpp
   io/scenario_file.cpp
 )
-target_link_libraries(ofs_engine_io PUBLIC ofs_engine ofs_pl0 nlohmann_json::nlohmann_json)
+target_link_libraries(ofs_engine_io PUBLIC ofs_engine ofs_engine_sky ofs_pl0
+                                            nlohmann_json::nlohmann_json)
 # The build a recording names (engine/io/recording.h): the project version and `git describe`,
 # fixed at configure time.
 find_package(Git QUIET)

@@ -11,6 +11,8 @@ PACKAGES=(
   xvfb xauth libgl1-mesa-dri
   clang libclang-rt-14-dev clang-format
   lua5.4
+  libswe-dev swe-basic-data # engine/sky: the Swiss Ephemeris (DE431) and its data files, 1800-2399
+  python3-scipy # tests/engine/sky/dop853_check.py: the sky integrated another way
   luajit # scripts/bench_vm.sh: the VM's speed against luajit -joff's interpreter
 )
 

@@ -17,10 +17,15 @@ set(OFS_ENGINE_TESTS
     flight/simulation
     flight/timeline
     flight/prediction
+    sky/time_scale
+    sky/integrators
+    sky/rotation
+    sky/ephemeris
     conditions/condition
     conditions/watchpoints
     conditions/mission
     io/scenario
+    io/bodies_file
     io/resources
     io/recording
     io/headless_report
