@@ -10,7 +10,7 @@ target_compile_features(ofs_cli_values PUBLIC cxx_std_20)
 
 set(OFS_CLI_SOURCES ofs_cli.cpp cli_vm.cpp cli_common.cpp output_file.cpp printable.cpp)
 if(NOT OFS_VM_ONLY)
-  list(APPEND OFS_CLI_SOURCES cli_run.cpp cli_grade.cpp)
+  list(APPEND OFS_CLI_SOURCES cli_run.cpp cli_grade.cpp cli_ephemeris.cpp)
 endif()
 add_executable(ofs-cli ${OFS_CLI_SOURCES})
 target_link_libraries(ofs-cli PRIVATE ofs_vm ofs_pl0 ofs_cli_values nlohmann_json::nlohmann_json

@@ -41,6 +41,7 @@ Subcommand addExecCommand(CLI::App& root);
 Subcommand addRunCommand(CLI::App& root);      // cli_run.cpp (engine)
 Subcommand addGradeCommand(CLI::App& root);    // cli_grade.cpp (engine)
 Subcommand addMissionsCommand(CLI::App& root); // cli_grade.cpp (engine)
+Subcommand addEphemerisCommand(CLI::App& root); // cli_ephemeris.cpp (engine)
 
 // The mission `idOrFile` names (a ladder id or a mission file) into `out`, or the exit code
 // after saying why not: 4 for a file that cannot be read, 5 for a bad mission (cli_grade.cpp).

@@ -11,6 +11,7 @@
 #include "engine/io/mission_file.h"
 #include "engine/io/progress.h"
 #include "engine/io/resources.h"
+#include "engine/io/scenario_file.h"
 
 #include <glob.h>
 #include <sched.h>
@@ -342,6 +343,10 @@ int loadCliMission(const std::string& idOrFile, std::shared_ptr<const Mission>& 
         return kFileError;
     } catch (const MissionError& e) {
         std::cerr << printable(e.what()) << "\n";
+        return kBadScenario;
+    }
+    if (const std::string why = skyNotFlownYet(out->scenario); !why.empty()) {
+        std::cerr << "ofs-cli: " << printable(idOrFile + ": " + why) << "\n";
         return kBadScenario;
     }
     return kOk;

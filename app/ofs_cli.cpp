@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
     commands.push_back(addRunCommand(root));
     commands.push_back(addGradeCommand(root));
     commands.push_back(addMissionsCommand(root));
+    commands.push_back(addEphemerisCommand(root));
 #endif
     for (const Subcommand& command : commands)
         command.app->group("Commands");

@@ -3,6 +3,7 @@
 
 #include "engine/io/resources.h"
 #include "engine/physics/units.h"
+#include "engine/sky/time_scale.h"
 
 #include <algorithm>
 #include <cmath>
@@ -234,7 +235,7 @@ public:
         checkKeys(doc, "",
                   {"preset", "name", "description", "planet", "atmosphere", "rocket", "launch_site",
                    "initial_state", "air_start", "ground", "touchdown", "moon", "substeps_per_tick",
-                   "vm", "t_max_s", "attitude"});
+                   "vm", "t_max_s", "attitude", "epoch", "bodies"});
         text(doc, "", "name", s.name);
         text(doc, "", "description", s.description);
         if (const json* planet = section(doc, "planet")) {
@@ -362,6 +363,23 @@ public:
             }
         }
         number(doc, rangeOf("t_max_s"), s.tMax_s);
+        applySky(doc, s);
+    }
+
+    // "epoch": the UTC moment of t = 0 (ISO-8601, 1972 to 2399); "bodies": "none" or
+    // "solar-system". Read and checked here; the flight refuses the bodies until it flies them.
+    void applySky(const json& doc, Scenario& s) const {
+        if (const auto it = doc.find("epoch"); it != doc.end()) {
+            const std::string form = "a UTC time such as \"2027-01-01T00:00:00Z\"";
+            if (!it->is_string()) expected("epoch", form, *it);
+            std::string why;
+            const std::optional<sky::Tdb> tdb = sky::tdbFromIso(it->get<std::string>(), &why);
+            if (!tdb) fail("epoch", why + ", got " + jsonPreview(*it));
+            s.epochUtc = it->get<std::string>();
+            s.epochTdb_s = tdb->sinceJ2000_s;
+        }
+        choice(doc, "", "bodies", s.bodies,
+               {{"none", SkyBodies::None}, {"solar-system", SkyBodies::SolarSystem}});
     }
 
     // "stages": a list of stage objects, bottom first (each complete: a stage is not layered
@@ -656,6 +674,14 @@ Scenario loadPreset(std::string_view name, const std::filesystem::path& presetDi
 bool namesScenarioFile(std::string_view nameOrFile) {
     return nameOrFile.find('/') != std::string_view::npos ||
            (nameOrFile.size() > 5 && nameOrFile.substr(nameOrFile.size() - 5) == ".json");
+}
+
+std::string skyNotFlownYet(const Scenario& scenario) {
+    if (scenario.bodies == SkyBodies::None) return {};
+    return "scenario '" + scenario.name + "': \"bodies\": \"" +
+           std::string(skyBodiesName(scenario.bodies)) +
+           "\" is not flown yet: the flight does not integrate the sky's bodies (ofs-cli "
+           "ephemeris shows them)";
 }
 
 Scenario loadScenario(std::string_view nameOrFile, const std::filesystem::path& presetDir) {

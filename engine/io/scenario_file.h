@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <stdexcept>
+#include <string>
 #include <string_view>
 
 namespace ofs {
@@ -45,5 +46,10 @@ Scenario loadPreset(std::string_view name, const std::filesystem::path& presetDi
 // --scenario NAME|FILE: a value ending in .json or containing a '/' is a file, else a preset.
 [[nodiscard]] bool namesScenarioFile(std::string_view nameOrFile);
 Scenario loadScenario(std::string_view nameOrFile, const std::filesystem::path& presetDir);
+
+// Why a flight cannot be flown in this scenario yet, or empty: a scenario whose "bodies" names
+// the real sky is read (ofs-cli ephemeris uses it) but the flight does not integrate those
+// bodies, so it is refused rather than flown as if they were not there.
+[[nodiscard]] std::string skyNotFlownYet(const Scenario& scenario);
 
 } // namespace ofs

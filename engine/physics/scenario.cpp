@@ -142,7 +142,13 @@ std::string scenarioDifference(const Scenario& a, const Scenario& b) {
     d("moon", a.moon, b.moon);
     d("substeps_per_tick", a.substepsPerTick, b.substepsPerTick);
     d("computer_only", a.computerOnly, b.computerOnly);
+    d("epoch", a.epochTdb_s, b.epochTdb_s);
+    d("bodies", a.bodies, b.bodies);
     return d.first();
+}
+
+std::string_view skyBodiesName(SkyBodies bodies) {
+    return bodies == SkyBodies::SolarSystem ? "solar-system" : "none";
 }
 
 std::string_view gravityModelName(GravityModel model) {

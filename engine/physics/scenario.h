@@ -20,6 +20,9 @@ enum class AtmosphereModel { Ussa76, Classic, None };
 // torques (engine/physics/attitude_dynamics.h): CMD_ROT_X/Z steer the engine, CMD_GYRO_* the
 // reaction control.
 enum class AttitudeModel { Commanded, Dynamic };
+// Which bodies of the real sky (engine/sky/) a scenario names. Read and checked, not yet flown:
+// a flight refuses any but None (skyNotFlownYet in engine/io/scenario_file.h).
+enum class SkyBodies { None, SolarSystem };
 
 struct PlanetSpec {
     std::string name = "earth";
@@ -85,6 +88,11 @@ struct Scenario {
     // Physics substeps in each 4 ms tick (the VM still runs once a tick): 1, or more to check
     // how far a flight depends on the step.
     int substepsPerTick = 1;
+    // The real sky: the UTC moment of t = 0 as the file wrote it, and as TDB seconds since
+    // J2000.0 (engine/sky/time_scale.h); and its bodies. Neither changes a flight yet.
+    std::string epochUtc;
+    std::optional<double> epochTdb_s;
+    SkyBodies bodies = SkyBodies::None;
     std::uint64_t clock_Hz = 100000;
     double tMax_s = 3600.0;
     // The flight computer alone: no rocket, no physics. The telemetry block reads zero but for
@@ -122,5 +130,6 @@ std::string_view atmosphereModelName(AtmosphereModel model);
 std::string_view engineModelName(EngineModel model);
 std::string_view groundModelName(GroundModel model);
 std::string_view attitudeModelName(AttitudeModel model);
+std::string_view skyBodiesName(SkyBodies bodies);
 
 } // namespace ofs

@@ -516,6 +516,38 @@ private slots:
         QVERIFY(b.z < a.z);
         QVERIFY(glm::cross(a, b).y > 0.0);
     }
+
+    void theSkysEpochAndBodiesAreReadButFlyNothingYet() {
+        const Scenario plain = parse("{}");
+        QVERIFY(!plain.epochTdb_s);
+        QCOMPARE(plain.bodies, SkyBodies::None);
+        QVERIFY(skyNotFlownYet(plain).empty());
+        const Scenario dated = parse(R"({"epoch": "2000-01-01T11:58:55.816Z"})");
+        QCOMPARE(dated.epochUtc, std::string("2000-01-01T11:58:55.816Z"));
+        QVERIFY(dated.epochTdb_s && std::abs(*dated.epochTdb_s) < 1e-3); // J2000, TDB − TT
+        QVERIFY(skyNotFlownYet(dated).empty());
+        QCOMPARE(scenarioDifference(plain, dated), std::string("epoch"));
+        const Scenario sky = parse(R"({"bodies": "solar-system"})");
+        QCOMPARE(sky.bodies, SkyBodies::SolarSystem);
+        QCOMPARE(scenarioDifference(plain, sky), std::string("bodies"));
+        const std::string why = skyNotFlownYet(sky);
+        QVERIFY2(why.find("not flown yet") != std::string::npos &&
+                     why.find("does not integrate the sky's bodies") != std::string::npos,
+                 why.c_str());
+        QVERIFY(skyNotFlownYet(parse(R"({"bodies": "none"})")).empty());
+    }
+
+    void skyFieldErrorsNameTheField() {
+        QVERIFY(
+            errorOf(R"({"epoch": 2027})").contains("scenario.json: epoch: expected a UTC time"));
+        QVERIFY(errorOf(R"({"epoch": "2027-02-30T00:00:00Z"})")
+                    .contains("scenario.json: epoch: no day 30 in that month"));
+        QVERIFY(errorOf(R"({"epoch": "1969-07-20T20:17:40Z"})").contains("from 1972 to 2399"));
+        QVERIFY(errorOf(R"({"epoch": "2027-01-01T00:00:00+02:00"})").contains("zone must be Z"));
+        QVERIFY(errorOf(R"({"bodies": "planets"})")
+                    .contains("bodies: expected one of \"none\" \"solar-system\""));
+        QVERIFY(errorOf(R"({"bodys": "solar-system"})").contains("did you mean \"bodies\""));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestScenario)
