@@ -12,6 +12,12 @@ if(NOT OFS_VM_ONLY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_engine.cpp)
   target_compile_definitions(bench_engine PRIVATE OFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
+if(NOT OFS_VM_ONLY)
+  add_executable(bench_sky bench_sky.cpp)
+  target_link_libraries(bench_sky PRIVATE ofs_engine_io benchmark::benchmark)
+  target_compile_definitions(bench_sky PRIVATE OFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
 if(NOT OFS_VM_ONLY AND TARGET ofs_ide)
   find_package(Qt6 REQUIRED COMPONENTS Test)
   add_executable(bench_ide bench_ide.cpp)

@@ -43,3 +43,13 @@ endforeach()
 # The folder READMEs against the files they describe (vm/, pl0/, engine/, ide/, app/): reads
 # only the source tree.
 ofs_add_qtest(test_readmes LAYER engine SOURCES test_readmes.cpp)
+
+# The sky computed another way: SciPy's DOP853 on the same n-body problem from the same states,
+# against `ofs-cli ephemeris` after 30 days (Debian's python3-scipy, installed by scripts/deps.sh).
+find_program(OFS_SYSTEM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(OFS_SYSTEM_PYTHON3 AND TARGET ofs-cli)
+  add_test(NAME engine_sky_dop853
+           COMMAND ${OFS_SYSTEM_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/sky/dop853_check.py
+                   $<TARGET_FILE:ofs-cli> ${PROJECT_SOURCE_DIR}/resources/sky/bodies.json
+                   --days 30 --tolerance-m 10)
+endif()
