@@ -61,27 +61,19 @@ BENCHMARK(BM_SkyPositions);
 
 void BM_SkyCentury(benchmark::State& state) {
     for (auto _ : state) {
-        const EphemerisSetup& s = setup();
-        std::vector<double> gm;
-        std::vector<glm::dvec3> q;
-        std::vector<glm::dvec3> v;
-        for (std::size_t i = 0; i < s.bodies.size(); ++i) {
-            gm.push_back(s.bodies[i].gm_m3ps2);
-            q.push_back(s.initial[i].position_m);
-            v.push_back(s.initial[i].velocity_mps);
-        }
-        SrknState x(q, v);
-        const AccelerationField field = [&gm](std::span<const glm::dvec3> p,
-                                              std::span<glm::dvec3> a) {
-            pointMassAccelerations(gm, p, a);
+        const Ephemeris e(setup());
+        const AccelerationField field = e.field();
+        SrknState x = e.integratorState();
+        const auto energy = [&] {
+            return pointMassEnergyTimesG(e.gm_m3ps2(), x.q, x.v) +
+                   zonalEnergyTimesG(e.gm_m3ps2(), e.setup().j2, x.q);
         };
-        const double e0 = pointMassEnergyTimesG(gm, x.q, x.v);
+        const double e0 = energy();
         double worst = 0.0;
-        const long steps = std::lround(100.0 * 365.25 * 86400.0 / s.step_s);
+        const long steps = std::lround(100.0 * 365.25 * 86400.0 / e.step_s());
         for (long k = 1; k <= steps; ++k) {
-            srknStep(*s.method, field, s.step_s, x);
-            if (k % 24 == 0)
-                worst = std::max(worst, std::abs(pointMassEnergyTimesG(gm, x.q, x.v) / e0 - 1.0));
+            srknStep(*e.setup().method, field, e.step_s(), x);
+            if (k % 24 == 0) worst = std::max(worst, std::abs(energy() / e0 - 1.0));
         }
         state.counters["worst_dE_over_E"] = worst;
     }

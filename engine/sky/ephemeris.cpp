@@ -41,6 +41,9 @@ Ephemeris::Ephemeris(EphemerisSetup setup) : setup_(std::move(setup)) {
     if (!setup_.method) throw EphemerisError("an ephemeris needs an integration method");
     if (!std::isfinite(setup_.step_s) || setup_.step_s <= 0.0)
         throw EphemerisError("the ephemeris' step must be a positive number of seconds");
+    for (const ZonalCoupling& c : setup_.j2)
+        if (c.body >= n || c.on >= n || c.body == c.on)
+            throw EphemerisError("a J2 coupling names a body the ephemeris does not hold");
     std::vector<glm::dvec3> q;
     std::vector<glm::dvec3> v;
     for (std::size_t i = 0; i < n; ++i) {
@@ -50,6 +53,20 @@ Ephemeris::Ephemeris(EphemerisSetup setup) : setup_(std::move(setup)) {
     }
     state_ = SrknState(std::move(q), std::move(v));
     samples_ = setup_.initial;
+}
+
+AccelerationField Ephemeris::field() const {
+    const std::span<const double> gm = gm_;
+    const std::span<const ZonalCoupling> j2 = setup_.j2;
+    return [gm, j2](std::span<const glm::dvec3> q, std::span<glm::dvec3> a) {
+        pointMassAccelerations(gm, q, a);
+        addZonalAccelerations(gm, j2, q, a);
+    };
+}
+
+double Ephemeris::energyTimesG() const {
+    return pointMassEnergyTimesG(gm_, state_.q, state_.v) +
+           zonalEnergyTimesG(gm_, setup_.j2, state_.q);
 }
 
 std::size_t Ephemeris::indexOf(int id) const {
@@ -66,10 +83,7 @@ void Ephemeris::integrateTo(double t_s) {
     if (!std::isfinite(t_s) || t_s < 0.0)
         throw EphemerisError("the ephemeris runs forward from its epoch: cannot integrate to " +
                              std::to_string(t_s) + " s");
-    const std::span<const double> gm = gm_;
-    const AccelerationField field = [gm](std::span<const glm::dvec3> q, std::span<glm::dvec3> a) {
-        pointMassAccelerations(gm, q, a);
-    };
+    const AccelerationField field = this->field();
     const std::size_t n = bodyCount();
     while (end_s() < t_s) {
         srknStep(*setup_.method, field, setup_.step_s, state_);

@@ -16,6 +16,7 @@
 #pragma once
 
 #include "engine/sky/body.h"
+#include "engine/sky/n_body.h"
 #include "engine/sky/srkn_integrator.h"
 #include "engine/sky/srkn_method.h"
 #include "engine/sky/time_scale.h"
@@ -41,6 +42,7 @@ inline constexpr double kDefaultSkyStep_s = 3600.0;
 struct EphemerisSetup {
     std::vector<BodySpec> bodies;   // their ids, names and GMs (the rest rides along)
     std::vector<BodyState> initial; // at the epoch, barycentric ICRF, one per body
+    std::vector<ZonalCoupling> j2;  // oblate bodies pulling others (indices into `bodies`)
     Tdb epoch;
     const SrknMethod* method = &kBlanesMoan2002Srkn11B;
     double step_s = kDefaultSkyStep_s;
@@ -85,6 +87,11 @@ public:
     // The integrator's own state (energy checks, the benchmark).
     [[nodiscard]] const SrknState& integratorState() const { return state_; }
     [[nodiscard]] std::span<const double> gm_m3ps2() const { return gm_; }
+    // The energy (times G) of the integrator's present state, J2 couplings included.
+    [[nodiscard]] double energyTimesG() const;
+    // The accelerations the integration uses, at positions q: what the energy test and the
+    // benchmark step with.
+    [[nodiscard]] AccelerationField field() const;
 
 private:
     [[nodiscard]] std::size_t stepOf(double t_s) const;

@@ -33,6 +33,34 @@ double pointMassEnergyTimesG(std::span<const double> gm, std::span<const glm::dv
     return kinetic + potential;
 }
 
+void addZonalAccelerations(std::span<const double> gm, std::span<const ZonalCoupling> j2,
+                           std::span<const glm::dvec3> q, std::span<glm::dvec3> a) {
+    for (const ZonalCoupling& c : j2) {
+        const glm::dvec3 r = q[c.on] - q[c.body];
+        const double r2 = glm::dot(r, r);
+        const double rr = std::sqrt(r2);
+        const double z = glm::dot(r, c.pole) / rr;
+        const double k = 1.5 * c.j2 * gm[c.body] * c.radius_m * c.radius_m / (r2 * r2);
+        // −∇ of the potential J2 GM R² P₂(z)/r³ (P₂ = (3z² − 1)/2).
+        const glm::dvec3 pull = -k * ((1.0 - 5.0 * z * z) / rr * r + 2.0 * z * c.pole);
+        a[c.on] += pull;
+        a[c.body] -= (gm[c.on] / gm[c.body]) * pull;
+    }
+}
+
+double zonalEnergyTimesG(std::span<const double> gm, std::span<const ZonalCoupling> j2,
+                         std::span<const glm::dvec3> q) {
+    double energy = 0.0;
+    for (const ZonalCoupling& c : j2) {
+        const glm::dvec3 r = q[c.on] - q[c.body];
+        const double rr = glm::length(r);
+        const double z = glm::dot(r, c.pole) / rr;
+        energy += gm[c.body] * gm[c.on] * c.j2 * c.radius_m * c.radius_m * (3.0 * z * z - 1.0) /
+                  (2.0 * rr * rr * rr);
+    }
+    return energy;
+}
+
 glm::dvec3 momentumTimesG(std::span<const double> gm, std::span<const glm::dvec3> v) {
     glm::dvec3 p(0.0);
     for (std::size_t i = 0; i < v.size(); ++i)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/sky/solar_system.h"
 
+#include "engine/sky/rotation.h"
 #include "engine/sky/swiss_ephemeris.h"
 
 #include <algorithm>
@@ -29,6 +30,22 @@ EphemerisSetup solarSystemSetup(const BodyCatalogue& catalogue, Tdb epoch, std::
     }
     setup.initial =
         swissEphemerisStates(ids, epoch, dataDir.empty() ? swissEphemerisDir() : dataDir);
+    // The Earth's oblateness on the Moon, about the Earth's pole at the epoch (it turns 0.006°
+    // a year): five times closer to the DE's Moon after 30 days (docs/design.md, 7.9).
+    const auto at = [&](int id) {
+        return static_cast<std::size_t>(std::find(ids.begin(), ids.end(), id) - ids.begin());
+    };
+    const std::size_t earth = at(kEarth);
+    const std::size_t moon = at(kMoon);
+    if (earth < ids.size() && moon < ids.size() && setup.bodies[earth].j2) {
+        ZonalCoupling c;
+        c.body = earth;
+        c.on = moon;
+        c.j2 = setup.bodies[earth].j2->j2;
+        c.radius_m = setup.bodies[earth].j2->referenceRadius_m;
+        c.pole = poleIcrf(orientationAt(setup.bodies[earth].rotation, epoch));
+        setup.j2.push_back(c);
+    }
     return setup;
 }
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: GPL-3.0-or-later
 """The sky computed another way: the same n-body problem (the GMs of resources/sky/bodies.json,
-the states `ofs-cli ephemeris` starts from) integrated by SciPy's DOP853 (an explicit adaptive
+the states `ofs-cli ephemeris` starts from, the Earth's J2 on the Moon about the Earth's IAU pole
+at the epoch) integrated by SciPy's DOP853 (an explicit adaptive
 Runge-Kutta of order 8, Hairer's, nothing in common with the engine's symplectic fixed-step
 method), compared with the engine's ephemeris after DAYS days. Exit 0 when every body agrees
 within TOLERANCE metres.
@@ -31,8 +32,17 @@ def main():
     parser.add_argument("--tolerance-m", type=float, default=10.0)
     args = parser.parse_args()
 
-    gm_by_id = {b["id"]: b["gm_km3ps2"] for b in json.load(open(args.bodies))["bodies"]}
+    catalogue = {b["id"]: b for b in json.load(open(args.bodies))["bodies"]}
+    gm_by_id = {i: b["gm_km3ps2"] for i, b in catalogue.items()}
     start = ephemeris(args.cli, 0.0)
+    # The Earth's pole at the epoch: alpha0 + alpha1 T, delta0 + delta1 T (T centuries of TDB).
+    earth = catalogue[3]
+    centuries = (start["epoch_jd_tdb"] - 2451545.0) / 36525.0
+    ra = np.radians(earth["rotation"]["pole_ra_deg"][0] + earth["rotation"]["pole_ra_deg"][1] * centuries)
+    dec = np.radians(earth["rotation"]["pole_dec_deg"][0] + earth["rotation"]["pole_dec_deg"][1] * centuries)
+    pole = np.array([np.cos(dec) * np.cos(ra), np.cos(dec) * np.sin(ra), np.sin(dec)])
+    j2 = earth["j2"]["value"]
+    radius = earth["j2"]["reference_radius_km"]
     ids = [b["id"] for b in start["bodies"]]
     gm = np.array([gm_by_id[i] for i in ids])
     q0 = np.array([b["position_km"] for b in start["bodies"]])
@@ -47,6 +57,14 @@ def main():
         inv3 = r2 ** -1.5
         np.fill_diagonal(inv3, 0.0)
         a = np.einsum("ij,ijk->ik", inv3 * gm[None, :], d)
+        # The Earth's oblateness pulls the Moon (and the Moon the Earth back).
+        e, m = ids.index(3), ids.index(4)
+        r = q[m] - q[e]
+        rr = np.linalg.norm(r)
+        z = r.dot(pole) / rr
+        pull = -1.5 * j2 * gm[e] * radius ** 2 / rr ** 4 * ((1 - 5 * z * z) * r / rr + 2 * z * pole)
+        a[m] += pull
+        a[e] -= gm[m] / gm[e] * pull
         return np.concatenate([y[3 * n:], a.ravel()])
 
     t_end = args.days * 86400.0

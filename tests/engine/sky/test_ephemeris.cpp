@@ -97,36 +97,51 @@ private slots:
     }
 
     void theEnergyIsConservedTo1e12Over100Years() {
-        const EphemerisSetup setup = solarSystemSetup(catalogue(), epoch(), solarSystemIds());
-        std::vector<double> gm;
-        std::vector<glm::dvec3> q;
-        std::vector<glm::dvec3> v;
-        for (std::size_t i = 0; i < setup.bodies.size(); ++i) {
-            gm.push_back(setup.bodies[i].gm_m3ps2);
-            q.push_back(setup.initial[i].position_m);
-            v.push_back(setup.initial[i].velocity_mps);
-        }
-        SrknState s(q, v);
-        const AccelerationField field = [&gm](std::span<const glm::dvec3> x,
-                                              std::span<glm::dvec3> a) {
-            pointMassAccelerations(gm, x, a);
+        // The ephemeris' own field (the Earth's J2 on the Moon included), stepped without
+        // keeping 100 years of states.
+        const Ephemeris e(solarSystemSetup(catalogue(), epoch(), solarSystemIds()));
+        QCOMPARE(e.setup().j2.size(), std::size_t(1));
+        const AccelerationField field = e.field();
+        const std::span<const double> gm = e.gm_m3ps2();
+        SrknState s = e.integratorState();
+        const auto energy = [&] {
+            return pointMassEnergyTimesG(gm, s.q, s.v) + zonalEnergyTimesG(gm, e.setup().j2, s.q);
         };
-        const double e0 = pointMassEnergyTimesG(gm, s.q, s.v);
+        const double e0 = energy();
+        QCOMPARE(e0, e.energyTimesG());
         const auto start = std::chrono::steady_clock::now();
-        const long steps = std::lround(100.0 * 365.25 * kDay_s / setup.step_s);
+        const long steps = std::lround(100.0 * 365.25 * kDay_s / e.step_s());
         double worst = 0.0;
         for (long k = 1; k <= steps; ++k) {
-            srknStep(*setup.method, field, setup.step_s, s);
-            if (k % 240 == 0)
-                worst = std::max(worst, std::abs(pointMassEnergyTimesG(gm, s.q, s.v) / e0 - 1.0));
+            srknStep(*e.setup().method, field, e.step_s(), s);
+            if (k % 240 == 0) worst = std::max(worst, std::abs(energy() / e0 - 1.0));
         }
-        const double last = std::abs(pointMassEnergyTimesG(gm, s.q, s.v) / e0 - 1.0);
+        const double last = std::abs(energy() / e0 - 1.0);
         const double wall =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         std::printf("  100 years, %ld steps: |ΔE/E| worst %.2e (every 10 days), at the end %.2e; "
                     "%.2f s\n",
                     steps, worst, last, wall);
         QVERIFY(worst < 1.0e-12);
+    }
+
+    void theEarthsJ2PullsTheMoonAndTheEarthBack() {
+        const Ephemeris e(solarSystemSetup(catalogue(), epoch(), solarSystemIds()));
+        const ZonalCoupling& c = e.setup().j2.front();
+        QCOMPARE(c.body, std::size_t(kEarth));
+        QCOMPARE(c.on, std::size_t(kMoon));
+        QCOMPARE(c.j2, 1.08262668e-3);
+        QCOMPARE(c.radius_m, 6378137.0);
+        QVERIFY(std::abs(c.pole.z - 1.0) < 1e-4); // the Earth's pole, near the ICRF's
+        // On the equator the pull is outward-less: (3/2) J2 (R/r)² of the point-mass pull, inward.
+        const std::vector<double> gm{3.986004418e14, 4.9e12};
+        const ZonalCoupling one{0, 1, 1.0e-3, 6.4e6, glm::dvec3(0, 0, 1)};
+        const std::vector<glm::dvec3> q{glm::dvec3(0.0), glm::dvec3(3.8e8, 0.0, 0.0)};
+        std::vector<glm::dvec3> a(2, glm::dvec3(0.0));
+        addZonalAccelerations(gm, std::span(&one, 1), q, a);
+        const double expected = 1.5e-3 * gm[0] * 6.4e6 * 6.4e6 / std::pow(3.8e8, 4);
+        QVERIFY(std::abs(a[1].x + expected) < 1e-12 * expected);
+        QVERIFY(glm::length(gm[0] * a[0] + gm[1] * a[1]) < 1e-12 * gm[1] * expected);
     }
 
     void aStateBetweenStepsIsTheInterpolantOfItsEnds() {
