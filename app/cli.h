@@ -38,9 +38,9 @@ Subcommand addAsmCommand(CLI::App& root);
 Subcommand addDisasmCommand(CLI::App& root);
 Subcommand addCompileCommand(CLI::App& root);
 Subcommand addExecCommand(CLI::App& root);
-Subcommand addRunCommand(CLI::App& root);      // cli_run.cpp (engine)
-Subcommand addGradeCommand(CLI::App& root);    // cli_grade.cpp (engine)
-Subcommand addMissionsCommand(CLI::App& root); // cli_grade.cpp (engine)
+Subcommand addRunCommand(CLI::App& root);       // cli_run.cpp (engine)
+Subcommand addGradeCommand(CLI::App& root);     // cli_grade.cpp (engine)
+Subcommand addMissionsCommand(CLI::App& root);  // cli_grade.cpp (engine)
 Subcommand addEphemerisCommand(CLI::App& root); // cli_ephemeris.cpp (engine)
 
 // The mission `idOrFile` names (a ladder id or a mission file) into `out`, or the exit code
