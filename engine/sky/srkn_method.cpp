@@ -74,14 +74,14 @@ constexpr Composition<7> kYoshida8D{std::array<double, 7>{
 
 } // namespace
 
-const SrknMethod kVelocityVerlet{"velocity-verlet", "Verlet (1967)", 2, kVerletKicks,
-                                 kVerletDrifts};
-const SrknMethod kForestRuth1990{"forest-ruth-1990", "Forest & Ruth (1990)", 4, kForestRuth.kicks,
-                                 kForestRuth.drifts};
-const SrknMethod kBlanesMoan2002Srkn11B{"blanes-moan-2002-srkn-11b", "Blanes & Moan (2002)", 6,
-                                        kBmKicks, kBmDrifts};
-const SrknMethod kYoshida1990Order8D{"yoshida-1990-order-8d", "Yoshida (1990)", 8, kYoshida8D.kicks,
-                                     kYoshida8D.drifts};
+const SrknMethod kVelocityVerlet{"velocity-verlet", "Verlet (1967)", 2, 2.000,
+                                 kVerletKicks,      kVerletDrifts};
+const SrknMethod kForestRuth1990{"forest-ruth-1990", "Forest & Ruth (1990)", 4, 1.573,
+                                 kForestRuth.kicks,  kForestRuth.drifts};
+const SrknMethod kBlanesMoan2002Srkn11B{
+    "blanes-moan-2002-srkn-11b", "Blanes & Moan (2002)", 6, 3.141, kBmKicks, kBmDrifts};
+const SrknMethod kYoshida1990Order8D{"yoshida-1990-order-8d", "Yoshida (1990)", 8, 2.356,
+                                     kYoshida8D.kicks,        kYoshida8D.drifts};
 
 std::span<const SrknMethod* const> srknMethods() {
     static const std::array<const SrknMethod*, 4> kAll{

@@ -132,6 +132,30 @@ private slots:
         }
     }
 
+    void eachMethodIsStableOnAnOscillatorUpToItsStatedStep() {
+        // 200 periods of q'' = −q just inside the stated ωh stay bounded; just outside they grow.
+        for (const SrknMethod* m : srknMethods()) {
+            const auto growth = [m](double omegaH) {
+                const AccelerationField field = [](std::span<const glm::dvec3> q,
+                                                   std::span<glm::dvec3> a) { a[0] = -q[0]; };
+                SrknState s({glm::dvec3(1.0, 0.0, 0.0)}, {glm::dvec3(0.0)});
+                double most = 0.0;
+                for (int k = 0; k < 2000; ++k) {
+                    srknStep(*m, field, omegaH, s);
+                    most = std::max(most, std::hypot(s.q[0].x, s.v[0].x));
+                }
+                return most;
+            };
+            QVERIFY2(growth(0.99 * m->stableOmegaH) < 100.0, m->name.data());
+            // Blanes–Moan's edge at π is a resonance only (the trace touches −2): beyond it the
+            // step is bounded again, up to ωh = 9.08; the others' edges are hard.
+            if (m == &kBlanesMoan2002Srkn11B)
+                QVERIFY(growth(5.0) < 100.0);
+            else
+                QVERIFY2(growth(1.02 * m->stableOmegaH) > 1.0e6, m->name.data());
+        }
+    }
+
     void keplerConvergesAtEachMethodsOrder() {
         struct Case {
             const SrknMethod* method;
