@@ -59,7 +59,7 @@ EditorTabs::EditorTabs(QWidget* parent) : QTabWidget(parent) {
             tr("%1 programs have unsaved changes. Save them before closing?").arg(unsaved.size()),
             QMessageBox::SaveAll | QMessageBox::Discard | QMessageBox::Cancel, this);
         box.setInformativeText(names.join(QLatin1Char('\n')));
-        box.button(QMessageBox::Discard)->setText(tr("Discard All"));
+        box.button(QMessageBox::Discard)->setText(tr("&Discard All"));
         box.setDefaultButton(QMessageBox::SaveAll);
         const int answer = box.exec();
         if (answer == QMessageBox::SaveAll) return UnsavedChoice::Save;

@@ -226,6 +226,13 @@ private slots:
         const QString d =
             ProgramsModel::describe(QStringLiteral(OFS_SOURCE_DIR "/programs/ballistic.asm"));
         QVERIFY2(d.contains(QLatin1String("sounding-rocket")), qPrintable(d));
+        // A PL/0 program's { … } header too.
+        const QString pl0 =
+            ProgramsModel::describe(QStringLiteral(OFS_SOURCE_DIR "/programs/ballistic.pl0"));
+        QVERIFY2(pl0.startsWith(QLatin1String("the sounding-rocket flight")), qPrintable(pl0));
+        const QString shortOne =
+            ProgramsModel::describe(QStringLiteral(OFS_SOURCE_DIR "/programs/hello_console.pl0"));
+        QVERIFY2(shortOne.startsWith(QLatin1String("a sounding rocket")), qPrintable(shortOne));
     }
 
     void closingTheWindowAsksAboutUnsavedChangesAndCancelKeepsItOpen() {

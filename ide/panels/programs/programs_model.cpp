@@ -41,9 +41,17 @@ void ProgramsModel::setUserDir(const QString& dir) {
 QString ProgramsModel::describe(const QString& path) {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) return {};
+    // The header comment's first line: `; name — what it does` in assembly, `{ name — … }` or
+    // `// name — …` in Flight PL/0.
     QString first = QString::fromUtf8(f.readLine()).trimmed();
-    if (!first.startsWith(QLatin1Char(';'))) return {};
-    first = first.mid(1).trimmed();
+    if (first.startsWith(QLatin1Char(';')))
+        first = first.mid(1).trimmed();
+    else if (first.startsWith(QStringLiteral("//")))
+        first = first.mid(2).trimmed();
+    else if (first.startsWith(QLatin1Char('{')))
+        first = first.mid(1).section(QLatin1Char('}'), 0, 0).trimmed();
+    else
+        return {};
     for (const QString& dash :
          {QStringLiteral(" — "), QStringLiteral(" - "), QStringLiteral(": ")}) {
         const int at = static_cast<int>(first.indexOf(dash));
