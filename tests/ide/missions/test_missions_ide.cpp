@@ -97,6 +97,22 @@ class TestMissionsIde : public QObject {
             10000);
     }
 
+    // Opens the menu bar's Missions menu with a click and clicks `action` in it.
+    static bool clickInMissionsMenu(MainWindow& w, QAction* action) {
+        QMenuBar* bar = w.menuBar();
+        QAction* menuAction = nullptr;
+        for (QAction* a : bar->actions())
+            if (a->text() == QStringLiteral("&Missions")) menuAction = a;
+        if (!menuAction) return false;
+        QTimer::singleShot(200, [action] {
+            auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
+            if (!menu) return;
+            QTest::mouseClick(menu, Qt::LeftButton, {}, menu->actionGeometry(action).center());
+        });
+        QTest::mouseClick(bar, Qt::LeftButton, {}, bar->actionGeometry(menuAction).center());
+        return true;
+    }
+
     // The warp box to its fastest, by keyboard.
     static void fastest(MainWindow& w) {
         for (QComboBox* box : w.findChildren<QComboBox*>())
@@ -151,18 +167,7 @@ private slots:
         MainWindow w(flightOptions());
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QMenuBar* bar = w.menuBar();
-        QAction* menuAction = nullptr;
-        for (QAction* a : bar->actions())
-            if (a->text() == QStringLiteral("&Missions")) menuAction = a;
-        QVERIFY(menuAction);
-        QTimer::singleShot(200, [&w] {
-            auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
-            if (!menu) return;
-            QTest::mouseClick(menu, Qt::LeftButton, {},
-                              menu->actionGeometry(w.missions()->missionsAction()).center());
-        });
-        QTest::mouseClick(bar, Qt::LeftButton, {}, bar->actionGeometry(menuAction).center());
+        QVERIFY(clickInMissionsMenu(w, w.missions()->missionsAction()));
         QVERIFY(QTest::qWaitFor(
             [&] {
                 return w.missions()->missionsWindow() &&
@@ -239,18 +244,7 @@ private slots:
         // And from the menu: Missions ▸ Leave Mission.
         QVERIFY(startByClicks(w, QStringLiteral("lift-off")));
         QTRY_VERIFY(w.missions()->leaveAction()->isEnabled());
-        QMenuBar* bar = w.menuBar();
-        QAction* menuAction = nullptr;
-        for (QAction* a : bar->actions())
-            if (a->text() == QStringLiteral("&Missions")) menuAction = a;
-        QVERIFY(menuAction);
-        QTimer::singleShot(200, [&w] {
-            auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
-            if (!menu) return;
-            QTest::mouseClick(menu, Qt::LeftButton, {},
-                              menu->actionGeometry(w.missions()->leaveAction()).center());
-        });
-        QTest::mouseClick(bar, Qt::LeftButton, {}, bar->actionGeometry(menuAction).center());
+        QVERIFY(clickInMissionsMenu(w, w.missions()->leaveAction()));
         QTRY_VERIFY(!w.session()->latest().mission);
         QVERIFY(!w.missions()->leaveAction()->isEnabled());
     }
