@@ -209,12 +209,7 @@ private slots:
         ProgramsModel* model = w.programs();
         const QString path = model->pathOf(QStringLiteral("ballistic.asm"));
         QVERIFY2(!path.isEmpty(), qPrintable(ProgramsModel::shippedDir()));
-        QModelIndex found;
-        for (int g = 0; g < model->rowCount() && !found.isValid(); ++g)
-            for (int r = 0; r < model->rowCount(model->index(g, 0)); ++r)
-                if (model->index(r, 0, model->index(g, 0)).data().toString() ==
-                    QStringLiteral("ballistic.asm"))
-                    found = model->index(r, 0, model->index(g, 0));
+        const QModelIndex found = model->indexOf(QStringLiteral("ballistic.asm"));
         QVERIFY(found.isValid());
         emit w.programsDock()->view()->activated(found);
         QVERIFY(w.editors()->currentEditor());

@@ -189,12 +189,7 @@ private slots:
         programs->raise();
         QTreeView* view = w.programsDock()->view();
         ProgramsModel* model = w.programs();
-        QModelIndex found;
-        for (int g = 0; g < model->rowCount() && !found.isValid(); ++g)
-            for (int r = 0; r < model->rowCount(model->index(g, 0)); ++r)
-                if (model->index(r, 0, model->index(g, 0)).data().toString() ==
-                    QStringLiteral("ballistic.asm"))
-                    found = model->index(r, 0, model->index(g, 0));
+        const QModelIndex found = model->indexOf(QStringLiteral("ballistic.asm"));
         QVERIFY(found.isValid());
         view->scrollTo(found);
         const QPoint at = view->visualRect(found).center();

@@ -93,14 +93,17 @@ void ProgramsModel::refresh() {
     addGroup(tr("My programs"), userDir());
 }
 
-QString ProgramsModel::pathOf(const QString& fileName) const {
+QModelIndex ProgramsModel::indexOf(const QString& fileName) const {
     for (int g = 0; g < rowCount(); ++g) {
         const QStandardItem* group = item(g);
         for (int r = 0; r < group->rowCount(); ++r)
-            if (group->child(r)->text() == fileName)
-                return group->child(r)->data(PathRole).toString();
+            if (group->child(r)->text() == fileName) return group->child(r)->index();
     }
     return {};
+}
+
+QString ProgramsModel::pathOf(const QString& fileName) const {
+    return indexOf(fileName).data(PathRole).toString();
 }
 
 } // namespace ofs::ide

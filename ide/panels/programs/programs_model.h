@@ -26,6 +26,8 @@ public:
     void refresh();
     // Path of the first program named `fileName`, or empty.
     QString pathOf(const QString& fileName) const;
+    // The first row named `fileName` (the shipped programs come first); invalid if none.
+    QModelIndex indexOf(const QString& fileName) const;
 };
 
 } // namespace ofs::ide
