@@ -17,6 +17,11 @@ if(NOT OFS_VM_ONLY)
   ofs_add_qtest(test_cli_files LAYER app SOURCES test_cli_files.cpp)
   target_compile_definitions(test_cli_files PRIVATE OFS_CLI_PATH="$<TARGET_FILE:ofs-cli>")
   add_dependencies(test_cli_files ofs-cli)
+  # The user guide's quoted ofs-cli output and figures, run against the build.
+  ofs_add_qtest(test_guide_figures LAYER app SOURCES test_guide_figures.cpp)
+  target_compile_definitions(test_guide_figures PRIVATE OFS_CLI_PATH="$<TARGET_FILE:ofs-cli>"
+                                                        OFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_guide_figures ofs-cli)
   ofs_add_qtest(test_cli_console LAYER app SOURCES test_cli_console.cpp)
   target_compile_definitions(test_cli_console PRIVATE OFS_CLI_PATH="$<TARGET_FILE:ofs-cli>")
   add_dependencies(test_cli_console ofs-cli)
