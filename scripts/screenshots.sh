@@ -37,6 +37,7 @@ done
 shot registers-float-light-1920 light 1920x1080 --run-for 5 --break 11 --steps 2 programs/ballistic.asm
 shot breakpoints-dock light 1280x800 --run-for 60 --flight-watch "altitude > 10" --raise breakpoints \
   programs/orbital.asm
+shot console-light-1280 light 1280x800 --run-for 5 --raise console programs/hello_console.asm
 shot time-travel-light-1280 light 1280x800 --run-for 500 --jump-to 60 programs/leo.asm
 shot time-travel-dark-1920 dark 1920x1080 --run-for 500 --jump-to 60 --plots altitude,speed \
   programs/leo.asm
