@@ -444,6 +444,10 @@ int missionsCommand() {
                                    : "")
                   << "\n";
     const auto& progress = read.missions;
+    // The titles in one column, however long the longest id (booster-landing pushed its own).
+    std::size_t idWidth = 0;
+    for (const std::string& id : ids)
+        idWidth = std::max(idWidth, id.size());
     int n = 0;
     for (const std::string& id : ids) {
         std::string title = "(cannot be read)";
@@ -454,9 +458,10 @@ int missionsCommand() {
         }
         const auto it = progress.find(id);
         const bool done = it != progress.end() && it->second.passed;
-        char line[64];
-        std::snprintf(line, sizeof line, "%2d  %s  %-14s  ", ++n, done ? "[x]" : "[ ]", id.c_str());
-        std::cout << line << printable(title) << "\n";
+        char number[16];
+        std::snprintf(number, sizeof number, "%2d  %s  ", ++n, done ? "[x]" : "[ ]");
+        std::cout << number << printable(id) << std::string(idWidth - id.size() + 2, ' ')
+                  << printable(title) << "\n";
     }
     std::cout << "\nProgress: " << printable(progressFile().string()) << "\n";
     return kOk;

@@ -303,6 +303,22 @@ private slots:
     }
 
     // issue 24.13: a mission that a program doing nothing passes is no mission.
+    // booster-landing's id is longer than the others': every title still starts in one column.
+    void missionsListsTheTitlesInOneColumn() {
+        const CliResult r = cli({"missions"});
+        QCOMPARE(r.exitCode, 0);
+        int column = -1;
+        for (const QByteArray& line : r.out.split('\n')) {
+            if (!line.contains("[ ]") && !line.contains("[x]")) continue;
+            int title = static_cast<int>(line.indexOf(' ', 9)); // "11  [ ]  " then the id
+            while (title < line.size() && line[title] == ' ')
+                ++title;
+            if (column < 0) column = title;
+            QVERIFY2(title == column, line.constData());
+        }
+        QVERIFY(r.out.contains("booster-landing  Booster landing"));
+    }
+
     void missionsCheckFailsAMissionThatHaltPasses() {
         const QString empty = writeTemp(dir_, "empty.json", R"({"id": "empty", "title": "E",
             "briefing": "x", "objectives": [{"id": "low", "text": "Stay low",
