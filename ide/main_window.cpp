@@ -211,6 +211,14 @@ void MainWindow::fitToScreen() {
     const QScreen* screen = QGuiApplication::primaryScreen();
     if (!screen) return;
     const QRect available = screen->availableGeometry();
+    // Below 1800 pixels every column counts (at 85 % of 1600 the editor had 68 of its 80):
+    // the whole screen. On a larger one, most of it.
+    if (available.width() < kFullScreenBelow_px) {
+        resize(available.size());
+        move(available.topLeft());
+        setWindowState(windowState() | Qt::WindowMaximized);
+        return;
+    }
     const QSize size(available.width() * 85 / 100, available.height() * 85 / 100);
     resize(size);
     move(available.center() - QPoint(size.width() / 2, size.height() / 2));

@@ -133,6 +133,7 @@ private:
     void applyDefaultDockSizes();
     // The first start's size: most of the screen, not Qt's guess from the docks' hints.
     void fitToScreen();
+    static constexpr int kFullScreenBelow_px = 1800;
     void onSnapshot(const SimSnapshot& snapshot);
     void setManualFlight(bool on);
 

@@ -58,6 +58,18 @@ class TestMainWindow : public QObject {
         return e;
     }
 
+    static bool shows80Columns(CodeEditor* e) {
+        const long columns80 =
+            e->SendScintilla(QsciScintillaBase::SCI_TEXTWIDTH, QsciScintillaBase::STYLE_DEFAULT,
+                             QByteArray(80, '0').constData());
+        int margins = 0;
+        for (int m = 0; m < 3; ++m)
+            margins += e->marginWidth(m);
+        if (e->viewport()->width() - margins >= columns80) return true;
+        qWarning() << e->viewport()->width() << "-" << margins << "<" << columns80;
+        return false;
+    }
+
     // Keys as the user types them: to whatever has the focus.
     // (Once a closed dialog gave it back: a window manager activates the window again when a
     // dialog closes; the offscreen platform does not.)
@@ -569,23 +581,20 @@ private slots:
         QVERIFY2(w.width() >= screen.width() * 8 / 10 && w.width() <= screen.width(),
                  qPrintable(QString::number(w.width())));
         QVERIFY(w.height() >= screen.height() * 8 / 10);
+        // A screen under 1800 pixels wide is all the window's.
+        if (screen.width() < 1800) QVERIFY(w.windowState() & Qt::WindowMaximized);
         // At 85 % of a 1920×1080 screen the editor shows 80 columns and their margins.
+        w.setWindowState(Qt::WindowNoState);
         w.resize(1632, 918);
         CodeEditor* e = w.editors()->newFile();
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QTest::qWait(100);
-        const long columns80 =
-            e->SendScintilla(QsciScintillaBase::SCI_TEXTWIDTH, QsciScintillaBase::STYLE_DEFAULT,
-                             QByteArray(80, '0').constData());
-        int margins = 0;
-        for (int m = 0; m < 3; ++m)
-            margins += e->marginWidth(m);
-        QVERIFY2(e->viewport()->width() - margins >= columns80,
-                 qPrintable(QStringLiteral("%1 - %2 < %3")
-                                .arg(e->viewport()->width())
-                                .arg(margins)
-                                .arg(columns80)));
+        QVERIFY(shows80Columns(e));
+        // A 1600×900 screen: the window takes all of it (less a panel), still 80 columns.
+        w.resize(1600, 860);
+        QTest::qWait(100);
+        QVERIFY(shows80Columns(e));
         // Handles between the docks wide enough to grab.
         QVERIFY(w.style()->pixelMetric(QStyle::PM_DockWidgetSeparatorExtent, nullptr, &w) >= 6);
     }
