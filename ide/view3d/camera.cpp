@@ -103,7 +103,8 @@ glm::dvec3 keepAboveGround(const glm::dvec3& eye, double radius_m, double minAlt
 }
 
 CameraRig::CameraRig()
-    : fovY_(kDefaultFov_rad), chaseYaw_(20.0 * M_PI / 180.0), chasePitch_(8.0 * M_PI / 180.0),
+    // From the south-east: the sunlit side, and the tower (east of the rocket) beside it.
+    : fovY_(kDefaultFov_rad), chaseYaw_(-60.0 * M_PI / 180.0), chasePitch_(8.0 * M_PI / 180.0),
       mapPitch_(55.0 * M_PI / 180.0) {
     pose_.fovY_rad = fovY_;
 }
@@ -167,6 +168,29 @@ void CameraRig::setMoonProgress(double progress) {
     moonProgress_ = std::clamp(progress, 0.0, 1.0);
 }
 
+bool CameraRig::besideTheTower(const CameraScene& scene) const {
+    return glm::length(scene.launchSite_m) > 0.0 &&
+           glm::length(scene.rocket_m - scene.launchSite_m) < kNearPad_m &&
+           chasePitch_ < kTowerPitch_deg * M_PI / 180.0;
+}
+
+namespace {
+
+// `yaw` as an angle in (-pi, pi].
+double wrapped(double yaw) {
+    return std::remainder(yaw, 2.0 * M_PI);
+}
+
+} // namespace
+
+double CameraRig::chaseYawShown(const CameraScene& scene) const {
+    if (!besideTheTower(scene)) return chaseYaw_;
+    const double sector = kTowerSector_deg * M_PI / 180.0;
+    const double yaw = wrapped(chaseYaw_);
+    if (std::abs(yaw) >= sector) return chaseYaw_;
+    return yaw >= 0.0 ? sector : -sector;
+}
+
 CameraPose CameraRig::chasePose(const CameraScene& scene) const {
     // The distance is set for the 12 m ofs-1: a longer stack is seen from as much farther, so
     // that it fills the picture as ofs-1 does.
@@ -174,7 +198,7 @@ CameraPose CameraRig::chasePose(const CameraScene& scene) const {
     const glm::dvec3 centre = scene.rocket_m + scene.rocketAxis * (kRocketHalfLength_m * scale);
     const LocalFrame f = localFrame(centre);
     CameraPose p;
-    p.eye = keepAboveGround(centre + horizonDirection(f, chaseYaw_, chasePitch_) *
+    p.eye = keepAboveGround(centre + horizonDirection(f, chaseYawShown(scene), chasePitch_) *
                                          (chaseDistance_ * scale),
                             scene.planetRadius_m, kMinAltitude_m);
     p.orientation = lookAt(p.eye, centre, f.up);
@@ -289,8 +313,16 @@ void CameraRig::moveFree(double dt_s, const CameraScene& scene) {
 
 CameraPose CameraRig::update(double dt_s, const CameraScene& scene) {
     sinceDrag_s_ += dt_s;
-    if (mode_ == CameraMode::Chase && autoOrbit_ && sinceDrag_s_ > kAutoOrbitIdle_s)
-        chaseYaw_ += kAutoOrbit_degps * M_PI / 180.0 * dt_s;
+    if (mode_ == CameraMode::Chase && autoOrbit_ && sinceDrag_s_ > kAutoOrbitIdle_s) {
+        const double next = chaseYaw_ + orbitDirection_ * kAutoOrbit_degps * M_PI / 180.0 * dt_s;
+        // Beside the tower the orbit turns back at its sector instead of sweeping behind it.
+        if (besideTheTower(scene) && std::abs(wrapped(next)) < kTowerSector_deg * M_PI / 180.0) {
+            orbitDirection_ = -orbitDirection_;
+            chaseYaw_ = chaseYawShown(scene);
+        } else {
+            chaseYaw_ = next;
+        }
+    }
     if (mode_ == CameraMode::Free) moveFree(dt_s, scene);
     if (mode_ == CameraMode::Moon && blend_ >= 1.0)
         moonProgress_ = std::min(1.0, moonProgress_ + dt_s / kMoonDemo_s);

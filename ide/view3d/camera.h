@@ -39,6 +39,8 @@ struct CameraScene {
     glm::dvec3 pathHigh_m{0.0};
     glm::dvec3 orbitNormal{0.0}; // zero when there is no orbit yet
     glm::dvec3 moon_m = moonPosition();
+    glm::dvec3 launchSite_m{
+        0.0}; // the pad (its service tower stands east of the rocket); zero: none
 };
 
 // The rotation part of the view matrix (world to camera), for drawing relative to the eye.
@@ -68,6 +70,12 @@ public:
     static constexpr double kAutoOrbit_degps = 3.0;
     static constexpr double kAutoOrbitIdle_s = 4.0; // after the user last turned the camera
     static constexpr double kChaseDistance_m = 40.0;
+    // Near the pad the chase camera keeps out of the sector behind the service tower (east of
+    // the rocket, pad.obj's +X): within ±kTowerSector_deg of east the tower would stand between
+    // the camera and the rocket. Above kTowerPitch_deg the camera looks over it.
+    static constexpr double kTowerSector_deg = 40.0;
+    static constexpr double kTowerPitch_deg = 60.0;
+    static constexpr double kNearPad_m = 60.0;
 
     CameraRig();
 
@@ -113,10 +121,15 @@ private:
     double blend_ = 1.0;
     double fovY_;
 
+    [[nodiscard]] bool besideTheTower(const CameraScene& scene) const;
+    // The chase yaw moved out of the tower's sector when beside it (to the nearer edge).
+    [[nodiscard]] double chaseYawShown(const CameraScene& scene) const;
+
     double chaseYaw_;   // about the local vertical, from east
     double chasePitch_; // above the local horizontal
     double chaseDistance_ = kChaseDistance_m;
     bool autoOrbit_ = true;
+    double orbitDirection_ = 1.0; // the auto orbit turns back at the tower's sector
     double sinceDrag_s_ = 1e9;
 
     glm::dvec3 freeEye_{0.0};

@@ -109,6 +109,7 @@ CameraScene FlightScene::cameraScene() const {
     c.rocket_m = state_.position_m;
     c.rocketAxis = rocketAxis();
     c.rocketLength_m = state_.rocketLength_m;
+    c.launchSite_m = state_.launchSite_m;
     c.planetRadius_m = state_.planetRadius_m;
     c.moon_m = state_.moon_m;
     double extent = std::max(pathExtent_m_, glm::length(state_.position_m));

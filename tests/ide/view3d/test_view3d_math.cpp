@@ -99,6 +99,46 @@ private slots:
         QCOMPARE(rig.update(10.0, s).eye, rig.update(10.0, s).eye);
     }
 
+    // pad.obj's tower: a 1.8 m square column 5 m east of the rocket, 16 m tall above the pad's
+    // top (1.2 m). For every yaw the chase camera can take, by dragging or its own orbit, the
+    // lines of sight to the rocket's base, middle and top pass clear of it.
+    void theTowerNeverStandsBetweenTheChaseCameraAndTheRocketOnThePad() {
+        CameraScene s = padScene();
+        s.launchSite_m = s.rocket_m;
+        const LocalFrame f = localFrame(s.rocket_m);
+        const glm::dvec3 tower = s.rocket_m + f.east * 5.0;
+        const auto blocked = [&](const glm::dvec3& eye) {
+            for (double along : {1.0, 6.0, 11.5}) {
+                const glm::dvec3 target = s.rocket_m + f.up * along;
+                for (int i = 0; i <= 200; ++i) {
+                    const glm::dvec3 p = eye + (target - eye) * (i / 200.0);
+                    const glm::dvec3 d = p - tower;
+                    const double up = glm::dot(d, f.up);
+                    if (up < 0.0 || up > 17.5) continue;
+                    if (std::abs(glm::dot(d, f.east)) < 1.0 && std::abs(glm::dot(d, f.north)) < 1.0)
+                        return true;
+                }
+            }
+            return false;
+        };
+        CameraRig rig;
+        QVERIFY(!blocked(rig.chasePose(s).eye)); // the first view
+        for (int deg = 0; deg < 360; deg += 2) {
+            rig.setChaseAngles(deg * M_PI / 180.0, 8.0 * M_PI / 180.0);
+            QVERIFY2(!blocked(rig.chasePose(s).eye), qPrintable(QString::number(deg)));
+        }
+        // Left alone, it orbits for minutes and never sweeps behind the tower.
+        CameraRig alone;
+        for (int step = 0; step < 3000; ++step)
+            QVERIFY2(!blocked(alone.update(0.1, s).eye), qPrintable(QString::number(step)));
+        // Once the rocket has climbed away from the pad, the camera goes anywhere again.
+        CameraScene up = s;
+        up.rocket_m = s.rocket_m + f.up * 500.0;
+        rig.setChaseAngles(0.0, 8.0 * M_PI / 180.0);
+        const glm::dvec3 fromEast = rig.chasePose(up).eye - (up.rocket_m + f.up * 6.0);
+        QVERIFY(glm::dot(glm::normalize(fromEast), f.east) > 0.95);
+    }
+
     void wheelZoomsTheChaseCamera() {
         CameraRig rig;
         const double d = rig.chaseDistance();
