@@ -79,6 +79,7 @@ add_library(ofs_ide STATIC
   view3d/flight_scene.cpp
   view3d/flight_view.cpp
   view3d/gl_buffers.cpp
+  view3d/label_layout.cpp
   view3d/mesh_data.cpp
   view3d/resource_init.cpp
   view3d/scene_renderer.cpp

@@ -15,8 +15,10 @@
 #include "ide/view3d/view_feed.h"
 #include "vm/assembler.h"
 
+#include "ide/view3d/label_layout.h"
 #include <QElapsedTimer>
 #include <QFile>
+
 #include <QtTest>
 
 #include <glm/geometric.hpp>
@@ -137,6 +139,35 @@ private slots:
         rig.setChaseAngles(0.0, 8.0 * M_PI / 180.0);
         const glm::dvec3 fromEast = rig.chasePose(up).eye - (up.rocket_m + f.up * 6.0);
         QVERIFY(glm::dot(glm::normalize(fromEast), f.east) > 0.95);
+    }
+
+    // The map's labels: the rocket, Pe and "orbit insertion" at nearly one point, the Earth,
+    // the Moon and the rocket in a row far away. None covers another, and all stay in view.
+    void labelsBesideNearbyPointsDoNotOverlap() {
+        const QRectF view(0, 0, 400, 300);
+        std::vector<LabelRequest> labels = {
+            {QPointF(200, 150), QSizeF(60, 16)},  // rocket
+            {QPointF(202, 152), QSizeF(90, 16)},  // Pe 220 km
+            {QPointF(199, 149), QSizeF(150, 16)}, // orbit insertion T+1259.2 s
+            {QPointF(390, 10), QSizeF(50, 16)},   // the Moon, at the corner
+            {QPointF(385, 12), QSizeF(60, 16)},   // a rocket beside it
+        };
+        const std::vector<QRectF> boxes = layoutLabels(labels, view);
+        QCOMPARE(boxes.size(), labels.size());
+        for (std::size_t i = 0; i < boxes.size(); ++i) {
+            QVERIFY2(view.contains(boxes[i]), qPrintable(QString::number(i)));
+            for (std::size_t j = 0; j < i; ++j)
+                QVERIFY2(!boxes[i].intersects(boxes[j]),
+                         qPrintable(QStringLiteral("%1 %2").arg(i).arg(j)));
+            // Each stays beside its own point.
+            const QPointF c = boxes[i].center();
+            QVERIFY(std::hypot(c.x() - labels[i].anchor.x(), c.y() - labels[i].anchor.y()) <
+                    labels[i].size.width() + 30);
+        }
+        // Alone, a label sits to the right of its point, as before.
+        const std::vector<QRectF> one =
+            layoutLabels({{QPointF(100, 100), QSizeF(40, 10), 9}}, view);
+        QCOMPARE(one.front(), QRectF(109, 95, 40, 10));
     }
 
     void wheelZoomsTheChaseCamera() {
