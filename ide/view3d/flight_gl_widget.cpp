@@ -2,6 +2,7 @@
 #include "ide/view3d/flight_gl_widget.h"
 
 #include "ide/view3d/flight_view.h"
+#include "ide/view3d/label_layout.h"
 #include "ide/view3d/sky.h"
 
 #include <QKeyEvent>
@@ -160,6 +161,15 @@ void FlightGlWidget::paintLabels(const CameraPose& pose) {
         p.setPen(colour);
         p.drawText(at, text);
     };
+    // The marks are drawn at once; their names wait for layoutLabels, which keeps them from
+    // covering one another (the rocket, Pe and "orbit insertion" at one point of the map).
+    const QFontMetrics metrics(font);
+    std::vector<LabelRequest> requests;
+    std::vector<std::pair<QString, QColor>> texts;
+    auto name = [&](const QPointF& at, const QString& text, const QColor& colour) {
+        requests.push_back({at, QSizeF(metrics.horizontalAdvance(text) + 2, metrics.height())});
+        texts.emplace_back(text, colour);
+    };
     const FlightViewState& s = scene_.state();
     const bool moonDemo = camera_.mode() == CameraMode::Moon;
     // Seen from afar the rocket is below a pixel: a ring marks where it is.
@@ -171,11 +181,11 @@ void FlightGlWidget::paintLabels(const CameraPose& pose) {
         p.setPen(QPen(QColor(255, 255, 255), 1.5));
         p.setBrush(Qt::NoBrush);
         p.drawEllipse(at, 6, 6);
-        shadowed(at + QPointF(9, -6), tr("rocket"), QColor(235, 240, 255));
+        name(at, tr("rocket"), QColor(235, 240, 255));
     }
     // The map of a flight to the Moon spans 400,000 km: the Earth and the Moon are a few
     // pixels there, so a ring says which they are (only while they are that small).
-    auto ringBody = [&](const glm::dvec3& centre, double radius_m, const QString& name,
+    auto ringBody = [&](const glm::dvec3& centre, double radius_m, const QString& body,
                         bool hideBehindPlanet) {
         glm::dvec2 px;
         const double distance = glm::length(centre - pose.eye);
@@ -189,14 +199,14 @@ void FlightGlWidget::paintLabels(const CameraPose& pose) {
         p.setPen(QPen(QColor(210, 210, 220), 1.5));
         p.setBrush(Qt::NoBrush);
         p.drawEllipse(at, 9, 9);
-        shadowed(at + QPointF(12, -8), name, QColor(225, 225, 235));
+        name(at, body, QColor(225, 225, 235));
     };
     if (camera_.mode() == CameraMode::Map && s.hasRocket) {
         ringBody(glm::dvec3(0.0), s.planetRadius_m, tr("Earth"), false);
         ringBody(s.moon_m, kMoonRadius_m, tr("Moon"), true);
     }
     if (const auto& prediction = moonDemo ? nullptr : scene_.prediction()) {
-        auto mark = [&](const ApsisMark& m, const QString& name) {
+        auto mark = [&](const ApsisMark& m, const QString& apsis) {
             glm::dvec2 px;
             if (!m.valid || hiddenByPlanet(pose.eye, m.position_m, s.planetRadius_m) ||
                 !projectToScreen(pose, m.position_m, width(), height(), px))
@@ -208,13 +218,13 @@ void FlightGlWidget::paintLabels(const CameraPose& pose) {
             const QPointF diamond[4] = {at + QPointF(0, -5), at + QPointF(5, 0), at + QPointF(0, 5),
                                         at + QPointF(-5, 0)};
             p.drawPolygon(diamond, 4);
-            shadowed(at + QPointF(8, 4), name + QLatin1Char(' ') + formatAltitude(m.altitude_m),
-                     QColor(255, 235, 225));
+            name(at, apsis + QLatin1Char(' ') + formatAltitude(m.altitude_m),
+                 QColor(255, 235, 225));
         };
         mark(prediction->apoapsis, tr("Ap"));
         mark(prediction->periapsis, tr("Pe"));
     }
-    if (!moonDemo) paintMarkers(p, pose, shadowed);
+    if (!moonDemo) paintMarkers(p, pose, name);
     const QFontMetrics fm(font);
     QString hud = tr("%1 camera").arg(cameraModeName(camera_.mode()));
     if (camera_.mode() == CameraMode::Free) hud += tr(" · W S A D E Q, drag to look");
@@ -232,9 +242,21 @@ void FlightGlWidget::paintLabels(const CameraPose& pose) {
     if (showGhost_ && scene_.ghost())
         legend << tr("- - ghost run %1 s").arg(scene_.ghost()->span_s);
     const QColor colours[] = {QColor(60, 255, 100), QColor(255, 80, 60), QColor(255, 215, 60)};
-    for (int i = 0; i < legend.size(); ++i)
+    int legendWidth = 0;
+    for (int i = 0; i < legend.size(); ++i) {
         shadowed(QPointF(8, height() - 8 - (legend.size() - 1 - i) * fm.height()), legend[i],
                  colours[i]);
+        legendWidth = std::max(legendWidth, fm.horizontalAdvance(legend[i]));
+    }
+    // The names last, kept off the camera's lines at the top and the legend at the bottom.
+    const std::vector<QRectF> fixed = {
+        QRectF(0, 0, fm.horizontalAdvance(hud) + 16, 8 + 2 * fm.height()),
+        QRectF(0, height() - 8 - legend.size() * fm.height(), legendWidth + 16,
+               8 + legend.size() * fm.height())};
+    const std::vector<QRectF> boxes = layoutLabels(requests, QRectF(rect()), fixed);
+    for (std::size_t i = 0; i < boxes.size(); ++i)
+        shadowed(QPointF(boxes[i].left() + 1, boxes[i].top() + metrics.ascent()), texts[i].first,
+                 texts[i].second);
 }
 
 void FlightGlWidget::paintMarkers(QPainter& p, const CameraPose& pose,
@@ -262,8 +284,7 @@ void FlightGlWidget::paintMarkers(QPainter& p, const CameraPose& pose,
             p.drawEllipse(at, 3, 3);
         }
         const QString text = impact ? tr("impact T+%1 s") : tr("orbit insertion T+%1 s");
-        // Below the mark: the rocket, Ap and Pe labels sit to its right.
-        label(at + QPointF(-24, 26), text.arg(m.time_s, 0, 'f', 1), colour.lighter(130));
+        label(at, text.arg(m.time_s, 0, 'f', 1), colour.lighter(130));
     }
 }
 

@@ -50,8 +50,10 @@ double overlapArea(const QRectF& box, const std::vector<QRectF>& taken, const QR
 
 } // namespace
 
-std::vector<QRectF> layoutLabels(const std::vector<LabelRequest>& requests, const QRectF& bounds) {
+std::vector<QRectF> layoutLabels(const std::vector<LabelRequest>& requests, const QRectF& bounds,
+                                 const std::vector<QRectF>& fixed) {
     constexpr int kPlaces = 10;
+    std::vector<QRectF> taken = fixed;
     std::vector<QRectF> out;
     out.reserve(requests.size());
     for (const LabelRequest& r : requests) {
@@ -59,7 +61,7 @@ std::vector<QRectF> layoutLabels(const std::vector<LabelRequest>& requests, cons
         double bestArea = std::numeric_limits<double>::infinity();
         for (int place = 0; place < kPlaces; ++place) {
             const QRectF box = placed(r, place);
-            const double area = overlapArea(box, out, bounds);
+            const double area = overlapArea(box, taken, bounds);
             if (area < bestArea) {
                 best = box;
                 bestArea = area;
@@ -67,6 +69,7 @@ std::vector<QRectF> layoutLabels(const std::vector<LabelRequest>& requests, cons
             if (area == 0) break;
         }
         out.push_back(best);
+        taken.push_back(best);
     }
     return out;
 }

@@ -22,6 +22,8 @@ struct LabelRequest {
 // below right, above right, left, below left, above left, below, above and a row further
 // below (left, then right) that overlaps no placed box nor leaves `bounds`; when none is
 // free, the one that overlaps least.
-std::vector<QRectF> layoutLabels(const std::vector<LabelRequest>& requests, const QRectF& bounds);
+// `fixed`: boxes already on the screen that labels keep off (the legend, the camera's line).
+std::vector<QRectF> layoutLabels(const std::vector<LabelRequest>& requests, const QRectF& bounds,
+                                 const std::vector<QRectF>& fixed = {});
 
 } // namespace ofs::ide::view3d

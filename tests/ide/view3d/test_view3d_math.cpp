@@ -164,6 +164,12 @@ private slots:
             QVERIFY(std::hypot(c.x() - labels[i].anchor.x(), c.y() - labels[i].anchor.y()) <
                     labels[i].size.width() + 30);
         }
+        // A fixed box (the legend) is kept clear too.
+        const QRectF legend(0, 250, 120, 50);
+        const std::vector<QRectF> clear =
+            layoutLabels({{QPointF(60, 245), QSizeF(80, 16)}}, view, {legend});
+        QVERIFY(!clear.front().intersects(legend));
+        QVERIFY(clear.front().bottom() < 245); // moved up, off the legend
         // Alone, a label sits to the right of its point, as before.
         const std::vector<QRectF> one =
             layoutLabels({{QPointF(100, 100), QSizeF(40, 10), 9}}, view);
