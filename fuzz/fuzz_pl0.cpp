@@ -5,11 +5,14 @@
 // bounded slice, so the generated code is exercised too.
 //
 // An input that starts with byte 0x01 (which no PL/0 text starts with) is a chain, expanded
-// before compiling: a flat `T op T op … op T` of up to 131,071 terms, far past what -max_len
-// lets a text reach, for the recursion over long expressions (docs/pl0.md, "Limits").
+// before compiling: a flat `T op T op … op T` of up to 4,095 terms, eight times the 500 levels
+// the parser allows and past what -max_len lets a text reach, for the recursion over long
+// expressions (docs/pl0.md, "Limits"). (Chains of 131,071 terms, for the token limit, took
+// seconds each under the sanitizers and left the fuzzer 3 inputs a second; that limit has its
+// unit test.)
 //   byte 1       the operators, cycled through: bit i set takes kOps[i] (none: all of them)
 //   byte 2       where the chain stands (kPlaces) and whether it is parenthesised
-//   bytes 3-4    the number of terms, halved (big-endian)
+//   bytes 3-4    the number of terms, halved (big-endian, the low 11 bits)
 //   the rest     the term (at most 32 bytes; none: "1")
 #include "pl0/codegen.h"
 #include "pl0/compiler.h"
@@ -43,7 +46,7 @@ std::string expandChain(std::string_view in) {
     if (ops.empty()) ops.assign(kOps.begin(), kOps.end());
     const std::string_view place = kPlaces[byte(2) % kPlaces.size()];
     const bool parenthesised = (byte(2) & 0x80) != 0;
-    const std::size_t terms = ((byte(3) << 8 | byte(4)) * 2u) + 1u;
+    const std::size_t terms = (((byte(3) << 8 | byte(4)) & 0x7FFu) * 2u) + 1u;
     std::string term(in.size() > 5 ? in.substr(5, 32) : std::string_view("1"));
     if (parenthesised) term = "(" + term + ")";
     std::string chain;
