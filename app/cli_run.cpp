@@ -50,12 +50,13 @@ recording that cannot be read), 5 bad scenario, 6 the replay diverged from its r
 // CSV rows as the flight goes, and a one-line progress display on a terminal.
 class RunObserver final : public FlightObserver {
 public:
-    RunObserver(OutputFile* csv, bool showProgress) : csv_(csv), showProgress_(showProgress) {
+    RunObserver(OutputFile* csv, AtmosphereModel atmosphere, bool showProgress)
+        : csv_(csv), atmosphere_(atmosphere), showProgress_(showProgress) {
         if (csv_) csv_->write(csvHeader());
     }
 
     void sample(const Readout& readout) override {
-        if (csv_) csv_->write(csvRow(readout));
+        if (csv_) csv_->write(csvRow(readout, atmosphere_));
     }
 
     void progress(const Simulation& sim) override {
@@ -82,6 +83,7 @@ public:
 
 private:
     OutputFile* csv_;
+    AtmosphereModel atmosphere_;
     std::string stoppedBy_;
     bool showProgress_;
     bool shown_ = false;
@@ -277,7 +279,8 @@ int replayCommand(const RunArgs& a) {
     // The CSV rows come from the observer, the summary from the events: no 10 Hz history, so
     // memory does not grow with the flight's length.
     options.keepHistory = false;
-    RunObserver observer(csv ? &*csv : nullptr, isatty(STDERR_FILENO) != 0);
+    RunObserver observer(csv ? &*csv : nullptr, simulation.scenario().atmosphere,
+                         isatty(STDERR_FILENO) != 0);
     ReplayObserver replay(recording, replayed.programs, &observer);
     const Outcome outcome = fly(simulation, options, &replay);
     observer.erase();
@@ -389,7 +392,8 @@ int flyCommand(const CLI::App& app, const RunArgs& a) {
     options.sampleHz = csv ? a.sampleHz : 0.0;
     options.keepHistory = false; // as for a replay: memory independent of the flight's length
     options.stopWhen = std::move(flight.stopWhen);
-    RunObserver observer(csv ? &*csv : nullptr, isatty(STDERR_FILENO) != 0);
+    RunObserver observer(csv ? &*csv : nullptr, simulation.scenario().atmosphere,
+                         isatty(STDERR_FILENO) != 0);
     Recording recording = recordingOf(a, flight, scenario, std::move(scenarioText), options.until);
     if (mission) {
         recording.mission = mission->id;

@@ -34,6 +34,7 @@ add_library(ofs_engine STATIC
   flight/integration.cpp
   flight/prediction.cpp
   flight/readout.cpp
+  flight/readout_meaning.cpp
   flight/simulation.cpp
   flight/staging.cpp
   flight/timeline.cpp

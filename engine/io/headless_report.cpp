@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/io/headless_report.h"
 
+#include "engine/flight/readout_meaning.h"
 #include "engine/physics/place_text.h"
 #include "engine/physics/units.h"
 
 #include <cmath>
 #include <cstdio>
 #include <glm/geometric.hpp>
+#include <optional>
 #include <utility>
 
 namespace ofs {
@@ -201,7 +203,10 @@ json summaryJson(const Simulation& sim, const FlightReport& report) {
         summary["apogee_km"] = apoapsis_km(end.apoapsisAltitude_m);
         summary["perigee_km"] = km(end.periapsisAltitude_m);
         summary["eccentricity"] = end.eccentricity;
-        summary["inclination_deg"] = toDegrees(end.inclination_rad);
+        // null where the path has no orbit plane (a vertical climb: engine/flight/readout_meaning).
+        summary["inclination_deg"] = hasOrbitPlane(end.position_m, end.velocity_mps)
+                                         ? json(toDegrees(end.inclination_rad))
+                                         : json(nullptr);
         summary["period_s"] = end.period_s;
         summary["speed_kmps"] = km(end.speed_mps);
         summary["mass_t"] = end.mass_kg / kKgPerTonne;
@@ -307,7 +312,9 @@ std::string rocketLines(const Simulation& sim, const Readout& end) {
         orbit = printf1("apogee %.3f km, ", km(end.apoapsisAltitude_m)) +
                 printf1("perigee %.3f km, ", km(end.periapsisAltitude_m)) +
                 printf1("e %.5f, ", end.eccentricity) +
-                printf1("i %.2f°, ", toDegrees(end.inclination_rad)) +
+                (hasOrbitPlane(end.position_m, end.velocity_mps)
+                     ? printf1("i %.2f°, ", toDegrees(end.inclination_rad))
+                     : std::string("i —, ")) +
                 printf1("period %.1f s", end.period_s);
     else
         orbit = printf1("unbound (escape), perigee %.3f km, ", km(end.periapsisAltitude_m)) +
@@ -404,8 +411,13 @@ std::string csvHeader() {
            "qbar_kPa,mach,accel_mps2,dir_x,dir_y,dir_z\n";
 }
 
-std::string csvRow(const Readout& r) {
-    const double values[] = {
+std::string csvRow(const Readout& r, AtmosphereModel atmosphere) {
+    const ReadoutMeaning meaning = readoutMeaning(r, atmosphere);
+    // A quantity without meaning has no value: its cell stays empty.
+    const auto unless = [](bool meaningful, double v) {
+        return meaningful ? std::optional<double>(v) : std::nullopt;
+    };
+    const std::optional<double> values[] = {
         r.time_s,
         km(r.altitude_m),
         km(r.position_m.x),
@@ -422,9 +434,9 @@ std::string csvRow(const Readout& r) {
         apoapsis_km(r.apoapsisAltitude_m),
         km(r.periapsisAltitude_m),
         r.eccentricity,
-        toDegrees(r.inclination_rad),
-        r.dynamicPressure_Pa / kPascalsPerKPa,
-        r.mach,
+        unless(meaning.orbitPlane, toDegrees(r.inclination_rad)),
+        unless(meaning.air, r.dynamicPressure_Pa / kPascalsPerKPa),
+        unless(meaning.air, r.mach),
         r.nonGravitationalAccel_mps2,
         r.thrustAxis.x,
         r.thrustAxis.y,
@@ -434,8 +446,9 @@ std::string csvRow(const Readout& r) {
     row.reserve(23 * 24);
     char number[40];
     for (std::size_t i = 0; i < std::size(values); ++i) {
-        std::snprintf(number, sizeof number, "%.17g", values[i]);
         if (i) row += ',';
+        if (!values[i]) continue;
+        std::snprintf(number, sizeof number, "%.17g", *values[i]);
         row += number;
     }
     row += '\n';

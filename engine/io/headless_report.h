@@ -29,8 +29,10 @@ nlohmann::json summaryJson(const Simulation& simulation, const FlightReport& rep
 std::string summaryText(const Simulation& simulation, const FlightReport& report);
 
 // CSV telemetry: one header row, then one row per readout, every number with 17 significant
-// digits so that it reads back to the same double.
+// digits so that it reads back to the same double. A quantity without meaning at that moment
+// (engine/flight/readout_meaning.h: Mach and q-bar without air, the inclination without an
+// orbit plane) is an empty cell, as spreadsheets read a missing value.
 std::string csvHeader();
-std::string csvRow(const Readout& readout);
+std::string csvRow(const Readout& readout, AtmosphereModel atmosphere);
 
 } // namespace ofs

@@ -144,8 +144,17 @@ private slots:
         QCOMPARE(cli({"run", "programs/ballistic.asm", "--t-max", "5", "--csv", csv}).exitCode, 0);
         QFile f(csv);
         QVERIFY(f.open(QIODevice::ReadOnly));
-        const QList<QByteArray> row = f.readAll().trimmed().split('\n').last().split(',');
-        for (const QByteArray& cell : row) {
+        const QList<QByteArray> lines = f.readAll().trimmed().split('\n');
+        const QList<QByteArray> header = lines.first().split(',');
+        const QList<QByteArray> row = lines.last().split(',');
+        QCOMPARE(row.size(), header.size());
+        for (qsizetype i = 0; i < row.size(); ++i) {
+            const QByteArray& cell = row[i];
+            // 5 s into a vertical climb: the inclination has no meaning, its cell is empty.
+            if (cell.isEmpty()) {
+                QCOMPARE(header[i], QByteArray("inclination_deg"));
+                continue;
+            }
             bool ok = false;
             const double v = cell.toDouble(&ok);
             QVERIFY(ok);

@@ -14,6 +14,7 @@ set(OFS_ENGINE_TESTS
     physics/attitude
     physics/accuracy
     flight/bus
+    flight/readout_meaning
     flight/console
     flight/simulation
     flight/timeline

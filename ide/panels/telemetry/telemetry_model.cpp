@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/panels/telemetry/telemetry_model.h"
 
+#include "engine/flight/readout_meaning.h"
 #include "ide/theme.h"
 #include "vm/memory_map.h"
 
@@ -87,6 +88,7 @@ void TelemetryModel::setSnapshot(const SimSnapshot& snapshot) {
         memory_.replace(vm::kTelemetryBase, kBlock, snapshot.presentTelemetry);
     deltaV_kmps_ = snapshot.deltaVLeft_kmps;
     hasRocket_ = snapshot.hasRocket;
+    atmosphere_ = snapshot.atmosphere;
     emit dataChanged(index(0, ValueColumn), index(rowCount() - 1, ValueColumn));
 }
 
@@ -94,13 +96,41 @@ double TelemetryModel::tm(std::uint32_t address) const {
     return readMemoryDouble(memory_, address);
 }
 
+bool TelemetryModel::meaningful(std::uint32_t address) const {
+    using vm::TelemetryAddress;
+    const auto word = static_cast<TelemetryAddress>(address);
+    if (word == TelemetryAddress::TM_TIMESTAMP) return true; // the computer's clock runs alone
+    if (!hasRocket_) return false;
+    const auto at = [this](TelemetryAddress a) { return tm(static_cast<std::uint32_t>(a)); };
+    switch (word) {
+    case TelemetryAddress::TM_MACH:
+    case TelemetryAddress::TM_QBAR:
+        return hasAir(at(TelemetryAddress::TM_ALTITUDE) * 1000.0, atmosphere_);
+    case TelemetryAddress::TM_INCL:
+        return hasOrbitPlane({at(TelemetryAddress::TM_POS_X), at(TelemetryAddress::TM_POS_Y),
+                              at(TelemetryAddress::TM_POS_Z)},
+                             {at(TelemetryAddress::TM_VEL_X), at(TelemetryAddress::TM_VEL_Y),
+                              at(TelemetryAddress::TM_VEL_Z)});
+    default:
+        return true;
+    }
+}
+
 QString TelemetryModel::valueText(int row) const {
     const auto& rows = dockRows();
     if (row < 0 || row >= static_cast<int>(rows.size())) return {};
     const DockRow& r = rows[static_cast<std::size_t>(row)];
-    if (r.style == Style::DeltaV) return num(deltaV_kmps_, r.decimals);
+    if (r.style == Style::DeltaV) return hasRocket_ ? num(deltaV_kmps_, r.decimals) : tr("—");
+    // One dash for a row of words that all lack meaning ("Thrust axis" without a rocket).
+    if (std::none_of(r.addresses.begin(), r.addresses.end(),
+                     [this](std::uint32_t a) { return meaningful(a); }))
+        return tr("—");
     QStringList values;
     for (const std::uint32_t address : r.addresses) {
+        if (!meaningful(address)) {
+            values << tr("—");
+            continue;
+        }
         const double v = tm(address);
         switch (r.style) {
         case Style::Seconds:

@@ -3,7 +3,9 @@
 // telemetry block the program sees (so the dock and the program never disagree), as it reads
 // at the moment shown: between ticks, the block the next slice will read (the memory's own is a
 // tick old then), so the dock's time is the status bar's. Its rows are the telemetry table's
-// dock rows (vm/telemetry_table.h).
+// dock rows (vm/telemetry_table.h). A quantity without meaning now reads "—": all but the time
+// without a rocket, Mach and dynamic pressure without air, the inclination without an orbit
+// plane (engine/flight/readout_meaning.h decides; the words keep their values).
 #pragma once
 
 #include "ide/sim/sim_snapshot.h"
@@ -50,10 +52,13 @@ public:
 
 private:
     double tm(std::uint32_t address) const;
+    // Whether the word means something now (engine/flight/readout_meaning.h): "—" if not.
+    bool meaningful(std::uint32_t address) const;
 
     QByteArray memory_;
     double deltaV_kmps_ = std::nan("");
     bool hasRocket_ = false;
+    AtmosphereModel atmosphere_ = AtmosphereModel::None;
 };
 
 } // namespace ofs::ide

@@ -22,7 +22,7 @@ class Rows : public FlightObserver {
 public:
     void sample(const Readout& r) override {
         times.push_back(r.time_s);
-        rows.push_back(csvRow(r));
+        rows.push_back(csvRow(r, AtmosphereModel::Ussa76));
     }
     std::vector<double> times;
     std::vector<std::string> rows;
@@ -176,15 +176,49 @@ private slots:
               "vel_z_kmps", "speed_kmps", "mass_t", "propellant_t", "thrust_MN", "apogee_km",
               "perigee_km", "qbar_kPa", "mach", "accel_mps2"})
             QVERIFY2(columns.contains(c), c);
-        QCOMPARE(QString::fromStdString(csvRow(Readout{})).trimmed().split(',').size(),
+        QCOMPARE(QString::fromStdString(csvRow(Readout{}, AtmosphereModel::Ussa76))
+                     .trimmed()
+                     .split(',')
+                     .size(),
                  columns.size());
+    }
+
+    void csvCellsWithoutMeaningAreEmpty() {
+        const QStringList columns = QString::fromStdString(csvHeader()).trimmed().split(',');
+        const auto cell = [&](const std::string& row, const char* column) {
+            return QString::fromStdString(row).trimmed().split(',').at(columns.indexOf(column));
+        };
+        Readout vacuum; // 50,985 km up, climbing straight: no air, no orbit plane
+        vacuum.altitude_m = 50985e3;
+        vacuum.position_m = {0.0, 57356e3, 0.0};
+        vacuum.velocity_mps = {0.0, 2000.0, 0.0};
+        vacuum.mach = 5.42;
+        vacuum.inclination_rad = 2.0;
+        const std::string row = csvRow(vacuum, AtmosphereModel::Ussa76);
+        QCOMPARE(cell(row, "mach"), QString());
+        QCOMPARE(cell(row, "qbar_kPa"), QString());
+        QCOMPARE(cell(row, "inclination_deg"), QString());
+        QCOMPARE(cell(row, "eccentricity"), QStringLiteral("0")); // the conic keeps its shape
+        QCOMPARE(QString::fromStdString(row).trimmed().split(',').size(), columns.size());
+
+        Readout orbit; // 200 km up, going round, in the air's top layers
+        orbit.altitude_m = 200e3;
+        orbit.position_m = {6571e3, 0.0, 0.0};
+        orbit.velocity_mps = {0.0, 0.0, 7800.0};
+        orbit.mach = 9.5;
+        orbit.inclination_rad = 0.0;
+        const std::string flying = csvRow(orbit, AtmosphereModel::Ussa76);
+        QCOMPARE(cell(flying, "mach"), QStringLiteral("9.5"));
+        QCOMPARE(cell(flying, "inclination_deg"), QStringLiteral("0"));
+        QCOMPARE(cell(csvRow(orbit, AtmosphereModel::None), "mach"), QString());
     }
 
     void csvNumbersReadBackToTheSameDouble() {
         Readout r;
         r.time_s = 0.1 + 0.2;
         r.position_m = {1.0 / 3.0 * 1e7, -2.0 / 7.0, 6771000.123456789};
-        const QStringList fields = QString::fromStdString(csvRow(r)).trimmed().split(',');
+        const QStringList fields =
+            QString::fromStdString(csvRow(r, AtmosphereModel::Ussa76)).trimmed().split(',');
         QCOMPARE(std::strtod(fields[0].toStdString().c_str(), nullptr), r.time_s);
         QVERIFY(std::strtod(fields[2].toStdString().c_str(), nullptr) == r.position_m.x / 1000.0);
         QVERIFY(std::strtod(fields[4].toStdString().c_str(), nullptr) == r.position_m.z / 1000.0);

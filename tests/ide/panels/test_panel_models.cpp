@@ -87,6 +87,7 @@ private slots:
     void telemetryDockReadsTheBlockTheProgramSees() {
         TelemetryModel m;
         SimSnapshot s;
+        s.hasRocket = true;
         s.memory = memoryWith(65408, 1e9); // unbound apoapsis
         m.setSnapshot(s);
         QCOMPARE(m.valueText(TelemetryModel::rowOf(ofs::vm::TelemetryAddress::TM_APOGEE)),
@@ -117,6 +118,59 @@ private slots:
         m.setSnapshot(s);
         QCOMPARE(m.valueText(TelemetryModel::rowOf(ofs::vm::TelemetryAddress::TM_RATE_X)),
                  QStringLiteral("0.00, -1.50, 0.00"));
+    }
+
+    // A quantity without meaning reads "—" (engine/flight/readout_meaning.h); its word keeps
+    // its value. The case: Mach 5.42 at 50,985 km, and an inclination climbing straight.
+    void telemetryDockShowsADashWhereAQuantityHasNoMeaning() {
+        using TA = ofs::vm::TelemetryAddress;
+        const auto put = [](QByteArray& memory, TA word, double v) {
+            std::memcpy(memory.data() + static_cast<std::uint32_t>(word), &v, sizeof v);
+        };
+        const auto text = [](const TelemetryModel& m, TA word) {
+            return m.valueText(TelemetryModel::rowOf(word));
+        };
+        TelemetryModel m;
+        SimSnapshot s;
+        s.hasRocket = true;
+        s.atmosphere = ofs::AtmosphereModel::Ussa76;
+        s.memory = memoryWith(65432, 3000.0);
+        put(s.memory, TA::TM_ALTITUDE, 50985.0);
+        put(s.memory, TA::TM_POS_Y, 57356.0); // straight up from the north pole
+        put(s.memory, TA::TM_VEL_Y, 2.0);
+        put(s.memory, TA::TM_MACH, 5.42);
+        put(s.memory, TA::TM_QBAR, 0.0);
+        put(s.memory, TA::TM_INCL, 104.0);
+        put(s.memory, TA::TM_ECC, 1.0);
+        m.setSnapshot(s);
+        QCOMPARE(text(m, TA::TM_MACH), QStringLiteral("—"));
+        QCOMPARE(text(m, TA::TM_QBAR), QStringLiteral("—"));
+        QCOMPARE(text(m, TA::TM_INCL), QStringLiteral("—"));
+        QCOMPARE(text(m, TA::TM_ECC), QStringLiteral("1.00000")); // a radial conic still has one
+        QCOMPARE(text(m, TA::TM_ALTITUDE), QStringLiteral("50985.000"));
+
+        // Low and going round: Mach and an inclination.
+        put(s.memory, TA::TM_ALTITUDE, 80.0);
+        put(s.memory, TA::TM_VEL_Y, 0.0);
+        put(s.memory, TA::TM_VEL_X, 7.8);
+        put(s.memory, TA::TM_MACH, 26.0);
+        put(s.memory, TA::TM_INCL, 90.0);
+        m.setSnapshot(s);
+        QCOMPARE(text(m, TA::TM_MACH), QStringLiteral("26.00"));
+        QCOMPARE(text(m, TA::TM_INCL), QStringLiteral("90.000"));
+        // A scenario without air has no Mach even low down.
+        s.atmosphere = ofs::AtmosphereModel::None;
+        m.setSnapshot(s);
+        QCOMPARE(text(m, TA::TM_MACH), QStringLiteral("—"));
+        QCOMPARE(text(m, TA::TM_QBAR), QStringLiteral("—"));
+
+        // No rocket (the computer alone): everything but the clock.
+        s.hasRocket = false;
+        m.setSnapshot(s);
+        QCOMPARE(text(m, TA::TM_TIMESTAMP), QStringLiteral("3.000"));
+        QCOMPARE(text(m, TA::TM_ALTITUDE), QStringLiteral("—"));
+        QCOMPARE(text(m, TA::TM_DIR_X), QStringLiteral("—")); // one dash for the row of three
+        QCOMPARE(m.valueText(TelemetryModel::deltaVRow()), QStringLiteral("—"));
     }
 
     // The dock's rows come from the telemetry table (vm/telemetry_table.h), in its dock order,
