@@ -183,7 +183,8 @@ void TimeTravelControls::setSnapshot(const SimSnapshot& s) {
     stepBack_->setEnabled(back);
     stepBackTick_->setEnabled(back);
     reverseContinue_->setEnabled(back);
-    refly_->setEnabled(travel && s.runState != RunState::Finished);
+    // Re-fly needs a flight to fly on from: a rocket, and a tick flown.
+    refly_->setEnabled(travel && s.hasRocket && s.ticks > 0 && s.runState != RunState::Finished);
     // A recording replays a scenario with a rocket; the VM alone has nothing to record.
     saveFlight_->setEnabled(s.canTravel && s.hasRocket && s.runState != RunState::NoProgram);
     timeline_->setSnapshot(s);

@@ -41,6 +41,7 @@ public:
                                       : QString::fromStdString(scenario_.name);
     }
     bool hasRocket() const override { return !scenario_.computerOnly; }
+    AtmosphereModel atmosphere() const override { return scenario_.atmosphere; }
 
     void load(std::shared_ptr<const vm::Program> program) override {
         Timeline::Options options;

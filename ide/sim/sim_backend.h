@@ -25,6 +25,8 @@ public:
 
     virtual QString name() const = 0;
     virtual bool hasRocket() const = 0;
+    // The scenario's air (engine/flight/readout_meaning.h: Mach and q-bar mean nothing without).
+    virtual AtmosphereModel atmosphere() const { return AtmosphereModel::None; }
 
     // Resets everything and loads the program's image; the VM starts at PC 0, t = 0, and the
     // telemetry block already reads the start.

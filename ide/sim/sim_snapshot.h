@@ -5,6 +5,7 @@
 #pragma once
 
 #include "engine/conditions/mission.h"
+#include "engine/physics/scenario.h"
 #include "ide/view3d/view_state.h"
 #include "vm/machine.h"
 
@@ -72,6 +73,7 @@ struct SimSnapshot {
     PauseReason pauseReason = PauseReason::None;
     std::uint32_t watchAddress = 0; // PauseReason::Watchpoint: the first byte the program wrote
     bool hasRocket = false;         // false: the VM alone, telemetry reads zero
+    AtmosphereModel atmosphere = AtmosphereModel::None; // the scenario's air
     QString backendName;
     // (Flight)Watchpoint: the id of the one that fired (-1 if it had none) and, for a flight
     // watchpoint, what happened ("altitude < 50 became true").

@@ -11,6 +11,7 @@ namespace ofs::ide {
 
 SimWorker::SimWorker(BackendFactory factory, QObject* parent)
     : QObject(parent), factory_(std::move(factory)), frameTimer_(this), viewPoll_(this) {
+    if (factory_) factoryHasRocket_ = factory_()->hasRocket();
     frameTimer_.setInterval(kFrameMs);
     connect(&frameTimer_, &QTimer::timeout, this, &SimWorker::frame);
     viewPoll_.setInterval(100);
@@ -54,7 +55,11 @@ void SimWorker::adopt(std::unique_ptr<SimBackend> backend,
 
 void SimWorker::setBackendFactory(BackendFactory factory) {
     factory_ = std::move(factory);
-    if (program_) load(program_, filter_.breakpoints());
+    factoryHasRocket_ = factory_()->hasRocket(); // a backend unloaded costs a scenario's reading
+    if (program_)
+        load(program_, filter_.breakpoints());
+    else
+        publish(stop_);
 }
 
 void SimWorker::setGhostSpan(double seconds) {
@@ -482,9 +487,11 @@ void SimWorker::publish(PauseReason reason) {
     s.pauseReason = reason;
     s.warp = warp_;
     s.achievedWarp = state_ == RunState::Running && !until_s_ ? achievedWarp_ : 0.0;
+    s.hasRocket = factoryHasRocket_;
     if (backend_) {
         vm::Machine& m = backend_->machine();
         s.hasRocket = backend_->hasRocket();
+        s.atmosphere = backend_->atmosphere();
         s.backendName = backend_->name();
         s.registers = m.registers();
         s.telemetryBase = m.telemetryBase();

@@ -137,6 +137,9 @@ private:
     bool missionDecided();
 
     BackendFactory factory_;
+    // Whether the factory's scenario has a rocket: what a snapshot says before a program is
+    // loaded (the computer-only scenario shows itself from the moment it is chosen).
+    bool factoryHasRocket_ = true;
     std::unique_ptr<SimBackend> backend_;
     std::shared_ptr<const vm::Program> program_;
     QTimer frameTimer_;

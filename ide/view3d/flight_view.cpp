@@ -68,6 +68,17 @@ FlightView::FlightView(QWidget* parent) : QWidget(parent), scene_(std::make_uniq
         unavailable_->setWordWrap(true);
         layout->addWidget(unavailable_);
     }
+    computerOnlyNote_ = new QLabel(
+        tr("The computer alone: there is no rocket in this scenario.\n\nThe Registers, Memory "
+           "and Console docks show the computer's state; choose a scenario with a rocket to "
+           "fly."),
+        this);
+    computerOnlyNote_->setObjectName(QStringLiteral("computerOnlyNote"));
+    computerOnlyNote_->setAlignment(Qt::AlignCenter);
+    computerOnlyNote_->setWordWrap(true);
+    computerOnlyNote_->setMargin(24);
+    computerOnlyNote_->hide();
+    layout->addWidget(computerOnlyNote_);
     note_ = new QLabel(this);
     note_->setObjectName(QStringLiteral("flightViewNote"));
     note_->setWordWrap(true);
@@ -113,8 +124,17 @@ QString FlightView::unavailableReason() const {
 }
 
 void FlightView::applySnapshot(const SimSnapshot& snapshot) {
+    setComputerOnly(!snapshot.hasRocket);
     scene_->apply(snapshot);
-    if (gl_) gl_->update();
+    if (gl_ && !computerOnly_) gl_->update();
+}
+
+void FlightView::setComputerOnly(bool on) {
+    if (on == computerOnly_) return;
+    computerOnly_ = on;
+    if (gl_) gl_->setVisible(!on);
+    if (unavailable_) unavailable_->setVisible(!on);
+    computerOnlyNote_->setVisible(on);
 }
 
 void FlightView::setCameraMode(CameraMode mode) {

@@ -2,7 +2,8 @@
 // The IDE's central area: the 3D view of the flight. A plain container that holds
 // the OpenGL view where OpenGL 3.3 core can be had (and a sentence saying why not elsewhere,
 // e.g. on the offscreen platform of the widget tests), and a note over it (the manual-flight
-// key map). It is fed SimSnapshots; it never touches the simulation.
+// key map). It is fed SimSnapshots; it never touches the simulation. In the computer-only
+// scenario there is nothing to draw: a sentence in its place says where the computer's state is.
 #pragma once
 
 #include "ide/view3d/camera.h"
@@ -53,6 +54,9 @@ public:
     // A line over the view (the manual flight's key map); empty hides it.
     void setNote(const QString& note);
     [[nodiscard]] QString note() const;
+    // True while the scenario has no rocket: the 3D view (rocket, pad, legend) is hidden and a
+    // sentence takes its place.
+    [[nodiscard]] bool showsComputerOnly() const { return computerOnly_; }
 
     // For tests and screenshots: every frame advances the cameras by `dt_s` instead of the
     // wall time since the last one (0 freezes them); nullopt goes back to wall time.
@@ -69,11 +73,14 @@ protected:
 
 private:
     void placeNote();
+    void setComputerOnly(bool on);
 
     std::unique_ptr<FlightScene> scene_;
     FlightGlWidget* gl_ = nullptr;
     QLabel* unavailable_ = nullptr;
     QLabel* note_ = nullptr;
+    QLabel* computerOnlyNote_ = nullptr;
+    bool computerOnly_ = false;
     QActionGroup* modes_ = nullptr;
 };
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The IDE flying the real rocket (engine/): plots, telemetry and responsiveness at high warp.
 #include "ide/debugger/debug_session.h"
+#include "ide/debugger/time_travel_controls.h"
 #include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
 #include "ide/main_window.h"
@@ -11,9 +12,12 @@
 #include "ide/panels/plots/plots_dock.h"
 #include "ide/panels/telemetry/telemetry_model.h"
 #include "ide/sim/sim_controller.h"
+#include "ide/view3d/flight_view.h"
 #include "tests/ide/ide_test_support.h"
 
+#include <QAction>
 #include <QComboBox>
+#include <QLabel>
 #include <QtTest>
 #include <qcustomplot.h>
 
@@ -80,6 +84,74 @@ private slots:
         const int vmOnly = w.scenarioBox()->findData(QString());
         w.scenarioBox()->setCurrentIndex(vmOnly);
         QTRY_VERIFY(!w.session()->latest().hasRocket);
+    }
+
+    // The computer alone has no rocket: the view says so instead of drawing a pad and a legend,
+    // the Telemetry dock shows dashes, and Re-fly from Here waits for a flight to fly on from.
+    void theComputerOnlyScenarioShowsNoRocketAndNothingToReFly() {
+        auto options = test::vmWindowOptions();
+        options.backend = {}; // the default: the flight, with the scenario box
+        MainWindow w(options);
+        w.resize(1280, 800);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
+        QComboBox* box = w.scenarioBox();
+        QVERIFY(box);
+        view3d::FlightView* view = w.flightView();
+        auto* note = view->findChild<QLabel*>(QStringLiteral("computerOnlyNote"));
+        QVERIFY(note);
+        QAction* refly = w.timeTravel()->reflyAction();
+        QVERIFY(!view->showsComputerOnly());
+        QVERIFY(!note->isVisible());
+        QVERIFY(!refly->isEnabled()); // nothing flown yet
+
+        // The student picks "VM only" with the keyboard: it is the box's last entry.
+        box->setFocus();
+        QTest::keyClick(box, Qt::Key_End);
+        QCOMPARE(box->currentData().toString(), QString());
+        QTRY_VERIFY(view->showsComputerOnly());
+        QVERIFY(note->isVisible());
+        QVERIFY(note->text().contains(QStringLiteral("no rocket")));
+        QVERIFY(note->text().contains(QStringLiteral("Registers")));
+
+        CodeEditor* e = w.editors()->newFile();
+        e->setText(QStringLiteral("loop:   jmp loop\n"));
+        QTest::keyClick(&w, Qt::Key_F10); // Step Tick: the computer runs a tick
+        QTRY_COMPARE(w.session()->latest().ticks, std::uint64_t(1));
+        QVERIFY(!w.session()->latest().hasRocket);
+        QVERIFY(view->showsComputerOnly());
+        QVERIFY(!refly->isEnabled()); // no rocket: no flight to re-fly
+        TelemetryModel* telemetry = w.session()->telemetry();
+        QCOMPARE(
+            telemetry->valueText(TelemetryModel::rowOf(ofs::vm::TelemetryAddress::TM_ALTITUDE)),
+            QStringLiteral("—"));
+        QCOMPARE(telemetry->valueText(TelemetryModel::rowOf(ofs::vm::TelemetryAddress::TM_MACH)),
+                 QStringLiteral("—"));
+        QCOMPARE(
+            telemetry->valueText(TelemetryModel::rowOf(ofs::vm::TelemetryAddress::TM_TIMESTAMP)),
+            QStringLiteral("0.004"));
+
+        // Back to the rocket on its pad (Up from "VM only" until "earth"), and a tick flown.
+        box->setFocus();
+        while (box->currentData().toString() != QStringLiteral("earth") && box->currentIndex() > 0)
+            QTest::keyClick(box, Qt::Key_Up);
+        QCOMPARE(box->currentData().toString(), QStringLiteral("earth"));
+        QTRY_VERIFY(!view->showsComputerOnly());
+        QVERIFY(!note->isVisible());
+        QTRY_VERIFY(w.session()->latest().hasRocket);
+        QTRY_COMPARE(w.session()->latest().ticks, std::uint64_t(0)); // restarted on the pad
+        QVERIFY(!refly->isEnabled());
+        w.activateWindow();
+        QTest::keyClick(&w, Qt::Key_F10);
+        QTRY_COMPARE(w.session()->latest().ticks, std::uint64_t(1));
+        QTRY_VERIFY(refly->isEnabled());
+        // On the pad the rocket is at rest: no orbit plane, but air.
+        QCOMPARE(telemetry->valueText(TelemetryModel::rowOf(ofs::vm::TelemetryAddress::TM_INCL)),
+                 QStringLiteral("—"));
+        QCOMPARE(telemetry->valueText(TelemetryModel::rowOf(ofs::vm::TelemetryAddress::TM_MACH)),
+                 QStringLiteral("0.00"));
     }
 
     void pauseStopsATightLoopAtWarp1000() {
