@@ -118,7 +118,9 @@ int screenshot(MainWindow& window, const QString& png, double runFor_s, CodeEdit
     // QWidget::grab() redraws the GL view without what QPainter adds over it (its labels):
     // the view's own frame goes on top.
     QImage shot = window.grab().toImage();
-    if (view3d::FlightView* view = window.flightView(); view && view->hasGl()) {
+    // (In the computer-only scenario the view is a sentence, no GL frame.)
+    if (view3d::FlightView* view = window.flightView();
+        view && view->hasGl() && !view->showsComputerOnly()) {
         const QImage frame = view->renderFrame();
         QPainter p(&shot);
         p.drawImage(QRect(view->mapTo(&window, QPoint(0, 0)), view->size()), frame);

@@ -183,7 +183,7 @@ void FlightView::setFixedFrameTime(std::optional<double> dt_s) {
 }
 
 QImage FlightView::renderFrame() {
-    if (!gl_) return {};
+    if (!gl_ || computerOnly_) return {}; // hidden: nothing drawn
     return gl_->grabFramebuffer();
 }
 

@@ -61,7 +61,7 @@ public:
     // For tests and screenshots: every frame advances the cameras by `dt_s` instead of the
     // wall time since the last one (0 freezes them); nullopt goes back to wall time.
     void setFixedFrameTime(std::optional<double> dt_s);
-    // Renders a frame now and returns it (black where there is no GL).
+    // Renders a frame now and returns it (null where there is no GL, or none is shown).
     QImage renderFrame();
     [[nodiscard]] int glErrors() const;
 
