@@ -60,6 +60,22 @@ private slots:
         QCOMPARE(j["commands_dropped"].get<int>(), 0);
     }
 
+    void aVerticalClimbsSummaryHasANullInclination() {
+        Simulation sim(preset("earth"), assembleOrDie("set r0, CMD_THRUST\nfset f0, 1000.0\n"
+                                                      "cmd r0, f0\nloop: jmp loop\n"));
+        FlightOptions options;
+        options.tMax_s = 10.0;
+        const FlightReport report{"up.asm", "earth", fly(sim, options)};
+        QVERIFY(sim.readout().altitude_m > 100.0);
+        QVERIFY(summaryJson(sim, report)["inclination_deg"].is_null());
+        QVERIFY(QString::fromStdString(summaryText(sim, report)).contains(QStringLiteral("i —,")));
+        // Leaning off the vertical gives the path a plane, and the summary a number.
+        Simulation leo(preset("leo-400"), test::haltProgram());
+        fly(leo, options);
+        QVERIFY(summaryJson(leo, {"halt.asm", "leo-400", Outcome::TMax})["inclination_deg"]
+                    .is_number());
+    }
+
     // --- Hardening ---------------------------------------------------------------------------
 
     void aStateNoLongerFiniteIsItsOwnOutcome() {
