@@ -17,6 +17,7 @@ add_library(ofs_ide STATIC
   theme.cpp
   icons.cpp
   editor/asm_lexer.cpp
+  editor/auto_indent.cpp
   editor/code_editor.cpp
   editor/completion.cpp
   editor/editor_dock.cpp

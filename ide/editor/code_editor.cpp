@@ -5,6 +5,7 @@
 
 #include "ide/debugger/breakpoint_condition.h"
 #include "ide/editor/asm_lexer.h"
+#include "ide/editor/auto_indent.h"
 #include "ide/editor/completion.h"
 #include "ide/editor/hover_text.h"
 #include "ide/editor/pl0_lexer.h"
@@ -12,6 +13,7 @@
 
 #include <Qsci/qscistyle.h>
 
+#include <QClipboard>
 #include <QContextMenuEvent>
 #include <QFileInfo>
 #include <QGuiApplication>
@@ -66,7 +68,8 @@ CodeEditor::CodeEditor(QWidget* parent) : QsciScintilla(parent) {
     setEolMode(EolUnix);
     setIndentationsUseTabs(false);
     setTabWidth(8);
-    setAutoIndent(true);
+    setAutoIndent(false); // our own, Qt Creator's way: see newLine()
+    setBackspaceUnindents(true);
     setCaretLineVisible(true);
     setBraceMatching(NoBraceMatch);
     setAutoCompletionSource(AcsNone); // our own list, see onCharAdded()
@@ -158,7 +161,104 @@ void CodeEditor::keyPressEvent(QKeyEvent* event) {
     // longer one from the list (f1 for f10).
     const bool enter = event->key() == Qt::Key_Return || event->key() == Qt::Key_Enter;
     if (enter && isListActive() && isCompleteWord(wordBeforeCursor())) cancelList();
+    const Qt::KeyboardModifiers mods = event->modifiers() & ~Qt::KeypadModifier;
+    if (enter && !isListActive() && (mods == Qt::NoModifier || mods == Qt::ShiftModifier))
+        return newLine(event);
+    if (event->matches(QKeySequence::Paste)) {
+        event->accept();
+        return paste();
+    }
+    const bool blank = event->key() == Qt::Key_Space || event->key() == Qt::Key_Tab;
+    if (blank && mods == Qt::NoModifier && !isListActive() && onAutoIndentOnly()) {
+        // Leading whitespace typed on a new line is the line's indent, not more of it.
+        beginUndoAction();
+        dropAutoIndent();
+        QsciScintilla::keyPressEvent(event);
+        endUndoAction();
+        return;
+    }
     QsciScintilla::keyPressEvent(event);
+}
+
+QStringList CodeEditor::linesBefore(int line) const {
+    QStringList out;
+    for (int l = 0; l < line; ++l) {
+        QString t = text(l);
+        while (t.endsWith(QLatin1Char('\n')) || t.endsWith(QLatin1Char('\r')))
+            t.chop(1);
+        out << t;
+    }
+    return out;
+}
+
+void CodeEditor::newLine(QKeyEvent* event) {
+    beginUndoAction();
+    if (hasSelectedText()) removeSelectedText();
+    int line = 0, index = 0;
+    getCursorPosition(&line, &index);
+    // A line left with only its indent keeps no trailing blanks.
+    if (text(line).trimmed().isEmpty()) setIndentation(line, 0);
+    QsciScintilla::keyPressEvent(event);
+    const int next = line + 1;
+    const int indent = indent::newLineIndent(linesBefore(next), isPl0());
+    setIndentation(next, indent);
+    const int at = static_cast<int>(SendScintilla(SCI_GETLINEINDENTPOSITION, next));
+    SendScintilla(SCI_GOTOPOS, at);
+    endUndoAction();
+    autoIndentLine_ = text(next).trimmed().isEmpty() && indent > 0 ? next : -1;
+    autoIndentText_ = autoIndentLine_ >= 0 ? linesBefore(next + 1).last() : QString();
+    electricLine_ = -1;
+}
+
+// The cursor at the end of a line that holds exactly the indent Return gave it.
+bool CodeEditor::onAutoIndentOnly() const {
+    if (autoIndentLine_ < 0 || hasSelectedText()) return false;
+    int line = 0, index = 0;
+    getCursorPosition(&line, &index);
+    if (line != autoIndentLine_ || line >= lines()) return false;
+    const QString now = linesBefore(line + 1).last();
+    return now == autoIndentText_ && index == now.size();
+}
+
+void CodeEditor::dropAutoIndent() {
+    setIndentation(autoIndentLine_, 0);
+    SendScintilla(SCI_GOTOPOS, SendScintilla(SCI_POSITIONFROMLINE, autoIndentLine_));
+    autoIndentLine_ = -1;
+}
+
+void CodeEditor::paste() {
+    const QString clip = QGuiApplication::clipboard()->text();
+    const bool indented = clip.startsWith(QLatin1Char(' ')) || clip.startsWith(QLatin1Char('\t'));
+    if (!indented || !onAutoIndentOnly()) return QsciScintilla::paste();
+    beginUndoAction();
+    dropAutoIndent();
+    QsciScintilla::paste();
+    endUndoAction();
+}
+
+// `end` typed at a line's start moves to its `begin`'s level (and back, should the word go on
+// to be `ending`); a label typed on an indented assembly line moves to column 0.
+void CodeEditor::reindentTypedLine() {
+    int line = 0, index = 0;
+    getCursorPosition(&line, &index);
+    const QString typed = text(line).left(index);
+    const QString word = typed.trimmed();
+    const QString lower = word.toLower();
+    const bool oneWord = !word.isEmpty() && std::all_of(word.begin(), word.end(), [](QChar c) {
+        return c.isLetterOrNumber() || c == QLatin1Char('_');
+    });
+    if (electricLine_ == line && oneWord && lower != QLatin1String("end") &&
+        lower != QLatin1String("begin")) {
+        // The word went on past the closing one: the line goes back where it was.
+        setIndentation(line, electricFrom_);
+        electricLine_ = -1;
+        return;
+    }
+    const std::optional<int> to = indent::electricIndent(linesBefore(line), typed, isPl0());
+    if (!to || *to == indent::indentOf(typed)) return;
+    electricLine_ = line;
+    electricFrom_ = indent::indentOf(typed);
+    setIndentation(line, *to);
 }
 
 void CodeEditor::contextMenuEvent(QContextMenuEvent* event) {
@@ -194,6 +294,8 @@ QString CodeEditor::languageSuffix() const {
 void CodeEditor::useLexerForLanguage() {
     QsciLexer* wanted = isPl0() ? static_cast<QsciLexer*>(pl0Lexer_) : lexer_;
     if (lexer() == wanted) return;
+    // Tab and Backspace move by the language's indent unit (0: the tab width, 8).
+    setIndentationWidth(isPl0() ? indent::kPl0Unit : 0);
     setLexer(wanted);
     setTheme(theme_);
     assembleTimer_.start();
@@ -550,6 +652,7 @@ void CodeEditor::showCompletions() {
 }
 
 void CodeEditor::onCharAdded(int ch) {
+    if (ch != '\n' && ch != '\r') reindentTypedLine();
     const bool wordChar = std::isalnum(ch) || ch == '_' || (ch == '.' && !isPl0());
     if (!wordChar) return;
     const QString word = wordBeforeCursor();

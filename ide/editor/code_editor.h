@@ -110,6 +110,9 @@ public:
     // Byte position of a 1-based line and column, clamped to the line.
     int positionAt(int line, int column) const;
 
+    // Pasted text that starts with its own indentation replaces a new line's automatic one.
+    void paste() override;
+
 signals:
     void assembled(); // program() has changed
     void breakpointsChanged();
@@ -134,6 +137,14 @@ private:
     static constexpr unsigned kBreakpointMask =
         (1u << BreakpointMarker) | (1u << ConditionalBreakpointMarker);
     void onCharAdded(int ch);
+    // Indentation as it is typed (auto_indent.h): Return keeps or opens the indent, leading
+    // whitespace typed or pasted on a line that holds only its automatic indent replaces it,
+    // a block's closing word moves to its level.
+    void newLine(QKeyEvent* event);
+    bool onAutoIndentOnly() const;
+    void dropAutoIndent();
+    void reindentTypedLine();
+    QStringList linesBefore(int line) const;
     void onDwellStart(int position, int x, int y);
     QString wordBeforeCursor() const;
 
@@ -149,6 +160,10 @@ private:
     std::shared_ptr<const pl0::Pl0Program> pl0_;
     int executionLine_ = 0;
     int faultLine_ = 0;
+    int autoIndentLine_ = -1; // 0-based: the line Return indented, while it holds only that
+    QString autoIndentText_;
+    int electricLine_ = -1; // the line a closing word moved, and the indent it had before
+    int electricFrom_ = 0;
     QHash<int, QString> conditions_; // by conditional-breakpoint marker handle
 };
 
