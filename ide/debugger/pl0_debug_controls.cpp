@@ -44,6 +44,7 @@ Pl0DebugControls::Pl0DebugControls(DebugSession* session, EditorTabs* editors, Q
     toggle->setToolTip(tr("The assembly the current Flight PL/0 tab compiles to (Ctrl+Shift+A)"));
     connect(editors_, &EditorTabs::currentEditorChanged, assemblyDock_,
             &GeneratedAssemblyDock::setEditor);
+    connect(editors_, &EditorTabs::currentEditorChanged, this, &Pl0DebugControls::updateContext);
     assemblyDock_->setEditor(editors_->currentEditor());
     setStepsEnabled(false);
 }
@@ -58,11 +59,20 @@ void Pl0DebugControls::setSnapshot(const SimSnapshot& s) {
                                 stopped ? std::optional<std::uint32_t>(s.registers.pc)
                                         : std::nullopt);
     stepBackLine_->setEnabled(s.canTravel && s.runState != RunState::Running);
+    updateContext();
     // A PL/0 program's variables are what its student wants to see once it is debugged.
     const bool pl0 = session_->pl0Program() != nullptr;
     // (Unless the user closed the dock.)
     if (pl0 && !wasPl0_ && variablesDock_->toggleViewAction()->isChecked()) variablesDock_->raise();
     wasPl0_ = pl0;
+}
+
+void Pl0DebugControls::updateContext() {
+    const CodeEditor* current = editors_->currentEditor();
+    const CodeEditor* debugged = session_->editor();
+    variablesDock_->setContext({debugged ? debugged->displayName() : QString(),
+                                current ? current->displayName() : QString(),
+                                current && current->isPl0()});
 }
 
 void Pl0DebugControls::setStepsEnabled(bool enabled) {

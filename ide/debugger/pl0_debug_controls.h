@@ -42,6 +42,9 @@ public:
     void setTheme(Theme theme) override;
 
 private:
+    // Tells the Variables dock which program is debugged and which tab is current.
+    void updateContext();
+
     DebugSession* session_;
     EditorTabs* editors_;
     VariablesDock* variablesDock_;

@@ -30,6 +30,7 @@ VariablesDock::VariablesDock(VariablesModel* model, QWidget* parent)
     header->setSectionResizeMode(VariablesModel::ValueColumn, QHeaderView::Stretch);
     calls_->setObjectName(QStringLiteral("pl0CallStackList"));
     calls_->setFont(monospaceFont(9));
+    note_->setObjectName(QStringLiteral("variablesNote"));
     note_->setWordWrap(true);
     connect(model, &VariablesModel::framesChanged, this, &VariablesDock::refreshCalls);
     connect(model, &QAbstractItemModel::modelReset, this, &VariablesDock::layOutRows);
@@ -78,11 +79,42 @@ void VariablesDock::layOutRows() {
     view_->setColumnWidth(VariablesModel::NameColumn, widest + 16);
 }
 
+void VariablesDock::setContext(const VariablesContext& context) {
+    if (context.debugged == context_.debugged && context.current == context_.current &&
+        context.currentPl0 == context_.currentPl0)
+        return;
+    context_ = context;
+    refreshCalls();
+}
+
+QString VariablesDock::noteText() const {
+    const VariablesContext& c = context_;
+    const bool currentDebugged = !c.current.isEmpty() && c.current == c.debugged;
+    if (model_->hasProgram()) {
+        if (c.current.isEmpty() || currentDebugged) return {};
+        const QString whose = c.debugged.isEmpty()
+                                  ? tr("the program being debugged")
+                                  : tr("%1, the program being debugged").arg(c.debugged);
+        return tr("Variables of %1 (the current tab is %2).").arg(whose, c.current);
+    }
+    if (c.current.isEmpty())
+        return tr("Debug a Flight PL/0 program (.pl0) to see its variables here.");
+    if (!c.currentPl0) {
+        const QString text = tr("%1 is assembly: it has no Flight PL/0 variables. Its values are "
+                                "in the Registers and Memory docks.")
+                                 .arg(c.current);
+        return c.debugged.isEmpty() || currentDebugged
+                   ? text
+                   : text + QLatin1Char(' ') +
+                         tr("(%1 is the program being debugged.)").arg(c.debugged);
+    }
+    return tr("Start %1 (F5) or step into it to see its variables here.").arg(c.current);
+}
+
 void VariablesDock::refreshCalls() {
-    note_->setText(model_->hasProgram()
-                       ? QString()
-                       : tr("Debug a Flight PL/0 program (.pl0) to see its variables here."));
-    note_->setVisible(!model_->hasProgram());
+    const QString note = noteText();
+    note_->setText(note);
+    note_->setVisible(!note.isEmpty());
     const QSignalBlocker quiet(calls_);
     const int count = static_cast<int>(model_->frames().size());
     while (calls_->count() > count)
