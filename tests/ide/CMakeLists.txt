@@ -6,6 +6,8 @@ set(OFS_IDE_TEST_ARGS -platform offscreen)
 foreach(test
     editor/test_asm_lexer
     editor/test_code_editor
+    editor/test_auto_indent
+    panels/test_variables_tabs
     editor/test_editor_files
     debugger/test_debugger
     debugger/test_breakpoints
