@@ -180,9 +180,11 @@ void CodeEditor::keyPressEvent(QKeyEvent* event) {
     QsciScintilla::keyPressEvent(event);
 }
 
+// At most the last kIndentContextLines of them: enough for any block a student writes, and
+// a keystroke in a long file does not read all of it.
 QStringList CodeEditor::linesBefore(int line) const {
     QStringList out;
-    for (int l = 0; l < line; ++l) {
+    for (int l = std::max(0, line - kIndentContextLines); l < line; ++l) {
         QString t = text(l);
         while (t.endsWith(QLatin1Char('\n')) || t.endsWith(QLatin1Char('\r')))
             t.chop(1);
@@ -247,13 +249,18 @@ void CodeEditor::reindentTypedLine() {
     const bool oneWord = !word.isEmpty() && std::all_of(word.begin(), word.end(), [](QChar c) {
         return c.isLetterOrNumber() || c == QLatin1Char('_');
     });
-    if (electricLine_ == line && oneWord && lower != QLatin1String("end") &&
-        lower != QLatin1String("begin")) {
+    const bool wentOn = (lower.startsWith(QLatin1String("end")) && lower.size() > 3) ||
+                        (lower.startsWith(QLatin1String("begin")) && lower.size() > 5);
+    if (electricLine_ == line && oneWord && wentOn) {
         // The word went on past the closing one: the line goes back where it was.
         setIndentation(line, electricFrom_);
         electricLine_ = -1;
         return;
     }
+    const bool candidate = isPl0()
+                               ? lower == QLatin1String("end") || lower == QLatin1String("begin")
+                               : word.endsWith(QLatin1Char(':'));
+    if (!candidate) return;
     const std::optional<int> to = indent::electricIndent(linesBefore(line), typed, isPl0());
     if (!to || *to == indent::indentOf(typed)) return;
     electricLine_ = line;

@@ -145,6 +145,7 @@ private:
     void dropAutoIndent();
     void reindentTypedLine();
     QStringList linesBefore(int line) const;
+    static constexpr int kIndentContextLines = 1000;
     void onDwellStart(int position, int x, int y);
     QString wordBeforeCursor() const;
 

@@ -54,8 +54,7 @@ private slots:
                       QStringLiteral("thrust(throttle(h));"),
                       QStringLiteral("wait until altitude >= h + 1;"),
                       QStringLiteral("h := altitude;"), QStringLiteral("steps := steps + 1"),
-                      QStringLiteral("end;"), QStringLiteral("thrust(0)"),
-                      QStringLiteral("end;")});
+                      QStringLiteral("end;"), QStringLiteral("thrust(0)"), QStringLiteral("end;")});
         QCOMPARE(e->text(), QStringLiteral("procedure burnTo(ceiling: real);\n"
                                            "  var h: real;\n"
                                            "begin\n"

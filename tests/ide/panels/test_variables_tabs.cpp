@@ -27,10 +27,10 @@ class TestVariablesTabs : public QObject {
     }
 
     static QString note(MainWindow& w) {
-        auto* label = w.pl0Debug()->variablesDock()->findChild<QLabel*>(
-            QStringLiteral("variablesNote"));
+        auto* label =
+            w.pl0Debug()->variablesDock()->findChild<QLabel*>(QStringLiteral("variablesNote"));
         return label && label->isVisibleTo(w.pl0Debug()->variablesDock()) ? label->text()
-                                                                         : QString();
+                                                                          : QString();
     }
 
 private slots:
