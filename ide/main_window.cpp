@@ -94,8 +94,10 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
             [this](const QString& m) { statusBar()->showMessage(m, 8000); });
     connect(docks_->missions(), &MissionController::started, this,
             [this](CodeEditor* e) { docks_->editor()->focus(e); });
-    connect(editors_, &EditorTabs::currentEditorChanged, this,
-            [this] { actions_->updateEnabled(); });
+    connect(editors_, &EditorTabs::currentEditorChanged, this, [this] {
+        actions_->updateEnabled();
+        showManualNote(); // it names the tab whose program does not run
+    });
     connect(editors_, &EditorTabs::fileError, this,
             [this](const QString& m) { statusBar()->showMessage(m, 8000); });
     connect(editors_, &EditorTabs::fileSaved, this, [this](const QString& path) {
@@ -275,13 +277,19 @@ CodeEditor* MainWindow::openFile(const QString& path) {
 
 void MainWindow::setManualFlight(bool on) {
     session_->setManual(on);
-    flightView_->setNote(on ? manualKeyMapText() : QString());
+    showManualNote();
     if (on)
         qApp->installEventFilter(this);
     else
         qApp->removeEventFilter(this);
     QAction* action = actions_->manualFlightAction();
     if (action->isChecked() != on) action->setChecked(on);
+}
+
+void MainWindow::showManualNote() {
+    const CodeEditor* e = editors_->currentEditor();
+    flightView_->setNote(session_->isManual() ? manualKeyMapText(e ? e->displayName() : QString())
+                                              : QString());
 }
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {

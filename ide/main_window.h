@@ -135,6 +135,8 @@ private:
     void fitToScreen();
     void onSnapshot(const SimSnapshot& snapshot);
     void setManualFlight(bool on);
+    // The key map over the 3D view while flying by hand, naming the tab that does not run.
+    void showManualNote();
 
     Options options_;
     Theme theme_ = Theme::Light;

@@ -47,11 +47,19 @@ std::optional<ManualCommand> manualCommandForKey(int key, Qt::KeyboardModifiers,
     }
 }
 
-QString manualKeyMapText() {
-    return QObject::tr(
-               "Manual flight — Shift / Ctrl: throttle up / down   Z: full thrust   X: cut engine\n"
-               "W / S: pitch about X   A / D: about Y   Q / E: about Z   (%1° a press)")
-        .arg(kRotationStep_deg);
+QString manualKeyMapText(const QString& program) {
+    const QString keys =
+        QObject::tr(
+            "Manual flight — Shift / Ctrl: throttle up / down   Z: full thrust   X: cut engine\n"
+            "W / S: pitch about X   A / D: about Y   Q / E: about Z   (%1° a press)")
+            .arg(kRotationStep_deg);
+    const QString what = program.isEmpty()
+                             ? QObject::tr("The program in the editor")
+                             : QObject::tr("The program in the editor (%1)").arg(program);
+    return keys + QLatin1Char('\n') +
+           QObject::tr("%1 is not run while you fly by hand: Ctrl+M (Debug ▸ Manual Flight) "
+                       "turns manual flight off, then F5 runs it.")
+               .arg(what);
 }
 
 const char* manualIdleSource() {

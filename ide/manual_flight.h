@@ -26,8 +26,9 @@ inline constexpr double kRotationStep_deg = 2.0;
 // Shift/Ctrl throttle up/down, Z full, X cut, W/S, A/D, Q/E rotate about X, Y, Z.
 std::optional<ManualCommand> manualCommandForKey(int key, Qt::KeyboardModifiers modifiers,
                                                  double thrust_MN, double maxThrust_MN);
-// The key map as shown on screen.
-QString manualKeyMapText();
+// The key map as shown on screen, and that `program` (the current tab's name; empty: none
+// open) is not run while the keys fly, with the way back to running it.
+QString manualKeyMapText(const QString& program = {});
 // What the flight computer runs meanwhile: an idle loop, so that the VM neither drives the
 // rocket nor stops (a halted VM would end a VM-only run).
 const char* manualIdleSource();

@@ -330,6 +330,32 @@ private slots:
         QVERIFY(e->isModified());
     }
 
+    void manualFlightSaysTheProgramInTheEditorIsNotRun() {
+        MainWindow w(test::vmWindowOptions());
+        CodeEditor* e = editorIn(w, QStringLiteral("loop:\n        jmp loop\n"));
+        QVERIFY(e);
+        QCOMPARE(w.flightView()->note(), QString());
+        press(Qt::Key_M, Qt::ControlModifier);
+        QVERIFY(w.session()->isManual());
+        const QString note = w.flightView()->note();
+        QVERIFY2(note.contains(QLatin1String("W / S")), qPrintable(note)); // the key map
+        QVERIFY2(note.contains(QStringLiteral("The program in the editor (%1) is not run while "
+                                              "you fly by hand")
+                                   .arg(e->displayName())),
+                 qPrintable(note));
+        QVERIFY2(note.contains(QLatin1String("Ctrl+M")) && note.contains(QLatin1String("F5")),
+                 qPrintable(note));
+        // Another tab current: the note names it.
+        CodeEditor* other = w.editors()->newFile();
+        QVERIFY(other != e);
+        QVERIFY2(w.flightView()->note().contains(other->displayName()),
+                 qPrintable(w.flightView()->note()));
+        // Off again from the Debug menu's action: no note.
+        w.manualFlightAction()->trigger();
+        QVERIFY(!w.session()->isManual());
+        QCOMPARE(w.flightView()->note(), QString());
+    }
+
     void manualFlightAsksBeforeEndingAFlight() {
         MainWindow w(test::vmWindowOptions());
         CodeEditor* e = editorIn(w, QStringLiteral("loop:\n        jmp loop\n"));
