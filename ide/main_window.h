@@ -136,6 +136,8 @@ private:
     static constexpr int kFullScreenBelow_px = 1800;
     void onSnapshot(const SimSnapshot& snapshot);
     void setManualFlight(bool on);
+    // The key map over the 3D view while flying by hand, naming the tab that does not run.
+    void showManualNote();
 
     Options options_;
     Theme theme_ = Theme::Light;
