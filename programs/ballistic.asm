@@ -25,4 +25,4 @@ coast:  fld f0, r1
         set r2, 1
         fset f2, 0.0
         cmd r2, f2          ; engine off
-.end:   halt
+        halt

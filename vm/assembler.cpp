@@ -722,9 +722,10 @@ private:
         for (const SymbolNode* node : order_) {
             const std::string& name = node->first;
             const Entry& entry = node->second;
-            // A library's routines are there to be picked from: only the program's own count.
+            // A library's routines are there to be picked from: only the program's own count,
+            // and not even those when the program is a library file opened on its own.
             if (entry.symbol.kind == Symbol::Kind::Label && !entry.used &&
-                fileOfLine(entry.symbol.line) == 0)
+                fileOfLine(entry.symbol.line) == 0 && !options_.library)
                 warning(entry.symbol.line,
                         Token{name, entry.symbol.column,
                               entry.symbol.column + static_cast<int>(name.size())},

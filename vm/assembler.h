@@ -33,6 +33,9 @@ struct AssembleOptions {
     std::string fileName;     // the program's path, where its includes are looked up from
     std::string fileIdentity; // as IncludeLookup::identity, for the program's own file
     IncludeResolver resolver; // none: an include is an error
+    // The program's own file is a library (one of the library folders holds it): its labels
+    // are routines for other programs to call, so an unused one is no warning there.
+    bool library = false;
 };
 
 // Includes nest at most this deep (the program is level 1), and a program reads at most

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "vm/include_files.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -181,6 +182,7 @@ IncludeResolver confinedDiskIncludes(const fs::path& folder, std::vector<fs::pat
 
 AssembleOptions confinedFileOptions(const fs::path& path, std::vector<fs::path> libraryDirs) {
     AssembleOptions options = fileOptions(path, {});
+    options.library = inLibraryDir(path, libraryDirs);
     options.resolver = confinedDiskIncludes(path.parent_path(), std::move(libraryDirs));
     return options;
 }
@@ -211,8 +213,16 @@ fs::path shippedLibraryDir() {
     return fs::path(OFS_SOURCE_DIR) / "programs" / "lib";
 }
 
+bool inLibraryDir(const fs::path& path, const std::vector<fs::path>& libraryDirs) {
+    const fs::path folder =
+        canonicalOr(path.parent_path().empty() ? fs::path(".") : path.parent_path());
+    return std::any_of(libraryDirs.begin(), libraryDirs.end(),
+                       [&](const fs::path& dir) { return canonicalOr(dir) == folder; });
+}
+
 AssembleOptions fileOptions(const fs::path& path, std::vector<fs::path> libraryDirs) {
     AssembleOptions options;
+    options.library = inLibraryDir(path, libraryDirs);
     options.fileName = path.string();
     std::error_code error;
     const fs::path canonical = fs::weakly_canonical(path, error);

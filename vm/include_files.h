@@ -40,7 +40,12 @@ extern const std::string_view kOutsideFolders;
 IncludeResolver confinedDiskIncludes(const std::filesystem::path& folder,
                                      std::vector<std::filesystem::path> libraryDirs);
 
-// Options for the program file at `path`: its name, its identity on disk, the disk lookup.
+// Whether the file at `path` lies directly in one of `libraryDirs` (after following symlinks).
+bool inLibraryDir(const std::filesystem::path& path,
+                  const std::vector<std::filesystem::path>& libraryDirs);
+
+// Options for the program file at `path`: its name, its identity on disk, the disk lookup, and
+// whether it is a library file (inLibraryDir).
 AssembleOptions fileOptions(const std::filesystem::path& path,
                             std::vector<std::filesystem::path> libraryDirs = {shippedLibraryDir()});
 // The same with the confined lookup (confinedDiskIncludes, the folder the file is in).
