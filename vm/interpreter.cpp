@@ -434,7 +434,7 @@ opHalt:
     result.reason = StopReason::Halted;
     goto stop;
 opCmd:
-    if (bus && !bus->offer(r[ins->a], f[ins->b])) {
+    if (bus && !bus->offerFrom(OFS_PC(), r[ins->a], f[ins->b])) {
         ++remaining; // stalled: the cmd did not execute and will be retried
         result.reason = StopReason::CommandBusFull;
         goto stop;

@@ -70,6 +70,12 @@ class CommandSink {
 public:
     virtual ~CommandSink() = default;
     virtual bool offer(std::uint32_t code, double value) = 0;
+    // The machine offers through this one, with the address of the `cmd`: a sink that wants
+    // to know which instruction commanded (the engine's bus) overrides it.
+    virtual bool offerFrom(std::uint32_t pc, std::uint32_t code, double value) {
+        (void)pc;
+        return offer(code, value);
+    }
 };
 
 // Receives the text of each `out`, `outi` and `outf`, in the order the program prints it. The

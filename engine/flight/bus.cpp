@@ -54,8 +54,12 @@ std::string formatLogTime(double time_s) {
 }
 
 bool Bus::offer(std::uint32_t code, double value) {
+    return offerFrom(kNoCommandPc, code, value);
+}
+
+bool Bus::offerFrom(std::uint32_t pc, std::uint32_t code, double value) {
     if (count_ == kQueueCapacity) return false;
-    queue_[(head_ + count_) % kQueueCapacity] = Command{code, value};
+    queue_[(head_ + count_) % kQueueCapacity] = Command{code, value, pc};
     ++count_;
     return true;
 }
@@ -113,6 +117,7 @@ void Bus::deliver(const Command& command, double time_s, RocketState& rocket, do
     std::string text = formatLogTime(time_s) + ": ";
     const double v = command.value;
     const auto code = command.code;
+    std::optional<double> clamped;
     if (code == static_cast<std::uint32_t>(CommandCode::CMD_THRUST)) {
         text += "change of the thrust magnitude: " + formatValue(v) + " MN";
         if (std::isnan(v)) {
@@ -125,7 +130,12 @@ void Bus::deliver(const Command& command, double time_s, RocketState& rocket, do
             double applied_MN = v;
             if (v < 0.0) applied_MN = 0.0;
             if (v > max_MN) applied_MN = max_MN;
-            if (applied_MN != v) text += " (clamped to " + formatValue(applied_MN) + " MN)";
+            // Unclamped lines keep the original design's wording exactly.
+            if (applied_MN != v) {
+                text += " (clamped to " + formatValue(applied_MN) +
+                        (v < 0.0 ? " MN, no thrust below zero)" : " MN, the rocket's maximum)");
+                clamped = applied_MN;
+            }
             rocket.thrust_N = applied_MN * kNewtonsPerMN;
         }
     } else if (code >= static_cast<std::uint32_t>(CommandCode::CMD_ROT_X) &&
@@ -146,7 +156,7 @@ void Bus::deliver(const Command& command, double time_s, RocketState& rocket, do
     } else {
         text += "unknown command " + std::to_string(code);
     }
-    append(CommandLogEntry{time_s, code, v, std::move(text)});
+    append(CommandLogEntry{time_s, code, v, std::move(text), command.pc, clamped});
 }
 
 void Bus::deliverDynamic(const Command& command, double time_s, RocketState& rocket,
@@ -177,12 +187,12 @@ void Bus::deliverDynamic(const Command& command, double time_s, RocketState& roc
             text += " (clamped to " + formatValue(applied) + (gyro ? " N*m)" : " deg)");
         (gyro ? attitude.rcsTorque_Nm : attitude.gimbal_deg)[axis] = applied;
     }
-    append(CommandLogEntry{time_s, code, v, std::move(text)});
+    append(CommandLogEntry{time_s, code, v, std::move(text), command.pc, {}});
 }
 
 void Bus::logCarriedOut(const Command& command, double time_s, const std::string& text) {
-    append(
-        CommandLogEntry{time_s, command.code, command.value, formatLogTime(time_s) + ": " + text});
+    append(CommandLogEntry{
+        time_s, command.code, command.value, formatLogTime(time_s) + ": " + text, command.pc, {}});
 }
 
 void Bus::logWithoutRocket(const Command& command, double time_s) {
@@ -190,9 +200,13 @@ void Bus::logWithoutRocket(const Command& command, double time_s) {
     for (const vm::PredefinedName& p : vm::predefinedNames())
         if (p.kind == vm::PredefinedName::Kind::Command && p.value == command.code)
             name = std::string(p.name);
-    append(CommandLogEntry{time_s, command.code, command.value,
+    append(CommandLogEntry{time_s,
+                           command.code,
+                           command.value,
                            formatLogTime(time_s) + ": " + name + ": " + formatValue(command.value) +
-                               " (no rocket: the VM runs alone)"});
+                               " (no rocket: the VM runs alone)",
+                           command.pc,
+                           {}});
 }
 
 void Bus::writeClockOnly(vm::Machine& machine, std::uint64_t tick) {

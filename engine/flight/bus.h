@@ -38,16 +38,26 @@ struct TelemetryBlock {
     }
 };
 
+// The address of no instruction: a command the host put on the bus (manual flight).
+inline constexpr std::uint32_t kNoCommandPc = 0xFFFFFFFFu;
+
 struct Command {
     std::uint32_t code = 0;
     double value = 0.0;
+    // The address of the `cmd` that offered it, for the IDE to point at its line. Not flight
+    // state: the digest's field list (flight_state.h) names code and value only, and no
+    // recording stores it (a replay offers the same commands from the same instructions).
+    std::uint32_t pc = kNoCommandPc;
 };
 
 struct CommandLogEntry {
     double time_s = 0.0;
     std::uint32_t code = 0;
     double value = 0.0;
-    std::string text; // "121.167s: change of the thrust magnitude: 0.001000 MN"
+    std::string text;                // "121.167s: change of the thrust magnitude: 0.001000 MN"
+    std::uint32_t pc = kNoCommandPc; // as Command::pc
+    // A CMD_THRUST carried out with another value than asked: the thrust flown, MN.
+    std::optional<double> clampedTo_MN;
 };
 
 class Bus final : public vm::CommandSink {
@@ -56,8 +66,10 @@ public:
     // About 7 hours of a command every tick, some 10 MB of log.
     static constexpr std::size_t kMaxLoggedCommands = 100000;
 
-    // The VM's side: false when the queue is full.
+    // The VM's side: false when the queue is full. offerFrom() also keeps the cmd's address;
+    // offer() is a host's command (kNoCommandPc).
     bool offer(std::uint32_t code, double value) override;
+    bool offerFrom(std::uint32_t pc, std::uint32_t code, double value) override;
 
     // The oldest queued command, if any (the simulation takes one per tick).
     std::optional<Command> take();

@@ -169,8 +169,37 @@ private slots:
         QCOMPARE(rocket.thrust_N, 0.5e6);
         QCOMPARE(
             QString::fromStdString(bus.log().back().text),
-            QString(
-                "2.000s: change of the thrust magnitude: 0.700000 MN (clamped to 0.500000 MN)"));
+            QString("2.000s: change of the thrust magnitude: 0.700000 MN (clamped to 0.500000 MN, "
+                    "the rocket's maximum)"));
+        QCOMPARE(bus.log().back().clampedTo_MN, std::optional<double>(0.5));
+    }
+
+    // The line the issue reported: 30 MN asked of a 0.5 MN engine says what was flown.
+    void thirtyMegaNewtonsOfAHalfMegaNewtonEngineSaysItWasClamped() {
+        Bus bus;
+        RocketState rocket;
+        QVERIFY(bus.offerFrom(0x42, 1, 30.0));
+        bus.deliver(*bus.take(), 12.345, rocket, 0.5e6, true);
+        QCOMPARE(rocket.thrust_N, 0.5e6);
+        QCOMPARE(QString::fromStdString(bus.log().back().text),
+                 QString("12.345s: change of the thrust magnitude: 30.000000 MN (clamped to "
+                         "0.500000 MN, the rocket's maximum)"));
+        // The cmd that asked travels with the command into its log entry.
+        QCOMPARE(bus.log().back().pc, 0x42u);
+        QCOMPARE(bus.log().back().clampedTo_MN, std::optional<double>(0.5));
+    }
+
+    // Within the limits the line is the original design's, and nothing is marked clamped; a
+    // host's command (manual flight) comes from no instruction.
+    void anUnclampedThrustKeepsTheOriginalWording() {
+        Bus bus;
+        RocketState rocket;
+        QVERIFY(bus.offer(1, 0.5));
+        bus.deliver(*bus.take(), 1.0, rocket, 0.5e6, true);
+        QCOMPARE(QString::fromStdString(bus.log().back().text),
+                 QString("1.000s: change of the thrust magnitude: 0.500000 MN"));
+        QVERIFY(!bus.log().back().clampedTo_MN);
+        QCOMPARE(bus.log().back().pc, kNoCommandPc);
     }
 
     void negativeThrustIsClampedToZero() {
@@ -179,7 +208,9 @@ private slots:
         rocket.thrust_N = 1e5;
         bus.deliver({1, -1.0}, 0.0, rocket, 0.5e6, true);
         QCOMPARE(rocket.thrust_N, 0.0);
-        QVERIFY(bus.log().back().text.find("(clamped to 0.000000 MN)") != std::string::npos);
+        QVERIFY(bus.log().back().text.find("(clamped to 0.000000 MN, no thrust below zero)") !=
+                std::string::npos);
+        QCOMPARE(bus.log().back().clampedTo_MN, std::optional<double>(0.0));
     }
 
     void aThrustThatIsNotANumberIsRejected() {
@@ -199,11 +230,11 @@ private slots:
         bus.deliver({1, 1e308}, 2.0, rocket, 1e12, true);
         QCOMPARE(QString::fromStdString(bus.log().back().text),
                  QString("2.000s: change of the thrust magnitude: 1e+308 MN (clamped to "
-                         "1000000.000000 MN)"));
+                         "1000000.000000 MN, the rocket's maximum)"));
         bus.deliver({1, -1e300}, 3.0, rocket, 1e12, true);
         QCOMPARE(QString::fromStdString(bus.log().back().text),
                  QString("3.000s: change of the thrust magnitude: -1e+300 MN (clamped to 0.000000 "
-                         "MN)"));
+                         "MN, no thrust below zero)"));
     }
 
     void thrustWithAnEmptyTankIsRejected() {
