@@ -36,6 +36,7 @@ add_library(ofs_engine STATIC
   flight/readout.cpp
   flight/simulation.cpp
   flight/staging.cpp
+  flight/thrust_check.cpp
   flight/timeline.cpp
   conditions/condition.cpp
   conditions/mission.cpp

@@ -18,6 +18,7 @@ set(OFS_ENGINE_TESTS
     flight/simulation
     flight/timeline
     flight/prediction
+    flight/thrust_check
     sky/time_scale
     sky/integrators
     sky/rotation
