@@ -249,6 +249,8 @@ QString MainWindow::statusText() const {
 }
 
 void MainWindow::onSnapshot(const SimSnapshot& s) {
+    // The scenario's rocket bounds the thrust the editors check for (a new scenario, a new one).
+    if (s.serial > 0) editors_->setThrustLimit_N(s.thrustLimit_MN * 1e6);
     // Where the program stopped is what the user wants to see next.
     if (s.pauseReason == PauseReason::Breakpoint || s.pauseReason == PauseReason::Step ||
         s.pauseReason == PauseReason::Cursor || s.pauseReason == PauseReason::Watchpoint ||

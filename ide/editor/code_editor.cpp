@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/editor/code_editor.h"
 
+#include "engine/flight/thrust_check.h"
 #include "vm/include_files.h"
 
 #include "ide/debugger/breakpoint_condition.h"
@@ -33,6 +34,7 @@ namespace ofs::ide {
 namespace {
 
 constexpr int kFaultAnnotationStyle = 40; // a style number the lexer does not use
+constexpr int kWarningAnnotationStyle = 41;
 
 QImage markerImage(const QColor& fill, QChar glyph, bool triangle) {
     QImage image(14, 14, QImage::Format_ARGB32);
@@ -88,7 +90,8 @@ CodeEditor::CodeEditor(QWidget* parent) : QsciScintilla(parent) {
     setMarginType(ProblemsMargin, SymbolMargin);
     setMarginWidth(ProblemsMargin, 16);
     setMarginSensitivity(ProblemsMargin, true);
-    setMarginMarkerMask(ProblemsMargin, (1 << ErrorMarker) | (1 << WarningMarker));
+    setMarginMarkerMask(ProblemsMargin,
+                        (1 << ErrorMarker) | (1 << WarningMarker) | (1 << RuntimeWarningMarker));
     setMarginSensitivity(NumbersMargin, true);
     setMarginMarkerMask(NumbersMargin, 0);
 
@@ -232,11 +235,15 @@ void CodeEditor::setTheme(Theme theme) {
                              FaultLineMarker);
     markerDefine(markerImage(c.error, QLatin1Char('x'), false), ErrorMarker);
     markerDefine(markerImage(c.warning, QLatin1Char('!'), true), WarningMarker);
+    markerDefine(markerImage(c.warning, QLatin1Char('!'), true), RuntimeWarningMarker);
     setIndicatorForegroundColor(c.error, ErrorIndicator);
     setIndicatorForegroundColor(c.warning, WarningIndicator);
     SendScintilla(SCI_STYLESETFORE, kFaultAnnotationStyle, c.error);
     SendScintilla(SCI_STYLESETBACK, kFaultAnnotationStyle,
                   theme == Theme::Dark ? QColor(0x3a, 0x1a, 0x1a) : QColor(0xff, 0xee, 0xee));
+    SendScintilla(SCI_STYLESETFORE, kWarningAnnotationStyle, c.warning);
+    SendScintilla(SCI_STYLESETBACK, kWarningAnnotationStyle,
+                  theme == Theme::Dark ? QColor(0x3a, 0x32, 0x14) : QColor(0xff, 0xf6, 0xd6));
     recolor();
 }
 
@@ -258,6 +265,9 @@ void CodeEditor::runAssembler() {
     } else {
         pl0_.reset();
         program_ = pl0::assembleProgram(text().toStdString(), options);
+        // The scenario's rocket is the IDE's to know: its thrust check joins the assembler's.
+        for (vm::Diagnostic& d : thrustLimitWarnings(program_, thrustLimit_N_))
+            program_.diagnostics.push_back(std::move(d));
     }
     applyDiagnostics();
     emit assembled();
@@ -440,12 +450,39 @@ void CodeEditor::setExecutionLine(int line) {
 
 void CodeEditor::setFaultLine(int line, const QString& message) {
     markerDeleteAll(FaultLineMarker);
-    clearAnnotations();
     faultLine_ = line >= 1 && line <= lines() ? line : 0;
+    faultMessage_ = faultLine_ ? message : QString();
+    annotateLines();
     if (!faultLine_) return;
     markerAdd(faultLine_ - 1, FaultLineMarker);
-    annotate(faultLine_ - 1, message, kFaultAnnotationStyle);
     ensureLineVisible(faultLine_ - 1);
+}
+
+void CodeEditor::addRuntimeWarning(int line, const QString& message) {
+    if (line < 1 || line > lines() || runtimeWarnings_.contains(line)) return;
+    runtimeWarnings_.insert(line, message);
+    markerAdd(line - 1, RuntimeWarningMarker);
+    annotateLines();
+}
+
+void CodeEditor::clearRuntimeWarnings() {
+    if (runtimeWarnings_.isEmpty()) return;
+    runtimeWarnings_.clear();
+    markerDeleteAll(RuntimeWarningMarker);
+    annotateLines();
+}
+
+void CodeEditor::annotateLines() {
+    clearAnnotations();
+    for (auto it = runtimeWarnings_.begin(); it != runtimeWarnings_.end(); ++it)
+        if (it.key() != faultLine_) annotate(it.key() - 1, it.value(), kWarningAnnotationStyle);
+    if (faultLine_) annotate(faultLine_ - 1, faultMessage_, kFaultAnnotationStyle);
+}
+
+void CodeEditor::setThrustLimit_N(double limit) {
+    if (limit == thrustLimit_N_) return;
+    thrustLimit_N_ = limit;
+    assembleNow();
 }
 
 void CodeEditor::onMarginClicked(int, int line, Qt::KeyboardModifiers) {
@@ -458,7 +495,11 @@ QString CodeEditor::hoverTextAt(int position) const {
     const int lineStart = static_cast<int>(SendScintilla(SCI_POSITIONFROMLINE, line0));
     const int lineEnd = static_cast<int>(SendScintilla(SCI_GETLINEENDPOSITION, line0));
     const QByteArray lineText = bytes(lineStart, lineEnd).chopped(1); // bytes() adds a NUL
-    return hoverText(program_, lineText, line0 + 1, position - lineStart + 1, isPl0());
+    const QString help =
+        hoverText(program_, lineText, line0 + 1, position - lineStart + 1, isPl0());
+    const QString warned = runtimeWarning(line0 + 1);
+    if (warned.isEmpty()) return help;
+    return help.isEmpty() ? warned : warned + QStringLiteral("\n\n") + help;
 }
 
 void CodeEditor::onDwellStart(int position, int x, int y) {

@@ -12,6 +12,7 @@
 #include <Qsci/qsciscintilla.h>
 
 #include <QHash>
+#include <QMap>
 #include <QTimer>
 
 #include <memory>
@@ -38,6 +39,7 @@ public:
         FaultLineMarker = 5, // line tint
         ConditionalBreakpointMarker = 6,
         DisabledBreakpointMarker = 7, // hollow: kept, with its condition, but not stopping
+        RuntimeWarningMarker = 10,    // the flight warned here (a clamped command)
     };
     enum IndicatorId { ErrorIndicator = 8, WarningIndicator = 9 };
     static constexpr int kAssembleDelayMs = 300; // long enough not to flicker while typing
@@ -89,6 +91,18 @@ public:
     int executionLine() const { return executionLine_; }
     void setFaultLine(int line, const QString& message); // 0 removes the mark
     int faultLine() const { return faultLine_; }
+    // A warning the flight gave about `line` (a thrust command it clamped): a warning marker
+    // and an annotation under the line, and the hover's first words, until cleared. A line
+    // keeps its first message.
+    void addRuntimeWarning(int line, const QString& message);
+    void clearRuntimeWarnings();
+    QString runtimeWarning(int line) const { return runtimeWarnings_.value(line); }
+    QList<int> runtimeWarningLines() const { return runtimeWarnings_.keys(); }
+
+    // The scenario's rocket's greatest thrust, N: a constant thrust above it that reaches a
+    // `cmd` earns a warning (engine/flight/thrust_check.h) among the assembly's. 0: no check.
+    void setThrustLimit_N(double limit);
+    double thrustLimit_N() const { return thrustLimit_N_; }
 
     // What a hover at `position` (a byte offset) shows; empty when there is nothing to say.
     QString hoverTextAt(int position) const;
@@ -149,6 +163,10 @@ private:
     std::shared_ptr<const pl0::Pl0Program> pl0_;
     int executionLine_ = 0;
     int faultLine_ = 0;
+    QString faultMessage_;
+    QMap<int, QString> runtimeWarnings_; // by line
+    double thrustLimit_N_ = 0;
+    void annotateLines();            // the fault's and the runtime warnings' annotations
     QHash<int, QString> conditions_; // by conditional-breakpoint marker handle
 };
 

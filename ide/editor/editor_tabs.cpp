@@ -152,6 +152,12 @@ void EditorTabs::setZoom(int zoom) {
     QSettings().setValue(kZoomKey, zoom_);
 }
 
+void EditorTabs::setThrustLimit_N(double limit) {
+    thrustLimit_N_ = limit;
+    for (CodeEditor* e : editors())
+        e->setThrustLimit_N(limit);
+}
+
 CodeEditor* EditorTabs::addEditor(CodeEditor* editor) {
     editor->setTheme(theme_);
     editor->zoomTo(zoom_);
@@ -165,6 +171,7 @@ CodeEditor* EditorTabs::addEditor(CodeEditor* editor) {
     connect(editor, &CodeEditor::assembled, this, [this, editor] { emit editorAssembled(editor); });
     connect(editor, &CodeEditor::breakpointsChanged, this,
             [this, editor] { emit editorBreakpointsChanged(editor); });
+    editor->setThrustLimit_N(thrustLimit_N_);
     const int index = addTab(editor, QString());
     updateTabTitle(editor);
     setCurrentIndex(index);

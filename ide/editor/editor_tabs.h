@@ -53,6 +53,9 @@ public:
     CodeEditor* currentEditor() const;
     CodeEditor* editorAt(int index) const;
     QList<CodeEditor*> editors() const;
+    // The scenario's rocket's greatest thrust for every tab's thrust check, now and to come
+    // (CodeEditor::setThrustLimit_N).
+    void setThrustLimit_N(double limit);
     CodeEditor* editorForPath(const QString& path) const;
 
     // An untitled editor; `name` (e.g. a recording's program) instead of "untitled-N".
@@ -93,6 +96,7 @@ signals:
     void fileSaved(const QString& path);
 
 private:
+    double thrustLimit_N_ = 0;
     // Closes the tab without asking.
     void removeEditor(CodeEditor* editor);
     CodeEditor* addEditor(CodeEditor* editor);

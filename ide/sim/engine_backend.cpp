@@ -8,6 +8,7 @@
 
 #include "engine/flight/bus.h"
 #include "engine/flight/simulation.h"
+#include "engine/flight/thrust_check.h"
 #include "engine/flight/timeline.h"
 #include "engine/io/mission_file.h"
 #include "engine/io/recording.h"
@@ -47,6 +48,7 @@ public:
         options.mission = mission_;
         timeline_ = std::make_unique<Timeline>(scenario_, std::move(program), options);
         samplesTaken_ = commandsTaken_ = eventsTaken_ = consoleTaken_ = 0;
+        clamped_.clear();
         droppedNoted_ = false;
         branchesSeen_ = 0;
         facts_ = {};
@@ -92,6 +94,7 @@ public:
         if (!timeline_ || timeline_->branches() == branchesSeen_) return false;
         branchesSeen_ = timeline_->branches();
         samplesTaken_ = commandsTaken_ = eventsTaken_ = consoleTaken_ = 0;
+        clamped_.clear();
         droppedNoted_ = false;
         return true;
     }
@@ -108,6 +111,10 @@ public:
         const auto memory = scratch_->memory();
         return QByteArray(reinterpret_cast<const char*>(memory.data()) + vm::kTelemetryBase,
                           static_cast<qsizetype>(vm::kMemorySize - vm::kTelemetryBase));
+    }
+
+    double thrustLimit_MN() const override {
+        return scenario_.computerOnly ? 0.0 : greatestMaxThrust_N(scenario_.rocket) / kNewtonsPerMN;
     }
 
     // The attached stack's engine: after a separation, the upper stage's.
@@ -164,9 +171,12 @@ public:
             }
         }
         const auto& log = sim->bus().log();
-        for (; commandsTaken_ < log.size(); ++commandsTaken_)
-            commands.push_back(
-                {log[commandsTaken_].time_s, QString::fromStdString(log[commandsTaken_].text)});
+        for (; commandsTaken_ < log.size(); ++commandsTaken_) {
+            const CommandLogEntry& entry = log[commandsTaken_];
+            commands.push_back({entry.time_s, QString::fromStdString(entry.text)});
+            if (entry.clampedTo_MN && entry.pc != kNoCommandPc)
+                clamped_.push_back({entry.time_s, entry.pc, entry.value, *entry.clampedTo_MN});
+        }
         // Past the bus's bound the commands are counted, not kept: say so once.
         if (sim->bus().logDropped() > 0 && !droppedNoted_) {
             droppedNoted_ = true;
@@ -188,6 +198,11 @@ public:
                                          [&](const LogLine& l) { return l.t_s > insertion->t_s; });
             events.insert(at, *insertion);
         }
+    }
+
+    void takeClamped(std::vector<ClampedCommand>& clamped) override {
+        clamped.insert(clamped.end(), clamped_.begin(), clamped_.end());
+        clamped_.clear();
     }
 
     void takeConsole(std::vector<LogLine>& lines) override {
@@ -263,6 +278,7 @@ public:
             options.telemetryBase = recordedTelemetryBase(recording); // the map it was flown with
             timeline_ = std::make_unique<Timeline>(scenario_, programs.front(), options);
             samplesTaken_ = commandsTaken_ = eventsTaken_ = consoleTaken_ = 0;
+            clamped_.clear();
             droppedNoted_ = false;
             branchesSeen_ = 0;
             view_.reset();
@@ -327,6 +343,7 @@ private:
     std::unique_ptr<vm::Machine> scratch_; // presentTelemetry()'s block is written here
     std::size_t samplesTaken_ = 0;
     std::size_t commandsTaken_ = 0;
+    std::vector<ClampedCommand> clamped_; // the clamped commands takeOutput() passed, not yet taken
     bool droppedNoted_ = false;
     bool insertionNoted_ = false; // set from the first sample taken on
     std::size_t eventsTaken_ = 0;

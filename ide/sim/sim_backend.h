@@ -57,11 +57,16 @@ public:
     // empty inside a tick's slice, where the memory's block is this moment's.
     virtual QByteArray presentTelemetry() { return {}; }
     virtual double maxThrust_MN() const { return 0.5; }
+    // The scenario's rocket's greatest thrust over all its stages, MN, for the editor's check
+    // before a flight; 0 without a rocket (nothing is checked).
+    virtual double thrustLimit_MN() const { return 0.0; }
 
     // What was produced since the previous call. With time travel it is the known flight's
     // history, which runs ahead of the present after a jump back.
     virtual void takeOutput(std::vector<FlightSample>& samples, std::vector<LogLine>& commands,
                             std::vector<LogLine>& events) = 0;
+    // Of the commands the last takeOutput() gave, the program's that were clamped.
+    virtual void takeClamped(std::vector<ClampedCommand>& clamped) { (void)clamped; }
 
     // The console's lines printed since the previous call, of the known flight like
     // takeOutput()'s; and at the present moment, how many lines were printed and the line being

@@ -35,6 +35,15 @@ struct LogLine {
     QString text;
 };
 
+// A thrust command delivered with another value than the program asked (clamped to what the
+// engine gives), and the address of the `cmd` that asked: the editor marks that line.
+struct ClampedCommand {
+    double t_s = 0;
+    quint32 pc = 0;
+    double asked_MN = 0;
+    double flown_MN = 0;
+};
+
 enum class RunState {
     NoProgram, // nothing loaded yet
     Stopped,   // loaded, at t = 0
@@ -98,6 +107,7 @@ struct SimSnapshot {
     double achievedWarp = 0;
     double deltaVLeft_kmps = std::nan("");
     double maxThrust_MN = 0.5;
+    double thrustLimit_MN = 0; // SimBackend::thrustLimit_MN
 
     // Time travel: whether the backend has it, and the furthest moment known (after a jump
     // back the history below runs ahead of t_s, which marks the present in it).
@@ -114,6 +124,7 @@ struct SimSnapshot {
     std::vector<FlightSample> newSamples;
     std::vector<LogLine> newCommands;
     std::vector<LogLine> newEvents;
+    std::vector<ClampedCommand> newClamped; // of the commands in newCommands
     // The console: the known flight's lines printed since the previous snapshot (after a jump
     // back they run ahead of the present), how many lines the present has printed, and the
     // line it is printing (not ended by a newline yet).

@@ -499,6 +499,7 @@ void SimWorker::publish(PauseReason reason) {
         s.ticks = backend_->tickCount();
         s.deltaVLeft_kmps = backend_->deltaVLeft_kmps();
         s.maxThrust_MN = backend_->maxThrust_MN();
+        s.thrustLimit_MN = backend_->thrustLimit_MN();
         if (reason == PauseReason::Watchpoint) s.watchAddress = backend_->lastStop().watchAddress;
         if (reason == PauseReason::Watchpoint || reason == PauseReason::FlightWatchpoint)
             s.watchId = firedWatch_;
@@ -509,6 +510,7 @@ void SimWorker::publish(PauseReason reason) {
         s.knownEnd_s = backend_->knownEnd_s();
         s.historyRestarts = backend_->takeHistoryRestart() || std::exchange(restartHistory_, false);
         backend_->takeOutput(s.newSamples, s.newCommands, s.newEvents);
+        backend_->takeClamped(s.newClamped);
         backend_->takeConsole(s.newConsole);
         s.consoleLines = backend_->consoleLines();
         s.consolePending = backend_->consolePending();
