@@ -26,6 +26,7 @@ add_library(ofs_ide STATIC
   editor/editor_tabs.cpp
   editor/file_io.cpp
   editor/find_bar.cpp
+  editor/way_back_bar.cpp
   editor/recovery_store.cpp
   debugger/breakpoint_condition.cpp
   debugger/breakpoints_controller.cpp

@@ -8,6 +8,7 @@
 #include "ide/editor/code_editor.h"
 #include "ide/editor/editor_dock.h"
 #include "ide/editor/generated_assembly.h"
+#include "ide/editor/way_back_bar.h"
 #include "ide/missions/mission_controller.h"
 #include "ide/missions/objectives_dock.h"
 #include "ide/panels/commands/commands_dock.h"
@@ -39,6 +40,7 @@ WindowDocks::WindowDocks(const WindowContext& context)
     DebugSession* session = context.session;
     // A new dock: its controller here, in the View menu's order, and its place in placeDefault().
     editor_ = add(new EditorDock(context));
+    connect(session, &DebugSession::wayBackChanged, editor_->wayBackBar(), &WayBackBar::offer);
     problems_ = add(new ProblemsController(context));
     registers_ = new RegistersDock(session->registers(), session->callStack(), w);
     addBasic(std::make_unique<BasicDockController>(

@@ -120,6 +120,40 @@ void DebugSession::showExecution(const SimSnapshot& s) {
     CodeEditor* current = editors_ ? editors_->currentEditor() : nullptr;
     if (target && current && current != target && debuggedEditor(current) == editor_)
         editors_->setCurrentWidget(target);
+    offerWayBack(target);
+}
+
+void DebugSession::offerWayBack(CodeEditor* shown) {
+    CodeEditor* current = editors_ ? editors_->currentEditor() : nullptr;
+    if (!editor_ || !program_ || !shown || shown == editor_ || current != shown) {
+        emit wayBackChanged(nullptr, nullptr, {});
+        return;
+    }
+    // The innermost call made from the program's own file is where the way back leads.
+    int line = 0;
+    for (const CallFrame& frame : callStack_->frames()) {
+        const vm::SourceSpan* at = program_->spanAt(frame.callAddress);
+        if (at && at->file == 0) {
+            line = at->line;
+            break;
+        }
+    }
+    const QString here = QFileInfo(shown->filePath()).fileName();
+    const QString back = editor_->displayName();
+    emit wayBackChanged(shown, editor_,
+                        line ? tr("In %1, called from %2 line %3").arg(here, back).arg(line)
+                             : tr("In %1, run from %2").arg(here, back));
+}
+
+void DebugSession::markClamped(const std::vector<ClampedCommand>& clamped) {
+    if (!program_) return;
+    for (const ClampedCommand& c : clamped) {
+        const vm::SourceSpan* span = program_->spanAt(c.pc);
+        if (!span) continue;
+        if (CodeEditor* at = editorForFile(span->file, false))
+            at->addRuntimeWarning(
+                span->line, tr("thrust %1 MN clamped to %2 MN").arg(c.asked_MN).arg(c.flown_MN));
+    }
 }
 
 bool DebugSession::takeProgram(CodeEditor* editor) {
@@ -425,6 +459,9 @@ void DebugSession::onSnapshot(const SimSnapshot& s) {
         breakpoints_->resetHits();
         faultShown_ = false;
         if (editor_) editor_->setFaultLine(0, {});
+        if (editors_)
+            for (CodeEditor* e : editors_->editors())
+                e->clearRuntimeWarnings();
     }
     if (s.historyRestarts) {
         // A new branch: the known future the docks showed is gone; the history comes again.
@@ -442,6 +479,7 @@ void DebugSession::onSnapshot(const SimSnapshot& s) {
     telemetryBlock_->setMemory(s.memory);
     telemetry_->setSnapshot(s);
     commands_->append(s.newCommands);
+    markClamped(s.newClamped);
     events_->append(s.newEvents);
     commands_->setPresent(s.t_s);
     events_->setPresent(s.t_s);

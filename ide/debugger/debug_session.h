@@ -123,6 +123,11 @@ signals:
     void assemblyFailed(ofs::ide::CodeEditor* editor);
     void snapshotApplied(const ofs::ide::SimSnapshot& snapshot);
     void faulted(const QString& report);
+    // Stepping shows execution in `from`, an included file's tab, not the program's `back`:
+    // `text` says where it is and where it was called from. A null `from` (execution back in
+    // the program's tab, or running): no way back to offer.
+    void wayBackChanged(ofs::ide::CodeEditor* from, ofs::ide::CodeEditor* back,
+                        const QString& text);
 
 private:
     bool ensureStarted(CodeEditor* editor);
@@ -139,6 +144,10 @@ private:
     void onSnapshot(const SimSnapshot& snapshot);
     void syncWatchpoints();
     void reportStop(const SimSnapshot& snapshot);
+    // The lines of the cmds whose thrust the flight clamped get a runtime warning.
+    void markClamped(const std::vector<ClampedCommand>& clamped);
+    // After showExecution(): the way back from an included file's tab, or none.
+    void offerWayBack(CodeEditor* shown);
     // The editor showing file `file` of the program (0: editor_, else an included file's tab,
     // opened when `open`), or nullptr.
     CodeEditor* editorForFile(int file, bool open);

@@ -4,6 +4,7 @@
 #include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
 #include "ide/editor/find_bar.h"
+#include "ide/editor/way_back_bar.h"
 
 #include <QAction>
 #include <QApplication>
@@ -33,15 +34,20 @@ QList<QKeySequence> keysFor(QKeySequence::StandardKey key, const QKeySequence& f
 
 EditorDock::EditorDock(const WindowContext& context)
     : QObject(context.window), window_(context.window), editors_(context.editors),
-      findBar_(new FindBar), dock_(new QDockWidget(tr("Editor"), context.window)) {
+      findBar_(new FindBar), wayBack_(new WayBackBar),
+      dock_(new QDockWidget(tr("Editor"), context.window)) {
     auto* editorArea = new QWidget;
     editorArea->setObjectName(QStringLiteral("editorArea"));
     auto* column = new QVBoxLayout(editorArea);
     column->setContentsMargins(0, 0, 0, 0);
     column->setSpacing(0);
+    column->addWidget(wayBack_);
     column->addWidget(editors_, 1);
     column->addWidget(findBar_);
     connect(editors_, &EditorTabs::currentEditorChanged, findBar_, &FindBar::setEditor);
+    connect(editors_, &EditorTabs::currentEditorChanged, wayBack_,
+            &WayBackBar::currentEditorChanged);
+    connect(wayBack_, &WayBackBar::backRequested, this, [this](CodeEditor* e) { focus(e); });
     dock_->setObjectName(QStringLiteral("editorDock"));
     dock_->setWidget(editorArea);
     // A click on the tabs or the dock's title means the editor: the keys go there next, not

@@ -16,6 +16,7 @@ namespace ofs::ide {
 class CodeEditor;
 class EditorTabs;
 class FindBar;
+class WayBackBar;
 
 class EditorDock : public QObject, public DockController {
     Q_OBJECT
@@ -26,6 +27,7 @@ public:
     void setTheme(Theme theme) override;
     [[nodiscard]] QDockWidget* dock() const { return dock_; }
     [[nodiscard]] FindBar* findBar() const { return findBar_; }
+    [[nodiscard]] WayBackBar* wayBackBar() const { return wayBack_; }
     // Undo … Reset Zoom, in the Edit menu's order; enabled with a tab to act on.
     [[nodiscard]] const QList<QAction*>& editActions() const { return editActions_; }
     // Where the Edit menu draws a line after an action.
@@ -47,6 +49,7 @@ private:
     QMainWindow* window_;
     EditorTabs* editors_;
     FindBar* findBar_;
+    WayBackBar* wayBack_;
     QDockWidget* dock_;
     QList<QAction*> editActions_;
 };

@@ -10,6 +10,8 @@ foreach(test
     debugger/test_debugger
     debugger/test_breakpoints
     debugger/test_time_travel
+    debugger/test_way_back
+    editor/test_thrust_warnings
     debugger/test_pl0_debugging
     sim/test_sim_worker
     panels/test_panel_models
