@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ide/main_window.h"
 
+#include "engine/physics/units.h"
+
 #include "ide/manual_flight.h"
 #include "vm/memory_map.h"
 
@@ -26,6 +28,7 @@
 
 #include <QApplication>
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QFileInfo>
@@ -61,7 +64,9 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
 
-    sim_ = new SimController(options_.backend ? options_.backend : defaultBackend(), this);
+    const SimWorker::BackendFactory factory =
+        options_.backend ? options_.backend : defaultBackend();
+    sim_ = new SimController(factory, this);
     session_ = new DebugSession(sim_, this);
     flightView_ = new view3d::FlightView(this);
     setCentralWidget(flightView_);
@@ -74,6 +79,15 @@ MainWindow::MainWindow(Options options) : options_(std::move(options)) {
     docks_ = new WindowDocks(context);
     session_->setEditors(editors_);
     actions_ = new WindowActions(this, context, docks_, flightView_, !options_.backend);
+    // The editors check thrust against the scenario's rocket from the start (a backend made
+    // only to ask: it loads a scenario file, no flight), and against each one chosen.
+    editors_->setThrustLimit_N(factory()->thrustLimit_MN() * kNewtonsPerMN);
+    if (QComboBox* box = scenarioBox())
+        connect(box, &QComboBox::currentIndexChanged, this, [this, box](int i) {
+            const QString name = box->itemData(i).toString();
+            editors_->setThrustLimit_N(
+                name.isEmpty() ? 0.0 : makeFlightBackend(name)->thrustLimit_MN() * kNewtonsPerMN);
+        });
     status_ = new StatusFields(this, sim_);
     status_->setLineOfAddress([this](std::uint32_t pc) {
         const vm::Program* program = session_->program();
@@ -249,8 +263,8 @@ QString MainWindow::statusText() const {
 }
 
 void MainWindow::onSnapshot(const SimSnapshot& s) {
-    // The scenario's rocket bounds the thrust the editors check for (a new scenario, a new one).
-    if (s.serial > 0) editors_->setThrustLimit_N(s.thrustLimit_MN * 1e6);
+    // The flown scenario's rocket bounds the thrust the editors check for.
+    if (!s.backendName.isEmpty()) editors_->setThrustLimit_N(s.thrustLimit_MN * kNewtonsPerMN);
     // Where the program stopped is what the user wants to see next.
     if (s.pauseReason == PauseReason::Breakpoint || s.pauseReason == PauseReason::Step ||
         s.pauseReason == PauseReason::Cursor || s.pauseReason == PauseReason::Watchpoint ||

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <utility>
 
 namespace ofs {
 
@@ -59,7 +60,8 @@ bool Bus::offer(std::uint32_t code, double value) {
 
 bool Bus::offerFrom(std::uint32_t pc, std::uint32_t code, double value) {
     if (count_ == kQueueCapacity) return false;
-    queue_[(head_ + count_) % kQueueCapacity] = Command{code, value, pc};
+    queue_[(head_ + count_) % kQueueCapacity] = Command{code, value};
+    pcs_[(head_ + count_) % kQueueCapacity] = pc;
     ++count_;
     return true;
 }
@@ -67,6 +69,7 @@ bool Bus::offerFrom(std::uint32_t pc, std::uint32_t code, double value) {
 std::optional<Command> Bus::take() {
     if (count_ == 0) return std::nullopt;
     const Command command = queue_[head_];
+    takenPc_ = pcs_[head_];
     head_ = (head_ + 1) % kQueueCapacity;
     --count_;
     return command;
@@ -84,6 +87,11 @@ void Bus::restoreQueue(const std::vector<Command>& commands) {
     head_ = 0;
     count_ = std::min(commands.size(), kQueueCapacity);
     std::copy_n(commands.begin(), count_, queue_.begin());
+    pcs_.fill(kNoCommandPc);
+}
+
+std::uint32_t Bus::takenPc() {
+    return std::exchange(takenPc_, kNoCommandPc);
 }
 
 void Bus::restoreLog(const Bus* source, std::size_t length) {
@@ -156,7 +164,7 @@ void Bus::deliver(const Command& command, double time_s, RocketState& rocket, do
     } else {
         text += "unknown command " + std::to_string(code);
     }
-    append(CommandLogEntry{time_s, code, v, std::move(text), command.pc, clamped});
+    append(CommandLogEntry{time_s, code, v, std::move(text), takenPc(), clamped});
 }
 
 void Bus::deliverDynamic(const Command& command, double time_s, RocketState& rocket,
@@ -187,12 +195,12 @@ void Bus::deliverDynamic(const Command& command, double time_s, RocketState& roc
             text += " (clamped to " + formatValue(applied) + (gyro ? " N*m)" : " deg)");
         (gyro ? attitude.rcsTorque_Nm : attitude.gimbal_deg)[axis] = applied;
     }
-    append(CommandLogEntry{time_s, code, v, std::move(text), command.pc, {}});
+    append(CommandLogEntry{time_s, code, v, std::move(text), takenPc(), {}});
 }
 
 void Bus::logCarriedOut(const Command& command, double time_s, const std::string& text) {
     append(CommandLogEntry{
-        time_s, command.code, command.value, formatLogTime(time_s) + ": " + text, command.pc, {}});
+        time_s, command.code, command.value, formatLogTime(time_s) + ": " + text, takenPc(), {}});
 }
 
 void Bus::logWithoutRocket(const Command& command, double time_s) {
@@ -205,7 +213,7 @@ void Bus::logWithoutRocket(const Command& command, double time_s) {
                            command.value,
                            formatLogTime(time_s) + ": " + name + ": " + formatValue(command.value) +
                                " (no rocket: the VM runs alone)",
-                           command.pc,
+                           takenPc(),
                            {}});
 }
 

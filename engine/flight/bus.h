@@ -44,18 +44,15 @@ inline constexpr std::uint32_t kNoCommandPc = 0xFFFFFFFFu;
 struct Command {
     std::uint32_t code = 0;
     double value = 0.0;
-    // The address of the `cmd` that offered it, for the IDE to point at its line. Not flight
-    // state: the digest's field list (flight_state.h) names code and value only, and no
-    // recording stores it (a replay offers the same commands from the same instructions).
-    std::uint32_t pc = kNoCommandPc;
 };
 
 struct CommandLogEntry {
     double time_s = 0.0;
     std::uint32_t code = 0;
     double value = 0.0;
-    std::string text;                // "121.167s: change of the thrust magnitude: 0.001000 MN"
-    std::uint32_t pc = kNoCommandPc; // as Command::pc
+    std::string text; // "121.167s: change of the thrust magnitude: 0.001000 MN"
+    // The address of the `cmd` that offered it, for the IDE to point at its line.
+    std::uint32_t pc = kNoCommandPc;
     // A CMD_THRUST carried out with another value than asked: the thrust flown, MN.
     std::optional<double> clampedTo_MN;
 };
@@ -71,7 +68,8 @@ public:
     bool offer(std::uint32_t code, double value) override;
     bool offerFrom(std::uint32_t pc, std::uint32_t code, double value) override;
 
-    // The oldest queued command, if any (the simulation takes one per tick).
+    // The oldest queued command, if any (the simulation takes one per tick). The next
+    // deliver*() or log*() call logs the address of its cmd with it.
     std::optional<Command> take();
     [[nodiscard]] std::size_t queued() const { return count_; }
 
@@ -119,6 +117,11 @@ public:
 
 private:
     std::array<Command, kQueueCapacity> queue_{};
+    // Beside the queue, each command's cmd address: not flight state (the digest and the
+    // keyframes hold the commands only; a queue put back by time travel comes from no known
+    // instruction), so recordings and digests are what they were.
+    std::array<std::uint32_t, kQueueCapacity> pcs_{};
+    std::uint32_t takenPc_ = kNoCommandPc; // of the command take() gave last, until logged
     std::size_t head_ = 0;
     std::size_t count_ = 0;
     std::vector<CommandLogEntry> log_;
@@ -126,6 +129,7 @@ private:
     std::optional<CommandLogEntry> last_;
 
     void append(CommandLogEntry entry);
+    std::uint32_t takenPc(); // takenPc_, once
 };
 
 // "121.167s" — the timestamp of a log line, as the original design wrote it.

@@ -9,6 +9,7 @@
 
 #include <QtTest>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -49,7 +50,7 @@ class TestShippedPrograms : public QObject {
 private slots:
     void everyShippedProgramHasNoWarnings() {
         const std::vector<fs::path> files = shippedPrograms();
-        QVERIFY2(files.size() >= 30, qPrintable(QString::number(files.size())));
+        QVERIFY2(files.size() >= 29, qPrintable(QString::number(files.size()))); // 15 + 3 + 11 as shipped
         for (const fs::path& path : files) {
             const vm::Program program = pl0::assembleProgram(
                 readText(path), vm::fileOptions(path, {sourceDir() / "programs/lib"}));
@@ -57,7 +58,7 @@ private slots:
             for (const vm::Diagnostic& d : program.diagnostics)
                 problems += vm::formatDiagnostic(path.string(), d) + "\n";
             QVERIFY2(program.diagnostics.empty(), problems.c_str());
-            QVERIFY2(!program.code.empty(), path.string().c_str());
+            QVERIFY2(!program.image.empty(), path.string().c_str());
         }
     }
 

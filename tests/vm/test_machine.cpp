@@ -90,16 +90,6 @@ public:
     std::vector<double> values;
 };
 
-// A sink that wants to know which instruction commanded.
-class AddressedBus : public RecordingBus {
-public:
-    bool offerFrom(std::uint32_t pc, std::uint32_t code, double value) override {
-        pcs.push_back(pc);
-        return offer(code, value);
-    }
-    std::vector<std::uint32_t> pcs;
-};
-
 } // namespace
 
 class TestMachine : public QObject {
@@ -372,15 +362,6 @@ private slots:
         QCOMPARE(m.run(100, &bus).reason, StopReason::Halted);
         QCOMPARE(bus.codes, std::vector<std::uint32_t>{1});
         QCOMPARE(bus.values, std::vector<double>{0.25});
-    }
-    void aCommandComesWithTheAddressOfItsCmd() {
-        Program p = assembleOrFail("set r1, 1\nfset f0, 30\ncmd r1, f0\ncmd r1, f0\nhalt");
-        Machine m;
-        AddressedBus bus;
-        m.load(p.image);
-        QCOMPARE(m.run(100, &bus).reason, StopReason::Halted);
-        QCOMPARE(bus.pcs, (std::vector<std::uint32_t>{16, 19})); // set 6 bytes, fset 10, cmd 3
-        QCOMPARE(bus.codes, (std::vector<std::uint32_t>{1, 1}));
     }
     void fullBusStallsWithoutLoss() {
         Program p = assembleOrFail("set r1, 7\nfset f0, 1\ncmd r1, f0\nhalt");

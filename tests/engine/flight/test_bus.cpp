@@ -2,6 +2,7 @@
 // ODDMA (docs/design.md, "The ODDMA bus"): the telemetry block in its units, the 64-command
 // queue with back-pressure, and the commands log in the original design's wording.
 #include "engine/flight/bus.h"
+#include "vm/assembler.h"
 #include "vm/memory_map.h"
 
 #include <QTest>
@@ -187,6 +188,25 @@ private slots:
         // The cmd that asked travels with the command into its log entry.
         QCOMPARE(bus.log().back().pc, 0x42u);
         QCOMPARE(bus.log().back().clampedTo_MN, std::optional<double>(0.5));
+    }
+
+    // The machine offers each command with its cmd's address; the bus logs it with it.
+    void theMachinesCommandsKeepTheAddressOfTheirCmd() {
+        const vm::Program p = vm::assemble("set r1, 1\nfset f0, 30\ncmd r1, f0\ncmd r1, f0\nhalt");
+        QVERIFY(p.ok());
+        vm::Machine m;
+        m.load(p.image);
+        Bus bus;
+        QCOMPARE(m.run(100, &bus).reason, vm::StopReason::Halted);
+        RocketState rocket;
+        for (int i = 0; i < 2; ++i)
+            bus.deliver(*bus.take(), 0.004 * i, rocket, 0.5e6, true);
+        QCOMPARE(bus.log()[0].pc, 16u); // set is 6 bytes, fset 10, cmd 3
+        QCOMPARE(bus.log()[1].pc, 19u);
+        // Put back by time travel, a queue comes from no known instruction.
+        bus.restoreQueue({Command{1, 0.1}});
+        bus.deliver(*bus.take(), 1.0, rocket, 0.5e6, true);
+        QCOMPARE(bus.log().back().pc, kNoCommandPc);
     }
 
     // Within the limits the line is the original design's, and nothing is marked clamped; a

@@ -37,6 +37,8 @@ private slots:
         w.resize(1280, 800);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
         CodeEditor* main = w.editors()->openFile(dir.filePath(QStringLiteral("main.asm")));
         QVERIFY(main);
         main->assembleNow();
@@ -50,7 +52,8 @@ private slots:
         main->setFocus();
         // F11 until execution is inside `abs`, in math.asm's tab.
         for (int i = 0; i < 4 && tabs->currentEditor() == main; ++i) {
-            QTest::keyClick(tabs->currentEditor(), Qt::Key_F11);
+            main->setFocus();
+            QTest::keyClick(main, Qt::Key_F11);
             QTest::qWait(200);
         }
         QTRY_VERIFY(tabs->currentEditor() != main);
@@ -85,6 +88,8 @@ private slots:
         w.resize(1280, 800);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
         CodeEditor* main = w.editors()->openFile(dir.filePath(QStringLiteral("main.asm")));
         QVERIFY(main);
         auto* bar = w.findChild<WayBackBar*>(QStringLiteral("wayBackBar"));
@@ -92,10 +97,12 @@ private slots:
         EditorTabs* tabs = w.editors();
         main->setFocus();
         for (int i = 0; i < 4 && tabs->currentEditor() == main; ++i) {
-            QTest::keyClick(tabs->currentEditor(), Qt::Key_F11);
+            main->setFocus();
+            QTest::keyClick(main, Qt::Key_F11);
             QTest::qWait(200);
         }
         QTRY_VERIFY(bar->isVisible());
+        tabs->currentEditor()->setFocus();
         // Ctrl+Shift+F11 steps out: back in main.asm, the bar goes.
         QTest::keyClick(tabs->currentEditor(), Qt::Key_F11,
                         Qt::ControlModifier | Qt::ShiftModifier);

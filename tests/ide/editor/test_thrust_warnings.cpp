@@ -47,6 +47,8 @@ private slots:
         w.resize(1280, 800);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
         CodeEditor* e = w.editors()->newFile();
         e->setText(kOverLimit);
         // The scenario's limit comes with the simulation's first word.
@@ -80,6 +82,8 @@ private slots:
         w.resize(1280, 800);
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
         CodeEditor* e = w.editors()->newFile();
         e->setText(kOverLimit);
         e->assembleNow();
