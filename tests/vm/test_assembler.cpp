@@ -830,7 +830,8 @@ private slots:
         const Program program = assemble(readFile(OFS_SOURCE_DIR "/programs/ballistic.asm"));
         QVERIFY(!program.lines.empty());
         REQUIRE_OK(program);
-        QCOMPARE(program.symbols.at(".end").kind, Symbol::Kind::Label);
+        QCOMPARE(program.symbols.at("coast").kind, Symbol::Kind::Label);
+        QVERIFY(program.diagnostics.empty()); // nor a warning (its unused `.end` label is gone)
     }
 
     // The programs and the library files, each as ofs-cli assembles it (its includes found).
