@@ -37,6 +37,7 @@ add_library(ofs_engine STATIC
   flight/readout_meaning.cpp
   flight/simulation.cpp
   flight/staging.cpp
+  flight/thrust_check.cpp
   flight/timeline.cpp
   conditions/condition.cpp
   conditions/mission.cpp

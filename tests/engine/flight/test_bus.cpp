@@ -2,6 +2,7 @@
 // ODDMA (docs/design.md, "The ODDMA bus"): the telemetry block in its units, the 64-command
 // queue with back-pressure, and the commands log in the original design's wording.
 #include "engine/flight/bus.h"
+#include "vm/assembler.h"
 #include "vm/memory_map.h"
 
 #include <QTest>
@@ -169,8 +170,56 @@ private slots:
         QCOMPARE(rocket.thrust_N, 0.5e6);
         QCOMPARE(
             QString::fromStdString(bus.log().back().text),
-            QString(
-                "2.000s: change of the thrust magnitude: 0.700000 MN (clamped to 0.500000 MN)"));
+            QString("2.000s: change of the thrust magnitude: 0.700000 MN (clamped to 0.500000 MN, "
+                    "the rocket's maximum)"));
+        QCOMPARE(bus.log().back().clampedTo_MN, std::optional<double>(0.5));
+    }
+
+    // The line the issue reported: 30 MN asked of a 0.5 MN engine says what was flown.
+    void thirtyMegaNewtonsOfAHalfMegaNewtonEngineSaysItWasClamped() {
+        Bus bus;
+        RocketState rocket;
+        QVERIFY(bus.offerFrom(0x42, 1, 30.0));
+        bus.deliver(*bus.take(), 12.345, rocket, 0.5e6, true);
+        QCOMPARE(rocket.thrust_N, 0.5e6);
+        QCOMPARE(QString::fromStdString(bus.log().back().text),
+                 QString("12.345s: change of the thrust magnitude: 30.000000 MN (clamped to "
+                         "0.500000 MN, the rocket's maximum)"));
+        // The cmd that asked travels with the command into its log entry.
+        QCOMPARE(bus.log().back().pc, 0x42u);
+        QCOMPARE(bus.log().back().clampedTo_MN, std::optional<double>(0.5));
+    }
+
+    // The machine offers each command with its cmd's address; the bus logs it with it.
+    void theMachinesCommandsKeepTheAddressOfTheirCmd() {
+        const vm::Program p = vm::assemble("set r1, 1\nfset f0, 30\ncmd r1, f0\ncmd r1, f0\nhalt");
+        QVERIFY(p.ok());
+        vm::Machine m;
+        m.load(p.image);
+        Bus bus;
+        QCOMPARE(m.run(100, &bus).reason, vm::StopReason::Halted);
+        RocketState rocket;
+        for (int i = 0; i < 2; ++i)
+            bus.deliver(*bus.take(), 0.004 * i, rocket, 0.5e6, true);
+        QCOMPARE(bus.log()[0].pc, 16u); // set is 6 bytes, fset 10, cmd 3
+        QCOMPARE(bus.log()[1].pc, 19u);
+        // Put back by time travel, a queue comes from no known instruction.
+        bus.restoreQueue({Command{1, 0.1}});
+        bus.deliver(*bus.take(), 1.0, rocket, 0.5e6, true);
+        QCOMPARE(bus.log().back().pc, kNoCommandPc);
+    }
+
+    // Within the limits the line is the original design's, and nothing is marked clamped; a
+    // host's command (manual flight) comes from no instruction.
+    void anUnclampedThrustKeepsTheOriginalWording() {
+        Bus bus;
+        RocketState rocket;
+        QVERIFY(bus.offer(1, 0.5));
+        bus.deliver(*bus.take(), 1.0, rocket, 0.5e6, true);
+        QCOMPARE(QString::fromStdString(bus.log().back().text),
+                 QString("1.000s: change of the thrust magnitude: 0.500000 MN"));
+        QVERIFY(!bus.log().back().clampedTo_MN);
+        QCOMPARE(bus.log().back().pc, kNoCommandPc);
     }
 
     void negativeThrustIsClampedToZero() {
@@ -179,7 +228,9 @@ private slots:
         rocket.thrust_N = 1e5;
         bus.deliver({1, -1.0}, 0.0, rocket, 0.5e6, true);
         QCOMPARE(rocket.thrust_N, 0.0);
-        QVERIFY(bus.log().back().text.find("(clamped to 0.000000 MN)") != std::string::npos);
+        QVERIFY(bus.log().back().text.find("(clamped to 0.000000 MN, no thrust below zero)") !=
+                std::string::npos);
+        QCOMPARE(bus.log().back().clampedTo_MN, std::optional<double>(0.0));
     }
 
     void aThrustThatIsNotANumberIsRejected() {
@@ -199,11 +250,11 @@ private slots:
         bus.deliver({1, 1e308}, 2.0, rocket, 1e12, true);
         QCOMPARE(QString::fromStdString(bus.log().back().text),
                  QString("2.000s: change of the thrust magnitude: 1e+308 MN (clamped to "
-                         "1000000.000000 MN)"));
+                         "1000000.000000 MN, the rocket's maximum)"));
         bus.deliver({1, -1e300}, 3.0, rocket, 1e12, true);
         QCOMPARE(QString::fromStdString(bus.log().back().text),
                  QString("3.000s: change of the thrust magnitude: -1e+300 MN (clamped to 0.000000 "
-                         "MN)"));
+                         "MN, no thrust below zero)"));
     }
 
     void thrustWithAnEmptyTankIsRejected() {
