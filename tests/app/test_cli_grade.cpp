@@ -156,7 +156,7 @@ private slots:
         const QString home = dir_.filePath("student");
         const CliResult before = cliWithData({"missions"}, home);
         QCOMPARE(before.exitCode, 0);
-        QVERIFY(before.out.contains(" 1  [ ]  hello-world     Hello world"));
+        QVERIFY(before.out.contains(" 1  [ ]  hello-world      Hello world"));
         QVERIFY(before.out.contains("10  [ ]  frugal-orbit"));
         QVERIFY(before.out.contains("11  [ ]  booster-landing"));
         const CliResult run =
