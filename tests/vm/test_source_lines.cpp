@@ -52,7 +52,8 @@ private slots:
         const std::string_view view = files[0][0];
         for (int i = 0; i < 100; ++i)
             files.push_back(SourceLines::split("x"));
-        QCOMPARE(view.data(), files[0][0].data());
+        QCOMPARE(static_cast<const void*>(view.data()),
+                 static_cast<const void*>(files[0][0].data()));
         QCOMPARE(std::string(view), std::string("ab"));
     }
 
