@@ -5,8 +5,8 @@
 #pragma once
 
 #include "pl0/ast.h"
-#include "vm/source_lines.h"
 #include "vm/assembler_text.h"
+#include "vm/source_lines.h"
 
 #include <cassert>
 #include <optional>

@@ -50,7 +50,8 @@ class TestShippedPrograms : public QObject {
 private slots:
     void everyShippedProgramHasNoWarnings() {
         const std::vector<fs::path> files = shippedPrograms();
-        QVERIFY2(files.size() >= 29, qPrintable(QString::number(files.size()))); // 15 + 3 + 11 as shipped
+        QVERIFY2(files.size() >= 29,
+                 qPrintable(QString::number(files.size()))); // 15 + 3 + 11 as shipped
         for (const fs::path& path : files) {
             const vm::Program program = pl0::assembleProgram(
                 readText(path), vm::fileOptions(path, {sourceDir() / "programs/lib"}));
