@@ -4,11 +4,11 @@
 #include "engine/physics/units.h"
 #include "vm/isa.h"
 #include "vm/memory_map.h"
+#include "vm/operand_decoder.h"
 
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <cstring>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -21,13 +21,6 @@ std::string figure(double value) {
     std::ostringstream text;
     text << value; // "30", "0.5": as a student writes them
     return text.str();
-}
-
-template <typename T>
-T load(const std::vector<std::uint8_t>& image, std::size_t at) {
-    T value{};
-    if (at + sizeof value <= image.size()) std::memcpy(&value, image.data() + at, sizeof value);
-    return value;
 }
 
 } // namespace
@@ -57,26 +50,24 @@ std::vector<vm::Diagnostic> thrustLimitWarnings(const vm::Program& program, doub
         if (span.address != next || labels.count(span.address) != 0 || !span.isCode) forget();
         next = span.address + span.size;
         if (!span.isCode || span.address >= program.image.size()) continue;
-        const vm::InstructionInfo* info = vm::instructionByOpcode(program.image[span.address]);
-        if (info == nullptr || static_cast<std::uint32_t>(info->size()) != span.size) {
+        // The VM's own reading of the bytes (vm/operand_decoder.h), so the check and the run
+        // agree about every operand.
+        const vm::DecodedInstruction d = vm::decodeInstruction(program.image.data() + span.address,
+                                                               program.image.size() - span.address);
+        if (!d.ok() || static_cast<std::uint32_t>(d.size) != span.size) {
             forget();
             continue;
         }
-        const std::uint8_t a = load<std::uint8_t>(program.image, span.address + 1);
-        if (a >= vm::kRegisterCount) {
-            forget();
-            continue;
-        }
-        switch (info->opcode) {
+        const std::uint8_t a = d.registers[0];
+        switch (d.info->opcode) {
         case vm::Opcode::Set:
-            ints[a] = load<std::uint32_t>(program.image, span.address + 2);
+            ints[a] = d.word;
             break;
         case vm::Opcode::Fset:
-            floats[a] = load<double>(program.image, span.address + 2);
+            floats[a] = d.value;
             break;
         case vm::Opcode::Cmd: {
-            const std::uint8_t b = load<std::uint8_t>(program.image, span.address + 2);
-            if (b >= vm::kRegisterCount) break;
+            const std::uint8_t b = d.registers[1];
             const bool thrust = ints[a] == static_cast<std::uint32_t>(vm::CommandCode::CMD_THRUST);
             if (thrust && floats[b] && *floats[b] > max_MN) {
                 vm::Diagnostic d;
