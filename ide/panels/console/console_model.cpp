@@ -30,26 +30,17 @@ void ConsoleModel::clear() {
 
 void ConsoleModel::setShown(std::size_t finished, const QString& pending, double pending_s) {
     const int before = rowCount();
-    const bool hadPending = !pending_.isEmpty();
-    const std::size_t wasFinished = finished_;
+    const int after = static_cast<int>(finished) + (pending.isEmpty() ? 0 : 1);
+    // Appending is the common case while running: insert the new rows; anything else resets.
+    const bool appends = finished >= finished_ && pending_.isEmpty();
+    const bool inserts = appends && after > before;
+    if (inserts) beginInsertRows({}, before, after - 1);
+    if (!appends) beginResetModel();
     finished_ = finished;
     pending_ = pending;
     pending_s_ = pending_s;
-    // Appending is the common case while running: insert the new rows; anything else resets.
-    if (finished >= wasFinished && !hadPending) {
-        const int after = rowCount();
-        if (after > before) {
-            finished_ = wasFinished;
-            pending_.clear();
-            beginInsertRows({}, before, after - 1);
-            finished_ = finished;
-            pending_ = pending;
-            endInsertRows();
-        }
-        return;
-    }
-    beginResetModel();
-    endResetModel();
+    if (inserts) endInsertRows();
+    if (!appends) endResetModel();
 }
 
 QString ConsoleModel::text(int row) const {
