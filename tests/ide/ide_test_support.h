@@ -9,13 +9,20 @@
 #include <QCoreApplication>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QTemporaryDir>
 
 namespace ofs::ide::test {
 
 inline void isolateSettings() {
     QStandardPaths::setTestModeEnabled(true);
     QCoreApplication::setOrganizationName(QStringLiteral("OFS-tests"));
-    QCoreApplication::setApplicationName(QStringLiteral("ofs-tests"));
+    // One settings file per test process: ctest runs the IDE suites side by side, and a shared
+    // file let one suite's settings (the programs folder, say) leak into another's window.
+    QCoreApplication::setApplicationName(
+        QStringLiteral("ofs-tests-%1").arg(QCoreApplication::applicationPid()));
+    // ... and the file in a folder of its own that goes when the process ends.
+    static QTemporaryDir settingsDir;
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir.path());
     QSettings().clear();
 }
 
