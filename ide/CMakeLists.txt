@@ -13,6 +13,7 @@ add_library(ofs_ide STATIC
   window_docks.cpp
   window_actions.cpp
   status_fields.cpp
+  wrapping_label.cpp
   manual_flight.cpp
   theme.cpp
   icons.cpp

@@ -7,6 +7,7 @@
 #include "ide/debugger/pl0_debug_controls.h"
 #include "ide/editor/code_editor.h"
 #include "ide/editor/editor_dock.h"
+#include "ide/editor/editor_tabs.h"
 #include "ide/editor/generated_assembly.h"
 #include "ide/editor/way_back_bar.h"
 #include "ide/missions/mission_controller.h"
@@ -25,10 +26,14 @@
 #include "ide/panels/registers/registers_model.h"
 #include "ide/panels/telemetry/telemetry_dock.h"
 #include "ide/panels/variables/variables_dock.h"
+#include "ide/theme.h"
 
+#include <QAction>
+#include <QFontMetrics>
 #include <QLayout>
 #include <QMainWindow>
 #include <QStyle>
+#include <QTimer>
 
 #include <algorithm>
 
@@ -90,6 +95,7 @@ void WindowDocks::placeDefault() {
     // split of a tabbed dock would be one more tab); shown from the View menu.
     w->splitDockWidget(editor, pl0Debug_->assemblyDock(), Qt::Horizontal);
     pl0Debug_->assemblyDock()->hide();
+    keepEditorWidthBeside(pl0Debug_->assemblyDock());
     w->addDockWidget(Qt::LeftDockWidgetArea, programs_->dock());
     w->tabifyDockWidget(editor, programs_->dock());
     editor->raise();
@@ -109,6 +115,84 @@ void WindowDocks::placeDefault() {
     w->addDockWidget(Qt::RightDockWidgetArea, missions_->dock());
     w->tabifyDockWidget(registers_, missions_->dock());
     registers_->raise();
+}
+
+// Shown beside the editor, a dock takes its width from the 3D view and then from the
+// right-hand column, never from the editor: the source keeps the columns it had (the generated
+// assembly is read beside it, not instead). Hidden again, both get their widths back.
+void WindowDocks::keepEditorWidthBeside(QDockWidget* beside) {
+    QDockWidget* editor = editor_->dock();
+    QDockWidget* right = registers_;
+    connect(beside->toggleViewAction(), &QAction::toggled, this,
+            [this, editor, beside, right](bool on) {
+                if (beside->isFloating() || !editor->isVisible()) return;
+                if (on) widthsBefore_ = {editor->width(), right->width()};
+                if (widthsBefore_.first <= 0) return;
+                // Once the layout has the dock in or out (that happens on the next turn).
+                QTimer::singleShot(0, this, [this, editor, beside, right, on] {
+                    if (on)
+                        showBeside(editor, beside);
+                    else
+                        context_.window->resizeDocks({editor, right},
+                                                     {widthsBefore_.first, widthsBefore_.second},
+                                                     Qt::Horizontal);
+                });
+            });
+}
+
+// The room comes first from the editor's columns past the 80th, then from the 3D view down to
+// what its column needs (the Plots dock below it), then from the right-hand column down to its
+// minimum; the assembly gets its longest lines where that is enough, else what there is.
+void WindowDocks::showBeside(QDockWidget* editor, QDockWidget* beside) {
+    QDockWidget* right = registers_;
+    const QFontMetrics metrics(monospaceFont());
+    const int past80 = editorColumnsPast80();
+    QWidget* centre = context_.window->centralWidget();
+    const int centreSpare =
+        std::max(0, centre->width() - std::max(centre->minimumSizeHint().width(),
+                                               widestMinimum(Qt::BottomDockWidgetArea)));
+    const int rightSpare =
+        right->isVisible() ? std::max(0, right->width() - widestMinimum(Qt::RightDockWidgetArea))
+                           : 0;
+    const int wanted = std::clamp(past80 + centreSpare + rightSpare,
+                                  metrics.horizontalAdvance(QString(kBesideMinColumns, u'0')),
+                                  metrics.horizontalAdvance(QString(kBesideColumns, u'0')));
+    QList<QDockWidget*> docks{editor, beside};
+    QList<int> widths{widthsBefore_.first - past80, wanted};
+    if (right->isVisible()) {
+        docks << right;
+        widths << right->width() - std::clamp(wanted - past80 - centreSpare, 0, rightSpare);
+    }
+    context_.window->resizeDocks(docks, widths, Qt::Horizontal);
+}
+
+// The widest minimum of the docks in `area`, tabbed ones too: the area is no narrower.
+int WindowDocks::widestMinimum(Qt::DockWidgetArea area) const {
+    int widest = 0;
+    for (QDockWidget* d : docks())
+        if (!d->isHidden() && !d->isFloating() && context_.window->dockWidgetArea(d) == area)
+            widest = std::max(widest, d->minimumSizeHint().width());
+    return widest;
+}
+
+// How many pixels of the current editor's text area are past its 80th column (0 if fewer).
+int WindowDocks::editorColumnsPast80() const {
+    CodeEditor* e = context_.editors ? context_.editors->currentEditor() : nullptr;
+    if (!e) return 0;
+    const long columns80 =
+        e->SendScintilla(QsciScintillaBase::SCI_TEXTWIDTH, QsciScintillaBase::STYLE_DEFAULT,
+                         QByteArray(80, '0').constData());
+    int margins = 0;
+    for (int m = 0; m < 3; ++m)
+        margins += e->marginWidth(m);
+    return std::max(0, e->viewport()->width() - margins - static_cast<int>(columns80));
+}
+
+// The editor dock's width for `columns` columns of code beside its margins and scroll bar.
+int WindowDocks::editorWidthFor(int columns) const {
+    return QFontMetrics(monospaceFont()).horizontalAdvance(QString(columns, u'0')) +
+           QFontMetrics(monospaceFont(9)).horizontalAdvance(QStringLiteral("00000")) + 2 * 16 +
+           context_.window->style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 24;
 }
 
 void WindowDocks::raiseDefaultTabs() {
@@ -142,10 +226,7 @@ void WindowDocks::applyDefaultSizes(int centreMin) {
     const int w = window->width(), h = window->height();
     const int right = std::clamp(memory_->hexWidthHint(), w * 32 / 100, w * 40 / 100);
     // The editor shows 80 columns (and the margins) where the window is wide enough.
-    const int columns80 =
-        QFontMetrics(monospaceFont()).horizontalAdvance(QString(80, u'0')) +
-        QFontMetrics(monospaceFont(9)).horizontalAdvance(QStringLiteral("00000")) + 2 * 16 +
-        window->style()->pixelMetric(QStyle::PM_ScrollBarExtent) + 24;
+    const int columns80 = editorWidthFor(80);
     // What the 3D view needs in the middle is the limit.
     const int spare = w - right - std::max(centreMin, w * 22 / 100);
     const int editorWidth = std::clamp(columns80, w * 31 / 100, std::max(w * 31 / 100, spare));

@@ -11,6 +11,7 @@
 #include <QObject>
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 class QDockWidget;
@@ -67,6 +68,16 @@ private:
     }
     DockController* addBasic(std::unique_ptr<BasicDockController> controller);
     void placeDefault();
+    void keepEditorWidthBeside(QDockWidget* beside);
+    // The generated assembly's width when shown: its longest lines (an instruction and a label).
+    static constexpr int kBesideColumns = 36;
+    static constexpr int kBesideMinColumns = 24;
+    void showBeside(QDockWidget* editor, QDockWidget* beside);
+    [[nodiscard]] int editorWidthFor(int columns) const;
+    [[nodiscard]] int editorColumnsPast80() const;
+    [[nodiscard]] int widestMinimum(Qt::DockWidgetArea area) const;
+    // The editor's and the right-hand column's widths before the assembly was shown.
+    std::pair<int, int> widthsBefore_{0, 0};
 
     WindowContext context_;
     std::vector<DockController*> controllers_;

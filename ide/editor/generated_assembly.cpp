@@ -29,8 +29,9 @@ GeneratedAssemblyView::GeneratedAssemblyView(QWidget* parent)
     markerDefine(Background, SourceLineMarker);
     SendScintilla(SCI_SETSCROLLWIDTH, 1);
     SendScintilla(SCI_SETSCROLLWIDTHTRACKING, 1);
-    // Wide enough for an instruction and its operands, and most of a PL/0 line's comment.
-    setMinimumWidth(QFontMetrics(monospaceFont()).horizontalAdvance(QString(34, u'0')));
+    // Wide enough for an instruction and its operands (the window gives it more where the 3D
+    // view can spare it: ide/window_docks.cpp).
+    setMinimumWidth(QFontMetrics(monospaceFont()).horizontalAdvance(QString(24, u'0')));
     setTheme(Theme::Light);
     setText(textFor(nullptr));
 }

@@ -13,6 +13,8 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 namespace ofs::ide {
 
 namespace {
@@ -36,6 +38,31 @@ QString bestColumn(const MissionScore& score, std::optional<double> now,
     const bool better = score.higherIsBetter ? *now > old : *now < old;
     return better ? QObject::tr("new best (was %1)").arg(scoreText(score.measure, old))
                   : QObject::tr("best %1").arg(scoreText(score.measure, old));
+}
+
+constexpr int kWhatColumnMin_px = 220;
+constexpr int kWhatColumnMax_px = 420;
+
+// The figures' columns fit their texts; the objectives' column takes the rest and wraps.
+void fitColumns(QTableWidget* table) {
+    QHeaderView* header = table->horizontalHeader();
+    header->setSectionResizeMode(0, QHeaderView::Stretch);
+    header->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+    header->setSectionResizeMode(2, QHeaderView::ResizeToContents);
+    table->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+}
+
+// Wide enough for both figures' columns whole and the objectives at a readable width.
+int dialogWidth(QTableWidget* table) {
+    const auto widest = [table](int column) {
+        int width = table->horizontalHeader()->sectionSizeHint(column);
+        for (int row = 0; row < table->rowCount(); ++row)
+            width = std::max(
+                width,
+                table->fontMetrics().horizontalAdvance(table->item(row, column)->text()) + 16);
+        return width;
+    };
+    return std::clamp(widest(0), kWhatColumnMin_px, kWhatColumnMax_px) + widest(1) + widest(2) + 64;
 }
 
 } // namespace
@@ -64,7 +91,10 @@ MissionResultDialog::MissionResultDialog(const Mission& mission, const MissionPr
     table_->setHorizontalHeaderLabels({tr("What"), tr("This flight"), tr("Personal best")});
     table_->verticalHeader()->hide();
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    table_->horizontalHeader()->setStretchLastSection(true);
+    // The objective's text wraps in its column; the two figures' columns are as wide as their
+    // longest text, so "new best (was 0.200 t)" is never cut.
+    table_->setWordWrap(true);
+    table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     for (std::size_t i = 0; i < mission.objectives.size() && i < kMaxMissionObjectives; ++i)
         addRow(
             table_, QString::fromStdString(mission.objectives[i].text),
@@ -80,7 +110,7 @@ MissionResultDialog::MissionResultDialog(const Mission& mission, const MissionPr
     }
     if (mission.scores.empty())
         addRow(table_, tr("Score"), tr("this mission is not scored"), QString());
-    table_->resizeColumnsToContents();
+    fitColumns(table_);
 
     auto* buttons = new QHBoxLayout;
     buttons->addStretch(1);
@@ -92,7 +122,7 @@ MissionResultDialog::MissionResultDialog(const Mission& mission, const MissionPr
     column->addWidget(heading);
     column->addWidget(table_, 1);
     column->addLayout(buttons);
-    resize(620, 320);
+    resize(dialogWidth(table_), 340);
 
     connect(close_, &QPushButton::clicked, this, &QDialog::accept);
     connect(next_, &QPushButton::clicked, this, [this] {

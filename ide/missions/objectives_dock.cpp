@@ -3,6 +3,7 @@
 
 #include "ide/missions/objectives_model.h"
 #include "ide/theme.h"
+#include "ide/wrapping_label.h"
 
 #include "engine/physics/units.h"
 
@@ -59,10 +60,11 @@ QString failureConditions(const Mission& mission) {
 
 ObjectivesDock::ObjectivesDock(QWidget* parent)
     : QDockWidget(tr("Mission"), parent), model_(new ObjectivesModel(this)), title_(new QLabel),
-      status_(new QLabel), banner_(new QFrame), bannerText_(new QLabel),
+      status_(new QLabel), banner_(new QFrame), bannerText_(new WrappingLabel),
       stepBack_(new QPushButton(tr("Step Back"))), refly_(new QPushButton(tr("Re-fly from Here"))),
       briefing_(new QPushButton(tr("Briefing…"))), leave_(new QPushButton(tr("Leave"))),
-      table_(new QTableView), failures_(new QLabel), empty_(new QLabel), body_(new QWidget) {
+      table_(new QTableView), failures_(new WrappingLabel), empty_(new WrappingLabel),
+      body_(new QWidget) {
     setObjectName(QStringLiteral("missionDock"));
     title_->setObjectName(QStringLiteral("missionTitle"));
     status_->setObjectName(QStringLiteral("missionStatus"));
@@ -120,6 +122,10 @@ ObjectivesDock::ObjectivesDock(QWidget* parent)
     table_->horizontalHeader()->resizeSection(
         ObjectivesModel::MetColumn,
         fontMetrics().horizontalAdvance(QStringLiteral("held 9,999 of 9,999 s")) + 24);
+    // An objective's text wraps, its row as high as it needs, rather than being cut short.
+    table_->setWordWrap(true);
+    table_->setTextElideMode(Qt::ElideNone);
+    table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     failures_->setWordWrap(true);
     failures_->setTextFormat(Qt::RichText);
 

@@ -14,6 +14,7 @@
 #include "ide/panels/registers/registers_dock.h"
 #include "ide/panels/telemetry/telemetry_dock.h"
 #include "ide/sim/sim_backend.h"
+#include "ide/theme.h"
 #include "ide/view3d/flight_view.h"
 #include "tests/ide/ide_test_support.h"
 #include "tests/ide/modal_dialogs.h"
@@ -621,6 +622,20 @@ private slots:
         w.resize(1600, 860);
         QTest::qWait(100);
         QVERIFY(shows80Columns(e));
+        // The generated assembly beside it (Ctrl+Shift+A) takes its room from the 3D view and
+        // the right-hand column: the editor keeps its 80 columns. Hidden, all is as it was.
+        QDockWidget* assembly = w.findChild<QDockWidget*>(QStringLiteral("generatedAssemblyDock"));
+        QVERIFY(assembly && assembly->isHidden());
+        const int editorWidth = w.editorDock()->width();
+        QTest::keyClick(e, Qt::Key_A, Qt::ControlModifier | Qt::ShiftModifier);
+        QTRY_VERIFY(assembly->isVisible());
+        QTest::qWait(100);
+        QVERIFY(shows80Columns(e));
+        QVERIFY(assembly->width() >=
+                QFontMetrics(monospaceFont()).horizontalAdvance(QString(24, u'0')));
+        QTest::keyClick(e, Qt::Key_A, Qt::ControlModifier | Qt::ShiftModifier);
+        QTRY_VERIFY(assembly->isHidden());
+        QTRY_COMPARE(w.editorDock()->width(), editorWidth);
         // Handles between the docks wide enough to grab.
         QVERIFY(w.style()->pixelMetric(QStyle::PM_DockWidgetSeparatorExtent, nullptr, &w) >= 6);
     }

@@ -319,6 +319,28 @@ private slots:
         QVERIFY(dock(w)->bannerText()->text().contains(QStringLiteral("was not met by 60.000 s")));
         QCOMPARE(cell(w, 0, ObjectivesModel::MarkColumn), QStringLiteral("✗"));
         QVERIFY(!w.missions()->resultDialog());
+        // However narrow the dock, the reason is shown whole: the banner grows as it wraps.
+        w.resizeDocks({dock(w)}, {260}, Qt::Horizontal);
+        QTRY_VERIFY(dock(w)->bannerText()->width() < 240);
+        QLabel* reason = dock(w)->bannerText();
+        QTRY_VERIFY2(reason->height() >= reason->heightForWidth(reason->width()),
+                     qPrintable(QStringLiteral("%1 px for %2")
+                                    .arg(reason->height())
+                                    .arg(reason->heightForWidth(reason->width()))));
+        // The objective's text wraps in its row, whole.
+        QTableView* objectives =
+            dock(w)->findChild<QTableView*>(QStringLiteral("missionObjectives"));
+        const QModelIndex objective =
+            objectives->model()->index(0, ObjectivesModel::ObjectiveColumn);
+        const QString text = objective.data().toString();
+        const int column = objectives->columnWidth(ObjectivesModel::ObjectiveColumn);
+        QVERIFY(objectives->fontMetrics().horizontalAdvance(text) > column); // it must wrap
+        QTRY_VERIFY(objectives->rowHeight(0) >=
+                    objectives->fontMetrics()
+                        .boundingRect(QRect(0, 0, column - 8, 1000), Qt::TextWordWrap, text)
+                        .height());
+        if (qEnvironmentVariableIsSet("OFS_TEST_GRAB"))
+            w.grab().save(QStringLiteral("/tmp/banner-narrow.png"));
 
         QTest::mouseClick(dock(w)->stepBackButton(), Qt::LeftButton);
         QVERIFY(QTest::qWaitFor([&] { return !dock(w)->banner()->isVisible(); }, 10000));
@@ -407,6 +429,22 @@ private slots:
         QCOMPARE(worse.table()->item(row, 2)->text(), QStringLiteral("best 0.200 t"));
         QCOMPARE(worse.table()->item(row + 1, 2)->text(),
                  QStringLiteral("new best (was 280 bytes)"));
+        // Shown, no text is cut: the figures' columns hold their longest text whole, and the
+        // objectives wrap.
+        better.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&better));
+        for (int r = 0; r < better.table()->rowCount(); ++r)
+            for (int c = 1; c < 3; ++c) {
+                const QString text = better.table()->item(r, c)->text();
+                QVERIFY2(better.table()->fontMetrics().horizontalAdvance(text) <
+                             better.table()->columnWidth(c),
+                         qPrintable(text));
+            }
+        const int tableWidth = better.table()->columnWidth(0) + better.table()->columnWidth(1) +
+                               better.table()->columnWidth(2);
+        QVERIFY(tableWidth <= better.table()->viewport()->width());
+        if (qEnvironmentVariableIsSet("OFS_TEST_GRAB"))
+            better.grab().save(QStringLiteral("/tmp/result-dialog.png"));
         MissionResultDialog first(*mission, progress, {0.1, 260}, std::nullopt, true);
         QCOMPARE(first.table()->item(row, 2)->text(),
                  QStringLiteral("first: 0.100 t is your best"));
