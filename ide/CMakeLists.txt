@@ -23,6 +23,7 @@ add_library(ofs_ide STATIC
   editor/completion.cpp
   editor/editor_dock.cpp
   editor/pl0_lexer.cpp
+  editor/pl0_strings.cpp
   editor/generated_assembly.cpp
   editor/hover_text.cpp
   editor/editor_tabs.cpp

@@ -10,6 +10,7 @@
 #include "ide/editor/completion.h"
 #include "ide/editor/hover_text.h"
 #include "ide/editor/pl0_lexer.h"
+#include "ide/editor/pl0_strings.h"
 #include "pl0/compiler.h"
 
 #include <Qsci/qscistyle.h>
@@ -347,6 +348,7 @@ void CodeEditor::setTheme(Theme theme) {
     markerDefine(markerImage(c.warning, QLatin1Char('!'), true), RuntimeWarningMarker);
     setIndicatorForegroundColor(c.error, ErrorIndicator);
     setIndicatorForegroundColor(c.warning, WarningIndicator);
+    definePl0StringIndicator(*this, StringIndicator, c.string);
     SendScintilla(SCI_STYLESETFORE, kFaultAnnotationStyle, c.error);
     SendScintilla(SCI_STYLESETBACK, kFaultAnnotationStyle,
                   theme == Theme::Dark ? QColor(0x3a, 0x1a, 0x1a) : QColor(0xff, 0xee, 0xee));
@@ -369,10 +371,13 @@ void CodeEditor::runAssembler() {
     // The tab's language chooses the compiler, not the file's name.
     if (filePath_.isEmpty() && isPl0()) options.fileName = "untitled.pl0";
     if (isPl0()) {
-        pl0_ = std::make_shared<const pl0::Pl0Program>(pl0::build(text().toStdString(), options));
+        const std::string source = text().toStdString();
+        pl0_ = std::make_shared<const pl0::Pl0Program>(pl0::build(source, options));
         program_ = pl0_->program;
+        markPl0Strings(*this, StringIndicator, source);
     } else {
         pl0_.reset();
+        clearPl0Strings(*this, StringIndicator);
         program_ = pl0::assembleProgram(text().toStdString(), options);
         // The scenario's rocket is the IDE's to know: its thrust check joins the assembler's.
         for (vm::Diagnostic& d : thrustLimitWarnings(program_, thrustLimit_N_))

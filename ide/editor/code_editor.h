@@ -41,7 +41,7 @@ public:
         DisabledBreakpointMarker = 7, // hollow: kept, with its condition, but not stopping
         RuntimeWarningMarker = 10,    // the flight warned here (a clamped command)
     };
-    enum IndicatorId { ErrorIndicator = 8, WarningIndicator = 9 };
+    enum IndicatorId { ErrorIndicator = 8, WarningIndicator = 9, StringIndicator = 10 };
     static constexpr int kAssembleDelayMs = 300; // long enough not to flicker while typing
 
     explicit CodeEditor(QWidget* parent = nullptr);

@@ -205,6 +205,34 @@ private slots:
         QVERIFY(e.text().contains(QStringLiteral("halt ; done")));
     }
 
+    // A PL/0 string is drawn in the string colour; the same quotes inside a comment are not.
+    void pl0StringsAreColouredAndCommentsAreNot() {
+        CodeEditor e;
+        e.setPl0(true);
+        e.resize(600, 300);
+        e.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&e));
+        e.setFocus();
+        QTest::keyClicks(&e,
+                         QStringLiteral("begin { \"not\" } print(\"x is \\\"one\\\"\", 1) end."));
+        // Coloured when the tab compiles, as the typing pauses.
+        QTRY_VERIFY_WITH_TIMEOUT(e.pl0Program() && e.program().ok(), 5000);
+        const auto coloured = [&](const QString& inside) {
+            const int at = static_cast<int>(e.text().toUtf8().indexOf(inside.toUtf8()));
+            return e.SendScintilla(QsciScintillaBase::SCI_INDICATORVALUEAT,
+                                   CodeEditor::StringIndicator, at) != 0;
+        };
+        QVERIFY(coloured(QStringLiteral("x is")));
+        QVERIFY(coloured(QStringLiteral("one"))); // past the escaped quote: still the string
+        QVERIFY(!coloured(QStringLiteral("not")));
+        QVERIFY(!coloured(QStringLiteral("print")));
+        QVERIFY(!coloured(QStringLiteral(", 1")));
+        // An assembly tab has no PL/0 strings.
+        e.setPl0(false);
+        e.assembleNow();
+        QVERIFY(!coloured(QStringLiteral("x is")));
+    }
+
     void marginClickTogglesBreakpoint() {
         CodeEditor e;
         e.resize(600, 300);
