@@ -24,6 +24,7 @@ add_library(ofs_engine STATIC
   physics/place_text.cpp
   physics/rocket.cpp
   physics/scenario.cpp
+  physics/turning_planet.cpp
   flight/bus.cpp
   flight/console.cpp
   flight/digest.cpp

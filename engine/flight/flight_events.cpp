@@ -38,13 +38,28 @@ std::string impactText(const Impact& impact) {
 
 } // namespace
 
+// An impact on the planet, on its turning surface: the place below at the moment of the
+// impact, and the speed relative to the ground.
+Impact Simulation::planetImpact(double tickStart, double heightBefore, double heightAfter,
+                                const glm::dvec3& position, const glm::dvec3& velocity) const {
+    Impact impact = impactInStep(tickStart, heightBefore, heightAfter, position, velocity);
+    if (!scenario_.planet.rotates) return impact;
+    const double fraction = (impact.time_s - tickStart) / kTickSeconds;
+    const glm::dvec3 where = position - (1.0 - fraction) * kTickSeconds * velocity;
+    const LatLon place = model_.surfacePlace(where, impact.time_s);
+    impact.latitude_deg = place.latitude_deg;
+    impact.longitude_deg = place.longitude_deg;
+    impact.speed_mps = glm::length(velocity - model_.groundVelocity(where));
+    return impact;
+}
+
 void Simulation::recordStageImpacts(double tickStart) {
     if (!loop_.stack) return;
     for (SpentStage& spent : loop_.stack->spent) {
         if (spent.impact) continue;
         const double altitude = model_.altitude(spent.position_m);
         if (altitude <= 0.0) {
-            const Impact impact = impactInStep(tickStart, spent.lastAltitude_m, altitude,
+            const Impact impact = planetImpact(tickStart, spent.lastAltitude_m, altitude,
                                                spent.position_m, spent.velocity_mps);
             spent.impact = impact;
             addEvent(EventKind::StageImpact, impact.time_s,
@@ -139,7 +154,7 @@ void Simulation::recordEvents() {
     const double floor = loop_.ground ? -kGroundBackstop_m : 0.0;
     if (altitude <= floor) {
         // The surface was crossed inside this step: place the impact where, linearly.
-        endInImpact(impactInStep(tickStart, loop_.lastAltitude_m - floor, altitude - floor,
+        endInImpact(planetImpact(tickStart, loop_.lastAltitude_m - floor, altitude - floor,
                                  loop_.rocket.position_m, loop_.rocket.velocity_mps),
                     "impact at ");
     }
@@ -181,7 +196,12 @@ void Simulation::endInImpact(const Impact& impact, const char* what) {
 }
 
 void Simulation::touchDown(const TouchdownMotion& motion) {
-    const Landing touchdown = measureTouchdown(motion);
+    Landing touchdown = measureTouchdown(motion);
+    if (scenario_.planet.rotates) {
+        const LatLon place = model_.surfacePlace(motion.position_m, motion.time_s);
+        touchdown.latitude_deg = place.latitude_deg;
+        touchdown.longitude_deg = place.longitude_deg;
+    }
     // It stands only while its centre of mass is over its base (the lowest attached stage's).
     const std::vector<StageSpec>& stages = scenario_.rocket.stages;
     const MassProperties mass = massProperties(stages, activeStage(), loop_.rocket.propellant_kg);
@@ -201,7 +221,7 @@ void Simulation::touchDown(const TouchdownMotion& motion) {
     ++ground.landings;
     ground.lastLanding = touchdown;
     loop_.rocket.onPad = true;
-    loop_.rocket.velocity_mps = glm::dvec3(0.0);
+    loop_.rocket.velocity_mps = model_.groundVelocity(loop_.rocket.position_m);
     if (loop_.attitude) loop_.attitude->angularVelocity_radps = glm::dvec3(0.0); // it stands
     loop_.lastRadialSpeed = 0.0;
     loop_.lastAltitude_m = model_.altitude(loop_.rocket.position_m);

@@ -6,6 +6,7 @@
 
 #include "engine/physics/attitude_dynamics.h"
 #include "engine/physics/mass_properties.h"
+#include "engine/physics/turning_planet.h"
 #include "engine/physics/verlet.h"
 
 #include <glm/geometric.hpp>
@@ -35,12 +36,16 @@ void Simulation::advancePhysics() {
     if (loop_.rocket.onPad) {
         // The pad pushes back until the thrust's upward part exceeds the weight.
         // (Where it landed, in contact mode, the local up.)
-        const glm::dvec3 up = loop_.ground ? glm::normalize(loop_.rocket.position_m) : loop_.padUp;
+        // (On a turning planet, the pad's up now.)
+        const glm::dvec3 up = loop_.ground || scenario_.planet.rotates
+                                  ? glm::normalize(loop_.rocket.position_m)
+                                  : loop_.padUp;
         held = glm::dot(thrustVector, up) <= midMass * glm::length(loop_.gravityHere);
         if (!held) {
             loop_.rocket.onPad = false;
             notes_.liftOff = true;
         }
+        if (held && scenario_.planet.rotates) turnWithGround();
     }
     if (!held) {
         const glm::dvec3 nonGravity = (thrustVector + loop_.surroundings.drag_N) / midMass;
@@ -80,6 +85,20 @@ void Simulation::advancePhysics() {
         loop_.rocket.thrust_N = 0.0;
         notes_.ranDry = true;
     }
+}
+
+// A rocket held by the ground (on the pad, or landed) turns with it over the tick: its place and
+// its attitude turn about the pole by ω h, and it moves at the ground's speed there.
+void Simulation::turnWithGround() {
+    const double angle = scenario_.planet.rotationRate_radps * kTickSeconds;
+    // Its distance from the centre kept as it was: the rounding of a turn repeated every tick
+    // would otherwise lift or sink it by some 0.1 mm an hour.
+    const glm::dvec3 turned = turnedAboutPole(loop_.rocket.position_m, angle);
+    loop_.rocket.position_m = turned * (glm::length(loop_.rocket.position_m) / glm::length(turned));
+    loop_.rocket.velocity_mps = model_.groundVelocity(loop_.rocket.position_m);
+    loop_.rocket.orientation =
+        glm::normalize(glm::angleAxis(angle, glm::dvec3(0.0, 1.0, 0.0)) * loop_.rocket.orientation);
+    loop_.gravityHere = model_.gravity(loop_.rocket.position_m, ticksToSeconds(loop_.tick + 1));
 }
 
 // One tick of verletTick through PhysicsWorld::step, turning under a torque with `turning`.

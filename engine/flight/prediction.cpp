@@ -76,10 +76,15 @@ RunOut predictRunOut(const PhysicsModel& model, const StateVector& state, double
         if (altitude1 <= 0.0) {
             const double fraction = altitude > altitude1 ? altitude / (altitude - altitude1) : 1.0;
             const glm::dvec3 where = r + fraction * (r1 - r);
-            const LatLon place = latLonOf(where);
+            const double when = time_s + t + fraction * dt;
+            // On the turning surface, at the ground's speed there.
+            const LatLon place = model.surfacePlace(where, when);
             const glm::dvec3 velocity = v + fraction * (v1 - v);
-            out.impact = Impact{time_s + t + fraction * dt, glm::length(velocity),
-                                place.latitude_deg, place.longitude_deg};
+            const glm::dvec3 relative = model.planet().rotates
+                                            ? velocity - model.groundVelocity(where)
+                                            : velocity;
+            out.impact =
+                Impact{when, glm::length(relative), place.latitude_deg, place.longitude_deg};
             out.path.push_back({out.impact->time_s, where});
             out.final = {where, velocity};
             return out;

@@ -5,6 +5,7 @@
 
 #include "engine/physics/attitude_dynamics.h"
 #include "engine/physics/place_text.h"
+#include "engine/physics/turning_planet.h"
 
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -28,7 +29,8 @@ Readout Simulation::makeReadout(const Surroundings& air) const {
     r.thrustAxis = loop_.rocket.thrustAxis();
     r.commandedRotation_deg = loop_.rocket.commandedRotation_deg;
     r.altitude_m = air.altitude_m;
-    r.speed_mps = air.speed_mps;
+    r.speed_mps = glm::length(loop_.rocket.velocity_mps);
+    r.surfaceSpeed_mps = air.speed_mps; // through the air, which turns with the ground
     r.verticalSpeed_mps = glm::dot(loop_.rocket.position_m, loop_.rocket.velocity_mps) /
                           glm::length(loop_.rocket.position_m);
     r.mass_kg = mass_kg();
@@ -46,13 +48,18 @@ Readout Simulation::makeReadout(const Surroundings& air) const {
     r.mach = air.mach;
     r.nonGravitationalAccel_mps2 =
         glm::length(thrustDirection() * loop_.rocket.thrust_N + air.drag_N) / r.mass_kg;
-    const LatLon place = latLonOf(loop_.rocket.position_m);
+    const LatLon place = model_.surfacePlace(loop_.rocket.position_m, r.time_s);
     r.latitude_deg = place.latitude_deg;
     r.longitude_deg = place.longitude_deg;
     // The angle from the start's ground point by atan2 of sine and cosine: exact near zero too.
+    // On a turning planet that point has turned with it since t = 0.
     const glm::dvec3 up = glm::normalize(loop_.rocket.position_m);
+    const glm::dvec3 padUp =
+        scenario_.planet.rotates
+            ? turnedAboutPole(loop_.padUp, scenario_.planet.rotationRate_radps * r.time_s)
+            : loop_.padUp;
     r.downrange_m = scenario_.planet.radius_m *
-                    std::atan2(glm::length(glm::cross(loop_.padUp, up)), glm::dot(loop_.padUp, up));
+                    std::atan2(glm::length(glm::cross(padUp, up)), glm::dot(padUp, up));
     if (loop_.stack) r.stage = static_cast<std::int64_t>(loop_.stack->active + 1);
     if (loop_.attitude)
         r.bodyRates_degps =

@@ -31,15 +31,19 @@ struct Readout {
     double mach = 0.0;
     double nonGravitationalAccel_mps2 =
         0.0;                    // thrust and drag over mass: what an accelerometer reads
-    double latitude_deg = 0.0;  // of the point below the rocket
+    double latitude_deg = 0.0;  // of the point below the rocket, on the turning surface
     double longitude_deg = 0.0; // east positive, -180..180
-    double downrange_m = 0.0;   // along the surface from the launch site (the start's ground point)
+    double downrange_m = 0.0; // along the surface from the launch site (the start's ground point,
+                              // turning with the planet)
     double moonDistance_m = 0.0; // from the Moon's centre; 0 without a Moon
     // The active (lowest) stage, 1 = bottom; 0: a one-stage rocket. A whole 8-byte word: tests
     // and the ghost run compare readouts byte for byte, and an int would leave padding.
     std::int64_t stage = 0;
     // Attitude that obeys torques: the angular velocity about the body axes; 0 when commanded.
     glm::dvec3 bodyRates_degps{0.0};
+    // The speed relative to the turning surface (and its air); speed_mps itself on a planet
+    // that does not turn.
+    double surfaceSpeed_mps = 0.0;
 };
 
 } // namespace ofs

@@ -4,6 +4,8 @@
 // and restore(), re-fly and the mission evaluated after each tick.
 #include "engine/flight/simulation.h"
 
+#include "engine/physics/turning_planet.h"
+
 #include <algorithm>
 #include <glm/geometric.hpp>
 #include <limits>
@@ -71,10 +73,9 @@ void Simulation::start() {
         loop_.rocket.orientation = orientationPointing(axis);
         loop_.rocket.onPad = false;
     } else {
-        const LaunchSite& site = scenario_.launchSite;
-        loop_.rocket.position_m =
-            surfacePoint(scenario_.planet.radius_m, site.latitude_deg, site.longitude_deg);
-        loop_.rocket.velocity_mps = glm::dvec3(0.0);
+        // On the pad, which turns with the planet: it moves at the ground's speed.
+        loop_.rocket.position_m = sitePoint(scenario_.planet, scenario_.launchSite, 0.0);
+        loop_.rocket.velocity_mps = model_.groundVelocity(loop_.rocket.position_m);
         loop_.rocket.orientation = orientationPointing(loop_.rocket.position_m); // straight up
         loop_.rocket.onPad = true;
     }

@@ -234,6 +234,8 @@ private:
     void openSlice();
     void deliverCommand(); // (3)
     void advancePhysics(); // (4)
+    // On a turning planet, a rocket the ground holds turns with it over the tick (step 4).
+    void turnWithGround();
     // Where the engine pushes: the rocket's axis, or with a dynamic attitude where the gimbal
     // steers it.
     [[nodiscard]] glm::dvec3 thrustDirection() const;
@@ -274,6 +276,11 @@ private:
     void trackMoon(double tickStart, double now);
     // The flight ends in `impact` (step 5): the event "WHAT 0.244 km/s, 29.58°N 40.53°E".
     void endInImpact(const Impact& impact, const char* what);
+    // Where and how fast a body met the planet inside the last step (step 5), on its turning
+    // surface.
+    [[nodiscard]] Impact planetImpact(double tickStart, double heightBefore, double heightAfter,
+                                      const glm::dvec3& position,
+                                      const glm::dvec3& velocity) const;
     // Contact mode, in step (5): the touchdown lands (the ground holds the rocket) or crashes.
     void touchDown(const TouchdownMotion& motion);
 

@@ -54,10 +54,6 @@ std::string grouped(std::uint64_t n) {
 std::string place(double latitude_deg, double longitude_deg) {
     return formatLatLon(latitude_deg, longitude_deg, 2);
 }
-std::string placeOf(const glm::dvec3& position_m) {
-    const LatLon at = latLonOf(position_m);
-    return place(at.latitude_deg, at.longitude_deg);
-}
 
 std::string_view failureKindName(MissionFailureKind kind) {
     switch (kind) {
@@ -295,7 +291,7 @@ std::string rocketLines(const Simulation& sim, const Readout& end) {
                place(impact->latitude_deg, impact->longitude_deg) + "\n";
     else
         out += "  Position      " + printf1("altitude %.3f km, ", km(end.altitude_m)) +
-               placeOf(end.position_m) + "\n";
+               place(end.latitude_deg, end.longitude_deg) + "\n";
     if (const GroundState* ground = sim.ground(); ground && ground->lastLanding) {
         const Landing& l = *ground->lastLanding;
         out += "  Landed        " + printf1("at %.3f s, ", l.time_s) +

@@ -3,6 +3,8 @@
 
 #include "engine/io/resources.h"
 #include "engine/physics/units.h"
+#include "engine/sky/rotation.h"
+#include "engine/sky/sky_frame.h"
 #include "engine/sky/time_scale.h"
 
 #include <algorithm>
@@ -19,6 +21,21 @@ namespace {
 using json = nlohmann::json;
 
 constexpr int kMaxPresetDepth = 8;
+constexpr std::size_t kMaxSiteName = 100;
+
+// The Earth's prime meridian at the TDB moment `tdb_s` (IAU elements, engine/physics/units.h),
+// as the inertial longitude in the engine's axes of where it crosses the equator: a turning
+// planet's θ0 for a scenario with an epoch.
+double meridianAtEpoch_rad(double tdb_s) {
+    sky::RotationElements earth;
+    earth.poleRaRate_degPerCentury = kEarthPoleRaRate_degPerCentury;
+    earth.poleDecRate_degPerCentury = kEarthPoleDecRate_degPerCentury;
+    earth.meridian0_deg = kEarthMeridianAtJ2000_deg;
+    earth.meridianRate_degPerDay = kEarthMeridianRate_degPerDay;
+    const glm::dvec3 meridian =
+        sky::engineFromIcrf(sky::bodyToIcrf(sky::orientationAt(earth, sky::Tdb{tdb_s}))[0]);
+    return std::atan2(-meridian.z, meridian.x);
+}
 
 // The accepted range of every number a scenario sets, in the file's units. Wide enough for any
 // planet, rocket or orbit a lesson could want; narrow enough that the physics stays finite: no
@@ -53,6 +70,8 @@ constexpr NumberRange kNumberRanges[] = {
     {"planet.radius_km", 1.0, 1.0e6},                  // a small asteroid to 1.4 Suns
     {"planet.mu_m3ps2", 0.0, 1.0e21, true},            // up to 7.5 Suns
     {"planet.surface_gravity_mps2", 0.0, 1.0e4, true}, // 36 times the Sun's
+    {"planet.j2", 0.0, 0.1},                           // Jupiter's is 0.0147
+    {"planet.equatorial_radius_km", 1.0, 1.0e6},       // as radius_km
     {"rocket.dry_mass_t", 1.0e-6, 1.0e9},              // a gram to a billion tonnes
     {"rocket.propellant_t", 0.0, 1.0e9},
     {"rocket.max_thrust_mn", 0.0, 1.0e6, true},
@@ -241,7 +260,8 @@ public:
         if (const json* planet = section(doc, "planet")) {
             const std::string p = "planet.";
             checkKeys(*planet, p,
-                      {"name", "radius_km", "gravity", "mu_m3ps2", "surface_gravity_mps2"});
+                      {"name", "radius_km", "gravity", "mu_m3ps2", "surface_gravity_mps2",
+                       "rotation", "j2", "equatorial_radius_km"});
             text(*planet, p, "name", s.planet.name);
             number(*planet, rangeOf("planet.radius_km"), s.planet.radius_m, kMetresPerKm);
             choice(*planet, p, "gravity", s.planet.gravity,
@@ -249,6 +269,14 @@ public:
                     {"constant", GravityModel::Constant}});
             number(*planet, rangeOf("planet.mu_m3ps2"), s.planet.mu_m3ps2);
             number(*planet, rangeOf("planet.surface_gravity_mps2"), s.planet.surfaceGravity_mps2);
+            if (const auto it = planet->find("rotation"); it != planet->end()) {
+                if (!it->is_boolean()) expected(p + "rotation", "true or false", *it);
+                s.planet.rotates = it->get<bool>();
+            }
+            number(*planet, rangeOf("planet.j2"), s.planet.j2);
+            double radius = 0.0;
+            if (number(*planet, rangeOf("planet.equatorial_radius_km"), radius, kMetresPerKm))
+                s.planet.equatorialRadius_m = radius;
         }
         choice(doc, "", "atmosphere", s.atmosphere,
                {{"ussa76", AtmosphereModel::Ussa76},
@@ -290,12 +318,7 @@ public:
             number(*rocket, rangeOf("rocket.rcs_torque_nm"), r.rcsTorque_Nm);
             applyStages(*rocket, r, one);
         }
-        if (const json* site = section(doc, "launch_site")) {
-            const std::string p = "launch_site.";
-            checkKeys(*site, p, {"lat_deg", "lon_deg"});
-            number(*site, rangeOf("launch_site.lat_deg"), s.launchSite.latitude_deg);
-            number(*site, rangeOf("launch_site.lon_deg"), s.launchSite.longitude_deg);
-        }
+        applyLaunchSite(doc, s);
         if (const auto it = doc.find("initial_state"); it != doc.end()) {
             if (it->is_null()) {
                 s.initialState.reset(); // back to the launch pad
@@ -364,6 +387,34 @@ public:
         }
         number(doc, rangeOf("t_max_s"), s.tMax_s);
         applySky(doc, s);
+    }
+
+    // "launch_site": {"lat_deg", "lon_deg", "name"} (fields not given stay the layer below's),
+    // or the name of a known site ("canaveral", …: namedLaunchSite).
+    void applyLaunchSite(const json& doc, Scenario& s) const {
+        const auto it = doc.find("launch_site");
+        if (it == doc.end()) return;
+        if (it->is_string()) {
+            const std::optional<LaunchSite> named = namedLaunchSite(it->get<std::string>());
+            if (!named)
+                expected("launch_site", "a site's name (" + namedLaunchSites() + ") or an object",
+                         *it);
+            s.launchSite = *named;
+            return;
+        }
+        if (!it->is_object())
+            expected("launch_site",
+                     "an object {\"lat_deg\": …, \"lon_deg\": …, \"name\": …} or a site's name (" +
+                         namedLaunchSites() + ")",
+                     *it);
+        const std::string p = "launch_site.";
+        checkKeys(*it, p, {"lat_deg", "lon_deg", "name"});
+        const bool moved = number(*it, rangeOf("launch_site.lat_deg"), s.launchSite.latitude_deg) |
+                           number(*it, rangeOf("launch_site.lon_deg"), s.launchSite.longitude_deg);
+        if (moved) s.launchSite.name.clear(); // a named site moved is that site no longer
+        text(*it, p, "name", s.launchSite.name);
+        if (s.launchSite.name.size() > kMaxSiteName)
+            fail(p + "name", "longer than " + std::to_string(kMaxSiteName) + " characters");
     }
 
     // "epoch": the UTC moment of t = 0 (ISO-8601, 1972 to 2399); "bodies": "none" or
@@ -525,6 +576,9 @@ public:
 
     // Checks that need the fields of every layer together.
     void checkWhole(const Scenario& s) const {
+        if (s.planet.j2 != 0.0 && s.planet.gravity != GravityModel::InverseSquare)
+            fail("planet.j2", "needs \"gravity\": \"inverse-square\" (J2 is a term of Newton's "
+                              "field)");
         if (s.initialState && glm::length(s.initialState->position_m) <= s.planet.radius_m) {
             const glm::dvec3 p = s.initialState->position_m / kMetresPerKm;
             fail("initial_state.position_km", "expected a point above the surface (farther than " +
@@ -633,6 +687,9 @@ Scenario resolve(const json& doc, const std::string& source, const std::filesyst
     }
     overrides.apply(doc, base);
     overrides.checkWhole(base);
+    // A turning planet's meridian at t = 0: from the epoch, else on +X.
+    base.planet.meridianAtStart_rad =
+        base.planet.rotates && base.epochTdb_s ? meridianAtEpoch_rad(*base.epochTdb_s) : 0.0;
     return base;
 }
 

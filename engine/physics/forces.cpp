@@ -21,6 +21,16 @@ glm::dvec3 constantGravity(const glm::dvec3& position_m, double gravity_mps2) {
     return position_m * (-gravity_mps2 / r);
 }
 
+glm::dvec3 j2Gravity(const glm::dvec3& p, double mu_m3ps2, double j2, double equatorialRadius_m) {
+    const double r2 = glm::dot(p, p);
+    const double r = std::sqrt(r2);
+    const double polar2 = p.y * p.y / r2;
+    const double k =
+        -1.5 * j2 * mu_m3ps2 * equatorialRadius_m * equatorialRadius_m / (r2 * r2 * r);
+    const double across = k * (1.0 - 5.0 * polar2);
+    return {p.x * across, p.y * k * (3.0 - 5.0 * polar2), p.z * across};
+}
+
 double dragCoefficient(double mach) {
     struct Point {
         double mach;

@@ -14,8 +14,13 @@ namespace ofs {
 glm::dvec3 inverseSquareGravity(const glm::dvec3& position_m, double mu_m3ps2);
 // ofs-classic's: a constant magnitude toward the centre, whatever the distance.
 glm::dvec3 constantGravity(const glm::dvec3& position_m, double gravity_mps2);
+// The oblateness's part of the pull (the second zonal harmonic), the pole along +Y:
+// -(3/2) J2 mu R² / r⁵ · (x (1 - 5 y²/r²), y (3 - 5 y²/r²), z (1 - 5 y²/r²)), R the equatorial
+// radius J2 is normalised to. Added to inverseSquareGravity.
+glm::dvec3 j2Gravity(const glm::dvec3& position_m, double mu_m3ps2, double j2,
+                     double equatorialRadius_m);
 
-// --- aerodynamics: forces (N), against the velocity ---
+// --- aerodynamics: forces (N), against the velocity through the air ---
 
 // Cd(Mach) of a slender rocket, linear between the table's points.
 double dragCoefficient(double mach);

@@ -29,16 +29,27 @@ std::optional<TouchdownMotion> integrateNearGround(PhysicsWorld& physics, const 
             ground.normal = glm::normalize(body.position_m);
             ground.point = planetRadius_m * ground.normal;
             start.orientation = body.orientation;
-            const GroundStep step =
+            // A turning planet's ground moves: the substep is flown in the frame that moves
+            // with the ground below at the substep's start (a steady drift, so the same laws),
+            // where the plane stands still.
+            const bool turning = model.planet().rotates;
+            const glm::dvec3 drift = model.groundVelocity(body.position_m);
+            if (turning) start.velocity_mps -= drift;
+            GroundStep step =
                 physics.stepOnGround(start, accel * body.mass_kg, body.mass_kg, body.inertia_kgm2,
                                      hs, ground, body.radius_m, body.length_m);
+            if (turning) {
+                step.end.position_m += drift * hs;
+                step.end.velocity_mps += drift;
+            }
             // A touchdown is the ground stopping a body that comes down or slides; a
             // tilted body lifting off, its rim under the plane, is only pushed clear.
-            // (body's position and velocity are still the substep's start.)
-            if (step.pushed && !touchdown && glm::dot(body.velocity_mps, ground.normal) <= 0.0)
-                touchdown =
-                    TouchdownMotion{ticksToSeconds(tick) + k * hs, body.position_m,
-                                    body.velocity_mps, body.orientation * glm::dvec3(0, 1, 0)};
+            // (body's position and velocity are still the substep's start.) Its velocity
+            // relative to the ground.
+            const glm::dvec3 relative = turning ? body.velocity_mps - drift : body.velocity_mps;
+            if (step.pushed && !touchdown && glm::dot(relative, ground.normal) <= 0.0)
+                touchdown = TouchdownMotion{ticksToSeconds(tick) + k * hs, body.position_m,
+                                            relative, body.orientation * glm::dvec3(0, 1, 0)};
             return step.end;
         });
     return touchdown;

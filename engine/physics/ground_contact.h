@@ -33,7 +33,9 @@ inline constexpr double kGroundBackstop_m = 5.0;
 struct TouchdownMotion {
     double time_s = 0.0;
     glm::dvec3 position_m{0.0};
-    glm::dvec3 velocity_mps{0.0}; // true, at the substep's start: before the ground acted
+    // At the substep's start, before the ground acted; relative to the ground (the true
+    // velocity on a planet that does not turn).
+    glm::dvec3 velocity_mps{0.0};
     glm::dvec3 thrustAxis{0.0, 1.0, 0.0};
 };
 

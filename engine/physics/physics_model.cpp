@@ -2,6 +2,7 @@
 #include "engine/physics/physics_model.h"
 
 #include "engine/physics/forces.h"
+#include "engine/physics/turning_planet.h"
 
 #include <glm/geometric.hpp>
 
@@ -16,15 +17,26 @@ PhysicsModel::PhysicsModel(const Scenario& scenario, const StageSpec& rocket)
       area_m2_(rocket.referenceArea_m2()) {}
 
 glm::dvec3 PhysicsModel::gravity(const glm::dvec3& position_m, double time_s) const {
-    const glm::dvec3 planet = planet_.gravity == GravityModel::Constant
-                                  ? constantGravity(position_m, planet_.surfaceGravity_mps2)
-                                  : inverseSquareGravity(position_m, planet_.mu_m3ps2);
+    glm::dvec3 planet = planet_.gravity == GravityModel::Constant
+                            ? constantGravity(position_m, planet_.surfaceGravity_mps2)
+                            : inverseSquareGravity(position_m, planet_.mu_m3ps2);
+    // Only where there is a J2: without, the sum is the one it always was, bit for bit.
+    if (planet_.j2 != 0.0 && planet_.gravity == GravityModel::InverseSquare)
+        planet += j2Gravity(position_m, planet_.mu_m3ps2, planet_.j2, planet_.j2Radius());
     if (!moon_) return planet;
     return planet + moonGravity(position_m, moonPosition(*moon_, time_s), moon_->mu_m3ps2);
 }
 
 double PhysicsModel::altitude(const glm::dvec3& position_m) const {
     return glm::length(position_m) - planet_.radius_m;
+}
+
+LatLon PhysicsModel::surfacePlace(const glm::dvec3& position_m, double time_s) const {
+    return surfaceLatLon(planet_, position_m, time_s);
+}
+
+glm::dvec3 PhysicsModel::groundVelocity(const glm::dvec3& position_m) const {
+    return ofs::groundVelocity(planet_, position_m);
 }
 
 Surroundings PhysicsModel::surroundings(const glm::dvec3& position_m,
@@ -36,7 +48,10 @@ Surroundings PhysicsModel::surroundings(const glm::dvec3& position_m,
                                         const glm::dvec3& velocity_mps, double area_m2) const {
     Surroundings s;
     s.altitude_m = altitude(position_m);
-    s.speed_mps = glm::length(velocity_mps);
+    // The air turns with the planet: what it pushes on is the velocity through it.
+    const glm::dvec3 air =
+        planet_.rotates ? velocity_mps - groundVelocity(position_m) : velocity_mps;
+    s.speed_mps = glm::length(air);
     if (atmosphere_ == AtmosphereModel::None) return s;
     // The classic scenario keeps the paper's drag law but still shows the standard air's
     // Mach number and dynamic pressure, so its readouts mean the same as elsewhere.
@@ -44,10 +59,9 @@ Surroundings PhysicsModel::surroundings(const glm::dvec3& position_m,
     if (s.air.speedOfSound_mps > 0.0) s.mach = s.speed_mps / s.air.speedOfSound_mps;
     s.dynamicPressure_Pa = dynamicPressure(s.air.density_kgpm3, s.speed_mps);
     if (atmosphere_ == AtmosphereModel::Classic)
-        s.drag_N = classicDrag(velocity_mps, s.altitude_m);
+        s.drag_N = classicDrag(air, s.altitude_m);
     else if (s.air.density_kgpm3 > 0.0)
-        s.drag_N =
-            aerodynamicDrag(velocity_mps, s.air.density_kgpm3, dragCoefficient(s.mach), area_m2);
+        s.drag_N = aerodynamicDrag(air, s.air.density_kgpm3, dragCoefficient(s.mach), area_m2);
     return s;
 }
 

@@ -15,7 +15,7 @@ namespace ofs {
 struct Surroundings {
     double altitude_m = 0.0;
     AtmosphereSample air;
-    double speed_mps = 0.0;
+    double speed_mps = 0.0; // through the air: relative to the turning ground
     double mach = 0.0;
     double dynamicPressure_Pa = 0.0;
     glm::dvec3 drag_N{0.0};
@@ -41,6 +41,10 @@ public:
     [[nodiscard]] double massFlow(double thrust_N, double pressure_Pa) const;
 
     [[nodiscard]] double altitude(const glm::dvec3& position_m) const;
+    // The place on the (turning) surface below `position_m` at `time_s`.
+    [[nodiscard]] LatLon surfacePlace(const glm::dvec3& position_m, double time_s) const;
+    // The ground's velocity at `position_m` (zero when the planet does not turn).
+    [[nodiscard]] glm::dvec3 groundVelocity(const glm::dvec3& position_m) const;
     [[nodiscard]] const PlanetSpec& planet() const { return planet_; }
     [[nodiscard]] const StageSpec& rocket() const { return rocket_; }
     [[nodiscard]] double orbitMu() const { return orbitMu_; }

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "engine/physics/scenario.h"
 
+#include "engine/physics/turning_planet.h"
 #include "engine/physics/units.h"
 
 #include <algorithm>
@@ -23,6 +24,35 @@ Scenario computerOnlyScenario(std::uint64_t clock_Hz) {
     scenario.clock_Hz = clock_Hz;
     scenario.computerOnly = true;
     return scenario;
+}
+
+namespace {
+
+struct NamedSite {
+    std::string_view key;
+    LaunchSite site;
+};
+
+const NamedSite kNamedSites[] = {
+    {"canaveral", {28.6084, -80.6043, "LC-39A, Cape Canaveral"}},
+    {"baikonur", {45.965, 63.305, "Site 1, Baikonur"}},
+    {"kourou", {5.239, -52.768, "ELA-3, Kourou"}},
+    {"ofs", {30.0, 30.0, "OFS pad"}},
+};
+
+} // namespace
+
+std::optional<LaunchSite> namedLaunchSite(std::string_view name) {
+    for (const NamedSite& named : kNamedSites)
+        if (named.key == name) return named.site;
+    return std::nullopt;
+}
+
+std::string namedLaunchSites() {
+    std::string list;
+    for (const NamedSite& named : kNamedSites)
+        list += (list.empty() ? "" : ", ") + std::string(named.key);
+    return list;
 }
 
 glm::dvec3 surfacePoint(double radius_m, double latitude_deg, double longitude_deg) {
@@ -126,6 +156,11 @@ std::string scenarioDifference(const Scenario& a, const Scenario& b) {
     d("planet.gravity", a.planet.gravity, b.planet.gravity);
     d("planet.mu_m3ps2", a.planet.mu_m3ps2, b.planet.mu_m3ps2);
     d("planet.surface_gravity_mps2", a.planet.surfaceGravity_mps2, b.planet.surfaceGravity_mps2);
+    d("planet.rotation", a.planet.rotates, b.planet.rotates);
+    d("planet.rotation", a.planet.rotationRate_radps, b.planet.rotationRate_radps);
+    d("planet.rotation", a.planet.meridianAtStart_rad, b.planet.meridianAtStart_rad);
+    d("planet.j2", a.planet.j2, b.planet.j2);
+    d("planet.equatorial_radius_km", a.planet.equatorialRadius_m, b.planet.equatorialRadius_m);
     d("atmosphere", a.atmosphere, b.atmosphere);
     d("attitude", a.attitude, b.attitude);
     compareRocket(d, a.rocket, b.rocket);
@@ -184,8 +219,8 @@ std::optional<InitialState> startInAir(const Scenario& scenario) {
     if (!scenario.airStart) return std::nullopt;
     const AirStart& air = *scenario.airStart;
     const LaunchSite& site = scenario.launchSite;
-    const glm::dvec3 up = glm::normalize(
-        surfacePoint(scenario.planet.radius_m, site.latitude_deg, site.longitude_deg));
+    // On a turning planet, the site where it stands at t = 0, and the speeds over its ground.
+    const glm::dvec3 up = glm::normalize(sitePoint(scenario.planet, site, 0.0));
     // East is a prograde turn about the pole (+Y); at a pole, longitude 0's east (-Z).
     glm::dvec3 east = glm::cross(glm::dvec3(0.0, 1.0, 0.0), up);
     east = glm::length(east) > 1e-12 ? glm::normalize(east) : glm::dvec3(0.0, 0.0, -1.0);
@@ -194,6 +229,8 @@ std::optional<InitialState> startInAir(const Scenario& scenario) {
     state.position_m = (scenario.planet.radius_m + air.altitude_m) * up;
     state.velocity_mps =
         air.verticalSpeed_mps * up + air.eastSpeed_mps * east + air.northSpeed_mps * north;
+    if (scenario.planet.rotates)
+        state.velocity_mps += groundVelocity(scenario.planet, state.position_m);
     state.thrustAxis = up;
     return state;
 }

@@ -6,6 +6,7 @@
 
 #include "engine/physics/moon.h"
 #include "engine/physics/rocket.h"
+#include "engine/physics/units.h"
 
 #include <cstdint>
 #include <optional>
@@ -30,6 +31,18 @@ struct PlanetSpec {
     GravityModel gravity = GravityModel::InverseSquare;
     double mu_m3ps2 = 3.986004418e14;
     double surfaceGravity_mps2 = 9.81; // GravityModel::Constant only
+    // A turning planet ("rotation": true; engine/physics/turning_planet.h): eastward about +Y at
+    // `rotationRate_radps` (the Earth's sidereal rate), its prime meridian at inertial longitude
+    // `meridianAtStart_rad` at t = 0 (from the scenario's epoch; 0 without one). The air turns
+    // with it. Off: the planet and its air stand still, as they always did.
+    bool rotates = false;
+    double rotationRate_radps = kEarthSiderealRate_radps;
+    double meridianAtStart_rad = 0.0;
+    // The oblateness's pull (J2, pole along +Y) about the equatorial radius it is normalised
+    // to; 0: none. Inverse-square gravity only.
+    double j2 = 0.0;
+    std::optional<double> equatorialRadius_m; // none: radius_m
+    [[nodiscard]] double j2Radius() const { return equatorialRadius_m.value_or(radius_m); }
     // The μ of the osculating orbit: with constant gravity, the one that gives the same pull at
     // the surface (the orbit readouts stay meaningful near the ground).
     [[nodiscard]] double orbitMu() const;
@@ -38,7 +51,14 @@ struct PlanetSpec {
 struct LaunchSite {
     double latitude_deg = 30.0;
     double longitude_deg = 30.0;
+    std::string name; // "LC-39A, Cape Canaveral"; empty: unnamed
 };
+
+// The launch sites a scenario may name ("launch_site": "canaveral"): "canaveral" (LC-39A),
+// "baikonur" (Site 1), "kourou" (ELA-3) and "ofs" (30°N 30°E, the default). None: no such name.
+std::optional<LaunchSite> namedLaunchSite(std::string_view name);
+// Their names, for an error message: "canaveral, baikonur, kourou, ofs".
+std::string namedLaunchSites();
 
 // A flight that starts in the air: true position and velocity at t = 0.
 struct InitialState {
@@ -89,7 +109,8 @@ struct Scenario {
     // how far a flight depends on the step.
     int substepsPerTick = 1;
     // The real sky: the UTC moment of t = 0 as the file wrote it, and as TDB seconds since
-    // J2000.0 (engine/sky/time_scale.h); and its bodies. Neither changes a flight yet.
+    // J2000.0 (engine/sky/time_scale.h); and its bodies. The epoch places a turning planet's
+    // prime meridian at t = 0 (PlanetSpec::meridianAtStart_rad); the bodies are not flown yet.
     std::string epochUtc;
     std::optional<double> epochTdb_s;
     SkyBodies bodies = SkyBodies::None;

@@ -28,6 +28,17 @@ inline constexpr double kNewtonsPerMN = 1.0e6;
 inline constexpr double kPascalsPerKPa = 1000.0;
 inline constexpr double kSecondsPerDay = 86400.0;
 
+// The Earth's prime meridian in the IAU WGCCRE elements (resources/sky/bodies.json): W at
+// J2000.0 and its rate Ẇ, the sidereal day. The pole's slow drift (α̇, δ̇) is not flown: the
+// engine's pole stays +Y.
+inline constexpr double kEarthMeridianAtJ2000_deg = 190.147;
+inline constexpr double kEarthMeridianRate_degPerDay = 360.9856235;
+inline constexpr double kEarthPoleRaRate_degPerCentury = -0.641;
+inline constexpr double kEarthPoleDecRate_degPerCentury = -0.557;
+// 7.2921154e-5 rad/s (the IERS's 7.2921159e-5 counts the precession too).
+inline constexpr double kEarthSiderealRate_radps =
+    kEarthMeridianRate_degPerDay / kDegreesPerRadian / kSecondsPerDay;
+
 // Apoapsis readout of an unbound orbit, in km (TM_APOGEE).
 inline constexpr double kUnboundApoapsis_km = 1.0e9;
 

@@ -13,6 +13,7 @@ set(OFS_ENGINE_TESTS
     physics/ground_contact
     physics/attitude
     physics/accuracy
+    physics/turning_planet
     flight/bus
     flight/readout_meaning
     flight/console
