@@ -80,9 +80,8 @@ RunOut predictRunOut(const PhysicsModel& model, const StateVector& state, double
             // On the turning surface, at the ground's speed there.
             const LatLon place = model.surfacePlace(where, when);
             const glm::dvec3 velocity = v + fraction * (v1 - v);
-            const glm::dvec3 relative = model.planet().rotates
-                                            ? velocity - model.groundVelocity(where)
-                                            : velocity;
+            const glm::dvec3 relative =
+                model.planet().rotates ? velocity - model.groundVelocity(where) : velocity;
             out.impact =
                 Impact{when, glm::length(relative), place.latitude_deg, place.longitude_deg};
             out.path.push_back({out.impact->time_s, where});

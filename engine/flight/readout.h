@@ -33,8 +33,8 @@ struct Readout {
         0.0;                    // thrust and drag over mass: what an accelerometer reads
     double latitude_deg = 0.0;  // of the point below the rocket, on the turning surface
     double longitude_deg = 0.0; // east positive, -180..180
-    double downrange_m = 0.0; // along the surface from the launch site (the start's ground point,
-                              // turning with the planet)
+    double downrange_m = 0.0;   // along the surface from the launch site (the start's ground point,
+                                // turning with the planet)
     double moonDistance_m = 0.0; // from the Moon's centre; 0 without a Moon
     // The active (lowest) stage, 1 = bottom; 0: a one-stage rocket. A whole 8-byte word: tests
     // and the ghost run compare readouts byte for byte, and an int would leave padding.

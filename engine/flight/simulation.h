@@ -279,8 +279,7 @@ private:
     // Where and how fast a body met the planet inside the last step (step 5), on its turning
     // surface.
     [[nodiscard]] Impact planetImpact(double tickStart, double heightBefore, double heightAfter,
-                                      const glm::dvec3& position,
-                                      const glm::dvec3& velocity) const;
+                                      const glm::dvec3& position, const glm::dvec3& velocity) const;
     // Contact mode, in step (5): the touchdown lands (the ground holds the rocket) or crashes.
     void touchDown(const TouchdownMotion& motion);
 

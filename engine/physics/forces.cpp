@@ -25,8 +25,7 @@ glm::dvec3 j2Gravity(const glm::dvec3& p, double mu_m3ps2, double j2, double equ
     const double r2 = glm::dot(p, p);
     const double r = std::sqrt(r2);
     const double polar2 = p.y * p.y / r2;
-    const double k =
-        -1.5 * j2 * mu_m3ps2 * equatorialRadius_m * equatorialRadius_m / (r2 * r2 * r);
+    const double k = -1.5 * j2 * mu_m3ps2 * equatorialRadius_m * equatorialRadius_m / (r2 * r2 * r);
     const double across = k * (1.0 - 5.0 * polar2);
     return {p.x * across, p.y * k * (3.0 - 5.0 * polar2), p.z * across};
 }

@@ -26,8 +26,8 @@ glm::dvec3 groundVelocity(const PlanetSpec& planet, const glm::dvec3& p) {
 LatLon surfaceLatLon(const PlanetSpec& planet, const glm::dvec3& position_m, double time_s) {
     LatLon place = latLonOf(position_m);
     if (!planet.rotates) return place;
-    double lon = std::remainder(place.longitude_deg - toDegrees(meridianAngle_rad(planet, time_s)),
-                                360.0);
+    double lon =
+        std::remainder(place.longitude_deg - toDegrees(meridianAngle_rad(planet, time_s)), 360.0);
     if (lon == -180.0) lon = 180.0;
     place.longitude_deg = lon;
     return place;

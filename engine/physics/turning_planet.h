@@ -27,7 +27,6 @@ namespace ofs {
 [[nodiscard]] LatLon surfaceLatLon(const PlanetSpec& planet, const glm::dvec3& position_m,
                                    double time_s);
 // The launch site's inertial point at `time_s` (surfacePoint when the planet does not turn).
-[[nodiscard]] glm::dvec3 sitePoint(const PlanetSpec& planet, const LaunchSite& site,
-                                   double time_s);
+[[nodiscard]] glm::dvec3 sitePoint(const PlanetSpec& planet, const LaunchSite& site, double time_s);
 
 } // namespace ofs

@@ -205,6 +205,27 @@ private slots:
               s["eccentricity"].get<double>(), s["propellant_t"].get<double>());
     }
 
+    // Due east from LC-39A on the turning Earth (earth-rotating): an orbit whose inclination is
+    // the pad's latitude, with the ground's 408 m/s left over as propellant beside leo.asm's.
+    void canaveralFliesDueEastIntoAnOrbitAtThePadsLatitude() {
+        const Flown f = flyProgram("programs/canaveral.asm", "earth-rotating", 7000.0);
+        const json& s = f.summary;
+        QCOMPARE(QString::fromStdString(outcome(s)), QString("t-max")); // still up, an orbit later
+        QCOMPARE(QString::fromStdString(s["vm"]["state"].get<std::string>()), QString("halted"));
+        QVERIFY2(s["perigee_km"].get<double>() > 150.0, s.dump().substr(0, 400).c_str());
+        QVERIFY(s["apogee_km"].get<double>() < 300.0);
+        QVERIFY2(std::abs(s["inclination_deg"].get<double>() - 28.6084) < 0.5,
+                 qPrintable(QString::number(s["inclination_deg"].get<double>())));
+        QVERIFY(s["impact"].is_null());
+        const Flown still = flyProgram("programs/leo.asm", "earth", 7000.0);
+        QVERIFY(s["propellant_t"].get<double>() > still.summary["propellant_t"].get<double>());
+        qInfo("canaveral: %.1f x %.1f km, i %.3f°, %.3f t of propellant left (leo.asm in earth: "
+              "%.3f t)",
+              s["apogee_km"].get<double>(), s["perigee_km"].get<double>(),
+              s["inclination_deg"].get<double>(), s["propellant_t"].get<double>(),
+              still.summary["propellant_t"].get<double>());
+    }
+
     // The two-stage ofs-2 (scenario earth-2stage): leo.asm's ascent with CMD_STAGE when the
     // first stage is dry, to 200 km, with more than 1.5 km/s left in the upper stage.
     void leo2StagesIntoA200kmOrbitWithDeltaVToSpare() {

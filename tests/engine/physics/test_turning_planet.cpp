@@ -135,8 +135,9 @@ private slots:
 
     void onThePadAtCanaveralTheRocketMovesEastAt408mps() {
         // On a sphere of the equatorial radius: ω R cos φ = 408.3 m/s.
-        Simulation sim(scenario(R"({"preset": "earth-rotating", "planet": {"radius_km": 6378.137}})"),
-                       test::haltProgram());
+        Simulation sim(
+            scenario(R"({"preset": "earth-rotating", "planet": {"radius_km": 6378.137}})"),
+            test::haltProgram());
         const double expected =
             kEarthSiderealRate_radps * kEquator_m * std::cos(toRadians(kLc39aLatitude_deg));
         const Readout r = sim.readout();
@@ -157,10 +158,9 @@ private slots:
 
     void onThePadTheAirIsStillAndThePlaceStaysTheSitesForAnHour() {
         for (const char* ground : {"altitude", "contact"}) {
-            Simulation sim(
-                scenario("{\"preset\": \"earth-rotating\", \"ground\": \"" + std::string(ground) +
-                         "\"}"),
-                test::haltProgram());
+            Simulation sim(scenario("{\"preset\": \"earth-rotating\", \"ground\": \"" +
+                                    std::string(ground) + "\"}"),
+                           test::haltProgram());
             const double speed = sim.readout().speed_mps;
             sim.run(3600 * kTicksPerSecond);
             QVERIFY(!sim.finished());
@@ -182,8 +182,8 @@ private slots:
                 sim.model().surroundings(sim.rocket().position_m, sim.rocket().velocity_mps);
             QCOMPARE(glm::length(air.drag_N), 0.0);
             // Still standing up: the attitude turned with the ground.
-            const double tilt = glm::dot(sim.rocket().thrustAxis(),
-                                         glm::normalize(sim.rocket().position_m));
+            const double tilt =
+                glm::dot(sim.rocket().thrustAxis(), glm::normalize(sim.rocket().position_m));
             QVERIFY2(tilt > 1.0 - 1e-12, qPrintable(QString::number(1.0 - tilt)));
             QVERIFY(!findEvent(sim, EventKind::Impact));
         }
@@ -199,8 +199,8 @@ private slots:
         const Surroundings air = model.surroundings(p, glm::dvec3(0.0));
         const double wind = kEarthSiderealRate_radps * glm::length(glm::dvec3(p.x, 0.0, p.z));
         QVERIFY(std::abs(air.speed_mps - wind) < 1e-9);
-        QVERIFY(std::abs(air.dynamicPressure_Pa -
-                         0.5 * air.air.density_kgpm3 * wind * wind) < 1e-6);
+        QVERIFY(std::abs(air.dynamicPressure_Pa - 0.5 * air.air.density_kgpm3 * wind * wind) <
+                1e-6);
         // The drag pushes east, with the air.
         QVERIFY(glm::dot(glm::normalize(air.drag_N), glm::normalize(model.groundVelocity(p))) >
                 1.0 - 1e-12);
@@ -294,8 +294,8 @@ private slots:
     void theEpochPlacesThePrimeMeridian() {
         // At J2000.0 (TDB), W = 190.147°: the meridian crosses the equator at right ascension
         // 280.147°, the engine's longitude -79.853°.
-        const Scenario s = scenario(
-            R"({"preset": "earth-rotating", "epoch": "2000-01-01T11:58:55.816Z"})");
+        const Scenario s =
+            scenario(R"({"preset": "earth-rotating", "epoch": "2000-01-01T11:58:55.816Z"})");
         QVERIFY2(std::abs(toDegrees(s.planet.meridianAtStart_rad) - -79.853) < 1e-3,
                  qPrintable(QString::number(toDegrees(s.planet.meridianAtStart_rad), 'g', 10)));
         // Without an epoch longitude 0 is on +X at t = 0; without rotation nothing turns.
@@ -305,8 +305,8 @@ private slots:
         // The pad stands at its own longitude, wherever the meridian is.
         Simulation sim(s, test::haltProgram());
         QVERIFY(std::abs(sim.readout().longitude_deg - -80.6043) < 1e-9);
-        QVERIFY(std::abs(latLonOf(sim.rocket().position_m).longitude_deg -
-                         (-80.6043 - 79.853)) < 1e-3);
+        QVERIFY(std::abs(latLonOf(sim.rocket().position_m).longitude_deg - (-80.6043 - 79.853)) <
+                1e-3);
     }
 
     void theScenarioFieldsHaveRangesAndNames() {
@@ -339,8 +339,8 @@ private slots:
         QCOMPARE(kourou.launchSite.latitude_deg, 5.239);
         QCOMPARE(kourou.launchSite.longitude_deg, -52.768);
         QCOMPARE(scenario(R"({"launch_site": "ofs"})").launchSite.latitude_deg, 30.0);
-        const Scenario own =
-            scenario(R"({"launch_site": {"lat_deg": 13.7, "lon_deg": 80.2, "name": "Sriharikota"}})");
+        const Scenario own = scenario(
+            R"({"launch_site": {"lat_deg": 13.7, "lon_deg": 80.2, "name": "Sriharikota"}})");
         QCOMPARE(own.launchSite.name, std::string("Sriharikota"));
         QCOMPARE(own.launchSite.latitude_deg, 13.7);
         // A named site moved is unnamed.
