@@ -35,7 +35,8 @@ inline constexpr double kEarthMeridianAtJ2000_deg = 190.147;
 inline constexpr double kEarthMeridianRate_degPerDay = 360.9856235;
 inline constexpr double kEarthPoleRaRate_degPerCentury = -0.641;
 inline constexpr double kEarthPoleDecRate_degPerCentury = -0.557;
-// 7.2921154e-5 rad/s (the IERS's 7.2921159e-5 counts the precession too).
+// 7.2921154e-5 rad/s (IERS: 7.292115e-5 nominal; 7.2921158553e-5 against the precessing
+// equinox, which counts the precession too).
 inline constexpr double kEarthSiderealRate_radps =
     kEarthMeridianRate_degPerDay / kDegreesPerRadian / kSecondsPerDay;
 

@@ -3,6 +3,7 @@
 
 #include "engine/flight/prediction.h"
 #include "engine/flight/simulation.h"
+#include "engine/physics/turning_planet.h"
 #include "engine/physics/units.h"
 
 #include <glm/geometric.hpp>
@@ -143,8 +144,8 @@ void ViewFeed::fill(const Simulation& simulation, FlightViewState& view, bool se
     const Scenario& scenario = simulation.scenario();
     view.hasRocket = true;
     view.planetRadius_m = scenario.planet.radius_m;
-    view.launchSite_m = surfacePoint(scenario.planet.radius_m, scenario.launchSite.latitude_deg,
-                                     scenario.launchSite.longitude_deg);
+    // On a turning planet the pad has turned with it.
+    view.launchSite_m = sitePoint(scenario.planet, scenario.launchSite, simulation.time_s());
     view.position_m = rocket.position_m;
     view.velocity_mps = rocket.velocity_mps;
     view.orientation = rocket.orientation;

@@ -38,6 +38,7 @@ const Expected kLadder[] = {
     {"hohmann-800", "tests/data/missions/hohmann-800.asm", MissionFailureKind::TimeUp},
     {"frugal-orbit", "programs/leo.asm", MissionFailureKind::Impact},
     {"booster-landing", "programs/booster_landing.asm", MissionFailureKind::Impact},
+    {"due-east", "programs/canaveral.asm", MissionFailureKind::TimeUp},
 };
 
 // Reference solutions in Flight PL/0: the same missions flown from the higher-level language,
@@ -77,7 +78,7 @@ std::shared_ptr<const Mission> load(const char* id) {
 class TestMissions : public QObject {
     Q_OBJECT
 private slots:
-    void theLadderHasTheElevenMissionsInOrder() {
+    void theLadderHasTheTwelveMissionsInOrder() {
         const std::vector<std::string> ids = missionLadder(kMissions);
         QCOMPARE(ids.size(), std::size(kLadder));
         for (std::size_t i = 0; i < ids.size(); ++i)
