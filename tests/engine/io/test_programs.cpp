@@ -217,6 +217,8 @@ private slots:
         QVERIFY2(std::abs(s["inclination_deg"].get<double>() - 28.6084) < 0.5,
                  qPrintable(QString::number(s["inclination_deg"].get<double>())));
         QVERIFY(s["impact"].is_null());
+        // The pad's motion is level: no apsis at lift-off.
+        QCOMPARE(eventsOf(s, "perigee").size(), std::size_t{1});
         const Flown still = flyProgram("programs/leo.asm", "earth", 7000.0);
         QVERIFY(s["propellant_t"].get<double>() > still.summary["propellant_t"].get<double>());
         qInfo("canaveral: %.1f x %.1f km, i %.3f°, %.3f t of propellant left (leo.asm in earth: "
