@@ -345,10 +345,6 @@ int loadCliMission(const std::string& idOrFile, std::shared_ptr<const Mission>& 
         std::cerr << printable(e.what()) << "\n";
         return kBadScenario;
     }
-    if (const std::string why = skyNotFlownYet(out->scenario); !why.empty()) {
-        std::cerr << "ofs-cli: " << printable(idOrFile + ": " + why) << "\n";
-        return kBadScenario;
-    }
     return kOk;
 }
 

@@ -231,10 +231,6 @@ int loadReplay(const std::string& path, Replayed& out) {
         std::cerr << printable(path + ": " + e.what()) << "\n";
         return kBadScenario;
     }
-    if (const std::string why = skyNotFlownYet(out.scenario); !why.empty()) {
-        std::cerr << "ofs-cli: " << printable(path + ": " + why) << "\n";
-        return kBadScenario;
-    }
     try {
         out.programs = assemblePrograms(out.recording);
     } catch (const RecordingError& e) {
@@ -373,10 +369,6 @@ int flyCommand(const CLI::App& app, const RunArgs& a) {
         scenario = mission->scenario;
     } else if (const int code = loadRunScenario(a.scenario, scenario, scenarioText)) {
         return code;
-    }
-    if (const std::string why = skyNotFlownYet(scenario); !why.empty()) {
-        std::cerr << "ofs-cli: " << printable(why) << "\n";
-        return kBadScenario;
     }
     if (a.clock) scenario.clock_Hz = *a.clock;
     if (a.tMax) scenario.tMax_s = *a.tMax;

@@ -36,6 +36,7 @@ add_library(ofs_engine STATIC
   flight/readout.cpp
   flight/readout_meaning.cpp
   flight/simulation.cpp
+  flight/sky_flight.cpp
   flight/staging.cpp
   flight/thrust_check.cpp
   flight/timeline.cpp
@@ -45,7 +46,7 @@ add_library(ofs_engine STATIC
 )
 target_include_directories(ofs_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(ofs_engine PUBLIC cxx_std_20)
-target_link_libraries(ofs_engine PUBLIC ofs_vm PkgConfig::BULLET glm::glm)
+target_link_libraries(ofs_engine PUBLIC ofs_vm ofs_engine_sky PkgConfig::BULLET glm::glm)
 
 # The real sky (sky/): bodies, time scales, the n-body ephemeris and its integrators, and the
 # Swiss Ephemeris (libswe, AGPL-3.0: see resources/CREDITS.md) for the states at an epoch. A
@@ -54,6 +55,7 @@ pkg_check_modules(SWE REQUIRED IMPORTED_TARGET swe)
 pkg_get_variable(SWE_EPHE_DIR swe ephedir)
 add_library(ofs_engine_sky STATIC
   sky/ephemeris.cpp
+  sky/flight_sky.cpp
   sky/n_body.cpp
   sky/rotation.cpp
   sky/solar_system.cpp
@@ -78,6 +80,7 @@ add_library(ofs_engine_io STATIC
   io/recording.cpp
   io/resources.cpp
   io/scenario_file.cpp
+  io/scenario_sky.cpp
 )
 target_link_libraries(ofs_engine_io PUBLIC ofs_engine ofs_engine_sky ofs_pl0
                                             nlohmann_json::nlohmann_json)

@@ -50,7 +50,8 @@ enum class TelemetryAddress : std::uint32_t {
     X(CMD_GYRO_Z, 7,                                                                               \
       "gyroscope: rotate about Z by V degrees, as CMD_ROT_Z (attitude \"dynamic\": reaction "      \
       "control torque V N*m about body Z)")                                                        \
-    X(CMD_STAGE, 8, "release the lowest stage (V is ignored); the next stage's engine starts off")
+    X(CMD_STAGE, 8, "release the lowest stage (V is ignored); the next stage's engine starts off") \
+    X(CMD_TARGET, 9, "select the sky's body of id V as the target (-1 clears it)")
 
 enum class CommandCode : std::uint32_t {
 #define OFS_CMD_ENUM(name, code, desc) name = code,

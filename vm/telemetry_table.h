@@ -105,4 +105,38 @@
     X(TM_RATE_Y, 65256, "deg/s", "angular velocity about the body Y (thrust) axis: the roll rate", \
       r.bodyRates_degps.y, Same, "rate_y", OFS_TM_DOCK(100, "Turning rate", "deg/s", 2, Plain), 2) \
     X(TM_RATE_Z, 65248, "deg/s", "angular velocity about the body Z axis", r.bodyRates_degps.z,    \
-      Same, "rate_z", OFS_TM_DOCK(100, "Turning rate", "deg/s", 2, Plain), 2)
+      Same, "rate_z", OFS_TM_DOCK(100, "Turning rate", "deg/s", 2, Plain), 2)                      \
+    X(TM_BODY, 65240, "",                                                                          \
+      "id of the reference body (0 Sun ... 10 Pluto; 3 without the sky's bodies)", r.body, Count,  \
+      "body", OFS_TM_DOCK(240, "Reference body", "", 0, Plain), 4)                                 \
+    X(TM_TARGET, 65232, "", "id of the target CMD_TARGET selected (-1 for none)", r.target, Count, \
+      "target", OFS_TM_DOCK(250, "Target", "", 0, Plain), 4)                                       \
+    X(TM_TGT_DIST, 65224, "km", "distance to the target's centre (0 without a target)",            \
+      r.targetDistance_m, Km, "tgt_dist",                                                          \
+      OFS_TM_DOCK(260, "Target distance", "km", 3, DashUnlessPositive), 4)                         \
+    X(TM_TGT_POS_X, 65216, "km", "target position X relative to the rocket", r.targetPosition_m.x, \
+      Km, "tgt_pos_x", OFS_TM_NO_DOCK, 4)                                                          \
+    X(TM_TGT_POS_Y, 65208, "km", "target position Y relative to the rocket", r.targetPosition_m.y, \
+      Km, "tgt_pos_y", OFS_TM_NO_DOCK, 4)                                                          \
+    X(TM_TGT_POS_Z, 65200, "km", "target position Z relative to the rocket", r.targetPosition_m.z, \
+      Km, "tgt_pos_z", OFS_TM_NO_DOCK, 4)                                                          \
+    X(TM_TGT_VEL_X, 65192, "km/s", "target velocity X relative to the rocket",                     \
+      r.targetVelocity_mps.x, Km, "tgt_vel_x", OFS_TM_NO_DOCK, 4)                                  \
+    X(TM_TGT_VEL_Y, 65184, "km/s", "target velocity Y relative to the rocket",                     \
+      r.targetVelocity_mps.y, Km, "tgt_vel_y", OFS_TM_NO_DOCK, 4)                                  \
+    X(TM_TGT_VEL_Z, 65176, "km/s", "target velocity Z relative to the rocket",                     \
+      r.targetVelocity_mps.z, Km, "tgt_vel_z", OFS_TM_NO_DOCK, 4)                                  \
+    X(TM_SURF_SPEED, 65168, "km/s", "speed relative to the turning surface", r.surfaceSpeed_mps,   \
+      Km, "surf_speed", OFS_TM_DOCK(35, "Surface speed", "km/s", 4, Plain), 4)                     \
+    X(TM_SUN_X, 65160, "", "unit vector to the Sun X (0 without the sky's bodies)",                \
+      r.sunDirection.x, Same, "sun_x", OFS_TM_DOCK(270, "Sun direction", "x, y, z", 3, Plain), 4)  \
+    X(TM_SUN_Y, 65152, "", "unit vector to the Sun Y", r.sunDirection.y, Same, "sun_y",            \
+      OFS_TM_DOCK(270, "Sun direction", "x, y, z", 3, Plain), 4)                                   \
+    X(TM_SUN_Z, 65144, "", "unit vector to the Sun Z", r.sunDirection.z, Same, "sun_z",            \
+      OFS_TM_DOCK(270, "Sun direction", "x, y, z", 3, Plain), 4)                                   \
+    X(TM_SUNLIT, 65136, "",                                                                        \
+      "1 in sunlight, 0 in the reference body's shadow (0 without the sky's bodies)", r.sunlit,    \
+      Count, "sunlit", OFS_TM_DOCK(280, "Sunlit", "", 0, Plain), 4)                                \
+    X(TM_EPOCH_JD, 65128, "d", "Julian date (TDB) of the current time (0 without an epoch)",       \
+      r.epochJd, Same, "epoch_jd",                                                                 \
+      OFS_TM_DOCK(290, "Julian date (TDB)", "d", 5, DashUnlessPositive), 4)

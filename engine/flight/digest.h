@@ -11,6 +11,7 @@
 #include <cstring>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -93,6 +94,10 @@ public:
         add(v.x);
         add(v.y);
         add(v.z);
+    }
+    // A flight's sky by its setup: the same sky whatever span it was integrated over.
+    void add(const std::shared_ptr<const sky::FlightSky>& sky) {
+        add(sky ? sky->setupDigest() : std::uint64_t{0});
     }
     void add(const glm::dquat& q) {
         add(q.w);

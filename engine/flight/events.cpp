@@ -33,6 +33,8 @@ std::string_view eventKindName(EventKind kind) {
         return "stage-impact";
     case EventKind::Landed:
         return "landed";
+    case EventKind::SphereOfInfluence:
+        return "sphere-of-influence";
     }
     return "unknown";
 }

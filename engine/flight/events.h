@@ -23,6 +23,8 @@ enum class EventKind {
     StageSeparation,     // CMD_STAGE released the lowest stage; the stack flies on
     StageImpact,         // a released stage reached the ground (the flight goes on)
     Landed,              // contact mode: a touchdown under the limits; the ground holds it
+    SphereOfInfluence,   // among the sky's bodies: the rocket entered or left a body's sphere
+                         // of influence, and the reference body changed
 };
 
 // Stable identifiers for JSON and CSV: "ignition", "lift-off", "engine-cut-off", …

@@ -57,6 +57,8 @@ void Simulation::recordStageImpacts(double tickStart) {
 void Simulation::recordEvents() {
     const double tickStart = ticksToSeconds(loop_.tick - 1);
     const double now = time_s();
+    // Into or out of a sphere of influence: everything below is about the new reference body.
+    if (loop_.sky && !loop_.rocket.onPad && stateFinite()) followSphereOfInfluence(now);
     const double altitude = model_.altitude(loop_.rocket.position_m);
 
     const vm::MachineState vmState = machine_.state();
@@ -139,9 +141,10 @@ void Simulation::recordEvents() {
     const double floor = loop_.ground ? -kGroundBackstop_m : 0.0;
     if (altitude <= floor) {
         // The surface was crossed inside this step: place the impact where, linearly.
+        const std::string what = loop_.sky ? skyImpactWhat() : std::string("impact at ");
         endInImpact(impactInStep(tickStart, loop_.lastAltitude_m - floor, altitude - floor,
                                  loop_.rocket.position_m, loop_.rocket.velocity_mps),
-                    "impact at ");
+                    what.c_str());
     }
     loop_.lastAltitude_m = altitude;
 }

@@ -15,6 +15,7 @@
 #include "engine/physics/attitude_dynamics.h"
 #include "engine/physics/physics_model.h"
 #include "engine/physics/rocket.h"
+#include "engine/sky/flight_sky.h"
 #include "vm/machine.h"
 #include "vm/program.h"
 
@@ -107,6 +108,16 @@ struct SpentStage {
     std::optional<Impact> impact; // where and when it landed; none: still flying
 };
 
+// A flight among the real sky's bodies (Scenario::bodies): the sky it flies in, shared read-only
+// with its copies and hashed by its setup (FlightSky::setupDigest, whatever it covers), the body
+// whose sphere of influence holds the rocket (positions and velocities are relative to it) and
+// the target CMD_TARGET selected, by their ids (-1: none).
+struct SkyState {
+    std::shared_ptr<const sky::FlightSky> sky;
+    std::int64_t reference = sky::kEarth;
+    std::int64_t target = -1;
+};
+
 // A staged rocket's stack: which stages are still attached, and those released.
 struct StackState {
     std::uint32_t active = 0;      // index of the lowest attached stage (bottom = 0)
@@ -135,6 +146,7 @@ struct LoopState {
     LateField<GroundState> ground;     // a scenario with "ground": "contact" only
     LateField<AttitudeState> attitude; // attitude that obeys torques only (Scenario::attitude)
     LateField<ConsoleState> console;   // from the program's first print on
+    LateField<SkyState> sky;           // a scenario with bodies only
 };
 
 // Where the host last saw the VM stop. Not flight state (the digest leaves it out: two flights
@@ -178,11 +190,12 @@ OFS_VISIT_FIELDS(Surroundings, altitude_m, air, speed_mps, mach, dynamicPressure
 OFS_VISIT_FIELDS(Impact, time_s, speed_mps, latitude_deg, longitude_deg)
 OFS_VISIT_FIELDS(LoopState, rocket, tick, clockRemainder, sliceLeft, sliceOpen, surroundings,
                  gravityHere, padUp, lastRadialSpeed, lastAltitude_m, maxAltitude_m, lastVmState,
-                 finished, impact, moon, stack, ground, attitude, console)
+                 finished, impact, moon, stack, ground, attitude, console, sky)
 OFS_VISIT_FIELDS(MoonTrack, lastRangeRate_mps, lastDistance_m)
 OFS_VISIT_FIELDS(SpentStage, number, position_m, velocity_mps, gravityHere, mass_kg, lastAltitude_m,
                  impact)
 OFS_VISIT_FIELDS(StackState, active, spent)
+OFS_VISIT_FIELDS(SkyState, sky, reference, target)
 OFS_VISIT_FIELDS(Landing, time_s, verticalSpeed_mps, horizontalSpeed_mps, tilt_deg, latitude_deg,
                  longitude_deg)
 OFS_VISIT_FIELDS(GroundState, resting, landings, lastLanding)

@@ -60,7 +60,7 @@ void Simulation::advancePhysics() {
                 integrateTurning(thrust, midPropellant, midMass, position, velocity, gravity);
             }
             notes_.touchdown = integrateNearGround(
-                physics_, model_, scenario_.planet.radius_m, scenario_.substepsPerTick, loop_.tick,
+                physics_, model_, model_.planet().radius_m, scenario_.substepsPerTick, loop_.tick,
                 GroundBody{loop_.rocket.position_m, loop_.rocket.velocity_mps, loop_.gravityHere,
                            nonGravity, midMass, spec.inertia(midMass), start, 0.5 * spec.diameter_m,
                            spec.length_m});

@@ -12,7 +12,7 @@ namespace ofs {
 std::vector<glm::dvec3> predictConic(const Simulation& simulation, int count) {
     const RocketState& rocket = simulation.rocket();
     return conicPoints({rocket.position_m, rocket.velocity_mps}, simulation.model().orbitMu(),
-                       count, 50.0 * simulation.scenario().planet.radius_m);
+                       count, 50.0 * simulation.model().planet().radius_m);
 }
 
 namespace {
@@ -60,6 +60,8 @@ RunOut predictRunOut(const PhysicsModel& model, const StateVector& state, double
         const double now = time_s + t;
         const double vacuum = model.moon() ? vacuumStepWithMoon(*model.moon(), r, v, now) : 2.0;
         const double dt = std::min(altitude < 150e3 ? 0.25 : vacuum, maxSeconds - t);
+        // Among the sky's bodies, no further than their ephemeris was integrated.
+        if (model.sky() && now + dt > model.sky()->end_s()) break;
         const Derivative k1 = derivative(model, r, v, mass_kg, now);
         const Derivative k2 = derivative(model, r + 0.5 * dt * k1.velocity,
                                          v + 0.5 * dt * k1.acceleration, mass_kg, now + 0.5 * dt);

@@ -13,7 +13,7 @@ namespace ofs {
 
 OrbitalElements Simulation::elements() const {
     return osculatingElements(loop_.rocket.position_m, loop_.rocket.velocity_mps, model_.orbitMu(),
-                              scenario_.planet.radius_m);
+                              model_.planet().radius_m);
 }
 
 Readout Simulation::readout() const {
@@ -35,7 +35,7 @@ Readout Simulation::makeReadout(const Surroundings& air) const {
     r.propellant_kg = loop_.rocket.propellant_kg;
     r.thrust_N = loop_.rocket.thrust_N;
     const OrbitalElements orbit = shapeElements(loop_.rocket.position_m, loop_.rocket.velocity_mps,
-                                                model_.orbitMu(), scenario_.planet.radius_m);
+                                                model_.orbitMu(), model_.planet().radius_m);
     r.apoapsisAltitude_m = orbit.apoapsisAltitude_m;
     r.periapsisAltitude_m = orbit.periapsisAltitude_m;
     r.eccentricity = orbit.eccentricity;
@@ -51,7 +51,7 @@ Readout Simulation::makeReadout(const Surroundings& air) const {
     r.longitude_deg = place.longitude_deg;
     // The angle from the start's ground point by atan2 of sine and cosine: exact near zero too.
     const glm::dvec3 up = glm::normalize(loop_.rocket.position_m);
-    r.downrange_m = scenario_.planet.radius_m *
+    r.downrange_m = model_.planet().radius_m *
                     std::atan2(glm::length(glm::cross(loop_.padUp, up)), glm::dot(loop_.padUp, up));
     if (loop_.stack) r.stage = static_cast<std::int64_t>(loop_.stack->active + 1);
     if (loop_.attitude)
@@ -60,6 +60,9 @@ Readout Simulation::makeReadout(const Surroundings& air) const {
     if (scenario_.moon)
         r.moonDistance_m =
             glm::length(loop_.rocket.position_m - moonPosition(*scenario_.moon, r.time_s));
+    r.surfaceSpeed_mps = r.speed_mps; // the planet does not turn
+    if (scenario_.epochTdb_s) r.epochJd = sky::Tdb{*scenario_.epochTdb_s + r.time_s}.julianDate();
+    if (loop_.sky) skyReadout(r);
     return r;
 }
 

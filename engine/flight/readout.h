@@ -40,6 +40,21 @@ struct Readout {
     std::int64_t stage = 0;
     // Attitude that obeys torques: the angular velocity about the body axes; 0 when commanded.
     glm::dvec3 bodyRates_degps{0.0};
+    // The real sky (docs/design.md, "The real sky"): the reference body's id (positions and
+    // velocities are relative to it; 3, the Earth, in a scenario without the sky's bodies), the
+    // target's id (-1: none) and where it is relative to the rocket; the speed over the turning
+    // surface; the unit vector to the Sun (0 without the sky) and whether the rocket is in
+    // sunlight (1) or in the reference body's shadow (0; 0 without the sky); the Julian date
+    // (TDB) now, 0 in a scenario without an epoch.
+    std::int64_t body = 3;
+    std::int64_t target = -1;
+    double targetDistance_m = 0.0;
+    glm::dvec3 targetPosition_m{0.0};
+    glm::dvec3 targetVelocity_mps{0.0};
+    double surfaceSpeed_mps = 0.0;
+    glm::dvec3 sunDirection{0.0};
+    std::int64_t sunlit = 0;
+    double epochJd = 0.0;
 };
 
 } // namespace ofs

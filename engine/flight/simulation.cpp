@@ -56,6 +56,7 @@ Simulation Simulation::fork() const {
 
 void Simulation::start() {
     machine_.load(program_->image);
+    if (scenario_.bodies != SkyBodies::None && !scenario_.computerOnly) startSky();
     if (scenario_.rocket.staged) {
         loop_.stack = StackState{};
         adoptStack();
@@ -73,7 +74,7 @@ void Simulation::start() {
     } else {
         const LaunchSite& site = scenario_.launchSite;
         loop_.rocket.position_m =
-            surfacePoint(scenario_.planet.radius_m, site.latitude_deg, site.longitude_deg);
+            surfacePoint(model_.planet().radius_m, site.latitude_deg, site.longitude_deg);
         loop_.rocket.velocity_mps = glm::dvec3(0.0);
         loop_.rocket.orientation = orientationPointing(loop_.rocket.position_m); // straight up
         loop_.rocket.onPad = true;
@@ -129,6 +130,7 @@ std::uint64_t Simulation::run(std::uint64_t ticks) {
 // (5) events are recorded.
 TickStatus Simulation::advance(std::uint64_t maxInstructions) {
     if (loop_.finished) return TickStatus::Finished;
+    if (loop_.sky) keepSkyAhead(ticksToSeconds(loop_.tick + 1));
     if (!loop_.sliceOpen) writeTelemetry();
     const bool sliceDone = runVmSlice(maxInstructions);
     // The host now sees the VM stopped at this PC (a pause inside the slice, or the end of a
@@ -209,6 +211,10 @@ void Simulation::deliverCommand() {
         separateStage(*command);
         return;
     }
+    if (command->code == static_cast<std::uint32_t>(vm::CommandCode::CMD_TARGET)) {
+        selectTarget(*command);
+        return;
+    }
     const double before = loop_.rocket.thrust_N;
     if (loop_.attitude)
         bus_.deliverDynamic(*command, time_s(), loop_.rocket, *loop_.attitude, stack_.maxThrust_N,
@@ -251,6 +257,7 @@ void Simulation::restore(const FlightState& s, const Simulation* history) {
     missionProgress_ = s.mission;
     notes_ = {};
     if (loop_.stack || scenario_.rocket.staged) adoptStack();
+    adoptSky();
     history_.restorePrefix(history ? &history->history_ : nullptr, s.history.samples,
                            s.history.events);
     bus_.restoreLog(history ? &history->bus_ : nullptr, s.history.commandLog);

@@ -157,6 +157,8 @@ public:
     [[nodiscard]] double maxAltitude_m() const { return loop_.maxAltitude_m; }
     [[nodiscard]] const Scenario& scenario() const { return scenario_; }
     [[nodiscard]] const PhysicsModel& model() const { return model_; }
+    // A flight among the sky's bodies: the sky, the reference body and the target (else nullptr).
+    [[nodiscard]] const SkyState* sky() const { return loop_.sky ? &*loop_.sky : nullptr; }
     [[nodiscard]] const vm::Machine& machine() const { return machine_; }
     // The first byte of the flight's telemetry block (the constructor's telemetryBase).
     [[nodiscard]] std::uint32_t telemetryBase() const { return machine_.telemetryBase(); }
@@ -269,6 +271,18 @@ private:
     void recordStageImpacts(double tickStart); // in step (5)
     void recordEvents();                       // (5)
     void evaluateMission();                    // after (5), on the state at the tick's end
+    // Among the sky's bodies (sky_flight.cpp): the sky set up at the start, the model about the
+    // reference body, the sky integrated ahead of the tick, the sphere of influence followed in
+    // step (5), CMD_TARGET in step (3), the sky's part of the readout.
+    [[nodiscard]] std::size_t skyStartBody() const;
+    void startSky();
+    void adoptSky();
+    void keepSkyAhead(double until_s);
+    void followSphereOfInfluence(double now);
+    void selectTarget(const Command& command);
+    void skyReadout(Readout& r) const;
+    // "impact at " about the scenario's planet, "impact on the Moon at " about another body.
+    [[nodiscard]] std::string skyImpactWhat() const;
     // In a scenario with a Moon: perilune and impact on the Moon, in step (5).
     [[nodiscard]] MoonTrack moonTrackAt(double time_s) const;
     void trackMoon(double tickStart, double now);

@@ -21,10 +21,12 @@ void Simulation::adoptStack() {
     if (!loop_.stack || loop_.stack->active >= scenario_.rocket.stages.size()) {
         stack_ = scenario_.rocket.stackFrom(0);
         model_ = PhysicsModel(scenario_);
+        adoptSky();
         return;
     }
     stack_ = scenario_.rocket.stackFrom(loop_.stack->active);
     model_ = PhysicsModel(scenario_, stack_);
+    adoptSky();
 }
 
 bool Simulation::stagesJoined() const {

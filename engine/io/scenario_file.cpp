@@ -2,6 +2,7 @@
 #include "engine/io/scenario_file.h"
 
 #include "engine/io/resources.h"
+#include "engine/io/scenario_sky.h"
 #include "engine/physics/units.h"
 #include "engine/sky/time_scale.h"
 
@@ -367,7 +368,7 @@ public:
     }
 
     // "epoch": the UTC moment of t = 0 (ISO-8601, 1972 to 2399); "bodies": "none" or
-    // "solar-system". Read and checked here; the flight refuses the bodies until it flies them.
+    // "solar-system" (set up for the flight by engine/io/scenario_sky.h).
     void applySky(const json& doc, Scenario& s) const {
         if (const auto it = doc.find("epoch"); it != doc.end()) {
             const std::string form = "a UTC time such as \"2027-01-01T00:00:00Z\"";
@@ -532,6 +533,8 @@ public:
                                                   " km from the centre), got " +
                                                   json::array({p.x, p.y, p.z}).dump());
         }
+        if (s.moon && s.bodies != SkyBodies::None)
+            fail("moon", "expected null with \"bodies\" (the Moon is one of the sky's bodies)");
         if (s.moon && s.moon->orbitRadius_m <= s.planet.radius_m + s.moon->radius_m)
             fail("moon.orbit_radius_km",
                  "expected more than the planet's and the Moon's radii together (" +
@@ -653,7 +656,9 @@ Scenario parseScenario(std::string_view jsonText, std::string_view sourceName,
                        const std::filesystem::path& presetDir) {
     const std::string source(sourceName);
     return guarded(source, [&] {
-        return resolve(parseDocument(jsonText, source), source, presetDir, false, 0);
+        Scenario s = resolve(parseDocument(jsonText, source), source, presetDir, false, 0);
+        setUpSky(s, source);
+        return s;
     });
 }
 
@@ -667,21 +672,16 @@ bool isPresetName(std::string_view name) {
 }
 
 Scenario loadPreset(std::string_view name, const std::filesystem::path& presetDir) {
-    return guarded("scenario",
-                   [&] { return presetNamed(std::string(name), "scenario", presetDir, 0); });
+    return guarded("scenario", [&] {
+        Scenario s = presetNamed(std::string(name), "scenario", presetDir, 0);
+        setUpSky(s, std::string(name) + ".json");
+        return s;
+    });
 }
 
 bool namesScenarioFile(std::string_view nameOrFile) {
     return nameOrFile.find('/') != std::string_view::npos ||
            (nameOrFile.size() > 5 && nameOrFile.substr(nameOrFile.size() - 5) == ".json");
-}
-
-std::string skyNotFlownYet(const Scenario& scenario) {
-    if (scenario.bodies == SkyBodies::None) return {};
-    return "scenario '" + scenario.name + "': \"bodies\": \"" +
-           std::string(skyBodiesName(scenario.bodies)) +
-           "\" is not flown yet: the flight does not integrate the sky's bodies (ofs-cli "
-           "ephemeris shows them)";
 }
 
 Scenario loadScenario(std::string_view nameOrFile, const std::filesystem::path& presetDir) {

@@ -47,9 +47,4 @@ Scenario loadPreset(std::string_view name, const std::filesystem::path& presetDi
 [[nodiscard]] bool namesScenarioFile(std::string_view nameOrFile);
 Scenario loadScenario(std::string_view nameOrFile, const std::filesystem::path& presetDir);
 
-// Why a flight cannot be flown in this scenario yet, or empty: a scenario whose "bodies" names
-// the real sky is read (ofs-cli ephemeris uses it) but the flight does not integrate those
-// bodies, so it is refused rather than flown as if they were not there.
-[[nodiscard]] std::string skyNotFlownYet(const Scenario& scenario);
-
 } // namespace ofs

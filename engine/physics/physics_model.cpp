@@ -13,9 +13,24 @@ PhysicsModel::PhysicsModel(const Scenario& scenario)
 PhysicsModel::PhysicsModel(const Scenario& scenario, const StageSpec& rocket)
     : planet_(scenario.planet), atmosphere_(scenario.atmosphere), rocket_(rocket),
       moon_(scenario.moon), orbitMu_(scenario.planet.orbitMu()),
-      area_m2_(rocket.referenceArea_m2()) {}
+      area_m2_(rocket.referenceArea_m2()), scenarioAtmosphere_(scenario.atmosphere) {}
+
+void PhysicsModel::setSky(std::shared_ptr<const sky::FlightSky> sky, std::size_t reference,
+                          bool withAir) {
+    sky_ = std::move(sky);
+    reference_ = reference;
+    const sky::BodySpec& body = sky_->body(reference);
+    planet_.name = body.name;
+    planet_.radius_m = body.meanRadius_m;
+    planet_.gravity = GravityModel::InverseSquare;
+    planet_.mu_m3ps2 = body.gm_m3ps2;
+    orbitMu_ = body.gm_m3ps2;
+    moon_.reset();
+    atmosphere_ = withAir ? scenarioAtmosphere_ : AtmosphereModel::None;
+}
 
 glm::dvec3 PhysicsModel::gravity(const glm::dvec3& position_m, double time_s) const {
+    if (sky_) return sky_->pullInFrame(reference_, position_m, time_s);
     const glm::dvec3 planet = planet_.gravity == GravityModel::Constant
                                   ? constantGravity(position_m, planet_.surfaceGravity_mps2)
                                   : inverseSquareGravity(position_m, planet_.mu_m3ps2);

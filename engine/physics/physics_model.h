@@ -5,8 +5,11 @@
 
 #include "engine/physics/atmosphere.h"
 #include "engine/physics/scenario.h"
+#include "engine/sky/flight_sky.h"
 
+#include <cstddef>
 #include <glm/vec3.hpp>
+#include <memory>
 #include <optional>
 
 namespace ofs {
@@ -28,8 +31,16 @@ public:
     // upper stack, RocketSpec::stackFrom).
     PhysicsModel(const Scenario& scenario, const StageSpec& rocket);
 
+    // Among the real sky's bodies (Scenario::bodies): positions are relative to body `reference`
+    // of `sky`, whose radius and GM become the planet's (altitude, the osculating orbit), and the
+    // pull is every body's in that body's frame (sky::FlightSky::pullInFrame). The scenario's
+    // atmosphere wraps its planet only: `withAir` is whether the reference body is it.
+    void setSky(std::shared_ptr<const sky::FlightSky> sky, std::size_t reference, bool withAir);
+    [[nodiscard]] const sky::FlightSky* sky() const { return sky_.get(); }
+    [[nodiscard]] std::size_t reference() const { return reference_; }
+
     // The planet's pull, and the Moon's (engine/physics/moon.h) in a scenario with one, at
-    // `time_s`.
+    // `time_s`; among the sky's bodies, theirs.
     [[nodiscard]] glm::dvec3 gravity(const glm::dvec3& position_m, double time_s) const;
     [[nodiscard]] const std::optional<MoonSpec>& moon() const { return moon_; }
     [[nodiscard]] Surroundings surroundings(const glm::dvec3& position_m,
@@ -52,6 +63,9 @@ private:
     std::optional<MoonSpec> moon_;
     double orbitMu_;
     double area_m2_;
+    AtmosphereModel scenarioAtmosphere_;
+    std::shared_ptr<const sky::FlightSky> sky_;
+    std::size_t reference_ = 0;
 };
 
 } // namespace ofs

@@ -6,8 +6,10 @@
 
 #include "engine/physics/moon.h"
 #include "engine/physics/rocket.h"
+#include "engine/sky/ephemeris.h"
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -20,8 +22,8 @@ enum class AtmosphereModel { Ussa76, Classic, None };
 // torques (engine/physics/attitude_dynamics.h): CMD_ROT_X/Z steer the engine, CMD_GYRO_* the
 // reaction control.
 enum class AttitudeModel { Commanded, Dynamic };
-// Which bodies of the real sky (engine/sky/) a scenario names. Read and checked, not yet flown:
-// a flight refuses any but None (skyNotFlownYet in engine/io/scenario_file.h).
+// Which bodies of the real sky (engine/sky/) a scenario names. SolarSystem: the flight flies
+// among them, about the body of the sky its planet names (docs/design.md, "The real sky").
 enum class SkyBodies { None, SolarSystem };
 
 struct PlanetSpec {
@@ -89,10 +91,15 @@ struct Scenario {
     // how far a flight depends on the step.
     int substepsPerTick = 1;
     // The real sky: the UTC moment of t = 0 as the file wrote it, and as TDB seconds since
-    // J2000.0 (engine/sky/time_scale.h); and its bodies. Neither changes a flight yet.
+    // J2000.0 (engine/sky/time_scale.h); and its bodies. With bodies, the planet's name picks
+    // the body the flight starts about, and its figures are the bodies' file's.
     std::string epochUtc;
     std::optional<double> epochTdb_s;
     SkyBodies bodies = SkyBodies::None;
+    // The bodies' states at the epoch, as the scenario reader set them up from the bodies' file
+    // and the Swiss Ephemeris (engine/io/scenario_file.h): what the flight integrates. Derived
+    // from the fields above, so never compared; a flight with bodies needs it.
+    std::shared_ptr<const sky::EphemerisSetup> skySetup;
     std::uint64_t clock_Hz = 100000;
     double tMax_s = 3600.0;
     // The flight computer alone: no rocket, no physics. The telemetry block reads zero but for
