@@ -24,6 +24,7 @@ set(OFS_ENGINE_TESTS
     sky/integrators
     sky/rotation
     sky/ephemeris
+    sky/sky_flight
     conditions/condition
     conditions/watchpoints
     conditions/mission
