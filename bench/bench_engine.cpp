@@ -143,6 +143,23 @@ loop:   fld f0, r0
 }
 BENCHMARK(BM_FullTickDynamic);
 
+// The same orbit among the real sky's bodies (solar-system): every body's pull from the
+// ephemeris each substep, the sphere of influence checked and the sky's words each tick.
+void BM_FullTickSky(benchmark::State& state) {
+    tickCost(state, R"(
+        set r0, TM_ALTITUDE
+        fset f1, 1.0e9
+loop:   fld f0, r0
+        fcmp f0, f1
+        jc loop
+        halt
+)",
+             R"({"preset": "solar-system", "atmosphere": "none", "t_max_s": 100000,
+                 "initial_state": {"position_km": [6771.0, 0.0, 0.0],
+                                   "velocity_kmps": [0.0, 0.0, -7.6725994]}})");
+}
+BENCHMARK(BM_FullTickSky);
+
 // A VM that computes all 400 instructions (nothing to count instead of run): the worst case.
 void BM_FullTickComputingVm(benchmark::State& state) {
     tickCost(state, R"(

@@ -35,14 +35,20 @@ glm::dvec3 unitAxis(int axis) {
     return a;
 }
 
+// The last recording version flown with the legacy map: its builds had no later words.
+constexpr int kLastLegacyMapVersion = 2;
+
 // A machine of the legacy map (a recording made before the block grew) has no words below its
-// block: there the program's own memory lies, which the bus must not touch.
-void put(vm::Machine& machine, TelemetryAddress address, double value) {
-    if (static_cast<std::uint32_t>(address) >= machine.telemetryBase())
+// block: there the program's own memory lies, which the bus must not touch. Nor does it have the
+// words added since (inside its block they read zero, as they did there).
+void put(vm::Machine& machine, TelemetryAddress address, double value, int version) {
+    const bool legacy = machine.telemetryBase() == vm::kLegacyTelemetryBase;
+    if (static_cast<std::uint32_t>(address) >= machine.telemetryBase() &&
+        !(legacy && version > kLastLegacyMapVersion))
         machine.writeTelemetryDouble(static_cast<std::uint32_t>(address), value);
 }
 
-void put(TelemetryBlock& block, TelemetryAddress address, double value) {
+void put(TelemetryBlock& block, TelemetryAddress address, double value, int) {
     block.write(static_cast<std::uint32_t>(address), value);
 }
 
@@ -261,8 +267,8 @@ double Count(std::int64_t n) {
 // row of the table, its readout converted.
 template <typename Target>
 void encodeTelemetry(Target& target, const Readout& r) {
-#define OFS_TM_ENCODE(name, address, unit, desc, readout, conversion, ...)                         \
-    put(target, TelemetryAddress::name, convert::conversion(readout));
+#define OFS_TM_ENCODE(name, address, unit, desc, readout, conversion, condition, dock, version)    \
+    put(target, TelemetryAddress::name, convert::conversion(readout), version);
     OFS_TELEMETRY_TABLE(OFS_TM_ENCODE)
 #undef OFS_TM_ENCODE
 }

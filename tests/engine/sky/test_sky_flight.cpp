@@ -109,8 +109,7 @@ private slots:
             const Simulation sim(s, test::haltProgram());
             QCOMPARE(telemetry(sim, TelemetryAddress::TM_BODY), double(p.body));
             QCOMPARE(telemetry(sim, TelemetryAddress::TM_TARGET), -1.0);
-            QVERIFY(std::abs(telemetry(sim, TelemetryAddress::TM_ALTITUDE) - p.altitude_km) <
-                    1e-6);
+            QVERIFY(std::abs(telemetry(sim, TelemetryAddress::TM_ALTITUDE) - p.altitude_km) < 1e-6);
         }
         const Scenario pad = preset("solar-system");
         QCOMPARE(pad.launchSite.latitude_deg, 28.6084);
