@@ -143,14 +143,20 @@ private slots:
                  err.constData());
     }
 
-    void runRefusesASkyItDoesNotFlyYet() {
+    // A scenario with the bodies flies among them: the Moon's orbit about the Moon, a replay of
+    // its recording bit for bit.
+    void runFliesTheSkyAndItsRecordingReplays() {
         QTemporaryDir dir;
-        const QString sky = writeTemp(dir, "sky.json", R"({"bodies": "solar-system"})");
-        const CliResult r = cli({"run", "programs/ballistic.asm", "--scenario", sky});
-        QCOMPARE(r.exitCode, 5);
-        QVERIFY2(r.err.contains("not flown yet") &&
-                     r.err.contains("does not integrate the sky's bodies"),
-                 r.err.constData());
+        const QString flight = dir.filePath("sky.ofsflight");
+        const CliResult r =
+            cli({"run", "programs/hello_world.asm", "--scenario", "moon-orbit", "--until", "t-max",
+                 "--t-max", "20", "--json", "-", "--record", flight});
+        QCOMPARE(r.exitCode, 0);
+        QVERIFY2(std::abs(parseJson(r.out)["altitude_km"].toDouble() - 100.0) < 0.1,
+                 r.out.constData());
+        const CliResult replay = cli({"run", "--replay", flight});
+        QCOMPARE(replay.exitCode, 0);
+        QVERIFY2(replay.err.contains("bit for bit"), replay.err.constData());
         // An epoch alone changes nothing in a flight: it flies as before.
         const QString epoch = writeTemp(dir, "epoch.json", R"({"epoch": "2027-01-01T00:00:00Z"})");
         const CliResult plain = cli({"run", "programs/ballistic.asm", "--json", "-"});

@@ -113,9 +113,13 @@ private slots:
     QCOMPARE(value(QByteArray(condition).toUpper().constData()), 1000.0 + address);
         OFS_TELEMETRY_TABLE(OFS_TM_CHECK)
 #undef OFS_TM_CHECK
-        QCOMPARE(words, 36);
+        QCOMPARE(words, 51);
         QCOMPARE(value("vspeed"), 1000.0 + 65416);
         QCOMPARE(value("moon_dist"), 1000.0 + 65280);
+        QCOMPARE(value("body"), 1000.0 + 65240);
+        QCOMPARE(value("tgt_dist"), 1000.0 + 65224);
+        QCOMPARE(value("sunlit"), 1000.0 + 65136);
+        QCOMPARE(value("epoch_jd"), 1000.0 + 65128);
     }
 
     void telemetryNamesReadInTheirUnitsInFullAndShortForm() {

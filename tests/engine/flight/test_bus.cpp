@@ -119,18 +119,25 @@ private slots:
             if (!vm::telemetryAt(a)) QCOMPARE(m.memory()[a], std::uint8_t{0});
         for (std::uint32_t a = vm::kTelemetryBase; a < vm::kTelemetryEnd; a += 8)
             if (!vm::telemetryAt(a)) QCOMPARE(block.read(a), 0.0);
-        for (std::uint32_t a = 65232; a < 65248; ++a)
-            QCOMPARE(m.memory()[a], std::uint8_t{0});
+        // The words at 65,232-65,247 (reserved until the real sky's words took them) are
+        // TM_TARGET and TM_BODY now.
+        QCOMPARE(telemetry(m, TelemetryAddress::TM_TARGET), -1.0);
+        QCOMPARE(telemetry(m, TelemetryAddress::TM_BODY), 3.0);
     }
 
-    // A machine of the legacy map (recordings before the block grew): the same words, and not
-    // a byte below its block, where the program's memory lies.
+    // A machine of the legacy map (recordings before the block grew): the same words as its
+    // builds had, and not a byte below its block, where the program's memory lies. The words
+    // added since inside its block (TM_TARGET, TM_BODY at 65,232-65,247) read zero there, as
+    // they did.
     void aLegacyMachineGetsTheSameWordsAndNothingBelowItsBlock() {
         vm::Machine now, legacy;
         legacy.setTelemetryBase(vm::kLegacyTelemetryBase);
         Bus::writeTelemetry(now, sampleReadout());
         Bus::writeTelemetry(legacy, sampleReadout());
-        QVERIFY(std::equal(now.memory().begin(), now.memory().end(), legacy.memory().begin()));
+        QVERIFY(std::equal(now.memory().begin() + 65248, now.memory().end(),
+                           legacy.memory().begin() + 65248));
+        for (std::uint32_t a = vm::kLegacyTelemetryBase; a < 65248; ++a)
+            QCOMPARE(legacy.memory()[a], std::uint8_t{0});
         for (std::uint32_t a = 0; a < vm::kLegacyTelemetryBase; ++a)
             QCOMPARE(legacy.memory()[a], std::uint8_t{0});
     }

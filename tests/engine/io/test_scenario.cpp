@@ -517,24 +517,28 @@ private slots:
         QVERIFY(glm::cross(a, b).y > 0.0);
     }
 
-    void theSkysEpochAndBodiesAreReadButFlyNothingYet() {
+    void theSkysEpochAndBodiesAreReadAndTheBodiesSetUp() {
         const Scenario plain = parse("{}");
         QVERIFY(!plain.epochTdb_s);
         QCOMPARE(plain.bodies, SkyBodies::None);
-        QVERIFY(skyNotFlownYet(plain).empty());
+        QVERIFY(!plain.skySetup);
         const Scenario dated = parse(R"({"epoch": "2000-01-01T11:58:55.816Z"})");
         QCOMPARE(dated.epochUtc, std::string("2000-01-01T11:58:55.816Z"));
         QVERIFY(dated.epochTdb_s && std::abs(*dated.epochTdb_s) < 1e-3); // J2000, TDB − TT
-        QVERIFY(skyNotFlownYet(dated).empty());
+        QVERIFY(!dated.skySetup); // an epoch alone sets up no sky
         QCOMPARE(scenarioDifference(plain, dated), std::string("epoch"));
+        // With the bodies and no epoch: the default epoch, and the bodies' states at it.
         const Scenario sky = parse(R"({"bodies": "solar-system"})");
         QCOMPARE(sky.bodies, SkyBodies::SolarSystem);
-        QCOMPARE(scenarioDifference(plain, sky), std::string("bodies"));
-        const std::string why = skyNotFlownYet(sky);
-        QVERIFY2(why.find("not flown yet") != std::string::npos &&
-                     why.find("does not integrate the sky's bodies") != std::string::npos,
-                 why.c_str());
-        QVERIFY(skyNotFlownYet(parse(R"({"bodies": "none"})")).empty());
+        QCOMPARE(sky.epochUtc, std::string("2027-01-01T00:00:00Z"));
+        QVERIFY(sky.skySetup);
+        QCOMPARE(sky.skySetup->bodies.size(), std::size_t{11});
+        QCOMPARE(sky.skySetup->epoch.sinceJ2000_s, *sky.epochTdb_s);
+        QCOMPARE(scenarioDifference(plain, sky), std::string("epoch"));
+        const Scenario skyDated =
+            parse(R"({"bodies": "solar-system", "epoch": "2000-01-01T11:58:55.816Z"})");
+        QCOMPARE(scenarioDifference(dated, skyDated), std::string("bodies"));
+        QVERIFY(!parse(R"({"bodies": "none"})").skySetup);
     }
 
     void skyFieldErrorsNameTheField() {
