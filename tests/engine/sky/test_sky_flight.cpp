@@ -332,6 +332,14 @@ private slots:
         restored.restore(b.state(), &b);
         restored.run(5000);
         QCOMPARE(restored.digest(), a.digest());
+        // The reference body and the target are in the digest.
+        for (int leaf = 0; leaf < 2; ++leaf) {
+            FlightState changed = a.state();
+            (leaf == 0 ? changed.loop.sky->reference : changed.loop.sky->target) = sky::kMoon;
+            Simulation other(s, test::haltProgram());
+            other.restore(changed, &a);
+            QVERIFY(other.digest() != a.digest());
+        }
         // The sky is in the digest: another epoch is another flight.
         Scenario later = s;
         later.epochUtc = "2027-01-02T00:00:00Z";

@@ -184,6 +184,7 @@ private slots:
         const QStringList expected{"Time",
                                    "Altitude",
                                    "Speed",
+                                   "Surface speed",
                                    "Vertical speed",
                                    "Mass",
                                    "Propellant",
@@ -204,12 +205,18 @@ private slots:
                                    "Longitude",
                                    "Downrange",
                                    "Moon distance",
-                                   "Stage"};
+                                   "Stage",
+                                   "Reference body",
+                                   "Target",
+                                   "Target distance",
+                                   "Sun direction",
+                                   "Sunlit",
+                                   "Julian date (TDB)"};
         QCOMPARE(labels, expected);
         using TA = ofs::vm::TelemetryAddress;
         QCOMPARE(TelemetryModel::rowOf(TA::TM_DIR_Y), TelemetryModel::rowOf(TA::TM_DIR_X));
         QCOMPARE(TelemetryModel::rowOf(TA::TM_POS_X), -1);
-        QCOMPARE(TelemetryModel::deltaVRow(), 6);
+        QCOMPARE(TelemetryModel::deltaVRow(), 7);
         QCOMPARE(m.data(m.index(TelemetryModel::rowOf(TA::TM_ACCEL), TelemetryModel::UnitColumn),
                         Qt::DisplayRole)
                      .toString(),
