@@ -152,13 +152,14 @@ void WindowDocks::applyDefaultSizes(int centreMin) {
     window->resizeDocks({editor, registers_}, {editorWidth, right}, Qt::Horizontal);
     window->resizeDocks({plots_->dock()}, {h * 40 / 100}, Qt::Vertical);
     // The Telemetry dock gets the height its rows need (the whole list, down to Period);
-    // Registers, whose rows a student scrolls anyway, gets the rest: at most half, at least 38%.
+    // Registers, whose rows a student scrolls anyway, gets the rest: at most half, at least 35%
+    // (the Telemetry rows down to Period include the surface speed's).
     // The tab bar below the Telemetry dock takes a share of what is asked: ask for its height more.
     window->layout()->activate();
     const int column = registers_->height() + telemetry_->height();
     const int tabBar = window->fontMetrics().height() + 10;
     const int needed = telemetry_->height() + telemetry_->missingHeight() + tabBar;
-    const int telemetry = std::clamp(needed, column / 2, column * 62 / 100);
+    const int telemetry = std::clamp(needed, column / 2, column * 65 / 100);
     window->resizeDocks({registers_, telemetry_}, {column - telemetry, telemetry}, Qt::Vertical);
 }
 
