@@ -34,8 +34,8 @@ inline constexpr std::size_t kMaxScenarioDepth = 32;
 // `sourceName` prefixes every error message ("scenario.json: rocket.dry_mass_t: …").
 // Presets named by "preset" are read from `presetDir`. Reads nothing but the presets and, for a
 // scenario with "bodies", the bodies' file and the ephemeris data (engine/io/scenario_sky.h,
-// which sets up Scenario::skySetup), and throws only ScenarioError (ScenarioFileError for a preset file that cannot be read),
-// whatever the text.
+// which sets up Scenario::skySetup), and throws only ScenarioError (ScenarioFileError for a
+// preset file that cannot be read), whatever the text.
 Scenario parseScenario(std::string_view jsonText, std::string_view sourceName,
                        const std::filesystem::path& presetDir);
 // Throws ScenarioFileError when the file cannot be read, else as parseScenario.
