@@ -14,7 +14,7 @@ namespace ofs {
 
 OrbitalElements Simulation::elements() const {
     return osculatingElements(loop_.rocket.position_m, loop_.rocket.velocity_mps, model_.orbitMu(),
-                              scenario_.planet.radius_m);
+                              model_.planet().radius_m);
 }
 
 Readout Simulation::readout() const {
@@ -37,7 +37,7 @@ Readout Simulation::makeReadout(const Surroundings& air) const {
     r.propellant_kg = loop_.rocket.propellant_kg;
     r.thrust_N = loop_.rocket.thrust_N;
     const OrbitalElements orbit = shapeElements(loop_.rocket.position_m, loop_.rocket.velocity_mps,
-                                                model_.orbitMu(), scenario_.planet.radius_m);
+                                                model_.orbitMu(), model_.planet().radius_m);
     r.apoapsisAltitude_m = orbit.apoapsisAltitude_m;
     r.periapsisAltitude_m = orbit.periapsisAltitude_m;
     r.eccentricity = orbit.eccentricity;
@@ -58,7 +58,7 @@ Readout Simulation::makeReadout(const Surroundings& air) const {
         scenario_.planet.rotates
             ? turnedAboutPole(loop_.padUp, scenario_.planet.rotationRate_radps * r.time_s)
             : loop_.padUp;
-    r.downrange_m = scenario_.planet.radius_m *
+    r.downrange_m = model_.planet().radius_m *
                     std::atan2(glm::length(glm::cross(padUp, up)), glm::dot(padUp, up));
     if (loop_.stack) r.stage = static_cast<std::int64_t>(loop_.stack->active + 1);
     if (loop_.attitude)
@@ -67,6 +67,9 @@ Readout Simulation::makeReadout(const Surroundings& air) const {
     if (scenario_.moon)
         r.moonDistance_m =
             glm::length(loop_.rocket.position_m - moonPosition(*scenario_.moon, r.time_s));
+    r.surfaceSpeed_mps = r.speed_mps; // the planet does not turn
+    if (scenario_.epochTdb_s) r.epochJd = sky::Tdb{*scenario_.epochTdb_s + r.time_s}.julianDate();
+    if (loop_.sky) skyReadout(r);
     return r;
 }
 

@@ -58,6 +58,7 @@ Simulation Simulation::fork() const {
 
 void Simulation::start() {
     machine_.load(program_->image);
+    if (scenario_.bodies != SkyBodies::None && !scenario_.computerOnly) startSky();
     if (scenario_.rocket.staged) {
         loop_.stack = StackState{};
         adoptStack();
@@ -74,7 +75,7 @@ void Simulation::start() {
         loop_.rocket.onPad = false;
     } else {
         // On the pad, which turns with the planet: it moves at the ground's speed.
-        loop_.rocket.position_m = sitePoint(scenario_.planet, scenario_.launchSite, 0.0);
+        loop_.rocket.position_m = sitePoint(model_.planet(), scenario_.launchSite, 0.0);
         loop_.rocket.velocity_mps = model_.groundVelocity(loop_.rocket.position_m);
         loop_.rocket.orientation = orientationPointing(loop_.rocket.position_m); // straight up
         loop_.rocket.onPad = true;
@@ -133,6 +134,7 @@ std::uint64_t Simulation::run(std::uint64_t ticks) {
 // (5) events are recorded.
 TickStatus Simulation::advance(std::uint64_t maxInstructions) {
     if (loop_.finished) return TickStatus::Finished;
+    if (loop_.sky) keepSkyAhead(ticksToSeconds(loop_.tick + 1));
     if (!loop_.sliceOpen) writeTelemetry();
     const bool sliceDone = runVmSlice(maxInstructions);
     // The host now sees the VM stopped at this PC (a pause inside the slice, or the end of a
@@ -213,6 +215,10 @@ void Simulation::deliverCommand() {
         separateStage(*command);
         return;
     }
+    if (command->code == static_cast<std::uint32_t>(vm::CommandCode::CMD_TARGET)) {
+        selectTarget(*command);
+        return;
+    }
     const double before = loop_.rocket.thrust_N;
     if (loop_.attitude)
         bus_.deliverDynamic(*command, time_s(), loop_.rocket, *loop_.attitude, stack_.maxThrust_N,
@@ -255,6 +261,7 @@ void Simulation::restore(const FlightState& s, const Simulation* history) {
     missionProgress_ = s.mission;
     notes_ = {};
     if (loop_.stack || scenario_.rocket.staged) adoptStack();
+    adoptSky();
     history_.restorePrefix(history ? &history->history_ : nullptr, s.history.samples,
                            s.history.events);
     bus_.restoreLog(history ? &history->bus_ : nullptr, s.history.commandLog);

@@ -32,9 +32,10 @@ public:
 inline constexpr std::size_t kMaxScenarioDepth = 32;
 
 // `sourceName` prefixes every error message ("scenario.json: rocket.dry_mass_t: …").
-// Presets named by "preset" are read from `presetDir`. Pure: reads nothing but the presets,
-// and throws only ScenarioError (ScenarioFileError for a preset file that cannot be read),
-// whatever the text.
+// Presets named by "preset" are read from `presetDir`. Reads nothing but the presets and, for a
+// scenario with "bodies", the bodies' file and the ephemeris data (engine/io/scenario_sky.h,
+// which sets up Scenario::skySetup), and throws only ScenarioError (ScenarioFileError for a
+// preset file that cannot be read), whatever the text.
 Scenario parseScenario(std::string_view jsonText, std::string_view sourceName,
                        const std::filesystem::path& presetDir);
 // Throws ScenarioFileError when the file cannot be read, else as parseScenario.
@@ -46,10 +47,5 @@ Scenario loadPreset(std::string_view name, const std::filesystem::path& presetDi
 // --scenario NAME|FILE: a value ending in .json or containing a '/' is a file, else a preset.
 [[nodiscard]] bool namesScenarioFile(std::string_view nameOrFile);
 Scenario loadScenario(std::string_view nameOrFile, const std::filesystem::path& presetDir);
-
-// Why a flight cannot be flown in this scenario yet, or empty: a scenario whose "bodies" names
-// the real sky is read (ofs-cli ephemeris uses it) but the flight does not integrate those
-// bodies, so it is refused rather than flown as if they were not there.
-[[nodiscard]] std::string skyNotFlownYet(const Scenario& scenario);
 
 } // namespace ofs
