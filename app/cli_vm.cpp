@@ -372,6 +372,11 @@ int runExec(const ExecArgs& a) {
         const vm::RunResult result =
             machine.run(std::min(left, kInstructionsPerTick), &log, &console);
         left -= result.executed;
+        // No clock runs here: a sleep is over at once, and the program goes on next tick.
+        if (result.reason == vm::StopReason::Sleeping) {
+            machine.wake();
+            continue;
+        }
         if (result.reason != vm::StopReason::Budget) break;
     }
 

@@ -19,6 +19,7 @@ add_library(ofs_engine STATIC
   physics/mass_properties.cpp
   physics/moon.cpp
   physics/orbit.cpp
+  physics/rail_integrator.cpp
   physics/physics_model.cpp
   physics/physics_world.cpp
   physics/place_text.cpp
@@ -33,6 +34,7 @@ add_library(ofs_engine STATIC
   flight/history.cpp
   flight/integration.cpp
   flight/prediction.cpp
+  flight/rails.cpp
   flight/readout.cpp
   flight/readout_meaning.cpp
   flight/simulation.cpp

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -96,9 +97,18 @@ std::uint16_t Machine::pollOpcode(std::uint32_t pc, Decoded& d) const {
     return kPoll;
 }
 
+namespace {
+// The clock a sleep reads and waits on: the telemetry word the bus writes each tick.
+constexpr std::uint32_t kClockAddress = static_cast<std::uint32_t>(TelemetryAddress::TM_TIMESTAMP);
+} // namespace
+
 RunResult Machine::run(std::uint64_t budget, CommandSink* bus, ConsoleSink* console) {
     if (state_ == MachineState::Halted) return {StopReason::Halted, 0};
     if (state_ == MachineState::Faulted) return {StopReason::Fault, 0};
+    if (sleep_.asleep) {
+        if (!(readDouble(kClockAddress) >= sleep_.wake_ms)) return {StopReason::Sleeping, 0};
+        sleep_ = Sleep{};
+    }
     if (budget == 0) return {StopReason::Budget, 0};
     // The hot loop counts down in a signed register; 2^63 instructions is centuries anyway.
     budget = std::min<std::uint64_t>(budget, std::numeric_limits<std::int64_t>::max());
@@ -482,6 +492,16 @@ opSetsp : {
     if (value < stackLimit) OFS_FAULT(FaultKind::StackOverflow, value);
     sp = value;
     OFS_NEXT(Setsp);
+}
+opSleep : {
+    // The wake time is the telemetry clock now plus fS; the rest of the slice is given up (the
+    // sleep itself counts as executed). Negative, infinite and NaN times are faults.
+    const double ms = f[ins->a];
+    if (!(ms >= 0.0) || !std::isfinite(ms)) OFS_FAULT(FaultKind::BadSleep, ins->a);
+    sleep_ = Sleep{true, loadDouble(mem + kClockAddress) + ms};
+    ins += kSizeOf<Opcode::Sleep>;
+    result.reason = StopReason::Sleeping;
+    goto stop;
 }
 opOut : {
     // The text runs to its NUL, at most kMaxOutBytes bytes (a longer one is cut there); memory

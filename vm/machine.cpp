@@ -40,6 +40,8 @@ std::string_view faultKindName(FaultKind kind) {
         return "stack-overflow";
     case FaultKind::StackUnderflow:
         return "stack-underflow";
+    case FaultKind::BadSleep:
+        return "bad-sleep";
     }
     return "unknown";
 }
@@ -78,6 +80,10 @@ std::string Fault::message(std::uint32_t telemetryBase) const {
         return "stack underflow: sp " + v + ": a pop or ret would read at or above " +
                std::to_string(telemetryBase) +
                " (a ret without its call, or a pop without its push?)";
+    case FaultKind::BadSleep:
+        return "sleep time in f" + v +
+               " is negative, infinite or not a number (sleep waits a time in milliseconds, 0 or "
+               "more)";
     }
     return "fault";
 }
@@ -96,6 +102,8 @@ std::string_view stopReasonName(StopReason reason) {
         return "watchpoint";
     case StopReason::CommandBusFull:
         return "command-bus-full";
+    case StopReason::Sleeping:
+        return "sleeping";
     }
     return "unknown";
 }
@@ -119,7 +127,8 @@ Machine::~Machine() = default;
 
 Machine::Machine(const Machine& other)
     : regs_(other.regs_), state_(other.state_), fault_(other.fault_),
-      instructionCount_(other.instructionCount_), memory_(other.memory_), decoded_(zeroedEntries()),
+      instructionCount_(other.instructionCount_), sleep_(other.sleep_), memory_(other.memory_),
+      decoded_(zeroedEntries()),
       breakpoints_(other.breakpoints_), watchpoints_(other.watchpoints_),
       telemetryDecoded_(other.telemetryDecoded_), stackLimit_(other.stackLimit_),
       telemetryBase_(other.telemetryBase_) {
@@ -132,6 +141,7 @@ Machine& Machine::operator=(const Machine& other) {
     state_ = other.state_;
     fault_ = other.fault_;
     instructionCount_ = other.instructionCount_;
+    sleep_ = other.sleep_;
     memory_ = other.memory_;
     invalidateAll();
     copyDecoded(other);
@@ -160,6 +170,7 @@ void Machine::reset() {
     state_ = MachineState::Ready;
     fault_ = Fault{};
     instructionCount_ = 0;
+    sleep_ = Sleep{};
     memory_.fill(0);
     stackLimit_ = 0;
     invalidateAll();
@@ -201,6 +212,12 @@ void Machine::writeTelemetryDouble(std::uint32_t address, double value) {
     // The bus writes ~30 doubles a tick; only pay for invalidation if code ever ran up there
     // (or, for a write below the block, always).
     if (telemetryDecoded_ || address < telemetryBase_) invalidate(address, 8);
+}
+
+bool Machine::asleepNow() const {
+    return sleep_.asleep &&
+           !(readDouble(static_cast<std::uint32_t>(TelemetryAddress::TM_TIMESTAMP)) >=
+             sleep_.wake_ms);
 }
 
 double Machine::readDouble(std::uint32_t address) const {
@@ -252,7 +269,8 @@ MachineSnapshot Machine::snapshot() const {
                            fault_,
                            instructionCount_,
                            std::vector<std::uint8_t>(memory_.begin(), memory_.end()),
-                           stackLimit_};
+                           stackLimit_,
+                           sleep_};
 }
 
 void Machine::restore(const MachineSnapshot& s) {
@@ -261,6 +279,7 @@ void Machine::restore(const MachineSnapshot& s) {
     fault_ = s.fault;
     instructionCount_ = s.instructionCount;
     stackLimit_ = s.stackLimit;
+    sleep_ = s.sleep;
     memory_.fill(0);
     std::copy_n(s.memory.begin(), std::min<std::size_t>(s.memory.size(), kMemorySize),
                 memory_.begin());

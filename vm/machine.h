@@ -28,6 +28,7 @@ enum class FaultKind : std::uint8_t {
     PcOutOfRange,     // the instruction does not fit before the end of memory
     StackOverflow,    // push, call or setsp would put sp below the end of the program's bytes
     StackUnderflow,   // pop or ret would read at or above the stack's top, or sp set above it
+    BadSleep,         // sleep with a time that is negative, infinite or not a number
 };
 
 std::string_view faultKindName(FaultKind kind); // stable identifiers: "memory-out-of-range", …
@@ -52,7 +53,8 @@ enum class StopReason : std::uint8_t {
     Fault,         // see Machine::fault()
     Breakpoint,    // PC reached a breakpoint (the instruction there has not run)
     Watchpoint,    // a store touched a watched range (the store has run)
-    CommandBusFull // a cmd found the bus full; PC stays on the cmd, nothing executed
+    CommandBusFull, // a cmd found the bus full; PC stays on the cmd, nothing executed
+    Sleeping,       // a sleep ran (PC past it), or the machine sleeps still: nothing executed
 };
 
 std::string_view stopReasonName(StopReason reason);
@@ -112,6 +114,14 @@ struct Registers {
     bool operator==(const Registers& other) const;
 };
 
+// A `sleep` the machine is in: it runs no instruction until the telemetry clock (the double at
+// TM_TIMESTAMP, milliseconds) reads `wake_ms` or later.
+struct Sleep {
+    bool asleep = false;
+    double wake_ms = 0.0;
+    bool operator==(const Sleep&) const = default;
+};
+
 // The whole architectural state, for time travel and forks.
 struct MachineSnapshot {
     Registers registers;
@@ -120,6 +130,7 @@ struct MachineSnapshot {
     std::uint64_t instructionCount = 0;
     std::vector<std::uint8_t> memory; // kMemorySize bytes
     std::uint32_t stackLimit = 0;     // Machine::stackLimit()
+    Sleep sleep;                      // Machine::sleep()
 };
 
 struct WatchRange {
@@ -177,6 +188,16 @@ public:
     [[nodiscard]] MachineState state() const { return state_; }
     [[nodiscard]] const Fault& fault() const { return fault_; }
     [[nodiscard]] std::uint64_t instructionCount() const { return instructionCount_; }
+    // The sleep the machine is in, if any (`sleep fS`): run() executes nothing, returning
+    // StopReason::Sleeping, until the telemetry clock reads the wake time; then it runs on
+    // from the instruction after the sleep. wake() ends it at once (a host without a clock,
+    // ofs-cli exec).
+    [[nodiscard]] const Sleep& sleep() const { return sleep_; }
+    [[nodiscard]] bool sleeping() const { return sleep_.asleep; }
+    // Sleeping, and the clock in the telemetry block still reads before the wake time: run()
+    // would execute nothing now.
+    [[nodiscard]] bool asleepNow() const;
+    void wake() { sleep_ = Sleep{}; }
     // The lowest address the stack may occupy: one past the loaded image's last byte, so that
     // a runaway recursion faults before it overwrites the program.
     [[nodiscard]] std::uint32_t stackLimit() const { return stackLimit_; }
@@ -206,6 +227,7 @@ private:
     MachineState state_ = MachineState::Ready;
     Fault fault_;
     std::uint64_t instructionCount_ = 0;
+    Sleep sleep_;
     std::array<std::uint8_t, kMemorySize> memory_{};
     // Decode cache: one entry per address, filled lazily, invalidated by stores (self-modifying
     // code keeps working) so the hot loop never decodes the same instruction twice.

@@ -42,6 +42,12 @@ std::uint64_t Simulation::digest(DigestForm form, bool withMission) const {
     d.add(machine_.state());
     d.add(machine_.fault());
     d.add(machine_.instructionCount());
+    // Only while the program sleeps: a flight that never slept keeps the digest it had before
+    // sleep existed.
+    if (machine_.sleeping()) {
+        d.add(true);
+        d.add(machine_.sleep().wake_ms);
+    }
     // The telemetry words the form's builds did not have read as zero, as they did there; only
     // those in this machine's block (below a legacy block the memory is the program's).
     const auto newer = [&](const TableWord& w) {

@@ -113,6 +113,12 @@ struct StackState {
     std::vector<SpentStage> spent; // in the order released
 };
 
+// Time on rails (engine/flight/rails.cpp): while the rocket coasts on long steps, the length the
+// step control proposes for the next one, in ticks.
+struct RailState {
+    std::uint64_t nextTicks = 0;
+};
+
 // The rocket and every scalar the next tick reads: the tick loop's own state, besides the VM
 // and the bus queue (objects of their own) and the history (which HistoryMark marks).
 struct LoopState {
@@ -135,6 +141,7 @@ struct LoopState {
     LateField<GroundState> ground;     // a scenario with "ground": "contact" only
     LateField<AttitudeState> attitude; // attitude that obeys torques only (Scenario::attitude)
     LateField<ConsoleState> console;   // from the program's first print on
+    LateField<RailState> rails;        // while the flight is on rails only
 };
 
 // Where the host last saw the VM stop. Not flight state (the digest leaves it out: two flights
@@ -178,7 +185,7 @@ OFS_VISIT_FIELDS(Surroundings, altitude_m, air, speed_mps, mach, dynamicPressure
 OFS_VISIT_FIELDS(Impact, time_s, speed_mps, latitude_deg, longitude_deg)
 OFS_VISIT_FIELDS(LoopState, rocket, tick, clockRemainder, sliceLeft, sliceOpen, surroundings,
                  gravityHere, padUp, lastRadialSpeed, lastAltitude_m, maxAltitude_m, lastVmState,
-                 finished, impact, moon, stack, ground, attitude, console)
+                 finished, impact, moon, stack, ground, attitude, console, rails)
 OFS_VISIT_FIELDS(MoonTrack, lastRangeRate_mps, lastDistance_m)
 OFS_VISIT_FIELDS(SpentStage, number, position_m, velocity_mps, gravityHere, mass_kg, lastAltitude_m,
                  impact)
@@ -189,6 +196,7 @@ OFS_VISIT_FIELDS(GroundState, resting, landings, lastLanding)
 OFS_VISIT_FIELDS(AttitudeState, angularVelocity_radps, gimbal_deg, rcsTorque_Nm)
 OFS_VISIT_FIELDS(HistoryMark, samples, events, commandLog, hostInputs)
 OFS_VISIT_FIELDS(ConsoleState, pending, lines)
+OFS_VISIT_FIELDS(RailState, nextTicks)
 OFS_VISIT_FIELDS(vm::Registers, r, f, zf, cf, pc, sp)
 OFS_VISIT_FIELDS(vm::Fault, kind, pc, value)
 OFS_VISIT_FIELDS(Command, code, value)

@@ -91,6 +91,7 @@ Outcome finishedOutcome(const Simulation& simulation, const FlightOptions& optio
 Outcome fly(Simulation& simulation, const FlightOptions& options, FlightObserver* observer) {
     constexpr std::uint64_t kProgressTicks = 10 * kTicksPerSecond;
     const std::uint64_t endTick = options.lastTick();
+    simulation.setEndTick(endTick); // a rail step ends there at the latest
     const bool sampling = observer != nullptr && options.sampleHz > 0.0;
     std::uint64_t sampleIndex = 0;
     std::uint64_t nextSample = 0;

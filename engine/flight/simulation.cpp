@@ -5,6 +5,7 @@
 #include "engine/flight/simulation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <glm/geometric.hpp>
 #include <limits>
 
@@ -55,6 +56,9 @@ Simulation Simulation::fork() const {
 }
 
 void Simulation::start() {
+    if (scenario_.tMax_s > 0.0)
+        endTick_ = static_cast<std::uint64_t>(
+            std::ceil(std::min(scenario_.tMax_s, 1e12) * kTicksPerSecond - 1e-9));
     machine_.load(program_->image);
     if (scenario_.rocket.staged) {
         loop_.stack = StackState{};
@@ -117,9 +121,10 @@ TickStatus Simulation::stepInstruction() {
 std::uint64_t Simulation::run(std::uint64_t ticks) {
     std::uint64_t done = 0;
     while (done < ticks) {
+        const std::uint64_t before = loop_.tick;
         const TickStatus status = tick();
         if (status != TickStatus::Done) break;
-        ++done;
+        done += loop_.tick - before; // one, or a rail step's ticks
     }
     return done;
 }
@@ -129,7 +134,12 @@ std::uint64_t Simulation::run(std::uint64_t ticks) {
 // (5) events are recorded.
 TickStatus Simulation::advance(std::uint64_t maxInstructions) {
     if (loop_.finished) return TickStatus::Finished;
-    if (!loop_.sliceOpen) writeTelemetry();
+    lastRailTicks_ = 0;
+    if (!loop_.sliceOpen) {
+        if (railStep()) return loop_.finished ? TickStatus::Finished : TickStatus::Done;
+        loop_.rails.reset(); // off rails: the next rail step starts its step control afresh
+        writeTelemetry();
+    }
     const bool sliceDone = runVmSlice(maxInstructions);
     // The host now sees the VM stopped at this PC (a pause inside the slice, or the end of a
     // single step): resuming from here runs the instruction under a breakpoint instead of
@@ -195,7 +205,7 @@ void Simulation::openSlice() {
 bool Simulation::breakpointAhead() const {
     const std::uint32_t pc = machine_.registers().pc;
     return loop_.sliceLeft > 0 && machine_.state() == vm::MachineState::Ready &&
-           machine_.hasBreakpoint(pc) && host_.resumeFrom != pc;
+           !machine_.asleepNow() && machine_.hasBreakpoint(pc) && host_.resumeFrom != pc;
 }
 
 void Simulation::deliverCommand() {

@@ -56,6 +56,9 @@ struct FlightCore {
     std::vector<HostInput> hostInputs_;
     std::shared_ptr<const Mission> mission_; // none: no mission is evaluated
     MissionProgress missionProgress_;
+    // The tick the flight is flown to (its time limit): a rail step never goes past it.
+    std::uint64_t endTick_ = std::numeric_limits<std::uint64_t>::max();
+    std::uint64_t lastRailTicks_ = 0; // how many ticks the last advance covered on rails
 
     // What steps 2 to 4 saw, for step 5 to record.
     struct TickNotes {
@@ -106,8 +109,27 @@ public:
     // (or the VM is not running) the tick's remaining steps follow.
     TickStatus stepInstruction();
     // Time warp: up to `ticks` ticks, fewer if the flight ends or the VM pauses. Returns how
-    // many completed. Any split of the same ticks gives the same flight, bit for bit.
+    // many completed. Any split of the same ticks gives the same flight, bit for bit. On rails
+    // (below) the last step may carry it past `ticks`: the count says how far it went.
     std::uint64_t run(std::uint64_t ticks);
+
+    // Time on rails (docs/design.md, "Time on rails"): while the program sleeps, the engine is
+    // off, no command waits and the rocket coasts outside the atmosphere, tick() and
+    // stepInstruction() take one long, error-controlled step of whole ticks instead of one 4 ms
+    // tick. Its length is a function of the flight's state alone (never of how the flight is
+    // driven), it never passes the program's wake tick or the end tick. How many ticks the last
+    // call covered on rails (0: it was a plain tick).
+    [[nodiscard]] std::uint64_t lastRailTicks() const { return lastRailTicks_; }
+    // Whether the next tick() would be a rail step.
+    [[nodiscard]] bool onRails() const { return railLimit() >= kMinRailTicks; }
+    // The tick the flight is flown to: no rail step goes past it. The scenario's time limit
+    // unless the host flies to another (a headless run's --t-max).
+    void setEndTick(std::uint64_t tick) { endTick_ = tick; }
+    [[nodiscard]] std::uint64_t endTick() const { return endTick_; }
+    // The first tick at whose start a sleeping program wakes: its telemetry clock reads the
+    // wake time or later. Ticks are 4 ms apart.
+    [[nodiscard]] static std::uint64_t wakeTickOf(double wake_ms);
+    static constexpr std::uint64_t kMinRailTicks = 2; // shorter, a plain tick does it
 
     // The host's side of the bus (manual flight): queues a command behind those already
     // queued, delivered one per tick and logged exactly like the program's. False
@@ -224,6 +246,10 @@ private:
     Simulation(const Simulation& other, const History& history);
     void start();
     TickStatus advance(std::uint64_t maxInstructions);
+    // Time on rails (rails.cpp): how many ticks a rail step may cover from here (0: none may),
+    // and the step itself, false when none was taken.
+    [[nodiscard]] std::uint64_t railLimit() const;
+    bool railStep();
 
     // The block as it reads between ticks (at the start, after a re-fly): the instruments, or
     // for a computer-only flight the clock alone.

@@ -140,7 +140,12 @@ std::uint64_t Timeline::ticksToNextKeyframe() const {
 
 void Timeline::captureIfDue() {
     const Simulation& p = *present_;
-    if (p.midTick() || p.tickCount() % interval_ != 0) return;
+    if (p.midTick()) return;
+    // A rail step may pass the interval's multiple: the keyframe is taken at its end.
+    const bool due = p.tickCount() % interval_ == 0 ||
+                     (p.lastRailTicks() > 0 && !keyframes_.empty() &&
+                      keyframes_.back().state.loop.tick / interval_ < p.tickCount() / interval_);
+    if (!due) return;
     if (!keyframes_.empty() && keyframes_.back().state.loop.tick >= p.tickCount()) return;
     capture(false);
 }

@@ -437,8 +437,9 @@ void RecordingObserver::progress(const Simulation& simulation) {
 void RecordingObserver::beforeTick(Simulation& simulation) {
     if (next_) next_->beforeTick(simulation);
     const std::uint64_t tick = simulation.tickCount();
-    if (tick % recording_.checkpointTicks == 0 &&
-        tick / recording_.checkpointTicks == recording_.checkpoints.size())
+    // One checkpoint per `checkpointTicks`: the state at that tick, or where a rail step
+    // passed it, at the step's end (the first tick the flight stood on at or after it).
+    while (recording_.checkpoints.size() * recording_.checkpointTicks <= tick)
         recording_.checkpoints.push_back(
             simulation.digest(DigestForm::Current, !recording_.mission.empty()));
 }
@@ -480,12 +481,17 @@ void ReplayObserver::beforeTick(Simulation& simulation) {
         simulation.offerCommand(inputs[nextInput_].code, inputs[nextInput_].value);
     if (next_) next_->beforeTick(simulation);
     const std::uint64_t every = recording_.checkpointTicks;
-    if (firstBad_ || tick % every != 0 || tick / every >= recording_.checkpoints.size()) return;
-    if (simulation.digest(recordedDigest(recording_), !recording_.mission.empty()) ==
-        recording_.checkpoints[tick / every])
-        lastGood_ = tick;
-    else
-        firstBad_ = tick;
+    // Every checkpoint at or before this tick not yet checked: a rail step may have passed
+    // some, which the recording took at this same tick.
+    while (!firstBad_ && nextCheckpoint_ < recording_.checkpoints.size() &&
+           nextCheckpoint_ * every <= tick) {
+        if (simulation.digest(recordedDigest(recording_), !recording_.mission.empty()) ==
+            recording_.checkpoints[nextCheckpoint_])
+            lastGood_ = tick;
+        else
+            firstBad_ = tick;
+        ++nextCheckpoint_;
+    }
 }
 
 ReplayCheck ReplayObserver::finish(const Simulation& simulation) const {

@@ -182,6 +182,7 @@ private:
     FlightObserver* next_;
     std::size_t nextInput_ = 0;
     std::size_t nextProgram_ = 1; // the first flies from the launch
+    std::size_t nextCheckpoint_ = 0;
     std::optional<std::uint64_t> firstBad_;
     std::optional<std::uint64_t> lastGood_;
 };

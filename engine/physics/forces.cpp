@@ -53,7 +53,7 @@ glm::dvec3 aerodynamicDrag(const glm::dvec3& velocity_mps, double density_kgpm3,
 }
 
 double classicDragMagnitude_MN(double speed_kmps, double altitude_km) {
-    if (altitude_km > 98.0) return 0.0;
+    if (altitude_km > kClassicDragTop_km) return 0.0;
     const double h = std::max(altitude_km, kClassicDragMinAltitude_km);
     double force = 1.1 * speed_kmps / (1.2 * h);
     if (h > 20.0) force /= h;

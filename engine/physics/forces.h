@@ -28,6 +28,8 @@ glm::dvec3 aerodynamicDrag(const glm::dvec3& velocity_mps, double density_kgpm3,
 // taken as at least kClassicDragMinAltitude_km.
 inline constexpr double kClassicDragMinAltitude_km = 1.0;
 double classicDragMagnitude_MN(double speed_kmps, double altitude_km);
+// Above this altitude the classic drag law gives no drag.
+inline constexpr double kClassicDragTop_km = 98.0;
 glm::dvec3 classicDrag(const glm::dvec3& velocity_mps, double altitude_m);
 
 // Dynamic pressure q = ½ ρ v².

@@ -27,6 +27,18 @@ double PhysicsModel::altitude(const glm::dvec3& position_m) const {
     return glm::length(position_m) - planet_.radius_m;
 }
 
+double PhysicsModel::airTop_m() const {
+    switch (atmosphere_) {
+    case AtmosphereModel::Ussa76:
+        return kAtmosphereTop_m;
+    case AtmosphereModel::Classic:
+        return kClassicDragTop_km * 1000.0;
+    case AtmosphereModel::None:
+        return 0.0;
+    }
+    return kAtmosphereTop_m;
+}
+
 Surroundings PhysicsModel::surroundings(const glm::dvec3& position_m,
                                         const glm::dvec3& velocity_mps) const {
     return surroundings(position_m, velocity_mps, area_m2_);

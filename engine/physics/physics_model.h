@@ -41,6 +41,9 @@ public:
     [[nodiscard]] double massFlow(double thrust_N, double pressure_Pa) const;
 
     [[nodiscard]] double altitude(const glm::dvec3& position_m) const;
+    // The altitude above which the air exerts no force (its drag is zero): the standard
+    // atmosphere's top, the classic drag law's ceiling, 0 with no atmosphere.
+    [[nodiscard]] double airTop_m() const;
     [[nodiscard]] const PlanetSpec& planet() const { return planet_; }
     [[nodiscard]] const StageSpec& rocket() const { return rocket_; }
     [[nodiscard]] double orbitMu() const { return orbitMu_; }

@@ -58,7 +58,7 @@ std::vector<std::string> lines(std::string& pending, std::initializer_list<std::
 class TestConsole : public QObject {
     Q_OBJECT
 private slots:
-    void theTableHasTheThreeInstructionsAndLeavesSleepsOpcodeFree() {
+    void theTableHasTheThreeInstructionsBesideSleep() {
         const InstructionInfo* out = instructionByMnemonic("out");
         const InstructionInfo* outi = instructionByMnemonic("OUTI");
         const InstructionInfo* outf = instructionByMnemonic("outf");
@@ -70,7 +70,9 @@ private slots:
         QCOMPARE(outi->operands[0], OperandKind::IntReg);
         QCOMPARE(outf->operands[0], OperandKind::FloatReg);
         QCOMPARE(out->size(), 2);
-        QVERIFY(instructionByOpcode(0x2E) == nullptr); // kept for a future sleep
+        // 0x2E, the byte kept free when they were added, is sleep's.
+        QVERIFY(instructionByOpcode(0x2E) != nullptr);
+        QCOMPARE(instructionByOpcode(0x2E)->mnemonic, std::string_view("sleep"));
     }
 
     void outPrintsTheTextUpToItsNul() {

@@ -159,6 +159,12 @@ private slots:
                     QVERIFY2(m.state() == MachineState::Halted && pc == 0, what);
                     continue;
                 }
+                if (info->opcode == Opcode::Sleep) {
+                    // f1 is 0: a sleep of no time, which still ends the run.
+                    QVERIFY2(result.reason == StopReason::Sleeping, what);
+                    QVERIFY2(m.sleeping() && pc == next, what);
+                    continue;
+                }
                 QVERIFY2(result.reason == StopReason::Budget, what);
                 QVERIFY2(m.state() == MachineState::Ready, what);
                 if (info->opcode == Opcode::Jmpr)
