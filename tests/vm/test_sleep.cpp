@@ -140,7 +140,7 @@ private slots:
         const Program program = assemble(kSleep250);
         Machine m;
         m.load(program.image);
-        const std::uint32_t haltAddress = 9 + 2 + 6; // after fset, sleep and set
+        const std::uint32_t haltAddress = 10 + 2 + 6; // after fset, sleep and set
         m.setBreakpoint(haltAddress);
         m.run(1000);
         setClock(m, 100.0);
