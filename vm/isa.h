@@ -83,7 +83,7 @@ enum class OperandKind : std::uint8_t {
     X(Setsp, "setsp", 0x2D, 1, IntReg, IntReg,                                                     \
       "sp = rS (from the end of the program to the top of the stack)", "setsp r0")                 \
     X(Sleep, "sleep", 0x2E, 1, FloatReg, IntReg,                                                   \
-      "wait fS milliseconds of simulated time; the slice ends here", "sleep f0")                  \
+      "wait fS milliseconds of simulated time; the slice ends here", "sleep f0")                   \
     X(Out, "out", 0x2F, 1, IntReg, IntReg,                                                         \
       "print the NUL-terminated text at address rA (at most 256 bytes) on the console", "out r0")  \
     X(Outi, "outi", 0x30, 1, IntReg, IntReg, "print rS as a signed decimal on the console",        \

@@ -128,8 +128,7 @@ Machine::~Machine() = default;
 Machine::Machine(const Machine& other)
     : regs_(other.regs_), state_(other.state_), fault_(other.fault_),
       instructionCount_(other.instructionCount_), sleep_(other.sleep_), memory_(other.memory_),
-      decoded_(zeroedEntries()),
-      breakpoints_(other.breakpoints_), watchpoints_(other.watchpoints_),
+      decoded_(zeroedEntries()), breakpoints_(other.breakpoints_), watchpoints_(other.watchpoints_),
       telemetryDecoded_(other.telemetryDecoded_), stackLimit_(other.stackLimit_),
       telemetryBase_(other.telemetryBase_) {
     copyDecoded(other);

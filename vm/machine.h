@@ -48,11 +48,11 @@ struct Fault {
 enum class MachineState : std::uint8_t { Ready, Halted, Faulted };
 
 enum class StopReason : std::uint8_t {
-    Budget,        // ran the requested number of instructions
-    Halted,        // executed halt (or was already halted)
-    Fault,         // see Machine::fault()
-    Breakpoint,    // PC reached a breakpoint (the instruction there has not run)
-    Watchpoint,    // a store touched a watched range (the store has run)
+    Budget,         // ran the requested number of instructions
+    Halted,         // executed halt (or was already halted)
+    Fault,          // see Machine::fault()
+    Breakpoint,     // PC reached a breakpoint (the instruction there has not run)
+    Watchpoint,     // a store touched a watched range (the store has run)
     CommandBusFull, // a cmd found the bus full; PC stays on the cmd, nothing executed
     Sleeping,       // a sleep ran (PC past it), or the machine sleeps still: nothing executed
 };

@@ -57,7 +57,9 @@ std::uint64_t Simulation::wakeTickOf(double wake_ms) {
 std::uint64_t Simulation::railLimit() const {
     if (loop_.finished || loop_.sliceOpen || !machine_.sleeping() || bus_.queued() != 0) return 0;
     if (machine_.state() != vm::MachineState::Ready) return 0;
-    const std::uint64_t until = std::min(wakeTickOf(machine_.sleep().wake_ms), endTick_);
+    // The end tick cuts a step that would cross it; past it, only the wake limits a step.
+    std::uint64_t until = wakeTickOf(machine_.sleep().wake_ms);
+    if (endTick_ > loop_.tick) until = std::min(until, endTick_);
     if (until <= loop_.tick) return 0;
     const std::uint64_t limit = until - loop_.tick;
     if (scenario_.computerOnly) return limit;
@@ -111,7 +113,7 @@ bool Simulation::railStep() {
         n = std::min(proposed, limit);
         for (;;) {
             step = ofs::railStep(gravity, clear, body, loop_.gravityHere, t0,
-                             ticksToSeconds(start + n) - t0);
+                                 ticksToSeconds(start + n) - t0);
             if (!step.clear) {
                 n /= 2; // it would pass through the air or the Moon: shorter, or not at all
                 if (n < kMinRailTicks) return false;
@@ -120,10 +122,9 @@ bool Simulation::railStep() {
             if (step.error_m <= tolerance || n == 1) break;
             n = std::min(n - 1, scaled(n, stepFactor(tolerance, step.error_m)));
         }
-        std::uint64_t next = scaled(n, stepFactor(tolerance, step.error_m));
-        // A step cut short by the wake or the end says nothing against the proposal.
-        if (n == limit && limit < proposed) next = std::max(next, proposed);
-        loop_.rails = RailState{next};
+        // From this step alone (not from how it was found, nor from what cut it short): a flight
+        // cut at a tick it reached on its own then proposes what it proposed there.
+        loop_.rails = RailState{scaled(n, stepFactor(tolerance, step.error_m))};
     }
 
     // Step (1) as a tick does it, at the step's start: the telemetry, and a history sample
@@ -131,7 +132,8 @@ bool Simulation::railStep() {
     if (scenario_.computerOnly) {
         Bus::writeClockOnly(machine_, start);
     } else {
-        loop_.surroundings = model_.surroundings(loop_.rocket.position_m, loop_.rocket.velocity_mps);
+        loop_.surroundings =
+            model_.surroundings(loop_.rocket.position_m, loop_.rocket.velocity_mps);
         const Readout readout = makeReadout(loop_.surroundings);
         Bus::writeTelemetry(machine_, readout);
         const std::uint64_t every = History::kTicksPerSample;

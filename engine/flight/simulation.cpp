@@ -56,9 +56,6 @@ Simulation Simulation::fork() const {
 }
 
 void Simulation::start() {
-    if (scenario_.tMax_s > 0.0)
-        endTick_ = static_cast<std::uint64_t>(
-            std::ceil(std::min(scenario_.tMax_s, 1e12) * kTicksPerSecond - 1e-9));
     machine_.load(program_->image);
     if (scenario_.rocket.staged) {
         loop_.stack = StackState{};

@@ -56,7 +56,7 @@ struct FlightCore {
     std::vector<HostInput> hostInputs_;
     std::shared_ptr<const Mission> mission_; // none: no mission is evaluated
     MissionProgress missionProgress_;
-    // The tick the flight is flown to (its time limit): a rail step never goes past it.
+    // The tick the host flies to (a headless run's time limit): no rail step crosses it.
     std::uint64_t endTick_ = std::numeric_limits<std::uint64_t>::max();
     std::uint64_t lastRailTicks_ = 0; // how many ticks the last advance covered on rails
 
@@ -122,8 +122,9 @@ public:
     [[nodiscard]] std::uint64_t lastRailTicks() const { return lastRailTicks_; }
     // Whether the next tick() would be a rail step.
     [[nodiscard]] bool onRails() const { return railLimit() >= kMinRailTicks; }
-    // The tick the flight is flown to: no rail step goes past it. The scenario's time limit
-    // unless the host flies to another (a headless run's --t-max).
+    // The tick the host flies to (a headless run's time limit, a recording's end): no rail
+    // step crosses it (one from it or past it may go on). None unless set: the IDE flies on
+    // past the scenario's limit. A copy keeps it.
     void setEndTick(std::uint64_t tick) { endTick_ = tick; }
     [[nodiscard]] std::uint64_t endTick() const { return endTick_; }
     // The first tick at whose start a sleeping program wakes: its telemetry clock reads the

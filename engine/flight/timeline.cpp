@@ -32,6 +32,7 @@ Timeline::Timeline(const Scenario& scenario, std::shared_ptr<const vm::Program> 
       present_(std::make_unique<Simulation>(scenario, program, options.telemetryBase)),
       interval_(std::max<std::uint64_t>(1, options.keyframeTicks)) {
     if (options_.mission) present_->setMission(options_.mission);
+    present_->setEndTick(options_.endTick);
     segments_.push_back(Segment{0, std::move(program)});
     capture(true);
 }
@@ -230,6 +231,7 @@ const Timeline::Segment& Timeline::segmentAt(std::uint64_t tick) const {
 Simulation& Timeline::scratchAt(const FlightState& state) {
     if (!scratch_) {
         scratch_ = std::make_unique<Simulation>(scenario_, state.program, options_.telemetryBase);
+        scratch_->setEndTick(options_.endTick);
         // Its progress comes with each state restored; the mission judges what it flies next.
         if (options_.mission) scratch_->setMission(options_.mission);
     }

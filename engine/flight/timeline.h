@@ -49,6 +49,9 @@ public:
         // The memory map of every flight it flies (Simulation's telemetryBase): a recording
         // made before the block grew replays with vm::kLegacyTelemetryBase.
         std::uint32_t telemetryBase = vm::kTelemetryBase;
+        // The tick no rail step of its flights crosses (Simulation::setEndTick): a recording's
+        // end, so that it is flown as it was recorded.
+        std::uint64_t endTick = std::numeric_limits<std::uint64_t>::max();
     };
 
     // A program flown from `fromTick` on (the first from 0).

@@ -277,6 +277,7 @@ public:
             Timeline::Options options;
             options.mission = mission_;
             options.telemetryBase = recordedTelemetryBase(recording); // the map it was flown with
+            options.endTick = recording.endTick; // where its rail steps were cut
             timeline_ = std::make_unique<Timeline>(scenario_, programs.front(), options);
             samplesTaken_ = commandsTaken_ = eventsTaken_ = consoleTaken_ = 0;
             clamped_.clear();
@@ -362,6 +363,7 @@ std::vector<FlightSample> recordedFlightSamples(const QString& path, QString* er
         const auto programs = assemblePrograms(recording);
         Timeline::Options options;
         options.telemetryBase = recordedTelemetryBase(recording);
+        options.endTick = recording.endTick;
         Timeline timeline(scenario, programs.front(), options);
         flyRecording(timeline, recording, programs);
         for (const Readout& r : timeline.known().history().samples())

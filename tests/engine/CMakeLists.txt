@@ -19,6 +19,7 @@ set(OFS_ENGINE_TESTS
     flight/simulation
     flight/timeline
     flight/prediction
+    flight/rails
     flight/thrust_check
     sky/time_scale
     sky/integrators

@@ -83,9 +83,9 @@ private slots:
     }
 
     void aNegativeInfiniteOrNanTimeIsABadSleepFault() {
-        for (const double bad : {-1.0, -std::numeric_limits<double>::infinity(),
-                                 std::numeric_limits<double>::infinity(),
-                                 std::numeric_limits<double>::quiet_NaN()}) {
+        for (const double bad :
+             {-1.0, -std::numeric_limits<double>::infinity(),
+              std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}) {
             Machine m = loaded("        sleep f3\n        halt\n");
             Registers regs = m.registers();
             regs.f[3] = bad;
