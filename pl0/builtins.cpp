@@ -37,6 +37,7 @@ std::vector<Builtin> makeBuiltins() {
     out.push_back({K::Command, "gyro_z", 1, "CMD_GYRO_Z"});
     out.push_back({K::AnyCommand, "cmd", 2, {}});
     out.push_back({K::Print, "print", -1, {}});
+    out.push_back({K::Sleep, "sleep", 1, {}});
     return out;
 }
 
@@ -59,7 +60,8 @@ int findBuiltinProcedure(std::string_view name) {
     for (std::size_t i = 0; i < table.size(); ++i)
         if (table[i].name == name &&
             (table[i].kind == Builtin::Kind::Command ||
-             table[i].kind == Builtin::Kind::AnyCommand || table[i].kind == Builtin::Kind::Print))
+             table[i].kind == Builtin::Kind::AnyCommand || table[i].kind == Builtin::Kind::Print ||
+             table[i].kind == Builtin::Kind::Sleep))
             return static_cast<int>(i);
     return findBuiltin(name);
 }

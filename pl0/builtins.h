@@ -23,6 +23,7 @@ struct Builtin {
         Command,    // a procedure that puts one command on the bus
         AnyCommand, // cmd(code, value)
         Print,      // print(a, b, …): strings and numbers on the console, then the line ends
+        Sleep,      // sleep(ms): the program waits that many milliseconds of simulated time
     };
     Kind kind;
     std::string_view name;

@@ -244,7 +244,8 @@ private:
         }
         if (b >= 0) {
             const Builtin& bi = builtins()[static_cast<std::size_t>(b)];
-            if (bi.kind != Builtin::Kind::Command && bi.kind != Builtin::Kind::AnyCommand) {
+            if (bi.kind != Builtin::Kind::Command && bi.kind != Builtin::Kind::AnyCommand &&
+                bi.kind != Builtin::Kind::Sleep) {
                 diagnostics_.error(s.at.line, s.at.column, len,
                                    "'" + s.name + "' is a value, not a procedure",
                                    "use it in an expression, for example 'x := " + s.name +
@@ -339,6 +340,7 @@ private:
                                        std::string(typeName(args[0]->type)));
             return Type::None;
         case Builtin::Kind::Command:
+        case Builtin::Kind::Sleep:
             return Type::None;
         default:
             return Type::Real;
@@ -457,7 +459,8 @@ private:
         }
         const Builtin& bi = builtins()[static_cast<std::size_t>(b)];
         if (bi.kind == Builtin::Kind::Telemetry || bi.kind == Builtin::Kind::Command ||
-            bi.kind == Builtin::Kind::AnyCommand || bi.kind == Builtin::Kind::Print) {
+            bi.kind == Builtin::Kind::AnyCommand || bi.kind == Builtin::Kind::Print ||
+            bi.kind == Builtin::Kind::Sleep) {
             diagnostics_.error(e.at.line, e.at.column, len,
                                bi.kind == Builtin::Kind::Telemetry
                                    ? "'" + e.name + "' is a telemetry value, not a function"

@@ -25,6 +25,9 @@ struct Generated {
 // The label the generated code ends with: its address is the program's size in bytes.
 inline constexpr std::string_view kEndLabel = "pl0.end";
 
-Generated generate(const Program& program, const vm::SourceLines& sourceLines);
+// `waitSleeps`: a `wait until time >= E` (or `>`) sleeps until E is near instead of polling
+// every tick (CompileOptions, pl0/compiler.h).
+Generated generate(const Program& program, const vm::SourceLines& sourceLines,
+                   bool waitSleeps = true);
 
 } // namespace ofs::pl0

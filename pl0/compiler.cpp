@@ -52,7 +52,7 @@ bool Compiled::ok() const {
     });
 }
 
-Compiled compile(std::string_view source) {
+Compiled compile(std::string_view source, const CompileOptions& compileOptions) {
     Compiled out;
     Diagnostics diagnostics;
     if (source.size() > kMaxSourceBytes) {
@@ -70,7 +70,7 @@ Compiled compile(std::string_view source) {
     if (!diagnostics.hasErrors()) check(program, diagnostics);
     if (!diagnostics.hasErrors()) {
         const vm::SourceLines lines = splitLines(source);
-        Generated g = generate(program, lines);
+        Generated g = generate(program, lines, compileOptions.waitSleeps);
         out.assembly = std::move(g.assembly);
         out.sourceLineOfAsmLine = std::move(g.sourceLineOfAsmLine);
         out.debug = collectDebugInfo(program, lines);
@@ -83,10 +83,11 @@ Compiled compile(std::string_view source) {
     return out;
 }
 
-Pl0Program build(std::string_view source, const vm::AssembleOptions& options) {
+Pl0Program build(std::string_view source, const vm::AssembleOptions& options,
+                 const CompileOptions& compileOptions) {
     Pl0Program out;
     out.sourceLines = splitLines(source);
-    out.compiled = compile(source);
+    out.compiled = compile(source, compileOptions);
     if (!out.compiled.ok()) {
         out.program.fileName = options.fileName;
         out.program.diagnostics = out.compiled.diagnostics;
@@ -134,9 +135,10 @@ Pl0Program build(std::string_view source, const vm::AssembleOptions& options) {
     return out;
 }
 
-vm::Program assembleProgram(std::string_view source, const vm::AssembleOptions& options) {
+vm::Program assembleProgram(std::string_view source, const vm::AssembleOptions& options,
+                            const CompileOptions& compileOptions) {
     if (!isPl0File(options.fileName)) return vm::assemble(source, options);
-    return build(source, options).program;
+    return build(source, options, compileOptions).program;
 }
 
 int Pl0Program::sourceLineAt(std::uint32_t address) const {

@@ -21,7 +21,16 @@ struct Compiled {
     [[nodiscard]] bool ok() const;
 };
 
-Compiled compile(std::string_view source);
+// How the compiler writes what has more than one translation.
+struct CompileOptions {
+    // `wait until time >= E` (or `>`, E of numbers and the program's variables) sleeps until
+    // E is near rather than checking every tick: the same first true check, but the program
+    // sleeps, so a coast can fly on rails. Off: the polling loop of the builds before sleep
+    // (a recording they made replays with it, engine/io/recording.h).
+    bool waitSleeps = true;
+};
+
+Compiled compile(std::string_view source, const CompileOptions& compileOptions = {});
 
 // A compiled and assembled program. `program`'s source map, symbols and lines are the PL/0
 // file's (the generated assembly is in compiled.assembly).
@@ -38,7 +47,8 @@ struct Pl0Program {
 
 // Compiles and assembles; the assembly's `include "math.asm"` is looked up with `options`'
 // resolver from `options.fileName`, like an include in a hand-written program.
-Pl0Program build(std::string_view source, const vm::AssembleOptions& options);
+Pl0Program build(std::string_view source, const vm::AssembleOptions& options,
+                 const CompileOptions& compileOptions = {});
 
 // True for a file the tools should compile as Flight PL/0 (its name ends in .pl0).
 bool isPl0File(std::string_view path);
@@ -49,6 +59,7 @@ std::string listing(const Pl0Program& program);
 
 // What every tool calls on a program's text: Flight PL/0 when options.fileName ends in .pl0
 // (compiled, then assembled), assembly otherwise.
-vm::Program assembleProgram(std::string_view source, const vm::AssembleOptions& options);
+vm::Program assembleProgram(std::string_view source, const vm::AssembleOptions& options,
+                            const CompileOptions& compileOptions = {});
 
 } // namespace ofs::pl0

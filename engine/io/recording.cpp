@@ -342,8 +342,9 @@ Scenario recordedScenario(const RecordedScenario& recorded,
 std::vector<std::shared_ptr<const vm::Program>> assemblePrograms(const Recording& recording) {
     std::vector<std::shared_ptr<const vm::Program>> programs;
     for (const RecordedProgram& p : recording.programs) {
-        auto program =
-            std::make_shared<vm::Program>(pl0::assembleProgram(p.text, assembleOptionsOf(p)));
+        auto program = std::make_shared<vm::Program>(pl0::assembleProgram(
+            p.text, assembleOptionsOf(p),
+            pl0::CompileOptions{recording.version >= Recording::kSleepingWaitVersion}));
         if (!program->ok()) {
             std::string message = "the recorded program " + p.file + " does not assemble:";
             for (const vm::Diagnostic& d : program->diagnostics)

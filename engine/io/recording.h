@@ -14,7 +14,9 @@
 // the telemetry block at 65,232-65,535 (vm::kLegacyTelemetryBase: sp started there, and the
 // memory below it was the program's), version 3 with the block grown to 64,512-65,535. Each
 // replays with the map it was flown with (recordedTelemetryBase) and is checked with the digest
-// of its version (recordedDigest). A build writes the current version.
+// of its version (recordedDigest). Version 4 has the same fields as 3; its Flight PL/0
+// programs compile `wait until time >= E` to a sleep, those of the versions before to the
+// polling loop they were flown with. A build writes the current version.
 //
 // A replay compares its own digests at the same ticks: the first checkpoint that differs
 // names the first tick known to diverge; the flights were identical up to the checkpoint
@@ -95,7 +97,10 @@ struct RecordedScenario {
 
 struct Recording {
     static constexpr std::string_view kFormat = "ofsflight";
-    static constexpr int kVersion = 3;
+    static constexpr int kVersion = 4;
+    // The first version whose PL/0 programs compile `wait until time >= E` to a sleep
+    // (pl0::CompileOptions::waitSleeps); before, to the polling loop they were flown with.
+    static constexpr int kSleepingWaitVersion = 4;
     // The first version flown with the grown telemetry block (vm::kTelemetryBase).
     static constexpr int kGrownTelemetryVersion = 3;
     static constexpr int kOldestVersion = 1;

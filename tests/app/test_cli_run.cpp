@@ -243,7 +243,7 @@ private slots:
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QJsonObject doc = parseJson(f.readAll());
         QCOMPARE(doc["format"].toString(), "ofsflight");
-        QCOMPARE(doc["version"].toInt(), 3); // Recording::kVersion
+        QCOMPARE(doc["version"].toInt(), 4); // Recording::kVersion
         QVERIFY(!doc["build"].toString().isEmpty());
         QCOMPARE(doc["scenario"].toObject()["source"].toString(), "leo-400");
         QCOMPARE(doc["checkpoints"].toArray().size(), 41); // t = 0 to 40 s, one a second

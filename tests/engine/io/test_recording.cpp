@@ -318,11 +318,11 @@ private slots:
         Recording r = sample();
         r.version = 1;
         QCOMPARE(parseRecording(toJson(r), "x").version, Recording::kVersion);
-        QCOMPARE(Recording::kVersion, 3);
-        QCOMPARE(errorOf(replaced(toJson(r), "\"version\": 3", "\"version\": 4")),
-                 std::string("f.ofsflight: version: version 4 is not known to this build (") +
+        QCOMPARE(Recording::kVersion, 4);
+        QCOMPARE(errorOf(replaced(toJson(r), "\"version\": 4", "\"version\": 5")),
+                 std::string("f.ofsflight: version: version 5 is not known to this build (") +
                      std::string(buildVersion()) + ")");
-        QVERIFY(errorOf(replaced(toJson(r), "\"version\": 3", "\"version\": 0")) != "no error");
+        QVERIFY(errorOf(replaced(toJson(r), "\"version\": 4", "\"version\": 0")) != "no error");
     }
 
     // Flown by the build before the telemetry block grew (ofs-cli run programs/leo2.asm
