@@ -13,6 +13,12 @@ if(NOT OFS_VM_ONLY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_engine.cpp)
 endif()
 
 if(NOT OFS_VM_ONLY)
+  add_executable(bench_rails bench_rails.cpp)
+  target_link_libraries(bench_rails PRIVATE ofs_engine_io benchmark::benchmark)
+  target_compile_definitions(bench_rails PRIVATE OFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
+if(NOT OFS_VM_ONLY)
   add_executable(bench_sky bench_sky.cpp)
   target_link_libraries(bench_sky PRIVATE ofs_engine_io benchmark::benchmark)
   target_compile_definitions(bench_sky PRIVATE OFS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

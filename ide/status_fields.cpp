@@ -21,6 +21,14 @@ QString formatFlightTime(double t_s) {
         .arg(t_s - total / 60 * 60, 6, 'f', 3, QLatin1Char('0'));
 }
 
+namespace {
+// "program sleeping until t = 3600.000 s", and whether the flight coasts on rails meanwhile.
+QString sleepingText(const SimSnapshot& s) {
+    return QObject::tr("program sleeping until t = %1 s").arg(s.wake_s, 0, 'f', 3) +
+           (s.onRails ? QObject::tr(" (on rails)") : QString());
+}
+} // namespace
+
 QString programStateText(const SimSnapshot& s, const LineOfAddress& lineOf) {
     const QString where = lineOf ? lineOf(s.registers.pc) : QString();
     const QString at = where.isEmpty() ? QString() : QObject::tr(" at %1").arg(where);
@@ -42,8 +50,10 @@ QString programStateText(const SimSnapshot& s, const LineOfAddress& lineOf) {
     case RunState::Stopped:
         return QObject::tr("program ready");
     case RunState::Running:
+        if (s.sleeping) return sleepingText(s);
         return QObject::tr("program running");
     case RunState::Paused:
+        if (s.sleeping) return sleepingText(s) + QObject::tr(" · flight paused");
         return QObject::tr("program paused%1").arg(at);
     case RunState::Finished:
         return QObject::tr("flight finished");

@@ -47,6 +47,13 @@ struct WarpChoice {
 constexpr WarpChoice kWarps[] = {{"×1/4", 0.25}, {"×1/2", 0.5}, {"×1", 1},
                                  {"×2", 2},      {"×4", 4},     {"×10", 10},
                                  {"×16", 16},    {"×100", 100}, {"×1000", 1000}};
+// The warp while the flight is on rails (a sleeping program's coast in long steps): the warp
+// above, or one past its ×1000.
+constexpr WarpChoice kRailWarps[] = {{"rails: as warp", 0.0},
+                                     {"rails ×10⁴", 1e4},
+                                     {"rails ×10⁵", 1e5},
+                                     {"rails ×10⁶", 1e6},
+                                     {"rails ×10⁷", 1e7}};
 
 // The desktop's keys for a standard action, or `fallback` where it has none: on a plain X11
 // desktop QKeySequence::SaveAs is empty, and Save As would have no key at all.
@@ -250,6 +257,14 @@ void WindowActions::createViewActions() {
     warpBox_->setCurrentIndex(2);
     connect(warpBox_, &QComboBox::currentIndexChanged, this,
             [this](int i) { context_.session->setWarp(warpBox_->itemData(i).toDouble()); });
+    railWarpBox_ = new QComboBox;
+    railWarpBox_->setToolTip(tr("Time warp on rails: while the program sleeps and the rocket "
+                                "coasts outside the air, the flight takes long steps and can run "
+                                "up to ten million times faster than real time"));
+    for (const WarpChoice& w : kRailWarps)
+        railWarpBox_->addItem(QString::fromUtf8(w.label), w.factor);
+    connect(railWarpBox_, &QComboBox::currentIndexChanged, this,
+            [this](int i) { context_.session->setRailWarp(railWarpBox_->itemData(i).toDouble()); });
 }
 
 void WindowActions::createMenus() {
@@ -350,6 +365,7 @@ void WindowActions::createToolBars() {
     sim->addSeparator();
     sim->addWidget(new QLabel(tr(" Warp ")));
     sim->addWidget(warpBox_);
+    sim->addWidget(railWarpBox_);
     if (withScenarios_) {
         // The scenario presets shipped in resources/scenarios, and the VM without a rocket.
         scenarioBox_ = new QComboBox;

@@ -101,6 +101,7 @@ private:
     QAction* lightTheme_ = nullptr;
     QAction* darkTheme_ = nullptr;
     QComboBox* warpBox_ = nullptr;
+    QComboBox* railWarpBox_ = nullptr;
     QComboBox* scenarioBox_ = nullptr;
 };
 

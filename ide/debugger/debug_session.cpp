@@ -413,6 +413,10 @@ void DebugSession::setWarp(double warp) {
     sim_->post(&SimWorker::setWarp, warp);
 }
 
+void DebugSession::setRailWarp(double warp) {
+    sim_->post(&SimWorker::setRailWarp, warp);
+}
+
 bool DebugSession::runUntil(CodeEditor* editor, double t_s) {
     if (!ensureStarted(editor)) return false;
     sim_->post(&SimWorker::runUntil, t_s);

@@ -87,6 +87,8 @@ public:
     // Ctrl+F10: run until the VM reaches `line` (the next line with code).
     void runToLine(CodeEditor* editor, int line);
     void setWarp(double warp);
+    // The warp on rails (SimWorker::setRailWarp): 0 for the warp itself.
+    void setRailWarp(double warp);
     bool runUntil(CodeEditor* editor, double t_s); // false: the program has errors
     void syncBreakpoints();
 

@@ -75,6 +75,7 @@ public:
         return timeline_ ? timeline_->present().tickCount() : 0;
     }
     bool midTick() const override { return timeline_ && timeline_->present().midTick(); }
+    bool onRails() const override { return timeline_ && timeline_->present().onRails(); }
 
     bool canTravel() const override { return timeline_ != nullptr; }
     double knownEnd_s() const override { return timeline_ ? timeline_->known().time_s() : 0.0; }

@@ -53,6 +53,8 @@ public:
     virtual double time_s() const = 0;
     virtual std::uint64_t tickCount() const = 0;
     virtual bool midTick() const = 0;
+    // Whether the next tick() is a rail step (Simulation::onRails): a coast in long steps.
+    virtual bool onRails() const { return false; }
     virtual double deltaVLeft_kmps() const { return std::nan(""); }
     // The telemetry block (vm::kTelemetryBase to the end) as it reads at this moment. The
     // memory's own block is written at each tick's start, so between ticks it is a tick old;

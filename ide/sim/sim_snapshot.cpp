@@ -43,8 +43,11 @@ QString warpText(const SimSnapshot& s) {
     };
     QString text =
         QObject::tr("warp %1").arg(s.warp < 1 ? factor(s.warp) : QStringLiteral("×%1").arg(s.warp));
-    if (s.achievedWarp > 0 && s.achievedWarp < 0.95 * s.warp)
+    // Past ×1000 the warp is the rails' (ticking runs ×1000 at most): what it achieves is
+    // always said.
+    if (s.achievedWarp > 0 && (s.achievedWarp < 0.95 * s.warp || s.warp > 1000))
         text += QObject::tr(" (%1 achieved)").arg(factor(s.achievedWarp));
+    if (s.onRails) text += QObject::tr(" · on rails");
     return text;
 }
 

@@ -107,6 +107,11 @@ struct SimSnapshot {
     // While running paced: the warp the host kept up over the last half second or so (below
     // `warp` when it cannot simulate that fast); 0 until measured, and when not running.
     double achievedWarp = 0;
+    // The program sleeps (`sleep`) until the flight time wake_s; onRails: the flight coasts in
+    // long steps meanwhile (Simulation::onRails), so the warp may go past ×1000.
+    bool sleeping = false;
+    double wake_s = 0;
+    bool onRails = false;
     double deltaVLeft_kmps = std::nan("");
     double maxThrust_MN = 0.5;
     double thrustLimit_MN = 0; // SimBackend::thrustLimit_MN

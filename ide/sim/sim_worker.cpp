@@ -73,12 +73,24 @@ void SimWorker::setBreakpoints(const QList<quint32>& addresses) {
 }
 
 void SimWorker::setWarp(double warp) {
-    warp_ = std::clamp(warp, 0.25, 1000.0);
+    warp_ = std::clamp(warp, 0.25, kMaxWarp);
     // A new warp is measured afresh.
     achievedWarp_ = 0.0;
     achievedClock_.start();
     if (backend_) achievedFrom_s_ = backend_->time_s();
     if (state_ != RunState::Running) publish(stop_);
+}
+
+void SimWorker::setRailWarp(double warp) {
+    railWarp_ = warp > 0.0 ? std::clamp(warp, 0.25, kMaxRailWarp) : 0.0;
+    achievedWarp_ = 0.0;
+    achievedClock_.start();
+    if (backend_) achievedFrom_s_ = backend_->time_s();
+    if (state_ != RunState::Running) publish(stop_);
+}
+
+double SimWorker::currentWarp() const {
+    return railWarp_ > 0.0 && backend_ && backend_->onRails() ? railWarp_ : warp_;
 }
 
 void SimWorker::run() {
@@ -262,13 +274,18 @@ void SimWorker::frame() {
         return;
     }
     const double elapsed_s = std::min<qint64>(frameClock_.restart(), 100) / 1000.0;
-    ticksOwed_ += elapsed_s * warp_ / kTick_s;
+    const double warp = currentWarp();
+    ticksOwed_ += elapsed_s * warp / kTick_s;
     for (int i = 0; ticksOwed_ >= 1.0; ++i) {
+        const std::uint64_t before = backend_->tickCount();
         if (!advanceOneTick()) return;
-        ticksOwed_ -= 1.0;
+        // One tick, or a rail step's many: what is owed after may be negative (a step went
+        // further than this frame owed; the next frames wait for it).
+        ticksOwed_ -=
+            static_cast<double>(std::max<std::uint64_t>(1, backend_->tickCount() - before));
         if ((i & 63) == 63 && wall.elapsed() >= kFrameBudgetMs) {
             // The host cannot keep up: let simulated time fall behind rather than the UI.
-            ticksOwed_ = std::min(ticksOwed_, warp_ * kFrameMs / 1000.0 / kTick_s);
+            ticksOwed_ = std::min(ticksOwed_, warp * kFrameMs / 1000.0 / kTick_s);
             break;
         }
     }
@@ -485,7 +502,7 @@ void SimWorker::publish(PauseReason reason) {
     s.serial = ++serial_;
     s.runState = state_;
     s.pauseReason = reason;
-    s.warp = warp_;
+    s.warp = currentWarp();
     s.achievedWarp = state_ == RunState::Running && !until_s_ ? achievedWarp_ : 0.0;
     s.hasRocket = factoryHasRocket_;
     if (backend_) {
@@ -496,6 +513,9 @@ void SimWorker::publish(PauseReason reason) {
         s.registers = m.registers();
         s.telemetryBase = m.telemetryBase();
         s.vmState = m.state();
+        s.sleeping = m.sleeping();
+        s.wake_s = m.sleep().wake_ms / 1000.0;
+        s.onRails = backend_->onRails();
         s.fault = m.fault();
         s.instructions = m.instructionCount();
         const auto memory = m.memory();

@@ -35,6 +35,9 @@ public:
     static constexpr int kFrameBudgetMs = 12; // wall time a frame may spend simulating
     static constexpr double kTick_s = kTickSeconds;
     static constexpr int kAchievedWindowMs = 500; // the achieved warp is measured over this
+    // The warps: ×1000 at most ticking, ×10,000,000 while the flight is on rails.
+    static constexpr double kMaxWarp = 1000.0;
+    static constexpr double kMaxRailWarp = 1.0e7;
 
     explicit SimWorker(BackendFactory factory, QObject* parent = nullptr);
     ~SimWorker() override;
@@ -44,8 +47,10 @@ public:
     void pause();
     void stepInstruction();
     void stepTick();
-    void stop(); // back to t = 0 with the same program
-    void setWarp(double warp);
+    void stop();               // back to t = 0 with the same program
+    void setWarp(double warp); // ×1/4 to ×1000
+    // The warp while the flight is on rails, up to ×10,000,000; 0: the warp itself.
+    void setRailWarp(double warp);
     void setBreakpoints(const QList<quint32>& addresses);
     // A breakpoint at an address with a condition stops only when the condition holds.
     void setBreakpointConditions(const QHash<quint32, BreakpointCondition>& conditions);
@@ -148,6 +153,9 @@ private:
     RunState state_ = RunState::NoProgram;
     PauseReason stop_ = PauseReason::None;
     double warp_ = 1.0;
+    double railWarp_ = 0.0;
+    // The warp the flight runs at now: the rails' while on rails.
+    [[nodiscard]] double currentWarp() const;
     double ticksOwed_ = 0.0;
     QElapsedTimer achievedClock_;
     double achievedFrom_s_ = 0.0; // simulated time when achievedClock_ started
