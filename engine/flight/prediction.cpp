@@ -130,7 +130,10 @@ GhostRun ghostRun(const Simulation& simulation, double seconds, const std::atomi
             out.cancelled = true;
             break;
         }
-        if (ghost.tick() == TickStatus::Done) ++done;
+        const std::uint64_t before = ghost.tickCount();
+        // One tick, or a rail step's many (a ghost of a coast goes on rails too).
+        if (ghost.tick() == TickStatus::Done)
+            done += std::max<std::uint64_t>(1, ghost.tickCount() - before);
     }
     out.samples = ghost.history().samples();
     out.events = ghost.history().events();

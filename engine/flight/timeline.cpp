@@ -265,6 +265,17 @@ void Timeline::flyTo(Simulation& sim, std::uint64_t tick, std::size_t& nextInput
         if (t == tick) break;
         std::uint64_t stop = tick;
         if (nextInput < inputs.size()) stop = std::min(stop, inputs[nextInput].tick);
+        if (sim.onRails()) {
+            // A rail step that would pass the target lands at its own start instead: the last
+            // moment of the flight at or before the target.
+            const FlightState before = sim.state();
+            if (sim.tick() != TickStatus::Done) break;
+            if (sim.tickCount() > stop) {
+                sim.restore(before, nullptr);
+                break;
+            }
+            continue;
+        }
         if (sim.run(stop - t) < stop - t) break;
     }
 }
@@ -347,7 +358,10 @@ bool Timeline::stepBackInstruction() {
     std::uint64_t tick = start->state.loop.tick;
     std::uint64_t countThere = start->state.machine.instructionCount;
     while (sim->tickCount() < here.tick && !sim->finished()) {
-        flyTo(*sim, sim->tickCount() + 1, nextInput, false);
+        const std::uint64_t from = sim->tickCount();
+        flyTo(*sim, from + 1, nextInput, false);
+        // A rail step (no instruction runs in it) is one step here, however many ticks.
+        if (sim->tickCount() == from && sim->tick() != TickStatus::Done) break;
         const std::uint64_t c = sim->machine().instructionCount();
         if (c >= count) break;
         tick = sim->tickCount();

@@ -3,6 +3,7 @@
 // as accurate as 4 ms ticking, the same at any warp, cut at the wake and the end, and never
 // where the engine burns, a command waits or the air drags.
 #include "engine/flight/timeline.h"
+#include "engine/io/recording.h"
 #include "engine_test_support.h"
 
 #include <QTest>
@@ -233,12 +234,44 @@ private slots:
         const std::uint64_t end = timeline.present().tickCount();
         const std::uint64_t digest = timeline.present().digest();
         QVERIFY(timeline.keyframeCount() < 2000);
+        // Inside a rail step, a jump lands at the step's start; Step Back Tick from a step's
+        // end goes to its start.
         QVERIFY(timeline.jumpToTick(end / 3));
-        QVERIFY(timeline.present().tickCount() >= end / 3);
-        QVERIFY(timeline.present().tickCount() < end);
+        const std::uint64_t landed = timeline.present().tickCount();
+        QVERIFY(landed <= end / 3);
+        QVERIFY(landed > end / 3 - 3600 * kTicksPerSecond);
+        QVERIFY(timeline.present().onRails());
+        timeline.tick();
+        const std::uint64_t stepEnd = timeline.present().tickCount();
+        QVERIFY(stepEnd > end / 3);
+        QVERIFY(timeline.stepBackTick());
+        QCOMPARE(timeline.present().tickCount(), landed);
         QVERIFY(timeline.jumpToTick(end));
         QCOMPARE(timeline.present().tickCount(), end);
         QCOMPARE(timeline.present().digest(), digest);
+    }
+
+    void aRecordingOfACoastReplaysBitForBitInTheCliAndInATimeline() {
+        const std::string scenarioText = R"({"preset": "leo-400", "atmosphere": "none"})";
+        const RecordedScenario recorded{"inline", scenarioText, 100000, 7200.0};
+        const Scenario scenario = recordedScenario(recorded, test::presetDir());
+        const std::string text = napsProgram(4, 900000.0);
+        const auto program = assembleOrDie(text);
+        // The end falls inside a rail step of the uncut flight: the recording cuts it there.
+        const std::uint64_t end = 3000 * kTicksPerSecond + 77;
+        const Recording recording =
+            recordFlight(scenario, recorded, {recordedProgram(0, "naps.asm", text, *program)}, {},
+                         end);
+        QCOMPARE(recording.endTick, end);
+        QCOMPARE(recording.checkpoints.size(), std::size_t{end / 250 + 1});
+        const Recording read = parseRecording(toJson(recording), "naps.ofsflight");
+        const ReplayCheck check = replayRecording(read, test::presetDir());
+        QVERIFY2(check.reproduced, check.message.c_str());
+        // The IDE's way: into a timeline, with the recording's end as its end tick.
+        Timeline::Options options;
+        options.endTick = recording.endTick;
+        Timeline timeline(scenario, assemblePrograms(read).front(), options);
+        QVERIFY(flyRecording(timeline, read, assemblePrograms(read)));
     }
 };
 
