@@ -276,7 +276,11 @@ void Timeline::flyTo(Simulation& sim, std::uint64_t tick, std::size_t& nextInput
             }
             continue;
         }
-        if (sim.run(stop - t) < stop - t) break;
+        // Tick by tick to the stop, or to where the rails begin (above).
+        bool stopped = false;
+        while (!stopped && sim.tickCount() < stop && !sim.onRails())
+            stopped = sim.tick() != TickStatus::Done;
+        if (stopped) break;
     }
 }
 

@@ -238,8 +238,11 @@ private slots:
         // end goes to its start.
         QVERIFY(timeline.jumpToTick(end / 3));
         const std::uint64_t landed = timeline.present().tickCount();
-        QVERIFY(landed <= end / 3);
-        QVERIFY(landed > end / 3 - 3600 * kTicksPerSecond);
+        QVERIFY2(
+            landed <= end / 3,
+            qPrintable(
+                QStringLiteral("landed %1, target %2, end %3").arg(landed).arg(end / 3).arg(end)));
+        QVERIFY(landed + 3600 * kTicksPerSecond > end / 3); // within a step of an hour at most
         QVERIFY(timeline.present().onRails());
         timeline.tick();
         const std::uint64_t stepEnd = timeline.present().tickCount();
@@ -259,9 +262,8 @@ private slots:
         const auto program = assembleOrDie(text);
         // The end falls inside a rail step of the uncut flight: the recording cuts it there.
         const std::uint64_t end = 3000 * kTicksPerSecond + 77;
-        const Recording recording =
-            recordFlight(scenario, recorded, {recordedProgram(0, "naps.asm", text, *program)}, {},
-                         end);
+        const Recording recording = recordFlight(
+            scenario, recorded, {recordedProgram(0, "naps.asm", text, *program)}, {}, end);
         QCOMPARE(recording.endTick, end);
         QCOMPARE(recording.checkpoints.size(), std::size_t{end / 250 + 1});
         const Recording read = parseRecording(toJson(recording), "naps.ofsflight");
