@@ -10,6 +10,7 @@
 //  - BM_LowOrbitTicking: one simulated hour of the same orbit tick by tick, for comparison.
 // Counters: the simulated days, the rail steps, and the simulated seconds a wall second.
 //   build/bench/bench_rails --benchmark_filter=Coast
+// Figures measured: docs/design.md, "Time on rails".
 #include "engine/flight/simulation.h"
 #include "engine/io/scenario_file.h"
 #include "engine/physics/scenario.h"

@@ -96,6 +96,19 @@ private slots:
         QVERIFY2(empty.err.contains("ret.asm:1:1: error: VM fault (stack-underflow)"),
                  empty.err.constData());
     }
+    void execEndsASleepAtOnceAndABadSleepFaults() {
+        QTemporaryDir dir;
+        const QString path =
+            writeTemp(dir, "nap.asm", "fset f0, 1e12\nsleep f0\nset r1, 5\nhalt\n");
+        const CliResult r = cli({"exec", path, "--json", "-"});
+        QCOMPARE(r.exitCode, 0);
+        const QJsonObject j = parseJson(r.out);
+        QCOMPARE(j["state"].toString(), "halted");
+        QCOMPARE(j["r"].toArray()[1].toInt(), 5);
+        const CliResult bad = cli({"exec", writeTemp(dir, "bad.asm", "fset f0, -1.0\nsleep f0\n")});
+        QCOMPARE(bad.exitCode, 2);
+        QVERIFY2(bad.err.contains("bad.asm:2:1: error: VM fault (bad-sleep)"), bad.err.constData());
+    }
     void includesAreFoundBesideTheProgramAndNamedInTheListing() {
         QTemporaryDir dir;
         writeTemp(dir, "util.asm", "twice: add r0, r0\nret\n");
