@@ -16,6 +16,7 @@ foreach(test
     editor/test_thrust_warnings
     debugger/test_pl0_debugging
     sim/test_sim_worker
+    sim/test_rails_ide
     panels/test_panel_models
     panels/test_flight_feedback
     panels/test_console_dock
