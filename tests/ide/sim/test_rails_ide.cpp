@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Time on rails in the IDE: the status bar says the program sleeps and until when, the warp
 // says the rails' and what it achieves, and the rails warp box makes a long sleep short.
+#include "ide/debugger/debug_session.h"
 #include "ide/editor/code_editor.h"
 #include "ide/editor/editor_tabs.h"
 #include "ide/main_window.h"
