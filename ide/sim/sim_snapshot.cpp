@@ -41,8 +41,7 @@ QString warpText(const SimSnapshot& s) {
         if (w < 1) return QStringLiteral("×1/%1").arg(1 / w);
         return QStringLiteral("×%1").arg(w, 0, 'f', w < 10 && w != std::floor(w) ? 1 : 0);
     };
-    QString text =
-        QObject::tr("warp %1").arg(s.warp < 1 ? factor(s.warp) : QStringLiteral("×%1").arg(s.warp));
+    QString text = QObject::tr("warp %1").arg(factor(s.warp));
     // Past ×1000 the warp is the rails' (ticking runs ×1000 at most): what it achieves is
     // always said.
     if (s.achievedWarp > 0 && (s.achievedWarp < 0.95 * s.warp || s.warp > 1000))

@@ -274,15 +274,23 @@ void SimWorker::frame() {
         return;
     }
     const double elapsed_s = std::min<qint64>(frameClock_.restart(), 100) / 1000.0;
-    const double warp = currentWarp();
-    ticksOwed_ += elapsed_s * warp / kTick_s;
+    // What is owed is wall time counted in ticks at the warp of the moment: when the warp
+    // changes (the flight goes on or off rails, or the user chose another) it is recounted.
+    // A debt (a rail step went further than was owed) is waited out at its own warp.
+    const auto atWarpNow = [this] {
+        const double warp = currentWarp();
+        if (warp != owedAtWarp_) ticksOwed_ *= warp / owedAtWarp_;
+        owedAtWarp_ = warp;
+        return warp;
+    };
+    ticksOwed_ += elapsed_s * atWarpNow() / kTick_s;
     for (int i = 0; ticksOwed_ >= 1.0; ++i) {
         const std::uint64_t before = backend_->tickCount();
         if (!advanceOneTick()) return;
-        // One tick, or a rail step's many: what is owed after may be negative (a step went
-        // further than this frame owed; the next frames wait for it).
+        // One tick, or a rail step's many.
         ticksOwed_ -=
             static_cast<double>(std::max<std::uint64_t>(1, backend_->tickCount() - before));
+        const double warp = atWarpNow();
         if ((i & 63) == 63 && wall.elapsed() >= kFrameBudgetMs) {
             // The host cannot keep up: let simulated time fall behind rather than the UI.
             ticksOwed_ = std::min(ticksOwed_, warp * kFrameMs / 1000.0 / kTick_s);

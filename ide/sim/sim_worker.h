@@ -157,6 +157,7 @@ private:
     // The warp the flight runs at now: the rails' while on rails.
     [[nodiscard]] double currentWarp() const;
     double ticksOwed_ = 0.0;
+    double owedAtWarp_ = 1.0; // the warp ticksOwed_ was counted at
     QElapsedTimer achievedClock_;
     double achievedFrom_s_ = 0.0; // simulated time when achievedClock_ started
     double achievedWarp_ = 0.0;

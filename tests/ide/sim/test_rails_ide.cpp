@@ -28,7 +28,7 @@ private slots:
         QCOMPARE(programStateText(s, {}),
                  QStringLiteral("program sleeping until t = 3600.000 s (on rails)"));
         s.runState = RunState::Paused;
-        QVERIFY(programStateText(s, {}).endsWith(QLatin1String(" · flight paused")));
+        QVERIFY(programStateText(s, {}).endsWith(QStringLiteral(" · flight paused")));
         s.sleeping = false;
         s.runState = RunState::Running;
         QCOMPARE(programStateText(s, {}), QStringLiteral("program running"));
@@ -48,6 +48,8 @@ private slots:
         MainWindow w(test::vmWindowOptions());
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&w));
         QComboBox* rails = nullptr;
         for (QComboBox* box : w.findChildren<QComboBox*>())
             if (box->findText(QStringLiteral("rails ×10⁷")) >= 0) rails = box;
@@ -56,7 +58,13 @@ private slots:
         CodeEditor* e = w.editors()->newFile();
         e->setText(QStringLiteral("        fset f0, 1e9\n        sleep f0\n        halt\n"));
         QTest::keyClick(&w, Qt::Key_F5);
-        QTRY_VERIFY_WITH_TIMEOUT(w.statusText().contains(QLatin1String("program halted")), 10000);
+        QTRY_VERIFY2_WITH_TIMEOUT(w.statusText().contains(QLatin1String("program halted")),
+                                  qPrintable(w.statusText() + QStringLiteral(" state %1 ticks %2 warp %3 rails %4")
+                                                 .arg(int(w.session()->latest().runState))
+                                                 .arg(w.session()->latest().ticks)
+                                                 .arg(w.session()->latest().warp)
+                                                 .arg(w.session()->latest().onRails)),
+                                  10000);
         QVERIFY(w.session()->latest().t_s >= 1e6);
     }
 };
