@@ -7,6 +7,7 @@
 #include "engine/physics/turning_planet.h"
 
 #include <algorithm>
+#include <cmath>
 #include <glm/geometric.hpp>
 #include <limits>
 
@@ -122,9 +123,10 @@ TickStatus Simulation::stepInstruction() {
 std::uint64_t Simulation::run(std::uint64_t ticks) {
     std::uint64_t done = 0;
     while (done < ticks) {
+        const std::uint64_t before = loop_.tick;
         const TickStatus status = tick();
         if (status != TickStatus::Done) break;
-        ++done;
+        done += loop_.tick - before; // one, or a rail step's ticks
     }
     return done;
 }
@@ -135,7 +137,12 @@ std::uint64_t Simulation::run(std::uint64_t ticks) {
 TickStatus Simulation::advance(std::uint64_t maxInstructions) {
     if (loop_.finished) return TickStatus::Finished;
     if (loop_.sky) keepSkyAhead(ticksToSeconds(loop_.tick + 1));
-    if (!loop_.sliceOpen) writeTelemetry();
+    lastRailTicks_ = 0;
+    if (!loop_.sliceOpen) {
+        if (railStep()) return loop_.finished ? TickStatus::Finished : TickStatus::Done;
+        loop_.rails.reset(); // off rails: the next rail step starts its step control afresh
+        writeTelemetry();
+    }
     const bool sliceDone = runVmSlice(maxInstructions);
     // The host now sees the VM stopped at this PC (a pause inside the slice, or the end of a
     // single step): resuming from here runs the instruction under a breakpoint instead of
@@ -201,7 +208,7 @@ void Simulation::openSlice() {
 bool Simulation::breakpointAhead() const {
     const std::uint32_t pc = machine_.registers().pc;
     return loop_.sliceLeft > 0 && machine_.state() == vm::MachineState::Ready &&
-           machine_.hasBreakpoint(pc) && host_.resumeFrom != pc;
+           !machine_.asleepNow() && machine_.hasBreakpoint(pc) && host_.resumeFrom != pc;
 }
 
 void Simulation::deliverCommand() {

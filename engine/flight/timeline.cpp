@@ -32,6 +32,7 @@ Timeline::Timeline(const Scenario& scenario, std::shared_ptr<const vm::Program> 
       present_(std::make_unique<Simulation>(scenario, program, options.telemetryBase)),
       interval_(std::max<std::uint64_t>(1, options.keyframeTicks)) {
     if (options_.mission) present_->setMission(options_.mission);
+    present_->setEndTick(options_.endTick);
     segments_.push_back(Segment{0, std::move(program)});
     capture(true);
 }
@@ -140,7 +141,12 @@ std::uint64_t Timeline::ticksToNextKeyframe() const {
 
 void Timeline::captureIfDue() {
     const Simulation& p = *present_;
-    if (p.midTick() || p.tickCount() % interval_ != 0) return;
+    if (p.midTick()) return;
+    // A rail step may pass the interval's multiple: the keyframe is taken at its end.
+    const bool due = p.tickCount() % interval_ == 0 ||
+                     (p.lastRailTicks() > 0 && !keyframes_.empty() &&
+                      keyframes_.back().state.loop.tick / interval_ < p.tickCount() / interval_);
+    if (!due) return;
     if (!keyframes_.empty() && keyframes_.back().state.loop.tick >= p.tickCount()) return;
     capture(false);
 }
@@ -225,6 +231,7 @@ const Timeline::Segment& Timeline::segmentAt(std::uint64_t tick) const {
 Simulation& Timeline::scratchAt(const FlightState& state) {
     if (!scratch_) {
         scratch_ = std::make_unique<Simulation>(scenario_, state.program, options_.telemetryBase);
+        scratch_->setEndTick(options_.endTick);
         // Its progress comes with each state restored; the mission judges what it flies next.
         if (options_.mission) scratch_->setMission(options_.mission);
     }
@@ -258,7 +265,22 @@ void Timeline::flyTo(Simulation& sim, std::uint64_t tick, std::size_t& nextInput
         if (t == tick) break;
         std::uint64_t stop = tick;
         if (nextInput < inputs.size()) stop = std::min(stop, inputs[nextInput].tick);
-        if (sim.run(stop - t) < stop - t) break;
+        if (sim.onRails()) {
+            // A rail step that would pass the target lands at its own start instead: the last
+            // moment of the flight at or before the target.
+            const FlightState before = sim.state();
+            if (sim.tick() != TickStatus::Done) break;
+            if (sim.tickCount() > stop) {
+                sim.restore(before, nullptr);
+                break;
+            }
+            continue;
+        }
+        // Tick by tick to the stop, or to where the rails begin (above).
+        bool stopped = false;
+        while (!stopped && sim.tickCount() < stop && !sim.onRails())
+            stopped = sim.tick() != TickStatus::Done;
+        if (stopped) break;
     }
 }
 
@@ -340,7 +362,10 @@ bool Timeline::stepBackInstruction() {
     std::uint64_t tick = start->state.loop.tick;
     std::uint64_t countThere = start->state.machine.instructionCount;
     while (sim->tickCount() < here.tick && !sim->finished()) {
-        flyTo(*sim, sim->tickCount() + 1, nextInput, false);
+        const std::uint64_t from = sim->tickCount();
+        flyTo(*sim, from + 1, nextInput, false);
+        // A rail step (no instruction runs in it) is one step here, however many ticks.
+        if (sim->tickCount() == from && sim->tick() != TickStatus::Done) break;
         const std::uint64_t c = sim->machine().instructionCount();
         if (c >= count) break;
         tick = sim->tickCount();

@@ -56,6 +56,9 @@ public:
     [[nodiscard]] LatLon surfacePlace(const glm::dvec3& position_m, double time_s) const;
     // The ground's velocity at `position_m` (zero when the planet does not turn).
     [[nodiscard]] glm::dvec3 groundVelocity(const glm::dvec3& position_m) const;
+    // The altitude above which the air exerts no force (its drag is zero): the standard
+    // atmosphere's top, the classic drag law's ceiling, 0 with no atmosphere.
+    [[nodiscard]] double airTop_m() const;
     [[nodiscard]] const PlanetSpec& planet() const { return planet_; }
     [[nodiscard]] const StageSpec& rocket() const { return rocket_; }
     [[nodiscard]] double orbitMu() const { return orbitMu_; }
