@@ -67,7 +67,6 @@ Readout Simulation::makeReadout(const Surroundings& air) const {
     if (scenario_.moon)
         r.moonDistance_m =
             glm::length(loop_.rocket.position_m - moonPosition(*scenario_.moon, r.time_s));
-    r.surfaceSpeed_mps = r.speed_mps; // the planet does not turn
     if (scenario_.epochTdb_s) r.epochJd = sky::Tdb{*scenario_.epochTdb_s + r.time_s}.julianDate();
     if (loop_.sky) skyReadout(r);
     return r;
