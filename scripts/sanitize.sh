@@ -22,4 +22,7 @@ CC=clang CXX=clang++ cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Debu
 cmake --build "$BUILD_DIR" --parallel "$(nproc)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# Qt Test's watchdog ends a test function after 5 minutes; under ASan the free return flown
+# twice (engine_moon) takes about that on a busy 2-core machine. 20 minutes still ends a hang.
+export QTEST_FUNCTION_TIMEOUT=1200000
 ctest --test-dir "$BUILD_DIR" --output-on-failure --parallel "$(nproc)" "$@"
