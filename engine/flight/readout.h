@@ -44,9 +44,9 @@ struct Readout {
     // The real sky (docs/design.md, "The real sky"): the reference body's id (positions and
     // velocities are relative to it; 3, the Earth, in a scenario without the sky's bodies), the
     // target's id (-1: none) and where it is relative to the rocket; the speed over the turning
-    // surface (its air; the speed itself on a planet that does not turn); the unit vector to the Sun (0 without the sky) and whether the rocket is in
-    // sunlight (1) or in the reference body's shadow (0; 0 without the sky); the Julian date
-    // (TDB) now, 0 in a scenario without an epoch.
+    // surface (its air; the speed itself on a planet that does not turn); the unit vector to the
+    // Sun (0 without the sky) and whether the rocket is in sunlight (1) or in the reference body's
+    // shadow (0; 0 without the sky); the Julian date (TDB) now, 0 in a scenario without an epoch.
     std::int64_t body = 3;
     std::int64_t target = -1;
     double targetDistance_m = 0.0;

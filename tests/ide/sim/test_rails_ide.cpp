@@ -58,13 +58,14 @@ private slots:
         CodeEditor* e = w.editors()->newFile();
         e->setText(QStringLiteral("        fset f0, 1e9\n        sleep f0\n        halt\n"));
         QTest::keyClick(&w, Qt::Key_F5);
-        QTRY_VERIFY2_WITH_TIMEOUT(w.statusText().contains(QLatin1String("program halted")),
-                                  qPrintable(w.statusText() + QStringLiteral(" state %1 ticks %2 warp %3 rails %4")
-                                                 .arg(int(w.session()->latest().runState))
-                                                 .arg(w.session()->latest().ticks)
-                                                 .arg(w.session()->latest().warp)
-                                                 .arg(w.session()->latest().onRails)),
-                                  10000);
+        QTRY_VERIFY2_WITH_TIMEOUT(
+            w.statusText().contains(QLatin1String("program halted")),
+            qPrintable(w.statusText() + QStringLiteral(" state %1 ticks %2 warp %3 rails %4")
+                                            .arg(int(w.session()->latest().runState))
+                                            .arg(w.session()->latest().ticks)
+                                            .arg(w.session()->latest().warp)
+                                            .arg(w.session()->latest().onRails)),
+            10000);
         QVERIFY(w.session()->latest().t_s >= 1e6);
     }
 };
