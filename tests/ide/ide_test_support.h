@@ -10,6 +10,8 @@
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QTest>
+#include <QWidget>
 
 namespace ofs::ide::test {
 
@@ -24,6 +26,14 @@ inline void isolateSettings() {
     static QTemporaryDir settingsDir;
     QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settingsDir.path());
     QSettings().clear();
+}
+
+// Shown, exposed and active, as a window is once the user has it in front: keys go to it.
+inline bool showActive(QWidget& w) {
+    w.show();
+    if (!QTest::qWaitForWindowExposed(&w)) return false;
+    w.activateWindow();
+    return QTest::qWaitForWindowActive(&w);
 }
 
 inline MainWindow::Options vmWindowOptions(std::uint64_t clock_Hz = 100000) {

@@ -26,11 +26,6 @@ using namespace ofs::ide;
 class TestStudentWindow : public QObject {
     Q_OBJECT
 
-    static bool showActive(MainWindow& w) {
-        w.show();
-        w.activateWindow();
-        return QTest::qWaitForWindowActive(&w);
-    }
     static QWidget* focused() { return QApplication::focusWidget(); }
     static void typeLines(const QStringList& lines) {
         for (const QString& line : lines) {
@@ -55,7 +50,7 @@ private slots:
         QTemporaryDir home;
         ProgramsModel::setUserDir(home.filePath(QStringLiteral("OFS")));
         MainWindow w(test::vmWindowOptions());
-        QVERIFY(showActive(w));
+        QVERIFY(test::showActive(w));
         QTest::keyClick(focused(), Qt::Key_N, Qt::ControlModifier | Qt::ShiftModifier);
         CodeEditor* e = w.editors()->currentEditor();
         QVERIFY(e && e->isPl0());
@@ -104,7 +99,7 @@ private slots:
     void quittingWithUnsavedTabsAsksOnceAndCancelKeepsEveryTab() {
         QTemporaryDir dir;
         MainWindow w(test::vmWindowOptions());
-        QVERIFY(showActive(w));
+        QVERIFY(test::showActive(w));
         // A clean tab with a conditional breakpoint, then two with unsaved changes.
         const QString cleanPath = dir.filePath(QStringLiteral("clean.asm"));
         QFile clean(cleanPath);
@@ -163,7 +158,7 @@ private slots:
     void discardAllClosesWithoutSaving() {
         QTemporaryDir dir;
         MainWindow w(test::vmWindowOptions());
-        QVERIFY(showActive(w));
+        QVERIFY(test::showActive(w));
         for (int i = 0; i < 2; ++i) {
             QTest::keyClick(focused(), Qt::Key_N, Qt::ControlModifier);
             QTRY_COMPARE(focused(), static_cast<QWidget*>(w.editors()->currentEditor()));
@@ -183,7 +178,7 @@ private slots:
 
     void doubleClickingAProgramBringsTheEditorForwardWithTheKeys() {
         MainWindow w(test::vmWindowOptions());
-        QVERIFY(showActive(w));
+        QVERIFY(test::showActive(w));
         QDockWidget* programs = w.programsDock();
         programs->show();
         programs->raise();
@@ -204,7 +199,7 @@ private slots:
 
     void theStatusBarSaysWhatTheProgramDoes() {
         MainWindow w(test::vmWindowOptions(1000));
-        QVERIFY(showActive(w));
+        QVERIFY(test::showActive(w));
         QTest::keyClick(focused(), Qt::Key_N, Qt::ControlModifier);
         CodeEditor* e = w.editors()->currentEditor();
         e->setText(QStringLiteral("loop:\n    add r0, r1\n    jmp loop\n"));

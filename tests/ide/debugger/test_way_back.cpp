@@ -19,26 +19,35 @@ using namespace ofs::ide;
 class TestWayBack : public QObject {
     Q_OBJECT
 
+    // main.asm in `dir`: a call of the shipped math library's `abs`.
+    static bool writeMainCallingAbs(const QTemporaryDir& dir) {
+        QFile f(dir.filePath(QStringLiteral("main.asm")));
+        return f.open(QIODevice::WriteOnly) &&
+               f.write("        fset f0, -2.0\n"
+                       "        call abs\n"
+                       "        halt\n"
+                       "        include \"math.asm\"\n") > 0; // from the shipped library
+    }
+
+    // F11, as the user presses it, until execution is inside `abs`, in math.asm's tab.
+    static void stepIntoTheLibrary(EditorTabs* tabs, CodeEditor* main) {
+        for (int i = 0; i < 4 && tabs->currentEditor() == main; ++i) {
+            main->setFocus();
+            QTest::keyClick(main, Qt::Key_F11);
+            QTest::qWait(200);
+        }
+    }
+
 private slots:
     void initTestCase() { test::isolateSettings(); }
 
     void steppingIntoTheLibraryOffersTheWayBackToTheProgramsTab() {
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
-        {
-            QFile f(dir.filePath(QStringLiteral("main.asm")));
-            QVERIFY(f.open(QIODevice::WriteOnly));
-            f.write("        fset f0, -2.0\n"
-                    "        call abs\n"
-                    "        halt\n"
-                    "        include \"math.asm\"\n"); // from the shipped library
-        }
+        QVERIFY(writeMainCallingAbs(dir));
         MainWindow w(test::vmWindowOptions());
         w.resize(1280, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        w.activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(&w));
+        QVERIFY(test::showActive(w));
         CodeEditor* main = w.editors()->openFile(dir.filePath(QStringLiteral("main.asm")));
         QVERIFY(main);
         main->assembleNow();
@@ -49,13 +58,7 @@ private slots:
         QVERIFY(!bar->isVisible());
 
         EditorTabs* tabs = w.editors();
-        main->setFocus();
-        // F11 until execution is inside `abs`, in math.asm's tab.
-        for (int i = 0; i < 4 && tabs->currentEditor() == main; ++i) {
-            main->setFocus();
-            QTest::keyClick(main, Qt::Key_F11);
-            QTest::qWait(200);
-        }
+        stepIntoTheLibrary(tabs, main);
         QTRY_VERIFY(tabs->currentEditor() != main);
         CodeEditor* math = tabs->currentEditor();
         QCOMPARE(QFileInfo(math->filePath()).fileName(), QStringLiteral("math.asm"));
@@ -76,31 +79,16 @@ private slots:
     void returningFromTheLibraryHidesTheBar() {
         QTemporaryDir dir;
         QVERIFY(dir.isValid());
-        {
-            QFile f(dir.filePath(QStringLiteral("main.asm")));
-            QVERIFY(f.open(QIODevice::WriteOnly));
-            f.write("        fset f0, -2.0\n"
-                    "        call abs\n"
-                    "        halt\n"
-                    "        include \"math.asm\"\n");
-        }
+        QVERIFY(writeMainCallingAbs(dir));
         MainWindow w(test::vmWindowOptions());
         w.resize(1280, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        w.activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(&w));
+        QVERIFY(test::showActive(w));
         CodeEditor* main = w.editors()->openFile(dir.filePath(QStringLiteral("main.asm")));
         QVERIFY(main);
         auto* bar = w.findChild<WayBackBar*>(QStringLiteral("wayBackBar"));
         QVERIFY(bar);
         EditorTabs* tabs = w.editors();
-        main->setFocus();
-        for (int i = 0; i < 4 && tabs->currentEditor() == main; ++i) {
-            main->setFocus();
-            QTest::keyClick(main, Qt::Key_F11);
-            QTest::qWait(200);
-        }
+        stepIntoTheLibrary(tabs, main);
         QTRY_VERIFY(bar->isVisible());
         tabs->currentEditor()->setFocus();
         // Ctrl+Shift+F11 steps out: back in main.asm, the bar goes.

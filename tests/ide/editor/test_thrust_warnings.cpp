@@ -45,10 +45,7 @@ private slots:
     void aConstantThrustAboveTheMaximumIsWarnedBeforeTheFlight() {
         MainWindow w(flightOptions());
         w.resize(1280, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        w.activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(&w));
+        QVERIFY(test::showActive(w));
         CodeEditor* e = w.editors()->newFile();
         e->setText(kOverLimit);
         // The scenario's limit comes with the simulation's first word.
@@ -80,10 +77,7 @@ private slots:
     void aClampedCommandMarksItsCmdLineWhenTheFlightDeliversIt() {
         MainWindow w(flightOptions());
         w.resize(1280, 800);
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        w.activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(&w));
+        QVERIFY(test::showActive(w));
         CodeEditor* e = w.editors()->newFile();
         e->setText(kOverLimit);
         e->assembleNow();

@@ -46,10 +46,7 @@ private slots:
         // The VM alone sleeping 11.6 days: at ×1 that would take as long; on rails at ×10^7
         // it is a tenth of a second.
         MainWindow w(test::vmWindowOptions());
-        w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        w.activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(&w));
+        QVERIFY(test::showActive(w));
         QComboBox* rails = nullptr;
         for (QComboBox* box : w.findChildren<QComboBox*>())
             if (box->findText(QStringLiteral("rails ×10⁷")) >= 0) rails = box;
